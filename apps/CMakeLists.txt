@@ -1,0 +1,14 @@
+add_library(aisketch_app STATIC
+  data_paths.cpp
+  output_dir.cpp
+  plan_pipeline.cpp
+  plan_report.cpp
+  plan_command.cpp)
+target_link_libraries(aisketch_app PUBLIC aisketch_planning aisketch_vision aisketch_robot aisketch_solvers CLI11::CLI11 Threads::Threads)
+target_compile_definitions(aisketch_app PRIVATE AISKETCH_DEFAULT_DATA_DIR="${AISKETCH_DATA_DIR}")
+aisketch_warnings(aisketch_app)
+
+add_executable(aisketch main.cpp)
+target_link_libraries(aisketch PRIVATE aisketch_app)
+target_compile_definitions(aisketch PRIVATE AISKETCH_VERSION="${PROJECT_VERSION}")
+aisketch_warnings(aisketch)

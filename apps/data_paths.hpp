@@ -1,0 +1,12 @@
+// Where the project's data folder is (AISKETCH_DATA, else the source tree's data/), and how a robot
+// name like "uarm_swift_pro_v4" resolves to its profile file.
+#pragma once
+
+#include <string>
+
+namespace aisketch {
+
+std::string data_dir();
+std::string resolve_robot_profile(const std::string& name_or_path);
+
+}  // namespace aisketch

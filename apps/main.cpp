@@ -1,0 +1,25 @@
+// aisketch: photo → line portrait → time-optimal drawing for the uArm Swift Pro.
+#include <cstdlib>
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+
+#include "apps/exit_codes.hpp"
+#include "apps/plan_command.hpp"
+
+int main(int argc, char** argv) {
+  // Refuse decompression bombs inside OpenCV too; our own header check gives the friendly message.
+  ::setenv("OPENCV_IO_MAX_IMAGE_PIXELS", "60000000", 0);
+  CLI::App app{"AiSketch: turn a face photo or a sketch into a fast uArm Swift Pro drawing"};
+  app.set_version_flag("--version", std::string("aisketch ") + AISKETCH_VERSION);
+  app.require_subcommand(1);
+  int exit_code = aisketch::exit_code::ok;
+  aisketch::add_plan_command(app, &exit_code);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : aisketch::exit_code::bad_input;
+  }
+  return exit_code;
+}

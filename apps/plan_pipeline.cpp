@@ -1,0 +1,88 @@
+#include "apps/plan_pipeline.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <fstream>
+
+#include <opencv2/core.hpp>
+
+#include "kinematics/uarm_kinematics.hpp"
+#include "kinematics/workcell.hpp"
+#include "planning/input_error.hpp"
+#include "planning/raster_input.hpp"
+#include "planning/svg_reader.hpp"
+#include "solvers/greedy_order.hpp"
+#include "solvers/trapezoid_timing.hpp"
+
+namespace aisketch {
+
+namespace {
+
+class StageClock {
+ public:
+  StageClock(std::vector<std::pair<std::string, double>>& out, const ProgressFn& progress) : out_(out), progress_(progress) {}
+  template <class F>
+  auto run(const std::string& name, F&& f) {
+    if (progress_) progress_(name);
+    const auto t0 = std::chrono::steady_clock::now();
+    auto result = f();
+    out_.emplace_back(name, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    return result;
+  }
+
+ private:
+  std::vector<std::pair<std::string, double>>& out_;
+  const ProgressFn& progress_;
+};
+
+}  // namespace
+
+bool looks_like_svg(const std::string& path) {
+  std::string ext = path.size() >= 4 ? path.substr(path.size() - 4) : "";
+  std::transform(ext.begin(), ext.end(), ext.begin(), ::tolower);
+  if (ext == ".svg") return true;
+  std::ifstream in(path, std::ios::binary);
+  std::string head(256, '\0');
+  in.read(head.data(), 256);
+  head.resize(static_cast<std::size_t>(in.gcount()));
+  const auto first = head.find_first_not_of(" \t\r\n\xEF\xBB\xBF");
+  return first != std::string::npos && head[first] == '<' && head.find("svg") != std::string::npos;
+}
+
+PlanOutcome run_plan_pipeline(const PlanOptions& options, const ProgressFn& progress) {
+  PlanOutcome out;
+  StageClock clock(out.runtime_ms, progress);
+  const Workcell cell(options.profile);
+  const double W = cell.paper_width_mm(), H = cell.paper_height_mm();
+
+  std::vector<Stroke> strokes;
+  if (looks_like_svg(options.input)) {
+    out.input_kind = "svg";
+    strokes = clock.run("read", [&] { return fit_svg_to_paper(read_svg(options.input), W, H); });
+    clock.run("extract", [&] { return 0; });
+    if (strokes.empty()) out.warnings.push_back("the SVG has no drawable paths; the plan is empty");
+  } else {
+    out.input_kind = "raster";
+    const SketchRaster sketch = clock.run("read", [&] {
+      const cv::Mat gray = read_gray_image(options.input, {options.max_megapixels, options.threshold});
+      return fit_to_paper(binarize(gray, options.threshold), W, H);
+    });
+    const int ink = cv::countNonZero(sketch.ink);
+    out.sketch = {sketch.ink.cols, sketch.ink.rows, sketch.mm_per_px, double(ink) / double(sketch.ink.total())};
+    if (out.sketch.ink_fraction >= 0.995)
+      throw InputError("'" + options.input + "': the sketch is all ink (black everywhere at threshold " + std::to_string(options.threshold) +
+                       "); is it inverted?");
+    if (ink == 0) out.warnings.push_back("the sketch has no ink at threshold " + std::to_string(options.threshold) + "; the plan is empty");
+    else if (out.sketch.ink_fraction > 0.5) out.warnings.push_back("more than half of the sketch is ink; is it inverted?");
+    strokes = clock.run("extract", [&] { return extract_strokes_by_thinning(sketch, options.tracer); });
+  }
+
+  out.plan = clock.run("order", [&] { return order_greedy(std::move(strokes), cell.home_on_paper()); });
+  out.trajectory = clock.run("time", [&] {
+    return time_plan_trapezoidal(out.plan, options.profile, TrapezoidTimingOptions{options.sample_period_s});
+  });
+  out.limit_issues = clock.run("check", [&] { return solve_joint_angles(out.trajectory, UarmKinematics(options.profile)); });
+  return out;
+}
+
+}  // namespace aisketch

@@ -1,0 +1,48 @@
+// The `plan` job as a library call: sketch (raster or SVG) → strokes → order → timed, checked trajectory.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/plan.hpp"
+#include "core/trajectory.hpp"
+#include "kinematics/robot_profile.hpp"
+#include "kinematics/trajectory_limits.hpp"
+#include "planning/thinning_tracer.hpp"
+
+namespace aisketch {
+
+struct PlanOptions {
+  std::string input;
+  RobotProfile profile;
+  double threshold = 0.5;
+  double max_megapixels = 50.0;
+  double sample_period_s = 0.02;
+  ThinningTracerOptions tracer;
+};
+
+struct SketchInfo {
+  int width_px = 0, height_px = 0;
+  double mm_per_px = 0.0, ink_fraction = 0.0;
+};
+
+struct PlanOutcome {
+  std::string input_kind;  // "raster" or "svg"
+  SketchInfo sketch;       // raster inputs only
+  Plan plan;
+  Trajectory trajectory;
+  std::vector<LimitIssue> limit_issues;
+  std::vector<std::string> warnings;
+  std::vector<std::pair<std::string, double>> runtime_ms;  // per stage, in order
+};
+
+using ProgressFn = std::function<void(const std::string& stage)>;
+
+// Throws InputError for unusable input. Limit violations are reported in the outcome, not thrown.
+PlanOutcome run_plan_pipeline(const PlanOptions& options, const ProgressFn& progress = {});
+
+bool looks_like_svg(const std::string& path);
+
+}  // namespace aisketch

@@ -1,0 +1,54 @@
+#include "apps/plan_report.hpp"
+
+#include "kinematics/uarm_kinematics.hpp"
+
+namespace aisketch {
+
+nlohmann::json make_plan_report(const PlanOptions& options, const PlanOutcome& o) {
+  using nlohmann::json;
+  const auto& samples = o.trajectory.samples;
+  double down_mm = 0, up_mm = 0;
+  int lifts = 0;
+  for (std::size_t i = 1; i < samples.size(); ++i) {
+    const double d = (samples[i].tool_mm - samples[i - 1].tool_mm).norm();
+    if (samples[i].phase == MotionPhase::Draw) down_mm += d;
+    if (samples[i].phase == MotionPhase::Travel) up_mm += d;
+    if (samples[i - 1].pen_down && !samples[i].pen_down) ++lifts;
+  }
+  const PhaseTimes t = o.trajectory.phase_times();
+  json runtime = json::object();
+  double total_ms = 0;
+  for (const auto& [stage, ms] : o.runtime_ms) {
+    runtime[stage] = ms;
+    total_ms += ms;
+  }
+  runtime["total"] = total_ms;
+  json limits = {{"ok", o.limit_issues.empty()}, {"violations", o.limit_issues.size()}};
+  if (!o.limit_issues.empty()) {
+    const LimitIssue& f = o.limit_issues.front();
+    limits["first"] = {{"t_s", f.t}, {"tool_mm", {f.tool_mm.x(), f.tool_mm.y(), f.tool_mm.z()}}, {"violation", to_string(f.violation)}};
+  }
+  json report = {
+      {"input", options.input},
+      {"input_kind", o.input_kind},
+      {"robot", options.profile.name},
+      {"extractor", "thinning"},
+      {"order", "greedy"},
+      {"timing", "trapezoid-per-segment"},
+      {"strokes", o.plan.steps.size()},
+      {"pen_lifts", lifts},
+      {"pen_down_mm", down_mm},
+      {"pen_up_mm", up_mm},
+      {"time_s", {{"total", o.trajectory.duration()}, {"drawing", t.draw}, {"travel", t.travel}, {"lifts", t.lift}}},
+      {"trajectory_samples", samples.size()},
+      {"limits", limits},
+      {"runtime_ms", runtime},
+      {"warnings", o.warnings},
+  };
+  if (o.input_kind == "raster")
+    report["sketch"] = {{"width_px", o.sketch.width_px}, {"height_px", o.sketch.height_px}, {"mm_per_px", o.sketch.mm_per_px},
+                        {"ink_fraction", o.sketch.ink_fraction}};
+  return report;
+}
+
+}  // namespace aisketch

@@ -1,0 +1,77 @@
+#include "kinematics/robot_profile.hpp"
+
+#include "kinematics/json_fields.hpp"
+
+namespace aisketch {
+
+namespace {
+
+MotionCap read_cap(const JsonFields& motion, const std::string& key, double min, double max) {
+  JsonFields cap = motion.object(key);
+  return MotionCap{cap.number("value", min, max), cap.text("source")};
+}
+
+}  // namespace
+
+RobotProfile robot_profile_from_json(const nlohmann::json& j) {
+  JsonFields root(j, "");
+  RobotProfile p;
+  p.name = root.text("name");
+  p.model = root.text("model");
+  p.firmware = root.text("firmware");
+
+  JsonFields g = root.object("geometry");
+  p.geometry.lower_arm_mm = g.number("lower_arm_mm", 10.0, 1000.0);
+  p.geometry.upper_arm_mm = g.number("upper_arm_mm", 10.0, 1000.0);
+  p.geometry.shoulder_height_mm = g.number("shoulder_height_mm", 0.0, 1000.0);
+  p.geometry.base_to_shoulder_mm = g.number("base_to_shoulder_mm", 0.0, 500.0);
+  p.geometry.tool_front_mm = g.number("tool_front_mm", 0.0, 500.0);
+  p.geometry.tool_height_mm = g.number("tool_height_mm", -500.0, 500.0);
+
+  JsonFields l = root.object("joint_limits_deg");
+  p.limits.base = l.range("base", -360.0, 360.0);
+  p.limits.lower_arm = l.range("lower_arm", -180.0, 180.0);
+  p.limits.upper_arm = l.range("upper_arm", -180.0, 180.0);
+  p.limits.elbow_interior = l.range("elbow_interior", 0.0, 180.0);
+
+  JsonFields paper = root.object("paper");
+  p.paper.x_mm = paper.range("x_mm", -1000.0, 1000.0);
+  p.paper.y_mm = paper.range("y_mm", -1000.0, 1000.0);
+  p.paper.z_mm = paper.number("z_mm", -500.0, 500.0);
+
+  JsonFields pen = root.object("pen");
+  p.pen_lift_mm = pen.number("lift_mm", 0.5, 100.0);
+  p.pen_width_mm = pen.number("width_mm", 0.05, 20.0);
+
+  auto home = root.vector<3>("home_mm");
+  p.home_mm = Vec3(home[0], home[1], home[2]);
+  if (p.home_mm.z() < p.paper.z_mm + p.pen_lift_mm) root.fail("home_mm", "must lie at or above the pen-up height");
+
+  JsonFields m = root.object("motion");
+  p.motion.draw_speed_mm_s = read_cap(m, "draw_speed_mm_s", 0.1, 2000.0);
+  p.motion.travel_speed_mm_s = read_cap(m, "travel_speed_mm_s", 0.1, 5000.0);
+  p.motion.cartesian_accel_mm_s2 = read_cap(m, "cartesian_accel_mm_s2", 1.0, 100000.0);
+  p.motion.joint_speed_deg_s = read_cap(m, "joint_speed_deg_s", 0.1, 10000.0);
+  p.motion.joint_accel_deg_s2 = read_cap(m, "joint_accel_deg_s2", 1.0, 100000.0);
+
+  JsonFields gc = root.object("gcode");
+  p.gcode.dialect = gc.text("dialect");
+  if (p.gcode.dialect != "uarm_swift_pro_4") gc.fail("dialect", "is '" + p.gcode.dialect + "', expected 'uarm_swift_pro_4'");
+  p.gcode.work_mode = static_cast<int>(gc.number("work_mode", 0, 9));
+  p.gcode.max_feedrate = gc.number("max_feedrate", 1.0, 100000.0);
+  p.gcode.joint_unit_deg = gc.number("joint_unit_deg", 1e-3, 3600.0);
+  p.gcode.max_line_chars = static_cast<int>(gc.number("max_line_chars", 20, 1000));
+  return p;
+}
+
+RobotProfile load_robot_profile(const std::string& path) {
+  try {
+    return robot_profile_from_json(read_json_file(path));
+  } catch (const ConfigError& e) {
+    const std::string what = e.what();
+    if (what.rfind("cannot read", 0) == 0 || what.find("is not valid JSON") != std::string::npos) throw;
+    throw ConfigError("robot profile '" + path + "': " + what);
+  }
+}
+
+}  // namespace aisketch

@@ -1,0 +1,10 @@
+add_library(aisketch_planning STATIC
+  raster_input.cpp
+  svg_reader.cpp
+  svg_writer.cpp
+  stroke_renderer.cpp
+  thinning_tracer.cpp)
+target_link_libraries(aisketch_planning
+  PUBLIC aisketch_solvers aisketch_kinematics opencv_core opencv_imgproc opencv_imgcodecs opencv_ximgproc
+  PRIVATE Boost::headers CGAL::CGAL aisketch::ompl fcl)
+aisketch_warnings(aisketch_planning)

@@ -1,0 +1,25 @@
+// The baseline stroke extractor (the paper's way): thin the ink to one-pixel centre lines and trace
+// each branch between junctions and ends into its own stroke.
+#pragma once
+
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "core/sketch_raster.hpp"
+#include "core/stroke.hpp"
+
+namespace aisketch {
+
+struct ThinningTracerOptions {
+  int smooth_passes = 2;      // [1 2 1]/4 passes along each chain (ends fixed) to remove pixel staircases
+  double simplify_px = 0.5;   // Douglas–Peucker tolerance on the smoothed chains
+};
+
+// Traces a one-pixel skeleton (CV_8UC1, non-zero = on) into pixel chains, columns and rows as x, y.
+std::vector<std::vector<cv::Point>> trace_skeleton(const cv::Mat& skeleton, std::vector<bool>* closed = nullptr);
+
+// Thinning (Guo–Hall, which keeps two-pixel diagonals that Zhang–Suen erases), tracing and simplification; strokes are in paper millimetres.
+std::vector<Stroke> extract_strokes_by_thinning(const SketchRaster& sketch, const ThinningTracerOptions& options = {});
+
+}  // namespace aisketch

@@ -1,0 +1,72 @@
+#include "solvers/trapezoid_timing.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "kinematics/workcell.hpp"
+#include "solvers/trapezoid_profile.hpp"
+
+namespace aisketch {
+
+namespace {
+
+class TrajectoryBuilder {
+ public:
+  TrajectoryBuilder(const RobotProfile& p, double period) : profile_(p), period_(period) {}
+
+  void start(const Vec3& at) {
+    TrajectorySample s;
+    s.tool_mm = at;
+    s.waypoint = true;
+    traj_.samples.push_back(s);
+  }
+
+  void line_to(const Vec3& target, double max_speed, MotionPhase phase) {
+    const TrajectorySample& last = traj_.samples.back();
+    const Vec3 from = last.tool_mm;
+    const double t0 = last.t;
+    const double length = (target - from).norm();
+    if (length < 1e-9) return;
+    const TrapezoidProfile profile(length, max_speed, profile_.motion.cartesian_accel_mm_s2.value);
+    const double T = profile.duration();
+    const int n = std::max(1, int(std::ceil(T / period_ - 1e-9)));
+    for (int k = 1; k <= n; ++k) {
+      const double t = T * k / n;
+      TrajectorySample s;
+      s.t = t0 + t;
+      s.tool_mm = k == n ? target : Vec3(from + (target - from) * (profile.position(t) / length));
+      s.phase = phase;
+      s.pen_down = phase == MotionPhase::Draw || (phase == MotionPhase::Drop && k == n);
+      s.waypoint = k == n;
+      traj_.samples.push_back(s);
+    }
+  }
+
+  Trajectory take() { return std::move(traj_); }
+
+ private:
+  const RobotProfile& profile_;
+  double period_;
+  Trajectory traj_;
+};
+
+}  // namespace
+
+Trajectory time_plan_trapezoidal(const Plan& plan, const RobotProfile& profile, const TrapezoidTimingOptions& options) {
+  const Workcell cell(profile);
+  const double v_draw = profile.motion.draw_speed_mm_s.value, v_travel = profile.motion.travel_speed_mm_s.value;
+  TrajectoryBuilder b(profile, options.sample_period_s);
+  b.start(cell.home());
+  for (const PlanStep& step : plan.steps) {
+    const auto pts = plan.drawn_points(step);
+    if (pts.empty()) continue;
+    b.line_to(cell.paper_to_robot(pts.front(), profile.pen_lift_mm), v_travel, MotionPhase::Travel);
+    b.line_to(cell.paper_to_robot(pts.front()), v_travel, MotionPhase::Drop);
+    for (std::size_t i = 1; i < pts.size(); ++i) b.line_to(cell.paper_to_robot(pts[i]), v_draw, MotionPhase::Draw);
+    b.line_to(cell.paper_to_robot(pts.back(), profile.pen_lift_mm), v_travel, MotionPhase::Lift);
+  }
+  b.line_to(cell.home(), v_travel, MotionPhase::Travel);
+  return b.take();
+}
+
+}  // namespace aisketch

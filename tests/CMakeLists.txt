@@ -1,0 +1,29 @@
+include(GoogleTest)
+
+add_library(aisketch_test_support STATIC support/synthetic_sketches.cpp)
+target_include_directories(aisketch_test_support PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(aisketch_test_support PUBLIC opencv_core opencv_imgproc GTest::gtest)
+target_compile_definitions(aisketch_test_support PUBLIC
+  AISKETCH_TEST_BINARY="$<TARGET_FILE:aisketch>"
+  AISKETCH_TEST_DATA_DIR="${AISKETCH_DATA_DIR}"
+  AISKETCH_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(make_fixtures make_fixtures.cpp)
+target_link_libraries(make_fixtures PRIVATE aisketch_test_support opencv_imgcodecs)
+
+# One suite per module; each links only what it tests.
+function(aisketch_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} aisketch_test_support GTest::gtest_main)
+  aisketch_warnings(${name})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+
+aisketch_test(kinematics_tests SOURCES kinematics_test.cpp robot_profile_test.cpp LIBS aisketch_kinematics)
+aisketch_test(planning_tests SOURCES raster_input_test.cpp svg_reader_test.cpp thinning_tracer_test.cpp LIBS aisketch_planning)
+aisketch_test(solvers_tests SOURCES greedy_order_test.cpp trapezoid_timing_test.cpp LIBS aisketch_solvers aisketch_kinematics)
+aisketch_test(robot_tests SOURCES uarm_gcode_test.cpp LIBS aisketch_robot aisketch_solvers)
+aisketch_test(vision_tests SOURCES safetensors_test.cpp vgg_encoder_test.cpp LIBS aisketch_vision)
+aisketch_test(app_tests SOURCES plan_command_test.cpp corpus_plan_test.cpp LIBS aisketch_app opencv_imgcodecs)
+add_dependencies(app_tests aisketch)

@@ -1,0 +1,81 @@
+// The AiSketcher paper's own sketches (../shared/corpus/aisketcher): every one plans within the
+// limits, and its centre lines redrawn lie on the sketch's skeleton and cover it, each within 1 px.
+#include <gtest/gtest.h>
+
+#include <opencv2/imgproc.hpp>
+#include <opencv2/ximgproc.hpp>
+
+#include "apps/plan_pipeline.hpp"
+#include "kinematics/workcell.hpp"
+#include "planning/raster_input.hpp"
+#include "planning/stroke_renderer.hpp"
+#include "tests/support/run_command.hpp"
+
+namespace aisketch {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::vector<fs::path> aisketcher_sketches(const std::string& shared) {
+  std::vector<fs::path> out;
+  for (const std::string sub : {"with_preprocessing", "without_preprocessing", "three_styles"}) {
+    const fs::path dir = fs::path(shared) / "corpus/aisketcher" / sub;
+    if (!fs::exists(dir)) continue;
+    for (const auto& e : fs::directory_iterator(dir)) {
+      const std::string name = e.path().filename().string();
+      const bool sketch = name.find("_final") != std::string::npos || (sub == "three_styles" && name.find('_') != std::string::npos);
+      if (sketch) out.push_back(e.path());
+    }
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+TEST(CorpusPlan, EveryAiSketcherSketchPlansWithinLimitsAndReproducesTheInk) {
+  AISKETCH_REQUIRE_SHARED(shared);
+  const auto sketches = aisketcher_sketches(shared);
+  ASSERT_GE(sketches.size(), 100u) << "expected the 40 + 40 + 54 AiSketcher sketches";
+  PlanOptions options;
+  options.profile = load_robot_profile(testing::default_profile());
+  const Workcell cell(options.profile);
+  double worst_recall = 1, worst_precision = 1;
+  for (const auto& path : sketches) {
+    options.input = path.string();
+    const PlanOutcome o = run_plan_pipeline(options);
+    ASSERT_TRUE(o.limit_issues.empty()) << path;
+    ASSERT_GT(o.plan.steps.size(), 10u) << path;
+    // Redraw the centre lines one pixel wide at the sketch's resolution and compare them with the
+    // skeleton of the binarized sketch, each within 1 px of the other. (Filling dark marks at brush
+    // width is the stroke-extraction issue's concern; this checks that every line is drawn, in place.)
+    const SketchRaster r = fit_to_paper(binarize(read_gray_image(options.input), 0.5), cell.paper_width_mm(), cell.paper_height_mm());
+    const cv::Mat drawn = render_ink(o.plan.strokes, RenderFrame{r.ink.size(), 1.0 / r.mm_per_px, r.origin_mm}, 0.5 * r.mm_per_px);
+    cv::Mat padded, skeleton, grown_drawn, grown_ink;
+    cv::copyMakeBorder(r.ink, padded, 1, 1, 1, 1, cv::BORDER_CONSTANT, cv::Scalar(0));  // paper beyond the edge
+    cv::ximgproc::thinning(padded, skeleton, cv::ximgproc::THINNING_GUOHALL);
+    skeleton = skeleton(cv::Rect(1, 1, r.ink.cols, r.ink.rows)).clone();
+    const cv::Mat k = cv::getStructuringElement(cv::MORPH_RECT, {3, 3});
+    cv::dilate(drawn, grown_drawn, k);
+    cv::dilate(r.ink, grown_ink, k);
+    const double recall = double(cv::countNonZero(skeleton & grown_drawn)) / std::max(1, cv::countNonZero(skeleton));
+    const double precision = double(cv::countNonZero(drawn & grown_ink)) / std::max(1, cv::countNonZero(drawn));
+    worst_recall = std::min(worst_recall, recall);
+    worst_precision = std::min(worst_precision, precision);
+  }
+  EXPECT_GT(worst_precision, 0.97);
+  EXPECT_GT(worst_recall, 0.97);
+  std::cout << "worst centre-line precision " << worst_precision << ", worst recall " << worst_recall << " over " << sketches.size() << " sketches\n";
+}
+
+TEST(CorpusPlan, CommandWritesAllFiveOutputsForAnAiSketcherSketch) {
+  AISKETCH_REQUIRE_SHARED(shared);
+  const auto sketches = aisketcher_sketches(shared);
+  ASSERT_FALSE(sketches.empty());
+  const auto out = testing::temp_dir("corpus");
+  const auto r = testing::run_aisketch({"plan", sketches.front().string(), "-o", out.string(), "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const std::string f : {"plan.svg", "drawing.gcode", "trajectory.json", "preview.png", "report.json"}) EXPECT_TRUE(fs::exists(out / f)) << f;
+  fs::remove_all(out);
+}
+
+}  // namespace
+}  // namespace aisketch

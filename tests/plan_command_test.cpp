@@ -1,0 +1,212 @@
+// `aisketch plan` end to end through the real binary: all five outputs and their agreement, every
+// kind of bad input refused with one line and nothing written, exit code 3 outside the limits, and a
+// sketch → plan.svg → plan round trip that keeps every stroke.
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include "planning/svg_reader.hpp"
+#include "tests/support/run_command.hpp"
+#include "tests/support/synthetic_sketches.hpp"
+
+namespace aisketch {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::run_aisketch;
+
+std::vector<std::string> files_in(const fs::path& dir) {
+  std::vector<std::string> names;
+  if (!fs::exists(dir)) return names;
+  for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+int count_lines(const std::string& s) { return int(std::count(s.begin(), s.end(), '\n')); }
+
+class PlanCommand : public ::testing::Test {
+ protected:
+  fs::path dir = testing::temp_dir("plan");
+  void TearDown() override { fs::remove_all(dir); }
+  std::string write(const std::string& name, const std::string& bytes) {
+    std::ofstream(dir / name, std::ios::binary) << bytes;
+    return (dir / name).string();
+  }
+  std::string write_image(const std::string& name, const cv::Mat& img) {
+    EXPECT_TRUE(cv::imwrite((dir / name).string(), img));
+    return (dir / name).string();
+  }
+  // A refused input: exit 2, one "error:" line, the output folder left as it was.
+  void expect_refused(const std::string& input, const std::string& reason) {
+    const fs::path out = dir / "refused";
+    fs::create_directories(out);
+    std::ofstream(out / "keep.txt") << "user data";
+    const auto r = run_aisketch({"plan", input, "-o", out.string(), "--quiet"});
+    EXPECT_EQ(r.exit_code, 2) << input << ": " << r.err;
+    EXPECT_EQ(count_lines(r.err), 1) << r.err;
+    EXPECT_EQ(r.err.rfind("error: ", 0), 0u) << r.err;
+    EXPECT_NE(r.err.find(reason), std::string::npos) << r.err;
+    EXPECT_EQ(files_in(out), std::vector<std::string>{"keep.txt"});
+    EXPECT_EQ(testing::slurp(out / "keep.txt"), "user data");
+  }
+};
+
+TEST_F(PlanCommand, WritesFiveAgreeingOutputs) {
+  const std::string sketch = write_image("portrait.png", testing::synthetic_portrait());
+  const fs::path out = dir / "out";
+  const auto r = run_aisketch({"plan", sketch, "-o", out.string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(files_in(out), (std::vector<std::string>{"drawing.gcode", "plan.svg", "preview.png", "report.json", "trajectory.json"}));
+  const auto report = nlohmann::json::parse(testing::slurp(out / "report.json"));
+  const auto traj = nlohmann::json::parse(testing::slurp(out / "trajectory.json"));
+  EXPECT_GT(report["strokes"].get<int>(), 20);
+  EXPECT_EQ(report["pen_lifts"], report["strokes"]);
+  EXPECT_TRUE(report["limits"]["ok"].get<bool>());
+  const auto& t = report["time_s"];
+  EXPECT_NEAR(t["total"].get<double>(), t["drawing"].get<double>() + t["travel"].get<double>() + t["lifts"].get<double>(), 1e-6);
+  // The reported time is the written trajectory's.
+  EXPECT_NEAR(t["total"].get<double>(), traj["samples"].back()[0].get<double>(), 1e-3);
+  EXPECT_EQ(report["trajectory_samples"].get<std::size_t>(), traj["samples"].size());
+  EXPECT_GT(report["pen_down_mm"].get<double>(), 500);
+  for (const std::string stage : {"read", "extract", "order", "time", "check", "write"}) EXPECT_TRUE(report["runtime_ms"].contains(stage)) << stage;
+  // plan.svg: one path per stroke; the preview is a real image of the paper.
+  const std::string svg = testing::slurp(out / "plan.svg");
+  std::size_t paths = 0;
+  for (std::size_t at = svg.find("<path"); at != std::string::npos; at = svg.find("<path", at + 1)) ++paths;
+  EXPECT_EQ(paths, report["strokes"].get<std::size_t>());
+  EXPECT_NE(svg.find("width=\"160mm\""), std::string::npos);
+  const cv::Mat preview = cv::imread((out / "preview.png").string());
+  EXPECT_EQ(preview.cols, 800);
+  EXPECT_NE(testing::slurp(out / "drawing.gcode").find("#1 M2400 S3"), std::string::npos);
+  EXPECT_NE(r.out.find("results in"), std::string::npos);
+}
+
+TEST_F(PlanCommand, JsonFlagPrintsTheReport) {
+  const std::string sketch = write_image("portrait.png", testing::synthetic_portrait(256, 320));
+  const auto r = run_aisketch({"plan", sketch, "-o", (dir / "out").string(), "--json", "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["input_kind"], "raster");
+  EXPECT_TRUE(r.err.empty()) << r.err;
+}
+
+TEST_F(PlanCommand, HelpAndUsageErrors) {
+  auto r = run_aisketch({"plan", "--help"});
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_NE(r.out.find("--output"), std::string::npos);
+  r = run_aisketch({"plan"});
+  EXPECT_EQ(r.exit_code, 2);
+  r = run_aisketch({"frobnicate"});
+  EXPECT_EQ(r.exit_code, 2);
+}
+
+TEST_F(PlanCommand, BadInputsAreRefusedAndNothingIsWritten) {
+  std::vector<uchar> png;
+  cv::imencode(".png", testing::synthetic_portrait(128, 160), png);
+  const std::string png_bytes(png.begin(), png.end());
+  expect_refused((dir / "nope.png").string(), "cannot read");
+  expect_refused(write("empty.png", ""), "empty");
+  expect_refused(write("cut.png", png_bytes.substr(0, png_bytes.size() / 2)), "truncated");
+  expect_refused(write("notes.png", "just some text\n"), "not a PNG");
+  expect_refused(write_image("huge.png", cv::Mat(7500, 7000, CV_8UC1, cv::Scalar(255))), "megapixels");
+  expect_refused(write_image("black.png", cv::Mat(100, 100, CV_8UC1, cv::Scalar(0))), "all ink");
+  expect_refused(write("nan.svg", "<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 10 10\"><path d=\"M 0 0 L nan 3\"/></svg>"),
+                 "not finite");
+  expect_refused(write("huge.svg", "<svg xmlns=\"http://www.w3.org/2000/svg\"><path d=\"M 0 0 L 1e12 3\"/></svg>"), "beyond");
+  expect_refused(write("broken.svg", "<svg><path d=\"M 0 0\""), "XML");
+  expect_refused(write("html.svg", "<html></html>"), "<svg>");
+}
+
+TEST_F(PlanCommand, UnwritableOutputFolderIsRefused) {
+  const std::string sketch = write_image("portrait.png", testing::synthetic_portrait(128, 160));
+  const std::string file = write("a-file", "x");
+  const auto r = run_aisketch({"plan", sketch, "-o", file + "/sub", "--quiet"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("output folder"), std::string::npos) << r.err;
+  EXPECT_EQ(count_lines(r.err), 1);
+}
+
+TEST_F(PlanCommand, AllWhiteSketchGivesAnEmptyPlanWithAWarning) {
+  const std::string sketch = write_image("white.png", cv::Mat(100, 100, CV_8UC1, cv::Scalar(255)));
+  const fs::path out = dir / "out";
+  const auto r = run_aisketch({"plan", sketch, "-o", out.string(), "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("warning: the sketch has no ink"), std::string::npos) << r.err;
+  const auto report = nlohmann::json::parse(testing::slurp(out / "report.json"));
+  EXPECT_EQ(report["strokes"], 0);
+  EXPECT_EQ(report["warnings"].size(), 1u);
+  EXPECT_TRUE(fs::exists(out / "drawing.gcode"));
+}
+
+TEST_F(PlanCommand, PlanOutsideTheLimitsWritesNoGcodeAndExitsThree) {
+  auto profile = nlohmann::json::parse(testing::slurp(testing::default_profile()));
+  profile["paper"]["x_mm"] = {250.0, 410.0};  // the far edge lies beyond the arm's reach
+  const std::string robot = write("far.json", profile.dump());
+  const std::string sketch = write_image("portrait.png", testing::synthetic_portrait(128, 160));
+  const fs::path out = dir / "out";
+  const auto r = run_aisketch({"plan", sketch, "-o", out.string(), "--robot", robot, "--quiet"});
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  EXPECT_NE(r.err.find("limits"), std::string::npos);
+  EXPECT_FALSE(fs::exists(out / "drawing.gcode"));
+  EXPECT_FALSE(fs::exists(out / "trajectory.json"));
+  const auto report = nlohmann::json::parse(testing::slurp(out / "report.json"));
+  EXPECT_FALSE(report["limits"]["ok"].get<bool>());
+  EXPECT_GT(report["limits"]["violations"].get<int>(), 0);
+}
+
+TEST_F(PlanCommand, BadRobotProfileNamesTheField) {
+  auto profile = nlohmann::json::parse(testing::slurp(testing::default_profile()));
+  profile["geometry"].erase("upper_arm_mm");
+  const std::string robot = write("bad.json", profile.dump());
+  const std::string sketch = write_image("portrait.png", testing::synthetic_portrait(128, 160));
+  const auto r = run_aisketch({"plan", sketch, "-o", (dir / "out").string(), "--robot", robot, "--quiet"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("geometry.upper_arm_mm"), std::string::npos) << r.err;
+}
+
+// Strokes as direction-free point lists, for comparing plans.
+std::vector<std::vector<Vec2>> canonical(std::vector<Stroke> strokes) {
+  std::vector<std::vector<Vec2>> out;
+  for (auto& s : strokes) {
+    auto p = s.points;
+    if (s.closed) {
+      auto it = std::min_element(p.begin(), p.end(), [](const Vec2& a, const Vec2& b) { return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()); });
+      std::rotate(p.begin(), it, p.end());
+      if (p.size() > 2 && (p[1].x() > p.back().x() || (p[1].x() == p.back().x() && p[1].y() > p.back().y()))) std::reverse(p.begin() + 1, p.end());
+    } else if (p.size() > 1 && (p.back().x() < p.front().x() || (p.back().x() == p.front().x() && p.back().y() < p.front().y()))) {
+      std::reverse(p.begin(), p.end());
+    }
+    out.push_back(p);
+  }
+  std::sort(out.begin(), out.end(), [](const auto& a, const auto& b) {
+    return std::lexicographical_compare(a.begin(), a.end(), b.begin(), b.end(),
+                                        [](const Vec2& x, const Vec2& y) { return x.x() < y.x() || (x.x() == y.x() && x.y() < y.y()); });
+  });
+  return out;
+}
+
+TEST_F(PlanCommand, SketchToSvgToPlanKeepsEveryStroke) {
+  const std::string sketch = write_image("portrait.png", testing::synthetic_portrait());
+  const fs::path first = dir / "first", second = dir / "second";
+  ASSERT_EQ(run_aisketch({"plan", sketch, "-o", first.string(), "--quiet"}).exit_code, 0);
+  const auto r = run_aisketch({"plan", (first / "plan.svg").string(), "-o", second.string(), "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto a = canonical(read_svg((first / "plan.svg").string()).strokes);
+  const auto b = canonical(read_svg((second / "plan.svg").string()).strokes);
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    ASSERT_EQ(a[i].size(), b[i].size()) << i;
+    for (std::size_t k = 0; k < a[i].size(); ++k) EXPECT_LT((a[i][k] - b[i][k]).norm(), 1e-3);
+  }
+  const auto ra = nlohmann::json::parse(testing::slurp(first / "report.json"));
+  const auto rb = nlohmann::json::parse(testing::slurp(second / "report.json"));
+  EXPECT_EQ(ra["strokes"], rb["strokes"]);
+  EXPECT_NEAR(ra["pen_down_mm"].get<double>(), rb["pen_down_mm"].get<double>(), 0.05);
+}
+
+}  // namespace
+}  // namespace aisketch

@@ -1,0 +1,105 @@
+// Profile validation: the shipped profile loads; every missing, mistyped or out-of-range field is
+// refused with a message that names it.
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "kinematics/json_fields.hpp"
+#include "kinematics/robot_profile.hpp"
+#include "tests/support/test_paths.hpp"
+
+namespace aisketch {
+namespace {
+
+nlohmann::json default_json() { return read_json_file(testing::default_profile()); }
+
+std::string error_of(const nlohmann::json& j) {
+  try {
+    robot_profile_from_json(j);
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(RobotProfile, ShippedProfileHasTheFirmwareConstants) {
+  const RobotProfile p = load_robot_profile(testing::default_profile());
+  EXPECT_DOUBLE_EQ(p.geometry.lower_arm_mm, 142.07);
+  EXPECT_DOUBLE_EQ(p.geometry.upper_arm_mm, 158.81);
+  EXPECT_DOUBLE_EQ(p.geometry.shoulder_height_mm, 107.4);
+  EXPECT_DOUBLE_EQ(p.limits.upper_arm[1], 119.9);
+  EXPECT_DOUBLE_EQ(p.motion.joint_speed_deg_s.value, 133.0);
+  EXPECT_NE(p.motion.draw_speed_mm_s.source.find("calibrate"), std::string::npos);
+  EXPECT_DOUBLE_EQ(p.paper.width_mm(), 160.0);
+}
+
+TEST(RobotProfile, EveryMissingLeafIsNamed) {
+  const nlohmann::json base = default_json();
+  int checked = 0;
+  const nlohmann::json leaves = base.flatten();
+  for (const auto& item : leaves.items()) {
+    const std::string pointer = item.key();  // e.g. /geometry/lower_arm_mm or /paper/x_mm/0
+    const std::string parent = pointer.substr(0, pointer.rfind('/'));
+    const std::string leaf = pointer.substr(pointer.rfind('/') + 1);
+    const bool array_element = !leaf.empty() && std::isdigit(static_cast<unsigned char>(leaf[0]));
+    const std::string removed = array_element ? parent : pointer;
+    if (removed == "/source") continue;  // informational only
+    nlohmann::json j = base;
+    nlohmann::json* holder = &j;
+    std::string key;
+    for (std::size_t at = 1; at <= removed.size();) {
+      const std::size_t next = std::min(removed.find('/', at), removed.size());
+      if (!key.empty()) holder = &(*holder)[key];
+      key = removed.substr(at, next - at);
+      at = next + 1;
+    }
+    holder->erase(key);
+    std::string dotted = removed.substr(1);
+    std::replace(dotted.begin(), dotted.end(), '/', '.');
+    const std::string err = error_of(j);
+    EXPECT_NE(err.find("'" + dotted + "'"), std::string::npos) << removed << " -> " << err;
+    EXPECT_NE(err.find("missing"), std::string::npos) << err;
+    ++checked;
+  }
+  EXPECT_GT(checked, 25);
+}
+
+TEST(RobotProfile, WrongTypesAndRangesAreNamed) {
+  struct Case { std::string pointer; nlohmann::json value; std::string field; };
+  const std::vector<Case> cases = {
+      {"/geometry/lower_arm_mm", "long", "geometry.lower_arm_mm"},
+      {"/geometry/upper_arm_mm", -5.0, "geometry.upper_arm_mm"},
+      {"/joint_limits_deg/base", {180.0, 0.0}, "joint_limits_deg.base"},
+      {"/joint_limits_deg/lower_arm", {1.0}, "joint_limits_deg.lower_arm"},
+      {"/paper/x_mm", "wide", "paper.x_mm"},
+      {"/pen/lift_mm", 0.0, "pen.lift_mm"},
+      {"/home_mm", {200.0, 0.0, 1.0}, "home_mm"},
+      {"/motion/draw_speed_mm_s/value", 0.0, "motion.draw_speed_mm_s.value"},
+      {"/motion/joint_accel_deg_s2", 400.0, "motion.joint_accel_deg_s2"},
+      {"/gcode/dialect", "marlin", "gcode.dialect"},
+      {"/name", 7, "name"},
+  };
+  for (const auto& c : cases) {
+    nlohmann::json j = default_json();
+    j[nlohmann::json::json_pointer(c.pointer)] = c.value;
+    const std::string err = error_of(j);
+    EXPECT_NE(err.find("'" + c.field + "'"), std::string::npos) << c.pointer << " -> " << err;
+  }
+}
+
+TEST(RobotProfile, UnreadableAndMalformedFilesAreNamed) {
+  EXPECT_THROW(load_robot_profile("/nonexistent/profile.json"), ConfigError);
+  const auto dir = testing::temp_dir("profile");
+  const std::string bad = (dir / "bad.json").string();
+  std::ofstream(bad) << "{ \"name\": ";
+  try {
+    load_robot_profile(bad);
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find(bad), std::string::npos);
+  }
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace aisketch

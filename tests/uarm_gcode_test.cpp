@@ -1,0 +1,60 @@
+// G-code for firmware 4.x: numbered lines under the length limit, one G1 per waypoint, feedrates in
+// the firmware's joint units and never above its ceiling.
+#include <gtest/gtest.h>
+
+#include <regex>
+#include <sstream>
+
+#include "kinematics/trajectory_limits.hpp"
+#include "kinematics/workcell.hpp"
+#include "robot/feedrate.hpp"
+#include "robot/uarm_gcode.hpp"
+#include "solvers/greedy_order.hpp"
+#include "solvers/trapezoid_timing.hpp"
+#include "tests/support/test_paths.hpp"
+
+namespace aisketch {
+namespace {
+
+TEST(Feedrate, ConversionMatchesTheFirmwareCeiling) {
+  GcodeSettings g;
+  EXPECT_NEAR(joint_speed_for_feedrate(100, g), 133.333, 1e-3);
+  EXPECT_DOUBLE_EQ(feedrate_for_joint_speed(1000, g), 100);
+  EXPECT_NEAR(feedrate_for_joint_speed(joint_speed_for_feedrate(37.5, g), g), 37.5, 0.011);
+}
+
+TEST(UarmGcode, EveryWaypointIsOneShortNumberedLine) {
+  const RobotProfile profile = load_robot_profile(testing::default_profile());
+  const Workcell cell(profile);
+  std::vector<Stroke> strokes(3);
+  strokes[0].points = {{0, 0}, {160, 160}};
+  strokes[1].points = {{160, 0}, {0, 160}, {80, 80}};
+  strokes[2].points = {{-0.004, 159.996}};
+  Trajectory traj = time_plan_trapezoidal(order_greedy(strokes, cell.home_on_paper()), profile);
+  ASSERT_TRUE(solve_joint_angles(traj, UarmKinematics(profile)).empty());
+  const std::string gcode = trajectory_to_uarm_gcode(traj, profile);
+  std::istringstream in(gcode);
+  std::string line;
+  int expected_id = 1, moves = 0;
+  const std::regex g1(R"(#(\d+) G1 X(-?[\d.]+) Y(-?[\d.]+) Z(-?[\d.]+) F([\d.]+))");
+  while (std::getline(in, line)) {
+    if (line.rfind(";", 0) == 0) continue;
+    const auto chars = std::count_if(line.begin(), line.end(), [](char c) { return c != ' '; });
+    EXPECT_LT(chars, 50) << line;
+    ASSERT_EQ(line.rfind("#" + std::to_string(expected_id) + " ", 0), 0u) << line;
+    ++expected_id;
+    std::smatch m;
+    if (std::regex_match(line, m, g1)) {
+      ++moves;
+      EXPECT_LE(std::stod(m[5]), 100.0);
+      EXPECT_GT(std::stod(m[5]), 0.0);
+    } else {
+      EXPECT_EQ(line, "#1 M2400 S3");
+    }
+  }
+  const auto waypoints = std::count_if(traj.samples.begin(), traj.samples.end(), [](const auto& s) { return s.waypoint; });
+  EXPECT_EQ(moves, waypoints);
+}
+
+}  // namespace
+}  // namespace aisketch
