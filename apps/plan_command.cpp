@@ -25,6 +25,9 @@ namespace {
 struct PlanArgs {
   std::string input, outdir, robot = "uarm_swift_pro_v4";
   double threshold = 0.5, sample_period_s = 0.02, preview_px_per_mm = 5.0, simplify_px = 0.5;
+  std::string order = "time";
+  double order_time_ms = 200.0;
+  uint32_t seed = 1;
   bool json = false, quiet = false;
 };
 
@@ -43,6 +46,13 @@ int run_plan(const PlanArgs& a) {
   options.threshold = a.threshold;
   options.sample_period_s = a.sample_period_s;
   options.tracer.simplify_px = a.simplify_px;
+  try {
+    options.order.mode = parse_order_mode(a.order);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(e.what());
+  }
+  options.order.time_limit_ms = a.order_time_ms;
+  options.order.seed = a.seed;
   options.profile = load_robot_profile(resolve_robot_profile(a.robot));
   OutputDir out(a.outdir);  // fail on an unwritable folder before the work
 
@@ -100,6 +110,9 @@ void add_plan_command(CLI::App& app, int* exit_code) {
       ->check(CLI::Range(0.0, 10.0))->capture_default_str();
   cmd->add_option("--preview-px-per-mm", args->preview_px_per_mm, "Resolution of preview.png")
       ->check(CLI::Range(1.0, 40.0))->capture_default_str();
+  cmd->add_option("--order", args->order, "Stroke order: file, paper, greedy, greedy-distance+2opt, time")->capture_default_str();
+  cmd->add_option("--order-time-ms", args->order_time_ms, "Time budget of the order search")->check(CLI::Range(0.0, 600000.0))->capture_default_str();
+  cmd->add_option("--seed", args->seed, "Seed of the order search")->capture_default_str();
   cmd->add_flag("--json", args->json, "Print report.json to stdout");
   cmd->add_flag("-q,--quiet", args->quiet, "No progress on stderr");
   cmd->callback([args, exit_code] {

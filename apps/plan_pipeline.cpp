@@ -11,7 +11,6 @@
 #include "planning/input_error.hpp"
 #include "planning/raster_input.hpp"
 #include "planning/svg_reader.hpp"
-#include "solvers/greedy_order.hpp"
 #include "solvers/trapezoid_timing.hpp"
 
 namespace aisketch {
@@ -77,7 +76,16 @@ PlanOutcome run_plan_pipeline(const PlanOptions& options, const ProgressFn& prog
     strokes = clock.run("extract", [&] { return extract_strokes_by_thinning(sketch, options.tracer); });
   }
 
-  out.plan = clock.run("order", [&] { return order_greedy(std::move(strokes), cell.home_on_paper()); });
+  try {
+    validate_strokes(strokes, std::make_pair(Vec2(0, 0), Vec2(W, H)));
+  } catch (const std::invalid_argument& e) {
+    throw InputError("'" + options.input + "': " + e.what());
+  }
+  OrderOptions order = options.order;
+  if (order.mode == OrderMode::File && out.input_kind == "raster") order.mode = OrderMode::Paper;
+  if (order.mode == OrderMode::Paper && out.input_kind == "svg") order.mode = OrderMode::File;
+  const PenUpTimeCost cost(options.profile);
+  out.plan = clock.run("order", [&] { return order_strokes(std::move(strokes), cell.home_on_paper(), cost, order, &out.order); });
   out.trajectory = clock.run("time", [&] {
     return time_plan_trapezoidal(out.plan, options.profile, TrapezoidTimingOptions{options.sample_period_s});
   });

@@ -11,6 +11,7 @@
 #include "kinematics/robot_profile.hpp"
 #include "kinematics/trajectory_limits.hpp"
 #include "planning/thinning_tracer.hpp"
+#include "solvers/stroke_order.hpp"
 
 namespace aisketch {
 
@@ -21,6 +22,7 @@ struct PlanOptions {
   double max_megapixels = 50.0;
   double sample_period_s = 0.02;
   ThinningTracerOptions tracer;
+  OrderOptions order;
 };
 
 struct SketchInfo {
@@ -33,6 +35,7 @@ struct PlanOutcome {
   SketchInfo sketch;       // raster inputs only
   Plan plan;
   Trajectory trajectory;
+  OrderStats order;
   std::vector<LimitIssue> limit_issues;
   std::vector<std::string> warnings;
   std::vector<std::pair<std::string, double>> runtime_ms;  // per stage, in order

@@ -1,0 +1,254 @@
+#include "solvers/local_search.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <deque>
+#include <random>
+
+#include "solvers/point_index.hpp"
+
+namespace aisketch {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+constexpr double kEps = 1e-10;
+
+class Improver {
+ public:
+  Improver(Tour& tour, const MoveCost& cost, const LocalSearchOptions& o)
+      : t_(tour), c_(cost), o_(o), n_(long(tour.size())), pos_(tour.size()), queued_(tour.size(), 0), rng_(o.seed),
+        deadline_(Clock::now() + std::chrono::microseconds(long(o.time_limit_ms * 1000.0))) {
+    reindex(0, n_ - 1);
+    build_candidates();
+  }
+
+  LocalSearchStats run() {
+    LocalSearchStats s;
+    s.start_cost = cost_ = t_.total(c_);
+    for (long i = 0; i < n_; ++i) push(i);
+    descend();
+    double best = cost_;
+    if (o_.kicks && n_ >= 8) {
+      std::vector<PlanStep> saved;
+      while (!out_of_time() && (o_.max_kicks < 0 || s.kicks < o_.max_kicks)) {
+        saved = t_.steps();
+        kick();
+        descend();
+        ++s.kicks;
+        if (cost_ < best - kEps) {
+          best = cost_;
+          ++s.kicks_accepted;
+        } else {
+          t_.mutable_steps() = saved;
+          reindex(0, n_ - 1);
+          cost_ = best;
+        }
+      }
+    }
+    s.moves = moves_;
+    s.hit_time_limit = out_of_time();
+    s.end_cost = t_.total(c_);
+    return s;
+  }
+
+ private:
+  // ---- bookkeeping -------------------------------------------------------------------------------
+  bool out_of_time() {
+    if (++clock_checks_ % 64 != 0) return timed_out_;
+    timed_out_ = Clock::now() >= deadline_;
+    return timed_out_;
+  }
+  void reindex(long a, long b) {
+    for (long k = std::max(0L, a); k <= std::min(b, n_ - 1); ++k) pos_[t_.steps()[std::size_t(k)].stroke] = k;
+  }
+  void push(long k) {
+    if (k < 0 || k >= n_) return;
+    const std::size_t s = t_.steps()[std::size_t(k)].stroke;
+    if (!queued_[s]) {
+      queued_[s] = 1;
+      queue_.push_back(s);
+    }
+  }
+  double e(long k) const { return t_.edge(k, c_); }
+  bool closed(long k) const { return t_.strokes()[t_.steps()[std::size_t(k)].stroke].closed; }
+
+  // Candidate lists: for each stroke, the strokes whose ends (or loop anchors) lie nearest its ends.
+  void build_candidates() {
+    std::vector<Vec2> pts;
+    std::vector<std::size_t> owner;
+    for (long k = 0; k < n_; ++k) {
+      const auto& step = t_.steps()[std::size_t(k)];
+      const Stroke& s = t_.strokes()[step.stroke];
+      pts.push_back(t_.entry(k));
+      owner.push_back(step.stroke);
+      if (!s.closed) {
+        pts.push_back(t_.exit(k));
+        owner.push_back(step.stroke);
+      }
+    }
+    PointIndex index(pts);
+    cand_.assign(t_.strokes().size(), {});
+    for (std::size_t p = 0; p < pts.size(); ++p) {
+      for (int q : index.k_nearest(pts[p], o_.neighbours + 2)) {
+        const std::size_t other = owner[std::size_t(q)];
+        if (other == owner[p]) continue;
+        auto& list = cand_[owner[p]];
+        if (std::find(list.begin(), list.end(), other) == list.end()) list.push_back(other);
+      }
+    }
+  }
+
+  // ---- moves -------------------------------------------------------------------------------------
+  // Reverses positions a..b (flipping each stroke), replacing edges a−1 and b.
+  void reverse_range(long a, long b) {
+    auto& st = t_.mutable_steps();
+    std::reverse(st.begin() + a, st.begin() + b + 1);
+    for (long k = a; k <= b; ++k) st[std::size_t(k)].reversed = !st[std::size_t(k)].reversed;
+    reindex(a, b);
+    push(a - 1); push(a); push(b); push(b + 1);
+    ++moves_;
+  }
+
+  // 2-opt on edges i < j: exit_i → exit_j and entry_{i+1} → entry_{j+1}.
+  bool try_two_opt(long i, long j) {
+    if (i > j) std::swap(i, j);
+    if (i == j || i < -1 || j >= n_) return false;
+    const double delta = c_(t_.exit(i), t_.exit(j)) + c_(t_.entry(i + 1), t_.entry(j + 1)) - e(i) - e(j);
+    if (delta < -kEps) {
+      cost_ += delta;
+      reverse_range(i + 1, j);
+      return true;
+    }
+    return false;
+  }
+
+  // Moves segment i..i+L−1 between positions j and j+1 (j outside the segment), optionally reversed.
+  bool try_or_opt(long i, long L, long j) {
+    const long last = i + L - 1;
+    if (i < 0 || last >= n_ || (j >= i - 1 && j <= last)) return false;
+    const double removed = c_(t_.exit(i - 1), t_.entry(last + 1)) - e(i - 1) - e(last);
+    const double keep = c_(t_.exit(j), t_.entry(i)) + c_(t_.exit(last), t_.entry(j + 1)) - e(j);
+    const double flip = c_(t_.exit(j), t_.exit(last)) + c_(t_.entry(i), t_.entry(j + 1)) - e(j);
+    const bool reversed = flip < keep;
+    const double delta = removed + std::min(keep, flip);
+    if (delta >= -kEps) return false;
+    cost_ += delta;
+    auto& st = t_.mutable_steps();
+    std::vector<PlanStep> seg(st.begin() + i, st.begin() + last + 1);
+    if (reversed) {
+      std::reverse(seg.begin(), seg.end());
+      for (auto& s : seg) s.reversed = !s.reversed;
+    }
+    st.erase(st.begin() + i, st.begin() + last + 1);
+    const long insert_at = j < i ? j + 1 : j + 1 - L;
+    st.insert(st.begin() + insert_at, seg.begin(), seg.end());
+    const long lo = std::min(i, insert_at), hi = std::max(last, insert_at + L - 1);
+    reindex(lo, hi);
+    push(i - 1); push(i); push(insert_at - 1); push(insert_at); push(insert_at + L - 1); push(insert_at + L);
+    ++moves_;
+    return true;
+  }
+
+  // A closed stroke starts (and ends) at whichever vertex makes its two moves cheapest.
+  bool try_reanchor(long k) {
+    const Stroke& s = t_.strokes()[t_.steps()[std::size_t(k)].stroke];
+    if (!s.closed || s.points.size() < 2) return false;
+    const Vec2 a = t_.exit(k - 1), b = t_.entry(k + 1);
+    const double now = e(k - 1) + e(k);
+    std::size_t best_v = t_.steps()[std::size_t(k)].start_vertex;
+    double best = now;
+    for (std::size_t v = 0; v < s.points.size(); ++v) {
+      const double c = c_(a, s.points[v]) + c_(s.points[v], b);
+      if (c < best - kEps) { best = c; best_v = v; }
+    }
+    if (best_v == t_.steps()[std::size_t(k)].start_vertex) return false;
+    cost_ += best - now;
+    t_.mutable_steps()[std::size_t(k)].start_vertex = best_v;
+    push(k - 1); push(k + 1);
+    ++moves_;
+    return true;
+  }
+
+  bool improve_at(std::size_t stroke) {
+    const long k = pos_[stroke];
+    if (try_reanchor(k)) return true;
+    if (try_two_opt(k - 1, k)) return true;  // flip in place
+    for (std::size_t other : cand_[stroke]) {
+      const long m = pos_[other];
+      // New edge exit_k → exit_m, or entry_k → entry_m.
+      if (try_two_opt(k, m) || try_two_opt(k - 1, m - 1)) return true;
+      if (o_.or_opt) {
+        for (long L = 1; L <= 3; ++L) {
+          // Put segment k..k+L−1 next to the other stroke, before or after it.
+          if (try_or_opt(k, L, m) || try_or_opt(k, L, m - 1)) return true;
+          if (try_or_opt(k - L + 1, L, m) || try_or_opt(k - L + 1, L, m - 1)) return true;
+        }
+      }
+    }
+    return false;
+  }
+
+  void descend() {
+    while (!queue_.empty()) {
+      if (out_of_time()) break;
+      const std::size_t s = queue_.front();
+      queue_.pop_front();
+      queued_[s] = 0;
+      while (improve_at(s)) {
+        if (out_of_time()) break;
+      }
+    }
+    for (std::size_t s : queue_) queued_[s] = 0;
+    queue_.clear();
+  }
+
+  // Double bridge inside a window: A B C D → A C B D, then the strokes around the cuts are revisited.
+  void kick() {
+    const long w = std::min<long>(n_, 30);
+    const long start = std::uniform_int_distribution<long>(0, n_ - w)(rng_);
+    std::vector<long> cut = {std::uniform_int_distribution<long>(1, w - 1)(rng_), std::uniform_int_distribution<long>(1, w - 1)(rng_),
+                             std::uniform_int_distribution<long>(1, w - 1)(rng_)};
+    std::sort(cut.begin(), cut.end());
+    if (cut[0] == cut[1] || cut[1] == cut[2]) return;
+    auto window_cost = [&] {
+      double sum = 0;
+      for (long k = start - 1; k < start + w; ++k) sum += e(k);
+      return sum;
+    };
+    const double before = window_cost();
+    auto& st = t_.mutable_steps();
+    const auto b = st.begin() + start;
+    std::rotate(b + cut[0], b + cut[1], b + cut[2]);
+    reindex(start, start + w - 1);
+    cost_ += window_cost() - before;
+    for (long k = start - 1; k <= start + w; ++k) push(k);
+  }
+
+  Tour& t_;
+  const MoveCost& c_;
+  LocalSearchOptions o_;
+  long n_;
+  std::vector<long> pos_;
+  std::vector<std::vector<std::size_t>> cand_;
+  std::deque<std::size_t> queue_;
+  std::vector<char> queued_;
+  std::mt19937 rng_;
+  Clock::time_point deadline_;
+  long moves_ = 0, clock_checks_ = 0;
+  double cost_ = 0;  // the tour's total, kept up to date by every move
+  bool timed_out_ = false;
+};
+
+}  // namespace
+
+LocalSearchStats improve_tour(Tour& tour, const MoveCost& cost, const LocalSearchOptions& options) {
+  if (tour.size() < 2) {
+    LocalSearchStats s;
+    s.start_cost = s.end_cost = tour.total(cost);
+    return s;
+  }
+  return Improver(tour, cost, options).run();
+}
+
+}  // namespace aisketch

@@ -1,0 +1,29 @@
+// Improves a tour by local search on k-nearest-neighbour candidate lists: 2-opt with stroke
+// reversal, Or-opt (segments of 1–3 strokes, either way round, the "Or-3opt" move), and re-anchoring
+// of closed strokes; then, while time is left, iterated local search with local double-bridge kicks.
+#pragma once
+
+#include <cstdint>
+
+#include "solvers/tour.hpp"
+
+namespace aisketch {
+
+struct LocalSearchOptions {
+  int neighbours = 10;            // candidate list length per stroke end
+  double time_limit_ms = 200.0;   // wall-clock budget for the whole improvement
+  long max_kicks = -1;            // iterated-local-search kicks; −1 = until the time limit
+  bool or_opt = true;             // false: 2-opt and flips only (the vpype --two-opt baseline)
+  bool kicks = true;
+  uint32_t seed = 1;
+};
+
+struct LocalSearchStats {
+  double start_cost = 0, end_cost = 0;
+  long moves = 0, kicks = 0, kicks_accepted = 0;
+  bool hit_time_limit = false;
+};
+
+LocalSearchStats improve_tour(Tour& tour, const MoveCost& cost, const LocalSearchOptions& options);
+
+}  // namespace aisketch

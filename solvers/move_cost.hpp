@@ -1,0 +1,53 @@
+// What a pen-up move from the end of one stroke to the start of the next costs. Ordering minimizes
+// it; the same time function is what the timing stage spends on the move.
+#pragma once
+
+#include <memory>
+
+#include "core/geometry.hpp"
+#include "kinematics/robot_profile.hpp"
+#include "kinematics/uarm_kinematics.hpp"
+#include "kinematics/workcell.hpp"
+
+namespace aisketch {
+
+class MoveCost {
+ public:
+  virtual ~MoveCost() = default;
+  // Cost of a pen-up move between two paper points (mm). Symmetric.
+  virtual double operator()(const Vec2& from, const Vec2& to) const = 0;
+  // A lower bound of operator() that depends on the distance alone and grows with it.
+  virtual double lower_bound(double distance_mm) const = 0;
+};
+
+// Straight-line pen-up distance in millimetres (what vpype and other plotter tools minimize).
+class DistanceCost final : public MoveCost {
+ public:
+  double operator()(const Vec2& a, const Vec2& b) const override { return (a - b).norm(); }
+  double lower_bound(double d) const override { return d; }
+};
+
+// Seconds for lift, transit and drop: the transit takes the longer of the Cartesian
+// acceleration-limited move (2√(d/a) for short hops, d/v + v/a for long ones) and, when a workcell
+// is given, the slowest joint's acceleration-limited move between the two poses.
+class PenUpTimeCost final : public MoveCost {
+ public:
+  explicit PenUpTimeCost(const RobotProfile& profile, bool joint_limits = true);
+  double operator()(const Vec2& a, const Vec2& b) const override;
+  double lower_bound(double d) const override { return lift_drop_s_ + cartesian_s(d); }
+  double lift_and_drop_seconds() const { return lift_drop_s_; }
+  double transit_seconds(const Vec2& a, const Vec2& b) const;
+
+ private:
+  double cartesian_s(double d) const;
+  double joint_s(const Vec2& a, const Vec2& b) const;
+  double v_, acc_, jv_, ja_, lift_drop_s_;
+  bool joints_;
+  Workcell cell_;
+  UarmKinematics kin_;
+};
+
+// Rest-to-rest time over a distance under a speed and an acceleration cap.
+double rest_to_rest_seconds(double distance, double max_speed, double max_accel);
+
+}  // namespace aisketch
