@@ -3,7 +3,8 @@ add_library(aisketch_app STATIC
   output_dir.cpp
   plan_pipeline.cpp
   plan_report.cpp
-  plan_command.cpp)
+  plan_command.cpp
+  order_command.cpp)
 target_link_libraries(aisketch_app PUBLIC aisketch_planning aisketch_vision aisketch_robot aisketch_solvers CLI11::CLI11 Threads::Threads)
 target_compile_definitions(aisketch_app PRIVATE AISKETCH_DEFAULT_DATA_DIR="${AISKETCH_DATA_DIR}")
 aisketch_warnings(aisketch_app)

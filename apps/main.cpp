@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 
 #include "apps/exit_codes.hpp"
+#include "apps/order_command.hpp"
 #include "apps/plan_command.hpp"
 
 int main(int argc, char** argv) {
@@ -15,6 +16,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   int exit_code = aisketch::exit_code::ok;
   aisketch::add_plan_command(app, &exit_code);
+  aisketch::add_order_command(app, &exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

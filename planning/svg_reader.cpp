@@ -409,6 +409,9 @@ SvgDocument parse_svg(const std::string& text, const SvgReadOptions& options) {
 
   SvgDocument doc;
   const std::string w = attr(*root, "width"), h = attr(*root, "height"), vb = attr(*root, "viewBox");
+  doc.width_attr = w;
+  doc.height_attr = h;
+  doc.viewbox_attr = vb;
   Length lw, lh;
   if (!w.empty() && w.find('%') == std::string::npos) lw = parse_length(w);
   if (!h.empty() && h.find('%') == std::string::npos) lh = parse_length(h);

@@ -14,6 +14,7 @@ struct SvgDocument {
   double view_x = 0.0, view_y = 0.0; // the drawing's box (viewBox, else width/height, else the ink's bounds)
   double view_width = 0.0, view_height = 0.0;
   std::string unit = "px";           // unit of the root width/height ("mm", "px", "in", …)
+  std::string width_attr, height_attr, viewbox_attr;  // the root's own attributes, to write back
   double mm_per_user_unit = 25.4 / 96.0;
 };
 

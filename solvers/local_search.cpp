@@ -26,8 +26,15 @@ class Improver {
   LocalSearchStats run() {
     LocalSearchStats s;
     s.start_cost = cost_ = t_.total(c_);
+    // 2-opt alone first: it is cheap and gets most of the gain, then Or-opt joins in.
+    or_opt_ = false;
     for (long i = 0; i < n_; ++i) push(i);
     descend();
+    if (o_.or_opt) {
+      or_opt_ = true;
+      for (long i = 0; i < n_; ++i) push(i);
+      descend();
+    }
     double best = cost_;
     if (o_.kicks && n_ >= 8) {
       std::vector<PlanStep> saved;
@@ -170,20 +177,27 @@ class Improver {
     return true;
   }
 
+  // Candidates are tried only where the new edge is cheaper than an edge it replaces (the usual
+  // neighbour-list gain test), which prunes most of them.
   bool improve_at(std::size_t stroke) {
     const long k = pos_[stroke];
     if (try_reanchor(k)) return true;
     if (try_two_opt(k - 1, k)) return true;  // flip in place
+    const Vec2 in = t_.entry(k), out = t_.exit(k);
+    const double e_in = e(k - 1), e_out = e(k);
     for (std::size_t other : cand_[stroke]) {
       const long m = pos_[other];
+      const Vec2 m_in = t_.entry(m), m_out = t_.exit(m);
       // New edge exit_k → exit_m, or entry_k → entry_m.
-      if (try_two_opt(k, m) || try_two_opt(k - 1, m - 1)) return true;
-      if (o_.or_opt) {
-        for (long L = 1; L <= 3; ++L) {
-          // Put segment k..k+L−1 next to the other stroke, before or after it.
-          if (try_or_opt(k, L, m) || try_or_opt(k, L, m - 1)) return true;
-          if (try_or_opt(k - L + 1, L, m) || try_or_opt(k - L + 1, L, m - 1)) return true;
-        }
+      if (c_(out, m_out) < e_out && try_two_opt(k, m)) return true;
+      if (c_(in, m_in) < e_in && try_two_opt(k - 1, m - 1)) return true;
+      if (!or_opt_) continue;
+      const bool near = std::min({c_(in, m_out), c_(in, m_in), c_(out, m_in), c_(out, m_out)}) < std::max(e_in, e_out);
+      if (!near) continue;
+      for (long L = 1; L <= 3; ++L) {
+        // Put a segment of L strokes starting or ending at k right before or after the other stroke.
+        if (try_or_opt(k, L, m) || try_or_opt(k, L, m - 1)) return true;
+        if (try_or_opt(k - L + 1, L, m) || try_or_opt(k - L + 1, L, m - 1)) return true;
       }
     }
     return false;
@@ -205,7 +219,7 @@ class Improver {
 
   // Double bridge inside a window: A B C D → A C B D, then the strokes around the cuts are revisited.
   void kick() {
-    const long w = std::min<long>(n_, 30);
+    const long w = std::min<long>(n_, 12);
     const long start = std::uniform_int_distribution<long>(0, n_ - w)(rng_);
     std::vector<long> cut = {std::uniform_int_distribution<long>(1, w - 1)(rng_), std::uniform_int_distribution<long>(1, w - 1)(rng_),
                              std::uniform_int_distribution<long>(1, w - 1)(rng_)};
@@ -237,6 +251,7 @@ class Improver {
   Clock::time_point deadline_;
   long moves_ = 0, clock_checks_ = 0;
   double cost_ = 0;  // the tour's total, kept up to date by every move
+  bool or_opt_ = false;
   bool timed_out_ = false;
 };
 

@@ -10,7 +10,7 @@
 namespace aisketch {
 
 struct LocalSearchOptions {
-  int neighbours = 10;            // candidate list length per stroke end
+  int neighbours = 8;             // candidate list length per stroke end
   double time_limit_ms = 200.0;   // wall-clock budget for the whole improvement
   long max_kicks = -1;            // iterated-local-search kicks; −1 = until the time limit
   bool or_opt = true;             // false: 2-opt and flips only (the vpype --two-opt baseline)

@@ -47,6 +47,18 @@ class PenUpTimeCost final : public MoveCost {
   UarmKinematics kin_;
 };
 
+// A cost measured in other units: coordinates are multiplied by mm_per_unit before `inner` sees them.
+class ScaledCost final : public MoveCost {
+ public:
+  ScaledCost(const MoveCost& inner, double mm_per_unit) : inner_(inner), s_(mm_per_unit) {}
+  double operator()(const Vec2& a, const Vec2& b) const override { return inner_(a * s_, b * s_); }
+  double lower_bound(double d) const override { return inner_.lower_bound(d * s_); }
+
+ private:
+  const MoveCost& inner_;
+  double s_;
+};
+
 // Rest-to-rest time over a distance under a speed and an acceleration cap.
 double rest_to_rest_seconds(double distance, double max_speed, double max_accel);
 

@@ -22,21 +22,31 @@ using Clock = std::chrono::steady_clock;
 // A stroke's candidate ends as seen by the bound: open strokes their two ends, closed strokes a
 // disc around their vertices (any vertex may be the anchor).
 struct EndSet {
-  Vec2 a, b;           // open: the two ends; closed: centre (a == b)
-  double radius = 0;   // closed: every vertex lies within radius of the centre
+  Vec2 a, b;                       // open: the two ends; closed: centre (a == b)
+  double radius = 0;               // closed: every vertex lies within radius of the centre
+  const std::vector<Vec2>* loop = nullptr;  // closed: the vertices, for exact distances when few
 };
 
 EndSet end_set(const Stroke& s) {
-  if (!s.closed) return {s.points.front(), s.points.back(), 0.0};
+  if (!s.closed) return {s.points.front(), s.points.back(), 0.0, nullptr};
   Vec2 c(0, 0);
   for (const Vec2& p : s.points) c += p;
   c /= double(s.points.size());
   double r = 0;
   for (const Vec2& p : s.points) r = std::max(r, (p - c).norm());
-  return {c, c, r};
+  return {c, c, r, &s.points};
 }
 
 double gap(const EndSet& s, const EndSet& t) {
+  const std::size_t ns = s.loop ? s.loop->size() : 2, nt = t.loop ? t.loop->size() : 2;
+  if ((s.loop || t.loop) && ns * nt <= 64) {  // exact closest pair
+    auto ends = [](const EndSet& e) { return e.loop ? *e.loop : std::vector<Vec2>{e.a, e.b}; };
+    const auto ps = ends(s), pt = ends(t);
+    double d = std::numeric_limits<double>::infinity();
+    for (const Vec2& p : ps)
+      for (const Vec2& q : pt) d = std::min(d, (p - q).norm());
+    return d;
+  }
   const double d = std::min({(s.a - t.a).norm(), (s.a - t.b).norm(), (s.b - t.a).norm(), (s.b - t.b).norm()});
   return std::max(0.0, d - s.radius - t.radius);
 }
@@ -179,8 +189,10 @@ OrderBound order_lower_bound(const std::vector<Stroke>& strokes, const Vec2& hom
     ends.push_back(end_set(s));
   }
   if (ids.size() == 1) return {2.0 * home_w[0], "trivial", 0};
-  if (ids.size() <= options.dense_limit) return held_karp(ends, home_w, cost, options);
-  return delaunay_one_tree(strokes, ids, home_w, cost);
+  const OrderBound plain = delaunay_one_tree(strokes, ids, home_w, cost);
+  if (ids.size() > options.dense_limit) return plain;
+  OrderBound hk = held_karp(ends, home_w, cost, options);
+  return hk.value >= plain.value ? hk : plain;  // both are valid; keep the stronger
 }
 
 }  // namespace aisketch

@@ -1,9 +1,11 @@
-// Lower bounds on the pen-up cost of any order, so every plan can report its gap.
+// Lower bounds on the pen-up cost of any order, so every plan can report its gap; the larger of the
+// two below is returned.
 // The stroke graph has a node per stroke plus home; the weight between two nodes is the move cost's
-// distance-only lower bound at the closest pair of their candidate ends. Up to dense_limit strokes:
-// the Held–Karp 1-tree bound with subgradient ascent on node penalties (dense Prim). Above it: the
-// plain 1-tree (π = 0), whose minimum spanning tree comes from the Delaunay triangulation of every
-// candidate end (CGAL), exact because the weights grow with distance.
+// distance-only lower bound at the closest pair of their candidate ends.
+// - Always: the plain 1-tree (π = 0), whose minimum spanning tree comes from the Delaunay
+//   triangulation of every candidate end (CGAL), exact because the weights grow with distance.
+// - Up to dense_limit strokes also: the Held–Karp 1-tree bound with subgradient ascent on node
+//   penalties (dense Prim; large loops enter through an enclosing disc, which is weaker).
 #pragma once
 
 #include <string>

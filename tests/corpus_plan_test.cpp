@@ -37,6 +37,8 @@ TEST(CorpusPlan, EveryAiSketcherSketchPlansWithinLimitsAndReproducesTheInk) {
   ASSERT_GE(sketches.size(), 100u) << "expected the 40 + 40 + 54 AiSketcher sketches";
   PlanOptions options;
   options.profile = load_robot_profile(testing::default_profile());
+  options.order.time_limit_ms = 20;  // the order does not change what is drawn; keep the suite quick
+  options.order.compute_bound = false;
   const Workcell cell(options.profile);
   double worst_recall = 1, worst_precision = 1;
   for (const auto& path : sketches) {

@@ -1,0 +1,259 @@
+// Ordering on random instances: every mode draws every stroke exactly once with its geometry kept,
+// the exact solver beats or ties every heuristic, no order beats the lower bound, local search never
+// makes a tour worse, and time limits hold.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <random>
+
+#include "solvers/exact_order.hpp"
+#include "solvers/greedy_order.hpp"
+#include "solvers/local_search.hpp"
+#include "solvers/order_bound.hpp"
+#include "solvers/point_index.hpp"
+#include "solvers/stroke_order.hpp"
+#include "solvers/tour.hpp"
+#include "tests/support/test_paths.hpp"
+
+namespace aisketch {
+namespace {
+
+std::vector<Stroke> random_strokes(std::mt19937& rng, int n, double closed_share = 0.2) {
+  std::uniform_real_distribution<double> u(0, 160);
+  std::uniform_int_distribution<int> len(1, 5);
+  std::bernoulli_distribution closed(closed_share);
+  std::vector<Stroke> out;
+  for (int i = 0; i < n; ++i) {
+    Stroke s;
+    s.closed = closed(rng);
+    const Vec2 c(u(rng), u(rng));
+    const int m = s.closed ? 3 + len(rng) : len(rng);
+    for (int k = 0; k < m; ++k) s.points.push_back(c + Vec2(u(rng), u(rng)) * 0.1);
+    out.push_back(s);
+  }
+  return out;
+}
+
+// The multiset of segments a plan draws, direction-free: reordering and reversing must keep it.
+std::vector<std::array<double, 4>> drawn_segments(const Plan& plan) {
+  std::vector<std::array<double, 4>> segs;
+  for (const auto& step : plan.steps) {
+    const auto pts = plan.drawn_points(step);
+    if (pts.size() == 1) segs.push_back({pts[0].x(), pts[0].y(), pts[0].x(), pts[0].y()});
+    for (std::size_t i = 1; i < pts.size(); ++i) {
+      Vec2 a = pts[i - 1], b = pts[i];
+      if (b.x() < a.x() || (b.x() == a.x() && b.y() < a.y())) std::swap(a, b);
+      segs.push_back({a.x(), a.y(), b.x(), b.y()});
+    }
+  }
+  std::sort(segs.begin(), segs.end());
+  return segs;
+}
+
+std::vector<std::array<double, 4>> source_segments(const std::vector<Stroke>& strokes) {
+  Plan p;
+  p.strokes = strokes;
+  for (std::size_t i = 0; i < strokes.size(); ++i) p.steps.push_back({i, false, 0});
+  return drawn_segments(p);
+}
+
+class StrokeOrder : public ::testing::Test {
+ protected:
+  RobotProfile profile = load_robot_profile(testing::default_profile());
+  PenUpTimeCost time_cost{profile};
+  DistanceCost distance;
+};
+
+TEST_F(StrokeOrder, EveryModeDrawsEveryStrokeOnceAndKeepsGeometry) {
+  std::mt19937 rng(21);
+  for (int trial = 0; trial < 60; ++trial) {
+    const int n = std::uniform_int_distribution<int>(0, 80)(rng);
+    const auto strokes = random_strokes(rng, n);
+    for (const auto& mode : order_mode_names()) {
+      OrderOptions o;
+      o.mode = parse_order_mode(mode);
+      o.time_limit_ms = 5;
+      OrderStats stats;
+      const Plan plan = order_strokes(strokes, Vec2(80, 170), time_cost, o, &stats);
+      ASSERT_EQ(plan.steps.size(), strokes.size());
+      check_permutation(plan.steps, plan.strokes);
+      EXPECT_EQ(drawn_segments(plan), source_segments(strokes)) << mode;
+      EXPECT_EQ(plan.moves.size(), std::size_t(n) + 1);
+      EXPECT_LE(stats.bound, stats.pen_up_cost * (1 + 1e-9) + 1e-9) << mode;
+    }
+  }
+}
+
+TEST_F(StrokeOrder, ExactBeatsOrTiesEveryHeuristicAndNoneBeatsTheBound) {
+  std::mt19937 rng(22);
+  double gap_sum = 0;
+  int instances = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    const int n = std::uniform_int_distribution<int>(1, 9)(rng);
+    const auto strokes = random_strokes(rng, n, 0.25);
+    const Vec2 home(80, 170);
+    const ExactOrder best = exact_order(strokes, home, time_cost);
+    const Tour exact_tour(strokes, home, best.steps);
+    EXPECT_NEAR(exact_tour.total(time_cost), best.cost, 1e-9);
+    const OrderBound bound = order_lower_bound(strokes, home, time_cost);
+    EXPECT_LE(bound.value, best.cost * (1 + 1e-9));
+    for (const std::string mode : {"file", "greedy", "greedy-distance+2opt"}) {
+      OrderOptions o;
+      o.mode = parse_order_mode(mode);
+      OrderStats s;
+      order_strokes(strokes, home, time_cost, o, &s);
+      EXPECT_GE(s.pen_up_cost, best.cost - 1e-9) << mode;
+    }
+    // The local search alone (exact shortcut off) against the optimum.
+    OrderOptions o;
+    o.exact_up_to = 0;
+    o.time_limit_ms = 20;
+    o.max_kicks = 200;
+    OrderStats s;
+    order_strokes(strokes, home, time_cost, o, &s);
+    EXPECT_GE(s.pen_up_cost, best.cost - 1e-9);
+    gap_sum += (s.pen_up_cost - best.cost) / best.cost;
+    ++instances;
+  }
+  EXPECT_LT(gap_sum / instances, 0.01) << "mean gap of the local search to the optimum";
+}
+
+TEST_F(StrokeOrder, BoundHoldsOnLargerInstancesForBothMethods) {
+  std::mt19937 rng(23);
+  for (int trial = 0; trial < 6; ++trial) {
+    const auto strokes = random_strokes(rng, 400);
+    OrderOptions o;
+    o.time_limit_ms = 30;
+    OrderStats s;
+    order_strokes(strokes, Vec2(0, 0), time_cost, o, &s);
+    BoundOptions dense, sparse;
+    sparse.dense_limit = 10;
+    const double hk = order_lower_bound(strokes, Vec2(0, 0), time_cost, dense).value;
+    const double dt = order_lower_bound(strokes, Vec2(0, 0), time_cost, sparse).value;
+    EXPECT_LE(hk, s.pen_up_cost);
+    EXPECT_LE(dt, s.pen_up_cost);
+    EXPECT_GE(hk, dt * (1 - 1e-6)) << "subgradient ascent starts from the plain 1-tree";
+  }
+}
+
+TEST_F(StrokeOrder, LocalSearchNeverMakesATourWorseAndBeatsGreedyOnDistance) {
+  std::mt19937 rng(24);
+  for (int trial = 0; trial < 20; ++trial) {
+    const auto strokes = random_strokes(rng, 300, 0.1);
+    Tour tour(strokes, Vec2(0, 0), greedy_steps(strokes, Vec2(0, 0)));
+    const double before = tour.total(distance);
+    LocalSearchOptions ls;
+    ls.time_limit_ms = 1e9;
+    ls.max_kicks = 100;
+    const auto r = improve_tour(tour, distance, ls);
+    EXPECT_NEAR(r.end_cost, tour.total(distance), 1e-6);
+    EXPECT_LT(tour.total(distance), before * 0.97);
+    check_permutation(tour.steps(), strokes);
+  }
+}
+
+TEST_F(StrokeOrder, SameSeedAndKickBudgetGiveTheSameOrder) {
+  std::mt19937 rng(25);
+  const auto strokes = random_strokes(rng, 200);
+  OrderOptions o;
+  o.time_limit_ms = 1e9;
+  o.max_kicks = 300;
+  o.seed = 7;
+  const Plan a = order_strokes(strokes, Vec2(0, 0), time_cost, o);
+  const Plan b = order_strokes(strokes, Vec2(0, 0), time_cost, o);
+  ASSERT_EQ(a.steps.size(), b.steps.size());
+  for (std::size_t i = 0; i < a.steps.size(); ++i) {
+    EXPECT_EQ(a.steps[i].stroke, b.steps[i].stroke);
+    EXPECT_EQ(a.steps[i].reversed, b.steps[i].reversed);
+    EXPECT_EQ(a.steps[i].start_vertex, b.steps[i].start_vertex);
+  }
+}
+
+TEST_F(StrokeOrder, TimeLimitIsHonoured) {
+  std::mt19937 rng(26);
+  const auto strokes = random_strokes(rng, 3000);
+  OrderOptions o;
+  o.time_limit_ms = 100;
+  o.compute_bound = false;
+  OrderStats s;
+  order_strokes(strokes, Vec2(0, 0), time_cost, o, &s);
+  // The budget covers the search; construction and candidate lists come on top (a few ms here).
+  EXPECT_LT(s.runtime_ms, 100 * 1.1 + 40);
+}
+
+TEST_F(StrokeOrder, DegenerateInputsGiveValidOrdersAndNaNIsNamed) {
+  const Vec2 home(0, 0);
+  for (const auto& mode : order_mode_names()) {
+    OrderOptions o;
+    o.mode = parse_order_mode(mode);
+    EXPECT_TRUE(order_strokes({}, home, time_cost, o).steps.empty());
+    Stroke one;
+    one.points = {{5, 5}, {6, 6}};
+    EXPECT_EQ(order_strokes({one}, home, time_cost, o).steps.size(), 1u);
+    std::vector<Stroke> same(30, one);                 // duplicates
+    Stroke dot;
+    dot.points = {{3, 3}, {3, 3}};                     // zero length
+    same.push_back(dot);
+    same.push_back(Stroke{});                          // no points at all
+    std::vector<Stroke> at_one_point(25, dot);         // all strokes at one point
+    for (const auto& set : {same, at_one_point}) {
+      const Plan p = order_strokes(set, home, time_cost, o);
+      check_permutation(p.steps, p.strokes);
+    }
+  }
+  Stroke bad;
+  bad.points = {{1, 1}, {std::nan(""), 2}};
+  Stroke good;
+  good.points = {{1, 1}, {2, 2}};
+  try {
+    order_strokes({good, bad}, home, time_cost, OrderOptions{});
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("stroke 1"), std::string::npos);
+  }
+  EXPECT_THROW(validate_strokes({good}, std::make_pair(Vec2(0, 0), Vec2(1.5, 1.5))), std::invalid_argument);
+  EXPECT_THROW(parse_order_mode("fastest"), std::invalid_argument);
+}
+
+TEST_F(StrokeOrder, MoveTimeMatchesItsClosedForm) {
+  const double a = profile.motion.cartesian_accel_mm_s2.value, v = profile.motion.travel_speed_mm_s.value;
+  EXPECT_NEAR(rest_to_rest_seconds(1.0, v, a), 2 * std::sqrt(1.0 / a), 1e-12);
+  EXPECT_NEAR(rest_to_rest_seconds(100.0, v, a), 100.0 / v + v / a, 1e-12);
+  const PenUpTimeCost cart_only(profile, false);
+  EXPECT_NEAR(cart_only(Vec2(10, 10), Vec2(10, 110)), cart_only.lift_and_drop_seconds() + 100.0 / v + v / a, 1e-9);
+  // A move along the arc around the base needs the base joint most: never faster than Cartesian.
+  EXPECT_GE(time_cost(Vec2(0, 80), Vec2(160, 80)), cart_only(Vec2(0, 80), Vec2(160, 80)));
+  std::mt19937 rng(27);
+  std::uniform_real_distribution<double> u(0, 160);
+  for (int i = 0; i < 1000; ++i) {
+    const Vec2 p(u(rng), u(rng)), q(u(rng), u(rng));
+    EXPECT_NEAR(time_cost(p, q), time_cost(q, p), 1e-9);
+    EXPECT_LE(time_cost.lower_bound((p - q).norm()), time_cost(p, q) + 1e-12);
+  }
+}
+
+TEST(PointIndex, NearestAndKNearestMatchBruteForceWithRemovals) {
+  std::mt19937 rng(28);
+  std::uniform_real_distribution<double> u(0, 100);
+  std::vector<Vec2> pts(500);
+  for (auto& p : pts) p = Vec2(u(rng), u(rng));
+  PointIndex index(pts);
+  std::vector<bool> alive(pts.size(), true);
+  for (int round = 0; round < 400; ++round) {
+    const Vec2 q(u(rng), u(rng));
+    std::vector<std::pair<double, int>> brute;
+    for (std::size_t i = 0; i < pts.size(); ++i)
+      if (alive[i]) brute.emplace_back((pts[i] - q).squaredNorm(), int(i));
+    std::sort(brute.begin(), brute.end());
+    const auto knn = index.k_nearest(q, 5);
+    ASSERT_EQ(knn.size(), std::min<std::size_t>(5, brute.size()));
+    for (std::size_t k = 0; k < knn.size(); ++k) EXPECT_DOUBLE_EQ((pts[std::size_t(knn[k])] - q).squaredNorm(), brute[k].first);
+    const int gone = brute[std::size_t(round) % brute.size()].second;
+    index.remove(gone);
+    alive[std::size_t(gone)] = false;
+  }
+  EXPECT_EQ(index.size(), 100u);
+}
+
+}  // namespace
+}  // namespace aisketch
