@@ -258,7 +258,7 @@ class Improver {
 }  // namespace
 
 LocalSearchStats improve_tour(Tour& tour, const MoveCost& cost, const LocalSearchOptions& options) {
-  if (tour.size() < 2) {
+  if (tour.size() < 2 || options.time_limit_ms <= 0) {
     LocalSearchStats s;
     s.start_cost = s.end_cost = tour.total(cost);
     return s;

@@ -81,7 +81,8 @@ Plan order_strokes(std::vector<Stroke> strokes, const Vec2& home, const MoveCost
       }
       Tour tour(plan.strokes, home, greedy_steps(plan.strokes, home));
       LocalSearchOptions ls;
-      ls.time_limit_ms = o.time_limit_ms;
+      // The budget covers the whole call: construction is never cut short, the search gets the rest.
+      ls.time_limit_ms = std::max(0.0, o.time_limit_ms - std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
       ls.max_kicks = o.max_kicks;
       ls.seed = o.seed;
       const LocalSearchStats r = improve_tour(tour, cost, ls);

@@ -26,7 +26,7 @@ const std::vector<std::string>& order_mode_names();
 
 struct OrderOptions {
   OrderMode mode = OrderMode::Time;
-  double time_limit_ms = 200.0;   // anytime budget of the local search
+  double time_limit_ms = 200.0;   // anytime budget of the whole call; the greedy construction always completes
   long max_kicks = -1;            // fix the kick count for runs that must repeat exactly
   uint32_t seed = 1;
   bool compute_bound = true;

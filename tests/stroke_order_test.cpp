@@ -177,7 +177,7 @@ TEST_F(StrokeOrder, TimeLimitIsHonoured) {
   o.compute_bound = false;
   OrderStats s;
   order_strokes(strokes, Vec2(0, 0), time_cost, o, &s);
-  // The budget covers the search; construction and candidate lists come on top (a few ms here).
+  // The budget covers the whole call (a margin for a loaded machine).
   EXPECT_LT(s.runtime_ms, 100 * 1.1 + 40);
 }
 

@@ -1,0 +1,238 @@
+// Ordering benchmark (issue: time-aware TSP): every order mode on the plotter benchmark SVGs and on
+// the strokes of the AiSketcher sketches, the local search's gap to the exact optimum on small
+// random instances, and runtime scaling on 1k…100k random strokes. Prints Markdown; --out writes it.
+#include <algorithm>
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <map>
+#include <random>
+#include <sstream>
+
+#include <CLI/CLI.hpp>
+
+#include "kinematics/robot_profile.hpp"
+#include "kinematics/workcell.hpp"
+#include "planning/raster_input.hpp"
+#include "planning/svg_reader.hpp"
+#include "planning/thinning_tracer.hpp"
+#include "solvers/exact_order.hpp"
+#include "solvers/greedy_order.hpp"
+#include "solvers/stroke_order.hpp"
+#include "solvers/tour.hpp"
+
+namespace fs = std::filesystem;
+using namespace aisketch;
+
+namespace {
+
+double ms_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+double between_paths(const std::vector<Stroke>& strokes, const std::vector<PlanStep>& steps) {
+  Tour t(strokes, Vec2(0, 0), steps);
+  double d = 0;
+  for (long k = 0; k + 1 < long(steps.size()); ++k) d += (t.exit(k) - t.entry(k + 1)).norm();
+  return d;
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
+}
+
+std::string fmt(double v, int digits = 1) {
+  std::ostringstream os;
+  os << std::fixed << std::setprecision(digits) << v;
+  return os.str();
+}
+
+struct Variant {
+  std::string name;
+  OrderMode mode;
+  bool distance_objective;
+  double time_ms;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Ordering benchmark: modes, gaps and scaling"};
+  std::string shared = std::getenv("AISKETCH_SHARED") ? std::getenv("AISKETCH_SHARED") : "../shared";
+  std::string out, profile_path = std::string(AISKETCH_BENCH_DATA_DIR) + "/robots/uarm_swift_pro_v4.json";
+  double time_ms = 200;
+  bool quick = false;
+  app.add_option("--shared", shared, "Folder with the corpora")->capture_default_str();
+  app.add_option("--out", out, "Write the Markdown report here");
+  app.add_option("--robot", profile_path, "Robot profile")->capture_default_str();
+  app.add_option("--order-time-ms", time_ms, "Budget of the time mode")->capture_default_str();
+  app.add_flag("--quick", quick, "Fewer sketches and no 100k instance");
+  CLI11_PARSE(app, argc, argv);
+
+  const RobotProfile profile = load_robot_profile(profile_path);
+  const Workcell cell(profile);
+  const PenUpTimeCost time_cost(profile);
+  const PenUpTimeCost cart_time(profile, false);
+  const DistanceCost distance;
+  std::ostringstream md;
+  md << "# Ordering benchmark\n\nProfile: " << profile.name << ". Time mode budget " << time_ms << " ms. Pen-up time includes lift and drop ("
+     << fmt(time_cost.lift_and_drop_seconds(), 3) << " s per move).\n\n";
+
+  const std::vector<Variant> variants = {{"file", OrderMode::File, false, 0},
+                                         {"greedy", OrderMode::Greedy, false, 0},
+                                         {"greedy-distance+2opt", OrderMode::GreedyDistance2Opt, false, 0},
+                                         {"time", OrderMode::Time, false, time_ms},
+                                         {"time (distance objective, 900 ms)", OrderMode::Time, true, 900}};
+
+  // ---- plotter SVGs ----------------------------------------------------------------------------
+  md << "## Plotter benchmark SVGs (../shared/corpus/plotter_svg)\n\n"
+        "Pen-up distance in the files' px, between consecutive paths (as vpype `stat` counts it); pen-up time in s with the "
+        "profile's Cartesian caps; `greedy (vpype start)` keeps the first path first, as vpype's linesort does.\n\n"
+        "| file | paths | mode | pen-up distance | vs vpype | pen-up time s | bound s | gap % | runtime ms |\n|---|---|---|---|---|---|---|---|---|\n";
+  const std::map<std::string, std::pair<double, double>> vpype = {
+      {"7k_lines", {19474, 15421}}, {"multi_skull", {41057, 30725}}, {"500_polylines", {14114, 10837}}};
+  for (const std::string name : {"7k_lines", "multi_skull", "500_polylines"}) {
+    const fs::path path = fs::path(shared) / "corpus/plotter_svg" / (name + ".svg");
+    if (!fs::exists(path)) {
+      md << "| " << name << " | (absent) |||||||\n";
+      continue;
+    }
+    const SvgDocument doc = read_svg(path.string());
+    const ScaledCost t_units(cart_time, doc.mm_per_user_unit);
+    {
+      const auto t0 = std::chrono::steady_clock::now();
+      const auto steps = greedy_steps(doc.strokes, doc.strokes.front().points.front(), 0);
+      const double ms = ms_since(t0);
+      const double d = between_paths(doc.strokes, steps);
+      md << "| " << name << " | " << doc.strokes.size() << " | greedy (vpype start) | " << fmt(d, 0) << " | "
+         << fmt(d / vpype.at(name).first, 3) << " × greedy | | | | " << fmt(ms) << " |\n";
+    }
+    for (const Variant& v : variants) {
+      OrderOptions o;
+      o.mode = v.mode;
+      o.time_limit_ms = v.time_ms;
+      o.bound_time_ms = 200;
+      OrderStats s;
+      const Plan p = order_strokes(doc.strokes, Vec2(0, 0), v.distance_objective ? static_cast<const MoveCost&>(distance) : t_units, o, &s);
+      const double d = between_paths(p.strokes, p.steps);
+      const double t = Tour(p.strokes, Vec2(0, 0), p.steps).total(t_units);
+      OrderStats tb;
+      const std::string vs = fmt(d / vpype.at(name).second, 3) + " × 2-opt";
+      md << "| " << name << " | " << doc.strokes.size() << " | " << v.name << " | " << fmt(d, 0) << " | " << vs << " | " << fmt(t, 1) << " | "
+         << (v.distance_objective ? "" : fmt(s.bound, 1)) << " | " << (v.distance_objective ? "" : fmt(s.gap_percent, 2)) << " | "
+         << fmt(s.runtime_ms) << " |\n";
+    }
+    std::cerr << name << " done\n";
+  }
+
+  // ---- AiSketcher strokes ----------------------------------------------------------------------
+  std::vector<fs::path> sketches;
+  for (const std::string sub : {"with_preprocessing", "without_preprocessing", "three_styles"}) {
+    const fs::path d = fs::path(shared) / "corpus/aisketcher" / sub;
+    if (!fs::exists(d)) continue;
+    for (const auto& e : fs::directory_iterator(d)) {
+      const std::string n = e.path().filename().string();
+      if (n.find("_final") != std::string::npos || (sub == "three_styles" && n.find('_') != std::string::npos)) sketches.push_back(e.path());
+    }
+  }
+  std::sort(sketches.begin(), sketches.end());
+  if (quick && sketches.size() > 20) sketches.resize(20);
+  md << "\n## AiSketcher sketches (" << sketches.size() << " sketches, thinning extractor, default profile from home)\n\n"
+        "Medians over sketches; ratios are per sketch against `greedy`, then the median. Transit excludes the fixed lift and drop.\n\n"
+        "| mode | pen-up time s | ratio | transit s | ratio | pen-up distance mm | gap to bound % | runtime ms |\n|---|---|---|---|---|---|---|---|\n";
+  std::map<std::string, std::vector<double>> time_s, transit_s, dist, gap, rt, ratio, transit_ratio;
+  for (const auto& path : sketches) {
+    const SketchRaster r = fit_to_paper(binarize(read_gray_image(path.string()), 0.5), cell.paper_width_mm(), cell.paper_height_mm());
+    const auto strokes = extract_strokes_by_thinning(r);
+    double greedy_time = 0, greedy_transit = 0;
+    for (std::size_t vi = 0; vi < 4; ++vi) {
+      const Variant& v = variants[vi];
+      OrderOptions o;
+      o.mode = v.mode == OrderMode::File ? OrderMode::Paper : v.mode;
+      o.time_limit_ms = v.time_ms;
+      OrderStats s;
+      const Plan p = order_strokes(strokes, cell.home_on_paper(), time_cost, o, &s);
+      const double transit = s.pen_up_cost - double(s.strokes + 1) * time_cost.lift_and_drop_seconds();
+      if (v.mode == OrderMode::Greedy) { greedy_time = s.pen_up_cost; greedy_transit = transit; }
+      const std::string key = vi == 0 ? "paper" : v.name;
+      time_s[key].push_back(s.pen_up_cost);
+      transit_s[key].push_back(transit);
+      dist[key].push_back(s.pen_up_distance);
+      gap[key].push_back(s.gap_percent);
+      rt[key].push_back(s.runtime_ms);
+    }
+    for (auto& [k, v] : time_s) ratio[k].push_back(v.back() / greedy_time);
+    for (auto& [k, v] : transit_s) transit_ratio[k].push_back(v.back() / greedy_transit);
+  }
+  for (const std::string k : {"paper", "greedy", "greedy-distance+2opt", "time"}) {
+    if (time_s[k].empty()) continue;
+    md << "| " << k << " | " << fmt(median(time_s[k])) << " | " << fmt(median(ratio[k]), 3) << " | " << fmt(median(transit_s[k])) << " | "
+       << fmt(median(transit_ratio[k]), 3) << " | " << fmt(median(dist[k]), 0) << " | " << fmt(median(gap[k]), 2) << " | " << fmt(median(rt[k]), 1)
+       << " |\n";
+  }
+  std::cerr << "aisketcher done\n";
+
+  // ---- gap to the exact optimum ----------------------------------------------------------------
+  {
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> u(0, 160);
+    double sum = 0, worst = 0;
+    int optimal = 0;
+    const int instances = 200;
+    for (int i = 0; i < instances; ++i) {
+      std::vector<Stroke> strokes(std::size_t(std::uniform_int_distribution<int>(6, 11)(rng)));
+      for (auto& s : strokes) {
+        s.closed = std::bernoulli_distribution(0.2)(rng);
+        const Vec2 c(u(rng), u(rng));
+        for (int k = 0, m = s.closed ? 5 : 3; k < m; ++k) s.points.push_back(c + Vec2(u(rng), u(rng)) * 0.1);
+      }
+      const double best = exact_order(strokes, cell.home_on_paper(), time_cost).cost;
+      OrderOptions o;
+      o.exact_up_to = 0;
+      o.time_limit_ms = 20;
+      o.compute_bound = false;
+      OrderStats s;
+      order_strokes(strokes, cell.home_on_paper(), time_cost, o, &s);
+      const double g = (s.pen_up_cost - best) / best;
+      sum += g;
+      worst = std::max(worst, g);
+      optimal += g < 1e-9;
+    }
+    md << "\n## Gap of the time mode's local search to the exact optimum\n\n" << instances
+       << " random instances of 6–11 strokes (20% closed), exact Held–Karp DP as reference: mean gap " << fmt(100 * sum / instances, 3)
+       << " %, worst " << fmt(100 * worst, 2) << " %, optimal in " << optimal << " of " << instances << ".\n";
+  }
+
+  // ---- scaling -----------------------------------------------------------------------------------
+  md << "\n## Scaling on random strokes (uniform on the paper, 2-point lines)\n\n"
+        "| strokes | greedy construction ms | time mode total ms (budget " << time_ms << ") | pen-up time vs greedy |\n|---|---|---|---|\n";
+  for (int n : quick ? std::vector<int>{1000, 10000} : std::vector<int>{1000, 10000, 100000}) {
+    std::mt19937 rng(9);
+    std::uniform_real_distribution<double> u(0, 160), d(-2, 2);
+    std::vector<Stroke> strokes{std::size_t(n)};
+    for (auto& s : strokes) {
+      const Vec2 a(u(rng), u(rng));
+      s.points = {a, a + Vec2(d(rng), d(rng))};
+    }
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto steps = greedy_steps(strokes, cell.home_on_paper());
+    const double greedy_ms = ms_since(t0);
+    const double greedy_cost = Tour(strokes, cell.home_on_paper(), steps).total(time_cost);
+    OrderOptions o;
+    o.time_limit_ms = time_ms;
+    o.compute_bound = false;
+    OrderStats s;
+    order_strokes(strokes, cell.home_on_paper(), time_cost, o, &s);
+    md << "| " << n << " | " << fmt(greedy_ms) << " | " << fmt(s.runtime_ms) << " | " << fmt(s.pen_up_cost / greedy_cost, 3) << " |\n";
+    std::cerr << n << " done\n";
+  }
+
+  std::cout << md.str();
+  if (!out.empty()) std::ofstream(out) << md.str();
+  return 0;
+}
