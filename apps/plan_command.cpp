@@ -25,7 +25,8 @@ namespace {
 struct PlanArgs {
   std::string input, outdir, robot = "uarm_swift_pro_v4";
   double threshold = 0.5, sample_period_s = 0.02, preview_px_per_mm = 5.0, simplify_px = 0.5;
-  std::string order = "time";
+  std::string order = "time", timing = "optimal";
+  double corner_deviation_mm = 0.1;
   double order_time_ms = 200.0;
   uint32_t seed = 1;
   bool json = false, quiet = false;
@@ -52,6 +53,8 @@ int run_plan(const PlanArgs& a) {
     throw InputError(e.what());
   }
   options.order.time_limit_ms = a.order_time_ms;
+  options.timing = a.timing;
+  options.corner_deviation_mm = a.corner_deviation_mm;
   options.order.seed = a.seed;
   options.profile = load_robot_profile(resolve_robot_profile(a.robot));
   OutputDir out(a.outdir);  // fail on an unwritable folder before the work
@@ -113,6 +116,9 @@ void add_plan_command(CLI::App& app, int* exit_code) {
   cmd->add_option("--order", args->order, "Stroke order: file, paper, greedy, greedy-distance+2opt, time")->capture_default_str();
   cmd->add_option("--order-time-ms", args->order_time_ms, "Time budget of the order search")->check(CLI::Range(0.0, 600000.0))->capture_default_str();
   cmd->add_option("--seed", args->seed, "Seed of the order search")->capture_default_str();
+  cmd->add_option("--timing", args->timing, "optimal (blended corners, TOPP-RA) or trapezoid (stop at every vertex)")->capture_default_str();
+  cmd->add_option("--corner-deviation", args->corner_deviation_mm, "Largest corner blending deviation in mm")
+      ->check(CLI::Range(0.0, 2.0))->capture_default_str();
   cmd->add_flag("--json", args->json, "Print report.json to stdout");
   cmd->add_flag("-q,--quiet", args->quiet, "No progress on stderr");
   cmd->callback([args, exit_code] {

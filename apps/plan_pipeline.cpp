@@ -11,6 +11,7 @@
 #include "planning/input_error.hpp"
 #include "planning/raster_input.hpp"
 #include "planning/svg_reader.hpp"
+#include "solvers/optimal_timing.hpp"
 #include "solvers/trapezoid_timing.hpp"
 
 namespace aisketch {
@@ -49,6 +50,7 @@ bool looks_like_svg(const std::string& path) {
 }
 
 PlanOutcome run_plan_pipeline(const PlanOptions& options, const ProgressFn& progress) {
+  if (options.timing != "optimal" && options.timing != "trapezoid") throw InputError("timing must be 'optimal' or 'trapezoid', not '" + options.timing + "'");
   PlanOutcome out;
   StageClock clock(out.runtime_ms, progress);
   const Workcell cell(options.profile);
@@ -84,10 +86,18 @@ PlanOutcome run_plan_pipeline(const PlanOptions& options, const ProgressFn& prog
   OrderOptions order = options.order;
   if (order.mode == OrderMode::File && out.input_kind == "raster") order.mode = OrderMode::Paper;
   if (order.mode == OrderMode::Paper && out.input_kind == "svg") order.mode = OrderMode::File;
-  const PenUpTimeCost cost(options.profile);
+  const PenUpTimeCost cost(options.profile, true, options.timing == "optimal");  // the move time the timing stage will spend
   out.plan = clock.run("order", [&] { return order_strokes(std::move(strokes), cell.home_on_paper(), cost, order, &out.order); });
   out.trajectory = clock.run("time", [&] {
-    return time_plan_trapezoidal(out.plan, options.profile, TrapezoidTimingOptions{options.sample_period_s});
+    if (options.timing == "trapezoid") return time_plan_trapezoidal(out.plan, options.profile, TrapezoidTimingOptions{options.sample_period_s});
+    OptimalTimingOptions t;
+    t.sample_period_s = options.sample_period_s;
+    t.max_corner_deviation_mm = options.corner_deviation_mm;
+    try {
+      return time_plan_optimal(out.plan, options.profile, t);
+    } catch (const std::invalid_argument& e) {
+      return time_plan_trapezoidal(out.plan, options.profile, TrapezoidTimingOptions{options.sample_period_s});  // the check names the point
+    }
   });
   out.limit_issues = clock.run("check", [&] { return solve_joint_angles(out.trajectory, UarmKinematics(options.profile)); });
   return out;

@@ -21,6 +21,8 @@ struct PlanOptions {
   double threshold = 0.5;
   double max_megapixels = 50.0;
   double sample_period_s = 0.02;
+  std::string timing = "optimal";   // "optimal" (blended corners + TOPP-RA) or "trapezoid" (stop at every vertex)
+  double corner_deviation_mm = 0.1;
   ThinningTracerOptions tracer;
   OrderOptions order;
 };

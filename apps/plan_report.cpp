@@ -41,7 +41,7 @@ nlohmann::json make_plan_report(const PlanOptions& options, const PlanOutcome& o
                  {"gap_percent", o.order.gap_percent},
                  {"exact", o.order.exact},
                  {"runtime_ms", o.order.runtime_ms}}},
-      {"timing", "trapezoid-per-segment"},
+      {"timing", options.timing == "optimal" ? "topp-ra with blended corners (pen down), trapezoid (pen up)" : "trapezoid per segment"},
       {"strokes", o.plan.steps.size()},
       {"pen_lifts", lifts},
       {"pen_down_mm", down_mm},

@@ -42,6 +42,7 @@ RobotProfile robot_profile_from_json(const nlohmann::json& j) {
   JsonFields pen = root.object("pen");
   p.pen_lift_mm = pen.number("lift_mm", 0.5, 100.0);
   p.pen_width_mm = pen.number("width_mm", 0.05, 20.0);
+  p.pen_clearance_mm = pen.number_or("clearance_mm", std::min(1.0, p.pen_lift_mm / 2), 0.0, p.pen_lift_mm / 2);
 
   auto home = root.vector<3>("home_mm");
   p.home_mm = Vec3(home[0], home[1], home[2]);

@@ -65,6 +65,7 @@ struct RobotProfile {
   PaperArea paper;
   double pen_lift_mm = 5.0;
   double pen_width_mm = 1.2;
+  double pen_clearance_mm = 1.0;  // height the pen must reach before it may move sideways
   Vec3 home_mm{200.0, 0.0, 60.0};
   MotionLimits motion;
   GcodeSettings gcode;

@@ -1,12 +1,19 @@
 add_library(aisketch_solvers STATIC
+  corner_blending.cpp
   exact_order.cpp
   greedy_order.cpp
   local_search.cpp
   move_cost.cpp
+  optimal_timing.cpp
   order_bound.cpp
   point_index.cpp
   stroke_order.cpp
   tour.cpp
+  topp/joint_path.cpp
+  topp/phase_constraints.cpp
+  topp/ipopt_reference.cpp
+  topp/reachability_solver.cpp
+  trajectory_builder.cpp
   trapezoid_profile.cpp
   trapezoid_timing.cpp)
 target_link_libraries(aisketch_solvers PUBLIC aisketch_kinematics PRIVATE CGAL::CGAL PkgConfig::IPOPT)

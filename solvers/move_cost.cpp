@@ -11,13 +11,15 @@ double rest_to_rest_seconds(double d, double v, double a) {
   return d / v + v / a;
 }
 
-PenUpTimeCost::PenUpTimeCost(const RobotProfile& p, bool joint_limits)
+PenUpTimeCost::PenUpTimeCost(const RobotProfile& p, bool joint_limits, bool overlap)
     : v_(p.motion.travel_speed_mm_s.value),
       acc_(p.motion.cartesian_accel_mm_s2.value),
       jv_(p.motion.joint_speed_deg_s.value),
       ja_(p.motion.joint_accel_deg_s2.value),
       lift_drop_s_(2.0 * rest_to_rest_seconds(p.pen_lift_mm, p.motion.travel_speed_mm_s.value, p.motion.cartesian_accel_mm_s2.value)),
+      clear_s_(std::sqrt(2.0 * p.pen_clearance_mm / p.motion.cartesian_accel_mm_s2.value)),
       joints_(joint_limits),
+      overlap_(overlap),
       cell_(p),
       kin_(p) {}
 
@@ -36,6 +38,6 @@ double PenUpTimeCost::transit_seconds(const Vec2& a, const Vec2& b) const {
   return joints_ ? std::max(cart, joint_s(a, b)) : cart;
 }
 
-double PenUpTimeCost::operator()(const Vec2& a, const Vec2& b) const { return lift_drop_s_ + transit_seconds(a, b); }
+double PenUpTimeCost::operator()(const Vec2& a, const Vec2& b) const { return combine(transit_seconds(a, b)); }
 
 }  // namespace aisketch

@@ -27,22 +27,27 @@ class DistanceCost final : public MoveCost {
   double lower_bound(double d) const override { return d; }
 };
 
-// Seconds for lift, transit and drop: the transit takes the longer of the Cartesian
-// acceleration-limited move (2√(d/a) for short hops, d/v + v/a for long ones) and, when a workcell
-// is given, the slowest joint's acceleration-limited move between the two poses.
+// Seconds for a pen-up move between strokes. The transit takes the longer of the Cartesian
+// acceleration-limited move (2√(d/a) for short hops, d/v + v/a for long ones) and, with
+// joint_limits, the slowest joint's acceleration-limited move between the two poses.
+// Sequential: lift + transit + drop. Overlapped (the default): the pen rises to the full lift and
+// back while the transit runs once it is clearance_mm above the paper, so the move takes
+// max(lift + drop, 2·t_clear + transit). TrajectoryBuilder::pen_up_move executes exactly this.
 class PenUpTimeCost final : public MoveCost {
  public:
-  explicit PenUpTimeCost(const RobotProfile& profile, bool joint_limits = true);
+  explicit PenUpTimeCost(const RobotProfile& profile, bool joint_limits = true, bool overlap = true);
   double operator()(const Vec2& a, const Vec2& b) const override;
-  double lower_bound(double d) const override { return lift_drop_s_ + cartesian_s(d); }
+  double lower_bound(double d) const override { return combine(cartesian_s(d)); }
   double lift_and_drop_seconds() const { return lift_drop_s_; }
+  double clearance_seconds() const { return clear_s_; }
   double transit_seconds(const Vec2& a, const Vec2& b) const;
+  double combine(double transit) const { return overlap_ ? std::max(lift_drop_s_, 2 * clear_s_ + transit) : lift_drop_s_ + transit; }
 
  private:
   double cartesian_s(double d) const;
   double joint_s(const Vec2& a, const Vec2& b) const;
-  double v_, acc_, jv_, ja_, lift_drop_s_;
-  bool joints_;
+  double v_, acc_, jv_, ja_, lift_drop_s_, clear_s_;
+  bool joints_, overlap_;
   Workcell cell_;
   UarmKinematics kin_;
 };

@@ -43,7 +43,7 @@ TEST(RobotProfile, EveryMissingLeafIsNamed) {
     const std::string leaf = pointer.substr(pointer.rfind('/') + 1);
     const bool array_element = !leaf.empty() && std::isdigit(static_cast<unsigned char>(leaf[0]));
     const std::string removed = array_element ? parent : pointer;
-    if (removed == "/source") continue;  // informational only
+    if (removed == "/source" || removed == "/pen/clearance_mm") continue;  // informational / optional with a default
     nlohmann::json j = base;
     nlohmann::json* holder = &j;
     std::string key;

@@ -219,10 +219,15 @@ TEST_F(StrokeOrder, MoveTimeMatchesItsClosedForm) {
   const double a = profile.motion.cartesian_accel_mm_s2.value, v = profile.motion.travel_speed_mm_s.value;
   EXPECT_NEAR(rest_to_rest_seconds(1.0, v, a), 2 * std::sqrt(1.0 / a), 1e-12);
   EXPECT_NEAR(rest_to_rest_seconds(100.0, v, a), 100.0 / v + v / a, 1e-12);
-  const PenUpTimeCost cart_only(profile, false);
+  const PenUpTimeCost cart_only(profile, false, false);
   EXPECT_NEAR(cart_only(Vec2(10, 10), Vec2(10, 110)), cart_only.lift_and_drop_seconds() + 100.0 / v + v / a, 1e-9);
+  // Overlapped: the lift and drop hide under the sideways move once the pen is clear of the paper.
+  const PenUpTimeCost overlapped(profile, false, true);
+  const double t_clear = std::sqrt(2 * profile.pen_clearance_mm / a);
+  EXPECT_NEAR(overlapped(Vec2(10, 10), Vec2(10, 110)), 2 * t_clear + 100.0 / v + v / a, 1e-9);
+  EXPECT_NEAR(overlapped(Vec2(10, 10), Vec2(10, 10.5)), overlapped.lift_and_drop_seconds(), 1e-9);
   // A move along the arc around the base needs the base joint most: never faster than Cartesian.
-  EXPECT_GE(time_cost(Vec2(0, 80), Vec2(160, 80)), cart_only(Vec2(0, 80), Vec2(160, 80)));
+  EXPECT_GE(time_cost(Vec2(0, 80), Vec2(160, 80)), overlapped(Vec2(0, 80), Vec2(160, 80)));
   std::mt19937 rng(27);
   std::uniform_real_distribution<double> u(0, 160);
   for (int i = 0; i < 1000; ++i) {

@@ -1,0 +1,51 @@
+#include "solvers/optimal_timing.hpp"
+
+#include <algorithm>
+
+#include "kinematics/workcell.hpp"
+#include "solvers/corner_blending.hpp"
+#include "solvers/topp/joint_path.hpp"
+#include "solvers/topp/phase_constraints.hpp"
+#include "solvers/topp/reachability_solver.hpp"
+#include "solvers/trajectory_builder.hpp"
+
+namespace aisketch {
+
+Trajectory time_plan_optimal(const Plan& plan, const RobotProfile& profile, const OptimalTimingOptions& o) {
+  const Workcell cell(profile);
+  const UarmKinematics kin(profile);
+  const double v_travel = profile.motion.travel_speed_mm_s.value;
+  JointMotionLimits lim;
+  lim.speed_deg_s = profile.motion.joint_speed_deg_s.value * o.speed_margin;
+  lim.accel_deg_s2 = profile.motion.joint_accel_deg_s2.value * o.accel_margin;
+  lim.path_speed_mm_s = profile.motion.draw_speed_mm_s.value;
+  TrajectoryBuilder b(profile, o.sample_period_s);
+  b.start(cell.home());
+  bool first = true;
+  for (const PlanStep& step : plan.steps) {
+    const auto pts = plan.drawn_points(step);
+    if (pts.empty()) continue;
+    if (first || !o.overlap_lifts) {
+      if (!first) b.line_to(b.position() + Vec3(0, 0, profile.pen_lift_mm), v_travel, MotionPhase::Lift);
+      b.line_to(cell.paper_to_robot(pts.front(), profile.pen_lift_mm), v_travel, MotionPhase::Travel);
+      b.line_to(cell.paper_to_robot(pts.front()), v_travel, MotionPhase::Drop);
+    } else {
+      b.pen_up_move(cell.paper_to_robot(pts.front()), profile.pen_lift_mm, profile.pen_clearance_mm, v_travel);
+    }
+    first = false;
+    double length = 0;
+    for (std::size_t i = 1; i < pts.size(); ++i) length += (pts[i] - pts[i - 1]).norm();
+    if (length > 1e-9) {
+      const SampledPath path = blend_and_sample(pts, o.max_corner_deviation_mm, std::min(o.grid_mm, length / 8));
+      const PhaseProfile prof = solve_reachability(joint_phase_constraints(joint_path(path, cell, kin), lim));
+      std::vector<Vec3> xyz(path.p.size());
+      for (std::size_t i = 0; i < path.p.size(); ++i) xyz[i] = cell.paper_to_robot(path.p[i]);
+      b.timed_path(xyz, prof.t, path.knot, MotionPhase::Draw);
+    }
+  }
+  if (!first) b.line_to(b.position() + Vec3(0, 0, profile.pen_lift_mm), v_travel, MotionPhase::Lift);
+  b.line_to(cell.home(), v_travel, MotionPhase::Travel);
+  return b.take();
+}
+
+}  // namespace aisketch

@@ -1,0 +1,37 @@
+// Appends motions to a trajectory sample by sample: rest-to-rest straight lines (trapezoid under the
+// Cartesian caps; pen-up moves also wait for the slowest joint) and pre-timed paths from a solver.
+#pragma once
+
+#include <vector>
+
+#include "core/trajectory.hpp"
+#include "kinematics/robot_profile.hpp"
+#include "kinematics/uarm_kinematics.hpp"
+
+namespace aisketch {
+
+class TrajectoryBuilder {
+ public:
+  TrajectoryBuilder(const RobotProfile& profile, double sample_period_s);
+
+  void start(const Vec3& at);
+  void line_to(const Vec3& target, double max_speed, MotionPhase phase);
+  // Points with their times from the current end of the trajectory (times[0] = 0 at points[0],
+  // which must be where the trajectory is); knots become waypoints.
+  void timed_path(const std::vector<Vec3>& points, const std::vector<double>& times, const std::vector<char>& knots, MotionPhase phase);
+  // A pen-up move between two pen-down points at paper height z_paper: the pen rises to the full lift
+  // and comes back down while the sideways move runs once it is clearance_mm up (PenUpTimeCost's
+  // overlapped move time, which this reproduces).
+  void pen_up_move(const Vec3& to, double lift_mm, double clearance_mm, double max_speed);
+  const Vec3& position() const { return traj_.samples.back().tool_mm; }
+  Trajectory take() { return std::move(traj_); }
+
+ private:
+  double joint_seconds(const Vec3& a, const Vec3& b) const;
+  const RobotProfile& profile_;
+  double period_;
+  UarmKinematics kin_;
+  Trajectory traj_;
+};
+
+}  // namespace aisketch

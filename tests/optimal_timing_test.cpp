@@ -1,0 +1,179 @@
+// Time-optimal pen-down timing: blended corners stay within their deviation, the reachability pass
+// agrees with the Ipopt NLP within 1% and neither breaks a constraint, and whole random plans keep
+// joint speed, joint acceleration and the drawing-speed cap on the samples they produce.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "kinematics/trajectory_limits.hpp"
+#include "kinematics/workcell.hpp"
+#include "solvers/corner_blending.hpp"
+#include "solvers/greedy_order.hpp"
+#include "solvers/move_cost.hpp"
+#include "solvers/optimal_timing.hpp"
+#include "solvers/topp/ipopt_reference.hpp"
+#include "solvers/topp/joint_path.hpp"
+#include "solvers/topp/reachability_solver.hpp"
+#include "solvers/trapezoid_timing.hpp"
+#include "tests/support/test_paths.hpp"
+
+namespace aisketch {
+namespace {
+
+double distance_to_polyline(const Vec2& p, const std::vector<Vec2>& line) {
+  double best = 1e300;
+  for (std::size_t i = 1; i < line.size(); ++i) {
+    const Vec2 a = line[i - 1], b = line[i], d = b - a;
+    const double t = std::clamp((p - a).dot(d) / std::max(1e-18, d.squaredNorm()), 0.0, 1.0);
+    best = std::min(best, (a + t * d - p).norm());
+  }
+  return best;
+}
+
+std::vector<Vec2> random_polyline(std::mt19937& rng, int vertices, double step) {
+  std::uniform_real_distribution<double> u(40, 120), turn(-1.6, 1.6), len(0.2 * step, step);
+  std::vector<Vec2> pts{Vec2(u(rng), u(rng))};
+  double heading = turn(rng) * 2;
+  for (int i = 1; i < vertices; ++i) {
+    heading += turn(rng);
+    pts.push_back(pts.back() + len(rng) * Vec2(std::cos(heading), std::sin(heading)));
+  }
+  return pts;
+}
+
+// Checks the profile against every row with s̈ recomputed from consecutive ṡ² (the dynamics).
+bool within_rows(const PhaseConstraints& c, const PhaseProfile& p, double tol) {
+  for (std::size_t i = 0; i + 1 < c.s.size(); ++i) {
+    if (p.x[i] > c.x_max[i] * (1 + tol) + tol) return false;
+    const double u = (p.x[i + 1] - p.x[i]) / (2 * (c.s[i + 1] - c.s[i]));
+    for (const PhaseRow& r : c.rows[i]) {
+      const double v = r.a * u + r.b * p.x[i];
+      if (v < r.lo - tol * std::abs(r.lo) - tol || v > r.hi + tol * std::abs(r.hi) + tol) return false;
+    }
+  }
+  return true;
+}
+
+class OptimalTiming : public ::testing::Test {
+ protected:
+  RobotProfile profile = load_robot_profile(testing::default_profile());
+  Workcell cell{profile};
+  UarmKinematics kin{profile};
+};
+
+TEST_F(OptimalTiming, BlendedCornersStayWithinTheirDeviation) {
+  std::mt19937 rng(31);
+  for (int trial = 0; trial < 300; ++trial) {
+    const auto line = random_polyline(rng, 2 + trial % 12, 8.0);
+    const double dev = trial % 2 ? 0.1 : 0.02;
+    const SampledPath path = blend_and_sample(line, dev, 0.25);
+    ASSERT_GE(path.p.size(), 2u);
+    EXPECT_LT((path.p.front() - line.front()).norm(), 1e-12);
+    EXPECT_LT((path.p.back() - line.back()).norm(), 1e-9);
+    double poly = 0;
+    for (std::size_t i = 1; i < line.size(); ++i) poly += (line[i] - line[i - 1]).norm();
+    EXPECT_LE(path.length(), poly + 1e-9);
+    for (std::size_t i = 0; i < path.p.size(); ++i) {
+      EXPECT_LE(distance_to_polyline(path.p[i], line), dev + 1e-9);
+      if (i > 0) {
+        EXPECT_GT(path.s[i], path.s[i - 1]);
+        EXPECT_LE((path.p[i] - path.p[i - 1]).norm(), path.s[i] - path.s[i - 1] + 1e-9);
+      }
+    }
+  }
+}
+
+TEST_F(OptimalTiming, ReachabilityPassAgreesWithIpoptWithinOnePercent) {
+  std::mt19937 rng(32);
+  JointMotionLimits lim;
+  lim.speed_deg_s = profile.motion.joint_speed_deg_s.value;
+  lim.accel_deg_s2 = profile.motion.joint_accel_deg_s2.value;
+  lim.path_speed_mm_s = profile.motion.draw_speed_mm_s.value;
+  double worst = 0;
+  for (int trial = 0; trial < 25; ++trial) {
+    const SampledPath path = blend_and_sample(random_polyline(rng, 3 + trial % 6, 10.0), 0.1, 0.5);
+    const PhaseConstraints c = joint_phase_constraints(joint_path(path, cell, kin), lim);
+    const PhaseProfile fast = solve_reachability(c);
+    const PhaseProfile ref = solve_topp_with_ipopt(c);
+    EXPECT_TRUE(within_rows(c, fast, 1e-6)) << trial;
+    EXPECT_TRUE(within_rows(c, ref, 1e-4)) << trial;
+    // Never more than 1% slower than the NLP optimum; where it is faster (Ipopt stops at its own
+    // tolerance), the rows above have just shown it feasible.
+    const double rel = (fast.duration() - ref.duration()) / ref.duration();
+    worst = std::max(worst, rel);
+    EXPECT_LT(rel, 0.01) << "trial " << trial << ": fast " << fast.duration() << " s, Ipopt " << ref.duration() << " s";
+  }
+  std::cout << "largest excess over Ipopt: " << worst << "\n";
+}
+
+TEST_F(OptimalTiming, StraightStrokeRunsAtTheSpeedCap) {
+  const SampledPath path = blend_and_sample({Vec2(20, 80), Vec2(140, 80)}, 0.1, 0.5);
+  JointMotionLimits lim;
+  lim.path_speed_mm_s = 50;
+  const PhaseProfile p = solve_reachability(joint_phase_constraints(joint_path(path, cell, kin), lim));
+  EXPECT_GT(p.duration(), 120.0 / 50.0);
+  EXPECT_LT(p.duration(), 120.0 / 50.0 + 0.2);
+}
+
+TEST_F(OptimalTiming, RandomPlansKeepEveryLimitOnTheirSamples) {
+  std::mt19937 rng(33);
+  const double v_joint = profile.motion.joint_speed_deg_s.value, a_joint = profile.motion.joint_accel_deg_s2.value;
+  for (int trial = 0; trial < 20; ++trial) {
+    std::vector<Stroke> strokes(5);
+    for (auto& s : strokes) s.points = random_polyline(rng, 2 + trial % 10, 6.0);
+    const Plan plan = order_greedy(strokes, cell.home_on_paper());
+    Trajectory fast = time_plan_optimal(plan, profile);
+    ASSERT_TRUE(solve_joint_angles(fast, kin).empty());
+    Trajectory slow = time_plan_trapezoidal(plan, profile);
+    solve_joint_angles(slow, kin);
+    EXPECT_LT(fast.phase_times().draw, slow.phase_times().draw);
+    const auto& S = fast.samples;
+    for (std::size_t i = 2; i < S.size(); ++i) {
+      if (S[i].phase != MotionPhase::Draw || S[i - 1].phase != MotionPhase::Draw || S[i - 2].phase != MotionPhase::Draw) continue;
+      const double h1 = S[i - 1].t - S[i - 2].t, h2 = S[i].t - S[i - 1].t;
+      ASSERT_GT(h1, 0);
+      ASSERT_GT(h2, 0);
+      const double v = (S[i].tool_mm - S[i - 1].tool_mm).norm() / h2;
+      EXPECT_LE(v, profile.motion.draw_speed_mm_s.value * 1.01);
+      for (int j = 0; j < 3; ++j) {
+        const double w1 = (S[i - 1].joints_deg[j] - S[i - 2].joints_deg[j]) / h1, w2 = (S[i].joints_deg[j] - S[i - 1].joints_deg[j]) / h2;
+        EXPECT_LE(std::abs(w2), v_joint);
+        EXPECT_LE(std::abs(w2 - w1) / (0.5 * (h1 + h2)), a_joint) << "trial " << trial << " sample " << i << " joint " << j;
+      }
+    }
+  }
+}
+
+TEST_F(OptimalTiming, PenUpMovesTakeTheOrderingsMoveTimeAndStayClear) {
+  std::mt19937 rng(34);
+  const PenUpTimeCost cost(profile);
+  for (int trial = 0; trial < 30; ++trial) {
+    std::vector<Stroke> strokes(2);
+    for (auto& s : strokes) s.points = random_polyline(rng, 3, 10.0);
+    Plan plan;
+    plan.strokes = strokes;
+    plan.home_mm = cell.home_on_paper();
+    plan.steps = {{0, false, 0}, {1, false, 0}};
+    const Trajectory traj = time_plan_optimal(plan, profile);
+    const auto& S = traj.samples;
+    // The move runs from the last pen-down sample of stroke 0 to the first pen-down sample of stroke 1.
+    std::size_t end0 = 0, start1 = 0;
+    for (std::size_t i = 1; i < S.size(); ++i) {
+      if (S[i - 1].phase == MotionPhase::Draw && S[i].phase != MotionPhase::Draw && end0 == 0) end0 = i - 1;
+      if (end0 && i > end0 + 1 && S[i].pen_down && !S[i - 1].pen_down) { start1 = i; break; }
+    }
+    ASSERT_GT(start1, end0);
+    const Vec2 a = cell.robot_to_paper(S[end0].tool_mm), b = cell.robot_to_paper(S[start1].tool_mm);
+    EXPECT_NEAR(S[start1].t - S[end0].t, cost(a, b), 1e-9);
+    for (std::size_t i = end0 + 1; i < start1; ++i) {
+      const bool moved_sideways = (cell.robot_to_paper(S[i].tool_mm) - a).norm() > 1e-9 && (cell.robot_to_paper(S[i].tool_mm) - b).norm() > 1e-9;
+      if (moved_sideways) {
+        EXPECT_GE(S[i].tool_mm.z(), profile.paper.z_mm + profile.pen_clearance_mm - 1e-9) << "trial " << trial << " sample " << i;
+      }
+      EXPECT_FALSE(S[i].pen_down);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace aisketch
