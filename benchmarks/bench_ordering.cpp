@@ -77,11 +77,12 @@ int main(int argc, char** argv) {
   const RobotProfile profile = load_robot_profile(profile_path);
   const Workcell cell(profile);
   const PenUpTimeCost time_cost(profile);
-  const PenUpTimeCost cart_time(profile, false);
+  const PenUpTimeCost cart_time(profile, false);  // documents are not placed on the arm: Cartesian caps only
   const DistanceCost distance;
   std::ostringstream md;
   md << "# Ordering benchmark\n\nProfile: " << profile.name << ". Time mode budget " << time_ms << " ms. Pen-up time includes lift and drop ("
-     << fmt(time_cost.lift_and_drop_seconds(), 3) << " s per move).\n\n";
+     << fmt(time_cost.lift_and_drop_seconds(), 3) << " s per move, overlapped with the sideways move once the pen is "
+     << profile.pen_clearance_mm << " mm up).\n\n";
 
   const std::vector<Variant> variants = {{"file", OrderMode::File, false, 0},
                                          {"greedy", OrderMode::Greedy, false, 0},
@@ -143,37 +144,38 @@ int main(int argc, char** argv) {
   std::sort(sketches.begin(), sketches.end());
   if (quick && sketches.size() > 20) sketches.resize(20);
   md << "\n## AiSketcher sketches (" << sketches.size() << " sketches, thinning extractor, default profile from home)\n\n"
-        "Medians over sketches; ratios are per sketch against `greedy`, then the median. Transit excludes the fixed lift and drop.\n\n"
-        "| mode | pen-up time s | ratio | transit s | ratio | pen-up distance mm | gap to bound % | runtime ms |\n|---|---|---|---|---|---|---|---|\n";
-  std::map<std::string, std::vector<double>> time_s, transit_s, dist, gap, rt, ratio, transit_ratio;
+        "Medians over sketches; ratios are per sketch against `greedy`, then the median. Pen-up time with lifts overlapped "
+        "(the default timing); `sequential` repeats `time` under the lift + transit + drop model.\n\n"
+        "| mode | pen-up time s | ratio | pen-up distance mm | gap to bound % | runtime ms |\n|---|---|---|---|---|---|\n";
+  std::map<std::string, std::vector<double>> time_s, dist, gap, rt, ratio;
+  const PenUpTimeCost sequential(profile, true, false);
   for (const auto& path : sketches) {
     const SketchRaster r = fit_to_paper(binarize(read_gray_image(path.string()), 0.5), cell.paper_width_mm(), cell.paper_height_mm());
     const auto strokes = extract_strokes_by_thinning(r);
-    double greedy_time = 0, greedy_transit = 0;
-    for (std::size_t vi = 0; vi < 4; ++vi) {
-      const Variant& v = variants[vi];
+    double greedy_time = 0;
+    std::map<std::string, double> seq;
+    for (std::size_t vi = 0; vi < 5; ++vi) {
+      const Variant& v = vi < 4 ? variants[vi] : variants[3];
+      const MoveCost& cost = vi < 4 ? static_cast<const MoveCost&>(time_cost) : sequential;
       OrderOptions o;
       o.mode = v.mode == OrderMode::File ? OrderMode::Paper : v.mode;
       o.time_limit_ms = v.time_ms;
       OrderStats s;
-      const Plan p = order_strokes(strokes, cell.home_on_paper(), time_cost, o, &s);
-      const double transit = s.pen_up_cost - double(s.strokes + 1) * time_cost.lift_and_drop_seconds();
-      if (v.mode == OrderMode::Greedy) { greedy_time = s.pen_up_cost; greedy_transit = transit; }
-      const std::string key = vi == 0 ? "paper" : v.name;
+      order_strokes(strokes, cell.home_on_paper(), cost, o, &s);
+      if (v.mode == OrderMode::Greedy) greedy_time = s.pen_up_cost;
+      const std::string key = vi == 0 ? "paper" : vi == 4 ? "time (sequential lifts)" : v.name;
       time_s[key].push_back(s.pen_up_cost);
-      transit_s[key].push_back(transit);
       dist[key].push_back(s.pen_up_distance);
       gap[key].push_back(s.gap_percent);
       rt[key].push_back(s.runtime_ms);
     }
-    for (auto& [k, v] : time_s) ratio[k].push_back(v.back() / greedy_time);
-    for (auto& [k, v] : transit_s) transit_ratio[k].push_back(v.back() / greedy_transit);
+    for (auto& [k, v] : time_s)
+      if (k != "time (sequential lifts)") ratio[k].push_back(v.back() / greedy_time);
   }
-  for (const std::string k : {"paper", "greedy", "greedy-distance+2opt", "time"}) {
+  for (const std::string k : {"paper", "greedy", "greedy-distance+2opt", "time", "time (sequential lifts)"}) {
     if (time_s[k].empty()) continue;
-    md << "| " << k << " | " << fmt(median(time_s[k])) << " | " << fmt(median(ratio[k]), 3) << " | " << fmt(median(transit_s[k])) << " | "
-       << fmt(median(transit_ratio[k]), 3) << " | " << fmt(median(dist[k]), 0) << " | " << fmt(median(gap[k]), 2) << " | " << fmt(median(rt[k]), 1)
-       << " |\n";
+    md << "| " << k << " | " << fmt(median(time_s[k])) << " | " << (ratio[k].empty() ? "" : fmt(median(ratio[k]), 3)) << " | "
+       << fmt(median(dist[k]), 0) << " | " << fmt(median(gap[k]), 2) << " | " << fmt(median(rt[k]), 1) << " |\n";
   }
   std::cerr << "aisketcher done\n";
 

@@ -1,5 +1,6 @@
-// Whole-plan benchmark on the AiSketcher paper's sketches: strokes, pen lifts and the estimated
-// drawing time split (drawing, travel, lifts) per order mode, as `aisketch plan` computes them.
+// Whole-plan benchmark on the AiSketcher paper's sketches: the estimated drawing time split (drawing,
+// travel, lifts) of naive, greedy and our planner as `aisketch plan` computes it, against a lower
+// bound, with per-sketch ratios.
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
@@ -33,9 +34,10 @@ std::string fmt(double v, int d = 1) {
 int main(int argc, char** argv) {
   CLI::App app{"Plan benchmark on the AiSketcher sketches"};
   std::string shared = std::getenv("AISKETCH_SHARED") ? std::getenv("AISKETCH_SHARED") : "../shared", out;
-  std::string modes = "greedy,time";
+  std::string modes = "naive,greedy,ours";
   app.add_option("--shared", shared)->capture_default_str();
-  app.add_option("--modes", modes, "Comma-separated order modes")->capture_default_str();
+  app.add_option("--variants", modes, "naive (paper order, trapezoid), greedy (greedy order, trapezoid), ours (time order, optimal timing)")
+      ->capture_default_str();
   app.add_option("--out", out, "Write the Markdown table here");
   CLI11_PARSE(app, argc, argv);
 
@@ -56,10 +58,17 @@ int main(int argc, char** argv) {
   PlanOptions options;
   options.profile = load_robot_profile(std::string(AISKETCH_BENCH_DATA_DIR) + "/robots/uarm_swift_pro_v4.json");
   std::ostringstream md;
-  md << "| order | sketches | strokes | pen lifts | total s | drawing s | travel s | lifts s | plan runtime ms |\n|---|---|---|---|---|---|---|---|---|\n";
+  md << "| variant | sketches | strokes | total s | drawing s | travel s | lifts s | lower bound s | total / bound | vs naive | vs greedy | plan runtime ms |\n"
+        "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  std::map<std::string, std::vector<double>> totals;
   std::stringstream list(modes);
   for (std::string mode; std::getline(list, mode, ',');) {
-    options.order.mode = parse_order_mode(mode);
+    if (mode != "naive" && mode != "greedy" && mode != "ours") {
+      std::cerr << "unknown variant '" << mode << "' (naive, greedy, ours)\n";
+      return 2;
+    }
+    options.order.mode = mode == "naive" ? OrderMode::Paper : mode == "greedy" ? OrderMode::Greedy : OrderMode::Time;
+    options.timing = mode == "ours" ? "optimal" : "trapezoid";
     std::map<std::string, std::vector<double>> f;
     for (const auto& p : sketches) {
       options.input = p.string();
@@ -69,10 +78,28 @@ int main(int argc, char** argv) {
       f["lifts"].push_back(r["pen_lifts"].get<double>());
       for (const std::string k : {"total", "drawing", "travel", "lifts"}) f["t_" + k].push_back(r["time_s"][k].get<double>());
       f["runtime"].push_back(r["runtime_ms"]["total"].get<double>());
+      // Lower bound: every pen-down millimetre at the speed cap, plus the ordering bound on the
+      // pen-up moves under the overlapped move time (which no variant beats).
+      OrderOptions bo;
+      bo.mode = OrderMode::Greedy;
+      OrderStats bs;
+      const PenUpTimeCost overlapped(options.profile);
+      order_strokes(o.plan.strokes, o.plan.home_mm, overlapped, bo, &bs);
+      f["bound"].push_back(r["pen_down_mm"].get<double>() / options.profile.motion.draw_speed_mm_s.value + bs.bound);
+      totals[mode].push_back(r["time_s"]["total"].get<double>());
     }
-    md << "| " << mode << " | " << sketches.size() << " | " << fmt(median(f["strokes"]), 0) << " | " << fmt(median(f["lifts"]), 0) << " | "
-       << fmt(median(f["t_total"])) << " | " << fmt(median(f["t_drawing"])) << " | " << fmt(median(f["t_travel"])) << " | "
-       << fmt(median(f["t_lifts"])) << " | " << fmt(median(f["runtime"]), 0) << " |\n";
+    auto ratio_to = [&](const std::string& base) {
+      if (totals[base].size() != totals[mode].size()) return std::string("");
+      std::vector<double> q;
+      for (std::size_t i = 0; i < totals[mode].size(); ++i) q.push_back(totals[mode][i] / totals[base][i]);
+      return fmt(median(q), 3);
+    };
+    std::vector<double> over_bound;
+    for (std::size_t i = 0; i < f["t_total"].size(); ++i) over_bound.push_back(f["t_total"][i] / f["bound"][i]);
+    md << "| " << mode << " | " << sketches.size() << " | " << fmt(median(f["strokes"]), 0) << " | " << fmt(median(f["t_total"])) << " | "
+       << fmt(median(f["t_drawing"])) << " | " << fmt(median(f["t_travel"])) << " | " << fmt(median(f["t_lifts"])) << " | " << fmt(median(f["bound"]))
+       << " | " << fmt(median(over_bound), 3) << " | " << ratio_to("naive") << " | " << ratio_to("greedy") << " | " << fmt(median(f["runtime"]), 0)
+       << " |\n";
     std::cerr << mode << " done\n";
   }
   std::cout << md.str();
