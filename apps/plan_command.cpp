@@ -25,7 +25,7 @@ namespace {
 struct PlanArgs {
   std::string input, outdir, robot = "uarm_swift_pro_v4";
   double threshold = 0.5, sample_period_s = 0.02, preview_px_per_mm = 5.0, simplify_px = 0.5;
-  std::string order = "time", timing = "optimal";
+  std::string order = "time", timing = "optimal", extractor = "thinning";
   double corner_deviation_mm = 0.1;
   double order_time_ms = 200.0;
   uint32_t seed = 1;
@@ -47,6 +47,8 @@ int run_plan(const PlanArgs& a) {
   options.threshold = a.threshold;
   options.sample_period_s = a.sample_period_s;
   options.tracer.simplify_px = a.simplify_px;
+  if (a.extractor != "thinning" && a.extractor != "paper") throw InputError("--extractor must be 'thinning' or 'paper'");
+  options.tracer.cover_trails = a.extractor == "thinning";
   try {
     options.order.mode = parse_order_mode(a.order);
   } catch (const std::invalid_argument& e) {
@@ -116,6 +118,8 @@ void add_plan_command(CLI::App& app, int* exit_code) {
   cmd->add_option("--order", args->order, "Stroke order: file, paper, greedy, greedy-distance+2opt, time")->capture_default_str();
   cmd->add_option("--order-time-ms", args->order_time_ms, "Time budget of the order search")->check(CLI::Range(0.0, 600000.0))->capture_default_str();
   cmd->add_option("--seed", args->seed, "Seed of the order search")->capture_default_str();
+  cmd->add_option("--extractor", args->extractor, "thinning (branches covered by the fewest trails) or paper (one stroke per branch)")
+      ->capture_default_str();
   cmd->add_option("--timing", args->timing, "optimal (blended corners, TOPP-RA) or trapezoid (stop at every vertex)")->capture_default_str();
   cmd->add_option("--corner-deviation", args->corner_deviation_mm, "Largest corner blending deviation in mm")
       ->check(CLI::Range(0.0, 2.0))->capture_default_str();

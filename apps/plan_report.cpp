@@ -32,7 +32,7 @@ nlohmann::json make_plan_report(const PlanOptions& options, const PlanOutcome& o
       {"input", options.input},
       {"input_kind", o.input_kind},
       {"robot", options.profile.name},
-      {"extractor", "thinning"},
+      {"extractor", options.tracer.cover_trails ? "thinning + fewest-trails cover" : "paper (thinning, one stroke per branch)"},
       {"order", {{"mode", o.order.mode},
                  {"pen_up_time_s", o.order.pen_up_cost},
                  {"pen_up_distance_mm", o.order.pen_up_distance},

@@ -36,7 +36,9 @@ int main(int argc, char** argv) {
   std::string shared = std::getenv("AISKETCH_SHARED") ? std::getenv("AISKETCH_SHARED") : "../shared", out;
   std::string modes = "naive,greedy,ours";
   app.add_option("--shared", shared)->capture_default_str();
-  app.add_option("--variants", modes, "naive (paper order, trapezoid), greedy (greedy order, trapezoid), ours (time order, optimal timing)")
+  app.add_option("--variants", modes,
+                 "naive (paper extractor and order, trapezoid), greedy (paper extractor, greedy order, trapezoid), ours (trail cover, "
+                 "time order, optimal timing)")
       ->capture_default_str();
   app.add_option("--out", out, "Write the Markdown table here");
   CLI11_PARSE(app, argc, argv);
@@ -69,6 +71,7 @@ int main(int argc, char** argv) {
     }
     options.order.mode = mode == "naive" ? OrderMode::Paper : mode == "greedy" ? OrderMode::Greedy : OrderMode::Time;
     options.timing = mode == "ours" ? "optimal" : "trapezoid";
+    options.tracer.cover_trails = mode == "ours";  // naive and greedy draw the paper extractor's branches
     std::map<std::string, std::vector<double>> f;
     for (const auto& p : sketches) {
       options.input = p.string();

@@ -3,7 +3,8 @@ add_library(aisketch_planning STATIC
   svg_reader.cpp
   svg_writer.cpp
   stroke_renderer.cpp
-  thinning_tracer.cpp)
+  thinning_tracer.cpp
+  trail_cover.cpp)
 target_link_libraries(aisketch_planning
   PUBLIC aisketch_solvers aisketch_kinematics opencv_core opencv_imgproc opencv_imgcodecs opencv_ximgproc
   PRIVATE Boost::headers CGAL::CGAL aisketch::ompl fcl)

@@ -1,5 +1,9 @@
 #include "planning/thinning_tracer.hpp"
 
+#include <unordered_map>
+
+#include "planning/trail_cover.hpp"
+
 #include <array>
 #include <unordered_set>
 
@@ -38,6 +42,8 @@ class SkeletonGraph {
  private:
   const cv::Mat& on_;
 };
+
+bool is_node_pixel(const cv::Mat& skel, cv::Point p) { return SkeletonGraph(skel).degree(p) != 2; }
 
 uint64_t edge_key(cv::Point a, cv::Point b, int cols) {
   uint64_t ia = uint64_t(a.y) * uint64_t(cols) + uint64_t(a.x), ib = uint64_t(b.y) * uint64_t(cols) + uint64_t(b.x);
@@ -138,6 +144,30 @@ std::vector<std::vector<cv::Point>> trace_skeleton(const cv::Mat& skeleton, std:
   return chains;
 }
 
+namespace {
+
+// Smoothed and simplified chain in paper millimetres (ends kept).
+std::vector<Vec2> chain_to_mm(const std::vector<cv::Point>& pixels, bool closed, const SketchRaster& sketch, const ThinningTracerOptions& o,
+                              bool* still_closed) {
+  std::vector<cv::Point2f> chain(pixels.begin(), pixels.end());
+  if (closed) chain.pop_back();
+  if (!closed && chain.size() > 1 && chain_length(chain) <= 1.5) {  // a speck: one dot at its middle
+    cv::Point2f mid(0, 0);
+    for (const auto& p : chain) mid += p;
+    chain = {mid * (1.0f / float(chain.size()))};
+  }
+  smooth_chain(chain, closed, o.smooth_passes);
+  std::vector<cv::Point2f> simple;
+  if (chain.size() > 2) cv::approxPolyDP(chain, simple, o.simplify_px, closed);
+  else simple = chain;
+  *still_closed = closed && simple.size() >= 3;
+  std::vector<Vec2> out;
+  for (const cv::Point2f& p : simple) out.push_back(sketch.px_to_mm(Vec2(p.x + 0.5, p.y + 0.5)));
+  return out;
+}
+
+}  // namespace
+
 std::vector<Stroke> extract_strokes_by_thinning(const SketchRaster& sketch, const ThinningTracerOptions& options) {
   std::vector<Stroke> strokes;
   if (sketch.ink.empty() || cv::countNonZero(sketch.ink) == 0) return strokes;
@@ -148,25 +178,100 @@ std::vector<Stroke> extract_strokes_by_thinning(const SketchRaster& sketch, cons
 
   std::vector<bool> closed;
   const auto chains = trace_skeleton(skeleton, &closed);
-  strokes.reserve(chains.size());
-  for (std::size_t i = 0; i < chains.size(); ++i) {
-    Stroke s;
-    s.closed = closed[i];
-    std::vector<cv::Point2f> chain(chains[i].begin(), chains[i].end());
-    if (s.closed) chain.pop_back();
-    if (!s.closed && chain.size() > 1 && chain_length(chain) <= 1.5) {  // a speck: one dot at its middle
-      cv::Point2f mid(0, 0);
-      for (const auto& p : chain) mid += p;
-      chain = {mid * (1.0f / float(chain.size()))};
+  if (!options.cover_trails) {
+    strokes.reserve(chains.size());
+    for (std::size_t i = 0; i < chains.size(); ++i) {
+      Stroke s;
+      s.points = chain_to_mm(chains[i], closed[i], sketch, options, &s.closed);
+      strokes.push_back(std::move(s));
     }
-    smooth_chain(chain, s.closed, options.smooth_passes);
-    std::vector<cv::Point2f> simple;
-    if (chain.size() > 2) cv::approxPolyDP(chain, simple, options.simplify_px, s.closed);
-    else simple = chain;
-    if (s.closed && simple.size() < 3) s.closed = false;
-    for (const cv::Point2f& p : simple) s.points.push_back(sketch.px_to_mm(Vec2(p.x + 0.5, p.y + 0.5)));
-    strokes.push_back(std::move(s));
+    return strokes;
   }
+
+  // Branches between junction or end pixels become graph edges; adjacent end pixels are one node.
+  const int cols = skeleton.cols;
+  std::unordered_map<int, int> node_of_pixel;
+  std::vector<int> parent;
+  auto find = [&](int x) {
+    while (parent[std::size_t(x)] != x) x = parent[std::size_t(x)] = parent[std::size_t(parent[std::size_t(x)])];
+    return x;
+  };
+  auto pixel_node = [&](cv::Point p) {
+    const int key = p.y * cols + p.x;
+    auto it = node_of_pixel.find(key);
+    if (it != node_of_pixel.end()) return it->second;
+    const int id = int(parent.size());
+    parent.push_back(id);
+    node_of_pixel.emplace(key, id);
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        auto nb = node_of_pixel.find((p.y + dy) * cols + (p.x + dx));
+        if (nb != node_of_pixel.end() && nb->second != id) parent[std::size_t(find(nb->second))] = find(id);
+      }
+    return id;
+  };
+  struct RawEdge { int a, b; std::size_t chain; };
+  std::vector<RawEdge> raw;
+  for (std::size_t i = 0; i < chains.size(); ++i) {
+    const auto& c = chains[i];
+    if (c.size() == 1 || (closed[i] && c.front() == c.back() && !is_node_pixel(skeleton, c.front()))) {
+      Stroke s;  // dots and loops without any junction are strokes of their own
+      s.points = chain_to_mm(c, closed[i], sketch, options, &s.closed);
+      strokes.push_back(std::move(s));
+      continue;
+    }
+    raw.push_back({pixel_node(c.front()), pixel_node(c.back()), i});
+  }
+  // Node positions: the mean of each merged cluster of end pixels. Only compact clusters (a junction
+  // a few pixels across) merge; a long run of junction pixels, as inside dark marks, keeps its pixels
+  // as separate nodes joined by the short branches the tracer found between them.
+  std::unordered_map<int, cv::Rect> extent;
+  for (const auto& [key, id] : node_of_pixel) {
+    const cv::Rect px(key % cols, key / cols, 1, 1);
+    auto [it, inserted] = extent.emplace(find(id), px);
+    if (!inserted) it->second |= px;
+  }
+  auto node_key = [&](int id) {
+    const cv::Rect& r = extent.at(find(id));
+    return r.width <= 3 && r.height <= 3 ? find(id) : id;
+  };
+  std::unordered_map<int, int> compact;
+  std::vector<Vec2> sum;
+  std::vector<int> count;
+  for (const auto& [key, id] : node_of_pixel) {
+    auto [it, inserted] = compact.emplace(node_key(id), int(sum.size()));
+    if (inserted) { sum.emplace_back(0, 0); count.push_back(0); }
+    sum[std::size_t(it->second)] += sketch.px_to_mm(Vec2(key % cols + 0.5, key / cols + 0.5));
+    ++count[std::size_t(it->second)];
+  }
+  StrokeGraph graph;
+  for (std::size_t k = 0; k < sum.size(); ++k) graph.nodes.push_back(sum[k] / double(count[k]));
+  std::vector<int> other_edges(sum.size(), 0);  // edges at a node that are not tiny self-loops
+  for (const RawEdge& e : raw)
+    if (node_key(e.a) != node_key(e.b) || chains[e.chain].size() > 3) {
+      ++other_edges[std::size_t(compact.at(node_key(e.a)))];
+      ++other_edges[std::size_t(compact.at(node_key(e.b)))];
+    }
+  for (const RawEdge& e : raw) {
+    StrokeGraph::Edge edge;
+    edge.a = compact.at(node_key(e.a));
+    edge.b = compact.at(node_key(e.b));
+    bool unused;
+    edge.points = chain_to_mm(chains[e.chain], false, sketch, options, &unused);
+    if (edge.points.size() == 1) edge.points.push_back(edge.points.front());
+    edge.points.front() = graph.nodes[std::size_t(edge.a)];  // junctions exact: every branch meets at its node
+    edge.points.back() = graph.nodes[std::size_t(edge.b)];
+    if (edge.a == edge.b && edge.points.size() < 3) {
+      if (other_edges[std::size_t(edge.a)] == 0) {  // a speck on its own: one dot
+        Stroke dot;
+        dot.points = {graph.nodes[std::size_t(edge.a)]};
+        strokes.push_back(std::move(dot));
+      }
+      continue;  // otherwise a knot inside a junction cluster, drawn by the branches around it
+    }
+    graph.edges.push_back(std::move(edge));
+  }
+  for (Stroke& s : cover_with_trails(graph)) strokes.push_back(std::move(s));
   return strokes;
 }
 

@@ -1,5 +1,6 @@
-// The baseline stroke extractor (the paper's way): thin the ink to one-pixel centre lines and trace
-// each branch between junctions and ends into its own stroke.
+// The thinning stroke extractor: thin the ink to one-pixel centre lines and trace the branches between
+// junctions and ends. The paper's way draws each branch as its own stroke; with cover_trails the
+// branches form a graph (adjacent junction pixels merged into one node) covered by the fewest trails.
 #pragma once
 
 #include <vector>
@@ -14,6 +15,7 @@ namespace aisketch {
 struct ThinningTracerOptions {
   int smooth_passes = 2;      // [1 2 1]/4 passes along each chain (ends fixed) to remove pixel staircases
   double simplify_px = 0.5;   // Douglas–Peucker tolerance on the smoothed chains
+  bool cover_trails = true;   // false: one stroke per traced branch (the paper's extractor)
 };
 
 // Traces a one-pixel skeleton (CV_8UC1, non-zero = on) into pixel chains, columns and rows as x, y.

@@ -19,11 +19,21 @@ SketchRaster raster_of(const cv::Mat& drawing) {
   return r;
 }
 
-TEST(ThinningTracer, PlusSignGivesFourBranchesMeetingAtTheCentre) {
+TEST(ThinningTracer, PlusSignIsTwoStraightTrailsOrFourPaperBranches) {
   cv::Mat img(101, 101, CV_8UC1, cv::Scalar(255));
   cv::line(img, {10, 50}, {90, 50}, cv::Scalar(0), 3);
   cv::line(img, {50, 10}, {50, 90}, cv::Scalar(0), 3);
-  const auto strokes = extract_strokes_by_thinning(raster_of(img));
+  // Covered: the X is one node of degree 4, so two trails, each going straight through it.
+  const auto trails = extract_strokes_by_thinning(raster_of(img));
+  ASSERT_EQ(trails.size(), 2u);
+  for (const auto& s : trails) {
+    const Vec2 d = s.points.back() - s.points.front();
+    EXPECT_GT(d.norm(), 70);
+    EXPECT_LT(std::min(std::abs(d.x()), std::abs(d.y())), 5) << "a trail turned at the junction";
+  }
+  ThinningTracerOptions paper;
+  paper.cover_trails = false;
+  const auto strokes = extract_strokes_by_thinning(raster_of(img), paper);
   ASSERT_EQ(strokes.size(), 4u);
   for (const auto& s : strokes) {
     EXPECT_FALSE(s.closed);
@@ -56,10 +66,12 @@ TEST(ThinningTracer, EmptyInkGivesNoStrokes) {
 }
 
 TEST(ThinningTracer, RandomDrawingsAreCoveredAndNotExceeded) {
-  for (uint32_t seed = 1; seed <= 40; ++seed) {
+  for (uint32_t seed = 1; seed <= 80; ++seed) {
     const auto d = testing::random_line_drawing(seed, {240, 200}, 12, 3);
     const SketchRaster r = raster_of(d.image);
-    const auto strokes = extract_strokes_by_thinning(r);
+    ThinningTracerOptions options;
+    options.cover_trails = seed % 2 == 0;
+    const auto strokes = extract_strokes_by_thinning(r, options);
     ASSERT_FALSE(strokes.empty());
     const cv::Mat redrawn = render_ink(strokes, RenderFrame{r.ink.size(), 1.0, {0, 0}}, 3.0);
     cv::Mat grown_redrawn, grown_ink;

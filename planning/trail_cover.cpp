@@ -1,0 +1,183 @@
+#include "planning/trail_cover.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+
+namespace aisketch {
+
+namespace {
+
+struct Adjacent {
+  int edge;   // index into the edge list (virtual edges follow the real ones)
+  int other;  // node at the far end
+};
+
+class Components {
+ public:
+  explicit Components(std::size_t n) : parent_(n) { std::iota(parent_.begin(), parent_.end(), 0); }
+  std::size_t find(std::size_t x) {
+    while (parent_[x] != x) x = parent_[x] = parent_[parent_[x]];
+    return x;
+  }
+  void join(std::size_t a, std::size_t b) { parent_[find(a)] = find(b); }
+
+ private:
+  std::vector<std::size_t> parent_;
+};
+
+// Direction in which an edge leaves a node, from a point a little way along it.
+Vec2 leaving(const StrokeGraph::Edge& e, bool from_a) {
+  const auto& p = e.points;
+  const std::size_t k = std::min<std::size_t>(3, p.size() - 1);
+  const Vec2 d = from_a ? Vec2(p[k] - p[0]) : Vec2(p[p.size() - 1 - k] - p.back());
+  const double n = d.norm();
+  return n > 1e-12 ? Vec2(d / n) : Vec2(0, 0);
+}
+
+}  // namespace
+
+std::size_t trail_floor(const StrokeGraph& g) {
+  Components comp(g.nodes.size());
+  std::vector<int> degree(g.nodes.size(), 0);
+  for (const auto& e : g.edges) {
+    ++degree[std::size_t(e.a)];
+    ++degree[std::size_t(e.b)];
+    comp.join(std::size_t(e.a), std::size_t(e.b));
+  }
+  std::vector<std::size_t> odd(g.nodes.size(), 0);
+  std::vector<char> has_edges(g.nodes.size(), 0);
+  for (std::size_t v = 0; v < g.nodes.size(); ++v) {
+    if (degree[v] == 0) continue;
+    has_edges[comp.find(v)] = 1;
+    if (degree[v] % 2) ++odd[comp.find(v)];
+  }
+  std::size_t total = 0;
+  for (std::size_t r = 0; r < g.nodes.size(); ++r)
+    if (has_edges[r]) total += std::max<std::size_t>(1, odd[r] / 2);
+  return total;
+}
+
+std::vector<Stroke> cover_with_trails(const StrokeGraph& g) {
+  const std::size_t n = g.nodes.size(), m = g.edges.size();
+  std::vector<std::vector<Adjacent>> adj(n);
+  for (std::size_t i = 0; i < m; ++i) {
+    adj[std::size_t(g.edges[i].a)].push_back({int(i), g.edges[i].b});
+    adj[std::size_t(g.edges[i].b)].push_back({int(i), g.edges[i].a});
+  }
+  // Pair the odd nodes of each component, nearest first, with virtual edges.
+  Components comp(n);
+  for (const auto& e : g.edges) comp.join(std::size_t(e.a), std::size_t(e.b));
+  std::vector<std::vector<int>> odd_by_comp(n);
+  for (std::size_t v = 0; v < n; ++v)
+    if (adj[v].size() % 2) odd_by_comp[comp.find(v)].push_back(int(v));
+  std::vector<std::pair<int, int>> virtual_edges;
+  for (auto& odd : odd_by_comp) {
+    std::vector<char> used(odd.size(), 0);
+    for (std::size_t i = 0; i < odd.size(); ++i) {
+      if (used[i]) continue;
+      used[i] = 1;
+      std::size_t best = i;
+      double best_d = std::numeric_limits<double>::infinity();
+      for (std::size_t j = 0; j < odd.size(); ++j)
+        if (!used[j]) {
+          const double d = (g.nodes[std::size_t(odd[i])] - g.nodes[std::size_t(odd[j])]).squaredNorm();
+          if (d < best_d) { best_d = d; best = j; }
+        }
+      used[best] = 1;
+      const int id = int(m + virtual_edges.size());
+      virtual_edges.emplace_back(odd[i], odd[best]);
+      adj[std::size_t(odd[i])].push_back({id, odd[best]});
+      adj[std::size_t(odd[best])].push_back({id, odd[i]});
+    }
+  }
+  const std::size_t total_edges = m + virtual_edges.size();
+  std::vector<char> used(total_edges, 0);
+  std::vector<std::size_t> cursor(n, 0);
+  std::vector<Stroke> out;
+
+  // Walks the circuit of the component containing `start` (Hierholzer with a stack), choosing at every
+  // node the unused edge that turns least; returns the circuit as (edge, forward) steps.
+  auto circuit = [&](int start) {
+    struct Frame { int node, edge; bool forward; };
+    std::vector<Frame> stack{{start, -1, true}}, path;
+    while (!stack.empty()) {
+      Frame& top = stack.back();
+      const int v = top.node;
+      Vec2 arriving(0, 0);
+      if (top.edge >= 0 && std::size_t(top.edge) < m) arriving = -leaving(g.edges[std::size_t(top.edge)], !top.forward);
+      int pick = -1;
+      double best = -2.0;
+      for (const Adjacent& a : adj[std::size_t(v)]) {
+        if (used[std::size_t(a.edge)]) continue;
+        double straight = -1.5;  // virtual edges only when nothing real is left here
+        if (std::size_t(a.edge) < m) {
+          const auto& e = g.edges[std::size_t(a.edge)];
+          const bool from_a = e.a == v;
+          straight = arriving.dot(leaving(e, from_a));
+        }
+        if (straight > best) { best = straight; pick = a.edge; }
+      }
+      if (pick < 0) {
+        path.push_back(top);
+        stack.pop_back();
+        continue;
+      }
+      used[std::size_t(pick)] = 1;
+      int other;
+      bool forward = true;
+      if (std::size_t(pick) < m) {
+        const auto& e = g.edges[std::size_t(pick)];
+        forward = e.a == v;
+        other = forward ? e.b : e.a;
+      } else {
+        const auto& ve = virtual_edges[std::size_t(pick) - m];
+        other = ve.first == v ? ve.second : ve.first;
+      }
+      stack.push_back({other, pick, forward});
+    }
+    std::reverse(path.begin(), path.end());
+    return path;  // path[0] is the start; each later frame carries the edge that reached it
+  };
+
+  for (std::size_t v = 0; v < n; ++v) {
+    // Start where an odd node is (or anywhere), so a virtual edge splits the circuit into trails.
+    if (std::all_of(adj[v].begin(), adj[v].end(), [&](const Adjacent& a) { return used[std::size_t(a.edge)]; })) continue;
+    const auto path = circuit(int(v));
+    // Rotate so that the circuit begins right after a virtual edge, if there is one.
+    std::size_t first = 1;
+    for (std::size_t k = 1; k < path.size(); ++k)
+      if (std::size_t(path[k].edge) >= m) { first = k + 1; break; }
+    std::vector<std::pair<int, bool>> steps;
+    for (std::size_t k = 0; k + 1 < path.size(); ++k) {
+      const auto& f = path[1 + (first - 1 + k) % (path.size() - 1)];
+      steps.emplace_back(f.edge, f.forward);
+    }
+    Stroke current;
+    auto flush = [&](bool closed) {
+      if (current.points.size() >= 2) {
+        current.closed = closed && current.points.size() >= 3;
+        if (current.closed) current.points.pop_back();
+        out.push_back(current);
+      }
+      current = Stroke{};
+    };
+    bool any_virtual = false;
+    for (const auto& [edge, forward] : steps) {
+      if (std::size_t(edge) >= m) {
+        any_virtual = true;
+        flush(false);
+        continue;
+      }
+      const auto& pts = g.edges[std::size_t(edge)].points;
+      if (forward) current.points.insert(current.points.end(), pts.begin() + (current.points.empty() ? 0 : 1), pts.end());
+      else current.points.insert(current.points.end(), pts.rbegin() + (current.points.empty() ? 0 : 1), pts.rend());
+    }
+    const bool loop = !any_virtual && !current.points.empty() && (current.points.front() - current.points.back()).norm() < 1e-9;
+    flush(loop);
+  }
+  return out;
+}
+
+}  // namespace aisketch
