@@ -7,6 +7,7 @@
 #include "apps/exit_codes.hpp"
 #include "apps/order_command.hpp"
 #include "apps/plan_command.hpp"
+#include "apps/strokes_command.hpp"
 
 int main(int argc, char** argv) {
   // Refuse decompression bombs inside OpenCV too; our own header check gives the friendly message.
@@ -17,6 +18,7 @@ int main(int argc, char** argv) {
   int exit_code = aisketch::exit_code::ok;
   aisketch::add_plan_command(app, &exit_code);
   aisketch::add_order_command(app, &exit_code);
+  aisketch::add_strokes_command(app, &exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

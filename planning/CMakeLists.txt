@@ -1,4 +1,5 @@
 add_library(aisketch_planning STATIC
+  fidelity.cpp
   raster_input.cpp
   svg_reader.cpp
   svg_writer.cpp

@@ -210,3 +210,32 @@ TEST_F(PlanCommand, SketchToSvgToPlanKeepsEveryStroke) {
 
 }  // namespace
 }  // namespace aisketch
+
+namespace aisketch {
+namespace {
+
+TEST(StrokesCommand, WritesStrokesAndAFidelityOverlay) {
+  const auto dir = testing::temp_dir("strokes");
+  const std::string sketch = (dir / "portrait.png").string();
+  ASSERT_TRUE(cv::imwrite(sketch, testing::synthetic_portrait()));
+  const auto out = dir / "out";
+  const auto r = testing::run_aisketch({"strokes", sketch, "-o", out.string(), "--json", "--brush", "0.6"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto report = nlohmann::json::parse(r.out);
+  EXPECT_GT(report["fidelity"]["recall"].get<double>(), 0.8);
+  EXPECT_GT(report["fidelity"]["precision"].get<double>(), 0.8);
+  const auto file = nlohmann::json::parse(testing::slurp(out / "strokes.json"));
+  EXPECT_EQ(file["strokes"].size(), report["strokes"].get<std::size_t>());
+  const cv::Mat overlay = cv::imread((out / "overlay.png").string());
+  EXPECT_EQ(overlay.cols, 512);
+  // The paper extractor draws one stroke per branch, so never fewer strokes than the trail cover.
+  const auto paper = testing::run_aisketch({"strokes", sketch, "-o", (dir / "paper").string(), "--json", "--extractor", "paper"});
+  ASSERT_EQ(paper.exit_code, 0) << paper.err;
+  EXPECT_GE(nlohmann::json::parse(paper.out)["strokes"].get<int>(), report["strokes"].get<int>());
+  const auto bad = testing::run_aisketch({"strokes", (dir / "missing.png").string(), "-o", out.string()});
+  EXPECT_EQ(bad.exit_code, 2);
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace aisketch

@@ -1,0 +1,104 @@
+#include "apps/strokes_command.hpp"
+
+#include <chrono>
+#include <iostream>
+#include <memory>
+
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include "apps/data_paths.hpp"
+#include "apps/exit_codes.hpp"
+#include "apps/output_dir.hpp"
+#include "kinematics/json_fields.hpp"
+#include "kinematics/workcell.hpp"
+#include "planning/fidelity.hpp"
+#include "planning/input_error.hpp"
+#include "planning/raster_input.hpp"
+#include "planning/svg_writer.hpp"
+#include "planning/thinning_tracer.hpp"
+
+namespace aisketch {
+
+namespace {
+
+struct StrokesArgs {
+  std::string input, outdir, robot = "uarm_swift_pro_v4", extractor = "thinning";
+  double threshold = 0.5, brush_mm = -1;
+  bool json = false;
+};
+
+int run_strokes(const StrokesArgs& a) {
+  const RobotProfile profile = load_robot_profile(resolve_robot_profile(a.robot));
+  if (a.extractor != "thinning" && a.extractor != "paper") throw InputError("--extractor must be 'thinning' or 'paper'");
+  OutputDir out(a.outdir);
+  const Workcell cell(profile);
+  const SketchRaster sketch = fit_to_paper(binarize(read_gray_image(a.input, {50.0, a.threshold}), a.threshold), cell.paper_width_mm(), cell.paper_height_mm());
+  ThinningTracerOptions options;
+  options.cover_trails = a.extractor == "thinning";
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::vector<Stroke> strokes = extract_strokes_by_thinning(sketch, options);
+  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  const double brush = a.brush_mm > 0 ? a.brush_mm : profile.pen_width_mm;
+  const Fidelity f = measure_fidelity(sketch, strokes, brush);
+
+  Plan as_extracted;
+  as_extracted.strokes = strokes;
+  for (std::size_t i = 0; i < strokes.size(); ++i) as_extracted.steps.push_back({i, false, 0});
+  out.write("strokes.svg", plan_to_svg(as_extracted, cell.paper_width_mm(), cell.paper_height_mm(), brush));
+  nlohmann::json list = nlohmann::json::array();
+  double length = 0;
+  for (const Stroke& s : strokes) {
+    nlohmann::json pts = nlohmann::json::array();
+    for (const Vec2& p : s.points) pts.push_back({std::round(p.x() * 1000) / 1000, std::round(p.y() * 1000) / 1000});
+    list.push_back({{"closed", s.closed}, {"kind", s.kind == StrokeKind::Fill ? "fill" : "line"}, {"points_mm", pts}});
+    length += s.length();
+  }
+  const nlohmann::json report = {{"input", a.input},
+                                 {"extractor", a.extractor},
+                                 {"strokes", strokes.size()},
+                                 {"pen_down_mm", length},
+                                 {"brush_mm", brush},
+                                 {"fidelity", {{"recall", f.recall}, {"precision", f.precision}, {"f_score", f.f_score}, {"tolerance_px", 1}}},
+                                 {"extraction_ms", ms}};
+  out.write("strokes.json", nlohmann::json{{"format", "aisketch-strokes"}, {"version", 1}, {"report", report}, {"strokes", list}}.dump() + "\n");
+  std::vector<uchar> png;
+  cv::imencode(".png", f.overlay, png);
+  out.write("overlay.png", std::string(png.begin(), png.end()));
+  out.commit();
+  if (a.json) std::cout << report.dump(2) << std::endl;
+  else
+    std::cout << strokes.size() << " strokes, " << length << " mm pen-down; fidelity F " << f.f_score << " (recall " << f.recall << ", precision "
+              << f.precision << ") -> " << a.outdir << "/ (strokes.svg, strokes.json, overlay.png)" << std::endl;
+  return exit_code::ok;
+}
+
+}  // namespace
+
+void add_strokes_command(CLI::App& app, int* exit_code) {
+  auto args = std::make_shared<StrokesArgs>();
+  CLI::App* cmd = app.add_subcommand("strokes", "Extract strokes from a raster sketch, with a fidelity overlay");
+  cmd->add_option("SKETCH", args->input, "Raster line drawing")->required();
+  cmd->add_option("-o,--output", args->outdir, "Output folder")->required();
+  cmd->add_option("--extractor", args->extractor, "thinning or paper")->capture_default_str();
+  cmd->add_option("--threshold", args->threshold, "Ink where gray < threshold")->check(CLI::Range(0.0, 1.0))->capture_default_str();
+  cmd->add_option("--brush", args->brush_mm, "Brush width in mm for the fidelity render (default: the profile's pen width)");
+  cmd->add_option("--robot", args->robot, "Robot profile (paper size, pen width)")->capture_default_str();
+  cmd->add_flag("--json", args->json, "Print the report as JSON");
+  cmd->callback([args, exit_code] {
+    try {
+      *exit_code = run_strokes(*args);
+    } catch (const InputError& e) {
+      std::cerr << "error: " << e.what() << std::endl;
+      *exit_code = exit_code::bad_input;
+    } catch (const ConfigError& e) {
+      std::cerr << "error: " << e.what() << std::endl;
+      *exit_code = exit_code::bad_input;
+    } catch (const std::exception& e) {
+      std::cerr << "error: " << e.what() << std::endl;
+      *exit_code = exit_code::failure;
+    }
+  });
+}
+
+}  // namespace aisketch
