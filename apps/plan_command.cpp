@@ -71,7 +71,7 @@ int run_plan(const PlanArgs& a) {
   const double W = cell.paper_width_mm(), H = cell.paper_height_mm();
   out.write("plan.svg", plan_to_svg(o.plan, W, H, options.profile.pen_width_mm));
   out.write("preview.png", encode_png(render_plan_preview(o.plan, W, H, options.profile.pen_width_mm, a.preview_px_per_mm)));
-  const bool within_limits = o.limit_issues.empty();
+  const bool within_limits = o.limit_issues.empty() && o.safety.ok();
   if (within_limits) {
     out.write("drawing.gcode", trajectory_to_uarm_gcode(o.trajectory, options.profile));
     out.write("trajectory.json", trajectory_to_json(o.trajectory, options.profile.name));
@@ -84,6 +84,11 @@ int run_plan(const PlanArgs& a) {
   out.commit();
 
   if (a.json) std::cout << report.dump(2) << std::endl;
+  if (!within_limits && o.limit_issues.empty()) {
+    std::cerr << "error: the trajectory fails the safety check at " << o.safety.violations << " points (first: " << o.safety.first.front().describe()
+              << "); no G-code written" << std::endl;
+    return exit_code::outside_limits;
+  }
   if (!within_limits) {
     const LimitIssue& f = o.limit_issues.front();
     std::cerr << "error: the plan leaves the robot's limits at " << o.limit_issues.size() << " samples (first at t=" << f.t << " s, tool ("

@@ -99,7 +99,11 @@ PlanOutcome run_plan_pipeline(const PlanOptions& options, const ProgressFn& prog
       return time_plan_trapezoidal(out.plan, options.profile, TrapezoidTimingOptions{options.sample_period_s});  // the check names the point
     }
   });
-  out.limit_issues = clock.run("check", [&] { return solve_joint_angles(out.trajectory, UarmKinematics(options.profile)); });
+  out.limit_issues = clock.run("check", [&] {
+    auto issues = solve_joint_angles(out.trajectory, UarmKinematics(options.profile));
+    out.safety = check_trajectory_safety(out.trajectory, options.profile);
+    return issues;
+  });
   return out;
 }
 

@@ -11,6 +11,7 @@
 #include "kinematics/robot_profile.hpp"
 #include "kinematics/trajectory_limits.hpp"
 #include "planning/thinning_tracer.hpp"
+#include "robot/safety_check.hpp"
 #include "solvers/stroke_order.hpp"
 
 namespace aisketch {
@@ -39,6 +40,7 @@ struct PlanOutcome {
   Trajectory trajectory;
   OrderStats order;
   std::vector<LimitIssue> limit_issues;
+  SafetyReport safety;
   std::vector<std::string> warnings;
   std::vector<std::pair<std::string, double>> runtime_ms;  // per stage, in order
 };

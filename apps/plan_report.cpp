@@ -28,6 +28,11 @@ nlohmann::json make_plan_report(const PlanOptions& options, const PlanOutcome& o
     const LimitIssue& f = o.limit_issues.front();
     limits["first"] = {{"t_s", f.t}, {"tool_mm", {f.tool_mm.x(), f.tool_mm.y(), f.tool_mm.z()}}, {"violation", to_string(f.violation)}};
   }
+  json safety = {{"ok", o.safety.ok()}, {"points_checked", o.safety.points_checked}, {"violations", o.safety.violations}};
+  if (!o.safety.first.empty()) {
+    const SafetyViolation& v = o.safety.first.front();
+    safety["first"] = {{"t_s", v.t}, {"what", v.what}, {"joint", v.joint}, {"value", v.value}, {"limit", v.limit}, {"text", v.describe()}};
+  }
   json report = {
       {"input", options.input},
       {"input_kind", o.input_kind},
@@ -49,6 +54,7 @@ nlohmann::json make_plan_report(const PlanOptions& options, const PlanOutcome& o
       {"time_s", {{"total", o.trajectory.duration()}, {"drawing", t.draw}, {"travel", t.travel}, {"lifts", t.lift}}},
       {"trajectory_samples", samples.size()},
       {"limits", limits},
+      {"safety", safety},
       {"runtime_ms", runtime},
       {"warnings", o.warnings},
   };

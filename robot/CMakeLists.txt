@@ -1,5 +1,6 @@
 add_library(aisketch_robot STATIC
   feedrate.cpp
+  safety_check.cpp
   trajectory_json.cpp
   uarm_gcode.cpp)
 target_link_libraries(aisketch_robot PUBLIC aisketch_kinematics nlohmann_json::nlohmann_json)

@@ -1,6 +1,7 @@
 #include "solvers/optimal_timing.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "kinematics/workcell.hpp"
 #include "solvers/corner_blending.hpp"
@@ -10,6 +11,24 @@
 #include "solvers/trajectory_builder.hpp"
 
 namespace aisketch {
+
+namespace {
+
+// Pieces of a polyline between vertices where it turns back by more than max_turn_deg.
+std::vector<std::vector<Vec2>> split_at_cusps(const std::vector<Vec2>& pts, double max_turn_deg = 150.0) {
+  std::vector<std::vector<Vec2>> out{{}};
+  const double cos_limit = std::cos(max_turn_deg * 3.14159265358979323846 / 180.0);
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    out.back().push_back(pts[i]);
+    if (i == 0 || i + 1 == pts.size()) continue;
+    const Vec2 u = pts[i] - pts[i - 1], v = pts[i + 1] - pts[i];
+    if (u.norm() < 1e-12 || v.norm() < 1e-12) continue;
+    if (u.normalized().dot(v.normalized()) < cos_limit) out.push_back({pts[i]});
+  }
+  return out;
+}
+
+}  // namespace
 
 Trajectory time_plan_optimal(const Plan& plan, const RobotProfile& profile, const OptimalTimingOptions& o) {
   const Workcell cell(profile);
@@ -33,10 +52,13 @@ Trajectory time_plan_optimal(const Plan& plan, const RobotProfile& profile, cons
       b.pen_up_move(cell.paper_to_robot(pts.front()), profile.pen_lift_mm, profile.pen_clearance_mm, v_travel);
     }
     first = false;
-    double length = 0;
-    for (std::size_t i = 1; i < pts.size(); ++i) length += (pts[i] - pts[i - 1]).norm();
-    if (length > 1e-9) {
-      const SampledPath path = blend_and_sample(pts, o.max_corner_deviation_mm, std::min(o.grid_mm, length / 8));
+    // Where the stroke doubles back no arc can blend the corner: the arm stops there, so each piece
+    // between such cusps is timed on its own, from rest to rest.
+    for (const auto& piece : split_at_cusps(pts)) {
+      double length = 0;
+      for (std::size_t i = 1; i < piece.size(); ++i) length += (piece[i] - piece[i - 1]).norm();
+      if (length <= 1e-9) continue;
+      const SampledPath path = blend_and_sample(piece, o.max_corner_deviation_mm, std::min(o.grid_mm, length / 8));
       const PhaseProfile prof = solve_reachability(joint_phase_constraints(joint_path(path, cell, kin), lim));
       std::vector<Vec3> xyz(path.p.size());
       for (std::size_t i = 0; i < path.p.size(); ++i) xyz[i] = cell.paper_to_robot(path.p[i]);

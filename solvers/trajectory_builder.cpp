@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "solvers/move_cost.hpp"
 #include "solvers/trapezoid_profile.hpp"
@@ -25,26 +26,60 @@ double TrajectoryBuilder::joint_seconds(const Vec3& a, const Vec3& b) const {
 }
 
 void TrajectoryBuilder::line_to(const Vec3& target, double max_speed, MotionPhase phase) {
-  const TrajectorySample& last = traj_.samples.back();
+  const TrajectorySample last = traj_.samples.back();
   const Vec3 from = last.tool_mm;
-  const double t0 = last.t;
   const double length = (target - from).norm();
   if (length < 1e-9) return;
   const TrapezoidProfile profile(length, max_speed, profile_.motion.cartesian_accel_mm_s2.value);
   // Pen-up moves also wait for the slowest joint (the ordering's move cost counts the same time).
   const double T_cart = profile.duration();
-  const double T = phase == MotionPhase::Travel ? std::max(T_cart, joint_seconds(from, target)) : T_cart;
-  const int n = std::max(1, int(std::ceil(T / period_ - 1e-9)));
-  for (int k = 1; k <= n; ++k) {
-    const double t = T * k / n;
-    TrajectorySample s;
-    s.t = t0 + t;
-    s.tool_mm = k == n ? target : Vec3(from + (target - from) * (profile.position(t * T_cart / T) / length));
-    s.phase = phase;
-    s.pen_down = phase == MotionPhase::Draw || (phase == MotionPhase::Drop && k == n);
-    s.waypoint = k == n;
-    traj_.samples.push_back(s);
+  double T = phase == MotionPhase::Travel ? std::max(T_cart, joint_seconds(from, target)) : T_cart;
+  // A straight Cartesian line is not a straight joint motion: stretch the time until the sampled
+  // joint speeds and accelerations stay within the caps (speeds scale with 1/k, accelerations 1/k²).
+  std::vector<TrajectorySample> seg;
+  for (int attempt = 0; attempt < 4; ++attempt) {
+    seg.clear();
+    const int n = std::max(1, int(std::ceil(T / period_ - 1e-9)));
+    for (int k = 1; k <= n; ++k) {
+      const double t = T * k / n;
+      TrajectorySample s;
+      s.t = last.t + t;
+      s.tool_mm = k == n ? target : Vec3(from + (target - from) * (profile.position(t * T_cart / T) / length));
+      s.phase = phase;
+      s.pen_down = phase == MotionPhase::Draw || (phase == MotionPhase::Drop && k == n);
+      s.waypoint = k == n;
+      seg.push_back(s);
+    }
+    const double ratio = joint_limit_ratio(last, seg);
+    if (ratio <= 1.0) break;
+    T *= std::max(std::sqrt(ratio), 1.0) * 1.02;
   }
+  traj_.samples.insert(traj_.samples.end(), seg.begin(), seg.end());
+}
+
+double TrajectoryBuilder::joint_limit_ratio(const TrajectorySample& before, const std::vector<TrajectorySample>& seg) const {
+  const double vmax = profile_.motion.joint_speed_deg_s.value, amax = profile_.motion.joint_accel_deg_s2.value;
+  std::optional<JointAngles> prev = kin_.inverse(before.tool_mm);
+  if (!prev) return 0.0;
+  double prev_t = before.t, ratio = 0.0;
+  Eigen::Vector3d prev_w = Eigen::Vector3d::Zero();
+  double prev_dt = 0;
+  for (std::size_t i = 0; i <= seg.size(); ++i) {
+    // One extra step at rest after the end, so stopping counts as well.
+    const bool tail = i == seg.size();
+    const auto q = tail ? prev : kin_.inverse(seg[i].tool_mm);
+    if (!q) return 0.0;
+    const double t = tail ? prev_t + std::max(prev_dt, 1e-3) : seg[i].t;
+    const double dt = t - prev_t;
+    const Eigen::Vector3d w = Eigen::Vector3d(q->base - prev->base, q->lower - prev->lower, q->upper - prev->upper) / dt;
+    ratio = std::max(ratio, w.cwiseAbs().maxCoeff() / vmax);
+    if (i > 0 || before.t > 0) ratio = std::max(ratio, std::sqrt((w - prev_w).cwiseAbs().maxCoeff() / (0.5 * (dt + (i ? prev_dt : dt))) / amax));
+    prev_w = w;
+    prev_dt = dt;
+    prev = q;
+    prev_t = t;
+  }
+  return ratio * ratio;  // in acceleration terms: the time factor is its square root
 }
 
 void TrajectoryBuilder::pen_up_move(const Vec3& to, double lift_mm, double clearance_mm, double max_speed) {
@@ -59,24 +94,49 @@ void TrajectoryBuilder::pen_up_move(const Vec3& to, double lift_mm, double clear
   const double t_xy = std::max(xy.duration(), joint_seconds(lifted_from, lifted_to));
   const double T = std::max(2 * t_lift, 2 * t_clear + t_xy);
   const double x0 = std::max(t_clear, 0.5 * (T - t_xy));  // sideways motion runs in [x0, x0 + t_xy]
-  const int n = std::max(2, int(std::ceil(T / period_ - 1e-9)));
-  for (int k = 1; k <= n; ++k) {
-    const double t = T * k / n;
-    double z = lift_mm;
-    if (t < t_lift) z = z_up.position(t);
-    else if (t > T - t_lift) z = lift_mm - z_up.position(t - (T - t_lift));
-    const double tx = std::clamp(t - x0, 0.0, t_xy);
-    const double frac = d > 0 ? xy.position(tx * xy.duration() / t_xy) / d : 1.0;
-    TrajectorySample s;
-    s.t = last.t + t;
-    s.tool_mm = k == n ? to : Vec3(from + (to - from) * frac);
-    if (k != n) s.tool_mm.z() = from.z() + z;
-    const bool sideways = t > x0 && t - x0 <= t_xy + 1e-12 && d > 0;
-    s.phase = sideways ? MotionPhase::Travel : (t < 0.5 * T ? MotionPhase::Lift : MotionPhase::Drop);
-    s.pen_down = k == n;
-    s.waypoint = k == n || (t >= x0 && t - T / n < x0) || (t >= x0 + t_xy && t - T / n < x0 + t_xy);
-    traj_.samples.push_back(s);
+  // The motion as a function of its own clock τ ∈ [0, T]; `stretch` slows it down uniformly when the
+  // combined lift and sideways accelerations would ask too much of a joint (speeds scale with 1/k,
+  // accelerations with 1/k², the path stays the same).
+  auto generate = [&](double stretch) {
+    const int n = std::max(2, int(std::ceil(T * stretch / period_ - 1e-9)));
+    std::vector<double> taus;
+    for (int k = 1; k <= n; ++k) taus.push_back(T * k / n);
+    // Exact samples where the sideways motion starts and stops, so no sampled segment moves sideways
+    // below the clearance height.
+    for (double edge : {x0, x0 + t_xy})
+      if (edge > 1e-12 && edge < T - 1e-12) taus.push_back(edge);
+    std::sort(taus.begin(), taus.end());
+    taus.erase(std::unique(taus.begin(), taus.end(), [](double p, double q) { return std::abs(p - q) < 1e-12; }), taus.end());
+    std::vector<TrajectorySample> seg;
+    for (std::size_t k = 0; k < taus.size(); ++k) {
+      const double tau = taus[k];
+      const bool end = k + 1 == taus.size();
+      double z = lift_mm;
+      if (tau < t_lift) z = z_up.position(tau);
+      else if (tau > T - t_lift) z = lift_mm - z_up.position(tau - (T - t_lift));
+      const double tx = std::clamp(tau - x0, 0.0, t_xy);
+      const double frac = d > 0 ? xy.position(tx * xy.duration() / t_xy) / d : 1.0;
+      TrajectorySample s;
+      s.t = last.t + tau * stretch;
+      s.tool_mm = end ? to : Vec3(from + (to - from) * frac);
+      if (!end) s.tool_mm.z() = from.z() + z;
+      const bool sideways = tau > x0 + 1e-12 && tau - x0 <= t_xy + 1e-12 && d > 0;
+      s.phase = sideways ? MotionPhase::Travel : (tau < 0.5 * T ? MotionPhase::Lift : MotionPhase::Drop);
+      s.pen_down = end;
+      s.waypoint = end || std::abs(tau - x0) < 1e-12 || std::abs(tau - x0 - t_xy) < 1e-12;
+      seg.push_back(s);
+    }
+    return seg;
+  };
+  double stretch = 1.0;
+  std::vector<TrajectorySample> seg = generate(stretch);
+  for (int attempt = 0; attempt < 4; ++attempt) {
+    const double ratio = joint_limit_ratio(last, seg);
+    if (ratio <= 1.0) break;
+    stretch *= std::sqrt(ratio) * 1.02;
+    seg = generate(stretch);
   }
+  traj_.samples.insert(traj_.samples.end(), seg.begin(), seg.end());
 }
 
 void TrajectoryBuilder::timed_path(const std::vector<Vec3>& points, const std::vector<double>& times, const std::vector<char>& knots,

@@ -154,7 +154,8 @@ TEST_F(OptimalTiming, PenUpMovesTakeTheOrderingsMoveTimeAndStayClear) {
     plan.strokes = strokes;
     plan.home_mm = cell.home_on_paper();
     plan.steps = {{0, false, 0}, {1, false, 0}};
-    const Trajectory traj = time_plan_optimal(plan, profile);
+    Trajectory traj = time_plan_optimal(plan, profile);
+    ASSERT_TRUE(solve_joint_angles(traj, kin).empty());
     const auto& S = traj.samples;
     // The move runs from the last pen-down sample of stroke 0 to the first pen-down sample of stroke 1.
     std::size_t end0 = 0, start1 = 0;
@@ -164,7 +165,18 @@ TEST_F(OptimalTiming, PenUpMovesTakeTheOrderingsMoveTimeAndStayClear) {
     }
     ASSERT_GT(start1, end0);
     const Vec2 a = cell.robot_to_paper(S[end0].tool_mm), b = cell.robot_to_paper(S[start1].tool_mm);
-    EXPECT_NEAR(S[start1].t - S[end0].t, cost(a, b), 1e-9);
+    // The move takes the ordering's move time, slowed down uniformly only where the lift and the
+    // sideways move together would ask more than a joint's acceleration cap.
+    const double took = S[start1].t - S[end0].t;
+    EXPECT_GE(took, cost(a, b) - 1e-9);
+    EXPECT_LE(took, 2.0 * cost(a, b)) << "runaway slow-down";
+    for (std::size_t i = end0 + 2; i <= start1; ++i) {
+      const double h1 = S[i - 1].t - S[i - 2].t, h2 = S[i].t - S[i - 1].t;
+      for (int j = 0; j < 3; ++j) {
+        const double w1 = (S[i - 1].joints_deg[j] - S[i - 2].joints_deg[j]) / h1, w2 = (S[i].joints_deg[j] - S[i - 1].joints_deg[j]) / h2;
+        EXPECT_LE(std::abs(w2 - w1) / (0.5 * (h1 + h2)), profile.motion.joint_accel_deg_s2.value * (1 + 1e-9));
+      }
+    }
     for (std::size_t i = end0 + 1; i < start1; ++i) {
       const bool moved_sideways = (cell.robot_to_paper(S[i].tool_mm) - a).norm() > 1e-9 && (cell.robot_to_paper(S[i].tool_mm) - b).norm() > 1e-9;
       if (moved_sideways) {

@@ -1,0 +1,86 @@
+#include "robot/safety_check.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "kinematics/uarm_kinematics.hpp"
+
+namespace aisketch {
+
+std::string SafetyViolation::describe() const {
+  static const char* names[] = {"base", "lower arm", "upper arm"};
+  std::ostringstream os;
+  os << what << " at t=" << t << " s";
+  if (joint >= 0) os << " (" << names[joint] << ")";
+  os << ": " << value << " against " << limit;
+  return os.str();
+}
+
+SafetyReport check_trajectory_safety(const Trajectory& traj, const RobotProfile& p, const SafetyOptions& o) {
+  SafetyReport r;
+  const UarmKinematics kin(p);
+  const double tol = o.tolerance;
+  auto flag = [&](double t, const char* what, int joint, double value, double limit) {
+    ++r.violations;
+    if (r.first.size() < o.keep) r.first.push_back({t, what, joint, value, limit});
+  };
+  const auto& S = traj.samples;
+  const double z_paper = p.paper.z_mm;
+  auto joints_at = [&](const Vec3& x, double t) {
+    JointAngles q;
+    const LimitViolation v = kin.solve(x, q);
+    if (v != LimitViolation::None) flag(t, "joint limit", -1, 0, 0);
+    return q;
+  };
+  // Positions at the check rate.
+  for (std::size_t i = 0; i < S.size(); ++i) {
+    if (i == 0) {
+      joints_at(S[0].tool_mm, S[0].t);
+      ++r.points_checked;
+      continue;
+    }
+    const TrajectorySample &a = S[i - 1], &b = S[i];
+    const double dt = b.t - a.t;
+    const int n = std::max(1, int(std::ceil(dt * o.rate_hz)));
+    const bool down = a.pen_down && b.pen_down;
+    const bool sideways = (b.tool_mm.head<2>() - a.tool_mm.head<2>()).norm() > 1e-9;
+    for (int k = 1; k <= n; ++k) {
+      const double f = double(k) / n;
+      const Vec3 x = a.tool_mm + (b.tool_mm - a.tool_mm) * f;
+      const double t = a.t + dt * f;
+      joints_at(x, t);
+      ++r.points_checked;
+      if (down) {
+        const bool inside = x.x() >= p.paper.x_mm[0] - tol && x.x() <= p.paper.x_mm[1] + tol && x.y() >= p.paper.y_mm[0] - tol &&
+                            x.y() <= p.paper.y_mm[1] + tol && std::abs(x.z() - z_paper) <= 1e-6;
+        if (!inside) flag(t, "off paper", -1, x.z(), z_paper);
+      } else if (sideways && x.z() < z_paper + p.pen_clearance_mm - 1e-6) {
+        flag(t, "pen-up clearance", -1, x.z() - z_paper, p.pen_clearance_mm);
+      }
+    }
+  }
+  // Joint speed on every interval, acceleration between consecutive intervals.
+  const double vmax = p.motion.joint_speed_deg_s.value, amax = p.motion.joint_accel_deg_s2.value;
+  std::vector<double> prev_w(3, 0.0);
+  double prev_dt = 0;
+  for (std::size_t i = 1; i < S.size(); ++i) {
+    const double dt = S[i].t - S[i - 1].t;
+    if (dt <= 0) {
+      flag(S[i].t, "time not increasing", -1, dt, 0);
+      continue;
+    }
+    for (int j = 0; j < 3; ++j) {
+      const double w = (S[i].joints_deg[std::size_t(j)] - S[i - 1].joints_deg[std::size_t(j)]) / dt;
+      if (std::abs(w) > vmax * (1 + tol)) flag(S[i].t, "joint speed", j, std::abs(w), vmax);
+      if (i > 1) {
+        const double acc = std::abs(w - prev_w[std::size_t(j)]) / (0.5 * (dt + prev_dt));
+        if (acc > amax * (1 + tol)) flag(S[i].t, "joint acceleration", j, acc, amax);
+      }
+      prev_w[std::size_t(j)] = w;
+    }
+    prev_dt = dt;
+  }
+  return r;
+}
+
+}  // namespace aisketch

@@ -1,0 +1,36 @@
+// An independent check of a finished trajectory before G-code is written: positions at 1 kHz
+// (linear between samples: IK, joint limits, pen-down points on the paper, pen-up sideways motion
+// only once the pen is clear), and joint speed and acceleration from the samples themselves.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/trajectory.hpp"
+#include "kinematics/robot_profile.hpp"
+
+namespace aisketch {
+
+struct SafetyViolation {
+  double t = 0;
+  std::string what;   // "joint limit", "joint speed", "joint acceleration", "off paper", "pen-up clearance"
+  int joint = -1;     // 0 base, 1 lower arm, 2 upper arm; −1 when not a joint
+  double value = 0, limit = 0;
+  std::string describe() const;
+};
+
+struct SafetyReport {
+  std::size_t points_checked = 0, violations = 0;
+  std::vector<SafetyViolation> first;  // the earliest few
+  bool ok() const { return violations == 0; }
+};
+
+struct SafetyOptions {
+  double rate_hz = 1000;
+  double tolerance = 1e-6;  // relative slack on every limit (rounding only)
+  std::size_t keep = 10;
+};
+
+SafetyReport check_trajectory_safety(const Trajectory& trajectory, const RobotProfile& profile, const SafetyOptions& options = {});
+
+}  // namespace aisketch
