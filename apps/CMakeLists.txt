@@ -1,4 +1,6 @@
 add_library(aisketch_app STATIC
+  command_guard.cpp
+  corpus_files.cpp
   data_paths.cpp
   output_dir.cpp
   plan_pipeline.cpp

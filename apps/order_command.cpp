@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "apps/command_guard.hpp"
 #include "apps/data_paths.hpp"
 #include "apps/exit_codes.hpp"
 #include "apps/output_dir.hpp"
@@ -111,20 +112,7 @@ void add_order_command(CLI::App& app, int* exit_code) {
   cmd->add_option("--stroke-width", args->stroke_width, "Stroke width of the written paths in user units (default 0.3 mm)");
   cmd->add_flag("--json", args->json, "Print the figures as JSON");
   cmd->add_flag("-q,--quiet", args->quiet, "No progress on stderr");
-  cmd->callback([args, exit_code] {
-    try {
-      *exit_code = run_order(*args);
-    } catch (const InputError& e) {
-      std::cerr << "error: " << e.what() << std::endl;
-      *exit_code = exit_code::bad_input;
-    } catch (const ConfigError& e) {
-      std::cerr << "error: " << e.what() << std::endl;
-      *exit_code = exit_code::bad_input;
-    } catch (const std::exception& e) {
-      std::cerr << "error: " << e.what() << std::endl;
-      *exit_code = exit_code::failure;
-    }
-  });
+  cmd->callback([args, exit_code] { *exit_code = run_guarded([&] { return run_order(*args); }); });
 }
 
 }  // namespace aisketch

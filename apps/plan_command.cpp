@@ -6,6 +6,7 @@
 
 #include <opencv2/imgcodecs.hpp>
 
+#include "apps/command_guard.hpp"
 #include "apps/data_paths.hpp"
 #include "apps/exit_codes.hpp"
 #include "apps/output_dir.hpp"
@@ -130,20 +131,7 @@ void add_plan_command(CLI::App& app, int* exit_code) {
       ->check(CLI::Range(0.0, 2.0))->capture_default_str();
   cmd->add_flag("--json", args->json, "Print report.json to stdout");
   cmd->add_flag("-q,--quiet", args->quiet, "No progress on stderr");
-  cmd->callback([args, exit_code] {
-    try {
-      *exit_code = run_plan(*args);
-    } catch (const InputError& e) {
-      std::cerr << "error: " << e.what() << std::endl;
-      *exit_code = exit_code::bad_input;
-    } catch (const ConfigError& e) {
-      std::cerr << "error: " << e.what() << std::endl;
-      *exit_code = exit_code::bad_input;
-    } catch (const std::exception& e) {
-      std::cerr << "error: " << e.what() << std::endl;
-      *exit_code = exit_code::failure;
-    }
-  });
+  cmd->callback([args, exit_code] { *exit_code = run_guarded([&] { return run_plan(*args); }); });
 }
 
 }  // namespace aisketch

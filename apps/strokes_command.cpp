@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 
+#include "apps/command_guard.hpp"
 #include "apps/data_paths.hpp"
 #include "apps/exit_codes.hpp"
 #include "apps/output_dir.hpp"
@@ -85,20 +86,7 @@ void add_strokes_command(CLI::App& app, int* exit_code) {
   cmd->add_option("--brush", args->brush_mm, "Brush width in mm for the fidelity render (default: the profile's pen width)");
   cmd->add_option("--robot", args->robot, "Robot profile (paper size, pen width)")->capture_default_str();
   cmd->add_flag("--json", args->json, "Print the report as JSON");
-  cmd->callback([args, exit_code] {
-    try {
-      *exit_code = run_strokes(*args);
-    } catch (const InputError& e) {
-      std::cerr << "error: " << e.what() << std::endl;
-      *exit_code = exit_code::bad_input;
-    } catch (const ConfigError& e) {
-      std::cerr << "error: " << e.what() << std::endl;
-      *exit_code = exit_code::bad_input;
-    } catch (const std::exception& e) {
-      std::cerr << "error: " << e.what() << std::endl;
-      *exit_code = exit_code::failure;
-    }
-  });
+  cmd->callback([args, exit_code] { *exit_code = run_guarded([&] { return run_strokes(*args); }); });
 }
 
 }  // namespace aisketch

@@ -3,7 +3,7 @@ add_executable(bench_kinematics bench_kinematics.cpp)
 target_link_libraries(bench_kinematics PRIVATE aisketch_kinematics benchmark::benchmark)
 
 add_executable(bench_ordering bench_ordering.cpp)
-target_link_libraries(bench_ordering PRIVATE aisketch_planning aisketch_solvers CLI11::CLI11)
+target_link_libraries(bench_ordering PRIVATE aisketch_app CLI11::CLI11)
 target_compile_definitions(bench_ordering PRIVATE AISKETCH_BENCH_DATA_DIR="${AISKETCH_DATA_DIR}")
 
 add_executable(bench_plan bench_plan.cpp)

@@ -14,6 +14,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "apps/corpus_files.hpp"
+#include "benchmarks/report_format.hpp"
 #include "kinematics/robot_profile.hpp"
 #include "kinematics/workcell.hpp"
 #include "planning/raster_input.hpp"
@@ -38,18 +40,6 @@ double between_paths(const std::vector<Stroke>& strokes, const std::vector<PlanS
   double d = 0;
   for (long k = 0; k + 1 < long(steps.size()); ++k) d += (t.exit(k) - t.entry(k + 1)).norm();
   return d;
-}
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
-}
-
-std::string fmt(double v, int digits = 1) {
-  std::ostringstream os;
-  os << std::fixed << std::setprecision(digits) << v;
-  return os.str();
 }
 
 struct Variant {
@@ -132,16 +122,7 @@ int main(int argc, char** argv) {
   }
 
   // ---- AiSketcher strokes ----------------------------------------------------------------------
-  std::vector<fs::path> sketches;
-  for (const std::string sub : {"with_preprocessing", "without_preprocessing", "three_styles"}) {
-    const fs::path d = fs::path(shared) / "corpus/aisketcher" / sub;
-    if (!fs::exists(d)) continue;
-    for (const auto& e : fs::directory_iterator(d)) {
-      const std::string n = e.path().filename().string();
-      if (n.find("_final") != std::string::npos || (sub == "three_styles" && n.find('_') != std::string::npos)) sketches.push_back(e.path());
-    }
-  }
-  std::sort(sketches.begin(), sketches.end());
+  std::vector<fs::path> sketches = aisketcher_sketches(shared);
   if (quick && sketches.size() > 20) sketches.resize(20);
   md << "\n## AiSketcher sketches (" << sketches.size() << " sketches, thinning extractor, default profile from home)\n\n"
         "Medians over sketches; ratios are per sketch against `greedy`, then the median. Pen-up time with lifts overlapped "

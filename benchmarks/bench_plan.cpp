@@ -12,24 +12,14 @@
 
 #include <CLI/CLI.hpp>
 
+#include "apps/corpus_files.hpp"
 #include "apps/plan_pipeline.hpp"
+#include "benchmarks/report_format.hpp"
 #include "apps/plan_report.hpp"
 
 namespace fs = std::filesystem;
 using namespace aisketch;
 
-namespace {
-double median(std::vector<double> v) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
-}
-std::string fmt(double v, int d = 1) {
-  std::ostringstream os;
-  os << std::fixed << std::setprecision(d) << v;
-  return os.str();
-}
-}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"Plan benchmark on the AiSketcher sketches"};
@@ -43,16 +33,7 @@ int main(int argc, char** argv) {
   app.add_option("--out", out, "Write the Markdown table here");
   CLI11_PARSE(app, argc, argv);
 
-  std::vector<fs::path> sketches;
-  for (const std::string sub : {"with_preprocessing", "without_preprocessing", "three_styles"}) {
-    const fs::path d = fs::path(shared) / "corpus/aisketcher" / sub;
-    if (!fs::exists(d)) continue;
-    for (const auto& e : fs::directory_iterator(d)) {
-      const std::string n = e.path().filename().string();
-      if (n.find("_final") != std::string::npos || (sub == "three_styles" && n.find('_') != std::string::npos)) sketches.push_back(e.path());
-    }
-  }
-  std::sort(sketches.begin(), sketches.end());
+  const std::vector<fs::path> sketches = aisketcher_sketches(shared);
   if (sketches.empty()) {
     std::cerr << "no AiSketcher sketches under " << shared << "/corpus/aisketcher\n";
     return 2;

@@ -5,6 +5,7 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/ximgproc.hpp>
 
+#include "apps/corpus_files.hpp"
 #include "apps/plan_pipeline.hpp"
 #include "kinematics/workcell.hpp"
 #include "planning/raster_input.hpp"
@@ -15,21 +16,6 @@ namespace aisketch {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::vector<fs::path> aisketcher_sketches(const std::string& shared) {
-  std::vector<fs::path> out;
-  for (const std::string sub : {"with_preprocessing", "without_preprocessing", "three_styles"}) {
-    const fs::path dir = fs::path(shared) / "corpus/aisketcher" / sub;
-    if (!fs::exists(dir)) continue;
-    for (const auto& e : fs::directory_iterator(dir)) {
-      const std::string name = e.path().filename().string();
-      const bool sketch = name.find("_final") != std::string::npos || (sub == "three_styles" && name.find('_') != std::string::npos);
-      if (sketch) out.push_back(e.path());
-    }
-  }
-  std::sort(out.begin(), out.end());
-  return out;
-}
 
 TEST(CorpusPlan, EveryAiSketcherSketchPlansWithinLimitsAndReproducesTheInk) {
   AISKETCH_REQUIRE_SHARED(shared);
