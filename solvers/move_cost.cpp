@@ -38,6 +38,30 @@ double PenUpTimeCost::transit_seconds(const Vec2& a, const Vec2& b) const {
   return joints_ ? std::max(cart, joint_s(a, b)) : cart;
 }
 
-double PenUpTimeCost::operator()(const Vec2& a, const Vec2& b) const { return combine(transit_seconds(a, b)); }
+double PenUpTimeCost::vertical_s(const Vec2& p) const {
+  const double cart = 0.5 * lift_drop_s_;
+  if (!joints_) return cart;
+  const auto down = kin_.inverse(cell_.paper_to_robot(p)), up = kin_.inverse(cell_.paper_to_robot(p, cell_.pen_up_z() - cell_.pen_down_z()));
+  if (!down || !up) return cart;
+  const double dq = std::max({std::abs(up->base - down->base), std::abs(up->lower - down->lower), std::abs(up->upper - down->upper)});
+  return std::max(cart, rest_to_rest_seconds(dq, jv_, ja_));
+}
+
+PenUpMoveTiming PenUpTimeCost::move_timing(const Vec2& a, const Vec2& b) const {
+  PenUpMoveTiming m;
+  m.lift_s = vertical_s(a);
+  m.drop_s = vertical_s(b);
+  // A slower lift is the Cartesian one stretched in time: the clearance height comes later alike.
+  m.clear_up_s = clear_s_ * m.lift_s / (0.5 * lift_drop_s_);
+  m.clear_down_s = clear_s_ * m.drop_s / (0.5 * lift_drop_s_);
+  m.transit_s = transit_seconds(a, b);
+  m.total_s = std::max(m.lift_s + m.drop_s, m.clear_up_s + m.transit_s + m.clear_down_s);
+  m.sideways_start_s = m.clear_up_s + 0.5 * (m.total_s - m.clear_up_s - m.transit_s - m.clear_down_s);
+  return m;
+}
+
+double PenUpTimeCost::operator()(const Vec2& a, const Vec2& b) const {
+  return overlap_ ? move_timing(a, b).total_s : combine(transit_seconds(a, b));
+}
 
 }  // namespace aisketch

@@ -33,6 +33,15 @@ class DistanceCost final : public MoveCost {
 // Sequential: lift + transit + drop. Overlapped (the default): the pen rises to the full lift and
 // back while the transit runs once it is clearance_mm above the paper, so the move takes
 // max(lift + drop, 2·t_clear + transit). TrajectoryBuilder::pen_up_move executes exactly this.
+// The overlapped pen-up move between two pen-down points, as both the cost and the executed
+// motion use it. Lift and drop each take the longer of their Cartesian and joint rest-to-rest times.
+struct PenUpMoveTiming {
+  double lift_s = 0, drop_s = 0;            // the pen's rise at the start, its fall at the end
+  double clear_up_s = 0, clear_down_s = 0;  // time from the start / to the end at clearance height
+  double transit_s = 0;                     // the sideways move at lift height
+  double total_s = 0, sideways_start_s = 0;
+};
+
 class PenUpTimeCost final : public MoveCost {
  public:
   explicit PenUpTimeCost(const RobotProfile& profile, bool joint_limits = true, bool overlap = true);
@@ -41,11 +50,13 @@ class PenUpTimeCost final : public MoveCost {
   double lift_and_drop_seconds() const { return lift_drop_s_; }
   double clearance_seconds() const { return clear_s_; }
   double transit_seconds(const Vec2& a, const Vec2& b) const;
+  PenUpMoveTiming move_timing(const Vec2& a, const Vec2& b) const;
   double combine(double transit) const { return overlap_ ? std::max(lift_drop_s_, 2 * clear_s_ + transit) : lift_drop_s_ + transit; }
 
  private:
   double cartesian_s(double d) const;
   double joint_s(const Vec2& a, const Vec2& b) const;
+  double vertical_s(const Vec2& p) const;  // raising (or lowering) the pen at p
   double v_, acc_, jv_, ja_, lift_drop_s_, clear_s_;
   bool joints_, overlap_;
   Workcell cell_;

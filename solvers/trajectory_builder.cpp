@@ -9,7 +9,7 @@
 
 namespace aisketch {
 
-TrajectoryBuilder::TrajectoryBuilder(const RobotProfile& p, double period) : profile_(p), period_(period), kin_(p) {}
+TrajectoryBuilder::TrajectoryBuilder(const RobotProfile& p, double period) : profile_(p), period_(period), kin_(p), cell_(p), move_cost_(p) {}
 
 void TrajectoryBuilder::start(const Vec3& at) {
   TrajectorySample s;
@@ -83,17 +83,17 @@ double TrajectoryBuilder::joint_limit_ratio(const TrajectorySample& before, cons
 }
 
 void TrajectoryBuilder::pen_up_move(const Vec3& to, double lift_mm, double clearance_mm, double max_speed) {
+  (void)clearance_mm;  // part of the profile the move timing reads
   const TrajectorySample last = traj_.samples.back();
   const Vec3 from = last.tool_mm;
   const double a = profile_.motion.cartesian_accel_mm_s2.value;
   const TrapezoidProfile z_up(lift_mm, max_speed, a);
-  const double t_lift = z_up.duration(), t_clear = std::sqrt(2.0 * clearance_mm / a);
-  const Vec3 lifted_from = from + Vec3(0, 0, lift_mm), lifted_to = to + Vec3(0, 0, lift_mm);
+  const double t_z = z_up.duration();
+  const PenUpMoveTiming m = move_cost_.move_timing(cell_.robot_to_paper(from), cell_.robot_to_paper(to));
   const double d = (to - from).head<2>().norm();
   const TrapezoidProfile xy(d, max_speed, a);
-  const double t_xy = std::max(xy.duration(), joint_seconds(lifted_from, lifted_to));
-  const double T = std::max(2 * t_lift, 2 * t_clear + t_xy);
-  const double x0 = std::max(t_clear, 0.5 * (T - t_xy));  // sideways motion runs in [x0, x0 + t_xy]
+  const double t_xy = m.transit_s, T = m.total_s, x0 = m.sideways_start_s;  // sideways in [x0, x0 + t_xy]
+  const double t_lift = m.lift_s, t_drop = m.drop_s;
   // The motion as a function of its own clock τ ∈ [0, T]; `stretch` slows it down uniformly when the
   // combined lift and sideways accelerations would ask too much of a joint (speeds scale with 1/k,
   // accelerations with 1/k², the path stays the same).
@@ -112,8 +112,8 @@ void TrajectoryBuilder::pen_up_move(const Vec3& to, double lift_mm, double clear
       const double tau = taus[k];
       const bool end = k + 1 == taus.size();
       double z = lift_mm;
-      if (tau < t_lift) z = z_up.position(tau);
-      else if (tau > T - t_lift) z = lift_mm - z_up.position(tau - (T - t_lift));
+      if (tau < t_lift) z = z_up.position(tau * t_z / t_lift);
+      else if (tau > T - t_drop) z = lift_mm - z_up.position((tau - (T - t_drop)) * t_z / t_drop);
       const double tx = std::clamp(tau - x0, 0.0, t_xy);
       const double frac = d > 0 ? xy.position(tx * xy.duration() / t_xy) / d : 1.0;
       TrajectorySample s;

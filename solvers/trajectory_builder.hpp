@@ -7,6 +7,8 @@
 #include "core/trajectory.hpp"
 #include "kinematics/robot_profile.hpp"
 #include "kinematics/uarm_kinematics.hpp"
+#include "kinematics/workcell.hpp"
+#include "solvers/move_cost.hpp"
 
 namespace aisketch {
 
@@ -33,6 +35,8 @@ class TrajectoryBuilder {
   const RobotProfile& profile_;
   double period_;
   UarmKinematics kin_;
+  Workcell cell_;
+  PenUpTimeCost move_cost_;  // the overlapped pen-up move's timing, shared with the ordering
   Trajectory traj_;
 };
 
