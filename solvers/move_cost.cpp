@@ -25,12 +25,16 @@ PenUpTimeCost::PenUpTimeCost(const RobotProfile& p, bool joint_limits, bool over
 
 double PenUpTimeCost::cartesian_s(double d) const { return rest_to_rest_seconds(d, v_, acc_); }
 
-double PenUpTimeCost::joint_s(const Vec2& a, const Vec2& b) const {
-  const auto qa = kin_.inverse(cell_.paper_to_robot(a, cell_.pen_up_z() - cell_.pen_down_z()));
-  const auto qb = kin_.inverse(cell_.paper_to_robot(b, cell_.pen_up_z() - cell_.pen_down_z()));
+double PenUpTimeCost::joint_seconds(const Vec3& a, const Vec3& b) const {
+  const auto qa = kin_.inverse(a), qb = kin_.inverse(b);
   if (!qa || !qb) return 0.0;  // unreachable points are the limit checker's to report
   const double dq = std::max({std::abs(qa->base - qb->base), std::abs(qa->lower - qb->lower), std::abs(qa->upper - qb->upper)});
   return rest_to_rest_seconds(dq, jv_, ja_);
+}
+
+double PenUpTimeCost::joint_s(const Vec2& a, const Vec2& b) const {
+  const double lift = cell_.pen_up_z() - cell_.pen_down_z();
+  return joint_seconds(cell_.paper_to_robot(a, lift), cell_.paper_to_robot(b, lift));
 }
 
 double PenUpTimeCost::transit_seconds(const Vec2& a, const Vec2& b) const {
@@ -41,10 +45,7 @@ double PenUpTimeCost::transit_seconds(const Vec2& a, const Vec2& b) const {
 double PenUpTimeCost::vertical_s(const Vec2& p) const {
   const double cart = 0.5 * lift_drop_s_;
   if (!joints_) return cart;
-  const auto down = kin_.inverse(cell_.paper_to_robot(p)), up = kin_.inverse(cell_.paper_to_robot(p, cell_.pen_up_z() - cell_.pen_down_z()));
-  if (!down || !up) return cart;
-  const double dq = std::max({std::abs(up->base - down->base), std::abs(up->lower - down->lower), std::abs(up->upper - down->upper)});
-  return std::max(cart, rest_to_rest_seconds(dq, jv_, ja_));
+  return std::max(cart, joint_seconds(cell_.paper_to_robot(p), cell_.paper_to_robot(p, cell_.pen_up_z() - cell_.pen_down_z())));
 }
 
 PenUpMoveTiming PenUpTimeCost::move_timing(const Vec2& a, const Vec2& b) const {

@@ -51,6 +51,8 @@ class PenUpTimeCost final : public MoveCost {
   double clearance_seconds() const { return clear_s_; }
   double transit_seconds(const Vec2& a, const Vec2& b) const;
   PenUpMoveTiming move_timing(const Vec2& a, const Vec2& b) const;
+  // Rest-to-rest time of the joint that moves most between two robot-frame points (0 if unreachable).
+  double joint_seconds(const Vec3& a, const Vec3& b) const;
   double combine(double transit) const { return overlap_ ? std::max(lift_drop_s_, 2 * clear_s_ + transit) : lift_drop_s_ + transit; }
 
  private:

@@ -49,7 +49,7 @@ Trajectory time_plan_optimal(const Plan& plan, const RobotProfile& profile, cons
       b.line_to(cell.paper_to_robot(pts.front(), profile.pen_lift_mm), v_travel, MotionPhase::Travel);
       b.line_to(cell.paper_to_robot(pts.front()), v_travel, MotionPhase::Drop);
     } else {
-      b.pen_up_move(cell.paper_to_robot(pts.front()), profile.pen_lift_mm, profile.pen_clearance_mm, v_travel);
+      b.pen_up_move(cell.paper_to_robot(pts.front()));
     }
     first = false;
     // Where the stroke doubles back no arc can blend the corner: the arm stops there, so each piece

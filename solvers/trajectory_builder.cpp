@@ -18,13 +18,6 @@ void TrajectoryBuilder::start(const Vec3& at) {
   traj_.samples.push_back(s);
 }
 
-double TrajectoryBuilder::joint_seconds(const Vec3& a, const Vec3& b) const {
-  const auto qa = kin_.inverse(a), qb = kin_.inverse(b);
-  if (!qa || !qb) return 0.0;
-  const double dq = std::max({std::abs(qa->base - qb->base), std::abs(qa->lower - qb->lower), std::abs(qa->upper - qb->upper)});
-  return rest_to_rest_seconds(dq, profile_.motion.joint_speed_deg_s.value, profile_.motion.joint_accel_deg_s2.value);
-}
-
 void TrajectoryBuilder::line_to(const Vec3& target, double max_speed, MotionPhase phase) {
   const TrajectorySample last = traj_.samples.back();
   const Vec3 from = last.tool_mm;
@@ -33,7 +26,7 @@ void TrajectoryBuilder::line_to(const Vec3& target, double max_speed, MotionPhas
   const TrapezoidProfile profile(length, max_speed, profile_.motion.cartesian_accel_mm_s2.value);
   // Pen-up moves also wait for the slowest joint (the ordering's move cost counts the same time).
   const double T_cart = profile.duration();
-  double T = phase == MotionPhase::Travel ? std::max(T_cart, joint_seconds(from, target)) : T_cart;
+  double T = phase == MotionPhase::Travel ? std::max(T_cart, move_cost_.joint_seconds(from, target)) : T_cart;
   // A straight Cartesian line is not a straight joint motion: stretch the time until the sampled
   // joint speeds and accelerations stay within the caps (speeds scale with 1/k, accelerations 1/k²).
   std::vector<TrajectorySample> seg;
@@ -82,8 +75,8 @@ double TrajectoryBuilder::joint_limit_ratio(const TrajectorySample& before, cons
   return ratio * ratio;  // in acceleration terms: the time factor is its square root
 }
 
-void TrajectoryBuilder::pen_up_move(const Vec3& to, double lift_mm, double clearance_mm, double max_speed) {
-  (void)clearance_mm;  // part of the profile the move timing reads
+void TrajectoryBuilder::pen_up_move(const Vec3& to) {
+  const double lift_mm = profile_.pen_lift_mm, max_speed = profile_.motion.travel_speed_mm_s.value;
   const TrajectorySample last = traj_.samples.back();
   const Vec3 from = last.tool_mm;
   const double a = profile_.motion.cartesian_accel_mm_s2.value;

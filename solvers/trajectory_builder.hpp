@@ -22,14 +22,13 @@ class TrajectoryBuilder {
   // which must be where the trajectory is); knots become waypoints.
   void timed_path(const std::vector<Vec3>& points, const std::vector<double>& times, const std::vector<char>& knots, MotionPhase phase);
   // A pen-up move between two pen-down points at paper height z_paper: the pen rises to the full lift
-  // and comes back down while the sideways move runs once it is clearance_mm up (PenUpTimeCost's
+  // and comes back down while the sideways move runs once it is pen.clearance_mm up (PenUpTimeCost's
   // overlapped move), slowed down uniformly where that would exceed a joint's speed or acceleration.
-  void pen_up_move(const Vec3& to, double lift_mm, double clearance_mm, double max_speed);
+  void pen_up_move(const Vec3& to);  // lift, clearance and speed from the profile, as the cost reads them
   const Vec3& position() const { return traj_.samples.back().tool_mm; }
   Trajectory take() { return std::move(traj_); }
 
  private:
-  double joint_seconds(const Vec3& a, const Vec3& b) const;
   // Largest (joint speed / cap)² and joint acceleration / cap over a candidate segment.
   double joint_limit_ratio(const TrajectorySample& before, const std::vector<TrajectorySample>& segment) const;
   const RobotProfile& profile_;
