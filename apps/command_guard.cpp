@@ -4,7 +4,7 @@
 
 #include "apps/exit_codes.hpp"
 #include "kinematics/json_fields.hpp"
-#include "planning/input_error.hpp"
+#include "core/input_error.hpp"
 
 namespace aisketch {
 

@@ -11,7 +11,7 @@
 #include "apps/exit_codes.hpp"
 #include "apps/output_dir.hpp"
 #include "kinematics/json_fields.hpp"
-#include "planning/input_error.hpp"
+#include "core/input_error.hpp"
 #include "planning/svg_reader.hpp"
 #include "planning/svg_writer.hpp"
 #include "solvers/stroke_order.hpp"

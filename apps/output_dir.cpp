@@ -4,7 +4,7 @@
 #include <system_error>
 #include <unistd.h>
 
-#include "planning/input_error.hpp"
+#include "core/input_error.hpp"
 
 namespace aisketch {
 

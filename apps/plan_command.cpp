@@ -13,7 +13,7 @@
 #include "apps/plan_report.hpp"
 #include "kinematics/json_fields.hpp"
 #include "kinematics/workcell.hpp"
-#include "planning/input_error.hpp"
+#include "core/input_error.hpp"
 #include "planning/stroke_renderer.hpp"
 #include "planning/svg_writer.hpp"
 #include "robot/trajectory_json.hpp"

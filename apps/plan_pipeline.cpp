@@ -8,7 +8,7 @@
 
 #include "kinematics/uarm_kinematics.hpp"
 #include "kinematics/workcell.hpp"
-#include "planning/input_error.hpp"
+#include "core/input_error.hpp"
 #include "planning/raster_input.hpp"
 #include "planning/svg_reader.hpp"
 #include "solvers/optimal_timing.hpp"

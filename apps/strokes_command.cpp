@@ -14,7 +14,7 @@
 #include "kinematics/json_fields.hpp"
 #include "kinematics/workcell.hpp"
 #include "planning/fidelity.hpp"
-#include "planning/input_error.hpp"
+#include "core/input_error.hpp"
 #include "planning/raster_input.hpp"
 #include "planning/svg_writer.hpp"
 #include "planning/thinning_tracer.hpp"

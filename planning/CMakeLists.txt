@@ -7,6 +7,6 @@ add_library(aisketch_planning STATIC
   thinning_tracer.cpp
   trail_cover.cpp)
 target_link_libraries(aisketch_planning
-  PUBLIC aisketch_solvers aisketch_kinematics opencv_core opencv_imgproc opencv_imgcodecs opencv_ximgproc
+  PUBLIC aisketch_vision aisketch_solvers aisketch_kinematics opencv_core opencv_imgproc opencv_imgcodecs opencv_ximgproc
   PRIVATE Boost::headers CGAL::CGAL aisketch::ompl fcl)
 aisketch_warnings(aisketch_planning)

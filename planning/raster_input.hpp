@@ -1,4 +1,4 @@
-// Reads a raster sketch (PNG, JPEG, BMP, TIFF; gray, RGB or with alpha) safely and binarizes it.
+// Reads a raster sketch (any format vision/image_file accepts) as gray, binarizes it and places it on the paper.
 #pragma once
 
 #include <string>
@@ -13,13 +13,6 @@ struct RasterInputOptions {
   double max_megapixels = 50.0;
   double threshold = 0.5;  // ink where gray < threshold (the paper binarizes at 0.5)
 };
-
-// Width and height from the file header alone, so oversized images are refused before decoding.
-struct ImageHeader {
-  std::string format;  // "png", "jpeg", "bmp", "tiff"
-  int width = 0, height = 0;
-};
-ImageHeader sniff_image_header(const std::string& bytes);
 
 // 8-bit gray with alpha composited onto white paper. Throws InputError naming the file and the reason.
 cv::Mat read_gray_image(const std::string& path, const RasterInputOptions& options = {});

@@ -11,7 +11,7 @@
 #include <boost/property_tree/xml_parser.hpp>
 #include <Eigen/Geometry>
 
-#include "planning/input_error.hpp"
+#include "core/input_error.hpp"
 
 namespace aisketch {
 

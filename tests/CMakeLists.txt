@@ -24,6 +24,7 @@ aisketch_test(kinematics_tests SOURCES kinematics_test.cpp robot_profile_test.cp
 aisketch_test(planning_tests SOURCES raster_input_test.cpp svg_reader_test.cpp thinning_tracer_test.cpp trail_cover_test.cpp LIBS aisketch_planning)
 aisketch_test(solvers_tests SOURCES greedy_order_test.cpp optimal_timing_test.cpp stroke_order_test.cpp trapezoid_timing_test.cpp LIBS aisketch_solvers aisketch_kinematics)
 aisketch_test(robot_tests SOURCES uarm_gcode_test.cpp LIBS aisketch_robot aisketch_solvers)
-aisketch_test(vision_tests SOURCES safetensors_test.cpp vgg_encoder_test.cpp LIBS aisketch_vision)
+aisketch_test(vision_tests SOURCES safetensors_test.cpp LIBS aisketch_vision)
+aisketch_test(synthesis_tests SOURCES vgg_encoder_test.cpp LIBS aisketch_synthesis)
 aisketch_test(app_tests SOURCES plan_command_test.cpp order_command_test.cpp corpus_plan_test.cpp LIBS aisketch_app opencv_imgcodecs)
 add_dependencies(app_tests aisketch)

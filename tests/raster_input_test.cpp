@@ -6,8 +6,9 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "planning/input_error.hpp"
+#include "core/input_error.hpp"
 #include "planning/raster_input.hpp"
+#include "vision/image_file.hpp"
 #include "tests/support/test_paths.hpp"
 
 namespace aisketch {

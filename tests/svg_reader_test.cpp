@@ -3,7 +3,7 @@
 
 #include <numbers>
 
-#include "planning/input_error.hpp"
+#include "core/input_error.hpp"
 #include "planning/svg_reader.hpp"
 
 namespace aisketch {
