@@ -6,6 +6,11 @@ add_library(aisketch_app STATIC
   plan_pipeline.cpp
   plan_report.cpp
   plan_command.cpp
+  plan_flags.cpp
+  plan_outputs.cpp
+  sketch_command.cpp
+  draw_command.cpp
+  portrait_outputs.cpp
   order_command.cpp
   strokes_command.cpp)
 target_link_libraries(aisketch_app PUBLIC aisketch_planning aisketch_vision aisketch_robot aisketch_solvers CLI11::CLI11 Threads::Threads)

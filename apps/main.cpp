@@ -4,9 +4,11 @@
 
 #include <CLI/CLI.hpp>
 
+#include "apps/draw_command.hpp"
 #include "apps/exit_codes.hpp"
 #include "apps/order_command.hpp"
 #include "apps/plan_command.hpp"
+#include "apps/sketch_command.hpp"
 #include "apps/strokes_command.hpp"
 
 int main(int argc, char** argv) {
@@ -16,6 +18,8 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("aisketch ") + AISKETCH_VERSION);
   app.require_subcommand(1);
   int exit_code = aisketch::exit_code::ok;
+  aisketch::add_draw_command(app, &exit_code);
+  aisketch::add_sketch_command(app, &exit_code);
   aisketch::add_plan_command(app, &exit_code);
   aisketch::add_order_command(app, &exit_code);
   aisketch::add_strokes_command(app, &exit_code);

@@ -57,7 +57,7 @@ PlanOutcome run_plan_pipeline(const PlanOptions& options, const ProgressFn& prog
   const double W = cell.paper_width_mm(), H = cell.paper_height_mm();
 
   std::vector<Stroke> strokes;
-  if (looks_like_svg(options.input)) {
+  if (options.raster.empty() && looks_like_svg(options.input)) {
     out.input_kind = "svg";
     strokes = clock.run("read", [&] { return fit_svg_to_paper(read_svg(options.input), W, H); });
     clock.run("extract", [&] { return 0; });
@@ -65,7 +65,7 @@ PlanOutcome run_plan_pipeline(const PlanOptions& options, const ProgressFn& prog
   } else {
     out.input_kind = "raster";
     const SketchRaster sketch = clock.run("read", [&] {
-      const cv::Mat gray = read_gray_image(options.input, {options.max_megapixels, options.threshold});
+      const cv::Mat gray = options.raster.empty() ? read_gray_image(options.input, {options.max_megapixels, options.threshold}) : options.raster;
       return fit_to_paper(binarize(gray, options.threshold), W, H);
     });
     const int ink = cv::countNonZero(sketch.ink);

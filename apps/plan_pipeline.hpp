@@ -6,6 +6,8 @@
 #include <utility>
 #include <vector>
 
+#include <opencv2/core.hpp>
+
 #include "core/plan.hpp"
 #include "core/trajectory.hpp"
 #include "kinematics/robot_profile.hpp"
@@ -17,7 +19,8 @@
 namespace aisketch {
 
 struct PlanOptions {
-  std::string input;
+  std::string input;   // a path, or only a name for reports when `raster` is given
+  cv::Mat raster;      // a gray raster sketch already in memory (from `draw`); read from `input` when empty
   RobotProfile profile;
   double threshold = 0.5;
   double max_megapixels = 50.0;

@@ -1,6 +1,6 @@
 include(GoogleTest)
 
-add_library(aisketch_test_support STATIC support/synthetic_sketches.cpp)
+add_library(aisketch_test_support STATIC support/synthetic_photos.cpp support/synthetic_sketches.cpp)
 target_include_directories(aisketch_test_support PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(aisketch_test_support PUBLIC opencv_core opencv_imgproc GTest::gtest)
 target_compile_definitions(aisketch_test_support PUBLIC

@@ -1,9 +1,17 @@
 # Photo → sketch: image files, face landmarks, alignment, parsing masks and the classical synthesizer.
 # The networks (libtorch) are the separate library in synthesis/.
 add_library(aisketch_vision STATIC
+  face_alignment.cpp
+  face_landmarks.cpp
+  face_parsing.cpp
   image_file.cpp
-  safetensors_reader.cpp)
+  landmark_parser.cpp
+  portrait_masks.cpp
+  portrait_pipeline.cpp
+  safetensors_reader.cpp
+  sketch_postprocess.cpp
+  xdog_synthesizer.cpp)
 target_link_libraries(aisketch_vision
   PUBLIC aisketch_core opencv_core opencv_imgproc
-  PRIVATE opencv_imgcodecs nlohmann_json::nlohmann_json dlib::dlib)
+  PRIVATE opencv_imgcodecs opencv_ximgproc Threads::Threads nlohmann_json::nlohmann_json dlib::dlib)
 aisketch_warnings(aisketch_vision)

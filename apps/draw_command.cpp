@@ -1,0 +1,80 @@
+#include "apps/draw_command.hpp"
+
+#include <chrono>
+#include <iostream>
+#include <memory>
+
+#include "apps/command_guard.hpp"
+#include "apps/exit_codes.hpp"
+#include "apps/output_dir.hpp"
+#include "apps/plan_flags.hpp"
+#include "apps/plan_outputs.hpp"
+#include "apps/portrait_outputs.hpp"
+#include "core/input_error.hpp"
+
+namespace aisketch {
+
+namespace {
+
+struct DrawArgs {
+  std::string input, outdir;
+  PortraitFlags portrait;
+  PlanFlags plan;
+  int pick = 1;
+  bool json = false, quiet = false;
+};
+
+int run_draw(const DrawArgs& a) {
+  auto say = [&](const std::string& line) {
+    if (!a.quiet) std::cerr << line << std::endl;
+  };
+  const auto t0 = std::chrono::steady_clock::now();
+  if (a.pick > a.portrait.alternatives) {
+    throw InputError("--pick " + std::to_string(a.pick) + " is beyond --alternatives " + std::to_string(a.portrait.alternatives));
+  }
+  PlanOptions options = plan_options_from(a.plan, a.input);
+  say("[1/8] load models and photo");
+  const auto pipeline = make_portrait_pipeline(a.portrait);
+  const cv::Mat photo = read_photo(a.input);
+  OutputDir out(a.outdir);
+  say("[2/8] sketch (detect, align, parse, synthesize)");
+  const PortraitResult r = pipeline->run(photo);
+  options.raster = r.candidates[std::size_t(a.pick - 1)].sketch;
+
+  int stage = 2;
+  PlanOutcome o = run_plan_pipeline(options, [&](const std::string& name) { say("[" + std::to_string(++stage) + "/8] " + name); });
+  for (const auto& w : o.warnings) std::cerr << "warning: " << w << std::endl;
+  say("[8/8] write");
+  nlohmann::json vision = portrait_report(a.input, *pipeline, r);
+  vision["picked"] = a.pick;
+  const std::vector<std::string> names = write_portrait_files(out, r);
+  const double total_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  const PlanFiles files = write_plan_outputs(out, options, o, a.plan.preview_px_per_mm, {{"vision", vision}, {"outputs", names}, {"draw_runtime_ms", total_ms}});
+  out.commit();
+
+  if (a.json) std::cout << files.report.dump(2) << std::endl;
+  if (const int code = report_plan_limits(o); code != exit_code::ok) return code;
+  if (!a.json) {
+    std::cout << (r.universal ? "no face found: universal path; " : "face aligned; ") << plan_summary_line(files.report) << "\n"
+              << "results in " << out.dir().string() << "/ (drawing.gcode, preview.png, report.json, sketch_" << a.pick << ".png, ...)" << std::endl;
+  }
+  return exit_code::ok;
+}
+
+}  // namespace
+
+void add_draw_command(CLI::App& app, int* exit_code) {
+  auto args = std::make_shared<DrawArgs>();
+  CLI::App* cmd = app.add_subcommand("draw", "Photo to drawing in one go: sketch, plan, time-optimal trajectory and G-code");
+  cmd->add_option("PHOTO", args->input, "Photo (PNG/JPEG/BMP/TIFF/WebP)")->required();
+  cmd->add_option("-o,--output", args->outdir, "Output folder (created if needed)")->required();
+  cmd->add_option("--alternatives", args->portrait.alternatives, "Candidate sketches to synthesize")->check(CLI::Range(1, 12))->capture_default_str();
+  cmd->add_option("--pick", args->pick, "Which candidate to draw (1-based)")->check(CLI::Range(1, 12))->capture_default_str();
+  add_portrait_flags(cmd, args->portrait);
+  add_plan_flags(cmd, args->plan);
+  cmd->add_flag("--json", args->json, "Print report.json to stdout");
+  cmd->add_flag("-q,--quiet", args->quiet, "No progress on stderr");
+  cmd->callback([args, exit_code] { *exit_code = run_guarded([&] { return run_draw(*args); }); });
+}
+
+}  // namespace aisketch

@@ -1,0 +1,27 @@
+// The planner's command-line flags, shared by `plan` and `draw`, and their translation to PlanOptions.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "apps/plan_pipeline.hpp"
+
+namespace aisketch {
+
+struct PlanFlags {
+  std::string robot = "uarm_swift_pro_v4";
+  double threshold = 0.5, sample_period_s = 0.02, preview_px_per_mm = 5.0, simplify_px = 0.5;
+  std::string order = "time", timing = "optimal", extractor = "thinning";
+  double corner_deviation_mm = 0.1;
+  double order_time_ms = 200.0;
+  uint32_t seed = 1;
+};
+
+void add_plan_flags(CLI::App* cmd, PlanFlags& flags);
+
+// Loads the robot profile too; throws InputError / ConfigError naming the bad flag or field.
+PlanOptions plan_options_from(const PlanFlags& flags, const std::string& input);
+
+}  // namespace aisketch

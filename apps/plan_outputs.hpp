@@ -1,0 +1,33 @@
+// Writes a plan's files (plan.svg, preview.png, and only within limits drawing.gcode and trajectory.json,
+// then report.json) and turns a limit or safety failure into its message and exit code. Shared by
+// `plan` and `draw`.
+#pragma once
+
+#include <string>
+
+#include <nlohmann/json.hpp>
+#include <opencv2/core.hpp>
+
+#include "apps/output_dir.hpp"
+#include "apps/plan_pipeline.hpp"
+
+namespace aisketch {
+
+std::string png_bytes(const cv::Mat& img);
+
+struct PlanFiles {
+  nlohmann::json report;
+  bool within_limits = false;
+};
+
+// Stages the files in `out` (the caller commits); `extra` is merged into report.json.
+PlanFiles write_plan_outputs(OutputDir& out, const PlanOptions& options, PlanOutcome& outcome, double preview_px_per_mm,
+                             const nlohmann::json& extra = nlohmann::json::object());
+
+// exit_code::ok within limits; otherwise prints the first violation to stderr and returns outside_limits.
+int report_plan_limits(const PlanOutcome& outcome);
+
+// "planned N strokes, T s (drawing …)".
+std::string plan_summary_line(const nlohmann::json& report);
+
+}  // namespace aisketch

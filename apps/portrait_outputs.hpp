@@ -1,0 +1,31 @@
+// The photo → sketch stage as the commands use it: flags, building the pipeline, and the files and
+// report section it produces (aligned.png, parsing.png, sparsity_mask.png, sketch_N.png).
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include "apps/output_dir.hpp"
+#include "vision/portrait_pipeline.hpp"
+
+namespace aisketch {
+
+struct PortraitFlags {
+  int alternatives = 1;
+  std::string synth = "xdog";
+  std::string landmarks_model = FaceDetectorOptions{}.shape_predictor_path;
+  double sketch_threshold = 0.5;
+};
+
+void add_portrait_flags(CLI::App* cmd, PortraitFlags& flags);
+std::unique_ptr<PortraitPipeline> make_portrait_pipeline(const PortraitFlags& flags);
+
+// Stages the files; returns their names.
+std::vector<std::string> write_portrait_files(OutputDir& out, const PortraitResult& result);
+nlohmann::json portrait_report(const std::string& photo, const PortraitPipeline& pipeline, const PortraitResult& result);
+
+}  // namespace aisketch

@@ -1,0 +1,115 @@
+#include "vision/face_landmarks.hpp"
+
+#include <filesystem>
+#include <future>
+#include <mutex>
+
+#include <dlib/image_processing.h>
+#include <dlib/image_processing/frontal_face_detector.h>
+#include <dlib/opencv.h>
+#include <opencv2/imgproc.hpp>
+
+#include "core/input_error.hpp"
+
+namespace aisketch {
+
+namespace {
+
+cv::Point2d mean_of(const std::array<cv::Point2d, 68>& p, int first, int last) {
+  cv::Point2d s(0, 0);
+  for (int i = first; i <= last; ++i) s += p[std::size_t(i)];
+  return s * (1.0 / (last - first + 1));
+}
+
+cv::Point2d apply(const cv::Matx23d& m, const cv::Point2d& p) {
+  return {m(0, 0) * p.x + m(0, 1) * p.y + m(0, 2), m(1, 0) * p.x + m(1, 1) * p.y + m(1, 2)};
+}
+
+}  // namespace
+
+cv::Point2d FaceLandmarks::first_eye() const { return mean_of(points, 36, 41); }
+cv::Point2d FaceLandmarks::second_eye() const { return mean_of(points, 42, 47); }
+
+FaceLandmarks FaceLandmarks::transformed(const cv::Matx23d& m) const {
+  FaceLandmarks out;
+  for (std::size_t i = 0; i < points.size(); ++i) out.points[i] = apply(m, points[i]);
+  const cv::Point2d a = apply(m, box.tl()), b = apply(m, box.br());
+  out.box = cv::Rect2d(cv::Point2d(std::min(a.x, b.x), std::min(a.y, b.y)), cv::Point2d(std::max(a.x, b.x), std::max(a.y, b.y)));
+  return out;
+}
+
+struct FaceLandmarker::Impl {
+  FaceDetectorOptions options;
+  dlib::frontal_face_detector detector;
+  std::shared_future<std::shared_ptr<dlib::shape_predictor>> predictor;
+  mutable std::mutex mutex;  // dlib's detector keeps scratch state
+};
+
+FaceLandmarker::FaceLandmarker(FaceDetectorOptions options) : impl_(std::make_unique<Impl>()) {
+  impl_->options = options;
+  const std::string path = options.shape_predictor_path;
+  if (!std::filesystem::is_regular_file(path)) {
+    throw InputError("the 68-landmark model '" + path + "' is missing (Debian package libdlib-data, or set --landmarks-model)");
+  }
+  impl_->predictor = std::async(std::launch::async, [path] {
+    auto sp = std::make_shared<dlib::shape_predictor>();
+    try {
+      dlib::deserialize(path) >> *sp;
+    } catch (const std::exception& e) {
+      throw InputError("the 68-landmark model '" + path + "' cannot be read: " + e.what());
+    }
+    return sp;
+  }).share();
+  impl_->detector = dlib::get_frontal_face_detector();
+}
+
+FaceLandmarker::FaceLandmarker(FaceLandmarker&&) noexcept = default;
+FaceLandmarker& FaceLandmarker::operator=(FaceLandmarker&&) noexcept = default;
+FaceLandmarker::~FaceLandmarker() {
+  if (impl_ && impl_->predictor.valid()) {
+    try {
+      impl_->predictor.wait();
+    } catch (...) {
+    }
+  }
+}
+
+std::optional<FaceLandmarks> FaceLandmarker::detect(const cv::Mat& image) const {
+  if (image.empty()) return std::nullopt;
+  cv::Mat gray;
+  if (image.channels() == 3) cv::cvtColor(image, gray, cv::COLOR_BGR2GRAY);
+  else gray = image;
+
+  // The HOG window is 80 px: shrink large photos for speed, enlarge small ones so 64 px faces are found.
+  const int side = std::max(gray.cols, gray.rows);
+  double scale = 1.0;
+  if (side > impl_->options.detect_max_side) scale = double(impl_->options.detect_max_side) / side;
+  else if (side < impl_->options.detect_max_side / 2) scale = std::min(2.0, double(impl_->options.detect_max_side) / side);
+  cv::Mat small;
+  if (scale != 1.0) cv::resize(gray, small, {}, scale, scale, scale < 1.0 ? cv::INTER_AREA : cv::INTER_LINEAR);
+  else small = gray;
+  small = small.isContinuous() ? small : small.clone();
+
+  std::vector<dlib::rectangle> faces;
+  {
+    std::lock_guard<std::mutex> lock(impl_->mutex);
+    faces = impl_->detector(dlib::cv_image<unsigned char>(small));
+  }
+  const dlib::rectangle* best = nullptr;
+  for (const auto& f : faces) {
+    if (!best || f.area() > best->area()) best = &f;
+  }
+  if (!best || double(best->width()) / scale < impl_->options.min_face_px) return std::nullopt;
+
+  auto unscale = [scale](long v) { return long(std::lround(double(v) / scale)); };
+  const dlib::rectangle box(unscale(best->left()), unscale(best->top()), unscale(best->right()), unscale(best->bottom()));
+  cv::Mat full = gray.isContinuous() ? gray : gray.clone();
+  const auto predictor = impl_->predictor.get();
+  const dlib::full_object_detection shape = (*predictor)(dlib::cv_image<unsigned char>(full), box);
+  FaceLandmarks lm;
+  lm.box = cv::Rect2d(double(box.left()), double(box.top()), double(box.width()), double(box.height()));
+  for (unsigned i = 0; i < 68; ++i) lm.points[i] = cv::Point2d(double(shape.part(i).x()), double(shape.part(i).y()));
+  return lm;
+}
+
+}  // namespace aisketch

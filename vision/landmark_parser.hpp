@@ -1,0 +1,31 @@
+// A face parser without learned weights: facial parts from the 68 landmarks, the person from GrabCut
+// seeded by a head-and-shoulders prior, and hair, neck and clothes from colour models.
+#pragma once
+
+#include "vision/face_parsing.hpp"
+
+namespace aisketch {
+
+struct LandmarkParserOptions {
+  int grabcut_width = 160;       // GrabCut runs on a copy this wide
+  int grabcut_iterations = 3;
+  double forehead_ratio = 0.55;  // forehead height above the brows, as a share of brows-to-chin
+  double skin_distance = 3.0;    // Mahalanobis distance (Lab, lightness down-weighted) still counted as skin
+};
+
+class LandmarkParser : public FaceParser {
+ public:
+  explicit LandmarkParser(LandmarkParserOptions options = {}) : options_(options) {}
+  cv::Mat parse(const cv::Mat& aligned_bgr, const FaceLandmarks& landmarks) const override;
+
+  // 255 on the person (face, hair, neck, clothes), 0 on the background.
+  cv::Mat person_mask(const cv::Mat& aligned_bgr, const FaceLandmarks& landmarks) const;
+
+ private:
+  LandmarkParserOptions options_;
+};
+
+// The face outline: the jaw line closed over an estimated forehead.
+std::vector<cv::Point> face_outline(const FaceLandmarks& landmarks, double forehead_ratio);
+
+}  // namespace aisketch

@@ -1,0 +1,98 @@
+#include "vision/portrait_pipeline.hpp"
+
+#include <chrono>
+#include <sstream>
+
+#include <opencv2/imgproc.hpp>
+
+#include "core/input_error.hpp"
+#include "vision/image_file.hpp"
+#include "vision/sketch_postprocess.hpp"
+
+namespace aisketch {
+
+namespace {
+
+class Stopwatch {
+ public:
+  double lap() {
+    const auto now = std::chrono::steady_clock::now();
+    const double ms = std::chrono::duration<double, std::milli>(now - last_).count();
+    last_ = now;
+    return ms;
+  }
+
+ private:
+  std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+};
+
+}  // namespace
+
+cv::Mat read_photo(const std::string& path, const PhotoLimits& limits) {
+  cv::Mat photo = read_image_file(path, {limits.max_megapixels, true});
+  const int lo = std::min(photo.cols, photo.rows), hi = std::max(photo.cols, photo.rows);
+  if (lo < limits.min_side_px) {
+    throw InputError("'" + path + "': the picture is " + std::to_string(photo.cols) + "x" + std::to_string(photo.rows) +
+                     " px; a portrait needs at least " + std::to_string(limits.min_side_px) + " px on each side");
+  }
+  if (double(hi) / lo > limits.max_aspect) {
+    std::ostringstream os;
+    os.precision(3);
+    os << "'" << path << "': the picture is " << photo.cols << "x" << photo.rows << " px, an aspect ratio of " << double(hi) / lo
+       << ":1; portraits up to " << limits.max_aspect << ":1 are accepted";
+    throw InputError(os.str());
+  }
+  return photo;
+}
+
+PortraitPipeline::PortraitPipeline(PortraitOptions options, std::unique_ptr<SketchSynthesizer> synthesizer, std::unique_ptr<FaceParser> parser)
+    : options_(std::move(options)), landmarker_(options_.detector), synthesizer_(std::move(synthesizer)), parser_(std::move(parser)) {
+  if (!synthesizer_) throw std::invalid_argument("PortraitPipeline needs a synthesizer");
+  if (!parser_) parser_ = std::make_unique<LandmarkParser>(options_.parser);
+  if (options_.alternatives < 1) throw InputError("--alternatives must be at least 1");
+}
+
+PortraitResult PortraitPipeline::run(const cv::Mat& photo) const {
+  PortraitResult r;
+  Stopwatch clock;
+  r.landmarks = landmarker_.detect(photo);
+  r.timings.detect_ms = clock.lap();
+  r.universal = !r.landmarks.has_value();
+
+  std::optional<FaceLandmarks> aligned_landmarks;
+  if (r.universal) {
+    const double s = double(options_.universal_width) / photo.cols;
+    cv::resize(photo, r.aligned, {}, s, s, s < 1 ? cv::INTER_AREA : cv::INTER_CUBIC);
+    r.portrait = r.aligned;
+    r.timings.align_ms = clock.lap();
+  } else {
+    AlignedFace a = align_face(photo, *r.landmarks, options_.alignment);
+    r.aligned = a.image;
+    aligned_landmarks = a.landmarks;
+    r.timings.align_ms = clock.lap();
+    r.classes = parser_->parse(r.aligned, *aligned_landmarks);
+    r.timings.parse_ms = clock.lap();
+    r.portrait = remove_background(r.aligned, r.classes);
+    r.sparsity = sparsity_mask(r.classes, options_.sparsity);
+    r.timings.masks_ms = clock.lap();
+  }
+
+  std::vector<cv::Mat> raw;
+  for (int i = 0; i < options_.alternatives; ++i) raw.push_back(synthesizer_->synthesize(r.portrait, i % synthesizer_->style_count()));
+  r.timings.synthesis_ms = clock.lap();
+  for (int i = 0; i < options_.alternatives; ++i) {
+    PortraitCandidate c;
+    c.style = synthesizer_->style_name(i % synthesizer_->style_count());
+    c.sketch = binarize_sketch(raw[std::size_t(i)], options_.threshold);
+    if (!r.universal) {
+      // Brows stay global until the local eyebrow network supplies its sketches.
+      c.sketch = replace_brows(c.sketch, r.classes, {std::nullopt, std::nullopt});
+      if (options_.renew_eyeballs) c.eyeballs_renewed = renew_eyeballs(c.sketch, *aligned_landmarks);
+    }
+    r.candidates.push_back(std::move(c));
+  }
+  r.timings.post_ms = clock.lap();
+  return r;
+}
+
+}  // namespace aisketch

@@ -1,0 +1,77 @@
+// Photo → candidate sketches: detection, alignment, parsing, background removal, M′, synthesis and
+// post-processing. Without a face (or one under the minimum size) it takes the paper's universal path:
+// the picture is synthesized as it is and only binarized.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "vision/face_alignment.hpp"
+#include "vision/face_landmarks.hpp"
+#include "vision/face_parsing.hpp"
+#include "vision/landmark_parser.hpp"
+#include "vision/portrait_masks.hpp"
+#include "vision/sketch_synthesizer.hpp"
+
+namespace aisketch {
+
+struct PhotoLimits {
+  double max_megapixels = 50.0;
+  int min_side_px = 16;
+  double max_aspect = 8.0;  // longer side / shorter side
+};
+
+// Upright BGR 8-bit; refuses (InputError) files that are not images and pictures that cannot be portraits.
+cv::Mat read_photo(const std::string& path, const PhotoLimits& limits = {});
+
+struct PortraitOptions {
+  FaceDetectorOptions detector;
+  AlignmentSpec alignment;
+  LandmarkParserOptions parser;
+  SparsityMaskOptions sparsity;
+  int alternatives = 1;        // candidate sketches, one per style in turn
+  double threshold = 0.5;      // binarization of the synthesized sketch
+  bool renew_eyeballs = true;
+  int universal_width = 512;   // the universal path scales the picture to this width
+};
+
+struct PortraitCandidate {
+  std::string style;
+  cv::Mat sketch;  // CV_8UC1, 0 ink, 255 paper
+  int eyeballs_renewed = 0;
+};
+
+struct PortraitTimings {
+  double detect_ms = 0, align_ms = 0, parse_ms = 0, masks_ms = 0, synthesis_ms = 0, post_ms = 0;
+  double preprocess_ms() const { return detect_ms + align_ms + parse_ms + masks_ms; }
+};
+
+struct PortraitResult {
+  bool universal = false;                  // no usable face
+  std::optional<FaceLandmarks> landmarks;  // in the source photo
+  cv::Mat aligned;                         // the photo synthesis saw before background removal
+  cv::Mat classes;                         // FaceClass per aligned pixel (empty on the universal path)
+  cv::Mat sparsity;                        // M′ (empty on the universal path)
+  cv::Mat portrait;                        // aligned with the background white
+  std::vector<PortraitCandidate> candidates;
+  PortraitTimings timings;
+};
+
+class PortraitPipeline {
+ public:
+  PortraitPipeline(PortraitOptions options, std::unique_ptr<SketchSynthesizer> synthesizer, std::unique_ptr<FaceParser> parser = nullptr);
+  PortraitResult run(const cv::Mat& photo_bgr) const;
+  const SketchSynthesizer& synthesizer() const { return *synthesizer_; }
+
+ private:
+  PortraitOptions options_;
+  FaceLandmarker landmarker_;
+  std::unique_ptr<SketchSynthesizer> synthesizer_;
+  std::unique_ptr<FaceParser> parser_;
+};
+
+}  // namespace aisketch

@@ -1,0 +1,68 @@
+#include "vision/sketch_postprocess.hpp"
+
+#include <opencv2/imgproc.hpp>
+#include <opencv2/ximgproc.hpp>
+
+#include "vision/face_parsing.hpp"
+
+namespace aisketch {
+
+cv::Mat binarize_sketch(const cv::Mat& gray, double threshold) {
+  cv::Mat out;
+  cv::threshold(gray, out, threshold * 255.0 - 0.5, 255, cv::THRESH_BINARY);
+  return out;
+}
+
+cv::Mat replace_brows(const cv::Mat& sketch, const cv::Mat& classes, const std::array<std::optional<LocalSketch>, 2>& brows) {
+  cv::Mat out = sketch.clone();
+  const std::array<int, 2> cls = {kFirstBrow, kSecondBrow};
+  for (std::size_t i = 0; i < 2; ++i) {
+    if (!brows[i] || brows[i]->sketch.empty()) continue;
+    const cv::Rect r = brows[i]->region & cv::Rect(0, 0, sketch.cols, sketch.rows);
+    if (r.area() == 0) continue;
+    cv::Mat region = class_mask(classes, {cls[i]});
+    cv::dilate(region, region, cv::getStructuringElement(cv::MORPH_ELLIPSE, {7, 7}));
+    cv::Mat local = binarize_sketch(brows[i]->sketch);
+    cv::Mat ink = local == 0, thin;
+    cv::ximgproc::thinning(ink, thin, cv::ximgproc::THINNING_GUOHALL);
+    cv::Mat pasted(sketch.size(), CV_8UC1, cv::Scalar(255));
+    cv::Mat placed = ~thin;
+    placed(r - brows[i]->region.tl()).copyTo(pasted(r));
+    pasted.copyTo(out, region);
+  }
+  return out;
+}
+
+int renew_eyeballs(cv::Mat& sketch, const FaceLandmarks& lm) {
+  int drawn = 0;
+  for (int first : {36, 42}) {
+    const auto& p = lm.points;
+    cv::Point2d c(0, 0);
+    for (int k = 0; k < 6; ++k) c += p[std::size_t(first + k)];
+    c *= 1.0 / 6.0;
+    const double width = cv::norm(p[std::size_t(first + 3)] - p[std::size_t(first)]);
+    const double opening = 0.5 * (cv::norm(p[std::size_t(first + 1)] - p[std::size_t(first + 5)]) + cv::norm(p[std::size_t(first + 2)] - p[std::size_t(first + 4)]));
+    if (width <= 0 || opening < 0.18 * width) continue;  // a closed eye gets no pupil
+    const int r = std::max(2, int(std::lround(0.3 * opening)));
+    const cv::Point centre(int(std::lround(c.x)), int(std::lround(c.y)));
+    const cv::Rect box = cv::Rect(centre.x - r, centre.y - r, 2 * r + 1, 2 * r + 1) & cv::Rect(0, 0, sketch.cols, sketch.rows);
+    if (box.area() == 0) continue;
+    cv::Mat disk = cv::Mat::zeros(box.size(), CV_8UC1);
+    cv::circle(disk, centre - box.tl(), r, cv::Scalar(255), -1);
+    cv::Mat ink = sketch(box) == 0;
+    if (cv::countNonZero(ink & disk) > 0) continue;
+    cv::circle(sketch, centre, r, cv::Scalar(0), -1, cv::LINE_8);
+    ++drawn;
+  }
+  return drawn;
+}
+
+cv::Mat fuse_hair_style(const cv::Mat& base, const cv::Mat& hair_style, const cv::Mat& classes) {
+  cv::Mat hair = class_mask(classes, {kHair});
+  cv::dilate(hair, hair, cv::getStructuringElement(cv::MORPH_ELLIPSE, {5, 5}));
+  cv::Mat out = base.clone();
+  hair_style.copyTo(out, hair);
+  return out;
+}
+
+}  // namespace aisketch
