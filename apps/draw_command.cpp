@@ -34,8 +34,8 @@ int run_draw(const DrawArgs& a) {
   }
   PlanOptions options = plan_options_from(a.plan, a.input);
   say("[1/8] load models and photo");
+  const cv::Mat photo = read_photo(a.input);  // a bad photo is refused before the models load
   const auto pipeline = make_portrait_pipeline(a.portrait);
-  const cv::Mat photo = read_photo(a.input);
   OutputDir out(a.outdir);
   say("[2/8] sketch (detect, align, parse, synthesize)");
   const PortraitResult r = pipeline->run(photo);

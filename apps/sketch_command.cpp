@@ -23,8 +23,8 @@ int run_sketch(const SketchArgs& a) {
     if (!a.quiet) std::cerr << line << std::endl;
   };
   say("[1/3] load models and photo");
+  const cv::Mat photo = read_photo(a.input);  // a bad photo is refused before the models load
   const auto pipeline = make_portrait_pipeline(a.portrait);
-  const cv::Mat photo = read_photo(a.input);
   OutputDir out(a.outdir);
   say("[2/3] detect, align, parse, synthesize " + std::to_string(a.portrait.alternatives) + " candidate(s)");
   const PortraitResult r = pipeline->run(photo);

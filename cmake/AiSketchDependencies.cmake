@@ -44,6 +44,7 @@ endif()
 
 if(AISKETCH_BUILD_TESTS)
   aisketch_find_package(GTest "libgtest-dev and libgmock-dev")
+  aisketch_find_package(JPEG "libjpeg-dev")  # the tests write CMYK JPEGs, which OpenCV cannot
 endif()
 if(AISKETCH_BUILD_BENCHMARKS)
   aisketch_find_package(benchmark "libbenchmark-dev")

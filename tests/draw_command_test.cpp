@@ -1,0 +1,96 @@
+// `aisketch sketch` and `aisketch draw` end to end through the real binary, on the project's own face
+// photo: every named output, the universal path, and bad photos refused with one line and nothing written.
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include "tests/support/run_command.hpp"
+#include "tests/support/synthetic_sketches.hpp"
+
+namespace aisketch {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::run_aisketch;
+
+const std::string demo_face() { return testing::data_dir() + "/fixtures/demo_face.jpg"; }
+
+class DrawCommand : public ::testing::Test {
+ protected:
+  fs::path dir = testing::temp_dir("draw");
+  void TearDown() override { fs::remove_all(dir); }
+};
+
+TEST_F(DrawCommand, SketchWritesTheAlignedPhotoMasksAndOneSketchPerAlternative) {
+  const fs::path out = dir / "sketch";
+  const auto r = run_aisketch({"sketch", demo_face(), "-o", out.string(), "--alternatives", "3", "--json", "-q"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto report = nlohmann::json::parse(r.out);
+  EXPECT_EQ(report["path"], "face");
+  for (const std::string name : {"aligned.png", "parsing.png", "sparsity_mask.png", "sketch_1.png", "sketch_2.png", "sketch_3.png", "sketch.json"}) {
+    EXPECT_TRUE(fs::exists(out / name)) << name;
+  }
+  const cv::Mat aligned = cv::imread((out / "aligned.png").string());
+  EXPECT_EQ(aligned.size(), cv::Size(512, 680));
+  std::set<std::string> styles;
+  for (const auto& c : report["candidates"]) {
+    styles.insert(c["style"].get<std::string>());
+    const cv::Mat s = cv::imread((out / c["file"].get<std::string>()).string(), cv::IMREAD_UNCHANGED);
+    ASSERT_EQ(s.type(), CV_8UC1);
+    EXPECT_EQ(cv::countNonZero((s != 0) & (s != 255)), 0) << "binary";
+    EXPECT_GT(c["ink_fraction"].get<double>(), 0.001);
+  }
+  EXPECT_EQ(styles.size(), 3u);
+}
+
+TEST_F(DrawCommand, DrawGoesFromPhotoToCheckedGcode) {
+  const fs::path out = dir / "draw";
+  const auto r = run_aisketch({"draw", demo_face(), "-o", out.string(), "--json", "-q"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto report = nlohmann::json::parse(r.out);
+  EXPECT_EQ(report["vision"]["path"], "face");
+  EXPECT_GT(report["strokes"].get<int>(), 3);
+  EXPECT_GT(report["time_s"]["total"].get<double>(), 1.0);
+  for (const auto& name : report["outputs"]) EXPECT_TRUE(fs::exists(out / name.get<std::string>())) << name;
+  EXPECT_NE(testing::slurp(out / "drawing.gcode").find("G1"), std::string::npos);
+}
+
+TEST_F(DrawCommand, APictureWithoutAFaceTakesTheUniversalPath) {
+  const fs::path in = dir / "lines.png", out = dir / "universal";
+  ASSERT_TRUE(cv::imwrite(in.string(), testing::random_line_drawing(3, {600, 450}, 25, 4).image));
+  const auto r = run_aisketch({"sketch", in.string(), "-o", out.string(), "--json", "-q"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["path"], "universal");
+  EXPECT_TRUE(fs::exists(out / "sketch_1.png"));
+  EXPECT_FALSE(fs::exists(out / "parsing.png"));
+}
+
+TEST_F(DrawCommand, BadPhotosAndFlagsAreRefusedWithOneLine) {
+  std::ofstream(dir / "text.jpg") << "not a photo at all\n";
+  std::ofstream(dir / "anim.gif", std::ios::binary) << std::string("GIF89a\x02\0\x02\0\x80\0\0", 13);
+  cv::imwrite((dir / "dot.png").string(), cv::Mat(1, 1, CV_8UC3, cv::Scalar(0, 0, 0)));
+  const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
+      {{"draw", (dir / "text.jpg").string()}, "not a PNG, JPEG"},
+      {{"sketch", (dir / "anim.gif").string()}, "GIF"},
+      {{"draw", (dir / "dot.png").string()}, "at least 16 px"},
+      {{"draw", demo_face(), "--alternatives", "2", "--pick", "3"}, "--pick 3"},
+      {{"sketch", demo_face(), "--synth", "magic"}, "--synth"},
+      {{"draw", demo_face(), "--landmarks-model", (dir / "none.dat").string()}, "68-landmark model"},
+  };
+  for (const auto& [args, reason] : cases) {
+    const fs::path out = dir / "refused";
+    std::vector<std::string> full = args;
+    full.insert(full.end(), {"-o", out.string(), "-q"});
+    const auto r = run_aisketch(full);
+    EXPECT_EQ(r.exit_code, 2) << args[1] << ": " << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_NE(r.err.find(reason), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(out)) << args[1];
+  }
+}
+
+}  // namespace
+}  // namespace aisketch

@@ -1,0 +1,204 @@
+// Detection on the project's own face photo, the universal path, alignment geometry on synthetic
+// landmarks, parsing classes, background removal and the sparsity mask M′.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include <opencv2/imgproc.hpp>
+
+#include "tests/support/synthetic_photos.hpp"
+#include "tests/support/synthetic_sketches.hpp"
+#include "vision/face_alignment.hpp"
+#include "vision/landmark_parser.hpp"
+#include "vision/portrait_masks.hpp"
+#include "vision/portrait_pipeline.hpp"
+#include "vision/xdog_synthesizer.hpp"
+
+namespace aisketch {
+namespace {
+
+const FaceLandmarker& landmarker() {
+  static const FaceLandmarker instance;
+  return instance;
+}
+
+double iou(const cv::Mat& a, const cv::Mat& b) {
+  const double inter = cv::countNonZero(a & b), uni = cv::countNonZero(a | b);
+  return uni > 0 ? inter / uni : 1.0;
+}
+
+TEST(FaceDetection, FindsTheProjectsFaceWithEyesWhereTheyAreDrawn) {
+  for (double scale : {1.0, 0.5, 2.0}) {
+    const auto face = testing::synthetic_face(scale);
+    const auto lm = landmarker().detect(face.photo);
+    ASSERT_TRUE(lm.has_value()) << "scale " << scale;
+    EXPECT_LT(cv::norm(lm->first_eye() - face.first_eye), 4.0 * scale) << "scale " << scale;
+    EXPECT_LT(cv::norm(lm->second_eye() - face.second_eye), 4.0 * scale) << "scale " << scale;
+    EXPECT_TRUE(lm->box.contains((face.first_eye + face.second_eye) * 0.5));
+  }
+}
+
+TEST(FaceDetection, TheLargestFaceWins) {
+  const auto big = testing::synthetic_face(1.0, 3), small = testing::synthetic_face(0.5, 4);
+  cv::Mat canvas(640, 512 + 256 + 40, CV_8UC3, cv::Scalar(180, 180, 180));
+  small.photo.copyTo(canvas(cv::Rect(0, 100, small.photo.cols, small.photo.rows)));
+  big.photo.copyTo(canvas(cv::Rect(256 + 40, 0, big.photo.cols, big.photo.rows)));
+  const auto lm = landmarker().detect(canvas);
+  ASSERT_TRUE(lm.has_value());
+  EXPECT_LT(cv::norm(lm->first_eye() - (big.first_eye + cv::Point2d(296, 0))), 5.0);
+}
+
+TEST(FaceDetection, NoFaceOrATinyOneTakesTheUniversalPath) {
+  EXPECT_FALSE(landmarker().detect(cv::Mat(300, 300, CV_8UC3, cv::Scalar(200, 200, 200))).has_value());
+  const auto tiny = testing::synthetic_face(0.12);  // a face of about 30 px
+  EXPECT_FALSE(landmarker().detect(tiny.photo).has_value());
+
+  PortraitPipeline pipeline({}, std::make_unique<XdogSynthesizer>());
+  cv::Mat drawing;
+  cv::cvtColor(testing::random_line_drawing(5, {400, 500}, 30, 3).image, drawing, cv::COLOR_GRAY2BGR);
+  const PortraitResult r = pipeline.run(drawing);
+  EXPECT_TRUE(r.universal);
+  EXPECT_TRUE(r.classes.empty());
+  EXPECT_EQ(r.aligned.cols, 512);
+  ASSERT_EQ(r.candidates.size(), 1u);
+  EXPECT_EQ(r.candidates[0].sketch.size(), r.aligned.size());
+  EXPECT_GT(cv::countNonZero(r.candidates[0].sketch == 0), 500);  // the drawing's lines come through
+}
+
+TEST(FaceAlignment, EyesLandOnTheTargetsForRandomSimilarities) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> angle(-0.6, 0.6), scale(0.3, 3.0), shift(-400, 400);
+  const AlignmentSpec spec;
+  for (int trial = 0; trial < 500; ++trial) {
+    const double a = angle(rng), s = scale(rng);
+    const cv::Point2d e1(shift(rng), shift(rng));
+    const cv::Point2d e2 = e1 + s * 100 * cv::Point2d(std::cos(a), std::sin(a));
+    const cv::Matx23d m = eye_similarity(e1, e2, spec.first_eye, spec.second_eye);
+    const cv::Point2d m1(m(0, 0) * e1.x + m(0, 1) * e1.y + m(0, 2), m(1, 0) * e1.x + m(1, 1) * e1.y + m(1, 2));
+    const cv::Point2d m2(m(0, 0) * e2.x + m(0, 1) * e2.y + m(0, 2), m(1, 0) * e2.x + m(1, 1) * e2.y + m(1, 2));
+    ASSERT_LT(cv::norm(m1 - spec.first_eye), 1e-9);
+    ASSERT_LT(cv::norm(m2 - spec.second_eye), 1e-9);
+    // A similarity: equal column norms, orthogonal columns, no reflection.
+    EXPECT_NEAR(m(0, 0), m(1, 1), 1e-12);
+    EXPECT_NEAR(m(0, 1), -m(1, 0), 1e-12);
+  }
+  EXPECT_EQ(aligned_size({512, 512}, spec), cv::Size(512, 512));
+  EXPECT_EQ(aligned_size({800, 1000}, spec), cv::Size(512, 680));
+  EXPECT_EQ(aligned_size({1000, 800}, spec), cv::Size(512, 512));
+}
+
+TEST(FaceAlignment, AWarpedPhotoPutsThePupilsOnTheTargets) {
+  const auto face = testing::synthetic_face(1.0);
+  // Rotate and shrink the photo, then align it with the known (transformed) eye positions.
+  const cv::Mat rot = cv::getRotationMatrix2D({256, 320}, 12.0, 0.7);
+  cv::Mat tilted;
+  cv::warpAffine(face.photo, tilted, rot, face.photo.size(), cv::INTER_LINEAR, cv::BORDER_REPLICATE);
+  const cv::Matx23d r(rot);
+  FaceLandmarks lm;
+  auto map = [&](cv::Point2d p) { return cv::Point2d(r(0, 0) * p.x + r(0, 1) * p.y + r(0, 2), r(1, 0) * p.x + r(1, 1) * p.y + r(1, 2)); };
+  for (int i = 0; i < 6; ++i) lm.points[std::size_t(36 + i)] = map(face.first_eye), lm.points[std::size_t(42 + i)] = map(face.second_eye);
+  const AlignedFace a = align_face(tilted, lm);
+  EXPECT_EQ(a.image.size(), cv::Size(512, 680));  // the source is 4:5, so the 3:4 crop
+  for (const cv::Point2d target : {AlignmentSpec{}.first_eye, AlignmentSpec{}.second_eye}) {
+    cv::Mat gray;
+    cv::cvtColor(a.image(cv::Rect(int(target.x) - 15, int(target.y) - 15, 31, 31)), gray, cv::COLOR_BGR2GRAY);
+    cv::Point dark;
+    cv::GaussianBlur(gray, gray, {0, 0}, 2.0);
+    cv::minMaxLoc(gray, nullptr, nullptr, &dark);
+    EXPECT_LT(cv::norm(cv::Point2d(dark) - cv::Point2d(15, 15)), 2.5) << target;
+  }
+}
+
+class ParsedFace : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    face_ = new testing::SyntheticFace(testing::synthetic_face());
+    const auto lm = landmarker().detect(face_->photo);
+    ASSERT_TRUE(lm.has_value());
+    aligned_ = new AlignedFace(align_face(face_->photo, *lm));
+    classes_ = new cv::Mat(LandmarkParser().parse(aligned_->image, aligned_->landmarks));
+  }
+  static void TearDownTestSuite() {
+    delete face_;
+    delete aligned_;
+    delete classes_;
+  }
+  static int at(cv::Point2d p) { return classes_->at<uchar>(cv::Point(int(p.x), int(p.y))); }
+  static inline testing::SyntheticFace* face_ = nullptr;
+  static inline AlignedFace* aligned_ = nullptr;
+  static inline cv::Mat* classes_ = nullptr;
+};
+
+TEST_F(ParsedFace, EveryPartHasItsCelebAMaskClass) {
+  const auto& p = aligned_->landmarks.points;
+  EXPECT_EQ(at(aligned_->landmarks.first_eye()), kFirstEye);
+  EXPECT_EQ(at(aligned_->landmarks.second_eye()), kSecondEye);
+  EXPECT_EQ(at(p[19] + cv::Point2d(0, 3)), kFirstBrow);
+  EXPECT_EQ(at(p[24] + cv::Point2d(0, 3)), kSecondBrow);
+  EXPECT_EQ(at((p[30] + p[33]) * 0.5), kNose);
+  EXPECT_EQ(at((p[51] + p[62]) * 0.5), kUpperLip);
+  EXPECT_EQ(at((p[57] + p[66]) * 0.5), kLowerLip);
+  EXPECT_EQ(at((p[2] + p[31]) * 0.5), kSkin);
+  EXPECT_EQ(at({10, 10}), kBackground);
+  EXPECT_EQ(at({501, 10}), kBackground);
+  EXPECT_EQ(at({256, 60}), kHair);
+  EXPECT_EQ(at({256, 640}), kCloth);
+  EXPECT_EQ(at({120, 660}), kCloth);
+  EXPECT_EQ(at({256, p[8].y + 25}), kNeck);
+  double lo, hi;
+  cv::minMaxLoc(*classes_, &lo, &hi);
+  EXPECT_LT(hi, kFaceClassCount);
+}
+
+TEST_F(ParsedFace, BackgroundRemovalMatchesTheTrueSilhouette) {
+  cv::Mat truth;
+  cv::warpAffine(face_->person, truth, cv::Mat(aligned_->transform), aligned_->image.size(), cv::INTER_NEAREST, cv::BORDER_REPLICATE);
+  const cv::Mat person = *classes_ != kBackground;
+  EXPECT_GT(iou(person, truth), 0.93);
+  const cv::Mat white = remove_background(aligned_->image, *classes_);
+  EXPECT_EQ(white.at<cv::Vec3b>(10, 10), cv::Vec3b(255, 255, 255));
+  EXPECT_EQ(white.at<cv::Vec3b>(300, 256), aligned_->image.at<cv::Vec3b>(300, 256));
+}
+
+TEST_F(ParsedFace, SparsityMaskIsZeroOnPartsAndBoundariesAndGrowsWithErosion) {
+  const cv::Mat m0 = sparsity_mask(*classes_, {0}), m5 = sparsity_mask(*classes_, {5});
+  const auto& lm = aligned_->landmarks;
+  for (const cv::Mat& m : {m0, m5}) {
+    EXPECT_EQ(m.at<uchar>(cv::Point(lm.first_eye())), 0);
+    EXPECT_EQ(m.at<uchar>(cv::Point((lm.points[51] + lm.points[62]) * 0.5)), 0);
+    EXPECT_EQ(m.at<uchar>(10, 10), 255);
+    EXPECT_EQ(m.at<uchar>(cv::Point((lm.points[2] + lm.points[31]) * 0.5)), 255);
+  }
+  // Every boundary pixel between two classes is zero, and erosion only adds zeros.
+  cv::Mat lo, hi;
+  cv::erode(*classes_, lo, cv::Mat());
+  cv::dilate(*classes_, hi, cv::Mat());
+  EXPECT_EQ(cv::countNonZero(m0 & (lo != hi)), 0);
+  EXPECT_EQ(cv::countNonZero(m5 & ~m0), 0);
+  EXPECT_GT(cv::countNonZero(m0), cv::countNonZero(m5));
+}
+
+TEST(XdogSynthesizer, DrawsEdgesAsContinuousLinesAndLeavesFlatAreasBlank) {
+  cv::Mat photo(300, 300, CV_8UC3, cv::Scalar(230, 230, 230));
+  cv::circle(photo, {150, 150}, 80, cv::Scalar(60, 60, 60), -1, cv::LINE_AA);
+  const XdogSynthesizer synth;
+  for (int style = 0; style < synth.style_count(); ++style) {
+    const cv::Mat sketch = synth.synthesize(photo, style);
+    ASSERT_EQ(sketch.type(), CV_8UC1);
+    const cv::Mat ink = sketch < 128;
+    EXPECT_EQ(cv::countNonZero(ink(cv::Rect(0, 0, 40, 40))), 0) << synth.style_name(style);
+    EXPECT_EQ(cv::countNonZero(ink(cv::Rect(130, 130, 40, 40))), 0) << synth.style_name(style);
+    // The circle's rim is inked all round, as one stroke.
+    int covered = 0;
+    for (int a = 0; a < 360; a += 5) {
+      const cv::Point c(int(150 + 80 * std::cos(a * CV_PI / 180)), int(150 + 80 * std::sin(a * CV_PI / 180)));
+      covered += cv::countNonZero(ink(cv::Rect(c.x - 3, c.y - 3, 7, 7))) > 0;
+    }
+    EXPECT_EQ(covered, 72) << synth.style_name(style);
+    cv::Mat labels;
+    EXPECT_EQ(cv::connectedComponents(ink, labels, 8), 2) << synth.style_name(style);
+  }
+}
+
+}  // namespace
+}  // namespace aisketch

@@ -1,0 +1,79 @@
+// The paper's post-processing steps, one by one.
+#include <gtest/gtest.h>
+
+#include <opencv2/imgproc.hpp>
+
+#include "vision/face_parsing.hpp"
+#include "vision/sketch_postprocess.hpp"
+
+namespace aisketch {
+namespace {
+
+FaceLandmarks open_eyes() {
+  FaceLandmarks lm;
+  for (int first : {36, 42}) {
+    const double cx = first == 36 ? 100 : 200, cy = 100;
+    const std::array<cv::Point2d, 6> eye = {cv::Point2d(cx - 20, cy), {cx - 8, cy - 8}, {cx + 8, cy - 8}, {cx + 20, cy}, {cx + 8, cy + 8}, {cx - 8, cy + 8}};
+    for (int k = 0; k < 6; ++k) lm.points[std::size_t(first + k)] = eye[std::size_t(k)];
+  }
+  return lm;
+}
+
+TEST(SketchPostprocess, BinarizesAtHalfGray) {
+  cv::Mat gray(1, 4, CV_8UC1);
+  gray.at<uchar>(0, 0) = 0;
+  gray.at<uchar>(0, 1) = 127;
+  gray.at<uchar>(0, 2) = 128;
+  gray.at<uchar>(0, 3) = 255;
+  const cv::Mat b = binarize_sketch(gray, 0.5);
+  EXPECT_EQ(b.at<uchar>(0, 0), 0);
+  EXPECT_EQ(b.at<uchar>(0, 1), 0);
+  EXPECT_EQ(b.at<uchar>(0, 2), 255);
+  EXPECT_EQ(b.at<uchar>(0, 3), 255);
+}
+
+TEST(SketchPostprocess, EyeballRenewalFillsBlankEyesOnly) {
+  const FaceLandmarks lm = open_eyes();
+  cv::Mat sketch(200, 300, CV_8UC1, cv::Scalar(255));
+  cv::circle(sketch, {200, 100}, 3, cv::Scalar(0), -1);  // the second eye already has a pupil
+  EXPECT_EQ(renew_eyeballs(sketch, lm), 1);
+  EXPECT_EQ(sketch.at<uchar>(100, 100), 0);
+  EXPECT_EQ(sketch.at<uchar>(100, 120), 255);
+  EXPECT_EQ(renew_eyeballs(sketch, lm), 0);  // idempotent
+
+  FaceLandmarks closed = lm;
+  for (int i : {37, 38}) closed.points[std::size_t(i)].y = 99;
+  for (int i : {40, 41}) closed.points[std::size_t(i)].y = 101;
+  cv::Mat blank(200, 300, CV_8UC1, cv::Scalar(255));
+  EXPECT_EQ(renew_eyeballs(blank, closed), 1);  // only the open second eye
+  EXPECT_EQ(blank.at<uchar>(100, 100), 255);
+}
+
+TEST(SketchPostprocess, StyleFusionTakesOnlyTheHair) {
+  cv::Mat classes(100, 100, CV_8UC1, cv::Scalar(kSkin));
+  classes(cv::Rect(0, 0, 100, 30)).setTo(kHair);
+  const cv::Mat base(100, 100, CV_8UC1, cv::Scalar(255)), other(100, 100, CV_8UC1, cv::Scalar(0));
+  const cv::Mat fused = fuse_hair_style(base, other, classes);
+  EXPECT_EQ(fused.at<uchar>(10, 50), 0);
+  EXPECT_EQ(fused.at<uchar>(80, 50), 255);
+  EXPECT_EQ(cv::countNonZero(fused(cv::Rect(0, 40, 100, 60)) == 0), 0);
+}
+
+TEST(SketchPostprocess, LocalBrowsReplaceTheBrowRegionThinned) {
+  cv::Mat classes(100, 200, CV_8UC1, cv::Scalar(kSkin));
+  classes(cv::Rect(20, 40, 60, 12)).setTo(kFirstBrow);
+  cv::Mat global(100, 200, CV_8UC1, cv::Scalar(255));
+  global(cv::Rect(20, 40, 60, 12)).setTo(0);  // a heavy global brow
+  cv::line(global, {0, 90}, {199, 90}, cv::Scalar(0), 1);
+  LocalSketch brow{cv::Rect(10, 30, 80, 30), cv::Mat(30, 80, CV_8UC1, cv::Scalar(255))};
+  cv::line(brow.sketch, {10, 15}, {70, 15}, cv::Scalar(0), 5);  // a thick local stroke, thinned on paste
+  const cv::Mat out = replace_brows(global, classes, {brow, std::nullopt});
+  const cv::Mat ink = out == 0;
+  EXPECT_EQ(cv::countNonZero(ink.row(90)), 200);  // outside the region: untouched
+  for (int x = 25; x < 75; x += 5) EXPECT_EQ(cv::countNonZero(ink(cv::Rect(x, 35, 1, 25))), 1) << x;  // one pixel thick
+  const cv::Mat kept = replace_brows(global, classes, {std::nullopt, std::nullopt});
+  EXPECT_EQ(cv::countNonZero(kept != global), 0);
+}
+
+}  // namespace
+}  // namespace aisketch
