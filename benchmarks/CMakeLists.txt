@@ -9,3 +9,7 @@ target_compile_definitions(bench_ordering PRIVATE AISKETCH_BENCH_DATA_DIR="${AIS
 add_executable(bench_plan bench_plan.cpp)
 target_link_libraries(bench_plan PRIVATE aisketch_app CLI11::CLI11)
 target_compile_definitions(bench_plan PRIVATE AISKETCH_BENCH_DATA_DIR="${AISKETCH_DATA_DIR}")
+
+add_executable(bench_vision bench_vision.cpp)
+target_link_libraries(bench_vision PRIVATE aisketch_app CLI11::CLI11 opencv_imgcodecs)
+target_compile_definitions(bench_vision PRIVATE AISKETCH_BENCH_DATA_DIR="${AISKETCH_DATA_DIR}")

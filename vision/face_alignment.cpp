@@ -24,7 +24,7 @@ cv::Matx23d eye_similarity(cv::Point2d first, cv::Point2d second, cv::Point2d fi
 AlignedFace align_face(const cv::Mat& bgr, const FaceLandmarks& landmarks, const AlignmentSpec& spec) {
   AlignedFace out;
   const cv::Size size = aligned_size(bgr.size(), spec);
-  out.transform = eye_similarity(landmarks.first_eye(), landmarks.second_eye(), spec.first_eye, spec.second_eye);
+  out.transform = eye_similarity(locate_pupil(bgr, landmarks, 36), locate_pupil(bgr, landmarks, 42), spec.first_eye, spec.second_eye);
   const double scale = std::hypot(out.transform(0, 0), out.transform(1, 0));
 
   // Large reductions go through an area-averaged copy first so the crop does not alias.

@@ -1,4 +1,4 @@
-// Similarity alignment of a face: the eye centres go to fixed positions, then a 512 × 512 (1:1) or
+// Similarity alignment of a face: the pupils (locate_pupil) go to fixed positions, then a 512 × 512 (1:1) or
 // 512 × 680 (3:4) crop chosen from the source's aspect ratio, as in the paper.
 #pragma once
 

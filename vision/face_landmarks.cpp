@@ -113,3 +113,50 @@ std::optional<FaceLandmarks> FaceLandmarker::detect(const cv::Mat& image) const 
 }
 
 }  // namespace aisketch
+
+namespace aisketch {
+
+cv::Point2d locate_pupil(const cv::Mat& image, const FaceLandmarks& lm, int first) {
+  const auto& p = lm.points;
+  cv::Point2d centre(0, 0);
+  std::vector<cv::Point> poly;
+  for (int k = 0; k < 6; ++k) {
+    centre += p[std::size_t(first + k)];
+    poly.emplace_back(int(std::lround(p[std::size_t(first + k)].x)), int(std::lround(p[std::size_t(first + k)].y)));
+  }
+  centre *= 1.0 / 6.0;
+  const double width = cv::norm(p[std::size_t(first + 3)] - p[std::size_t(first)]);
+  const cv::Rect box = cv::boundingRect(poly) & cv::Rect(0, 0, image.cols, image.rows);
+  if (width < 6 || box.width < 4 || box.height < 2) return centre;
+  cv::Mat gray;
+  if (image.channels() == 3) cv::cvtColor(image(box), gray, cv::COLOR_BGR2GRAY);
+  else gray = image(box).clone();
+  cv::GaussianBlur(gray, gray, {0, 0}, std::max(0.8, width / 30.0));
+  cv::Mat mask = cv::Mat::zeros(box.size(), CV_8UC1);
+  for (auto& q : poly) q -= box.tl();
+  cv::fillPoly(mask, std::vector<std::vector<cv::Point>>{poly}, cv::Scalar(255));
+  std::vector<uchar> values;
+  for (int y = 0; y < gray.rows; ++y) {
+    for (int x = 0; x < gray.cols; ++x) {
+      if (mask.at<uchar>(y, x)) values.push_back(gray.at<uchar>(y, x));
+    }
+  }
+  if (values.size() < 8) return centre;
+  std::nth_element(values.begin(), values.begin() + long(values.size() / 4), values.end());
+  const double cut = values[values.size() / 4];
+  double sw = 0, sx = 0, sy = 0;
+  for (int y = 0; y < gray.rows; ++y) {
+    for (int x = 0; x < gray.cols; ++x) {
+      const double w = mask.at<uchar>(y, x) ? std::max(0.0, cut + 1 - gray.at<uchar>(y, x)) : 0.0;
+      sw += w, sx += w * x, sy += w * y;
+    }
+  }
+  if (sw <= 0) return centre;
+  // Eyelashes and corner shadows pull the dark centroid sideways, so only its height is used: the
+  // contour is balanced across the eye but sits low, below the pupil.
+  const cv::Point2d pupil(centre.x, box.y + sy / sw);
+  (void)sx;
+  return std::abs(pupil.y - centre.y) < 0.2 * width ? pupil : centre;
+}
+
+}  // namespace aisketch

@@ -45,3 +45,12 @@ class FaceLandmarker {
 };
 
 }  // namespace aisketch
+
+namespace aisketch {
+
+// The pupil of one eye (first = 36 or 42): across, the contour mean; up and down, the centroid of the
+// darkest quarter of the eye opening, since the contour mean sits below the pupil on most faces.
+// Falls back to the contour mean for a closed or unreadable eye.
+cv::Point2d locate_pupil(const cv::Mat& image, const FaceLandmarks& landmarks, int first);
+
+}  // namespace aisketch
