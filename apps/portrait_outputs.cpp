@@ -9,6 +9,7 @@ namespace aisketch {
 void add_portrait_flags(CLI::App* cmd, PortraitFlags& f) {
   cmd->add_option("--synth", f.synth, "Sketch synthesizer: xdog (classical flow-guided DoG, no weights)")->capture_default_str();
   cmd->add_option("--landmarks-model", f.landmarks_model, "dlib 68-landmark model (libdlib-data)")->capture_default_str();
+  cmd->add_option("--hair-style", f.hair_style, "Style fusion: take every candidate's hair from this style (1-based; 0: none)")->capture_default_str();
   cmd->add_option("--sketch-threshold", f.sketch_threshold, "Binarization of the synthesized sketch (0..1)")->check(CLI::Range(0.0, 1.0))->capture_default_str();
 }
 
@@ -18,6 +19,7 @@ std::unique_ptr<PortraitPipeline> make_portrait_pipeline(const PortraitFlags& f)
   options.detector.shape_predictor_path = f.landmarks_model;
   options.alternatives = f.alternatives;
   options.threshold = f.sketch_threshold;
+  options.hair_style = f.hair_style;
   return std::make_unique<PortraitPipeline>(options, std::make_unique<XdogSynthesizer>());
 }
 

@@ -19,6 +19,7 @@ struct PortraitFlags {
   std::string synth = "xdog";
   std::string landmarks_model = FaceDetectorOptions{}.shape_predictor_path;
   double sketch_threshold = 0.5;
+  int hair_style = 0;
 };
 
 void add_portrait_flags(CLI::App* cmd, PortraitFlags& flags);

@@ -6,6 +6,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "core/input_error.hpp"
 #include "tests/support/synthetic_photos.hpp"
 #include "tests/support/synthetic_sketches.hpp"
 #include "vision/face_alignment.hpp"
@@ -176,6 +177,30 @@ TEST_F(ParsedFace, SparsityMaskIsZeroOnPartsAndBoundariesAndGrowsWithErosion) {
   EXPECT_EQ(cv::countNonZero(m0 & (lo != hi)), 0);
   EXPECT_EQ(cv::countNonZero(m5 & ~m0), 0);
   EXPECT_GT(cv::countNonZero(m0), cv::countNonZero(m5));
+}
+
+TEST_F(ParsedFace, TheSamePhotoAlwaysGivesTheSameParsingAndSketch) {
+  const LandmarkParser parser;
+  const cv::Mat again = parser.parse(aligned_->image, aligned_->landmarks);
+  EXPECT_EQ(cv::countNonZero(again != *classes_), 0);
+  const PortraitPipeline pipeline({}, std::make_unique<XdogSynthesizer>());
+  const cv::Mat first = pipeline.run(face_->photo).candidates[0].sketch, second = pipeline.run(face_->photo).candidates[0].sketch;
+  EXPECT_EQ(cv::countNonZero(first != second), 0);
+}
+
+TEST_F(ParsedFace, StyleFusionTakesTheHairOfTheChosenStyle) {
+  PortraitOptions plain, fused;
+  plain.alternatives = fused.alternatives = 2;
+  fused.hair_style = 2;
+  const PortraitResult a = PortraitPipeline(plain, std::make_unique<XdogSynthesizer>()).run(face_->photo);
+  const PortraitResult b = PortraitPipeline(fused, std::make_unique<XdogSynthesizer>()).run(face_->photo);
+  ASSERT_FALSE(a.universal);
+  cv::Mat hair = class_mask(a.classes, {kHair});
+  cv::dilate(hair, hair, cv::getStructuringElement(cv::MORPH_ELLIPSE, {5, 5}));
+  // Outside the hair the first candidate is unchanged; inside it equals the second style.
+  EXPECT_EQ(cv::countNonZero((a.candidates[0].sketch != b.candidates[0].sketch) & ~hair), 0);
+  EXPECT_EQ(cv::countNonZero((b.candidates[0].sketch != a.candidates[1].sketch) & hair), 0);
+  EXPECT_THROW(PortraitPipeline([] { PortraitOptions o; o.hair_style = 9; return o; }(), std::make_unique<XdogSynthesizer>()), InputError);
 }
 
 TEST(XdogSynthesizer, DrawsEdgesAsContinuousLinesAndLeavesFlatAreasBlank) {

@@ -167,7 +167,11 @@ cv::Mat LandmarkParser::person_mask(const cv::Mat& img, const FaceLandmarks& lm)
   if (neck_core.area() > 0) mask(neck_core).setTo(cv::GC_FGD);
 
   cv::Mat bgd, fgd;
+  // GrabCut seeds its colour models with k-means on the thread's RNG: fix it so a photo always parses the same.
+  const uint64 saved = cv::theRNG().state;
+  cv::theRNG().state = 0x5EEDu;
   cv::grabCut(small, mask, cv::Rect(), bgd, fgd, options_.grabcut_iterations, cv::GC_INIT_WITH_MASK);
+  cv::theRNG().state = saved;
   cv::Mat fg = (mask == cv::GC_FGD) | (mask == cv::GC_PR_FGD);
   cv::morphologyEx(fg, fg, cv::MORPH_OPEN, cv::getStructuringElement(cv::MORPH_ELLIPSE, {5, 5}));
   fg = fill_holes(component_at(fg, pt({cx, (p[30].y)})));

@@ -50,6 +50,9 @@ PortraitPipeline::PortraitPipeline(PortraitOptions options, std::unique_ptr<Sket
   if (!synthesizer_) throw std::invalid_argument("PortraitPipeline needs a synthesizer");
   if (!parser_) parser_ = std::make_unique<LandmarkParser>(options_.parser);
   if (options_.alternatives < 1) throw InputError("--alternatives must be at least 1");
+  if (options_.hair_style < 0 || options_.hair_style > synthesizer_->style_count()) {
+    throw InputError("--hair-style must be 1…" + std::to_string(synthesizer_->style_count()) + " (or 0 for none)");
+  }
 }
 
 PortraitResult PortraitPipeline::run(const cv::Mat& photo) const {
@@ -79,6 +82,11 @@ PortraitResult PortraitPipeline::run(const cv::Mat& photo) const {
 
   std::vector<cv::Mat> raw;
   for (int i = 0; i < options_.alternatives; ++i) raw.push_back(synthesizer_->synthesize(r.portrait, i % synthesizer_->style_count()));
+  cv::Mat hair;
+  if (options_.hair_style > 0 && !r.universal) {
+    const int style = (options_.hair_style - 1) % synthesizer_->style_count();
+    hair = binarize_sketch(style < options_.alternatives ? raw[std::size_t(style)] : synthesizer_->synthesize(r.portrait, style), options_.threshold);
+  }
   r.timings.synthesis_ms = clock.lap();
   for (int i = 0; i < options_.alternatives; ++i) {
     PortraitCandidate c;
@@ -87,6 +95,7 @@ PortraitResult PortraitPipeline::run(const cv::Mat& photo) const {
     if (!r.universal) {
       // Brows stay global until the local eyebrow network supplies its sketches.
       c.sketch = replace_brows(c.sketch, r.classes, {std::nullopt, std::nullopt});
+      if (!hair.empty()) c.sketch = fuse_hair_style(c.sketch, hair, r.classes);
       if (options_.renew_eyeballs) c.eyeballs_renewed = renew_eyeballs(c.sketch, *aligned_landmarks);
     }
     r.candidates.push_back(std::move(c));

@@ -36,6 +36,7 @@ struct PortraitOptions {
   int alternatives = 1;        // candidate sketches, one per style in turn
   double threshold = 0.5;      // binarization of the synthesized sketch
   bool renew_eyeballs = true;
+  int hair_style = 0;          // style fusion: when > 0, every candidate's hair comes from this style (1-based)
   int universal_width = 512;   // the universal path scales the picture to this width
 };
 
