@@ -88,13 +88,8 @@ std::string animated_gif() {
 
 class PhotoInput : public ::testing::Test {
  protected:
-  std::filesystem::path dir = testing::temp_dir("photo");
-  void TearDown() override { std::filesystem::remove_all(dir); }
-  std::string write(const std::string& name, const std::string& bytes) {
-    const std::string path = (dir / name).string();
-    std::ofstream(path, std::ios::binary) << bytes;
-    return path;
-  }
+  testing::ScratchDir dir{"photo"};
+  std::string write(const std::string& name, const std::string& bytes) { return dir.write(name, bytes); }
   std::string error_of(const std::string& path) {
     try {
       read_photo(path);

@@ -22,13 +22,8 @@ std::string encode(const cv::Mat& img, const std::string& ext) {
 
 class RasterInput : public ::testing::Test {
  protected:
-  std::filesystem::path dir = testing::temp_dir("raster");
-  void TearDown() override { std::filesystem::remove_all(dir); }
-  std::string write(const std::string& name, const std::string& bytes) {
-    const std::string path = (dir / name).string();
-    std::ofstream(path, std::ios::binary) << bytes;
-    return path;
-  }
+  testing::ScratchDir dir{"raster"};
+  std::string write(const std::string& name, const std::string& bytes) { return dir.write(name, bytes); }
   std::string error_of(const std::string& path, RasterInputOptions o = {}) {
     try {
       read_gray_image(path, o);
