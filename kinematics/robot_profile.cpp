@@ -1,6 +1,7 @@
 #include "kinematics/robot_profile.hpp"
 
 #include "kinematics/json_fields.hpp"
+#include "kinematics/workcell_check.hpp"
 
 namespace aisketch {
 
@@ -19,6 +20,7 @@ RobotProfile robot_profile_from_json(const nlohmann::json& j) {
   p.name = root.text("name");
   p.model = root.text("model");
   p.firmware = root.text("firmware");
+  if (p.firmware != "4.x" && p.firmware != "3.x" && p.firmware != "metal") root.fail("firmware", "is '" + p.firmware + "', expected '4.x', '3.x' or 'metal'");
 
   JsonFields g = root.object("geometry");
   p.geometry.lower_arm_mm = g.number("lower_arm_mm", 10.0, 1000.0);
@@ -33,6 +35,10 @@ RobotProfile robot_profile_from_json(const nlohmann::json& j) {
   p.limits.lower_arm = l.range("lower_arm", -180.0, 180.0);
   p.limits.upper_arm = l.range("upper_arm", -180.0, 180.0);
   p.limits.elbow_interior = l.range("elbow_interior", 0.0, 180.0);
+  if (root.has("reach")) {
+    JsonFields reach = root.object("reach");
+    if (reach.has("min_y_mm")) p.limits.min_y_mm = reach.number("min_y_mm", -1000.0, 1000.0);
+  }
 
   JsonFields paper = root.object("paper");
   p.paper.x_mm = paper.range("x_mm", -1000.0, 1000.0);
@@ -57,17 +63,51 @@ RobotProfile robot_profile_from_json(const nlohmann::json& j) {
 
   JsonFields gc = root.object("gcode");
   p.gcode.dialect = gc.text("dialect");
-  if (p.gcode.dialect != "uarm_swift_pro_4") gc.fail("dialect", "is '" + p.gcode.dialect + "', expected 'uarm_swift_pro_4'");
+  if (p.gcode.dialect != "uarm_swift_pro_4" && p.gcode.dialect != "uarm_swift_pro_3" && p.gcode.dialect != "grbl") {
+    gc.fail("dialect", "is '" + p.gcode.dialect + "', expected 'uarm_swift_pro_4', 'uarm_swift_pro_3' or 'grbl'");
+  }
+  p.gcode.pen_command = gc.text_or("pen_command", "z");
+  if (p.gcode.pen_command != "z" && p.gcode.pen_command != "m3m5") gc.fail("pen_command", "is '" + p.gcode.pen_command + "', expected 'z' or 'm3m5'");
+  p.gcode.servo_down = static_cast<int>(gc.number_or("servo_down", 30, 0, 10000));
   p.gcode.work_mode = static_cast<int>(gc.number("work_mode", 0, 9));
   p.gcode.max_feedrate = gc.number("max_feedrate", 1.0, 100000.0);
   p.gcode.joint_unit_deg = gc.number("joint_unit_deg", 1e-3, 3600.0);
   p.gcode.max_line_chars = static_cast<int>(gc.number("max_line_chars", 20, 1000));
+  if (root.has("obstacles")) {
+    const nlohmann::json& list = j.at("obstacles");
+    if (!list.is_array()) root.fail("obstacles", "must be an array");
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      JsonFields o(list[i], "obstacles[" + std::to_string(i) + "]");
+      Obstacle ob;
+      ob.name = o.text("name");
+      const std::string shape = o.text("shape");
+      if (shape == "box") {
+        const auto lo = o.vector<3>("min_mm"), hi = o.vector<3>("max_mm");
+        ob.min_mm = Vec3(lo[0], lo[1], lo[2]);
+        ob.max_mm = Vec3(hi[0], hi[1], hi[2]);
+        if ((ob.max_mm - ob.min_mm).minCoeff() <= 0) o.fail("max_mm", "must exceed min_mm on every axis");
+      } else if (shape == "cylinder") {
+        ob.shape = Obstacle::Shape::Cylinder;
+        const auto c = o.vector<2>("centre_mm");
+        ob.centre_mm = Vec2(c[0], c[1]);
+        ob.radius_mm = o.number("radius_mm", 0.1, 1000.0);
+        const auto z = o.range("z_mm", -1000.0, 1000.0);
+        ob.min_mm = Vec3(c[0] - ob.radius_mm, c[1] - ob.radius_mm, z[0]);
+        ob.max_mm = Vec3(c[0] + ob.radius_mm, c[1] + ob.radius_mm, z[1]);
+      } else {
+        o.fail("shape", "is '" + shape + "', expected 'box' or 'cylinder'");
+      }
+      p.obstacles.push_back(ob);
+    }
+  }
   return p;
 }
 
 RobotProfile load_robot_profile(const std::string& path) {
   try {
-    return robot_profile_from_json(read_json_file(path));
+    RobotProfile p = robot_profile_from_json(read_json_file(path));
+    validate_workcell(p);
+    return p;
   } catch (const ConfigError& e) {
     const std::string what = e.what();
     if (what.rfind("cannot read", 0) == 0 || what.find("is not valid JSON") != std::string::npos) throw;

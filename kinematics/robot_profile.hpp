@@ -2,7 +2,9 @@
 #pragma once
 
 #include <array>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -25,6 +27,7 @@ struct JointLimits {
   std::array<double, 2> lower_arm{-4.0, 135.6};
   std::array<double, 2> upper_arm{-4.0, 119.9};
   std::array<double, 2> elbow_interior{10.0, 151.0};
+  std::optional<double> min_y_mm;  // the uArm Metal's frame rejects targets with y below this (0)
 };
 
 // A motion cap and where its value comes from ("calibrate: …" until measured on a real arm).
@@ -50,8 +53,22 @@ struct PaperArea {
   double height_mm() const { return x_mm[1] - x_mm[0]; }
 };
 
+// Things in the workcell the arm and pen must not touch (an ink pot, paper clamps), robot frame, mm.
+struct Obstacle {
+  enum class Shape { Box, Cylinder };
+  std::string name;
+  Shape shape = Shape::Box;
+  Vec3 min_mm{0, 0, 0}, max_mm{0, 0, 0};  // box corners; for a cylinder, its bounding box
+  Vec2 centre_mm{0, 0};                   // cylinder axis (vertical)
+  double radius_mm = 0.0;
+};
+
+// Dialects: "uarm_swift_pro_4" (numbered G1 with F in joint units), "uarm_swift_pro_3" (numbered G0
+// with F in mm/min) and "grbl" (plain G0/G1 in paper millimetres, pen by Z or M3/M5).
 struct GcodeSettings {
   std::string dialect = "uarm_swift_pro_4";
+  std::string pen_command = "z";  // grbl only: "z" (Z moves) or "m3m5" (servo: M3 S<down>, M5)
+  int servo_down = 30;            // grbl m3m5: the M3 S value that puts the pen down
   int work_mode = 3;              // M2400 S<mode>: the pen holder
   double max_feedrate = 100.0;    // G1 F ceiling of firmware 4.x
   double joint_unit_deg = 80.0;   // one firmware speed unit in degrees
@@ -69,9 +86,11 @@ struct RobotProfile {
   Vec3 home_mm{200.0, 0.0, 60.0};
   MotionLimits motion;
   GcodeSettings gcode;
+  std::vector<Obstacle> obstacles;
 };
 
 // Validates every field; a ConfigError names the first bad one ("geometry.lower_arm_mm is missing").
+// load_robot_profile also checks the workcell: the whole paper within reach, no obstacle on it.
 RobotProfile robot_profile_from_json(const nlohmann::json& j);
 RobotProfile load_robot_profile(const std::string& path);
 

@@ -19,6 +19,7 @@ std::string to_string(LimitViolation v) {
     case LimitViolation::LowerArm: return "lower-arm angle limit";
     case LimitViolation::UpperArm: return "upper-arm angle limit";
     case LimitViolation::ElbowInterior: return "elbow angle limit";
+    case LimitViolation::Frame: return "outside the arm's frame (y below its minimum)";
   }
   return "unknown";
 }
@@ -53,6 +54,7 @@ LimitViolation UarmKinematics::check(const JointAngles& q) const {
   if (!within(q.lower, limits_.lower_arm)) return LimitViolation::LowerArm;
   if (!within(q.upper, limits_.upper_arm)) return LimitViolation::UpperArm;
   if (!within(180.0 - q.lower - q.upper, limits_.elbow_interior)) return LimitViolation::ElbowInterior;
+  if (limits_.min_y_mm && forward(q).y() < *limits_.min_y_mm - 1e-9) return LimitViolation::Frame;
   return LimitViolation::None;
 }
 

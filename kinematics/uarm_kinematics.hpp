@@ -17,7 +17,7 @@ struct JointAngles {
   double base = 90.0, lower = 0.0, upper = 0.0;
 };
 
-enum class LimitViolation { None, Unreachable, Base, LowerArm, UpperArm, ElbowInterior };
+enum class LimitViolation { None, Unreachable, Base, LowerArm, UpperArm, ElbowInterior, Frame };
 
 std::string to_string(LimitViolation v);
 
