@@ -12,7 +12,8 @@
 #include "planning/stroke_renderer.hpp"
 #include "planning/svg_writer.hpp"
 #include "robot/trajectory_json.hpp"
-#include "robot/uarm_gcode.hpp"
+#include "robot/firmware_time_estimator.hpp"
+#include "robot/gcode_writer.hpp"
 
 namespace aisketch {
 
@@ -20,6 +21,38 @@ std::string png_bytes(const cv::Mat& img) {
   std::vector<uchar> buf;
   if (!cv::imencode(".png", img, buf)) throw std::runtime_error("cannot encode a PNG image");
   return std::string(buf.begin(), buf.end());
+}
+
+nlohmann::json firmware_estimate_report(const std::string& gcode, const Trajectory& trajectory, const RobotProfile& profile) {
+  if (profile.gcode.dialect != "uarm_swift_pro_4") return {{"modelled", false}, {"why", "the firmware model covers uarm_swift_pro_4 only"}};
+  const FirmwareEstimate est = estimate_firmware_time(gcode, profile);
+  // The k-th motion line is the k-th waypoint: compare the time the plan gives each with the model's.
+  std::vector<double> planned;
+  double last_t = 0.0;
+  for (const TrajectorySample& s : trajectory.samples) {
+    if (!s.waypoint) continue;
+    planned.push_back(s.t - last_t);
+    last_t = s.t;
+  }
+  struct Diff {
+    int line;
+    double planned, estimated;
+  };
+  std::vector<Diff> diffs;
+  for (std::size_t k = 0; k < est.line_s.size() && k < planned.size(); ++k) diffs.push_back({est.line_no[k], planned[k], est.line_s[k]});
+  std::sort(diffs.begin(), diffs.end(), [](const Diff& a, const Diff& b) { return a.estimated - a.planned > b.estimated - b.planned; });
+  nlohmann::json worst = nlohmann::json::array();
+  for (std::size_t k = 0; k < diffs.size() && k < 5; ++k) {
+    worst.push_back({{"line", diffs[k].line}, {"planned_s", diffs[k].planned}, {"estimated_s", diffs[k].estimated}});
+  }
+  const double total = trajectory.duration();
+  return {{"modelled", true},
+          {"model", "firmware 4.x: G1 split into max(10, length*30/F) pieces, joint-space blocks, accel (0.5+F*4.5/100)*3600 units/min^2, junction look-ahead"},
+          {"planned_s", total},
+          {"estimated_s", est.total_s},
+          {"ratio", total > 0 ? est.total_s / total : 0.0},
+          {"blocks", est.blocks},
+          {"largest_excess_lines", worst}};
 }
 
 PlanFiles write_plan_outputs(OutputDir& out, const PlanOptions& options, PlanOutcome& o, double preview_px_per_mm, const nlohmann::json& extra) {
@@ -30,12 +63,16 @@ PlanFiles write_plan_outputs(OutputDir& out, const PlanOptions& options, PlanOut
   out.write("plan.svg", plan_to_svg(o.plan, W, H, options.profile.pen_width_mm));
   out.write("preview.png", png_bytes(render_plan_preview(o.plan, W, H, options.profile.pen_width_mm, preview_px_per_mm)));
   files.within_limits = o.limit_issues.empty() && o.safety.ok();
+  nlohmann::json firmware;
   if (files.within_limits) {
-    out.write("drawing.gcode", trajectory_to_uarm_gcode(o.trajectory, options.profile));
+    const std::string gcode = trajectory_to_gcode(o.trajectory, options.profile);
+    out.write("drawing.gcode", gcode);
     out.write("trajectory.json", trajectory_to_json(o.trajectory, options.profile.name));
+    firmware = firmware_estimate_report(gcode, o.trajectory, options.profile);
   }
   o.runtime_ms.emplace_back("write", std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
   files.report = make_plan_report(options, o);
+  if (!firmware.is_null()) files.report["firmware_estimate"] = firmware;
   nlohmann::json outputs = files.within_limits ? nlohmann::json{"plan.svg", "drawing.gcode", "trajectory.json", "preview.png", "report.json"}
                                                : nlohmann::json{"plan.svg", "preview.png", "report.json"};
   for (const auto& [key, value] : extra.items()) {

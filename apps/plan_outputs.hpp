@@ -24,6 +24,10 @@ struct PlanFiles {
 PlanFiles write_plan_outputs(OutputDir& out, const PlanOptions& options, PlanOutcome& outcome, double preview_px_per_mm,
                              const nlohmann::json& extra = nlohmann::json::object());
 
+// report.json's "firmware_estimate": the firmware 4.x model's time for the written G-code against the
+// planned time, with the lines where the firmware is predicted to take longest beyond the plan.
+nlohmann::json firmware_estimate_report(const std::string& gcode, const Trajectory& trajectory, const RobotProfile& profile);
+
 // exit_code::ok within limits; otherwise prints the first violation to stderr and returns outside_limits.
 int report_plan_limits(const PlanOutcome& outcome);
 

@@ -1,5 +1,10 @@
 add_library(aisketch_robot STATIC
   feedrate.cpp
+  firmware_time_estimator.cpp
+  gcode_lines.cpp
+  gcode_parser.cpp
+  gcode_writer.cpp
+  grbl_gcode.cpp
   safety_check.cpp
   trajectory_json.cpp
   uarm_gcode.cpp)

@@ -1,5 +1,6 @@
-// uArm Swift Pro firmware 4.x G-code: `#<id> G1 X.. Y.. Z.. F..` per trajectory waypoint, with F from
-// the peak joint speed the trajectory asks for on that segment.
+// uArm G-code. Firmware 4.x: `#<id> G1 X Y Z F` per trajectory waypoint, F the segment's peak joint
+// speed in firmware units, `M2400` pen mode and `M204` acceleration first. Firmware 3.x (and the Metal):
+// `#<id> G0 X Y Z F` with F the segment's peak tool speed in mm/min.
 #pragma once
 
 #include <string>
@@ -11,5 +12,6 @@ namespace aisketch {
 
 // Throws std::runtime_error when a line would exceed the firmware's line length.
 std::string trajectory_to_uarm_gcode(const Trajectory& trajectory, const RobotProfile& profile);
+std::string trajectory_to_uarm3_gcode(const Trajectory& trajectory, const RobotProfile& profile);
 
 }  // namespace aisketch

@@ -142,20 +142,16 @@ TEST_F(PlanCommand, AllWhiteSketchGivesAnEmptyPlanWithAWarning) {
   EXPECT_TRUE(fs::exists(out / "drawing.gcode"));
 }
 
-TEST_F(PlanCommand, PlanOutsideTheLimitsWritesNoGcodeAndExitsThree) {
+TEST_F(PlanCommand, APaperPartlyOutOfReachIsRefusedNamingTheCorner) {
   auto profile = nlohmann::json::parse(testing::slurp(testing::default_profile()));
   profile["paper"]["x_mm"] = {250.0, 410.0};  // the far edge lies beyond the arm's reach
   const std::string robot = write("far.json", profile.dump());
   const std::string sketch = write_image("portrait.png", testing::synthetic_portrait(128, 160));
   const fs::path out = dir / "out";
   const auto r = run_aisketch({"plan", sketch, "-o", out.string(), "--robot", robot, "--quiet"});
-  EXPECT_EQ(r.exit_code, 3) << r.err;
-  EXPECT_NE(r.err.find("limits"), std::string::npos);
-  EXPECT_FALSE(fs::exists(out / "drawing.gcode"));
-  EXPECT_FALSE(fs::exists(out / "trajectory.json"));
-  const auto report = nlohmann::json::parse(testing::slurp(out / "report.json"));
-  EXPECT_FALSE(report["limits"]["ok"].get<bool>());
-  EXPECT_GT(report["limits"]["violations"].get<int>(), 0);
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("paper corner top-left (x 410, y 80, z 0) is out of reach"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out));
 }
 
 TEST_F(PlanCommand, BadRobotProfileNamesTheField) {

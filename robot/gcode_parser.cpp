@@ -1,0 +1,92 @@
+#include "robot/gcode_parser.hpp"
+
+#include <cctype>
+#include <sstream>
+#include <stdexcept>
+
+#include "kinematics/workcell.hpp"
+
+namespace aisketch {
+
+std::vector<GcodeCommand> parse_gcode(const std::string& text) {
+  std::vector<GcodeCommand> out;
+  std::istringstream in(text);
+  std::string raw;
+  int line_no = 0;
+  while (std::getline(in, raw)) {
+    ++line_no;
+    std::string line;
+    int paren = 0;
+    for (char c : raw) {
+      if (c == ';') break;
+      if (c == '(') ++paren;
+      else if (c == ')') paren = std::max(0, paren - 1);
+      else if (!paren) line += c;
+    }
+    std::istringstream words(line);
+    std::string w;
+    GcodeCommand cmd;
+    cmd.line_no = line_no;
+    while (words >> w) {
+      if (w[0] == '#') {
+        cmd.id = std::stoi(w.substr(1));
+        continue;
+      }
+      const char letter = char(std::toupper(static_cast<unsigned char>(w[0])));
+      std::size_t used = 0;
+      double value = 0;
+      try {
+        value = std::stod(w.substr(1), &used);
+      } catch (const std::exception&) {
+        used = 0;
+      }
+      if (w.size() < 2 || used != w.size() - 1 || !std::isalpha(static_cast<unsigned char>(w[0]))) {
+        throw std::invalid_argument("G-code line " + std::to_string(line_no) + ": malformed word '" + w + "'");
+      }
+      if (cmd.code.empty() && (letter == 'G' || letter == 'M')) cmd.code = std::string(1, letter) + w.substr(1);
+      else cmd.words[letter] = value;
+    }
+    if (!cmd.code.empty()) out.push_back(std::move(cmd));
+  }
+  return out;
+}
+
+std::vector<ToolpathPoint> gcode_toolpath(const std::string& text, const RobotProfile& profile) {
+  const std::vector<GcodeCommand> cmds = parse_gcode(text);
+  std::vector<ToolpathPoint> path;
+  const double paper_z = profile.paper.z_mm;
+  if (profile.gcode.dialect == "grbl") {
+    const Workcell cell(profile);
+    double x = 0, y = 0, z = profile.pen_lift_mm, feed = 0;
+    bool servo_down = false;
+    const bool servo = profile.gcode.pen_command == "m3m5";
+    for (const GcodeCommand& c : cmds) {
+      const bool move = c.code == "G0" || c.code == "G1";
+      if (c.code == "M3") servo_down = true;
+      else if (c.code == "M5") servo_down = false;
+      if (!move && c.code != "M3" && c.code != "M5") continue;
+      if (c.has('X')) x = c.words.at('X');
+      if (c.has('Y')) y = c.words.at('Y');
+      if (c.has('Z')) z = c.words.at('Z');
+      if (c.has('F')) feed = c.words.at('F');
+      const bool down = servo ? servo_down : z <= 1e-6;
+      const Vec2 uv(x, cell.paper_height_mm() - y);
+      path.push_back({cell.paper_to_robot(uv, down ? 0.0 : profile.pen_lift_mm), down, c.code == "G0", feed, c.line_no});
+    }
+    return path;
+  }
+  Vec3 p = profile.home_mm;
+  double feed = 0;
+  for (const GcodeCommand& c : cmds) {
+    if (c.code != "G0" && c.code != "G1") continue;
+    if (c.has('X')) p.x() = c.words.at('X');
+    if (c.has('Y')) p.y() = c.words.at('Y');
+    if (c.has('Z')) p.z() = c.words.at('Z');
+    if (c.has('F')) feed = c.words.at('F');
+    const bool rapid = c.code == "G0" && profile.gcode.dialect != "uarm_swift_pro_3";
+    path.push_back({p, p.z() <= paper_z + 1e-3, rapid, feed, c.line_no});
+  }
+  return path;
+}
+
+}  // namespace aisketch

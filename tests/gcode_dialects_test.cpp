@@ -1,0 +1,139 @@
+// The three G-code dialects round-trip through the parser, and the firmware 4.x time model matches
+// hand-computed cases.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "kinematics/trajectory_limits.hpp"
+#include "kinematics/uarm_kinematics.hpp"
+#include "kinematics/workcell.hpp"
+#include "robot/firmware_time_estimator.hpp"
+#include "robot/gcode_parser.hpp"
+#include "robot/gcode_writer.hpp"
+#include "solvers/greedy_order.hpp"
+#include "solvers/trapezoid_timing.hpp"
+#include "tests/support/test_paths.hpp"
+
+namespace aisketch {
+namespace {
+
+Trajectory random_drawing(const RobotProfile& profile, uint32_t seed) {
+  const Workcell cell(profile);
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(0, cell.paper_width_mm()), v(0, cell.paper_height_mm());
+  std::vector<Stroke> strokes(12);
+  for (auto& s : strokes) {
+    const int n = 1 + int(rng() % 5);
+    for (int i = 0; i < n; ++i) s.points.emplace_back(u(rng), v(rng));
+  }
+  Trajectory t = time_plan_trapezoidal(order_greedy(strokes, cell.home_on_paper()), profile);
+  EXPECT_TRUE(solve_joint_angles(t, UarmKinematics(profile)).empty());
+  return t;
+}
+
+class Dialects : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(Dialects, WhatIsWrittenParsesBackToTheWaypoints) {
+  RobotProfile profile = load_robot_profile(testing::default_profile());
+  profile.gcode.dialect = GetParam();
+  for (uint32_t seed = 1; seed <= 5; ++seed) {
+    const Trajectory t = random_drawing(profile, seed);
+    const std::string gcode = trajectory_to_gcode(t, profile);
+    const std::vector<ToolpathPoint> path = gcode_toolpath(gcode, profile);
+    const Workcell cell(profile);
+    if (GetParam() == "grbl") {
+      // A plotter draws the same pen-down segments, in the same order.
+      std::vector<std::pair<Vec2, Vec2>> planned, parsed;
+      Vec2 last(0, 0);
+      for (const auto& s : t.samples) {
+        if (!s.waypoint) continue;
+        const Vec2 uv = cell.robot_to_paper(s.tool_mm);
+        if (s.phase == MotionPhase::Draw) planned.emplace_back(last, uv);
+        last = uv;
+      }
+      for (std::size_t i = 1; i < path.size(); ++i) {
+        if (path[i].pen_down && path[i - 1].pen_down && !path[i].rapid) {
+          parsed.emplace_back(cell.robot_to_paper(path[i - 1].tool_mm), cell.robot_to_paper(path[i].tool_mm));
+        }
+      }
+      ASSERT_EQ(parsed.size(), planned.size()) << seed;
+      for (std::size_t i = 0; i < parsed.size(); ++i) {
+        EXPECT_LT((parsed[i].first - planned[i].first).norm(), 2e-3);
+        EXPECT_LT((parsed[i].second - planned[i].second).norm(), 2e-3);
+      }
+      EXPECT_FALSE(path.back().pen_down);
+    } else {
+      std::vector<const TrajectorySample*> waypoints;
+      for (const auto& s : t.samples)
+        if (s.waypoint) waypoints.push_back(&s);
+      ASSERT_EQ(path.size(), waypoints.size());
+      for (std::size_t i = 0; i < path.size(); ++i) {
+        EXPECT_LT((path[i].tool_mm - waypoints[i]->tool_mm).norm(), 0.01) << i;
+        EXPECT_EQ(path[i].pen_down, waypoints[i]->tool_mm.z() <= profile.paper.z_mm + 1e-3);
+        EXPECT_GT(path[i].feed, 0.0);
+        EXPECT_LE(path[i].feed, profile.gcode.max_feedrate);
+      }
+      for (const GcodeCommand& c : parse_gcode(gcode)) EXPECT_GT(c.id, 0) << "uArm lines are numbered";
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(All, Dialects, ::testing::Values("uarm_swift_pro_4", "uarm_swift_pro_3", "grbl"));
+
+TEST(Gcode, FirmwareFourSetsPenModeAndAcceleration) {
+  const RobotProfile profile = load_robot_profile(testing::default_profile());
+  const auto cmds = parse_gcode(trajectory_to_gcode(random_drawing(profile, 9), profile));
+  ASSERT_GE(cmds.size(), 3u);
+  EXPECT_EQ(cmds[0].code, "M2400");
+  EXPECT_EQ(cmds[1].code, "M204");
+  EXPECT_DOUBLE_EQ(cmds[1].words.at('P'), profile.motion.cartesian_accel_mm_s2.value);
+}
+
+TEST(Gcode, MalformedWordsNameTheLine) {
+  EXPECT_THROW(parse_gcode("G1 X10\nG1 Xabc\n"), std::invalid_argument);
+  try {
+    parse_gcode("; fine\nG1 X1 Y2\nG1 Y=3\n");
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("line 3"), std::string::npos) << e.what();
+  }
+  const auto cmds = parse_gcode("#7 G1 X1.5 Y-2 (comment) Z3 ; trailing\n");
+  ASSERT_EQ(cmds.size(), 1u);
+  EXPECT_EQ(cmds[0].id, 7);
+  EXPECT_DOUBLE_EQ(cmds[0].words.at('Z'), 3.0);
+}
+
+TEST(FirmwareEstimator, OneRapidBlockMatchesTheHandComputedTrapezoid) {
+  const RobotProfile profile = load_robot_profile(testing::default_profile());
+  const UarmKinematics arm(profile);
+  for (const double f : {20.0, 100.0}) {
+    for (const Vec3 target : {Vec3(200, 60, 60), Vec3(150, -40, 20), Vec3(201, 0, 60)}) {
+      JointAngles q0, q1;
+      ASSERT_EQ(arm.solve(profile.home_mm, q0), LimitViolation::None);
+      ASSERT_EQ(arm.solve(target, q1), LimitViolation::None);
+      const double L = std::sqrt(std::pow(q1.base - q0.base, 2) + std::pow(q1.lower - q0.lower, 2) + std::pow(q1.upper - q0.upper, 2)) / 80.0;
+      const double v = f / 60.0, a = (0.5 + f * 4.5 / 100.0) * 3600.0 / 3600.0;
+      const double expected = L >= v * v / a ? L / v + v / a : 2.0 * std::sqrt(L / a);
+      const std::string gcode = "#1 G0 X" + std::to_string(target.x()) + " Y" + std::to_string(target.y()) + " Z" + std::to_string(target.z()) +
+                                " F" + std::to_string(f) + "\n";
+      const FirmwareEstimate est = estimate_firmware_time(gcode, profile);
+      EXPECT_EQ(est.blocks, 1);
+      EXPECT_NEAR(est.total_s, expected, 1e-9) << f << " " << target.transpose();
+    }
+  }
+}
+
+TEST(FirmwareEstimator, ALineIsSplitIntoPiecesAndNeverBeatsTheRestToRestBound) {
+  const RobotProfile profile = load_robot_profile(testing::default_profile());
+  // 30 mm at F 10: max(10, 30·30/10) = 90 pieces; 3 mm at F 100: the minimum of 10.
+  const FirmwareEstimate slow = estimate_firmware_time("#1 G1 X200 Y30 Z60 F10\n", profile);
+  EXPECT_EQ(slow.blocks, 90);
+  const FirmwareEstimate fast = estimate_firmware_time("#1 G1 X200 Y3 Z60 F100\n", profile);
+  EXPECT_EQ(fast.blocks, 10);
+  const FirmwareEstimate two = estimate_firmware_time("#1 G1 X200 Y30 Z60 F10\n#2 G1 X200 Y0 Z60 F10\n", profile);
+  EXPECT_EQ(two.line_s.size(), 2u);
+  EXPECT_GT(two.total_s, 2 * slow.total_s * 0.95);
+  EXPECT_THROW(estimate_firmware_time("#1 G1 X900 Y0 Z0 F10\n", profile), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace aisketch
