@@ -33,18 +33,18 @@ int run_draw(const DrawArgs& a) {
     throw InputError("--pick " + std::to_string(a.pick) + " is beyond --alternatives " + std::to_string(a.portrait.alternatives));
   }
   PlanOptions options = plan_options_from(a.plan, a.input);
-  say("[1/8] load models and photo");
+  say("[1/9] load models and photo");
   const cv::Mat photo = read_photo(a.input);  // a bad photo is refused before the models load
   const auto pipeline = make_portrait_pipeline(a.portrait);
   OutputDir out(a.outdir);
-  say("[2/8] sketch (detect, align, parse, synthesize)");
+  say("[2/9] sketch (detect, align, parse, synthesize)");
   const PortraitResult r = pipeline->run(photo);
   options.raster = r.candidates[std::size_t(a.pick - 1)].sketch;
 
   int stage = 2;
-  PlanOutcome o = run_plan_pipeline(options, [&](const std::string& name) { say("[" + std::to_string(++stage) + "/8] " + name); });
+  PlanOutcome o = run_plan_pipeline(options, [&](const std::string& name) { say("[" + std::to_string(++stage) + "/9] " + name); });
   for (const auto& w : o.warnings) std::cerr << "warning: " << w << std::endl;
-  say("[8/8] write");
+  say("[9/9] write");
   nlohmann::json vision = portrait_report(a.input, *pipeline, r);
   vision["picked"] = a.pick;
   const std::vector<std::string> names = write_portrait_files(out, r);

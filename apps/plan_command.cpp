@@ -27,10 +27,10 @@ int run_plan(const PlanArgs& a) {
   OutputDir out(a.outdir);  // fail on an unwritable folder before the work
 
   int stage = 0;
-  PlanOutcome o = run_plan_pipeline(options, [&](const std::string& name) { say("[" + std::to_string(++stage) + "/6] " + name); });
+  PlanOutcome o = run_plan_pipeline(options, [&](const std::string& name) { say("[" + std::to_string(++stage) + "/7] " + name); });
   for (const auto& w : o.warnings) std::cerr << "warning: " << w << std::endl;
 
-  say("[6/6] write");
+  say("[7/7] write");
   const PlanFiles files = write_plan_outputs(out, options, o, a.flags.preview_px_per_mm);
   out.commit();
 

@@ -88,6 +88,7 @@ PlanOutcome run_plan_pipeline(const PlanOptions& options, const ProgressFn& prog
   if (order.mode == OrderMode::Paper && out.input_kind == "svg") order.mode = OrderMode::File;
   const PenUpTimeCost cost(options.profile, true, options.timing == "optimal");  // the move time the timing stage will spend
   out.plan = clock.run("order", [&] { return order_strokes(std::move(strokes), cell.home_on_paper(), cost, order, &out.order); });
+  out.routing = clock.run("route", [&] { return route_pen_up_moves(out.plan, options.profile); });
   out.trajectory = clock.run("time", [&] {
     if (options.timing == "trapezoid") return time_plan_trapezoidal(out.plan, options.profile, TrapezoidTimingOptions{options.sample_period_s});
     OptimalTimingOptions t;

@@ -12,6 +12,7 @@
 #include "core/trajectory.hpp"
 #include "kinematics/robot_profile.hpp"
 #include "kinematics/trajectory_limits.hpp"
+#include "planning/pen_up_router.hpp"
 #include "planning/thinning_tracer.hpp"
 #include "robot/safety_check.hpp"
 #include "solvers/stroke_order.hpp"
@@ -42,6 +43,7 @@ struct PlanOutcome {
   Plan plan;
   Trajectory trajectory;
   OrderStats order;
+  RouterStats routing;
   std::vector<LimitIssue> limit_issues;
   SafetyReport safety;
   std::vector<std::string> warnings;

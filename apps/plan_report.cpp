@@ -46,6 +46,7 @@ nlohmann::json make_plan_report(const PlanOptions& options, const PlanOutcome& o
                  {"gap_percent", o.order.gap_percent},
                  {"exact", o.order.exact},
                  {"runtime_ms", o.order.runtime_ms}}},
+      {"pen_up_routing", {{"obstacles", options.profile.obstacles.size()}, {"moves_checked", o.routing.checked}, {"moves_rerouted", o.routing.blocked}, {"runtime_ms", o.routing.planning_ms}}},
       {"timing", options.timing == "optimal" ? "topp-ra with blended corners (pen down), trapezoid (pen up)" : "trapezoid per segment"},
       {"strokes", o.plan.steps.size()},
       {"pen_lifts", lifts},

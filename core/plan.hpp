@@ -15,11 +15,12 @@ struct PlanStep {
   std::size_t start_vertex = 0;  // closed strokes may start anywhere on the loop
 };
 
-// A pen-up move in paper millimetres; via holds intermediate waypoints when the direct move is blocked.
+// A pen-up move in paper millimetres. When the direct move is blocked, via holds the detour's
+// waypoints as (u, v, height above the paper); the pen rises to its lift height first.
 struct PenUpMove {
   Vec2 from{0.0, 0.0};
   Vec2 to{0.0, 0.0};
-  std::vector<Vec2> via;
+  std::vector<Vec3> via;
 };
 
 struct Plan {

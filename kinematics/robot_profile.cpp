@@ -73,6 +73,11 @@ RobotProfile robot_profile_from_json(const nlohmann::json& j) {
   p.gcode.max_feedrate = gc.number("max_feedrate", 1.0, 100000.0);
   p.gcode.joint_unit_deg = gc.number("joint_unit_deg", 1e-3, 3600.0);
   p.gcode.max_line_chars = static_cast<int>(gc.number("max_line_chars", 20, 1000));
+  if (root.has("collision")) {
+    JsonFields c = root.object("collision");
+    p.link_radius_mm = c.number_or("link_radius_mm", p.link_radius_mm, 0.0, 100.0);
+    p.pen_radius_mm = c.number_or("pen_radius_mm", p.pen_radius_mm, 0.0, 50.0);
+  }
   if (root.has("obstacles")) {
     const nlohmann::json& list = j.at("obstacles");
     if (!list.is_array()) root.fail("obstacles", "must be an array");

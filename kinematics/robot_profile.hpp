@@ -87,6 +87,8 @@ struct RobotProfile {
   MotionLimits motion;
   GcodeSettings gcode;
   std::vector<Obstacle> obstacles;
+  double link_radius_mm = 12.0;  // collision capsules of the lower and upper arm and the tool head
+  double pen_radius_mm = 4.0;    // and of the pen
 };
 
 // Validates every field; a ConfigError names the first bad one ("geometry.lower_arm_mm is missing").

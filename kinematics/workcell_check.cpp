@@ -41,10 +41,14 @@ void validate_workcell(const RobotProfile& profile) {
   }
   reachable(profile.home_mm, "home");
   const PaperArea& paper = profile.paper;
+  const double cx = 0.5 * (paper.x_mm[0] + paper.x_mm[1]), cy = 0.5 * (paper.y_mm[0] + paper.y_mm[1]);
   for (const Obstacle& o : profile.obstacles) {
-    const bool over_paper = o.min_mm.x() < paper.x_mm[1] && o.max_mm.x() > paper.x_mm[0] && o.min_mm.y() < paper.y_mm[1] && o.max_mm.y() > paper.y_mm[0];
-    if (over_paper && o.min_mm.z() < paper.z_mm + profile.pen_lift_mm) {
-      throw ConfigError("obstacle '" + o.name + "' lies on the paper (below the pen-up height); move it or the paper");
+    if (o.min_mm.z() >= paper.z_mm + profile.pen_lift_mm) continue;  // hangs above the pen's travel
+    const double ox = std::max(0.0, std::min(o.max_mm.x(), paper.x_mm[1]) - std::max(o.min_mm.x(), paper.x_mm[0]));
+    const double oy = std::max(0.0, std::min(o.max_mm.y(), paper.y_mm[1]) - std::max(o.min_mm.y(), paper.y_mm[0]));
+    const bool centre = cx > o.min_mm.x() && cx < o.max_mm.x() && cy > o.min_mm.y() && cy < o.max_mm.y();
+    if (centre || ox * oy > 0.25 * paper.width_mm() * paper.height_mm()) {
+      throw ConfigError("obstacle '" + o.name + "' covers the paper; move it or the paper (clamps at the edges are fine)");
     }
   }
 }

@@ -1,5 +1,6 @@
 add_library(aisketch_planning STATIC
   fidelity.cpp
+  pen_up_router.cpp
   raster_input.cpp
   svg_reader.cpp
   svg_writer.cpp

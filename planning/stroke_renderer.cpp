@@ -46,7 +46,7 @@ cv::Mat render_plan_preview(const Plan& plan, double paper_width_mm, double pape
   const int t = brush_px(width_mm, px_per_mm);
   for (const PenUpMove& m : plan.moves) {
     std::vector<Vec2> path{m.from};
-    path.insert(path.end(), m.via.begin(), m.via.end());
+    for (const Vec3& v : m.via) path.push_back(v.head<2>());
     path.push_back(m.to);
     draw_polyline(img, path, false, f, cv::Scalar(235, 200, 170), 1, cv::LINE_AA);
   }

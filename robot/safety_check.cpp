@@ -3,6 +3,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "kinematics/arm_collision.hpp"
 #include "kinematics/uarm_kinematics.hpp"
 
 namespace aisketch {
@@ -12,7 +13,7 @@ std::string SafetyViolation::describe() const {
   std::ostringstream os;
   os << what << " at t=" << t << " s";
   if (joint >= 0) os << " (" << names[joint] << ")";
-  os << ": " << value << " against " << limit;
+  if (what.rfind("collision", 0) != 0) os << ": " << value << " against " << limit;
   return os.str();
 }
 
@@ -20,7 +21,9 @@ SafetyReport check_trajectory_safety(const Trajectory& traj, const RobotProfile&
   SafetyReport r;
   const UarmKinematics kin(p);
   const double tol = o.tolerance;
-  auto flag = [&](double t, const char* what, int joint, double value, double limit) {
+  const ArmCollisionChecker collision(p);
+  const bool obstacles = collision.has_obstacles();
+  auto flag = [&](double t, const std::string& what, int joint, double value, double limit) {
     ++r.violations;
     if (r.first.size() < o.keep) r.first.push_back({t, what, joint, value, limit});
   };
@@ -30,6 +33,9 @@ SafetyReport check_trajectory_safety(const Trajectory& traj, const RobotProfile&
     JointAngles q;
     const LimitViolation v = kin.solve(x, q);
     if (v != LimitViolation::None) flag(t, "joint limit", -1, 0, 0);
+    else if (obstacles) {
+      if (const auto hit = collision.check(q)) flag(t, "collision: " + hit->describe(), -1, 0, 0);
+    }
     return q;
   };
   // Positions at the check rate.

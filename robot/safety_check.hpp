@@ -1,6 +1,7 @@
 // An independent check of a finished trajectory before G-code is written: positions at 1 kHz
 // (linear between samples: IK, joint limits, pen-down points on the paper, pen-up sideways motion
-// only once the pen is clear), and joint speed and acceleration from the samples themselves.
+// only once the pen is clear, and, when the workcell has obstacles, FCL collisions of the links and
+// pen), and joint speed and acceleration from the samples themselves.
 #pragma once
 
 #include <string>
@@ -13,7 +14,7 @@ namespace aisketch {
 
 struct SafetyViolation {
   double t = 0;
-  std::string what;   // "joint limit", "joint speed", "joint acceleration", "off paper", "pen-up clearance"
+  std::string what;   // "joint limit", "joint speed", "joint acceleration", "off paper", "pen-up clearance", "collision: …"
   int joint = -1;     // 0 base, 1 lower arm, 2 upper arm; −1 when not a joint
   double value = 0, limit = 0;
   std::string describe() const;

@@ -41,10 +41,13 @@ Trajectory time_plan_optimal(const Plan& plan, const RobotProfile& profile, cons
   TrajectoryBuilder b(profile, o.sample_period_s);
   b.start(cell.home());
   bool first = true;
-  for (const PlanStep& step : plan.steps) {
+  for (std::size_t k = 0; k < plan.steps.size(); ++k) {
+    const PlanStep& step = plan.steps[k];
     const auto pts = plan.drawn_points(step);
     if (pts.empty()) continue;
-    if (first || !o.overlap_lifts) {
+    if (k < plan.moves.size() && !plan.moves[k].via.empty()) {
+      b.routed_move(plan.moves[k].via, cell.paper_to_robot(pts.front()), !first);
+    } else if (first || !o.overlap_lifts) {
       if (!first) b.line_to(b.position() + Vec3(0, 0, profile.pen_lift_mm), v_travel, MotionPhase::Lift);
       b.line_to(cell.paper_to_robot(pts.front(), profile.pen_lift_mm), v_travel, MotionPhase::Travel);
       b.line_to(cell.paper_to_robot(pts.front()), v_travel, MotionPhase::Drop);
@@ -64,6 +67,10 @@ Trajectory time_plan_optimal(const Plan& plan, const RobotProfile& profile, cons
       for (std::size_t i = 0; i < path.p.size(); ++i) xyz[i] = cell.paper_to_robot(path.p[i]);
       b.timed_path(xyz, prof.t, path.knot, MotionPhase::Draw);
     }
+  }
+  if (plan.moves.size() > plan.steps.size() && !plan.moves[plan.steps.size()].via.empty()) {
+    b.routed_move(plan.moves[plan.steps.size()].via, cell.home(), !first);
+    return b.take();
   }
   if (!first) b.line_to(b.position() + Vec3(0, 0, profile.pen_lift_mm), v_travel, MotionPhase::Lift);
   b.line_to(cell.home(), v_travel, MotionPhase::Travel);

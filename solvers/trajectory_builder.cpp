@@ -132,6 +132,19 @@ void TrajectoryBuilder::pen_up_move(const Vec3& to) {
   traj_.samples.insert(traj_.samples.end(), seg.begin(), seg.end());
 }
 
+void TrajectoryBuilder::routed_move(const std::vector<Vec3>& via, const Vec3& to, bool lift) {
+  const double v = profile_.motion.travel_speed_mm_s.value, lift_mm = profile_.pen_lift_mm;
+  if (lift) line_to(position() + Vec3(0, 0, lift_mm), v, MotionPhase::Lift);
+  for (const Vec3& p : via) line_to(cell_.paper_to_robot(p.head<2>(), p.z()), v, MotionPhase::Travel);
+  const bool on_paper = to.z() <= cell_.pen_down_z() + 1e-9;
+  if (!on_paper) {
+    line_to(to, v, MotionPhase::Travel);
+    return;
+  }
+  line_to(to + Vec3(0, 0, lift_mm), v, MotionPhase::Travel);
+  line_to(to, v, MotionPhase::Drop);
+}
+
 void TrajectoryBuilder::timed_path(const std::vector<Vec3>& points, const std::vector<double>& times, const std::vector<char>& knots,
                                    MotionPhase phase) {
   const double t0 = traj_.samples.back().t;

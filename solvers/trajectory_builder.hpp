@@ -25,6 +25,9 @@ class TrajectoryBuilder {
   // and comes back down while the sideways move runs once it is pen.clearance_mm up (PenUpTimeCost's
   // overlapped move), slowed down uniformly where that would exceed a joint's speed or acceleration.
   void pen_up_move(const Vec3& to);  // lift, clearance and speed from the profile, as the cost reads them
+  // A detour: lift straight up (when `lift`), straight tool lines through the via points (u, v, height
+  // above the paper), then over `to` and, when `to` is on the paper, down onto it.
+  void routed_move(const std::vector<Vec3>& via, const Vec3& to, bool lift);
   const Vec3& position() const { return traj_.samples.back().tool_mm; }
   Trajectory take() { return std::move(traj_); }
 

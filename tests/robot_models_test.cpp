@@ -80,7 +80,10 @@ TEST(RobotModels, BadWorkcellsAreNamed) {
   EXPECT_NE(workcell_error(side).find("paper corner"), std::string::npos) << workcell_error(side);
   nlohmann::json pot = base;
   pot["obstacles"] = {{{"name", "ink pot"}, {"shape", "cylinder"}, {"centre_mm", {200.0, 0.0}}, {"radius_mm", 20.0}, {"z_mm", {0.0, 40.0}}}};
-  EXPECT_NE(workcell_error(pot).find("obstacle 'ink pot' lies on the paper"), std::string::npos) << workcell_error(pot);
+  EXPECT_NE(workcell_error(pot).find("obstacle 'ink pot' covers the paper"), std::string::npos) << workcell_error(pot);
+  nlohmann::json clamp = base;
+  clamp["obstacles"] = {{{"name", "clamp"}, {"shape", "box"}, {"min_mm", {270.0, 60.0, 0.0}}, {"max_mm", {300.0, 90.0, 10.0}}}};
+  EXPECT_EQ(workcell_error(clamp), "") << "a clamp at the paper's corner is allowed";
   nlohmann::json beside = pot;
   beside["obstacles"][0]["centre_mm"] = {200.0, 120.0};
   EXPECT_EQ(workcell_error(beside), "");
