@@ -1,19 +1,26 @@
 add_library(aisketch_app STATIC
+  batch_command.cpp
+  bench_command.cpp
+  bench_summary.cpp
   command_guard.cpp
+  corpus_inputs.cpp
   corpus_files.cpp
   data_paths.cpp
   output_dir.cpp
   plan_pipeline.cpp
   plan_report.cpp
   plan_command.cpp
+  job_runner.cpp
+  mpi_shards.cpp
   plan_flags.cpp
+  plan_variants.cpp
   plan_outputs.cpp
   sketch_command.cpp
   draw_command.cpp
   portrait_outputs.cpp
   order_command.cpp
   strokes_command.cpp)
-target_link_libraries(aisketch_app PUBLIC aisketch_planning aisketch_vision aisketch_robot aisketch_solvers CLI11::CLI11 Threads::Threads)
+target_link_libraries(aisketch_app PUBLIC aisketch_planning aisketch_vision aisketch_robot aisketch_solvers CLI11::CLI11 Threads::Threads MPI::MPI_CXX opencv_imgcodecs)
 target_compile_definitions(aisketch_app PRIVATE AISKETCH_DEFAULT_DATA_DIR="${AISKETCH_DATA_DIR}")
 aisketch_warnings(aisketch_app)
 

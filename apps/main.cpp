@@ -4,7 +4,10 @@
 
 #include <CLI/CLI.hpp>
 
+#include "apps/batch_command.hpp"
+#include "apps/bench_command.hpp"
 #include "apps/draw_command.hpp"
+#include "apps/mpi_shards.hpp"
 #include "apps/exit_codes.hpp"
 #include "apps/order_command.hpp"
 #include "apps/plan_command.hpp"
@@ -18,16 +21,21 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("aisketch ") + AISKETCH_VERSION);
   app.require_subcommand(1);
   int exit_code = aisketch::exit_code::ok;
+  const aisketch::MpiWorld world = aisketch::mpi_start(&argc, &argv);
   aisketch::add_draw_command(app, &exit_code);
   aisketch::add_sketch_command(app, &exit_code);
   aisketch::add_plan_command(app, &exit_code);
   aisketch::add_order_command(app, &exit_code);
   aisketch::add_strokes_command(app, &exit_code);
+  aisketch::add_bench_command(app, &exit_code);
+  aisketch::add_batch_command(app, &exit_code, &world);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);
+    aisketch::mpi_finish(world);
     return code == 0 ? 0 : aisketch::exit_code::bad_input;
   }
+  aisketch::mpi_finish(world);
   return exit_code;
 }

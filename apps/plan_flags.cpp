@@ -3,6 +3,9 @@
 #include "apps/data_paths.hpp"
 #include "core/input_error.hpp"
 #include "kinematics/json_fields.hpp"
+#include "kinematics/workcell_check.hpp"
+
+#include <regex>
 
 namespace aisketch {
 
@@ -37,8 +40,61 @@ PlanOptions plan_options_from(const PlanFlags& f, const std::string& input) {
   options.order.seed = f.seed;
   options.timing = f.timing;
   options.corner_deviation_mm = f.corner_deviation_mm;
-  options.profile = load_robot_profile(resolve_robot_profile(f.robot));
+  options.order.max_kicks = f.max_kicks;
+  const std::string path = resolve_robot_profile(f.robot);
+  if (f.profile_overrides.empty()) {
+    options.profile = load_robot_profile(path);
+    return options;
+  }
+  nlohmann::json j = read_json_file(path);
+  for (const auto& [key, value] : f.profile_overrides) {
+    nlohmann::json::json_pointer ptr("/" + std::regex_replace(key, std::regex("\\."), "/"));
+    if (!j.contains(ptr)) throw InputError("--set profile." + key + ": the profile has no field '" + key + "'");
+    nlohmann::json& slot = j[ptr];
+    try {
+      slot = slot.is_number() ? nlohmann::json(std::stod(value)) : nlohmann::json(value);
+    } catch (const std::exception&) {
+      throw InputError("--set profile." + key + "=" + value + ": not a number");
+    }
+  }
+  try {
+    options.profile = robot_profile_from_json(j);
+    validate_workcell(options.profile);
+  } catch (const ConfigError& e) {
+    throw InputError(std::string("--set: ") + e.what());
+  }
   return options;
+}
+
+void apply_setting(PlanFlags& f, const std::string& kv) {
+  const auto eq = kv.find('=');
+  if (eq == std::string::npos || eq == 0) throw InputError("--set '" + kv + "': expected key=value");
+  const std::string key = kv.substr(0, eq), value = kv.substr(eq + 1);
+  auto number = [&](double lo, double hi) {
+    double v = 0;
+    try {
+      std::size_t used = 0;
+      v = std::stod(value, &used);
+      if (used != value.size()) throw std::invalid_argument(value);
+    } catch (const std::exception&) {
+      throw InputError("--set " + key + "=" + value + ": not a number");
+    }
+    if (!(v >= lo && v <= hi)) throw InputError("--set " + key + "=" + value + ": outside " + std::to_string(lo) + "…" + std::to_string(hi));
+    return v;
+  };
+  if (key.rfind("profile.", 0) == 0) f.profile_overrides.emplace_back(key.substr(8), value);
+  else if (key == "threshold") f.threshold = number(0, 1);
+  else if (key == "simplify_px") f.simplify_px = number(0, 10);
+  else if (key == "sample_period_s") f.sample_period_s = number(0.001, 1);
+  else if (key == "order_time_ms") f.order_time_ms = number(0, 600000);
+  else if (key == "corner_deviation_mm") f.corner_deviation_mm = number(0, 2);
+  else if (key == "seed") f.seed = uint32_t(number(0, 4294967295.0));
+  else if (key == "max_kicks") f.max_kicks = long(number(-1, 1e9));
+  else if (key == "order") f.order = value;
+  else if (key == "timing") f.timing = value;
+  else if (key == "extractor") f.extractor = value;
+  else if (key == "robot") f.robot = value;
+  else throw InputError("--set: unknown key '" + key + "' (threshold, simplify_px, sample_period_s, order, order_time_ms, seed, max_kicks, timing, extractor, corner_deviation_mm, robot, profile.<field>)");
 }
 
 }  // namespace aisketch

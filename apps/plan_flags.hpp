@@ -3,6 +3,8 @@
 
 #include <cstdint>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -17,7 +19,15 @@ struct PlanFlags {
   double corner_deviation_mm = 0.1;
   double order_time_ms = 200.0;
   uint32_t seed = 1;
+  long max_kicks = -1;  // fix the order search's kick count for runs that must repeat exactly
+  std::vector<std::pair<std::string, std::string>> profile_overrides;  // dotted profile field → value
 };
+
+// `--set key=value` for benches and studies: any flag above by its field name (threshold, simplify_px,
+// sample_period_s, order, order_time_ms, seed, max_kicks, timing, extractor, corner_deviation_mm,
+// robot) or any profile field as profile.<dotted.path>. Throws InputError naming an unknown key or a
+// bad value.
+void apply_setting(PlanFlags& flags, const std::string& key_value);
 
 void add_plan_flags(CLI::App* cmd, PlanFlags& flags);
 

@@ -35,6 +35,7 @@ aisketch_find_package(dlib "libdlib-dev")
 aisketch_find_package(nlohmann_json "nlohmann-json3-dev" 3)
 aisketch_find_package(CLI11 "libcli11-dev")
 aisketch_find_package(Threads "libc6-dev")
+aisketch_find_package(MPI "libopenmpi-dev and openmpi-bin" COMPONENTS CXX)
 aisketch_find_pkgconfig(IPOPT ipopt "coinor-libipopt-dev")
 
 find_package(Torch QUIET)

@@ -51,7 +51,9 @@ void TrajectoryBuilder::line_to(const Vec3& target, double max_speed, MotionPhas
 }
 
 double TrajectoryBuilder::joint_limit_ratio(const TrajectorySample& before, const std::vector<TrajectorySample>& seg) const {
-  const double vmax = profile_.motion.joint_speed_deg_s.value, amax = profile_.motion.joint_accel_deg_s2.value;
+  // 2% below the caps: the checker also differences across segment joins, which this estimate sees only
+  // approximately.
+  const double vmax = 0.98 * profile_.motion.joint_speed_deg_s.value, amax = 0.98 * profile_.motion.joint_accel_deg_s2.value;
   std::optional<JointAngles> prev = kin_.inverse(before.tool_mm);
   if (!prev) return 0.0;
   double prev_t = before.t, ratio = 0.0;

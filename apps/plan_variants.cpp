@@ -1,0 +1,74 @@
+#include "apps/plan_variants.hpp"
+
+#include <chrono>
+#include <memory>
+#include <sstream>
+
+#include "apps/plan_outputs.hpp"
+#include "apps/plan_report.hpp"
+#include "apps/portrait_outputs.hpp"
+#include "core/input_error.hpp"
+#include "robot/gcode_writer.hpp"
+
+namespace aisketch {
+
+std::vector<Variant> parse_variants(const std::string& spec, const std::vector<std::string>& common) {
+  std::vector<Variant> out;
+  std::stringstream list(spec);
+  for (std::string token; std::getline(list, token, ',');) {
+    if (token.empty()) continue;
+    std::string label, rest = token;
+    if (const auto eq = token.find('='); eq != std::string::npos && eq < token.find(':')) {
+      label = token.substr(0, eq);
+      rest = token.substr(eq + 1);
+    }
+    std::stringstream parts(rest);
+    std::string base;
+    std::getline(parts, base, ':');
+    Variant v;
+    v.label = label.empty() ? rest : label;
+    if (base == "naive") v.flags.extractor = "paper", v.flags.order = "paper", v.flags.timing = "trapezoid";
+    else if (base == "greedy") v.flags.extractor = "paper", v.flags.order = "greedy", v.flags.timing = "trapezoid";
+    else if (base == "ours") v.flags.extractor = "thinning", v.flags.order = "time", v.flags.timing = "optimal";
+    else throw InputError("--variants: unknown variant '" + base + "' in '" + token + "' (naive, greedy, ours)");
+    for (const auto& kv : common) apply_setting(v.flags, kv);
+    for (std::string kv; std::getline(parts, kv, ':');) apply_setting(v.flags, kv);
+    for (const auto& other : out) {
+      if (other.label == v.label) throw InputError("--variants: '" + v.label + "' appears twice; give one a label (label=base:key=value)");
+    }
+    out.push_back(std::move(v));
+  }
+  if (out.empty()) throw InputError("--variants is empty");
+  return out;
+}
+
+nlohmann::json plan_row(const InputFile& input, InputKind kind, const Variant& variant) {
+  using Clock = std::chrono::steady_clock;
+  const auto t0 = Clock::now();
+  PlanOptions options = plan_options_from(variant.flags, input.path.string());
+  nlohmann::json vision;
+  if (kind == InputKind::Photo) {
+    static const std::unique_ptr<PortraitPipeline> pipeline = make_portrait_pipeline(PortraitFlags{});  // once per worker
+    const PortraitResult r = pipeline->run(read_photo(input.path.string()));
+    options.raster = r.candidates.front().sketch;
+    vision = {{"path", r.universal ? "universal" : "face"}, {"preprocess_ms", r.timings.preprocess_ms()}, {"synthesis_ms", r.timings.synthesis_ms}};
+  }
+  PlanOutcome o = run_plan_pipeline(options);
+  nlohmann::json report = make_plan_report(options, o);
+  report.erase("warnings");
+  report.erase("input");
+  if (o.limit_issues.empty() && o.safety.ok()) {
+    const std::string gcode = trajectory_to_gcode(o.trajectory, options.profile);
+    report["firmware_estimate"] = firmware_estimate_report(gcode, o.trajectory, options.profile);
+    report["firmware_estimate"].erase("largest_excess_lines");
+    report["firmware_estimate"].erase("model");
+  }
+  if (!vision.is_null()) report["vision"] = vision;
+  nlohmann::json row = {{"input", input.id}, {"variant", variant.label}, {"ok", o.limit_issues.empty() && o.safety.ok()}};
+  const nlohmann::json flat = report.flatten();
+  for (const auto& [k, v] : flat.items()) row[k.substr(1)] = v;  // "/time_s/total" → "time_s/total"
+  row["wall_ms"] = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+  return row;
+}
+
+}  // namespace aisketch
