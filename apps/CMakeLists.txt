@@ -19,7 +19,8 @@ add_library(aisketch_app STATIC
   draw_command.cpp
   portrait_outputs.cpp
   order_command.cpp
-  strokes_command.cpp)
+  strokes_command.cpp
+  tradeoff_command.cpp)
 target_link_libraries(aisketch_app PUBLIC aisketch_planning aisketch_vision aisketch_robot aisketch_solvers CLI11::CLI11 Threads::Threads MPI::MPI_CXX opencv_imgcodecs)
 target_compile_definitions(aisketch_app PRIVATE AISKETCH_DEFAULT_DATA_DIR="${AISKETCH_DATA_DIR}")
 aisketch_warnings(aisketch_app)

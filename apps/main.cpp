@@ -13,6 +13,7 @@
 #include "apps/plan_command.hpp"
 #include "apps/sketch_command.hpp"
 #include "apps/strokes_command.hpp"
+#include "apps/tradeoff_command.hpp"
 
 int main(int argc, char** argv) {
   // Refuse decompression bombs inside OpenCV too; our own header check gives the friendly message.
@@ -28,6 +29,7 @@ int main(int argc, char** argv) {
   aisketch::add_order_command(app, &exit_code);
   aisketch::add_strokes_command(app, &exit_code);
   aisketch::add_bench_command(app, &exit_code);
+  aisketch::add_tradeoff_command(app, &exit_code);
   aisketch::add_batch_command(app, &exit_code, &world);
   try {
     app.parse(argc, argv);

@@ -41,6 +41,10 @@ PlanOptions plan_options_from(const PlanFlags& f, const std::string& input) {
   options.timing = f.timing;
   options.corner_deviation_mm = f.corner_deviation_mm;
   options.order.max_kicks = f.max_kicks;
+  options.simplify_mm = f.detail_mm;
+  options.min_stroke_mm = f.min_stroke_mm;
+  options.speckle_px = f.speckle_px;
+  options.measure_fidelity = f.measure_fidelity;
   const std::string path = resolve_robot_profile(f.robot);
   if (f.profile_overrides.empty()) {
     options.profile = load_robot_profile(path);
@@ -90,11 +94,14 @@ void apply_setting(PlanFlags& f, const std::string& kv) {
   else if (key == "corner_deviation_mm") f.corner_deviation_mm = number(0, 2);
   else if (key == "seed") f.seed = uint32_t(number(0, 4294967295.0));
   else if (key == "max_kicks") f.max_kicks = long(number(-1, 1e9));
+  else if (key == "detail") f.detail_mm = number(0, 10);
+  else if (key == "min_stroke_mm") f.min_stroke_mm = number(0, 1000);
+  else if (key == "speckle_px") f.speckle_px = int(number(0, 1e7));
   else if (key == "order") f.order = value;
   else if (key == "timing") f.timing = value;
   else if (key == "extractor") f.extractor = value;
   else if (key == "robot") f.robot = value;
-  else throw InputError("--set: unknown key '" + key + "' (threshold, simplify_px, sample_period_s, order, order_time_ms, seed, max_kicks, timing, extractor, corner_deviation_mm, robot, profile.<field>)");
+  else throw InputError("--set: unknown key '" + key + "' (threshold, simplify_px, sample_period_s, order, order_time_ms, seed, max_kicks, timing, extractor, corner_deviation_mm, robot, detail, min_stroke_mm, speckle_px, profile.<field>)");
 }
 
 }  // namespace aisketch

@@ -19,13 +19,18 @@ struct PlanFlags {
   double corner_deviation_mm = 0.1;
   double order_time_ms = 200.0;
   uint32_t seed = 1;
-  long max_kicks = -1;  // fix the order search's kick count for runs that must repeat exactly
+  long max_kicks = -1;
+  double detail_mm = -1.0;      // simplification tolerance in paper mm (overrides simplify_px when ≥ 0)
+  double min_stroke_mm = 0.0;
+  int speckle_px = 0;
+  bool measure_fidelity = false;  // fix the order search's kick count for runs that must repeat exactly
   std::vector<std::pair<std::string, std::string>> profile_overrides;  // dotted profile field → value
 };
 
 // `--set key=value` for benches and studies: any flag above by its field name (threshold, simplify_px,
 // sample_period_s, order, order_time_ms, seed, max_kicks, timing, extractor, corner_deviation_mm,
-// robot) or any profile field as profile.<dotted.path>. Throws InputError naming an unknown key or a
+// robot, and the detail knobs detail (mm), min_stroke_mm, speckle_px) or any profile field as
+// profile.<dotted.path>. Throws InputError naming an unknown key or a
 // bad value.
 void apply_setting(PlanFlags& flags, const std::string& key_value);
 

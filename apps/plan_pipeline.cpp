@@ -10,6 +10,7 @@
 #include "kinematics/workcell.hpp"
 #include "core/input_error.hpp"
 #include "planning/raster_input.hpp"
+#include "planning/stroke_filters.hpp"
 #include "planning/svg_reader.hpp"
 #include "solvers/optimal_timing.hpp"
 #include "solvers/trapezoid_timing.hpp"
@@ -64,10 +65,11 @@ PlanOutcome run_plan_pipeline(const PlanOptions& options, const ProgressFn& prog
     if (strokes.empty()) out.warnings.push_back("the SVG has no drawable paths; the plan is empty");
   } else {
     out.input_kind = "raster";
-    const SketchRaster sketch = clock.run("read", [&] {
+    SketchRaster sketch = clock.run("read", [&] {
       const cv::Mat gray = options.raster.empty() ? read_gray_image(options.input, {options.max_megapixels, options.threshold}) : options.raster;
       return fit_to_paper(binarize(gray, options.threshold), W, H);
     });
+    out.specks_removed = remove_specks(sketch.ink, options.speckle_px);
     const int ink = cv::countNonZero(sketch.ink);
     out.sketch = {sketch.ink.cols, sketch.ink.rows, sketch.mm_per_px, double(ink) / double(sketch.ink.total())};
     if (out.sketch.ink_fraction >= 0.995)
@@ -75,7 +77,20 @@ PlanOutcome run_plan_pipeline(const PlanOptions& options, const ProgressFn& prog
                        "); is it inverted?");
     if (ink == 0) out.warnings.push_back("the sketch has no ink at threshold " + std::to_string(options.threshold) + "; the plan is empty");
     else if (out.sketch.ink_fraction > 0.5) out.warnings.push_back("more than half of the sketch is ink; is it inverted?");
-    strokes = clock.run("extract", [&] { return extract_strokes_by_thinning(sketch, options.tracer); });
+    ThinningTracerOptions tracer = options.tracer;
+    if (options.simplify_mm >= 0) tracer.simplify_px = options.simplify_mm / sketch.mm_per_px;
+    strokes = clock.run("extract", [&] { return extract_strokes_by_thinning(sketch, tracer); });
+    out.short_strokes_dropped = drop_short_strokes(strokes, options.min_stroke_mm);
+    if (options.measure_fidelity) {
+      // Against the sketch as given, before specks were dropped: what the drawing loses counts.
+      SketchRaster original = sketch;
+      if (out.specks_removed > 0) {
+        const cv::Mat gray = options.raster.empty() ? read_gray_image(options.input, {options.max_megapixels, options.threshold}) : options.raster;
+        original = fit_to_paper(binarize(gray, options.threshold), W, H);
+      }
+      out.fidelity = measure_fidelity(original, strokes, options.profile.pen_width_mm);
+      out.fidelity->overlay.release();
+    }
   }
 
   try {

@@ -12,6 +12,9 @@
 #include "core/trajectory.hpp"
 #include "kinematics/robot_profile.hpp"
 #include "kinematics/trajectory_limits.hpp"
+#include <optional>
+
+#include "planning/fidelity.hpp"
 #include "planning/pen_up_router.hpp"
 #include "planning/thinning_tracer.hpp"
 #include "robot/safety_check.hpp"
@@ -29,6 +32,10 @@ struct PlanOptions {
   std::string timing = "optimal";   // "optimal" (blended corners + TOPP-RA) or "trapezoid" (stop at every vertex)
   double corner_deviation_mm = 0.1;
   ThinningTracerOptions tracer;
+  double simplify_mm = -1.0;   // when ≥ 0, the simplification tolerance in paper mm (overrides tracer.simplify_px)
+  int speckle_px = 0;          // ink components below this area (sketch pixels) are dropped
+  double min_stroke_mm = 0.0;  // strokes shorter than this are dropped
+  bool measure_fidelity = false;
   OrderOptions order;
 };
 
@@ -44,6 +51,8 @@ struct PlanOutcome {
   Trajectory trajectory;
   OrderStats order;
   RouterStats routing;
+  int specks_removed = 0, short_strokes_dropped = 0;
+  std::optional<Fidelity> fidelity;  // of the extracted strokes against the sketch (raster inputs, when asked)
   std::vector<LimitIssue> limit_issues;
   SafetyReport safety;
   std::vector<std::string> warnings;

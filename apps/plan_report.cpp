@@ -46,6 +46,7 @@ nlohmann::json make_plan_report(const PlanOptions& options, const PlanOutcome& o
                  {"gap_percent", o.order.gap_percent},
                  {"exact", o.order.exact},
                  {"runtime_ms", o.order.runtime_ms}}},
+      {"filters", {{"specks_removed", o.specks_removed}, {"short_strokes_dropped", o.short_strokes_dropped}}},
       {"pen_up_routing", {{"obstacles", options.profile.obstacles.size()}, {"moves_checked", o.routing.checked}, {"moves_rerouted", o.routing.blocked}, {"runtime_ms", o.routing.planning_ms}}},
       {"timing", options.timing == "optimal" ? "topp-ra with blended corners (pen down), trapezoid (pen up)" : "trapezoid per segment"},
       {"strokes", o.plan.steps.size()},
@@ -62,6 +63,7 @@ nlohmann::json make_plan_report(const PlanOptions& options, const PlanOutcome& o
   if (o.input_kind == "raster")
     report["sketch"] = {{"width_px", o.sketch.width_px}, {"height_px", o.sketch.height_px}, {"mm_per_px", o.sketch.mm_per_px},
                         {"ink_fraction", o.sketch.ink_fraction}};
+  if (o.fidelity) report["fidelity"] = {{"recall", o.fidelity->recall}, {"precision", o.fidelity->precision}, {"f_score", o.fidelity->f_score}};
   return report;
 }
 

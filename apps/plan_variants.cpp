@@ -58,10 +58,15 @@ nlohmann::json plan_row(const InputFile& input, InputKind kind, const Variant& v
   report.erase("warnings");
   report.erase("input");
   if (o.limit_issues.empty() && o.safety.ok()) {
+    // Writing the G-code (and the firmware estimate of report.json) is a stage of `plan` too.
+    const auto tw = Clock::now();
     const std::string gcode = trajectory_to_gcode(o.trajectory, options.profile);
     report["firmware_estimate"] = firmware_estimate_report(gcode, o.trajectory, options.profile);
     report["firmware_estimate"].erase("largest_excess_lines");
     report["firmware_estimate"].erase("model");
+    const double write_ms = std::chrono::duration<double, std::milli>(Clock::now() - tw).count();
+    report["runtime_ms"]["write"] = write_ms;
+    report["runtime_ms"]["total"] = report["runtime_ms"]["total"].get<double>() + write_ms;
   }
   if (!vision.is_null()) report["vision"] = vision;
   nlohmann::json row = {{"input", input.id}, {"variant", variant.label}, {"ok", o.limit_issues.empty() && o.safety.ok()}};

@@ -1,6 +1,7 @@
 add_library(aisketch_planning STATIC
   fidelity.cpp
   pen_up_router.cpp
+  stroke_filters.cpp
   raster_input.cpp
   svg_reader.cpp
   svg_writer.cpp

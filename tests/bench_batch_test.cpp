@@ -11,6 +11,8 @@
 
 #include "apps/bench_summary.hpp"
 #include "apps/job_runner.hpp"
+#include "apps/tradeoff_command.hpp"
+#include "core/input_error.hpp"
 #include "tests/support/run_command.hpp"
 #include "tests/support/synthetic_sketches.hpp"
 
@@ -147,6 +149,38 @@ TEST_F(BenchBatch, MpirunShardsGiveTheSameResultAsOneProcess) {
     EXPECT_EQ(a[i], b[i]);
     EXPECT_EQ(testing::slurp(single / a[i]["output"].get<std::string>() / "drawing.gcode"), testing::slurp(shards / b[i]["output"].get<std::string>() / "drawing.gcode"));
   }
+}
+
+TEST(Tradeoff, SweepsAndTheParetoFront) {
+  const auto [key, values] = parse_sweep("detail=0.1:0.5:5");
+  EXPECT_EQ(key, "detail");
+  ASSERT_EQ(values.size(), 5u);
+  EXPECT_DOUBLE_EQ(values.front(), 0.1);
+  EXPECT_DOUBLE_EQ(values.back(), 0.5);
+  EXPECT_EQ(parse_sweep("min_stroke_mm=0,1,4").second, (std::vector<double>{0, 1, 4}));
+  EXPECT_EQ(parse_sweep("detail=0.2:0.2:1").second.size(), 1u);
+  for (const std::string bad : {"detail=0.5:0.1:4", "detail=0.1:0.5:0", "detail=0.2:0.2:3", "detail=", "detail=a:b:c", "=1"}) {
+    EXPECT_THROW(parse_sweep(bad), InputError) << bad;
+  }
+  // (time, F): 0 and 2 are the front; 1 is dominated by 0; 3 by 2; 4 ties 2 and is dominated by nobody strictly better.
+  const std::vector<std::pair<double, double>> p = {{10, 0.9}, {12, 0.85}, {20, 0.95}, {25, 0.94}, {20, 0.95}};
+  EXPECT_EQ(pareto_front(p), (std::vector<std::size_t>{0, 2, 4}));
+}
+
+TEST_F(BenchBatch, TradeoffPlotsTimeAgainstFidelity) {
+  const fs::path out = dir / "trade";
+  const auto r = run_aisketch({"tradeoff", (corpus() / "left").string(), "-o", out.string(), "--sweep", "min_stroke_mm=0,50", "--json", "-q"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j.size(), 2u);
+  EXPECT_GT(j[0]["f_score"].get<double>(), j[1]["f_score"].get<double>()) << "dropping strokes under 50 mm loses ink";
+  EXPECT_GE(j[0]["time_s"].get<double>(), j[1]["time_s"].get<double>());
+  EXPECT_TRUE(fs::exists(out / "pareto.png"));
+  EXPECT_TRUE(fs::exists(out / "pareto.svg"));
+  EXPECT_EQ(rows(out / "results.jsonl").size(), 6u);
+  const auto empty = run_aisketch({"tradeoff", (corpus() / "left").string(), "-o", (dir / "t2").string(), "--sweep", "detail=0.5:0.1:3"});
+  EXPECT_EQ(empty.exit_code, 2);
+  EXPECT_NE(empty.err.find("empty"), std::string::npos) << empty.err;
 }
 
 TEST_F(BenchBatch, BadRunsAreRefusedWithAReason) {
