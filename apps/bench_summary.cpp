@@ -1,6 +1,10 @@
 #include "apps/bench_summary.hpp"
 
+#include <unistd.h>
+
 #include <algorithm>
+#include <ctime>
+#include <thread>
 #include <cmath>
 #include <fstream>
 #include <iomanip>
@@ -78,6 +82,15 @@ const std::array<cv::Scalar, 6> kColours = {cv::Scalar(180, 119, 31), cv::Scalar
 
 }  // namespace
 
+std::string machine_line() {
+  char host[256] = {0};
+  gethostname(host, sizeof(host) - 1);
+  const std::time_t now = std::time(nullptr);
+  char date[32];
+  std::strftime(date, sizeof(date), "%Y-%m-%d", std::gmtime(&now));
+  return std::string(host) + ", " + std::to_string(std::thread::hardware_concurrency()) + " cores, " + date;
+}
+
 double quantile(std::vector<double> v, double q) {
   if (v.empty()) return 0.0;
   std::sort(v.begin(), v.end());
@@ -104,7 +117,7 @@ std::string summary_markdown(const std::vector<nlohmann::json>& rows, const std:
   std::ostringstream md;
   std::set<std::string> inputs;
   for (const auto& r : rows) inputs.insert(r.value("input", ""));
-  md << "# Bench summary\n\n" << inputs.size() << " inputs × " << variants.size() << " variants; times in seconds of the written trajectory; ratios are "
+  md << "# Bench summary\n\nMeasured on " << machine_line() << ".\n\n" << inputs.size() << " inputs × " << variants.size() << " variants; times in seconds of the written trajectory; ratios are "
      << "computed per input against `" << baseline << "`, then summarized.\n\n";
   md << "| variant | ok | failed | total s (median) | p10 | p90 | drawing s | travel s | lifts s | strokes | firmware estimate s | vs " << baseline
      << " (median) | p10 | p90 | runtime ms (median) | peak MB (max) |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";

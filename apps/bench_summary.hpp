@@ -22,6 +22,9 @@ RatioStats per_input_ratio(const std::vector<nlohmann::json>& rows, const std::s
 
 double quantile(std::vector<double> values, double q);
 
+// "host, N cores, YYYY-MM-DD" for result files.
+std::string machine_line();
+
 std::string summary_markdown(const std::vector<nlohmann::json>& rows, const std::vector<std::string>& variants, const std::string& baseline);
 
 // Every field of every row as a column (the union, sorted), one row per line.

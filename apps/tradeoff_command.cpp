@@ -214,7 +214,7 @@ int run_tradeoff(const TradeoffArgs& a) {
     for (std::size_t k : pareto_front(pts)) ++on_front[per_input_label[in][k]];
   }
   std::ostringstream md;
-  md << "# Drawing time against fidelity\n\n" << inputs.size() << " inputs, " << labels.size() << " settings of `" << a.variant
+  md << "# Drawing time against fidelity\n\nMeasured on " << machine_line() << ".\n\n" << inputs.size() << " inputs, " << labels.size() << " settings of `" << a.variant
      << "`; medians over the inputs; F is the F-score (1 px) of the strokes at brush width against the sketch.\n\n"
      << "| # | setting | time s (median) | F (median) | on the corpus front | on portraits' own fronts |\n|---|---|---|---|---|---|\n";
   for (std::size_t i = 0; i < labels.size(); ++i) {

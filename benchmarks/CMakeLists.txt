@@ -13,3 +13,8 @@ target_compile_definitions(bench_plan PRIVATE AISKETCH_BENCH_DATA_DIR="${AISKETC
 add_executable(bench_vision bench_vision.cpp)
 target_link_libraries(bench_vision PRIVATE aisketch_app CLI11::CLI11 opencv_imgcodecs)
 target_compile_definitions(bench_vision PRIVATE AISKETCH_BENCH_DATA_DIR="${AISKETCH_DATA_DIR}")
+
+add_executable(bench_kernels bench_kernels.cpp ${PROJECT_SOURCE_DIR}/tests/support/synthetic_sketches.cpp)
+target_include_directories(bench_kernels PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(bench_kernels PRIVATE aisketch_planning aisketch_vision aisketch_solvers benchmark::benchmark)
+target_compile_definitions(bench_kernels PRIVATE AISKETCH_BENCH_DATA_DIR="${AISKETCH_DATA_DIR}")

@@ -483,10 +483,15 @@ SvgDocument read_svg(const std::string& path, const SvgReadOptions& options) {
 std::vector<Stroke> fit_svg_to_paper(const SvgDocument& doc, double paper_width_mm, double paper_height_mm) {
   std::vector<Stroke> out = doc.strokes;
   if (doc.view_width <= 0 || doc.view_height <= 0) return out;
-  const double s = std::min(paper_width_mm / doc.view_width, paper_height_mm / doc.view_height);
-  const Vec2 offset((paper_width_mm - doc.view_width * s) / 2, (paper_height_mm - doc.view_height * s) / 2);
+  // The page, grown to take in any drawing that spills over it (curves often do), so nothing is cut.
+  Vec2 lo(doc.view_x, doc.view_y), hi(doc.view_x + doc.view_width, doc.view_y + doc.view_height);
+  for (const Stroke& st : out)
+    for (const Vec2& p : st.points) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+  const Vec2 size = hi - lo;
+  const double s = std::min(paper_width_mm / size.x(), paper_height_mm / size.y());
+  const Vec2 offset((paper_width_mm - size.x() * s) / 2, (paper_height_mm - size.y() * s) / 2);
   for (Stroke& st : out)
-    for (Vec2& p : st.points) p = offset + (p - Vec2(doc.view_x, doc.view_y)) * s;
+    for (Vec2& p : st.points) p = (offset + (p - lo) * s).cwiseMax(Vec2(0, 0)).cwiseMin(Vec2(paper_width_mm, paper_height_mm));
   return out;
 }
 

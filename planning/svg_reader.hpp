@@ -27,7 +27,8 @@ struct SvgReadOptions {
 SvgDocument read_svg(const std::string& path, const SvgReadOptions& options = {});
 SvgDocument parse_svg(const std::string& text, const SvgReadOptions& options = {});
 
-// Places the document's box on the paper: largest uniform scale that fits, centred, aspect kept.
+// Places the document's box on the paper (grown to hold any drawing that spills over it): the largest
+// uniform scale that fits, centred, aspect kept.
 std::vector<Stroke> fit_svg_to_paper(const SvgDocument& doc, double paper_width_mm, double paper_height_mm);
 
 }  // namespace aisketch

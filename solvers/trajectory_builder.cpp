@@ -43,17 +43,15 @@ void TrajectoryBuilder::line_to(const Vec3& target, double max_speed, MotionPhas
       s.waypoint = k == n;
       seg.push_back(s);
     }
-    const double ratio = joint_limit_ratio(last, seg);
+    const double ratio = joint_limit_ratio(last, seg, 0.98);
     if (ratio <= 1.0) break;
     T *= std::max(std::sqrt(ratio), 1.0) * 1.02;
   }
   traj_.samples.insert(traj_.samples.end(), seg.begin(), seg.end());
 }
 
-double TrajectoryBuilder::joint_limit_ratio(const TrajectorySample& before, const std::vector<TrajectorySample>& seg) const {
-  // 2% below the caps: the checker also differences across segment joins, which this estimate sees only
-  // approximately.
-  const double vmax = 0.98 * profile_.motion.joint_speed_deg_s.value, amax = 0.98 * profile_.motion.joint_accel_deg_s2.value;
+double TrajectoryBuilder::joint_limit_ratio(const TrajectorySample& before, const std::vector<TrajectorySample>& seg, double margin) const {
+  const double vmax = margin * profile_.motion.joint_speed_deg_s.value, amax = margin * profile_.motion.joint_accel_deg_s2.value;
   std::optional<JointAngles> prev = kin_.inverse(before.tool_mm);
   if (!prev) return 0.0;
   double prev_t = before.t, ratio = 0.0;

@@ -33,7 +33,8 @@ class TrajectoryBuilder {
 
  private:
   // Largest (joint speed / cap)² and joint acceleration / cap over a candidate segment.
-  double joint_limit_ratio(const TrajectorySample& before, const std::vector<TrajectorySample>& segment) const;
+  // `margin` < 1 keeps below the caps where segments join at rest and the estimate is approximate.
+  double joint_limit_ratio(const TrajectorySample& before, const std::vector<TrajectorySample>& segment, double margin = 1.0) const;
   const RobotProfile& profile_;
   double period_;
   UarmKinematics kin_;

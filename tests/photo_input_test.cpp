@@ -10,6 +10,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "core/input_error.hpp"
+#include "tests/support/image_bytes.hpp"
 #include "tests/support/test_paths.hpp"
 #include "vision/image_file.hpp"
 #include "vision/portrait_pipeline.hpp"
@@ -17,11 +18,7 @@
 namespace aisketch {
 namespace {
 
-std::string encode(const cv::Mat& img, const std::string& ext) {
-  std::vector<uchar> buf;
-  EXPECT_TRUE(cv::imencode(ext, img, buf));
-  return std::string(buf.begin(), buf.end());
-}
+using testing::encode;
 
 // A CMYK JPEG as Adobe writes them (inverted), with libjpeg since OpenCV cannot write one.
 std::string cmyk_jpeg(const cv::Mat& bgr) {

@@ -9,16 +9,13 @@
 #include "core/input_error.hpp"
 #include "planning/raster_input.hpp"
 #include "vision/image_file.hpp"
+#include "tests/support/image_bytes.hpp"
 #include "tests/support/test_paths.hpp"
 
 namespace aisketch {
 namespace {
 
-std::string encode(const cv::Mat& img, const std::string& ext) {
-  std::vector<uchar> buf;
-  EXPECT_TRUE(cv::imencode(ext, img, buf));
-  return std::string(buf.begin(), buf.end());
-}
+using testing::encode;
 
 class RasterInput : public ::testing::Test {
  protected:

@@ -91,6 +91,12 @@ TEST(SvgReader, UnitsAndBoxes) {
   const auto fitted = fit_svg_to_paper(bare, 160, 160);  // 20 × 40 box → scale 4, centred horizontally
   EXPECT_NEAR(fitted[0].points[0].x(), 40, 1e-9);
   EXPECT_NEAR(fitted[0].points[1].y(), 160, 1e-9);
+  // A drawing that spills over its page is fitted whole, not cut: the page grows to hold it.
+  const SvgDocument spill = parse_svg(svg("<line x1=\"-10\" y1=\"5\" x2=\"30\" y2=\"5\"/>", "width=\"20\" height=\"10\""));
+  const auto whole = fit_svg_to_paper(spill, 160, 160);  // box −10…30 × 0…10 → scale 4
+  EXPECT_NEAR(whole[0].points[0].x(), 0, 1e-9);
+  EXPECT_NEAR(whole[0].points[1].x(), 160, 1e-9);
+  EXPECT_NEAR(whole[0].points[0].y(), 80, 1e-9);
 }
 
 TEST(SvgReader, BadDocumentsAreRefusedWithAReason) {

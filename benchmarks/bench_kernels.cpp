@@ -1,0 +1,82 @@
+// Google Benchmark microbenchmarks of the planner's hot kernels: skeleton extraction of a portrait,
+// the ordering's pen-up move cost, the TOPP-RA timing pass of a stroke, the FCL pose check, and the
+// FDoG synthesizer. Run with scripts/bench (or directly).
+#include <benchmark/benchmark.h>
+
+#include <opencv2/imgproc.hpp>
+
+#include "kinematics/arm_collision.hpp"
+#include "kinematics/workcell.hpp"
+#include "planning/raster_input.hpp"
+#include "planning/thinning_tracer.hpp"
+#include "solvers/greedy_order.hpp"
+#include "solvers/move_cost.hpp"
+#include "solvers/optimal_timing.hpp"
+#include "tests/support/synthetic_sketches.hpp"
+#include "vision/xdog_synthesizer.hpp"
+
+namespace {
+
+using namespace aisketch;
+
+const RobotProfile& profile() {
+  static const RobotProfile p = load_robot_profile(std::string(AISKETCH_BENCH_DATA_DIR) + "/robots/uarm_swift_pro_v4.json");
+  return p;
+}
+
+SketchRaster portrait_raster() {
+  const Workcell cell(profile());
+  return fit_to_paper(binarize(testing::synthetic_portrait(), 0.5), cell.paper_width_mm(), cell.paper_height_mm());
+}
+
+void BM_SkeletonStrokes(benchmark::State& state) {
+  const SketchRaster sketch = portrait_raster();
+  for (auto _ : state) benchmark::DoNotOptimize(extract_strokes_by_thinning(sketch));
+}
+BENCHMARK(BM_SkeletonStrokes)->Unit(benchmark::kMillisecond);
+
+void BM_PenUpMoveCost(benchmark::State& state) {
+  const PenUpTimeCost cost(profile());
+  double u = 1;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(cost(Vec2(u, 20), Vec2(140 - u, 130)));
+    u = u > 130 ? 1 : u + 0.37;
+  }
+}
+BENCHMARK(BM_PenUpMoveCost);
+
+void BM_TimingPassOfThePortrait(benchmark::State& state) {
+  const Workcell cell(profile());
+  const Plan plan = order_greedy(extract_strokes_by_thinning(portrait_raster()), cell.home_on_paper());
+  for (auto _ : state) benchmark::DoNotOptimize(time_plan_optimal(plan, profile()));
+}
+BENCHMARK(BM_TimingPassOfThePortrait)->Unit(benchmark::kMillisecond);
+
+void BM_CollisionCheckPose(benchmark::State& state) {
+  RobotProfile p = profile();
+  Obstacle clamp;
+  clamp.name = "clamp";
+  clamp.min_mm = Vec3(265, 55, 0);
+  clamp.max_mm = Vec3(292, 82, 10);
+  p.obstacles.push_back(clamp);
+  const ArmCollisionChecker checker(p);
+  JointAngles q{100, 40, 20};
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(checker.check(q));
+    q.base = q.base > 150 ? 30 : q.base + 0.5;
+  }
+}
+BENCHMARK(BM_CollisionCheckPose);
+
+void BM_FdogSynthesis512(benchmark::State& state) {
+  cv::Mat photo;
+  cv::cvtColor(testing::synthetic_portrait(512, 680), photo, cv::COLOR_GRAY2BGR);
+  cv::GaussianBlur(photo, photo, {0, 0}, 2.0);
+  const XdogSynthesizer synth;
+  for (auto _ : state) benchmark::DoNotOptimize(synth.synthesize(photo, 0));
+}
+BENCHMARK(BM_FdogSynthesis512)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
