@@ -1,12 +1,15 @@
 add_library(aisketch_robot STATIC
   feedrate.cpp
+  firmware_emulator.cpp
   firmware_time_estimator.cpp
   gcode_lines.cpp
   gcode_parser.cpp
   gcode_writer.cpp
   grbl_gcode.cpp
   safety_check.cpp
+  serial_port.cpp
   trajectory_json.cpp
+  uarm_driver.cpp
   uarm_gcode.cpp)
-target_link_libraries(aisketch_robot PUBLIC aisketch_kinematics nlohmann_json::nlohmann_json)
+target_link_libraries(aisketch_robot PUBLIC aisketch_kinematics nlohmann_json::nlohmann_json PRIVATE Threads::Threads)
 aisketch_warnings(aisketch_robot)

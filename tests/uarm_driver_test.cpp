@@ -1,0 +1,189 @@
+// The serial driver against the firmware emulator: a whole drawing streams; every injected fault
+// recovers or stops cleanly naming the line; after a disconnect and resume, the drawn segments are
+// exactly the planned ones.
+#include <gtest/gtest.h>
+
+#include <set>
+#include <tuple>
+
+#include "kinematics/trajectory_limits.hpp"
+#include "kinematics/workcell.hpp"
+#include "robot/firmware_emulator.hpp"
+#include "robot/gcode_writer.hpp"
+#include "robot/uarm_driver.hpp"
+#include "solvers/greedy_order.hpp"
+#include "solvers/optimal_timing.hpp"
+#include "tests/support/test_paths.hpp"
+
+namespace aisketch {
+namespace {
+
+using Segment = std::tuple<long, long, long, long>;
+
+long mm(double v) { return long(std::lround(v * 100)); }
+
+std::string drawing_gcode(const RobotProfile& profile) {
+  std::vector<Stroke> strokes(6);
+  for (int i = 0; i < 6; ++i) {
+    const double u = 20 + 20 * i;
+    strokes[std::size_t(i)].points = {{u, 20}, {u + 10, 60}, {u, 100}, {u + 5, 140}};
+  }
+  Trajectory t = time_plan_optimal(order_greedy(strokes, Workcell(profile).home_on_paper()), profile);
+  EXPECT_TRUE(solve_joint_angles(t, UarmKinematics(profile)).empty());  // the joints give each line its F
+  return trajectory_to_gcode(t, profile);
+}
+
+// Pen-down segments (both ends on the paper) of a sequence of tool positions.
+std::set<Segment> drawn(const std::vector<std::pair<Vec3, Vec3>>& moves, double paper_z) {
+  std::set<Segment> out;
+  for (const auto& [a, b] : moves) {
+    if (std::abs(a.z() - paper_z) < 1e-3 && std::abs(b.z() - paper_z) < 1e-3 && (a - b).norm() > 1e-6) out.insert({mm(a.x()), mm(a.y()), mm(b.x()), mm(b.y())});
+  }
+  return out;
+}
+
+std::set<Segment> planned(const GcodeProgram& p, const RobotProfile& profile) {
+  std::vector<std::pair<Vec3, Vec3>> moves;
+  Vec3 at = profile.home_mm;
+  for (std::size_t i = 0; i < p.lines.size(); ++i) {
+    if (!p.motion[i]) continue;
+    moves.emplace_back(at, p.target[i]);
+    at = p.target[i];
+  }
+  return drawn(moves, profile.paper.z_mm);
+}
+
+std::set<Segment> executed(const FirmwareEmulator& emu, const RobotProfile& profile) {
+  std::vector<std::pair<Vec3, Vec3>> moves;
+  for (const auto& m : emu.executed()) moves.emplace_back(m.from, m.to);
+  return drawn(moves, profile.paper.z_mm);
+}
+
+class DriverTest : public ::testing::Test {
+ protected:
+  RobotProfile profile = load_robot_profile(testing::default_profile());
+  GcodeProgram program = GcodeProgram::parse(drawing_gcode(profile), profile);
+  EmulatorOptions fast() {
+    EmulatorOptions o;
+    o.time_scale = 0.01;
+    return o;
+  }
+  int id_at(double fraction) const {
+    std::size_t i = std::size_t(double(program.lines.size()) * fraction);
+    while (!program.motion[i]) ++i;
+    return program.ids[i];
+  }
+};
+
+TEST_F(DriverTest, AWholeDrawingStreamsAndIsDrawnExactly) {
+  ASSERT_GT(program.lines.size(), 50u);
+  FirmwareEmulator emu(profile, fast());
+  UarmDriver driver(emu.device(), profile);
+  driver.wait_ready();
+  std::size_t last_done = 0;
+  double first_eta = -1;
+  const StreamResult r = driver.stream(program, 0, false, nullptr, [&](const StreamProgress& p) {
+    EXPECT_GE(p.lines_done, last_done);
+    last_done = p.lines_done;
+    if (first_eta < 0) first_eta = p.eta_s;
+  });
+  ASSERT_TRUE(r.completed) << r.error;
+  EXPECT_EQ(last_done, program.lines.size());
+  EXPECT_GT(first_eta, 1.0);
+  EXPECT_EQ(executed(emu, profile), planned(program, profile));
+  EXPECT_EQ(emu.executed().size(), std::size_t(std::count(program.motion.begin(), program.motion.end(), true)));
+}
+
+TEST_F(DriverTest, GarbledLinesAFullBufferAndSlowRepliesRecover) {
+  for (int fault = 0; fault < 4; ++fault) {
+    EmulatorOptions o = fast();
+    if (fault == 0) o.faults.corrupt_line = id_at(0.3);
+    if (fault == 1) o.faults.busy_at = id_at(0.5);
+    if (fault == 2) o.faults.reply_delay_s = 0.002;
+    if (fault == 3) o.faults.garbage_at_start = true;
+    FirmwareEmulator emu(profile, o);
+    UarmDriver driver(emu.device(), profile);
+    driver.wait_ready();
+    const StreamResult r = driver.stream(program, 0, false);
+    ASSERT_TRUE(r.completed) << "fault " << fault << ": " << r.error;
+    EXPECT_EQ(executed(emu, profile), planned(program, profile)) << "fault " << fault;
+  }
+}
+
+TEST_F(DriverTest, PowerLossAndUnreachableTargetsStopNamingTheLine) {
+  EmulatorOptions o = fast();
+  const int id = id_at(0.4);
+  o.faults.power_loss_at = id;
+  FirmwareEmulator emu(profile, o);
+  UarmDriver driver(emu.device(), profile);
+  driver.wait_ready();
+  const StreamResult r = driver.stream(program, 0, false);
+  EXPECT_FALSE(r.completed);
+  EXPECT_NE(r.error.find("line " + std::to_string(id)), std::string::npos) << r.error;
+  EXPECT_NE(r.error.find("E24"), std::string::npos) << r.error;
+
+  FirmwareEmulator emu2(profile, fast());
+  const GcodeProgram far = GcodeProgram::parse("#1 G1 X200 Y0 Z60 F50\n#2 G1 X450 Y0 Z0 F50\n#3 G1 X200 Y0 Z60 F50\n", profile);
+  UarmDriver d2(emu2.device(), profile);
+  d2.wait_ready();
+  const StreamResult r2 = d2.stream(far, 0, false);
+  EXPECT_FALSE(r2.completed);
+  EXPECT_NE(r2.error.find("line 2"), std::string::npos) << r2.error;
+  EXPECT_NE(r2.error.find("E22"), std::string::npos) << r2.error;
+  EXPECT_LE(r2.next_line, 1u) << "resuming would start at or before the refused line";
+}
+
+TEST_F(DriverTest, AfterADisconnectTheDrawingResumesWithNothingTwiceOrSkipped) {
+  EmulatorOptions o = fast();
+  o.faults.disconnect_after = id_at(0.55);
+  FirmwareEmulator emu(profile, o);
+  StreamResult r;
+  {
+    UarmDriver driver(emu.device(), profile);
+    driver.wait_ready();
+    r = driver.stream(program, 0, false);
+  }
+  ASSERT_TRUE(r.disconnected) << r.error;
+  ASSERT_GT(r.next_line, 0u);
+  EXPECT_EQ(program.ids[r.next_line - 1], o.faults.disconnect_after);
+  const std::string device = emu.reconnect();
+  UarmDriver again(device, profile);
+  again.wait_ready();
+  const StreamResult done = again.stream(program, r.next_line, true);
+  ASSERT_TRUE(done.completed) << done.error;
+  EXPECT_EQ(executed(emu, profile), planned(program, profile));
+  // The resume's own moves never touch the paper except where the drawing stopped.
+  std::size_t pen_down_moves = 0;
+  for (const auto& m : emu.executed()) pen_down_moves += std::abs(m.from.z() - profile.paper.z_mm) < 1e-3 && std::abs(m.to.z() - profile.paper.z_mm) < 1e-3;
+  std::size_t planned_down = planned(program, profile).size();
+  EXPECT_EQ(pen_down_moves, planned_down) << "no pen-down segment is drawn twice";
+}
+
+TEST_F(DriverTest, PausingHoldsTheStreamAndAbortGoesHome) {
+  FirmwareEmulator emu(profile, fast());
+  UarmDriver driver(emu.device(), profile);
+  driver.wait_ready();
+  StreamControl control;
+  control.abort = false;
+  std::size_t seen = 0;
+  const StreamResult r = driver.stream(program, 0, false, &control, [&](const StreamProgress& p) {
+    if (p.lines_done > program.lines.size() / 3) control.abort = true;
+    seen = p.lines_done;
+  });
+  EXPECT_TRUE(r.aborted);
+  EXPECT_LT(r.next_line, program.lines.size());
+  EXPECT_LT((emu.position() - profile.home_mm).norm(), 0.01) << "aborting ends at home";
+  EXPECT_GT(seen, 0u);
+}
+
+TEST(Driver, AMissingPortIsNamed) {
+  try {
+    UarmDriver d("/dev/aisketch-no-such-port", load_robot_profile(testing::default_profile()));
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("cannot open serial port '/dev/aisketch-no-such-port'"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace aisketch
