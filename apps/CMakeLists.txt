@@ -15,6 +15,7 @@ add_library(aisketch_app STATIC
   plan_flags.cpp
   plan_variants.cpp
   plan_outputs.cpp
+  send_command.cpp
   sketch_command.cpp
   draw_command.cpp
   portrait_outputs.cpp

@@ -11,6 +11,7 @@
 #include "apps/exit_codes.hpp"
 #include "apps/order_command.hpp"
 #include "apps/plan_command.hpp"
+#include "apps/send_command.hpp"
 #include "apps/sketch_command.hpp"
 #include "apps/strokes_command.hpp"
 #include "apps/tradeoff_command.hpp"
@@ -30,6 +31,7 @@ int main(int argc, char** argv) {
   aisketch::add_strokes_command(app, &exit_code);
   aisketch::add_bench_command(app, &exit_code);
   aisketch::add_tradeoff_command(app, &exit_code);
+  aisketch::add_send_command(app, &exit_code);
   aisketch::add_batch_command(app, &exit_code, &world);
   try {
     app.parse(argc, argv);

@@ -68,6 +68,23 @@ TEST_F(DrawCommand, APictureWithoutAFaceTakesTheUniversalPath) {
   EXPECT_FALSE(fs::exists(out / "parsing.png"));
 }
 
+TEST_F(DrawCommand, SendStreamsTheDrawingToTheEmulator) {
+  const fs::path out = dir / "send";
+  ASSERT_EQ(run_aisketch({"plan", testing::data_dir() + "/fixtures/demo_portrait.png", "-o", out.string(), "-q"}).exit_code, 0);
+  const auto r = run_aisketch({"send", (out / "drawing.gcode").string(), "--port", "emulator", "--emulator-speed", "200", "--json", "-q"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_TRUE(j["completed"].get<bool>());
+  EXPECT_EQ(j["next_line"], j["lines"]);
+  const auto missing = run_aisketch({"send", (out / "drawing.gcode").string(), "--port", "/dev/aisketch-none"});
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_NE(missing.err.find("cannot open serial port"), std::string::npos) << missing.err;
+  std::ofstream(dir / "bad.gcode") << "#1 G1 X1 Yfoo\n";
+  const auto bad = run_aisketch({"send", (dir / "bad.gcode").string()});
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("malformed word"), std::string::npos) << bad.err;
+}
+
 TEST_F(DrawCommand, BadPhotosAndFlagsAreRefusedWithOneLine) {
   std::ofstream(dir / "text.jpg") << "not a photo at all\n";
   std::ofstream(dir / "anim.gif", std::ios::binary) << std::string("GIF89a\x02\0\x02\0\x80\0\0", 13);
