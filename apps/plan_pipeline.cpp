@@ -69,6 +69,7 @@ PlanOutcome run_plan_pipeline(const PlanOptions& options, const ProgressFn& prog
       const cv::Mat gray = options.raster.empty() ? read_gray_image(options.input, {options.max_megapixels, options.threshold}) : options.raster;
       return fit_to_paper(binarize(gray, options.threshold), W, H);
     });
+    const cv::Mat original_ink = options.measure_fidelity && options.speckle_px > 1 ? sketch.ink.clone() : sketch.ink;
     out.specks_removed = remove_specks(sketch.ink, options.speckle_px);
     const int ink = cv::countNonZero(sketch.ink);
     out.sketch = {sketch.ink.cols, sketch.ink.rows, sketch.mm_per_px, double(ink) / double(sketch.ink.total())};
@@ -84,10 +85,7 @@ PlanOutcome run_plan_pipeline(const PlanOptions& options, const ProgressFn& prog
     if (options.measure_fidelity) {
       // Against the sketch as given, before specks were dropped: what the drawing loses counts.
       SketchRaster original = sketch;
-      if (out.specks_removed > 0) {
-        const cv::Mat gray = options.raster.empty() ? read_gray_image(options.input, {options.max_megapixels, options.threshold}) : options.raster;
-        original = fit_to_paper(binarize(gray, options.threshold), W, H);
-      }
+      original.ink = original_ink;
       out.fidelity = measure_fidelity(original, strokes, options.profile.pen_width_mm);
       out.fidelity->overlay.release();
     }

@@ -14,6 +14,7 @@
 #include "apps/command_guard.hpp"
 #include "apps/corpus_inputs.hpp"
 #include "apps/exit_codes.hpp"
+#include "apps/figure.hpp"
 #include "apps/job_runner.hpp"
 #include "apps/plan_variants.hpp"
 #include "core/input_error.hpp"
@@ -76,7 +77,7 @@ struct TradeoffArgs {
 
 void plot_pareto(const fs::path& base, const std::vector<std::pair<double, double>>& corpus, const std::vector<std::size_t>& front,
                  const std::vector<std::pair<double, double>>& all) {
-  const int W = 640, H = 440, L = 70, T = 40, PW = 520, PH = 340;
+  const double L = 70, T = 40, PW = 520, PH = 340;
   // The axes frame the corpus medians (with room around them); portrait points outside are left out.
   double tmin = 1e18, tmax = 0, fmin = 1, fmax = 0;
   for (const auto& [t, f] : corpus) tmin = std::min(tmin, t), tmax = std::max(tmax, t), fmin = std::min(fmin, f), fmax = std::max(fmax, f);
@@ -84,46 +85,29 @@ void plot_pareto(const fs::path& base, const std::vector<std::pair<double, doubl
   tmin -= 0.6 * dt, tmax += 0.6 * dt, fmin -= 0.6 * df, fmax = std::min(1.0, fmax + 0.6 * df);
   auto X = [&](double t) { return L + PW * (t - tmin) / (tmax - tmin); };
   auto Y = [&](double f) { return T + PH * (1 - (f - fmin) / (fmax - fmin)); };
-  cv::Mat png(H, W, CV_8UC3, cv::Scalar(255, 255, 255));
-  std::ostringstream svg;
-  svg << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << W << "\" height=\"" << H << "\"><rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
-  auto text = [&](double x, double y, const std::string& s) {
-    cv::putText(png, s, cv::Point(int(x), int(y)), cv::FONT_HERSHEY_SIMPLEX, 0.42, cv::Scalar(30, 30, 30), 1, cv::LINE_AA);
-    svg << "<text x=\"" << x << "\" y=\"" << y << "\" font-family=\"sans-serif\" font-size=\"12\">" << s << "</text>\n";
-  };
-  cv::line(png, {L, T + PH}, {L + PW, T + PH}, cv::Scalar(0, 0, 0));
-  cv::line(png, {L, T}, {L, T + PH}, cv::Scalar(0, 0, 0));
-  svg << "<line x1=\"" << L << "\" y1=\"" << T + PH << "\" x2=\"" << L + PW << "\" y2=\"" << T + PH << "\" stroke=\"black\"/><line x1=\"" << L << "\" y1=\"" << T
-      << "\" x2=\"" << L << "\" y2=\"" << T + PH << "\" stroke=\"black\"/>\n";
-  text(L, 25, "F vs drawing time: portraits grey, medians blue (see summary.md), front red");
-  text(L + PW - 60, T + PH + 30, std::to_string(int(tmax)) + " s");
-  text(L, T + PH + 30, std::to_string(int(tmin)) + " s");
-  text(5, T + 10, cv::format("%.3f", fmax));
-  text(5, T + PH, cv::format("%.3f", fmin));
+  Figure fig(640, 440);
+  const cv::Scalar black(0, 0, 0), grey(200, 200, 200), blue(180, 119, 31), red(40, 39, 214);
+  fig.line(L, T + PH, L + PW, T + PH, black);
+  fig.line(L, T, L, T + PH, black);
+  fig.text(L, 25, "F vs drawing time: portraits grey, medians blue (see summary.md), front red", 0.42);
+  fig.text(L + PW - 60, T + PH + 30, std::to_string(int(tmax)) + " s", 0.42);
+  fig.text(L, T + PH + 30, std::to_string(int(tmin)) + " s", 0.42);
+  fig.text(5, T + 10, cv::format("%.3f", fmax), 0.42);
+  fig.text(5, T + PH, cv::format("%.3f", fmin), 0.42);
   for (const auto& [t, f] : all) {
-    if (t < tmin || t > tmax || f < fmin || f > fmax) continue;
-    cv::circle(png, cv::Point(int(X(t)), int(Y(f))), 2, cv::Scalar(200, 200, 200), -1);
-    svg << "<circle cx=\"" << X(t) << "\" cy=\"" << Y(f) << "\" r=\"2\" fill=\"#c8c8c8\"/>\n";
+    if (t >= tmin && t <= tmax && f >= fmin && f <= fmax) fig.dot(X(t), Y(f), grey, 2);
   }
   for (std::size_t i = 0; i < corpus.size(); ++i) {
-    cv::circle(png, cv::Point(int(X(corpus[i].first)), int(Y(corpus[i].second))), 4, cv::Scalar(180, 119, 31), -1, cv::LINE_AA);
-    svg << "<circle cx=\"" << X(corpus[i].first) << "\" cy=\"" << Y(corpus[i].second) << "\" r=\"4\" fill=\"#1f77b4\"/>\n";
-    text(X(corpus[i].first) + 5, Y(corpus[i].second) - 5, std::to_string(i + 1));
+    fig.dot(X(corpus[i].first), Y(corpus[i].second), blue, 4);
+    fig.text(X(corpus[i].first) + 5, Y(corpus[i].second) - 5, std::to_string(i + 1), 0.42);
   }
   std::vector<std::size_t> f = front;
   std::sort(f.begin(), f.end(), [&](std::size_t a, std::size_t b) { return corpus[a].first < corpus[b].first; });
   for (std::size_t k = 0; k < f.size(); ++k) {
-    const cv::Point p(int(X(corpus[f[k]].first)), int(Y(corpus[f[k]].second)));
-    cv::circle(png, p, 6, cv::Scalar(40, 39, 214), 2, cv::LINE_AA);
-    svg << "<circle cx=\"" << p.x << "\" cy=\"" << p.y << "\" r=\"6\" fill=\"none\" stroke=\"#d62728\" stroke-width=\"2\"/>\n";
-    if (k > 0) {
-      const cv::Point q(int(X(corpus[f[k - 1]].first)), int(Y(corpus[f[k - 1]].second)));
-      cv::line(png, q, p, cv::Scalar(40, 39, 214), 1, cv::LINE_AA);
-      svg << "<line x1=\"" << q.x << "\" y1=\"" << q.y << "\" x2=\"" << p.x << "\" y2=\"" << p.y << "\" stroke=\"#d62728\"/>\n";
-    }
+    fig.dot(X(corpus[f[k]].first), Y(corpus[f[k]].second), red, 6, false, 2);
+    if (k > 0) fig.line(X(corpus[f[k - 1]].first), Y(corpus[f[k - 1]].second), X(corpus[f[k]].first), Y(corpus[f[k]].second), red);
   }
-  cv::imwrite(base.string() + ".png", png);
-  std::ofstream(base.string() + ".svg") << svg.str() << "</svg>\n";
+  fig.save(base);
 }
 
 int run_tradeoff(const TradeoffArgs& a) {
