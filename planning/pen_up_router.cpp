@@ -35,7 +35,6 @@ class Router {
 
   // The first collision along the move as the timing stage runs it.
   std::optional<CollisionHit> direct_hit(const Vec3& from, const Vec3& to) const {
-    const Vec3 up(0, 0, profile_.pen_lift_mm);
     const double z_from = from.z() - cell_.pen_down_z(), z_to = to.z() - cell_.pen_down_z();
     const Vec3 a = z_from < profile_.pen_lift_mm ? Vec3(from + Vec3(0, 0, profile_.pen_lift_mm - z_from)) : from;
     const Vec3 b = z_to < profile_.pen_lift_mm ? Vec3(to + Vec3(0, 0, profile_.pen_lift_mm - z_to)) : to;
@@ -45,7 +44,6 @@ class Router {
     for (const auto& [p, q] : {std::pair{from, a}, std::pair{a, b}, std::pair{b, to}, std::pair{ca, cb}}) {
       if (auto hit = collision_.check_segment(p, q, options_.check_step_mm)) return hit;
     }
-    (void)up;
     return std::nullopt;
   }
 
@@ -90,7 +88,7 @@ class Router {
     // straight lines stay clear.
     std::vector<Vec3> pts;
     for (std::size_t i = 0; i < path.getStateCount(); ++i) {
-      const auto* v = path.getState(i)->as<ob::RealVectorStateSpace::StateType>();
+      const auto* v = path.getState(unsigned(i))->as<ob::RealVectorStateSpace::StateType>();
       pts.push_back(kin_.forward({v->values[0], v->values[1], v->values[2]}));
     }
     pts.front() = a;

@@ -144,18 +144,17 @@ cv::Point2d locate_pupil(const cv::Mat& image, const FaceLandmarks& lm, int firs
   if (values.size() < 8) return centre;
   std::nth_element(values.begin(), values.begin() + long(values.size() / 4), values.end());
   const double cut = values[values.size() / 4];
-  double sw = 0, sx = 0, sy = 0;
+  double sw = 0, sy = 0;
   for (int y = 0; y < gray.rows; ++y) {
     for (int x = 0; x < gray.cols; ++x) {
       const double w = mask.at<uchar>(y, x) ? std::max(0.0, cut + 1 - gray.at<uchar>(y, x)) : 0.0;
-      sw += w, sx += w * x, sy += w * y;
+      sw += w, sy += w * y;
     }
   }
   if (sw <= 0) return centre;
   // Eyelashes and corner shadows pull the dark centroid sideways, so only its height is used: the
   // contour is balanced across the eye but sits low, below the pupil.
   const cv::Point2d pupil(centre.x, box.y + sy / sw);
-  (void)sx;
   return std::abs(pupil.y - centre.y) < 0.2 * width ? pupil : centre;
 }
 
