@@ -106,7 +106,7 @@ TEST(FirmwareEstimator, OneRapidBlockMatchesTheHandComputedTrapezoid) {
   const RobotProfile profile = load_robot_profile(testing::default_profile());
   const UarmKinematics arm(profile);
   for (const double f : {20.0, 100.0}) {
-    for (const Vec3 target : {Vec3(200, 60, 60), Vec3(150, -40, 20), Vec3(201, 0, 60)}) {
+    for (const Vec3& target : {Vec3(200, 60, 60), Vec3(150, -40, 20), Vec3(201, 0, 60)}) {
       JointAngles q0, q1;
       ASSERT_EQ(arm.solve(profile.home_mm, q0), LimitViolation::None);
       ASSERT_EQ(arm.solve(target, q1), LimitViolation::None);
