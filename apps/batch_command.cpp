@@ -51,8 +51,7 @@ nlohmann::json batch_row(const InputFile& in, InputKind kind, const PlanFlags& f
   PlanOptions options = plan_options_from(flags, in.path.string());
   PortraitResult portrait;
   if (kind == InputKind::Photo) {
-    static const std::unique_ptr<PortraitPipeline> pipeline = make_portrait_pipeline(PortraitFlags{});
-    portrait = pipeline->run(read_photo(in.path.string()));
+    portrait = default_portrait_pipeline().run(read_photo(in.path.string()));
     options.raster = portrait.candidates.front().sketch;
   }
   PlanOutcome o = run_plan_pipeline(options);
@@ -78,13 +77,7 @@ int run_batch(const BatchArgs& a, const MpiWorld& world) {
   const fs::path index = fs::path(a.outdir) / "batch.jsonl";
   std::vector<Job> jobs;
   for (const InputFile& in : inputs) {
-    jobs.push_back({in.id, [in, kind, flags, out = fs::path(a.outdir)] {
-                      try {
-                        return batch_row(in, kind, flags, out);
-                      } catch (const std::exception& e) {
-                        return nlohmann::json{{"input", in.id}, {"ok", false}, {"error", e.what()}};
-                      }
-                    }});
+    jobs.push_back({in.id, [in, kind, flags, out = fs::path(a.outdir)] { return batch_row(in, kind, flags, out); }, {{"input", in.id}}});
   }
 
   std::vector<nlohmann::json> rows;

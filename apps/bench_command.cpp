@@ -42,13 +42,7 @@ int run_bench(const BenchArgs& a) {
   std::vector<Job> jobs;
   for (const InputFile& in : inputs) {
     for (const Variant& v : variants) {
-      jobs.push_back({in.id + " | " + v.label, [in, kind, v] {
-                        try {
-                          return plan_row(in, kind, v);
-                        } catch (const std::exception& e) {
-                          return nlohmann::json{{"input", in.id}, {"variant", v.label}, {"ok", false}, {"error", e.what()}};
-                        }
-                      }});
+      jobs.push_back({in.id + " | " + v.label, [in, kind, v] { return plan_row(in, kind, v); }, {{"input", in.id}, {"variant", v.label}}});
     }
   }
   RunnerOptions ro;

@@ -50,6 +50,7 @@ nlohmann::json run_one(const Job& job) {
   } catch (const std::exception& e) {
     row = {{"ok", false}, {"error", e.what()}};
   }
+  row.update(job.fields);
   row["key"] = job.key;
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);

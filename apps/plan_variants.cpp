@@ -48,8 +48,7 @@ nlohmann::json plan_row(const InputFile& input, InputKind kind, const Variant& v
   PlanOptions options = plan_options_from(variant.flags, input.path.string());
   nlohmann::json vision;
   if (kind == InputKind::Photo) {
-    static const std::unique_ptr<PortraitPipeline> pipeline = make_portrait_pipeline(PortraitFlags{});  // once per worker
-    const PortraitResult r = pipeline->run(read_photo(input.path.string()));
+    const PortraitResult r = default_portrait_pipeline().run(read_photo(input.path.string()));
     options.raster = r.candidates.front().sketch;
     vision = {{"path", r.universal ? "universal" : "face"}, {"preprocess_ms", r.timings.preprocess_ms()}, {"synthesis_ms", r.timings.synthesis_ms}};
   }

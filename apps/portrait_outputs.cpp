@@ -23,6 +23,11 @@ std::unique_ptr<PortraitPipeline> make_portrait_pipeline(const PortraitFlags& f)
   return std::make_unique<PortraitPipeline>(options, std::make_unique<XdogSynthesizer>());
 }
 
+const PortraitPipeline& default_portrait_pipeline() {
+  static const std::unique_ptr<PortraitPipeline> pipeline = make_portrait_pipeline(PortraitFlags{});
+  return *pipeline;
+}
+
 std::vector<std::string> write_portrait_files(OutputDir& out, const PortraitResult& r) {
   std::vector<std::string> names;
   auto put = [&](const std::string& name, const cv::Mat& img) {

@@ -24,6 +24,8 @@ struct PortraitFlags {
 
 void add_portrait_flags(CLI::App* cmd, PortraitFlags& flags);
 std::unique_ptr<PortraitPipeline> make_portrait_pipeline(const PortraitFlags& flags);
+// The default pipeline, built on first use and kept for the process (each bench or batch worker).
+const PortraitPipeline& default_portrait_pipeline();
 
 // Stages the files; returns their names.
 std::vector<std::string> write_portrait_files(OutputDir& out, const PortraitResult& result);

@@ -152,16 +152,9 @@ int run_tradeoff(const TradeoffArgs& a) {
   std::vector<Job> jobs;
   for (const InputFile& in : inputs) {
     for (std::size_t i = 0; i < variants.size(); ++i) {
-      jobs.push_back({in.id + " | " + labels[i], [in, kind, v = variants[i], p = points[i]] {
-                        nlohmann::json row;
-                        try {
-                          row = plan_row(in, kind, v);
-                        } catch (const std::exception& e) {
-                          row = {{"input", in.id}, {"variant", v.label}, {"ok", false}, {"error", e.what()}};
-                        }
-                        for (const auto& [k, x] : p) row["sweep/" + k] = x;
-                        return row;
-                      }});
+      nlohmann::json fields = {{"input", in.id}, {"variant", labels[i]}};
+      for (const auto& [k, x] : points[i]) fields["sweep/" + k] = x;
+      jobs.push_back({in.id + " | " + labels[i], [in, kind, v = variants[i]] { return plan_row(in, kind, v); }, fields});
     }
   }
   RunnerOptions ro;

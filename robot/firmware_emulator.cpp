@@ -58,8 +58,8 @@ struct FirmwareEmulator::Impl {
     if (kin.solve(from, a) != LimitViolation::None || kin.solve(to, b) != LimitViolation::None) return 0.0;
     const double unit = profile.gcode.joint_unit_deg;
     const double L = std::sqrt(std::pow(b.base - a.base, 2) + std::pow(b.lower - a.lower, 2) + std::pow(b.upper - a.upper, 2)) / unit;
-    f = std::clamp(f, 1e-3, profile.gcode.max_feedrate);
-    return block_time(L, 0, 0, f / 60.0, 0.5 + f * 4.5 / 100.0) * options.time_scale;
+    const BlockLimits lim = firmware_block_limits(std::clamp(f, 1e-3, profile.gcode.max_feedrate));
+    return block_time(L, 0, 0, lim.speed, lim.accel) * options.time_scale;
   }
 
   void handle(std::string line) {

@@ -27,6 +27,8 @@ Eigen::Vector3d joint_units(const UarmKinematics& arm, const Vec3& p, double uni
 
 }  // namespace
 
+BlockLimits firmware_block_limits(double f) { return {f / 60.0, 0.5 + f * 4.5 / 100.0}; }
+
 double block_time(double length, double v0, double v1, double vmax, double a) {
   if (length <= 0) return 0.0;
   const double vp = std::min(vmax, std::sqrt(std::max(0.0, (2 * a * length + v0 * v0 + v1 * v1) / 2)));
@@ -50,7 +52,8 @@ FirmwareEstimate estimate_firmware_time(const std::string& gcode, const RobotPro
     est.line_no.push_back(p.line_no);
     est.line_s.push_back(0.0);
     const double f = std::clamp(p.feed > 0 ? p.feed : profile.gcode.max_feedrate, 1e-3, profile.gcode.max_feedrate);
-    const double v = f / 60.0, a = (0.5 + f * 4.5 / 100.0);  // units/s and units/s²
+    const BlockLimits lim = firmware_block_limits(f);
+    const double v = lim.speed, a = lim.accel;
     const double length_mm = (p.tool_mm - at).norm();
     const int pieces = p.rapid ? 1 : std::max(model.min_pieces, int(std::ceil(length_mm * model.pieces_per_length_over_f / f)));
     for (int i = 1; i <= pieces; ++i) {

@@ -28,6 +28,12 @@ struct FirmwareEstimate {
 // Throws std::invalid_argument for a dialect it does not model or a target out of reach (naming the line).
 FirmwareEstimate estimate_firmware_time(const std::string& gcode, const RobotProfile& profile, const FirmwareModel& model = {});
 
+// Firmware 4.x top speed (joint units/s) and acceleration (units/s²) of a block at feedrate F.
+struct BlockLimits {
+  double speed = 0, accel = 0;
+};
+BlockLimits firmware_block_limits(double feedrate);
+
 // The time of one block of `length` with entry, exit and top speeds and acceleration (any consistent units).
 double block_time(double length, double v_entry, double v_exit, double v_max, double accel);
 

@@ -118,13 +118,9 @@ namespace aisketch {
 
 cv::Point2d locate_pupil(const cv::Mat& image, const FaceLandmarks& lm, int first) {
   const auto& p = lm.points;
-  cv::Point2d centre(0, 0);
+  const cv::Point2d centre = mean_of(p, first, first + 5);
   std::vector<cv::Point> poly;
-  for (int k = 0; k < 6; ++k) {
-    centre += p[std::size_t(first + k)];
-    poly.emplace_back(int(std::lround(p[std::size_t(first + k)].x)), int(std::lround(p[std::size_t(first + k)].y)));
-  }
-  centre *= 1.0 / 6.0;
+  for (int k = 0; k < 6; ++k) poly.emplace_back(int(std::lround(p[std::size_t(first + k)].x)), int(std::lround(p[std::size_t(first + k)].y)));
   const double width = cv::norm(p[std::size_t(first + 3)] - p[std::size_t(first)]);
   const cv::Rect box = cv::boundingRect(poly) & cv::Rect(0, 0, image.cols, image.rows);
   if (width < 6 || box.width < 4 || box.height < 2) return centre;

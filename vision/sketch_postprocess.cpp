@@ -37,9 +37,7 @@ int renew_eyeballs(cv::Mat& sketch, const FaceLandmarks& lm) {
   int drawn = 0;
   for (int first : {36, 42}) {
     const auto& p = lm.points;
-    cv::Point2d c(0, 0);
-    for (int k = 0; k < 6; ++k) c += p[std::size_t(first + k)];
-    c *= 1.0 / 6.0;
+    const cv::Point2d c = first == 36 ? lm.first_eye() : lm.second_eye();
     const double width = cv::norm(p[std::size_t(first + 3)] - p[std::size_t(first)]);
     const double opening = 0.5 * (cv::norm(p[std::size_t(first + 1)] - p[std::size_t(first + 5)]) + cv::norm(p[std::size_t(first + 2)] - p[std::size_t(first + 4)]));
     if (width <= 0 || opening < 0.18 * width) continue;  // a closed eye gets no pupil
