@@ -16,14 +16,21 @@ add_library(aisketch_app STATIC
   plan_variants.cpp
   plan_outputs.cpp
   send_command.cpp
+  serve_command.cpp
+  station/candidate_maker.cpp
+  station/job_store.cpp
+  station/robot_terminal.cpp
+  station/station_server.cpp
+  stop_signal.cpp
+  terminal_command.cpp
   sketch_command.cpp
   draw_command.cpp
   portrait_outputs.cpp
   order_command.cpp
   strokes_command.cpp
   tradeoff_command.cpp)
-target_link_libraries(aisketch_app PUBLIC aisketch_planning aisketch_vision aisketch_robot aisketch_solvers CLI11::CLI11 Threads::Threads MPI::MPI_CXX opencv_imgcodecs)
-target_compile_definitions(aisketch_app PRIVATE AISKETCH_DEFAULT_DATA_DIR="${AISKETCH_DATA_DIR}")
+target_link_libraries(aisketch_app PUBLIC aisketch_planning aisketch_vision aisketch_robot aisketch_solvers CLI11::CLI11 Threads::Threads MPI::MPI_CXX opencv_imgcodecs PkgConfig::HTTPLIB SQLite::SQLite3)
+target_compile_definitions(aisketch_app PRIVATE AISKETCH_DEFAULT_DATA_DIR="${AISKETCH_DATA_DIR}" AISKETCH_DEFAULT_WEB_DIR="${PROJECT_SOURCE_DIR}/web")
 aisketch_warnings(aisketch_app)
 
 add_executable(aisketch main.cpp)

@@ -10,6 +10,11 @@ std::string data_dir() {
   return AISKETCH_DEFAULT_DATA_DIR;
 }
 
+std::string web_dir() {
+  if (const char* env = std::getenv("AISKETCH_WEB"); env && *env) return env;
+  return AISKETCH_DEFAULT_WEB_DIR;
+}
+
 std::string resolve_robot_profile(const std::string& name_or_path) {
   if (name_or_path.find('/') != std::string::npos || std::filesystem::exists(name_or_path)) return name_or_path;
   std::string name = name_or_path;

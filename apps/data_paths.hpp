@@ -7,6 +7,7 @@
 namespace aisketch {
 
 std::string data_dir();
+std::string web_dir();  // the station's page: AISKETCH_WEB, else the source tree's web/
 std::string resolve_robot_profile(const std::string& name_or_path);
 
 }  // namespace aisketch

@@ -12,8 +12,10 @@
 #include "apps/order_command.hpp"
 #include "apps/plan_command.hpp"
 #include "apps/send_command.hpp"
+#include "apps/serve_command.hpp"
 #include "apps/sketch_command.hpp"
 #include "apps/strokes_command.hpp"
+#include "apps/terminal_command.hpp"
 #include "apps/tradeoff_command.hpp"
 
 int main(int argc, char** argv) {
@@ -32,6 +34,8 @@ int main(int argc, char** argv) {
   aisketch::add_bench_command(app, &exit_code);
   aisketch::add_tradeoff_command(app, &exit_code);
   aisketch::add_send_command(app, &exit_code);
+  aisketch::add_serve_command(app, &exit_code);
+  aisketch::add_terminal_command(app, &exit_code);
   aisketch::add_batch_command(app, &exit_code, &world);
   try {
     app.parse(argc, argv);

@@ -37,6 +37,8 @@ aisketch_find_package(CLI11 "libcli11-dev")
 aisketch_find_package(Threads "libc6-dev")
 aisketch_find_package(MPI "libopenmpi-dev and openmpi-bin" COMPONENTS CXX)
 aisketch_find_pkgconfig(IPOPT ipopt "coinor-libipopt-dev")
+aisketch_find_pkgconfig(HTTPLIB cpp-httplib "libcpp-httplib-dev")
+aisketch_find_package(SQLite3 "libsqlite3-dev")
 
 find_package(Torch QUIET)
 if(NOT Torch_FOUND)

@@ -28,3 +28,5 @@ aisketch_test(vision_tests SOURCES safetensors_test.cpp photo_input_test.cpp fac
 aisketch_test(synthesis_tests SOURCES vgg_encoder_test.cpp LIBS aisketch_synthesis)
 aisketch_test(app_tests SOURCES plan_command_test.cpp order_command_test.cpp corpus_plan_test.cpp draw_command_test.cpp bench_batch_test.cpp LIBS aisketch_app opencv_imgcodecs)
 add_dependencies(app_tests aisketch)
+aisketch_test(station_tests SOURCES job_store_test.cpp station_api_test.cpp station_load_test.cpp LIBS aisketch_app opencv_imgcodecs)
+add_dependencies(station_tests aisketch)

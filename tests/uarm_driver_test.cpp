@@ -13,14 +13,13 @@
 #include "robot/uarm_driver.hpp"
 #include "solvers/greedy_order.hpp"
 #include "solvers/optimal_timing.hpp"
+#include "tests/support/drawn_segments.hpp"
 #include "tests/support/test_paths.hpp"
 
 namespace aisketch {
 namespace {
 
-using Segment = std::tuple<long, long, long, long>;
-
-long mm(double v) { return long(std::lround(v * 100)); }
+using testing::Segment;
 
 std::string drawing_gcode(const RobotProfile& profile) {
   std::vector<Stroke> strokes(6);
@@ -33,30 +32,12 @@ std::string drawing_gcode(const RobotProfile& profile) {
   return trajectory_to_gcode(t, profile);
 }
 
-// Pen-down segments (both ends on the paper) of a sequence of tool positions.
-std::set<Segment> drawn(const std::vector<std::pair<Vec3, Vec3>>& moves, double paper_z) {
-  std::set<Segment> out;
-  for (const auto& [a, b] : moves) {
-    if (std::abs(a.z() - paper_z) < 1e-3 && std::abs(b.z() - paper_z) < 1e-3 && (a - b).norm() > 1e-6) out.insert({mm(a.x()), mm(a.y()), mm(b.x()), mm(b.y())});
-  }
-  return out;
+std::multiset<Segment> planned(const GcodeProgram& p, const RobotProfile& profile) {
+  return testing::pen_down(testing::planned_moves(p, profile), profile.paper.z_mm);
 }
 
-std::set<Segment> planned(const GcodeProgram& p, const RobotProfile& profile) {
-  std::vector<std::pair<Vec3, Vec3>> moves;
-  Vec3 at = profile.home_mm;
-  for (std::size_t i = 0; i < p.lines.size(); ++i) {
-    if (!p.motion[i]) continue;
-    moves.emplace_back(at, p.target[i]);
-    at = p.target[i];
-  }
-  return drawn(moves, profile.paper.z_mm);
-}
-
-std::set<Segment> executed(const FirmwareEmulator& emu, const RobotProfile& profile) {
-  std::vector<std::pair<Vec3, Vec3>> moves;
-  for (const auto& m : emu.executed()) moves.emplace_back(m.from, m.to);
-  return drawn(moves, profile.paper.z_mm);
+std::multiset<Segment> executed(const FirmwareEmulator& emu, const RobotProfile& profile) {
+  return testing::pen_down(testing::executed_moves(emu), profile.paper.z_mm);
 }
 
 class DriverTest : public ::testing::Test {

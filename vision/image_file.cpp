@@ -173,7 +173,10 @@ cv::Mat apply_exif_orientation(const cv::Mat& img, int orientation) {
 }
 
 cv::Mat read_image_file(const std::string& path, const ImageReadOptions& options) {
-  const std::string bytes = read_whole_file(path);
+  return decode_image_bytes(read_whole_file(path), path, options);
+}
+
+cv::Mat decode_image_bytes(const std::string& bytes, const std::string& path, const ImageReadOptions& options) {
   ImageHeader header;
   try {
     header = sniff_image_header(bytes);

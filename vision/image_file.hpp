@@ -25,6 +25,8 @@ struct ImageReadOptions {
 // Alpha is composited onto white paper and the EXIF orientation is applied.
 // Throws InputError naming the file and the reason.
 cv::Mat read_image_file(const std::string& path, const ImageReadOptions& options = {});
+// The same for bytes already in memory (an upload); `name` only labels the messages.
+cv::Mat decode_image_bytes(const std::string& bytes, const std::string& name, const ImageReadOptions& options = {});
 
 // Turns stored pixels upright for an EXIF orientation value (1…8).
 cv::Mat apply_exif_orientation(const cv::Mat& img, int orientation);

@@ -28,8 +28,9 @@ class Stopwatch {
 
 }  // namespace
 
-cv::Mat read_photo(const std::string& path, const PhotoLimits& limits) {
-  cv::Mat photo = read_image_file(path, {limits.max_megapixels, true});
+namespace {
+
+cv::Mat check_photo(cv::Mat photo, const std::string& path, const PhotoLimits& limits) {
   const int lo = std::min(photo.cols, photo.rows), hi = std::max(photo.cols, photo.rows);
   if (lo < limits.min_side_px) {
     throw InputError("'" + path + "': the picture is " + std::to_string(photo.cols) + "x" + std::to_string(photo.rows) +
@@ -43,6 +44,16 @@ cv::Mat read_photo(const std::string& path, const PhotoLimits& limits) {
     throw InputError(os.str());
   }
   return photo;
+}
+
+}  // namespace
+
+cv::Mat read_photo(const std::string& path, const PhotoLimits& limits) {
+  return check_photo(read_image_file(path, {limits.max_megapixels, true}), path, limits);
+}
+
+cv::Mat decode_photo(const std::string& bytes, const std::string& name, const PhotoLimits& limits) {
+  return check_photo(decode_image_bytes(bytes, name, {limits.max_megapixels, true}), name, limits);
 }
 
 PortraitPipeline::PortraitPipeline(PortraitOptions options, std::unique_ptr<SketchSynthesizer> synthesizer, std::unique_ptr<FaceParser> parser)

@@ -27,6 +27,7 @@ struct PhotoLimits {
 
 // Upright BGR 8-bit; refuses (InputError) files that are not images and pictures that cannot be portraits.
 cv::Mat read_photo(const std::string& path, const PhotoLimits& limits = {});
+cv::Mat decode_photo(const std::string& bytes, const std::string& name, const PhotoLimits& limits = {});
 
 struct PortraitOptions {
   FaceDetectorOptions detector;

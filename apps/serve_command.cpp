@@ -1,0 +1,105 @@
+#include "apps/serve_command.hpp"
+
+#include <iostream>
+#include <memory>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+
+#include "apps/command_guard.hpp"
+#include "apps/data_paths.hpp"
+#include "apps/exit_codes.hpp"
+#include "apps/station/robot_terminal.hpp"
+#include "apps/station/station_server.hpp"
+#include "apps/stop_signal.hpp"
+#include "core/input_error.hpp"
+
+namespace aisketch {
+
+namespace {
+
+struct ServeArgs {
+  StationOptions station;
+  std::string robot = "none", profile = "uarm_swift_pro_v4";
+  std::vector<std::string> settings;
+  double emulator_speed = 1.0;
+  bool json = false, quiet = false;
+};
+
+int run_serve(ServeArgs a) {
+  std::atomic<bool>& stop = stop_requested_on_signal();
+  StationOptions& s = a.station;
+  if (s.db.empty()) s.db = data_dir() + "/station/jobs.db";
+  if (s.web_dir.empty()) s.web_dir = web_dir();
+  s.candidates.plan.robot = a.profile;
+  for (const std::string& kv : a.settings) apply_setting(s.candidates.plan, kv);
+  if (!a.quiet) std::cerr << "loading the station (database " << s.db << ")" << std::endl;
+  StationServer server(s);
+  const int port = server.bind();
+  const std::string url = "http://" + s.host + ":" + std::to_string(port);
+  std::thread http([&] { server.run(); });
+
+  std::unique_ptr<RobotTerminal> terminal;
+  std::thread robot;
+  std::atomic<bool> robot_stop{false};
+  if (a.robot != "none") {
+    TerminalOptions t;
+    t.server = "http://127.0.0.1:" + std::to_string(port);
+    if (s.host != "127.0.0.1" && s.host != "0.0.0.0" && s.host != "localhost") t.server = url;
+    t.name = "local";
+    t.port = a.robot;
+    t.profile = a.profile;
+    t.emulator_speed = a.emulator_speed;
+    t.poll_s = 0.25;
+    try {
+      terminal = std::make_unique<RobotTerminal>(t, [q = a.quiet](const TerminalEvent& e) {
+        if (!q && e.what != "progress") std::cerr << "robot: " << (e.job.empty() ? "" : e.job + " ") << e.what << (e.message.empty() ? "" : ": " + e.message) << std::endl;
+      });
+    } catch (...) {
+      server.stop();
+      http.join();
+      throw;
+    }
+    robot = std::thread([&] {
+      try {
+        terminal->run(robot_stop);
+      } catch (const std::exception& e) {
+        std::cerr << "error: the in-process robot stopped: " << e.what() << std::endl;
+      }
+    });
+  }
+  if (a.json) std::cout << nlohmann::json{{"url", url}, {"port", port}, {"db", s.db}, {"robot", a.robot}}.dump() << std::endl;
+  if (!a.quiet) std::cerr << "AiSketch station on " << url << "/ (robot: " << a.robot << "); Ctrl-C stops" << std::endl;
+  while (!stop) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  if (!a.quiet) std::cerr << "stopping" << std::endl;
+  robot_stop = true;
+  if (robot.joinable()) robot.join();
+  server.stop();
+  http.join();
+  return exit_code::ok;
+}
+
+}  // namespace
+
+void add_serve_command(CLI::App& app, int* exit_code) {
+  auto a = std::make_shared<ServeArgs>();
+  CLI::App* cmd = app.add_subcommand("serve", "Drawing station: web page and API to upload a photo, pick a portrait and draw it");
+  StationOptions& s = a->station;
+  cmd->add_option("--host", s.host, "Address to listen on (0.0.0.0 for the whole network)")->capture_default_str();
+  cmd->add_option("--port", s.port, "HTTP port (0: any free one, printed)")->check(CLI::Range(0, 65535))->capture_default_str();
+  cmd->add_option("--db", s.db, "SQLite job database (default: DATA/station/jobs.db)");
+  cmd->add_option("--web", s.web_dir, "Folder of the page (index.html, app.js, style.css; default: the source tree's web/)");
+  cmd->add_option("--candidates", s.candidates.portrait.alternatives, "Portraits offered per photo, one style each")->check(CLI::Range(1, 12))->capture_default_str();
+  cmd->add_option("--workers", s.workers, "Threads synthesizing and planning candidates")->check(CLI::Range(1, 16))->capture_default_str();
+  cmd->add_option("--robot", a->robot, "Run a robot terminal in-process: 'emulator', a serial device, or 'none' (external terminals)")->capture_default_str();
+  cmd->add_option("--profile", a->profile, "Robot profile the candidates are planned for")->capture_default_str();
+  cmd->add_option("--emulator-speed", a->emulator_speed, "With --robot emulator: run this many times faster than the arm")->check(CLI::Range(0.1, 10000.0))->capture_default_str();
+  cmd->add_option("--set", a->settings, "Planner setting key=value (as for plan --set), repeatable");
+  cmd->add_option("--landmarks-model", s.candidates.portrait.landmarks_model, "dlib 68-landmark model")->capture_default_str();
+  cmd->add_flag("--json", a->json, "Print the bound address as one JSON line on stdout");
+  cmd->add_flag("-q,--quiet", a->quiet, "No log on stderr");
+  s.candidates.portrait.alternatives = 3;
+  cmd->callback([a, exit_code] { *exit_code = run_guarded([&] { return run_serve(*a); }); });
+}
+
+}  // namespace aisketch

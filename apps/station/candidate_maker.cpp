@@ -1,0 +1,108 @@
+#include "apps/station/candidate_maker.hpp"
+
+#include <algorithm>
+#include <iostream>
+
+#include "apps/plan_outputs.hpp"
+#include "apps/plan_pipeline.hpp"
+#include "core/input_error.hpp"
+#include "kinematics/workcell.hpp"
+#include "planning/stroke_renderer.hpp"
+#include "robot/gcode_writer.hpp"
+
+namespace aisketch {
+
+CandidateMaker::CandidateMaker(const CandidateSettings& settings) : settings_(settings), pipeline_(make_portrait_pipeline(settings.portrait)) {}
+
+CandidateMaker::~CandidateMaker() = default;
+
+MadeCandidates CandidateMaker::make(const std::string& photo_bytes) const {
+  const cv::Mat photo = decode_photo(photo_bytes, "the uploaded photo");
+  const PortraitResult portrait = pipeline_->run(photo);
+  MadeCandidates made;
+  made.universal = portrait.universal;
+  std::string last_refusal;
+  for (std::size_t i = 0; i < portrait.candidates.size(); ++i) {
+    PlanOptions options = plan_options_from(settings_.plan, "candidate " + std::to_string(i + 1));
+    options.raster = portrait.candidates[i].sketch;
+    PlanOutcome o;
+    try {
+      o = run_plan_pipeline(options);
+    } catch (const InputError& e) {
+      last_refusal = e.what();
+      continue;
+    }
+    if (!o.limit_issues.empty() || !o.safety.ok() || o.plan.steps.empty()) {
+      last_refusal = o.plan.steps.empty() ? "the sketch has no strokes to draw" : "the plan leaves the robot's limits";
+      continue;
+    }
+    const Workcell cell(options.profile);
+    Candidate c;
+    c.index = int(made.candidates.size()) + 1;
+    c.style = portrait.candidates[i].style;
+    c.seconds = o.trajectory.duration();
+    c.strokes = int(o.plan.steps.size());
+    c.gcode = trajectory_to_gcode(o.trajectory, options.profile);
+    c.lines = int(std::count(c.gcode.begin(), c.gcode.end(), '#'));
+    c.sketch_png = png_bytes(portrait.candidates[i].sketch);
+    c.preview_png = png_bytes(render_plan_preview(o.plan, cell.paper_width_mm(), cell.paper_height_mm(), options.profile.pen_width_mm,
+                                                  settings_.preview_px_per_mm));
+    made.candidates.push_back(std::move(c));
+  }
+  if (made.candidates.empty()) throw InputError("no portrait of this photo can be drawn: " + last_refusal);
+  return made;
+}
+
+CandidateWorkers::CandidateWorkers(JobStore& store, const CandidateSettings& settings, int threads) : store_(store), settings_(settings) {
+  for (const std::string& id : store_.jobs_in_state(job_state::synthesizing)) queue_.push_back(id);
+  for (int i = 0; i < std::max(1, threads); ++i) threads_.emplace_back([this] { work(); });
+}
+
+CandidateWorkers::~CandidateWorkers() {
+  {
+    std::lock_guard lock(mutex_);
+    stop_ = true;
+  }
+  cv_.notify_all();
+  for (auto& t : threads_) t.join();
+}
+
+void CandidateWorkers::enqueue(const std::string& job) {
+  {
+    std::lock_guard lock(mutex_);
+    queue_.push_back(job);
+  }
+  cv_.notify_one();
+}
+
+void CandidateWorkers::work() {
+  std::unique_ptr<CandidateMaker> maker;
+  std::string setup_error;
+  try {
+    maker = std::make_unique<CandidateMaker>(settings_);
+  } catch (const std::exception& e) {
+    setup_error = e.what();
+    std::cerr << "error: candidate worker cannot start: " << setup_error << std::endl;
+  }
+  for (;;) {
+    std::string id;
+    {
+      std::unique_lock lock(mutex_);
+      cv_.wait(lock, [&] { return stop_ || !queue_.empty(); });
+      if (stop_) return;
+      id = queue_.front();
+      queue_.pop_front();
+    }
+    try {
+      if (!maker) throw std::runtime_error("the station cannot synthesize: " + setup_error);
+      if (store_.job(id).state != job_state::synthesizing) continue;  // cancelled while waiting
+      const MadeCandidates made = maker->make(store_.photo(id));
+      store_.set_candidates(id, made.candidates, made.universal);
+    } catch (const JobNotFound&) {
+    } catch (const std::exception& e) {
+      store_.fail(id, e.what());
+    }
+  }
+}
+
+}  // namespace aisketch

@@ -1,0 +1,63 @@
+// Photo → the candidate portraits a station user picks from: one sketch per style, each planned into
+// checked G-code with its drawing time and a preview. CandidateWorkers runs it over the job store's
+// uploads on a few threads, each with its own pipeline (the dlib models are loaded once per thread).
+#pragma once
+
+#include <condition_variable>
+#include <deque>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "apps/plan_flags.hpp"
+#include "apps/portrait_outputs.hpp"
+#include "apps/station/job_store.hpp"
+
+namespace aisketch {
+
+struct CandidateSettings {
+  PortraitFlags portrait;  // portrait.alternatives is the number of candidates
+  PlanFlags plan;
+  double preview_px_per_mm = 3.0;
+};
+
+struct MadeCandidates {
+  std::vector<Candidate> candidates;  // those within the robot's limits, renumbered 1…
+  bool universal = false;
+};
+
+class CandidateMaker {
+ public:
+  explicit CandidateMaker(const CandidateSettings& settings);
+  ~CandidateMaker();
+  // Throws InputError when the photo cannot be used or no candidate can be drawn.
+  MadeCandidates make(const std::string& photo_bytes) const;
+
+ private:
+  CandidateSettings settings_;
+  std::unique_ptr<PortraitPipeline> pipeline_;
+};
+
+class CandidateWorkers {
+ public:
+  // Re-enqueues the jobs a previous server left synthesizing.
+  CandidateWorkers(JobStore& store, const CandidateSettings& settings, int threads);
+  ~CandidateWorkers();
+  CandidateWorkers(const CandidateWorkers&) = delete;
+  CandidateWorkers& operator=(const CandidateWorkers&) = delete;
+  void enqueue(const std::string& job);
+
+ private:
+  void work();
+  JobStore& store_;
+  CandidateSettings settings_;
+  std::mutex mutex_;
+  std::condition_variable cv_;
+  std::deque<std::string> queue_;
+  bool stop_ = false;
+  std::vector<std::thread> threads_;
+};
+
+}  // namespace aisketch

@@ -1,0 +1,298 @@
+#include "apps/station/station_server.hpp"
+
+#include <httplib.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "apps/plan_flags.hpp"
+#include "core/input_error.hpp"
+#include "vision/image_file.hpp"
+#include "vision/portrait_pipeline.hpp"
+
+namespace aisketch {
+
+namespace {
+
+using nlohmann::json;
+
+const char* kJobId = "([0-9a-f]{16})";
+const char* kTerminal = "([A-Za-z0-9_.-]{1,64})";
+
+void send_json(httplib::Response& res, int status, const json& body) {
+  res.status = status;
+  res.set_content(body.dump(), "application/json");
+}
+
+void send_error(httplib::Response& res, int status, const std::string& message) { send_json(res, status, {{"error", message}}); }
+
+std::string read_text(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  if (!in) throw InputError("the station page is missing: cannot read '" + p.string() + "' (use --web DIR)");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// The candidate number from a choice body: JSON {"candidate": k} or a form field candidate=k.
+int candidate_from(const httplib::Request& req) {
+  if (req.has_param("candidate")) return std::stoi(req.get_param_value("candidate"));
+  const json j = json::parse(req.body, nullptr, false);
+  if (j.is_object() && j.contains("candidate") && j["candidate"].is_number_integer()) return j["candidate"].get<int>();
+  throw std::invalid_argument("send {\"candidate\": N} with N the portrait's number");
+}
+
+}  // namespace
+
+struct StationServer::Impl {
+  StationOptions o;
+  JobStore store;
+  std::string robot_name;  // the profile's name, which a terminal must drive
+  std::string index_html, app_js, style_css;
+  std::unique_ptr<CandidateWorkers> workers;
+  httplib::Server http;
+  std::atomic<bool> stopping{false};
+
+  explicit Impl(StationOptions options) : o(std::move(options)), store(open_store(o.db)) {
+    robot_name = plan_options_from(o.candidates.plan, "station").profile.name;
+    const std::filesystem::path web(o.web_dir);
+    index_html = read_text(web / "index.html");
+    app_js = read_text(web / "app.js");
+    style_css = read_text(web / "style.css");
+    workers = std::make_unique<CandidateWorkers>(store, o.candidates, o.workers);
+    routes();
+  }
+
+  static std::string open_store(const std::string& path) {
+    if (path.empty()) throw InputError("--db must name the job database file");
+    return path;
+  }
+
+  json job_json(const JobRecord& r) const {
+    json candidates = json::array();
+    for (const Candidate& c : r.candidates) {
+      const std::string base = "/api/jobs/" + r.id + "/candidates/" + std::to_string(c.index);
+      candidates.push_back({{"index", c.index}, {"style", c.style}, {"seconds", c.seconds}, {"strokes", c.strokes}, {"lines", c.lines},
+                            {"sketch", base + "/sketch.png"}, {"preview", base + "/preview.png"}, {"gcode", base + "/drawing.gcode"}});
+    }
+    const double percent = r.state == job_state::done ? 100.0 : r.lines_total > 0 ? 100.0 * double(r.lines_done) / double(r.lines_total) : 0.0;
+    json j = {{"id", r.id},
+              {"state", r.state},
+              {"created", r.created},
+              {"updated", r.updated},
+              {"error", r.error},
+              {"path", r.universal ? "universal" : "face"},
+              {"robot", r.profile},
+              {"choice", r.choice},
+              {"cancel_requested", r.cancel_requested},
+              {"queue_position", r.queue_position},
+              {"progress", {{"lines_done", r.lines_done}, {"lines_total", r.lines_total}, {"percent", percent}, {"eta_s", r.eta_s}}},
+              {"candidates", candidates}};
+    if (!r.terminal.empty()) j["terminal"] = {{"name", r.terminal}, {"online", store.terminal_online(r.terminal, o.terminal_timeout_s)}};
+    return j;
+  }
+
+  // Runs a handler, mapping the store's refusals to HTTP statuses.
+  template <class F>
+  void guarded(httplib::Response& res, F&& body) {
+    try {
+      body();
+    } catch (const JobNotFound& e) {
+      send_error(res, 404, e.what());
+    } catch (const JobConflict& e) {
+      send_error(res, 409, e.what());
+    } catch (const std::invalid_argument& e) {
+      send_error(res, 400, e.what());
+    } catch (const std::out_of_range& e) {
+      send_error(res, 400, e.what());
+    }
+  }
+
+  void create_job(const httplib::Request& req, httplib::Response& res) {
+    if (!req.is_multipart_form_data() || !req.has_file("photo")) return send_error(res, 400, "upload the photo as multipart/form-data field 'photo'");
+    const std::string& bytes = req.get_file_value("photo").content;  // the client's file name is not used
+    if (bytes.size() > o.max_upload_bytes) return send_error(res, 413, "the photo is over " + std::to_string(o.max_upload_bytes >> 20) + " MB");
+    if (bytes.empty()) return send_error(res, 400, "the photo is empty");
+    try {
+      sniff_image_header(bytes);
+    } catch (const InputError& e) {
+      return send_error(res, 415, std::string("not an image the station can read: ") + e.what());
+    }
+    try {
+      decode_photo(bytes, "the photo");
+    } catch (const InputError& e) {
+      return send_error(res, 422, e.what());
+    }
+    const std::string id = store.create_job(bytes, robot_name);
+    workers->enqueue(id);
+    res.set_header("Location", "/api/jobs/" + id);
+    send_json(res, 201, job_json(store.job(id)));
+  }
+
+  void events(const httplib::Request& req, httplib::Response& res) {
+    const std::string id = req.matches[1];
+    store.job(id);  // 404 before the stream opens
+    res.set_header("Cache-Control", "no-cache");
+    res.set_header("X-Accel-Buffering", "no");
+    struct State {
+      uint64_t seen = ~uint64_t(0);
+      std::string last;
+      std::chrono::steady_clock::time_point sent = std::chrono::steady_clock::now();
+    };
+    auto st = std::make_shared<State>();
+    res.set_chunked_content_provider("text/event-stream", [this, id, st](std::size_t, httplib::DataSink& sink) {
+      if (stopping) {
+        sink.done();
+        return true;
+      }
+      st->seen = store.wait_change(st->seen, 0.5);
+      JobRecord r;
+      try {
+        r = store.job(id);
+      } catch (const JobNotFound&) {
+        sink.done();
+        return true;
+      }
+      const std::string data = job_json(r).dump();
+      std::string out;
+      if (data != st->last) {
+        out = "event: job\ndata: " + data + "\n\n";
+        st->last = data;
+      } else if (std::chrono::steady_clock::now() - st->sent > std::chrono::seconds(15)) {
+        out = ": keep-alive\n\n";
+      }
+      if (!out.empty()) {
+        if (!sink.is_writable() || !sink.write(out.data(), out.size())) return false;
+        st->sent = std::chrono::steady_clock::now();
+      }
+      if (job_state::is_final(r.state)) sink.done();
+      return true;
+    });
+  }
+
+  void routes() {
+    http.new_task_queue = [n = o.http_threads] { return new httplib::ThreadPool(std::size_t(n)); };
+    http.set_payload_max_length(o.max_upload_bytes + (1u << 20));
+    http.set_error_handler(httplib::Server::HandlerWithResponse([this](const httplib::Request&, httplib::Response& res) {
+      if (!res.body.empty()) return httplib::Server::HandlerResponse::Unhandled;
+      if (res.status == 413) send_error(res, 413, "the upload is over " + std::to_string(o.max_upload_bytes >> 20) + " MB");
+      else if (res.status == 404) send_error(res, 404, "no such page or API endpoint");
+      else if (res.status == 400) send_error(res, 400, "malformed request (a POST needs a body, or Content-Length: 0)");
+      else send_error(res, res.status, "request refused (HTTP " + std::to_string(res.status) + ")");
+      return httplib::Server::HandlerResponse::Handled;
+    }));
+    http.set_exception_handler([](const httplib::Request&, httplib::Response& res, std::exception_ptr ep) {
+      std::string what = "internal error";
+      try {
+        std::rethrow_exception(ep);
+      } catch (const std::exception& e) {
+        what = std::string("internal error: ") + e.what();
+      } catch (...) {
+      }
+      send_error(res, 500, what);
+    });
+
+    http.Get("/", [this](const httplib::Request&, httplib::Response& res) { res.set_content(index_html, "text/html; charset=utf-8"); });
+    http.Get("/app.js", [this](const httplib::Request&, httplib::Response& res) { res.set_content(app_js, "text/javascript; charset=utf-8"); });
+    http.Get("/style.css", [this](const httplib::Request&, httplib::Response& res) { res.set_content(style_css, "text/css; charset=utf-8"); });
+    http.Get("/api/health", [this](const httplib::Request&, httplib::Response& res) {
+      send_json(res, 200, {{"ok", true}, {"robot", robot_name}, {"queued", store.jobs_in_state(job_state::queued).size()}});
+    });
+
+    http.Post("/api/jobs", [this](const httplib::Request& req, httplib::Response& res) { guarded(res, [&] { create_job(req, res); }); });
+    http.Get(std::string("/api/jobs/") + kJobId, [this](const httplib::Request& req, httplib::Response& res) {
+      guarded(res, [&] { send_json(res, 200, job_json(store.job(req.matches[1]))); });
+    });
+    http.Get(std::string("/api/jobs/") + kJobId + "/candidates/([0-9]{1,3})/(sketch|preview)\\.png", [this](const httplib::Request& req, httplib::Response& res) {
+      guarded(res, [&] {
+        res.set_content(store.candidate_file(req.matches[1], std::stoi(req.matches[2]), req.matches[3]), "image/png");
+        res.set_header("Cache-Control", "max-age=86400");
+      });
+    });
+    http.Get(std::string("/api/jobs/") + kJobId + "/candidates/([0-9]{1,3})/drawing\\.gcode", [this](const httplib::Request& req, httplib::Response& res) {
+      guarded(res, [&] {
+        res.set_content(store.candidate_file(req.matches[1], std::stoi(req.matches[2]), "gcode"), "text/plain; charset=utf-8");
+        res.set_header("Content-Disposition", "attachment; filename=drawing.gcode");
+      });
+    });
+    http.Post(std::string("/api/jobs/") + kJobId + "/choice", [this](const httplib::Request& req, httplib::Response& res) {
+      guarded(res, [&] {
+        const std::string id = req.matches[1];
+        store.job(id);
+        store.choose(id, candidate_from(req));
+        send_json(res, 200, job_json(store.job(id)));
+      });
+    });
+    http.Post(std::string("/api/jobs/") + kJobId + "/draw", [this](const httplib::Request& req, httplib::Response& res) {
+      guarded(res, [&] {
+        store.request_draw(req.matches[1]);
+        send_json(res, 202, job_json(store.job(req.matches[1])));
+      });
+    });
+    http.Post(std::string("/api/jobs/") + kJobId + "/cancel", [this](const httplib::Request& req, httplib::Response& res) {
+      guarded(res, [&] {
+        store.cancel(req.matches[1]);
+        send_json(res, 200, job_json(store.job(req.matches[1])));
+      });
+    });
+    http.Get(std::string("/api/jobs/") + kJobId + "/events", [this](const httplib::Request& req, httplib::Response& res) { guarded(res, [&] { events(req, res); }); });
+
+    http.Post(std::string("/api/terminals/") + kTerminal + "/next", [this](const httplib::Request& req, httplib::Response& res) {
+      guarded(res, [&] {
+        const std::string name = req.matches[1];
+        store.touch_terminal(name);
+        const auto a = store.take_next(name);
+        if (!a) {
+          res.status = 204;
+          return;
+        }
+        send_json(res, 200, {{"job", a->job}, {"profile", a->profile}, {"gcode", a->gcode}, {"from_line", a->from_line}, {"resumed", a->resumed}});
+      });
+    });
+    http.Post(std::string("/api/terminals/") + kTerminal + "/progress", [this](const httplib::Request& req, httplib::Response& res) {
+      guarded(res, [&] {
+        const std::string name = req.matches[1];
+        store.touch_terminal(name);
+        const json j = json::parse(req.body, nullptr, false);
+        if (!j.is_object() || !j.contains("job") || !j["job"].is_string()) throw std::invalid_argument("send {\"job\": ID, \"lines_done\": N, ...}");
+        ProgressReport p;
+        p.lines_done = j.value("lines_done", int64_t(0));
+        p.lines_total = j.value("lines_total", int64_t(0));
+        p.eta_s = j.value("eta_s", 0.0);
+        p.status = j.value("status", std::string(job_state::drawing));
+        p.error = j.value("error", std::string());
+        if (p.lines_done < 0 || p.lines_total < 0 || p.lines_done > p.lines_total) throw std::invalid_argument("lines_done must be within 0…lines_total");
+        send_json(res, 200, {{"cancel", store.report(name, j["job"].get<std::string>(), p)}});
+      });
+    });
+  }
+};
+
+StationServer::StationServer(StationOptions options) : impl_(std::make_unique<Impl>(std::move(options))) {}
+
+StationServer::~StationServer() { stop(); }
+
+int StationServer::bind() {
+  auto& o = impl_->o;
+  if (o.port == 0) {
+    const int port = impl_->http.bind_to_any_port(o.host);
+    if (port <= 0) throw InputError("cannot listen on " + o.host);
+    return o.port = port;
+  }
+  if (!impl_->http.bind_to_port(o.host, o.port)) throw InputError("cannot listen on " + o.host + ":" + std::to_string(o.port) + " (in use, or not an address of this machine)");
+  return o.port;
+}
+
+void StationServer::run() { impl_->http.listen_after_bind(); }
+
+void StationServer::stop() {
+  impl_->stopping = true;
+  impl_->http.stop();
+}
+
+JobStore& StationServer::store() { return impl_->store; }
+
+}  // namespace aisketch

@@ -1,0 +1,46 @@
+// The drawing station's HTTP server (cpp-httplib): the phone page from web/, the JSON API under /api
+// for users (upload, candidates, choice, draw, live events, cancel) and for robot terminals (next
+// job, progress), the job store and the candidate workers. See README "Drawing station".
+#pragma once
+
+#include <atomic>
+#include <cstddef>
+#include <memory>
+#include <string>
+
+#include "apps/station/candidate_maker.hpp"
+#include "apps/station/job_store.hpp"
+
+namespace aisketch {
+
+struct StationOptions {
+  std::string host = "127.0.0.1";
+  int port = 8080;  // 0: any free port
+  std::string db;   // SQLite file
+  std::string web_dir;
+  CandidateSettings candidates;
+  int workers = 2;
+  int http_threads = 48;  // each open event stream holds one
+  std::size_t max_upload_bytes = 20u << 20;
+  double terminal_timeout_s = 10.0;  // a terminal silent this long is shown offline
+};
+
+class StationServer {
+ public:
+  // Opens the database, reads the page and starts the candidate workers; throws InputError.
+  explicit StationServer(StationOptions options);
+  ~StationServer();
+  StationServer(const StationServer&) = delete;
+  StationServer& operator=(const StationServer&) = delete;
+
+  int bind();  // the port bound; throws InputError when it cannot be
+  void run();  // serves until stop()
+  void stop();
+  JobStore& store();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace aisketch

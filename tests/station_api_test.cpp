@@ -1,0 +1,301 @@
+// The drawing station over HTTP: every /api endpoint and its refusals, a whole job drawn on the
+// emulator through a robot terminal with live events, queue order, cancel while drawing, a server
+// restart mid-drawing, and a terminal that drops off and resumes with nothing drawn twice or skipped.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <mutex>
+
+#include <opencv2/core.hpp>
+
+#include "apps/station/robot_terminal.hpp"
+#include "core/input_error.hpp"
+#include "tests/support/drawn_segments.hpp"
+#include "tests/support/image_bytes.hpp"
+#include "tests/support/station_fixture.hpp"
+
+namespace aisketch {
+namespace {
+
+using nlohmann::json;
+using Station = testing::StationFixture;
+
+bool is_png(const std::string& b) { return b.size() > 8 && b.compare(0, 4, "\x89PNG") == 0; }
+
+// A robot terminal on its own emulator, run on a thread; records the jobs it started, in order.
+struct TerminalRun {
+  std::unique_ptr<RobotTerminal> terminal;
+  std::atomic<bool> stop{false};
+  std::thread thread;
+  std::mutex m;
+  std::vector<std::string> started;
+  std::function<void(const TerminalEvent&)> extra;
+
+  TerminalRun(const std::string& server, double speed, int max_jobs, const std::string& name = "arm-1",
+              std::function<void(const TerminalEvent&)> on_event = {}) : extra(std::move(on_event)) {
+    TerminalOptions o;
+    o.server = server;
+    o.name = name;
+    o.profile = testing::default_profile();
+    o.emulator_speed = speed;
+    o.poll_s = 0.1;
+    o.report_period_s = 0.05;
+    o.max_jobs = max_jobs;
+    terminal = std::make_unique<RobotTerminal>(o, [this](const TerminalEvent& e) {
+      if (e.what == "start" || e.what == "resume") {
+        std::lock_guard lock(m);
+        started.push_back(e.job);
+      }
+      if (extra) extra(e);
+    });
+    thread = std::thread([this] { terminal->run(stop); });
+  }
+  ~TerminalRun() {
+    stop = true;
+    if (thread.joinable()) thread.join();
+  }
+  void join() { thread.join(); }
+};
+
+TEST_F(Station, AnUploadGetsCandidatesWithDrawingTimesImagesAndGcode) {
+  start_server();
+  const auto r = upload(testing::demo_face_bytes());
+  ASSERT_TRUE(r);
+  ASSERT_EQ(r->status, 201) << r->body;
+  const json created = body(r);
+  const std::string id = created["id"];
+  EXPECT_EQ(created["state"], "synthesizing");
+  EXPECT_EQ(r->get_header_value("Location"), "/api/jobs/" + id);
+  const json j = wait_state(id, "ready");
+  EXPECT_EQ(j["path"], "face");
+  ASSERT_EQ(j["candidates"].size(), 2u);
+  std::set<std::string> styles;
+  for (const auto& c : j["candidates"]) {
+    styles.insert(c["style"].get<std::string>());
+    EXPECT_GT(c["seconds"].get<double>(), 1.0);
+    EXPECT_GT(c["lines"].get<int>(), 10);
+    EXPECT_GT(c["strokes"].get<int>(), 0);
+    const auto sketch = client().Get(c["sketch"].get<std::string>().c_str());
+    const auto preview = client().Get(c["preview"].get<std::string>().c_str());
+    const auto gcode = client().Get(c["gcode"].get<std::string>().c_str());
+    ASSERT_TRUE(sketch && preview && gcode);
+    EXPECT_TRUE(is_png(sketch->body));
+    EXPECT_TRUE(is_png(preview->body));
+    EXPECT_EQ(sketch->get_header_value("Content-Type"), "image/png");
+    EXPECT_EQ(GcodeProgram::parse(gcode->body, load_robot_profile(testing::default_profile())).lines.size(), c["lines"].get<std::size_t>());
+  }
+  EXPECT_EQ(styles.size(), 2u) << "one style per candidate";
+  EXPECT_EQ(client().Get(("/api/jobs/" + id + "/candidates/3/sketch.png").c_str())->status, 404);
+
+  const auto page = client().Get("/");
+  ASSERT_TRUE(page);
+  EXPECT_NE(page->body.find("AiSketch"), std::string::npos);
+  EXPECT_NE(page->get_header_value("Content-Type").find("text/html"), std::string::npos);
+  EXPECT_EQ(client().Get("/app.js")->status, 200);
+  EXPECT_EQ(client().Get("/style.css")->status, 200);
+  const auto health = body(client().Get("/api/health"));
+  EXPECT_EQ(health["ok"], true);
+}
+
+TEST_F(Station, BadRequestsAreRefusedWithAStatusAndAMessage) {
+  start_server();
+  auto expect_error = [&](const httplib::Result& r, int status, const std::string& says) {
+    ASSERT_TRUE(r);
+    EXPECT_EQ(r->status, status) << r->body;
+    const json j = body(r);
+    ASSERT_TRUE(j.is_object() && j.contains("error")) << r->body;
+    EXPECT_NE(j["error"].get<std::string>().find(says), std::string::npos) << j["error"];
+  };
+  expect_error(post("/api/jobs", {{"photo", "x"}}), 400, "multipart");
+  expect_error(upload(testing::demo_face_bytes(), "file"), 400, "'photo'");
+  expect_error(upload(""), 400, "empty");
+  expect_error(upload("just some text, not a picture at all"), 415, "not an image");
+  expect_error(upload(std::string(21u << 20, 'x')), 413, "20 MB");
+  expect_error(upload(testing::encode(cv::Mat(8, 8, CV_8UC3, cv::Scalar::all(128)), ".png")), 422, "at least");
+  expect_error(client().Get("/api/jobs/0123456789abcdef"), 404, "no job");
+  expect_error(client().Get("/api/jobs/..%2F..%2Fetc"), 404, "no such");
+  expect_error(client().Get("/nothing/here"), 404, "no such");
+
+  // A job still synthesizing (made in the store, so no worker picks it up).
+  const std::string waiting = server->store().create_job(testing::demo_face_bytes(), "uArm Swift Pro (firmware 4.x)");
+  expect_error(post("/api/jobs/" + waiting + "/choice", {{"candidate", 1}}), 409, "ready");
+  expect_error(post("/api/jobs/" + waiting + "/draw"), 409, "not ready");
+
+  const std::string id = ready_job();
+  expect_error(client().Post(("/api/jobs/" + id + "/choice").c_str(), "{not json", "application/json"), 400, "candidate");
+  expect_error(post("/api/jobs/" + id + "/choice", {{"candidate", 9}}), 400, "does not exist");
+  expect_error(post("/api/jobs/" + id + "/draw"), 409, "choose");
+  ASSERT_EQ(post("/api/jobs/" + id + "/choice", {{"candidate", 2}})->status, 200);
+  const auto drawn = post("/api/jobs/" + id + "/draw");
+  ASSERT_EQ(drawn->status, 202);
+  EXPECT_EQ(body(drawn)["queue_position"], 1);
+  expect_error(post("/api/jobs/" + id + "/draw"), 409, "cannot be started again");
+  expect_error(post("/api/jobs/" + id + "/choice", {{"candidate", 1}}), 409, "queued");
+
+  // Terminal endpoints.
+  expect_error(client().Post("/api/terminals/arm 1/next", "", "application/json"), 404, "no such");
+  const auto next = post("/api/terminals/arm-1/next");
+  ASSERT_EQ(next->status, 200);
+  EXPECT_EQ(body(next)["job"], id);
+  EXPECT_EQ(post("/api/terminals/arm-2/next")->status, 204) << "nothing else to draw";
+  expect_error(post("/api/terminals/arm-2/progress", {{"job", id}, {"lines_done", 1}, {"lines_total", 10}}), 409, "arm-1");
+  expect_error(post("/api/terminals/arm-1/progress", {{"lines_done", 1}}), 400, "job");
+  expect_error(post("/api/terminals/arm-1/progress", {{"job", id}, {"lines_done", 11}, {"lines_total", 10}}), 400, "lines_done");
+  expect_error(post("/api/terminals/arm-1/progress", {{"job", id}, {"lines_done", 1}, {"lines_total", 10}, {"status", "exploded"}}), 400, "status");
+
+  const auto cancelled = post("/api/jobs/" + id + "/cancel");
+  ASSERT_EQ(cancelled->status, 200);
+  EXPECT_EQ(body(cancelled)["cancel_requested"], true);
+  EXPECT_EQ(body(post("/api/terminals/arm-1/progress", {{"job", id}, {"lines_done", 2}, {"lines_total", 10}}))["cancel"], true);
+  ASSERT_EQ(post("/api/terminals/arm-1/progress", {{"job", id}, {"lines_done", 2}, {"lines_total", 10}, {"status", "cancelled"}})->status, 200);
+  expect_error(post("/api/jobs/" + id + "/cancel"), 409, "already cancelled");
+
+  // The client's file name is never used as a path: only the database is written.
+  ASSERT_EQ(upload(testing::demo_face_bytes(), "photo", "../../escaped.jpg")->status, 201);
+  for (const auto& e : std::filesystem::recursive_directory_iterator(dir)) {
+    EXPECT_EQ(e.path().filename().string().rfind("jobs.db", 0), 0u) << e.path();
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir.parent_path() / "escaped.jpg"));
+}
+
+TEST_F(Station, AChosenPortraitIsDrawnOnTheEmulatorWithLiveEventsAndExactlyAsPlanned) {
+  start_server();
+  const std::string id = ready_job(1);
+  std::vector<json> seen;
+  std::thread listener([&] {
+    std::string buffer;
+    client().Get(("/api/jobs/" + id + "/events").c_str(), [&](const char* data, std::size_t n) {
+      buffer.append(data, n);
+      for (auto end = buffer.find("\n\n"); end != std::string::npos; end = buffer.find("\n\n")) {
+        const std::string event = buffer.substr(0, end);
+        buffer.erase(0, end + 2);
+        const auto at = event.find("data: ");
+        if (at != std::string::npos) seen.push_back(json::parse(event.substr(at + 6)));
+      }
+      return true;
+    });
+  });
+  ASSERT_EQ(post("/api/jobs/" + id + "/draw")->status, 202);
+  TerminalRun t(url(), 100.0, 1);
+  t.join();
+  listener.join();  // the stream ends with the job
+  ASSERT_FALSE(seen.empty());
+  EXPECT_EQ(seen.back()["state"], "done");
+  EXPECT_EQ(seen.back()["progress"]["percent"], 100.0);
+  bool saw_drawing = false;
+  double last_percent = 0;
+  for (const auto& e : seen) {
+    if (e["state"] != "drawing") continue;
+    saw_drawing = true;
+    EXPECT_GE(e["progress"]["percent"].get<double>(), last_percent) << "progress only goes forward";
+    last_percent = e["progress"]["percent"];
+  }
+  EXPECT_TRUE(saw_drawing);
+
+  const RobotProfile profile = load_robot_profile(testing::default_profile());
+  const GcodeProgram program = GcodeProgram::parse(server->store().candidate_file(id, 1, "gcode"), profile);
+  EXPECT_EQ(testing::pen_down(testing::executed_moves(*t.terminal->emulator()), profile.paper.z_mm),
+            testing::pen_down(testing::planned_moves(program, profile), profile.paper.z_mm));
+}
+
+TEST_F(Station, JobsAreDrawnInTheOrderDrawWasPressedAndACancelStopsTheArm) {
+  start_server();
+  const std::string a = ready_job(1), b = ready_job(2);
+  ASSERT_EQ(post("/api/jobs/" + b + "/draw")->status, 202);
+  ASSERT_EQ(post("/api/jobs/" + a + "/draw")->status, 202);
+  EXPECT_EQ(job(b)["queue_position"], 1);
+  EXPECT_EQ(job(a)["queue_position"], 2);
+  std::atomic<bool> cancel_sent{false};
+  TerminalRun t(url(), 20.0, 2, "arm-1", [&](const TerminalEvent& e) {
+    if (e.job == b && e.what == "progress" && e.progress.lines_done > e.progress.lines_total / 4 && !cancel_sent.exchange(true)) {
+      std::thread([this, b] { post("/api/jobs/" + b + "/cancel"); }).detach();
+    }
+  });
+  t.join();
+  EXPECT_EQ(t.started, (std::vector<std::string>{b, a}));
+  const json jb = job(b), ja = job(a);
+  EXPECT_EQ(jb["state"], "cancelled");
+  EXPECT_LT(jb["progress"]["lines_done"].get<int>(), jb["progress"]["lines_total"].get<int>());
+  EXPECT_EQ(ja["state"], "done");
+  const RobotProfile profile = load_robot_profile(testing::default_profile());
+  EXPECT_LT((t.terminal->emulator()->position() - profile.home_mm).norm(), 0.01) << "the arm ends at home";
+}
+
+TEST_F(Station, AServerRestartLosesNothingAndTheDrawingGoesOn) {
+  start_server();
+  const std::string id = ready_job(1);
+  ASSERT_EQ(post("/api/jobs/" + id + "/draw")->status, 202);
+  std::atomic<bool> restarted{false};
+  TerminalRun t(url(), 15.0, 1);
+  wait_for(id, [](const json& j) { return j["state"] == "drawing" && j["progress"]["percent"].get<double>() > 10; });
+  const int at_port = port;
+  stop_server();
+  std::this_thread::sleep_for(std::chrono::milliseconds(800));  // the terminal keeps drawing meanwhile
+  {
+    // A photo left synthesizing by the old server is picked up by the new one.
+    JobStore store(db);
+    store.create_job(testing::demo_face_bytes(), "uArm Swift Pro (firmware 4.x)");
+  }
+  start_server(at_port);
+  t.join();
+  const json j = job(id);
+  EXPECT_EQ(j["state"], "done");
+  EXPECT_EQ(j["choice"], 1);
+  EXPECT_EQ(j["candidates"].size(), 2u);
+  const auto waiting = server->store().jobs_in_state("synthesizing");
+  for (const auto& w : waiting) wait_state(w, "ready");
+  const RobotProfile profile = load_robot_profile(testing::default_profile());
+  const GcodeProgram program = GcodeProgram::parse(server->store().candidate_file(id, 1, "gcode"), profile);
+  EXPECT_EQ(testing::pen_down(testing::executed_moves(*t.terminal->emulator()), profile.paper.z_mm),
+            testing::pen_down(testing::planned_moves(program, profile), profile.paper.z_mm));
+}
+
+TEST_F(Station, ATerminalThatDropsOffMidJobResumesItWithNothingDrawnTwiceOrSkipped) {
+  start_server();
+  const std::string id = ready_job(2);
+  ASSERT_EQ(post("/api/jobs/" + id + "/draw")->status, 202);
+  std::unique_ptr<TerminalRun> first;
+  first = std::make_unique<TerminalRun>(url(), 40.0, 1, "arm-7", [&](const TerminalEvent& e) {
+    if (e.what == "progress" && e.progress.lines_done > e.progress.lines_total * 2 / 5) first->stop = true;
+  });
+  first->join();
+  const json mid = job(id);
+  EXPECT_EQ(mid["state"], "drawing") << "left for its terminal to resume";
+  EXPECT_GT(mid["progress"]["lines_done"].get<int>(), 0);
+
+  TerminalRun second(url(), 40.0, 1, "arm-7");
+  second.join();
+  EXPECT_EQ(second.started, std::vector<std::string>{id});
+  EXPECT_EQ(job(id)["state"], "done");
+
+  const RobotProfile profile = load_robot_profile(testing::default_profile());
+  const GcodeProgram program = GcodeProgram::parse(server->store().candidate_file(id, 2, "gcode"), profile);
+  auto drawn = testing::pen_down(testing::executed_moves(*first->terminal->emulator()), profile.paper.z_mm);
+  const auto after = testing::pen_down(testing::executed_moves(*second.terminal->emulator()), profile.paper.z_mm);
+  EXPECT_FALSE(drawn.empty());
+  EXPECT_FALSE(after.empty());
+  drawn.insert(after.begin(), after.end());
+  EXPECT_EQ(drawn, testing::pen_down(testing::planned_moves(program, profile), profile.paper.z_mm));
+}
+
+TEST_F(Station, ATerminalRefusesABadNameAndAMissingArm) {
+  TerminalOptions o;
+  o.name = "no spaces please";
+  EXPECT_THROW(RobotTerminal(o, {}), InputError);
+  o.name = "arm";
+  o.server = "ftp://nowhere";
+  EXPECT_THROW(RobotTerminal(o, {}), InputError);
+  o.server = "http://127.0.0.1:9";
+  o.port = "/dev/ttyACM-does-not-exist";
+  RobotTerminal t(o, {});
+  std::atomic<bool> stop{false};
+  try {
+    t.run(stop);
+    FAIL() << "ran without an arm";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("ttyACM-does-not-exist"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace aisketch

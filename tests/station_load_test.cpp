@@ -1,0 +1,151 @@
+// A bounded load test of `aisketch serve` as its own process on 127.0.0.1: 20 clients upload at
+// once; every one gets its candidates without an error, the draw queue keeps the order Draw was
+// pressed in, and the server's peak memory stays under 1 GB.
+#include <gtest/gtest.h>
+
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <fstream>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "tests/support/image_bytes.hpp"
+#include "tests/support/station_fixture.hpp"
+
+namespace aisketch {
+namespace {
+
+using nlohmann::json;
+
+// `aisketch serve` in a child process; the port it printed.
+struct ServerProcess {
+  pid_t pid = -1;
+  int port = 0;
+  explicit ServerProcess(const std::vector<std::string>& args) {
+    int out[2];
+    if (::pipe(out) != 0) return;
+    pid = ::fork();
+    if (pid == 0) {
+      ::dup2(out[1], 1);
+      ::close(out[0]);
+      std::vector<char*> argv;
+      const std::string bin = testing::aisketch_binary();
+      argv.push_back(const_cast<char*>(bin.c_str()));
+      for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+      argv.push_back(nullptr);
+      ::execv(bin.c_str(), argv.data());
+      ::_exit(127);
+    }
+    ::close(out[1]);
+    std::string line;
+    char c;
+    while (::read(out[0], &c, 1) == 1 && c != '\n') line += c;
+    ::close(out[0]);
+    const json j = json::parse(line, nullptr, false);
+    if (j.is_object()) port = j.value("port", 0);
+  }
+  long peak_rss_kb() const {
+    std::ifstream in("/proc/" + std::to_string(pid) + "/status");
+    std::string key;
+    long value = -1;
+    while (in >> key) {
+      if (key == "VmHWM:") {
+        in >> value;
+        return value;
+      }
+    }
+    return -1;
+  }
+  int stop() {
+    ::kill(pid, SIGTERM);
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+    pid = -1;
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  }
+  ~ServerProcess() {
+    if (pid > 0) stop();
+  }
+};
+
+TEST(StationLoad, TwentyClientsUploadingAtOnceAllGetTheirCandidatesInBoundedMemory) {
+  const auto dir = testing::temp_dir("station-load");
+  ServerProcess server({"serve", "--port", "0", "--json", "-q", "--db", (dir / "jobs.db").string(), "--candidates", "2", "--workers", "2"});
+  ASSERT_GT(server.port, 0) << "the server did not print its port";
+  const int clients = 20;
+  // Each client sends its own photo: the project's face at a different size.
+  const cv::Mat face = cv::imread(testing::data_dir() + "/fixtures/demo_face.jpg");
+  std::vector<std::string> photos;
+  for (int i = 0; i < clients; ++i) {
+    cv::Mat scaled;
+    cv::resize(face, scaled, {}, 0.8 + 0.02 * i, 0.8 + 0.02 * i, cv::INTER_AREA);
+    photos.push_back(testing::encode(scaled, ".jpg"));
+  }
+  std::vector<std::string> ids(clients);
+  std::vector<std::string> errors(clients);
+  std::atomic<int> go{0};
+  std::vector<std::thread> threads;
+  for (int i = 0; i < clients; ++i) {
+    threads.emplace_back([&, i] {
+      httplib::Client c("127.0.0.1", server.port);
+      c.set_read_timeout(60, 0);
+      go.fetch_add(1);
+      while (go.load() < clients) std::this_thread::yield();  // all at once
+      const auto r = c.Post("/api/jobs", httplib::MultipartFormDataItems{{"photo", photos[std::size_t(i)], "p.jpg", "image/jpeg"}});
+      if (!r || r->status != 201) {
+        errors[std::size_t(i)] = r ? r->body : "no reply";
+        return;
+      }
+      const std::string id = json::parse(r->body)["id"];
+      ids[std::size_t(i)] = id;
+      const auto until = std::chrono::steady_clock::now() + std::chrono::minutes(5);
+      while (std::chrono::steady_clock::now() < until) {
+        const auto g = c.Get(("/api/jobs/" + id).c_str());
+        if (!g || g->status != 200) {
+          errors[std::size_t(i)] = g ? g->body : "no reply";
+          return;
+        }
+        const json j = json::parse(g->body);
+        if (j["state"] == "ready") {
+          if (j["candidates"].size() != 2) errors[std::size_t(i)] = "candidates: " + j["candidates"].dump();
+          return;
+        }
+        if (j["state"] != "synthesizing") {
+          errors[std::size_t(i)] = j.dump();
+          return;
+        }
+        std::this_thread::sleep_for(std::chrono::milliseconds(200));
+      }
+      errors[std::size_t(i)] = "timed out";
+    });
+  }
+  for (auto& t : threads) t.join();
+  for (int i = 0; i < clients; ++i) EXPECT_EQ(errors[std::size_t(i)], "") << "client " << i;
+
+  // Draw is pressed in reverse upload order; the queue holds that order.
+  httplib::Client c("127.0.0.1", server.port);
+  for (int i = clients - 1; i >= 0; --i) {
+    if (ids[std::size_t(i)].empty()) continue;
+    ASSERT_EQ(c.Post(("/api/jobs/" + ids[std::size_t(i)] + "/choice").c_str(), R"({"candidate": 1})", "application/json")->status, 200);
+    ASSERT_EQ(c.Post(("/api/jobs/" + ids[std::size_t(i)] + "/draw").c_str(), "", "application/json")->status, 202);
+  }
+  for (int i = 0; i < clients; ++i) {
+    if (ids[std::size_t(i)].empty()) continue;
+    EXPECT_EQ(json::parse(c.Get(("/api/jobs/" + ids[std::size_t(i)]).c_str())->body)["queue_position"], clients - i);
+  }
+  const long peak_kb = server.peak_rss_kb();
+  EXPECT_GT(peak_kb, 0);
+  EXPECT_LT(peak_kb, 1024 * 1024) << "server peak memory " << peak_kb / 1024 << " MB";
+  std::cout << "station load: " << clients << " clients, server peak RSS " << peak_kb / 1024 << " MB" << std::endl;
+  EXPECT_EQ(server.stop(), 0) << "SIGTERM stops the server cleanly";
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace aisketch
