@@ -55,6 +55,7 @@ int run_serve(ServeArgs a) {
       terminal = std::make_unique<RobotTerminal>(t, [q = a.quiet](const TerminalEvent& e) {
         if (!q && e.what != "progress") std::cerr << "robot: " << (e.job.empty() ? "" : e.job + " ") << e.what << (e.message.empty() ? "" : ": " + e.message) << std::endl;
       });
+      terminal->connect_arm();
     } catch (...) {
       server.stop();
       http.join();

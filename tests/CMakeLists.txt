@@ -28,5 +28,14 @@ aisketch_test(vision_tests SOURCES safetensors_test.cpp photo_input_test.cpp fac
 aisketch_test(synthesis_tests SOURCES vgg_encoder_test.cpp LIBS aisketch_synthesis)
 aisketch_test(app_tests SOURCES plan_command_test.cpp order_command_test.cpp corpus_plan_test.cpp draw_command_test.cpp bench_batch_test.cpp LIBS aisketch_app opencv_imgcodecs)
 add_dependencies(app_tests aisketch)
-aisketch_test(station_tests SOURCES job_store_test.cpp station_api_test.cpp station_load_test.cpp LIBS aisketch_app opencv_imgcodecs)
+aisketch_test(station_tests SOURCES job_store_test.cpp station_api_test.cpp station_process_test.cpp LIBS aisketch_app opencv_imgcodecs)
 add_dependencies(station_tests aisketch)
+
+# The station page end to end in headless Chromium (Playwright from tests/web; skipped, exit 77, when
+# Chromium or playwright-core is missing).
+find_program(AISKETCH_NODE node)
+if(AISKETCH_NODE)
+  add_test(NAME web.station_e2e COMMAND ${AISKETCH_NODE} ${PROJECT_SOURCE_DIR}/tests/web/station_e2e.mjs)
+  set_tests_properties(web.station_e2e PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 400
+    ENVIRONMENT "AISKETCH_BIN=$<TARGET_FILE:aisketch>;AISKETCH_ARTIFACTS=${CMAKE_BINARY_DIR}/test-artifacts")
+endif()

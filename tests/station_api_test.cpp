@@ -299,3 +299,30 @@ TEST_F(Station, ATerminalRefusesABadNameAndAMissingArm) {
 
 }  // namespace
 }  // namespace aisketch
+
+namespace aisketch {
+namespace {
+
+TEST_F(Station, OneServerPerDatabaseAndPortAndBadSettingsAreNamed) {
+  start_server();
+  StationOptions o;
+  o.db = db;
+  o.web_dir = std::string(AISKETCH_TEST_SOURCE_DIR) + "/web";
+  o.candidates.plan.robot = testing::default_profile();
+  try {
+    StationServer second(o);
+    FAIL() << "a second server opened the same database";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("another station server"), std::string::npos) << e.what();
+  }
+  o.db = (dir / "other.db").string();
+  o.port = port;
+  StationServer other(o);
+  EXPECT_THROW(other.bind(), InputError) << "the port is taken";
+  o.db = (dir / "third.db").string();
+  o.web_dir = (dir / "no-web").string();
+  EXPECT_THROW(StationServer bad(o), InputError);
+}
+
+}  // namespace
+}  // namespace aisketch

@@ -68,8 +68,15 @@ function renderCandidates(job) {
   $("path-note").textContent = "No face was found, so the whole picture was sketched.";
 }
 
+function setImage(id, src) {
+  const img = $(id);
+  img.hidden = !src;
+  if (src && img.getAttribute("src") !== src) img.src = src;
+}
+
 function render(job) {
   lastJob = job;
+  const chosen = job.candidates.find((c) => c.index === job.choice);
   switch (job.state) {
     case "synthesizing":
       show("working");
@@ -92,6 +99,7 @@ function render(job) {
       else status = `Drawing: about ${seconds(p.eta_s)} left.`;
       $("drawing-status").textContent = status;
       $("cancel-button").disabled = job.cancel_requested;
+      setImage("drawing-image", chosen && chosen.preview);
       break;
     }
     default: {
@@ -99,6 +107,7 @@ function render(job) {
       const titles = { done: "Done", failed: "Something went wrong", cancelled: "Cancelled" };
       $("finished-title").textContent = titles[job.state] || job.state;
       $("finished-text").textContent = job.state === "done" ? "Your portrait is on the paper." : job.error || "";
+      setImage("finished-image", job.state === "done" && chosen ? chosen.preview : null);
       if (job.state === "done") { $("progress").value = 100; $("progress-text").textContent = "100%"; }
       stopWatching();
     }

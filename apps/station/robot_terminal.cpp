@@ -174,12 +174,16 @@ struct RobotTerminal::Impl {
     return true;
   }
 
-  int run(const std::atomic<bool>& stop) {
+  void connect_arm() {
     try {
       connect();
     } catch (const std::runtime_error& e) {
       throw InputError(std::string("cannot reach the arm: ") + e.what());
     }
+  }
+
+  int run(const std::atomic<bool>& stop) {
+    connect_arm();
     int finished = 0;
     bool server_down = false;
     while (!stop && (o.max_jobs < 0 || finished < o.max_jobs)) {
@@ -204,6 +208,8 @@ RobotTerminal::RobotTerminal(TerminalOptions options, std::function<void(const T
 }
 
 RobotTerminal::~RobotTerminal() = default;
+
+void RobotTerminal::connect_arm() { impl_->connect_arm(); }
 
 int RobotTerminal::run(const std::atomic<bool>& stop) { return impl_->run(stop); }
 

@@ -43,6 +43,8 @@ class RobotTerminal {
   RobotTerminal(const RobotTerminal&) = delete;
   RobotTerminal& operator=(const RobotTerminal&) = delete;
 
+  // Opens the arm's port and waits for its ready line; throws InputError naming the port.
+  void connect_arm();
   // Serves jobs until `stop` (the current job is aborted, left for resuming) or max_jobs; returns
   // the number of jobs finished (done, failed or cancelled).
   int run(const std::atomic<bool>& stop);

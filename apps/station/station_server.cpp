@@ -1,6 +1,8 @@
 #include "apps/station/station_server.hpp"
 
 #include <httplib.h>
+#include <sys/file.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -47,8 +49,32 @@ int candidate_from(const httplib::Request& req) {
 
 }  // namespace
 
+// One server per database: an exclusive lock on DB.lock, held for the server's life.
+class DatabaseLock {
+ public:
+  explicit DatabaseLock(const std::string& db) {
+    if (db.empty()) throw InputError("--db must name the job database file");
+    const std::filesystem::path p(db);
+    std::error_code ec;
+    if (p.has_parent_path()) std::filesystem::create_directories(p.parent_path(), ec);
+    fd_ = ::open((db + ".lock").c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (fd_ < 0) throw InputError("cannot open the job database '" + db + "': its folder is not writable");
+    if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+      ::close(fd_);
+      throw InputError("another station server is using '" + db + "' (stop it, or pass another --db)");
+    }
+  }
+  ~DatabaseLock() { ::close(fd_); }
+  DatabaseLock(const DatabaseLock&) = delete;
+  DatabaseLock& operator=(const DatabaseLock&) = delete;
+
+ private:
+  int fd_ = -1;
+};
+
 struct StationServer::Impl {
   StationOptions o;
+  DatabaseLock lock;
   JobStore store;
   std::string robot_name;  // the profile's name, which a terminal must drive
   std::string index_html, app_js, style_css;
@@ -56,7 +82,7 @@ struct StationServer::Impl {
   httplib::Server http;
   std::atomic<bool> stopping{false};
 
-  explicit Impl(StationOptions options) : o(std::move(options)), store(open_store(o.db)) {
+  explicit Impl(StationOptions options) : o(std::move(options)), lock(o.db), store(o.db) {
     robot_name = plan_options_from(o.candidates.plan, "station").profile.name;
     const std::filesystem::path web(o.web_dir);
     index_html = read_text(web / "index.html");
@@ -64,11 +90,6 @@ struct StationServer::Impl {
     style_css = read_text(web / "style.css");
     workers = std::make_unique<CandidateWorkers>(store, o.candidates, o.workers);
     routes();
-  }
-
-  static std::string open_store(const std::string& path) {
-    if (path.empty()) throw InputError("--db must name the job database file");
-    return path;
   }
 
   json job_json(const JobRecord& r) const {
@@ -174,6 +195,11 @@ struct StationServer::Impl {
   }
 
   void routes() {
+    // SO_REUSEADDR only: httplib's default SO_REUSEPORT would let a second server share the port.
+    http.set_socket_options([](socket_t sock) {
+      int yes = 1;
+      setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof(yes));
+    });
     http.new_task_queue = [n = o.http_threads] { return new httplib::ThreadPool(std::size_t(n)); };
     http.set_payload_max_length(o.max_upload_bytes + (1u << 20));
     http.set_error_handler(httplib::Server::HandlerWithResponse([this](const httplib::Request&, httplib::Response& res) {

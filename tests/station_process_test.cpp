@@ -1,6 +1,7 @@
-// A bounded load test of `aisketch serve` as its own process on 127.0.0.1: 20 clients upload at
-// once; every one gets its candidates without an error, the draw queue keeps the order Draw was
-// pressed in, and the server's peak memory stays under 1 GB.
+// `aisketch serve` and `aisketch terminal` as separate processes on 127.0.0.1: the whole flow with
+// the robot terminal in its own process, and a bounded load test: 20 clients upload at once, every
+// one gets its candidates without an error, the draw queue keeps the order Draw was pressed in, and
+// the server's peak memory stays under 1 GB.
 #include <gtest/gtest.h>
 
 #include <signal.h>
@@ -23,11 +24,11 @@ namespace {
 
 using nlohmann::json;
 
-// `aisketch serve` in a child process; the port it printed.
-struct ServerProcess {
+// An aisketch command in a child process; with `serve --json`, the port it printed.
+struct ChildProcess {
   pid_t pid = -1;
   int port = 0;
-  explicit ServerProcess(const std::vector<std::string>& args) {
+  explicit ChildProcess(const std::vector<std::string>& args, bool read_port = true) {
     int out[2];
     if (::pipe(out) != 0) return;
     pid = ::fork();
@@ -43,6 +44,10 @@ struct ServerProcess {
       ::_exit(127);
     }
     ::close(out[1]);
+    if (!read_port) {
+      ::close(out[0]);
+      return;
+    }
     std::string line;
     char c;
     while (::read(out[0], &c, 1) == 1 && c != '\n') line += c;
@@ -69,14 +74,46 @@ struct ServerProcess {
     pid = -1;
     return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   }
-  ~ServerProcess() {
+  int wait() {
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+    pid = -1;
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  }
+  ~ChildProcess() {
     if (pid > 0) stop();
   }
 };
 
-TEST(StationLoad, TwentyClientsUploadingAtOnceAllGetTheirCandidatesInBoundedMemory) {
+TEST(StationProcesses, ServerAndRobotTerminalAsTwoProcessesDrawAJob) {
+  const auto dir = testing::temp_dir("station-two");
+  ChildProcess server({"serve", "--port", "0", "--json", "-q", "--db", (dir / "jobs.db").string(), "--candidates", "1", "--workers", "1"});
+  ASSERT_GT(server.port, 0) << "the server did not print its port";
+  const std::string url = "http://127.0.0.1:" + std::to_string(server.port);
+  ChildProcess terminal({"terminal", "--server", url, "--port", "emulator", "--emulator-speed", "50", "--jobs", "1", "--poll", "0.1", "-q"}, false);
+
+  httplib::Client c("127.0.0.1", server.port);
+  c.set_read_timeout(60, 0);
+  const auto r = c.Post("/api/jobs", httplib::MultipartFormDataItems{{"photo", testing::demo_face_bytes(), "me.jpg", "image/jpeg"}});
+  ASSERT_TRUE(r && r->status == 201);
+  const std::string id = json::parse(r->body)["id"];
+  auto state = [&] { return json::parse(c.Get(("/api/jobs/" + id).c_str())->body); };
+  for (int i = 0; i < 600 && state()["state"] == "synthesizing"; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  ASSERT_EQ(state()["state"], "ready");
+  ASSERT_EQ(c.Post(("/api/jobs/" + id + "/choice").c_str(), R"({"candidate": 1})", "application/json")->status, 200);
+  ASSERT_EQ(c.Post(("/api/jobs/" + id + "/draw").c_str(), "", "application/json")->status, 202);
+  EXPECT_EQ(terminal.wait(), 0) << "the terminal stops after its one job";
+  const json done = state();
+  EXPECT_EQ(done["state"], "done");
+  EXPECT_EQ(done["terminal"]["name"], "arm-1");
+  EXPECT_EQ(done["progress"]["lines_done"], done["progress"]["lines_total"]);
+  EXPECT_EQ(server.stop(), 0);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(StationProcesses, TwentyClientsUploadingAtOnceAllGetTheirCandidatesInBoundedMemory) {
   const auto dir = testing::temp_dir("station-load");
-  ServerProcess server({"serve", "--port", "0", "--json", "-q", "--db", (dir / "jobs.db").string(), "--candidates", "2", "--workers", "2"});
+  ChildProcess server({"serve", "--port", "0", "--json", "-q", "--db", (dir / "jobs.db").string(), "--candidates", "2", "--workers", "2"});
   ASSERT_GT(server.port, 0) << "the server did not print its port";
   const int clients = 20;
   // Each client sends its own photo: the project's face at a different size.
