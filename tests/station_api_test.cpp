@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <fstream>
 #include <mutex>
 
 #include <opencv2/core.hpp>
@@ -133,6 +134,9 @@ TEST_F(Station, BadRequestsAreRefusedWithAStatusAndAMessage) {
   expect_error(post("/api/jobs/" + id + "/choice", {{"candidate", 1}}), 409, "queued");
 
   // Terminal endpoints.
+  const auto reg = post("/api/terminals/arm-1");
+  ASSERT_EQ(reg->status, 200);
+  EXPECT_EQ(body(reg)["robot"], "uArm Swift Pro (firmware 4.x)");
   expect_error(client().Post("/api/terminals/arm 1/next", "", "application/json"), 404, "no such");
   const auto next = post("/api/terminals/arm-1/next");
   ASSERT_EQ(next->status, 200);
@@ -255,7 +259,7 @@ TEST_F(Station, ATerminalThatDropsOffMidJobResumesItWithNothingDrawnTwiceOrSkipp
   const std::string id = ready_job(2);
   ASSERT_EQ(post("/api/jobs/" + id + "/draw")->status, 202);
   std::unique_ptr<TerminalRun> first;
-  first = std::make_unique<TerminalRun>(url(), 40.0, 1, "arm-7", [&](const TerminalEvent& e) {
+  first = std::make_unique<TerminalRun>(url(), 20.0, 1, "arm-7", [&](const TerminalEvent& e) {
     if (e.what == "progress" && e.progress.lines_done > e.progress.lines_total * 2 / 5) first->stop = true;
   });
   first->join();
@@ -278,7 +282,7 @@ TEST_F(Station, ATerminalThatDropsOffMidJobResumesItWithNothingDrawnTwiceOrSkipp
   EXPECT_EQ(drawn, testing::pen_down(testing::planned_moves(program, profile), profile.paper.z_mm));
 }
 
-TEST_F(Station, ATerminalRefusesABadNameAndAMissingArm) {
+TEST_F(Station, ATerminalRefusesABadNameAMissingArmAndAnotherRobot) {
   TerminalOptions o;
   o.name = "no spaces please";
   EXPECT_THROW(RobotTerminal(o, {}), InputError);
@@ -287,6 +291,7 @@ TEST_F(Station, ATerminalRefusesABadNameAndAMissingArm) {
   EXPECT_THROW(RobotTerminal(o, {}), InputError);
   o.server = "http://127.0.0.1:9";
   o.port = "/dev/ttyACM-does-not-exist";
+  o.profile = testing::default_profile();
   RobotTerminal t(o, {});
   std::atomic<bool> stop{false};
   try {
@@ -294,6 +299,21 @@ TEST_F(Station, ATerminalRefusesABadNameAndAMissingArm) {
     FAIL() << "ran without an arm";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("ttyACM-does-not-exist"), std::string::npos) << e.what();
+  }
+  // A terminal for another arm than the server plans for is refused at registration.
+  start_server();
+  o.server = url();
+  o.port = "emulator";
+  json other = json::parse(testing::slurp(testing::default_profile()));
+  other["name"] = "another Swift Pro";
+  std::ofstream(dir / "other.json") << other.dump();
+  o.profile = (dir / "other.json").string();
+  RobotTerminal metal(o, {});
+  try {
+    metal.run(stop);
+    FAIL() << "a Metal terminal registered with a Swift Pro server";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("plans for"), std::string::npos) << e.what();
   }
 }
 

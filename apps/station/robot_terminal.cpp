@@ -135,6 +135,7 @@ struct RobotTerminal::Impl {
         last = p;
       }
       emit(job, "progress", p);
+      if (stop) control.abort = true;
     };
     StreamResult r;
     bool lift = from > 0;
@@ -182,8 +183,28 @@ struct RobotTerminal::Impl {
     }
   }
 
+  // Registers with the server, waiting while it cannot be reached; false when stopped first.
+  bool register_with_server(const std::atomic<bool>& stop) {
+    for (bool told = false; !stop;) {
+      const auto [code, body] = post(base(), {{"profile", profile.name}});
+      if (code == 200 && body.is_object()) {
+        if (body.value("robot", "") != profile.name) {
+          throw InputError("the server plans for '" + body.value("robot", "") + "' but this terminal drives '" + profile.name + "' (--profile)");
+        }
+        emit("", "server", {}, "registered with " + o.server);
+        return true;
+      }
+      if (code != 0) throw InputError("the server at " + o.server + " refused to register this terminal: HTTP " + std::to_string(code));
+      if (!told) emit("", "server", {}, "cannot reach " + o.server + "; retrying");
+      told = true;
+      for (double waited = 0; waited < o.poll_s && !stop; waited += 0.05) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+    return false;
+  }
+
   int run(const std::atomic<bool>& stop) {
     connect_arm();
+    if (!register_with_server(stop)) return 0;
     int finished = 0;
     bool server_down = false;
     while (!stop && (o.max_jobs < 0 || finished < o.max_jobs)) {

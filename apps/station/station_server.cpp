@@ -266,6 +266,12 @@ struct StationServer::Impl {
     });
     http.Get(std::string("/api/jobs/") + kJobId + "/events", [this](const httplib::Request& req, httplib::Response& res) { guarded(res, [&] { events(req, res); }); });
 
+    http.Post(std::string("/api/terminals/") + kTerminal, [this](const httplib::Request& req, httplib::Response& res) {
+      guarded(res, [&] {
+        store.touch_terminal(req.matches[1]);
+        send_json(res, 200, {{"name", req.matches[1]}, {"robot", robot_name}, {"queued", store.jobs_in_state(job_state::queued).size()}});
+      });
+    });
     http.Post(std::string("/api/terminals/") + kTerminal + "/next", [this](const httplib::Request& req, httplib::Response& res) {
       guarded(res, [&] {
         const std::string name = req.matches[1];
