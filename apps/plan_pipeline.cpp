@@ -80,7 +80,17 @@ PlanOutcome run_plan_pipeline(const PlanOptions& options, const ProgressFn& prog
     else if (out.sketch.ink_fraction > 0.5) out.warnings.push_back("more than half of the sketch is ink; is it inverted?");
     ThinningTracerOptions tracer = options.tracer;
     if (options.simplify_mm >= 0) tracer.simplify_px = options.simplify_mm / sketch.mm_per_px;
-    strokes = clock.run("extract", [&] { return extract_strokes_by_thinning(sketch, tracer); });
+    StrokeExtractorOptions extractor;
+    extractor.method = options.extractor;
+    extractor.brush_mm = options.profile.pen_width_mm;
+    extractor.tracer = tracer;
+    strokes = clock.run("extract", [&] {
+      try {
+        return extract_strokes(sketch, extractor, &out.extraction);
+      } catch (const std::invalid_argument& e) {
+        throw InputError(e.what());
+      }
+    });
     out.short_strokes_dropped = drop_short_strokes(strokes, options.min_stroke_mm);
     if (options.measure_fidelity) {
       // Against the sketch as given, before specks were dropped: what the drawing loses counts.

@@ -16,7 +16,7 @@
 
 #include "planning/fidelity.hpp"
 #include "planning/pen_up_router.hpp"
-#include "planning/thinning_tracer.hpp"
+#include "planning/stroke_extractor.hpp"
 #include "robot/safety_check.hpp"
 #include "solvers/stroke_order.hpp"
 
@@ -31,6 +31,7 @@ struct PlanOptions {
   double sample_period_s = 0.02;
   std::string timing = "optimal";   // "optimal" (blended corners + TOPP-RA) or "trapezoid" (stop at every vertex)
   double corner_deviation_mm = 0.1;
+  std::string extractor = "thinning";  // or "paper" (planning/stroke_extractor.hpp)
   ThinningTracerOptions tracer;
   double simplify_mm = -1.0;   // when ≥ 0, the simplification tolerance in paper mm (overrides tracer.simplify_px)
   int speckle_px = 0;          // ink components below this area (sketch pixels) are dropped
@@ -52,6 +53,7 @@ struct PlanOutcome {
   OrderStats order;
   RouterStats routing;
   int specks_removed = 0, short_strokes_dropped = 0;
+  ExtractionStats extraction;
   std::optional<Fidelity> fidelity;  // of the extracted strokes against the sketch (raster inputs, when asked)
   std::vector<LimitIssue> limit_issues;
   SafetyReport safety;

@@ -37,7 +37,9 @@ nlohmann::json make_plan_report(const PlanOptions& options, const PlanOutcome& o
       {"input", options.input},
       {"input_kind", o.input_kind},
       {"robot", options.profile.name},
-      {"extractor", options.tracer.cover_trails ? "thinning + fewest-trails cover" : "paper (thinning, one stroke per branch)"},
+      {"extractor", options.extractor == "thinning" ? "thinning + fewest-trails cover"
+                    : options.extractor == "fills" ? "thinning + fewest-trails cover, tips pulled in, black marks filled"
+                                                   : "paper (thinning, one stroke per branch)"},
       {"order", {{"mode", o.order.mode},
                  {"pen_up_time_s", o.order.pen_up_cost},
                  {"pen_up_distance_mm", o.order.pen_up_distance},
@@ -47,6 +49,12 @@ nlohmann::json make_plan_report(const PlanOptions& options, const PlanOutcome& o
                  {"exact", o.order.exact},
                  {"runtime_ms", o.order.runtime_ms}}},
       {"filters", {{"specks_removed", o.specks_removed}, {"short_strokes_dropped", o.short_strokes_dropped}}},
+      {"extraction",
+       {{"line_strokes", o.extraction.line_strokes},
+        {"fill_strokes", o.extraction.fill_strokes},
+        {"marks", o.extraction.marks.marks},
+        {"fill_loops", o.extraction.marks.loops},
+        {"fill_raster_fallbacks", o.extraction.marks.raster_fallbacks}}},
       {"pen_up_routing", {{"obstacles", options.profile.obstacles.size()}, {"moves_checked", o.routing.checked}, {"moves_rerouted", o.routing.blocked}, {"runtime_ms", o.routing.planning_ms}}},
       {"timing", options.timing == "optimal" ? "topp-ra with blended corners (pen down), trapezoid (pen up)" : "trapezoid per segment"},
       {"strokes", o.plan.steps.size()},

@@ -17,7 +17,7 @@
 #include "core/input_error.hpp"
 #include "planning/raster_input.hpp"
 #include "planning/svg_writer.hpp"
-#include "planning/thinning_tracer.hpp"
+#include "planning/stroke_extractor.hpp"
 
 namespace aisketch {
 
@@ -25,22 +25,27 @@ namespace {
 
 struct StrokesArgs {
   std::string input, outdir, robot = "uarm_swift_pro_v4", extractor = "thinning";
-  double threshold = 0.5, brush_mm = -1;
+  double threshold = 0.5, brush_mm = -1, detail_mm = -1;
+  int speckle_px = 3;
   bool json = false;
 };
 
 int run_strokes(const StrokesArgs& a) {
   const RobotProfile profile = load_robot_profile(resolve_robot_profile(a.robot));
-  if (a.extractor != "thinning" && a.extractor != "paper") throw InputError("--extractor must be 'thinning' or 'paper'");
+  if (a.extractor != "thinning" && a.extractor != "fills" && a.extractor != "paper") throw InputError("--extractor must be 'thinning', 'fills' or 'paper', not '" + a.extractor + "'");
   OutputDir out(a.outdir);
   const Workcell cell(profile);
   const SketchRaster sketch = fit_to_paper(binarize(read_gray_image(a.input, {50.0, a.threshold}), a.threshold), cell.paper_width_mm(), cell.paper_height_mm());
-  ThinningTracerOptions options;
-  options.cover_trails = a.extractor == "thinning";
-  const auto t0 = std::chrono::steady_clock::now();
-  const std::vector<Stroke> strokes = extract_strokes_by_thinning(sketch, options);
-  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   const double brush = a.brush_mm > 0 ? a.brush_mm : profile.pen_width_mm;
+  StrokeExtractorOptions options;
+  options.method = a.extractor;
+  options.brush_mm = brush;
+  options.speckle_px = a.speckle_px;
+  if (a.detail_mm >= 0) options.tracer.simplify_px = a.detail_mm / sketch.mm_per_px;
+  ExtractionStats stats;
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::vector<Stroke> strokes = extract_strokes(sketch, options, &stats);
+  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   const Fidelity f = measure_fidelity(sketch, strokes, brush);
 
   Plan as_extracted;
@@ -58,6 +63,11 @@ int run_strokes(const StrokesArgs& a) {
   const nlohmann::json report = {{"input", a.input},
                                  {"extractor", a.extractor},
                                  {"strokes", strokes.size()},
+                                 {"line_strokes", stats.line_strokes},
+                                 {"fill_strokes", stats.fill_strokes},
+                                 {"marks", stats.marks.marks},
+                                 {"specks_removed", stats.specks_removed},
+                                 {"trail_floor", stats.trail_floor},
                                  {"pen_down_mm", length},
                                  {"brush_mm", brush},
                                  {"fidelity", {{"recall", f.recall}, {"precision", f.precision}, {"f_score", f.f_score}, {"tolerance_px", 1}}},
@@ -81,10 +91,12 @@ void add_strokes_command(CLI::App& app, int* exit_code) {
   CLI::App* cmd = app.add_subcommand("strokes", "Extract strokes from a raster sketch, with a fidelity overlay");
   cmd->add_option("SKETCH", args->input, "Raster line drawing")->required();
   cmd->add_option("-o,--output", args->outdir, "Output folder")->required();
-  cmd->add_option("--extractor", args->extractor, "thinning or paper")->capture_default_str();
+  cmd->add_option("--extractor", args->extractor, "thinning (centre lines as the fewest trails), fills (also tips pulled in, black marks filled) or paper (one stroke per thinned branch)")->capture_default_str();
   cmd->add_option("--threshold", args->threshold, "Ink where gray < threshold")->check(CLI::Range(0.0, 1.0))->capture_default_str();
   cmd->add_option("--brush", args->brush_mm, "Brush width in mm for the fidelity render (default: the profile's pen width)");
   cmd->add_option("--robot", args->robot, "Robot profile (paper size, pen width)")->capture_default_str();
+  cmd->add_option("--detail", args->detail_mm, "Simplification tolerance in paper mm (default: 0.5 sketch px)");
+  cmd->add_option("--speckle", args->speckle_px, "Ink components below this many pixels are dropped")->check(CLI::Range(0, 1000000))->capture_default_str();
   cmd->add_flag("--json", args->json, "Print the report as JSON");
   cmd->callback([args, exit_code] { *exit_code = run_guarded([&] { return run_strokes(*args); }); });
 }

@@ -18,3 +18,7 @@ add_executable(bench_kernels bench_kernels.cpp ${PROJECT_SOURCE_DIR}/tests/suppo
 target_include_directories(bench_kernels PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(bench_kernels PRIVATE aisketch_planning aisketch_vision aisketch_solvers benchmark::benchmark)
 target_compile_definitions(bench_kernels PRIVATE AISKETCH_BENCH_DATA_DIR="${AISKETCH_DATA_DIR}")
+
+add_executable(bench_strokes bench_strokes.cpp)
+target_link_libraries(bench_strokes PRIVATE aisketch_app CLI11::CLI11)
+target_compile_definitions(bench_strokes PRIVATE AISKETCH_BENCH_DATA_DIR="${AISKETCH_DATA_DIR}")

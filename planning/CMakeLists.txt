@@ -2,6 +2,10 @@ add_library(aisketch_planning STATIC
   fidelity.cpp
   pen_up_router.cpp
   stroke_filters.cpp
+  stroke_ends.cpp
+  ink_split.cpp
+  mark_fill.cpp
+  stroke_extractor.cpp
   raster_input.cpp
   svg_reader.cpp
   svg_writer.cpp

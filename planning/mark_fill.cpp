@@ -1,0 +1,211 @@
+#include "planning/mark_fill.hpp"
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_2.h>
+#include <CGAL/Polygon_with_holes_2.h>
+#include <CGAL/create_offset_polygons_2.h>
+#include <CGAL/create_straight_skeleton_from_polygon_with_holes_2.h>
+
+#include <limits>
+#include <optional>
+
+#include <opencv2/imgproc.hpp>
+
+namespace aisketch {
+
+namespace {
+
+// Inexact constructions (exact ones are 5-20x slower); outlines are validated first, since an invalid
+// polygon with holes can crash the skeleton builder.
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Polygon = CGAL::Polygon_2<K>;
+using PolygonWithHoles = CGAL::Polygon_with_holes_2<K>;
+using Loop = std::vector<cv::Point2d>;  // closed, in sketch pixels (continuous, pixel centres at +0.5)
+
+// A traced contour as a simple polygon of the wanted orientation, or nothing when it is degenerate.
+std::optional<Polygon> to_polygon(const std::vector<cv::Point>& contour, double simplify_px, bool ccw) {
+  std::vector<cv::Point> simple;
+  cv::approxPolyDP(contour, simple, simplify_px, true);
+  if (simple.size() < 3) return std::nullopt;
+  Polygon p;
+  for (const cv::Point& q : simple) p.push_back(K::Point_2(q.x + 0.5, q.y + 0.5));
+  if (!p.is_simple() || p.area() == 0) return std::nullopt;
+  if (p.is_counterclockwise_oriented() != ccw) p.reverse_orientation();
+  return p;
+}
+
+// Holes strictly inside the outline and apart from it and from each other (what the skeleton needs).
+bool valid_with_holes(const Polygon& outer, const std::vector<Polygon>& holes) {
+  auto crosses = [](const Polygon& a, const Polygon& b) {
+    for (auto ea = a.edges_begin(); ea != a.edges_end(); ++ea)
+      for (auto eb = b.edges_begin(); eb != b.edges_end(); ++eb)
+        if (CGAL::do_intersect(*ea, *eb)) return true;
+    return false;
+  };
+  for (std::size_t i = 0; i < holes.size(); ++i) {
+    if (outer.bounded_side(holes[i][0]) != CGAL::ON_BOUNDED_SIDE || crosses(outer, holes[i])) return false;
+    for (std::size_t j = 0; j < i; ++j)
+      if (crosses(holes[i], holes[j]) || holes[j].bounded_side(holes[i][0]) != CGAL::ON_UNBOUNDED_SIDE) return false;
+  }
+  return true;
+}
+
+// Offset loops of one outline with its holes at the given distances inside; empty on failure.
+std::optional<std::vector<std::vector<Loop>>> cgal_offsets(const Polygon& outer, const std::vector<Polygon>& holes, const std::vector<double>& offsets) {
+  PolygonWithHoles pwh(outer, holes.begin(), holes.end());
+  const auto ss = CGAL::create_interior_straight_skeleton_2(pwh, K());
+  if (!ss) return std::nullopt;
+  std::vector<std::vector<Loop>> levels;
+  for (const double d : offsets) {
+    const auto polys = CGAL::create_offset_polygons_2<Polygon>(d, *ss, K());
+    if (polys.empty()) break;
+    std::vector<Loop> level;
+    for (const auto& poly : polys) {
+      Loop loop;
+      for (auto v = poly->vertices_begin(); v != poly->vertices_end(); ++v) loop.emplace_back(CGAL::to_double(v->x()), CGAL::to_double(v->y()));
+      if (loop.size() >= 3) level.push_back(std::move(loop));
+    }
+    levels.push_back(std::move(level));
+  }
+  return levels;
+}
+
+// The same on the raster: outlines of the distance-transform level sets.
+std::vector<std::vector<Loop>> raster_offsets(const cv::Mat& dist, const std::vector<double>& offsets, double simplify_px) {
+  std::vector<std::vector<Loop>> levels;
+  for (const double d : offsets) {
+    const cv::Mat inside = dist > d + 0.5;
+    std::vector<std::vector<cv::Point>> contours;
+    cv::findContours(inside, contours, cv::RETR_LIST, cv::CHAIN_APPROX_NONE);
+    std::vector<Loop> level;
+    for (const auto& c : contours) {
+      std::vector<cv::Point> simple;
+      cv::approxPolyDP(c, simple, simplify_px, true);
+      Loop loop;
+      for (const cv::Point& q : simple) loop.emplace_back(q.x + 0.5, q.y + 0.5);
+      if (!loop.empty()) level.push_back(std::move(loop));
+    }
+    if (level.empty()) break;
+    levels.push_back(std::move(level));
+  }
+  return levels;
+}
+
+// Whether a pen-down join from a to b stays inside the mark (every sample at least `depth` from paper).
+bool join_inside(const cv::Mat& dist, cv::Point2d a, cv::Point2d b, double depth) {
+  const double len = cv::norm(b - a);
+  const int n = std::max(1, int(std::ceil(len / 0.5)));
+  for (int i = 0; i <= n; ++i) {
+    const cv::Point2d p = a + (b - a) * (double(i) / n);
+    const int x = int(std::floor(p.x)), y = int(std::floor(p.y));
+    if (x < 0 || y < 0 || x >= dist.cols || y >= dist.rows || dist.at<float>(y, x) < depth) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+std::vector<Stroke> fill_marks(const cv::Mat& marks, const SketchRaster& frame, const MarkFillOptions& o, MarkFillStats* stats) {
+  CV_Assert(marks.type() == CV_8UC1);
+  MarkFillStats st;
+  std::vector<Stroke> out;
+  const double brush_px = o.brush_mm / frame.mm_per_px, radius = 0.5 * brush_px, pitch = std::max(0.5, o.pitch_brushes * brush_px);
+  cv::Mat labels, cc_stats, centroids;
+  const int n = cv::connectedComponentsWithStats(marks, labels, cc_stats, centroids, 8, CV_32S);
+  for (int i = 1; i < n; ++i) {
+    ++st.marks;
+    const cv::Rect box(cc_stats.at<int>(i, cv::CC_STAT_LEFT), cc_stats.at<int>(i, cv::CC_STAT_TOP), cc_stats.at<int>(i, cv::CC_STAT_WIDTH),
+                       cc_stats.at<int>(i, cv::CC_STAT_HEIGHT));
+    const cv::Rect roi = (box + cv::Size(4, 4) - cv::Point(2, 2)) & cv::Rect(0, 0, marks.cols, marks.rows);
+    const cv::Mat comp = labels(roi) == i;
+    cv::Mat dist;
+    cv::distanceTransform(comp, dist, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+    double deepest = 0;
+    cv::minMaxLoc(dist, nullptr, &deepest);
+    // The first loop half a brush in (the traced outline runs through the rim pixels' centres), then
+    // one pitch further each time, while some mark is left to cover.
+    std::vector<double> offsets;
+    for (double d = std::max(0.25, radius - 0.5); d < deepest; d += pitch) offsets.push_back(d);
+    if (offsets.empty()) offsets.push_back(std::max(0.25, deepest * 0.5));
+
+    std::vector<std::vector<cv::Point>> contours;
+    std::vector<cv::Vec4i> hierarchy;
+    cv::findContours(comp, contours, hierarchy, cv::RETR_CCOMP, cv::CHAIN_APPROX_NONE);
+    std::vector<std::vector<Loop>> levels;
+    bool cgal_ok = true;
+    for (std::size_t c = 0; c < contours.size() && cgal_ok; ++c) {
+      if (hierarchy[c][3] >= 0) continue;  // holes go with their outline
+      const auto outer = to_polygon(contours[c], o.simplify_px, true);
+      std::vector<Polygon> holes;
+      for (int h = hierarchy[c][2]; h >= 0 && outer; h = hierarchy[std::size_t(h)][0]) {
+        const auto hole = to_polygon(contours[std::size_t(h)], o.simplify_px, false);
+        if (hole) holes.push_back(*hole);
+        else if (cv::contourArea(contours[std::size_t(h)]) > 2.0) cgal_ok = false;  // a real hole that will not make a polygon
+      }
+      std::optional<std::vector<std::vector<Loop>>> got;
+      if (outer && cgal_ok && !valid_with_holes(*outer, holes)) cgal_ok = false;
+      if (outer && cgal_ok) {
+        try {
+          got = cgal_offsets(*outer, holes, offsets);
+        } catch (const std::exception&) {
+          got.reset();
+        }
+      }
+      if (!got) {
+        cgal_ok = false;
+        break;
+      }
+      for (std::size_t k = 0; k < got->size(); ++k) {
+        if (levels.size() <= k) levels.resize(k + 1);
+        for (auto& loop : (*got)[k]) levels[k].push_back(std::move(loop));
+      }
+    }
+    if (!cgal_ok || levels.empty()) {
+      ++st.raster_fallbacks;
+      levels = raster_offsets(dist, offsets, o.simplify_px);
+    }
+
+    // Outside in: each loop joins the path at its point nearest to where the path stands, while the
+    // join stays inside the mark; otherwise a new path starts.
+    std::vector<Loop> loops;
+    for (auto& level : levels)
+      for (auto& loop : level) loops.push_back(std::move(loop));
+    st.loops += int(loops.size());
+    std::vector<bool> used(loops.size(), false);
+    std::vector<std::vector<cv::Point2d>> paths;
+    for (std::size_t first = 0; first < loops.size(); ++first) {
+      if (used[first]) continue;
+      used[first] = true;
+      std::vector<cv::Point2d> path(loops[first].begin(), loops[first].end());
+      path.push_back(loops[first].front());
+      for (;;) {
+        const cv::Point2d at = path.back();
+        double best = std::numeric_limits<double>::infinity();
+        std::size_t best_loop = 0, best_vertex = 0;
+        for (std::size_t l = 0; l < loops.size(); ++l) {
+          if (used[l]) continue;
+          for (std::size_t v = 0; v < loops[l].size(); ++v) {
+            const double d = cv::norm(loops[l][v] - at);
+            if (d < best) best = d, best_loop = l, best_vertex = v;
+          }
+        }
+        if (!std::isfinite(best) || !join_inside(dist, at, loops[best_loop][best_vertex], std::max(0.5, radius - 1.0))) break;
+        used[best_loop] = true;
+        const Loop& l = loops[best_loop];
+        for (std::size_t k = 0; k <= l.size(); ++k) path.push_back(l[(best_vertex + k) % l.size()]);
+      }
+      paths.push_back(std::move(path));
+    }
+    for (const auto& path : paths) {
+      Stroke s;
+      s.kind = StrokeKind::Fill;
+      for (const cv::Point2d& p : path) s.points.push_back(frame.px_to_mm(Vec2(p.x + roi.x, p.y + roi.y)));
+      out.push_back(std::move(s));
+      ++st.paths;
+    }
+  }
+  if (stats) *stats = st;
+  return out;
+}
+
+}  // namespace aisketch

@@ -1,0 +1,37 @@
+// Sketch → strokes, the planner's one entry point. "thinning" (the default): centre lines by thinning,
+// covered by the fewest trails. "fills": the same for lines, with free tips pulled in, and black
+// marks split off and filled with joined CGAL offset loops. "paper" (the AiSketcher baseline):
+// thinning, every traced branch its own stroke.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/sketch_raster.hpp"
+#include "core/stroke.hpp"
+#include "planning/mark_fill.hpp"
+#include "planning/thinning_tracer.hpp"
+
+namespace aisketch {
+
+struct StrokeExtractorOptions {
+  std::string method = "thinning";  // "fills" or "paper"
+  double brush_mm = 1.2;            // the pen's width on the paper
+  ThinningTracerOptions tracer;     // smoothing and simplification (cover_trails follows the method)
+  int speckle_px = 0;               // ink components below this area are dropped (and counted)
+  double mark_width_brushes = 2.5;  // narrower ink is a line
+  double mark_max_elongation = 8.0; // longer ink is a thick line: splitting it would cost lifts
+  double tip_retract_brushes = 0.4; // fills: free tips pulled in by this many brush widths
+  MarkFillOptions fill;             // brush_mm is taken from above
+};
+
+struct ExtractionStats {
+  int specks_removed = 0, line_strokes = 0, fill_strokes = 0;
+  std::size_t trail_floor = 0;  // the fewest strokes for these lines (one per junction-free piece, max(1, odd/2) per graph component) plus one per mark
+  MarkFillStats marks;
+};
+
+// Throws std::invalid_argument for an unknown method.
+std::vector<Stroke> extract_strokes(const SketchRaster& sketch, const StrokeExtractorOptions& options, ExtractionStats* stats = nullptr);
+
+}  // namespace aisketch
