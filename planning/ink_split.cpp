@@ -39,6 +39,12 @@ InkSplit split_ink(const cv::Mat& ink, double brush_px, double mark_width_brushe
     out.marks.setTo(255, member);
     ++out.mark_count;
   }
+  if (out.mark_count > 0) {
+    // The opening's rim misses a pixel or two of the mark's edge; they belong to it, not to the lines.
+    cv::Mat rim;
+    cv::dilate(out.marks, rim, cv::getStructuringElement(cv::MORPH_ELLIPSE, {5, 5}));
+    out.marks = rim & ink;
+  }
   out.lines = ink & ~out.marks;
   return out;
 }

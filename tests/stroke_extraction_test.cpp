@@ -1,0 +1,216 @@
+// The stroke extractors end to end: lines and marks split without loss, a filled disc covered by one
+// path, a ring's hole left white, free tips pulled in, and every bad sketch of the issue (empty, all
+// ink, one-pixel lines, ink on the border, a self-touching loop, pin-holes, 10,000 specks) giving a
+// valid result for every extractor.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <unistd.h>
+#include <random>
+
+#include <opencv2/imgproc.hpp>
+
+#include "core/input_error.hpp"
+#include "planning/fidelity.hpp"
+#include "planning/ink_split.hpp"
+#include "planning/mark_fill.hpp"
+#include "planning/raster_input.hpp"
+#include "planning/stroke_extractor.hpp"
+#include "planning/stroke_renderer.hpp"
+#include "tests/support/synthetic_sketches.hpp"
+
+namespace aisketch {
+namespace {
+
+// Ink 255 on 0, at 0.1 mm per pixel.
+SketchRaster raster(const cv::Mat& ink) {
+  SketchRaster r;
+  r.ink = ink;
+  r.mm_per_px = 0.1;
+  return r;
+}
+
+cv::Mat blank(int w = 300, int h = 240) { return cv::Mat::zeros(h, w, CV_8UC1); }
+
+double covered(const cv::Mat& region, const cv::Mat& drawn) {
+  return double(cv::countNonZero(region & drawn)) / std::max(1, cv::countNonZero(region));
+}
+
+cv::Mat render(const std::vector<Stroke>& strokes, const SketchRaster& r, double brush_mm) {
+  return render_ink(strokes, RenderFrame{r.ink.size(), 1.0 / r.mm_per_px, r.origin_mm}, brush_mm);
+}
+
+void expect_valid(const std::vector<Stroke>& strokes, const SketchRaster& r, const std::string& what) {
+  const double w = r.ink.cols * r.mm_per_px, h = r.ink.rows * r.mm_per_px;
+  for (const Stroke& s : strokes) {
+    ASSERT_FALSE(s.points.empty()) << what;
+    for (const Vec2& p : s.points) {
+      ASSERT_TRUE(std::isfinite(p.x()) && std::isfinite(p.y())) << what;
+      EXPECT_TRUE(p.x() >= -0.1 && p.y() >= -0.1 && p.x() <= w + 0.1 && p.y() <= h + 0.1) << what << ": " << p.transpose();
+    }
+  }
+}
+
+TEST(InkSplit, DiscsAreMarksLinesAndThickBarsStayLinesAndNothingIsLost) {
+  cv::Mat ink = blank(400, 300);
+  cv::circle(ink, {80, 80}, 30, 255, cv::FILLED);                 // a black mark
+  cv::line(ink, {150, 20}, {380, 40}, 255, 4);                    // a line thinner than the pen
+  cv::line(ink, {150, 200}, {390, 210}, 255, 34);                 // a thick but long bar
+  const InkSplit s = split_ink(ink, 12.0);
+  EXPECT_EQ(s.mark_count, 1);
+  EXPECT_EQ(s.marks.at<uchar>(80, 80), 255);
+  EXPECT_EQ(s.marks.at<uchar>(30, 260), 0);
+  EXPECT_EQ(s.marks.at<uchar>(205, 270), 0) << "an elongated bar keeps its centre line";
+  EXPECT_EQ(cv::countNonZero(s.lines & s.marks), 0);
+  EXPECT_EQ(cv::countNonZero((s.lines | s.marks) != ink), 0) << "lines and marks are the ink, no more, no less";
+  EXPECT_EQ(split_ink(blank(), 12.0).mark_count, 0);
+}
+
+TEST(MarkFill, ADiscIsCoveredByOneFillPathThatStaysInside) {
+  for (const int radius : {12, 25, 60}) {
+    cv::Mat ink = blank(200, 200);
+    cv::circle(ink, {100, 100}, radius, 255, cv::FILLED);
+    const SketchRaster r = raster(ink);
+    MarkFillStats stats;
+    const auto strokes = fill_marks(ink, r, MarkFillOptions{1.2, 0.8, 0.5}, &stats);
+    ASSERT_EQ(strokes.size(), 1u) << "radius " << radius << ": one lift per mark";
+    EXPECT_EQ(strokes[0].kind, StrokeKind::Fill);
+    EXPECT_EQ(stats.raster_fallbacks, 0);
+    const cv::Mat drawn = render(strokes, r, 1.2);
+    cv::Mat grown;
+    cv::dilate(drawn, grown, cv::getStructuringElement(cv::MORPH_ELLIPSE, {3, 3}));
+    EXPECT_GT(covered(ink, grown), 0.99) << "radius " << radius;
+    cv::Mat outside_tolerance;
+    cv::dilate(ink, outside_tolerance, cv::getStructuringElement(cv::MORPH_ELLIPSE, {5, 5}));
+    EXPECT_EQ(cv::countNonZero(drawn & ~outside_tolerance), 0) << "radius " << radius << ": no ink beyond 2 px of the mark";
+  }
+}
+
+TEST(MarkFill, ARingIsFilledAndItsHoleLeftWhite) {
+  cv::Mat ink = blank(240, 240);
+  cv::circle(ink, {120, 120}, 90, 255, cv::FILLED);
+  cv::circle(ink, {120, 120}, 30, 0, cv::FILLED);
+  const SketchRaster r = raster(ink);
+  MarkFillStats stats;
+  const auto strokes = fill_marks(ink, r, MarkFillOptions{}, &stats);
+  ASSERT_FALSE(strokes.empty());
+  const cv::Mat drawn = render(strokes, r, 1.2);
+  cv::Mat grown;
+  cv::dilate(drawn, grown, cv::getStructuringElement(cv::MORPH_ELLIPSE, {3, 3}));
+  EXPECT_GT(covered(ink, grown), 0.98);
+  cv::Mat hole = blank(240, 240);
+  cv::circle(hole, {120, 120}, 27, 255, cv::FILLED);
+  EXPECT_EQ(cv::countNonZero(drawn & hole), 0) << "the hole stays paper";
+  EXPECT_LE(strokes.size(), 3u);
+}
+
+TEST(StrokeExtractor, FillsRecoverBlackMarksAndTipsStopAtTheInk) {
+  cv::Mat ink = blank(400, 300);
+  cv::circle(ink, {100, 100}, 40, 255, cv::FILLED);
+  cv::line(ink, {200, 50}, {380, 60}, 255, 10);  // 1 mm: a line a little under the pen's width
+  const SketchRaster r = raster(ink);
+  StrokeExtractorOptions thinning, fills;
+  fills.method = "fills";
+  ExtractionStats stats;
+  const auto a = extract_strokes(r, thinning);
+  const auto b = extract_strokes(r, fills, &stats);
+  EXPECT_EQ(stats.fill_strokes, 1);
+  EXPECT_EQ(stats.marks.marks, 1);
+  const Fidelity fa = measure_fidelity(r, a, 1.2), fb = measure_fidelity(r, b, 1.2);
+  EXPECT_GT(fb.recall, fa.recall + 0.2) << "the disc is filled, not drawn as a dot";
+  EXPECT_GT(fb.f_score, 0.95);
+  EXPECT_GT(fb.precision, fa.precision) << "the line's end caps no longer overshoot";
+  EXPECT_EQ(stats.trail_floor, 2u);
+  EXPECT_THROW(extract_strokes(r, StrokeExtractorOptions{"nonsense"}), std::invalid_argument);
+}
+
+TEST(StrokeExtractor, BadSketchesGiveValidResultsForEveryExtractor) {
+  std::vector<std::pair<std::string, cv::Mat>> cases;
+  cases.emplace_back("empty", blank());
+  cases.emplace_back("all ink", cv::Mat(240, 300, CV_8UC1, cv::Scalar(255)));
+  cv::Mat thin = blank();
+  cv::line(thin, {10, 10}, {290, 200}, 255, 1);
+  cv::line(thin, {10, 200}, {290, 10}, 255, 1);
+  cases.emplace_back("one-pixel lines", thin);
+  cv::Mat border = blank();
+  cv::rectangle(border, {0, 0}, {299, 239}, 255, 3);
+  cv::circle(border, {0, 120}, 40, 255, cv::FILLED);
+  cases.emplace_back("ink on the border", border);
+  cv::Mat eight = blank();
+  cv::circle(eight, {100, 120}, 50, 255, 3);
+  cv::circle(eight, {200, 120}, 50, 255, 3);
+  cases.emplace_back("self-touching loop", eight);
+  cv::Mat holes = blank();
+  cv::circle(holes, {150, 120}, 90, 255, cv::FILLED);
+  std::mt19937 rng(3);
+  for (int i = 0; i < 200; ++i) holes.at<uchar>(int(30 + rng() % 180), int(60 + rng() % 180)) = 0;
+  cases.emplace_back("pin-holes", holes);
+  cv::Mat specks = cv::Mat::zeros(1000, 1000, CV_8UC1);
+  for (int y = 5; y < 1000; y += 10)
+    for (int x = 5; x < 1000; x += 10) specks.at<uchar>(y, x) = 255;  // 10,000 one-pixel specks
+  cases.emplace_back("10000 specks", specks);
+  for (const auto& [what, ink] : cases) {
+    for (const std::string method : {"thinning", "fills", "paper"}) {
+      for (const int speckle : {0, 3}) {
+        StrokeExtractorOptions o;
+        o.method = method;
+        o.speckle_px = speckle;
+        ExtractionStats stats;
+        const auto t0 = std::chrono::steady_clock::now();
+        const auto strokes = extract_strokes(raster(ink), o, &stats);
+        const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        const std::string label = what + " / " + method + " / speckle " + std::to_string(speckle);
+        expect_valid(strokes, raster(ink), label);
+        EXPECT_LT(s, 30.0) << label;
+        if (what == "empty") EXPECT_TRUE(strokes.empty()) << label;
+        if (what == "10000 specks") EXPECT_EQ(stats.specks_removed, speckle > 1 ? 10000 : 0) << label;
+        if (what == "10000 specks" && speckle > 1) EXPECT_TRUE(strokes.empty()) << label;
+        if (what != "empty" && !(what == "10000 specks" && speckle > 1)) EXPECT_FALSE(strokes.empty()) << label;
+        if (method == "fills" && (what == "all ink" || what == "pin-holes")) EXPECT_GT(stats.fill_strokes, 0) << label;
+      }
+    }
+  }
+}
+
+TEST(StrokeExtractor, AHugeSketchIsRefusedFromItsHeaderBeforeDecoding) {
+  // A PNG that says 20,000 x 20,000 (400 megapixels): refused from the header, nothing decoded.
+  std::string png = "\x89PNG\r\n\x1a\n";
+  png += std::string("\0\0\0\x0dIHDR", 8);
+  for (const uint32_t v : {20000u, 20000u})
+    for (int shift = 24; shift >= 0; shift -= 8) png += char((v >> shift) & 0xff);
+  png += std::string("\x08\0\0\0\0\0\0\0\0", 9);
+  png += std::string("\0\0\0\0IEND\xae\x42\x60\x82", 12);
+  const auto path = std::filesystem::temp_directory_path() / ("aisketch-huge-" + std::to_string(::getpid()) + ".png");
+  std::ofstream(path, std::ios::binary) << png;
+  try {
+    read_gray_image(path.string());
+    FAIL() << "a 400-megapixel sketch was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("megapixels"), std::string::npos) << e.what();
+  }
+  std::filesystem::remove(path);
+}
+
+TEST(StrokeExtractor, RandomDrawingsStayOnTheInkAndMeetTheirFloor) {
+  for (uint32_t seed = 1; seed <= 12; ++seed) {
+    const auto d = testing::random_line_drawing(seed, {320, 260}, 6, 2 + int(seed % 4) * 3);
+    const SketchRaster r = raster(binarize(d.image, 0.5));
+    for (const std::string method : {"thinning", "fills"}) {
+      const double line_mm = (2 + int(seed % 4) * 3) * r.mm_per_px;
+      StrokeExtractorOptions o;
+      o.method = method;
+      o.brush_mm = line_mm;  // a pen as wide as the lines
+      ExtractionStats stats;
+      const auto strokes = extract_strokes(r, o, &stats);
+      expect_valid(strokes, r, method);
+      EXPECT_GE(strokes.size(), stats.trail_floor) << "seed " << seed << " " << method;
+      EXPECT_LE(double(strokes.size()), 1.05 * double(stats.trail_floor) + 1) << "seed " << seed << " " << method;
+      EXPECT_GT(measure_fidelity(r, strokes, line_mm).recall, 0.9) << "seed " << seed << " " << method;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace aisketch
