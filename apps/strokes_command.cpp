@@ -41,6 +41,7 @@ int run_strokes(const StrokesArgs& a) {
   options.method = a.extractor;
   options.brush_mm = brush;
   options.speckle_px = a.speckle_px;
+  options.paper_floor = true;
   if (a.detail_mm >= 0) options.tracer.simplify_px = a.detail_mm / sketch.mm_per_px;
   ExtractionStats stats;
   const auto t0 = std::chrono::steady_clock::now();

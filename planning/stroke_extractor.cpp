@@ -24,8 +24,10 @@ std::vector<Stroke> extract_strokes(const SketchRaster& input, const StrokeExtra
   if (o.method == "paper") {
     tracer.cover_trails = false;
     tracer.tip_retract_mm = 0;
-    tracer.cover_trails = true;  // only to count the floor of the same drawing
-    extract_strokes_by_thinning(sketch, tracer, &st.trail_floor);
+    if (o.paper_floor) {
+      tracer.cover_trails = true;  // only to count the floor of the same drawing
+      extract_strokes_by_thinning(sketch, tracer, &st.trail_floor);
+    }
     tracer.cover_trails = false;
     strokes = extract_strokes_by_thinning(sketch, tracer);
     st.line_strokes = int(strokes.size());

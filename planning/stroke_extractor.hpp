@@ -23,6 +23,7 @@ struct StrokeExtractorOptions {
   double mark_max_elongation = 8.0; // longer ink is a thick line: splitting it would cost lifts
   double tip_retract_brushes = 0.4; // fills: free tips pulled in by this many brush widths
   MarkFillOptions fill;             // brush_mm is taken from above
+  bool paper_floor = false;         // paper: also trace the graph once more to report its trail floor
 };
 
 struct ExtractionStats {
