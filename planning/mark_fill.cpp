@@ -105,13 +105,25 @@ bool join_inside(const cv::Mat& dist, cv::Point2d a, cv::Point2d b, double depth
 
 }  // namespace
 
-std::vector<Stroke> fill_marks(const cv::Mat& marks, const SketchRaster& frame, const MarkFillOptions& o, MarkFillStats* stats) {
+std::vector<Stroke> fill_marks(const cv::Mat& marks, const SketchRaster& frame, const MarkFillOptions& o, MarkFillStats* stats,
+                               const std::vector<Vec2>& entries_mm, std::vector<int>* entry_of_path) {
   CV_Assert(marks.type() == CV_8UC1);
   MarkFillStats st;
   std::vector<Stroke> out;
   const double brush_px = o.brush_mm / frame.mm_per_px, radius = 0.5 * brush_px, pitch = std::max(0.5, o.pitch_brushes * brush_px);
   cv::Mat labels, cc_stats, centroids;
   const int n = cv::connectedComponentsWithStats(marks, labels, cc_stats, centroids, 8, CV_32S);
+  // Each entry belongs to the mark under it or within entry_reach_px of it.
+  std::vector<int> entry_mark(entries_mm.size(), 0);
+  const int reach = std::max(0, o.entry_reach_px);
+  for (std::size_t e = 0; e < entries_mm.size(); ++e) {
+    const Vec2 px = frame.mm_to_px(entries_mm[e]);
+    for (int dy = -reach; dy <= reach && !entry_mark[e]; ++dy)
+      for (int dx = -reach; dx <= reach && !entry_mark[e]; ++dx) {
+        const int x = int(std::floor(px.x())) + dx, y = int(std::floor(px.y())) + dy;
+        if (x >= 0 && y >= 0 && x < labels.cols && y < labels.rows) entry_mark[e] = labels.at<int>(y, x);
+      }
+  }
   for (int i = 1; i < n; ++i) {
     ++st.marks;
     const cv::Rect box(cc_stats.at<int>(i, cv::CC_STAT_LEFT), cc_stats.at<int>(i, cv::CC_STAT_TOP), cc_stats.at<int>(i, cv::CC_STAT_WIDTH),
@@ -173,11 +185,29 @@ std::vector<Stroke> fill_marks(const cv::Mat& marks, const SketchRaster& frame, 
     st.loops += int(loops.size());
     std::vector<bool> used(loops.size(), false);
     std::vector<std::vector<cv::Point2d>> paths;
-    for (std::size_t first = 0; first < loops.size(); ++first) {
+    // With an entry, the first path starts on the outermost loop nearest to it.
+    int entry = -1;
+    for (std::size_t e = 0; e < entries_mm.size() && entry < 0; ++e)
+      if (entry_mark[e] == i) entry = int(e);
+    std::size_t first_loop = 0, first_vertex = 0;
+    if (entry >= 0 && !loops.empty()) {
+      const Vec2 px = frame.mm_to_px(entries_mm[std::size_t(entry)]);
+      const cv::Point2d at(px.x() - roi.x, px.y() - roi.y);
+      double best = std::numeric_limits<double>::infinity();
+      const std::size_t outer = levels.empty() ? loops.size() : levels.front().size();
+      for (std::size_t l = 0; l < outer; ++l)
+        for (std::size_t v = 0; v < loops[l].size(); ++v)
+          if (const double d = cv::norm(loops[l][v] - at); d < best) best = d, first_loop = l, first_vertex = v;
+    }
+    std::vector<int> path_entry;
+    for (std::size_t k = 0; k < loops.size(); ++k) {
+      const std::size_t first = k == 0 ? first_loop : k == first_loop ? 0 : k;
       if (used[first]) continue;
       used[first] = true;
-      std::vector<cv::Point2d> path(loops[first].begin(), loops[first].end());
-      path.push_back(loops[first].front());
+      const std::size_t start = k == 0 ? first_vertex : 0;
+      std::vector<cv::Point2d> path;
+      for (std::size_t j = 0; j <= loops[first].size(); ++j) path.push_back(loops[first][(start + j) % loops[first].size()]);
+      path_entry.push_back(k == 0 ? entry : -1);
       for (;;) {
         const cv::Point2d at = path.back();
         double best = std::numeric_limits<double>::infinity();
@@ -196,7 +226,9 @@ std::vector<Stroke> fill_marks(const cv::Mat& marks, const SketchRaster& frame, 
       }
       paths.push_back(std::move(path));
     }
-    for (const auto& path : paths) {
+    for (std::size_t p = 0; p < paths.size(); ++p) {
+      const auto& path = paths[p];
+      if (entry_of_path) entry_of_path->push_back(path_entry[p]);
       Stroke s;
       s.kind = StrokeKind::Fill;
       for (const cv::Point2d& p : path) s.points.push_back(frame.px_to_mm(Vec2(p.x + roi.x, p.y + roi.y)));

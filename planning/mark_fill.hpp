@@ -14,6 +14,7 @@ struct MarkFillOptions {
   double brush_mm = 1.2;
   double pitch_brushes = 0.8;  // loop spacing in brush widths (< 1 leaves no paper between loops)
   double simplify_px = 0.5;    // outline simplification before offsetting
+  int entry_reach_px = 3;      // an entry this close to a mark belongs to it
 };
 
 struct MarkFillStats {
@@ -22,6 +23,10 @@ struct MarkFillStats {
 };
 
 // marks: a sketch-sized CV_8UC1 mask (255 = mark). Strokes are StrokeKind::Fill paths in paper mm.
-std::vector<Stroke> fill_marks(const cv::Mat& marks, const SketchRaster& frame, const MarkFillOptions& options, MarkFillStats* stats = nullptr);
+// entries_mm: where lines run into marks (paper mm); a mark an entry touches starts its first path
+// at the outline point nearest to it, so that the line can go on into the fill without a lift;
+// entry_of_path (one per returned stroke) tells which entry a path starts at, or -1.
+std::vector<Stroke> fill_marks(const cv::Mat& marks, const SketchRaster& frame, const MarkFillOptions& options, MarkFillStats* stats = nullptr,
+                               const std::vector<Vec2>& entries_mm = {}, std::vector<int>* entry_of_path = nullptr);
 
 }  // namespace aisketch

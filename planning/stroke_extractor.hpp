@@ -28,6 +28,7 @@ struct StrokeExtractorOptions {
 
 struct ExtractionStats {
   int specks_removed = 0, line_strokes = 0, fill_strokes = 0;
+  int lines_into_fills = 0;  // lines that go on into a mark's fill without a lift
   std::size_t trail_floor = 0;  // the fewest strokes for these lines (one per junction-free piece, max(1, odd/2) per graph component) plus one per mark
   MarkFillStats marks;
 };

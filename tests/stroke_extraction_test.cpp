@@ -126,6 +126,22 @@ TEST(StrokeExtractor, FillsRecoverBlackMarksAndTipsStopAtTheInk) {
   EXPECT_THROW(extract_strokes(r, StrokeExtractorOptions{"nonsense"}), std::invalid_argument);
 }
 
+TEST(StrokeExtractor, ALineRunningIntoAMarkGoesOnIntoItsFillWithoutALift) {
+  cv::Mat ink = blank(400, 300);
+  cv::circle(ink, {100, 150}, 40, 255, cv::FILLED);
+  cv::line(ink, {135, 150}, {380, 120}, 255, 8);  // an eye's pupil and the line leading to it
+  const SketchRaster r = raster(ink);
+  StrokeExtractorOptions fills;
+  fills.method = "fills";
+  ExtractionStats stats;
+  const auto strokes = extract_strokes(r, fills, &stats);
+  EXPECT_EQ(stats.lines_into_fills, 1);
+  ASSERT_EQ(strokes.size(), 1u) << "one lift for the line and its mark";
+  const Fidelity f = measure_fidelity(r, strokes, 1.2);
+  EXPECT_GT(f.recall, 0.98);
+  EXPECT_GT(f.f_score, 0.95);
+}
+
 TEST(StrokeExtractor, BadSketchesGiveValidResultsForEveryExtractor) {
   std::vector<std::pair<std::string, cv::Mat>> cases;
   cases.emplace_back("empty", blank());
