@@ -32,7 +32,7 @@ struct StrokesArgs {
 
 int run_strokes(const StrokesArgs& a) {
   const RobotProfile profile = load_robot_profile(resolve_robot_profile(a.robot));
-  if (a.extractor != "thinning" && a.extractor != "fills" && a.extractor != "paper") throw InputError("--extractor must be 'thinning', 'fills' or 'paper', not '" + a.extractor + "'");
+  if (a.extractor != "thinning" && a.extractor != "fills" && a.extractor != "medial" && a.extractor != "paper") throw InputError("--extractor must be 'thinning', 'fills', 'medial' or 'paper', not '" + a.extractor + "'");
   OutputDir out(a.outdir);
   const Workcell cell(profile);
   const SketchRaster sketch = fit_to_paper(binarize(read_gray_image(a.input, {50.0, a.threshold}), a.threshold), cell.paper_width_mm(), cell.paper_height_mm());
@@ -92,7 +92,7 @@ void add_strokes_command(CLI::App& app, int* exit_code) {
   CLI::App* cmd = app.add_subcommand("strokes", "Extract strokes from a raster sketch, with a fidelity overlay");
   cmd->add_option("SKETCH", args->input, "Raster line drawing")->required();
   cmd->add_option("-o,--output", args->outdir, "Output folder")->required();
-  cmd->add_option("--extractor", args->extractor, "thinning (centre lines as the fewest trails), fills (also tips pulled in, black marks filled) or paper (one stroke per thinned branch)")->capture_default_str();
+  cmd->add_option("--extractor", args->extractor, "thinning (centre lines as the fewest trails), fills (also tips pulled in, black marks filled), medial (fills with CGAL straight-skeleton centre lines) or paper (one stroke per thinned branch)")->capture_default_str();
   cmd->add_option("--threshold", args->threshold, "Ink where gray < threshold")->check(CLI::Range(0.0, 1.0))->capture_default_str();
   cmd->add_option("--brush", args->brush_mm, "Brush width in mm for the fidelity render (default: the profile's pen width)");
   cmd->add_option("--robot", args->robot, "Robot profile (paper size, pen width)")->capture_default_str();

@@ -5,6 +5,8 @@ add_library(aisketch_planning STATIC
   stroke_ends.cpp
   ink_split.cpp
   mark_fill.cpp
+  cgal_outlines.cpp
+  medial_axis.cpp
   stroke_extractor.cpp
   raster_input.cpp
   svg_reader.cpp

@@ -1,8 +1,7 @@
 #include "planning/mark_fill.hpp"
 
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Polygon_2.h>
-#include <CGAL/Polygon_with_holes_2.h>
+#include "planning/cgal_outlines.hpp"
+
 #include <CGAL/create_offset_polygons_2.h>
 #include <CGAL/create_straight_skeleton_from_polygon_with_holes_2.h>
 
@@ -15,44 +14,13 @@ namespace aisketch {
 
 namespace {
 
-// Inexact constructions (exact ones are 5-20x slower); outlines are validated first, since an invalid
-// polygon with holes can crash the skeleton builder.
-using K = CGAL::Exact_predicates_inexact_constructions_kernel;
-using Polygon = CGAL::Polygon_2<K>;
-using PolygonWithHoles = CGAL::Polygon_with_holes_2<K>;
+using outlines::K;
+using outlines::Polygon;
+using outlines::PolygonWithHoles;
 using Loop = std::vector<cv::Point2d>;  // closed, in sketch pixels (continuous, pixel centres at +0.5)
 
-// A traced contour as a simple polygon of the wanted orientation, or nothing when it is degenerate.
-std::optional<Polygon> to_polygon(const std::vector<cv::Point>& contour, double simplify_px, bool ccw) {
-  std::vector<cv::Point> simple;
-  cv::approxPolyDP(contour, simple, simplify_px, true);
-  if (simple.size() < 3) return std::nullopt;
-  Polygon p;
-  for (const cv::Point& q : simple) p.push_back(K::Point_2(q.x + 0.5, q.y + 0.5));
-  if (!p.is_simple() || p.area() == 0) return std::nullopt;
-  if (p.is_counterclockwise_oriented() != ccw) p.reverse_orientation();
-  return p;
-}
-
-// Holes strictly inside the outline and apart from it and from each other (what the skeleton needs).
-bool valid_with_holes(const Polygon& outer, const std::vector<Polygon>& holes) {
-  auto crosses = [](const Polygon& a, const Polygon& b) {
-    for (auto ea = a.edges_begin(); ea != a.edges_end(); ++ea)
-      for (auto eb = b.edges_begin(); eb != b.edges_end(); ++eb)
-        if (CGAL::do_intersect(*ea, *eb)) return true;
-    return false;
-  };
-  for (std::size_t i = 0; i < holes.size(); ++i) {
-    if (outer.bounded_side(holes[i][0]) != CGAL::ON_BOUNDED_SIDE || crosses(outer, holes[i])) return false;
-    for (std::size_t j = 0; j < i; ++j)
-      if (crosses(holes[i], holes[j]) || holes[j].bounded_side(holes[i][0]) != CGAL::ON_UNBOUNDED_SIDE) return false;
-  }
-  return true;
-}
-
 // Offset loops of one outline with its holes at the given distances inside; empty on failure.
-std::optional<std::vector<std::vector<Loop>>> cgal_offsets(const Polygon& outer, const std::vector<Polygon>& holes, const std::vector<double>& offsets) {
-  PolygonWithHoles pwh(outer, holes.begin(), holes.end());
+std::optional<std::vector<std::vector<Loop>>> cgal_offsets(const PolygonWithHoles& pwh, const std::vector<double>& offsets) {
   const auto ss = CGAL::create_interior_straight_skeleton_2(pwh, K());
   if (!ss) return std::nullopt;
   std::vector<std::vector<Loop>> levels;
@@ -140,28 +108,15 @@ std::vector<Stroke> fill_marks(const cv::Mat& marks, const SketchRaster& frame, 
     for (double d = std::max(0.25, radius - 0.5); d < deepest; d += pitch) offsets.push_back(d);
     if (offsets.empty()) offsets.push_back(std::max(0.25, deepest * 0.5));
 
-    std::vector<std::vector<cv::Point>> contours;
-    std::vector<cv::Vec4i> hierarchy;
-    cv::findContours(comp, contours, hierarchy, cv::RETR_CCOMP, cv::CHAIN_APPROX_NONE);
     std::vector<std::vector<Loop>> levels;
-    bool cgal_ok = true;
-    for (std::size_t c = 0; c < contours.size() && cgal_ok; ++c) {
-      if (hierarchy[c][3] >= 0) continue;  // holes go with their outline
-      const auto outer = to_polygon(contours[c], o.simplify_px, true);
-      std::vector<Polygon> holes;
-      for (int h = hierarchy[c][2]; h >= 0 && outer; h = hierarchy[std::size_t(h)][0]) {
-        const auto hole = to_polygon(contours[std::size_t(h)], o.simplify_px, false);
-        if (hole) holes.push_back(*hole);
-        else if (cv::contourArea(contours[std::size_t(h)]) > 2.0) cgal_ok = false;  // a real hole that will not make a polygon
-      }
+    std::vector<PolygonWithHoles> shapes;
+    bool cgal_ok = outlines::component_outlines(comp, o.simplify_px, shapes);
+    for (std::size_t c = 0; c < shapes.size() && cgal_ok; ++c) {
       std::optional<std::vector<std::vector<Loop>>> got;
-      if (outer && cgal_ok && !valid_with_holes(*outer, holes)) cgal_ok = false;
-      if (outer && cgal_ok) {
-        try {
-          got = cgal_offsets(*outer, holes, offsets);
-        } catch (const std::exception&) {
-          got.reset();
-        }
+      try {
+        got = cgal_offsets(shapes[c], offsets);
+      } catch (const std::exception&) {
+        got.reset();
       }
       if (!got) {
         cgal_ok = false;

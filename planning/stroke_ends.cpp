@@ -47,4 +47,23 @@ std::vector<Vec2> trim_polyline(const std::vector<Vec2>& points, double front_mm
   return p;
 }
 
+void retract_tips(StrokeGraph& graph, const SketchRaster& sketch, double mm, const cv::Mat& keep_tips) {
+  std::vector<int> degree(graph.nodes.size(), 0);
+  for (const auto& e : graph.edges) ++degree[std::size_t(e.a)], ++degree[std::size_t(e.b)];
+  auto is_tip = [&](int node) {
+    if (degree[std::size_t(node)] != 1) return false;
+    if (keep_tips.empty()) return true;
+    const Vec2 px = sketch.mm_to_px(graph.nodes[std::size_t(node)]);
+    const int x = int(px.x()), y = int(px.y());
+    return x < 0 || y < 0 || x >= keep_tips.cols || y >= keep_tips.rows || keep_tips.at<uchar>(y, x) == 0;
+  };
+  for (auto& e : graph.edges) {
+    const bool a = is_tip(e.a), b = e.a != e.b && is_tip(e.b);
+    if (!a && !b) continue;
+    e.points = trim_polyline(e.points, a ? mm : 0.0, b ? mm : 0.0);
+    if (a) graph.nodes[std::size_t(e.a)] = e.points.front();
+    if (b) graph.nodes[std::size_t(e.b)] = e.points.back();
+  }
+}
+
 }  // namespace aisketch

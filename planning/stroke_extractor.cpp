@@ -7,13 +7,14 @@
 #include <opencv2/imgproc.hpp>
 
 #include "planning/ink_split.hpp"
+#include "planning/medial_axis.hpp"
 #include "planning/stroke_filters.hpp"
 
 namespace aisketch {
 
 std::vector<Stroke> extract_strokes(const SketchRaster& input, const StrokeExtractorOptions& o, ExtractionStats* stats) {
-  if (o.method != "thinning" && o.method != "fills" && o.method != "paper") {
-    throw std::invalid_argument("extractor must be 'thinning', 'fills' or 'paper', not '" + o.method + "'");
+  if (o.method != "thinning" && o.method != "fills" && o.method != "medial" && o.method != "paper") {
+    throw std::invalid_argument("extractor must be 'thinning', 'fills', 'medial' or 'paper', not '" + o.method + "'");
   }
   ExtractionStats st;
   SketchRaster sketch = input;
@@ -34,7 +35,7 @@ std::vector<Stroke> extract_strokes(const SketchRaster& input, const StrokeExtra
     strokes = extract_strokes_by_thinning(sketch, tracer);
     st.line_strokes = int(strokes.size());
   } else {
-    const bool fills = o.method == "fills";
+    const bool fills = o.method == "fills" || o.method == "medial";
     tracer.cover_trails = true;
     tracer.tip_retract_mm = fills ? o.tip_retract_brushes * o.brush_mm : 0.0;
     const double brush_px = o.brush_mm / sketch.mm_per_px;
@@ -48,7 +49,24 @@ std::vector<Stroke> extract_strokes(const SketchRaster& input, const StrokeExtra
       const int reach = 2 * std::max(2, int(std::ceil(brush_px))) + 1;
       cv::dilate(split.marks, tracer.keep_tips, cv::getStructuringElement(cv::MORPH_ELLIPSE, {reach, reach}));
     }
-    strokes = extract_strokes_by_thinning(lines, tracer, &st.trail_floor);
+    if (o.method == "medial") {
+      // CGAL's medial axis for the lines; what it cannot take (degenerate outlines) is thinned.
+      MedialAxis axis = medial_axis(lines, o.medial);
+      st.medial_fallbacks = axis.fallbacks;
+      // No tip retraction: with the spurs pruned, the skeleton's ends already sit about half a line
+      // width inside the tips (measured: pulling them in further loses more recall than it gains).
+      st.trail_floor = trail_floor(axis.graph);
+      strokes = cover_with_trails(axis.graph);
+      if (cv::countNonZero(axis.leftover) > 0) {
+        SketchRaster rest = lines;
+        rest.ink = axis.leftover;
+        std::size_t rest_floor = 0;
+        for (Stroke& s : extract_strokes_by_thinning(rest, tracer, &rest_floor)) strokes.push_back(std::move(s));
+        st.trail_floor += rest_floor;
+      }
+    } else {
+      strokes = extract_strokes_by_thinning(lines, tracer, &st.trail_floor);
+    }
     st.line_strokes = int(strokes.size());
     st.trail_floor += std::size_t(split.mark_count);
     if (split.mark_count > 0) {

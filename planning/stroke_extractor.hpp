@@ -1,7 +1,8 @@
 // Sketch → strokes, the planner's one entry point. "thinning" (the default): centre lines by thinning,
 // covered by the fewest trails. "fills": the same for lines, with free tips pulled in, and black
 // marks split off and filled with joined CGAL offset loops. "paper" (the AiSketcher baseline):
-// thinning, every traced branch its own stroke.
+// thinning, every traced branch its own stroke. "medial": as fills, with the lines' centre lines from
+// CGAL's straight skeleton (planning/medial_axis.hpp) instead of thinning.
 #pragma once
 
 #include <string>
@@ -10,12 +11,13 @@
 #include "core/sketch_raster.hpp"
 #include "core/stroke.hpp"
 #include "planning/mark_fill.hpp"
+#include "planning/medial_axis.hpp"
 #include "planning/thinning_tracer.hpp"
 
 namespace aisketch {
 
 struct StrokeExtractorOptions {
-  std::string method = "thinning";  // "fills" or "paper"
+  std::string method = "thinning";  // "fills", "medial" or "paper"
   double brush_mm = 1.2;            // the pen's width on the paper
   ThinningTracerOptions tracer;     // smoothing and simplification (cover_trails follows the method)
   int speckle_px = 0;               // ink components below this area are dropped (and counted)
@@ -23,12 +25,14 @@ struct StrokeExtractorOptions {
   double mark_max_elongation = 8.0; // longer ink is a thick line: splitting it would cost lifts
   double tip_retract_brushes = 0.4; // fills: free tips pulled in by this many brush widths
   MarkFillOptions fill;             // brush_mm is taken from above
+  MedialAxisOptions medial;         // medial: the CGAL centre lines
   bool paper_floor = false;         // paper: also trace the graph once more to report its trail floor
 };
 
 struct ExtractionStats {
   int specks_removed = 0, line_strokes = 0, fill_strokes = 0;
-  int lines_into_fills = 0;  // lines that go on into a mark's fill without a lift
+  int lines_into_fills = 0;
+  int medial_fallbacks = 0;  // medial: line components thinned because their outline was degenerate  // lines that go on into a mark's fill without a lift
   std::size_t trail_floor = 0;  // the fewest strokes for these lines (one per junction-free piece, max(1, odd/2) per graph component) plus one per mark
   MarkFillStats marks;
 };

@@ -167,26 +167,6 @@ std::vector<Vec2> chain_to_mm(const std::vector<cv::Point>& pixels, bool closed,
   return out;
 }
 
-// Pulls every degree-1 node's branch end in (the node moves with it), unless keep_tips is set there.
-void retract_tips(StrokeGraph& graph, const SketchRaster& sketch, const ThinningTracerOptions& o) {
-  std::vector<int> degree(graph.nodes.size(), 0);
-  for (const auto& e : graph.edges) ++degree[std::size_t(e.a)], ++degree[std::size_t(e.b)];
-  auto is_tip = [&](int node) {
-    if (degree[std::size_t(node)] != 1) return false;
-    if (o.keep_tips.empty()) return true;
-    const Vec2 px = sketch.mm_to_px(graph.nodes[std::size_t(node)]);
-    const int x = int(px.x()), y = int(px.y());
-    return x < 0 || y < 0 || x >= o.keep_tips.cols || y >= o.keep_tips.rows || o.keep_tips.at<uchar>(y, x) == 0;
-  };
-  for (auto& e : graph.edges) {
-    const bool a = is_tip(e.a), b = e.a != e.b && is_tip(e.b);
-    if (!a && !b) continue;
-    e.points = trim_polyline(e.points, a ? o.tip_retract_mm : 0.0, b ? o.tip_retract_mm : 0.0);
-    if (a) graph.nodes[std::size_t(e.a)] = e.points.front();
-    if (b) graph.nodes[std::size_t(e.b)] = e.points.back();
-  }
-}
-
 }  // namespace
 
 std::vector<Stroke> extract_strokes_by_thinning(const SketchRaster& sketch, const ThinningTracerOptions& options, std::size_t* floor) {
@@ -293,7 +273,7 @@ std::vector<Stroke> extract_strokes_by_thinning(const SketchRaster& sketch, cons
     graph.edges.push_back(std::move(edge));
   }
   if (floor) *floor = strokes.size() + trail_floor(graph);  // dots and junction-free loops, then the graph
-  if (options.tip_retract_mm > 0) retract_tips(graph, sketch, options);
+  if (options.tip_retract_mm > 0) retract_tips(graph, sketch, options.tip_retract_mm, options.keep_tips);
   for (Stroke& s : cover_with_trails(graph)) strokes.push_back(std::move(s));
   return strokes;
 }

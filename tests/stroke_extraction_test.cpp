@@ -16,6 +16,7 @@
 #include "planning/fidelity.hpp"
 #include "planning/ink_split.hpp"
 #include "planning/mark_fill.hpp"
+#include "planning/medial_axis.hpp"
 #include "planning/raster_input.hpp"
 #include "planning/stroke_extractor.hpp"
 #include "planning/stroke_renderer.hpp"
@@ -142,6 +143,42 @@ TEST(StrokeExtractor, ALineRunningIntoAMarkGoesOnIntoItsFillWithoutALift) {
   EXPECT_GT(f.f_score, 0.95);
 }
 
+TEST(MedialAxis, ThickShapesGiveTheirCentreLinesWithoutSpursAndJunctionsAsOneNode) {
+  const auto extract = [](const cv::Mat& ink, ExtractionStats* stats = nullptr) {
+    StrokeExtractorOptions o;
+    o.method = "medial";
+    return extract_strokes(raster(ink), o, stats);
+  };
+  cv::Mat bar = blank(400, 200);
+  cv::line(bar, {40, 100}, {360, 100}, 255, 9);
+  ExtractionStats bar_stats;
+  const auto one = extract(bar, &bar_stats);
+  EXPECT_EQ(bar_stats.medial_fallbacks, 0) << "the bar's outline goes to CGAL, not to thinning";
+  ASSERT_EQ(one.size(), 1u) << "a straight bar is one stroke: no spurs at its ends";
+  const double length = one[0].length();
+  EXPECT_GT(length, 29.0);  // 32 mm between the round caps' centres, ends a half width in
+  EXPECT_LT(length, 33.0);
+  for (const Vec2& p : one[0].points) EXPECT_NEAR(p.y(), 10.05, 0.2) << "on the centre line";
+
+  cv::Mat plus = blank(300, 300);
+  cv::line(plus, {30, 150}, {270, 150}, 255, 9);
+  cv::line(plus, {150, 30}, {150, 270}, 255, 9);
+  MedialAxis axis = medial_axis(raster(plus));
+  std::vector<int> degree(axis.graph.nodes.size(), 0);
+  for (const auto& e : axis.graph.edges) ++degree[std::size_t(e.a)], ++degree[std::size_t(e.b)];
+  EXPECT_EQ(std::count(degree.begin(), degree.end(), 4), 1) << "the crossing is one node";
+  EXPECT_EQ(axis.graph.edges.size(), 4u);
+  ExtractionStats stats;
+  EXPECT_EQ(extract(plus, &stats).size(), 2u) << "two straight trails through the crossing";
+
+  cv::Mat ring = blank(300, 300);
+  cv::circle(ring, {150, 150}, 100, 255, 9);
+  const auto loop = extract(ring);
+  ASSERT_EQ(loop.size(), 1u);
+  EXPECT_TRUE(loop[0].closed);
+  EXPECT_NEAR(loop[0].length(), 2 * CV_PI * 10.0, 0.5);
+}
+
 TEST(StrokeExtractor, BadSketchesGiveValidResultsForEveryExtractor) {
   std::vector<std::pair<std::string, cv::Mat>> cases;
   cases.emplace_back("empty", blank());
@@ -168,7 +205,7 @@ TEST(StrokeExtractor, BadSketchesGiveValidResultsForEveryExtractor) {
     for (int x = 5; x < 1000; x += 10) specks.at<uchar>(y, x) = 255;  // 10,000 one-pixel specks
   cases.emplace_back("10000 specks", specks);
   for (const auto& [what, ink] : cases) {
-    for (const std::string method : {"thinning", "fills", "paper"}) {
+    for (const std::string method : {"thinning", "fills", "medial", "paper"}) {
       for (const int speckle : {0, 3}) {
         StrokeExtractorOptions o;
         o.method = method;
@@ -184,7 +221,7 @@ TEST(StrokeExtractor, BadSketchesGiveValidResultsForEveryExtractor) {
         if (what == "10000 specks") EXPECT_EQ(stats.specks_removed, speckle > 1 ? 10000 : 0) << label;
         if (what == "10000 specks" && speckle > 1) EXPECT_TRUE(strokes.empty()) << label;
         if (what != "empty" && !(what == "10000 specks" && speckle > 1)) EXPECT_FALSE(strokes.empty()) << label;
-        if (method == "fills" && (what == "all ink" || what == "pin-holes")) EXPECT_GT(stats.fill_strokes, 0) << label;
+        if ((method == "fills" || method == "medial") && (what == "all ink" || what == "pin-holes")) EXPECT_GT(stats.fill_strokes, 0) << label;
       }
     }
   }
@@ -213,7 +250,7 @@ TEST(StrokeExtractor, RandomDrawingsStayOnTheInkAndMeetTheirFloor) {
   for (uint32_t seed = 1; seed <= 12; ++seed) {
     const auto d = testing::random_line_drawing(seed, {320, 260}, 6, 2 + int(seed % 4) * 3);
     const SketchRaster r = raster(binarize(d.image, 0.5));
-    for (const std::string method : {"thinning", "fills"}) {
+    for (const std::string method : {"thinning", "fills", "medial"}) {
       const double line_mm = (2 + int(seed % 4) * 3) * r.mm_per_px;
       StrokeExtractorOptions o;
       o.method = method;

@@ -1,0 +1,201 @@
+#include "planning/medial_axis.hpp"
+
+#include <CGAL/create_straight_skeleton_from_polygon_with_holes_2.h>
+
+#include <map>
+#include <numeric>
+
+#include <opencv2/imgproc.hpp>
+
+#include "planning/cgal_outlines.hpp"
+
+namespace aisketch {
+
+namespace {
+
+using outlines::K;
+
+// One component's skeleton as a plain multigraph in sketch pixels.
+struct Skeleton {
+  std::vector<cv::Point2d> pos;
+  std::vector<double> time;  // distance to the outline: the local half-width
+  struct Edge {
+    int a, b;
+    bool alive = true;
+  };
+  std::vector<Edge> edges;
+
+  std::vector<std::vector<int>> adjacency() const {
+    std::vector<std::vector<int>> adj(pos.size());
+    for (std::size_t e = 0; e < edges.size(); ++e) {
+      if (!edges[e].alive) continue;
+      adj[std::size_t(edges[e].a)].push_back(int(e));
+      adj[std::size_t(edges[e].b)].push_back(int(e));
+    }
+    return adj;
+  }
+  int other(int e, int v) const { return edges[std::size_t(e)].a == v ? edges[std::size_t(e)].b : edges[std::size_t(e)].a; }
+  double length(int e) const { return cv::norm(pos[std::size_t(edges[std::size_t(e)].a)] - pos[std::size_t(edges[std::size_t(e)].b)]); }
+};
+
+bool add_skeleton(const outlines::PolygonWithHoles& shape, Skeleton& g) {
+  const auto ss = CGAL::create_interior_straight_skeleton_2(shape, K());
+  if (!ss) return false;
+  std::map<int, int> node_of;
+  auto node = [&](const auto& v) {
+    auto [it, inserted] = node_of.emplace(v->id(), int(g.pos.size()));
+    if (inserted) {
+      g.pos.emplace_back(CGAL::to_double(v->point().x()), CGAL::to_double(v->point().y()));
+      g.time.push_back(CGAL::to_double(v->time()));
+    }
+    return it->second;
+  };
+  for (auto h = ss->halfedges_begin(); h != ss->halfedges_end(); ++h) {
+    if (!h->is_bisector() || h->id() > h->opposite()->id()) continue;
+    const auto a = h->opposite()->vertex(), b = h->vertex();
+    if (!a->is_skeleton() || !b->is_skeleton()) continue;  // bisectors into the outline's corners
+    g.edges.push_back({node(a), node(b)});
+  }
+  return true;
+}
+
+// Removes leaf branches shorter than the half-width where they join (end effects of the outline).
+int prune_spurs(Skeleton& g, double factor) {
+  int pruned = 0;
+  for (int pass = 0; pass < 8; ++pass) {
+    const auto adj = g.adjacency();
+    std::vector<int> doomed;
+    for (std::size_t v = 0; v < adj.size(); ++v) {
+      if (adj[v].size() != 1) continue;
+      std::vector<int> walk;
+      int at = int(v), e = adj[v][0];
+      double length = 0;
+      for (;;) {
+        walk.push_back(e);
+        length += g.length(e);
+        at = g.other(e, at);
+        if (adj[std::size_t(at)].size() != 2) break;
+        e = adj[std::size_t(at)][0] == e ? adj[std::size_t(at)][1] : adj[std::size_t(at)][0];
+        if (int(walk.size()) > int(g.edges.size())) break;
+      }
+      if (adj[std::size_t(at)].size() >= 3 && length < factor * g.time[std::size_t(at)] + 1.0) doomed.insert(doomed.end(), walk.begin(), walk.end());
+    }
+    if (doomed.empty()) break;
+    for (const int e : doomed)
+      if (g.edges[std::size_t(e)].alive) g.edges[std::size_t(e)].alive = false, ++pruned;
+  }
+  return pruned;
+}
+
+}  // namespace
+
+MedialAxis medial_axis(const SketchRaster& lines, const MedialAxisOptions& o) {
+  MedialAxis out;
+  out.leftover = cv::Mat::zeros(lines.ink.size(), CV_8UC1);
+  cv::Mat labels, stats, centroids;
+  const int n = cv::connectedComponentsWithStats(lines.ink, labels, stats, centroids, 8, CV_32S);
+  for (int i = 1; i < n; ++i) {
+    ++out.components;
+    const cv::Rect box(stats.at<int>(i, cv::CC_STAT_LEFT), stats.at<int>(i, cv::CC_STAT_TOP), stats.at<int>(i, cv::CC_STAT_WIDTH), stats.at<int>(i, cv::CC_STAT_HEIGHT));
+    const cv::Rect roi = (box + cv::Size(4, 4) - cv::Point(2, 2)) & cv::Rect(0, 0, labels.cols, labels.rows);
+    const cv::Mat comp = labels(roi) == i;
+    std::vector<outlines::PolygonWithHoles> shapes;
+    Skeleton g;
+    bool ok = stats.at<int>(i, cv::CC_STAT_AREA) >= 6 && outlines::component_outlines(comp, o.outline_simplify_px, shapes);
+    for (std::size_t s = 0; s < shapes.size() && ok; ++s) {
+      try {
+        ok = add_skeleton(shapes[s], g);
+      } catch (const std::exception&) {
+        ok = false;
+      }
+    }
+    if (!ok || g.edges.empty()) {
+      out.leftover(roi).setTo(255, comp);
+      ++out.fallbacks;
+      continue;
+    }
+    out.spurs_pruned += prune_spurs(g, o.spur_factor);
+
+    // Junctions closer than their half-widths are one node (a T or an X drawn with a thick brush
+    // splits into two or more skeleton nodes).
+    std::vector<int> parent(g.pos.size());
+    std::iota(parent.begin(), parent.end(), 0);
+    auto find = [&](int x) {
+      while (parent[std::size_t(x)] != x) x = parent[std::size_t(x)] = parent[std::size_t(parent[std::size_t(x)])];
+      return x;
+    };
+    {
+      const auto adj = g.adjacency();
+      for (std::size_t e = 0; e < g.edges.size(); ++e) {
+        auto& edge = g.edges[e];
+        if (!edge.alive || adj[std::size_t(edge.a)].size() < 3 || adj[std::size_t(edge.b)].size() < 3) continue;
+        if (g.length(int(e)) > 0.5 * (g.time[std::size_t(edge.a)] + g.time[std::size_t(edge.b)])) continue;
+        edge.alive = false;
+        parent[std::size_t(find(edge.a))] = find(edge.b);
+        ++out.junctions_merged;
+      }
+    }
+    // Merged positions; then chains through degree-2 nodes become the graph's edges.
+    std::vector<cv::Point2d> sum(g.pos.size(), {0, 0});
+    std::vector<int> count(g.pos.size(), 0);
+    for (std::size_t v = 0; v < g.pos.size(); ++v) sum[std::size_t(find(int(v)))] += g.pos[v], ++count[std::size_t(find(int(v)))];
+    Skeleton m;
+    std::vector<int> id(g.pos.size(), -1);
+    for (auto& e : g.edges) {
+      if (!e.alive) continue;
+      for (int* end : {&e.a, &e.b}) {
+        const int r = find(*end);
+        if (id[std::size_t(r)] < 0) {
+          id[std::size_t(r)] = int(m.pos.size());
+          m.pos.push_back(sum[std::size_t(r)] / count[std::size_t(r)]);
+          m.time.push_back(g.time[std::size_t(r)]);
+        }
+      }
+      if (find(e.a) != find(e.b)) m.edges.push_back({id[std::size_t(find(e.a))], id[std::size_t(find(e.b))]});
+    }
+    const auto adj = m.adjacency();
+    std::vector<bool> used(m.edges.size(), false);
+    std::vector<int> graph_node(m.pos.size(), -1);
+    auto to_mm = [&](const cv::Point2d& p) { return lines.px_to_mm(Vec2(p.x + roi.x, p.y + roi.y)); };
+    auto gnode = [&](int v) {
+      if (graph_node[std::size_t(v)] < 0) {
+        graph_node[std::size_t(v)] = int(out.graph.nodes.size());
+        out.graph.nodes.push_back(to_mm(m.pos[std::size_t(v)]));
+      }
+      return graph_node[std::size_t(v)];
+    };
+    auto walk = [&](int start, int e) {
+      std::vector<cv::Point2f> chain{cv::Point2f(m.pos[std::size_t(start)])};
+      int at = start;
+      for (;;) {
+        used[std::size_t(e)] = true;
+        at = m.other(e, at);
+        chain.emplace_back(m.pos[std::size_t(at)]);
+        if (adj[std::size_t(at)].size() != 2 || at == start) break;
+        const int next = adj[std::size_t(at)][0] == e ? adj[std::size_t(at)][1] : adj[std::size_t(at)][0];
+        if (used[std::size_t(next)]) break;
+        e = next;
+      }
+      std::vector<cv::Point2f> simple;
+      if (chain.size() > 2) cv::approxPolyDP(chain, simple, o.simplify_px, false);
+      else simple = chain;
+      StrokeGraph::Edge edge;
+      edge.a = gnode(start);
+      edge.b = gnode(at);
+      for (const auto& p : simple) edge.points.push_back(to_mm(p));
+      edge.points.front() = out.graph.nodes[std::size_t(edge.a)];
+      edge.points.back() = out.graph.nodes[std::size_t(edge.b)];
+      out.graph.edges.push_back(std::move(edge));
+    };
+    for (std::size_t v = 0; v < m.pos.size(); ++v) {
+      if (adj[v].size() == 2) continue;
+      for (const int e : adj[v])
+        if (!used[std::size_t(e)]) walk(int(v), e);
+    }
+    for (std::size_t e = 0; e < m.edges.size(); ++e)  // loops with no junction or end
+      if (!used[e]) walk(m.edges[e].a, int(e));
+  }
+  return out;
+}
+
+}  // namespace aisketch

@@ -1,0 +1,29 @@
+// Centre lines from CGAL: each line-ink outline (a polygon with holes, from the traced contour) gets
+// its interior straight skeleton; the bisectors between skeleton nodes are the medial axis. Spurs
+// shorter than the local half-width are pruned, junction nodes closer than their half-widths merge
+// (a T or an X in the drawing is one node), and the result is a stroke graph for the trail cover.
+// Components whose outline cannot be made valid are left for the caller (returned as a mask).
+#pragma once
+
+#include <opencv2/core.hpp>
+
+#include "core/sketch_raster.hpp"
+#include "planning/trail_cover.hpp"
+
+namespace aisketch {
+
+struct MedialAxisOptions {
+  double outline_simplify_px = 0.7;  // contour simplification before the skeleton (0.5: F +0.003, 2.5x slower)
+  double spur_factor = 1.5;          // prune leaf branches shorter than this × the half-width at their junction
+  double simplify_px = 0.5;          // Douglas–Peucker on the branches (ends exact)
+};
+
+struct MedialAxis {
+  StrokeGraph graph;   // paper millimetres
+  cv::Mat leftover;    // ink of the components the skeleton could not take (CV_8UC1, may be all zero)
+  int components = 0, fallbacks = 0, spurs_pruned = 0, junctions_merged = 0;
+};
+
+MedialAxis medial_axis(const SketchRaster& lines, const MedialAxisOptions& options = {});
+
+}  // namespace aisketch
