@@ -15,7 +15,7 @@ namespace aisketch {
 struct MedialAxisOptions {
   double outline_simplify_px = 0.7;  // contour simplification before the skeleton (0.5: F +0.003, 2.5x slower)
   double spur_factor = 1.5;          // prune leaf branches shorter than this × the half-width at their junction
-  double simplify_px = 0.5;          // Douglas–Peucker on the branches (ends exact)
+  double simplify_px = 0.5;          // Douglas–Peucker on the branches (ends exact); the extractor passes its detail tolerance
 };
 
 struct MedialAxis {

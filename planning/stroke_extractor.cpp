@@ -51,7 +51,9 @@ std::vector<Stroke> extract_strokes(const SketchRaster& input, const StrokeExtra
     }
     if (o.method == "medial") {
       // CGAL's medial axis for the lines; what it cannot take (degenerate outlines) is thinned.
-      MedialAxis axis = medial_axis(lines, o.medial);
+      MedialAxisOptions medial = o.medial;
+      medial.simplify_px = tracer.simplify_px;  // the detail knob, as for thinning
+      MedialAxis axis = medial_axis(lines, medial);
       st.medial_fallbacks = axis.fallbacks;
       // No tip retraction: with the spurs pruned, the skeleton's ends already sit about half a line
       // width inside the tips (measured: pulling them in further loses more recall than it gains).
