@@ -12,6 +12,69 @@
 
 namespace aisketch {
 
+namespace {
+
+// Fills the marks; open lines that end at a mark (within keep_tips) go on into its fill without a lift: the fill
+// starts on the mark's outline nearest the line's end, and the pen-down step between them must stay
+// on the ink (1 px tolerance). Returns the lines not joined, then the fills (joined or not).
+std::vector<Stroke> fill_marks_from_lines(std::vector<Stroke> strokes, const cv::Mat& marks, const SketchRaster& sketch, const cv::Mat& keep_tips,
+                                          MarkFillOptions fill, double brush_px, ExtractionStats& st) {
+  std::vector<Vec2> entries;
+  std::vector<std::pair<std::size_t, bool>> entry_end;  // (line stroke, at its front)
+  for (std::size_t k = 0; k < strokes.size(); ++k) {
+    const Stroke& l = strokes[k];
+    if (l.closed || l.points.size() < 2) continue;
+    for (const bool front : {true, false}) {
+      const Vec2 px = sketch.mm_to_px(front ? l.points.front() : l.points.back());
+      const int x = int(px.x()), y = int(px.y());
+      if (x < 0 || y < 0 || x >= keep_tips.cols || y >= keep_tips.rows || !keep_tips.at<uchar>(y, x)) continue;
+      entries.push_back(front ? l.points.front() : l.points.back());
+      entry_end.emplace_back(k, front);
+    }
+  }
+  cv::Mat ink_near;
+  cv::dilate(sketch.ink, ink_near, cv::getStructuringElement(cv::MORPH_RECT, {3, 3}));
+  auto on_ink = [&](const Vec2& a_mm, const Vec2& b_mm) {
+    const Vec2 a = sketch.mm_to_px(a_mm), b = sketch.mm_to_px(b_mm);
+    const int n = std::max(1, int(std::ceil((b - a).norm() / 0.5)));
+    for (int j = 0; j <= n; ++j) {
+      const Vec2 p = a + (b - a) * (double(j) / n);
+      const int x = int(std::floor(p.x())), y = int(std::floor(p.y()));
+      if (x < 0 || y < 0 || x >= ink_near.cols || y >= ink_near.rows || !ink_near.at<uchar>(y, x)) return false;
+    }
+    return true;
+  };
+  std::vector<int> entry_of;
+  fill.entry_reach_px = std::max(2, int(std::ceil(brush_px)));
+  std::vector<Stroke> fills = fill_marks(marks, sketch, fill, &st.marks, entries, &entry_of);
+  std::vector<bool> line_used(strokes.size(), false);
+  std::vector<Stroke> joined;
+  for (std::size_t f = 0; f < fills.size(); ++f) {
+    const int e = entry_of[f];
+    const bool usable = e >= 0 && !line_used[entry_end[std::size_t(e)].first];
+    const auto [k, front] = usable ? entry_end[std::size_t(e)] : std::pair<std::size_t, bool>{0, false};
+    if (!usable || !on_ink(front ? strokes[k].points.front() : strokes[k].points.back(), fills[f].points.front())) {
+      joined.push_back(std::move(fills[f]));
+      continue;
+    }
+    line_used[k] = true;
+    Stroke merged = std::move(strokes[k]);
+    if (front) std::reverse(merged.points.begin(), merged.points.end());  // the line ends at the entry
+    merged.kind = StrokeKind::Fill;
+    merged.points.insert(merged.points.end(), fills[f].points.begin(), fills[f].points.end());
+    joined.push_back(std::move(merged));
+    ++st.lines_into_fills;
+  }
+  std::vector<Stroke> out;
+  for (std::size_t k = 0; k < strokes.size(); ++k)
+    if (!line_used[k]) out.push_back(std::move(strokes[k]));
+  st.line_strokes = int(out.size());
+  for (Stroke& j : joined) out.push_back(std::move(j));
+  return out;
+}
+
+}  // namespace
+
 std::vector<Stroke> extract_strokes(const SketchRaster& input, const StrokeExtractorOptions& o, ExtractionStats* stats) {
   if (o.method != "thinning" && o.method != "fills" && o.method != "medial" && o.method != "paper") {
     throw std::invalid_argument("extractor must be 'thinning', 'fills', 'medial' or 'paper', not '" + o.method + "'");
@@ -74,64 +137,7 @@ std::vector<Stroke> extract_strokes(const SketchRaster& input, const StrokeExtra
     if (split.mark_count > 0) {
       MarkFillOptions fill = o.fill;
       fill.brush_mm = o.brush_mm;
-      // Open lines that end at a mark: each end is an entry; the fill starts there and the line
-      // goes on into it without a lift.
-      std::vector<Vec2> entries;
-      std::vector<std::pair<std::size_t, bool>> entry_end;  // (line stroke, at its front)
-      for (std::size_t k = 0; k < strokes.size(); ++k) {
-        const Stroke& l = strokes[k];
-        if (l.closed || l.points.size() < 2) continue;
-        for (const bool front : {true, false}) {
-          const Vec2 px = sketch.mm_to_px(front ? l.points.front() : l.points.back());
-          const int x = int(px.x()), y = int(px.y());
-          if (x < 0 || y < 0 || x >= tracer.keep_tips.cols || y >= tracer.keep_tips.rows || !tracer.keep_tips.at<uchar>(y, x)) continue;
-          entries.push_back(front ? l.points.front() : l.points.back());
-          entry_end.emplace_back(k, front);
-        }
-      }
-      // The pen-down step from a line's end to its fill's start must stay on the ink (1 px tolerance).
-      cv::Mat ink_near;
-      cv::dilate(sketch.ink, ink_near, cv::getStructuringElement(cv::MORPH_RECT, {3, 3}));
-      auto on_ink = [&](const Vec2& a_mm, const Vec2& b_mm) {
-        const Vec2 a = sketch.mm_to_px(a_mm), b = sketch.mm_to_px(b_mm);
-        const int n = std::max(1, int(std::ceil((b - a).norm() / 0.5)));
-        for (int j = 0; j <= n; ++j) {
-          const Vec2 p = a + (b - a) * (double(j) / n);
-          const int x = int(std::floor(p.x())), y = int(std::floor(p.y()));
-          if (x < 0 || y < 0 || x >= ink_near.cols || y >= ink_near.rows || !ink_near.at<uchar>(y, x)) return false;
-        }
-        return true;
-      };
-      std::vector<int> entry_of;
-      fill.entry_reach_px = std::max(2, int(std::ceil(brush_px)));
-      std::vector<Stroke> fills = fill_marks(split.marks, sketch, fill, &st.marks, entries, &entry_of);
-      std::vector<bool> line_used(strokes.size(), false);
-      std::vector<Stroke> joined;
-      for (std::size_t f = 0; f < fills.size(); ++f) {
-        const int e = entry_of[f];
-        if (e < 0 || line_used[entry_end[std::size_t(e)].first]) {
-          joined.push_back(std::move(fills[f]));
-          continue;
-        }
-        const auto [k, front] = entry_end[std::size_t(e)];
-        if (!on_ink(front ? strokes[k].points.front() : strokes[k].points.back(), fills[f].points.front())) {
-          joined.push_back(std::move(fills[f]));
-          continue;
-        }
-        line_used[k] = true;
-        Stroke merged = std::move(strokes[k]);
-        if (front) std::reverse(merged.points.begin(), merged.points.end());  // the line ends at the entry
-        merged.kind = StrokeKind::Fill;
-        merged.points.insert(merged.points.end(), fills[f].points.begin(), fills[f].points.end());
-        joined.push_back(std::move(merged));
-        ++st.lines_into_fills;
-      }
-      std::vector<Stroke> kept;
-      for (std::size_t k = 0; k < strokes.size(); ++k)
-        if (!line_used[k]) kept.push_back(std::move(strokes[k]));
-      st.line_strokes = int(kept.size());
-      strokes = std::move(kept);
-      for (Stroke& j : joined) strokes.push_back(std::move(j));
+      strokes = fill_marks_from_lines(std::move(strokes), split.marks, sketch, tracer.keep_tips, fill, brush_px, st);
     }
     st.fill_strokes = int(strokes.size()) - st.line_strokes;
   }
