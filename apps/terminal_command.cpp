@@ -71,6 +71,7 @@ void add_terminal_command(CLI::App& app, int* exit_code) {
   cmd->add_option("--window", o.driver.window, "G-code lines in flight (the firmware queues 20)")->check(CLI::Range(1, 19))->capture_default_str();
   cmd->add_option("--timeout", o.driver.reply_timeout_s, "Seconds of silence from the arm before giving up")->check(CLI::Range(1.0, 600.0))->capture_default_str();
   cmd->add_option("--reconnects", o.reconnects, "Times a lost arm link is retried per job")->check(CLI::Range(0, 100))->capture_default_str();
+  cmd->add_option("--state", o.state_file, "File keeping the job's last acknowledged line, for an exact resume after a crash");
   cmd->add_option("--jobs", o.max_jobs, "Stop after this many jobs (-1: until interrupted)")->capture_default_str();
   cmd->add_flag("--json", a->json, "One JSON line per job event on stdout");
   cmd->add_flag("-q,--quiet", a->quiet, "No progress on stderr");

@@ -10,6 +10,7 @@
 
 #include <atomic>
 #include <fstream>
+#include <sstream>
 #include <thread>
 
 #include <nlohmann/json.hpp>
@@ -107,6 +108,54 @@ TEST(StationProcesses, ServerAndRobotTerminalAsTwoProcessesDrawAJob) {
   EXPECT_EQ(done["state"], "done");
   EXPECT_EQ(done["terminal"]["name"], "arm-1");
   EXPECT_EQ(done["progress"]["lines_done"], done["progress"]["lines_total"]);
+  EXPECT_EQ(server.stop(), 0);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(StationProcesses, AKilledTerminalResumesFromItsOwnRecordOfTheArm) {
+  const auto dir = testing::temp_dir("station-kill");
+  ChildProcess server({"serve", "--port", "0", "--json", "-q", "--db", (dir / "jobs.db").string(), "--candidates", "1", "--workers", "1"});
+  ASSERT_GT(server.port, 0);
+  const std::string url = "http://127.0.0.1:" + std::to_string(server.port), state = (dir / "arm.json").string();
+  httplib::Client c("127.0.0.1", server.port);
+  c.set_read_timeout(60, 0);
+  const auto r = c.Post("/api/jobs", httplib::MultipartFormDataItems{{"photo", testing::demo_face_bytes(), "me.jpg", "image/jpeg"}});
+  ASSERT_TRUE(r && r->status == 201);
+  const std::string id = json::parse(r->body)["id"];
+  auto job = [&] { return json::parse(c.Get(("/api/jobs/" + id).c_str())->body); };
+  for (int i = 0; i < 600 && job()["state"] == "synthesizing"; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  ASSERT_EQ(c.Post(("/api/jobs/" + id + "/choice").c_str(), R"({"candidate": 1})", "application/json")->status, 200);
+  ASSERT_EQ(c.Post(("/api/jobs/" + id + "/draw").c_str(), "", "application/json")->status, 202);
+  {
+    ChildProcess first({"terminal", "--server", url, "--port", "emulator", "--emulator-speed", "8", "--name", "arm-9", "--state", state, "--poll", "0.1", "-q"}, false);
+    for (int i = 0; i < 600 && job()["progress"]["percent"].get<double>() < 25; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    ::kill(first.pid, SIGKILL);  // no last word to the server
+    first.wait();
+  }
+  const std::size_t reported = job()["progress"]["lines_done"];
+  std::ifstream in(state);
+  const json saved = json::parse(in, nullptr, false);
+  ASSERT_TRUE(saved.is_object()) << "the terminal keeps its record";
+  EXPECT_EQ(saved["job"], id);
+  const std::size_t acknowledged = saved["next_line"];
+  EXPECT_GE(acknowledged, reported) << "the arm is at least as far as the server was told";
+  EXPECT_EQ(job()["state"], "drawing");
+
+  const auto second = testing::run_aisketch({"terminal", "--server", url, "--port", "emulator", "--emulator-speed", "50", "--name", "arm-9", "--state", state, "--jobs",
+                                             "1", "--poll", "0.1", "--json", "-q"});
+  ASSERT_EQ(second.exit_code, 0) << second.err;
+  bool resumed = false;
+  std::istringstream lines(second.out);
+  for (std::string line; std::getline(lines, line);) {
+    const json e = json::parse(line, nullptr, false);
+    if (e.is_object() && e["event"] == "resume") {
+      resumed = true;
+      EXPECT_EQ(e["lines_done"].get<std::size_t>(), acknowledged) << "resumed from the terminal's own record";
+    }
+  }
+  EXPECT_TRUE(resumed) << second.out;
+  EXPECT_EQ(job()["state"], "done");
+  EXPECT_FALSE(std::filesystem::exists(state)) << "the record goes with the finished job";
   EXPECT_EQ(server.stop(), 0);
   std::filesystem::remove_all(dir);
 }

@@ -4,6 +4,8 @@
 
 #include <chrono>
 #include <condition_variable>
+#include <filesystem>
+#include <fstream>
 #include <mutex>
 #include <regex>
 #include <thread>
@@ -69,6 +71,26 @@ struct RobotTerminal::Impl {
 
   std::string base() const { return "/api/terminals/" + o.name; }
 
+  // The local record of the job's last acknowledged line (written to a temporary, then renamed).
+  void save_line(const std::string& job, std::size_t line) {
+    if (o.state_file.empty()) return;
+    const std::string tmp = o.state_file + ".tmp";
+    {
+      std::ofstream f(tmp, std::ios::trunc);
+      f << nlohmann::json{{"job", job}, {"next_line", line}}.dump() << "\n";
+      if (!f) return;
+    }
+    std::error_code ec;
+    std::filesystem::rename(tmp, o.state_file, ec);
+  }
+  std::size_t saved_line(const std::string& job) const {
+    if (o.state_file.empty()) return 0;
+    std::ifstream f(o.state_file);
+    const nlohmann::json j = nlohmann::json::parse(f, nullptr, false);
+    if (!j.is_object() || j.value("job", "") != job) return 0;
+    return j.value("next_line", std::size_t(0));
+  }
+
   nlohmann::json progress_body(const std::string& job, const StreamProgress& p, const std::string& status, const std::string& error = {}) {
     return {{"job", job}, {"lines_done", p.lines_done}, {"lines_total", p.lines_total}, {"eta_s", p.eta_s}, {"status", status}, {"error", error}};
   }
@@ -105,6 +127,7 @@ struct RobotTerminal::Impl {
     }
     std::size_t from = std::min<std::size_t>(a.value("from_line", std::size_t(0)), program.lines.size());
     const bool resumed = a.value("resumed", false);
+    if (resumed) from = std::min(std::max(from, saved_line(job)), program.lines.size());
     last.lines_total = program.lines.size();
     last.lines_done = from;
     emit(job, resumed ? "resume" : "start", last);
@@ -134,6 +157,7 @@ struct RobotTerminal::Impl {
         std::lock_guard lock(m);
         last = p;
       }
+      save_line(job, p.lines_done);
       emit(job, "progress", p);
       if (stop) control.abort = true;
     };
@@ -162,6 +186,7 @@ struct RobotTerminal::Impl {
       last.lines_done = std::max(last.lines_done, r.next_line);
       if (r.completed) last.lines_done = program.lines.size(), last.eta_s = 0;
     }
+    save_line(job, last.lines_done);
     cv.notify_all();
     reporter.join();
     if (r.aborted && !cancel_seen) {  // stopped here: leave the job drawing, to be resumed
@@ -169,6 +194,7 @@ struct RobotTerminal::Impl {
       return false;
     }
     const std::string status = r.completed ? "done" : cancel_seen ? "cancelled" : "failed";
+    if (!o.state_file.empty()) std::filesystem::remove(o.state_file);
     const std::string error = r.completed || cancel_seen ? "" : r.error.empty() ? "the stream stopped" : r.error;
     emit(job, status, last, error);
     report_final(job, last, status, error, stop);

@@ -24,6 +24,9 @@ struct TerminalOptions {
   double report_period_s = 0.25;
   int reconnects = 3;              // per job, after the arm's link drops
   int max_jobs = -1;               // stop after this many jobs (-1: run until stopped)
+  // Where the terminal keeps its job's last acknowledged line (rewritten at every acknowledgement), so
+  // that after a crash it resumes exactly where the arm stopped, not where it last told the server.
+  std::string state_file;
   DriverOptions driver;
 };
 
