@@ -79,11 +79,7 @@ int main(int argc, char** argv) {
         strokes = extract_strokes(sketch, o, &stats);
         best_ms = std::min(best_ms, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
       }
-      if (m == "paper") {  // the floor of the same drawing, outside the timed runs
-        StrokeExtractorOptions floor = o;
-        floor.paper_floor = true;
-        extract_strokes(sketch, floor, &stats);
-      }
+      if (m == "paper") stats.trail_floor = std::size_t(entry["thinning"]["floor"]);  // the same drawing's thinning graph
       const Fidelity f = measure_fidelity(sketch, strokes, profile.pen_width_mm);
       double len = 0;
       for (const Stroke& s : strokes) len += s.length();

@@ -88,7 +88,6 @@ std::vector<Stroke> extract_strokes(const SketchRaster& input, const StrokeExtra
   std::vector<Stroke> strokes;
   ThinningTracerOptions tracer = o.tracer;
   if (o.method == "paper") {
-    tracer.cover_trails = false;
     tracer.tip_retract_mm = 0;
     if (o.paper_floor) {
       tracer.cover_trails = true;  // only to count the floor of the same drawing

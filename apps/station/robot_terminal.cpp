@@ -71,6 +71,15 @@ struct RobotTerminal::Impl {
 
   std::string base() const { return "/api/terminals/" + o.name; }
 
+  // Sleeps up to `seconds`, waking within 50 ms of a stop; false when stopped.
+  static bool nap(double seconds, const std::atomic<bool>& stop) {
+    for (double waited = 0; waited < seconds; waited += 0.05) {
+      if (stop) return false;
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+    return !stop;
+  }
+
   // The local record of the job's last acknowledged line (written to a temporary, then renamed).
   void save_line(const std::string& job, std::size_t line) {
     if (o.state_file.empty()) return;
@@ -102,10 +111,7 @@ struct RobotTerminal::Impl {
       const auto [code, body] = post(base() + "/progress", progress_body(job, p, status, error));
       if (code != 0 && code < 500) return true;  // accepted, or refused for good (job cancelled meanwhile)
       if (attempt == 0) emit(job, "server", p, "server unreachable; will report '" + status + "' when it is back");
-      for (int i = 0; i < 10; ++i) {
-        if (stop) return false;
-        std::this_thread::sleep_for(std::chrono::milliseconds(100));
-      }
+      if (!nap(1.0, stop)) return false;
     }
   }
 
@@ -223,7 +229,7 @@ struct RobotTerminal::Impl {
       if (code != 0) throw InputError("the server at " + o.server + " refused to register this terminal: HTTP " + std::to_string(code));
       if (!told) emit("", "server", {}, "cannot reach " + o.server + "; retrying");
       told = true;
-      for (double waited = 0; waited < o.poll_s && !stop; waited += 0.05) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+      nap(o.poll_s, stop);
     }
     return false;
   }
@@ -243,7 +249,7 @@ struct RobotTerminal::Impl {
       if (code == 0 && !server_down) emit("", "server", {}, "cannot reach " + o.server + "; retrying");
       if (code != 0 && code != 204 && !server_down) emit("", "server", {}, "the server refused: HTTP " + std::to_string(code) + " " + (body.is_object() ? body.value("error", "") : ""));
       server_down = code != 204;
-      for (double waited = 0; waited < o.poll_s && !stop; waited += 0.05) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+      nap(o.poll_s, stop);
     }
     return finished;
   }
