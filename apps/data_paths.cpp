@@ -15,6 +15,11 @@ std::string web_dir() {
   return AISKETCH_DEFAULT_WEB_DIR;
 }
 
+std::string shared_dir() {
+  if (const char* env = std::getenv("AISKETCH_SHARED"); env && *env) return env;
+  return (std::filesystem::path(AISKETCH_DEFAULT_DATA_DIR).parent_path().parent_path() / "shared").string();
+}
+
 std::string resolve_robot_profile(const std::string& name_or_path) {
   if (name_or_path.find('/') != std::string::npos || std::filesystem::exists(name_or_path)) return name_or_path;
   std::string name = name_or_path;

@@ -8,6 +8,8 @@ namespace aisketch {
 
 std::string data_dir();
 std::string web_dir();  // the station's page: AISKETCH_WEB, else the source tree's web/
+// The read-only corpora and pretrained weights: AISKETCH_SHARED, else the shared/ folder beside the checkout.
+std::string shared_dir();
 std::string resolve_robot_profile(const std::string& name_or_path);
 
 }  // namespace aisketch

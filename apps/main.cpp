@@ -17,6 +17,7 @@
 #include "apps/strokes_command.hpp"
 #include "apps/terminal_command.hpp"
 #include "apps/tradeoff_command.hpp"
+#include "apps/train_command.hpp"
 
 int main(int argc, char** argv) {
   // Refuse decompression bombs inside OpenCV too; our own header check gives the friendly message.
@@ -36,6 +37,7 @@ int main(int argc, char** argv) {
   aisketch::add_send_command(app, &exit_code);
   aisketch::add_serve_command(app, &exit_code);
   aisketch::add_terminal_command(app, &exit_code);
+  aisketch::add_train_command(app, &exit_code);
   aisketch::add_batch_command(app, &exit_code, &world);
   try {
     app.parse(argc, argv);

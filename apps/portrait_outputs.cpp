@@ -2,25 +2,65 @@
 
 #include "apps/plan_outputs.hpp"
 #include "core/input_error.hpp"
+#include "apps/model_paths.hpp"
+#include "vision/synthesis/adain_synthesizer.hpp"
+#include "vision/synthesis/brow_synthesizer.hpp"
 #include "vision/xdog_synthesizer.hpp"
 
 namespace aisketch {
 
 void add_portrait_flags(CLI::App* cmd, PortraitFlags& f) {
-  cmd->add_option("--synth", f.synth, "Sketch synthesizer: xdog (classical flow-guided DoG, no weights)")->capture_default_str();
+  cmd->add_option("--synth", f.synth, "Sketch synthesizer: adain (the trained network), xdog (classical flow-guided DoG) or auto (adain when its weights are found)")->capture_default_str();
+  cmd->add_option("--style", f.styles, "Sketch image(s) whose style the adain synthesizer copies (default: the model's three styles)");
+  cmd->add_option("--hair-style", f.hair_style, "Style fusion: every candidate's hair from this style (a sketch image, or a style number, 1-based)");
+  cmd->add_option("--encoder", f.encoder, "VGG encoder weights for adain (default: $AISKETCH_ENCODER, ~/.cache/aisketch/models, ../shared/models)");
+  cmd->add_option("--model", f.model, "AdaIN decoder weights (default: data/models/adain_sketch.safetensors)");
+  cmd->add_option("--brows", f.brows, "Local eyebrow network weights (default: data/models/eyebrow_pix2pix.safetensors)");
+  cmd->add_flag("!--no-local-brows", f.local_brows, "Keep the brows as the global synthesizer drew them");
   cmd->add_option("--landmarks-model", f.landmarks_model, "dlib 68-landmark model (libdlib-data)")->capture_default_str();
-  cmd->add_option("--hair-style", f.hair_style, "Style fusion: take every candidate's hair from this style (1-based; 0: none)")->capture_default_str();
   cmd->add_option("--sketch-threshold", f.sketch_threshold, "Binarization of the synthesized sketch (0..1)")->check(CLI::Range(0.0, 1.0))->capture_default_str();
 }
 
+namespace {
+
+bool is_number(const std::string& s) { return !s.empty() && s.find_first_not_of("0123456789") == std::string::npos; }
+
+std::unique_ptr<SketchSynthesizer> make_synthesizer(const PortraitFlags& f, int* hair_index) {
+  if (f.synth != "auto" && f.synth != "adain" && f.synth != "xdog") throw InputError("--synth must be 'auto', 'adain' or 'xdog', not '" + f.synth + "'");
+  const bool hair_file = !f.hair_style.empty() && !is_number(f.hair_style);
+  if (f.synth != "xdog") {
+    const SynthesisWeights w = find_synthesis_weights(f.encoder, f.model, f.brows);
+    if (w.adain_ready()) {
+      AdainSynthesizerOptions o;
+      o.encoder_path = w.encoder, o.model_path = w.model, o.style_images = f.styles;
+      std::unique_ptr<AdainSynthesizer> s = AdainSynthesizer::load(o);
+      if (hair_file) *hair_index = s->add_style(f.hair_style) + 1;
+      return s;
+    }
+    if (f.synth == "adain") throw InputError("--synth adain: " + w.missing);
+    warn_once("warning: " + w.missing + "; using the classical xdog synthesizer (run scripts/fetch-models)");
+  }
+  if (!f.styles.empty() || hair_file) throw InputError("--style and --hair-style FILE need the adain synthesizer");
+  return std::make_unique<XdogSynthesizer>();
+}
+
+}  // namespace
+
 std::unique_ptr<PortraitPipeline> make_portrait_pipeline(const PortraitFlags& f) {
-  if (f.synth != "xdog") throw InputError("--synth must be 'xdog' (the neural synthesizer is not built yet), not '" + f.synth + "'");
   PortraitOptions options;
   options.detector.shape_predictor_path = f.landmarks_model;
   options.alternatives = f.alternatives;
   options.threshold = f.sketch_threshold;
-  options.hair_style = f.hair_style;
-  return std::make_unique<PortraitPipeline>(options, std::make_unique<XdogSynthesizer>());
+  int hair = is_number(f.hair_style) ? std::stoi(f.hair_style.substr(0, 6)) : 0;
+  std::unique_ptr<SketchSynthesizer> synth = make_synthesizer(f, &hair);
+  options.hair_style = hair;
+  auto pipeline = std::make_unique<PortraitPipeline>(options, std::move(synth));
+  if (f.local_brows && pipeline->synthesizer().name() == "adain") {
+    const SynthesisWeights w = find_synthesis_weights(f.encoder, f.model, f.brows);
+    if (!w.brows.empty()) pipeline->set_brow_sketcher(BrowSynthesizer::load(w.brows));
+    else if (!f.brows.empty()) throw InputError("--brows '" + f.brows + "' does not exist");
+  }
+  return pipeline;
 }
 
 const PortraitPipeline& default_portrait_pipeline() {
@@ -50,7 +90,7 @@ nlohmann::json portrait_report(const std::string& photo, const PortraitPipeline&
   for (std::size_t i = 0; i < r.candidates.size(); ++i) {
     const auto& c = r.candidates[i];
     const double ink = 1.0 - double(cv::countNonZero(c.sketch)) / double(c.sketch.total());
-    candidates.push_back({{"file", "sketch_" + std::to_string(i + 1) + ".png"}, {"style", c.style}, {"ink_fraction", ink}, {"eyeballs_renewed", c.eyeballs_renewed}});
+    candidates.push_back({{"file", "sketch_" + std::to_string(i + 1) + ".png"}, {"style", c.style}, {"ink_fraction", ink}, {"eyeballs_renewed", c.eyeballs_renewed}, {"local_brows", c.local_brows}});
   }
   nlohmann::json j = {{"photo", photo},
                       {"synthesizer", pipeline.synthesizer().name()},

@@ -16,10 +16,13 @@ namespace aisketch {
 
 struct PortraitFlags {
   int alternatives = 1;
-  std::string synth = "xdog";
+  std::string synth = "auto";  // adain when its weights and encoder are found, else xdog (with one warning)
   std::string landmarks_model = FaceDetectorOptions{}.shape_predictor_path;
   double sketch_threshold = 0.5;
-  int hair_style = 0;
+  std::string hair_style;             // a style number (1-based) or a sketch image; empty: no style fusion
+  std::vector<std::string> styles;    // sketch images to use as the styles (adain)
+  std::string encoder, model, brows;  // weights; empty: the defaults (see model_paths.hpp)
+  bool local_brows = true;
 };
 
 void add_portrait_flags(CLI::App* cmd, PortraitFlags& flags);

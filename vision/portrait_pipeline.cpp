@@ -66,14 +66,14 @@ PortraitPipeline::PortraitPipeline(PortraitOptions options, std::unique_ptr<Sket
   }
 }
 
-PortraitResult PortraitPipeline::run(const cv::Mat& photo) const {
+PortraitResult PortraitPipeline::run(const cv::Mat& photo) const { return synthesize(preprocess(photo)); }
+
+PortraitResult PortraitPipeline::preprocess(const cv::Mat& photo) const {
   PortraitResult r;
   Stopwatch clock;
   r.landmarks = landmarker_.detect(photo);
   r.timings.detect_ms = clock.lap();
   r.universal = !r.landmarks.has_value();
-
-  std::optional<FaceLandmarks> aligned_landmarks;
   if (r.universal) {
     const double s = double(options_.universal_width) / photo.cols;
     cv::resize(photo, r.aligned, {}, s, s, s < 1 ? cv::INTER_AREA : cv::INTER_CUBIC);
@@ -82,15 +82,19 @@ PortraitResult PortraitPipeline::run(const cv::Mat& photo) const {
   } else {
     AlignedFace a = align_face(photo, *r.landmarks, options_.alignment);
     r.aligned = a.image;
-    aligned_landmarks = a.landmarks;
+    r.aligned_landmarks = a.landmarks;
     r.timings.align_ms = clock.lap();
-    r.classes = parser_->parse(r.aligned, *aligned_landmarks);
+    r.classes = parser_->parse(r.aligned, *r.aligned_landmarks);
     r.timings.parse_ms = clock.lap();
     r.portrait = remove_background(r.aligned, r.classes);
     r.sparsity = sparsity_mask(r.classes, options_.sparsity);
     r.timings.masks_ms = clock.lap();
   }
+  return r;
+}
 
+PortraitResult PortraitPipeline::synthesize(PortraitResult r) const {
+  Stopwatch clock;
   std::vector<cv::Mat> raw;
   for (int i = 0; i < options_.alternatives; ++i) raw.push_back(synthesizer_->synthesize(r.portrait, i % synthesizer_->style_count()));
   cv::Mat hair;
@@ -98,16 +102,18 @@ PortraitResult PortraitPipeline::run(const cv::Mat& photo) const {
     const int style = (options_.hair_style - 1) % synthesizer_->style_count();
     hair = binarize_sketch(style < options_.alternatives ? raw[std::size_t(style)] : synthesizer_->synthesize(r.portrait, style), options_.threshold);
   }
+  std::array<std::optional<LocalSketch>, 2> brows;
+  if (brows_ && !r.universal) brows = brows_->sketch_brows(r.aligned, *r.aligned_landmarks);
   r.timings.synthesis_ms = clock.lap();
   for (int i = 0; i < options_.alternatives; ++i) {
     PortraitCandidate c;
     c.style = synthesizer_->style_name(i % synthesizer_->style_count());
     c.sketch = binarize_sketch(raw[std::size_t(i)], options_.threshold);
     if (!r.universal) {
-      // Brows stay global until the local eyebrow network supplies its sketches.
-      c.sketch = replace_brows(c.sketch, r.classes, {std::nullopt, std::nullopt});
+      c.sketch = replace_brows(c.sketch, r.classes, brows);
+      c.local_brows = brows[0].has_value() || brows[1].has_value();
       if (!hair.empty()) c.sketch = fuse_hair_style(c.sketch, hair, r.classes);
-      if (options_.renew_eyeballs) c.eyeballs_renewed = renew_eyeballs(c.sketch, *aligned_landmarks);
+      if (options_.renew_eyeballs) c.eyeballs_renewed = renew_eyeballs(c.sketch, *r.aligned_landmarks);
     }
     r.candidates.push_back(std::move(c));
   }

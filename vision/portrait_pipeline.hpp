@@ -10,6 +10,7 @@
 
 #include <opencv2/core.hpp>
 
+#include "vision/brow_sketcher.hpp"
 #include "vision/face_alignment.hpp"
 #include "vision/face_landmarks.hpp"
 #include "vision/face_parsing.hpp"
@@ -45,6 +46,7 @@ struct PortraitCandidate {
   std::string style;
   cv::Mat sketch;  // CV_8UC1, 0 ink, 255 paper
   int eyeballs_renewed = 0;
+  bool local_brows = false;  // the brows come from the local eyebrow network
 };
 
 struct PortraitTimings {
@@ -55,6 +57,7 @@ struct PortraitTimings {
 struct PortraitResult {
   bool universal = false;                  // no usable face
   std::optional<FaceLandmarks> landmarks;  // in the source photo
+  std::optional<FaceLandmarks> aligned_landmarks;
   cv::Mat aligned;                         // the photo synthesis saw before background removal
   cv::Mat classes;                         // FaceClass per aligned pixel (empty on the universal path)
   cv::Mat sparsity;                        // M′ (empty on the universal path)
@@ -67,13 +70,21 @@ class PortraitPipeline {
  public:
   PortraitPipeline(PortraitOptions options, std::unique_ptr<SketchSynthesizer> synthesizer, std::unique_ptr<FaceParser> parser = nullptr);
   PortraitResult run(const cv::Mat& photo_bgr) const;
+  // The two halves of run: detection, alignment, parsing and masks; then synthesis and post-processing.
+  PortraitResult preprocess(const cv::Mat& photo_bgr) const;
+  PortraitResult synthesize(PortraitResult preprocessed) const;
   const SketchSynthesizer& synthesizer() const { return *synthesizer_; }
+  SketchSynthesizer& synthesizer() { return *synthesizer_; }
+  // The local eyebrow network; without one the brows stay as the global synthesizer drew them.
+  void set_brow_sketcher(std::unique_ptr<BrowSketcher> brows) { brows_ = std::move(brows); }
+  bool has_brow_sketcher() const { return brows_ != nullptr; }
 
  private:
   PortraitOptions options_;
   FaceLandmarker landmarker_;
   std::unique_ptr<SketchSynthesizer> synthesizer_;
   std::unique_ptr<FaceParser> parser_;
+  std::unique_ptr<BrowSketcher> brows_;
 };
 
 }  // namespace aisketch

@@ -1,0 +1,22 @@
+// Where the synthesis weights are: the project's own trained decoder and brow network under
+// data/models/, and the pretrained VGG encoder that stays outside the repository.
+#pragma once
+
+#include <string>
+
+namespace aisketch {
+
+struct SynthesisWeights {
+  std::string encoder, model, brows;  // empty when not found
+  std::string missing;                // what is missing, in words, when adain cannot run
+  bool adain_ready() const { return !encoder.empty() && !model.empty(); }
+};
+
+// Explicit paths win (and must exist); else $AISKETCH_ENCODER, ~/.cache/aisketch/models/cd-vgg19-16x/,
+// then the shared folder's models/cd-vgg19-16x/ for the encoder, and data/models/ for the rest.
+SynthesisWeights find_synthesis_weights(const std::string& encoder = {}, const std::string& model = {}, const std::string& brows = {});
+
+// Prints a message on stderr the first time it is given, never again in this process.
+void warn_once(const std::string& message);
+
+}  // namespace aisketch

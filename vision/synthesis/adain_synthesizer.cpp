@@ -1,0 +1,68 @@
+#include "vision/synthesis/adain_synthesizer.hpp"
+
+#include <filesystem>
+#include <mutex>
+#include <stdexcept>
+
+#include <opencv2/imgproc.hpp>
+
+#include "core/input_error.hpp"
+#include "vision/synthesis/adain.hpp"
+#include "vision/synthesis/adain_model_file.hpp"
+#include "vision/synthesis/torch_tensors.hpp"
+#include "vision/synthesis/training_set.hpp"
+#include "vision/synthesis/vgg_network.hpp"
+
+namespace aisketch {
+
+struct AdainSynthesizer::Impl {
+  Impl(VggNetwork e, AdainModelFile m) : encoder(std::move(e)), model(std::move(m)) {}
+  VggNetwork encoder;
+  AdainModelFile model;
+  std::vector<std::pair<std::string, Moments>> styles;
+  mutable std::mutex mutex;  // libtorch modules are not safe to run from two threads at once
+};
+
+AdainSynthesizer::AdainSynthesizer(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+AdainSynthesizer::~AdainSynthesizer() = default;
+
+std::unique_ptr<AdainSynthesizer> AdainSynthesizer::load(const AdainSynthesizerOptions& o) {
+  if (o.threads > 0) torch::set_num_threads(o.threads);
+  auto impl = std::make_unique<Impl>(VggNetwork::load(o.encoder_path), load_adain_model(o.model_path));
+  if (impl->encoder.widths()[3] != impl->model.decoder->widths()[3] || impl->encoder.widths()[0] != impl->model.decoder->widths()[0])
+    throw std::runtime_error("'" + o.model_path + "' was trained for an encoder of another width than '" + o.encoder_path + "'");
+  std::unique_ptr<AdainSynthesizer> s(new AdainSynthesizer(std::move(impl)));
+  if (o.style_images.empty()) s->impl_->styles = s->impl_->model.styles;
+  for (const std::string& p : o.style_images) s->add_style(p);
+  return s;
+}
+
+int AdainSynthesizer::add_style(const std::string& path) {
+  const cv::Mat sketch = load_style_sketch(path);
+  torch::NoGradGuard no_grad;
+  std::lock_guard lock(impl_->mutex);
+  impl_->styles.emplace_back(std::filesystem::path(path).stem().string(), channel_moments(impl_->encoder.relu4_1(torch_io::image_tensor(sketch))));
+  return int(impl_->styles.size()) - 1;
+}
+
+int AdainSynthesizer::style_count() const { return int(impl_->styles.size()); }
+
+std::string AdainSynthesizer::style_name(int style) const {
+  if (style < 0 || style >= style_count()) throw std::out_of_range("no such style");
+  return impl_->styles[std::size_t(style)].first;
+}
+
+cv::Mat AdainSynthesizer::synthesize(const cv::Mat& bgr, int style) const {
+  if (bgr.empty() || bgr.type() != CV_8UC3) throw std::invalid_argument("AdainSynthesizer expects a non-empty 8-bit BGR image");
+  if (style < 0 || style >= style_count()) throw std::out_of_range("no such style");
+  // The network halves the size three times: pad to a multiple of 8 with white, crop back after.
+  const int w = (bgr.cols + 7) / 8 * 8, h = (bgr.rows + 7) / 8 * 8;
+  cv::Mat padded;
+  cv::copyMakeBorder(bgr, padded, 0, h - bgr.rows, 0, w - bgr.cols, cv::BORDER_REPLICATE);
+  torch::NoGradGuard no_grad;
+  std::lock_guard lock(impl_->mutex);
+  const torch::Tensor t = adain(impl_->encoder.relu4_1(torch_io::image_tensor(padded)), impl_->styles[std::size_t(style)].second);
+  return torch_io::to_gray_image(impl_->model.decoder->forward(t))(cv::Rect(0, 0, bgr.cols, bgr.rows)).clone();
+}
+
+}  // namespace aisketch

@@ -1,0 +1,293 @@
+#include "vision/synthesis/adain_training.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <random>
+#include <stdexcept>
+
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "core/input_error.hpp"
+#include "vision/synthesis/adain.hpp"
+#include "vision/synthesis/adain_model_file.hpp"
+#include "vision/synthesis/synthesis_losses.hpp"
+#include "vision/synthesis/torch_tensors.hpp"
+#include "vision/synthesis/training_log.hpp"
+#include "vision/synthesis/training_set.hpp"
+#include "vision/synthesis/vgg_network.hpp"
+
+namespace aisketch {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Batch {
+  torch::Tensor content, mask, style;
+};
+
+struct LossParts {
+  torch::Tensor total, content, style, consistency, sparsity;
+};
+
+cv::Mat fit_to_crop(const cv::Mat& img, int crop) {
+  if (img.cols >= crop && img.rows >= crop) return img;
+  const double s = double(crop) / std::min(img.cols, img.rows);
+  cv::Mat out;
+  cv::resize(img, out, {}, s, s, cv::INTER_LINEAR);
+  return out;
+}
+
+class Sampler {
+ public:
+  Sampler(std::vector<ContentSample> content, std::vector<cv::Mat> styles, int crop) : content_(std::move(content)), styles_(std::move(styles)), crop_(crop) {
+    for (auto& c : content_) {
+      c.portrait = fit_to_crop(c.portrait, crop_);
+      c.mask = fit_to_crop(c.mask, crop_);
+    }
+    for (auto& s : styles_) s = fit_to_crop(s, crop_);
+  }
+
+  Batch batch(int n, std::mt19937& rng, SparsityKind sparsity) const {
+    std::vector<torch::Tensor> c, m, s;
+    for (int i = 0; i < n; ++i) {
+      const ContentSample& cs = content_[rng() % content_.size()];
+      const cv::Rect r = random_rect(cs.portrait.size(), rng);
+      const bool flip = rng() & 1;
+      cv::Mat p = cs.portrait(r).clone(), k = cs.mask(r).clone();
+      if (flip) cv::flip(p, p, 1), cv::flip(k, k, 1);
+      c.push_back(torch_io::image_tensor(p));
+      m.push_back(sparsity == SparsityKind::global ? torch::ones({1, 1, crop_, crop_}) : torch_io::gray_tensor(k));
+      s.push_back(torch_io::image_tensor(style_crop(styles_[rng() % styles_.size()], rng)));
+    }
+    return {torch::cat(c), torch::cat(m), torch::cat(s)};
+  }
+
+  const std::vector<cv::Mat>& styles() const { return styles_; }
+
+ private:
+  cv::Rect random_rect(cv::Size size, std::mt19937& rng) const {
+    return {int(rng() % unsigned(size.width - crop_ + 1)), int(rng() % unsigned(size.height - crop_ + 1)), crop_, crop_};
+  }
+  // A crop with some ink in it: blank paper says nothing about a style.
+  cv::Mat style_crop(const cv::Mat& sketch, std::mt19937& rng) const {
+    cv::Mat best;
+    double best_ink = -1;
+    for (int attempt = 0; attempt < 8; ++attempt) {
+      cv::Mat c = sketch(random_rect(sketch.size(), rng));
+      const double ink = 1.0 - cv::countNonZero(c) / double(c.total());
+      if (ink > best_ink) best = c, best_ink = ink;
+      if (ink >= 0.03) break;
+    }
+    return best.clone();
+  }
+
+  std::vector<ContentSample> content_;
+  std::vector<cv::Mat> styles_;
+  int crop_;
+};
+
+// Scaled to fit an h×h cell, white around it, so grids of portraits of any aspect line up.
+cv::Mat letterbox(const cv::Mat& img, int h) {
+  const double s = double(h) / std::max(img.cols, img.rows);
+  cv::Mat scaled, cell(h, h, img.type(), cv::Scalar::all(255));
+  cv::resize(img, scaled, {}, s, s, cv::INTER_AREA);
+  scaled.copyTo(cell(cv::Rect((h - scaled.cols) / 2, (h - scaled.rows) / 2, scaled.cols, scaled.rows)));
+  return cell;
+}
+
+LossParts compute_losses(const VggNetwork& f, SketchDecoder& g, const Batch& b, const AdainTrainingSettings& st) {
+  torch::Tensor t;
+  Features style_feats;
+  {
+    torch::NoGradGuard no_grad;
+    style_feats = f.features(b.style);
+    t = adain(f.relu4_1(b.content), channel_moments(style_feats[3]));
+  }
+  const torch::Tensor out = g->forward(t);
+  const Features out_feats = f.features(out);
+  LossParts p;
+  p.content = content_loss(out_feats[3], t);
+  p.style = style_loss(out_feats, style_feats);
+  p.consistency = st.weights.consistency > 0 ? self_consistency_loss(g->forward(style_feats[3]), b.style) : torch::zeros({});
+  p.sparsity = st.sparsity != SparsityKind::none && st.weights.sparsity > 0 ? sparsity_loss(out, b.mask) : torch::zeros({});
+  p.total = st.weights.content * p.content + st.weights.style * p.style + st.weights.consistency * p.consistency + st.weights.sparsity * p.sparsity;
+  return p;
+}
+
+Moments average_moments(const VggNetwork& f, const std::vector<fs::path>& sketches, const std::string& style_name) {
+  if (sketches.empty()) throw InputError("style '" + style_name + "' has no sketches");
+  torch::NoGradGuard no_grad;
+  torch::Tensor mean, sd;
+  for (const auto& p : sketches) {
+    const Moments m = channel_moments(f.relu4_1(torch_io::image_tensor(load_style_sketch(p))));
+    mean = mean.defined() ? mean + m.mean : m.mean;
+    sd = sd.defined() ? sd + m.stddev : m.stddev;
+  }
+  return {mean / double(sketches.size()), sd / double(sketches.size())};
+}
+
+std::string sparsity_name(SparsityKind k) {
+  return k == SparsityKind::none ? "none" : k == SparsityKind::global ? "global" : "compositional";
+}
+
+void check(const AdainTrainingSettings& s) {
+  if (s.content_photos.empty()) throw InputError("training needs content photos; none were found");
+  if (s.style_sketches.empty()) throw InputError("training needs style sketches; none were found");
+  if (s.crop < 32 || s.crop % 8) throw InputError("crop must be a multiple of 8, at least 32");
+  if (s.batch < 1 || s.steps < 1) throw InputError("batch and steps must be at least 1");
+  if (s.export_styles.empty()) throw InputError("the model needs at least one exported style");
+}
+
+}  // namespace
+
+TrainingOutcome train_adain(const AdainTrainingSettings& st, const std::function<void(const TrainingProgress&)>& progress,
+                            const std::function<bool()>& stop_requested) {
+  check(st);
+  const auto started = std::chrono::steady_clock::now();
+  torch::set_num_threads(std::max(1, st.threads));
+  auto report = [&](TrainingProgress p) {
+    if (progress) progress(p);
+  };
+  TrainingOutcome outcome;
+  fs::create_directories(st.output_dir);
+  const fs::path ckpt = st.output_dir / "checkpoint";
+  fs::create_directories(ckpt);
+
+  const VggNetwork f = VggNetwork::load(st.encoder.string());
+  std::vector<ContentSample> all = prepare_content(
+      st.content_photos, st.cache_dir.empty() ? st.output_dir / "cache" : st.cache_dir,
+      [&](std::size_t done, std::size_t total) { report({int(done), int(total), 0, 0, 0, "data"}); }, &outcome.skipped_photos);
+  if (all.size() < 2) throw InputError("fewer than two content photos have a usable face");
+  // Every k-th photo is held out for validation.
+  const std::size_t every = std::max<std::size_t>(2, std::size_t(std::lround(1.0 / std::max(1e-3, st.validation_fraction))));
+  std::vector<ContentSample> train, val;
+  for (std::size_t i = 0; i < all.size(); ++i) (i % every == every / 2 ? val : train).push_back(std::move(all[i]));
+  if (val.empty()) val.push_back(train.back());
+  std::vector<cv::Mat> styles;
+  for (const auto& p : st.style_sketches) styles.push_back(load_style_sketch(p));
+  const Sampler sampler(std::move(train), styles, st.crop);
+
+  torch::manual_seed(st.seed);
+  SketchDecoder g(f.widths());
+  torch::optim::Adam adam(g->parameters(), torch::optim::AdamOptions(st.learning_rate));
+  int step = 0;
+  const fs::path state_path = ckpt / "state.json", weights_path = ckpt / "decoder.safetensors", adam_path = ckpt / "adam.pt";
+  if (fs::exists(state_path) && fs::exists(weights_path) && fs::exists(adam_path)) {
+    std::ifstream in(state_path);
+    const nlohmann::json state = nlohmann::json::parse(in);
+    step = state.at("step").get<int>();
+    torch_io::load_module_tensors(*g, read_safetensors(weights_path.string()), "checkpoint '" + weights_path.string() + "'");
+    torch::load(adam, adam_path.string());
+  }
+  outcome.first_step = step;
+
+  std::vector<std::pair<std::string, Moments>> export_styles;
+  for (const auto& s : st.export_styles) export_styles.emplace_back(s.name, average_moments(f, s.sketches, s.name));
+
+  // Fixed validation inputs: the held-out photos whole, and a centre crop batch for the loss.
+  const cv::Mat val_style = styles.front();
+  Batch val_batch;
+  {
+    std::mt19937 vr(st.seed + 977);
+    const Sampler val_sampler(val, {val_style}, st.crop);
+    val_batch = val_sampler.batch(std::min<int>(4, int(val.size()) * 2), vr, st.sparsity);
+  }
+  TrainingLog log(st.output_dir / "loss.csv", {"total", "content", "style", "consistency", "sparsity", "val_total"}, step);
+  const std::map<std::string, std::string> meta = {
+      {"encoder", st.encoder.filename().string()},      {"sparsity", sparsity_name(st.sparsity)},
+      {"weights", nlohmann::json{{"content", st.weights.content}, {"style", st.weights.style}, {"consistency", st.weights.consistency}, {"sparsity", st.weights.sparsity}}.dump()},
+      {"crop", std::to_string(st.crop)},                {"batch", std::to_string(st.batch)},
+      {"learning_rate", std::to_string(st.learning_rate)}, {"seed", std::to_string(st.seed)},
+      {"content_photos", std::to_string(all.size())}};
+
+  auto save = [&](double last_loss) {
+    report({step, st.steps, last_loss, 0, 0, "checkpoint"});
+    auto m = meta;
+    m["step"] = std::to_string(step);
+    save_adain_model(weights_path.string(), g, {}, {{"format", "checkpoint"}});
+    torch::save(adam, (adam_path.string() + ".tmp"));
+    fs::rename(adam_path.string() + ".tmp", adam_path);
+    {
+      std::ofstream out(state_path.string() + ".tmp");
+      out << nlohmann::json{{"step", step}, {"loss", last_loss}}.dump();
+    }
+    fs::rename(state_path.string() + ".tmp", state_path);
+    m["train_loss"] = std::to_string(last_loss);
+    outcome.weights = st.output_dir / "model.safetensors";
+    save_adain_model(outcome.weights.string(), g, export_styles, m);
+    log.plot(st.output_dir / "loss.png", "AdaIN sketch decoder, step " + std::to_string(step));
+  };
+
+  auto validate = [&]() {
+    report({step, st.steps, 0, 0, 0, "validation"});
+    torch::NoGradGuard no_grad;
+    g->eval();
+    const double val_loss = compute_losses(f, g, val_batch, st).total.item<double>();
+    const Moments sm = channel_moments(f.relu4_1(torch_io::image_tensor(val_style)));
+    std::vector<cv::Mat> rows;
+    const int h = 256;
+    for (int i = 0; i < std::min<int>(st.validation_photos, int(val.size())); ++i) {
+      const cv::Mat& photo = val[std::size_t(i)].portrait;
+      const cv::Mat out = torch_io::to_gray_image(g->forward(adain(f.relu4_1(torch_io::image_tensor(photo)), sm)));
+      cv::Mat bgr, row;
+      cv::cvtColor(out, bgr, cv::COLOR_GRAY2BGR);
+      cv::hconcat(letterbox(photo, h), letterbox(bgr, h), row);
+      rows.push_back(row);
+    }
+    cv::Mat grid;
+    cv::vconcat(rows, grid);
+    fs::create_directories(st.output_dir / "validation");
+    char name[64];
+    std::snprintf(name, sizeof name, "step_%06d.jpg", step);
+    cv::imwrite((st.output_dir / "validation" / name).string(), grid);
+    cv::imwrite((st.output_dir / "validation.jpg").string(), grid);
+    g->train();
+    return val_loss;
+  };
+
+  g->train();
+  double window_loss = 0, window_parts[4] = {0, 0, 0, 0}, mean_step_s = 0, last_loss = 0;
+  int window = 0;
+  bool stopped = false;
+  while (step < st.steps) {
+    const auto t0 = std::chrono::steady_clock::now();
+    std::mt19937 rng(st.seed * 7919u + unsigned(step));
+    const Batch b = sampler.batch(st.batch, rng, st.sparsity);
+    const LossParts p = compute_losses(f, g, b, st);
+    adam.zero_grad();
+    p.total.backward();
+    adam.step();
+    ++step;
+    last_loss = p.total.item<double>();
+    if (!std::isfinite(last_loss)) throw std::runtime_error("training diverged at step " + std::to_string(step) + " (loss is not finite)");
+    window_loss += last_loss;
+    window_parts[0] += p.content.item<double>(), window_parts[1] += p.style.item<double>();
+    window_parts[2] += p.consistency.item<double>(), window_parts[3] += p.sparsity.item<double>();
+    ++window;
+    const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    mean_step_s = mean_step_s == 0 ? dt : 0.95 * mean_step_s + 0.05 * dt;
+    const bool validation_due = st.validation_every > 0 && step % st.validation_every == 0;
+    if (step % st.log_every == 0 || validation_due || step == st.steps) {
+      const double val_loss = validation_due || step == st.steps ? validate() : std::nan("");
+      log.add(step, {window_loss / window, window_parts[0] / window, window_parts[1] / window, window_parts[2] / window, window_parts[3] / window, val_loss});
+      window_loss = 0, window_parts[0] = window_parts[1] = window_parts[2] = window_parts[3] = 0, window = 0;
+    }
+    report({step, st.steps, last_loss, mean_step_s, mean_step_s * (st.steps - step), "train"});
+    const double minutes = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count() / 60.0;
+    stopped = (stop_requested && stop_requested()) || (st.max_minutes > 0 && minutes >= st.max_minutes);
+    if (step % st.checkpoint_every == 0 || step == st.steps || stopped) save(last_loss);
+    if (stopped) break;
+  }
+  if (outcome.first_step == step && !fs::exists(st.output_dir / "model.safetensors")) save(last_loss);
+  outcome.weights = st.output_dir / "model.safetensors";
+  outcome.last_step = step;
+  outcome.finished = step >= st.steps;
+  outcome.last_loss = last_loss;
+  return outcome;
+}
+
+}  // namespace aisketch

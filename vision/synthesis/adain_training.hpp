@@ -1,0 +1,59 @@
+// Trains the AdaIN sketch decoder g against the fixed encoder f: content, style, self-consistency and
+// (compositional or global) sparsity losses, Adam. Resumable: decoder, optimizer and step are saved
+// every checkpoint_every steps and picked up again from output_dir; batches depend only on the seed
+// and the step, so a resumed run sees the same data it would have seen.
+#pragma once
+
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace aisketch {
+
+enum class SparsityKind { none, global, compositional };
+
+struct SynthesisLossWeights {
+  double content = 1.0, style = 1.0, consistency = 1.0, sparsity = 10.0;
+};
+
+// A style the exported model carries: the relu4_1 moments averaged over some sketches.
+struct NamedStyle {
+  std::string name;
+  std::vector<std::filesystem::path> sketches;
+};
+
+struct AdainTrainingSettings {
+  std::filesystem::path encoder;
+  std::vector<std::filesystem::path> content_photos, style_sketches;
+  std::vector<NamedStyle> export_styles;
+  std::filesystem::path output_dir, cache_dir;
+  SynthesisLossWeights weights;
+  SparsityKind sparsity = SparsityKind::compositional;
+  int crop = 256, batch = 4, steps = 20000;
+  double learning_rate = 1e-4;
+  unsigned seed = 1;
+  int threads = 2;
+  int log_every = 10, checkpoint_every = 200, validation_every = 1000, validation_photos = 4;
+  double validation_fraction = 0.05;
+  double max_minutes = 0;  // stop (after a checkpoint) once this much wall time has passed; 0: no limit
+};
+
+struct TrainingProgress {
+  int step = 0, steps = 0;
+  double loss = 0, seconds_per_step = 0, eta_s = 0;
+  std::string phase;  // "data", "train", "checkpoint", "validation"
+};
+
+struct TrainingOutcome {
+  int first_step = 0, last_step = 0;
+  bool finished = false;  // reached `steps`
+  double last_loss = 0;
+  std::filesystem::path weights;  // the exported model
+  std::vector<std::string> skipped_photos;
+};
+
+TrainingOutcome train_adain(const AdainTrainingSettings& settings, const std::function<void(const TrainingProgress&)>& progress = {},
+                            const std::function<bool()>& stop_requested = {});
+
+}  // namespace aisketch
