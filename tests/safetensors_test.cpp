@@ -1,13 +1,15 @@
 // The safetensors reader on files the test writes itself: values and shapes round-trip, half floats
-// convert, and corrupt headers or offsets are errors rather than crashes.
+// convert, and corrupt headers or offsets are errors rather than crashes; the writer's files read back.
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <map>
 #include <random>
 
 #include <nlohmann/json.hpp>
 
 #include "vision/safetensors_reader.hpp"
+#include "vision/safetensors_writer.hpp"
 
 namespace aisketch {
 namespace {
@@ -78,6 +80,34 @@ TEST(Safetensors, CorruptFilesAreErrors) {
     } catch (const std::exception&) {
     }
   }
+}
+
+TEST(SafetensorsWriter, RandomTensorsRoundTripAndEveryTruncationIsAnError) {
+  std::mt19937 rng(9);
+  for (int trial = 0; trial < 10; ++trial) {
+    std::map<std::string, TensorData> tensors;
+    const int count = 1 + int(rng() % 5);
+    for (int k = 0; k < count; ++k) {
+      TensorData t;
+      const int dims = int(rng() % 4);
+      for (int d = 0; d < dims; ++d) t.shape.push_back(int64_t(1 + rng() % 6));
+      t.values.resize(std::size_t(t.numel()));
+      for (float& v : t.values) v = std::uniform_real_distribution<float>(-5, 5)(rng);
+      tensors["layer" + std::to_string(k) + ".weight"] = t;
+    }
+    const std::string bytes = serialize_safetensors(tensors, {{"step", std::to_string(trial)}});
+    const SafetensorsFile back = parse_safetensors(bytes);
+    EXPECT_EQ(back.metadata.at("step"), std::to_string(trial));
+    ASSERT_EQ(back.tensors.size(), tensors.size());
+    for (const auto& [name, t] : tensors) {
+      EXPECT_EQ(back.at(name).shape, t.shape);
+      EXPECT_EQ(back.at(name).values, t.values);
+    }
+    for (std::size_t cut = 0; cut < bytes.size(); cut += 1 + bytes.size() / 37)
+      EXPECT_THROW(parse_safetensors(bytes.substr(0, cut)), std::runtime_error) << "cut at " << cut;
+  }
+  TensorData wrong{{2, 3}, {1, 2, 3}};
+  EXPECT_THROW(serialize_safetensors({{"x", wrong}}), std::invalid_argument);
 }
 
 }  // namespace

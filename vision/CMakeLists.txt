@@ -10,9 +10,10 @@ add_library(aisketch_vision STATIC
   portrait_pipeline.cpp
   safetensors_reader.cpp
   safetensors_writer.cpp
+  sketch_agreement.cpp
   sketch_postprocess.cpp
   xdog_synthesizer.cpp)
 target_link_libraries(aisketch_vision
   PUBLIC aisketch_core opencv_core opencv_imgproc
-  PRIVATE opencv_imgcodecs opencv_ximgproc Threads::Threads nlohmann_json::nlohmann_json dlib::dlib)
+  PRIVATE opencv_imgcodecs opencv_ximgproc opencv_video Threads::Threads nlohmann_json::nlohmann_json dlib::dlib)
 aisketch_warnings(aisketch_vision)

@@ -77,11 +77,13 @@ PortraitResult PortraitPipeline::preprocess(const cv::Mat& photo) const {
   if (r.universal) {
     const double s = double(options_.universal_width) / photo.cols;
     cv::resize(photo, r.aligned, {}, s, s, s < 1 ? cv::INTER_AREA : cv::INTER_CUBIC);
+    r.to_aligned = cv::Matx23d(s, 0, 0, 0, s, 0);
     r.portrait = r.aligned;
     r.timings.align_ms = clock.lap();
   } else {
     AlignedFace a = align_face(photo, *r.landmarks, options_.alignment);
     r.aligned = a.image;
+    r.to_aligned = a.transform;
     r.aligned_landmarks = a.landmarks;
     r.timings.align_ms = clock.lap();
     r.classes = parser_->parse(r.aligned, *r.aligned_landmarks);

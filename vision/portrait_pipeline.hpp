@@ -59,6 +59,7 @@ struct PortraitResult {
   std::optional<FaceLandmarks> landmarks;  // in the source photo
   std::optional<FaceLandmarks> aligned_landmarks;
   cv::Mat aligned;                         // the photo synthesis saw before background removal
+  cv::Matx23d to_aligned;                  // source photo pixel → aligned pixel
   cv::Mat classes;                         // FaceClass per aligned pixel (empty on the universal path)
   cv::Mat sparsity;                        // M′ (empty on the universal path)
   cv::Mat portrait;                        // aligned with the background white

@@ -11,6 +11,7 @@ add_library(aisketch_synthesis STATIC
   brow_synthesizer.cpp
   brow_training.cpp
   sketch_decoder.cpp
+  style_moments.cpp
   synthesis_losses.cpp
   torch_tensors.cpp
   training_log.cpp

@@ -10,7 +10,7 @@
 #include "vision/synthesis/adain.hpp"
 #include "vision/synthesis/adain_model_file.hpp"
 #include "vision/synthesis/torch_tensors.hpp"
-#include "vision/synthesis/training_set.hpp"
+#include "vision/synthesis/style_moments.hpp"
 #include "vision/synthesis/vgg_network.hpp"
 
 namespace aisketch {
@@ -32,16 +32,17 @@ std::unique_ptr<AdainSynthesizer> AdainSynthesizer::load(const AdainSynthesizerO
   if (impl->encoder.widths()[3] != impl->model.decoder->widths()[3] || impl->encoder.widths()[0] != impl->model.decoder->widths()[0])
     throw std::runtime_error("'" + o.model_path + "' was trained for an encoder of another width than '" + o.encoder_path + "'");
   std::unique_ptr<AdainSynthesizer> s(new AdainSynthesizer(std::move(impl)));
-  if (o.style_images.empty()) s->impl_->styles = s->impl_->model.styles;
+  if (o.style_images.empty() && o.model_styles) s->impl_->styles = s->impl_->model.styles;
   for (const std::string& p : o.style_images) s->add_style(p);
   return s;
 }
 
-int AdainSynthesizer::add_style(const std::string& path) {
-  const cv::Mat sketch = load_style_sketch(path);
-  torch::NoGradGuard no_grad;
+int AdainSynthesizer::add_style(const std::string& path) { return add_style(std::filesystem::path(path).stem().string(), {path}); }
+
+int AdainSynthesizer::add_style(const std::string& name, const std::vector<std::string>& sketches) {
+  const Moments m = style_moments(impl_->encoder, {sketches.begin(), sketches.end()}, name);
   std::lock_guard lock(impl_->mutex);
-  impl_->styles.emplace_back(std::filesystem::path(path).stem().string(), channel_moments(impl_->encoder.relu4_1(torch_io::image_tensor(sketch))));
+  impl_->styles.emplace_back(name, m);
   return int(impl_->styles.size()) - 1;
 }
 

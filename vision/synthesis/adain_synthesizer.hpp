@@ -14,6 +14,7 @@ struct AdainSynthesizerOptions {
   std::string encoder_path;                  // the VGG weights (../shared/models/cd-vgg19-16x/…)
   std::string model_path;                    // decoder + styles (data/models/adain_sketch.safetensors)
   std::vector<std::string> style_images;     // when given, these are the styles instead of the model's
+  bool model_styles = true;                  // start from the model's styles when no style_images are given
   int threads = 0;                           // 0: libtorch's default
 };
 
@@ -27,8 +28,9 @@ class AdainSynthesizer : public SketchSynthesizer {
   int style_count() const override;
   std::string style_name(int style) const override;
   cv::Mat synthesize(const cv::Mat& bgr, int style) const override;
-  // Adds a style from a sketch image; returns its index.
+  // Adds a style from a sketch image (or the average of several); returns its index.
   int add_style(const std::string& image_path);
+  int add_style(const std::string& name, const std::vector<std::string>& sketches);
 
  private:
   struct Impl;

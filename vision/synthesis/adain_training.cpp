@@ -13,6 +13,7 @@
 #include "core/input_error.hpp"
 #include "vision/synthesis/adain.hpp"
 #include "vision/synthesis/adain_model_file.hpp"
+#include "vision/synthesis/style_moments.hpp"
 #include "vision/synthesis/synthesis_losses.hpp"
 #include "vision/synthesis/torch_tensors.hpp"
 #include "vision/synthesis/training_log.hpp"
@@ -118,18 +119,6 @@ LossParts compute_losses(const VggNetwork& f, SketchDecoder& g, const Batch& b, 
   return p;
 }
 
-Moments average_moments(const VggNetwork& f, const std::vector<fs::path>& sketches, const std::string& style_name) {
-  if (sketches.empty()) throw InputError("style '" + style_name + "' has no sketches");
-  torch::NoGradGuard no_grad;
-  torch::Tensor mean, sd;
-  for (const auto& p : sketches) {
-    const Moments m = channel_moments(f.relu4_1(torch_io::image_tensor(load_style_sketch(p))));
-    mean = mean.defined() ? mean + m.mean : m.mean;
-    sd = sd.defined() ? sd + m.stddev : m.stddev;
-  }
-  return {mean / double(sketches.size()), sd / double(sketches.size())};
-}
-
 std::string sparsity_name(SparsityKind k) {
   return k == SparsityKind::none ? "none" : k == SparsityKind::global ? "global" : "compositional";
 }
@@ -186,7 +175,7 @@ TrainingOutcome train_adain(const AdainTrainingSettings& st, const std::function
   outcome.first_step = step;
 
   std::vector<std::pair<std::string, Moments>> export_styles;
-  for (const auto& s : st.export_styles) export_styles.emplace_back(s.name, average_moments(f, s.sketches, s.name));
+  for (const auto& s : st.export_styles) export_styles.emplace_back(s.name, style_moments(f, s.sketches, s.name));
 
   // Fixed validation inputs: the held-out photos whole, and a centre crop batch for the loss.
   const cv::Mat val_style = styles.front();

@@ -1,0 +1,215 @@
+// Synthesis benchmark against the AiSketcher paper's own sketches of the same photos
+// (../shared/corpus/aisketcher with_preprocessing and without_preprocessing): line agreement (centre-line
+// F-score at 3 px after an affine registration), ink ratio, stroke count and planned drawing time, and
+// synthesis time, for the classical xdog synthesizer, the AdaIN ablations found under --ablations, and
+// the full model (committed decoder, local brows, post-processing). Renders a picture grid.
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <map>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "apps/model_paths.hpp"
+#include "apps/plan_pipeline.hpp"
+#include "benchmarks/report_format.hpp"
+#include "vision/image_file.hpp"
+#include "vision/portrait_pipeline.hpp"
+#include "vision/sketch_agreement.hpp"
+#include "vision/sketch_postprocess.hpp"
+#include "vision/synthesis/adain_synthesizer.hpp"
+#include "vision/synthesis/brow_synthesizer.hpp"
+#include "vision/xdog_synthesizer.hpp"
+
+namespace fs = std::filesystem;
+using namespace aisketch;
+
+namespace {
+
+struct Variant {
+  std::string name, description;
+  std::unique_ptr<PortraitPipeline> pipeline;
+  std::vector<double> f, f_aligned, f_unaligned, ink_ratio, strokes, drawing_s, synth_ms;
+};
+
+struct Photo {
+  fs::path photo, paper;
+  bool aligned_set;
+};
+
+std::vector<Photo> corpus(const fs::path& shared) {
+  std::vector<Photo> out;
+  for (const auto& [dir, prefix, aligned] : {std::tuple{"with_preprocessing", "a", true}, std::tuple{"without_preprocessing", "d", false}}) {
+    const fs::path base = shared / "corpus/aisketcher" / dir;
+    for (int i = 1; i <= 200; ++i) {
+      const fs::path p = base / (std::string(prefix) + std::to_string(i) + ".jpg"), s = base / (std::string(prefix) + std::to_string(i) + "_final.jpg");
+      if (fs::exists(p) && fs::exists(s)) out.push_back({p, s, aligned});
+    }
+  }
+  return out;
+}
+
+cv::Mat cell(const cv::Mat& img, int h) {
+  cv::Mat bgr = img.channels() == 1 ? cv::Mat() : img;
+  if (img.channels() == 1) cv::cvtColor(img, bgr, cv::COLOR_GRAY2BGR);
+  const int w = h * 3 / 4;
+  const double s = std::min(double(w) / bgr.cols, double(h) / bgr.rows);
+  cv::Mat scaled, out(h, w, CV_8UC3, cv::Scalar::all(255));
+  cv::resize(bgr, scaled, {}, s, s, cv::INTER_AREA);
+  scaled.copyTo(out(cv::Rect((w - scaled.cols) / 2, (h - scaled.rows) / 2, scaled.cols, scaled.rows)));
+  return out;
+}
+
+double drawing_time(const cv::Mat& sketch, PlanOptions options, const std::string& name, double* strokes) {
+  options.input = name;
+  options.raster = sketch;
+  const PlanOutcome o = run_plan_pipeline(options);
+  *strokes = double(o.plan.strokes.size());
+  return o.trajectory.samples.empty() ? 0.0 : o.trajectory.samples.back().t;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Synthesis benchmark against the AiSketcher paper's sketches"};
+  std::string shared = std::getenv("AISKETCH_SHARED") ? std::getenv("AISKETCH_SHARED") : "../shared", out, ablations, grid;
+  int limit = 0, threads = 2, grid_photos = 12;
+  bool plan = true;
+  app.add_option("--shared", shared)->capture_default_str();
+  app.add_option("--out", out, "Write the Markdown report here (and a .json beside it)");
+  app.add_option("--grid", grid, "Write the picture grid (photo | paper | variants) here");
+  app.add_option("--grid-photos", grid_photos)->capture_default_str();
+  app.add_option("--ablations", ablations, "Folder with base/, consistency/, global/, compositional/ training runs (model.safetensors each)");
+  app.add_option("--limit", limit, "Use at most this many photos of each set (0: all)");
+  app.add_option("--threads", threads)->capture_default_str();
+  app.add_flag("!--no-plan", plan, "Skip stroke counts and drawing times");
+  CLI11_PARSE(app, argc, argv);
+
+  const std::vector<Photo> all = corpus(shared);
+  if (all.empty()) {
+    std::cerr << "error: no AiSketcher photos under '" << shared << "/corpus/aisketcher'" << std::endl;
+    return 2;
+  }
+  std::vector<Photo> photos;
+  std::map<bool, int> taken;
+  for (const Photo& p : all)
+    if (limit == 0 || taken[p.aligned_set]++ < limit) photos.push_back(p);
+  std::vector<std::string> paper_sketches;
+  for (const Photo& p : all) paper_sketches.push_back(p.paper.string());
+
+  const SynthesisWeights w = find_synthesis_weights();
+  std::vector<Variant> variants;
+  auto adain = [&](const std::string& name, const std::string& description, const std::string& model, bool full) {
+    AdainSynthesizerOptions o;
+    o.encoder_path = w.encoder, o.model_path = model, o.model_styles = false, o.threads = threads;
+    auto s = AdainSynthesizer::load(o);
+    s->add_style("paper", paper_sketches);  // the paper's default style: the moments of its own sketches
+    PortraitOptions po;
+    po.renew_eyeballs = full;
+    Variant v{name, description, std::make_unique<PortraitPipeline>(po, std::move(s)), {}, {}, {}, {}, {}, {}, {}};
+    if (full && !w.brows.empty()) v.pipeline->set_brow_sketcher(BrowSynthesizer::load(w.brows));
+    variants.push_back(std::move(v));
+  };
+  variants.push_back({"xdog", "classical flow-guided DoG, post-processed", std::make_unique<PortraitPipeline>(PortraitOptions{}, std::make_unique<XdogSynthesizer>()),
+                      {}, {}, {}, {}, {}, {}, {}});
+  if (!w.adain_ready()) std::cerr << "warning: " << w.missing << "; only xdog is measured" << std::endl;
+  else {
+    const std::pair<const char*, const char*> runs[] = {{"base", "AdaIN base (content + style)"},
+                                                        {"consistency", "+ self-consistency"},
+                                                        {"global", "+ global sparsity"},
+                                                        {"compositional", "+ compositional sparsity"}};
+    for (const auto& [dir, description] : runs) {
+      const fs::path m = fs::path(ablations) / dir / "model.safetensors";
+      if (!ablations.empty() && fs::exists(m)) adain(dir, description, m.string(), false);
+    }
+    adain("full", "full model: committed decoder, local brows, post-processing", w.model, true);
+  }
+
+  PlanOptions plan_options;
+  plan_options.profile = load_robot_profile(std::string(AISKETCH_BENCH_DATA_DIR) + "/robots/uarm_swift_pro_v4.json");
+  std::vector<double> paper_strokes, paper_drawing, paper_ink;
+  std::vector<cv::Mat> grid_rows;
+  nlohmann::json per_photo = nlohmann::json::array();
+  for (std::size_t i = 0; i < photos.size(); ++i) {
+    const Photo& ph = photos[i];
+    std::cerr << "[" << i + 1 << "/" << photos.size() << "] " << ph.photo.filename().string() << std::endl;
+    const cv::Mat photo = read_photo(ph.photo.string());
+    const cv::Mat paper = binarize_sketch(read_image_file(ph.paper.string(), {50.0, false}), 0.5);
+    const PortraitResult pre = variants[0].pipeline->preprocess(photo);
+    nlohmann::json row = {{"photo", ph.photo.filename().string()}, {"universal", pre.universal}};
+    if (plan) {
+      double strokes = 0;
+      paper_drawing.push_back(drawing_time(paper, plan_options, ph.paper.string(), &strokes));
+      paper_strokes.push_back(strokes);
+      row["paper"] = {{"strokes", strokes}, {"drawing_s", paper_drawing.back()}};
+    }
+    paper_ink.push_back(1.0 - cv::countNonZero(paper) / double(paper.total()));
+    // Two starting guesses: the same framing as ours (scaled), or the photo's framing.
+    const cv::Matx33d to_aligned(pre.to_aligned(0, 0), pre.to_aligned(0, 1), pre.to_aligned(0, 2), pre.to_aligned(1, 0), pre.to_aligned(1, 1),
+                                 pre.to_aligned(1, 2), 0, 0, 1);
+    const double s_photo = double(paper.cols) / photo.cols, s_same = double(paper.cols) / pre.aligned.cols;
+    const cv::Matx33d via_photo = cv::Matx33d(s_photo, 0, 0, 0, s_photo, 0, 0, 0, 1) * to_aligned.inv();
+    const std::vector<cv::Matx23d> guesses = {cv::Matx23d(s_same, 0, 0, 0, s_same, 0),
+                                              cv::Matx23d(via_photo(0, 0), via_photo(0, 1), via_photo(0, 2), via_photo(1, 0), via_photo(1, 1), via_photo(1, 2))};
+    std::vector<cv::Mat> cells = {cell(photo, 200), cell(paper, 200)};
+    for (Variant& v : variants) {
+      const PortraitResult r = v.pipeline->synthesize(pre);
+      const cv::Mat& sketch = r.candidates[0].sketch;
+      const SketchAgreement a = compare_sketches(sketch, paper, guesses);
+      v.f.push_back(a.f);
+      (ph.aligned_set ? v.f_aligned : v.f_unaligned).push_back(a.f);
+      v.ink_ratio.push_back(a.ink_reference > 0 ? a.ink_ours / a.ink_reference : 0);
+      v.synth_ms.push_back(r.timings.synthesis_ms);
+      nlohmann::json vr = {{"f", a.f}, {"precision", a.precision}, {"recall", a.recall}, {"ecc", a.correlation}, {"ink", a.ink_ours},
+                           {"ink_paper", a.ink_reference}, {"synthesis_ms", r.timings.synthesis_ms}};
+      if (plan) {
+        double strokes = 0;
+        v.drawing_s.push_back(drawing_time(sketch, plan_options, ph.photo.string(), &strokes));
+        v.strokes.push_back(strokes);
+        vr["strokes"] = strokes, vr["drawing_s"] = v.drawing_s.back();
+      }
+      row[v.name] = vr;
+      cells.push_back(cell(sketch, 200));
+    }
+    per_photo.push_back(row);
+    if (int(grid_rows.size()) < grid_photos && (i % std::max<std::size_t>(1, photos.size() / std::size_t(grid_photos)) == 0)) {
+      cv::Mat r;
+      cv::hconcat(cells, r);
+      grid_rows.push_back(r);
+    }
+  }
+
+  std::ostringstream md;
+  md << "| synthesizer | median F (all) | median F (aligned set) | median F (photo-framed set) | ink / paper's (median) | strokes (median) | drawing s (median) | synthesis ms (median) |\n";
+  md << "|---|---|---|---|---|---|---|---|\n";
+  md << "| the paper's sketches | 1 | 1 | 1 | 1 | " << (plan ? fmt(median(paper_strokes), 0) : "–") << " | " << (plan ? fmt(median(paper_drawing)) : "–")
+     << " | – |\n";
+  nlohmann::json summary = nlohmann::json::object();
+  for (const Variant& v : variants) {
+    md << "| " << v.name << ": " << v.description << " | " << fmt(median(v.f), 3) << " | " << fmt(median(v.f_aligned), 3) << " | " << fmt(median(v.f_unaligned), 3)
+       << " | " << fmt(median(v.ink_ratio), 2) << " | " << (plan ? fmt(median(v.strokes), 0) : "–") << " | " << (plan ? fmt(median(v.drawing_s)) : "–")
+       << " | " << fmt(median(v.synth_ms), 0) << " |\n";
+    summary[v.name] = {{"median_f", median(v.f)}, {"median_f_aligned", median(v.f_aligned)}, {"median_f_unaligned", median(v.f_unaligned)},
+                       {"median_ink_ratio", median(v.ink_ratio)}, {"median_strokes", median(v.strokes)}, {"median_drawing_s", median(v.drawing_s)},
+                       {"median_synthesis_ms", median(v.synth_ms)}};
+  }
+  const auto in_set = [&](bool aligned) { return std::count_if(photos.begin(), photos.end(), [&](const Photo& p) { return p.aligned_set == aligned; }); };
+  md << "\n" << photos.size() << " photos (" << in_set(true) << " aligned by the paper, " << in_set(false)
+     << " in the photo's framing); F: centre lines at 3 px after an affine ECC registration of our sketch onto the paper's; drawing time: our planner on each binarized sketch (uArm Swift Pro V4).\n";
+  std::cout << md.str();
+  if (!out.empty()) {
+    fs::create_directories(fs::path(out).parent_path());
+    std::ofstream(out) << md.str();
+    std::ofstream(fs::path(out).replace_extension(".json")) << nlohmann::json{{"summary", summary}, {"photos", per_photo}}.dump(1) << "\n";
+  }
+  if (!grid.empty() && !grid_rows.empty()) {
+    cv::Mat g;
+    cv::vconcat(grid_rows, g);
+    fs::create_directories(fs::path(grid).parent_path());
+    cv::imwrite(grid, g, {cv::IMWRITE_JPEG_QUALITY, 80});
+  }
+  return 0;
+}
