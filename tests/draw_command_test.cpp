@@ -46,6 +46,46 @@ TEST_F(DrawCommand, SketchWritesTheAlignedPhotoMasksAndOneSketchPerAlternative) 
   EXPECT_EQ(styles.size(), 3u);
 }
 
+TEST_F(DrawCommand, TheTrainedNetworkIsTheDefaultWhenItsEncoderIsFound) {
+  AISKETCH_REQUIRE_SHARED(shared);
+  const fs::path out = dir / "adain";
+  const auto r = run_aisketch({"sketch", demo_face(), "-o", out.string(), "--json", "-q"}, {"AISKETCH_SHARED=" + shared});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto report = nlohmann::json::parse(r.out);
+  EXPECT_EQ(report["synthesizer"], "adain");
+  EXPECT_EQ(report["candidates"][0]["local_brows"], true);
+  EXPECT_EQ(report["candidates"][0]["style"], "paper-1");
+  // Any sketch image as the style, and the hair from another.
+  const std::string style = testing::data_dir() + "/fixtures/demo_portrait.png";
+  const auto styled = run_aisketch({"sketch", demo_face(), "-o", (dir / "styled").string(), "--style", style, "--hair-style", style, "--json", "-q"},
+                                   {"AISKETCH_SHARED=" + shared});
+  ASSERT_EQ(styled.exit_code, 0) << styled.err;
+  EXPECT_EQ(nlohmann::json::parse(styled.out)["candidates"][0]["style"], "demo_portrait");
+  const auto blank_style = run_aisketch({"sketch", demo_face(), "-o", (dir / "blank").string(), "--style", (dir / "none.png").string(), "-q"},
+                                        {"AISKETCH_SHARED=" + shared});
+  EXPECT_EQ(blank_style.exit_code, 2) << blank_style.err;
+  EXPECT_FALSE(fs::exists(dir / "blank"));
+}
+
+TEST_F(DrawCommand, WithoutTheEncoderTheClassicalSynthesizerTakesOverWithOneWarning) {
+  const std::vector<std::string> no_encoder = {"AISKETCH_SHARED=" + (dir / "no-shared").string(), "HOME=" + dir.string(), "AISKETCH_ENCODER="};
+  const auto r = run_aisketch({"sketch", demo_face(), "-o", (dir / "fallback").string(), "--alternatives", "2", "--json", "-q"}, no_encoder);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["synthesizer"], "xdog");
+  const auto first = r.err.find("warning:");
+  ASSERT_NE(first, std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("warning:", first + 1), std::string::npos) << "warned more than once: " << r.err;
+  EXPECT_NE(r.err.find("fetch-models"), std::string::npos);
+  const auto forced = run_aisketch({"sketch", demo_face(), "-o", (dir / "forced").string(), "--synth", "adain", "-q"}, no_encoder);
+  EXPECT_EQ(forced.exit_code, 2);
+  EXPECT_NE(forced.err.find("encoder"), std::string::npos) << forced.err;
+  const auto bad = run_aisketch({"sketch", demo_face(), "-o", (dir / "bad").string(), "--synth", "neural", "-q"}, no_encoder);
+  EXPECT_EQ(bad.exit_code, 2);
+  const auto missing_model = run_aisketch({"sketch", demo_face(), "-o", (dir / "m").string(), "--model", (dir / "absent.safetensors").string(), "-q"});
+  EXPECT_EQ(missing_model.exit_code, 2);
+  EXPECT_NE(missing_model.err.find("absent.safetensors"), std::string::npos) << missing_model.err;
+}
+
 TEST_F(DrawCommand, DrawGoesFromPhotoToCheckedGcode) {
   const fs::path out = dir / "draw";
   const auto r = run_aisketch({"draw", demo_face(), "-o", out.string(), "--json", "-q"});

@@ -31,10 +31,13 @@ inline std::string slurp(const std::filesystem::path& p) {
   return ss.str();
 }
 
-inline CommandResult run_aisketch(const std::vector<std::string>& args) {
+// env: NAME=VALUE settings for this run only.
+inline CommandResult run_aisketch(const std::vector<std::string>& args, const std::vector<std::string>& env = {}) {
   static int counter = 0;
   const auto base = std::filesystem::temp_directory_path() / ("aisketch-run-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
-  std::string cmd = shell_quote(aisketch_binary());
+  std::string cmd = env.empty() ? "" : "env";
+  for (const auto& e : env) cmd += " " + shell_quote(e);
+  cmd += (cmd.empty() ? "" : " ") + shell_quote(aisketch_binary());
   for (const auto& a : args) cmd += " " + shell_quote(a);
   cmd += " >" + shell_quote(base.string() + ".out") + " 2>" + shell_quote(base.string() + ".err") + " </dev/null";
   const int status = std::system(cmd.c_str());

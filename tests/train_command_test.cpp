@@ -1,0 +1,55 @@
+// `aisketch train`: the committed configurations load, and bad ones are refused with the field named
+// and a non-zero exit before any work starts.
+#include <gtest/gtest.h>
+
+#include "apps/train_config.hpp"
+#include "kinematics/json_fields.hpp"
+#include "tests/support/run_command.hpp"
+
+namespace aisketch {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::run_aisketch;
+
+TEST(TrainCommand, BadConfigurationsNameTheField) {
+  const testing::ScratchDir dir("train-config");
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {R"({"model": "gan"})", "model"},
+      {R"({"model": "eyebrow", "pairs": ["no/such/folder"]})", "pairs[0]"},
+      {R"({"model": "eyebrow"})", "pairs"},
+      {R"({"model": "adain", "encoder": "no/such.safetensors"})", "encoder"},
+      {R"([1, 2])", "JSON object"},
+      {R"({"model": )", "train.json"}};
+  for (const auto& [json, named] : cases) {
+    const std::string path = dir.write("train.json", json);
+    const auto r = run_aisketch({"train", "--config", path, "--shared", dir.path().string()});
+    EXPECT_EQ(r.exit_code, 2) << json << "\n" << r.err;
+    EXPECT_NE(r.err.find(named), std::string::npos) << json << "\n" << r.err;
+  }
+  EXPECT_EQ(run_aisketch({"train", "--config", (dir / "absent.json").string()}).exit_code, 2);
+  EXPECT_EQ(run_aisketch({"train"}).exit_code, 2);
+}
+
+TEST(TrainCommand, TheCommittedConfigurationsLoad) {
+  AISKETCH_REQUIRE_SHARED(shared);
+  const std::string root = std::string(AISKETCH_TEST_SOURCE_DIR) + "/data/train/";
+  const TrainConfig global = load_train_config(root + "global.json", shared);
+  EXPECT_EQ(global.model, "adain");
+  EXPECT_GT(global.adain.content_photos.size(), 400u);
+  EXPECT_GT(global.adain.style_sketches.size(), 130u);
+  EXPECT_EQ(global.adain.export_styles.size(), 3u);
+  EXPECT_EQ(global.adain.weights.sparsity, 10.0);
+  const TrainConfig brows = load_train_config(root + "eyebrow.json", shared);
+  EXPECT_EQ(brows.model, "eyebrow");
+  EXPECT_EQ(brows.eyebrow.pairs.size(), 311u);
+  for (const char* v : {"base", "consistency", "global", "compositional"}) {
+    const TrainConfig a = load_train_config(root + "ablations/" + v + ".json", shared);
+    EXPECT_EQ(a.adain.steps, 1200) << v;
+  }
+  EXPECT_EQ(load_train_config(root + "ablations/base.json", shared).adain.weights.consistency, 0.0);
+  EXPECT_EQ(load_train_config(root + "ablations/global.json", shared).adain.sparsity, SparsityKind::global);
+}
+
+}  // namespace
+}  // namespace aisketch
