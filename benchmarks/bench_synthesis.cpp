@@ -82,7 +82,7 @@ int main(int argc, char** argv) {
   app.add_option("--out", out, "Write the Markdown report here (and a .json beside it)");
   app.add_option("--grid", grid, "Write the picture grid (photo | paper | variants) here");
   app.add_option("--grid-photos", grid_photos)->capture_default_str();
-  app.add_option("--ablations", ablations, "Folder with base/, consistency/, global/, compositional/ training runs (model.safetensors each)");
+  app.add_option("--ablations", ablations, "Folder with the ablation decoders: base, consistency, global, compositional (.safetensors, or training runs with model.safetensors)");
   app.add_option("--limit", limit, "Use at most this many photos of each set (0: all)");
   app.add_option("--threads", threads)->capture_default_str();
   app.add_flag("!--no-plan", plan, "Skip stroke counts and drawing times");
@@ -122,8 +122,11 @@ int main(int argc, char** argv) {
                                                         {"global", "+ global sparsity"},
                                                         {"compositional", "+ compositional sparsity"}};
     for (const auto& [dir, description] : runs) {
-      const fs::path m = fs::path(ablations) / dir / "model.safetensors";
+      // A committed decoder (DIR/base.safetensors) or a training run's export (DIR/base/model.safetensors).
+      fs::path m = fs::path(ablations) / (std::string(dir) + ".safetensors");
+      if (!fs::exists(m)) m = fs::path(ablations) / dir / "model.safetensors";
       if (!ablations.empty() && fs::exists(m)) adain(dir, description, m.string(), false);
+      else if (!ablations.empty()) std::cerr << "warning: no '" << dir << "' ablation under '" << ablations << "'" << std::endl;
     }
     adain("full", "full model: committed decoder, local brows, post-processing", w.model, true);
   }
