@@ -54,22 +54,22 @@ int run_train(const TrainArgs& a) {
   std::atomic<bool>& stop = stop_requested_on_signal();
   auto stop_requested = [&] { return stop.load(); };
   nlohmann::json report;
-  if (c.model == "adain") {
-    AdainTrainingSettings& s = c.adain;
+  auto apply_flags = [&](auto& s) {
     if (!a.output.empty()) s.output_dir = a.output;
     if (a.steps > 0) s.steps = a.steps;
     if (a.threads > 0) s.threads = a.threads;
     s.max_minutes = a.max_minutes;
+  };
+  if (c.model == "adain") {
+    AdainTrainingSettings& s = c.adain;
+    apply_flags(s);
     const TrainingOutcome o = train_adain(s, std::ref(printer), stop_requested);
     report = {{"model", "adain"},         {"first_step", o.first_step},         {"last_step", o.last_step}, {"steps", s.steps},
               {"finished", o.finished},   {"loss", o.last_loss},                {"weights", o.weights.string()},
               {"loss_csv", (s.output_dir / "loss.csv").string()}, {"skipped_photos", o.skipped_photos.size()}};
   } else {
     BrowTrainingSettings& s = c.eyebrow;
-    if (!a.output.empty()) s.output_dir = a.output;
-    if (a.steps > 0) s.steps = a.steps;
-    if (a.threads > 0) s.threads = a.threads;
-    s.max_minutes = a.max_minutes;
+    apply_flags(s);
     const BrowTrainingOutcome o = train_brows(s, std::ref(printer), stop_requested);
     report = {{"model", "eyebrow"},     {"first_step", o.first_step}, {"last_step", o.last_step},     {"steps", s.steps},
               {"finished", o.finished}, {"weights", o.weights.string()}, {"train_patches", o.train_patches}, {"held_out_patches", o.held_out_patches},
