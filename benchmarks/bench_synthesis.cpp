@@ -40,14 +40,23 @@ struct Photo {
   bool aligned_set;
 };
 
+// Every NAME.jpg beside a NAME_final.jpg in the two folders, in natural order.
 std::vector<Photo> corpus(const fs::path& shared) {
   std::vector<Photo> out;
-  for (const auto& [dir, prefix, aligned] : {std::tuple{"with_preprocessing", "a", true}, std::tuple{"without_preprocessing", "d", false}}) {
+  for (const auto& [dir, aligned] : {std::pair{"with_preprocessing", true}, std::pair{"without_preprocessing", false}}) {
     const fs::path base = shared / "corpus/aisketcher" / dir;
-    for (int i = 1; i <= 200; ++i) {
-      const fs::path p = base / (std::string(prefix) + std::to_string(i) + ".jpg"), s = base / (std::string(prefix) + std::to_string(i) + "_final.jpg");
-      if (fs::exists(p) && fs::exists(s)) out.push_back({p, s, aligned});
+    if (!fs::is_directory(base)) continue;
+    std::vector<Photo> set;
+    for (const auto& e : fs::directory_iterator(base)) {
+      const std::string stem = e.path().stem().string();
+      const fs::path sketch = base / (stem + "_final.jpg");
+      if (e.path().extension() == ".jpg" && stem.find("_final") == std::string::npos && fs::exists(sketch)) set.push_back({e.path(), sketch, aligned});
     }
+    std::sort(set.begin(), set.end(), [](const Photo& x, const Photo& y) {
+      const std::string a = x.photo.stem().string(), b = y.photo.stem().string();
+      return a.size() != b.size() ? a.size() < b.size() : a < b;
+    });
+    out.insert(out.end(), set.begin(), set.end());
   }
   return out;
 }
