@@ -25,11 +25,10 @@ namespace {
 
 bool is_number(const std::string& s) { return !s.empty() && s.find_first_not_of("0123456789") == std::string::npos; }
 
-std::unique_ptr<SketchSynthesizer> make_synthesizer(const PortraitFlags& f, int* hair_index) {
-  if (f.synth != "auto" && f.synth != "adain" && f.synth != "xdog") throw InputError("--synth must be 'auto', 'adain' or 'xdog', not '" + f.synth + "'");
+// w: the weights found (empty for --synth xdog, which looks for none).
+std::unique_ptr<SketchSynthesizer> make_synthesizer(const PortraitFlags& f, const SynthesisWeights& w, int* hair_index) {
   const bool hair_file = !f.hair_style.empty() && !is_number(f.hair_style);
   if (f.synth != "xdog") {
-    const SynthesisWeights w = find_synthesis_weights(f.encoder, f.model, f.brows);
     if (w.adain_ready()) {
       AdainSynthesizerOptions o;
       o.encoder_path = w.encoder, o.model_path = w.model, o.style_images = f.styles;
@@ -51,15 +50,13 @@ std::unique_ptr<PortraitPipeline> make_portrait_pipeline(const PortraitFlags& f)
   options.detector.shape_predictor_path = f.landmarks_model;
   options.alternatives = f.alternatives;
   options.threshold = f.sketch_threshold;
+  if (f.synth != "auto" && f.synth != "adain" && f.synth != "xdog") throw InputError("--synth must be 'auto', 'adain' or 'xdog', not '" + f.synth + "'");
+  const SynthesisWeights w = f.synth == "xdog" ? SynthesisWeights{} : find_synthesis_weights(f.encoder, f.model, f.brows);
   int hair = is_number(f.hair_style) ? std::stoi(f.hair_style.substr(0, 6)) : 0;
-  std::unique_ptr<SketchSynthesizer> synth = make_synthesizer(f, &hair);
+  std::unique_ptr<SketchSynthesizer> synth = make_synthesizer(f, w, &hair);
   options.hair_style = hair;
   auto pipeline = std::make_unique<PortraitPipeline>(options, std::move(synth));
-  if (f.local_brows && pipeline->synthesizer().name() == "adain") {
-    const SynthesisWeights w = find_synthesis_weights(f.encoder, f.model, f.brows);
-    if (!w.brows.empty()) pipeline->set_brow_sketcher(BrowSynthesizer::load(w.brows));
-    else if (!f.brows.empty()) throw InputError("--brows '" + f.brows + "' does not exist");
-  }
+  if (f.local_brows && pipeline->synthesizer().name() == "adain" && !w.brows.empty()) pipeline->set_brow_sketcher(BrowSynthesizer::load(w.brows));
   return pipeline;
 }
 

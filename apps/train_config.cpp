@@ -30,6 +30,18 @@ fs::path shared_file(const JsonFields& j, const std::string& key, const fs::path
 
 int integer(const JsonFields& j, const std::string& key, int fallback, int min, int max) { return int(j.number_or(key, fallback, min, max)); }
 
+// The schedule fields both trainers have, with the settings' own values as the defaults.
+template <class Settings>
+void read_schedule(const JsonFields& j, Settings& s) {
+  s.steps = integer(j, "steps", s.steps, 1, 10000000);
+  s.learning_rate = j.number_or("learning_rate", s.learning_rate, 1e-8, 1);
+  s.seed = unsigned(integer(j, "seed", int(s.seed), 0, 1 << 30));
+  s.log_every = integer(j, "log_every", s.log_every, 1, 1000000);
+  s.checkpoint_every = integer(j, "checkpoint_every", s.checkpoint_every, 1, 1000000);
+  s.validation_every = integer(j, "validation_every", s.validation_every, 0, 1000000);
+  s.threads = integer(j, "threads", s.threads, 1, 256);
+}
+
 std::vector<fs::path> content_photos(const nlohmann::json& root, const std::string& key, const fs::path& shared) {
   const JsonFields j(root, "");
   if (!root.contains(key) || !root[key].is_array() || root[key].empty()) j.fail(key, "must be a non-empty list of corpus names");
@@ -88,15 +100,9 @@ void read_adain(const nlohmann::json& root, const fs::path& shared, AdainTrainin
   s.crop = integer(j, "crop", 256, 32, 1024);
   if (s.crop % 8) j.fail("crop", "must be a multiple of 8");
   s.batch = integer(j, "batch", 4, 1, 256);
-  s.steps = integer(j, "steps", 20000, 1, 10000000);
-  s.learning_rate = j.number_or("learning_rate", 1e-4, 1e-8, 1);
-  s.seed = unsigned(integer(j, "seed", 1, 0, 1 << 30));
-  s.log_every = integer(j, "log_every", 10, 1, 1000000);
-  s.checkpoint_every = integer(j, "checkpoint_every", 200, 1, 1000000);
-  s.validation_every = integer(j, "validation_every", 1000, 0, 1000000);
+  read_schedule(j, s);
   s.validation_fraction = j.number_or("validation_fraction", 0.05, 0.001, 0.5);
   s.validation_photos = integer(j, "validation_photos", 4, 1, 64);
-  s.threads = integer(j, "threads", 2, 1, 256);
 }
 
 void read_brow_config(const nlohmann::json& root, const fs::path& shared, BrowTrainingSettings& s) {
@@ -118,16 +124,10 @@ void read_brow_config(const nlohmann::json& root, const fs::path& shared, BrowTr
   s.patch = integer(j, "patch", 60, 16, 256);
   if (s.patch % 4) j.fail("patch", "must be a multiple of 4");
   s.batch = integer(j, "batch", 16, 1, 512);
-  s.steps = integer(j, "steps", 3000, 1, 10000000);
+  read_schedule(j, s);
   s.base_channels = integer(j, "base_channels", 32, 4, 256);
-  s.learning_rate = j.number_or("learning_rate", 2e-4, 1e-8, 1);
   s.l1_weight = j.number_or("l1_weight", 100, 0, 1e6);
-  s.seed = unsigned(integer(j, "seed", 1, 0, 1 << 30));
-  s.log_every = integer(j, "log_every", 10, 1, 1000000);
-  s.checkpoint_every = integer(j, "checkpoint_every", 200, 1, 1000000);
-  s.validation_every = integer(j, "validation_every", 500, 0, 1000000);
   s.holdout = j.number_or("holdout", 0.25, 0.01, 0.9);
-  s.threads = integer(j, "threads", 2, 1, 256);
 }
 
 }  // namespace

@@ -75,10 +75,8 @@ class PortraitPipeline {
   PortraitResult preprocess(const cv::Mat& photo_bgr) const;
   PortraitResult synthesize(PortraitResult preprocessed) const;
   const SketchSynthesizer& synthesizer() const { return *synthesizer_; }
-  SketchSynthesizer& synthesizer() { return *synthesizer_; }
   // The local eyebrow network; without one the brows stay as the global synthesizer drew them.
   void set_brow_sketcher(std::unique_ptr<BrowSketcher> brows) { brows_ = std::move(brows); }
-  bool has_brow_sketcher() const { return brows_ != nullptr; }
 
  private:
   PortraitOptions options_;

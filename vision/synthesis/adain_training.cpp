@@ -1,6 +1,5 @@
 #include "vision/synthesis/adain_training.hpp"
 
-#include <chrono>
 #include <cmath>
 #include <fstream>
 #include <random>
@@ -11,12 +10,14 @@
 #include <opencv2/imgproc.hpp>
 
 #include "core/input_error.hpp"
+#include "vision/safetensors_writer.hpp"
 #include "vision/synthesis/adain.hpp"
 #include "vision/synthesis/adain_model_file.hpp"
 #include "vision/synthesis/style_moments.hpp"
 #include "vision/synthesis/synthesis_losses.hpp"
 #include "vision/synthesis/torch_tensors.hpp"
 #include "vision/synthesis/training_log.hpp"
+#include "vision/synthesis/training_pace.hpp"
 #include "vision/synthesis/training_set.hpp"
 #include "vision/synthesis/vgg_network.hpp"
 
@@ -136,7 +137,6 @@ void check(const AdainTrainingSettings& s) {
 TrainingOutcome train_adain(const AdainTrainingSettings& st, const std::function<void(const TrainingProgress&)>& progress,
                             const std::function<bool()>& stop_requested) {
   check(st);
-  const auto started = std::chrono::steady_clock::now();
   torch::set_num_threads(std::max(1, st.threads));
   auto report = [&](TrainingProgress p) {
     if (progress) progress(p);
@@ -179,6 +179,10 @@ TrainingOutcome train_adain(const AdainTrainingSettings& st, const std::function
 
   // Fixed validation inputs: the held-out photos whole, and a centre crop batch for the loss.
   const cv::Mat val_style = styles.front();
+  const Moments sm = [&] {
+    torch::NoGradGuard no_grad;
+    return channel_moments(f.relu4_1(torch_io::image_tensor(val_style)));
+  }();
   Batch val_batch;
   {
     std::mt19937 vr(st.seed + 977);
@@ -197,7 +201,7 @@ TrainingOutcome train_adain(const AdainTrainingSettings& st, const std::function
     report({step, st.steps, last_loss, 0, 0, "checkpoint"});
     auto m = meta;
     m["step"] = std::to_string(step);
-    save_adain_model(weights_path.string(), g, {}, {{"format", "checkpoint"}});
+    write_safetensors(weights_path.string(), torch_io::module_tensors(*g));
     torch::save(adam, (adam_path.string() + ".tmp"));
     fs::rename(adam_path.string() + ".tmp", adam_path);
     {
@@ -216,7 +220,6 @@ TrainingOutcome train_adain(const AdainTrainingSettings& st, const std::function
     torch::NoGradGuard no_grad;
     g->eval();
     const double val_loss = compute_losses(f, g, val_batch, st).total.item<double>();
-    const Moments sm = channel_moments(f.relu4_1(torch_io::image_tensor(val_style)));
     std::vector<cv::Mat> rows;
     const int h = 256;
     for (int i = 0; i < std::min<int>(st.validation_photos, int(val.size())); ++i) {
@@ -239,11 +242,11 @@ TrainingOutcome train_adain(const AdainTrainingSettings& st, const std::function
   };
 
   g->train();
-  double window_loss = 0, window_parts[4] = {0, 0, 0, 0}, mean_step_s = 0, last_loss = 0;
-  int window = 0;
-  bool stopped = false;
+  TrainingPace pace(st.max_minutes, stop_requested);
+  LossWindow window;
+  double last_loss = 0;
   while (step < st.steps) {
-    const auto t0 = std::chrono::steady_clock::now();
+    pace.start_step();
     std::mt19937 rng(st.seed * 7919u + unsigned(step));
     const Batch b = sampler.batch(st.batch, rng, st.sparsity);
     const LossParts p = compute_losses(f, g, b, st);
@@ -253,21 +256,17 @@ TrainingOutcome train_adain(const AdainTrainingSettings& st, const std::function
     ++step;
     last_loss = p.total.item<double>();
     if (!std::isfinite(last_loss)) throw std::runtime_error("training diverged at step " + std::to_string(step) + " (loss is not finite)");
-    window_loss += last_loss;
-    window_parts[0] += p.content.item<double>(), window_parts[1] += p.style.item<double>();
-    window_parts[2] += p.consistency.item<double>(), window_parts[3] += p.sparsity.item<double>();
-    ++window;
-    const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    mean_step_s = mean_step_s == 0 ? dt : 0.95 * mean_step_s + 0.05 * dt;
+    window.add({last_loss, p.content.item<double>(), p.style.item<double>(), p.consistency.item<double>(), p.sparsity.item<double>()});
+    pace.end_step();
     const bool validation_due = st.validation_every > 0 && step % st.validation_every == 0;
     if (step % st.log_every == 0 || validation_due || step == st.steps) {
       const double val_loss = validation_due || step == st.steps ? validate() : std::nan("");
-      log.add(step, {window_loss / window, window_parts[0] / window, window_parts[1] / window, window_parts[2] / window, window_parts[3] / window, val_loss});
-      window_loss = 0, window_parts[0] = window_parts[1] = window_parts[2] = window_parts[3] = 0, window = 0;
+      std::vector<double> row = window.take();
+      row.push_back(val_loss);
+      log.add(step, row);
     }
-    report({step, st.steps, last_loss, mean_step_s, mean_step_s * (st.steps - step), "train"});
-    const double minutes = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count() / 60.0;
-    stopped = (stop_requested && stop_requested()) || (st.max_minutes > 0 && minutes >= st.max_minutes);
+    report({step, st.steps, last_loss, pace.seconds_per_step(), pace.eta_s(st.steps - step), "train"});
+    const bool stopped = pace.should_stop();
     if (step % st.checkpoint_every == 0 || step == st.steps || stopped) save(last_loss);
     if (stopped) break;
   }

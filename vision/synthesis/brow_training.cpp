@@ -1,7 +1,6 @@
 #include "vision/synthesis/brow_training.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <fstream>
 #include <random>
@@ -19,6 +18,7 @@
 #include "vision/synthesis/brow_patches.hpp"
 #include "vision/synthesis/torch_tensors.hpp"
 #include "vision/synthesis/training_log.hpp"
+#include "vision/synthesis/training_pace.hpp"
 
 namespace aisketch {
 
@@ -88,7 +88,6 @@ cv::Mat to_u8(const cv::Mat& f) {
 BrowTrainingOutcome train_brows(const BrowTrainingSettings& st, const std::function<void(const TrainingProgress&)>& progress,
                                 const std::function<bool()>& stop_requested) {
   if (st.pairs.empty()) throw InputError("eyebrow training needs photo/sketch pairs; none were found");
-  const auto started = std::chrono::steady_clock::now();
   torch::set_num_threads(std::max(1, st.threads));
   BrowTrainingOutcome outcome;
   fs::create_directories(st.output_dir / "checkpoint");
@@ -163,11 +162,11 @@ BrowTrainingOutcome train_brows(const BrowTrainingSettings& st, const std::funct
     log.plot(st.output_dir / "loss.png", "eyebrow pix2pix, step " + std::to_string(step));
   };
 
-  double sums[3] = {0, 0, 0}, mean_step_s = 0;
-  int window = 0;
+  TrainingPace pace(st.max_minutes, stop_requested);
+  LossWindow window;
   g->train(), d->train();
   while (step < st.steps) {
-    const auto t0 = std::chrono::steady_clock::now();
+    pace.start_step();
     std::mt19937 rng(st.seed * 7919u + unsigned(step));
     std::vector<cv::Mat> bp, bs;
     for (int i = 0; i < st.batch; ++i) {
@@ -193,19 +192,18 @@ BrowTrainingOutcome train_brows(const BrowTrainingSettings& st, const std::funct
     (g_gan + st.l1_weight * g_l1).backward();
     g_opt.step();
     ++step;
-    sums[0] += d_loss.item<double>(), sums[1] += g_gan.item<double>(), sums[2] += g_l1.item<double>(), ++window;
-    const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    mean_step_s = mean_step_s == 0 ? dt : 0.95 * mean_step_s + 0.05 * dt;
+    window.add({d_loss.item<double>(), g_gan.item<double>(), g_l1.item<double>()});
+    pace.end_step();
     const bool val_due = (st.validation_every > 0 && step % st.validation_every == 0) || step == st.steps;
     if (step % st.log_every == 0 || val_due) {
       if (val_due) validate();
-      log.add(step, {sums[0] / window, sums[1] / window, sums[2] / window, val_due ? outcome.held_out_l1 : std::nan(""),
-                     val_due ? outcome.held_out_f : std::nan("")});
-      sums[0] = sums[1] = sums[2] = 0, window = 0;
+      std::vector<double> row = window.take();
+      row.push_back(val_due ? outcome.held_out_l1 : std::nan(""));
+      row.push_back(val_due ? outcome.held_out_f : std::nan(""));
+      log.add(step, row);
     }
-    if (progress) progress({step, st.steps, g_l1.item<double>(), mean_step_s, mean_step_s * (st.steps - step), "train"});
-    const double minutes = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count() / 60.0;
-    const bool stopped = (stop_requested && stop_requested()) || (st.max_minutes > 0 && minutes >= st.max_minutes);
+    if (progress) progress({step, st.steps, g_l1.item<double>(), pace.seconds_per_step(), pace.eta_s(st.steps - step), "train"});
+    const bool stopped = pace.should_stop();
     if (step % st.checkpoint_every == 0 || step == st.steps || stopped) {
       if (!val_due) validate();
       save();

@@ -70,7 +70,6 @@ std::vector<ContentSample> prepare_content(const std::vector<fs::path>& photos, 
 
 cv::Mat load_style_sketch(const fs::path& path, int max_side) {
   cv::Mat gray = read_image_file(path.string(), {50.0, false});
-  if (gray.channels() == 3) cv::cvtColor(gray, gray, cv::COLOR_BGR2GRAY);
   if (gray.cols < 32 || gray.rows < 32)
     throw InputError("style sketch '" + path.string() + "' is " + std::to_string(gray.cols) + "x" + std::to_string(gray.rows) +
                      " px; at least 32x32 is needed");

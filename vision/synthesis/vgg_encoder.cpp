@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "vision/synthesis/adain.hpp"
+#include "vision/synthesis/torch_tensors.hpp"
 #include "vision/synthesis/vgg_network.hpp"
 
 namespace aisketch {
@@ -14,11 +15,8 @@ struct VggEncoder::Impl {
   std::array<torch::Tensor, 4> forward(const cv::Mat& bgr) const {
     if (bgr.empty() || bgr.type() != CV_8UC3) throw std::invalid_argument("VggEncoder expects a non-empty 8-bit BGR image");
     if (bgr.cols < 16 || bgr.rows < 16) throw std::invalid_argument("VggEncoder needs an image of at least 16 x 16 pixels");
-    cv::Mat f;
-    bgr.convertTo(f, CV_32FC3, 1.0 / 255.0);
-    const torch::Tensor t = torch::from_blob(f.data, {1, f.rows, f.cols, 3}, torch::kFloat32).permute({0, 3, 1, 2}).flip({1}).contiguous();
     torch::NoGradGuard no_grad;
-    return net.features(t);
+    return net.features(torch_io::image_tensor(bgr));
   }
 };
 
