@@ -38,7 +38,14 @@ void OutputDir::write(const std::string& name, const std::string& bytes) {
   if (!out) throw InputError("cannot write '" + tmp.string() + "' (disk full?)");
 }
 
+void OutputDir::discard(const std::string& name) { discarded_.push_back(name); }
+
 void OutputDir::commit() {
+  for (const auto& name : discarded_) {
+    std::error_code ec;
+    fs::remove(path_of(name), ec);
+    if (ec) throw InputError("cannot remove the stale '" + path_of(name).string() + "': " + ec.message());
+  }
   for (const auto& name : staged_) {
     std::error_code ec;
     fs::rename(temp_of(name), path_of(name), ec);

@@ -17,6 +17,9 @@ class OutputDir {
   OutputDir& operator=(const OutputDir&) = delete;
 
   void write(const std::string& name, const std::string& bytes);
+  // A file of an earlier run that this one does not produce (a stale drawing.gcode beside a report
+  // that says none was written); removed at commit.
+  void discard(const std::string& name);
   void commit();
   std::filesystem::path path_of(const std::string& name) const { return dir_ / name; }
   const std::filesystem::path& dir() const { return dir_; }
@@ -24,7 +27,7 @@ class OutputDir {
  private:
   std::filesystem::path temp_of(const std::string& name) const;
   std::filesystem::path dir_;
-  std::vector<std::string> staged_;
+  std::vector<std::string> staged_, discarded_;
   bool committed_ = false;
 };
 

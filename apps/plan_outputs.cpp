@@ -69,6 +69,9 @@ PlanFiles write_plan_outputs(OutputDir& out, const PlanOptions& options, PlanOut
     out.write("drawing.gcode", gcode);
     out.write("trajectory.json", trajectory_to_json(o.trajectory, options.profile.name));
     firmware = firmware_estimate_report(gcode, o.trajectory, options.profile);
+  } else {
+    out.discard("drawing.gcode");
+    out.discard("trajectory.json");
   }
   o.runtime_ms.emplace_back("write", std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
   files.report = make_plan_report(options, o);

@@ -120,6 +120,7 @@ PlanOutcome run_plan_pipeline(const PlanOptions& options, const ProgressFn& prog
     try {
       return time_plan_optimal(out.plan, options.profile, t);
     } catch (const std::invalid_argument& e) {
+      out.warnings.push_back(std::string("optimal timing failed (") + e.what() + "); trapezoidal timing used instead");
       return time_plan_trapezoidal(out.plan, options.profile, TrapezoidTimingOptions{options.sample_period_s});  // the check names the point
     }
   });

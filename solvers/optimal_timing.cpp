@@ -14,15 +14,18 @@ namespace aisketch {
 
 namespace {
 
-// Pieces of a polyline between vertices where it turns back by more than max_turn_deg.
-std::vector<std::vector<Vec2>> split_at_cusps(const std::vector<Vec2>& pts, double max_turn_deg = 150.0) {
+// Pieces of a polyline between vertices where it turns back by more than max_turn_deg. Repeated
+// points are dropped first, so that a cusp drawn as A, B, B, A is still seen.
+std::vector<std::vector<Vec2>> split_at_cusps(const std::vector<Vec2>& input, double max_turn_deg = 150.0) {
+  std::vector<Vec2> pts;
+  for (const Vec2& p : input)
+    if (pts.empty() || (p - pts.back()).norm() > 1e-9) pts.push_back(p);
   std::vector<std::vector<Vec2>> out{{}};
   const double cos_limit = std::cos(max_turn_deg * 3.14159265358979323846 / 180.0);
   for (std::size_t i = 0; i < pts.size(); ++i) {
     out.back().push_back(pts[i]);
     if (i == 0 || i + 1 == pts.size()) continue;
     const Vec2 u = pts[i] - pts[i - 1], v = pts[i + 1] - pts[i];
-    if (u.norm() < 1e-12 || v.norm() < 1e-12) continue;
     if (u.normalized().dot(v.normalized()) < cos_limit) out.push_back({pts[i]});
   }
   return out;

@@ -144,6 +144,37 @@ TEST_F(OptimalTiming, RandomPlansKeepEveryLimitOnTheirSamples) {
   }
 }
 
+// Strokes that double back on themselves, with the turning point repeated (A, B, B, A): the arm must
+// stop at every cusp, so no sample may show the jump in joint velocity a pass through it would need.
+TEST_F(OptimalTiming, CuspsWithRepeatedPointsStillStopTheArm) {
+  std::mt19937 rng(35);
+  std::uniform_int_distribution<int> copies(1, 3);
+  const double a_joint = profile.motion.joint_accel_deg_s2.value;
+  for (int trial = 0; trial < 30; ++trial) {
+    std::vector<Stroke> strokes(3);
+    for (auto& s : strokes) {
+      const auto out = random_polyline(rng, 2 + trial % 6, 3.0);
+      for (std::size_t i = 0; i < out.size(); ++i)
+        for (int c = i + 1 == out.size() ? copies(rng) : 1; c > 0; --c) s.points.push_back(out[i]);
+      for (auto it = out.rbegin() + 1; it != out.rend(); ++it) s.points.push_back(*it);
+    }
+    const Plan plan = order_greedy(strokes, cell.home_on_paper());
+    Trajectory traj = time_plan_optimal(plan, profile);
+    ASSERT_TRUE(solve_joint_angles(traj, kin).empty());
+    const auto& S = traj.samples;
+    for (std::size_t i = 2; i < S.size(); ++i) {
+      if (S[i].phase != MotionPhase::Draw || S[i - 1].phase != MotionPhase::Draw || S[i - 2].phase != MotionPhase::Draw) continue;
+      const double h1 = S[i - 1].t - S[i - 2].t, h2 = S[i].t - S[i - 1].t;
+      ASSERT_GT(h1, 0);
+      ASSERT_GT(h2, 0);
+      for (int j = 0; j < 3; ++j) {
+        const double w1 = (S[i - 1].joints_deg[j] - S[i - 2].joints_deg[j]) / h1, w2 = (S[i].joints_deg[j] - S[i - 1].joints_deg[j]) / h2;
+        ASSERT_LE(std::abs(w2 - w1) / (0.5 * (h1 + h2)), a_joint) << "trial " << trial << " sample " << i << " joint " << j;
+      }
+    }
+  }
+}
+
 TEST_F(OptimalTiming, PenUpMovesTakeTheOrderingsMoveTimeAndStayClear) {
   std::mt19937 rng(34);
   const PenUpTimeCost cost(profile);
