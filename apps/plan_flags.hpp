@@ -15,7 +15,7 @@ namespace aisketch {
 struct PlanFlags {
   std::string robot = "uarm_swift_pro_v4";
   double threshold = 0.5, sample_period_s = 0.02, preview_px_per_mm = 5.0, simplify_px = 0.5;
-  std::string order = "time", timing = "optimal", extractor = "thinning";
+  std::string order = "time", timing = "optimal", extractor = extractor_methods().front().name;
   double corner_deviation_mm = 0.1;
   double order_time_ms = 200.0;
   uint32_t seed = 1;

@@ -31,7 +31,7 @@ struct PlanOptions {
   double sample_period_s = 0.02;
   std::string timing = "optimal";   // "optimal" (blended corners + TOPP-RA) or "trapezoid" (stop at every vertex)
   double corner_deviation_mm = 0.1;
-  std::string extractor = "thinning";  // or "paper" (planning/stroke_extractor.hpp)
+  std::string extractor = extractor_methods().front().name;  // planning/stroke_extractor.hpp
   ThinningTracerOptions tracer;
   double simplify_mm = -1.0;   // when ≥ 0, the simplification tolerance in paper mm (overrides tracer.simplify_px)
   int speckle_px = 0;          // ink components below this area (sketch pixels) are dropped

@@ -37,10 +37,7 @@ nlohmann::json make_plan_report(const PlanOptions& options, const PlanOutcome& o
       {"input", options.input},
       {"input_kind", o.input_kind},
       {"robot", options.profile.name},
-      {"extractor", options.extractor == "thinning" ? "thinning + fewest-trails cover"
-                    : options.extractor == "fills"  ? "thinning + fewest-trails cover, tips pulled in, black marks filled"
-                    : options.extractor == "medial" ? "CGAL straight-skeleton centre lines + fewest-trails cover, black marks filled"
-                                                   : "paper (thinning, one stroke per branch)"},
+      {"extractor", extractor_description(options.extractor)},
       {"order", {{"mode", o.order.mode},
                  {"pen_up_time_s", o.order.pen_up_cost},
                  {"pen_up_distance_mm", o.order.pen_up_distance},

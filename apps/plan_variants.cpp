@@ -29,7 +29,7 @@ std::vector<Variant> parse_variants(const std::string& spec, const std::vector<s
     v.label = label.empty() ? rest : label;
     if (base == "naive") v.flags.extractor = "paper", v.flags.order = "paper", v.flags.timing = "trapezoid";
     else if (base == "greedy") v.flags.extractor = "paper", v.flags.order = "greedy", v.flags.timing = "trapezoid";
-    else if (base == "ours") v.flags.extractor = "thinning", v.flags.order = "time", v.flags.timing = "optimal";
+    else if (base == "ours") v.flags.extractor = extractor_methods().front().name, v.flags.order = "time", v.flags.timing = "optimal";
     else throw InputError("--variants: unknown variant '" + base + "' in '" + token + "' (naive, greedy, ours)");
     for (const auto& kv : common) apply_setting(v.flags, kv);
     for (std::string kv; std::getline(parts, kv, ':');) apply_setting(v.flags, kv);

@@ -24,7 +24,7 @@ namespace aisketch {
 namespace {
 
 struct StrokesArgs {
-  std::string input, outdir, robot = "uarm_swift_pro_v4", extractor = "thinning";
+  std::string input, outdir, robot = "uarm_swift_pro_v4", extractor = extractor_methods().front().name;
   double threshold = 0.5, brush_mm = -1, detail_mm = -1;
   int speckle_px = 3;
   bool json = false;
@@ -32,7 +32,11 @@ struct StrokesArgs {
 
 int run_strokes(const StrokesArgs& a) {
   const RobotProfile profile = load_robot_profile(resolve_robot_profile(a.robot));
-  if (a.extractor != "thinning" && a.extractor != "fills" && a.extractor != "medial" && a.extractor != "paper") throw InputError("--extractor must be 'thinning', 'fills', 'medial' or 'paper', not '" + a.extractor + "'");
+  try {
+    check_extractor_method(a.extractor);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(std::string("--") + e.what());
+  }
   OutputDir out(a.outdir);
   const Workcell cell(profile);
   const SketchRaster sketch = fit_to_paper(binarize(read_gray_image(a.input, {50.0, a.threshold}), a.threshold), cell.paper_width_mm(), cell.paper_height_mm());

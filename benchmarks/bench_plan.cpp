@@ -52,7 +52,7 @@ int main(int argc, char** argv) {
     }
     options.order.mode = mode == "naive" ? OrderMode::Paper : mode == "greedy" ? OrderMode::Greedy : OrderMode::Time;
     options.timing = mode == "ours" ? "optimal" : "trapezoid";
-    options.extractor = mode == "ours" ? "thinning" : "paper";  // naive and greedy draw the paper extractor's branches
+    options.extractor = mode == "ours" ? extractor_methods().front().name : "paper";  // naive and greedy draw the paper extractor's branches
     std::map<std::string, std::vector<double>> f;
     for (const auto& p : sketches) {
       options.input = p.string();

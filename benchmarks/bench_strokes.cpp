@@ -42,10 +42,11 @@ int main(int argc, char** argv) {
   CLI::App app{"Stroke-extractor benchmark on the AiSketcher sketches"};
   std::string shared = std::getenv("AISKETCH_SHARED") ? std::getenv("AISKETCH_SHARED") : "../shared", out, json_out;
   int repeats = 3;
-  double outline_px = MedialAxisOptions{}.outline_simplify_px;
+  double outline_px = MedialAxisOptions{}.outline_simplify_px, smooth_px = MedialAxisOptions{}.outline_smooth_px;
   app.add_option("--shared", shared)->capture_default_str();
   app.add_option("--repeats", repeats, "Timed extractions per sketch (the fastest counts)")->check(CLI::Range(1, 20))->capture_default_str();
   app.add_option("--outline-simplify", outline_px, "medial: outline simplification in sketch px")->capture_default_str();
+  app.add_option("--outline-smooth", smooth_px, "medial: Gaussian smoothing along the outline in sketch px (0: none)")->capture_default_str();
   app.add_option("--out", out, "Write the Markdown table here");
   app.add_option("--json", json_out, "Write per-sketch figures here");
   CLI11_PARSE(app, argc, argv);
@@ -71,6 +72,7 @@ int main(int argc, char** argv) {
       o.brush_mm = profile.pen_width_mm;
       o.speckle_px = 3;
       o.medial.outline_simplify_px = outline_px;
+      o.medial.outline_smooth_px = smooth_px;
       ExtractionStats stats;
       std::vector<Stroke> strokes;
       double best_ms = 1e30;
@@ -106,7 +108,7 @@ int main(int argc, char** argv) {
   for (const std::string& m : methods) {
     const Row& r = rows[m];
     const auto below = std::count_if(r.f.begin(), r.f.end(), [](double f) { return f < 0.93; });
-    md << "| " << (m == "medial" ? "medial (CGAL centre lines, fills)" : m == "fills" ? "fills (tips, marks filled)" : m == "thinning" ? "thinning (default)" : "paper") << " | " << r.f.size() << " | " << std::setprecision(3) << median(r.f) << " | "
+    md << "| " << (m == "medial" ? "medial (default: CGAL centre lines, fills)" : m == "fills" ? "fills (tips, marks filled)" : m == "thinning" ? "thinning" : "paper") << " | " << r.f.size() << " | " << std::setprecision(3) << median(r.f) << " | "
        << *std::min_element(r.f.begin(), r.f.end()) << " | " << below << " | " << median(r.recall) << " | " << median(r.precision) << " | " << r.strokes << " | "
        << r.fills << " | " << r.floor << " | " << double(r.strokes) / double(std::max<std::size_t>(1, r.floor)) << " | "
        << double(r.strokes) / double(std::max<std::size_t>(1, rows["paper"].strokes)) << " | " << median(r.length) << " | " << std::setprecision(1) << median(r.ms)

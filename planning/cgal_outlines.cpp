@@ -1,18 +1,51 @@
 #include "planning/cgal_outlines.hpp"
 
+#include <cmath>
+
 #include <opencv2/imgproc.hpp>
 
 namespace aisketch::outlines {
 
-std::optional<Polygon> to_polygon(const std::vector<cv::Point>& contour, double simplify_px, bool ccw) {
-  std::vector<cv::Point> simple;
-  cv::approxPolyDP(contour, simple, simplify_px, true);
+namespace {
+
+// A circular Gaussian along the closed contour; short contours are smoothed less.
+std::vector<cv::Point2f> smoothed(const std::vector<cv::Point>& contour, double sigma) {
+  const int n = int(contour.size());
+  std::vector<cv::Point2f> out(contour.size());
+  const int half = std::min((n - 1) / 2, int(std::ceil(3.0 * sigma)));
+  std::vector<double> w(std::size_t(half) + 1);
+  for (int k = 0; k <= half; ++k) w[std::size_t(k)] = std::exp(-0.5 * k * k / (sigma * sigma));
+  for (int i = 0; i < n; ++i) {
+    double x = 0, y = 0, total = 0;
+    for (int k = -half; k <= half; ++k) {
+      const cv::Point& q = contour[std::size_t(((i + k) % n + n) % n)];
+      const double wk = w[std::size_t(std::abs(k))];
+      x += wk * q.x, y += wk * q.y, total += wk;
+    }
+    out[std::size_t(i)] = cv::Point2f(float(x / total), float(y / total));
+  }
+  return out;
+}
+
+std::optional<Polygon> simple_polygon(const std::vector<cv::Point2f>& points, double simplify_px, bool ccw) {
+  std::vector<cv::Point2f> simple;
+  cv::approxPolyDP(points, simple, simplify_px, true);
   if (simple.size() < 3) return std::nullopt;
   Polygon p;
-  for (const cv::Point& q : simple) p.push_back(K::Point_2(q.x + 0.5, q.y + 0.5));
+  for (const cv::Point2f& q : simple) p.push_back(K::Point_2(double(q.x) + 0.5, double(q.y) + 0.5));
   if (!p.is_simple() || p.area() == 0) return std::nullopt;
   if (p.is_counterclockwise_oriented() != ccw) p.reverse_orientation();
   return p;
+}
+
+}  // namespace
+
+std::optional<Polygon> to_polygon(const std::vector<cv::Point>& contour, const OutlineOptions& o, bool ccw) {
+  if (o.smooth_px > 0 && contour.size() >= 8) {
+    if (auto p = simple_polygon(smoothed(contour, o.smooth_px), o.simplify_px, ccw)) return p;
+  }
+  std::vector<cv::Point2f> raw(contour.begin(), contour.end());
+  return simple_polygon(raw, o.simplify_px, ccw);
 }
 
 bool valid_with_holes(const Polygon& outer, const std::vector<Polygon>& holes) {
@@ -30,17 +63,17 @@ bool valid_with_holes(const Polygon& outer, const std::vector<Polygon>& holes) {
   return true;
 }
 
-bool component_outlines(const cv::Mat& component, double simplify_px, std::vector<PolygonWithHoles>& out) {
+bool component_outlines(const cv::Mat& component, const OutlineOptions& options, std::vector<PolygonWithHoles>& out) {
   std::vector<std::vector<cv::Point>> contours;
   std::vector<cv::Vec4i> hierarchy;
   cv::findContours(component, contours, hierarchy, cv::RETR_CCOMP, cv::CHAIN_APPROX_NONE);
   for (std::size_t c = 0; c < contours.size(); ++c) {
     if (hierarchy[c][3] >= 0) continue;  // holes go with their outline
-    const auto outer = to_polygon(contours[c], simplify_px, true);
+    const auto outer = to_polygon(contours[c], options, true);
     if (!outer) return false;
     std::vector<Polygon> holes;
     for (int h = hierarchy[c][2]; h >= 0; h = hierarchy[std::size_t(h)][0]) {
-      const auto hole = to_polygon(contours[std::size_t(h)], simplify_px, false);
+      const auto hole = to_polygon(contours[std::size_t(h)], options, false);
       if (hole) holes.push_back(*hole);
       else if (cv::contourArea(contours[std::size_t(h)]) > 2.0) return false;  // a real hole that will not make a polygon
     }

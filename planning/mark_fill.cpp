@@ -110,7 +110,7 @@ std::vector<Stroke> fill_marks(const cv::Mat& marks, const SketchRaster& frame, 
 
     std::vector<std::vector<Loop>> levels;
     std::vector<PolygonWithHoles> shapes;
-    bool cgal_ok = outlines::component_outlines(comp, o.simplify_px, shapes);
+    bool cgal_ok = outlines::component_outlines(comp, {o.simplify_px, 0.0}, shapes);
     for (std::size_t c = 0; c < shapes.size() && cgal_ok; ++c) {
       std::optional<std::vector<std::vector<Loop>>> got;
       try {

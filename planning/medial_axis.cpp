@@ -2,6 +2,7 @@
 
 #include <CGAL/create_straight_skeleton_from_polygon_with_holes_2.h>
 
+#include <cmath>
 #include <map>
 #include <numeric>
 
@@ -87,6 +88,69 @@ int prune_spurs(Skeleton& g, double factor) {
   return pruned;
 }
 
+// A tapering tip thinner than a pixel or two has no outline width left, so the skeleton stops short
+// of it: each free end runs on while the ink lasts (turning up to 40° a step to follow a curved tip),
+// and stops a pen radius short of where the ink ends, so a round-capped line, whose end already sits
+// that far in, keeps its end.
+int extend_tips(Skeleton& g, const cv::Mat& ink, double pen_radius, double reach) {
+  const auto adj = g.adjacency();
+  int extended = 0;
+  auto inside = [&](const cv::Point2d& p) {
+    const int x = int(std::floor(p.x)), y = int(std::floor(p.y));
+    return x >= 0 && y >= 0 && x < ink.cols && y < ink.rows && ink.at<uchar>(y, x) != 0;
+  };
+  constexpr double kStep = 0.5;
+  const double turns[] = {0.0, 0.35, -0.35, 0.7, -0.7};  // radians
+  for (std::size_t v = 0; v < adj.size(); ++v) {
+    if (adj[v].size() != 1) continue;
+    // The direction over the last two pixels or so of the branch.
+    int at = int(v), e = adj[v][0];
+    cv::Point2d back = g.pos[v];
+    for (int steps = 0; steps < 64; ++steps) {
+      at = g.other(e, at);
+      back = g.pos[std::size_t(at)];
+      if (cv::norm(back - g.pos[v]) >= 2.0 || adj[std::size_t(at)].size() != 2) break;
+      e = adj[std::size_t(at)][0] == e ? adj[std::size_t(at)][1] : adj[std::size_t(at)][0];
+    }
+    const double len = cv::norm(g.pos[v] - back);
+    if (len < 1e-9) continue;
+    cv::Point2d u = (g.pos[v] - back) / len, p = g.pos[v];
+    std::vector<cv::Point2d> path{p};
+    for (double run = 0; run + kStep <= reach;) {
+      bool moved = false;
+      for (const double a : turns) {
+        const cv::Point2d w(std::cos(a) * u.x - std::sin(a) * u.y, std::sin(a) * u.x + std::cos(a) * u.y);
+        if (!inside(p + kStep * w)) continue;
+        p += kStep * w;
+        u = 0.5 * (u + w);
+        u /= cv::norm(u);
+        path.push_back(p);
+        run += kStep;
+        moved = true;
+        break;
+      }
+      if (!moved) break;
+    }
+    // Back off a pen radius along the followed path.
+    const std::size_t keep = path.size() > 1 ? std::size_t(std::max(0.0, double(path.size() - 1) - pen_radius / kStep)) : 0;
+    if (keep < 1) continue;
+    int last = int(v);
+    for (std::size_t k = 2; k <= keep; k += 2) {  // a vertex every pixel
+      g.pos.push_back(path[k]);
+      g.time.push_back(0.0);
+      g.edges.push_back({last, int(g.pos.size()) - 1});
+      last = int(g.pos.size()) - 1;
+    }
+    if (keep % 2 == 1) {
+      g.pos.push_back(path[keep]);
+      g.time.push_back(0.0);
+      g.edges.push_back({last, int(g.pos.size()) - 1});
+    }
+    ++extended;
+  }
+  return extended;
+}
+
 }  // namespace
 
 MedialAxis medial_axis(const SketchRaster& lines, const MedialAxisOptions& o) {
@@ -101,7 +165,7 @@ MedialAxis medial_axis(const SketchRaster& lines, const MedialAxisOptions& o) {
     const cv::Mat comp = labels(roi) == i;
     std::vector<outlines::PolygonWithHoles> shapes;
     Skeleton g;
-    bool ok = stats.at<int>(i, cv::CC_STAT_AREA) >= 6 && outlines::component_outlines(comp, o.outline_simplify_px, shapes);
+    bool ok = stats.at<int>(i, cv::CC_STAT_AREA) >= 6 && outlines::component_outlines(comp, {o.outline_simplify_px, o.outline_smooth_px}, shapes);
     for (std::size_t s = 0; s < shapes.size() && ok; ++s) {
       try {
         ok = add_skeleton(shapes[s], g);
@@ -153,6 +217,7 @@ MedialAxis medial_axis(const SketchRaster& lines, const MedialAxisOptions& o) {
       }
       if (find(e.a) != find(e.b)) m.edges.push_back({id[std::size_t(find(e.a))], id[std::size_t(find(e.b))]});
     }
+    if (o.pen_radius_px > 0) out.tips_extended += extend_tips(m, comp, o.pen_radius_px, o.tip_reach_px);
     const auto adj = m.adjacency();
     std::vector<bool> used(m.edges.size(), false);
     std::vector<int> graph_node(m.pos.size(), -1);

@@ -75,10 +75,33 @@ std::vector<Stroke> fill_marks_from_lines(std::vector<Stroke> strokes, const cv:
 
 }  // namespace
 
-std::vector<Stroke> extract_strokes(const SketchRaster& input, const StrokeExtractorOptions& o, ExtractionStats* stats) {
-  if (o.method != "thinning" && o.method != "fills" && o.method != "medial" && o.method != "paper") {
-    throw std::invalid_argument("extractor must be 'thinning', 'fills', 'medial' or 'paper', not '" + o.method + "'");
+const std::vector<ExtractorMethod>& extractor_methods() {
+  static const std::vector<ExtractorMethod> methods = {
+      {"medial", "CGAL straight-skeleton centre lines + fewest-trails cover, black marks filled"},
+      {"fills", "thinning + fewest-trails cover, tips pulled in, black marks filled"},
+      {"thinning", "thinning + fewest-trails cover"},
+      {"paper", "paper (thinning, one stroke per branch)"},
+  };
+  return methods;
+}
+
+const char* extractor_description(const std::string& name) {
+  for (const auto& m : extractor_methods())
+    if (name == m.name) return m.description;
+  return "unknown";
+}
+
+void check_extractor_method(const std::string& name) {
+  std::string all;
+  for (const auto& m : extractor_methods()) {
+    if (name == m.name) return;
+    all += std::string(all.empty() ? "" : ", ") + "'" + m.name + "'";
   }
+  throw std::invalid_argument("extractor must be one of " + all + ", not '" + name + "'");
+}
+
+std::vector<Stroke> extract_strokes(const SketchRaster& input, const StrokeExtractorOptions& o, ExtractionStats* stats) {
+  check_extractor_method(o.method);
   ExtractionStats st;
   SketchRaster sketch = input;
   if (o.speckle_px > 1) {
@@ -115,10 +138,12 @@ std::vector<Stroke> extract_strokes(const SketchRaster& input, const StrokeExtra
       // CGAL's medial axis for the lines; what it cannot take (degenerate outlines) is thinned.
       MedialAxisOptions medial = o.medial;
       medial.simplify_px = tracer.simplify_px;  // the detail knob, as for thinning
+      medial.pen_radius_px = 0.5 * brush_px;
       MedialAxis axis = medial_axis(lines, medial);
       st.medial_fallbacks = axis.fallbacks;
-      // No tip retraction: with the spurs pruned, the skeleton's ends already sit about half a line
-      // width inside the tips (measured: pulling them in further loses more recall than it gains).
+      // No tip retraction: the skeleton's ends already sit about half a line width inside the tips,
+      // and tapering tips are followed to a pen radius short of their end (measured: pulling them in
+      // further loses more recall than it gains).
       st.trail_floor = trail_floor(axis.graph);
       strokes = cover_with_trails(axis.graph);
       if (cv::countNonZero(axis.leftover) > 0) {

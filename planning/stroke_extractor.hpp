@@ -1,8 +1,8 @@
-// Sketch → strokes, the planner's one entry point. "thinning" (the default): centre lines by thinning,
-// covered by the fewest trails. "fills": the same for lines, with free tips pulled in, and black
-// marks split off and filled with joined CGAL offset loops. "paper" (the AiSketcher baseline):
-// thinning, every traced branch its own stroke. "medial": as fills, with the lines' centre lines from
-// CGAL's straight skeleton (planning/medial_axis.hpp) instead of thinning.
+// Sketch → strokes, the planner's one entry point. "medial" (the default): black marks split off and
+// filled with joined CGAL offset loops, the lines' centre lines from CGAL's straight skeleton of their
+// smoothed outlines (planning/medial_axis.hpp), covered by the fewest trails. "fills": the same with
+// centre lines by thinning and free tips pulled in. "thinning": thinned centre lines as the fewest
+// trails, no fills. "paper" (the AiSketcher baseline): thinning, every traced branch its own stroke.
 #pragma once
 
 #include <string>
@@ -16,8 +16,18 @@
 
 namespace aisketch {
 
+// The methods, the default first, each with a one-line description for reports and --help.
+struct ExtractorMethod {
+  const char* name;
+  const char* description;
+};
+const std::vector<ExtractorMethod>& extractor_methods();
+// Throws std::invalid_argument naming the methods when `name` is not one of them.
+void check_extractor_method(const std::string& name);
+const char* extractor_description(const std::string& name);
+
 struct StrokeExtractorOptions {
-  std::string method = "thinning";  // "fills", "medial" or "paper"
+  std::string method = extractor_methods().front().name;  // see extractor_methods()
   double brush_mm = 1.2;            // the pen's width on the paper
   ThinningTracerOptions tracer;     // smoothing and simplification (cover_trails follows the method)
   int speckle_px = 0;               // ink components below this area are dropped (and counted)

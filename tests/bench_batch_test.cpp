@@ -30,8 +30,9 @@ class BenchBatch : public ::testing::Test {
     if (!fs::exists(c)) {
       fs::create_directories(c / "left");
       fs::create_directories(c / "right");
-      for (int i = 0; i < 3; ++i) cv::imwrite((c / "left" / ("s" + std::to_string(i) + ".png")).string(), testing::random_line_drawing(uint32_t(i + 1), {160, 200}, 6, 3).image);
-      cv::imwrite((c / "right" / "s0.png").string(), testing::random_line_drawing(9, {160, 200}, 6, 3).image);  // same name, other folder
+      // Lines about the pen's width on the paper (0.4 mm/px), as in the AiSketcher sketches.
+      for (int i = 0; i < 3; ++i) cv::imwrite((c / "left" / ("s" + std::to_string(i) + ".png")).string(), testing::random_line_drawing(uint32_t(i + 1), {320, 400}, 6, 3).image);
+      cv::imwrite((c / "right" / "s0.png").string(), testing::random_line_drawing(9, {320, 400}, 6, 3).image);  // same name, other folder
     }
     return c;
   }

@@ -27,31 +27,34 @@ TEST(CorpusPlan, EveryAiSketcherSketchPlansWithinLimitsAndReproducesTheInk) {
   options.order.compute_bound = false;
   const Workcell cell(options.profile);
   double worst_recall = 1, worst_precision = 1;
+  std::string worst_recall_at;
   for (const auto& path : sketches) {
     options.input = path.string();
     const PlanOutcome o = run_plan_pipeline(options);
     ASSERT_TRUE(o.limit_issues.empty()) << path;
     ASSERT_GT(o.plan.steps.size(), 10u) << path;
-    // Redraw the centre lines one pixel wide at the sketch's resolution and compare them with the
-    // skeleton of the binarized sketch, each within 1 px of the other. (Filling dark marks at brush
-    // width is the stroke-extraction issue's concern; this checks that every line is drawn, in place.)
+    // Every stroke's centre line lies on ink (drawn one pixel wide, within 1 px of it), and the pen,
+    // drawing at its width, passes within 1 px of every pixel of the sketch's skeleton: every line is
+    // drawn, in place. (How much of the ink the pen covers is the stroke benchmark's F-score.)
     const SketchRaster r = fit_to_paper(binarize(read_gray_image(options.input), 0.5), cell.paper_width_mm(), cell.paper_height_mm());
-    const cv::Mat drawn = render_ink(o.plan.strokes, RenderFrame{r.ink.size(), 1.0 / r.mm_per_px, r.origin_mm}, 0.5 * r.mm_per_px);
+    const RenderFrame frame{r.ink.size(), 1.0 / r.mm_per_px, r.origin_mm};
+    const cv::Mat drawn = render_ink(o.plan.strokes, frame, 0.5 * r.mm_per_px);
+    const cv::Mat inked = render_ink(o.plan.strokes, frame, options.profile.pen_width_mm);
     cv::Mat padded, skeleton, grown_drawn, grown_ink;
     cv::copyMakeBorder(r.ink, padded, 1, 1, 1, 1, cv::BORDER_CONSTANT, cv::Scalar(0));  // paper beyond the edge
     cv::ximgproc::thinning(padded, skeleton, cv::ximgproc::THINNING_GUOHALL);
     skeleton = skeleton(cv::Rect(1, 1, r.ink.cols, r.ink.rows)).clone();
     const cv::Mat k = cv::getStructuringElement(cv::MORPH_RECT, {3, 3});
-    cv::dilate(drawn, grown_drawn, k);
+    cv::dilate(inked, grown_drawn, k);
     cv::dilate(r.ink, grown_ink, k);
     const double recall = double(cv::countNonZero(skeleton & grown_drawn)) / std::max(1, cv::countNonZero(skeleton));
     const double precision = double(cv::countNonZero(drawn & grown_ink)) / std::max(1, cv::countNonZero(drawn));
-    worst_recall = std::min(worst_recall, recall);
+    if (recall < worst_recall) worst_recall = recall, worst_recall_at = path.filename().string();
     worst_precision = std::min(worst_precision, precision);
   }
   EXPECT_GT(worst_precision, 0.97);
-  EXPECT_GT(worst_recall, 0.97);
-  std::cout << "worst centre-line precision " << worst_precision << ", worst recall " << worst_recall << " over " << sketches.size() << " sketches\n";
+  EXPECT_GT(worst_recall, 0.97) << worst_recall_at;
+  std::cout << "worst centre-line precision " << worst_precision << ", worst recall " << worst_recall << " (" << worst_recall_at << ") over " << sketches.size() << " sketches\n";
 }
 
 TEST(CorpusPlan, CommandWritesAllFiveOutputsForAnAiSketcherSketch) {

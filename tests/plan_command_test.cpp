@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 
+#include "apps/output_dir.hpp"
 #include "planning/svg_reader.hpp"
 #include "tests/support/run_command.hpp"
 #include "tests/support/synthetic_sketches.hpp"
@@ -210,6 +211,27 @@ TEST_F(PlanCommand, SketchToSvgToPlanKeepsEveryStroke) {
 namespace aisketch {
 namespace {
 
+// A refused plan must not leave an earlier run's G-code beside a report that says none was written.
+TEST(OutputDirTest, DiscardedFilesGoAtCommitAndOnlyThen) {
+  const fs::path dir = testing::temp_dir("outdir");
+  std::ofstream(dir / "drawing.gcode") << "old";
+  {
+    OutputDir out(dir);
+    out.write("report.json", "{}");
+    out.discard("drawing.gcode");
+    out.discard("never-there.txt");
+  }  // not committed: the old file stays, the new one never appears
+  EXPECT_EQ(files_in(dir), std::vector<std::string>{"drawing.gcode"});
+  {
+    OutputDir out(dir);
+    out.write("report.json", "{}");
+    out.discard("drawing.gcode");
+    out.commit();
+  }
+  EXPECT_EQ(files_in(dir), std::vector<std::string>{"report.json"});
+  fs::remove_all(dir);
+}
+
 TEST(StrokesCommand, WritesStrokesAndAFidelityOverlay) {
   const auto dir = testing::temp_dir("strokes");
   const std::string sketch = (dir / "portrait.png").string();
@@ -224,10 +246,15 @@ TEST(StrokesCommand, WritesStrokesAndAFidelityOverlay) {
   EXPECT_EQ(file["strokes"].size(), report["strokes"].get<std::size_t>());
   const cv::Mat overlay = cv::imread((out / "overlay.png").string());
   EXPECT_EQ(overlay.cols, 512);
-  // The paper extractor draws one stroke per branch, so never fewer strokes than the trail cover.
-  const auto paper = testing::run_aisketch({"strokes", sketch, "-o", (dir / "paper").string(), "--json", "--extractor", "paper"});
+  // The paper extractor draws one stroke per branch of the thinned graph, so never fewer strokes
+  // than the trail cover of the same graph; the default also fills the thick ink they both miss.
+  const auto paper = testing::run_aisketch({"strokes", sketch, "-o", (dir / "paper").string(), "--json", "--extractor", "paper", "--brush", "0.6"});
+  const auto thinning = testing::run_aisketch({"strokes", sketch, "-o", (dir / "thinning").string(), "--json", "--extractor", "thinning", "--brush", "0.6"});
   ASSERT_EQ(paper.exit_code, 0) << paper.err;
-  EXPECT_GE(nlohmann::json::parse(paper.out)["strokes"].get<int>(), report["strokes"].get<int>());
+  ASSERT_EQ(thinning.exit_code, 0) << thinning.err;
+  const auto p = nlohmann::json::parse(paper.out), t = nlohmann::json::parse(thinning.out);
+  EXPECT_GE(p["strokes"].get<int>(), t["strokes"].get<int>());
+  EXPECT_GT(report["fidelity"]["recall"].get<double>(), t["fidelity"]["recall"].get<double>());
   const auto bad = testing::run_aisketch({"strokes", (dir / "missing.png").string(), "-o", out.string()});
   EXPECT_EQ(bad.exit_code, 2);
   std::filesystem::remove_all(dir);

@@ -113,6 +113,7 @@ TEST(StrokeExtractor, FillsRecoverBlackMarksAndTipsStopAtTheInk) {
   cv::line(ink, {200, 50}, {380, 60}, 255, 10);  // 1 mm: a line a little under the pen's width
   const SketchRaster r = raster(ink);
   StrokeExtractorOptions thinning, fills;
+  thinning.method = "thinning";
   fills.method = "fills";
   ExtractionStats stats;
   const auto a = extract_strokes(r, thinning);
@@ -177,6 +178,37 @@ TEST(MedialAxis, ThickShapesGiveTheirCentreLinesWithoutSpursAndJunctionsAsOneNod
   ASSERT_EQ(loop.size(), 1u);
   EXPECT_TRUE(loop[0].closed);
   EXPECT_NEAR(loop[0].length(), 2 * CV_PI * 10.0, 0.5);
+}
+
+// A brush line that tapers to a hairline: its outline has no width left along the hair, so the
+// straight skeleton stops where the hair starts; the free end follows the ink on to a pen radius
+// short of its end, also round a bend.
+TEST(MedialAxis, FreeEndsFollowTaperingTipsToAPenRadiusShortOfTheirEnd) {
+  for (const bool bent : {false, true}) {
+    cv::Mat ink = blank(300, 200);
+    cv::line(ink, {40, 100}, {200, 100}, 255, 7);
+    // Straight: a one-pixel hair. Bent: a two-pixel one (a bent one-pixel hair has a needle for an
+    // outline, which CGAL cannot take; that component is thinned instead).
+    std::vector<cv::Point> tail{{200, 100}, {205, 100}, {210, 99}, {214, 97}};
+    if (!bent) tail = {{200, 100}, {215, 100}};
+    cv::polylines(ink, tail, false, 255, bent ? 2 : 1);
+    const cv::Point tip = tail.back();
+    StrokeExtractorOptions o;
+    o.method = "medial";
+    o.brush_mm = 0.4;  // 4 px: radius 2
+    ExtractionStats stats;
+    const auto strokes = extract_strokes(raster(ink), o, &stats);
+    EXPECT_EQ(stats.medial_fallbacks, 0) << "bent " << bent;
+    ASSERT_EQ(strokes.size(), 1u) << "bent " << bent;
+    double nearest = 1e9;
+    Vec2 end_px;
+    for (const Vec2& end : {strokes[0].points.front(), strokes[0].points.back()}) {
+      const double d = (end / 0.1 - Vec2(tip.x + 0.5, tip.y + 0.5)).norm();
+      if (d < nearest) nearest = d, end_px = end / 0.1;
+    }
+    EXPECT_LT(nearest, 2.0 + 1.5) << "bent " << bent << ": an end within a pen radius (and a step) of the hair's end";
+    EXPECT_NE(ink.at<uchar>(int(end_px.y()), int(end_px.x())), 0) << "bent " << bent << ": the end is on the ink, not past it";
+  }
 }
 
 TEST(StrokeExtractor, BadSketchesGiveValidResultsForEveryExtractor) {
