@@ -1,7 +1,8 @@
-// Centre lines from CGAL: each line-ink outline (a polygon with holes, from the traced contour) gets
-// its interior straight skeleton; the bisectors between skeleton nodes are the medial axis. Spurs
-// shorter than the local half-width are pruned, junction nodes closer than their half-widths merge
-// (a T or an X in the drawing is one node), and the result is a stroke graph for the trail cover.
+// Centre lines from CGAL: each line-ink outline (a polygon with holes, from the traced contour,
+// smoothed to sub-pixel vertices) gets its interior straight skeleton; the bisectors between skeleton
+// nodes are the medial axis. Spurs shorter than the local half-width are pruned, junction nodes
+// closer than their half-widths merge (a T or an X in the drawing is one node), free ends follow
+// tapering tips, and the result is a stroke graph for the trail cover.
 // Components whose outline cannot be made valid are left for the caller (returned as a mask).
 #pragma once
 

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <random>
+#include <string>
 
 #include "kinematics/trajectory_limits.hpp"
 #include "kinematics/workcell.hpp"
@@ -59,6 +60,25 @@ class OptimalTiming : public ::testing::Test {
   RobotProfile profile = load_robot_profile(testing::default_profile());
   Workcell cell{profile};
   UarmKinematics kin{profile};
+
+  // Drawing speed, joint speed and joint acceleration (by finite differences, as the safety check
+  // computes them) on every run of three pen-down samples.
+  void expect_draw_samples_within_limits(const Trajectory& traj, const std::string& what) const {
+    const double v_joint = profile.motion.joint_speed_deg_s.value, a_joint = profile.motion.joint_accel_deg_s2.value;
+    const auto& S = traj.samples;
+    for (std::size_t i = 2; i < S.size(); ++i) {
+      if (S[i].phase != MotionPhase::Draw || S[i - 1].phase != MotionPhase::Draw || S[i - 2].phase != MotionPhase::Draw) continue;
+      const double h1 = S[i - 1].t - S[i - 2].t, h2 = S[i].t - S[i - 1].t;
+      ASSERT_GT(h1, 0) << what;
+      ASSERT_GT(h2, 0) << what;
+      EXPECT_LE((S[i].tool_mm - S[i - 1].tool_mm).norm() / h2, profile.motion.draw_speed_mm_s.value * 1.01) << what << " sample " << i;
+      for (int j = 0; j < 3; ++j) {
+        const double w1 = (S[i - 1].joints_deg[j] - S[i - 2].joints_deg[j]) / h1, w2 = (S[i].joints_deg[j] - S[i - 1].joints_deg[j]) / h2;
+        EXPECT_LE(std::abs(w2), v_joint) << what << " sample " << i << " joint " << j;
+        ASSERT_LE(std::abs(w2 - w1) / (0.5 * (h1 + h2)), a_joint) << what << " sample " << i << " joint " << j;
+      }
+    }
+  }
 };
 
 TEST_F(OptimalTiming, BlendedCornersStayWithinTheirDeviation) {
@@ -117,7 +137,6 @@ TEST_F(OptimalTiming, StraightStrokeRunsAtTheSpeedCap) {
 
 TEST_F(OptimalTiming, RandomPlansKeepEveryLimitOnTheirSamples) {
   std::mt19937 rng(33);
-  const double v_joint = profile.motion.joint_speed_deg_s.value, a_joint = profile.motion.joint_accel_deg_s2.value;
   for (int trial = 0; trial < 20; ++trial) {
     std::vector<Stroke> strokes(5);
     for (auto& s : strokes) s.points = random_polyline(rng, 2 + trial % 10, 6.0);
@@ -127,20 +146,7 @@ TEST_F(OptimalTiming, RandomPlansKeepEveryLimitOnTheirSamples) {
     Trajectory slow = time_plan_trapezoidal(plan, profile);
     solve_joint_angles(slow, kin);
     EXPECT_LT(fast.phase_times().draw, slow.phase_times().draw);
-    const auto& S = fast.samples;
-    for (std::size_t i = 2; i < S.size(); ++i) {
-      if (S[i].phase != MotionPhase::Draw || S[i - 1].phase != MotionPhase::Draw || S[i - 2].phase != MotionPhase::Draw) continue;
-      const double h1 = S[i - 1].t - S[i - 2].t, h2 = S[i].t - S[i - 1].t;
-      ASSERT_GT(h1, 0);
-      ASSERT_GT(h2, 0);
-      const double v = (S[i].tool_mm - S[i - 1].tool_mm).norm() / h2;
-      EXPECT_LE(v, profile.motion.draw_speed_mm_s.value * 1.01);
-      for (int j = 0; j < 3; ++j) {
-        const double w1 = (S[i - 1].joints_deg[j] - S[i - 2].joints_deg[j]) / h1, w2 = (S[i].joints_deg[j] - S[i - 1].joints_deg[j]) / h2;
-        EXPECT_LE(std::abs(w2), v_joint);
-        EXPECT_LE(std::abs(w2 - w1) / (0.5 * (h1 + h2)), a_joint) << "trial " << trial << " sample " << i << " joint " << j;
-      }
-    }
+    expect_draw_samples_within_limits(fast, "trial " + std::to_string(trial));
   }
 }
 
@@ -149,7 +155,6 @@ TEST_F(OptimalTiming, RandomPlansKeepEveryLimitOnTheirSamples) {
 TEST_F(OptimalTiming, CuspsWithRepeatedPointsStillStopTheArm) {
   std::mt19937 rng(35);
   std::uniform_int_distribution<int> copies(1, 3);
-  const double a_joint = profile.motion.joint_accel_deg_s2.value;
   for (int trial = 0; trial < 30; ++trial) {
     std::vector<Stroke> strokes(3);
     for (auto& s : strokes) {
@@ -161,17 +166,7 @@ TEST_F(OptimalTiming, CuspsWithRepeatedPointsStillStopTheArm) {
     const Plan plan = order_greedy(strokes, cell.home_on_paper());
     Trajectory traj = time_plan_optimal(plan, profile);
     ASSERT_TRUE(solve_joint_angles(traj, kin).empty());
-    const auto& S = traj.samples;
-    for (std::size_t i = 2; i < S.size(); ++i) {
-      if (S[i].phase != MotionPhase::Draw || S[i - 1].phase != MotionPhase::Draw || S[i - 2].phase != MotionPhase::Draw) continue;
-      const double h1 = S[i - 1].t - S[i - 2].t, h2 = S[i].t - S[i - 1].t;
-      ASSERT_GT(h1, 0);
-      ASSERT_GT(h2, 0);
-      for (int j = 0; j < 3; ++j) {
-        const double w1 = (S[i - 1].joints_deg[j] - S[i - 2].joints_deg[j]) / h1, w2 = (S[i].joints_deg[j] - S[i - 1].joints_deg[j]) / h2;
-        ASSERT_LE(std::abs(w2 - w1) / (0.5 * (h1 + h2)), a_joint) << "trial " << trial << " sample " << i << " joint " << j;
-      }
-    }
+    expect_draw_samples_within_limits(traj, "trial " + std::to_string(trial));
   }
 }
 
