@@ -18,7 +18,7 @@ void add_plan_flags(CLI::App* cmd, PlanFlags& f) {
   cmd->add_option("--order", f.order, "Stroke order: file, paper, greedy, greedy-distance+2opt, time")->capture_default_str();
   cmd->add_option("--order-time-ms", f.order_time_ms, "Time budget of the order search")->check(CLI::Range(0.0, 600000.0))->capture_default_str();
   cmd->add_option("--seed", f.seed, "Seed of the order search")->capture_default_str();
-  cmd->add_option("--extractor", f.extractor, "medial (CGAL straight-skeleton centre lines as the fewest trails, black marks filled), fills (the same with thinned centre lines, tips pulled in), thinning (thinned centre lines, no fills) or paper (one stroke per thinned branch)")->capture_default_str();
+  cmd->add_option("--extractor", f.extractor, kExtractorHelp)->capture_default_str();
   cmd->add_option("--timing", f.timing, "optimal (blended corners, TOPP-RA) or trapezoid (stop at every vertex)")->capture_default_str();
   cmd->add_option("--corner-deviation", f.corner_deviation_mm, "Largest corner blending deviation in mm")->check(CLI::Range(0.0, 2.0))->capture_default_str();
 }

@@ -12,6 +12,11 @@
 
 namespace aisketch {
 
+// The --extractor help of every command that extracts strokes.
+inline constexpr const char* kExtractorHelp =
+    "medial (CGAL straight-skeleton centre lines as the fewest trails, black marks filled), fills (the same with thinned centre lines, tips "
+    "pulled in), thinning (thinned centre lines, no fills) or paper (one stroke per thinned branch)";
+
 struct PlanFlags {
   std::string robot = "uarm_swift_pro_v4";
   double threshold = 0.5, sample_period_s = 0.02, preview_px_per_mm = 5.0, simplify_px = 0.5;

@@ -17,6 +17,7 @@
 #include "core/input_error.hpp"
 #include "planning/raster_input.hpp"
 #include "planning/svg_writer.hpp"
+#include "apps/plan_flags.hpp"
 #include "planning/stroke_extractor.hpp"
 
 namespace aisketch {
@@ -96,7 +97,7 @@ void add_strokes_command(CLI::App& app, int* exit_code) {
   CLI::App* cmd = app.add_subcommand("strokes", "Extract strokes from a raster sketch, with a fidelity overlay");
   cmd->add_option("SKETCH", args->input, "Raster line drawing")->required();
   cmd->add_option("-o,--output", args->outdir, "Output folder")->required();
-  cmd->add_option("--extractor", args->extractor, "thinning (centre lines as the fewest trails), fills (also tips pulled in, black marks filled), medial (fills with CGAL straight-skeleton centre lines) or paper (one stroke per thinned branch)")->capture_default_str();
+  cmd->add_option("--extractor", args->extractor, kExtractorHelp)->capture_default_str();
   cmd->add_option("--threshold", args->threshold, "Ink where gray < threshold")->check(CLI::Range(0.0, 1.0))->capture_default_str();
   cmd->add_option("--brush", args->brush_mm, "Brush width in mm for the fidelity render (default: the profile's pen width)");
   cmd->add_option("--robot", args->robot, "Robot profile (paper size, pen width)")->capture_default_str();
