@@ -23,17 +23,21 @@ void add_plan_flags(CLI::App* cmd, PlanFlags& f) {
   cmd->add_option("--corner-deviation", f.corner_deviation_mm, "Largest corner blending deviation in mm")->check(CLI::Range(0.0, 2.0))->capture_default_str();
 }
 
+void check_extractor_flag(const std::string& method) {
+  try {
+    check_extractor_method(method);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(std::string("--") + e.what());
+  }
+}
+
 PlanOptions plan_options_from(const PlanFlags& f, const std::string& input) {
   PlanOptions options;
   options.input = input;
   options.threshold = f.threshold;
   options.sample_period_s = f.sample_period_s;
   options.tracer.simplify_px = f.simplify_px;
-  try {
-    check_extractor_method(f.extractor);
-  } catch (const std::invalid_argument& e) {
-    throw InputError(std::string("--") + e.what());
-  }
+  check_extractor_flag(f.extractor);
   options.extractor = f.extractor;
   try {
     options.order.mode = parse_order_mode(f.order);

@@ -41,6 +41,9 @@ void apply_setting(PlanFlags& flags, const std::string& key_value);
 
 void add_plan_flags(CLI::App* cmd, PlanFlags& flags);
 
+// An unknown --extractor as an InputError that names the flag and the known methods.
+void check_extractor_flag(const std::string& method);
+
 // Loads the robot profile too; throws InputError / ConfigError naming the bad flag or field.
 PlanOptions plan_options_from(const PlanFlags& flags, const std::string& input);
 

@@ -18,6 +18,9 @@ void add_portrait_flags(CLI::App* cmd, PortraitFlags& f) {
   cmd->add_option("--brows", f.brows, "Local eyebrow network weights (default: data/models/eyebrow_pix2pix.safetensors)");
   cmd->add_flag("!--no-local-brows", f.local_brows, "Keep the brows as the global synthesizer drew them");
   cmd->add_option("--landmarks-model", f.landmarks_model, "dlib 68-landmark model (libdlib-data)")->capture_default_str();
+  cmd->add_option("--background", f.background,
+                  "Around the person: keep (as photographed), remove (white), or auto (remove only a cluttered background)")
+      ->capture_default_str();
   cmd->add_option("--sketch-threshold", f.sketch_threshold, "Binarization of the synthesized sketch (0..1)")->check(CLI::Range(0.0, 1.0))->capture_default_str();
 }
 
@@ -50,6 +53,7 @@ std::unique_ptr<PortraitPipeline> make_portrait_pipeline(const PortraitFlags& f)
   options.detector.shape_predictor_path = f.landmarks_model;
   options.alternatives = f.alternatives;
   options.threshold = f.sketch_threshold;
+  options.background = parse_background_mode(f.background);
   if (f.synth != "auto" && f.synth != "adain" && f.synth != "xdog") throw InputError("--synth must be 'auto', 'adain' or 'xdog', not '" + f.synth + "'");
   const SynthesisWeights w = f.synth == "xdog" ? SynthesisWeights{} : find_synthesis_weights(f.encoder, f.model, f.brows);
   int hair = is_number(f.hair_style) ? std::stoi(f.hair_style.substr(0, 6)) : 0;
@@ -93,6 +97,7 @@ nlohmann::json portrait_report(const std::string& photo, const PortraitPipeline&
                       {"synthesizer", pipeline.synthesizer().name()},
                       {"path", r.universal ? "universal" : "face"},
                       {"aligned_size", {r.aligned.cols, r.aligned.rows}},
+                      {"background", {{"removed", r.background_removed}, {"clutter", r.background_clutter}}},
                       {"candidates", candidates},
                       {"runtime_ms",
                        {{"detect", r.timings.detect_ms},

@@ -19,6 +19,7 @@ struct PortraitFlags {
   std::string synth = "auto";  // adain when its weights and encoder are found, else xdog (with one warning)
   std::string landmarks_model = FaceDetectorOptions{}.shape_predictor_path;
   double sketch_threshold = 0.5;
+  std::string background = "auto";  // keep, remove, or auto (remove only a cluttered one)
   std::string hair_style;             // a style number (1-based) or a sketch image; empty: no style fusion
   std::vector<std::string> styles;    // sketch images to use as the styles (adain)
   std::string encoder, model, brows;  // weights; empty: the defaults (see model_paths.hpp)

@@ -33,11 +33,7 @@ struct StrokesArgs {
 
 int run_strokes(const StrokesArgs& a) {
   const RobotProfile profile = load_robot_profile(resolve_robot_profile(a.robot));
-  try {
-    check_extractor_method(a.extractor);
-  } catch (const std::invalid_argument& e) {
-    throw InputError(std::string("--") + e.what());
-  }
+  check_extractor_flag(a.extractor);
   OutputDir out(a.outdir);
   const Workcell cell(profile);
   const SketchRaster sketch = fit_to_paper(binarize(read_gray_image(a.input, {50.0, a.threshold}), a.threshold), cell.paper_width_mm(), cell.paper_height_mm());

@@ -39,6 +39,19 @@ struct Skeleton {
   double length(int e) const { return cv::norm(pos[std::size_t(edges[std::size_t(e)].a)] - pos[std::size_t(edges[std::size_t(e)].b)]); }
 };
 
+// Follows a branch from a leaf, edge by edge: visit(edge, node reached) returns false to stop; it stops
+// too at a node off the chain (degree ≠ 2) or after max_edges. Returns the last node reached.
+template <class Visit>
+int follow_branch(const Skeleton& g, const std::vector<std::vector<int>>& adj, int leaf, std::size_t max_edges, Visit visit) {
+  int at = leaf, e = adj[std::size_t(leaf)][0];
+  for (std::size_t n = 0; n < max_edges; ++n) {
+    at = g.other(e, at);
+    if (!visit(e, at) || adj[std::size_t(at)].size() != 2) break;
+    e = adj[std::size_t(at)][0] == e ? adj[std::size_t(at)][1] : adj[std::size_t(at)][0];
+  }
+  return at;
+}
+
 bool add_skeleton(const outlines::PolygonWithHoles& shape, Skeleton& g) {
   const auto ss = CGAL::create_interior_straight_skeleton_2(shape, K());
   if (!ss) return false;
@@ -69,16 +82,12 @@ int prune_spurs(Skeleton& g, double factor) {
     for (std::size_t v = 0; v < adj.size(); ++v) {
       if (adj[v].size() != 1) continue;
       std::vector<int> walk;
-      int at = int(v), e = adj[v][0];
       double length = 0;
-      for (;;) {
+      const int at = follow_branch(g, adj, int(v), g.edges.size() + 1, [&](int e, int) {
         walk.push_back(e);
         length += g.length(e);
-        at = g.other(e, at);
-        if (adj[std::size_t(at)].size() != 2) break;
-        e = adj[std::size_t(at)][0] == e ? adj[std::size_t(at)][1] : adj[std::size_t(at)][0];
-        if (int(walk.size()) > int(g.edges.size())) break;
-      }
+        return true;
+      });
       if (adj[std::size_t(at)].size() >= 3 && length < factor * g.time[std::size_t(at)] + 1.0) doomed.insert(doomed.end(), walk.begin(), walk.end());
     }
     if (doomed.empty()) break;
@@ -104,14 +113,11 @@ int extend_tips(Skeleton& g, const cv::Mat& ink, double pen_radius, double reach
   for (std::size_t v = 0; v < adj.size(); ++v) {
     if (adj[v].size() != 1) continue;
     // The direction over the last two pixels or so of the branch.
-    int at = int(v), e = adj[v][0];
     cv::Point2d back = g.pos[v];
-    for (int steps = 0; steps < 64; ++steps) {
-      at = g.other(e, at);
+    follow_branch(g, adj, int(v), 64, [&](int, int at) {
       back = g.pos[std::size_t(at)];
-      if (cv::norm(back - g.pos[v]) >= 2.0 || adj[std::size_t(at)].size() != 2) break;
-      e = adj[std::size_t(at)][0] == e ? adj[std::size_t(at)][1] : adj[std::size_t(at)][0];
-    }
+      return cv::norm(back - g.pos[v]) < 2.0;
+    });
     const double len = cv::norm(g.pos[v] - back);
     if (len < 1e-9) continue;
     cv::Point2d u = (g.pos[v] - back) / len, p = g.pos[v];

@@ -161,6 +161,39 @@ TEST_F(ParsedFace, BackgroundRemovalMatchesTheTrueSilhouette) {
   EXPECT_EQ(white.at<cv::Vec3b>(300, 256), aligned_->image.at<cv::Vec3b>(300, 256));
 }
 
+TEST_F(ParsedFace, APlainBackgroundIsKeptAndAClutteredOneRemoved) {
+  const auto run = [](const cv::Mat& photo, BackgroundMode mode) {
+    PortraitOptions o;
+    o.background = mode;
+    return PortraitPipeline(o, std::make_unique<XdogSynthesizer>()).preprocess(photo);
+  };
+  const PortraitResult plain = run(face_->photo, BackgroundMode::automatic);
+  ASSERT_FALSE(plain.universal);
+  EXPECT_LT(plain.background_clutter, 0.02);
+  EXPECT_FALSE(plain.background_removed);
+  EXPECT_EQ(cv::norm(plain.portrait, plain.aligned, cv::NORM_INF), 0.0);
+
+  // Random lines on the backdrop only: a cluttered background.
+  cv::Mat busy = face_->photo.clone();
+  std::mt19937 rng(7);
+  std::uniform_int_distribution<int> x(0, busy.cols - 1), y(0, busy.rows - 1), grey(0, 255);
+  for (int i = 0; i < 600; ++i) cv::line(busy, {x(rng), y(rng)}, {x(rng), y(rng)}, cv::Scalar::all(grey(rng)), 1);
+  face_->photo.copyTo(busy, face_->person);
+  const PortraitResult cluttered = run(busy, BackgroundMode::automatic);
+  ASSERT_FALSE(cluttered.universal);
+  EXPECT_GT(cluttered.background_clutter, PortraitOptions{}.clutter_limit);
+  EXPECT_TRUE(cluttered.background_removed);
+  EXPECT_EQ(cluttered.portrait.at<cv::Vec3b>(10, 10), cv::Vec3b(255, 255, 255));
+
+  EXPECT_FALSE(run(busy, BackgroundMode::keep).background_removed);
+  const PortraitResult removed = run(face_->photo, BackgroundMode::remove);
+  EXPECT_TRUE(removed.background_removed);
+  EXPECT_EQ(removed.portrait.at<cv::Vec3b>(10, 10), cv::Vec3b(255, 255, 255));
+
+  for (const char* name : {"auto", "keep", "remove"}) EXPECT_STREQ(background_mode_name(parse_background_mode(name)), name);
+  EXPECT_THROW(parse_background_mode("white"), InputError);
+}
+
 TEST_F(ParsedFace, SparsityMaskIsZeroOnPartsAndBoundariesAndGrowsWithErosion) {
   const cv::Mat m0 = sparsity_mask(*classes_, {0}), m5 = sparsity_mask(*classes_, {5});
   const auto& lm = aligned_->landmarks;

@@ -19,6 +19,15 @@ cv::Mat remove_background(const cv::Mat& bgr, const cv::Mat& classes) {
   return result;
 }
 
+double background_clutter(const cv::Mat& bgr, const cv::Mat& classes) {
+  cv::Mat gray, edges, background = classes == kBackground;
+  cv::cvtColor(bgr, gray, cv::COLOR_BGR2GRAY);
+  cv::Canny(gray, edges, 50, 150);
+  cv::erode(background, background, cv::getStructuringElement(cv::MORPH_ELLIPSE, {9, 9}));  // not the silhouette itself
+  const int n = cv::countNonZero(background);
+  return n > 0 ? cv::countNonZero(edges & background) / double(n) : 0.0;
+}
+
 cv::Mat sparsity_mask(const cv::Mat& classes, const SparsityMaskOptions& options) {
   cv::Mat ones = class_mask(classes, {kBackground, kSkin, kFirstEar, kSecondEar, kHair, kHat, kNeck, kCloth});
   // A boundary is a pixel whose 3×3 neighbourhood holds more than one class.

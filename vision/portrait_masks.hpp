@@ -8,6 +8,10 @@ namespace aisketch {
 // Background pixels become white; the edge is feathered over about a pixel.
 cv::Mat remove_background(const cv::Mat& bgr, const cv::Mat& classes);
 
+// How cluttered the background is: the share of its pixels (away from the person's edge) on a Canny
+// edge. A plain wall is about 0.01, a street scene 0.1 and more; 0 when no background is left.
+double background_clutter(const cv::Mat& bgr, const cv::Mat& classes);
+
 struct SparsityMaskOptions {
   int erosion_px = 5;  // how far the zero areas (facial parts, part boundaries) are enlarged
 };

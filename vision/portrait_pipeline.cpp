@@ -61,8 +61,24 @@ PortraitPipeline::PortraitPipeline(PortraitOptions options, std::unique_ptr<Sket
   if (!synthesizer_) throw std::invalid_argument("PortraitPipeline needs a synthesizer");
   if (!parser_) parser_ = std::make_unique<LandmarkParser>(options_.parser);
   if (options_.alternatives < 1) throw InputError("--alternatives must be at least 1");
+  if (!(options_.clutter_limit >= 0)) throw InputError("the background clutter limit must be 0 or more");
   if (options_.hair_style < 0 || options_.hair_style > synthesizer_->style_count()) {
     throw InputError("--hair-style must be 1…" + std::to_string(synthesizer_->style_count()) + " (or 0 for none)");
+  }
+}
+
+BackgroundMode parse_background_mode(const std::string& name) {
+  if (name == "auto") return BackgroundMode::automatic;
+  if (name == "keep") return BackgroundMode::keep;
+  if (name == "remove") return BackgroundMode::remove;
+  throw InputError("--background must be 'auto', 'keep' or 'remove', not '" + name + "'");
+}
+
+const char* background_mode_name(BackgroundMode mode) {
+  switch (mode) {
+    case BackgroundMode::keep: return "keep";
+    case BackgroundMode::remove: return "remove";
+    default: return "auto";
   }
 }
 
@@ -88,7 +104,10 @@ PortraitResult PortraitPipeline::preprocess(const cv::Mat& photo) const {
     r.timings.align_ms = clock.lap();
     r.classes = parser_->parse(r.aligned, *r.aligned_landmarks);
     r.timings.parse_ms = clock.lap();
-    r.portrait = remove_background(r.aligned, r.classes);
+    r.background_clutter = background_clutter(r.aligned, r.classes);
+    r.background_removed = options_.background == BackgroundMode::remove ||
+                           (options_.background == BackgroundMode::automatic && r.background_clutter > options_.clutter_limit);
+    r.portrait = r.background_removed ? remove_background(r.aligned, r.classes) : r.aligned;
     r.sparsity = sparsity_mask(r.classes, options_.sparsity);
     r.timings.masks_ms = clock.lap();
   }

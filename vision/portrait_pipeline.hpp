@@ -30,6 +30,13 @@ struct PhotoLimits {
 cv::Mat read_photo(const std::string& path, const PhotoLimits& limits = {});
 cv::Mat decode_photo(const std::string& bytes, const std::string& name, const PhotoLimits& limits = {});
 
+// What synthesis sees around the person. Our landmark parser's person mask often cuts dark hair off a
+// dark backdrop, and the white it leaves draws a false silhouette, so a plain background is kept as
+// photographed; only a cluttered one (clutter above the limit) is removed. keep/remove force either.
+enum class BackgroundMode { automatic, keep, remove };
+BackgroundMode parse_background_mode(const std::string& name);  // "auto", "keep" or "remove"; InputError otherwise
+const char* background_mode_name(BackgroundMode mode);
+
 struct PortraitOptions {
   FaceDetectorOptions detector;
   AlignmentSpec alignment;
@@ -38,6 +45,8 @@ struct PortraitOptions {
   int alternatives = 1;        // candidate sketches, one per style in turn
   double threshold = 0.5;      // binarization of the synthesized sketch
   bool renew_eyeballs = true;
+  BackgroundMode background = BackgroundMode::automatic;
+  double clutter_limit = 0.1;  // automatic removes a background with more Canny edges per pixel than this
   int hair_style = 0;          // style fusion: when > 0, every candidate's hair comes from this style (1-based)
   int universal_width = 512;   // the universal path scales the picture to this width
 };
@@ -62,7 +71,9 @@ struct PortraitResult {
   cv::Matx23d to_aligned;                  // source photo pixel → aligned pixel
   cv::Mat classes;                         // FaceClass per aligned pixel (empty on the universal path)
   cv::Mat sparsity;                        // M′ (empty on the universal path)
-  cv::Mat portrait;                        // aligned with the background white
+  cv::Mat portrait;                        // what synthesis sees: aligned, with the background white if removed
+  bool background_removed = false;
+  double background_clutter = 0;           // see background_clutter(); 0 on the universal path
   std::vector<PortraitCandidate> candidates;
   PortraitTimings timings;
 };

@@ -46,7 +46,11 @@ std::vector<ContentSample> prepare_content(const std::vector<fs::path>& photos, 
       s.mask = cv::imread(mask_png.string(), cv::IMREAD_GRAYSCALE);
     }
     if (s.portrait.empty() || s.mask.empty() || s.portrait.size() != s.mask.size()) {
-      if (!pipeline) pipeline = std::make_unique<PortraitPipeline>(PortraitOptions{}, std::make_unique<XdogSynthesizer>());
+      if (!pipeline) {
+        PortraitOptions o;
+        o.background = BackgroundMode::remove;  // the committed decoder learned from portraits on white
+        pipeline = std::make_unique<PortraitPipeline>(o, std::make_unique<XdogSynthesizer>());
+      }
       const PortraitResult r = pipeline->preprocess(read_photo(key));
       if (r.universal) {
         manifest[key] = "no face";
