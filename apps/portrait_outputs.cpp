@@ -21,6 +21,9 @@ void add_portrait_flags(CLI::App* cmd, PortraitFlags& f) {
   cmd->add_option("--background", f.background,
                   "Around the person: keep (as photographed), remove (white), or auto (remove only a cluttered background)")
       ->capture_default_str();
+  cmd->add_option("--synth-scale", f.synth_scale, "adain: enlarge the photo by this for synthesis (finer lines; time grows with its square)")
+      ->check(CLI::Range(0.25, 4.0))
+      ->capture_default_str();
   cmd->add_option("--sketch-threshold", f.sketch_threshold, "Binarization of the synthesized sketch (0..1)")->check(CLI::Range(0.0, 1.0))->capture_default_str();
 }
 
@@ -34,7 +37,7 @@ std::unique_ptr<SketchSynthesizer> make_synthesizer(const PortraitFlags& f, cons
   if (f.synth != "xdog") {
     if (w.adain_ready()) {
       AdainSynthesizerOptions o;
-      o.encoder_path = w.encoder, o.model_path = w.model, o.style_images = f.styles;
+      o.encoder_path = w.encoder, o.model_path = w.model, o.style_images = f.styles, o.scale = f.synth_scale;
       std::unique_ptr<AdainSynthesizer> s = AdainSynthesizer::load(o);
       if (hair_file) *hair_index = s->add_style(f.hair_style) + 1;
       return s;
@@ -91,7 +94,7 @@ nlohmann::json portrait_report(const std::string& photo, const PortraitPipeline&
   for (std::size_t i = 0; i < r.candidates.size(); ++i) {
     const auto& c = r.candidates[i];
     const double ink = 1.0 - double(cv::countNonZero(c.sketch)) / double(c.sketch.total());
-    candidates.push_back({{"file", "sketch_" + std::to_string(i + 1) + ".png"}, {"style", c.style}, {"ink_fraction", ink}, {"eyeballs_renewed", c.eyeballs_renewed}, {"local_brows", c.local_brows}});
+    candidates.push_back({{"file", "sketch_" + std::to_string(i + 1) + ".png"}, {"style", c.style}, {"ink_fraction", ink}, {"eyeballs_renewed", c.eyeballs_renewed}, {"specks_removed", c.specks_removed}, {"local_brows", c.local_brows}});
   }
   nlohmann::json j = {{"photo", photo},
                       {"synthesizer", pipeline.synthesizer().name()},

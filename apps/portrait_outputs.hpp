@@ -11,6 +11,7 @@
 
 #include "apps/output_dir.hpp"
 #include "vision/portrait_pipeline.hpp"
+#include "vision/synthesis/adain_synthesizer.hpp"
 
 namespace aisketch {
 
@@ -19,7 +20,8 @@ struct PortraitFlags {
   std::string synth = "auto";  // adain when its weights and encoder are found, else xdog (with one warning)
   std::string landmarks_model = FaceDetectorOptions{}.shape_predictor_path;
   double sketch_threshold = 0.5;
-  std::string background = "auto";  // keep, remove, or auto (remove only a cluttered one)
+  std::string background = "auto";                      // keep, remove, or auto (remove only a cluttered one)
+  double synth_scale = AdainSynthesizerOptions{}.scale;  // adain: the photo enlarged by this for synthesis
   std::string hair_style;             // a style number (1-based) or a sketch image; empty: no style fusion
   std::vector<std::string> styles;    // sketch images to use as the styles (adain)
   std::string encoder, model, brows;  // weights; empty: the defaults (see model_paths.hpp)

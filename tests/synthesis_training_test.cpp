@@ -3,6 +3,7 @@
 // the exported weights drive the synthesizers, and bad weights or styles are refused by name.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -117,6 +118,17 @@ TEST_F(SynthesisTraining, AFewStepsLowerTheLossAndWriteEveryArtefact) {
   EXPECT_EQ(out.size(), testing::synthetic_face(0.2).photo.size());
   const cv::Mat odd = synth->synthesize(cv::Mat(37, 53, CV_8UC3, cv::Scalar(90, 120, 200)), 0);
   EXPECT_EQ(odd.size(), cv::Size(53, 37));
+  // The scale changes what the network sees, never the size that comes back; out of range is refused.
+  for (const double k : {0.5, 1.0, 2.0, 3.0}) {
+    so.scale = k;
+    EXPECT_EQ(AdainSynthesizer::load(so)->synthesize(cv::Mat(37, 53, CV_8UC3, cv::Scalar(90, 120, 200)), 0).size(), cv::Size(53, 37)) << k;
+  }
+  so.scale = 1.0;
+  EXPECT_GT(cv::norm(AdainSynthesizer::load(so)->synthesize(testing::synthetic_face(0.2).photo, 0), out, cv::NORM_L1), 0.0);
+  for (const double k : {0.0, -1.0, 10.0, std::nan("")}) {
+    so.scale = k;
+    EXPECT_THROW(AdainSynthesizer::load(so), InputError) << k;
+  }
   EXPECT_EQ(synth->add_style(styles_[2].string()), 1);
   EXPECT_EQ(synth->style_count(), 2);
 }

@@ -130,6 +130,7 @@ PortraitResult PortraitPipeline::synthesize(PortraitResult r) const {
     PortraitCandidate c;
     c.style = synthesizer_->style_name(i % synthesizer_->style_count());
     c.sketch = binarize_sketch(raw[std::size_t(i)], options_.threshold);
+    c.specks_removed = remove_sketch_specks(c.sketch, options_.min_speck_px);
     if (!r.universal) {
       c.sketch = replace_brows(c.sketch, r.classes, brows);
       c.local_brows = brows[0].has_value() || brows[1].has_value();

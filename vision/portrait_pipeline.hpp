@@ -44,6 +44,7 @@ struct PortraitOptions {
   SparsityMaskOptions sparsity;
   int alternatives = 1;        // candidate sketches, one per style in turn
   double threshold = 0.5;      // binarization of the synthesized sketch
+  int min_speck_px = 40;       // ink components smaller than this are dropped after binarization
   bool renew_eyeballs = true;
   BackgroundMode background = BackgroundMode::automatic;
   double clutter_limit = 0.1;  // automatic removes a background with more Canny edges per pixel than this
@@ -55,6 +56,7 @@ struct PortraitCandidate {
   std::string style;
   cv::Mat sketch;  // CV_8UC1, 0 ink, 255 paper
   int eyeballs_renewed = 0;
+  int specks_removed = 0;
   bool local_brows = false;  // the brows come from the local eyebrow network
 };
 

@@ -14,6 +14,10 @@ namespace aisketch {
 // CV_8UC1 with 0 (ink) where gray < threshold · 255 and 255 (paper) elsewhere.
 cv::Mat binarize_sketch(const cv::Mat& gray, double threshold = 0.5);
 
+// Drops ink components (8-connected, 0 = ink) of fewer than min_area pixels: the decoder's dust, which only
+// costs pen lifts. Returns how many were dropped.
+int remove_sketch_specks(cv::Mat& sketch, int min_area);
+
 // A sketch of one region synthesized on its own (the local eyebrow network's output).
 struct LocalSketch {
   cv::Rect region;  // where it goes in the global sketch

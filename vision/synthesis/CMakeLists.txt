@@ -10,6 +10,7 @@ add_library(aisketch_synthesis STATIC
   brow_patches.cpp
   brow_synthesizer.cpp
   brow_training.cpp
+  memory_reuse.cpp
   sketch_decoder.cpp
   style_moments.cpp
   synthesis_losses.cpp

@@ -9,6 +9,7 @@
 #include "core/input_error.hpp"
 #include "vision/synthesis/adain.hpp"
 #include "vision/synthesis/adain_model_file.hpp"
+#include "vision/synthesis/memory_reuse.hpp"
 #include "vision/synthesis/torch_tensors.hpp"
 #include "vision/synthesis/style_moments.hpp"
 #include "vision/synthesis/vgg_network.hpp"
@@ -16,9 +17,10 @@
 namespace aisketch {
 
 struct AdainSynthesizer::Impl {
-  Impl(VggNetwork e, AdainModelFile m) : encoder(std::move(e)), model(std::move(m)) {}
+  Impl(VggNetwork e, AdainModelFile m, double s) : encoder(std::move(e)), model(std::move(m)), scale(s) {}
   VggNetwork encoder;
   AdainModelFile model;
+  double scale;
   std::vector<std::pair<std::string, Moments>> styles;
   mutable std::mutex mutex;  // libtorch modules are not safe to run from two threads at once
 };
@@ -27,8 +29,10 @@ AdainSynthesizer::AdainSynthesizer(std::unique_ptr<Impl> impl) : impl_(std::move
 AdainSynthesizer::~AdainSynthesizer() = default;
 
 std::unique_ptr<AdainSynthesizer> AdainSynthesizer::load(const AdainSynthesizerOptions& o) {
+  if (!(o.scale >= 0.25 && o.scale <= 4.0)) throw InputError("the synthesis scale must be 0.25…4, not " + std::to_string(o.scale));
+  reuse_freed_memory();
   if (o.threads > 0) torch::set_num_threads(o.threads);
-  auto impl = std::make_unique<Impl>(VggNetwork::load(o.encoder_path), load_adain_model(o.model_path));
+  auto impl = std::make_unique<Impl>(VggNetwork::load(o.encoder_path), load_adain_model(o.model_path), o.scale);
   if (impl->encoder.widths()[3] != impl->model.decoder->widths()[3] || impl->encoder.widths()[0] != impl->model.decoder->widths()[0])
     throw std::runtime_error("'" + o.model_path + "' was trained for an encoder of another width than '" + o.encoder_path + "'");
   std::unique_ptr<AdainSynthesizer> s(new AdainSynthesizer(std::move(impl)));
@@ -56,14 +60,21 @@ std::string AdainSynthesizer::style_name(int style) const {
 cv::Mat AdainSynthesizer::synthesize(const cv::Mat& bgr, int style) const {
   if (bgr.empty() || bgr.type() != CV_8UC3) throw std::invalid_argument("AdainSynthesizer expects a non-empty 8-bit BGR image");
   if (style < 0 || style >= style_count()) throw std::out_of_range("no such style");
-  // The network halves the size three times: pad to a multiple of 8 with white, crop back after.
-  const int w = (bgr.cols + 7) / 8 * 8, h = (bgr.rows + 7) / 8 * 8;
+  const double k = impl_->scale;
+  cv::Mat input = bgr;
+  if (k != 1.0) cv::resize(bgr, input, {}, k, k, k > 1 ? cv::INTER_CUBIC : cv::INTER_AREA);
+  // The network halves the size three times: pad to a multiple of 8 by repeating the edge, crop back after.
+  const int w = (input.cols + 7) / 8 * 8, h = (input.rows + 7) / 8 * 8;
   cv::Mat padded;
-  cv::copyMakeBorder(bgr, padded, 0, h - bgr.rows, 0, w - bgr.cols, cv::BORDER_REPLICATE);
+  cv::copyMakeBorder(input, padded, 0, h - input.rows, 0, w - input.cols, cv::BORDER_REPLICATE);
   torch::NoGradGuard no_grad;
   std::lock_guard lock(impl_->mutex);
   const torch::Tensor t = adain(impl_->encoder.relu4_1(torch_io::image_tensor(padded)), impl_->styles[std::size_t(style)].second);
-  return torch_io::to_gray_image(impl_->model.decoder->forward(t))(cv::Rect(0, 0, bgr.cols, bgr.rows)).clone();
+  const cv::Mat sketch = torch_io::to_gray_image(impl_->model.decoder->forward(t))(cv::Rect(0, 0, input.cols, input.rows));
+  if (k == 1.0) return sketch.clone();
+  cv::Mat out;
+  cv::resize(sketch, out, bgr.size(), 0, 0, cv::INTER_LINEAR);
+  return out;
 }
 
 }  // namespace aisketch

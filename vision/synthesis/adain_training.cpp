@@ -1,3 +1,4 @@
+#include "vision/synthesis/memory_reuse.hpp"
 #include "vision/synthesis/adain_training.hpp"
 
 #include <cmath>
@@ -137,6 +138,7 @@ void check(const AdainTrainingSettings& s) {
 TrainingOutcome train_adain(const AdainTrainingSettings& st, const std::function<void(const TrainingProgress&)>& progress,
                             const std::function<bool()>& stop_requested) {
   check(st);
+  reuse_freed_memory();
   torch::set_num_threads(std::max(1, st.threads));
   auto report = [&](TrainingProgress p) {
     if (progress) progress(p);

@@ -1,3 +1,4 @@
+#include "vision/synthesis/memory_reuse.hpp"
 #include "vision/synthesis/brow_training.hpp"
 
 #include <algorithm>
@@ -88,6 +89,7 @@ cv::Mat to_u8(const cv::Mat& f) {
 BrowTrainingOutcome train_brows(const BrowTrainingSettings& st, const std::function<void(const TrainingProgress&)>& progress,
                                 const std::function<bool()>& stop_requested) {
   if (st.pairs.empty()) throw InputError("eyebrow training needs photo/sketch pairs; none were found");
+  reuse_freed_memory();
   torch::set_num_threads(std::max(1, st.threads));
   BrowTrainingOutcome outcome;
   fs::create_directories(st.output_dir / "checkpoint");
