@@ -4,6 +4,7 @@
 #include <iostream>
 #include <memory>
 
+#include "vision/synthesis/memory_reuse.hpp"
 #include "apps/command_guard.hpp"
 #include "apps/exit_codes.hpp"
 #include "apps/output_dir.hpp"
@@ -25,6 +26,7 @@ struct DrawArgs {
 };
 
 int run_draw(const DrawArgs& a) {
+  reuse_freed_memory();  // one photo per process: keep libtorch's freed activations for reuse
   auto say = [&](const std::string& line) {
     if (!a.quiet) std::cerr << line << std::endl;
   };

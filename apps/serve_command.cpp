@@ -97,6 +97,11 @@ void add_serve_command(CLI::App& app, int* exit_code) {
   cmd->add_option("--emulator-speed", a->emulator_speed, "With --robot emulator: run this many times faster than the arm")->check(CLI::Range(0.1, 10000.0))->capture_default_str();
   cmd->add_option("--set", a->settings, "Planner setting key=value (as for plan --set), repeatable");
   cmd->add_option("--landmarks-model", s.candidates.portrait.landmarks_model, "dlib 68-landmark model")->capture_default_str();
+  // Workers synthesize at once, and at 1.5× each needs 2.25× the memory: 1× keeps twenty clients under 1 GB.
+  s.candidates.portrait.synth_scale = 1.0;
+  cmd->add_option("--synth-scale", s.candidates.portrait.synth_scale, "adain: enlarge photos by this for synthesis (finer lines, more memory per worker)")
+      ->check(CLI::Range(0.25, 4.0))
+      ->capture_default_str();
   cmd->add_flag("--json", a->json, "Print the bound address as one JSON line on stdout");
   cmd->add_flag("-q,--quiet", a->quiet, "No log on stderr");
   s.candidates.portrait.alternatives = 3;

@@ -3,6 +3,7 @@
 #include <iostream>
 #include <memory>
 
+#include "vision/synthesis/memory_reuse.hpp"
 #include "apps/command_guard.hpp"
 #include "apps/exit_codes.hpp"
 #include "apps/output_dir.hpp"
@@ -19,6 +20,7 @@ struct SketchArgs {
 };
 
 int run_sketch(const SketchArgs& a) {
+  reuse_freed_memory();  // one photo per process: keep libtorch's freed activations for reuse
   auto say = [&](const std::string& line) {
     if (!a.quiet) std::cerr << line << std::endl;
   };

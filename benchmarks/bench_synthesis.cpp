@@ -13,6 +13,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "vision/synthesis/memory_reuse.hpp"
 #include "apps/model_paths.hpp"
 #include "apps/plan_pipeline.hpp"
 #include "benchmarks/report_format.hpp"
@@ -96,6 +97,7 @@ int main(int argc, char** argv) {
   app.add_option("--threads", threads)->capture_default_str();
   app.add_flag("!--no-plan", plan, "Skip stroke counts and drawing times");
   CLI11_PARSE(app, argc, argv);
+  reuse_freed_memory();
 
   const std::vector<Photo> all = corpus(shared);
   if (all.empty()) {

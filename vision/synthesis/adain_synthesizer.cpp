@@ -9,7 +9,6 @@
 #include "core/input_error.hpp"
 #include "vision/synthesis/adain.hpp"
 #include "vision/synthesis/adain_model_file.hpp"
-#include "vision/synthesis/memory_reuse.hpp"
 #include "vision/synthesis/torch_tensors.hpp"
 #include "vision/synthesis/style_moments.hpp"
 #include "vision/synthesis/vgg_network.hpp"
@@ -30,7 +29,6 @@ AdainSynthesizer::~AdainSynthesizer() = default;
 
 std::unique_ptr<AdainSynthesizer> AdainSynthesizer::load(const AdainSynthesizerOptions& o) {
   if (!(o.scale >= 0.25 && o.scale <= 4.0)) throw InputError("the synthesis scale must be 0.25…4, not " + std::to_string(o.scale));
-  reuse_freed_memory();
   if (o.threads > 0) torch::set_num_threads(o.threads);
   auto impl = std::make_unique<Impl>(VggNetwork::load(o.encoder_path), load_adain_model(o.model_path), o.scale);
   if (impl->encoder.widths()[3] != impl->model.decoder->widths()[3] || impl->encoder.widths()[0] != impl->model.decoder->widths()[0])

@@ -1,4 +1,3 @@
-#include "vision/synthesis/memory_reuse.hpp"
 #include "vision/synthesis/brow_synthesizer.hpp"
 
 #include <mutex>
@@ -20,7 +19,6 @@ BrowSynthesizer::BrowSynthesizer(std::unique_ptr<Impl> impl) : impl_(std::move(i
 BrowSynthesizer::~BrowSynthesizer() = default;
 
 std::unique_ptr<BrowSynthesizer> BrowSynthesizer::load(const std::string& path) {
-  reuse_freed_memory();
   return std::unique_ptr<BrowSynthesizer>(new BrowSynthesizer(std::make_unique<Impl>(load_brow_model(path))));
 }
 
