@@ -4,7 +4,6 @@
 #include <iostream>
 #include <memory>
 
-#include "vision/synthesis/memory_reuse.hpp"
 #include "apps/command_guard.hpp"
 #include "apps/exit_codes.hpp"
 #include "apps/output_dir.hpp"
@@ -12,6 +11,7 @@
 #include "apps/plan_outputs.hpp"
 #include "apps/portrait_outputs.hpp"
 #include "core/input_error.hpp"
+#include "vision/synthesis/memory_reuse.hpp"
 
 namespace aisketch {
 

@@ -3,11 +3,11 @@
 #include <iostream>
 #include <memory>
 
-#include "vision/synthesis/memory_reuse.hpp"
 #include "apps/command_guard.hpp"
 #include "apps/exit_codes.hpp"
 #include "apps/output_dir.hpp"
 #include "apps/portrait_outputs.hpp"
+#include "vision/synthesis/memory_reuse.hpp"
 
 namespace aisketch {
 

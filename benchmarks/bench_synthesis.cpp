@@ -13,7 +13,6 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "vision/synthesis/memory_reuse.hpp"
 #include "apps/model_paths.hpp"
 #include "apps/plan_pipeline.hpp"
 #include "benchmarks/report_format.hpp"
@@ -23,6 +22,7 @@
 #include "vision/sketch_postprocess.hpp"
 #include "vision/synthesis/adain_synthesizer.hpp"
 #include "vision/synthesis/brow_synthesizer.hpp"
+#include "vision/synthesis/memory_reuse.hpp"
 #include "vision/xdog_synthesizer.hpp"
 
 namespace fs = std::filesystem;

@@ -190,7 +190,9 @@ TEST_F(ParsedFace, APlainBackgroundIsKeptAndAClutteredOneRemoved) {
   EXPECT_TRUE(removed.background_removed);
   EXPECT_EQ(removed.portrait.at<cv::Vec3b>(10, 10), cv::Vec3b(255, 255, 255));
 
-  for (const char* name : {"auto", "keep", "remove"}) EXPECT_STREQ(background_mode_name(parse_background_mode(name)), name);
+  EXPECT_EQ(parse_background_mode("auto"), BackgroundMode::automatic);
+  EXPECT_EQ(parse_background_mode("keep"), BackgroundMode::keep);
+  EXPECT_EQ(parse_background_mode("remove"), BackgroundMode::remove);
   EXPECT_THROW(parse_background_mode("white"), InputError);
 }
 

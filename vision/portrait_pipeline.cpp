@@ -74,14 +74,6 @@ BackgroundMode parse_background_mode(const std::string& name) {
   throw InputError("--background must be 'auto', 'keep' or 'remove', not '" + name + "'");
 }
 
-const char* background_mode_name(BackgroundMode mode) {
-  switch (mode) {
-    case BackgroundMode::keep: return "keep";
-    case BackgroundMode::remove: return "remove";
-    default: return "auto";
-  }
-}
-
 PortraitResult PortraitPipeline::run(const cv::Mat& photo) const { return synthesize(preprocess(photo)); }
 
 PortraitResult PortraitPipeline::preprocess(const cv::Mat& photo) const {

@@ -1,4 +1,3 @@
-#include "vision/synthesis/memory_reuse.hpp"
 #include "vision/synthesis/brow_training.hpp"
 
 #include <algorithm>
@@ -17,6 +16,7 @@
 #include "vision/synthesis/brow_model_file.hpp"
 #include "vision/synthesis/brow_networks.hpp"
 #include "vision/synthesis/brow_patches.hpp"
+#include "vision/synthesis/memory_reuse.hpp"
 #include "vision/synthesis/torch_tensors.hpp"
 #include "vision/synthesis/training_log.hpp"
 #include "vision/synthesis/training_pace.hpp"
