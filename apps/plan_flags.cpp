@@ -19,6 +19,8 @@ void add_plan_flags(CLI::App* cmd, PlanFlags& f) {
   cmd->add_option("--order-time-ms", f.order_time_ms, "Time budget of the order search")->check(CLI::Range(0.0, 600000.0))->capture_default_str();
   cmd->add_option("--seed", f.seed, "Seed of the order search")->capture_default_str();
   cmd->add_option("--extractor", f.extractor, kExtractorHelp)->capture_default_str();
+  cmd->add_option("--join-reach", f.join_reach_brushes, kJoinReachHelp)->check(CLI::Range(0.0, 20.0))->capture_default_str();
+  cmd->add_option("--join-off-ink", f.join_off_ink_px, kJoinOffInkHelp)->check(CLI::Range(0.0, 100.0))->capture_default_str();
   cmd->add_option("--timing", f.timing, "optimal (blended corners, TOPP-RA) or trapezoid (stop at every vertex)")->capture_default_str();
   cmd->add_option("--corner-deviation", f.corner_deviation_mm, "Largest corner blending deviation in mm")->check(CLI::Range(0.0, 2.0))->capture_default_str();
 }
@@ -52,6 +54,8 @@ PlanOptions plan_options_from(const PlanFlags& f, const std::string& input) {
   options.simplify_mm = f.detail_mm;
   options.min_stroke_mm = f.min_stroke_mm;
   options.speckle_px = f.speckle_px;
+  options.join_reach_brushes = f.join_reach_brushes;
+  options.join_off_ink_px = f.join_off_ink_px;
   options.measure_fidelity = f.measure_fidelity;
   const std::string path = resolve_robot_profile(f.robot);
   if (f.profile_overrides.empty()) {
@@ -105,11 +109,13 @@ void apply_setting(PlanFlags& f, const std::string& kv) {
   else if (key == "detail") f.detail_mm = number(0, 10);
   else if (key == "min_stroke_mm") f.min_stroke_mm = number(0, 1000);
   else if (key == "speckle_px") f.speckle_px = int(number(0, 1e7));
+  else if (key == "join_reach") f.join_reach_brushes = number(0, 20);
+  else if (key == "join_off_ink_px") f.join_off_ink_px = number(0, 100);
   else if (key == "order") f.order = value;
   else if (key == "timing") f.timing = value;
   else if (key == "extractor") f.extractor = value;
   else if (key == "robot") f.robot = value;
-  else throw InputError("--set: unknown key '" + key + "' (threshold, simplify_px, sample_period_s, order, order_time_ms, seed, max_kicks, timing, extractor, corner_deviation_mm, robot, detail, min_stroke_mm, speckle_px, profile.<field>)");
+  else throw InputError("--set: unknown key '" + key + "' (threshold, simplify_px, sample_period_s, order, order_time_ms, seed, max_kicks, timing, extractor, corner_deviation_mm, robot, detail, min_stroke_mm, speckle_px, join_reach, join_off_ink_px, profile.<field>)");
 }
 
 }  // namespace aisketch

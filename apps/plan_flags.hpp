@@ -13,6 +13,9 @@
 namespace aisketch {
 
 // The --extractor help of every command that extracts strokes.
+inline constexpr const char* kJoinReachHelp = "medial: odd trail ends this close, in pen widths, are joined pen-down along the ink to save a lift (0: never)";
+inline constexpr const char* kJoinOffInkHelp = "medial: how much of such a join may run off the ink, in sketch pixels (0: none)";
+
 inline constexpr const char* kExtractorHelp =
     "medial (CGAL straight-skeleton centre lines as the fewest trails, black marks filled), fills (the same with thinned centre lines, tips "
     "pulled in), thinning (thinned centre lines, no fills) or paper (one stroke per thinned branch)";
@@ -28,13 +31,15 @@ struct PlanFlags {
   double detail_mm = -1.0;      // simplification tolerance in paper mm (overrides simplify_px when ≥ 0)
   double min_stroke_mm = 0.0;
   int speckle_px = 0;
+  double join_reach_brushes = StrokeExtractorOptions{}.join_reach_brushes;
+  double join_off_ink_px = StrokeExtractorOptions{}.join_off_ink_px;
   bool measure_fidelity = false;  // fix the order search's kick count for runs that must repeat exactly
   std::vector<std::pair<std::string, std::string>> profile_overrides;  // dotted profile field → value
 };
 
 // `--set key=value` for benches and studies: any flag above by its field name (threshold, simplify_px,
 // sample_period_s, order, order_time_ms, seed, max_kicks, timing, extractor, corner_deviation_mm,
-// robot, and the detail knobs detail (mm), min_stroke_mm, speckle_px) or any profile field as
+// robot, and the detail knobs detail (mm), min_stroke_mm, speckle_px, join_reach, join_off_ink_px) or any profile field as
 // profile.<dotted.path>. Throws InputError naming an unknown key or a
 // bad value.
 void apply_setting(PlanFlags& flags, const std::string& key_value);

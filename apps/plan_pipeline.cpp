@@ -84,6 +84,8 @@ PlanOutcome run_plan_pipeline(const PlanOptions& options, const ProgressFn& prog
     extractor.method = options.extractor;
     extractor.brush_mm = options.profile.pen_width_mm;
     extractor.tracer = tracer;
+    extractor.join_reach_brushes = options.join_reach_brushes;
+    extractor.join_off_ink_px = options.join_off_ink_px;
     strokes = clock.run("extract", [&] {
       try {
         return extract_strokes(sketch, extractor, &out.extraction);

@@ -36,6 +36,8 @@ struct PlanOptions {
   double simplify_mm = -1.0;   // when ≥ 0, the simplification tolerance in paper mm (overrides tracer.simplify_px)
   int speckle_px = 0;          // ink components below this area (sketch pixels) are dropped
   double min_stroke_mm = 0.0;  // strokes shorter than this are dropped
+  double join_reach_brushes = StrokeExtractorOptions{}.join_reach_brushes;  // medial: pen-down joins that save lifts
+  double join_off_ink_px = StrokeExtractorOptions{}.join_off_ink_px;
   bool measure_fidelity = false;
   OrderOptions order;
 };

@@ -27,6 +27,7 @@ namespace {
 struct StrokesArgs {
   std::string input, outdir, robot = "uarm_swift_pro_v4", extractor = extractor_methods().front().name;
   double threshold = 0.5, brush_mm = -1, detail_mm = -1;
+  double join_reach_brushes = StrokeExtractorOptions{}.join_reach_brushes, join_off_ink_px = StrokeExtractorOptions{}.join_off_ink_px;
   int speckle_px = 3;
   bool json = false;
 };
@@ -43,6 +44,8 @@ int run_strokes(const StrokesArgs& a) {
   options.brush_mm = brush;
   options.speckle_px = a.speckle_px;
   options.paper_floor = true;
+  options.join_reach_brushes = a.join_reach_brushes;
+  options.join_off_ink_px = a.join_off_ink_px;
   if (a.detail_mm >= 0) options.tracer.simplify_px = a.detail_mm / sketch.mm_per_px;
   ExtractionStats stats;
   const auto t0 = std::chrono::steady_clock::now();
@@ -70,6 +73,7 @@ int run_strokes(const StrokesArgs& a) {
                                  {"marks", stats.marks.marks},
                                  {"specks_removed", stats.specks_removed},
                                  {"trail_floor", stats.trail_floor},
+                                 {"joins", {{"added", stats.joins.joins}, {"candidates", stats.joins.candidates}, {"length_mm", stats.joins.joined_mm}}},
                                  {"pen_down_mm", length},
                                  {"brush_mm", brush},
                                  {"fidelity", {{"recall", f.recall}, {"precision", f.precision}, {"f_score", f.f_score}, {"tolerance_px", 1}}},
@@ -98,6 +102,8 @@ void add_strokes_command(CLI::App& app, int* exit_code) {
   cmd->add_option("--brush", args->brush_mm, "Brush width in mm for the fidelity render (default: the profile's pen width)");
   cmd->add_option("--robot", args->robot, "Robot profile (paper size, pen width)")->capture_default_str();
   cmd->add_option("--detail", args->detail_mm, "Simplification tolerance in paper mm (default: 0.5 sketch px)");
+  cmd->add_option("--join-reach", args->join_reach_brushes, kJoinReachHelp)->check(CLI::Range(0.0, 20.0))->capture_default_str();
+  cmd->add_option("--join-off-ink", args->join_off_ink_px, kJoinOffInkHelp)->check(CLI::Range(0.0, 100.0))->capture_default_str();
   cmd->add_option("--speckle", args->speckle_px, "Ink components below this many pixels are dropped")->check(CLI::Range(0, 1000000))->capture_default_str();
   cmd->add_flag("--json", args->json, "Print the report as JSON");
   cmd->callback([args, exit_code] { *exit_code = run_guarded([&] { return run_strokes(*args); }); });

@@ -33,7 +33,7 @@ double median(std::vector<double> v) {
 
 struct Row {
   std::vector<double> f, recall, precision, ms, length;
-  std::size_t strokes = 0, floor = 0, fills = 0;
+  std::size_t strokes = 0, floor = 0, fills = 0, joins = 0;
 };
 
 }  // namespace
@@ -43,10 +43,13 @@ int main(int argc, char** argv) {
   std::string shared = std::getenv("AISKETCH_SHARED") ? std::getenv("AISKETCH_SHARED") : "../shared", out, json_out;
   int repeats = 3;
   double outline_px = MedialAxisOptions{}.outline_simplify_px, smooth_px = MedialAxisOptions{}.outline_smooth_px;
+  double join_reach = StrokeExtractorOptions{}.join_reach_brushes, join_off_ink = StrokeExtractorOptions{}.join_off_ink_px;
   app.add_option("--shared", shared)->capture_default_str();
   app.add_option("--repeats", repeats, "Timed extractions per sketch (the fastest counts)")->check(CLI::Range(1, 20))->capture_default_str();
   app.add_option("--outline-simplify", outline_px, "medial: outline simplification in sketch px")->capture_default_str();
   app.add_option("--outline-smooth", smooth_px, "medial: Gaussian smoothing along the outline in sketch px (0: none)")->capture_default_str();
+  app.add_option("--join-reach", join_reach, "medial: pen-down joins between odd nodes this close, in brush widths (0: none)")->check(CLI::Range(0.0, 10.0))->capture_default_str();
+  app.add_option("--join-off-ink", join_off_ink, "medial: how much of a join may leave the ink, sketch px")->check(CLI::Range(0.0, 100.0))->capture_default_str();
   app.add_option("--out", out, "Write the Markdown table here");
   app.add_option("--json", json_out, "Write per-sketch figures here");
   CLI11_PARSE(app, argc, argv);
@@ -73,6 +76,8 @@ int main(int argc, char** argv) {
       o.speckle_px = 3;
       o.medial.outline_simplify_px = outline_px;
       o.medial.outline_smooth_px = smooth_px;
+      o.join_reach_brushes = join_reach;
+      o.join_off_ink_px = join_off_ink;
       ExtractionStats stats;
       std::vector<Stroke> strokes;
       double best_ms = 1e30;
@@ -93,9 +98,10 @@ int main(int argc, char** argv) {
       row.ms.push_back(best_ms);
       row.strokes += strokes.size();
       row.fills += std::size_t(stats.fill_strokes);
+      row.joins += std::size_t(stats.joins.joins);
       row.floor += stats.trail_floor;  // each extractor's own graph (fills: lines and marks; paper: the thinning graph)
       entry[m] = {{"f", f.f_score}, {"recall", f.recall}, {"precision", f.precision}, {"strokes", strokes.size()}, {"fills", stats.fill_strokes},
-                  {"floor", stats.trail_floor}, {"pen_down_mm", len}, {"ms", best_ms}};
+                  {"floor", stats.trail_floor}, {"joins", stats.joins.joins}, {"join_candidates", stats.joins.candidates}, {"pen_down_mm", len}, {"ms", best_ms}};
     }
     for (const std::string& m : methods) rows[m].length.push_back(length[m] / std::max(1e-9, length["paper"]));
     per.push_back(entry);
@@ -103,14 +109,14 @@ int main(int argc, char** argv) {
   }
   std::ostringstream md;
   md << std::fixed;
-  md << "| extractor | sketches | median F | min F | below 0.93 | median recall | median precision | strokes | fills | trail floor | strokes / floor | vs paper strokes | pen-down vs paper (median) | median ms | max ms |\n"
-        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  md << "| extractor | sketches | median F | min F | below 0.93 | median recall | median precision | strokes | fills | joins | trail floor | strokes / floor | vs paper strokes | pen-down vs paper (median) | median ms | max ms |\n"
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const std::string& m : methods) {
     const Row& r = rows[m];
     const auto below = std::count_if(r.f.begin(), r.f.end(), [](double f) { return f < 0.93; });
     md << "| " << (m == "medial" ? "medial (default: CGAL centre lines, fills)" : m == "fills" ? "fills (tips, marks filled)" : m == "thinning" ? "thinning" : "paper") << " | " << r.f.size() << " | " << std::setprecision(3) << median(r.f) << " | "
        << *std::min_element(r.f.begin(), r.f.end()) << " | " << below << " | " << median(r.recall) << " | " << median(r.precision) << " | " << r.strokes << " | "
-       << r.fills << " | " << r.floor << " | " << double(r.strokes) / double(std::max<std::size_t>(1, r.floor)) << " | "
+       << r.fills << " | " << r.joins << " | " << r.floor << " | " << double(r.strokes) / double(std::max<std::size_t>(1, r.floor)) << " | "
        << double(r.strokes) / double(std::max<std::size_t>(1, rows["paper"].strokes)) << " | " << median(r.length) << " | " << std::setprecision(1) << median(r.ms)
        << " | " << *std::max_element(r.ms.begin(), r.ms.end()) << " |\n";
   }

@@ -13,7 +13,8 @@ add_library(aisketch_planning STATIC
   svg_writer.cpp
   stroke_renderer.cpp
   thinning_tracer.cpp
-  trail_cover.cpp)
+  trail_cover.cpp
+  trail_joins.cpp)
 target_link_libraries(aisketch_planning
   PUBLIC aisketch_vision aisketch_solvers aisketch_kinematics opencv_core opencv_imgproc opencv_imgcodecs opencv_ximgproc
   PRIVATE Boost::headers CGAL::CGAL aisketch::ompl fcl)

@@ -4,11 +4,11 @@
 
 #include <cmath>
 #include <map>
-#include <numeric>
 
 #include <opencv2/imgproc.hpp>
 
 #include "planning/cgal_outlines.hpp"
+#include "planning/disjoint_sets.hpp"
 
 namespace aisketch {
 
@@ -188,12 +188,8 @@ MedialAxis medial_axis(const SketchRaster& lines, const MedialAxisOptions& o) {
 
     // Junctions closer than their half-widths are one node (a T or an X drawn with a thick brush
     // splits into two or more skeleton nodes).
-    std::vector<int> parent(g.pos.size());
-    std::iota(parent.begin(), parent.end(), 0);
-    auto find = [&](int x) {
-      while (parent[std::size_t(x)] != x) x = parent[std::size_t(x)] = parent[std::size_t(parent[std::size_t(x)])];
-      return x;
-    };
+    DisjointSets merged(g.pos.size());
+    auto find = [&](int x) { return int(merged.find(std::size_t(x))); };
     {
       const auto adj = g.adjacency();
       for (std::size_t e = 0; e < g.edges.size(); ++e) {
@@ -201,7 +197,7 @@ MedialAxis medial_axis(const SketchRaster& lines, const MedialAxisOptions& o) {
         if (!edge.alive || adj[std::size_t(edge.a)].size() < 3 || adj[std::size_t(edge.b)].size() < 3) continue;
         if (g.length(int(e)) > 0.5 * (g.time[std::size_t(edge.a)] + g.time[std::size_t(edge.b)])) continue;
         edge.alive = false;
-        parent[std::size_t(find(edge.a))] = find(edge.b);
+        merged.join(std::size_t(edge.a), std::size_t(edge.b));
         ++out.junctions_merged;
       }
     }

@@ -144,7 +144,8 @@ std::vector<Stroke> extract_strokes(const SketchRaster& input, const StrokeExtra
       // No tip retraction: the skeleton's ends already sit about half a line width inside the tips,
       // and tapering tips are followed to a pen radius short of their end (measured: pulling them in
       // further loses more recall than it gains).
-      st.trail_floor = trail_floor(axis.graph);
+      st.trail_floor = trail_floor(axis.graph);  // of the centre lines as found, before any joins
+      st.joins = join_odd_nodes(axis.graph, sketch, {o.join_reach_brushes * brush_px, o.join_off_ink_px});
       strokes = cover_with_trails(axis.graph);
       if (cv::countNonZero(axis.leftover) > 0) {
         SketchRaster rest = lines;

@@ -13,6 +13,7 @@
 #include "planning/mark_fill.hpp"
 #include "planning/medial_axis.hpp"
 #include "planning/thinning_tracer.hpp"
+#include "planning/trail_joins.hpp"
 
 namespace aisketch {
 
@@ -36,13 +37,16 @@ struct StrokeExtractorOptions {
   double tip_retract_brushes = 0.4; // fills: free tips pulled in by this many brush widths
   MarkFillOptions fill;             // brush_mm is taken from above
   MedialAxisOptions medial;         // medial: the CGAL centre lines
+  double join_reach_brushes = 4.0;  // medial: odd nodes this close (brush widths) may be joined pen-down to save a lift (0: never)
+  double join_off_ink_px = 0.0;     // medial: how much of such a join may leave the ink (grown by 1 px)
   bool paper_floor = false;         // paper: also trace the graph once more to report its trail floor
 };
 
 struct ExtractionStats {
   int specks_removed = 0, line_strokes = 0, fill_strokes = 0;
-  int lines_into_fills = 0;
-  int medial_fallbacks = 0;  // medial: line components thinned because their outline was degenerate  // lines that go on into a mark's fill without a lift
+  int lines_into_fills = 0;  // lines that go on into a mark's fill without a lift
+  int medial_fallbacks = 0;  // medial: line components thinned because their outline was degenerate
+  TrailJoinStats joins;      // medial: short pen-down joins that save lifts
   std::size_t trail_floor = 0;  // the fewest strokes for these lines (one per junction-free piece, max(1, odd/2) per graph component) plus one per mark
   MarkFillStats marks;
 };

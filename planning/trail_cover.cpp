@@ -3,7 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <numeric>
+
+#include "planning/disjoint_sets.hpp"
 
 namespace aisketch {
 
@@ -12,19 +13,6 @@ namespace {
 struct Adjacent {
   int edge;   // index into the edge list (virtual edges follow the real ones)
   int other;  // node at the far end
-};
-
-class Components {
- public:
-  explicit Components(std::size_t n) : parent_(n) { std::iota(parent_.begin(), parent_.end(), 0); }
-  std::size_t find(std::size_t x) {
-    while (parent_[x] != x) x = parent_[x] = parent_[parent_[x]];
-    return x;
-  }
-  void join(std::size_t a, std::size_t b) { parent_[find(a)] = find(b); }
-
- private:
-  std::vector<std::size_t> parent_;
 };
 
 // Direction in which an edge leaves a node, from a point a little way along it.
@@ -39,7 +27,7 @@ Vec2 leaving(const StrokeGraph::Edge& e, bool from_a) {
 }  // namespace
 
 std::size_t trail_floor(const StrokeGraph& g) {
-  Components comp(g.nodes.size());
+  DisjointSets comp(g.nodes.size());
   std::vector<int> degree(g.nodes.size(), 0);
   for (const auto& e : g.edges) {
     ++degree[std::size_t(e.a)];
@@ -67,7 +55,7 @@ std::vector<Stroke> cover_with_trails(const StrokeGraph& g) {
     adj[std::size_t(g.edges[i].b)].push_back({int(i), g.edges[i].a});
   }
   // Pair the odd nodes of each component, nearest first, with virtual edges.
-  Components comp(n);
+  DisjointSets comp(n);
   for (const auto& e : g.edges) comp.join(std::size_t(e.a), std::size_t(e.b));
   std::vector<std::vector<int>> odd_by_comp(n);
   for (std::size_t v = 0; v < n; ++v)

@@ -125,7 +125,9 @@ TEST(StrokeExtractor, FillsRecoverBlackMarksAndTipsStopAtTheInk) {
   EXPECT_GT(fb.f_score, 0.95);
   EXPECT_GT(fb.precision, fa.precision) << "the line's end caps no longer overshoot";
   EXPECT_EQ(stats.trail_floor, 2u);
-  EXPECT_THROW(extract_strokes(r, StrokeExtractorOptions{"nonsense"}), std::invalid_argument);
+  StrokeExtractorOptions nonsense;
+  nonsense.method = "nonsense";
+  EXPECT_THROW(extract_strokes(r, nonsense), std::invalid_argument);
 }
 
 TEST(StrokeExtractor, ALineRunningIntoAMarkGoesOnIntoItsFillWithoutALift) {
@@ -249,11 +251,11 @@ TEST(StrokeExtractor, BadSketchesGiveValidResultsForEveryExtractor) {
         const std::string label = what + " / " + method + " / speckle " + std::to_string(speckle);
         expect_valid(strokes, raster(ink), label);
         EXPECT_LT(s, 30.0) << label;
-        if (what == "empty") EXPECT_TRUE(strokes.empty()) << label;
-        if (what == "10000 specks") EXPECT_EQ(stats.specks_removed, speckle > 1 ? 10000 : 0) << label;
-        if (what == "10000 specks" && speckle > 1) EXPECT_TRUE(strokes.empty()) << label;
-        if (what != "empty" && !(what == "10000 specks" && speckle > 1)) EXPECT_FALSE(strokes.empty()) << label;
-        if ((method == "fills" || method == "medial") && (what == "all ink" || what == "pin-holes")) EXPECT_GT(stats.fill_strokes, 0) << label;
+        if (what == "empty") { EXPECT_TRUE(strokes.empty()) << label; }
+        if (what == "10000 specks") { EXPECT_EQ(stats.specks_removed, speckle > 1 ? 10000 : 0) << label; }
+        if (what == "10000 specks" && speckle > 1) { EXPECT_TRUE(strokes.empty()) << label; }
+        if (what != "empty" && !(what == "10000 specks" && speckle > 1)) { EXPECT_FALSE(strokes.empty()) << label; }
+        if ((method == "fills" || method == "medial") && (what == "all ink" || what == "pin-holes")) { EXPECT_GT(stats.fill_strokes, 0) << label; }
       }
     }
   }
@@ -290,8 +292,10 @@ TEST(StrokeExtractor, RandomDrawingsStayOnTheInkAndMeetTheirFloor) {
       ExtractionStats stats;
       const auto strokes = extract_strokes(r, o, &stats);
       expect_valid(strokes, r, method);
-      EXPECT_GE(strokes.size(), stats.trail_floor) << "seed " << seed << " " << method;
-      EXPECT_LE(double(strokes.size()), 1.05 * double(stats.trail_floor) + 1) << "seed " << seed << " " << method;
+      // Below the centre lines' floor only by the lifts that joins and line-into-fill runs saved.
+      const std::size_t saved = std::size_t(stats.joins.joins + stats.lines_into_fills);
+      EXPECT_GE(strokes.size() + saved, stats.trail_floor) << "seed " << seed << " " << method;
+      EXPECT_LE(double(strokes.size() + std::size_t(stats.joins.joins)), 1.05 * double(stats.trail_floor) + 1) << "seed " << seed << " " << method;
       EXPECT_GT(measure_fidelity(r, strokes, line_mm).recall, 0.9) << "seed " << seed << " " << method;
     }
   }
