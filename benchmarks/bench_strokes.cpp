@@ -61,7 +61,7 @@ int main(int argc, char** argv) {
   }
   const RobotProfile profile = load_robot_profile(std::string(AISKETCH_BENCH_DATA_DIR) + "/robots/uarm_swift_pro_v4.json");
   const Workcell cell(profile);
-  const std::vector<std::string> methods = {"medial", "fills", "thinning", "paper"};
+  const std::vector<std::string> methods = {"medial", "skeleton", "fills", "thinning", "paper"};
   std::map<std::string, Row> rows;
   nlohmann::json per = nlohmann::json::array();
   std::size_t done = 0;
@@ -114,7 +114,7 @@ int main(int argc, char** argv) {
   for (const std::string& m : methods) {
     const Row& r = rows[m];
     const auto below = std::count_if(r.f.begin(), r.f.end(), [](double f) { return f < 0.93; });
-    md << "| " << (m == "medial" ? "medial (default: CGAL centre lines, fills)" : m == "fills" ? "fills (tips, marks filled)" : m == "thinning" ? "thinning" : "paper") << " | " << r.f.size() << " | " << std::setprecision(3) << median(r.f) << " | "
+    md << "| " << (m == "medial" ? "medial (default: CGAL segment Voronoi, joins, fills)" : m == "skeleton" ? "skeleton (CGAL straight skeleton, joins, fills)" : m == "fills" ? "fills (tips, marks filled)" : m == "thinning" ? "thinning" : "paper") << " | " << r.f.size() << " | " << std::setprecision(3) << median(r.f) << " | "
        << *std::min_element(r.f.begin(), r.f.end()) << " | " << below << " | " << median(r.recall) << " | " << median(r.precision) << " | " << r.strokes << " | "
        << r.fills << " | " << r.joins << " | " << r.floor << " | " << double(r.strokes) / double(std::max<std::size_t>(1, r.floor)) << " | "
        << double(r.strokes) / double(std::max<std::size_t>(1, rows["paper"].strokes)) << " | " << median(r.length) << " | " << std::setprecision(1) << median(r.ms)

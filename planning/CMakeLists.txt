@@ -7,6 +7,8 @@ add_library(aisketch_planning STATIC
   mark_fill.cpp
   cgal_outlines.cpp
   medial_axis.cpp
+  segment_voronoi_axis.cpp
+  straight_skeleton_axis.cpp
   stroke_extractor.cpp
   raster_input.cpp
   svg_reader.cpp

@@ -1,12 +1,10 @@
 #include "planning/medial_axis.hpp"
 
-#include <CGAL/create_straight_skeleton_from_polygon_with_holes_2.h>
-
 #include <cmath>
-#include <map>
 
 #include <opencv2/imgproc.hpp>
 
+#include "planning/axis_sources.hpp"
 #include "planning/cgal_outlines.hpp"
 #include "planning/disjoint_sets.hpp"
 
@@ -14,35 +12,10 @@ namespace aisketch {
 
 namespace {
 
-using outlines::K;
-
-// One component's skeleton as a plain multigraph in sketch pixels.
-struct Skeleton {
-  std::vector<cv::Point2d> pos;
-  std::vector<double> time;  // distance to the outline: the local half-width
-  struct Edge {
-    int a, b;
-    bool alive = true;
-  };
-  std::vector<Edge> edges;
-
-  std::vector<std::vector<int>> adjacency() const {
-    std::vector<std::vector<int>> adj(pos.size());
-    for (std::size_t e = 0; e < edges.size(); ++e) {
-      if (!edges[e].alive) continue;
-      adj[std::size_t(edges[e].a)].push_back(int(e));
-      adj[std::size_t(edges[e].b)].push_back(int(e));
-    }
-    return adj;
-  }
-  int other(int e, int v) const { return edges[std::size_t(e)].a == v ? edges[std::size_t(e)].b : edges[std::size_t(e)].a; }
-  double length(int e) const { return cv::norm(pos[std::size_t(edges[std::size_t(e)].a)] - pos[std::size_t(edges[std::size_t(e)].b)]); }
-};
-
 // Follows a branch from a leaf, edge by edge: visit(edge, node reached) returns false to stop; it stops
 // too at a node off the chain (degree ≠ 2) or after max_edges. Returns the last node reached.
 template <class Visit>
-int follow_branch(const Skeleton& g, const std::vector<std::vector<int>>& adj, int leaf, std::size_t max_edges, Visit visit) {
+int follow_branch(const AxisGraph& g, const std::vector<std::vector<int>>& adj, int leaf, std::size_t max_edges, Visit visit) {
   int at = leaf, e = adj[std::size_t(leaf)][0];
   for (std::size_t n = 0; n < max_edges; ++n) {
     at = g.other(e, at);
@@ -52,29 +25,8 @@ int follow_branch(const Skeleton& g, const std::vector<std::vector<int>>& adj, i
   return at;
 }
 
-bool add_skeleton(const outlines::PolygonWithHoles& shape, Skeleton& g) {
-  const auto ss = CGAL::create_interior_straight_skeleton_2(shape, K());
-  if (!ss) return false;
-  std::map<int, int> node_of;
-  auto node = [&](const auto& v) {
-    auto [it, inserted] = node_of.emplace(v->id(), int(g.pos.size()));
-    if (inserted) {
-      g.pos.emplace_back(CGAL::to_double(v->point().x()), CGAL::to_double(v->point().y()));
-      g.time.push_back(CGAL::to_double(v->time()));
-    }
-    return it->second;
-  };
-  for (auto h = ss->halfedges_begin(); h != ss->halfedges_end(); ++h) {
-    if (!h->is_bisector() || h->id() > h->opposite()->id()) continue;
-    const auto a = h->opposite()->vertex(), b = h->vertex();
-    if (!a->is_skeleton() || !b->is_skeleton()) continue;  // bisectors into the outline's corners
-    g.edges.push_back({node(a), node(b)});
-  }
-  return true;
-}
-
 // Removes leaf branches shorter than the half-width where they join (end effects of the outline).
-int prune_spurs(Skeleton& g, double factor) {
+int prune_spurs(AxisGraph& g, double factor) {
   int pruned = 0;
   for (int pass = 0; pass < 8; ++pass) {
     const auto adj = g.adjacency();
@@ -101,7 +53,7 @@ int prune_spurs(Skeleton& g, double factor) {
 // of it: each free end runs on while the ink lasts (turning up to 40° a step to follow a curved tip),
 // and stops a pen radius short of where the ink ends, so a round-capped line, whose end already sits
 // that far in, keeps its end.
-int extend_tips(Skeleton& g, const cv::Mat& ink, double pen_radius, double reach) {
+int extend_tips(AxisGraph& g, const cv::Mat& ink, double pen_radius, double reach) {
   const auto adj = g.adjacency();
   int extended = 0;
   auto inside = [&](const cv::Point2d& p) {
@@ -170,11 +122,11 @@ MedialAxis medial_axis(const SketchRaster& lines, const MedialAxisOptions& o) {
     const cv::Rect roi = (box + cv::Size(4, 4) - cv::Point(2, 2)) & cv::Rect(0, 0, labels.cols, labels.rows);
     const cv::Mat comp = labels(roi) == i;
     std::vector<outlines::PolygonWithHoles> shapes;
-    Skeleton g;
+    AxisGraph g;
     bool ok = stats.at<int>(i, cv::CC_STAT_AREA) >= 6 && outlines::component_outlines(comp, {o.outline_simplify_px, o.outline_smooth_px}, shapes);
     for (std::size_t s = 0; s < shapes.size() && ok; ++s) {
       try {
-        ok = add_skeleton(shapes[s], g);
+        ok = o.source == MedialAxisSource::segment_voronoi ? add_segment_voronoi_axis(shapes[s], g) : add_straight_skeleton_axis(shapes[s], g);
       } catch (const std::exception&) {
         ok = false;
       }
@@ -205,7 +157,7 @@ MedialAxis medial_axis(const SketchRaster& lines, const MedialAxisOptions& o) {
     std::vector<cv::Point2d> sum(g.pos.size(), {0, 0});
     std::vector<int> count(g.pos.size(), 0);
     for (std::size_t v = 0; v < g.pos.size(); ++v) sum[std::size_t(find(int(v)))] += g.pos[v], ++count[std::size_t(find(int(v)))];
-    Skeleton m;
+    AxisGraph m;
     std::vector<int> id(g.pos.size(), -1);
     for (auto& e : g.edges) {
       if (!e.alive) continue;

@@ -1,6 +1,6 @@
 // Centre lines from CGAL: each line-ink outline (a polygon with holes, from the traced contour,
-// smoothed to sub-pixel vertices) gets its interior straight skeleton; the bisectors between skeleton
-// nodes are the medial axis. Spurs shorter than the local half-width are pruned, junction nodes
+// smoothed to sub-pixel vertices) gets its medial axis, from the Voronoi diagram of its segments or
+// its interior straight skeleton (planning/axis_sources.hpp). Spurs shorter than the local half-width are pruned, junction nodes
 // closer than their half-widths merge (a T or an X in the drawing is one node), free ends follow
 // tapering tips, and the result is a stroke graph for the trail cover.
 // Components whose outline cannot be made valid are left for the caller (returned as a mask).
@@ -13,7 +13,12 @@
 
 namespace aisketch {
 
+// Where the centre lines come from: the Voronoi diagram of the outline's segments (the exact medial
+// axis; measured as faithful as the straight skeleton and faster) or the interior straight skeleton.
+enum class MedialAxisSource { segment_voronoi, straight_skeleton };
+
 struct MedialAxisOptions {
+  MedialAxisSource source = MedialAxisSource::segment_voronoi;
   double outline_simplify_px = 0.5;  // contour simplification before the skeleton
   double outline_smooth_px = 0.7;    // Gaussian along the contour before simplifying (sub-pixel outline)
   double spur_factor = 1.5;          // prune leaf branches shorter than this × the half-width at their junction

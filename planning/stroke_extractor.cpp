@@ -77,7 +77,8 @@ std::vector<Stroke> fill_marks_from_lines(std::vector<Stroke> strokes, const cv:
 
 const std::vector<ExtractorMethod>& extractor_methods() {
   static const std::vector<ExtractorMethod> methods = {
-      {"medial", "CGAL straight-skeleton centre lines + fewest-trails cover, black marks filled"},
+      {"medial", "CGAL segment-Voronoi centre lines + fewest-trails cover with pen-down joins, black marks filled"},
+      {"skeleton", "the same with CGAL straight-skeleton centre lines"},
       {"fills", "thinning + fewest-trails cover, tips pulled in, black marks filled"},
       {"thinning", "thinning + fewest-trails cover"},
       {"paper", "paper (thinning, one stroke per branch)"},
@@ -120,7 +121,8 @@ std::vector<Stroke> extract_strokes(const SketchRaster& input, const StrokeExtra
     strokes = extract_strokes_by_thinning(sketch, tracer);
     st.line_strokes = int(strokes.size());
   } else {
-    const bool fills = o.method == "fills" || o.method == "medial";
+    const bool centre_lines = o.method == "medial" || o.method == "skeleton";
+    const bool fills = o.method == "fills" || centre_lines;
     tracer.cover_trails = true;
     tracer.tip_retract_mm = fills ? o.tip_retract_brushes * o.brush_mm : 0.0;
     const double brush_px = o.brush_mm / sketch.mm_per_px;
@@ -134,9 +136,10 @@ std::vector<Stroke> extract_strokes(const SketchRaster& input, const StrokeExtra
       const int reach = 2 * std::max(2, int(std::ceil(brush_px))) + 1;
       cv::dilate(split.marks, tracer.keep_tips, cv::getStructuringElement(cv::MORPH_ELLIPSE, {reach, reach}));
     }
-    if (o.method == "medial") {
+    if (centre_lines) {
       // CGAL's medial axis for the lines; what it cannot take (degenerate outlines) is thinned.
       MedialAxisOptions medial = o.medial;
+      medial.source = o.method == "medial" ? MedialAxisSource::segment_voronoi : MedialAxisSource::straight_skeleton;
       medial.simplify_px = tracer.simplify_px;  // the detail knob, as for thinning
       medial.pen_radius_px = 0.5 * brush_px;
       MedialAxis axis = medial_axis(lines, medial);

@@ -146,10 +146,14 @@ TEST(StrokeExtractor, ALineRunningIntoAMarkGoesOnIntoItsFillWithoutALift) {
   EXPECT_GT(f.f_score, 0.95);
 }
 
-TEST(MedialAxis, ThickShapesGiveTheirCentreLinesWithoutSpursAndJunctionsAsOneNode) {
-  const auto extract = [](const cv::Mat& ink, ExtractionStats* stats = nullptr) {
+// Both CGAL sources of the centre lines: the segment Voronoi diagram ("medial") and the straight skeleton.
+class MedialAxisSources : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(MedialAxisSources, ThickShapesGiveTheirCentreLinesWithoutSpursAndJunctionsAsOneNode) {
+  const std::string method = GetParam();
+  const auto extract = [&](const cv::Mat& ink, ExtractionStats* stats = nullptr) {
     StrokeExtractorOptions o;
-    o.method = "medial";
+    o.method = method;
     return extract_strokes(raster(ink), o, stats);
   };
   cv::Mat bar = blank(400, 200);
@@ -166,7 +170,9 @@ TEST(MedialAxis, ThickShapesGiveTheirCentreLinesWithoutSpursAndJunctionsAsOneNod
   cv::Mat plus = blank(300, 300);
   cv::line(plus, {30, 150}, {270, 150}, 255, 9);
   cv::line(plus, {150, 30}, {150, 270}, 255, 9);
-  MedialAxis axis = medial_axis(raster(plus));
+  MedialAxisOptions source;
+  source.source = method == "medial" ? MedialAxisSource::segment_voronoi : MedialAxisSource::straight_skeleton;
+  MedialAxis axis = medial_axis(raster(plus), source);
   std::vector<int> degree(axis.graph.nodes.size(), 0);
   for (const auto& e : axis.graph.edges) ++degree[std::size_t(e.a)], ++degree[std::size_t(e.b)];
   EXPECT_EQ(std::count(degree.begin(), degree.end(), 4), 1) << "the crossing is one node";
@@ -183,9 +189,9 @@ TEST(MedialAxis, ThickShapesGiveTheirCentreLinesWithoutSpursAndJunctionsAsOneNod
 }
 
 // A brush line that tapers to a hairline: its outline has no width left along the hair, so the
-// straight skeleton stops where the hair starts; the free end follows the ink on to a pen radius
+// centre line stops where the hair starts; the free end follows the ink on to a pen radius
 // short of its end, also round a bend.
-TEST(MedialAxis, FreeEndsFollowTaperingTipsToAPenRadiusShortOfTheirEnd) {
+TEST_P(MedialAxisSources, FreeEndsFollowTaperingTipsToAPenRadiusShortOfTheirEnd) {
   for (const bool bent : {false, true}) {
     cv::Mat ink = blank(300, 200);
     cv::line(ink, {40, 100}, {200, 100}, 255, 7);
@@ -196,7 +202,7 @@ TEST(MedialAxis, FreeEndsFollowTaperingTipsToAPenRadiusShortOfTheirEnd) {
     cv::polylines(ink, tail, false, 255, bent ? 2 : 1);
     const cv::Point tip = tail.back();
     StrokeExtractorOptions o;
-    o.method = "medial";
+    o.method = GetParam();
     o.brush_mm = 0.4;  // 4 px: radius 2
     ExtractionStats stats;
     const auto strokes = extract_strokes(raster(ink), o, &stats);
@@ -212,6 +218,8 @@ TEST(MedialAxis, FreeEndsFollowTaperingTipsToAPenRadiusShortOfTheirEnd) {
     EXPECT_NE(ink.at<uchar>(int(end_px.y()), int(end_px.x())), 0) << "bent " << bent << ": the end is on the ink, not past it";
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(CentreLines, MedialAxisSources, ::testing::Values("medial", "skeleton"));
 
 TEST(StrokeExtractor, BadSketchesGiveValidResultsForEveryExtractor) {
   std::vector<std::pair<std::string, cv::Mat>> cases;
@@ -239,7 +247,7 @@ TEST(StrokeExtractor, BadSketchesGiveValidResultsForEveryExtractor) {
     for (int x = 5; x < 1000; x += 10) specks.at<uchar>(y, x) = 255;  // 10,000 one-pixel specks
   cases.emplace_back("10000 specks", specks);
   for (const auto& [what, ink] : cases) {
-    for (const std::string method : {"thinning", "fills", "medial", "paper"}) {
+    for (const std::string method : {"thinning", "fills", "medial", "skeleton", "paper"}) {
       for (const int speckle : {0, 3}) {
         StrokeExtractorOptions o;
         o.method = method;
@@ -255,7 +263,7 @@ TEST(StrokeExtractor, BadSketchesGiveValidResultsForEveryExtractor) {
         if (what == "10000 specks") { EXPECT_EQ(stats.specks_removed, speckle > 1 ? 10000 : 0) << label; }
         if (what == "10000 specks" && speckle > 1) { EXPECT_TRUE(strokes.empty()) << label; }
         if (what != "empty" && !(what == "10000 specks" && speckle > 1)) { EXPECT_FALSE(strokes.empty()) << label; }
-        if ((method == "fills" || method == "medial") && (what == "all ink" || what == "pin-holes")) { EXPECT_GT(stats.fill_strokes, 0) << label; }
+        if ((method == "fills" || method == "medial" || method == "skeleton") && (what == "all ink" || what == "pin-holes")) { EXPECT_GT(stats.fill_strokes, 0) << label; }
       }
     }
   }
@@ -284,7 +292,7 @@ TEST(StrokeExtractor, RandomDrawingsStayOnTheInkAndMeetTheirFloor) {
   for (uint32_t seed = 1; seed <= 12; ++seed) {
     const auto d = testing::random_line_drawing(seed, {320, 260}, 6, 2 + int(seed % 4) * 3);
     const SketchRaster r = raster(binarize(d.image, 0.5));
-    for (const std::string method : {"thinning", "fills", "medial"}) {
+    for (const std::string method : {"thinning", "fills", "medial", "skeleton"}) {
       const double line_mm = (2 + int(seed % 4) * 3) * r.mm_per_px;
       StrokeExtractorOptions o;
       o.method = method;
