@@ -17,8 +17,9 @@ inline constexpr const char* kJoinReachHelp = "medial: odd trail ends this close
 inline constexpr const char* kJoinOffInkHelp = "medial: how much of such a join may run off the ink, in sketch pixels (0: none)";
 
 inline constexpr const char* kExtractorHelp =
-    "medial (CGAL straight-skeleton centre lines as the fewest trails, black marks filled), fills (the same with thinned centre lines, tips "
-    "pulled in), thinning (thinned centre lines, no fills) or paper (one stroke per thinned branch)";
+    "medial (CGAL segment-Voronoi centre lines as the fewest trails with pen-down joins, black marks filled), skeleton (the same from "
+    "CGAL's straight skeleton), fills (thinned centre lines, tips pulled in, marks filled), thinning (thinned centre lines, no fills) "
+    "or paper (one stroke per thinned branch)";
 
 struct PlanFlags {
   std::string robot = "uarm_swift_pro_v4";

@@ -64,7 +64,7 @@ TEST_F(PlanCommand, WritesFiveAgreeingOutputs) {
   EXPECT_EQ(files_in(out), (std::vector<std::string>{"drawing.gcode", "plan.svg", "preview.png", "report.json", "trajectory.json"}));
   const auto report = nlohmann::json::parse(testing::slurp(out / "report.json"));
   const auto traj = nlohmann::json::parse(testing::slurp(out / "trajectory.json"));
-  EXPECT_GT(report["strokes"].get<int>(), 20);
+  EXPECT_GT(report["strokes"].get<int>(), 10);  // a real drawing (20 strokes since the pen-down joins)
   EXPECT_EQ(report["pen_lifts"], report["strokes"]);
   EXPECT_TRUE(report["limits"]["ok"].get<bool>());
   const auto& t = report["time_s"];
