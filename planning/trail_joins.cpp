@@ -89,7 +89,7 @@ std::vector<int> match(const std::vector<Candidate>& cands, const std::vector<ch
   std::vector<int> picked;
   for (const auto& [root, cs] : in_cluster) {
     const auto& nodes = members[root];
-    if (int(nodes.size()) > exact_nodes) {
+    if (int(nodes.size()) > std::min(exact_nodes, 20)) {  // the DP holds 2^n values
       const auto chosen = match_greedily(cands, cs);
       picked.insert(picked.end(), chosen.begin(), chosen.end());
       continue;

@@ -11,7 +11,7 @@ namespace aisketch {
 struct TrailJoinOptions {
   double reach_px = 0.0;     // longest join, sketch px (0: no joins)
   double off_ink_px = 0.0;   // how much of a join may run off the ink (the ink grown by 1 px), sketch px
-  int exact_nodes = 12;      // candidate clusters up to this size are matched exactly, larger ones greedily
+  int exact_nodes = 12;      // candidate clusters up to this size (at most 20) are matched exactly, larger ones greedily
 };
 
 struct TrailJoinStats {
