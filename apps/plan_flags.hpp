@@ -13,8 +13,8 @@
 namespace aisketch {
 
 // The --extractor help of every command that extracts strokes.
-inline constexpr const char* kJoinReachHelp = "medial: odd trail ends this close, in pen widths, are joined pen-down along the ink to save a lift (0: never)";
-inline constexpr const char* kJoinOffInkHelp = "medial: how much of such a join may run off the ink, in sketch pixels (0: none)";
+inline constexpr const char* kJoinReachHelp = "medial and skeleton: odd trail ends this close, in pen widths, are joined pen-down along the ink to save a lift (0: never)";
+inline constexpr const char* kJoinOffInkHelp = "medial and skeleton: how much of such a join may run off the ink, in sketch pixels (0: none)";
 
 inline constexpr const char* kExtractorHelp =
     "medial (CGAL segment-Voronoi centre lines as the fewest trails with pen-down joins, black marks filled), skeleton (the same from "

@@ -48,7 +48,7 @@ int main(int argc, char** argv) {
   app.add_option("--repeats", repeats, "Timed extractions per sketch (the fastest counts)")->check(CLI::Range(1, 20))->capture_default_str();
   app.add_option("--outline-simplify", outline_px, "medial: outline simplification in sketch px")->capture_default_str();
   app.add_option("--outline-smooth", smooth_px, "medial: Gaussian smoothing along the outline in sketch px (0: none)")->capture_default_str();
-  app.add_option("--join-reach", join_reach, "medial: pen-down joins between odd nodes this close, in brush widths (0: none)")->check(CLI::Range(0.0, 10.0))->capture_default_str();
+  app.add_option("--join-reach", join_reach, "medial, skeleton: pen-down joins between odd nodes this close, in brush widths (0: none)")->check(CLI::Range(0.0, 10.0))->capture_default_str();
   app.add_option("--join-off-ink", join_off_ink, "medial: how much of a join may leave the ink, sketch px")->check(CLI::Range(0.0, 100.0))->capture_default_str();
   app.add_option("--out", out, "Write the Markdown table here");
   app.add_option("--json", json_out, "Write per-sketch figures here");

@@ -1,6 +1,8 @@
 // Sketch → strokes, the planner's one entry point. "medial" (the default): black marks split off and
-// filled with joined CGAL offset loops, the lines' centre lines from CGAL's straight skeleton of their
-// smoothed outlines (planning/medial_axis.hpp), covered by the fewest trails. "fills": the same with
+// filled with joined CGAL offset loops, the lines' centre lines from the segment Voronoi diagram of
+// their smoothed outlines (planning/medial_axis.hpp), short pen-down joins where they save a lift
+// (planning/trail_joins.hpp), covered by the fewest trails. "skeleton": the same from CGAL's straight
+// skeleton. "fills": the same with
 // centre lines by thinning and free tips pulled in. "thinning": thinned centre lines as the fewest
 // trails, no fills. "paper" (the AiSketcher baseline): thinning, every traced branch its own stroke.
 #pragma once
@@ -36,9 +38,9 @@ struct StrokeExtractorOptions {
   double mark_max_elongation = 8.0; // longer ink is a thick line: splitting it would cost lifts
   double tip_retract_brushes = 0.4; // fills: free tips pulled in by this many brush widths
   MarkFillOptions fill;             // brush_mm is taken from above
-  MedialAxisOptions medial;         // medial: the CGAL centre lines
-  double join_reach_brushes = 4.0;  // medial: odd nodes this close (brush widths) may be joined pen-down to save a lift (0: never)
-  double join_off_ink_px = 0.0;     // medial: how much of such a join may leave the ink (grown by 1 px)
+  MedialAxisOptions medial;         // medial, skeleton: the CGAL centre lines (source set by the method)
+  double join_reach_brushes = 4.0;  // medial, skeleton: odd nodes this close (brush widths) may be joined pen-down to save a lift (0: never)
+  double join_off_ink_px = 0.0;     // medial, skeleton: how much of such a join may leave the ink (grown by 1 px)
   bool paper_floor = false;         // paper: also trace the graph once more to report its trail floor
 };
 
