@@ -3,6 +3,7 @@ add_library(aisketch_planning STATIC
   pen_up_router.cpp
   stroke_filters.cpp
   stroke_ends.cpp
+  ink_coverage.cpp
   ink_split.cpp
   mark_fill.cpp
   cgal_outlines.cpp

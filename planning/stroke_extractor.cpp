@@ -6,6 +6,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "planning/ink_coverage.hpp"
 #include "planning/ink_split.hpp"
 #include "planning/medial_axis.hpp"
 #include "planning/stroke_filters.hpp"
@@ -32,18 +33,6 @@ std::vector<Stroke> fill_marks_from_lines(std::vector<Stroke> strokes, const cv:
       entry_end.emplace_back(k, front);
     }
   }
-  cv::Mat ink_near;
-  cv::dilate(sketch.ink, ink_near, cv::getStructuringElement(cv::MORPH_RECT, {3, 3}));
-  auto on_ink = [&](const Vec2& a_mm, const Vec2& b_mm) {
-    const Vec2 a = sketch.mm_to_px(a_mm), b = sketch.mm_to_px(b_mm);
-    const int n = std::max(1, int(std::ceil((b - a).norm() / 0.5)));
-    for (int j = 0; j <= n; ++j) {
-      const Vec2 p = a + (b - a) * (double(j) / n);
-      const int x = int(std::floor(p.x())), y = int(std::floor(p.y()));
-      if (x < 0 || y < 0 || x >= ink_near.cols || y >= ink_near.rows || !ink_near.at<uchar>(y, x)) return false;
-    }
-    return true;
-  };
   std::vector<int> entry_of;
   fill.entry_reach_px = std::max(2, int(std::ceil(brush_px)));
   std::vector<Stroke> fills = fill_marks(marks, sketch, fill, &st.marks, entries, &entry_of);
@@ -53,7 +42,7 @@ std::vector<Stroke> fill_marks_from_lines(std::vector<Stroke> strokes, const cv:
     const int e = entry_of[f];
     const bool usable = e >= 0 && !line_used[entry_end[std::size_t(e)].first];
     const auto [k, front] = usable ? entry_end[std::size_t(e)] : std::pair<std::size_t, bool>{0, false};
-    if (!usable || !on_ink(front ? strokes[k].points.front() : strokes[k].points.back(), fills[f].points.front())) {
+    if (!usable || off_ink_px(sketch, front ? strokes[k].points.front() : strokes[k].points.back(), fills[f].points.front()) > 0) {
       joined.push_back(std::move(fills[f]));
       continue;
     }

@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "planning/disjoint_sets.hpp"
+#include "planning/ink_coverage.hpp"
 
 namespace aisketch {
 
@@ -115,26 +116,6 @@ TrailJoinStats join_odd_nodes(StrokeGraph& g, const SketchRaster& sketch, const 
   for (std::size_t v = 0; v < n; ++v)
     if (degree[v] % 2) odd.push_back(int(v));
 
-  const cv::Mat& ink = sketch.ink;
-  auto near_ink = [&](int x, int y) {  // the ink grown by one pixel
-    for (int yy = std::max(0, y - 1); yy <= std::min(ink.rows - 1, y + 1); ++yy)
-      for (int xx = std::max(0, x - 1); xx <= std::min(ink.cols - 1, x + 1); ++xx)
-        if (ink.at<uchar>(yy, xx)) return true;
-    return false;
-  };
-  auto off_ink_px = [&](const Vec2& a_mm, const Vec2& b_mm) {
-    const Vec2 a = sketch.mm_to_px(a_mm), b = sketch.mm_to_px(b_mm);
-    const double len = (b - a).norm();
-    const int steps = std::max(1, int(std::ceil(len / 0.5)));
-    int off = 0;
-    for (int j = 0; j <= steps; ++j) {
-      const Vec2 p = a + (b - a) * (double(j) / steps);
-      const int x = int(std::floor(p.x())), y = int(std::floor(p.y()));
-      if (x < 0 || y < 0 || x >= ink.cols || y >= ink.rows || !near_ink(x, y)) ++off;
-    }
-    return off * len / (steps + 1);
-  };
-
   // Candidates: odd pairs within reach (a grid of reach-sized cells), the join on the ink.
   const double reach_mm = o.reach_px * sketch.mm_per_px;
   std::map<std::pair<long, long>, std::vector<int>> cells;
@@ -151,7 +132,7 @@ TrailJoinStats join_odd_nodes(StrokeGraph& g, const SketchRaster& sketch, const 
           if (w <= v) continue;
           const double d = (g.nodes[std::size_t(v)] - g.nodes[std::size_t(w)]).norm();
           if (d > reach_mm || d < 1e-9) continue;
-          if (off_ink_px(g.nodes[std::size_t(v)], g.nodes[std::size_t(w)]) > o.off_ink_px) continue;
+          if (off_ink_px(sketch, g.nodes[std::size_t(v)], g.nodes[std::size_t(w)]) > o.off_ink_px) continue;
           cands.push_back({v, w, d});
         }
       }
