@@ -77,7 +77,7 @@ std::string summary_markdown(const std::vector<nlohmann::json>& rows, const std:
   for (const auto& r : rows) inputs.insert(r.value("input", ""));
   md << "# Bench summary\n\nMeasured on " << machine_line() << ".\n\n" << inputs.size() << " inputs × " << variants.size() << " variants; times in seconds of the written trajectory; ratios are "
      << "computed per input against `" << baseline << "`, then summarized.\n\n";
-  md << "| variant | ok | failed | total s (median) | p10 | p90 | drawing s | travel s | lifts s | strokes | firmware estimate s | vs " << baseline
+  md << "| variant | ok | failed | total s (median) | p10 | p90 | drawing s | travel s | lifts s | strokes | firmware s | vs " << baseline
      << " (median) | p10 | p90 | runtime ms (median) | peak MB (max) |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const std::string& v : variants) {
     int ok = 0, failed = 0;
@@ -91,7 +91,7 @@ std::string summary_markdown(const std::vector<nlohmann::json>& rows, const std:
     md << "| " << v << " | " << ok << " | " << failed << " | " << fixed(quantile(total, 0.5), 1) << " | " << fixed(quantile(total, 0.1), 1) << " | "
        << fixed(quantile(total, 0.9), 1) << " | " << fixed(quantile(values_of(rows, v, "time_s/drawing"), 0.5), 1) << " | "
        << fixed(quantile(values_of(rows, v, "time_s/travel"), 0.5), 1) << " | " << fixed(quantile(values_of(rows, v, "time_s/lifts"), 0.5), 1) << " | "
-       << fixed(quantile(values_of(rows, v, "strokes"), 0.5), 0) << " | " << fixed(quantile(values_of(rows, v, "firmware_estimate/estimated_s"), 0.5), 1) << " | "
+       << fixed(quantile(values_of(rows, v, "strokes"), 0.5), 0) << " | " << fixed(quantile(values_of(rows, v, "time_s/firmware"), 0.5), 1) << " | "
        << fixed(ratio.median, 3) << " | " << fixed(ratio.p10, 3) << " | " << fixed(ratio.p90, 3) << " | "
        << fixed(quantile(values_of(rows, v, "runtime_ms/total"), 0.5), 0) << " | " << fixed(mem.empty() ? 0.0 : *std::max_element(mem.begin(), mem.end()), 0)
        << " |\n";

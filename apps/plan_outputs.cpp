@@ -25,8 +25,11 @@ std::string png_bytes(const cv::Mat& img) {
 
 nlohmann::json firmware_estimate_report(const std::string& gcode, const Trajectory& trajectory, const RobotProfile& profile) {
   if (profile.gcode.dialect != "uarm_swift_pro_4") return {{"modelled", false}, {"why", "the firmware model covers uarm_swift_pro_4 only"}};
-  const FirmwareEstimate est = estimate_firmware_time(gcode, profile);
-  // The k-th motion line is the k-th waypoint: compare the time the plan gives each with the model's.
+  FirmwareModel board;
+  board.cpu = FirmwareCpu::avr();
+  const FirmwareEstimate est = estimate_firmware_time(gcode, profile, board);
+  const FirmwareEstimate ideal = estimate_firmware_time(gcode, profile, FirmwareModel{});
+  // The k-th motion line is the k-th waypoint: compare the time the plan gives each with the board's.
   std::vector<double> planned;
   double last_t = 0.0;
   for (const TrajectorySample& s : trajectory.samples) {
@@ -45,13 +48,21 @@ nlohmann::json firmware_estimate_report(const std::string& gcode, const Trajecto
   for (std::size_t k = 0; k < diffs.size() && k < 5; ++k) {
     worst.push_back({{"line", diffs[k].line}, {"planned_s", diffs[k].planned}, {"estimated_s", diffs[k].estimated}});
   }
+  nlohmann::json errors = nlohmann::json::array();
+  for (const FirmwareError& e : est.errors) errors.push_back({{"line", e.line_no}, {"reply", e.code}, {"why", e.why}});
   const double total = trajectory.duration();
   return {{"modelled", true},
-          {"model", "firmware 4.x: G1 split into max(10, length*30/F) pieces, joint-space blocks, accel (0.5+F*4.5/100)*3600 units/min^2, junction look-ahead"},
+          {"model", "firmware 4.10 (Grbl 0.9j): 18-slot look-ahead, G1 in max(10, length*30/F) whole-step joint blocks, per-G1 acceleration, "
+                    "junction deviation 0.01, ATmega2560 CPU 3.07 ms/line + 4.69 ms/piece"},
           {"planned_s", total},
-          {"estimated_s", est.total_s},
+          {"firmware_s", est.total_s},
+          {"ideal_cpu_s", ideal.total_s},
+          {"pen_down_s", est.pen_down_s},
+          {"idle_s", est.idle_s},
           {"ratio", total > 0 ? est.total_s / total : 0.0},
           {"blocks", est.blocks},
+          {"lines", est.moves},
+          {"errors", errors},
           {"largest_excess_lines", worst}};
 }
 
@@ -75,7 +86,10 @@ PlanFiles write_plan_outputs(OutputDir& out, const PlanOptions& options, PlanOut
   }
   o.runtime_ms.emplace_back("write", std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
   files.report = make_plan_report(options, o);
-  if (!firmware.is_null()) files.report["firmware_estimate"] = firmware;
+  if (!firmware.is_null()) {
+    files.report["firmware_estimate"] = firmware;
+    if (firmware.value("modelled", false)) files.report["time_s"]["firmware"] = firmware["firmware_s"];
+  }
   nlohmann::json outputs = files.within_limits ? nlohmann::json{"plan.svg", "drawing.gcode", "trajectory.json", "preview.png", "report.json"}
                                                : nlohmann::json{"plan.svg", "preview.png", "report.json"};
   for (const auto& [key, value] : extra.items()) {

@@ -27,7 +27,7 @@ extern "C" void on_interrupt(int) {
 
 struct SendArgs {
   std::string file, port = "emulator", robot = "uarm_swift_pro_v4";
-  int window = 8, reconnects = 3;
+  int window = DriverOptions{}.window, reconnects = 3;
   double timeout_s = 30, emulator_speed = 1.0;
   bool json = false, quiet = false;
 };
@@ -57,6 +57,7 @@ int run_send(const SendArgs& a) {
   }
   DriverOptions d;
   d.window = a.window;
+  if (emulator) d.time_scale = 1.0 / a.emulator_speed;
   d.reply_timeout_s = a.timeout_s;
   StreamControl control;
   g_control = &control;
@@ -115,8 +116,8 @@ void add_send_command(CLI::App& app, int* exit_code) {
   cmd->add_option("FILE", a->file, "G-code written by plan or draw")->required();
   cmd->add_option("--port", a->port, "Serial device (/dev/ttyACM0) or 'emulator'")->capture_default_str();
   cmd->add_option("--robot", a->robot, "Robot profile")->capture_default_str();
-  cmd->add_option("--window", a->window, "Lines in flight (the firmware queues 20)")->check(CLI::Range(1, 19))->capture_default_str();
-  cmd->add_option("--timeout", a->timeout_s, "Seconds of silence before giving up")->check(CLI::Range(1.0, 600.0))->capture_default_str();
+  cmd->add_option("--window", a->window, "Lines sent ahead of the arm at most (the firmware queues 20; the 128-byte receive buffer usually binds first)")->check(CLI::Range(1, 19))->capture_default_str();
+  cmd->add_option("--timeout", a->timeout_s, "Seconds of silence past the drawing's predicted end before giving up")->check(CLI::Range(1.0, 600.0))->capture_default_str();
   cmd->add_option("--reconnects", a->reconnects, "Times a lost connection is retried")->check(CLI::Range(0, 100))->capture_default_str();
   cmd->add_option("--emulator-speed", a->emulator_speed, "With --port emulator: run this many times faster than the arm")
       ->check(CLI::Range(0.1, 10000.0))->capture_default_str();

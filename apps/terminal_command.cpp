@@ -68,7 +68,7 @@ void add_terminal_command(CLI::App& app, int* exit_code) {
   cmd->add_option("--profile", o.profile, "Robot profile of the arm")->capture_default_str();
   cmd->add_option("--emulator-speed", o.emulator_speed, "With --port emulator: run this many times faster than the arm")->check(CLI::Range(0.1, 10000.0))->capture_default_str();
   cmd->add_option("--poll", o.poll_s, "Seconds between asks for work")->check(CLI::Range(0.05, 60.0))->capture_default_str();
-  cmd->add_option("--window", o.driver.window, "G-code lines in flight (the firmware queues 20)")->check(CLI::Range(1, 19))->capture_default_str();
+  cmd->add_option("--window", o.driver.window, "G-code lines sent ahead of the arm at most (the firmware queues 20)")->check(CLI::Range(1, 19))->capture_default_str();
   cmd->add_option("--timeout", o.driver.reply_timeout_s, "Seconds of silence from the arm before giving up")->check(CLI::Range(1.0, 600.0))->capture_default_str();
   cmd->add_option("--reconnects", o.reconnects, "Times a lost arm link is retried per job")->check(CLI::Range(0, 100))->capture_default_str();
   cmd->add_option("--state", o.state_file, "File keeping the job's last acknowledged line, for an exact resume after a crash");

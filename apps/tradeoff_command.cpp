@@ -165,12 +165,14 @@ int run_tradeoff(const TradeoffArgs& a) {
   const std::vector<nlohmann::json> rows = run_jobs(jobs, ro);
   std::ofstream(fs::path(a.outdir) / "results.csv") << rows_to_csv(rows);
 
+  // The arm's time: the firmware's, where the profile's dialect has a firmware model, else the planned one.
+  auto drawing_time = [](const nlohmann::json& r) { return r.contains("time_s/firmware") ? r["time_s/firmware"].get<double>() : r["time_s/total"].get<double>(); };
   std::vector<std::pair<double, double>> corpus, all;
   for (const std::string& l : labels) {
     std::vector<double> t, f;
     for (const auto& r : rows) {
       if (r.value("variant", "") != l || !r.value("ok", false) || !r.contains("fidelity/f_score")) continue;
-      t.push_back(r["time_s/total"].get<double>());
+      t.push_back(drawing_time(r));
       f.push_back(r["fidelity/f_score"].get<double>());
       all.emplace_back(t.back(), f.back());
     }
@@ -183,7 +185,7 @@ int run_tradeoff(const TradeoffArgs& a) {
   for (const auto& r : rows) {
     if (!r.value("ok", false) || !r.contains("fidelity/f_score")) continue;
     const std::size_t li = std::size_t(std::find(labels.begin(), labels.end(), r["variant"].get<std::string>()) - labels.begin());
-    per_input[r["input"].get<std::string>()].emplace_back(r["time_s/total"].get<double>(), r["fidelity/f_score"].get<double>());
+    per_input[r["input"].get<std::string>()].emplace_back(drawing_time(r), r["fidelity/f_score"].get<double>());
     per_input_label[r["input"].get<std::string>()].push_back(li);
   }
   std::vector<int> on_front(labels.size(), 0);

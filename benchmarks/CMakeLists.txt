@@ -26,3 +26,7 @@ target_compile_definitions(bench_strokes PRIVATE AISKETCH_BENCH_DATA_DIR="${AISK
 add_executable(bench_synthesis bench_synthesis.cpp)
 target_link_libraries(bench_synthesis PRIVATE aisketch_app CLI11::CLI11 opencv_imgcodecs)
 target_compile_definitions(bench_synthesis PRIVATE AISKETCH_BENCH_DATA_DIR="${AISKETCH_DATA_DIR}")
+
+add_executable(bench_firmware bench_firmware.cpp)
+target_link_libraries(bench_firmware PRIVATE aisketch_app CLI11::CLI11)
+target_compile_definitions(bench_firmware PRIVATE AISKETCH_BENCH_DATA_DIR="${AISKETCH_DATA_DIR}")

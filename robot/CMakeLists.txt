@@ -1,11 +1,13 @@
 add_library(aisketch_robot STATIC
   feedrate.cpp
   firmware_emulator.cpp
+  firmware_interpreter.cpp
   firmware_time_estimator.cpp
   gcode_lines.cpp
   gcode_parser.cpp
   gcode_writer.cpp
   grbl_gcode.cpp
+  grbl_planner.cpp
   safety_check.cpp
   serial_port.cpp
   trajectory_json.cpp

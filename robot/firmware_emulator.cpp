@@ -5,145 +5,309 @@
 #include <termios.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <deque>
 #include <mutex>
-#include <regex>
+#include <optional>
 #include <stdexcept>
 #include <thread>
 
-#include "kinematics/uarm_kinematics.hpp"
+#include "robot/firmware_interpreter.hpp"
 #include "robot/firmware_time_estimator.hpp"
+#include "robot/grbl_planner.hpp"
 
 namespace aisketch {
 
 using Clock = std::chrono::steady_clock;
 
+namespace {
+
+Clock::duration seconds(double s) { return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s)); }
+
+// "#12 G1 X…" → 12; -1 without a number.
+int line_id(const std::string& line) {
+  if (line.size() < 2 || line[0] != '#') return -1;
+  return std::atoi(line.c_str() + 1);
+}
+
+}  // namespace
+
 struct FirmwareEmulator::Impl {
   RobotProfile profile;
   EmulatorOptions options;
-  UarmKinematics kin;
+  FirmwareCpu cpu;
   int master = -1, slave = -1;
   std::string device;
   std::thread thread;
   std::atomic<bool> stop{false}, closed{false};
-  mutable std::mutex mutex;
+  mutable std::mutex mutex;  // guards executed, position and stats
   std::vector<ExecutedMove> executed;
   Vec3 position;
-  struct Motion {
-    int id;
-    Vec3 to;
-    double seconds;
-  };
-  std::deque<Motion> queue;
-  Clock::time_point motion_end;
-  bool moving = false, powered = true, corrupted_once = false, busy_once = false;
-  Clock::time_point busy_until = Clock::time_point::min();
-  std::string inbox;
+  EmulatorStats stats;
 
-  Impl(const RobotProfile& p, EmulatorOptions o) : profile(p), options(o), kin(p), position(p.home_mm) {}
+  // The board.
+  std::optional<FirmwareInterpreter> interpreter;
+  std::optional<GrblPlanner> planner;
+  std::string rx;          // the serial receive buffer
+  std::string line_buffer; // protocol.c's line being read
+  std::deque<std::string> queue;  // commands waiting for the main loop
+  struct Record {           // a command the main loop took, in order, until its motion has run
+    int id = -1;
+    bool motion = false;
+    Vec3 from{0, 0, 0}, to{0, 0, 0};
+    int outstanding = 0;    // its blocks not yet run
+    bool planned = false;   // every piece handed to the planner
+  };
+  std::deque<Record> records;
+  long next_record = 0, first_record = 0;
+  std::vector<FirmwarePiece> pieces;  // of the command in mc_line
+  std::size_t next_piece = 0;
+  bool in_line = false;
+  Clock::time_point main_free_at;
+  bool stepper_busy = false;
+  Clock::time_point block_end;
+  long block_record = -1;
+  std::optional<Clock::time_point> last_block_end;
+  ExecutedBlock last_started;
+  std::vector<int> pending_oks;
+  bool powered = true, corrupted_once = false, busy_once = false;
+  Clock::time_point busy_until = Clock::time_point::min();
+
+  Impl(const RobotProfile& p, EmulatorOptions o) : profile(p), options(o), position(p.home_mm) {
+    if (options.cpu) cpu = FirmwareCpu::avr();
+    power_up(position);
+  }
+
+  // The board's state at power-up with the tool at `at` (the step origin).
+  void power_up(const Vec3& at) {
+    interpreter.emplace(profile, at);
+    planner.emplace(GrblPlanner::Settings{}, [this](const ExecutedBlock& b) { last_started = b; });
+    queue.clear();
+    records.clear();
+    first_record = next_record;
+    pieces.clear();
+    in_line = false;
+    stepper_busy = false;
+    last_block_end.reset();
+    rx.clear();
+    line_buffer.clear();
+  }
 
   void reply(const std::string& text) {
     if (closed) return;
-    if (options.faults.reply_delay_s > 0) std::this_thread::sleep_for(std::chrono::duration<double>(options.faults.reply_delay_s));
+    if (options.faults.reply_delay_s > 0) std::this_thread::sleep_for(seconds(options.faults.reply_delay_s));
     const std::string line = text + "\n";
     if (::write(master, line.data(), line.size()) < 0) closed = true;
   }
-
-  double motion_seconds(const Vec3& from, const Vec3& to, double f) const {
-    JointAngles a, b;
-    if (kin.solve(from, a) != LimitViolation::None || kin.solve(to, b) != LimitViolation::None) return 0.0;
-    const double unit = profile.gcode.joint_unit_deg;
-    const double L = std::sqrt(std::pow(b.base - a.base, 2) + std::pow(b.lower - a.lower, 2) + std::pow(b.upper - a.upper, 2)) / unit;
-    const BlockLimits lim = firmware_block_limits(std::clamp(f, 1e-3, profile.gcode.max_feedrate));
-    return block_time(L, 0, 0, lim.speed, lim.accel) * options.time_scale;
+  void reply(int id, const std::string& what) {
+    std::string text(1, '$');
+    text += std::to_string(id);
+    text += ' ';
+    text += what;
+    reply(text);
   }
 
-  void handle(std::string line) {
-    static const std::regex id_re(R"(^#(\d+)\s+(.*)$)");
-    std::smatch m;
-    if (!std::regex_match(line, m, id_re)) return;  // not a numbered command: the firmware ignores it
-    const int id = std::stoi(m[1]);
-    std::string body = m[2];
-    if (!powered) return;
+  int occupied() const { return planner->count() + (stepper_busy ? 1 : 0); }
+  bool has_complete_line() const { return line_buffer.find('\n') != std::string::npos || rx.find('\n') != std::string::npos; }
+
+  // A line read from the receive buffer: answered now (P/S, refusals) or queued for the main loop.
+  void ingest(std::string line) {
+    while (!line.empty() && line.back() == '\r') line.pop_back();
+    const int id = line_id(line);
+    if (id < 0 || !powered) return;  // not a numbered command: the firmware ignores it
     if (id == options.faults.corrupt_line && !corrupted_once) {
       corrupted_once = true;
       // A byte lost on the wire: the letter of the second word, which leaves the line malformed. (A lost
       // digit would leave a valid, wrong line that no firmware without checksums can detect.)
-      const auto sp = body.find(' ', body.find(' ') + 1);
-      if (sp != std::string::npos && sp + 1 < body.size()) body.erase(sp + 1, 1);
+      std::size_t sp = line.find(' ');
+      for (int k = 0; k < 2 && sp != std::string::npos; ++k) sp = line.find(' ', sp + 1);
+      if (sp != std::string::npos && sp + 1 < line.size()) line.erase(sp + 1, 1);
     }
     const auto chars = std::count_if(line.begin(), line.end(), [](char c) { return c != ' '; });
-    if (chars > options.max_line_chars) return reply("$" + std::to_string(id) + " E21");
+    if (chars > options.max_line_chars) return reply(id, "E21");
     if (id == options.faults.power_loss_at) {
       powered = false;
-      queue.clear();
-      moving = false;
-      return reply("$" + std::to_string(id) + " E24");
+      power_up(position);
+      return reply(id, "E24");
     }
-    static const std::regex word(R"(([A-Z])(-?\d+(?:\.\d+)?))");
-    const std::string code = body.substr(0, body.find(' '));
-    std::map<char, double> w;
-    for (auto it = std::sregex_iterator(body.begin() + long(code.size()), body.end(), word); it != std::sregex_iterator(); ++it) {
-      w[(*it)[1].str()[0]] = std::stod((*it)[2]);
-    }
-    // Words must be well formed: what the regex did not consume is an error.
-    std::string rest = std::regex_replace(body.substr(code.size()), word, "");
-    rest.erase(std::remove(rest.begin(), rest.end(), ' '), rest.end());
-    if (!rest.empty()) return reply("$" + std::to_string(id) + " E20");
-    if (code == "G1" || code == "G0") {
-      if (Clock::now() < busy_until || (id == options.faults.busy_at && !busy_once) || int(queue.size()) >= options.queue_lines) {
-        if (id == options.faults.busy_at && !busy_once) busy_once = true, busy_until = Clock::now() + std::chrono::milliseconds(50);
-        return reply("$" + std::to_string(id) + " E23");
+    const std::optional<std::string> body = firmware_preprocess(line);
+    if (!body) return reply(id, "E20");
+    const std::string cmd = body->substr(std::min(body->size(), std::to_string(id).size() + 1));
+    if (!cmd.empty() && (cmd[0] == 'P' || cmd[0] == 'S')) {
+      if (cmd.rfind("P2220", 0) == 0) {
+        char buf[96];
+        std::snprintf(buf, sizeof(buf), "$%d ok X%.2f Y%.2f Z%.2f", id, position.x(), position.y(), position.z());
+        return reply(buf);
       }
-      Vec3 target = queue.empty() ? position : queue.back().to;
-      if (w.count('X')) target.x() = w['X'];
-      if (w.count('Y')) target.y() = w['Y'];
-      if (w.count('Z')) target.z() = w['Z'];
-      JointAngles q;
-      if (kin.solve(target, q) != LimitViolation::None) return reply("$" + std::to_string(id) + " E22");
-      const Vec3 from = queue.empty() ? position : queue.back().to;
-      queue.push_back({id, target, motion_seconds(from, target, w.count('F') ? w['F'] : profile.gcode.max_feedrate)});
-      return;  // answered when executed
+      return reply(id, "ok");
     }
-    if (code == "P2220") {
-      char buf[96];
-      std::snprintf(buf, sizeof(buf), "$%d ok X%.2f Y%.2f Z%.2f", id, position.x(), position.y(), position.z());
-      return reply(buf);
+    const bool busy_fault = id == options.faults.busy_at && !busy_once;
+    if (Clock::now() < busy_until || busy_fault || int(queue.size()) >= options.queue_lines) {
+      if (busy_fault) busy_once = true, busy_until = Clock::now() + std::chrono::milliseconds(50);
+      std::lock_guard<std::mutex> lock(mutex);
+      ++stats.busy_replies;
+      return reply(id, "E23");
     }
-    if (code == "M2400" || code == "M204" || code == "S1000" || code == "G2202" || code == "M2019") return reply("$" + std::to_string(id) + " ok");
-    reply("$" + std::to_string(id) + " E20");
+    queue.push_back(line);
   }
 
-  void step_motion() {
-    const auto now = Clock::now();
-    if (moving && now >= motion_end) {
-      const Motion done = queue.front();
-      queue.pop_front();
-      {
-        std::lock_guard<std::mutex> lock(mutex);
-        executed.push_back({done.id, position, done.to});
-        position = done.to;
+  // The main loop takes the next queued command: interprets it and starts handing its pieces on.
+  void start_command(const Clock::time_point now) {
+    const std::string line = queue.front();
+    queue.pop_front();
+    main_free_at = std::max(main_free_at, now) + seconds(cpu.line_s * options.time_scale);
+    const int id = line_id(line);
+    const Vec3 from = interpreter->commanded_mm();
+    const FirmwareLine fl = interpreter->interpret(line, id);
+    if (fl.error) return reply(id, fl.error->code);
+    Record r;
+    r.id = id;
+    r.motion = fl.mode >= 0;
+    r.from = from;
+    r.to = fl.target;
+    records.push_back(r);
+    ++next_record;
+    pieces = fl.pieces;
+    next_piece = 0;
+    in_line = true;
+  }
+
+  bool blocked() const { return in_line && next_piece < pieces.size() && occupied() >= FirmwareLimits::kPlannerBlocks; }
+  bool main_has_work() const { return in_line || !queue.empty() || has_complete_line(); }
+
+  // One step of the main loop at time t: hand on a piece, finish a command, or read the receive buffer
+  // and take the next queued command.
+  void main_step(const Clock::time_point t) {
+    if (in_line) {
+      if (next_piece == pieces.size()) {
+        in_line = false;
+        records.back().planned = true;
+        return;
       }
-      moving = false;
-      reply("$" + std::to_string(done.id) + " ok");
-      if (done.id == options.faults.disconnect_after) {
-        std::this_thread::sleep_for(std::chrono::milliseconds(30));  // the acknowledgement gets out first
-        closed = true;
-        queue.clear();  // the arm stops where it is; what was queued is lost with the link
-        ::close(slave);
-        slave = -1;
-        ::close(master);
-        master = -1;
+      const FirmwarePiece& p = pieces[next_piece++];
+      main_free_at = t + seconds(cpu.piece_s * options.time_scale);
+      if (planner->add(p.steps, p.feed, p.accel, int(next_record - 1))) ++records.back().outstanding;
+      return;
+    }
+    // Not blocked: the receive buffer is read into lines, which are answered or queued.
+    line_buffer += rx;
+    rx.clear();
+    for (auto nl = line_buffer.find('\n'); nl != std::string::npos; nl = line_buffer.find('\n')) {
+      std::string line = line_buffer.substr(0, nl);
+      line_buffer.erase(0, nl + 1);
+      ingest(line);
+      if (closed) return;
+    }
+    if (!queue.empty()) start_command(t);
+  }
+
+  // The stepper runs blocks back to back while it has them; once dry, it starts again when the ring is
+  // full or the main loop has nothing left to parse (Grbl's cycle start).
+  void try_start(const Clock::time_point t) {
+    if (stepper_busy || planner->empty() || !powered) return;
+    const bool continuing = running && last_block_end;
+    if (!(continuing || planner->count() >= FirmwareLimits::kPlannerBlocks || !main_has_work())) return;
+    planner->execute_oldest();
+    const Clock::time_point start = continuing ? *last_block_end : t;
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      if (last_block_end && !continuing) stats.starved_s += std::chrono::duration<double>(start - *last_block_end).count() / options.time_scale;
+      stats.moving_s += last_started.seconds;
+      ++stats.blocks;
+    }
+    block_end = start + seconds(last_started.seconds * options.time_scale);
+    block_record = last_started.block.tag;
+    stepper_busy = true;
+    running = true;
+  }
+
+  void finish_block() {
+    const bool was_blocked = blocked();
+    stepper_busy = false;
+    last_block_end = block_end;
+    if (block_record >= first_record) --records[std::size_t(block_record - first_record)].outstanding;
+    if (was_blocked) main_free_at = std::max(main_free_at, block_end);  // mc_line gets its slot now
+    complete_records();
+    if (planner->empty()) running = false;
+  }
+
+  // Runs the board's events (block ends, main-loop steps) in time order up to now.
+  void advance(const Clock::time_point now) {
+    const auto never = Clock::time_point::max();
+    while (!closed) {
+      const auto t_block = stepper_busy ? block_end : never;
+      const auto t_main = main_has_work() && !blocked() ? main_free_at : never;
+      const auto t = std::min(t_block, t_main);
+      if (t > now) break;
+      if (t_block <= t_main) {
+        finish_block();
+        if (closed) return;
+        try_start(t_block);
+      } else {
+        main_step(t_main);
+        try_start(t_main);
+      }
+    }
+    if (!closed) try_start(now);
+  }
+
+  void complete_records() {
+    while (!records.empty() && records.front().planned && records.front().outstanding == 0) {
+      const Record r = records.front();
+      records.pop_front();
+      ++first_record;
+      if (r.motion) {
+        std::lock_guard<std::mutex> lock(mutex);
+        executed.push_back({r.id, r.from, r.to});
+        position = r.to;
+      }
+      pending_oks.push_back(r.id);
+      if (r.id == options.faults.disconnect_after) {
+        disconnect();
         return;
       }
     }
-    if (!moving && !queue.empty() && powered) {
-      moving = true;
-      motion_end = now + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(queue.front().seconds));
+  }
+
+  void disconnect() {
+    pending_oks.clear();  // the arm was not idle: these were never answered
+    closed = true;
+    power_up(position);  // the arm stops where it is; what was queued is lost with the link
+    ::close(slave);
+    slave = -1;
+    ::close(master);
+    master = -1;
+  }
+
+  bool running = false;
+
+  void flush_oks_when_idle() {
+    if (stepper_busy || !planner->empty() || in_line) {
+      return;
+    }
+    running = false;
+    complete_records();
+    if (!records.empty() || closed) return;
+    for (const int id : pending_oks) reply(id, "ok");
+    pending_oks.clear();
+  }
+
+  void receive() {
+    pollfd p{master, POLLIN, 0};
+    ::poll(&p, 1, 1);
+    if (!(p.revents & POLLIN)) return;
+    char buf[512];
+    const ssize_t n = ::read(master, buf, sizeof(buf));
+    if (n <= 0) return;
+    const std::size_t room = std::size_t(std::max(0, options.rx_bytes - int(rx.size())));
+    rx.append(buf, std::min(room, std::size_t(n)));
+    if (std::size_t(n) > room) {
+      std::lock_guard<std::mutex> lock(mutex);
+      stats.bytes_lost += long(std::size_t(n) - room);
     }
   }
 
@@ -153,23 +317,15 @@ struct FirmwareEmulator::Impl {
       if (::write(master, noise.data(), noise.size()) < 0) closed = true;
     }
     reply("@1");
+    main_free_at = Clock::now();
     while (!stop && !closed) {
-      pollfd p{master, POLLIN, 0};
-      int wait_ms = 5;
-      ::poll(&p, 1, wait_ms);
-      if (p.revents & POLLIN) {
-        char buf[512];
-        const ssize_t n = ::read(master, buf, sizeof(buf));
-        if (n > 0) inbox.append(buf, std::size_t(n));
-      }
-      for (auto nl = inbox.find('\n'); nl != std::string::npos; nl = inbox.find('\n')) {
-        std::string line = inbox.substr(0, nl);
-        inbox.erase(0, nl + 1);
-        while (!line.empty() && line.back() == '\r') line.pop_back();
-        handle(line);
-        if (closed) return;
-      }
-      step_motion();
+      const bool had_work = main_has_work();
+      receive();
+      const auto now = Clock::now();
+      if (!had_work && main_has_work()) main_free_at = std::max(main_free_at, now);  // bytes arrived at an idle loop
+      advance(now);
+      if (closed) return;
+      flush_oks_when_idle();
     }
   }
 };
@@ -186,7 +342,8 @@ const std::string& FirmwareEmulator::reconnect() {
   if (impl_->closed) impl_->options.faults.disconnect_after = -1;
   impl_->stop = false;
   impl_->closed = false;
-  impl_->inbox.clear();
+  impl_->rx.clear();
+  impl_->line_buffer.clear();
   impl_->master = posix_openpt(O_RDWR | O_NOCTTY);
   if (impl_->master < 0 || grantpt(impl_->master) != 0 || unlockpt(impl_->master) != 0) throw std::runtime_error("cannot create a pseudo-terminal for the emulator");
   impl_->device = ptsname(impl_->master);
@@ -217,6 +374,11 @@ std::vector<ExecutedMove> FirmwareEmulator::executed() const {
 Vec3 FirmwareEmulator::position() const {
   std::lock_guard<std::mutex> lock(impl_->mutex);
   return impl_->position;
+}
+
+EmulatorStats FirmwareEmulator::stats() const {
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  return impl_->stats;
 }
 
 bool FirmwareEmulator::disconnected() const { return impl_->closed; }

@@ -2,28 +2,151 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <sstream>
 #include <stdexcept>
 
-#include "kinematics/uarm_kinematics.hpp"
-#include "robot/gcode_parser.hpp"
+#include "robot/firmware_interpreter.hpp"
+#include "robot/grbl_planner.hpp"
 
 namespace aisketch {
 
 namespace {
 
-struct Block {
-  Eigen::Vector3d unit;  // direction in joint units
-  double length = 0, v_max = 0, accel = 0;
-  double entry = 0, entry_max = 0;
-  std::size_t line = 0;  // index into the motion lines
-};
+// Two clocks, as on the board: the stepper's (when the blocks executed so far end) and the main
+// loop's (when it has parsed and planned what it has). With an infinite CPU the main loop never
+// waits, the ring stays full, and each block runs with exactly the 16 blocks behind it as look-ahead.
+class FirmwareRun {
+ public:
+  FirmwareRun(const RobotProfile& profile, const FirmwareModel& model)
+      : model_(model), interpreter_(profile, model.start_mm.value_or(profile.home_mm), model.g0_accel),
+        planner_(GrblPlanner::Settings{model.junction_deviation, {1e5, 1e5, 1e5}, 6400.0}, [this](const ExecutedBlock& b) { on_executed(b); }) {}
 
-Eigen::Vector3d joint_units(const UarmKinematics& arm, const Vec3& p, double unit_deg, int line_no) {
-  JointAngles q;
-  const LimitViolation v = arm.solve(p, q);
-  if (v != LimitViolation::None) throw std::invalid_argument("G-code line " + std::to_string(line_no) + ": target out of the arm's limits (" + to_string(v) + ")");
-  return Eigen::Vector3d(q.base, q.lower, q.upper) / unit_deg;
-}
+  void run(const std::string& text) {
+    std::istringstream in(text);
+    std::string raw;
+    int line_no = 0;
+    while (std::getline(in, raw)) {
+      line_time_.push_back(0.0);
+      one_line(raw, ++line_no);
+      est_.ready_s.push_back(std::max(main_clock_, stepper_clock_));
+    }
+    drain();
+    if (main_clock_ > stepper_clock_) {
+      est_.idle_s += main_clock_ - stepper_clock_;
+      stepper_clock_ = main_clock_;
+    }
+    finish();
+  }
+
+  FirmwareEstimate result() { return std::move(est_); }
+
+ private:
+  void one_line(const std::string& raw, int line_no) {
+    const double z_from = interpreter_.tool_mm().z();
+    const FirmwareLine line = interpreter_.interpret(raw, line_no);
+    if (line.kind == FirmwareLine::Kind::Setting && line.body.rfind("$11=", 0) == 0) planner_.set_junction_deviation(interpreter_.junction_deviation());
+    if (line.kind != FirmwareLine::Kind::Command && line.kind != FirmwareLine::Kind::Async) return;
+    if (int(line.body.size()) >= FirmwareLimits::kCommandSlot) ++est_.long_lines;
+    main_clock_ += model_.cpu.line_s;
+    est_.cpu_busy_s += model_.cpu.line_s;
+    if (line.error) est_.errors.push_back(*line.error);
+    if (line.sync) {
+      sync();
+      main_clock_ += line.dwell_s;
+    }
+    for (const FirmwarePiece& p : line.pieces) {
+      if (planner_.full()) {
+        cycle_start();
+        execute_oldest(Reason::Full);
+      }
+      piece();
+      planner_.add(p.steps, p.feed, p.accel, line_no);
+    }
+    if (line.mode >= 0 && !line.error) motion_lines_.push_back({line_no, z_from, interpreter_.tool_mm().z()});
+    if (model_.window > 0 && line.kind == FirmwareLine::Kind::Command && ++in_window_ == model_.window) {
+      // The "ok"s come only once the arm is idle: the host's next batch waits for the arm to stop.
+      sync();
+      in_window_ = 0;
+    }
+  }
+
+  struct MotionLine {
+    int line_no;
+    double z_from, z_to;
+  };
+  enum class Reason { Full, Due, Drain };
+
+  void execute_oldest(Reason r) {
+    reason_ = r;
+    planner_.execute_oldest();
+  }
+
+  void on_executed(const ExecutedBlock& b) {
+    const double start = stepper_clock_;
+    stepper_clock_ += b.seconds;
+    est_.motion_s += b.seconds;
+    ++est_.blocks;
+    if (reason_ == Reason::Full && start > main_clock_) main_clock_ = start;  // the main loop waited for this slot
+    if (reason_ == Reason::Due) ++est_.blocks_on_short_lookahead;
+    if (b.block.tag >= 1 && std::size_t(b.block.tag) <= line_time_.size()) line_time_[std::size_t(b.block.tag - 1)] += b.seconds;
+  }
+
+  // The main loop spends its CPU time on a piece; blocks the stepper reaches meanwhile run on the plan
+  // they have; a stepper that runs dry stops until the next cycle start (a full ring or a drain).
+  void piece() {
+    main_clock_ += model_.cpu.piece_s;
+    est_.cpu_busy_s += model_.cpu.piece_s;
+    while (!planner_.empty() && running_ && stepper_clock_ < main_clock_) execute_oldest(Reason::Due);
+    if (planner_.empty() && running_ && stepper_clock_ < main_clock_) running_ = false;
+  }
+
+  void cycle_start() {
+    if (running_) return;
+    if (stepper_clock_ < main_clock_) {
+      est_.idle_s += main_clock_ - stepper_clock_;
+      stepper_clock_ = main_clock_;
+    }
+    running_ = true;
+  }
+
+  void drain() {
+    if (!planner_.empty()) cycle_start();
+    while (!planner_.empty()) execute_oldest(Reason::Drain);
+  }
+
+  void sync() {
+    drain();
+    running_ = false;
+    main_clock_ = std::max(main_clock_, stepper_clock_);
+  }
+
+  void finish() {
+    est_.total_s = stepper_clock_;
+    double pen_z = std::numeric_limits<double>::infinity();
+    for (const MotionLine& m : motion_lines_) {
+      if (line_time_[std::size_t(m.line_no - 1)] > 0) pen_z = std::min(pen_z, m.z_to);
+    }
+    for (const MotionLine& m : motion_lines_) {
+      const double t = line_time_[std::size_t(m.line_no - 1)];
+      est_.line_no.push_back(m.line_no);
+      est_.line_s.push_back(t);
+      ++est_.moves;
+      if (t > 0 && std::max(m.z_from, m.z_to) <= pen_z + model_.pen_tolerance_mm) est_.pen_down_s += t;
+    }
+  }
+
+  FirmwareModel model_;
+  FirmwareInterpreter interpreter_;
+  GrblPlanner planner_;
+  int in_window_ = 0;
+  double stepper_clock_ = 0.0, main_clock_ = 0.0;
+  bool running_ = false;
+  Reason reason_ = Reason::Drain;
+  std::vector<double> line_time_;
+  std::vector<MotionLine> motion_lines_;
+  FirmwareEstimate est_;
+};
 
 }  // namespace
 
@@ -40,61 +163,9 @@ double block_time(double length, double v0, double v1, double vmax, double a) {
 
 FirmwareEstimate estimate_firmware_time(const std::string& gcode, const RobotProfile& profile, const FirmwareModel& model) {
   if (profile.gcode.dialect != "uarm_swift_pro_4") throw std::invalid_argument("the firmware time model covers uarm_swift_pro_4 only, not " + profile.gcode.dialect);
-  const UarmKinematics arm(profile);
-  const double unit = profile.gcode.joint_unit_deg;
-  const std::vector<ToolpathPoint> path = gcode_toolpath(gcode, profile);
-  FirmwareEstimate est;
-  std::vector<Block> blocks;
-  Vec3 at = profile.home_mm;
-  Eigen::Vector3d q_at = joint_units(arm, at, unit, 0);
-  for (std::size_t k = 0; k < path.size(); ++k) {
-    const ToolpathPoint& p = path[k];
-    est.line_no.push_back(p.line_no);
-    est.line_s.push_back(0.0);
-    const double f = std::clamp(p.feed > 0 ? p.feed : profile.gcode.max_feedrate, 1e-3, profile.gcode.max_feedrate);
-    const BlockLimits lim = firmware_block_limits(f);
-    const double v = lim.speed, a = lim.accel;
-    const double length_mm = (p.tool_mm - at).norm();
-    const int pieces = p.rapid ? 1 : std::max(model.min_pieces, int(std::ceil(length_mm * model.pieces_per_length_over_f / f)));
-    for (int i = 1; i <= pieces; ++i) {
-      const Vec3 target = at + (p.tool_mm - at) * (double(i) / pieces);
-      const Eigen::Vector3d q = joint_units(arm, target, unit, p.line_no);
-      const Eigen::Vector3d d = q - q_at;
-      q_at = q;
-      if (d.norm() < 1e-9) continue;
-      blocks.push_back({d.normalized(), d.norm(), v, a, 0, 0, k});
-    }
-    at = p.tool_mm;
-  }
-  // Junction limits, then the backward and forward passes of the planner.
-  for (std::size_t i = 1; i < blocks.size(); ++i) {
-    const double cos_theta = -blocks[i - 1].unit.dot(blocks[i].unit);
-    double vj = std::min(blocks[i - 1].v_max, blocks[i].v_max);
-    if (cos_theta > -0.999999) {
-      const double sin_half = std::sqrt(std::max(0.0, 0.5 * (1 - cos_theta)));
-      const double a = std::min(blocks[i - 1].accel, blocks[i].accel);
-      vj = std::min(vj, std::sqrt(a * model.junction_deviation_units * sin_half / std::max(1e-12, 1 - sin_half)));
-    }
-    blocks[i].entry_max = vj;
-  }
-  for (std::size_t i = blocks.size(); i-- > 0;) {
-    const double exit = i + 1 < blocks.size() ? blocks[i + 1].entry_max : 0.0;
-    blocks[i].entry_max = std::min(blocks[i].entry_max, std::sqrt(exit * exit + 2 * blocks[i].accel * blocks[i].length));
-  }
-  double v = 0.0;
-  for (std::size_t i = 0; i < blocks.size(); ++i) {
-    Block& b = blocks[i];
-    b.entry = std::min(b.entry_max, v);
-    if (i == 0) b.entry = 0.0;
-    const double exit_cap = i + 1 < blocks.size() ? blocks[i + 1].entry_max : 0.0;
-    const double exit = std::min(exit_cap, std::sqrt(b.entry * b.entry + 2 * b.accel * b.length));
-    const double t = block_time(b.length, b.entry, exit, b.v_max, b.accel);
-    est.line_s[b.line] += t;
-    est.total_s += t;
-    v = exit;
-  }
-  est.blocks = int(blocks.size());
-  return est;
+  FirmwareRun run(profile, model);
+  run.run(gcode);
+  return run.result();
 }
 
 }  // namespace aisketch

@@ -1,34 +1,59 @@
-// How long firmware 4.x will take to run a G-code file, modelled on its grbl-style planner: each G1 is
-// split into max(10, length·30/F) Cartesian pieces, each piece a joint-space block at speed F (joint
-// units per minute, 1 unit = joint_unit_deg) and acceleration (0.5 + F·4.5/100)·3600 units/min², with
-// junction speeds from the angle between blocks and look-ahead over the whole file; G0 is one
-// joint-space block.
+// How long a uArm Swift Pro on firmware 4.10 (Grbl 0.9j) takes to run a G-code file, and which lines it
+// refuses: every line through the firmware's interpretation (robot/firmware_interpreter.hpp: pieces,
+// whole steps, F and acceleration rules) into the 18-slot look-ahead ring (robot/grbl_planner.hpp),
+// zero-step pieces dropped. Optionally the board's
+// CPU (per line and per piece; a block the stepper reaches before the next piece is planned runs on
+// the look-ahead it had, and a stepper that runs dry waits for the next full ring) and a host that
+// keeps only `window` lines in flight (the firmware answers a motion only once the arm is idle, so the
+// arm stops after every window). Times in seconds.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "core/geometry.hpp"
 #include "kinematics/robot_profile.hpp"
+#include "robot/firmware_interpreter.hpp"
 
 namespace aisketch {
 
+struct FirmwareCpu {
+  double line_s = 0.0;   // parsing, settings and the start-point kinematics of one line
+  double piece_s = 0.0;  // inverse kinematics and planning of one mc_line piece
+  bool modelled() const { return line_s > 0 || piece_s > 0; }
+  // The ATmega2560 at 16 MHz, measured in simavr (fwsim's README): 3.07 ms per line, 4.69 ms per piece.
+  static FirmwareCpu avr() { return {3.07e-3, 4.69e-3}; }
+};
+
 struct FirmwareModel {
-  int min_pieces = 10;
-  double pieces_per_length_over_f = 30.0;
-  double junction_deviation_units = 0.02;  // grbl's junction deviation, in joint units
+  double junction_deviation = 0.01;  // units, $11 on a fresh board
+  double g0_accel = 10.0;            // units/s², $120–$122 on a fresh board; M204 A changes it
+  FirmwareCpu cpu;                   // zero: the board plans infinitely fast
+  int window = 0;                    // 0: the host streams ahead and the ring stays full
+  std::optional<Vec3> start_mm;      // tool position at power-up (the step origin); empty: profile.home_mm
+  double pen_tolerance_mm = 0.5;     // a line is pen-down when it stays within this of the lowest Z
 };
 
 struct FirmwareEstimate {
   double total_s = 0.0;
-  std::vector<int> line_no;   // one entry per motion line, in file order
-  std::vector<double> line_s; // its estimated time
-  int blocks = 0;
+  double motion_s = 0.0;    // stepper busy
+  double idle_s = 0.0;      // the arm standing still waiting for the board or the host
+  double pen_down_s = 0.0;  // motion lines at the drawing height
+  double cpu_busy_s = 0.0;
+  int blocks = 0, moves = 0;
+  int blocks_on_short_lookahead = 0;  // CPU model: blocks the stepper reached before the next piece
+  std::vector<int> line_no;   // one entry per motion line that moved, in file order
+  std::vector<double> line_s; // its time
+  std::vector<double> ready_s;  // per file line: when the board has planned it and takes the next one from its buffer
+  std::vector<FirmwareError> errors;
+  int long_lines = 0;         // lines of 50 or more characters after the "#n" (they overrun the board's slot)
 };
 
-// Throws std::invalid_argument for a dialect it does not model or a target out of reach (naming the line).
+// Throws std::invalid_argument for a profile whose dialect is not uarm_swift_pro_4.
 FirmwareEstimate estimate_firmware_time(const std::string& gcode, const RobotProfile& profile, const FirmwareModel& model = {});
 
-// Firmware 4.x top speed (joint units/s) and acceleration (units/s²) of a block at feedrate F.
+// Firmware 4.x top speed (joint units/s) and acceleration (units/s²) of a G1 block at feedrate F.
 struct BlockLimits {
   double speed = 0, accel = 0;
 };

@@ -1,6 +1,8 @@
 #include "robot/uarm_driver.hpp"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <deque>
 #include <map>
 #include <regex>
@@ -37,12 +39,18 @@ GcodeProgram GcodeProgram::parse(const std::string& text, const RobotProfile& pr
   std::istringstream in(text);
   std::vector<std::string> raw;
   for (std::string line; std::getline(in, line);) raw.push_back(line);
-  std::map<int, double> line_seconds;  // for the ETA; a file the model cannot run (a target out of reach) streams anyway
+  // The board's time line: when it takes each line and when each motion has run (with its CPU).
+  std::map<int, double> line_seconds;
+  std::vector<double> ready;
   try {
-    const FirmwareEstimate est = estimate_firmware_time(text, profile);
+    FirmwareModel board;
+    board.cpu = FirmwareCpu::avr();
+    const FirmwareEstimate est = estimate_firmware_time(text, profile, board);
     for (std::size_t k = 0; k < est.line_no.size(); ++k) line_seconds[est.line_no[k]] = est.line_s[k];
+    ready = est.ready_s;
   } catch (const std::invalid_argument&) {
   }
+  double done = 0.0;
   Vec3 at = profile.home_mm;
   for (const GcodeCommand& c : cmds) {
     if (c.id < 0) throw std::invalid_argument("G-code line " + std::to_string(c.line_no) + " has no '#n' number (firmware 4.x lines are numbered)");
@@ -60,6 +68,9 @@ GcodeProgram GcodeProgram::parse(const std::string& text, const RobotProfile& pr
     p.motion.push_back(motion);
     p.target.push_back(at);
     p.seconds.push_back(line_seconds.count(c.line_no) ? line_seconds[c.line_no] : 0.0);
+    done += p.seconds.back();
+    p.done_s.push_back(done);
+    p.ready_s.push_back(std::size_t(c.line_no) <= ready.size() ? ready[std::size_t(c.line_no - 1)] : (p.ready_s.empty() ? 0.0 : p.ready_s.back()));
   }
   return p;
 }
@@ -105,25 +116,36 @@ void UarmDriver::wait_ready() {
 
 StreamResult UarmDriver::stream(const GcodeProgram& program, std::size_t from, bool lift_first, StreamControl* control,
                                 const std::function<void(const StreamProgress&)>& progress) {
+  const DriverOptions& opt = impl_->options;
   StreamResult result;
   const std::size_t n = program.lines.size();
-  std::vector<bool> acked(n, false);
+  std::vector<bool> acked(n, false), sent(n, false);
   std::vector<int> resends(n, 0);
   std::map<int, std::size_t> index_of;
   for (std::size_t i = 0; i < n; ++i) index_of[program.ids[i]] = i;
+  // The board's clock: model seconds since the stream's first line, stretched to err late.
+  Clock::time_point t0 = Clock::now();
+  double ready_base = 0.0, done_base = 0.0;
+  auto board_time = [&] { return std::chrono::duration<double>(Clock::now() - t0).count() / opt.time_scale; };
+  auto predicted = [&](double model_s, double base) { return (1.0 + opt.pace_slack) * (model_s - base) + opt.pace_margin_s; };
+  auto taken = [&](std::size_t i) { return acked[i] || board_time() >= predicted(program.ready_s[i], ready_base); };
+  auto run = [&](std::size_t i) { return acked[i] || board_time() >= predicted(program.done_s[i], done_base); };
   auto first_unacked = [&] {
     std::size_t i = from;
     while (i < n && acked[i]) ++i;
     return i;
   };
-  auto report = [&] {
+  std::size_t last_done_reported = n + 1;
+  auto report = [&](bool force) {
     if (!progress) return;
     StreamProgress p;
     p.lines_total = n;
     for (std::size_t i = 0; i < n; ++i) {
-      if (i < from || acked[i]) ++p.lines_done;
+      if (i < from || acked[i] || (sent[i] && run(i))) ++p.lines_done;
       else p.eta_s += program.seconds[i];
     }
+    if (!force && p.lines_done == last_done_reported) return;
+    last_done_reported = p.lines_done;
     progress(p);
   };
   const double lift = impl_->profile.pen_lift_mm;
@@ -132,55 +154,66 @@ StreamResult UarmDriver::stream(const GcodeProgram& program, std::size_t from, b
     std::snprintf(buf, sizeof(buf), "X%.2f Y%.2f Z%.2f", p.x(), p.y(), p.z());
     return std::string(buf);
   };
+  std::size_t next = from;
   try {
     if (lift_first && from > 0) {
-      // Where the arm stands, straight up, over the last acknowledged target, and down onto it.
+      // Where the arm stands, straight up, over the last line it ran, and down onto it.
       Vec3 here = program.target[from - 1];
+      bool known = false;
       try {
         static const std::regex pos(R"(X(-?[\d.]+) Y(-?[\d.]+) Z(-?[\d.]+))");
         std::smatch m;
         const std::string r = impl_->command("P2220", 5.0);
-        if (std::regex_search(r, m, pos)) here = Vec3(std::stod(m[1]), std::stod(m[2]), std::stod(m[3]));
+        if (std::regex_search(r, m, pos)) here = Vec3(std::stod(m[1]), std::stod(m[2]), std::stod(m[3])), known = true;
       } catch (const std::runtime_error&) {
       }
-      // A line the arm ran whose acknowledgement was lost with the link: the arm stands at its target.
-      if (from < n && program.motion[from] && (here - program.target[from]).norm() < 0.05 && (program.target[from] - program.target[from - 1]).norm() > 0.05) {
-        acked[from] = true;
-        ++from;
+      // `from` is predicted; the line the arm last ran is the one nearest to it whose target is where
+      // the arm stands (motion lines only, so a line that does not move cannot be taken for it).
+      if (known) {
+        const std::size_t reach = 64;
+        std::size_t best = from - 1;
+        long best_gap = -1;
+        for (std::size_t k = from - 1 >= reach ? from - 1 - reach : 0; k < n && k <= from - 1 + reach; ++k) {
+          if (!program.motion[k] || (program.target[k] - here).norm() >= 0.05) continue;
+          const long gap = std::labs(long(k) - long(from - 1));
+          if (best_gap < 0 || gap < best_gap || (gap == best_gap && k > best)) best = k, best_gap = gap;
+        }
+        if (best_gap >= 0) from = best + 1;
       }
+      next = from;
       const Vec3 back = program.target[from - 1];
       const std::string f = " F" + std::to_string(int(impl_->profile.gcode.max_feedrate));
-      impl_->command("G1 " + xyz(here + Vec3(0, 0, lift)) + f, impl_->options.reply_timeout_s);
-      impl_->command("G1 " + xyz(back + Vec3(0, 0, lift)) + f, impl_->options.reply_timeout_s);
-      impl_->command("G1 " + xyz(back) + f, impl_->options.reply_timeout_s);
+      impl_->command("G1 " + xyz(here + Vec3(0, 0, lift)) + f, opt.reply_timeout_s);
+      impl_->command("G1 " + xyz(back + Vec3(0, 0, lift)) + f, opt.reply_timeout_s);
+      impl_->command("G1 " + xyz(back) + f, opt.reply_timeout_s);
     }
-    std::size_t next = from;
-    std::deque<std::size_t> in_flight;
-    std::size_t rewind = n;  // the earliest line the firmware turned away, to send again
+    if (from > 0 && from <= n) ready_base = program.ready_s[from - 1], done_base = program.done_s[from - 1];
+    std::size_t rewind = n;  // the earliest line the firmware turned away, to send again once the arm is idle
     bool paused = false;
-    auto silent_since = Clock::now();
-    report();
+    auto last_heard = Clock::now();
+    t0 = Clock::now();
+    report(true);
     while (true) {
+      std::size_t last_sent = next > from ? next - 1 : from;
       if (control && control->abort) {
-        // Let what is in flight finish, then pen up and home.
+        // Let what was sent finish (the answers come once the arm is idle), then pen up and home.
         impl_->command("S1000 V0", 5.0);
-        while (!in_flight.empty()) {
-          const auto line = impl_->port.read_line(impl_->options.reply_timeout_s);
+        while (std::any_of(sent.begin(), sent.end(), [&](bool b) { return b; })) {
+          const auto line = impl_->port.read_line(opt.reply_timeout_s);
           if (!line) break;
           if (line->size() > 1 && (*line)[0] == '$') {
-            const int id = std::atoi(line->c_str() + 1);
-            auto it = index_of.find(id);
-            if (it != index_of.end()) {
+            auto it = index_of.find(std::atoi(line->c_str() + 1));
+            if (it != index_of.end() && sent[it->second]) {
               if (line->find(" ok") != std::string::npos) acked[it->second] = true;
-              in_flight.erase(std::remove(in_flight.begin(), in_flight.end(), it->second), in_flight.end());
+              sent[it->second] = false;
             }
           }
         }
         impl_->command("S1000 V1", 5.0);
         const std::size_t last = first_unacked();
         const Vec3 at = last > 0 ? program.target[last - 1] : impl_->profile.home_mm;
-        impl_->command("G1 " + xyz(at + Vec3(0, 0, lift)) + " F100", impl_->options.reply_timeout_s);
-        impl_->command("G1 " + xyz(impl_->profile.home_mm) + " F100", impl_->options.reply_timeout_s);
+        impl_->command("G1 " + xyz(at + Vec3(0, 0, lift)) + " F100", opt.reply_timeout_s);
+        impl_->command("G1 " + xyz(impl_->profile.home_mm) + " F100", opt.reply_timeout_s);
         result.aborted = true;
         result.next_line = first_unacked();
         return result;
@@ -190,45 +223,71 @@ StreamResult UarmDriver::stream(const GcodeProgram& program, std::size_t from, b
         impl_->command(want_pause ? "S1000 V0" : "S1000 V1", 5.0);
         paused = want_pause;
       }
-      if (rewind < n && in_flight.empty()) {
+      const bool waiting = std::any_of(sent.begin(), sent.end(), [&](bool b) { return b; });
+      if (rewind < n && !waiting) {
+        // The arm is idle and every answer is in: resend from the refused line, unless a later one ran.
         for (std::size_t j = rewind + 1; j < n; ++j) {
-          if (acked[j]) throw std::runtime_error("the firmware ran line " + std::to_string(program.ids[j]) + " before line " + std::to_string(program.ids[rewind]) + " after a full buffer");
+          if (acked[j]) {
+            result.error = "line " + std::to_string(program.ids[rewind]) + " was refused and line " + std::to_string(program.ids[j]) +
+                           " after it had already run; the drawing has a gap at line " + std::to_string(program.ids[rewind]);
+            result.next_line = rewind;
+            return result;
+          }
         }
-        std::this_thread::sleep_for(std::chrono::duration<double>(impl_->options.busy_backoff_s));
+        std::this_thread::sleep_for(std::chrono::duration<double>(opt.busy_backoff_s));
         next = rewind;
         rewind = n;
+        // The board starts again from rest: its clock restarts at the resent line.
+        ready_base = next > 0 ? program.ready_s[next - 1] : 0.0;
+        done_base = next > 0 ? program.done_s[next - 1] : 0.0;
+        t0 = Clock::now();
       }
-      while (!paused && rewind == n && in_flight.size() < std::size_t(impl_->options.window) && next < n) {
+      // Send while what the board has not yet taken fits its receive buffer and its queue.
+      while (!paused && rewind == n && next < n) {
+        std::size_t bytes = program.lines[next].size() + 1, lines = 1;
+        for (std::size_t k = next; k-- > from && sent[k] && !taken(k);) bytes += program.lines[k].size() + 1, ++lines;
+        if (next > from && (bytes > std::size_t(opt.rx_bytes) || lines > std::size_t(opt.window))) break;
         impl_->port.write_line(program.lines[next]);
-        in_flight.push_back(next++);
+        sent[next++] = true;
       }
-      if (next >= n && in_flight.empty() && rewind == n) break;
-      const auto line = impl_->port.read_line(0.2);
+      last_sent = next > from ? next - 1 : from;
+      report(false);
+      const bool outstanding = std::any_of(sent.begin(), sent.end(), [&](bool b) { return b; });
+      if (next >= n && !outstanding && rewind == n) break;
+      // Wake when the oldest line the board has not taken is due to be taken, so the next goes out in time.
+      double wait_s = 0.01;
+      std::size_t oldest = next;
+      for (std::size_t k = next; k-- > from && sent[k] && !taken(k);) oldest = k;
+      if (oldest < next) wait_s = std::clamp((predicted(program.ready_s[oldest], ready_base) - board_time()) * opt.time_scale, 0.001, 0.01);
+      const auto line = impl_->port.read_line(wait_s);
       if (!line) {
-        if (!in_flight.empty() && std::chrono::duration<double>(Clock::now() - silent_since).count() > impl_->options.reply_timeout_s) {
-          result.error = "no reply from the arm for " + std::to_string(int(impl_->options.reply_timeout_s)) + " s (waiting for line " +
-                         std::to_string(program.ids[in_flight.front()]) + ")";
+        const double due = predicted(program.done_s[std::min(last_sent, n - 1)], done_base) * opt.time_scale;
+        const double quiet = std::chrono::duration<double>(Clock::now() - last_heard).count();
+        const double since_start = std::chrono::duration<double>(Clock::now() - t0).count();
+        if (outstanding && !paused && quiet > opt.reply_timeout_s && since_start > due + opt.reply_timeout_s) {
+          std::size_t waiting_for = 0;
+          while (waiting_for < n && !sent[waiting_for]) ++waiting_for;
+          result.error = "no reply from the arm for " + std::to_string(int(opt.reply_timeout_s)) + " s past the drawing's predicted end (waiting for line " +
+                         std::to_string(program.ids[std::min(waiting_for, n - 1)]) + ")";
           result.next_line = first_unacked();
           return result;
         }
         continue;
       }
-      silent_since = Clock::now();
+      last_heard = Clock::now();
       static const std::regex reply(R"(^\$(\d+) (ok|E\d+).*$)");
       std::smatch m;
       if (!std::regex_match(*line, m, reply)) continue;  // events, echoes and noise
       const auto it = index_of.find(std::stoi(m[1]));
       if (it == index_of.end()) continue;
       const std::size_t i = it->second;
-      const auto pos = std::find(in_flight.begin(), in_flight.end(), i);
-      if (pos == in_flight.end()) continue;  // a reply to a line no longer in flight
-      in_flight.erase(pos);
+      if (!sent[i]) continue;  // a reply to a line no longer in flight
+      sent[i] = false;
       const std::string code = m[2];
       if (code == "ok") {
         acked[i] = true;
-        report();
       } else if (code == "E23" || code == "E20" || code == "E21") {
-        if (++resends[i] > impl_->options.max_resends) {
+        if (++resends[i] > opt.max_resends) {
           result.error = "line " + std::to_string(program.ids[i]) + " ('" + program.lines[i] + "'): " + code + " " + error_meaning(code) + ", " +
                          std::to_string(resends[i]) + " times";
           result.next_line = first_unacked();
@@ -237,16 +296,20 @@ StreamResult UarmDriver::stream(const GcodeProgram& program, std::size_t from, b
         rewind = std::min(rewind, i);
       } else {
         result.error = "line " + std::to_string(program.ids[i]) + " ('" + program.lines[i] + "'): " + code + " " + error_meaning(code) + "; stopped";
-        result.next_line = first_unacked();
+        result.next_line = std::min(first_unacked(), i);
         return result;
       }
     }
     result.completed = true;
     result.next_line = n;
+    report(true);
   } catch (const PortClosed& e) {
     result.disconnected = true;
-    result.next_line = first_unacked();
-    result.error = std::string(e.what()) + " after line " + (result.next_line > 0 ? std::to_string(program.ids[result.next_line - 1]) : std::string("(none)"));
+    // The answers never came (the arm was not idle): the model says how far it got.
+    std::size_t k = first_unacked();
+    while (k < next && k < n && sent[k] && run(k)) ++k;
+    result.next_line = k;
+    result.error = std::string(e.what()) + " after line " + (k > 0 ? std::to_string(program.ids[k - 1]) : std::string("(none)")) + " (predicted)";
   }
   return result;
 }

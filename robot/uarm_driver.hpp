@@ -1,8 +1,12 @@
-// Streams G-code to a uArm Swift Pro (firmware 4.x) over a serial port: waits for the ready line,
-// keeps a bounded window of numbered lines in flight (the firmware queues at most 20 and answers a
-// motion once it has run), backs off on E23 (buffer full), stops on E22/E24/E25 naming the line,
-// times out on silence, pauses, resumes and aborts, and resumes after a disconnect from the last
-// acknowledged line with the pen lifted first.
+// Streams G-code to a uArm Swift Pro (firmware 4.10) over a serial port. Firmware 4.10 answers a G/M
+// line only once the arm is idle, so the answers cannot pace the stream: lines are paced by the
+// firmware model's prediction of when the board takes each one out of its receive buffer
+// (robot/firmware_time_estimator.hpp, with the board's CPU), so that the planner stays fed while the
+// bytes not yet taken never exceed the 128-byte receive buffer and the lines never fill the 20-line
+// queue. It waits for the ready line, backs off and resends on E23 (and on E20/E21, garbled on the
+// wire) when no later line has run, stops on E22/E24/E25 naming the line, times out on silence past
+// the predicted end, pauses, resumes and aborts, and after a disconnect resumes where the arm stands
+// (P2220) with the pen lifted first.
 #pragma once
 
 #include <atomic>
@@ -16,7 +20,11 @@
 namespace aisketch {
 
 struct DriverOptions {
-  int window = 8;                 // lines in flight
+  int window = 16;                // lines sent and not yet taken by the board, at most (its queue holds 20)
+  int rx_bytes = 120;             // bytes sent and not yet taken by the board, at most (its buffer holds 128)
+  double pace_slack = 0.01;       // the board is assumed this much slower than the model (relative)
+  double pace_margin_s = 0.05;    // and this much later (seconds), so the prediction errs on the safe side
+  double time_scale = 1.0;        // the arm's time per model second (0.01 for an emulator at 100×)
   double ready_timeout_s = 10.0;
   double reply_timeout_s = 30.0;  // silence with lines in flight longer than this stops the stream
   double busy_backoff_s = 0.05;
@@ -26,7 +34,7 @@ struct DriverOptions {
 
 struct StreamProgress {
   std::size_t lines_done = 0, lines_total = 0;
-  double eta_s = 0.0;  // from the firmware time model of the lines not yet acknowledged
+  double eta_s = 0.0;  // from the firmware time model of the lines not yet run
 };
 
 struct StreamControl {
@@ -35,7 +43,8 @@ struct StreamControl {
 
 struct StreamResult {
   bool completed = false, disconnected = false, aborted = false;
-  std::size_t next_line = 0;  // index of the first line not acknowledged (resume from here)
+  std::size_t next_line = 0;  // the first line not known to have run (resume from here; after a
+                              // disconnect, predicted: the resume checks it against where the arm stands)
   std::string error;          // empty when completed or aborted on request
 };
 
@@ -46,6 +55,8 @@ struct GcodeProgram {
   std::vector<bool> motion;         // G0/G1
   std::vector<Vec3> target;         // tool position after each line
   std::vector<double> seconds;      // firmware-model time of each line
+  std::vector<double> ready_s;      // model time (from the file's start) when the board has taken it
+  std::vector<double> done_s;       // model time when its motion has run
   // Throws std::invalid_argument naming a malformed or unnumbered line.
   static GcodeProgram parse(const std::string& text, const RobotProfile& profile);
 };

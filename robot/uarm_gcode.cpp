@@ -22,8 +22,6 @@ std::string trajectory_to_uarm_gcode(const Trajectory& trajectory, const RobotPr
             compact_number(trajectory.duration(), 2) + " s planned");
   w.comment("F is firmware 4.x joint speed: units of " + compact_number(g.joint_unit_deg, 2) + " deg per minute, at most " + compact_number(g.max_feedrate, 0));
   w.command("M2400 S" + std::to_string(g.work_mode));
-  const std::string a = compact_number(profile.motion.cartesian_accel_mm_s2.value, 0);
-  w.command("M204 P" + a + " R" + a + " T" + a);
   const SegmentPeaks peaks = segment_peaks(trajectory);
   for (std::size_t i = 0; i < trajectory.samples.size(); ++i) {
     const TrajectorySample& s = trajectory.samples[i];

@@ -80,13 +80,18 @@ TEST_P(Dialects, WhatIsWrittenParsesBackToTheWaypoints) {
 
 INSTANTIATE_TEST_SUITE_P(All, Dialects, ::testing::Values("uarm_swift_pro_4", "uarm_swift_pro_3", "grbl"));
 
-TEST(Gcode, FirmwareFourSetsPenModeAndAcceleration) {
+TEST(Gcode, FirmwareFourSetsPenModeAndOnlyCommandsFirmware410Accepts) {
   const RobotProfile profile = load_robot_profile(testing::default_profile());
-  const auto cmds = parse_gcode(trajectory_to_gcode(random_drawing(profile, 9), profile));
-  ASSERT_GE(cmds.size(), 3u);
-  EXPECT_EQ(cmds[0].code, "M2400");
-  EXPECT_EQ(cmds[1].code, "M204");
-  EXPECT_DOUBLE_EQ(cmds[1].words.at('P'), profile.motion.cartesian_accel_mm_s2.value);
+  for (unsigned seed = 1; seed <= 12; ++seed) {
+    const std::string gcode = trajectory_to_gcode(random_drawing(profile, seed), profile);
+    const auto cmds = parse_gcode(gcode);
+    ASSERT_GE(cmds.size(), 3u);
+    EXPECT_EQ(cmds[0].code, "M2400");
+    for (std::size_t i = 1; i < cmds.size(); ++i) EXPECT_EQ(cmds[i].code, "G1") << "line " << cmds[i].line_no;
+    const FirmwareEstimate est = estimate_firmware_time(gcode, profile);
+    EXPECT_TRUE(est.errors.empty()) << est.errors.front().code << " on line " << est.errors.front().line_no << ": " << est.errors.front().why;
+    EXPECT_EQ(est.long_lines, 0);
+  }
 }
 
 TEST(Gcode, MalformedWordsNameTheLine) {
@@ -103,15 +108,20 @@ TEST(Gcode, MalformedWordsNameTheLine) {
 }
 
 TEST(FirmwareEstimator, OneRapidBlockMatchesTheHandComputedTrapezoid) {
+  // G0 is one joint-space block at the raw F (units/min, 1 unit = 80°) with the G0 acceleration
+  // (10 units/s² on a fresh board) per joint: along the block, a / max|u_i| and F capped at no joint.
   const RobotProfile profile = load_robot_profile(testing::default_profile());
   const UarmKinematics arm(profile);
-  for (const double f : {20.0, 100.0}) {
+  for (const double f : {20.0, 100.0, 400.0}) {
     for (const Vec3& target : {Vec3(200, 60, 60), Vec3(150, -40, 20), Vec3(201, 0, 60)}) {
       JointAngles q0, q1;
       ASSERT_EQ(arm.solve(profile.home_mm, q0), LimitViolation::None);
       ASSERT_EQ(arm.solve(target, q1), LimitViolation::None);
-      const double L = std::sqrt(std::pow(q1.base - q0.base, 2) + std::pow(q1.lower - q0.lower, 2) + std::pow(q1.upper - q0.upper, 2)) / 80.0;
-      const double v = f / 60.0, a = (0.5 + f * 4.5 / 100.0) * 3600.0 / 3600.0;
+      const Eigen::Vector3d steps(std::trunc((q1.lower - q0.lower) * 80.0), std::trunc((q1.upper - q0.upper) * 80.0),
+                                  std::trunc((q1.base - q0.base) * 80.0));
+      const Eigen::Vector3d d = steps / 6400.0;
+      const double L = d.norm();
+      const double v = f / 60.0, a = 10.0 / (d.cwiseAbs().maxCoeff() / L);
       const double expected = L >= v * v / a ? L / v + v / a : 2.0 * std::sqrt(L / a);
       const std::string gcode = "#1 G0 X" + std::to_string(target.x()) + " Y" + std::to_string(target.y()) + " Z" + std::to_string(target.z()) +
                                 " F" + std::to_string(f) + "\n";
@@ -124,15 +134,57 @@ TEST(FirmwareEstimator, OneRapidBlockMatchesTheHandComputedTrapezoid) {
 
 TEST(FirmwareEstimator, ALineIsSplitIntoPiecesAndNeverBeatsTheRestToRestBound) {
   const RobotProfile profile = load_robot_profile(testing::default_profile());
-  // 30 mm at F 10: max(10, 30·30/10) = 90 pieces; 3 mm at F 100: the minimum of 10.
+  // 30 mm at F 10: max(10, 30·30/10) = 90 pieces; 3 mm at F 100: the minimum of 10; F above 100 is 100.
   const FirmwareEstimate slow = estimate_firmware_time("#1 G1 X200 Y30 Z60 F10\n", profile);
   EXPECT_EQ(slow.blocks, 90);
   const FirmwareEstimate fast = estimate_firmware_time("#1 G1 X200 Y3 Z60 F100\n", profile);
   EXPECT_EQ(fast.blocks, 10);
+  const FirmwareEstimate capped = estimate_firmware_time("#1 G1 X200 Y3 Z60 F1000\n", profile);
+  EXPECT_DOUBLE_EQ(capped.total_s, fast.total_s);
   const FirmwareEstimate two = estimate_firmware_time("#1 G1 X200 Y30 Z60 F10\n#2 G1 X200 Y0 Z60 F10\n", profile);
   EXPECT_EQ(two.line_s.size(), 2u);
   EXPECT_GT(two.total_s, 2 * slow.total_s * 0.95);
-  EXPECT_THROW(estimate_firmware_time("#1 G1 X900 Y0 Z0 F10\n", profile), std::invalid_argument);
+  EXPECT_THROW(estimate_firmware_time("#1 G1 X200 Y0 Z60 F10\n", load_robot_profile(testing::data_dir() + "/robots/uarm_swift_pro_v3.json")), std::invalid_argument);
+}
+
+TEST(FirmwareEstimator, RefusedLinesAreNamedWithTheBoardsReply) {
+  const RobotProfile profile = load_robot_profile(testing::default_profile());
+  const FirmwareEstimate est = estimate_firmware_time(
+      "#1 M2400 S3\n#2 M204 P800 R800 T800\n#3 G1 X900 Y0 Z0 F10\n#4 G1 X200 Y10 Z60 F50\n#5 M204 A20\n#6 Q7\n", profile);
+  ASSERT_EQ(est.errors.size(), 3u);
+  EXPECT_EQ(est.errors[0].line_no, 2);
+  EXPECT_EQ(est.errors[0].code, "E21");
+  EXPECT_EQ(est.errors[1].line_no, 3);
+  EXPECT_EQ(est.errors[1].code, "E22");
+  EXPECT_EQ(est.errors[2].code, "E20");
+  EXPECT_EQ(est.moves, 1);
+  EXPECT_GT(est.total_s, 0.0);
+}
+
+TEST(FirmwareEstimator, ShortLinesAreSlowerThanOneLongLineOverTheSamePath) {
+  // 17 blocks of look-ahead: a straight 100 mm line cut into 1 mm G1 lines runs far slower than one G1.
+  const RobotProfile profile = load_robot_profile(testing::default_profile());
+  std::string many = "#1 G1 X150 Y-50 Z0 F100\n", one = many + "#2 G1 X250 Y-50 Z0 F100\n";
+  for (int i = 1; i <= 100; ++i) many += "#" + std::to_string(i + 1) + " G1 X" + std::to_string(150 + i) + " Y-50 Z0 F100\n";
+  const FirmwareEstimate a = estimate_firmware_time(many, profile), b = estimate_firmware_time(one, profile);
+  EXPECT_GT(a.total_s, 1.5 * b.total_s);
+}
+
+TEST(FirmwareEstimator, TheCpuAndAnAckWindowOnlyEverAddTime) {
+  const RobotProfile profile = load_robot_profile(testing::default_profile());
+  for (unsigned seed = 1; seed <= 6; ++seed) {
+    const std::string gcode = trajectory_to_gcode(random_drawing(profile, seed), profile);
+    FirmwareModel ideal;
+    FirmwareModel cpu;
+    cpu.cpu = FirmwareCpu::avr();
+    FirmwareModel window;
+    window.window = 8;
+    const double t0 = estimate_firmware_time(gcode, profile, ideal).total_s;
+    const FirmwareEstimate with_cpu = estimate_firmware_time(gcode, profile, cpu);
+    EXPECT_GE(with_cpu.total_s, t0 - 1e-9);
+    EXPECT_NEAR(with_cpu.total_s, with_cpu.motion_s + with_cpu.idle_s, 1e-6);
+    EXPECT_GE(estimate_firmware_time(gcode, profile, window).total_s, t0 - 1e-9);
+  }
 }
 
 }  // namespace

@@ -49,6 +49,12 @@ class DriverTest : public ::testing::Test {
     o.time_scale = 0.01;
     return o;
   }
+  // The driver paces by the same clock as the emulated arm.
+  DriverOptions paced() {
+    DriverOptions d;
+    d.time_scale = 0.01;
+    return d;
+  }
   int id_at(double fraction) const {
     std::size_t i = std::size_t(double(program.lines.size()) * fraction);
     while (!program.motion[i]) ++i;
@@ -59,7 +65,7 @@ class DriverTest : public ::testing::Test {
 TEST_F(DriverTest, AWholeDrawingStreamsAndIsDrawnExactly) {
   ASSERT_GT(program.lines.size(), 50u);
   FirmwareEmulator emu(profile, fast());
-  UarmDriver driver(emu.device(), profile);
+  UarmDriver driver(emu.device(), profile, paced());
   driver.wait_ready();
   std::size_t last_done = 0;
   double first_eta = -1;
@@ -75,19 +81,36 @@ TEST_F(DriverTest, AWholeDrawingStreamsAndIsDrawnExactly) {
   EXPECT_EQ(emu.executed().size(), std::size_t(std::count(program.motion.begin(), program.motion.end(), true)));
 }
 
-TEST_F(DriverTest, GarbledLinesAFullBufferAndSlowRepliesRecover) {
-  for (int fault = 0; fault < 4; ++fault) {
+TEST_F(DriverTest, AFullBufferSlowRepliesAndNoiseRecover) {
+  for (int fault = 1; fault < 4; ++fault) {
     EmulatorOptions o = fast();
-    if (fault == 0) o.faults.corrupt_line = id_at(0.3);
     if (fault == 1) o.faults.busy_at = id_at(0.5);
     if (fault == 2) o.faults.reply_delay_s = 0.002;
     if (fault == 3) o.faults.garbage_at_start = true;
     FirmwareEmulator emu(profile, o);
-    UarmDriver driver(emu.device(), profile);
+    UarmDriver driver(emu.device(), profile, paced());
     driver.wait_ready();
     const StreamResult r = driver.stream(program, 0, false);
     ASSERT_TRUE(r.completed) << "fault " << fault << ": " << r.error;
     EXPECT_EQ(executed(emu, profile), planned(program, profile)) << "fault " << fault;
+  }
+}
+
+TEST_F(DriverTest, AGarbledLineStopsTheStreamNamingItWhenLaterLinesHadRun) {
+  // Firmware 4.10 answers only once idle, so the lines after a garbled one are already queued and run:
+  // the driver cannot redraw it in place, and says so instead of drawing on as if nothing happened.
+  EmulatorOptions o = fast();
+  o.faults.corrupt_line = id_at(0.3);
+  FirmwareEmulator emu(profile, o);
+  UarmDriver driver(emu.device(), profile, paced());
+  driver.wait_ready();
+  const StreamResult r = driver.stream(program, 0, false);
+  if (r.completed) {
+    // The refusal reached the driver before the next line had been sent: resent in place.
+    EXPECT_EQ(executed(emu, profile), planned(program, profile));
+  } else {
+    EXPECT_NE(r.error.find("line " + std::to_string(o.faults.corrupt_line)), std::string::npos) << r.error;
+    EXPECT_EQ(program.ids[r.next_line], o.faults.corrupt_line);
   }
 }
 
@@ -96,7 +119,7 @@ TEST_F(DriverTest, PowerLossAndUnreachableTargetsStopNamingTheLine) {
   const int id = id_at(0.4);
   o.faults.power_loss_at = id;
   FirmwareEmulator emu(profile, o);
-  UarmDriver driver(emu.device(), profile);
+  UarmDriver driver(emu.device(), profile, paced());
   driver.wait_ready();
   const StreamResult r = driver.stream(program, 0, false);
   EXPECT_FALSE(r.completed);
@@ -105,7 +128,7 @@ TEST_F(DriverTest, PowerLossAndUnreachableTargetsStopNamingTheLine) {
 
   FirmwareEmulator emu2(profile, fast());
   const GcodeProgram far = GcodeProgram::parse("#1 G1 X200 Y0 Z60 F50\n#2 G1 X450 Y0 Z0 F50\n#3 G1 X200 Y0 Z60 F50\n", profile);
-  UarmDriver d2(emu2.device(), profile);
+  UarmDriver d2(emu2.device(), profile, paced());
   d2.wait_ready();
   const StreamResult r2 = d2.stream(far, 0, false);
   EXPECT_FALSE(r2.completed);
@@ -120,15 +143,17 @@ TEST_F(DriverTest, AfterADisconnectTheDrawingResumesWithNothingTwiceOrSkipped) {
   FirmwareEmulator emu(profile, o);
   StreamResult r;
   {
-    UarmDriver driver(emu.device(), profile);
+    UarmDriver driver(emu.device(), profile, paced());
     driver.wait_ready();
     r = driver.stream(program, 0, false);
   }
   ASSERT_TRUE(r.disconnected) << r.error;
   ASSERT_GT(r.next_line, 0u);
-  EXPECT_EQ(program.ids[r.next_line - 1], o.faults.disconnect_after);
+  // Predicted from the model: no answers come while the arm moves. The resume checks it against P2220.
+  const auto stopped = std::size_t(std::find(program.ids.begin(), program.ids.end(), o.faults.disconnect_after) - program.ids.begin());
+  EXPECT_LE(std::labs(long(r.next_line) - long(stopped + 1)), 8L) << "predicted " << r.next_line << ", stopped after " << stopped;
   const std::string device = emu.reconnect();
-  UarmDriver again(device, profile);
+  UarmDriver again(device, profile, paced());
   again.wait_ready();
   const StreamResult done = again.stream(program, r.next_line, true);
   ASSERT_TRUE(done.completed) << done.error;
@@ -142,7 +167,7 @@ TEST_F(DriverTest, AfterADisconnectTheDrawingResumesWithNothingTwiceOrSkipped) {
 
 TEST_F(DriverTest, PausingHoldsTheStreamAndAbortGoesHome) {
   FirmwareEmulator emu(profile, fast());
-  UarmDriver driver(emu.device(), profile);
+  UarmDriver driver(emu.device(), profile, paced());
   driver.wait_ready();
   StreamControl control;
   control.abort = false;

@@ -49,7 +49,7 @@ TEST(UarmGcode, EveryWaypointIsOneShortNumberedLine) {
       EXPECT_LE(std::stod(m[5]), 100.0);
       EXPECT_GT(std::stod(m[5]), 0.0);
     } else {
-      EXPECT_TRUE(line == "#1 M2400 S3" || line == "#2 M204 P800 R800 T800") << line;
+      EXPECT_EQ(line, "#1 M2400 S3");
     }
   }
   const auto waypoints = std::count_if(traj.samples.begin(), traj.samples.end(), [](const auto& s) { return s.waypoint; });

@@ -42,6 +42,7 @@ struct RobotTerminal::Impl {
     if (o.port == "emulator") {
       EmulatorOptions e;
       e.time_scale = 1.0 / o.emulator_speed;
+      o.driver.time_scale = e.time_scale;  // the driver paces lines by the emulated arm's clock
       emulator = std::make_unique<FirmwareEmulator>(profile, e);
       device = emulator->device();
     }

@@ -1,0 +1,199 @@
+// The firmware's time against ours: every corpus plan (the AiSketcher paper's sketches, the plotter
+// SVGs, our portraits) is written as firmware 4.x G-code and run through ../shared/tools/fwsim (the
+// firmware's own planner, a separate GPL program) and through robot/firmware_time_estimator, with and
+// without the board's CPU cost. Prints, against the targets of issue 18: firmware errors, the
+// estimator's worst relative error, the firmware time of `ours` and of `naive`, and their ratio.
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <sstream>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include "apps/corpus_files.hpp"
+#include "apps/corpus_inputs.hpp"
+#include "apps/plan_pipeline.hpp"
+#include "apps/plan_variants.hpp"
+#include "benchmarks/report_format.hpp"
+#include "robot/firmware_time_estimator.hpp"
+#include "robot/gcode_writer.hpp"
+
+namespace fs = std::filesystem;
+using namespace aisketch;
+
+namespace {
+
+// fwsim's JSON for one file; empty when it failed.
+nlohmann::json run_fwsim(const std::string& fwsim, const fs::path& gcode, const Vec3& start, bool cpu) {
+  std::ostringstream cmd;
+  cmd << "'" << fwsim << "' '" << gcode.string() << "' --start " << start.x() << "," << start.y() << "," << start.z() << (cpu ? " --avr-cpu" : "") << " 2>/dev/null";
+  FILE* p = popen(cmd.str().c_str(), "r");
+  if (!p) return {};
+  std::string out;
+  char buf[4096];
+  for (std::size_t n; (n = fread(buf, 1, sizeof buf, p)) > 0;) out.append(buf, n);
+  if (pclose(p) != 0) return {};
+  return nlohmann::json::parse(out, nullptr, false);
+}
+
+struct Row {
+  std::string corpus, input, variant;
+  double fw = 0, fw_cpu = 0, est = 0, est_cpu = 0, planned = 0;
+  int fw_errors = 0, est_errors = 0, lines = 0;
+};
+
+double rel(double a, double b) { return b > 0 ? std::abs(a - b) / b : 0.0; }
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Firmware 4.10 time of every corpus plan: fwsim against our estimator, ours against naive"};
+  std::string shared = std::getenv("AISKETCH_SHARED") ? std::getenv("AISKETCH_SHARED") : "../shared", out, json_out, portraits;
+  std::string variants_spec = "ours,naive";
+  std::size_t limit = 0;
+  app.add_option("--shared", shared, "The shared data folder (corpora, tools/fwsim)")->capture_default_str();
+  app.add_option("--variants", variants_spec, "Planner variants (apps/plan_variants); the first is the one measured against the others")->capture_default_str();
+  app.add_option("--portraits", portraits, "A folder of our own portrait sketches (PNG) to include");
+  app.add_option("--limit", limit, "Plan at most this many inputs per corpus (0: all)");
+  app.add_option("--out", out, "Write the Markdown report here");
+  app.add_option("--json", json_out, "Write every row as JSON here");
+  CLI11_PARSE(app, argc, argv);
+
+  const std::string fwsim = shared + "/tools/fwsim/fwsim";
+  if (!fs::exists(fwsim)) {
+    std::cerr << "bench_firmware: no fwsim at " << fwsim << " (set --shared or AISKETCH_SHARED); nothing measured\n";
+    return 2;
+  }
+  std::vector<std::pair<std::string, std::vector<InputFile>>> corpora;
+  {
+    std::vector<InputFile> sketches;
+    for (const fs::path& p : aisketcher_sketches(shared)) sketches.push_back({fs::relative(p, shared + "/corpus").string(), p});
+    corpora.emplace_back("aisketcher", sketches);
+    std::vector<InputFile> svgs;
+    if (fs::is_directory(shared + "/corpus/plotter_svg")) svgs = collect_inputs({shared + "/corpus/plotter_svg"}, InputKind::Svg);
+    corpora.emplace_back("plotter_svg", svgs);
+    std::vector<InputFile> ours = {{"demo_portrait.png", fs::path(AISKETCH_BENCH_DATA_DIR) / "fixtures/demo_portrait.png"}};
+    if (!portraits.empty()) {
+      for (const InputFile& f : collect_inputs({portraits}, InputKind::Sketch)) ours.push_back(f);
+    }
+    corpora.emplace_back("portraits", ours);
+  }
+  const std::vector<Variant> variants = parse_variants(variants_spec, {});
+  const fs::path tmp = fs::temp_directory_path() / ("bench_firmware_" + std::to_string(::getpid()));
+  fs::create_directories(tmp);
+  std::vector<Row> rows;
+  for (const auto& [corpus, inputs] : corpora) {
+    std::size_t done = 0;
+    for (const InputFile& input : inputs) {
+      if (limit && done >= limit) break;
+      ++done;
+      for (const Variant& v : variants) {
+        PlanOptions options = plan_options_from(v.flags, input.path.string());
+        PlanOutcome o;
+        try {
+          o = run_plan_pipeline(options);
+        } catch (const std::exception& e) {
+          std::cerr << "  " << input.id << " (" << v.label << "): " << e.what() << "\n";
+          continue;
+        }
+        if (!o.limit_issues.empty() || !o.safety.ok()) {
+          std::cerr << "  " << input.id << " (" << v.label << "): plan outside the limits, skipped\n";
+          continue;
+        }
+        const std::string gcode = trajectory_to_gcode(o.trajectory, options.profile);
+        const fs::path file = tmp / "drawing.gcode";
+        std::ofstream(file) << gcode;
+        Row r{corpus, input.id, v.label};
+        r.planned = o.trajectory.duration();
+        const Vec3 start = options.profile.home_mm;
+        const nlohmann::json a = run_fwsim(fwsim, file, start, false), b = run_fwsim(fwsim, file, start, true);
+        if (!a.is_object() || !b.is_object()) {
+          std::cerr << "  " << input.id << ": fwsim failed\n";
+          continue;
+        }
+        r.fw = a.value("total_s", 0.0);
+        r.fw_cpu = b.value("total_s", 0.0);
+        r.fw_errors = a.contains("errors") ? a["errors"].value("count", 0) : 0;
+        FirmwareModel ideal, avr;
+        avr.cpu = FirmwareCpu::avr();
+        const FirmwareEstimate e = estimate_firmware_time(gcode, options.profile, ideal);
+        r.est = e.total_s;
+        r.est_errors = int(e.errors.size());
+        r.est_cpu = estimate_firmware_time(gcode, options.profile, avr).total_s;
+        r.lines = e.moves;
+        rows.push_back(r);
+        std::cerr << "  " << corpus << " " << input.id << " " << v.label << ": fwsim " << fmt(r.fw, 2) << " / " << fmt(r.fw_cpu, 2) << " s, ours "
+                  << fmt(r.est, 2) << " / " << fmt(r.est_cpu, 2) << " s\n";
+      }
+    }
+  }
+  fs::remove_all(tmp);
+
+  std::ostringstream md;
+  md << "# Firmware 4.10 time: fwsim against robot/firmware_time_estimator\n\n"
+        "Every plan written as firmware 4.x G-code; fwsim from the profile's home (`--start`), without and with `--avr-cpu`.\n\n"
+        "| corpus | variant | files | planned s | fwsim s | fwsim+CPU s | estimator err max | err max (CPU) | err median | fw errors |\n"
+        "|---|---|---|---|---|---|---|---|---|---|\n";
+  double worst = 0, worst_cpu = 0;
+  int fw_errors = 0;
+  std::map<std::string, std::map<std::string, std::vector<double>>> by;  // corpus → variant → fw_cpu
+  std::map<std::pair<std::string, std::string>, double> fw_cpu_of;
+  for (const auto& [corpus, inputs] : corpora) {
+    (void)inputs;
+    for (const Variant& v : variants) {
+      std::vector<double> planned, fw, fwc, err, errc;
+      int errors = 0;
+      for (const Row& r : rows) {
+        if (r.corpus != corpus || r.variant != v.label) continue;
+        planned.push_back(r.planned);
+        fw.push_back(r.fw);
+        fwc.push_back(r.fw_cpu);
+        err.push_back(rel(r.est, r.fw));
+        errc.push_back(rel(r.est_cpu, r.fw_cpu));
+        errors += r.fw_errors;
+        fw_cpu_of[{r.input, r.variant}] = r.fw_cpu;
+      }
+      if (fw.empty()) continue;
+      const double emax = *std::max_element(err.begin(), err.end()), ecmax = *std::max_element(errc.begin(), errc.end());
+      worst = std::max(worst, emax);
+      worst_cpu = std::max(worst_cpu, ecmax);
+      fw_errors += errors;
+      by[corpus][v.label] = fwc;
+      md << "| " << corpus << " | " << v.label << " | " << fw.size() << " | " << fmt(median(planned)) << " | " << fmt(median(fw)) << " | " << fmt(median(fwc))
+         << " | " << fmt(100 * emax, 2) << "% | " << fmt(100 * ecmax, 2) << "% | " << fmt(100 * median(err), 2) << "% | " << errors << " |\n";
+    }
+  }
+  md << "\nTimes are medians over the files.\n\n## Targets\n\n| target | measured | met |\n|---|---|---|\n";
+  md << "| 0 firmware errors over every corpus plan | " << fw_errors << " | " << (fw_errors == 0 ? "yes" : "no") << " |\n";
+  md << "| estimator within 2% of fwsim on every file, without the CPU model | " << fmt(100 * worst, 2) << "% | " << (worst <= 0.02 ? "yes" : "no") << " |\n";
+  md << "| estimator within 2% of fwsim on every file, with the CPU model | " << fmt(100 * worst_cpu, 2) << "% | " << (worst_cpu <= 0.02 ? "yes" : "no") << " |\n";
+  if (variants.size() >= 2) {
+    std::vector<double> ratio;
+    for (const Row& r : rows) {
+      if (r.variant != variants[0].label) continue;
+      const auto it = fw_cpu_of.find({r.input, variants[1].label});
+      if (it != fw_cpu_of.end() && it->second > 0) ratio.push_back(r.fw_cpu / it->second);
+    }
+    const double m = median(ratio);
+    md << "| firmware time (CPU on) of " << variants[0].label << " ≤ 0.40× " << variants[1].label << ", median | " << fmt(m, 3) << "× | " << (m <= 0.40 ? "yes" : "no")
+       << " |\n";
+  }
+  if (by.count("aisketcher") && by["aisketcher"].count(variants[0].label)) {
+    md << "| firmware time (CPU on) of the AiSketcher sketches, " << variants[0].label << ", median | " << fmt(median(by["aisketcher"][variants[0].label])) << " s | (0.85× of 78 s: 66.3 s) |\n";
+  }
+  std::cout << md.str();
+  if (!out.empty()) std::ofstream(out) << md.str();
+  if (!json_out.empty()) {
+    nlohmann::json j = nlohmann::json::array();
+    for (const Row& r : rows) {
+      j.push_back({{"corpus", r.corpus}, {"input", r.input}, {"variant", r.variant}, {"planned_s", r.planned}, {"fwsim_s", r.fw}, {"fwsim_cpu_s", r.fw_cpu},
+                   {"estimate_s", r.est}, {"estimate_cpu_s", r.est_cpu}, {"fwsim_errors", r.fw_errors}, {"estimate_errors", r.est_errors}, {"lines", r.lines}});
+    }
+    std::ofstream(json_out) << j.dump(1) << "\n";
+  }
+  return 0;
+}

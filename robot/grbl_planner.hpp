@@ -1,0 +1,84 @@
+// The look-ahead planner of firmware 4.10 (Grbl 0.9j underneath), as a model that times blocks instead of
+// stepping them: an 18-slot ring that holds at most 17 blocks, junction speeds from the junction
+// deviation, a reverse and a forward pass after every added block (with Grbl's "planned" pointer, so
+// blocks the planner considers final are never revisited), and the oldest block executed only when the
+// ring is full, on the plan it has at that moment. Blocks are in joint space: 1 unit = 6400 steps = 80°,
+// per-axis speed and acceleration caps, speeds in units/min and accelerations in units/min² as the
+// firmware holds them. Block times come from the stepper's ramp classification (trapezoid, triangle,
+// acceleration or deceleration only), integrated exactly.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <functional>
+
+namespace aisketch {
+
+struct GrblBlock {
+  double length = 0;            // units (Euclidean over the three joints)
+  double entry_sqr = 0;         // (units/min)²
+  double max_entry_sqr = 0;
+  double max_junction_sqr = 0;
+  double nominal_sqr = 0;
+  double accel = 0;             // units/min²
+  std::uint32_t step_events = 0;
+  int tag = 0;                  // caller's tag (the file line)
+};
+
+// One block as the stepper runs it: the time, and the top speed reached (units/min).
+struct ExecutedBlock {
+  GrblBlock block;
+  double exit_speed = 0;  // units/min
+  double seconds = 0;
+  double top_speed = 0;
+};
+
+// The time in minutes of a block of length L, entry speed² v0sq, exit speed v1, nominal speed² vnsq and
+// acceleration a; vtop receives the top speed reached.
+double grbl_block_minutes(double L, double v0sq, double v1, double vnsq, double a, double& vtop);
+
+class GrblPlanner {
+ public:
+  static constexpr int kSlots = 18;  // BLOCK_BUFFER_SIZE of the Swift Pro build; one slot stays empty
+
+  struct Settings {
+    double junction_deviation = 0.01;                 // units ($11)
+    std::array<double, 3> max_rate{1e5, 1e5, 1e5};    // units/min per axis ($110–$112)
+    double steps_per_unit = 6400.0;                   // $100–$102
+  };
+
+  explicit GrblPlanner(Settings settings, std::function<void(const ExecutedBlock&)> on_executed);
+
+  // Adds the move to the absolute step target at feed (units/min; negative: the axes' max rate) with
+  // the given per-axis accelerations (units/min²). Returns false when the move has no steps (dropped).
+  // The caller makes room first with execute_oldest() when full().
+  bool add(const std::array<std::int32_t, 3>& target_steps, double feed, const std::array<double, 3>& axis_accel, int tag);
+
+  bool full() const { return tail_ == next_head_; }
+  bool empty() const { return head_ == tail_; }
+  int count() const { return (head_ - tail_ + kSlots) % kSlots; }
+  // Runs the oldest block on the current plan and discards it; false when empty.
+  bool execute_oldest();
+  void drain() {
+    while (execute_oldest()) {
+    }
+  }
+  const std::array<std::int32_t, 3>& position() const { return position_; }
+  // "$11=": applies to blocks added from now on.
+  void set_junction_deviation(double units) { settings_.junction_deviation = units; }
+
+ private:
+  static int next(int i) { return (i + 1) % kSlots; }
+  static int prev(int i) { return (i + kSlots - 1) % kSlots; }
+  void recalculate();
+
+  Settings settings_;
+  std::function<void(const ExecutedBlock&)> on_executed_;
+  std::array<GrblBlock, kSlots> ring_{};
+  int tail_ = 0, head_ = 0, next_head_ = 1, planned_ = 0;
+  std::array<std::int32_t, 3> position_{0, 0, 0};
+  std::array<double, 3> previous_unit_{0, 0, 0};
+  double previous_nominal_sqr_ = 0;
+};
+
+}  // namespace aisketch
