@@ -20,6 +20,8 @@
 #include "apps/plan_variants.hpp"
 #include "benchmarks/report_format.hpp"
 #include "robot/firmware_time_estimator.hpp"
+#include "robot/feedrate.hpp"
+#include "robot/gcode_lines.hpp"
 #include "robot/gcode_writer.hpp"
 
 namespace fs = std::filesystem;
@@ -40,9 +42,25 @@ nlohmann::json run_fwsim(const std::string& fwsim, const fs::path& gcode, const 
   return nlohmann::json::parse(out, nullptr, false);
 }
 
+// The writer before this one, as the baseline: one G1 per trajectory waypoint, F the plan's peak joint
+// speed on the segment (without the M204 line firmware 4.10 refuses).
+std::string per_waypoint_gcode(const Trajectory& trajectory, const RobotProfile& profile) {
+  GcodeLineWriter w(true, profile.gcode.max_line_chars);
+  w.command("M2400 S" + std::to_string(profile.gcode.work_mode));
+  const SegmentPeaks peaks = segment_peaks(trajectory);
+  for (std::size_t i = 0; i < trajectory.samples.size(); ++i) {
+    const TrajectorySample& s = trajectory.samples[i];
+    if (!s.waypoint) continue;
+    const double f = i == 0 ? profile.gcode.max_feedrate : feedrate_for_joint_speed(peaks.joint_deg_s[i], profile.gcode);
+    w.command("G1 X" + compact_number(s.tool_mm.x(), 2) + " Y" + compact_number(s.tool_mm.y(), 2) + " Z" + compact_number(s.tool_mm.z(), 2) + " F" +
+              compact_number(f, 2));
+  }
+  return w.str();
+}
+
 struct Row {
   std::string corpus, input, variant;
-  double fw = 0, fw_cpu = 0, est = 0, est_cpu = 0, planned = 0;
+  double fw = 0, fw_cpu = 0, est = 0, est_cpu = 0, planned = 0, baseline_cpu = 0;
   int fw_errors = 0, est_errors = 0, lines = 0;
 };
 
@@ -125,6 +143,11 @@ int main(int argc, char** argv) {
         r.est_errors = int(e.errors.size());
         r.est_cpu = estimate_firmware_time(gcode, options.profile, avr).total_s;
         r.lines = e.moves;
+        if (&v == &variants.front()) {
+          std::ofstream(file) << per_waypoint_gcode(o.trajectory, options.profile);
+          const nlohmann::json base = run_fwsim(fwsim, file, start, true);
+          if (base.is_object()) r.baseline_cpu = base.value("total_s", 0.0);
+        }
         rows.push_back(r);
         std::cerr << "  " << corpus << " " << input.id << " " << v.label << ": fwsim " << fmt(r.fw, 2) << " / " << fmt(r.fw_cpu, 2) << " s, ours "
                   << fmt(r.est, 2) << " / " << fmt(r.est_cpu, 2) << " s\n";
@@ -182,8 +205,18 @@ int main(int argc, char** argv) {
     md << "| firmware time (CPU on) of " << variants[0].label << " ≤ 0.40× " << variants[1].label << ", median | " << fmt(m, 3) << "× | " << (m <= 0.40 ? "yes" : "no")
        << " |\n";
   }
-  if (by.count("aisketcher") && by["aisketcher"].count(variants[0].label)) {
-    md << "| firmware time (CPU on) of the AiSketcher sketches, " << variants[0].label << ", median | " << fmt(median(by["aisketcher"][variants[0].label])) << " s | (0.85× of 78 s: 66.3 s) |\n";
+  {
+    std::vector<double> ratio, base;
+    for (const Row& r : rows) {
+      if (r.corpus != "aisketcher" || r.variant != variants[0].label || r.baseline_cpu <= 0) continue;
+      ratio.push_back(r.fw_cpu / r.baseline_cpu);
+      base.push_back(r.baseline_cpu);
+    }
+    if (!ratio.empty()) {
+      const double m = median(ratio);
+      md << "| firmware time (CPU on) of the AiSketcher sketches ≤ 0.85× the per-waypoint G-code of the same plans, median | " << fmt(m, 3) << "× ("
+         << fmt(median(by["aisketcher"][variants[0].label])) << " s against " << fmt(median(base)) << " s) | " << (m <= 0.85 ? "yes" : "no") << " |\n";
+    }
   }
   std::cout << md.str();
   if (!out.empty()) std::ofstream(out) << md.str();

@@ -1,6 +1,7 @@
 add_library(aisketch_robot STATIC
   feedrate.cpp
   firmware_emulator.cpp
+  firmware_feeds.cpp
   firmware_interpreter.cpp
   firmware_time_estimator.cpp
   gcode_lines.cpp

@@ -235,11 +235,14 @@ void FirmwareInterpreter::move(int mode, const Vec3& target, FirmwareLine& out, 
   }
   const Vec3 delta = (target - from) / double(pieces);
   out.pieces.reserve(pieces);
+  Vec3 last = from;
   for (unsigned i = 1; i <= pieces; ++i) {
     JointAngles qi;
-    if (arm_.solve(from + delta * double(i), qi) != LimitViolation::None) continue;  // skipped silently, as mc_line does
+    const Vec3 p = from + delta * double(i);
+    if (arm_.solve(p, qi) != LimitViolation::None) continue;  // skipped silently, as mc_line does
     steps_ = to_steps(qi);
-    out.pieces.push_back({steps_, feed, accel});
+    out.pieces.push_back({steps_, feed, accel, (p - last).norm()});
+    last = p;
   }
 }
 

@@ -32,6 +32,7 @@ struct FirmwarePiece {
   std::array<std::int32_t, 3> steps{0, 0, 0};  // absolute target: lower arm, upper arm, base
   double feed = 0;                             // units/min
   std::array<double, 3> accel{0, 0, 0};        // units/min² per axis
+  double tool_mm = 0;                          // the tool's straight travel over the piece
 };
 
 struct FirmwareLine {

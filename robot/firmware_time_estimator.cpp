@@ -61,7 +61,7 @@ class FirmwareRun {
         execute_oldest(Reason::Full);
       }
       piece();
-      planner_.add(p.steps, p.feed, p.accel, line_no);
+      planner_.add(p.steps, p.feed, p.accel, line_no, p.tool_mm);
     }
     if (line.mode >= 0 && !line.error) motion_lines_.push_back({line_no, z_from, interpreter_.tool_mm().z()});
     if (model_.window > 0 && line.kind == FirmwareLine::Kind::Command && ++in_window_ == model_.window) {
@@ -89,7 +89,11 @@ class FirmwareRun {
     ++est_.blocks;
     if (reason_ == Reason::Full && start > main_clock_) main_clock_ = start;  // the main loop waited for this slot
     if (reason_ == Reason::Due) ++est_.blocks_on_short_lookahead;
-    if (b.block.tag >= 1 && std::size_t(b.block.tag) <= line_time_.size()) line_time_[std::size_t(b.block.tag - 1)] += b.seconds;
+    if (b.block.tag >= 1 && std::size_t(b.block.tag) <= line_time_.size()) {
+      const std::size_t k = std::size_t(b.block.tag - 1);
+      line_time_[k] += b.seconds;
+      if (b.block.length > 0) line_peak_.resize(line_time_.size(), 0.0), line_peak_[k] = std::max(line_peak_[k], b.top_speed / 60.0 * b.block.tool_mm / b.block.length);
+    }
   }
 
   // The main loop spends its CPU time on a piece; blocks the stepper reaches meanwhile run on the plan
@@ -131,6 +135,7 @@ class FirmwareRun {
       const double t = line_time_[std::size_t(m.line_no - 1)];
       est_.line_no.push_back(m.line_no);
       est_.line_s.push_back(t);
+      est_.line_peak_mm_s.push_back(std::size_t(m.line_no - 1) < line_peak_.size() ? line_peak_[std::size_t(m.line_no - 1)] : 0.0);
       ++est_.moves;
       if (t > 0 && std::max(m.z_from, m.z_to) <= pen_z + model_.pen_tolerance_mm) est_.pen_down_s += t;
     }
@@ -143,7 +148,7 @@ class FirmwareRun {
   double stepper_clock_ = 0.0, main_clock_ = 0.0;
   bool running_ = false;
   Reason reason_ = Reason::Drain;
-  std::vector<double> line_time_;
+  std::vector<double> line_time_, line_peak_;
   std::vector<MotionLine> motion_lines_;
   FirmwareEstimate est_;
 };

@@ -45,6 +45,7 @@ struct FirmwareEstimate {
   int blocks_on_short_lookahead = 0;  // CPU model: blocks the stepper reached before the next piece
   std::vector<int> line_no;   // one entry per motion line that moved, in file order
   std::vector<double> line_s; // its time
+  std::vector<double> line_peak_mm_s;  // the tool's top speed on it (mm/s, from the blocks' top speeds)
   std::vector<double> ready_s;  // per file line: when the board has planned it and takes the next one from its buffer
   std::vector<FirmwareError> errors;
   int long_lines = 0;         // lines of 50 or more characters after the "#n" (they overrun the board's slot)

@@ -39,9 +39,10 @@ double grbl_block_minutes(double L, double v0sq, double v1, double vnsq, double 
 GrblPlanner::GrblPlanner(Settings settings, std::function<void(const ExecutedBlock&)> on_executed)
     : settings_(settings), on_executed_(std::move(on_executed)) {}
 
-bool GrblPlanner::add(const std::array<std::int32_t, 3>& target_steps, double feed, const std::array<double, 3>& axis_accel, int tag) {
+bool GrblPlanner::add(const std::array<std::int32_t, 3>& target_steps, double feed, const std::array<double, 3>& axis_accel, int tag, double tool_mm) {
   GrblBlock b;
   b.tag = tag;
+  b.tool_mm = tool_mm;
   b.accel = 1e38;
   std::array<double, 3> unit{0, 0, 0};
   double length_sqr = 0;

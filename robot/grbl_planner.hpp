@@ -23,6 +23,7 @@ struct GrblBlock {
   double accel = 0;             // units/min²
   std::uint32_t step_events = 0;
   int tag = 0;                  // caller's tag (the file line)
+  double tool_mm = 0;           // caller's: the tool's Cartesian travel over the block
 };
 
 // One block as the stepper runs it: the time, and the top speed reached (units/min).
@@ -52,7 +53,7 @@ class GrblPlanner {
   // Adds the move to the absolute step target at feed (units/min; negative: the axes' max rate) with
   // the given per-axis accelerations (units/min²). Returns false when the move has no steps (dropped).
   // The caller makes room first with execute_oldest() when full().
-  bool add(const std::array<std::int32_t, 3>& target_steps, double feed, const std::array<double, 3>& axis_accel, int tag);
+  bool add(const std::array<std::int32_t, 3>& target_steps, double feed, const std::array<double, 3>& axis_accel, int tag, double tool_mm = 0);
 
   bool full() const { return tail_ == next_head_; }
   bool empty() const { return head_ == tail_; }

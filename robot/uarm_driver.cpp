@@ -5,6 +5,7 @@
 #include <cmath>
 #include <deque>
 #include <map>
+#include <optional>
 #include <regex>
 #include <sstream>
 #include <stdexcept>
@@ -82,7 +83,18 @@ struct UarmDriver::Impl {
   int control_id = 900000;
   Impl(const std::string& device, const RobotProfile& p, DriverOptions o) : port(device), profile(p), options(o) {}
 
-  // Sends one control command and waits for its own reply (other lines are ignored).
+  std::deque<std::string> stash;  // lines read while waiting for a control reply, for the stream
+
+  std::optional<std::string> read_line(double timeout_s) {
+    if (!stash.empty()) {
+      std::string line = stash.front();
+      stash.pop_front();
+      return line;
+    }
+    return port.read_line(timeout_s);
+  }
+
+  // Sends one control command and waits for its own reply; other lines are kept for the stream.
   std::string command(const std::string& body, double timeout_s) {
     const int id = ++control_id;
     port.write_line("#" + std::to_string(id) + " " + body);
@@ -90,6 +102,7 @@ struct UarmDriver::Impl {
     const auto deadline = Clock::now() + std::chrono::duration<double>(timeout_s);
     while (Clock::now() < deadline) {
       const auto line = port.read_line(0.2);
+      if (line && line->rfind(tag, 0) != 0) stash.push_back(*line);
       if (line && line->rfind(tag, 0) == 0) {
         const std::string rest = line->substr(tag.size());
         if (rest.rfind("ok", 0) != 0) throw std::runtime_error("the arm refused '" + body + "': " + rest + " (" + error_meaning(rest.substr(0, 3)) + ")");
@@ -199,7 +212,7 @@ StreamResult UarmDriver::stream(const GcodeProgram& program, std::size_t from, b
         // Let what was sent finish (the answers come once the arm is idle), then pen up and home.
         impl_->command("S1000 V0", 5.0);
         while (std::any_of(sent.begin(), sent.end(), [&](bool b) { return b; })) {
-          const auto line = impl_->port.read_line(opt.reply_timeout_s);
+          const auto line = impl_->read_line(opt.reply_timeout_s);
           if (!line) break;
           if (line->size() > 1 && (*line)[0] == '$') {
             auto it = index_of.find(std::atoi(line->c_str() + 1));
@@ -259,7 +272,7 @@ StreamResult UarmDriver::stream(const GcodeProgram& program, std::size_t from, b
       std::size_t oldest = next;
       for (std::size_t k = next; k-- > from && sent[k] && !taken(k);) oldest = k;
       if (oldest < next) wait_s = std::clamp((predicted(program.ready_s[oldest], ready_base) - board_time()) * opt.time_scale, 0.001, 0.01);
-      const auto line = impl_->port.read_line(wait_s);
+      const auto line = impl_->read_line(wait_s);
       if (!line) {
         const double due = predicted(program.done_s[std::min(last_sent, n - 1)], done_base) * opt.time_scale;
         const double quiet = std::chrono::duration<double>(Clock::now() - last_heard).count();

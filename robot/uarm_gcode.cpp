@@ -3,11 +3,15 @@
 #include <algorithm>
 
 #include "robot/feedrate.hpp"
+#include "robot/firmware_feeds.hpp"
 #include "robot/gcode_lines.hpp"
 
 namespace aisketch {
 
 namespace {
+
+// How far merging a trajectory's waypoints into longer G1 lines may move the path (mm).
+constexpr double kMergeToleranceMm = 0.05;
 
 std::string xyz(const Vec3& p) {
   return "X" + compact_number(p.x(), 2) + " Y" + compact_number(p.y(), 2) + " Z" + compact_number(p.z(), 2);
@@ -17,19 +21,18 @@ std::string xyz(const Vec3& p) {
 
 std::string trajectory_to_uarm_gcode(const Trajectory& trajectory, const RobotProfile& profile) {
   const GcodeSettings& g = profile.gcode;
-  GcodeLineWriter w(true, g.max_line_chars);
-  w.comment("AiSketch drawing for " + profile.name + "; " + std::to_string(trajectory.samples.size()) + " samples, " +
-            compact_number(trajectory.duration(), 2) + " s planned");
-  w.comment("F is firmware 4.x joint speed: units of " + compact_number(g.joint_unit_deg, 2) + " deg per minute, at most " + compact_number(g.max_feedrate, 0));
-  w.command("M2400 S" + std::to_string(g.work_mode));
-  const SegmentPeaks peaks = segment_peaks(trajectory);
-  for (std::size_t i = 0; i < trajectory.samples.size(); ++i) {
-    const TrajectorySample& s = trajectory.samples[i];
-    if (!s.waypoint) continue;
-    const double f = i == 0 ? g.max_feedrate : feedrate_for_joint_speed(peaks.joint_deg_s[i], g);
-    w.command("G1 " + xyz(s.tool_mm) + " F" + compact_number(f, 2));
-  }
-  return w.str();
+  std::vector<FirmwareMove> moves = firmware_moves(trajectory, kMergeToleranceMm);
+  auto render = [&](const std::vector<FirmwareMove>& ms) {
+    GcodeLineWriter w(true, g.max_line_chars);
+    w.comment("AiSketch drawing for " + profile.name + "; " + std::to_string(ms.size()) + " moves, " + compact_number(trajectory.duration(), 2) +
+              " s planned");
+    w.comment("F is firmware 4.x joint speed: units of " + compact_number(g.joint_unit_deg, 2) + " deg per minute, at most " + compact_number(g.max_feedrate, 0));
+    w.command("M2400 S" + std::to_string(g.work_mode));
+    for (const FirmwareMove& m : ms) w.command("G1 " + xyz(m.to) + " F" + compact_number(std::clamp(m.feed, 0.01, g.max_feedrate), 2));
+    return w.str();
+  };
+  tune_feeds(moves, profile, render);
+  return render(moves);
 }
 
 std::string trajectory_to_uarm3_gcode(const Trajectory& trajectory, const RobotProfile& profile) {

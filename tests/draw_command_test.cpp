@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <functional>
 
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -67,15 +68,55 @@ TEST_F(DrawCommand, TheTrainedNetworkIsTheDefaultWhenItsEncoderIsFound) {
   EXPECT_FALSE(fs::exists(dir / "blank"));
 }
 
+// A data folder like the repository's, with models/ rebuilt by `models` (symlinks to the real files).
+fs::path data_copy(const fs::path& dir, const std::function<void(const fs::path& models)>& models) {
+  const fs::path data = dir / "data";
+  fs::create_directories(data / "models");
+  for (const auto& e : fs::directory_iterator(testing::data_dir())) {
+    if (e.path().filename() != "models") fs::create_directory_symlink(e.path(), data / e.path().filename());
+  }
+  for (const auto& e : fs::directory_iterator(fs::path(testing::data_dir()) / "models")) {
+    if (e.path().filename() != "cd-vgg19-16x") fs::create_symlink(e.path(), data / "models" / e.path().filename());
+  }
+  models(data / "models");
+  return data;
+}
+
+TEST_F(DrawCommand, WithoutSharedTheNetworkDrawsFromTheCommittedEncoder) {
+  const std::vector<std::string> no_shared = {"AISKETCH_SHARED=" + (dir / "no-shared").string(), "HOME=" + dir.string(), "AISKETCH_ENCODER="};
+  const fs::path out = dir / "draw";
+  const auto r = run_aisketch({"draw", demo_face(), "-o", out.string(), "--json", "-q"}, no_shared);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["vision"]["synthesizer"], "adain") << r.out;
+  EXPECT_EQ(r.err.find("warning"), std::string::npos) << r.err;
+}
+
+TEST_F(DrawCommand, ADamagedEncoderIsRefusedByItsChecksum) {
+  const fs::path data = data_copy(dir, [](const fs::path& models) {
+    fs::create_directories(models / "cd-vgg19-16x");
+    fs::copy_file(fs::path(testing::data_dir()) / "models/cd-vgg19-16x/encoder4_distilled.safetensors", models / "cd-vgg19-16x/encoder4_distilled.safetensors");
+    std::fstream f(models / "cd-vgg19-16x/encoder4_distilled.safetensors", std::ios::in | std::ios::out | std::ios::binary);
+    f.seekp(5000);
+    f.put('\x55');
+  });
+  const auto r = run_aisketch({"sketch", demo_face(), "-o", (dir / "damaged").string(), "-q"},
+                              {"AISKETCH_DATA=" + data.string(), "AISKETCH_SHARED=" + (dir / "no-shared").string(), "HOME=" + dir.string(), "AISKETCH_ENCODER="});
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("SHA-256"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "damaged"));
+}
+
 TEST_F(DrawCommand, WithoutTheEncoderTheClassicalSynthesizerTakesOverWithOneWarning) {
-  const std::vector<std::string> no_encoder = {"AISKETCH_SHARED=" + (dir / "no-shared").string(), "HOME=" + dir.string(), "AISKETCH_ENCODER="};
+  const fs::path data = data_copy(dir, [](const fs::path&) {});
+  const std::vector<std::string> no_encoder = {"AISKETCH_DATA=" + data.string(), "AISKETCH_SHARED=" + (dir / "no-shared").string(), "HOME=" + dir.string(),
+                                               "AISKETCH_ENCODER="};
   const auto r = run_aisketch({"sketch", demo_face(), "-o", (dir / "fallback").string(), "--alternatives", "2", "--json", "-q"}, no_encoder);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(nlohmann::json::parse(r.out)["synthesizer"], "xdog");
   const auto first = r.err.find("warning:");
   ASSERT_NE(first, std::string::npos) << r.err;
   EXPECT_EQ(r.err.find("warning:", first + 1), std::string::npos) << "warned more than once: " << r.err;
-  EXPECT_NE(r.err.find("fetch-models"), std::string::npos);
+  EXPECT_NE(r.err.find("cd-vgg19-16x"), std::string::npos);
   const auto forced = run_aisketch({"sketch", demo_face(), "-o", (dir / "forced").string(), "--synth", "adain", "-q"}, no_encoder);
   EXPECT_EQ(forced.exit_code, 2);
   EXPECT_NE(forced.err.find("encoder"), std::string::npos) << forced.err;

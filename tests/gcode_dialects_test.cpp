@@ -2,6 +2,7 @@
 // hand-computed cases.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 
 #include "kinematics/trajectory_limits.hpp"
@@ -66,12 +67,26 @@ TEST_P(Dialects, WhatIsWrittenParsesBackToTheWaypoints) {
       std::vector<const TrajectorySample*> waypoints;
       for (const auto& s : t.samples)
         if (s.waypoint) waypoints.push_back(&s);
-      ASSERT_EQ(path.size(), waypoints.size());
+      ASSERT_LE(path.size(), waypoints.size());
+      // Firmware 4.x merges straight runs: its points are waypoints, in order, and every waypoint left
+      // out lies within the merge tolerance of the line that replaced it.
+      std::size_t w = 0;
       for (std::size_t i = 0; i < path.size(); ++i) {
-        EXPECT_LT((path[i].tool_mm - waypoints[i]->tool_mm).norm(), 0.01) << i;
-        EXPECT_EQ(path[i].pen_down, waypoints[i]->tool_mm.z() <= profile.paper.z_mm + 1e-3);
+        const std::size_t from = w;
+        while (w < waypoints.size() && (path[i].tool_mm - waypoints[w]->tool_mm).norm() >= 0.01) ++w;
+        ASSERT_LT(w, waypoints.size()) << "point " << i << " is no waypoint";
+        if (i > 0) {
+          const Vec3 a = path[i - 1].tool_mm, b = path[i].tool_mm;
+          for (std::size_t k = from; k < w; ++k) {
+            const Vec3 p = waypoints[k]->tool_mm;
+            const double u = std::clamp((p - a).dot(b - a) / std::max(1e-12, (b - a).squaredNorm()), 0.0, 1.0);
+            EXPECT_LT((p - (a + u * (b - a))).norm(), 0.05 + 0.01) << "waypoint " << k;
+          }
+        }
+        EXPECT_EQ(path[i].pen_down, waypoints[w]->tool_mm.z() <= profile.paper.z_mm + 1e-3);
         EXPECT_GT(path[i].feed, 0.0);
         EXPECT_LE(path[i].feed, profile.gcode.max_feedrate);
+        ++w;
       }
       for (const GcodeCommand& c : parse_gcode(gcode)) EXPECT_GT(c.id, 0) << "uArm lines are numbered";
     }
@@ -168,6 +183,26 @@ TEST(FirmwareEstimator, ShortLinesAreSlowerThanOneLongLineOverTheSamePath) {
   for (int i = 1; i <= 100; ++i) many += "#" + std::to_string(i + 1) + " G1 X" + std::to_string(150 + i) + " Y-50 Z0 F100\n";
   const FirmwareEstimate a = estimate_firmware_time(many, profile), b = estimate_firmware_time(one, profile);
   EXPECT_GT(a.total_s, 1.5 * b.total_s);
+}
+
+TEST(FirmwareFeeds, TheArmNeverOutrunsTheProfilesSpeedsByTheFirmwaresOwnPlanner) {
+  const RobotProfile profile = load_robot_profile(testing::default_profile());
+  FirmwareModel board;
+  board.cpu = FirmwareCpu::avr();
+  for (unsigned seed = 1; seed <= 8; ++seed) {
+    const std::string gcode = trajectory_to_gcode(random_drawing(profile, seed), profile);
+    const FirmwareEstimate est = estimate_firmware_time(gcode, profile, board);
+    const std::vector<ToolpathPoint> path = gcode_toolpath(gcode, profile);
+    ASSERT_EQ(est.line_peak_mm_s.size(), path.size());
+    int fast = 0;
+    for (std::size_t i = 0; i < path.size(); ++i) {
+      const bool draw = i > 0 && path[i].pen_down && path[i - 1].pen_down;
+      const double cap = draw ? profile.motion.draw_speed_mm_s.value : profile.motion.travel_speed_mm_s.value;
+      EXPECT_LE(est.line_peak_mm_s[i], cap * 1.0 + 1e-6) << "seed " << seed << " line " << est.line_no[i];
+      fast += est.line_peak_mm_s[i] > 0.5 * cap;
+    }
+    EXPECT_GT(fast, 0) << "some line runs near its cap";
+  }
 }
 
 TEST(FirmwareEstimator, TheCpuAndAnAckWindowOnlyEverAddTime) {

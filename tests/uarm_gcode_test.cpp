@@ -1,5 +1,5 @@
-// G-code for firmware 4.x: numbered lines under the length limit, one G1 per waypoint, feedrates in
-// the firmware's joint units and never above its ceiling.
+// G-code for firmware 4.x: numbered lines under the length limit, at most one G1 per waypoint,
+// feedrates in the firmware's joint units and never above its ceiling.
 #include <gtest/gtest.h>
 
 #include <regex>
@@ -23,7 +23,7 @@ TEST(Feedrate, ConversionMatchesTheFirmwareCeiling) {
   EXPECT_NEAR(feedrate_for_joint_speed(joint_speed_for_feedrate(37.5, g), g), 37.5, 0.011);
 }
 
-TEST(UarmGcode, EveryWaypointIsOneShortNumberedLine) {
+TEST(UarmGcode, WaypointsBecomeShortNumberedLines) {
   const RobotProfile profile = load_robot_profile(testing::default_profile());
   const Workcell cell(profile);
   std::vector<Stroke> strokes(3);
@@ -53,7 +53,8 @@ TEST(UarmGcode, EveryWaypointIsOneShortNumberedLine) {
     }
   }
   const auto waypoints = std::count_if(traj.samples.begin(), traj.samples.end(), [](const auto& s) { return s.waypoint; });
-  EXPECT_EQ(moves, waypoints);
+  EXPECT_LE(moves, waypoints) << "straight runs merged, never split";
+  EXPECT_GE(moves, 6) << "the corners of the strokes and the pen changes stay";
 }
 
 }  // namespace
