@@ -32,7 +32,7 @@ add_library(aisketch_app STATIC
   tradeoff_command.cpp
   train_command.cpp
   train_config.cpp)
-target_link_libraries(aisketch_app PUBLIC aisketch_planning aisketch_vision aisketch_synthesis aisketch_robot aisketch_solvers CLI11::CLI11 Threads::Threads MPI::MPI_CXX opencv_imgcodecs PkgConfig::HTTPLIB SQLite::SQLite3)
+target_link_libraries(aisketch_app PUBLIC aisketch_planning aisketch_vision aisketch_synthesis aisketch_robot aisketch_solvers CLI11::CLI11 Threads::Threads MPI::MPI_CXX opencv_imgcodecs PkgConfig::HTTPLIB SQLite::SQLite3 OpenSSL::Crypto)
 target_compile_definitions(aisketch_app PRIVATE AISKETCH_DEFAULT_DATA_DIR="${AISKETCH_DATA_DIR}" AISKETCH_DEFAULT_WEB_DIR="${PROJECT_SOURCE_DIR}/web")
 aisketch_warnings(aisketch_app)
 

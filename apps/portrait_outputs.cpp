@@ -43,7 +43,7 @@ std::unique_ptr<SketchSynthesizer> make_synthesizer(const PortraitFlags& f, cons
       return s;
     }
     if (f.synth == "adain") throw InputError("--synth adain: " + w.missing);
-    warn_once("warning: " + w.missing + "; using the classical xdog synthesizer (run scripts/fetch-models)");
+    warn_once("warning: " + w.missing + "; using the classical xdog synthesizer (the encoder belongs in data/models/cd-vgg19-16x/, see data/models/README.md)");
   }
   if (!f.styles.empty() || hair_file) throw InputError("--style and --hair-style FILE need the adain synthesizer");
   return std::make_unique<XdogSynthesizer>();

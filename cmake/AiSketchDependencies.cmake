@@ -73,3 +73,4 @@ if(NOT TARGET aisketch::ompl)
     INTERFACE_INCLUDE_DIRECTORIES "${OMPL_INCLUDE_DIRS}"
     INTERFACE_LINK_LIBRARIES "${OMPL_LIBRARIES}")
 endif()
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)  # SHA-256 of the committed encoder
