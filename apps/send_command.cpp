@@ -93,8 +93,20 @@ int run_send(const SendArgs& a) {
   }
   g_control = nullptr;
   if (!a.quiet) std::cerr << "\n";
-  const nlohmann::json report = {{"file", a.file},          {"port", a.port},       {"completed", r.completed}, {"aborted", r.aborted},
-                                 {"lines", program.lines.size()}, {"next_line", r.next_line}, {"error", r.error}};
+  nlohmann::json report = {{"file", a.file},          {"port", a.port},       {"completed", r.completed}, {"aborted", r.aborted},
+                           {"lines", program.lines.size()}, {"next_line", r.next_line}, {"error", r.error},
+                           {"predicted_s", program.done_s.empty() ? 0.0 : program.done_s.back()}};
+  if (emulator) {
+    // What the emulated board saw, in the arm's seconds: the share of the drawing it stood still
+    // between blocks for want of input is the driver's figure of merit.
+    const EmulatorStats st = emulator->stats();
+    report["emulator"] = {{"moving_s", st.moving_s},
+                          {"starved_s", st.starved_s},
+                          {"starved_share", st.moving_s > 0 ? st.starved_s / (st.moving_s + st.starved_s) : 0.0},
+                          {"bytes_lost", st.bytes_lost},
+                          {"busy_replies", st.busy_replies},
+                          {"blocks", st.blocks}};
+  }
   if (a.json) std::cout << report.dump(2) << std::endl;
   if (r.completed) {
     if (!a.json) std::cout << "drawing sent: " << program.lines.size() << " lines acknowledged" << std::endl;

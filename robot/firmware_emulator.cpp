@@ -97,11 +97,20 @@ struct FirmwareEmulator::Impl {
     line_buffer.clear();
   }
 
+  // Replies go out in order; a delayed link holds each one back without stopping the board.
+  std::deque<std::pair<Clock::time_point, std::string>> outbox;
   void reply(const std::string& text) {
     if (closed) return;
-    if (options.faults.reply_delay_s > 0) std::this_thread::sleep_for(seconds(options.faults.reply_delay_s));
-    const std::string line = text + "\n";
-    if (::write(master, line.data(), line.size()) < 0) closed = true;
+    const auto due = Clock::now() + seconds(options.faults.reply_delay_s);
+    outbox.emplace_back(outbox.empty() ? due : std::max(due, outbox.back().first), text + "\n");
+    send_due();
+  }
+  void send_due() {
+    while (!closed && !outbox.empty() && outbox.front().first <= Clock::now()) {
+      const std::string& line = outbox.front().second;
+      if (::write(master, line.data(), line.size()) < 0) closed = true;
+      outbox.pop_front();
+    }
   }
   void reply(int id, const std::string& what) {
     std::string text(1, '$');
@@ -319,6 +328,8 @@ struct FirmwareEmulator::Impl {
     reply("@1");
     main_free_at = Clock::now();
     while (!stop && !closed) {
+      advance(Clock::now());  // the board up to the moment the new bytes are read
+      if (closed) return;
       const bool had_work = main_has_work();
       receive();
       const auto now = Clock::now();
@@ -326,6 +337,7 @@ struct FirmwareEmulator::Impl {
       advance(now);
       if (closed) return;
       flush_oks_when_idle();
+      send_due();
     }
   }
 };
@@ -344,6 +356,7 @@ const std::string& FirmwareEmulator::reconnect() {
   impl_->closed = false;
   impl_->rx.clear();
   impl_->line_buffer.clear();
+  impl_->outbox.clear();
   impl_->master = posix_openpt(O_RDWR | O_NOCTTY);
   if (impl_->master < 0 || grantpt(impl_->master) != 0 || unlockpt(impl_->master) != 0) throw std::runtime_error("cannot create a pseudo-terminal for the emulator");
   impl_->device = ptsname(impl_->master);

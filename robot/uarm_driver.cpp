@@ -136,13 +136,26 @@ StreamResult UarmDriver::stream(const GcodeProgram& program, std::size_t from, b
   std::vector<int> resends(n, 0);
   std::map<int, std::size_t> index_of;
   for (std::size_t i = 0; i < n; ++i) index_of[program.ids[i]] = i;
-  // The board's clock: model seconds since the stream's first line, stretched to err late.
+  // The board's clock, in model seconds since the stream (re)started. Each line sent gets the time the
+  // board will have taken it (planned it and gone on to the next) and the time its motion will have
+  // run: no earlier than it was sent, and one model step (stretched by the slack) after the line
+  // before, so that a line sent late shifts what follows instead of the prediction running ahead.
   Clock::time_point t0 = Clock::now();
-  double ready_base = 0.0, done_base = 0.0;
+  std::size_t chain_base = from;  // the first line of the current chain
+  std::vector<double> taken_at(n, 0.0), done_at(n, 0.0);
   auto board_time = [&] { return std::chrono::duration<double>(Clock::now() - t0).count() / opt.time_scale; };
-  auto predicted = [&](double model_s, double base) { return (1.0 + opt.pace_slack) * (model_s - base) + opt.pace_margin_s; };
-  auto taken = [&](std::size_t i) { return acked[i] || board_time() >= predicted(program.ready_s[i], ready_base); };
-  auto run = [&](std::size_t i) { return acked[i] || board_time() >= predicted(program.done_s[i], done_base); };
+  // The margin has a floor in wall-clock time too, for a sped-up emulator that reads its port every ms.
+  const double margin_s = std::max(opt.pace_margin_s, 0.005 / opt.time_scale);
+  const double stretch = 1.0 + opt.pace_slack;
+  auto predict = [&](std::size_t k, double now_s) {
+    const bool first = k == chain_base;
+    const double ready_before = k > 0 ? program.ready_s[k - 1] : 0.0;
+    const double taken_before = first ? 0.0 : taken_at[k - 1], done_before = first ? 0.0 : done_at[k - 1];
+    taken_at[k] = std::max(now_s, taken_before + stretch * std::max(0.0, program.ready_s[k] - ready_before));
+    done_at[k] = std::max(done_before, taken_at[k]) + stretch * program.seconds[k];
+  };
+  auto taken = [&](std::size_t i) { return acked[i] || board_time() >= taken_at[i] + margin_s; };
+  auto run = [&](std::size_t i) { return acked[i] || board_time() >= done_at[i] + margin_s; };
   auto first_unacked = [&] {
     std::size_t i = from;
     while (i < n && acked[i]) ++i;
@@ -200,7 +213,7 @@ StreamResult UarmDriver::stream(const GcodeProgram& program, std::size_t from, b
       impl_->command("G1 " + xyz(back + Vec3(0, 0, lift)) + f, opt.reply_timeout_s);
       impl_->command("G1 " + xyz(back) + f, opt.reply_timeout_s);
     }
-    if (from > 0 && from <= n) ready_base = program.ready_s[from - 1], done_base = program.done_s[from - 1];
+    chain_base = from;
     std::size_t rewind = n;  // the earliest line the firmware turned away, to send again once the arm is idle
     bool paused = false;
     auto last_heard = Clock::now();
@@ -251,8 +264,7 @@ StreamResult UarmDriver::stream(const GcodeProgram& program, std::size_t from, b
         next = rewind;
         rewind = n;
         // The board starts again from rest: its clock restarts at the resent line.
-        ready_base = next > 0 ? program.ready_s[next - 1] : 0.0;
-        done_base = next > 0 ? program.done_s[next - 1] : 0.0;
+        chain_base = next;
         t0 = Clock::now();
       }
       // Send while what the board has not yet taken fits its receive buffer and its queue.
@@ -261,6 +273,7 @@ StreamResult UarmDriver::stream(const GcodeProgram& program, std::size_t from, b
         for (std::size_t k = next; k-- > from && sent[k] && !taken(k);) bytes += program.lines[k].size() + 1, ++lines;
         if (next > from && (bytes > std::size_t(opt.rx_bytes) || lines > std::size_t(opt.window))) break;
         impl_->port.write_line(program.lines[next]);
+        predict(next, board_time());
         sent[next++] = true;
       }
       last_sent = next > from ? next - 1 : from;
@@ -271,10 +284,10 @@ StreamResult UarmDriver::stream(const GcodeProgram& program, std::size_t from, b
       double wait_s = 0.01;
       std::size_t oldest = next;
       for (std::size_t k = next; k-- > from && sent[k] && !taken(k);) oldest = k;
-      if (oldest < next) wait_s = std::clamp((predicted(program.ready_s[oldest], ready_base) - board_time()) * opt.time_scale, 0.001, 0.01);
+      if (oldest < next) wait_s = std::clamp((taken_at[oldest] + margin_s - board_time()) * opt.time_scale, 0.001, 0.01);
       const auto line = impl_->read_line(wait_s);
       if (!line) {
-        const double due = predicted(program.done_s[std::min(last_sent, n - 1)], done_base) * opt.time_scale;
+        const double due = (done_at[std::min(last_sent, n - 1)] + margin_s) * opt.time_scale;
         const double quiet = std::chrono::duration<double>(Clock::now() - last_heard).count();
         const double since_start = std::chrono::duration<double>(Clock::now() - t0).count();
         if (outstanding && !paused && quiet > opt.reply_timeout_s && since_start > due + opt.reply_timeout_s) {
