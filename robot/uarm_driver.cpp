@@ -182,6 +182,11 @@ StreamResult UarmDriver::stream(const GcodeProgram& program, std::size_t from, b
   };
   std::size_t next = from;
   try {
+    // Replies still pending from an earlier stream (a previous job's lines share these numbers) would
+    // be taken for this one's.
+    impl_->stash.clear();
+    while (impl_->port.read_line(0.001)) {
+    }
     if (lift_first && from > 0) {
       // Where the arm stands, straight up, over the last line it ran, and down onto it.
       Vec3 here = program.target[from - 1];

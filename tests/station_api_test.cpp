@@ -3,6 +3,9 @@
 // restart mid-drawing, and a terminal that drops off and resumes with nothing drawn twice or skipped.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <iterator>
+
 #include <atomic>
 #include <fstream>
 #include <mutex>
@@ -220,7 +223,7 @@ TEST_F(Station, JobsAreDrawnInTheOrderDrawWasPressedAndACancelStopsTheArm) {
   const json jb = job(b), ja = job(a);
   EXPECT_EQ(jb["state"], "cancelled");
   EXPECT_LT(jb["progress"]["lines_done"].get<int>(), jb["progress"]["lines_total"].get<int>());
-  EXPECT_EQ(ja["state"], "done");
+  EXPECT_EQ(ja["state"], "done") << ja.dump();
   const RobotProfile profile = load_robot_profile(testing::default_profile());
   EXPECT_LT((t.terminal->emulator()->position() - profile.home_mm).norm(), 0.01) << "the arm ends at home";
 }
@@ -279,7 +282,13 @@ TEST_F(Station, ATerminalThatDropsOffMidJobResumesItWithNothingDrawnTwiceOrSkipp
   EXPECT_FALSE(drawn.empty());
   EXPECT_FALSE(after.empty());
   drawn.insert(after.begin(), after.end());
-  EXPECT_EQ(drawn, testing::pen_down(testing::planned_moves(program, profile), profile.paper.z_mm));
+  const auto planned = testing::pen_down(testing::planned_moves(program, profile), profile.paper.z_mm);
+  std::vector<testing::Segment> extra, missing;
+  std::set_difference(drawn.begin(), drawn.end(), planned.begin(), planned.end(), std::back_inserter(extra));
+  std::set_difference(planned.begin(), planned.end(), drawn.begin(), drawn.end(), std::back_inserter(missing));
+  EXPECT_TRUE(extra.empty() && missing.empty()) << extra.size() << " segments drawn twice or not planned, " << missing.size() << " planned and not drawn, of "
+                                                << planned.size() << " (first run " << testing::pen_down(testing::executed_moves(*first->terminal->emulator()), profile.paper.z_mm).size()
+                                                << ", second " << after.size() << ")";
 }
 
 TEST_F(Station, ATerminalRefusesABadNameAMissingArmAndAnotherRobot) {
