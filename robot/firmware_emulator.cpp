@@ -250,9 +250,13 @@ struct FirmwareEmulator::Impl {
     while (!closed) {
       const auto t_block = stepper_busy ? block_end : never;
       const auto t_main = main_has_work() && !blocked() ? main_free_at : never;
-      const auto t = std::min(t_block, t_main);
+      const auto t_wire = wire.empty() ? never : wire.front().first;
+      const auto t = std::min({t_block, t_main, t_wire});
       if (t > now) break;
-      if (t_block <= t_main) {
+      if (t_wire == t) {
+        byte_arrives(t_wire);
+        try_start(t_wire);
+      } else if (t_block <= t_main) {
         finish_block();
         if (closed) return;
         try_start(t_block);
@@ -305,18 +309,37 @@ struct FirmwareEmulator::Impl {
     pending_oks.clear();
   }
 
+  // Bytes on their way into the receive buffer, each with the time it reaches the board. What one read
+  // returns arrived between this read and the last one; it is spread evenly over that interval, so
+  // that the emulator's own scheduling delays on a loaded machine do not look like a host that
+  // overran the buffer.
+  std::deque<std::pair<Clock::time_point, char>> wire;
+  Clock::time_point last_read = Clock::now();
+
   void receive() {
     pollfd p{master, POLLIN, 0};
     ::poll(&p, 1, 1);
-    if (!(p.revents & POLLIN)) return;
-    char buf[512];
-    const ssize_t n = ::read(master, buf, sizeof(buf));
-    if (n <= 0) return;
-    const std::size_t room = std::size_t(std::max(0, options.rx_bytes - int(rx.size())));
-    rx.append(buf, std::min(room, std::size_t(n)));
-    if (std::size_t(n) > room) {
+    const auto now = Clock::now();
+    if (p.revents & POLLIN) {
+      char buf[512];
+      const ssize_t n = ::read(master, buf, sizeof(buf));
+      const auto span = now - std::max(last_read, now - std::chrono::milliseconds(50));
+      for (ssize_t i = 0; i < n; ++i) wire.emplace_back(now - span + span * (i + 1) / n, buf[i]);
+    }
+    last_read = now;
+  }
+
+  // A byte reaches the board: kept when the receive buffer has room, else lost.
+  void byte_arrives(const Clock::time_point t) {
+    const bool had_work = main_has_work();
+    const char c = wire.front().second;
+    wire.pop_front();
+    if (int(rx.size()) < options.rx_bytes) {
+      rx.push_back(c);
+      if (!had_work && main_has_work()) main_free_at = std::max(main_free_at, t);  // a line completed at an idle loop
+    } else {
       std::lock_guard<std::mutex> lock(mutex);
-      stats.bytes_lost += long(std::size_t(n) - room);
+      ++stats.bytes_lost;
     }
   }
 
@@ -328,13 +351,8 @@ struct FirmwareEmulator::Impl {
     reply("@1");
     main_free_at = Clock::now();
     while (!stop && !closed) {
-      advance(Clock::now());  // the board up to the moment the new bytes are read
-      if (closed) return;
-      const bool had_work = main_has_work();
       receive();
-      const auto now = Clock::now();
-      if (!had_work && main_has_work()) main_free_at = std::max(main_free_at, now);  // bytes arrived at an idle loop
-      advance(now);
+      advance(Clock::now());
       if (closed) return;
       flush_oks_when_idle();
       send_due();
@@ -357,6 +375,7 @@ const std::string& FirmwareEmulator::reconnect() {
   impl_->rx.clear();
   impl_->line_buffer.clear();
   impl_->outbox.clear();
+  impl_->wire.clear();
   impl_->master = posix_openpt(O_RDWR | O_NOCTTY);
   if (impl_->master < 0 || grantpt(impl_->master) != 0 || unlockpt(impl_->master) != 0) throw std::runtime_error("cannot create a pseudo-terminal for the emulator");
   impl_->device = ptsname(impl_->master);

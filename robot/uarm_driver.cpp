@@ -144,8 +144,8 @@ StreamResult UarmDriver::stream(const GcodeProgram& program, std::size_t from, b
   std::size_t chain_base = from;  // the first line of the current chain
   std::vector<double> taken_at(n, 0.0), done_at(n, 0.0);
   auto board_time = [&] { return std::chrono::duration<double>(Clock::now() - t0).count() / opt.time_scale; };
-  // The margin has a floor in wall-clock time too, for a sped-up emulator that reads its port every ms.
-  const double margin_s = std::max(opt.pace_margin_s, 0.005 / opt.time_scale);
+  // The margin has a floor in wall-clock time too (20 ms), for a sped-up emulator on a loaded machine.
+  const double margin_s = std::max(opt.pace_margin_s, 0.02 / opt.time_scale);
   const double stretch = 1.0 + opt.pace_slack;
   auto predict = [&](std::size_t k, double now_s) {
     const bool first = k == chain_base;

@@ -21,7 +21,7 @@ namespace aisketch {
 
 struct DriverOptions {
   int window = 16;                // lines sent and not yet taken by the board, at most (its queue holds 20)
-  int rx_bytes = 120;             // bytes sent and not yet taken by the board, at most (its buffer holds 128)
+  int rx_bytes = 112;             // bytes sent and not yet taken by the board, at most (its buffer holds 128)
   double pace_slack = 0.01;       // the board is assumed this much slower than the model (relative)
   double pace_margin_s = 0.05;    // and this much later (seconds), so the prediction errs on the safe side
   double time_scale = 1.0;        // the arm's time per model second (0.01 for an emulator at 100×)

@@ -223,7 +223,7 @@ TEST_F(Station, JobsAreDrawnInTheOrderDrawWasPressedAndACancelStopsTheArm) {
   const json jb = job(b), ja = job(a);
   EXPECT_EQ(jb["state"], "cancelled");
   EXPECT_LT(jb["progress"]["lines_done"].get<int>(), jb["progress"]["lines_total"].get<int>());
-  EXPECT_EQ(ja["state"], "done") << ja.dump();
+  EXPECT_EQ(ja["state"], "done") << ja.dump() << " lost " << t.terminal->emulator()->stats().bytes_lost << " busy " << t.terminal->emulator()->stats().busy_replies;
   const RobotProfile profile = load_robot_profile(testing::default_profile());
   EXPECT_LT((t.terminal->emulator()->position() - profile.home_mm).norm(), 0.01) << "the arm ends at home";
 }
