@@ -72,8 +72,10 @@ FeedTuning tune_feeds(std::vector<FirmwareMove>& moves, const RobotProfile& prof
   const double max_f = profile.gcode.max_feedrate, unit = profile.gcode.joint_unit_deg;
   const double draw_cap = profile.motion.draw_speed_mm_s.value, travel_cap = profile.motion.travel_speed_mm_s.value;
   auto cap_of = [&](const FirmwareMove& m) { return m.draw ? draw_cap : travel_cap; };
-  // Start from the F whose joint speed gives the cap along the whole move's joint path.
+  // Start from the F whose joint speed gives the cap along the whole move's joint path; never go below
+  // half of it (the model's top speeds are not exact to the step, and a lower F is only slower).
   Vec3 from = profile.home_mm;
+  std::vector<double> floor_f(moves.size(), 0.01);
   for (FirmwareMove& m : moves) {
     JointAngles a, b;
     const double d = (m.to - from).norm();
@@ -82,6 +84,7 @@ FeedTuning tune_feeds(std::vector<FirmwareMove>& moves, const RobotProfile& prof
       const double joint_units = std::sqrt(std::pow(b.base - a.base, 2) + std::pow(b.lower - a.lower, 2) + std::pow(b.upper - a.upper, 2)) / unit;
       m.feed = std::clamp(cap_of(m) * joint_units / d * 60.0, 1.0, max_f);
     }
+    floor_f[std::size_t(&m - moves.data())] = 0.5 * m.feed;
     from = m.to;
   }
   FirmwareModel board;
@@ -109,7 +112,7 @@ FeedTuning tune_feeds(std::vector<FirmwareMove>& moves, const RobotProfile& prof
     for (std::size_t i = 0; i < moves.size(); ++i) {
       const double peak = est.line_peak_mm_s[i], cap = cap_of(moves[i]);
       const double ratio = peak > 1e-9 ? kAim * cap / peak : 2.0;
-      if (peak > cap) moves[i].feed = std::max(0.01, moves[i].feed * std::max(0.3, ratio));
+      if (peak > cap) moves[i].feed = std::max(floor_f[i], moves[i].feed * std::max(0.3, ratio));
       else if (raising) moves[i].feed = std::min(max_f, moves[i].feed * std::min(1.6, ratio));
     }
   }

@@ -92,7 +92,12 @@ class FirmwareRun {
     if (b.block.tag >= 1 && std::size_t(b.block.tag) <= line_time_.size()) {
       const std::size_t k = std::size_t(b.block.tag - 1);
       line_time_[k] += b.seconds;
-      if (b.block.length > 0) line_peak_.resize(line_time_.size(), 0.0), line_peak_[k] = std::max(line_peak_[k], b.top_speed / 60.0 * b.block.tool_mm / b.block.length);
+      // Top joint speed per line, and the line's tool travel per joint travel over all its blocks (one
+      // block's ratio is noisy: its steps are truncated, so a tiny block can lag its piece or catch up).
+      line_peak_.resize(line_time_.size(), 0.0), line_tool_.resize(line_time_.size(), 0.0), line_joint_.resize(line_time_.size(), 0.0);
+      line_peak_[k] = std::max(line_peak_[k], b.top_speed / 60.0);
+      line_tool_[k] += b.block.tool_mm;
+      line_joint_[k] += b.block.length;
     }
   }
 
@@ -135,7 +140,8 @@ class FirmwareRun {
       const double t = line_time_[std::size_t(m.line_no - 1)];
       est_.line_no.push_back(m.line_no);
       est_.line_s.push_back(t);
-      est_.line_peak_mm_s.push_back(std::size_t(m.line_no - 1) < line_peak_.size() ? line_peak_[std::size_t(m.line_no - 1)] : 0.0);
+      const std::size_t k = std::size_t(m.line_no - 1);
+      est_.line_peak_mm_s.push_back(k < line_peak_.size() && line_joint_[k] > 0 ? line_peak_[k] * line_tool_[k] / line_joint_[k] : 0.0);
       ++est_.moves;
       if (t > 0 && std::max(m.z_from, m.z_to) <= pen_z + model_.pen_tolerance_mm) est_.pen_down_s += t;
     }
@@ -148,7 +154,7 @@ class FirmwareRun {
   double stepper_clock_ = 0.0, main_clock_ = 0.0;
   bool running_ = false;
   Reason reason_ = Reason::Drain;
-  std::vector<double> line_time_, line_peak_;
+  std::vector<double> line_time_, line_peak_, line_tool_, line_joint_;
   std::vector<MotionLine> motion_lines_;
   FirmwareEstimate est_;
 };
