@@ -77,6 +77,8 @@ int main(int argc, char** argv) {
   app.add_option("--variants", variants_spec, "Planner variants (apps/plan_variants); the first is the one measured against the others")->capture_default_str();
   app.add_option("--portraits", portraits, "A folder of our own portrait sketches (PNG) to include");
   app.add_option("--limit", limit, "Plan at most this many inputs per corpus (0: all)");
+  std::string only = "aisketcher,plotter_svg,portraits";
+  app.add_option("--corpora", only, "Which corpora to run")->capture_default_str();
   app.add_option("--out", out, "Write the Markdown report here");
   app.add_option("--json", json_out, "Write every row as JSON here");
   CLI11_PARSE(app, argc, argv);
@@ -105,6 +107,7 @@ int main(int argc, char** argv) {
   fs::create_directories(tmp);
   std::vector<Row> rows;
   for (const auto& [corpus, inputs] : corpora) {
+    if (("," + only + ",").find("," + corpus + ",") == std::string::npos) continue;
     std::size_t done = 0;
     for (const InputFile& input : inputs) {
       if (limit && done >= limit) break;
