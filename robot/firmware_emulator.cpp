@@ -69,6 +69,7 @@ struct FirmwareEmulator::Impl {
   bool in_line = false;
   Clock::time_point main_free_at;
   bool stepper_busy = false;
+  bool running = false;  // the stepper in a cycle: it runs blocks back to back until it runs dry
   Clock::time_point block_end;
   long block_record = -1;
   std::optional<Clock::time_point> last_block_end;
@@ -219,7 +220,7 @@ struct FirmwareEmulator::Impl {
   void try_start(const Clock::time_point t) {
     if (stepper_busy || planner->empty() || !powered) return;
     const bool continuing = running && last_block_end;
-    if (!(continuing || planner->count() >= FirmwareLimits::kPlannerBlocks || !main_has_work())) return;
+    if (!(continuing || planner->full() || !main_has_work())) return;
     planner->execute_oldest();
     const Clock::time_point start = continuing ? *last_block_end : t;
     {
@@ -296,7 +297,6 @@ struct FirmwareEmulator::Impl {
     master = -1;
   }
 
-  bool running = false;
 
   void flush_oks_when_idle() {
     if (stepper_busy || !planner->empty() || in_line) {

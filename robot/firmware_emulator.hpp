@@ -18,6 +18,7 @@
 
 #include "core/geometry.hpp"
 #include "kinematics/robot_profile.hpp"
+#include "robot/firmware_interpreter.hpp"
 
 namespace aisketch {
 
@@ -32,8 +33,8 @@ struct EmulatorFaults {
 
 struct EmulatorOptions {
   double time_scale = 1.0;  // 0.01: motions (and the board's CPU) run 100× faster than on the arm
-  int queue_lines = 20;
-  int rx_bytes = 128;
+  int queue_lines = FirmwareLimits::kQueueLines;
+  int rx_bytes = FirmwareLimits::kRxBytes;
   int max_line_chars = 50;  // without spaces, "#n" included
   bool cpu = true;          // the ATmega2560's time per line and per piece
   EmulatorFaults faults;

@@ -76,7 +76,8 @@ FeedTuning tune_feeds(std::vector<FirmwareMove>& moves, const RobotProfile& prof
   // half of it (the model's top speeds are not exact to the step, and a lower F is only slower).
   Vec3 from = profile.home_mm;
   std::vector<double> floor_f(moves.size(), 0.01);
-  for (FirmwareMove& m : moves) {
+  for (std::size_t i = 0; i < moves.size(); ++i) {
+    FirmwareMove& m = moves[i];
     JointAngles a, b;
     const double d = (m.to - from).norm();
     m.feed = max_f;
@@ -84,7 +85,7 @@ FeedTuning tune_feeds(std::vector<FirmwareMove>& moves, const RobotProfile& prof
       const double joint_units = std::sqrt(std::pow(b.base - a.base, 2) + std::pow(b.lower - a.lower, 2) + std::pow(b.upper - a.upper, 2)) / unit;
       m.feed = std::clamp(cap_of(m) * joint_units / d * 60.0, 1.0, max_f);
     }
-    floor_f[std::size_t(&m - moves.data())] = 0.5 * m.feed;
+    floor_f[i] = 0.5 * m.feed;
     from = m.to;
   }
   FirmwareModel board;

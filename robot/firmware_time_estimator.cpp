@@ -27,7 +27,7 @@ class FirmwareRun {
     std::string raw;
     int line_no = 0;
     while (std::getline(in, raw)) {
-      line_time_.push_back(0.0);
+      for (auto* v : {&line_time_, &line_peak_, &line_tool_, &line_joint_}) v->push_back(0.0);
       one_line(raw, ++line_no);
       est_.ready_s.push_back(std::max(main_clock_, stepper_clock_));
     }
@@ -94,7 +94,6 @@ class FirmwareRun {
       line_time_[k] += b.seconds;
       // Top joint speed per line, and the line's tool travel per joint travel over all its blocks (one
       // block's ratio is noisy: its steps are truncated, so a tiny block can lag its piece or catch up).
-      line_peak_.resize(line_time_.size(), 0.0), line_tool_.resize(line_time_.size(), 0.0), line_joint_.resize(line_time_.size(), 0.0);
       line_peak_[k] = std::max(line_peak_[k], b.top_speed / 60.0);
       line_tool_[k] += b.block.tool_mm;
       line_joint_[k] += b.block.length;
@@ -141,7 +140,7 @@ class FirmwareRun {
       est_.line_no.push_back(m.line_no);
       est_.line_s.push_back(t);
       const std::size_t k = std::size_t(m.line_no - 1);
-      est_.line_peak_mm_s.push_back(k < line_peak_.size() && line_joint_[k] > 0 ? line_peak_[k] * line_tool_[k] / line_joint_[k] : 0.0);
+      est_.line_peak_mm_s.push_back(line_joint_[k] > 0 ? line_peak_[k] * line_tool_[k] / line_joint_[k] : 0.0);
       ++est_.moves;
       if (t > 0 && std::max(m.z_from, m.z_to) <= pen_z + model_.pen_tolerance_mm) est_.pen_down_s += t;
     }
@@ -160,17 +159,6 @@ class FirmwareRun {
 };
 
 }  // namespace
-
-BlockLimits firmware_block_limits(double f) { return {f / 60.0, 0.5 + f * 4.5 / 100.0}; }
-
-double block_time(double length, double v0, double v1, double vmax, double a) {
-  if (length <= 0) return 0.0;
-  const double vp = std::min(vmax, std::sqrt(std::max(0.0, (2 * a * length + v0 * v0 + v1 * v1) / 2)));
-  if (vp <= 0) return 0.0;
-  const double d_up = std::max(0.0, (vp * vp - v0 * v0) / (2 * a)), d_down = std::max(0.0, (vp * vp - v1 * v1) / (2 * a));
-  const double cruise = std::max(0.0, length - d_up - d_down);
-  return std::max(0.0, vp - v0) / a + std::max(0.0, vp - v1) / a + cruise / vp;
-}
 
 FirmwareEstimate estimate_firmware_time(const std::string& gcode, const RobotProfile& profile, const FirmwareModel& model) {
   if (profile.gcode.dialect != "uarm_swift_pro_4") throw std::invalid_argument("the firmware time model covers uarm_swift_pro_4 only, not " + profile.gcode.dialect);

@@ -21,7 +21,6 @@ namespace aisketch {
 struct FirmwareCpu {
   double line_s = 0.0;   // parsing, settings and the start-point kinematics of one line
   double piece_s = 0.0;  // inverse kinematics and planning of one mc_line piece
-  bool modelled() const { return line_s > 0 || piece_s > 0; }
   // The ATmega2560 at 16 MHz, measured in simavr (fwsim's README): 3.07 ms per line, 4.69 ms per piece.
   static FirmwareCpu avr() { return {3.07e-3, 4.69e-3}; }
 };
@@ -53,14 +52,5 @@ struct FirmwareEstimate {
 
 // Throws std::invalid_argument for a profile whose dialect is not uarm_swift_pro_4.
 FirmwareEstimate estimate_firmware_time(const std::string& gcode, const RobotProfile& profile, const FirmwareModel& model = {});
-
-// Firmware 4.x top speed (joint units/s) and acceleration (units/s²) of a G1 block at feedrate F.
-struct BlockLimits {
-  double speed = 0, accel = 0;
-};
-BlockLimits firmware_block_limits(double feedrate);
-
-// The time of one block of `length` with entry, exit and top speeds and acceleration (any consistent units).
-double block_time(double length, double v_entry, double v_exit, double v_max, double accel);
 
 }  // namespace aisketch

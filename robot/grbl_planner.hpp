@@ -64,7 +64,6 @@ class GrblPlanner {
     while (execute_oldest()) {
     }
   }
-  const std::array<std::int32_t, 3>& position() const { return position_; }
   // "$11=": applies to blocks added from now on.
   void set_junction_deviation(double units) { settings_.junction_deviation = units; }
 
