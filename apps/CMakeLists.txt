@@ -7,6 +7,7 @@ add_library(aisketch_app STATIC
   corpus_files.cpp
   data_paths.cpp
   output_dir.cpp
+  overview_figure.cpp
   plan_pipeline.cpp
   plan_report.cpp
   plan_command.cpp

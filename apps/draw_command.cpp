@@ -7,6 +7,7 @@
 #include "apps/command_guard.hpp"
 #include "apps/exit_codes.hpp"
 #include "apps/output_dir.hpp"
+#include "apps/overview_figure.hpp"
 #include "apps/plan_flags.hpp"
 #include "apps/plan_outputs.hpp"
 #include "apps/portrait_outputs.hpp"
@@ -51,14 +52,23 @@ int run_draw(const DrawArgs& a) {
   vision["picked"] = a.pick;
   const std::vector<std::string> names = write_portrait_files(out, r);
   const double total_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  const PlanFiles files = write_plan_outputs(out, options, o, a.plan.preview_px_per_mm, {{"vision", vision}, {"outputs", names}, {"draw_runtime_ms", total_ms}});
+  const std::vector<std::string> all_names = [&] {
+    std::vector<std::string> v = names;
+    v.push_back("overview.png");
+    return v;
+  }();
+  const PlanFiles files = write_plan_outputs(out, options, o, a.plan.preview_px_per_mm, {{"vision", vision}, {"outputs", all_names}, {"draw_runtime_ms", total_ms}});
+  out.write("overview.png", png_bytes(overview_figure({{r.aligned, r.universal ? "photo" : "photo, aligned"},
+                                                       {options.raster, "sketch (" + pipeline->synthesizer().name() + ")"},
+                                                       {files.preview, arm_time_caption(files.report)}})));
   out.commit();
 
   if (a.json) std::cout << files.report.dump(2) << std::endl;
   if (const int code = report_plan_limits(o); code != exit_code::ok) return code;
   if (!a.json) {
     std::cout << (r.universal ? "no face found: universal path; " : "face aligned; ") << plan_summary_line(files.report) << "\n"
-              << "results in " << out.dir().string() << "/ (drawing.gcode, preview.png, report.json, sketch_" << a.pick << ".png, ...)" << std::endl;
+              << "results in " << out.dir().string() << "/ (drawing.gcode, preview.png, report.json, sketch_" << a.pick << ".png, ...)\n"
+              << "overview: " << (out.dir() / "overview.png").string() << std::endl;
   }
   return exit_code::ok;
 }

@@ -72,7 +72,8 @@ PlanFiles write_plan_outputs(OutputDir& out, const PlanOptions& options, PlanOut
   const double W = cell.paper_width_mm(), H = cell.paper_height_mm();
   PlanFiles files;
   out.write("plan.svg", plan_to_svg(o.plan, W, H, options.profile.pen_width_mm));
-  out.write("preview.png", png_bytes(render_plan_preview(o.plan, W, H, options.profile.pen_width_mm, preview_px_per_mm)));
+  files.preview = render_plan_preview(o.plan, W, H, options.profile.pen_width_mm, preview_px_per_mm);
+  out.write("preview.png", png_bytes(files.preview));
   files.within_limits = o.limit_issues.empty() && o.safety.ok();
   nlohmann::json firmware;
   if (files.within_limits) {
@@ -121,7 +122,9 @@ int report_plan_limits(const PlanOutcome& o) {
 std::string plan_summary_line(const nlohmann::json& report) {
   const auto& t = report["time_s"];
   std::ostringstream os;
-  os << "planned " << report["strokes"] << " strokes, " << t["total"].get<double>() << " s (drawing " << t["drawing"].get<double>() << " s, travel "
+  os << "planned " << report["strokes"] << " strokes, ";
+  if (t.contains("firmware")) os << t["firmware"].get<double>() << " s on the arm (firmware 4.10 model); plan ";
+  os << t["total"].get<double>() << " s (drawing " << t["drawing"].get<double>() << " s, travel "
      << t["travel"].get<double>() << " s, lifts " << t["lifts"].get<double>() << " s)";
   return os.str();
 }

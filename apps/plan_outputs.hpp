@@ -17,6 +17,7 @@ std::string png_bytes(const cv::Mat& img);
 
 struct PlanFiles {
   nlohmann::json report;
+  cv::Mat preview;  // preview.png's pixels
   bool within_limits = false;
 };
 
@@ -31,7 +32,7 @@ nlohmann::json firmware_estimate_report(const std::string& gcode, const Trajecto
 // exit_code::ok within limits; otherwise prints the first violation to stderr and returns outside_limits.
 int report_plan_limits(const PlanOutcome& outcome);
 
-// "planned N strokes, T s (drawing …)".
+// "planned N strokes, F s on the arm (firmware 4.10 model); plan T s (drawing …)".
 std::string plan_summary_line(const nlohmann::json& report);
 
 }  // namespace aisketch

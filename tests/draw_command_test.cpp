@@ -2,6 +2,7 @@
 // photo: every named output, the universal path, and bad photos refused with one line and nothing written.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 #include <functional>
 
@@ -137,6 +138,24 @@ TEST_F(DrawCommand, DrawGoesFromPhotoToCheckedGcode) {
   EXPECT_GT(report["time_s"]["total"].get<double>(), 1.0);
   for (const auto& name : report["outputs"]) EXPECT_TRUE(fs::exists(out / name.get<std::string>())) << name;
   EXPECT_NE(testing::slurp(out / "drawing.gcode").find("G1"), std::string::npos);
+}
+
+// The demo photo (NASA, public domain): the sitter's face is found, not the mission badge on her suit
+// that dlib also takes for a face of the same size, and overview.png shows photo, sketch and drawing.
+TEST_F(DrawCommand, TheDemoPhotoIsDrawnFromTheSittersFaceWithAnOverview) {
+  const fs::path out = dir / "astronaut";
+  const auto r = run_aisketch({"draw", testing::data_dir() + "/fixtures/astronaut.jpg", "-o", out.string(), "--json", "-q"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto report = nlohmann::json::parse(r.out);
+  ASSERT_TRUE(report["vision"].contains("face"));
+  const auto box = report["vision"]["face"]["box"];
+  const double cx = box[0].get<double>() + box[2].get<double>() / 2, cy = box[1].get<double>() + box[3].get<double>() / 2;
+  EXPECT_NEAR(cx, 224, 30) << box;  // her face, measured by hand on the 512 x 512 photo
+  EXPECT_NEAR(cy, 125, 30) << box;
+  const cv::Mat overview = cv::imread((out / "overview.png").string());
+  ASSERT_FALSE(overview.empty());
+  EXPECT_GT(overview.cols, 2.5 * overview.rows) << "three panels side by side";
+  EXPECT_NE(std::find(report["outputs"].begin(), report["outputs"].end(), "overview.png"), report["outputs"].end());
 }
 
 TEST_F(DrawCommand, APictureWithoutAFaceTakesTheUniversalPath) {

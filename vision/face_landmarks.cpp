@@ -90,14 +90,20 @@ std::optional<FaceLandmarks> FaceLandmarker::detect(const cv::Mat& image) const 
   else small = gray;
   small = small.isContinuous() ? small : small.clone();
 
-  std::vector<dlib::rectangle> faces;
+  std::vector<dlib::rect_detection> faces;
   {
     std::lock_guard<std::mutex> lock(impl_->mutex);
-    faces = impl_->detector(dlib::cv_image<unsigned char>(small));
+    impl_->detector(dlib::cv_image<unsigned char>(small), faces);
   }
+  // The sitter is the most confident of the large detections: a badge or a printed face beside
+  // them can be as large as their face, never as sure a face.
+  unsigned long largest = 0;
+  for (const auto& f : faces) largest = std::max(largest, f.rect.area());
   const dlib::rectangle* best = nullptr;
+  double best_confidence = 0.0;
   for (const auto& f : faces) {
-    if (!best || f.area() > best->area()) best = &f;
+    if (2 * f.rect.area() < largest) continue;
+    if (!best || f.detection_confidence > best_confidence) best = &f.rect, best_confidence = f.detection_confidence;
   }
   if (!best || double(best->width()) / scale < impl_->options.min_face_px) return std::nullopt;
 
