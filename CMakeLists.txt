@@ -37,3 +37,5 @@ if(AISKETCH_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+include(AiSketchPackaging)

@@ -1,5 +1,6 @@
-// Where the project's data folder is (AISKETCH_DATA, else the source tree's data/), and how a robot
-// name like "uarm_swift_pro_v4" resolves to its profile file.
+// Where the project's data folder is (AISKETCH_DATA; else <prefix>/share/aisketch/data beside an
+// installed <prefix>/bin/aisketch; else the source tree's data/), and how a robot name like
+// "uarm_swift_pro_v4" resolves to its profile file.
 #pragma once
 
 #include <string>
@@ -7,7 +8,7 @@
 namespace aisketch {
 
 std::string data_dir();
-std::string web_dir();  // the station's page: AISKETCH_WEB, else the source tree's web/
+std::string web_dir();  // the station's page: AISKETCH_WEB, else the installed share/aisketch/web, else the source tree's web/
 // The read-only corpora and pretrained weights: AISKETCH_SHARED, else the shared/ folder beside the checkout.
 std::string shared_dir();
 std::string resolve_robot_profile(const std::string& name_or_path);

@@ -6,6 +6,7 @@
 
 #include <opencv2/imgcodecs.hpp>
 
+#include "apps/data_paths.hpp"
 #include "apps/exit_codes.hpp"
 #include "apps/plan_report.hpp"
 #include "kinematics/workcell.hpp"
@@ -101,6 +102,7 @@ PlanFiles write_plan_outputs(OutputDir& out, const PlanOptions& options, PlanOut
     }
   }
   files.report["outputs"] = outputs;
+  files.report["data_dir"] = data_dir();
   out.write("report.json", files.report.dump(2) + "\n");
   return files;
 }

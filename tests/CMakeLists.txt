@@ -39,3 +39,8 @@ if(AISKETCH_NODE)
   set_tests_properties(web.station_e2e PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 400
     ENVIRONMENT "AISKETCH_BIN=$<TARGET_FILE:aisketch>;AISKETCH_ARTIFACTS=${CMAKE_BINARY_DIR}/test-artifacts")
 endif()
+
+# The installed binary and the Debian package run from any folder (cmake --install, cpack -G DEB).
+add_test(NAME install.prefix COMMAND ${PROJECT_SOURCE_DIR}/tests/install_test.sh install ${CMAKE_BINARY_DIR})
+add_test(NAME install.deb COMMAND ${PROJECT_SOURCE_DIR}/tests/install_test.sh deb ${CMAKE_BINARY_DIR})
+set_tests_properties(install.prefix install.deb PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 RUN_SERIAL TRUE)
