@@ -6,6 +6,7 @@ add_library(aisketch_app STATIC
   corpus_inputs.cpp
   corpus_files.cpp
   data_paths.cpp
+  deferred_networks.cpp
   output_dir.cpp
   overview_figure.cpp
   plan_pipeline.cpp
@@ -24,6 +25,7 @@ add_library(aisketch_app STATIC
   station/robot_terminal.cpp
   station/station_server.cpp
   stop_signal.cpp
+  synthesis_module.cpp
   terminal_command.cpp
   sketch_command.cpp
   draw_command.cpp
@@ -33,11 +35,14 @@ add_library(aisketch_app STATIC
   tradeoff_command.cpp
   train_command.cpp
   train_config.cpp)
-target_link_libraries(aisketch_app PUBLIC aisketch_planning aisketch_vision aisketch_synthesis aisketch_robot aisketch_solvers CLI11::CLI11 Threads::Threads MPI::MPI_CXX opencv_imgcodecs PkgConfig::HTTPLIB SQLite::SQLite3 OpenSSL::Crypto)
-target_compile_definitions(aisketch_app PRIVATE AISKETCH_DEFAULT_DATA_DIR="${AISKETCH_DATA_DIR}" AISKETCH_DEFAULT_WEB_DIR="${PROJECT_SOURCE_DIR}/web")
+target_link_libraries(aisketch_app PUBLIC aisketch_planning aisketch_vision aisketch_robot aisketch_solvers CLI11::CLI11 Threads::Threads MPI::MPI_CXX opencv_imgcodecs PkgConfig::HTTPLIB SQLite::SQLite3 OpenSSL::Crypto ${CMAKE_DL_LIBS})
+target_compile_definitions(aisketch_app PRIVATE AISKETCH_DEFAULT_DATA_DIR="${AISKETCH_DATA_DIR}" AISKETCH_DEFAULT_WEB_DIR="${PROJECT_SOURCE_DIR}/web"
+  AISKETCH_DEFAULT_TORCH_MODULE_DIR="${CMAKE_BINARY_DIR}/apps")
 aisketch_warnings(aisketch_app)
 
 add_executable(aisketch main.cpp)
 target_link_libraries(aisketch PRIVATE aisketch_app)
 target_compile_definitions(aisketch PRIVATE AISKETCH_VERSION="${PROJECT_VERSION}")
 aisketch_warnings(aisketch)
+# The networks are a module the binary loads when it needs them (apps/synthesis_module.hpp).
+add_dependencies(aisketch_app aisketch_torch)

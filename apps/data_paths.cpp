@@ -38,6 +38,13 @@ std::string shared_dir() {
   return (fs::path(AISKETCH_DEFAULT_DATA_DIR).parent_path().parent_path() / "shared").string();
 }
 
+std::string cache_dir() {
+  if (const char* env = std::getenv("AISKETCH_CACHE"); env && *env) return std::string(env) == "off" ? std::string() : env;
+  if (const char* xdg = std::getenv("XDG_CACHE_HOME"); xdg && *xdg) return (fs::path(xdg) / "aisketch").string();
+  if (const char* home = std::getenv("HOME"); home && *home) return (fs::path(home) / ".cache" / "aisketch").string();
+  return {};
+}
+
 std::string resolve_robot_profile(const std::string& name_or_path) {
   if (name_or_path.find('/') != std::string::npos || fs::exists(name_or_path)) return name_or_path;
   std::string name = name_or_path;

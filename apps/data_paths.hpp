@@ -11,6 +11,9 @@ std::string data_dir();
 std::string web_dir();  // the station's page: AISKETCH_WEB, else the installed share/aisketch/web, else the source tree's web/
 // The read-only corpora and pretrained weights: AISKETCH_SHARED, else the shared/ folder beside the checkout.
 std::string shared_dir();
+// Per-user cache of derived files (the fast-loading face models): AISKETCH_CACHE, else
+// $XDG_CACHE_HOME/aisketch, else ~/.cache/aisketch; empty when AISKETCH_CACHE is "off" or no home is known.
+std::string cache_dir();
 std::string resolve_robot_profile(const std::string& name_or_path);
 
 }  // namespace aisketch

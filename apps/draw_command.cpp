@@ -12,7 +12,7 @@
 #include "apps/plan_outputs.hpp"
 #include "apps/portrait_outputs.hpp"
 #include "core/input_error.hpp"
-#include "vision/synthesis/memory_reuse.hpp"
+#include "vision/memory_reuse.hpp"
 
 namespace aisketch {
 

@@ -1,4 +1,5 @@
 // aisketch: photo → line portrait → time-optimal drawing for the uArm Swift Pro.
+#include <cstdio>
 #include <cstdlib>
 #include <iostream>
 
@@ -47,5 +48,8 @@ int main(int argc, char** argv) {
     return code == 0 ? 0 : aisketch::exit_code::bad_input;
   }
   aisketch::mpi_finish(world);
-  return exit_code;
+  // Every command has written, committed and closed its files by now. What is left is tearing down
+  // libtorch's and dlib's models and thread pools, about 0.1 s that the OS does better.
+  std::fflush(nullptr);
+  std::_Exit(exit_code);
 }

@@ -1,10 +1,11 @@
 #include "apps/portrait_outputs.hpp"
 
+#include "apps/data_paths.hpp"
 #include "apps/plan_outputs.hpp"
 #include "core/input_error.hpp"
 #include "apps/model_paths.hpp"
-#include "vision/synthesis/adain_synthesizer.hpp"
-#include "vision/synthesis/brow_synthesizer.hpp"
+#include "apps/deferred_networks.hpp"
+#include "apps/synthesis_module.hpp"
 #include "vision/xdog_synthesizer.hpp"
 
 namespace aisketch {
@@ -31,16 +32,29 @@ namespace {
 
 bool is_number(const std::string& s) { return !s.empty() && s.find_first_not_of("0123456789") == std::string::npos; }
 
-// w: the weights found (empty for --synth xdog, which looks for none).
+const SynthesisPlugin& networks() {
+  std::string why;
+  const SynthesisPlugin* plugin = synthesis_module(&why);
+  if (!plugin) throw std::runtime_error(why);
+  return *plugin;
+}
+
+// w: the weights found (empty for --synth xdog, which looks for none). The network loads in the
+// background unless a style file is given: those are read now, so that a bad one is refused before
+// anything else runs, and the hair style's index is known.
 std::unique_ptr<SketchSynthesizer> make_synthesizer(const PortraitFlags& f, const SynthesisWeights& w, int* hair_index) {
   const bool hair_file = !f.hair_style.empty() && !is_number(f.hair_style);
   if (f.synth != "xdog") {
     if (w.adain_ready()) {
       AdainSynthesizerOptions o;
       o.encoder_path = w.encoder, o.model_path = w.model, o.style_images = f.styles, o.scale = f.synth_scale;
-      std::unique_ptr<AdainSynthesizer> s = AdainSynthesizer::load(o);
-      if (hair_file) *hair_index = s->add_style(f.hair_style) + 1;
-      return s;
+      if (!f.styles.empty() || hair_file) {
+        int added = -1;
+        std::unique_ptr<SketchSynthesizer> s = networks().load_adain(o, hair_file ? f.hair_style : std::string(), &added);
+        if (hair_file) *hair_index = added + 1;
+        return s;
+      }
+      return std::make_unique<DeferredSynthesizer>("adain", [o] { return networks().load_adain(o, {}, nullptr); });
     }
     if (f.synth == "adain") throw InputError("--synth adain: " + w.missing);
     warn_once("warning: " + w.missing + "; using the classical xdog synthesizer (the encoder belongs in data/models/cd-vgg19-16x/, see data/models/README.md)");
@@ -54,6 +68,7 @@ std::unique_ptr<SketchSynthesizer> make_synthesizer(const PortraitFlags& f, cons
 std::unique_ptr<PortraitPipeline> make_portrait_pipeline(const PortraitFlags& f) {
   PortraitOptions options;
   options.detector.shape_predictor_path = f.landmarks_model;
+  if (const std::string cache = cache_dir(); !cache.empty()) options.detector.model_cache_dir = cache + "/dlib";
   options.alternatives = f.alternatives;
   options.threshold = f.sketch_threshold;
   options.background = parse_background_mode(f.background);
@@ -62,8 +77,15 @@ std::unique_ptr<PortraitPipeline> make_portrait_pipeline(const PortraitFlags& f)
   int hair = is_number(f.hair_style) ? std::stoi(f.hair_style.substr(0, 6)) : 0;
   std::unique_ptr<SketchSynthesizer> synth = make_synthesizer(f, w, &hair);
   options.hair_style = hair;
-  auto pipeline = std::make_unique<PortraitPipeline>(options, std::move(synth));
-  if (f.local_brows && pipeline->synthesizer().name() == "adain" && !w.brows.empty()) pipeline->set_brow_sketcher(BrowSynthesizer::load(w.brows));
+  const auto* deferred = dynamic_cast<const DeferredSynthesizer*>(synth.get());
+  auto pipeline = std::make_unique<PortraitPipeline>(options, std::move(synth));  // starts the face models' loaders
+  if (deferred) deferred->start();
+  if (f.local_brows && pipeline->synthesizer().name() == "adain" && !w.brows.empty()) {
+    const std::string brows = w.brows;
+    auto sketcher = std::make_unique<DeferredBrowSketcher>([brows] { return networks().load_brows(brows); });
+    sketcher->start();
+    pipeline->set_brow_sketcher(std::move(sketcher));
+  }
   return pipeline;
 }
 

@@ -7,7 +7,7 @@
 #include "apps/exit_codes.hpp"
 #include "apps/output_dir.hpp"
 #include "apps/portrait_outputs.hpp"
-#include "vision/synthesis/memory_reuse.hpp"
+#include "vision/memory_reuse.hpp"
 
 namespace aisketch {
 

@@ -11,6 +11,7 @@
 #include "apps/data_paths.hpp"
 #include "apps/exit_codes.hpp"
 #include "apps/stop_signal.hpp"
+#include "apps/synthesis_module.hpp"
 #include "apps/train_config.hpp"
 #include "core/input_error.hpp"
 
@@ -60,17 +61,20 @@ int run_train(const TrainArgs& a) {
     if (a.threads > 0) s.threads = a.threads;
     s.max_minutes = a.max_minutes;
   };
+  std::string why;
+  const SynthesisPlugin* networks = synthesis_module(&why);
+  if (!networks) throw std::runtime_error(why);
   if (c.model == "adain") {
     AdainTrainingSettings& s = c.adain;
     apply_flags(s);
-    const TrainingOutcome o = train_adain(s, std::ref(printer), stop_requested);
+    const TrainingOutcome o = networks->train_adain(s, std::ref(printer), stop_requested);
     report = {{"model", "adain"},         {"first_step", o.first_step},         {"last_step", o.last_step}, {"steps", s.steps},
               {"finished", o.finished},   {"loss", o.last_loss},                {"weights", o.weights.string()},
               {"loss_csv", (s.output_dir / "loss.csv").string()}, {"skipped_photos", o.skipped_photos.size()}};
   } else {
     BrowTrainingSettings& s = c.eyebrow;
     apply_flags(s);
-    const BrowTrainingOutcome o = train_brows(s, std::ref(printer), stop_requested);
+    const BrowTrainingOutcome o = networks->train_brows(s, std::ref(printer), stop_requested);
     report = {{"model", "eyebrow"},     {"first_step", o.first_step}, {"last_step", o.last_step},     {"steps", s.steps},
               {"finished", o.finished}, {"weights", o.weights.string()}, {"train_patches", o.train_patches}, {"held_out_patches", o.held_out_patches},
               {"held_out_l1", o.held_out_l1}, {"held_out_f", o.held_out_f}, {"skipped_photos", o.skipped.size()}};

@@ -24,9 +24,15 @@ target_link_libraries(bench_strokes PRIVATE aisketch_app CLI11::CLI11)
 target_compile_definitions(bench_strokes PRIVATE AISKETCH_BENCH_DATA_DIR="${AISKETCH_DATA_DIR}")
 
 add_executable(bench_synthesis bench_synthesis.cpp)
-target_link_libraries(bench_synthesis PRIVATE aisketch_app CLI11::CLI11 opencv_imgcodecs)
+target_link_libraries(bench_synthesis PRIVATE aisketch_app aisketch_synthesis CLI11::CLI11 opencv_imgcodecs)
 target_compile_definitions(bench_synthesis PRIVATE AISKETCH_BENCH_DATA_DIR="${AISKETCH_DATA_DIR}")
 
 add_executable(bench_firmware bench_firmware.cpp)
 target_link_libraries(bench_firmware PRIVATE aisketch_app CLI11::CLI11)
 target_compile_definitions(bench_firmware PRIVATE AISKETCH_BENCH_DATA_DIR="${AISKETCH_DATA_DIR}")
+
+add_executable(bench_cold_draw bench_cold_draw.cpp)
+target_include_directories(bench_cold_draw PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(bench_cold_draw PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_compile_definitions(bench_cold_draw PRIVATE AISKETCH_BENCH_DATA_DIR="${AISKETCH_DATA_DIR}" AISKETCH_BENCH_BINARY="$<TARGET_FILE:aisketch>")
+add_dependencies(bench_cold_draw aisketch)

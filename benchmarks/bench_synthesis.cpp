@@ -22,7 +22,7 @@
 #include "vision/sketch_postprocess.hpp"
 #include "vision/synthesis/adain_synthesizer.hpp"
 #include "vision/synthesis/brow_synthesizer.hpp"
-#include "vision/synthesis/memory_reuse.hpp"
+#include "vision/memory_reuse.hpp"
 #include "vision/xdog_synthesizer.hpp"
 
 namespace fs = std::filesystem;

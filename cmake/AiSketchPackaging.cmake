@@ -1,4 +1,4 @@
-# `cmake --install build [--prefix P]` puts aisketch in P/bin and what it reads at run time in
+# `cmake --install build [--prefix P]` puts aisketch in P/bin, its libtorch module in P/lib/aisketch, and what it reads at run time in
 # P/share/aisketch/ (data/: robot profiles, configs, weights with their licences, fixtures; web/: the
 # station's page), where the installed binary looks first. `cpack -G DEB` (run in build/) packages the
 # same tree for /usr, with its Debian dependencies from dpkg-shlibdeps plus the 68-landmark model's
@@ -6,6 +6,8 @@
 include(GNUInstallDirs)
 
 install(TARGETS aisketch RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# The networks' module, where the installed binary looks for it (apps/synthesis_module.hpp).
+install(TARGETS aisketch_torch LIBRARY DESTINATION lib/aisketch)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/data/ DESTINATION ${CMAKE_INSTALL_DATADIR}/aisketch/data
         PATTERN "station" EXCLUDE)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/web/ DESTINATION ${CMAKE_INSTALL_DATADIR}/aisketch/web)

@@ -24,7 +24,7 @@ aisketch_test(kinematics_tests SOURCES kinematics_test.cpp robot_profile_test.cp
 aisketch_test(planning_tests SOURCES raster_input_test.cpp stroke_extraction_test.cpp svg_reader_test.cpp thinning_tracer_test.cpp trail_cover_test.cpp trail_joins_test.cpp pen_up_router_test.cpp LIBS aisketch_planning aisketch_robot)
 aisketch_test(solvers_tests SOURCES greedy_order_test.cpp optimal_timing_test.cpp stroke_order_test.cpp trapezoid_timing_test.cpp LIBS aisketch_solvers_ipopt aisketch_kinematics)
 aisketch_test(robot_tests SOURCES uarm_gcode_test.cpp gcode_dialects_test.cpp uarm_driver_test.cpp firmware_emulator_test.cpp LIBS aisketch_robot aisketch_solvers)
-aisketch_test(vision_tests SOURCES safetensors_test.cpp photo_input_test.cpp face_pipeline_test.cpp sketch_agreement_test.cpp sketch_postprocess_test.cpp LIBS aisketch_vision JPEG::JPEG opencv_imgcodecs)
+aisketch_test(vision_tests SOURCES dlib_model_cache_test.cpp safetensors_test.cpp photo_input_test.cpp face_pipeline_test.cpp sketch_agreement_test.cpp sketch_postprocess_test.cpp LIBS aisketch_vision JPEG::JPEG opencv_imgcodecs dlib::dlib)
 aisketch_test(synthesis_tests SOURCES vgg_encoder_test.cpp synthesis_losses_test.cpp synthesis_training_test.cpp LIBS aisketch_synthesis torch nlohmann_json::nlohmann_json opencv_imgcodecs)
 aisketch_test(app_tests SOURCES plan_command_test.cpp order_command_test.cpp corpus_plan_test.cpp draw_command_test.cpp bench_batch_test.cpp train_command_test.cpp LIBS aisketch_app opencv_imgcodecs)
 add_dependencies(app_tests aisketch)

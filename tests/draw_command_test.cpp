@@ -128,6 +128,18 @@ TEST_F(DrawCommand, WithoutTheEncoderTheClassicalSynthesizerTakesOverWithOneWarn
   EXPECT_NE(missing_model.err.find("absent.safetensors"), std::string::npos) << missing_model.err;
 }
 
+// The binary loads libtorch only through its module: without the module the network cannot run, and
+// the message says which file it looked for.
+TEST_F(DrawCommand, WithoutTheNetworksModuleTheMessageNamesIt) {
+  const std::string absent = (dir / "libaisketch_torch.so").string();
+  const auto r = run_aisketch({"sketch", demo_face(), "-o", (dir / "s").string(), "--synth", "adain", "-q"}, {"AISKETCH_TORCH_MODULE=" + absent});
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_NE(r.err.find(absent), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "s" / "sketch_1.png"));
+  const auto xdog = run_aisketch({"sketch", demo_face(), "-o", (dir / "x").string(), "--synth", "xdog", "-q"}, {"AISKETCH_TORCH_MODULE=" + absent});
+  EXPECT_EQ(xdog.exit_code, 0) << "the classical synthesizer needs no module: " << xdog.err;
+}
+
 TEST_F(DrawCommand, DrawGoesFromPhotoToCheckedGcode) {
   const fs::path out = dir / "draw";
   const auto r = run_aisketch({"draw", demo_face(), "-o", out.string(), "--json", "-q"});

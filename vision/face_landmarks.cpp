@@ -10,6 +10,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "core/input_error.hpp"
+#include "vision/dlib_model_cache.hpp"
 
 namespace aisketch {
 
@@ -40,7 +41,7 @@ FaceLandmarks FaceLandmarks::transformed(const cv::Matx23d& m) const {
 
 struct FaceLandmarker::Impl {
   FaceDetectorOptions options;
-  dlib::frontal_face_detector detector;
+  std::shared_future<std::shared_ptr<dlib::frontal_face_detector>> detector;
   std::shared_future<std::shared_ptr<dlib::shape_predictor>> predictor;
   mutable std::mutex mutex;  // dlib's detector keeps scratch state
 };
@@ -51,27 +52,17 @@ FaceLandmarker::FaceLandmarker(FaceDetectorOptions options) : impl_(std::make_un
   if (!std::filesystem::is_regular_file(path)) {
     throw InputError("the 68-landmark model '" + path + "' is missing (Debian package libdlib-data, or set --landmarks-model)");
   }
-  impl_->predictor = std::async(std::launch::async, [path] {
-    auto sp = std::make_shared<dlib::shape_predictor>();
-    try {
-      dlib::deserialize(path) >> *sp;
-    } catch (const std::exception& e) {
-      throw InputError("the 68-landmark model '" + path + "' cannot be read: " + e.what());
-    }
-    return sp;
-  }).share();
-  impl_->detector = dlib::get_frontal_face_detector();
+  const std::string cache = options.model_cache_dir;
+  impl_->predictor = std::async(std::launch::async, [path, cache] { return std::make_shared<dlib::shape_predictor>(load_shape_predictor(path, cache)); }).share();
+  impl_->detector = std::async(std::launch::async, [cache] { return std::make_shared<dlib::frontal_face_detector>(load_face_detector(cache)); }).share();
 }
 
 FaceLandmarker::FaceLandmarker(FaceLandmarker&&) noexcept = default;
 FaceLandmarker& FaceLandmarker::operator=(FaceLandmarker&&) noexcept = default;
 FaceLandmarker::~FaceLandmarker() {
-  if (impl_ && impl_->predictor.valid()) {
-    try {
-      impl_->predictor.wait();
-    } catch (...) {
-    }
-  }
+  if (!impl_) return;
+  if (impl_->detector.valid()) impl_->detector.wait();
+  if (impl_->predictor.valid()) impl_->predictor.wait();
 }
 
 std::optional<FaceLandmarks> FaceLandmarker::detect(const cv::Mat& image) const {
@@ -93,7 +84,7 @@ std::optional<FaceLandmarks> FaceLandmarker::detect(const cv::Mat& image) const 
   std::vector<dlib::rect_detection> faces;
   {
     std::lock_guard<std::mutex> lock(impl_->mutex);
-    impl_->detector(dlib::cv_image<unsigned char>(small), faces);
+    (*impl_->detector.get())(dlib::cv_image<unsigned char>(small), faces);
   }
   // The sitter is the most confident of the large detections: a badge or a printed face beside
   // them can be as large as their face, never as sure a face.

@@ -62,7 +62,7 @@ PortraitPipeline::PortraitPipeline(PortraitOptions options, std::unique_ptr<Sket
   if (!parser_) parser_ = std::make_unique<LandmarkParser>(options_.parser);
   if (options_.alternatives < 1) throw InputError("--alternatives must be at least 1");
   if (!(options_.clutter_limit >= 0)) throw InputError("the background clutter limit must be 0 or more");
-  if (options_.hair_style < 0 || options_.hair_style > synthesizer_->style_count()) {
+  if (options_.hair_style < 0 || (options_.hair_style > 0 && options_.hair_style > synthesizer_->style_count())) {
     throw InputError("--hair-style must be 1…" + std::to_string(synthesizer_->style_count()) + " (or 0 for none)");
   }
 }

@@ -13,7 +13,7 @@
 #include "vision/safetensors_writer.hpp"
 #include "vision/synthesis/adain.hpp"
 #include "vision/synthesis/adain_model_file.hpp"
-#include "vision/synthesis/memory_reuse.hpp"
+#include "vision/memory_reuse.hpp"
 #include "vision/synthesis/style_moments.hpp"
 #include "vision/synthesis/synthesis_losses.hpp"
 #include "vision/synthesis/torch_tensors.hpp"

@@ -16,7 +16,7 @@
 #include "vision/synthesis/brow_model_file.hpp"
 #include "vision/synthesis/brow_networks.hpp"
 #include "vision/synthesis/brow_patches.hpp"
-#include "vision/synthesis/memory_reuse.hpp"
+#include "vision/memory_reuse.hpp"
 #include "vision/synthesis/torch_tensors.hpp"
 #include "vision/synthesis/training_log.hpp"
 #include "vision/synthesis/training_pace.hpp"

@@ -1,0 +1,140 @@
+// A cold `aisketch draw`: one new process per photo, as a user runs it, timed from exec to exit, with
+// where the time went (report.json's stages; "start + exit" is what the process spends outside
+// run_draw: loading its libraries, and ending). Photos: the first --count of the APDrawing test photos
+// under ../shared (never trained on), else the project's demo photos. The first run fills the per-user
+// cache of dlib's models (vision/dlib_model_cache.hpp) and is reported apart. Target (issue 21):
+// median ≤ 2.0 s on 10 photos, 2 cores.
+#include <sys/wait.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <sstream>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include "benchmarks/report_format.hpp"
+
+namespace fs = std::filesystem;
+using namespace aisketch;
+
+namespace {
+
+constexpr double kTargetS = 2.0;
+
+std::string quote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+// Wall seconds of one `draw`, or a negative number when it failed.
+double timed_draw(const std::string& bin, const fs::path& photo, const fs::path& out, const std::string& env) {
+  const std::string cmd = env + " " + quote(bin) + " draw " + quote(photo.string()) + " -o " + quote(out.string()) + " -q >/dev/null 2>&1";
+  const auto t0 = std::chrono::steady_clock::now();
+  const int rc = std::system(cmd.c_str());
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return rc == 0 ? s : -1.0;
+}
+
+std::vector<fs::path> photos(const fs::path& shared, const std::string& data, std::size_t count) {
+  std::vector<fs::path> out;
+  const fs::path dir = shared / "corpus" / "apdrawing_test" / "photos";
+  if (fs::is_directory(dir)) {
+    for (const auto& e : fs::directory_iterator(dir)) {
+      const std::string ext = e.path().extension().string();
+      if (ext == ".png" || ext == ".jpg") out.push_back(e.path());
+    }
+    std::sort(out.begin(), out.end());
+  }
+  if (out.empty()) out = {fs::path(data) / "fixtures" / "astronaut.jpg", fs::path(data) / "fixtures" / "demo_face.jpg"};
+  if (out.size() > count) out.resize(count);
+  return out;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Cold `aisketch draw` wall time, one new process per photo, against the 2.0 s target"};
+  std::string shared = std::getenv("AISKETCH_SHARED") ? std::getenv("AISKETCH_SHARED") : "../shared";
+  std::string bin = AISKETCH_BENCH_BINARY, out, json_out, cache;
+  std::size_t count = 10;
+  int rounds = 1;
+  app.add_option("--shared", shared, "The shared data folder (the photos)")->capture_default_str();
+  app.add_option("--aisketch", bin, "The aisketch binary to time")->capture_default_str();
+  app.add_option("--count", count, "Photos")->check(CLI::Range(1, 1000))->capture_default_str();
+  app.add_option("--rounds", rounds, "Times each photo is drawn")->check(CLI::Range(1, 100))->capture_default_str();
+  app.add_option("--cache", cache, "The model cache folder to use (default: a fresh one under the system's temporary folder)");
+  app.add_option("--out", out, "Write the Markdown report here");
+  app.add_option("--json", json_out, "Write every run as JSON here");
+  CLI11_PARSE(app, argc, argv);
+
+  const fs::path work = fs::temp_directory_path() / ("aisketch-bench-cold-" + std::to_string(::getpid()));
+  fs::create_directories(work);
+  if (cache.empty()) cache = (work / "cache").string();
+  const std::string env = "AISKETCH_CACHE=" + quote(cache);
+  const std::vector<fs::path> list = photos(shared, AISKETCH_BENCH_DATA_DIR, count);
+
+  // The first run ever fills the model cache: timed, reported apart, not in the median.
+  const double first = timed_draw(bin, list.front(), work / "first", env);
+  std::cerr << "bench_cold_draw: first run (fills the model cache) " << fmt(first, 2) << " s" << std::endl;
+
+  nlohmann::json rows = nlohmann::json::array();
+  std::vector<double> walls;
+  std::map<std::string, std::vector<double>> stages;
+  int failures = 0;
+  for (int round = 0; round < rounds; ++round) {
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      const fs::path dir = work / ("run-" + std::to_string(i));
+      const double wall = timed_draw(bin, list[i], dir, env);
+      std::cerr << "bench_cold_draw: [" << (round * list.size() + i + 1) << "/" << rounds * list.size() << "] " << list[i].filename().string() << " "
+                << (wall < 0 ? std::string("FAILED") : fmt(wall, 2) + " s") << std::endl;
+      if (wall < 0) {
+        ++failures;
+        continue;
+      }
+      std::ifstream in(dir / "report.json");
+      const nlohmann::json r = nlohmann::json::parse(in, nullptr, false);
+      nlohmann::json row = {{"photo", list[i].filename().string()}, {"wall_s", wall}};
+      if (r.is_object()) {
+        const double inside = r.value("draw_runtime_ms", 0.0) / 1000.0;
+        stages["start + exit"].push_back(wall - inside);
+        for (const auto& [k, v] : r["vision"]["runtime_ms"].items()) stages["sketch: " + k].push_back(v.get<double>() / 1000.0);
+        for (const auto& [k, v] : r["runtime_ms"].items()) {
+          if (k != "total") stages["plan: " + k].push_back(v.get<double>() / 1000.0);
+        }
+        row["report"] = {{"vision_ms", r["vision"]["runtime_ms"]}, {"plan_ms", r["runtime_ms"]}, {"draw_runtime_ms", r["draw_runtime_ms"]}};
+      }
+      walls.push_back(wall);
+      rows.push_back(row);
+      fs::remove_all(dir);
+    }
+  }
+  fs::remove_all(work);
+
+  const double med = median(walls);
+  std::ostringstream md;
+  md << "# Cold `aisketch draw`\n\n"
+     << "One new process per photo (" << list.size() << " photos" << (rounds > 1 ? " × " + std::to_string(rounds) + " rounds" : "")
+     << "), wall time from exec to exit, 2 cores; the model cache filled by one earlier run (" << fmt(first, 2) << " s).\n\n"
+     << "| | median s | min s | max s |\n|---|---:|---:|---:|\n"
+     << "| **whole draw** | **" << fmt(med, 2) << "** | " << fmt(walls.empty() ? 0 : *std::min_element(walls.begin(), walls.end()), 2) << " | "
+     << fmt(walls.empty() ? 0 : *std::max_element(walls.begin(), walls.end()), 2) << " |\n";
+  for (const auto& [name, v] : stages) {
+    md << "| " << name << " | " << fmt(median(v), 3) << " | " << fmt(*std::min_element(v.begin(), v.end()), 3) << " | " << fmt(*std::max_element(v.begin(), v.end()), 3)
+       << " |\n";
+  }
+  md << "\nTarget: median ≤ " << fmt(kTargetS, 1) << " s: **" << (med <= kTargetS && failures == 0 ? "met" : "missed") << "** (" << fmt(med, 2) << " s";
+  if (failures) md << ", " << failures << " runs failed";
+  md << ").\n";
+  std::cout << md.str();
+  if (!out.empty()) std::ofstream(out) << md.str();
+  if (!json_out.empty()) {
+    std::ofstream(json_out) << nlohmann::json{{"median_s", med}, {"target_s", kTargetS}, {"first_run_s", first}, {"failures", failures}, {"runs", rows}}.dump(2) << "\n";
+  }
+  return failures ? 1 : 0;
+}
