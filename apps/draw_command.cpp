@@ -1,6 +1,7 @@
 #include "apps/draw_command.hpp"
 
 #include <chrono>
+#include <future>
 #include <iostream>
 #include <memory>
 
@@ -38,11 +39,15 @@ int run_draw(const DrawArgs& a) {
   PlanOptions options = plan_options_from(a.plan, a.input);
   say("[1/9] load models and photo");
   const cv::Mat photo = read_photo(a.input);  // a bad photo is refused before the models load
-  const auto pipeline = make_portrait_pipeline(a.portrait);
+  // Never destroyed: the process ends right after this command, and tearing the models down took
+  // about 0.1 s of every cold draw.
+  const PortraitPipeline* pipeline = make_portrait_pipeline(a.portrait).release();
   OutputDir out(a.outdir);
   say("[2/9] sketch (detect, align, parse, synthesize)");
   const PortraitResult r = pipeline->run(photo);
   options.raster = r.candidates[std::size_t(a.pick - 1)].sketch;
+  // The portrait's PNGs are encoded on the other core while the plan is made.
+  auto encoded = std::async(std::launch::async, [&r] { return portrait_files(r); });
 
   int stage = 2;
   PlanOutcome o = run_plan_pipeline(options, [&](const std::string& name) { say("[" + std::to_string(++stage) + "/9] " + name); });
@@ -50,7 +55,7 @@ int run_draw(const DrawArgs& a) {
   say("[9/9] write");
   nlohmann::json vision = portrait_report(a.input, *pipeline, r);
   vision["picked"] = a.pick;
-  const std::vector<std::string> names = write_portrait_files(out, r);
+  const std::vector<std::string> names = write_portrait_files(out, encoded.get());
   const double total_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   const std::vector<std::string> all_names = [&] {
     std::vector<std::string> v = names;

@@ -1,6 +1,7 @@
 #include "apps/plan_outputs.hpp"
 
 #include <chrono>
+#include <future>
 #include <iostream>
 #include <sstream>
 
@@ -28,8 +29,9 @@ nlohmann::json firmware_estimate_report(const std::string& gcode, const Trajecto
   if (profile.gcode.dialect != "uarm_swift_pro_4") return {{"modelled", false}, {"why", "the firmware model covers uarm_swift_pro_4 only"}};
   FirmwareModel board;
   board.cpu = FirmwareCpu::avr();
+  auto ideal_run = std::async(std::launch::async, [&] { return estimate_firmware_time(gcode, profile, FirmwareModel{}); });
   const FirmwareEstimate est = estimate_firmware_time(gcode, profile, board);
-  const FirmwareEstimate ideal = estimate_firmware_time(gcode, profile, FirmwareModel{});
+  const FirmwareEstimate ideal = ideal_run.get();
   // The k-th motion line is the k-th waypoint: compare the time the plan gives each with the board's.
   std::vector<double> planned;
   double last_t = 0.0;
@@ -72,16 +74,29 @@ PlanFiles write_plan_outputs(OutputDir& out, const PlanOptions& options, PlanOut
   const Workcell cell(options.profile);
   const double W = cell.paper_width_mm(), H = cell.paper_height_mm();
   PlanFiles files;
+  files.within_limits = o.limit_issues.empty() && o.safety.ok();
+  // The G-code and its firmware estimate (the longest part) on one thread, the pictures on this one.
+  struct Written {
+    std::string gcode;
+    nlohmann::json firmware;
+  };
+  std::future<Written> written;
+  if (files.within_limits) {
+    written = std::async(std::launch::async, [&] {
+      Written w{trajectory_to_gcode(o.trajectory, options.profile), {}};
+      w.firmware = firmware_estimate_report(w.gcode, o.trajectory, options.profile);
+      return w;
+    });
+  }
   out.write("plan.svg", plan_to_svg(o.plan, W, H, options.profile.pen_width_mm));
   files.preview = render_plan_preview(o.plan, W, H, options.profile.pen_width_mm, preview_px_per_mm);
   out.write("preview.png", png_bytes(files.preview));
-  files.within_limits = o.limit_issues.empty() && o.safety.ok();
   nlohmann::json firmware;
   if (files.within_limits) {
-    const std::string gcode = trajectory_to_gcode(o.trajectory, options.profile);
-    out.write("drawing.gcode", gcode);
     out.write("trajectory.json", trajectory_to_json(o.trajectory, options.profile.name));
-    firmware = firmware_estimate_report(gcode, o.trajectory, options.profile);
+    Written w = written.get();
+    out.write("drawing.gcode", w.gcode);
+    firmware = std::move(w.firmware);
   } else {
     out.discard("drawing.gcode");
     out.discard("trajectory.json");

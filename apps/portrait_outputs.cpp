@@ -94,12 +94,9 @@ const PortraitPipeline& default_portrait_pipeline() {
   return *pipeline;
 }
 
-std::vector<std::string> write_portrait_files(OutputDir& out, const PortraitResult& r) {
-  std::vector<std::string> names;
-  auto put = [&](const std::string& name, const cv::Mat& img) {
-    out.write(name, png_bytes(img));
-    names.push_back(name);
-  };
+std::vector<std::pair<std::string, std::string>> portrait_files(const PortraitResult& r) {
+  std::vector<std::pair<std::string, std::string>> files;
+  auto put = [&](const std::string& name, const cv::Mat& img) { files.emplace_back(name, png_bytes(img)); };
   put("aligned.png", r.aligned);
   if (!r.universal) {
     put("parsing.png", colorize_parsing(r.classes));
@@ -108,8 +105,19 @@ std::vector<std::string> write_portrait_files(OutputDir& out, const PortraitResu
     put("portrait.png", r.portrait);
   }
   for (std::size_t i = 0; i < r.candidates.size(); ++i) put("sketch_" + std::to_string(i + 1) + ".png", r.candidates[i].sketch);
+  return files;
+}
+
+std::vector<std::string> write_portrait_files(OutputDir& out, const std::vector<std::pair<std::string, std::string>>& files) {
+  std::vector<std::string> names;
+  for (const auto& [name, bytes] : files) {
+    out.write(name, bytes);
+    names.push_back(name);
+  }
   return names;
 }
+
+std::vector<std::string> write_portrait_files(OutputDir& out, const PortraitResult& r) { return write_portrait_files(out, portrait_files(r)); }
 
 nlohmann::json portrait_report(const std::string& photo, const PortraitPipeline& pipeline, const PortraitResult& r) {
   nlohmann::json candidates = nlohmann::json::array();

@@ -35,6 +35,9 @@ const PortraitPipeline& default_portrait_pipeline();
 
 // Stages the files; returns their names.
 std::vector<std::string> write_portrait_files(OutputDir& out, const PortraitResult& result);
+// The same in two steps: the files encoded (name, PNG bytes; any thread), then staged in `out`.
+std::vector<std::pair<std::string, std::string>> portrait_files(const PortraitResult& result);
+std::vector<std::string> write_portrait_files(OutputDir& out, const std::vector<std::pair<std::string, std::string>>& files);
 nlohmann::json portrait_report(const std::string& photo, const PortraitPipeline& pipeline, const PortraitResult& result);
 
 }  // namespace aisketch
