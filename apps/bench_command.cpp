@@ -66,7 +66,7 @@ int run_bench(const BenchArgs& a) {
     }
     std::cout << j.dump(2) << std::endl;
   } else {
-    std::cout << md << "\nresults in " << a.outdir << "/ (results.csv, results.jsonl, summary.md, boxplot_total, breakdown, runtime_scaling .png/.svg)" << std::endl;
+    std::cout << md << "\nresults in " << a.outdir << "/ (results.csv, results.jsonl, summary.md; boxplot_total, breakdown, runtime_scaling as .png, .svg, their .csv data and .gp script)" << std::endl;
   }
   return exit_code::ok;
 }

@@ -1,6 +1,6 @@
 #include "apps/bench_summary.hpp"
 
-#include "apps/figure.hpp"
+#include "core/gnuplot_plot.hpp"
 
 #include <unistd.h>
 
@@ -14,8 +14,6 @@
 #include <set>
 #include <sstream>
 
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
 
 namespace aisketch {
 
@@ -34,9 +32,6 @@ std::vector<double> values_of(const std::vector<nlohmann::json>& rows, const std
   }
   return v;
 }
-
-const std::array<cv::Scalar, 6> kColours = {cv::Scalar(180, 119, 31), cv::Scalar(14, 127, 255), cv::Scalar(44, 160, 44),
-                                            cv::Scalar(40, 39, 214), cv::Scalar(189, 103, 148), cv::Scalar(75, 86, 140)};
 
 }  // namespace
 
@@ -139,86 +134,72 @@ std::string rows_to_csv(const std::vector<nlohmann::json>& rows) {
 }
 
 void write_bench_plots(const std::filesystem::path& dir, const std::vector<nlohmann::json>& rows, const std::vector<std::string>& variants) {
-  const double left = 70, top = 40, plot_w = 120.0 * double(variants.size()), plot_h = 300;
-  // 1. Drawing time per variant: box p25–p75, median, whiskers p10–p90.
+  const auto write = [&](const std::string& name, const std::string& text) {
+    std::ofstream f(dir / name, std::ios::trunc);
+    f << text;
+    if (!f.flush()) throw std::runtime_error("cannot write " + (dir / name).string());
+  };
+  // 1. Drawing time per variant: box p25–p75, whiskers p10–p90, median.
   {
-    Figure f(int(left + plot_w + 30), int(top + plot_h + 60));
-    double ymax = 1;
-    for (const auto& v : variants) ymax = std::max(ymax, quantile(values_of(rows, v, "time_s/total"), 0.95));
-    ymax *= 1.1;
-    auto Y = [&](double s) { return top + plot_h * (1 - s / ymax); };
-    f.text(left, 25, "drawing time per portrait (s)");
-    f.line(left, top, left, top + plot_h, cv::Scalar(0, 0, 0));
-    for (int k = 0; k <= 4; ++k) {
-      const double s = ymax * k / 4;
-      f.line(left - 4, Y(s), left, Y(s), cv::Scalar(0, 0, 0));
-      f.text(5, Y(s) + 4, fixed(s, 0));
-    }
+    std::ostringstream csv;
+    csv << "# index,variant,p10_s,p25_s,median_s,p75_s,p90_s\n";
     for (std::size_t i = 0; i < variants.size(); ++i) {
-      const auto vals = values_of(rows, variants[i], "time_s/total");
-      const double x = left + 30 + 120.0 * double(i);
-      const cv::Scalar c = kColours[i % kColours.size()];
-      if (!vals.empty()) {
-        f.line(x + 30, Y(quantile(vals, 0.1)), x + 30, Y(quantile(vals, 0.9)), c);
-        f.rect(x, Y(quantile(vals, 0.75)), 60, Y(quantile(vals, 0.25)) - Y(quantile(vals, 0.75)), c, false);
-        f.line(x, Y(quantile(vals, 0.5)), x + 60, Y(quantile(vals, 0.5)), c, 2);
-      }
-      f.text(x, top + plot_h + 20, variants[i]);
+      const auto v = values_of(rows, variants[i], "time_s/total");
+      if (v.empty()) continue;
+      csv << i + 1 << "," << csv_text(variants[i]) << "," << quantile(v, 0.1) << "," << quantile(v, 0.25) << "," << quantile(v, 0.5) << ","
+          << quantile(v, 0.75) << "," << quantile(v, 0.9) << "\n";
     }
-    f.save(dir / "boxplot_total");
+    write("boxplot_total.csv", csv.str());
+    render_gnuplot(dir / "boxplot_total",
+                   "set title 'Planned drawing time per input'\n"
+                   "set xlabel 'planner variant'\nset ylabel 'drawing time (s)'\n"
+                   "set grid ytics\nset yrange [0:*]\nset xrange [0.4:" + std::to_string(variants.size()) + ".6]\n"
+                   "set boxwidth 0.45\nset style fill empty\nset key top right\n"
+                   "plot 'boxplot_total.csv' using 1:4:3:7:6:xticlabels(2) with candlesticks whiskerbars 0.5 lw 1.5 lc rgb '#1f77b4' title 'p25–p75 box, p10–p90 whiskers', \\\n"
+                   "     '' using 1:5:5:5:5 with candlesticks lw 3 lc rgb '#d62728' title 'median'\n",
+                   {720, 480});
   }
   // 2. Median time breakdown: drawing, travel, lifts stacked.
   {
-    Figure f(int(left + plot_w + 130), int(top + plot_h + 60));
-    double ymax = 1;
+    std::ostringstream csv;
+    csv << "# variant,drawing_s,travel_s,lifts_s (medians)\n";
     for (const auto& v : variants) {
-      ymax = std::max(ymax, quantile(values_of(rows, v, "time_s/drawing"), 0.5) + quantile(values_of(rows, v, "time_s/travel"), 0.5) +
-                                quantile(values_of(rows, v, "time_s/lifts"), 0.5));
+      csv << csv_text(v);
+      for (const char* part : {"time_s/drawing", "time_s/travel", "time_s/lifts"}) csv << "," << quantile(values_of(rows, v, part), 0.5);
+      csv << "\n";
     }
-    ymax *= 1.1;
-    auto H = [&](double s) { return plot_h * s / ymax; };
-    f.text(left, 25, "median time breakdown (s)");
-    const std::array<std::string, 3> parts = {"time_s/drawing", "time_s/travel", "time_s/lifts"};
-    for (std::size_t i = 0; i < variants.size(); ++i) {
-      double y = top + plot_h;
-      const double x = left + 30 + 120.0 * double(i);
-      for (std::size_t k = 0; k < parts.size(); ++k) {
-        const double h = H(quantile(values_of(rows, variants[i], parts[k]), 0.5));
-        f.rect(x, y - h, 60, h, kColours[k], true);
-        y -= h;
-      }
-      f.text(x, top + plot_h + 20, variants[i]);
-    }
-    for (std::size_t k = 0; k < parts.size(); ++k) {
-      f.rect(left + plot_w + 20, top + 20.0 * double(k), 12, 12, kColours[k], true);
-      f.text(left + plot_w + 38, top + 11 + 20.0 * double(k), parts[k].substr(7));
-    }
-    f.line(left, top + plot_h, left + plot_w, top + plot_h, cv::Scalar(0, 0, 0));
-    f.save(dir / "breakdown");
+    write("breakdown.csv", csv.str());
+    render_gnuplot(dir / "breakdown",
+                   "set title 'Where the time goes (medians per part)'\n"
+                   "set xlabel 'planner variant'\nset ylabel 'median time (s)'\n"
+                   "set grid ytics\nset yrange [0:*]\nset key outside right top\n"
+                   "set style data histograms\nset style histogram rowstacked\nset style fill solid 0.85 border -1\nset boxwidth 0.6\n"
+                   "plot 'breakdown.csv' using 2:xtic(1) title 'pen down (drawing)' lc rgb '#1f77b4', \\\n"
+                   "     '' using 3 title 'pen-up travel' lc rgb '#ff7f0e', \\\n"
+                   "     '' using 4 title 'lifts and drops' lc rgb '#2ca02c'\n",
+                   {760, 480});
   }
   // 3. Planning runtime against the number of strokes.
   {
-    Figure f(520, 380);
-    double xmax = 1, ymax = 1;
+    std::ostringstream csv;
+    csv << "# variant,strokes,runtime_ms\n";
+    std::string names;
     for (const auto& v : variants) {
-      for (double s : values_of(rows, v, "strokes")) xmax = std::max(xmax, s);
-      for (double t : values_of(rows, v, "runtime_ms/total")) ymax = std::max(ymax, t);
-    }
-    const double L = 70, T = 40, W = 400, Hh = 280;
-    f.text(L, 25, "planning runtime (ms) vs strokes");
-    f.line(L, T + Hh, L + W, T + Hh, cv::Scalar(0, 0, 0));
-    f.line(L, T, L, T + Hh, cv::Scalar(0, 0, 0));
-    f.text(L + W - 40, T + Hh + 20, fixed(xmax, 0));
-    f.text(5, T + 10, fixed(ymax, 0));
-    for (std::size_t i = 0; i < variants.size(); ++i) {
+      names += (names.empty() ? "" : " ") + v;
       for (const auto& r : rows) {
-        if (r.value("variant", "") != variants[i] || !r.value("ok", false) || !r.contains("strokes") || !r.contains("runtime_ms/total")) continue;
-        f.dot(L + W * r["strokes"].get<double>() / xmax, T + Hh * (1 - r["runtime_ms/total"].get<double>() / ymax), kColours[i % kColours.size()]);
+        if (r.value("variant", "") != v || !r.value("ok", false) || !r.contains("strokes") || !r.contains("runtime_ms/total")) continue;
+        csv << csv_text(v) << "," << r["strokes"].get<double>() << "," << r["runtime_ms/total"].get<double>() << "\n";
       }
-      f.rect(L + 10, T + 10 + 18.0 * double(i), 10, 10, kColours[i % kColours.size()], true);
-      f.text(L + 26, T + 19 + 18.0 * double(i), variants[i]);
     }
-    f.save(dir / "runtime_scaling");
+    write("runtime_scaling.csv", csv.str());
+    render_gnuplot(dir / "runtime_scaling",
+                   "set title 'Planning runtime against the number of strokes'\n"
+                   "set xlabel 'strokes planned'\nset ylabel 'planning runtime (ms)'\n"
+                   "set grid\nset key outside right top\n"
+                   "variants = '" + names + "'\n"
+                   "plot for [i=1:words(variants)] 'runtime_scaling.csv' using 2:(strcol(1) eq word(variants, i) ? $3 : NaN) "
+                   "with points pt 7 ps 0.6 title word(variants, i)\n",
+                   {720, 480});
   }
 }
 

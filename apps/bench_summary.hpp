@@ -1,6 +1,6 @@
 // What a bench run reports from its rows: summary.md (median, p10, p90 per variant and ratios against
-// a baseline computed per input), results.csv, and plots as PNG and SVG (drawing-time box plots, the
-// time breakdown, runtime scaling).
+// a baseline computed per input), results.csv, and plots drawn by gnuplot as PNG and SVG, each with its
+// data (CSV) and script (.gp) beside it (drawing-time box plots, the time breakdown, runtime scaling).
 #pragma once
 
 #include <filesystem>

@@ -14,7 +14,7 @@
 #include "apps/command_guard.hpp"
 #include "apps/corpus_inputs.hpp"
 #include "apps/exit_codes.hpp"
-#include "apps/figure.hpp"
+#include "core/gnuplot_plot.hpp"
 #include "apps/job_runner.hpp"
 #include "apps/plan_variants.hpp"
 #include "core/input_error.hpp"
@@ -75,39 +75,43 @@ struct TradeoffArgs {
   bool json = false, quiet = false;
 };
 
+// pareto.gp over pareto_portraits.csv (every input at every setting), pareto_settings.csv (the corpus
+// medians, numbered as in summary.md) and pareto_front.csv (the settings on the corpus front).
 void plot_pareto(const fs::path& base, const std::vector<std::pair<double, double>>& corpus, const std::vector<std::size_t>& front,
                  const std::vector<std::pair<double, double>>& all) {
-  const double L = 70, T = 40, PW = 520, PH = 340;
   // The axes frame the corpus medians (with room around them); portrait points outside are left out.
   double tmin = 1e18, tmax = 0, fmin = 1, fmax = 0;
   for (const auto& [t, f] : corpus) tmin = std::min(tmin, t), tmax = std::max(tmax, t), fmin = std::min(fmin, f), fmax = std::max(fmax, f);
   const double dt = std::max(2.0, tmax - tmin), df = std::max(0.01, fmax - fmin);
-  tmin -= 0.6 * dt, tmax += 0.6 * dt, fmin -= 0.6 * df, fmax = std::min(1.0, fmax + 0.6 * df);
-  auto X = [&](double t) { return L + PW * (t - tmin) / (tmax - tmin); };
-  auto Y = [&](double f) { return T + PH * (1 - (f - fmin) / (fmax - fmin)); };
-  Figure fig(640, 440);
-  const cv::Scalar black(0, 0, 0), grey(200, 200, 200), blue(180, 119, 31), red(40, 39, 214);
-  fig.line(L, T + PH, L + PW, T + PH, black);
-  fig.line(L, T, L, T + PH, black);
-  fig.text(L, 25, "F vs drawing time: portraits grey, medians blue (see summary.md), front red", 0.42);
-  fig.text(L + PW - 60, T + PH + 30, std::to_string(int(tmax)) + " s", 0.42);
-  fig.text(L, T + PH + 30, std::to_string(int(tmin)) + " s", 0.42);
-  fig.text(5, T + 10, cv::format("%.3f", fmax), 0.42);
-  fig.text(5, T + PH, cv::format("%.3f", fmin), 0.42);
-  for (const auto& [t, f] : all) {
-    if (t >= tmin && t <= tmax && f >= fmin && f <= fmax) fig.dot(X(t), Y(f), grey, 2);
-  }
-  for (std::size_t i = 0; i < corpus.size(); ++i) {
-    fig.dot(X(corpus[i].first), Y(corpus[i].second), blue, 4);
-    fig.text(X(corpus[i].first) + 5, Y(corpus[i].second) - 5, std::to_string(i + 1), 0.42);
-  }
+  tmin = std::max(0.0, tmin - 0.6 * dt), tmax += 0.6 * dt, fmin -= 0.6 * df, fmax = std::min(1.0, fmax + 0.6 * df);
+  const fs::path dir = base.parent_path();
+  auto write = [&](const std::string& name, const std::string& text) {
+    std::ofstream f(dir / name, std::ios::trunc);
+    f << text;
+    if (!f.flush()) throw std::runtime_error("cannot write " + (dir / name).string());
+  };
+  std::ostringstream portraits, settings, on_front;
+  portraits << "# time_s,f_score (one input at one setting)\n";
+  for (const auto& [t, f] : all) portraits << t << "," << f << "\n";
+  settings << "# time_s,f_score,setting (corpus medians; the number is the row of summary.md)\n";
+  for (std::size_t i = 0; i < corpus.size(); ++i) settings << corpus[i].first << "," << corpus[i].second << "," << i + 1 << "\n";
   std::vector<std::size_t> f = front;
-  std::sort(f.begin(), f.end(), [&](std::size_t a, std::size_t b) { return corpus[a].first < corpus[b].first; });
-  for (std::size_t k = 0; k < f.size(); ++k) {
-    fig.dot(X(corpus[f[k]].first), Y(corpus[f[k]].second), red, 6, false, 2);
-    if (k > 0) fig.line(X(corpus[f[k - 1]].first), Y(corpus[f[k - 1]].second), X(corpus[f[k]].first), Y(corpus[f[k]].second), red);
-  }
-  fig.save(base);
+  std::sort(f.begin(), f.end(), [&](std::size_t x, std::size_t y) { return corpus[x].first < corpus[y].first; });
+  on_front << "# time_s,f_score,setting (the corpus front, by time)\n";
+  for (std::size_t k : f) on_front << corpus[k].first << "," << corpus[k].second << "," << k + 1 << "\n";
+  write("pareto_portraits.csv", portraits.str());
+  write("pareto_settings.csv", settings.str());
+  write("pareto_front.csv", on_front.str());
+  std::ostringstream gp;
+  gp << "set title 'Fidelity against drawing time'\n"
+     << "set xlabel 'planned drawing time (s)'\nset ylabel 'fidelity F (strokes against sketch, 1 px)'\n"
+     << "set grid\nset key bottom right\n"
+     << "set xrange [" << tmin << ":" << tmax << "]\nset yrange [" << fmin << ":" << fmax << "]\n"
+     << "plot 'pareto_portraits.csv' using 1:2 with points pt 7 ps 0.3 lc rgb '#c8c8c8' title 'one input at one setting', \\\n"
+     << "     'pareto_settings.csv' using 1:2 with points pt 7 ps 1.2 lc rgb '#1f77b4' title 'a setting, corpus median (number: summary.md row)', \\\n"
+     << "     '' using 1:2:3 with labels offset 1.2,0.8 font ',9' notitle, \\\n"
+     << "     'pareto_front.csv' using 1:2 with linespoints lw 2 pt 6 ps 1.8 lc rgb '#d62728' title 'Pareto front of the medians'\n";
+  render_gnuplot(base, gp.str(), {800, 540});
 }
 
 int run_tradeoff(const TradeoffArgs& a) {
@@ -210,7 +214,7 @@ int run_tradeoff(const TradeoffArgs& a) {
     }
     std::cout << j.dump(2) << std::endl;
   } else {
-    std::cout << md.str() << "\nresults in " << a.outdir << "/ (results.csv, results.jsonl, summary.md, pareto.png, pareto.svg)" << std::endl;
+    std::cout << md.str() << "\nresults in " << a.outdir << "/ (results.csv, results.jsonl, summary.md, pareto.png, pareto.svg, pareto.gp and its CSV data)" << std::endl;
   }
   return exit_code::ok;
 }

@@ -66,9 +66,17 @@ TEST_F(BenchBatch, BenchWritesOneRowPerInputAndVariantWithEveryFigure) {
   EXPECT_NE(md.find("| naive |"), std::string::npos);
   EXPECT_NE(md.find("| ours |"), std::string::npos);
   for (const char* plot : {"boxplot_total", "breakdown", "runtime_scaling"}) {
-    EXPECT_TRUE(fs::exists(out / (std::string(plot) + ".png"))) << plot;
+    // Drawn by gnuplot from the data and the script beside them.
+    EXPECT_GT(fs::file_size(out / (std::string(plot) + ".png")), 1000u) << plot;
     EXPECT_NE(testing::slurp(out / (std::string(plot) + ".svg")).find("<svg"), std::string::npos) << plot;
+    const std::string gp = testing::slurp(out / (std::string(plot) + ".gp"));
+    for (const char* part : {"set xlabel", "set ylabel", "title", "plot "}) EXPECT_NE(gp.find(part), std::string::npos) << plot << ": " << part;
+    EXPECT_NE(gp.find(std::string(plot) + ".csv"), std::string::npos) << plot;
+    EXPECT_TRUE(fs::exists(out / (std::string(plot) + ".csv"))) << plot;
   }
+  const std::string boxes = testing::slurp(out / "boxplot_total.csv");
+  EXPECT_NE(boxes.find("\"naive\""), std::string::npos) << boxes;
+  EXPECT_NE(boxes.find("\"ours\""), std::string::npos) << boxes;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_DOUBLE_EQ(j["ratio_vs_baseline"]["naive"]["median"].get<double>(), 1.0);
   EXPECT_LT(j["ratio_vs_baseline"]["ours"]["median"].get<double>(), 1.0);
@@ -168,6 +176,23 @@ TEST(Tradeoff, SweepsAndTheParetoFront) {
   EXPECT_EQ(pareto_front(p), (std::vector<std::size_t>{0, 2, 4}));
 }
 
+// Without gnuplot the plots' data and scripts are still written, and the run says so once.
+TEST_F(BenchBatch, WithoutGnuplotTheDataAndScriptsAreWrittenWithOneWarning) {
+  const fs::path out = dir / "no-gnuplot";
+  const auto r = run_aisketch({"bench", (corpus() / "left").string(), "-o", out.string(), "--variants", "ours", "--set", "order_time_ms=30", "-q"},
+                              {"AISKETCH_GNUPLOT=" + (dir / "absent-gnuplot").string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::size_t warnings = 0;
+  for (std::size_t at = r.err.find("gnuplot is not installed"); at != std::string::npos; at = r.err.find("gnuplot is not installed", at + 1)) ++warnings;
+  EXPECT_EQ(warnings, 1u) << r.err;
+  for (const char* plot : {"boxplot_total", "breakdown", "runtime_scaling"}) {
+    EXPECT_TRUE(fs::exists(out / (std::string(plot) + ".gp"))) << plot;
+    EXPECT_TRUE(fs::exists(out / (std::string(plot) + ".csv"))) << plot;
+    EXPECT_FALSE(fs::exists(out / (std::string(plot) + ".png"))) << plot;
+  }
+  EXPECT_TRUE(fs::exists(out / "summary.md"));
+}
+
 TEST_F(BenchBatch, TradeoffPlotsTimeAgainstFidelity) {
   const fs::path out = dir / "trade";
   const auto r = run_aisketch({"tradeoff", (corpus() / "left").string(), "-o", out.string(), "--sweep", "min_stroke_mm=0,50", "--json", "-q"});
@@ -178,6 +203,7 @@ TEST_F(BenchBatch, TradeoffPlotsTimeAgainstFidelity) {
   EXPECT_GE(j[0]["time_s"].get<double>(), j[1]["time_s"].get<double>());
   EXPECT_TRUE(fs::exists(out / "pareto.png"));
   EXPECT_TRUE(fs::exists(out / "pareto.svg"));
+  for (const char* data : {"pareto.gp", "pareto_portraits.csv", "pareto_settings.csv", "pareto_front.csv"}) EXPECT_TRUE(fs::exists(out / data)) << data;
   EXPECT_EQ(rows(out / "results.jsonl").size(), 6u);
   const auto empty = run_aisketch({"tradeoff", (corpus() / "left").string(), "-o", (dir / "t2").string(), "--sweep", "detail=0.5:0.1:3"});
   EXPECT_EQ(empty.exit_code, 2);

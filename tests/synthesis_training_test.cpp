@@ -104,7 +104,7 @@ TEST_F(SynthesisTraining, AFewStepsLowerTheLossAndWriteEveryArtefact) {
   ASSERT_EQ(total.size(), 8u);
   EXPECT_LT(total.back(), 0.7 * total.front());
   EXPECT_EQ(column(s.output_dir / "loss.csv", "val_total").size(), 4u);
-  for (const char* f : {"model.safetensors", "loss.png", "validation.jpg", "validation/step_000040.jpg", "checkpoint/adam.pt"})
+  for (const char* f : {"model.safetensors", "loss.png", "loss.svg", "loss.gp", "validation.jpg", "validation/step_000040.jpg", "checkpoint/adam.pt"})
     EXPECT_TRUE(fs::exists(s.output_dir / f)) << f;
 
   // The exported model drives the synthesizer: any size in, the same size out, gray sketch.

@@ -5,8 +5,7 @@
 #include <limits>
 #include <sstream>
 
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
+#include "core/gnuplot_plot.hpp"
 
 namespace aisketch {
 
@@ -58,41 +57,19 @@ void TrainingLog::add(int step, const std::vector<double>& values) {
 }
 
 void TrainingLog::plot(const std::filesystem::path& png, const std::string& title) const {
-  const int W = 900, H = 520, left = 70, right = 170, top = 40, bottom = 50;
-  cv::Mat img(H, W, CV_8UC3, cv::Scalar::all(255));
-  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-  int max_step = 1;
-  for (const auto& [step, v] : rows_) {
-    max_step = std::max(max_step, step);
-    for (double x : v)
-      if (x > 0 && std::isfinite(x)) lo = std::min(lo, std::log10(x)), hi = std::max(hi, std::log10(x));
-  }
-  cv::putText(img, title, {left, 25}, cv::FONT_HERSHEY_SIMPLEX, 0.6, cv::Scalar::all(0), 1, cv::LINE_AA);
-  cv::rectangle(img, {left, top}, {W - right, H - bottom}, cv::Scalar::all(0));
-  if (std::isfinite(lo)) {
-    lo = std::floor(lo), hi = std::max(lo + 1, std::ceil(hi));
-    auto px = [&](int step, double y) {
-      return cv::Point(left + int((W - left - right) * double(step) / max_step), H - bottom - int((H - top - bottom) * (y - lo) / (hi - lo)));
-    };
-    for (double e = lo; e <= hi; e += 1) {
-      const cv::Point p = px(0, e);
-      cv::line(img, p, {W - right, p.y}, cv::Scalar::all(220));
-      cv::putText(img, "1e" + std::to_string(int(e)), {8, p.y + 4}, cv::FONT_HERSHEY_SIMPLEX, 0.45, cv::Scalar::all(0), 1, cv::LINE_AA);
-    }
-    cv::putText(img, "step " + std::to_string(max_step), {W - right - 90, H - bottom + 30}, cv::FONT_HERSHEY_SIMPLEX, 0.45, cv::Scalar::all(0), 1,
-                cv::LINE_AA);
-    const cv::Scalar colours[] = {{200, 60, 20}, {30, 140, 30}, {20, 20, 200}, {160, 30, 160}, {20, 150, 200}, {90, 90, 90}, {0, 0, 0}};
-    for (std::size_t c = 0; c < columns_.size(); ++c) {
-      const cv::Scalar colour = colours[c % std::size(colours)];
-      std::vector<cv::Point> pts;
-      for (const auto& [step, v] : rows_)
-        if (v[c] > 0 && std::isfinite(v[c])) pts.push_back(px(step, std::log10(v[c])));
-      if (pts.size() == 1) cv::circle(img, pts[0], 3, colour, cv::FILLED);
-      if (pts.size() > 1) cv::polylines(img, pts, false, colour, 1, cv::LINE_AA);
-      cv::putText(img, columns_[c], {W - right + 10, top + 20 + 22 * int(c)}, cv::FONT_HERSHEY_SIMPLEX, 0.5, colour, 1, cv::LINE_AA);
-    }
-  }
-  cv::imwrite(png.string(), img);
+  // The log itself is the plot's data: loss.gp beside loss.csv renders loss.png and loss.svg.
+  std::filesystem::path base = png;
+  base.replace_extension();
+  std::string gp_title;
+  for (char c : title) gp_title += c == '\'' ? std::string("''") : std::string(1, c);
+  std::ostringstream body;
+  body << "set title '" << gp_title << "' noenhanced\n"
+       << "set xlabel 'training step'\nset ylabel 'loss (log scale)'\n"
+       << "set logscale y\nset format y '10^{%L}'\nset grid\nset key outside right top noenhanced\n"
+       << "plot for [c=2:" << columns_.size() + 1 << "] '" << csv_.filename().string() << "' using 1:(column(c) > 0 ? column(c) : NaN) "
+       << "with lines lw 1.5 title columnhead(c)\n";
+  if (csv_.parent_path() != base.parent_path()) throw std::invalid_argument("the loss plot goes beside its CSV");
+  render_gnuplot(base, body.str(), {900, 520});
 }
 
 }  // namespace aisketch
