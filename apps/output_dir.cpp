@@ -38,6 +38,16 @@ void OutputDir::write(const std::string& name, const std::string& bytes) {
   if (!out) throw InputError("cannot write '" + tmp.string() + "' (disk full?)");
 }
 
+void OutputDir::write_with(const std::string& name, const std::function<void(std::ostream&)>& fill) {
+  const fs::path tmp = temp_of(name);
+  staged_.push_back(name);
+  std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+  if (!out) throw InputError("cannot write '" + tmp.string() + "'");
+  fill(out);
+  out.flush();
+  if (!out) throw InputError("cannot write '" + tmp.string() + "' (disk full?)");
+}
+
 void OutputDir::discard(const std::string& name) { discarded_.push_back(name); }
 
 void OutputDir::commit() {

@@ -3,6 +3,8 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -17,6 +19,8 @@ class OutputDir {
   OutputDir& operator=(const OutputDir&) = delete;
 
   void write(const std::string& name, const std::string& bytes);
+  // The same for a file too large to hold in memory: `fill` streams it into the staged file.
+  void write_with(const std::string& name, const std::function<void(std::ostream&)>& fill);
   // A file of an earlier run that this one does not produce (a stale drawing.gcode beside a report
   // that says none was written); removed at commit.
   void discard(const std::string& name);

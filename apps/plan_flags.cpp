@@ -22,6 +22,9 @@ void add_plan_flags(CLI::App* cmd, PlanFlags& f) {
   cmd->add_option("--join-reach", f.join_reach_brushes, kJoinReachHelp)->check(CLI::Range(0.0, 20.0))->capture_default_str();
   cmd->add_option("--join-off-ink", f.join_off_ink_px, kJoinOffInkHelp)->check(CLI::Range(0.0, 100.0))->capture_default_str();
   cmd->add_option("--timing", f.timing, "optimal (blended corners, TOPP-RA) or trapezoid (stop at every vertex)")->capture_default_str();
+  cmd->add_option("--trajectory", f.trajectory,
+                  "trajectory.json: full (every sample), waypoints (the G-code's points only; for huge drawings) or none")
+      ->capture_default_str();
   cmd->add_option("--corner-deviation", f.corner_deviation_mm, "Largest corner blending deviation in mm")->check(CLI::Range(0.0, 2.0))->capture_default_str();
 }
 
@@ -57,6 +60,11 @@ PlanOptions plan_options_from(const PlanFlags& f, const std::string& input) {
   options.join_reach_brushes = f.join_reach_brushes;
   options.join_off_ink_px = f.join_off_ink_px;
   options.measure_fidelity = f.measure_fidelity;
+  try {
+    options.trajectory = parse_trajectory_detail(f.trajectory);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(std::string("--") + e.what());
+  }
   const std::string path = resolve_robot_profile(f.robot);
   if (f.profile_overrides.empty()) {
     options.profile = load_robot_profile(path);
@@ -115,7 +123,8 @@ void apply_setting(PlanFlags& f, const std::string& kv) {
   else if (key == "timing") f.timing = value;
   else if (key == "extractor") f.extractor = value;
   else if (key == "robot") f.robot = value;
-  else throw InputError("--set: unknown key '" + key + "' (threshold, simplify_px, sample_period_s, order, order_time_ms, seed, max_kicks, timing, extractor, corner_deviation_mm, robot, detail, min_stroke_mm, speckle_px, join_reach, join_off_ink_px, profile.<field>)");
+  else if (key == "trajectory") f.trajectory = value;
+  else throw InputError("--set: unknown key '" + key + "' (threshold, simplify_px, sample_period_s, order, order_time_ms, seed, max_kicks, timing, extractor, corner_deviation_mm, robot, trajectory, detail, min_stroke_mm, speckle_px, join_reach, join_off_ink_px, profile.<field>)");
 }
 
 }  // namespace aisketch

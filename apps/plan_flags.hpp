@@ -3,6 +3,8 @@
 
 #include <cstdint>
 #include <string>
+
+#include "robot/trajectory_json.hpp"
 #include <utility>
 #include <vector>
 
@@ -34,6 +36,7 @@ struct PlanFlags {
   int speckle_px = 0;
   double join_reach_brushes = StrokeExtractorOptions{}.join_reach_brushes;
   double join_off_ink_px = StrokeExtractorOptions{}.join_off_ink_px;
+  std::string trajectory = to_string(kDefaultTrajectoryDetail);  // trajectory.json: full, waypoints or none
   bool measure_fidelity = false;  // fix the order search's kick count for runs that must repeat exactly
   std::vector<std::pair<std::string, std::string>> profile_overrides;  // dotted profile field → value
 };

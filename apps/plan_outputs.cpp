@@ -93,7 +93,8 @@ PlanFiles write_plan_outputs(OutputDir& out, const PlanOptions& options, PlanOut
   out.write("preview.png", png_bytes(files.preview));
   nlohmann::json firmware;
   if (files.within_limits) {
-    out.write("trajectory.json", trajectory_to_json(o.trajectory, options.profile.name));
+    if (options.trajectory == TrajectoryDetail::none) out.discard("trajectory.json");
+    else out.write_with("trajectory.json", [&](std::ostream& os) { write_trajectory_json(os, o.trajectory, options.profile.name, options.trajectory); });
     Written w = written.get();
     out.write("drawing.gcode", w.gcode);
     firmware = std::move(w.firmware);
@@ -107,8 +108,9 @@ PlanFiles write_plan_outputs(OutputDir& out, const PlanOptions& options, PlanOut
     files.report["firmware_estimate"] = firmware;
     if (firmware.value("modelled", false)) files.report["time_s"]["firmware"] = firmware["firmware_s"];
   }
-  nlohmann::json outputs = files.within_limits ? nlohmann::json{"plan.svg", "drawing.gcode", "trajectory.json", "preview.png", "report.json"}
+  nlohmann::json outputs = files.within_limits ? nlohmann::json{"plan.svg", "drawing.gcode", "preview.png", "report.json"}
                                                : nlohmann::json{"plan.svg", "preview.png", "report.json"};
+  if (files.within_limits && options.trajectory != TrajectoryDetail::none) outputs.push_back("trajectory.json");
   for (const auto& [key, value] : extra.items()) {
     if (key == "outputs") {
       for (const auto& name : value) outputs.push_back(name);

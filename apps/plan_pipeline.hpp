@@ -12,8 +12,10 @@
 #include "core/trajectory.hpp"
 #include "kinematics/robot_profile.hpp"
 #include "kinematics/trajectory_limits.hpp"
+#include "robot/trajectory_json.hpp"
 #include <optional>
 
+#include "robot/trajectory_json.hpp"
 #include "planning/fidelity.hpp"
 #include "planning/pen_up_router.hpp"
 #include "planning/stroke_extractor.hpp"
@@ -39,6 +41,7 @@ struct PlanOptions {
   double join_reach_brushes = StrokeExtractorOptions{}.join_reach_brushes;  // medial: pen-down joins that save lifts
   double join_off_ink_px = StrokeExtractorOptions{}.join_off_ink_px;
   bool measure_fidelity = false;
+  TrajectoryDetail trajectory = kDefaultTrajectoryDetail;  // what trajectory.json keeps
   OrderOptions order;
 };
 

@@ -197,16 +197,18 @@ int main(int argc, char** argv) {
   md << "| 0 firmware errors over every corpus plan | " << fw_errors << " | " << (fw_errors == 0 ? "yes" : "no") << " |\n";
   md << "| estimator within 2% of fwsim on every file, without the CPU model | " << fmt(100 * worst, 2) << "% | " << (worst <= 0.02 ? "yes" : "no") << " |\n";
   md << "| estimator within 2% of fwsim on every file, with the CPU model | " << fmt(100 * worst_cpu, 2) << "% | " << (worst_cpu <= 0.02 ? "yes" : "no") << " |\n";
-  if (variants.size() >= 2) {
+  // Ours against every other variant, per file, then the median; issue 18's target is 0.40× naive.
+  for (std::size_t k = 1; k < variants.size(); ++k) {
     std::vector<double> ratio;
     for (const Row& r : rows) {
       if (r.variant != variants[0].label) continue;
-      const auto it = fw_cpu_of.find({r.input, variants[1].label});
+      const auto it = fw_cpu_of.find({r.input, variants[k].label});
       if (it != fw_cpu_of.end() && it->second > 0) ratio.push_back(r.fw_cpu / it->second);
     }
     const double m = median(ratio);
-    md << "| firmware time (CPU on) of " << variants[0].label << " ≤ 0.40× " << variants[1].label << ", median | " << fmt(m, 3) << "× | " << (m <= 0.40 ? "yes" : "no")
-       << " |\n";
+    const bool targeted = variants[k].label == "naive";
+    md << "| firmware time (CPU on) of " << variants[0].label << (targeted ? " ≤ 0.40× " : " against ") << variants[k].label << ", median per file | " << fmt(m, 3)
+       << "× | " << (targeted ? (m <= 0.40 ? "yes" : "no") : "(no target)") << " |\n";
   }
   {
     std::vector<double> ratio, base;

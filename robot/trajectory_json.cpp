@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <sstream>
+#include <stdexcept>
 
 #include <nlohmann/json.hpp>
 
@@ -18,25 +19,48 @@ const char* to_string(MotionPhase phase) {
   return "?";
 }
 
-std::string trajectory_to_json(const Trajectory& trajectory, const std::string& robot_name) {
-  std::ostringstream os;
+TrajectoryDetail parse_trajectory_detail(const std::string& name) {
+  for (TrajectoryDetail d : {TrajectoryDetail::full, TrajectoryDetail::waypoints, TrajectoryDetail::none}) {
+    if (name == to_string(d)) return d;
+  }
+  throw std::invalid_argument("trajectory must be 'full', 'waypoints' or 'none', not '" + name + "'");
+}
+
+const char* to_string(TrajectoryDetail detail) {
+  switch (detail) {
+    case TrajectoryDetail::full: return "full";
+    case TrajectoryDetail::waypoints: return "waypoints";
+    case TrajectoryDetail::none: return "none";
+  }
+  return "?";
+}
+
+void write_trajectory_json(std::ostream& os, const Trajectory& trajectory, const std::string& robot_name, TrajectoryDetail detail) {
   const PhaseTimes times = trajectory.phase_times();
   os << "{\n  \"format\": \"aisketch-trajectory\",\n  \"version\": 1,\n";
   os << "  \"robot\": " << nlohmann::json(robot_name).dump() << ",\n";
   os << "  \"duration_s\": " << trajectory.duration() << ",\n";
   os << "  \"phase_seconds\": {\"draw\": " << times.draw << ", \"travel\": " << times.travel << ", \"lift\": " << times.lift << "},\n";
+  os << "  \"samples_kept\": \"" << to_string(detail) << "\",\n";
   os << "  \"columns\": [\"t_s\", \"base_deg\", \"lower_deg\", \"upper_deg\", \"x_mm\", \"y_mm\", \"z_mm\", \"pen_down\", \"phase\", \"waypoint\"],\n";
-  os << "  \"samples\": [\n";
+  os << "  \"samples\": [";
   char buf[256];
   auto num = [](double v) { return std::isfinite(v) ? v : 0.0; };
-  for (std::size_t i = 0; i < trajectory.samples.size(); ++i) {
-    const TrajectorySample& s = trajectory.samples[i];
-    std::snprintf(buf, sizeof buf, "    [%.4f, %.4f, %.4f, %.4f, %.3f, %.3f, %.3f, %d, \"%s\", %d]%s\n", s.t, num(s.joints_deg[0]),
+  bool first = true;
+  for (const TrajectorySample& s : trajectory.samples) {
+    if (detail == TrajectoryDetail::waypoints && !s.waypoint) continue;
+    std::snprintf(buf, sizeof buf, "%s\n    [%.4f, %.4f, %.4f, %.4f, %.3f, %.3f, %.3f, %d, \"%s\", %d]", first ? "" : ",", s.t, num(s.joints_deg[0]),
                   num(s.joints_deg[1]), num(s.joints_deg[2]), s.tool_mm.x(), s.tool_mm.y(), s.tool_mm.z(), s.pen_down ? 1 : 0,
-                  to_string(s.phase), s.waypoint ? 1 : 0, i + 1 < trajectory.samples.size() ? "," : "");
+                  to_string(s.phase), s.waypoint ? 1 : 0);
     os << buf;
+    first = false;
   }
-  os << "  ]\n}\n";
+  os << "\n  ]\n}\n";
+}
+
+std::string trajectory_to_json(const Trajectory& trajectory, const std::string& robot_name, TrajectoryDetail detail) {
+  std::ostringstream os;
+  write_trajectory_json(os, trajectory, robot_name, detail);
   return os.str();
 }
 

@@ -3,6 +3,8 @@
 // sketch → plan.svg → plan round trip that keeps every stroke.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <fstream>
 
 #include <nlohmann/json.hpp>
@@ -84,6 +86,40 @@ TEST_F(PlanCommand, WritesFiveAgreeingOutputs) {
   EXPECT_EQ(preview.cols, 800);
   EXPECT_NE(testing::slurp(out / "drawing.gcode").find("#1 M2400 S3"), std::string::npos);
   EXPECT_NE(r.out.find("results in"), std::string::npos);
+}
+
+// --trajectory waypoints keeps the G-code's points only (a huge drawing's file stays small), none
+// writes no file and removes a stale one, and anything else is refused naming the choices.
+TEST_F(PlanCommand, TrajectoryDetailBoundsTheTrajectoryFile) {
+  const std::string sketch = write_image("portrait.png", testing::synthetic_portrait());
+  const fs::path full = dir / "full", sparse = dir / "sparse";
+  ASSERT_EQ(run_aisketch({"plan", sketch, "-o", full.string(), "-q"}).exit_code, 0);
+  const auto r = run_aisketch({"plan", sketch, "-o", sparse.string(), "--trajectory", "waypoints", "--json", "-q"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto report = nlohmann::json::parse(r.out);
+  const auto all = nlohmann::json::parse(testing::slurp(full / "trajectory.json"));
+  const auto some = nlohmann::json::parse(testing::slurp(sparse / "trajectory.json"));
+  EXPECT_EQ(all["samples_kept"], "full");
+  EXPECT_EQ(some["samples_kept"], "waypoints");
+  const std::size_t samples = report["trajectory_samples"].get<std::size_t>();
+  EXPECT_LT(some["samples"].size() * 3, samples) << "the planned trajectory has " << samples << " samples";
+  EXPECT_GT(some["samples"].size(), report["strokes"].get<std::size_t>());
+  bool all_waypoints = true;
+  for (const auto& row : some["samples"]) all_waypoints = all_waypoints && row[9].get<int>() == 1;
+  EXPECT_TRUE(all_waypoints);
+  EXPECT_NEAR(some["duration_s"].get<double>(), report["time_s"]["total"].get<double>(), 1e-3);
+  EXPECT_NEAR(some["samples"].back()[0].get<double>(), report["time_s"]["total"].get<double>(), 1e-3) << "the last point is the end";
+  EXPECT_TRUE(fs::exists(sparse / "drawing.gcode"));
+
+  const auto none = run_aisketch({"plan", sketch, "-o", full.string(), "--trajectory", "none", "--json", "-q"});
+  ASSERT_EQ(none.exit_code, 0) << none.err;
+  EXPECT_FALSE(fs::exists(full / "trajectory.json")) << "the earlier run's file is stale and goes";
+  const auto outputs = nlohmann::json::parse(none.out)["outputs"];
+  EXPECT_EQ(std::find(outputs.begin(), outputs.end(), "trajectory.json"), outputs.end());
+
+  const auto bad = run_aisketch({"plan", sketch, "-o", (dir / "bad").string(), "--trajectory", "some", "-q"});
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("'full', 'waypoints' or 'none'"), std::string::npos) << bad.err;
 }
 
 TEST_F(PlanCommand, JsonFlagPrintsTheReport) {
