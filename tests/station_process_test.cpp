@@ -180,7 +180,11 @@ TEST(StationProcesses, TwentyClientsUploadingAtOnceAllGetTheirCandidatesInBounde
   for (int i = 0; i < clients; ++i) {
     threads.emplace_back([&, i] {
       httplib::Client c("127.0.0.1", server.port);
+      // Generous timeouts all round: this test is about every client being served in bounded memory,
+      // not how fast; with other work on the 2 cores an upload once waited past the 5 s write default.
       c.set_read_timeout(60, 0);
+      c.set_write_timeout(60, 0);
+      c.set_connection_timeout(60, 0);
       go.fetch_add(1);
       while (go.load() < clients) std::this_thread::yield();  // all at once
       const auto r = c.Post("/api/jobs", httplib::MultipartFormDataItems{{"photo", photos[std::size_t(i)], "p.jpg", "image/jpeg"}});
