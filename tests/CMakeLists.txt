@@ -12,12 +12,18 @@ add_executable(make_fixtures make_fixtures.cpp)
 target_link_libraries(make_fixtures PRIVATE aisketch_test_support opencv_imgcodecs)
 
 # One suite per module; each links only what it tests.
+# SERIAL: the suite's tests run alone, never beside another test (real-time emulators and 20-client
+# loads that two parallel tests on 2 cores can starve).
 function(aisketch_test name)
-  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(T "SERIAL" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} aisketch_test_support GTest::gtest_main)
   aisketch_warnings(${name})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  if(T_SERIAL)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  endif()
 endfunction()
 
 aisketch_test(kinematics_tests SOURCES kinematics_test.cpp robot_profile_test.cpp robot_models_test.cpp LIBS aisketch_kinematics)
@@ -28,7 +34,7 @@ aisketch_test(vision_tests SOURCES dlib_model_cache_test.cpp safetensors_test.cp
 aisketch_test(synthesis_tests SOURCES vgg_encoder_test.cpp synthesis_losses_test.cpp synthesis_training_test.cpp LIBS aisketch_synthesis torch nlohmann_json::nlohmann_json opencv_imgcodecs)
 aisketch_test(app_tests SOURCES plan_command_test.cpp order_command_test.cpp corpus_plan_test.cpp draw_command_test.cpp bench_batch_test.cpp train_command_test.cpp LIBS aisketch_app opencv_imgcodecs)
 add_dependencies(app_tests aisketch)
-aisketch_test(station_tests SOURCES job_store_test.cpp station_api_test.cpp station_process_test.cpp LIBS aisketch_app opencv_imgcodecs)
+aisketch_test(station_tests SERIAL SOURCES job_store_test.cpp station_api_test.cpp station_process_test.cpp LIBS aisketch_app opencv_imgcodecs)
 add_dependencies(station_tests aisketch)
 
 # The station page end to end in headless Chromium (Playwright from tests/web; skipped, exit 77, when
