@@ -12,6 +12,7 @@
 #include "apps/plan_flags.hpp"
 #include "apps/plan_outputs.hpp"
 #include "apps/portrait_outputs.hpp"
+#include "apps/stage_progress_printer.hpp"
 #include "core/input_error.hpp"
 #include "vision/memory_reuse.hpp"
 
@@ -29,30 +30,28 @@ struct DrawArgs {
 
 int run_draw(const DrawArgs& a) {
   reuse_freed_memory();  // one photo per process: keep libtorch's freed activations for reuse
-  auto say = [&](const std::string& line) {
-    if (!a.quiet) std::cerr << line << std::endl;
-  };
+  install_interrupt_handlers();
+  StageProgressPrinter stages(9, a.quiet);
   const auto t0 = std::chrono::steady_clock::now();
   if (a.pick > a.portrait.alternatives) {
     throw InputError("--pick " + std::to_string(a.pick) + " is beyond --alternatives " + std::to_string(a.portrait.alternatives));
   }
   PlanOptions options = plan_options_from(a.plan, a.input);
-  say("[1/9] load models and photo");
+  stages.begin("load models and photo");
   const cv::Mat photo = read_photo(a.input);  // a bad photo is refused before the models load
   // Never destroyed: the process ends right after this command, and tearing the models down took
   // about 0.1 s of every cold draw.
   const PortraitPipeline* pipeline = make_portrait_pipeline(a.portrait).release();
   OutputDir out(a.outdir);
-  say("[2/9] sketch (detect, align, parse, synthesize)");
+  stages.begin("sketch (detect, align, parse, synthesize)");
   const PortraitResult r = pipeline->run(photo);
   options.raster = r.candidates[std::size_t(a.pick - 1)].sketch;
   // The portrait's PNGs are encoded on the other core while the plan is made.
   auto encoded = std::async(std::launch::async, [&r] { return portrait_files(r); });
 
-  int stage = 2;
-  PlanOutcome o = run_plan_pipeline(options, [&](const std::string& name) { say("[" + std::to_string(++stage) + "/9] " + name); });
+  PlanOutcome o = run_plan_pipeline(options, [&](const std::string& name) { stages.begin(name); }, stages.within());
   for (const auto& w : o.warnings) std::cerr << "warning: " << w << std::endl;
-  say("[9/9] write");
+  stages.begin("write");
   nlohmann::json vision = portrait_report(a.input, *pipeline, r);
   vision["picked"] = a.pick;
   const std::vector<std::string> names = write_portrait_files(out, encoded.get());

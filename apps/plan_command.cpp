@@ -8,6 +8,7 @@
 #include "apps/output_dir.hpp"
 #include "apps/plan_flags.hpp"
 #include "apps/plan_outputs.hpp"
+#include "apps/stage_progress_printer.hpp"
 
 namespace aisketch {
 
@@ -20,17 +21,15 @@ struct PlanArgs {
 };
 
 int run_plan(const PlanArgs& a) {
-  auto say = [&](const std::string& line) {
-    if (!a.quiet) std::cerr << line << std::endl;
-  };
+  install_interrupt_handlers();
+  StageProgressPrinter stages(7, a.quiet);
   const PlanOptions options = plan_options_from(a.flags, a.input);
   OutputDir out(a.outdir);  // fail on an unwritable folder before the work
 
-  int stage = 0;
-  PlanOutcome o = run_plan_pipeline(options, [&](const std::string& name) { say("[" + std::to_string(++stage) + "/7] " + name); });
+  PlanOutcome o = run_plan_pipeline(options, [&](const std::string& name) { stages.begin(name); }, stages.within());
   for (const auto& w : o.warnings) std::cerr << "warning: " << w << std::endl;
 
-  say("[7/7] write");
+  stages.begin("write");
   const PlanFiles files = write_plan_outputs(out, options, o, a.flags.preview_px_per_mm);
   out.commit();
 

@@ -9,6 +9,7 @@
 #include "kinematics/uarm_kinematics.hpp"
 #include "kinematics/workcell.hpp"
 #include "core/input_error.hpp"
+#include "core/input_limits.hpp"
 #include "planning/raster_input.hpp"
 #include "planning/stroke_filters.hpp"
 #include "planning/svg_reader.hpp"
@@ -50,7 +51,15 @@ bool looks_like_svg(const std::string& path) {
   return first != std::string::npos && head[first] == '<' && head.find("svg") != std::string::npos;
 }
 
-PlanOutcome run_plan_pipeline(const PlanOptions& options, const ProgressFn& progress) {
+// Refuses, before ordering, a set of strokes too large for the stated limits.
+static void check_stroke_limits(const std::vector<Stroke>& strokes, const InputLimits& limits) {
+  if (strokes.size() > limits.max_strokes) throw limit_exceeded("strokes", strokes.size(), limits.max_strokes);
+  std::size_t points = 0;
+  for (const Stroke& s : strokes) points += s.points.size();
+  if (points > limits.max_points) throw limit_exceeded("stroke points", points, limits.max_points);
+}
+
+PlanOutcome run_plan_pipeline(const PlanOptions& options, const ProgressFn& progress, const StageProgress& within) {
   if (options.timing != "optimal" && options.timing != "trapezoid") throw InputError("timing must be 'optimal' or 'trapezoid', not '" + options.timing + "'");
   PlanOutcome out;
   StageClock clock(out.runtime_ms, progress);
@@ -103,6 +112,7 @@ PlanOutcome run_plan_pipeline(const PlanOptions& options, const ProgressFn& prog
     }
   }
 
+  check_stroke_limits(strokes, kInputLimits);
   try {
     validate_strokes(strokes, std::make_pair(Vec2(0, 0), Vec2(W, H)));
   } catch (const std::invalid_argument& e) {
@@ -119,6 +129,7 @@ PlanOutcome run_plan_pipeline(const PlanOptions& options, const ProgressFn& prog
     OptimalTimingOptions t;
     t.sample_period_s = options.sample_period_s;
     t.max_corner_deviation_mm = options.corner_deviation_mm;
+    t.progress = within;
     try {
       return time_plan_optimal(out.plan, options.profile, t);
     } catch (const std::invalid_argument& e) {
@@ -128,7 +139,9 @@ PlanOutcome run_plan_pipeline(const PlanOptions& options, const ProgressFn& prog
   });
   out.limit_issues = clock.run("check", [&] {
     auto issues = solve_joint_angles(out.trajectory, UarmKinematics(options.profile));
-    out.safety = check_trajectory_safety(out.trajectory, options.profile);
+    SafetyOptions safety;
+    safety.progress = within;
+    out.safety = check_trajectory_safety(out.trajectory, options.profile, safety);
     return issues;
   });
   return out;

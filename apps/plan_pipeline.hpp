@@ -9,6 +9,7 @@
 #include <opencv2/core.hpp>
 
 #include "core/plan.hpp"
+#include "core/progress.hpp"
 #include "core/trajectory.hpp"
 #include "kinematics/robot_profile.hpp"
 #include "kinematics/trajectory_limits.hpp"
@@ -68,8 +69,10 @@ struct PlanOutcome {
 
 using ProgressFn = std::function<void(const std::string& stage)>;
 
-// Throws InputError for unusable input. Limit violations are reported in the outcome, not thrown.
-PlanOutcome run_plan_pipeline(const PlanOptions& options, const ProgressFn& progress = {});
+// Throws InputError for unusable input and LimitError for input past core/input_limits.hpp; the
+// robot's limit violations are reported in the outcome, not thrown. `progress` hears each stage's
+// name as it starts, `within` the counts inside the long ones (and may throw Interrupted).
+PlanOutcome run_plan_pipeline(const PlanOptions& options, const ProgressFn& progress = {}, const StageProgress& within = {});
 
 bool looks_like_svg(const std::string& path);
 

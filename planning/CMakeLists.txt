@@ -13,6 +13,7 @@ add_library(aisketch_planning STATIC
   stroke_extractor.cpp
   raster_input.cpp
   svg_reader.cpp
+  xml_shape.cpp
   svg_writer.cpp
   stroke_renderer.cpp
   thinning_tracer.cpp

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <numbers>
 #include <sstream>
@@ -12,6 +13,7 @@
 #include <Eigen/Geometry>
 
 #include "core/input_error.hpp"
+#include "planning/xml_shape.hpp"
 
 namespace aisketch {
 
@@ -154,18 +156,34 @@ Affine parse_transform(const std::string& text) {
   return total;
 }
 
+// ---- size budget ---------------------------------------------------------------------------------
+
+// What the whole document may still produce; checked as points are made, so that a path of a million
+// arcs is refused before it is flattened into billions of points.
+struct Budget {
+  const InputLimits& limits;
+  std::size_t commands = 0, points = 0;
+  void command() {
+    if (++commands > limits.max_path_commands) throw limit_exceeded("path commands in the SVG", commands, limits.max_path_commands);
+  }
+  void add_points(std::size_t n) {
+    points += n;
+    if (points > limits.max_points) throw limit_exceeded("points after flattening the SVG", points, limits.max_points);
+  }
+};
+
 // ---- path flattening -----------------------------------------------------------------------------
 
 class PathBuilder {
  public:
-  explicit PathBuilder(double tolerance) : tol_(tolerance) {}
+  PathBuilder(double tolerance, Budget& budget) : tol_(tolerance), budget_(budget) {}
 
-  void move_to(Vec2 p) { finish(false); current_.points.push_back(p); start_ = p; }
-  void line_to(Vec2 p) { ensure_started(); current_.points.push_back(p); }
+  void move_to(Vec2 p) { finish(false); push(p); start_ = p; }
+  void line_to(Vec2 p) { ensure_started(); push(p); }
   void close() {
     if (current_.points.size() > 1 && (current_.points.back() - current_.points.front()).norm() < 1e-12) current_.points.pop_back();
     finish(true);
-    current_.points.push_back(start_);  // drawing continues from the subpath start
+    push(start_);  // drawing continues from the subpath start
     pending_restart_ = true;
   }
   void cubic_to(Vec2 c1, Vec2 c2, Vec2 p) {
@@ -182,9 +200,13 @@ class PathBuilder {
   std::vector<Stroke> take() { finish(false); return std::move(out_); }
 
  private:
+  void push(Vec2 p) {
+    budget_.add_points(1);
+    current_.points.push_back(p);
+  }
   void ensure_started() {
-    if (pending_restart_) { current_.points.clear(); current_.points.push_back(start_); pending_restart_ = false; }
-    if (current_.points.empty()) current_.points.push_back(start_);
+    if (pending_restart_) { current_.points.clear(); push(start_); pending_restart_ = false; }
+    if (current_.points.empty()) push(start_);
   }
   void finish(bool closed) {
     if (pending_restart_) { current_.points.clear(); pending_restart_ = false; }
@@ -202,7 +224,7 @@ class PathBuilder {
       return std::abs(d.x() * (c.y() - p0.y()) - d.y() * (c.x() - p0.x())) / len;
     };
     if (depth >= 16 || std::max(dist(c1), dist(c2)) <= tol_) {
-      current_.points.push_back(p3);
+      push(p3);
       return;
     }
     const Vec2 a = (p0 + c1) / 2, b = (c1 + c2) / 2, c = (c2 + p3) / 2;
@@ -212,6 +234,7 @@ class PathBuilder {
   }
 
   double tol_;
+  Budget& budget_;
   Stroke current_;
   Vec2 start_{0, 0};
   bool pending_restart_ = false;
@@ -247,12 +270,12 @@ void PathBuilder::arc_to(double rx, double ry, double angle_deg, bool large, boo
   for (int k = 1; k <= n; ++k) {
     const double t = theta1 + dtheta * k / n;
     const double ex = rx * std::cos(t), ey = ry * std::sin(t);
-    current_.points.push_back(k == n ? p : Vec2(cp * ex - sp * ey + centre.x(), sp * ex + cp * ey + centre.y()));
+    push(k == n ? p : Vec2(cp * ex - sp * ey + centre.x(), sp * ex + cp * ey + centre.y()));
   }
 }
 
-std::vector<Stroke> parse_path_data(const std::string& d, double tol) {
-  PathBuilder b(tol);
+std::vector<Stroke> parse_path_data(const std::string& d, double tol, Budget& budget) {
+  PathBuilder b(tol, budget);
   NumberScanner sc(d);
   char cmd = '\0';
   Vec2 last_control(0, 0);
@@ -264,6 +287,7 @@ std::vector<Stroke> parse_path_data(const std::string& d, double tol) {
     const Vec2 cur = b.current_point();
     auto pt = [&]() { const double x = sc.number(); const double y = sc.number(); return rel ? cur + Vec2(x, y) : Vec2(x, y); };
     const char up = char(std::toupper(static_cast<unsigned char>(cmd)));
+    budget.command();
     switch (up) {
       case 'M': b.move_to(pt()); cmd = rel ? 'l' : 'L'; break;
       case 'L': b.line_to(pt()); break;
@@ -330,11 +354,12 @@ double number_attr(const pt::ptree& node, const std::string& name, double fallba
   return parse_length(s).value;
 }
 
-std::vector<Stroke> ellipse_strokes(double cx, double cy, double rx, double ry, double tol) {
+std::vector<Stroke> ellipse_strokes(double cx, double cy, double rx, double ry, double tol, Budget& budget) {
   if (rx <= 0 || ry <= 0) return {};
   const double r = std::max(rx, ry);
   const double step = 2.0 * std::acos(std::clamp(1.0 - tol / r, -1.0, 1.0));
   const int n = std::clamp(int(std::ceil(2 * std::numbers::pi / std::max(step, 1e-3))), 8, 20000);
+  budget.add_points(std::size_t(n));
   Stroke s;
   s.closed = true;
   for (int k = 0; k < n; ++k) {
@@ -346,6 +371,7 @@ std::vector<Stroke> ellipse_strokes(double cx, double cy, double rx, double ry, 
 
 struct Walker {
   double tol;
+  Budget budget;
   std::vector<Stroke> out;
 
   void element(const std::string& tag, const pt::ptree& node, const Affine& parent) {
@@ -359,15 +385,17 @@ struct Walker {
     const Affine t = tr.empty() ? parent : parent * parse_transform(tr);
     std::vector<Stroke> found;
     if (name == "path") {
-      found = parse_path_data(attr(node, "d"), tol);
+      found = parse_path_data(attr(node, "d"), tol, budget);
     } else if (name == "polyline" || name == "polygon") {
       Stroke s;
       s.points = parse_points(attr(node, "points"));
+      budget.add_points(s.points.size());
       s.closed = name == "polygon" && s.points.size() >= 3;
       if (!s.points.empty()) found.push_back(s);
     } else if (name == "line") {
       Stroke s;
       s.points = {Vec2(number_attr(node, "x1", 0), number_attr(node, "y1", 0)), Vec2(number_attr(node, "x2", 0), number_attr(node, "y2", 0))};
+      budget.add_points(2);
       found.push_back(s);
     } else if (name == "rect") {
       const double x = number_attr(node, "x", 0), y = number_attr(node, "y", 0);
@@ -376,13 +404,14 @@ struct Walker {
         Stroke s;
         s.closed = true;
         s.points = {Vec2(x, y), Vec2(x + w, y), Vec2(x + w, y + h), Vec2(x, y + h)};
+        budget.add_points(4);
         found.push_back(s);
       }
     } else if (name == "circle") {
       const double r = number_attr(node, "r", 0);
-      found = ellipse_strokes(number_attr(node, "cx", 0), number_attr(node, "cy", 0), r, r, tol);
+      found = ellipse_strokes(number_attr(node, "cx", 0), number_attr(node, "cy", 0), r, r, tol, budget);
     } else if (name == "ellipse") {
-      found = ellipse_strokes(number_attr(node, "cx", 0), number_attr(node, "cy", 0), number_attr(node, "rx", 0), number_attr(node, "ry", 0), tol);
+      found = ellipse_strokes(number_attr(node, "cx", 0), number_attr(node, "cy", 0), number_attr(node, "rx", 0), number_attr(node, "ry", 0), tol, budget);
     }
     for (Stroke& s : found) {
       for (Vec2& p : s.points) p = t * p;
@@ -395,6 +424,13 @@ struct Walker {
 }  // namespace
 
 SvgDocument parse_svg(const std::string& text, const SvgReadOptions& options) {
+  const InputLimits& limits = options.limits;
+  if (text.size() > limits.max_file_bytes) throw limit_exceeded("bytes of SVG", text.size(), limits.max_file_bytes);
+  const XmlShape shape = measure_xml_shape(text, limits.max_svg_depth, limits.max_svg_elements);
+  if (shape.max_depth > limits.max_svg_depth)
+    throw LimitError("SVG elements nest deeper than the limit of " + std::to_string(limits.max_svg_depth) + " levels");
+  if (shape.elements > limits.max_svg_elements)
+    throw LimitError("the SVG has more than the limit of " + std::to_string(limits.max_svg_elements) + " elements");
   pt::ptree tree;
   try {
     std::istringstream in(text);
@@ -442,7 +478,7 @@ SvgDocument parse_svg(const std::string& text, const SvgReadOptions& options) {
   }
 
   double diag = have_box ? std::hypot(doc.view_width, doc.view_height) : 1000.0;
-  Walker walker{std::max(1e-9, options.flatten_tolerance * diag), {}};
+  Walker walker{std::max(1e-9, options.flatten_tolerance * diag), Budget{limits}, {}};
   for (const auto& [tag, node] : *root) walker.element(tag, node, Affine::Identity());
   doc.strokes = std::move(walker.out);
 
@@ -467,12 +503,18 @@ SvgDocument parse_svg(const std::string& text, const SvgReadOptions& options) {
 SvgDocument read_svg(const std::string& path, const SvgReadOptions& options) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError("cannot read '" + path + "'");
+  std::error_code ec;
+  const auto bytes = std::filesystem::file_size(path, ec);
+  if (!ec && bytes > options.limits.max_file_bytes)
+    throw LimitError("'" + path + "': " + limit_exceeded("bytes", bytes, options.limits.max_file_bytes).what());
   std::ostringstream ss;
   ss << in.rdbuf();
   const std::string text = ss.str();
   if (text.empty()) throw InputError("'" + path + "': the file is empty");
   try {
     return parse_svg(text, options);
+  } catch (const LimitError& e) {
+    throw LimitError("'" + path + "': " + e.what());
   } catch (const InputError& e) {
     throw InputError("'" + path + "': " + e.what());
   } catch (const std::exception& e) {

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "core/input_limits.hpp"
 #include "core/stroke.hpp"
 
 namespace aisketch {
@@ -21,9 +22,11 @@ struct SvgDocument {
 struct SvgReadOptions {
   double flatten_tolerance = 1e-4;   // curve flattening error, as a fraction of the drawing's diagonal
   double max_abs_coordinate = 1e7;   // larger coordinates are refused as corrupt
+  InputLimits limits = kInputLimits; // file size, nesting, elements, path commands, points
 };
 
-// Throws InputError naming the file and the problem (not XML, no <svg> root, NaN or huge coordinates).
+// Throws InputError naming the file and the problem (not XML, no <svg> root, NaN or huge coordinates),
+// and LimitError for a document past one of `options.limits`, checked before the work it bounds.
 SvgDocument read_svg(const std::string& path, const SvgReadOptions& options = {});
 SvgDocument parse_svg(const std::string& text, const SvgReadOptions& options = {});
 

@@ -40,6 +40,7 @@ SafetyReport check_trajectory_safety(const Trajectory& traj, const RobotProfile&
   };
   // Positions at the check rate.
   for (std::size_t i = 0; i < S.size(); ++i) {
+    if (i % 4096 == 0) report_progress(o.progress, i, S.size());
     if (i == 0) {
       joints_at(S[0].tool_mm, S[0].t);
       ++r.points_checked;

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "core/progress.hpp"
 #include "core/trajectory.hpp"
 #include "kinematics/robot_profile.hpp"
 
@@ -30,6 +31,7 @@ struct SafetyOptions {
   double rate_hz = 1000;
   double tolerance = 1e-6;  // relative slack on every limit (rounding only)
   std::size_t keep = 10;
+  StageProgress progress;  // samples checked out of the trajectory's
 };
 
 SafetyReport check_trajectory_safety(const Trajectory& trajectory, const RobotProfile& profile, const SafetyOptions& options = {});

@@ -44,7 +44,12 @@ Trajectory time_plan_optimal(const Plan& plan, const RobotProfile& profile, cons
   TrajectoryBuilder b(profile, o.sample_period_s);
   b.start(cell.home());
   bool first = true;
+  // Progress counts the stroke vertices timed, so that one long stroke reports as it goes.
+  std::size_t vertices_total = 0, vertices_done = 0;
+  if (o.progress)
+    for (const PlanStep& step : plan.steps) vertices_total += plan.drawn_points(step).size();
   for (std::size_t k = 0; k < plan.steps.size(); ++k) {
+    if (b.sample_count() > o.max_samples) throw limit_exceeded("trajectory samples", b.sample_count(), o.max_samples);
     const PlanStep& step = plan.steps[k];
     const auto pts = plan.drawn_points(step);
     if (pts.empty()) continue;
@@ -61,6 +66,9 @@ Trajectory time_plan_optimal(const Plan& plan, const RobotProfile& profile, cons
     // Where the stroke doubles back no arc can blend the corner: the arm stops there, so each piece
     // between such cusps is timed on its own, from rest to rest.
     for (const auto& piece : split_at_cusps(pts)) {
+      report_progress(o.progress, vertices_done, vertices_total);
+      vertices_done += piece.size();
+      if (b.sample_count() > o.max_samples) throw limit_exceeded("trajectory samples", b.sample_count(), o.max_samples);
       double length = 0;
       for (std::size_t i = 1; i < piece.size(); ++i) length += (piece[i] - piece[i - 1]).norm();
       if (length <= 1e-9) continue;

@@ -4,7 +4,9 @@
 // counts them; the first approach and the return home stay sequential trapezoids.
 #pragma once
 
+#include "core/input_limits.hpp"
 #include "core/plan.hpp"
+#include "core/progress.hpp"
 #include "core/trajectory.hpp"
 #include "kinematics/robot_profile.hpp"
 
@@ -18,9 +20,12 @@ struct OptimalTimingOptions {
   double accel_margin = 0.8;
   bool overlap_lifts = true;       // lift and drop run during the sideways move (PenUpTimeCost's model)
       // motion between grid points stays inside the real ones
+  std::size_t max_samples = kInputLimits.max_plan_samples;  // LimitError past this many samples
+  StageProgress progress;          // strokes timed out of the plan's
 };
 
-// Throws std::invalid_argument when a stroke leaves the arm's reach.
+// Throws std::invalid_argument when a stroke leaves the arm's reach, LimitError when the trajectory
+// grows past options.max_samples.
 Trajectory time_plan_optimal(const Plan& plan, const RobotProfile& profile, const OptimalTimingOptions& options = {});
 
 }  // namespace aisketch

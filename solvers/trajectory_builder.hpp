@@ -29,6 +29,7 @@ class TrajectoryBuilder {
   // above the paper), then over `to` and, when `to` is on the paper, down onto it.
   void routed_move(const std::vector<Vec3>& via, const Vec3& to, bool lift);
   const Vec3& position() const { return traj_.samples.back().tool_mm; }
+  std::size_t sample_count() const { return traj_.samples.size(); }
   Trajectory take() { return std::move(traj_); }
 
  private:
