@@ -1,6 +1,8 @@
 #include "apps/send_command.hpp"
 
+#include <algorithm>
 #include <csignal>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -13,6 +15,8 @@
 #include "apps/data_paths.hpp"
 #include "apps/exit_codes.hpp"
 #include "core/input_error.hpp"
+#include "core/input_limits.hpp"
+#include "robot/gcode_precheck.hpp"
 #include "robot/firmware_emulator.hpp"
 #include "robot/uarm_driver.hpp"
 
@@ -32,20 +36,38 @@ struct SendArgs {
   bool json = false, quiet = false;
 };
 
-int run_send(const SendArgs& a) {
-  std::ifstream in(a.file);
-  if (!in) throw InputError("cannot read '" + a.file + "'");
+// The whole file, parsed and checked as firmware 4.10 will take it, before the arm moves.
+GcodeProgram read_checked_program(const std::string& file, const RobotProfile& profile) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw InputError("cannot read '" + file + "'");
+  std::error_code ec;
+  const auto bytes = std::filesystem::file_size(file, ec);
+  if (!ec && bytes > kInputLimits.max_file_bytes) throw LimitError("'" + file + "': " + limit_exceeded("bytes", bytes, kInputLimits.max_file_bytes).what());
   std::stringstream ss;
   ss << in.rdbuf();
-  const RobotProfile profile = load_robot_profile(resolve_robot_profile(a.robot));
-  if (profile.gcode.dialect != "uarm_swift_pro_4") throw InputError("send streams firmware 4.x G-code; the profile's dialect is " + profile.gcode.dialect);
+  const std::string text = ss.str();
+  if (text.find('\0') != std::string::npos) throw InputError("'" + file + "' is not a text file (it holds NUL bytes)");
+  const auto lines = std::size_t(std::count(text.begin(), text.end(), '\n'));
+  if (lines > kInputLimits.max_gcode_lines) throw LimitError("'" + file + "': " + limit_exceeded("lines", lines, kInputLimits.max_gcode_lines).what());
   GcodeProgram program;
   try {
-    program = GcodeProgram::parse(ss.str(), profile);
+    program = GcodeProgram::parse(text, profile);
   } catch (const std::invalid_argument& e) {
-    throw InputError("'" + a.file + "': " + e.what());
+    throw InputError("'" + file + "': " + e.what());
   }
-  if (program.lines.empty()) throw InputError("'" + a.file + "' has no G-code commands");
+  if (program.lines.empty()) throw InputError("'" + file + "' has no G-code commands");
+  if (const auto refusal = precheck_program(program, profile)) {
+    const std::string why = "'" + file + "': the arm would refuse " + refusal->describe(program) + "; nothing was sent";
+    if (refusal->out_of_reach()) throw LimitError(why);
+    throw InputError(why);
+  }
+  return program;
+}
+
+int run_send(const SendArgs& a) {
+  const RobotProfile profile = load_robot_profile(resolve_robot_profile(a.robot));
+  if (profile.gcode.dialect != "uarm_swift_pro_4") throw InputError("send streams firmware 4.x G-code; the profile's dialect is " + profile.gcode.dialect);
+  const GcodeProgram program = read_checked_program(a.file, profile);
 
   std::unique_ptr<FirmwareEmulator> emulator;
   std::string device = a.port;
@@ -114,10 +136,12 @@ int run_send(const SendArgs& a) {
   }
   if (r.aborted) {
     std::cerr << "aborted at line " << r.next_line << " of " << program.lines.size() << "; pen lifted and arm at home" << std::endl;
-    return exit_code::failure;
+    return exit_code::interrupted;
   }
   std::cerr << "error: " << r.error << " (resume from line index " << r.next_line << ")" << std::endl;
-  return exit_code::failure;
+  // The arm refused a line it had been checked to take (a fault on the wire or the board), or the
+  // connection was lost for good.
+  return r.refusal.empty() ? exit_code::failure : exit_code::outside_limits;
 }
 
 }  // namespace

@@ -6,6 +6,7 @@ add_library(aisketch_robot STATIC
   firmware_time_estimator.cpp
   gcode_lines.cpp
   gcode_parser.cpp
+  gcode_precheck.cpp
   gcode_writer.cpp
   grbl_gcode.cpp
   grbl_planner.cpp

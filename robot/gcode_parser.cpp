@@ -1,6 +1,7 @@
 #include "robot/gcode_parser.hpp"
 
 #include <cctype>
+#include <cmath>
 #include <sstream>
 #include <stdexcept>
 
@@ -29,7 +30,10 @@ std::vector<GcodeCommand> parse_gcode(const std::string& text) {
     cmd.line_no = line_no;
     while (words >> w) {
       if (w[0] == '#') {
-        cmd.id = std::stoi(w.substr(1));
+        const std::string digits = w.substr(1);
+        if (digits.empty() || digits.size() > 9 || digits.find_first_not_of("0123456789") != std::string::npos)
+          throw std::invalid_argument("G-code line " + std::to_string(line_no) + ": malformed line number '" + w + "'");
+        cmd.id = std::stoi(digits);
         continue;
       }
       const char letter = char(std::toupper(static_cast<unsigned char>(w[0])));
@@ -43,6 +47,8 @@ std::vector<GcodeCommand> parse_gcode(const std::string& text) {
       if (w.size() < 2 || used != w.size() - 1 || !std::isalpha(static_cast<unsigned char>(w[0]))) {
         throw std::invalid_argument("G-code line " + std::to_string(line_no) + ": malformed word '" + w + "'");
       }
+      if (!std::isfinite(value) || std::abs(value) > 1e9)
+        throw std::invalid_argument("G-code line " + std::to_string(line_no) + ": word '" + w + "' is not a finite number");
       if (cmd.code.empty() && (letter == 'G' || letter == 'M')) cmd.code = std::string(1, letter) + w.substr(1);
       else cmd.words[letter] = value;
     }

@@ -34,6 +34,26 @@ std::string error_meaning(const std::string& code) {
 
 }  // namespace
 
+namespace {
+
+// The words of a line without its comments (";" to the end, "(…)").
+std::vector<std::string> command_words(const std::string& raw) {
+  std::string kept;
+  int paren = 0;
+  for (char c : raw) {
+    if (c == ';') break;
+    if (c == '(') ++paren;
+    else if (c == ')') paren = std::max(0, paren - 1);
+    else if (!paren) kept += c;
+  }
+  std::istringstream in(kept);
+  std::vector<std::string> words;
+  for (std::string w; in >> w;) words.push_back(w);
+  return words;
+}
+
+}  // namespace
+
 GcodeProgram GcodeProgram::parse(const std::string& text, const RobotProfile& profile) {
   GcodeProgram p;
   const std::vector<GcodeCommand> cmds = parse_gcode(text);
@@ -54,10 +74,13 @@ GcodeProgram GcodeProgram::parse(const std::string& text, const RobotProfile& pr
   double done = 0.0;
   Vec3 at = profile.home_mm;
   for (const GcodeCommand& c : cmds) {
-    if (c.id < 0) throw std::invalid_argument("G-code line " + std::to_string(c.line_no) + " has no '#n' number (firmware 4.x lines are numbered)");
-    std::string line = raw[std::size_t(c.line_no - 1)];
-    if (const auto semi = line.find(';'); semi != std::string::npos) line.erase(semi);
-    while (!line.empty() && (line.back() == ' ' || line.back() == '\r')) line.pop_back();
+    // The file's own "#n" (repeated, missing or going backwards where drawings were joined by hand)
+    // gives way to the stream's own numbering: replies are matched to lines by it.
+    const int id = int(p.lines.size()) + 1;
+    std::string line(1, '#');
+    line += std::to_string(id);
+    for (const std::string& word : command_words(raw[std::size_t(c.line_no - 1)]))
+      if (word[0] != '#') line += " " + word;
     const bool motion = c.code == "G0" || c.code == "G1";
     if (motion) {
       if (c.has('X')) at.x() = c.words.at('X');
@@ -65,7 +88,7 @@ GcodeProgram GcodeProgram::parse(const std::string& text, const RobotProfile& pr
       if (c.has('Z')) at.z() = c.words.at('Z');
     }
     p.lines.push_back(line);
-    p.ids.push_back(c.id);
+    p.ids.push_back(id);
     p.motion.push_back(motion);
     p.target.push_back(at);
     p.seconds.push_back(line_seconds.count(c.line_no) ? line_seconds[c.line_no] : 0.0);
@@ -306,7 +329,7 @@ StreamResult UarmDriver::stream(const GcodeProgram& program, std::size_t from, b
         continue;
       }
       last_heard = Clock::now();
-      static const std::regex reply(R"(^\$(\d+) (ok|E\d+).*$)");
+      static const std::regex reply(R"(^\$(\d{1,9}) (ok|E\d+).*$)");
       std::smatch m;
       if (!std::regex_match(*line, m, reply)) continue;  // events, echoes and noise
       const auto it = index_of.find(std::stoi(m[1]));
@@ -319,6 +342,7 @@ StreamResult UarmDriver::stream(const GcodeProgram& program, std::size_t from, b
         acked[i] = true;
       } else if (code == "E23" || code == "E20" || code == "E21") {
         if (++resends[i] > opt.max_resends) {
+          result.refusal = code;
           result.error = "line " + std::to_string(program.ids[i]) + " ('" + program.lines[i] + "'): " + code + " " + error_meaning(code) + ", " +
                          std::to_string(resends[i]) + " times";
           result.next_line = first_unacked();
@@ -326,7 +350,8 @@ StreamResult UarmDriver::stream(const GcodeProgram& program, std::size_t from, b
         }
         rewind = std::min(rewind, i);
       } else {
-        result.error = "line " + std::to_string(program.ids[i]) + " ('" + program.lines[i] + "'): " + code + " " + error_meaning(code) + "; stopped";
+        result.refusal = code;
+          result.error = "line " + std::to_string(program.ids[i]) + " ('" + program.lines[i] + "'): " + code + " " + error_meaning(code) + "; stopped";
         result.next_line = std::min(first_unacked(), i);
         return result;
       }

@@ -46,18 +46,19 @@ struct StreamResult {
   std::size_t next_line = 0;  // the first line not known to have run (resume from here; after a
                               // disconnect, predicted: the resume checks it against where the arm stands)
   std::string error;          // empty when completed or aborted on request
+  std::string refusal;        // the arm's error code ("E22", …) when it refused a line and stopped the stream
 };
 
 // One G-code file as the driver streams it: its numbered command lines in order.
 struct GcodeProgram {
-  std::vector<std::string> lines;   // "#n …"
+  std::vector<std::string> lines;   // "#n …", numbered 1, 2, … by the stream whatever the file's "#n"
   std::vector<int> ids;
   std::vector<bool> motion;         // G0/G1
   std::vector<Vec3> target;         // tool position after each line
   std::vector<double> seconds;      // firmware-model time of each line
   std::vector<double> ready_s;      // model time (from the file's start) when the board has taken it
   std::vector<double> done_s;       // model time when its motion has run
-  // Throws std::invalid_argument naming a malformed or unnumbered line.
+  // Throws std::invalid_argument naming a malformed line.
   static GcodeProgram parse(const std::string& text, const RobotProfile& profile);
 };
 
