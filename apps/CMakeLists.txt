@@ -22,8 +22,11 @@ add_library(aisketch_app STATIC
   serve_command.cpp
   station/candidate_maker.cpp
   station/job_store.cpp
+  station/request_bodies.cpp
+  station/secrets.cpp
   station/robot_terminal.cpp
   station/station_server.cpp
+  stage_progress_printer.cpp
   stop_signal.cpp
   synthesis_module.cpp
   terminal_command.cpp

@@ -52,4 +52,8 @@ std::string resolve_robot_profile(const std::string& name_or_path) {
   return data_dir() + "/robots/" + name;
 }
 
+std::string default_station_db() { return data_dir() + "/station/jobs.db"; }
+
+std::string terminal_token_file_for(const std::string& db) { return db + ".terminal-token"; }
+
 }  // namespace aisketch

@@ -1,5 +1,6 @@
 #include "apps/serve_command.hpp"
 
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <thread>
@@ -10,6 +11,7 @@
 #include "apps/data_paths.hpp"
 #include "apps/exit_codes.hpp"
 #include "apps/station/robot_terminal.hpp"
+#include "apps/station/secrets.hpp"
 #include "apps/station/station_server.hpp"
 #include "apps/stop_signal.hpp"
 #include "core/input_error.hpp"
@@ -20,6 +22,7 @@ namespace {
 
 struct ServeArgs {
   StationOptions station;
+  std::string token_file;
   std::string robot = "none", profile = "uarm_swift_pro_v4";
   std::vector<std::string> settings;
   double emulator_speed = 1.0;
@@ -29,7 +32,14 @@ struct ServeArgs {
 int run_serve(ServeArgs a) {
   std::atomic<bool>& stop = stop_requested_on_signal();
   StationOptions& s = a.station;
-  if (s.db.empty()) s.db = data_dir() + "/station/jobs.db";
+  if (s.db.empty()) s.db = default_station_db();
+  if (a.token_file.empty()) a.token_file = terminal_token_file_for(s.db);
+  {
+    std::error_code ec;
+    const std::filesystem::path folder = std::filesystem::path(a.token_file).parent_path();
+    if (!folder.empty()) std::filesystem::create_directories(folder, ec);
+  }
+  s.terminal_token = read_or_create_token(a.token_file);
   if (s.web_dir.empty()) s.web_dir = web_dir();
   s.candidates.plan.robot = a.profile;
   for (const std::string& kv : a.settings) apply_setting(s.candidates.plan, kv);
@@ -50,6 +60,7 @@ int run_serve(ServeArgs a) {
     t.port = a.robot;
     t.profile = a.profile;
     t.emulator_speed = a.emulator_speed;
+    t.token = s.terminal_token;
     t.poll_s = 0.25;
     try {
       terminal = std::make_unique<RobotTerminal>(t, [q = a.quiet](const TerminalEvent& e) {
@@ -69,8 +80,9 @@ int run_serve(ServeArgs a) {
       }
     });
   }
-  if (a.json) std::cout << nlohmann::json{{"url", url}, {"port", port}, {"db", s.db}, {"robot", a.robot}}.dump() << std::endl;
-  if (!a.quiet) std::cerr << "AiSketch station on " << url << "/ (robot: " << a.robot << "); Ctrl-C stops" << std::endl;
+  if (a.json) std::cout << nlohmann::json{{"url", url}, {"port", port}, {"db", s.db}, {"robot", a.robot}, {"terminal_token_file", a.token_file}}.dump() << std::endl;
+  if (!a.quiet) std::cerr << "AiSketch station on " << url << "/ (robot: " << a.robot << "); terminals need the token in " << a.token_file
+                            << "; photos kept " << s.keep_photos_h << " h; Ctrl-C stops" << std::endl;
   while (!stop) std::this_thread::sleep_for(std::chrono::milliseconds(100));
   if (!a.quiet) std::cerr << "stopping" << std::endl;
   robot_stop = true;
@@ -90,6 +102,10 @@ void add_serve_command(CLI::App& app, int* exit_code) {
   cmd->add_option("--port", s.port, "HTTP port (0: any free one, printed)")->check(CLI::Range(0, 65535))->capture_default_str();
   cmd->add_option("--db", s.db, "SQLite job database (default: DATA/station/jobs.db)");
   cmd->add_option("--web", s.web_dir, "Folder of the page (index.html, app.js, style.css; default: the source tree's web/)");
+  cmd->add_option("--terminal-token-file", a->token_file, "Secret robot terminals must present (created, mode 0600, when missing; default: DB.terminal-token)");
+  cmd->add_option("--keep-photos", s.keep_photos_h, "Hours a photo (and an ended job's sketches) is kept before deletion")->check(CLI::Range(0.0001, 8760.0))->capture_default_str();
+  cmd->add_option("--uploads", s.max_concurrent_uploads, "Photos checked at once; more get HTTP 429")->check(CLI::Range(1, 64))->capture_default_str();
+  cmd->add_option("--jobs-per-minute", s.max_jobs_per_minute, "New jobs per client address per minute; more get HTTP 429")->check(CLI::Range(1, 100000))->capture_default_str();
   cmd->add_option("--candidates", s.candidates.portrait.alternatives, "Portraits offered per photo, one style each")->check(CLI::Range(1, 12))->capture_default_str();
   cmd->add_option("--workers", s.workers, "Threads synthesizing and planning candidates")->check(CLI::Range(1, 16))->capture_default_str();
   cmd->add_option("--robot", a->robot, "Run a robot terminal in-process: 'emulator', a serial device, or 'none' (external terminals)")->capture_default_str();

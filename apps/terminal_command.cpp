@@ -7,7 +7,9 @@
 
 #include "apps/command_guard.hpp"
 #include "apps/exit_codes.hpp"
+#include "apps/data_paths.hpp"
 #include "apps/station/robot_terminal.hpp"
+#include "apps/station/secrets.hpp"
 #include "apps/stop_signal.hpp"
 
 namespace aisketch {
@@ -16,6 +18,7 @@ namespace {
 
 struct TerminalArgs {
   TerminalOptions options;
+  std::string token_file;
   bool json = false, quiet = false;
 };
 
@@ -49,7 +52,9 @@ std::function<void(const TerminalEvent&)> terminal_printer(bool json, bool quiet
 
 int run_terminal(const TerminalArgs& a) {
   std::atomic<bool>& stop = stop_requested_on_signal();
-  RobotTerminal terminal(a.options, terminal_printer(a.json, a.quiet));
+  TerminalOptions options = a.options;
+  options.token = read_token(a.token_file.empty() ? terminal_token_file_for(default_station_db()) : a.token_file);
+  RobotTerminal terminal(options, terminal_printer(a.json, a.quiet));
   if (!a.quiet) std::cerr << "terminal '" << a.options.name << "' serving " << a.options.server << " on " << a.options.port << std::endl;
   const int jobs = terminal.run(stop);
   if (!a.quiet) std::cerr << "terminal stopped after " << jobs << " job(s)" << std::endl;
@@ -71,6 +76,7 @@ void add_terminal_command(CLI::App& app, int* exit_code) {
   cmd->add_option("--window", o.driver.window, "G-code lines sent ahead of the arm at most (the firmware queues 20)")->check(CLI::Range(1, 19))->capture_default_str();
   cmd->add_option("--timeout", o.driver.reply_timeout_s, "Seconds of silence from the arm before giving up")->check(CLI::Range(1.0, 600.0))->capture_default_str();
   cmd->add_option("--reconnects", o.reconnects, "Times a lost arm link is retried per job")->check(CLI::Range(0, 100))->capture_default_str();
+  cmd->add_option("--token-file", a->token_file, "File holding the station's terminal token (default: the one serve creates beside its default database)");
   cmd->add_option("--state", o.state_file, "File keeping the job's last acknowledged line, for an exact resume after a crash");
   cmd->add_option("--jobs", o.max_jobs, "Stop after this many jobs (-1: until interrupted)")->capture_default_str();
   cmd->add_flag("--json", a->json, "One JSON line per job event on stdout");

@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "apps/station/job_store.hpp"
+#include "tests/support/run_command.hpp"
 #include "tests/support/test_paths.hpp"
 
 namespace aisketch {
@@ -35,7 +36,7 @@ class JobStoreTest : public ::testing::Test {
 TEST_F(JobStoreTest, AJobGoesFromUploadToDoneAndEachStepIsRefusedOutOfTurn) {
   JobStore s(db);
   const std::string id = s.create_job(std::string("\x89PNG\0\1", 6), "arm");
-  EXPECT_EQ(id.size(), 16u);
+  EXPECT_EQ(id.size(), 32u);  // 128 bits
   EXPECT_EQ(s.photo(id), std::string("\x89PNG\0\1", 6)) << "binary photos are kept byte for byte";
   EXPECT_EQ(s.job(id).state, job_state::synthesizing);
   EXPECT_THROW(s.choose(id, 1), JobConflict);
@@ -72,7 +73,7 @@ TEST_F(JobStoreTest, AJobGoesFromUploadToDoneAndEachStepIsRefusedOutOfTurn) {
   EXPECT_EQ(s.job(id).state, job_state::done);
   EXPECT_THROW(s.cancel(id), JobConflict);
   EXPECT_THROW(s.request_draw(id), JobConflict);
-  EXPECT_THROW(s.job("0000000000000000"), JobNotFound);
+  EXPECT_THROW(s.job("00000000000000000000000000000000"), JobNotFound);
 }
 
 TEST_F(JobStoreTest, TheQueueKeepsArrivalOrderOfDrawRequestsAndShowsPlaces) {
@@ -165,4 +166,34 @@ TEST_F(JobStoreTest, WaitersWakeOnChangesAndABadFileIsNamed) {
 }
 
 }  // namespace
+// The bytes of every file of the database (the main file and its write-ahead log).
+static std::string database_bytes(const std::string& db) {
+  std::string all;
+  for (const std::string& f : {db, db + "-wal"}) all += testing::slurp(f);
+  return all;
+}
+
+TEST_F(JobStoreTest, OldPhotosAndEndedJobsSketchesLeaveTheDatabaseFile) {
+  JobStore s(db);
+  const std::string marker = "PHOTO-" + std::string(200, 'q') + "-SECRET";
+  const std::string ended = s.create_job(marker, "arm");
+  s.set_candidates(ended, two_candidates(), false);
+  const std::string waiting = ready_job(s);           // ready, not ended: its sketches stay
+  const std::string making = s.create_job("making", "arm");  // still synthesizing: its photo stays
+  s.cancel(ended);
+  EXPECT_NE(database_bytes(db).find(marker), std::string::npos) << "the photo is stored before the sweep";
+  EXPECT_EQ(s.forget_old_photos(3600.0), 0u) << "nothing is an hour old";
+  EXPECT_EQ(s.photo(ended), marker);
+  EXPECT_EQ(s.forget_old_photos(0.0), 2u) << "the ended and the ready job's photos";
+  EXPECT_EQ(s.photo(ended), "");
+  EXPECT_EQ(s.photo(waiting), "");
+  EXPECT_EQ(s.photo(making), "making");
+  EXPECT_EQ(s.candidate_file(ended, 1, "sketch"), "");
+  EXPECT_EQ(s.candidate_file(ended, 2, "preview"), "");
+  EXPECT_EQ(s.candidate_file(ended, 1, "gcode"), "#1 G0 X200 Y0 Z60\n") << "the drawing itself is not personal";
+  EXPECT_EQ(s.candidate_file(waiting, 1, "sketch"), "PNG1");
+  EXPECT_EQ(database_bytes(db).find(marker), std::string::npos) << "vacuumed: the bytes are gone from the file";
+  EXPECT_EQ(s.job(ended).state, job_state::cancelled) << "the job's record stays";
+}
+
 }  // namespace aisketch

@@ -9,10 +9,12 @@
 #include <atomic>
 #include <fstream>
 #include <mutex>
+#include <set>
 
 #include <opencv2/core.hpp>
 
 #include "apps/station/robot_terminal.hpp"
+#include "apps/station/secrets.hpp"
 #include "core/input_error.hpp"
 #include "tests/support/drawn_segments.hpp"
 #include "tests/support/image_bytes.hpp"
@@ -45,6 +47,7 @@ struct TerminalRun {
     o.poll_s = 0.1;
     o.report_period_s = 0.05;
     o.max_jobs = max_jobs;
+    o.token = testing::kTerminalToken;
     terminal = std::make_unique<RobotTerminal>(o, [this](const TerminalEvent& e) {
       if (e.what == "start" || e.what == "resume") {
         std::lock_guard lock(m);
@@ -116,7 +119,7 @@ TEST_F(Station, BadRequestsAreRefusedWithAStatusAndAMessage) {
   expect_error(upload("just some text, not a picture at all"), 415, "not an image");
   expect_error(upload(std::string(21u << 20, 'x')), 413, "20 MB");
   expect_error(upload(testing::encode(cv::Mat(8, 8, CV_8UC3, cv::Scalar::all(128)), ".png")), 422, "at least");
-  expect_error(client().Get("/api/jobs/0123456789abcdef"), 404, "no job");
+  expect_error(client().Get("/api/jobs/0123456789abcdef0123456789abcdef"), 404, "no job");
   expect_error(client().Get("/api/jobs/..%2F..%2Fetc"), 404, "no such");
   expect_error(client().Get("/nothing/here"), 404, "no such");
 
@@ -137,24 +140,24 @@ TEST_F(Station, BadRequestsAreRefusedWithAStatusAndAMessage) {
   expect_error(post("/api/jobs/" + id + "/choice", {{"candidate", 1}}), 409, "queued");
 
   // Terminal endpoints.
-  const auto reg = post("/api/terminals/arm-1");
+  const auto reg = terminal_post("/api/terminals/arm-1");
   ASSERT_EQ(reg->status, 200);
   EXPECT_EQ(body(reg)["robot"], "uArm Swift Pro (firmware 4.x)");
-  expect_error(client().Post("/api/terminals/arm 1/next", "", "application/json"), 404, "no such");
-  const auto next = post("/api/terminals/arm-1/next");
+  expect_error(client().Post("/api/terminals/arm 1/next", {{"Authorization", "Bearer " + testing::kTerminalToken}}, "", "application/json"), 404, "no such");
+  const auto next = terminal_post("/api/terminals/arm-1/next");
   ASSERT_EQ(next->status, 200);
   EXPECT_EQ(body(next)["job"], id);
-  EXPECT_EQ(post("/api/terminals/arm-2/next")->status, 204) << "nothing else to draw";
-  expect_error(post("/api/terminals/arm-2/progress", {{"job", id}, {"lines_done", 1}, {"lines_total", 10}}), 409, "arm-1");
-  expect_error(post("/api/terminals/arm-1/progress", {{"lines_done", 1}}), 400, "job");
-  expect_error(post("/api/terminals/arm-1/progress", {{"job", id}, {"lines_done", 11}, {"lines_total", 10}}), 400, "lines_done");
-  expect_error(post("/api/terminals/arm-1/progress", {{"job", id}, {"lines_done", 1}, {"lines_total", 10}, {"status", "exploded"}}), 400, "status");
+  EXPECT_EQ(terminal_post("/api/terminals/arm-2/next")->status, 204) << "nothing else to draw";
+  expect_error(terminal_post("/api/terminals/arm-2/progress", {{"job", id}, {"lines_done", 1}, {"lines_total", 10}}), 409, "arm-1");
+  expect_error(terminal_post("/api/terminals/arm-1/progress", {{"lines_done", 1}}), 400, "job");
+  expect_error(terminal_post("/api/terminals/arm-1/progress", {{"job", id}, {"lines_done", 11}, {"lines_total", 10}}), 400, "lines_done");
+  expect_error(terminal_post("/api/terminals/arm-1/progress", {{"job", id}, {"lines_done", 1}, {"lines_total", 10}, {"status", "exploded"}}), 400, "status");
 
   const auto cancelled = post("/api/jobs/" + id + "/cancel");
   ASSERT_EQ(cancelled->status, 200);
   EXPECT_EQ(body(cancelled)["cancel_requested"], true);
-  EXPECT_EQ(body(post("/api/terminals/arm-1/progress", {{"job", id}, {"lines_done", 2}, {"lines_total", 10}}))["cancel"], true);
-  ASSERT_EQ(post("/api/terminals/arm-1/progress", {{"job", id}, {"lines_done", 2}, {"lines_total", 10}, {"status", "cancelled"}})->status, 200);
+  EXPECT_EQ(body(terminal_post("/api/terminals/arm-1/progress", {{"job", id}, {"lines_done", 2}, {"lines_total", 10}}))["cancel"], true);
+  ASSERT_EQ(terminal_post("/api/terminals/arm-1/progress", {{"job", id}, {"lines_done", 2}, {"lines_total", 10}, {"status", "cancelled"}})->status, 200);
   expect_error(post("/api/jobs/" + id + "/cancel"), 409, "already cancelled");
 
   // The client's file name is never used as a path: only the database is written.
@@ -317,6 +320,7 @@ TEST_F(Station, ATerminalRefusesABadNameAMissingArmAndAnotherRobot) {
   other["name"] = "another Swift Pro";
   std::ofstream(dir / "other.json") << other.dump();
   o.profile = (dir / "other.json").string();
+  o.token = testing::kTerminalToken;
   RobotTerminal metal(o, {});
   try {
     metal.run(stop);
@@ -351,6 +355,138 @@ TEST_F(Station, OneServerPerDatabaseAndPortAndBadSettingsAreNamed) {
   o.db = (dir / "third.db").string();
   o.web_dir = (dir / "no-web").string();
   EXPECT_THROW(StationServer bad(o), InputError);
+}
+
+TEST_F(Station, EveryTerminalEndpointRefusesAMissingOrWrongToken) {
+  start_server();
+  const std::string id = ready_job(1);
+  ASSERT_EQ(post("/api/jobs/" + id + "/draw")->status, 202);
+  const std::vector<std::string> paths = {"/api/terminals/arm-1", "/api/terminals/arm-1/next", "/api/terminals/arm-1/progress"};
+  for (const std::string& path : paths) {
+    const auto none = client().Post(path.c_str(), "{}", "application/json");
+    ASSERT_TRUE(none);
+    EXPECT_EQ(none->status, 401) << path;
+    EXPECT_NE(none->body.find("terminal token"), std::string::npos) << none->body;
+    for (const std::string& wrong : {std::string("wrong"), testing::kTerminalToken + "x", testing::kTerminalToken.substr(1), std::string()}) {
+      const auto r = terminal_post(path, {{"job", id}, {"lines_done", 0}, {"lines_total", 1}}, wrong);
+      ASSERT_TRUE(r);
+      EXPECT_EQ(r->status, 401) << path << " with '" << wrong << "'";
+    }
+    const auto basic = client().Post(path.c_str(), {{"Authorization", "Basic " + testing::kTerminalToken}}, "{}", "application/json");
+    EXPECT_EQ(basic->status, 401) << path;
+  }
+  EXPECT_EQ(server->store().job(id).state, job_state::queued) << "no refused request took the job";
+  EXPECT_EQ(terminal_post("/api/terminals/arm-1")->status, 200);
+  EXPECT_EQ(terminal_post("/api/terminals/arm-1/next")->status, 200);
+}
+
+TEST_F(Station, ATerminalWithAWrongOrMissingTokenStopsWithExitCode2) {
+  start_server();
+  TerminalOptions o;
+  o.server = url();
+  o.profile = testing::default_profile();
+  o.token = "not-the-station-token-at-all";
+  RobotTerminal wrong(o, {});
+  std::atomic<bool> stop{false};
+  try {
+    wrong.run(stop);
+    FAIL() << "a terminal with a wrong token registered";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("token"), std::string::npos) << e.what();
+  }
+  std::ofstream(dir / "wrong.token") << "not-the-station-token-at-all\n";
+  const auto bad = testing::run_aisketch({"terminal", "--server", url(), "--token-file", (dir / "wrong.token").string(), "--jobs", "1", "-q"});
+  EXPECT_EQ(bad.exit_code, 2) << bad.err;
+  EXPECT_NE(bad.err.find("refused this terminal's token"), std::string::npos) << bad.err;
+  const auto missing = testing::run_aisketch({"terminal", "--server", url(), "--token-file", (dir / "absent.token").string(), "--jobs", "1", "-q"});
+  EXPECT_EQ(missing.exit_code, 2) << missing.err;
+  EXPECT_NE(missing.err.find("cannot read the terminal token file"), std::string::npos) << missing.err;
+}
+
+TEST_F(Station, AStationWithoutATokenAdmitsNoTerminal) {
+  configure = [](StationOptions& o) { o.terminal_token.clear(); };
+  start_server();
+  EXPECT_EQ(terminal_post("/api/terminals/arm-1", json::object(), "")->status, 401);
+  EXPECT_EQ(client().Post("/api/terminals/arm-1", {{"Authorization", "Bearer "}}, "{}", "application/json")->status, 401);
+}
+
+TEST_F(Station, TheSecretsComeFromTheOsGeneratorAndCompareInConstantTime) {
+  std::set<std::string> seen;
+  for (int i = 0; i < 200; ++i) {
+    const std::string h = random_hex(16);
+    ASSERT_EQ(h.size(), 32u);
+    ASSERT_EQ(h.find_first_not_of("0123456789abcdef"), std::string::npos);
+    seen.insert(h);
+  }
+  EXPECT_EQ(seen.size(), 200u);
+  EXPECT_TRUE(constant_time_equal("abc", "abc"));
+  EXPECT_FALSE(constant_time_equal("abc", "abd"));
+  EXPECT_FALSE(constant_time_equal("abc", "abcd"));
+  EXPECT_FALSE(constant_time_equal("", "a"));
+  EXPECT_TRUE(constant_time_equal("", ""));
+  const std::string file = (dir / "token").string();
+  const std::string token = read_or_create_token(file);
+  EXPECT_EQ(token.size(), 64u);
+  EXPECT_EQ(read_or_create_token(file), token) << "an existing token is kept";
+  EXPECT_EQ(std::filesystem::status(file).permissions() & std::filesystem::perms::all, std::filesystem::perms::owner_read | std::filesystem::perms::owner_write);
+  std::ofstream(dir / "short") << "abc\n";
+  EXPECT_THROW(read_token((dir / "short").string()), InputError);
+  EXPECT_THROW(read_token((dir / "absent").string()), InputError);
+}
+
+TEST_F(Station, AClientOverItsJobRateGets429) {
+  configure = [](StationOptions& o) { o.max_jobs_per_minute = 2; };
+  start_server();
+  EXPECT_EQ(upload(testing::demo_face_bytes())->status, 201);
+  EXPECT_EQ(upload(testing::demo_face_bytes())->status, 201);
+  const auto third = upload(testing::demo_face_bytes());
+  ASSERT_TRUE(third);
+  EXPECT_EQ(third->status, 429) << third->body;
+  EXPECT_EQ(third->get_header_value("Retry-After"), "60");
+  EXPECT_NE(third->body.find("a minute"), std::string::npos) << third->body;
+  EXPECT_EQ(client().Get("/api/health")->status, 200) << "reading is not limited";
+}
+
+TEST_F(Station, ThePageAndTheApiCarrySecurityHeaders) {
+  start_server();
+  for (const char* path : {"/", "/app.js", "/api/health", "/nothing/here"}) {
+    const auto r = client().Get(path);
+    ASSERT_TRUE(r);
+    const std::string csp = r->get_header_value("Content-Security-Policy");
+    EXPECT_NE(csp.find("script-src 'self'"), std::string::npos) << path << ": " << csp;
+    EXPECT_EQ(csp.find("unsafe-inline"), std::string::npos) << path;
+    EXPECT_NE(csp.find("frame-ancestors 'none'"), std::string::npos) << path;
+    EXPECT_EQ(r->get_header_value("X-Content-Type-Options"), "nosniff") << path;
+    EXPECT_EQ(r->get_header_value("X-Frame-Options"), "DENY") << path;
+  }
+  const std::string page = client().Get("/")->body;
+  EXPECT_EQ(page.find("<script>"), std::string::npos) << "no inline script: the policy would block it";
+  EXPECT_EQ(page.find(" onclick="), std::string::npos);
+  EXPECT_NE(page.find("deletes your photo"), std::string::npos) << "the page states the retention";
+}
+
+TEST_F(Station, PhotosPastTheRetentionAreGoneFromTheDatabaseFile) {
+  configure = [](StationOptions& o) { o.keep_photos_h = 1.0 / 3600.0; };  // one second
+  start_server();
+  const std::string photo = testing::demo_face_bytes();
+  const std::string id = ready_job();
+  const json j = job(id);
+  ASSERT_EQ(post("/api/jobs/" + id + "/cancel")->status, 200);
+  const std::string chunk = photo.substr(photo.size() / 2, 256);
+  json after;
+  for (int i = 0; i < 100; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    if (server->store().photo(id).empty()) break;
+  }
+  EXPECT_EQ(server->store().photo(id), "");
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  std::string bytes;
+  for (const std::string& f : {db, db + "-wal"}) bytes += testing::slurp(f);
+  EXPECT_EQ(bytes.find(chunk), std::string::npos) << "the photo's bytes are still in the database file";
+  const auto sketch = client().Get(j["candidates"][0]["sketch"].get<std::string>().c_str());
+  ASSERT_TRUE(sketch);
+  EXPECT_EQ(sketch->status, 410) << "an ended job's sketch is deleted too";
+  EXPECT_EQ(job(id)["state"], "cancelled");
 }
 
 }  // namespace

@@ -91,7 +91,9 @@ TEST(StationProcesses, ServerAndRobotTerminalAsTwoProcessesDrawAJob) {
   ChildProcess server({"serve", "--port", "0", "--json", "-q", "--db", (dir / "jobs.db").string(), "--candidates", "1", "--workers", "1"});
   ASSERT_GT(server.port, 0) << "the server did not print its port";
   const std::string url = "http://127.0.0.1:" + std::to_string(server.port);
-  ChildProcess terminal({"terminal", "--server", url, "--port", "emulator", "--emulator-speed", "50", "--jobs", "1", "--poll", "0.1", "-q"}, false);
+  ChildProcess terminal({"terminal", "--server", url, "--token-file", (dir / "jobs.db.terminal-token").string(), "--port", "emulator", "--emulator-speed", "50",
+                         "--jobs", "1", "--poll", "0.1", "-q"},
+                        false);
 
   httplib::Client c("127.0.0.1", server.port);
   c.set_read_timeout(60, 0);
@@ -117,6 +119,7 @@ TEST(StationProcesses, AKilledTerminalResumesFromItsOwnRecordOfTheArm) {
   ChildProcess server({"serve", "--port", "0", "--json", "-q", "--db", (dir / "jobs.db").string(), "--candidates", "1", "--workers", "1"});
   ASSERT_GT(server.port, 0);
   const std::string url = "http://127.0.0.1:" + std::to_string(server.port), state = (dir / "arm.json").string();
+  const std::string token = (dir / "jobs.db.terminal-token").string();
   httplib::Client c("127.0.0.1", server.port);
   c.set_read_timeout(60, 0);
   const auto r = c.Post("/api/jobs", httplib::MultipartFormDataItems{{"photo", testing::demo_face_bytes(), "me.jpg", "image/jpeg"}});
@@ -127,7 +130,9 @@ TEST(StationProcesses, AKilledTerminalResumesFromItsOwnRecordOfTheArm) {
   ASSERT_EQ(c.Post(("/api/jobs/" + id + "/choice").c_str(), R"({"candidate": 1})", "application/json")->status, 200);
   ASSERT_EQ(c.Post(("/api/jobs/" + id + "/draw").c_str(), "", "application/json")->status, 202);
   {
-    ChildProcess first({"terminal", "--server", url, "--port", "emulator", "--emulator-speed", "8", "--name", "arm-9", "--state", state, "--poll", "0.1", "-q"}, false);
+    ChildProcess first({"terminal", "--server", url, "--token-file", token, "--port", "emulator", "--emulator-speed", "8", "--name", "arm-9", "--state", state,
+                        "--poll", "0.1", "-q"},
+                       false);
     for (int i = 0; i < 600 && job()["progress"]["percent"].get<double>() < 25; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(20));
     ::kill(first.pid, SIGKILL);  // no last word to the server
     first.wait();
@@ -141,7 +146,7 @@ TEST(StationProcesses, AKilledTerminalResumesFromItsOwnRecordOfTheArm) {
   EXPECT_GE(acknowledged, reported) << "the arm is at least as far as the server was told";
   EXPECT_EQ(job()["state"], "drawing");
 
-  const auto second = testing::run_aisketch({"terminal", "--server", url, "--port", "emulator", "--emulator-speed", "50", "--name", "arm-9", "--state", state, "--jobs",
+  const auto second = testing::run_aisketch({"terminal", "--server", url, "--token-file", token, "--port", "emulator", "--emulator-speed", "50", "--name", "arm-9", "--state", state, "--jobs",
                                              "1", "--poll", "0.1", "--json", "-q"});
   ASSERT_EQ(second.exit_code, 0) << second.err;
   bool resumed = false;
@@ -162,7 +167,9 @@ TEST(StationProcesses, AKilledTerminalResumesFromItsOwnRecordOfTheArm) {
 
 TEST(StationProcesses, TwentyClientsUploadingAtOnceAllGetTheirCandidatesInBoundedMemory) {
   const auto dir = testing::temp_dir("station-load");
-  ChildProcess server({"serve", "--port", "0", "--json", "-q", "--db", (dir / "jobs.db").string(), "--candidates", "2", "--workers", "2"});
+  // Twenty uploads at once from one address: within this test's own upload and rate limits.
+  ChildProcess server({"serve", "--port", "0", "--json", "-q", "--db", (dir / "jobs.db").string(), "--candidates", "2", "--workers", "2", "--uploads", "20",
+                       "--jobs-per-minute", "100"});
   ASSERT_GT(server.port, 0) << "the server did not print its port";
   const int clients = 20;
   // Each client sends its own photo: the project's face at a different size.

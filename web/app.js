@@ -199,9 +199,16 @@ $("again-button").addEventListener("click", () => {
 });
 
 // A reload (or a phone coming back) picks the job up again.
-const saved = /job=([0-9a-f]{16})/.exec(location.hash);
+const saved = /job=([0-9a-f]{32})/.exec(location.hash);
 if (saved) {
   api("GET", `/api/jobs/${saved[1]}`).then((job) => { render(job); watch(job.id); }).catch(() => show("upload"));
 } else {
   show("upload");
 }
+
+// The operator's retention, as the server states it.
+fetch("/api/health").then((r) => r.json()).then((h) => {
+  if (typeof h.keep_photos_h === "number") {
+    document.getElementById("retention-hours").textContent = `after ${h.keep_photos_h >= 1 ? Math.round(h.keep_photos_h) : h.keep_photos_h.toFixed(2)} hours`;
+  }
+}).catch(() => {});

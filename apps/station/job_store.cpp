@@ -1,10 +1,11 @@
 #include "apps/station/job_store.hpp"
 
+#include "apps/station/secrets.hpp"
+
 #include <sqlite3.h>
 
 #include <chrono>
 #include <filesystem>
-#include <random>
 
 namespace aisketch {
 
@@ -89,13 +90,9 @@ int64_t next_seq(sqlite3* db) {
   return s.integer(0);
 }
 
-std::string random_id() {
-  static std::mt19937_64 rng(std::random_device{}());
-  static const char* hex = "0123456789abcdef";
-  std::string id;
-  for (int i = 0; i < 16; ++i) id += hex[rng() % 16];
-  return id;
-}
+// 128 bits from the operating system's cryptographic generator: a job's id is all it takes to see
+// its photo's sketches, so it must not be guessable.
+std::string random_id() { return random_hex(16); }
 
 }  // namespace
 
@@ -112,7 +109,7 @@ JobStore::JobStore(const std::string& path) {
   }
   sqlite3_busy_timeout(db_, 5000);
   try {
-    exec(db_, "PRAGMA journal_mode=WAL; PRAGMA synchronous=NORMAL;");
+    exec(db_, "PRAGMA journal_mode=WAL; PRAGMA synchronous=NORMAL; PRAGMA secure_delete=ON;");
     exec(db_, kSchema);
   } catch (const std::runtime_error& e) {
     sqlite3_close(db_);
@@ -229,6 +226,26 @@ void JobStore::set_candidates(const std::string& id, const std::vector<Candidate
     throw;
   }
   changed();
+}
+
+std::size_t JobStore::forget_old_photos(double older_than_s) {
+  std::lock_guard lock(mutex_);
+  const double cut = now_s() - older_than_s;
+  Statement photos(db_, "UPDATE jobs SET photo = x'' WHERE created < ? AND length(photo) > 0 AND state != 'synthesizing'");
+  photos.bind(1, cut).step();
+  const auto forgotten = std::size_t(sqlite3_changes(db_));
+  Statement sketches(db_,
+                     "UPDATE candidates SET sketch_png = x'', preview_png = x'' WHERE length(sketch_png) + length(preview_png) > 0 AND job IN "
+                     "(SELECT id FROM jobs WHERE created < ? AND state IN ('done', 'failed', 'cancelled'))");
+  sketches.bind(1, cut).step();
+  const auto pictures = std::size_t(sqlite3_changes(db_));
+  if (forgotten + pictures > 0) {
+    // secure_delete zeroes the freed pages; VACUUM rebuilds the file without them, and the checkpoint
+    // empties the write-ahead log, so that the bytes are gone from disk and not merely unlinked.
+    exec(db_, "VACUUM; PRAGMA wal_checkpoint(TRUNCATE);");
+    changed();
+  }
+  return forgotten;
 }
 
 void JobStore::fail(const std::string& id, const std::string& error) {

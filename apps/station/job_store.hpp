@@ -87,6 +87,10 @@ class JobStore {
 
   void set_candidates(const std::string& id, const std::vector<Candidate>& candidates, bool universal);
   void fail(const std::string& id, const std::string& error);
+  // Photo retention: deletes the photos of jobs created more than `older_than_s` ago (once their
+  // candidates are made) and the sketches and previews of those that have ended, then vacuums so that
+  // the bytes are gone from the database file. Returns the number of photos deleted.
+  std::size_t forget_old_photos(double older_than_s);
   void choose(const std::string& id, int index);  // throws JobConflict / std::invalid_argument
   void request_draw(const std::string& id);       // queues it; a job is drawn once
   void cancel(const std::string& id);             // drawing jobs stop at the terminal's next report

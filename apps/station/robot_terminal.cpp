@@ -36,6 +36,7 @@ struct RobotTerminal::Impl {
       : o(std::move(options)), on_event(std::move(cb)), profile(load_robot_profile(resolve_robot_profile(o.profile))), client(o.server) {
     if (profile.gcode.dialect != "uarm_swift_pro_4") throw InputError("the terminal streams firmware 4.x G-code; profile '" + o.profile + "' uses " + profile.gcode.dialect);
     client.set_connection_timeout(3, 0);
+    client.set_bearer_token_auth(o.token.c_str());
     client.set_read_timeout(10, 0);
     client.set_write_timeout(10, 0);
     device = o.port;
@@ -227,6 +228,7 @@ struct RobotTerminal::Impl {
         emit("", "server", {}, "registered with " + o.server);
         return true;
       }
+      if (code == 401) throw InputError("the server at " + o.server + " refused this terminal's token (pass the station's token file with --token-file)");
       if (code != 0) throw InputError("the server at " + o.server + " refused to register this terminal: HTTP " + std::to_string(code));
       if (!told) emit("", "server", {}, "cannot reach " + o.server + "; retrying");
       told = true;

@@ -19,6 +19,7 @@ struct TerminalOptions {
   std::string name = "arm-1";      // the identity a returning terminal is known by
   std::string port = "emulator";   // serial device, or "emulator"
   std::string profile = "uarm_swift_pro_v4";
+  std::string token;               // the station's terminal token, sent as "Authorization: Bearer …"
   double emulator_speed = 1.0;     // with the emulator: run this many times faster than the arm
   double poll_s = 1.0;
   double report_period_s = 0.25;

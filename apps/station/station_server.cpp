@@ -4,13 +4,22 @@
 #include <sys/file.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <condition_variable>
+#include <cstdio>
+#include <deque>
 #include <filesystem>
+#include <map>
+#include <mutex>
+#include <thread>
 #include <fstream>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
 
 #include "apps/plan_flags.hpp"
+#include "apps/station/request_bodies.hpp"
+#include "apps/station/secrets.hpp"
 #include "core/input_error.hpp"
 #include "vision/image_file.hpp"
 #include "vision/portrait_pipeline.hpp"
@@ -21,7 +30,7 @@ namespace {
 
 using nlohmann::json;
 
-const char* kJobId = "([0-9a-f]{16})";
+const char* kJobId = "([0-9a-f]{32})";
 const char* kTerminal = "([A-Za-z0-9_.-]{1,64})";
 
 void send_json(httplib::Response& res, int status, const json& body) {
@@ -41,11 +50,62 @@ std::string read_text(const std::filesystem::path& p) {
 
 // The candidate number from a choice body: JSON {"candidate": k} or a form field candidate=k.
 int candidate_from(const httplib::Request& req) {
-  if (req.has_param("candidate")) return std::stoi(req.get_param_value("candidate"));
-  const json j = json::parse(req.body, nullptr, false);
-  if (j.is_object() && j.contains("candidate") && j["candidate"].is_number_integer()) return j["candidate"].get<int>();
-  throw std::invalid_argument("send {\"candidate\": N} with N the portrait's number");
+  return choice_from_body(req.body, req.has_param("candidate") ? req.get_param_value("candidate") : std::string());
 }
+
+// The page's security headers: scripts and styles only from the station itself (the page has no
+// inline script), no framing, no sniffing of content types, no referrer to other sites.
+void set_security_headers(httplib::Response& res) {
+  res.set_header("Content-Security-Policy",
+                 "default-src 'none'; script-src 'self'; style-src 'self'; img-src 'self' blob: data:; connect-src 'self'; "
+                 "base-uri 'none'; form-action 'self'; frame-ancestors 'none'");
+  res.set_header("X-Content-Type-Options", "nosniff");
+  res.set_header("X-Frame-Options", "DENY");
+  res.set_header("Referrer-Policy", "no-referrer");
+}
+
+// New jobs per client address in the last minute.
+class RateLimiter {
+ public:
+  explicit RateLimiter(int per_minute) : per_minute_(per_minute) {}
+  // Records a request from `client`; false when it is over the limit (the request is not counted).
+  bool admit(const std::string& client) {
+    const auto now = std::chrono::steady_clock::now();
+    std::lock_guard lock(mutex_);
+    auto& times = recent_[client];
+    while (!times.empty() && now - times.front() > std::chrono::minutes(1)) times.pop_front();
+    if (int(times.size()) >= per_minute_) return false;
+    times.push_back(now);
+    if (recent_.size() > 10000) prune(now);
+    return true;
+  }
+
+ private:
+  void prune(std::chrono::steady_clock::time_point now) {
+    for (auto it = recent_.begin(); it != recent_.end();)
+      it = it->second.empty() || now - it->second.back() > std::chrono::minutes(1) ? recent_.erase(it) : std::next(it);
+  }
+  int per_minute_;
+  std::mutex mutex_;
+  std::map<std::string, std::deque<std::chrono::steady_clock::time_point>> recent_;
+};
+
+// Photos being checked at once, counted while a guard lives.
+class UploadSlots {
+ public:
+  explicit UploadSlots(int max) : max_(max) {}
+  bool try_take() {
+    int n = busy_.load();
+    while (n < max_)
+      if (busy_.compare_exchange_weak(n, n + 1)) return true;
+    return false;
+  }
+  void give_back() { --busy_; }
+
+ private:
+  int max_;
+  std::atomic<int> busy_{0};
+};
 
 }  // namespace
 
@@ -81,8 +141,15 @@ struct StationServer::Impl {
   std::unique_ptr<CandidateWorkers> workers;
   httplib::Server http;
   std::atomic<bool> stopping{false};
+  RateLimiter job_rate;
+  UploadSlots uploads;
+  std::mutex sweep_mutex;
+  std::condition_variable sweep_cv;
+  std::thread sweeper;  // photo retention
 
-  explicit Impl(StationOptions options) : o(std::move(options)), lock(o.db), store(o.db) {
+  explicit Impl(StationOptions options)
+      : o(std::move(options)), lock(o.db), store(o.db), job_rate(o.max_jobs_per_minute), uploads(o.max_concurrent_uploads) {
+    if (!(o.keep_photos_h > 0)) throw InputError("--keep-photos must be a positive number of hours");
     robot_name = plan_options_from(o.candidates.plan, "station").profile.name;
     const std::filesystem::path web(o.web_dir);
     index_html = read_text(web / "index.html");
@@ -90,6 +157,40 @@ struct StationServer::Impl {
     style_css = read_text(web / "style.css");
     workers = std::make_unique<CandidateWorkers>(store, o.candidates, o.workers);
     routes();
+    sweeper = std::thread([this] { sweep_photos(); });
+  }
+
+  ~Impl() {
+    {
+      std::lock_guard guard(sweep_mutex);
+      stopping = true;
+    }
+    sweep_cv.notify_all();
+    if (sweeper.joinable()) sweeper.join();
+  }
+
+  // Deletes what is past the retention, at once and then every tenth of it (at most every minute).
+  void sweep_photos() {
+    const double keep_s = o.keep_photos_h * 3600.0;
+    const auto every = std::chrono::duration<double>(std::clamp(keep_s / 10.0, 0.1, 60.0));
+    std::unique_lock guard(sweep_mutex);
+    while (!stopping) {
+      guard.unlock();
+      try {
+        store.forget_old_photos(keep_s);
+      } catch (const std::exception& e) {
+        std::fprintf(stderr, "warning: photo retention sweep failed: %s\n", e.what());
+      }
+      guard.lock();
+      sweep_cv.wait_for(guard, every, [this] { return stopping.load(); });
+    }
+  }
+
+  bool terminal_authorized(const httplib::Request& req) const {
+    const std::string header = req.get_header_value("Authorization");
+    const std::string prefix = "Bearer ";
+    if (o.terminal_token.empty() || header.rfind(prefix, 0) != 0) return false;
+    return constant_time_equal(header.substr(prefix.size()), o.terminal_token);
   }
 
   json job_json(const JobRecord& r) const {
@@ -133,6 +234,14 @@ struct StationServer::Impl {
   }
 
   void create_job(const httplib::Request& req, httplib::Response& res) {
+    if (!uploads.try_take()) {
+      res.set_header("Retry-After", "5");
+      return send_error(res, 429, "the station is checking " + std::to_string(o.max_concurrent_uploads) + " photos already; try again in a few seconds");
+    }
+    struct Slot {
+      UploadSlots& s;
+      ~Slot() { s.give_back(); }
+    } slot{uploads};
     if (!req.is_multipart_form_data() || !req.has_file("photo")) return send_error(res, 400, "upload the photo as multipart/form-data field 'photo'");
     const std::string& bytes = req.get_file_value("photo").content;  // the client's file name is not used
     if (bytes.size() > o.max_upload_bytes) return send_error(res, 413, "the photo is over " + std::to_string(o.max_upload_bytes >> 20) + " MB");
@@ -201,6 +310,25 @@ struct StationServer::Impl {
       setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof(yes));
     });
     http.new_task_queue = [n = o.http_threads] { return new httplib::ThreadPool(std::size_t(n)); };
+    http.set_read_timeout(o.request_timeout_s, 0);
+    http.set_write_timeout(o.request_timeout_s, 0);
+    http.set_keep_alive_timeout(std::min(5, o.request_timeout_s));
+    // Before a body is read: terminals must show the token, and a client over its job rate is refused
+    // without its upload being received.
+    http.set_pre_routing_handler([this](const httplib::Request& req, httplib::Response& res) {
+      set_security_headers(res);
+      if (req.path.rfind("/api/terminals/", 0) == 0 && !terminal_authorized(req)) {
+        res.set_header("WWW-Authenticate", "Bearer realm=\"aisketch-terminals\"");
+        send_error(res, 401, "a robot terminal must send the station's terminal token (terminal --token-file)");
+        return httplib::Server::HandlerResponse::Handled;
+      }
+      if (req.method == "POST" && req.path == "/api/jobs" && !job_rate.admit(req.remote_addr)) {
+        res.set_header("Retry-After", "60");
+        send_error(res, 429, "more than " + std::to_string(o.max_jobs_per_minute) + " photos a minute from this address; wait a minute");
+        return httplib::Server::HandlerResponse::Handled;
+      }
+      return httplib::Server::HandlerResponse::Unhandled;
+    });
     http.set_payload_max_length(o.max_upload_bytes + (1u << 20));
     http.set_error_handler(httplib::Server::HandlerWithResponse([this](const httplib::Request&, httplib::Response& res) {
       if (!res.body.empty()) return httplib::Server::HandlerResponse::Unhandled;
@@ -225,7 +353,7 @@ struct StationServer::Impl {
     http.Get("/app.js", [this](const httplib::Request&, httplib::Response& res) { res.set_content(app_js, "text/javascript; charset=utf-8"); });
     http.Get("/style.css", [this](const httplib::Request&, httplib::Response& res) { res.set_content(style_css, "text/css; charset=utf-8"); });
     http.Get("/api/health", [this](const httplib::Request&, httplib::Response& res) {
-      send_json(res, 200, {{"ok", true}, {"robot", robot_name}, {"queued", store.jobs_in_state(job_state::queued).size()}});
+      send_json(res, 200, {{"ok", true}, {"robot", robot_name}, {"queued", store.jobs_in_state(job_state::queued).size()}, {"keep_photos_h", o.keep_photos_h}});
     });
 
     http.Post("/api/jobs", [this](const httplib::Request& req, httplib::Response& res) { guarded(res, [&] { create_job(req, res); }); });
@@ -234,8 +362,10 @@ struct StationServer::Impl {
     });
     http.Get(std::string("/api/jobs/") + kJobId + "/candidates/([0-9]{1,3})/(sketch|preview)\\.png", [this](const httplib::Request& req, httplib::Response& res) {
       guarded(res, [&] {
-        res.set_content(store.candidate_file(req.matches[1], std::stoi(req.matches[2]), req.matches[3]), "image/png");
-        res.set_header("Cache-Control", "max-age=86400");
+        const std::string png = store.candidate_file(req.matches[1], std::stoi(req.matches[2]), req.matches[3]);
+        if (png.empty()) return send_error(res, 410, "deleted: the station keeps photos and sketches for " + std::to_string(o.keep_photos_h) + " h");
+        res.set_content(png, "image/png");
+        res.set_header("Cache-Control", "private, max-age=3600");
       });
     });
     http.Get(std::string("/api/jobs/") + kJobId + "/candidates/([0-9]{1,3})/drawing\\.gcode", [this](const httplib::Request& req, httplib::Response& res) {
@@ -288,16 +418,8 @@ struct StationServer::Impl {
       guarded(res, [&] {
         const std::string name = req.matches[1];
         store.touch_terminal(name);
-        const json j = json::parse(req.body, nullptr, false);
-        if (!j.is_object() || !j.contains("job") || !j["job"].is_string()) throw std::invalid_argument("send {\"job\": ID, \"lines_done\": N, ...}");
-        ProgressReport p;
-        p.lines_done = j.value("lines_done", int64_t(0));
-        p.lines_total = j.value("lines_total", int64_t(0));
-        p.eta_s = j.value("eta_s", 0.0);
-        p.status = j.value("status", std::string(job_state::drawing));
-        p.error = j.value("error", std::string());
-        if (p.lines_done < 0 || p.lines_total < 0 || p.lines_done > p.lines_total) throw std::invalid_argument("lines_done must be within 0…lines_total");
-        send_json(res, 200, {{"cancel", store.report(name, j["job"].get<std::string>(), p)}});
+        const auto [job, p] = progress_from_body(req.body);
+        send_json(res, 200, {{"cancel", store.report(name, job, p)}});
       });
     });
   }

@@ -23,6 +23,13 @@ struct StationOptions {
   int http_threads = 48;  // each open event stream holds one
   std::size_t max_upload_bytes = 20u << 20;
   double terminal_timeout_s = 10.0;  // a terminal silent this long is shown offline
+  // Security (docs/station.md "Security"): every /api/terminals/* request must carry this token as
+  // "Authorization: Bearer TOKEN" (401 otherwise); an empty token refuses every terminal.
+  std::string terminal_token;
+  double keep_photos_h = 24.0;       // photos, and ended jobs' sketches, are deleted after this
+  int max_concurrent_uploads = 4;    // photos being checked at once; more get 429
+  int max_jobs_per_minute = 10;      // new jobs per client address per minute; more get 429
+  int request_timeout_s = 10;        // socket read and write timeouts: a slow client cannot hold a thread
 };
 
 class StationServer {

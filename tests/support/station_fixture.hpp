@@ -19,6 +19,9 @@
 
 namespace aisketch::testing {
 
+// The terminal token of the in-process test station.
+inline const std::string kTerminalToken = "test-terminal-token-0123456789abcdef";
+
 inline std::string demo_face_bytes() { return slurp(data_dir() + "/fixtures/demo_face.jpg"); }
 
 class StationFixture : public ::testing::Test {
@@ -28,6 +31,7 @@ class StationFixture : public ::testing::Test {
   std::unique_ptr<StationServer> server;
   std::thread thread;
   int port = 0;
+  std::function<void(StationOptions&)> configure;  // a test's own limits, set before start_server
 
   void TearDown() override {
     stop_server();
@@ -42,6 +46,8 @@ class StationFixture : public ::testing::Test {
     o.workers = 1;
     o.candidates.portrait.alternatives = 2;
     o.candidates.plan.robot = default_profile();
+    o.terminal_token = kTerminalToken;
+    if (configure) configure(o);
     server = std::make_unique<StationServer>(o);
     port = server->bind();
     thread = std::thread([this] { server->run(); });
@@ -74,6 +80,11 @@ class StationFixture : public ::testing::Test {
 
   httplib::Result post(const std::string& path, const nlohmann::json& j = nlohmann::json::object()) {
     return client().Post(path.c_str(), j.dump(), "application/json");
+  }
+
+  // A robot terminal's request, with the station's token.
+  httplib::Result terminal_post(const std::string& path, const nlohmann::json& j = nlohmann::json::object(), const std::string& token = kTerminalToken) {
+    return client().Post(path.c_str(), {{"Authorization", "Bearer " + token}}, j.dump(), "application/json");
   }
 
   nlohmann::json job(const std::string& id) { return body(client().Get(("/api/jobs/" + id).c_str())); }

@@ -1,6 +1,7 @@
 // End-to-end: `aisketch serve --robot emulator` in a phone-sized headless Chromium. Upload the
 // project's face photo, pick a candidate, press Draw, and watch progress reach 100%. Screenshots go
-// to $AISKETCH_ARTIFACTS (default build/test-artifacts). Exits 77 (skipped) without Chromium or
+// to $AISKETCH_ARTIFACTS (default build/test-artifacts). The page runs under its Content-Security-
+// Policy with no violation, and states the photo retention. Exits 77 (skipped) without Chromium or
 // playwright-core, naming what is missing.
 import { spawn } from "node:child_process";
 import { existsSync, mkdirSync, mkdtempSync, rmSync } from "node:fs";
@@ -50,7 +51,13 @@ try {
   const page = await context.newPage();
   const consoleErrors = [];
   page.on("pageerror", (e) => consoleErrors.push(e.message));
-  await page.goto(url);
+  // The page must work under its own Content-Security-Policy: a violation is reported on the console.
+  page.on("console", (m) => { if (m.type() === "error" && /Content Security Policy|Refused to/.test(m.text())) consoleErrors.push(m.text()); });
+  const landing = await page.goto(url);
+  const headers = landing.headers();
+  if (!/script-src 'self'/.test(headers["content-security-policy"] || "")) throw new Error(`no Content-Security-Policy on the page: ${JSON.stringify(headers)}`);
+  if (headers["x-content-type-options"] !== "nosniff") throw new Error("no X-Content-Type-Options: nosniff on the page");
+  await page.locator("#retention-hours").filter({ hasText: "after 24 hours" }).waitFor({ timeout: 10000 });
   await page.setInputFiles("#photo", photo);
   await page.click("#upload-button");
   await page.locator("[data-testid=candidate-1]").waitFor({ state: "visible", timeout: 120000 });
@@ -73,7 +80,7 @@ try {
   await page.screenshot({ path: path.join(artifacts, "station-done.png"), fullPage: true });
   if (title !== "Done") throw new Error(`the page ended with "${title}": ${await page.locator("#finished-text").textContent()}`);
   if (percent !== "100%" || Number(lastPercent) !== 100) throw new Error(`progress ended at ${percent} (${lastPercent})`);
-  const id = /job=([0-9a-f]{16})/.exec(page.url())?.[1];
+  const id = /job=([0-9a-f]{32})/.exec(page.url())?.[1];
   const job = await (await fetch(`${url}/api/jobs/${id}`)).json();
   if (job.state !== "done" || job.choice !== 1) throw new Error(`the API says ${JSON.stringify(job).slice(0, 300)}`);
   if (consoleErrors.length) throw new Error(`page errors: ${consoleErrors.join("; ")}`);
