@@ -2,7 +2,6 @@
 
 #include <unistd.h>
 
-#include <atomic>
 #include <csignal>
 #include <cstdio>
 #include <iostream>
@@ -11,7 +10,7 @@ namespace aisketch {
 
 namespace {
 
-constexpr auto kQuietStart = std::chrono::seconds(2);  // stages shorter than this print no counts
+constexpr auto kQuietStart = std::chrono::seconds(2);  // stages shorter than this print nothing more
 constexpr auto kPrintEvery = std::chrono::seconds(1);
 constexpr unsigned kGraceSeconds = 2;                   // after a stop request, before the hard exit
 
@@ -44,35 +43,56 @@ void throw_if_interrupted() {
   }
 }
 
-StageProgressPrinter::StageProgressPrinter(int stage_count, bool quiet) : stage_count_(stage_count), quiet_(quiet) {}
+StageProgressPrinter::StageProgressPrinter(int stage_count, bool quiet) : stage_count_(stage_count), quiet_(quiet) {
+  if (!quiet_) ticker_ = std::thread([this] { tick(); });
+}
+
+StageProgressPrinter::~StageProgressPrinter() {
+  {
+    std::lock_guard lock(mutex_);
+    stopping_ = true;
+  }
+  wake_.notify_all();
+  if (ticker_.joinable()) ticker_.join();
+}
 
 void StageProgressPrinter::begin(const std::string& stage) {
   throw_if_interrupted();
+  std::lock_guard lock(mutex_);
   name_ = stage;
-  started_ = last_print_ = std::chrono::steady_clock::now();
+  started_ = std::chrono::steady_clock::now();
+  done_ = 0;
+  total_ = 0;
   if (!quiet_) std::cerr << "[" << ++stage_ << "/" << stage_count_ << "] " << stage << std::endl;
 }
 
 StageProgress StageProgressPrinter::within() {
-  return [this](std::size_t done, std::size_t total) { report(done, total); };
+  return [this](std::size_t done, std::size_t total) {
+    throw_if_interrupted();
+    done_ = done;
+    total_ = total;
+  };
 }
 
-void StageProgressPrinter::report(std::size_t done, std::size_t total) {
-  throw_if_interrupted();
-  if (quiet_ || total == 0) return;
-  const auto now = std::chrono::steady_clock::now();
-  if (now - started_ < kQuietStart || now - last_print_ < kPrintEvery) return;
-  last_print_ = now;
-  const double elapsed = std::chrono::duration<double>(now - started_).count();
-  const double share = double(done) / double(total);
-  char line[160];
-  if (share > 0.0) {
-    std::snprintf(line, sizeof line, "      %s %zu/%zu (%.0f%%), about %.0f s left", name_.c_str(), done, total, 100.0 * share,
-                  elapsed * (1.0 - share) / share);
-  } else {
-    std::snprintf(line, sizeof line, "      %s 0/%zu", name_.c_str(), total);
+void StageProgressPrinter::tick() {
+  std::unique_lock lock(mutex_);
+  while (!stopping_) {
+    wake_.wait_for(lock, kPrintEvery, [this] { return stopping_; });
+    if (stopping_ || name_.empty()) continue;
+    const auto elapsed = std::chrono::steady_clock::now() - started_;
+    if (elapsed < kQuietStart) continue;
+    const double seconds = std::chrono::duration<double>(elapsed).count();
+    const std::size_t done = done_, total = total_;
+    char line[200];
+    if (total > 0 && done > 0) {
+      const double share = double(done) / double(total);
+      std::snprintf(line, sizeof line, "      %s %zu/%zu (%.0f%%), about %.0f s left", name_.c_str(), done, total, 100.0 * share,
+                    seconds * (1.0 - share) / share);
+    } else {
+      std::snprintf(line, sizeof line, "      %s: %.0f s so far", name_.c_str(), seconds);
+    }
+    std::cerr << line << std::endl;
   }
-  std::cerr << line << std::endl;
 }
 
 }  // namespace aisketch

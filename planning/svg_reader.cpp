@@ -63,7 +63,13 @@ class NumberScanner {
       }
       throw InputError("malformed number near '" + s_.substr(start, 20) + "'");
     }
-    return std::stod(token);
+    return std::strtod(token.c_str(), nullptr);  // overflow gives ±inf, refused as not finite below
+  }
+  // A number that must be finite (coordinates, radii, angles of path data).
+  double finite_number() {
+    const double v = number();
+    if (!std::isfinite(v)) throw InputError("a path coordinate is not finite");
+    return v;
   }
   bool flag() {  // arc flags may be written without separators ("a1 1 0 00 1 1")
     skip_separators();
@@ -266,7 +272,9 @@ void PathBuilder::arc_to(double rx, double ry, double angle_deg, bool large, boo
   if (sweep && dtheta < 0) dtheta += 2 * std::numbers::pi;
   const double r = std::max(rx, ry);
   const double step = 2.0 * std::acos(std::clamp(1.0 - tol_ / r, -1.0, 1.0));
-  const int n = std::clamp(int(std::ceil(std::abs(dtheta) / std::max(step, 1e-3))), 1, 10000);
+  const double pieces = std::ceil(std::abs(dtheta) / std::max(step, 1e-3));
+  if (!std::isfinite(pieces) || !std::isfinite(centre.x()) || !std::isfinite(centre.y())) throw InputError("an arc's geometry is not finite");
+  const int n = int(std::clamp(pieces, 1.0, 10000.0));
   for (int k = 1; k <= n; ++k) {
     const double t = theta1 + dtheta * k / n;
     const double ex = rx * std::cos(t), ey = ry * std::sin(t);
@@ -285,14 +293,14 @@ std::vector<Stroke> parse_path_data(const std::string& d, double tol, Budget& bu
     else if (cmd == '\0') throw InputError("path data must start with a command");
     const bool rel = std::islower(static_cast<unsigned char>(cmd));
     const Vec2 cur = b.current_point();
-    auto pt = [&]() { const double x = sc.number(); const double y = sc.number(); return rel ? cur + Vec2(x, y) : Vec2(x, y); };
+    auto pt = [&]() { const double x = sc.finite_number(); const double y = sc.finite_number(); return rel ? cur + Vec2(x, y) : Vec2(x, y); };
     const char up = char(std::toupper(static_cast<unsigned char>(cmd)));
     budget.command();
     switch (up) {
       case 'M': b.move_to(pt()); cmd = rel ? 'l' : 'L'; break;
       case 'L': b.line_to(pt()); break;
-      case 'H': { const double x = sc.number(); b.line_to(Vec2(rel ? cur.x() + x : x, cur.y())); break; }
-      case 'V': { const double y = sc.number(); b.line_to(Vec2(cur.x(), rel ? cur.y() + y : y)); break; }
+      case 'H': { const double x = sc.finite_number(); b.line_to(Vec2(rel ? cur.x() + x : x, cur.y())); break; }
+      case 'V': { const double y = sc.finite_number(); b.line_to(Vec2(cur.x(), rel ? cur.y() + y : y)); break; }
       case 'C': { const Vec2 c1 = pt(), c2 = pt(), p = pt(); b.cubic_to(c1, c2, p); last_control = c2; break; }
       case 'S': {
         const bool smooth = last_cmd == 'C' || last_cmd == 'S';
@@ -312,7 +320,7 @@ std::vector<Stroke> parse_path_data(const std::string& d, double tol, Budget& bu
         break;
       }
       case 'A': {
-        const double rx = sc.number(), ry = sc.number(), ang = sc.number();
+        const double rx = sc.finite_number(), ry = sc.finite_number(), ang = sc.finite_number();
         const bool large = sc.flag(), sweep = sc.flag();
         b.arc_to(rx, ry, ang, large, sweep, pt());
         break;
@@ -355,10 +363,12 @@ double number_attr(const pt::ptree& node, const std::string& name, double fallba
 }
 
 std::vector<Stroke> ellipse_strokes(double cx, double cy, double rx, double ry, double tol, Budget& budget) {
+  if (!std::isfinite(cx) || !std::isfinite(cy) || !std::isfinite(rx) || !std::isfinite(ry)) throw InputError("a circle or ellipse has a coordinate that is not finite");
   if (rx <= 0 || ry <= 0) return {};
   const double r = std::max(rx, ry);
   const double step = 2.0 * std::acos(std::clamp(1.0 - tol / r, -1.0, 1.0));
-  const int n = std::clamp(int(std::ceil(2 * std::numbers::pi / std::max(step, 1e-3))), 8, 20000);
+  const double pieces = std::ceil(2 * std::numbers::pi / std::max(step, 1e-3));
+  const int n = std::isfinite(pieces) ? int(std::clamp(pieces, 8.0, 20000.0)) : 8;
   budget.add_points(std::size_t(n));
   Stroke s;
   s.closed = true;

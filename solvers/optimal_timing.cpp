@@ -66,8 +66,8 @@ Trajectory time_plan_optimal(const Plan& plan, const RobotProfile& profile, cons
     // Where the stroke doubles back no arc can blend the corner: the arm stops there, so each piece
     // between such cusps is timed on its own, from rest to rest.
     for (const auto& piece : split_at_cusps(pts)) {
-      report_progress(o.progress, vertices_done, vertices_total);
-      vertices_done += piece.size();
+      report_progress(o.progress, std::min(vertices_done, vertices_total), vertices_total);
+      vertices_done += piece.size() - 1;  // pieces share their end vertices
       if (b.sample_count() > o.max_samples) throw limit_exceeded("trajectory samples", b.sample_count(), o.max_samples);
       double length = 0;
       for (std::size_t i = 1; i < piece.size(); ++i) length += (piece[i] - piece[i - 1]).norm();

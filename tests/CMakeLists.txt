@@ -34,6 +34,14 @@ aisketch_test(vision_tests SOURCES dlib_model_cache_test.cpp safetensors_test.cp
 aisketch_test(synthesis_tests SOURCES vgg_encoder_test.cpp synthesis_losses_test.cpp synthesis_training_test.cpp LIBS aisketch_synthesis torch nlohmann_json::nlohmann_json opencv_imgcodecs)
 aisketch_test(app_tests SOURCES plan_command_test.cpp hostile_input_test.cpp send_command_test.cpp order_command_test.cpp corpus_plan_test.cpp draw_command_test.cpp bench_batch_test.cpp train_command_test.cpp LIBS aisketch_app opencv_imgcodecs)
 add_dependencies(app_tests aisketch)
+# The fuzz harnesses (tests/fuzz) replayed on their seeds and committed findings, without libFuzzer.
+set(AISKETCH_FUZZ_HARNESSES svg_reader image_decode gcode_parser safetensors robot_profile station_bodies)
+set(AISKETCH_FUZZ_REPLAY_SOURCES fuzz_regressions_test.cpp)
+foreach(h IN LISTS AISKETCH_FUZZ_HARNESSES)
+  list(APPEND AISKETCH_FUZZ_REPLAY_SOURCES fuzz/fuzz_${h}.cpp)
+  set_source_files_properties(fuzz/fuzz_${h}.cpp PROPERTIES COMPILE_DEFINITIONS "AISKETCH_FUZZ_ENTRY=aisketch_fuzz_${h};AISKETCH_FUZZ_DATA_DIR=\"${AISKETCH_DATA_DIR}\"")
+endforeach()
+aisketch_test(fuzz_replay_tests SOURCES ${AISKETCH_FUZZ_REPLAY_SOURCES} LIBS aisketch_app)
 aisketch_test(station_tests SERIAL SOURCES job_store_test.cpp station_api_test.cpp station_process_test.cpp LIBS aisketch_app opencv_imgcodecs)
 add_dependencies(station_tests aisketch)
 

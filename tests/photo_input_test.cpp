@@ -154,6 +154,11 @@ TEST_F(PhotoInput, BadPicturesAreRefusedWithAReason) {
   EXPECT_NE(error_of(write("text.jpg", "this is a text file, not a photo\n")).find("not a PNG, JPEG"), std::string::npos);
   EXPECT_NE(error_of(write("empty.jpg", "")).find("empty"), std::string::npos);
   EXPECT_NE(error_of((dir / "missing.jpg").string()).find("cannot read"), std::string::npos);
+  // Found by fuzzing: a BMP width of INT32_MIN, whose magnitude overflowed an int.
+  std::string bmp = "BM" + std::string(24, '\0');
+  bmp[2] = 26;
+  bmp[21] = char(0x80);
+  EXPECT_NE(error_of(write("min.bmp", bmp)).find("implausible size"), std::string::npos);
 }
 
 }  // namespace

@@ -109,6 +109,10 @@ TEST(SvgReader, BadDocumentsAreRefusedWithAReason) {
   EXPECT_NE(error_of(svg("<path d=\"M 0 0 X 5 5\"/>")).find("unknown path command"), std::string::npos);
   EXPECT_NE(error_of(svg("<g transform=\"wobble(3)\"><path d=\"M0 0 L1 1\"/></g>")).find("unknown transform"), std::string::npos);
   EXPECT_NE(error_of(svg("", "width=\"10mm\" height=\"10mm\" viewBox=\"0 0 0 10\"")).find("viewBox"), std::string::npos);
+  // Found by fuzzing: non-finite arc, circle and overflowing numbers (an int cast of NaN was undefined).
+  EXPECT_NE(error_of(svg("<path d=\"M10 10 A10 5 30 1 0 95infinity 30\"/>")).find("not finite"), std::string::npos);
+  EXPECT_NE(error_of(svg("<path d=\"M10 10 L1e400 5\"/>")).find("not finite"), std::string::npos);
+  EXPECT_NE(error_of(svg("<circle cx=\"5\" cy=\"5\" r=\"nan\"/>")).find("not finite"), std::string::npos);
 }
 
 }  // namespace

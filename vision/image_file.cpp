@@ -84,8 +84,11 @@ ImageHeader sniff_bmp(const std::string& b) {
   if (b.size() < 26) throw InputError("truncated BMP header");
   const uint32_t declared = le32(b, 2);
   if (declared > b.size()) throw InputError("truncated BMP (file shorter than its header says)");
-  const int32_t w = int32_t(le32(b, 18)), hgt = int32_t(le32(b, 22));
-  return {"bmp", w < 0 ? -w : w, hgt < 0 ? -hgt : hgt, 1};
+  // Signed in the format (a negative height is a top-down bitmap); INT32_MIN has no magnitude.
+  const int64_t w = int32_t(le32(b, 18)), hgt = int32_t(le32(b, 22));
+  const int64_t aw = w < 0 ? -w : w, ah = hgt < 0 ? -hgt : hgt;
+  if (aw > (1 << 20) || ah > (1 << 20)) throw InputError("BMP header gives an implausible size");
+  return {"bmp", int(aw), int(ah), 1};
 }
 
 ImageHeader sniff_tiff(const std::string& b) {
