@@ -13,6 +13,12 @@ endif()
 
 option(AISKETCH_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(AISKETCH_BUILD_BENCHMARKS "Build the microbenchmarks" ON)
+# AddressSanitizer + UndefinedBehaviorSanitizer on every target (scripts/test-sanitizers).
+option(AISKETCH_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+if(AISKETCH_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(AiSketchWarnings)

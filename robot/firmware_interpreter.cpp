@@ -43,6 +43,10 @@ bool read_number(const std::string& s, std::size_t& i, double& value) {
   return std::isfinite(value);
 }
 
+// The integer code of a G or M word (the firmware truncates the number); -1 when no code is that
+// large, so that a hostile "M2e10" is refused instead of overflowing an int.
+int command_code(double value) { return value >= 0.0 && value < 100000.0 ? int(value) : -1; }
+
 // Letter–number pairs; false on anything else.
 bool split_words(const std::string& s, std::vector<Word>& words) {
   std::size_t i = 0;
@@ -142,7 +146,7 @@ void FirmwareInterpreter::execute(FirmwareLine& out, int line_no) {
   std::vector<Word> words;
   if (!split_words(out.body, words) || words.empty()) return fail("E20", "not a command the firmware parses");
   const Word& first = words.front();
-  const int code = int(first.value);
+  const int code = command_code(first.value);
   if (first.letter == 'M') return m_command(code, out, line_no);
   if (first.letter != 'G') return fail("E20", "unknown command");
   if (code >= 2000) return;  // uArm G2xxx codes: accepted, not modelled
@@ -151,7 +155,7 @@ void FirmwareInterpreter::execute(FirmwareLine& out, int line_no) {
   for (const Word& w : words) {
     switch (w.letter) {
       case 'G': {
-        const int g = int(w.value);
+        const int g = command_code(w.value);
         if (g == 0 || g == 1) motion = g;
         else if (g == 20) inches_ = true;
         else if (g == 21) inches_ = false;

@@ -176,6 +176,16 @@ TEST(FirmwareEstimator, RefusedLinesAreNamedWithTheBoardsReply) {
   EXPECT_GT(est.total_s, 0.0);
 }
 
+TEST(FirmwareEstimator, CommandNumbersBeyondAnyCodeAreRefusedNotOverflowed) {
+  // Found by fuzzing: "M2e10" overflowed the int the code was read into (undefined behaviour).
+  const RobotProfile profile = load_robot_profile(testing::default_profile());
+  const FirmwareEstimate est = estimate_firmware_time("#1 M20422000000\n#2 G99999999 X1\n#3 G1 X200 Y10 Z60 F50\n", profile);
+  ASSERT_EQ(est.errors.size(), 2u);
+  EXPECT_EQ(est.errors[0].code, "E20");
+  EXPECT_EQ(est.errors[1].code, "E20");
+  EXPECT_EQ(est.moves, 1);
+}
+
 TEST(FirmwareEstimator, ShortLinesAreSlowerThanOneLongLineOverTheSamePath) {
   // 17 blocks of look-ahead: a straight 100 mm line cut into 1 mm G1 lines runs far slower than one G1.
   const RobotProfile profile = load_robot_profile(testing::default_profile());

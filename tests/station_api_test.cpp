@@ -1,7 +1,14 @@
 // The drawing station over HTTP: every /api endpoint and its refusals, a whole job drawn on the
 // emulator through a robot terminal with live events, queue order, cancel while drawing, a server
-// restart mid-drawing, and a terminal that drops off and resumes with nothing drawn twice or skipped.
+// restart mid-drawing, and a terminal that drops off and resumes with nothing drawn twice or skipped;
+// and the security model: terminal tokens, secrets, photo retention on the file's bytes, the job
+// rate, socket timeouts and the page's headers.
 #include <gtest/gtest.h>
+
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <iterator>
@@ -445,6 +452,41 @@ TEST_F(Station, AClientOverItsJobRateGets429) {
   EXPECT_EQ(third->get_header_value("Retry-After"), "60");
   EXPECT_NE(third->body.find("a minute"), std::string::npos) << third->body;
   EXPECT_EQ(client().Get("/api/health")->status, 200) << "reading is not limited";
+}
+
+TEST_F(Station, UploadsBeyondTheConcurrentCapGet429) {
+  configure = [](StationOptions& o) { o.max_concurrent_uploads = 0; };  // every slot taken
+  start_server();
+  const auto r = upload(testing::demo_face_bytes());
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->status, 429) << r->body;
+  EXPECT_EQ(r->get_header_value("Retry-After"), "5");
+  EXPECT_NE(r->body.find("photos already"), std::string::npos) << r->body;
+  EXPECT_TRUE(server->store().jobs_in_state(job_state::synthesizing).empty()) << "no job was made";
+}
+
+TEST_F(Station, ASlowClientIsDisconnectedAfterTheRequestTimeout) {
+  configure = [](StationOptions& o) { o.request_timeout_s = 1; };
+  start_server();
+  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
+  ASSERT_GE(fd, 0);
+  sockaddr_in addr{};
+  addr.sin_family = AF_INET;
+  addr.sin_port = htons(std::uint16_t(port));
+  addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  ASSERT_EQ(::connect(fd, reinterpret_cast<sockaddr*>(&addr), sizeof addr), 0);
+  const std::string partial = "POST /api/jobs HTTP/1.1\r\nHost: x\r\nContent-Length: 100000\r\n\r\nsome";
+  ASSERT_EQ(::send(fd, partial.data(), partial.size(), 0), ssize_t(partial.size()));
+  timeval wait{5, 0};
+  ::setsockopt(fd, SOL_SOCKET, SO_RCVTIMEO, &wait, sizeof wait);
+  const auto t0 = std::chrono::steady_clock::now();
+  char buf[512];
+  while (::recv(fd, buf, sizeof buf, 0) > 0) {
+  }
+  const double waited = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  ::close(fd);
+  EXPECT_LT(waited, 4.0) << "the server held a stalled upload open";
+  EXPECT_EQ(client().Get("/api/health")->status, 200);
 }
 
 TEST_F(Station, ThePageAndTheApiCarrySecurityHeaders) {
