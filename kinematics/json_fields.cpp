@@ -86,7 +86,7 @@ nlohmann::json read_json_file(const std::string& path) {
   if (!in) throw ConfigError("cannot read '" + path + "'");
   try {
     return nlohmann::json::parse(in);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {  // parse errors, and numbers too large for a double (out_of_range.406)
     throw ConfigError("'" + path + "' is not valid JSON: " + e.what());
   }
 }

@@ -32,10 +32,10 @@ aisketch_test(solvers_tests SOURCES greedy_order_test.cpp optimal_timing_test.cp
 aisketch_test(robot_tests SOURCES uarm_gcode_test.cpp gcode_dialects_test.cpp uarm_driver_test.cpp firmware_emulator_test.cpp LIBS aisketch_robot aisketch_solvers)
 aisketch_test(vision_tests SOURCES dlib_model_cache_test.cpp safetensors_test.cpp photo_input_test.cpp face_pipeline_test.cpp sketch_agreement_test.cpp sketch_postprocess_test.cpp LIBS aisketch_vision JPEG::JPEG opencv_imgcodecs dlib::dlib)
 aisketch_test(synthesis_tests SOURCES vgg_encoder_test.cpp synthesis_losses_test.cpp synthesis_training_test.cpp LIBS aisketch_synthesis torch nlohmann_json::nlohmann_json opencv_imgcodecs)
-aisketch_test(app_tests SOURCES plan_command_test.cpp hostile_input_test.cpp send_command_test.cpp order_command_test.cpp corpus_plan_test.cpp draw_command_test.cpp bench_batch_test.cpp train_command_test.cpp LIBS aisketch_app opencv_imgcodecs)
+aisketch_test(app_tests SOURCES plan_command_test.cpp hostile_input_test.cpp send_command_test.cpp command_matrix_test.cpp order_command_test.cpp corpus_plan_test.cpp draw_command_test.cpp bench_batch_test.cpp train_command_test.cpp LIBS aisketch_app opencv_imgcodecs)
 add_dependencies(app_tests aisketch)
 # The fuzz harnesses (tests/fuzz) replayed on their seeds and committed findings, without libFuzzer.
-set(AISKETCH_FUZZ_HARNESSES svg_reader image_decode gcode_parser safetensors robot_profile station_bodies)
+set(AISKETCH_FUZZ_HARNESSES svg_reader image_decode gcode_parser safetensors robot_profile train_config station_bodies)
 set(AISKETCH_FUZZ_REPLAY_SOURCES fuzz_regressions_test.cpp)
 foreach(h IN LISTS AISKETCH_FUZZ_HARNESSES)
   list(APPEND AISKETCH_FUZZ_REPLAY_SOURCES fuzz/fuzz_${h}.cpp)

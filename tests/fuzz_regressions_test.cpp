@@ -16,6 +16,7 @@ int aisketch_fuzz_image_decode(const uint8_t*, std::size_t);
 int aisketch_fuzz_gcode_parser(const uint8_t*, std::size_t);
 int aisketch_fuzz_safetensors(const uint8_t*, std::size_t);
 int aisketch_fuzz_robot_profile(const uint8_t*, std::size_t);
+int aisketch_fuzz_train_config(const uint8_t*, std::size_t);
 int aisketch_fuzz_station_bodies(const uint8_t*, std::size_t);
 }
 
@@ -50,6 +51,7 @@ TEST(FuzzRegressions, ImageDecode) { EXPECT_GT(replay("image_decode", aisketch_f
 TEST(FuzzRegressions, GcodeParser) { EXPECT_GT(replay("gcode_parser", aisketch_fuzz_gcode_parser), 0); }
 TEST(FuzzRegressions, Safetensors) { EXPECT_GT(replay("safetensors", aisketch_fuzz_safetensors), 0); }
 TEST(FuzzRegressions, RobotProfile) { EXPECT_GT(replay("robot_profile", aisketch_fuzz_robot_profile), 0); }
+TEST(FuzzRegressions, TrainConfig) { EXPECT_GT(replay("train_config", aisketch_fuzz_train_config), 0); }
 TEST(FuzzRegressions, StationBodies) { EXPECT_GT(replay("station_bodies", aisketch_fuzz_station_bodies), 0); }
 
 }  // namespace aisketch

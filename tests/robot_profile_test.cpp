@@ -98,6 +98,16 @@ TEST(RobotProfile, UnreadableAndMalformedFilesAreNamed) {
   } catch (const ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find(bad), std::string::npos);
   }
+  // Found by fuzzing the training config: a number too large for a double made the JSON reader throw
+  // out_of_range, which escaped as an internal error (exit 1) instead of naming the file.
+  const std::string huge = (dir / "huge.json").string();
+  std::ofstream(huge) << "{ \"name\": 13E911 }";
+  try {
+    load_robot_profile(huge);
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("not valid JSON"), std::string::npos) << e.what();
+  }
   std::filesystem::remove_all(dir);
 }
 

@@ -41,5 +41,7 @@ aisketch_fuzzer(fuzz_image_decode SOURCES ${ROOT}/vision/image_file.cpp LIBS ope
 aisketch_fuzzer(fuzz_gcode_parser SOURCES ${ROBOT_SOURCES} ${KINEMATICS_SOURCES} LIBS nlohmann_json::nlohmann_json fcl opencv_core Threads::Threads util)
 aisketch_fuzzer(fuzz_safetensors SOURCES ${ROOT}/vision/safetensors_reader.cpp LIBS nlohmann_json::nlohmann_json)
 aisketch_fuzzer(fuzz_robot_profile SOURCES ${KINEMATICS_SOURCES} LIBS nlohmann_json::nlohmann_json fcl opencv_core)
+aisketch_fuzzer(fuzz_train_config SOURCES ${ROOT}/apps/train_config.cpp ${ROOT}/apps/corpus_files.cpp ${ROOT}/kinematics/json_fields.cpp
+                LIBS nlohmann_json::nlohmann_json)
 aisketch_fuzzer(fuzz_station_bodies SOURCES ${ROOT}/apps/station/request_bodies.cpp ${ROOT}/vision/image_file.cpp
                 LIBS nlohmann_json::nlohmann_json PkgConfig::HTTPLIB opencv_core opencv_imgproc opencv_imgcodecs Threads::Threads)

@@ -1,7 +1,5 @@
 // libFuzzer harness: any bytes as a robot profile (JSON, validated field by field on load); a
-// refusal names the bad field (ConfigError or InputError), nothing else may escape. (The training
-// config's loader shares the same JsonFields reader; it is not fuzzed on its own because it pulls in
-// libtorch.)
+// refusal names the bad field (ConfigError or InputError), nothing else may escape.
 #include <cstddef>
 #include <cstdint>
 #include <string>
