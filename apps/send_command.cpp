@@ -51,6 +51,10 @@ GcodeProgram read_checked_program(const std::string& file, const RobotProfile& p
   if (lines > kInputLimits.max_gcode_lines) throw LimitError("'" + file + "': " + limit_exceeded("lines", lines, kInputLimits.max_gcode_lines).what());
   GcodeProgram program;
   try {
+    // Before the firmware model runs: it takes about a microsecond per piece, three times over.
+    const std::size_t pieces = count_firmware_pieces(text, profile.home_mm);
+    if (pieces > kInputLimits.max_firmware_pieces)
+      throw LimitError("'" + file + "': " + limit_exceeded("planner pieces the firmware would cut the moves into", pieces, kInputLimits.max_firmware_pieces).what());
     program = GcodeProgram::parse(text, profile);
   } catch (const std::invalid_argument& e) {
     throw InputError("'" + file + "': " + e.what());

@@ -20,6 +20,7 @@ struct InputLimits {
   std::size_t max_plan_samples = 3'000'000;    // trajectory samples (about 16 h at the 20 ms default period)
   std::size_t max_gcode_lines = 800'000;       // lines of a G-code file streamed by `send` (its control
                                                // commands are numbered from 900000)
+  std::size_t max_firmware_pieces = 2'000'000; // planner pieces firmware 4.10 would cut a `send` file into
 };
 
 inline constexpr InputLimits kInputLimits{};

@@ -84,6 +84,12 @@ std::optional<std::string> firmware_preprocess(const std::string& raw) {
   return out;
 }
 
+unsigned firmware_g1_pieces(double length_mm, double feed) {
+  const double f = std::min(feed, kG1MaxFeed);
+  if (!(f > 0.0)) return kMinPieces;
+  return unsigned(std::clamp(length_mm * kPiecesPerMmPerFeed / f, double(kMinPieces), 1e6));
+}
+
 FirmwareInterpreter::FirmwareInterpreter(const RobotProfile& profile, const Vec3& start_mm, double g0_accel)
     : arm_(profile), commanded_(start_mm), g0_accel_(g0_accel) {
   const auto q = arm_.inverse(start_mm);
@@ -232,8 +238,7 @@ void FirmwareInterpreter::move(int mode, const Vec3& target, FirmwareLine& out, 
     accel.fill(g0_accel_ * 3600.0);
   } else {
     feed = std::min(feed, kG1MaxFeed);
-    // Bounded here (not on the board) so that a hostile F cannot make the model allocate without end.
-    pieces = unsigned(std::clamp((target - from).norm() * kPiecesPerMmPerFeed / feed, double(kMinPieces), 1e6));
+    pieces = firmware_g1_pieces((target - from).norm(), feed);
     const double a = (0.5 + feed * 4.5 / 100.0) * 3600.0;
     accel = {a, a, std::min(a, kBaseAccelCap * 3600.0)};
   }

@@ -57,6 +57,11 @@ struct FirmwareLimits {
   static constexpr int kPlannerBlocks = 17;
 };
 
+// The Cartesian pieces mc_line cuts a G1 of this length (mm) at feed F into: max(10, ⌊length·30/F⌋)
+// with F capped at 100, bounded at 1,000,000 so that a hostile F cannot make the model allocate
+// without end.
+unsigned firmware_g1_pieces(double length_mm, double feed);
+
 class FirmwareInterpreter {
  public:
   // start_mm: the tool position at power-up, which is the step origin.

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "robot/firmware_interpreter.hpp"
+#include "robot/gcode_parser.hpp"
 
 namespace aisketch {
 
@@ -25,6 +26,30 @@ std::optional<GcodeRefusal> precheck_program(const GcodeProgram& program, const 
     if (fl.error) return GcodeRefusal{i, fl.error->code, fl.error->why};
   }
   return std::nullopt;
+}
+
+std::size_t count_firmware_pieces(const std::string& text, const Vec3& start_mm) {
+  std::size_t pieces = 0;
+  Vec3 at = start_mm;
+  double feed = 0.0;
+  bool relative = false, inches = false;
+  for (const GcodeCommand& c : parse_gcode(text)) {
+    if (c.code == "G90") relative = false;
+    else if (c.code == "G91") relative = true;
+    else if (c.code == "G20") inches = true;
+    else if (c.code == "G21") inches = false;
+    if (c.code != "G0" && c.code != "G1") continue;
+    const double unit = inches ? 25.4 : 1.0;
+    if (c.has('F')) feed = c.words.at('F') * unit;
+    Vec3 to = at;
+    for (int k = 0; k < 3; ++k) {
+      const char axis = "XYZ"[k];
+      if (c.has(axis)) to[k] = (relative ? at[k] : 0.0) + c.words.at(axis) * unit;
+    }
+    pieces += c.code == "G0" ? 1 : firmware_g1_pieces((to - at).norm(), feed);
+    at = to;
+  }
+  return pieces;
 }
 
 }  // namespace aisketch

@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 
+#include "core/geometry.hpp"
 #include "kinematics/robot_profile.hpp"
 #include "robot/uarm_driver.hpp"
 
@@ -22,5 +23,11 @@ struct GcodeRefusal {
 };
 
 std::optional<GcodeRefusal> precheck_program(const GcodeProgram& program, const RobotProfile& profile);
+
+// The planner pieces firmware 4.10 would cut the text's moves into (a G1 max(10, ⌊length·30/F⌋), a G0
+// one), from the commanded positions alone: cheap enough to run before the firmware model, so that a
+// file the model would take minutes over (long lines at a tiny F) is refused first. Throws
+// std::invalid_argument on a malformed line.
+std::size_t count_firmware_pieces(const std::string& text, const Vec3& start_mm);
 
 }  // namespace aisketch

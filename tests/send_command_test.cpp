@@ -46,6 +46,8 @@ TEST_F(SendCommand, EveryKindOfBadFileHasItsExitCodeAndOneLine) {
       {"unknown.gcode", "#1 G77 X1\n", 2, "E20"},
       {"long.gcode", "#1 G1 X200.000000000 Y0.0000000000 Z60.0000000000 F50.0000000000\n", 2, "command slot"},
       {"reach.gcode", "#1 " + reachable + "#2 G1 X450 Y0 Z0 F50\n", 3, "E22"},
+      // Long moves at a tiny F: the firmware model would cut each into a million pieces.
+      {"crawl.gcode", "#1 " + reachable + "#2 G1 X250 Y50 Z60 F0.001\n#3 G1 X200 Y0 Z60\n#4 G1 X250 Y50 Z60\n", 3, "planner pieces"},
   };
   for (const auto& [name, text, code, reason] : cases) {
     const std::string file = name == "missing" ? (dir / "nothing-here.gcode").string() : write(name, text);
