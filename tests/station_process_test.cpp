@@ -202,12 +202,18 @@ TEST(StationProcesses, TwentyClientsUploadingAtOnceAllGetTheirCandidatesInBounde
       const std::string id = json::parse(r->body)["id"];
       ids[std::size_t(i)] = id;
       const auto until = std::chrono::steady_clock::now() + std::chrono::minutes(5);
+      int dropped = 0;  // a kept-alive connection the server closes as the next poll goes out: retried
       while (std::chrono::steady_clock::now() < until) {
         const auto g = c.Get(("/api/jobs/" + id).c_str());
+        if (!g && ++dropped <= 3) {
+          std::this_thread::sleep_for(std::chrono::milliseconds(200));
+          continue;
+        }
         if (!g || g->status != 200) {
-          errors[std::size_t(i)] = g ? g->body : "no reply";
+          errors[std::size_t(i)] = g ? g->body : "no reply (4 times)";
           return;
         }
+        dropped = 0;
         const json j = json::parse(g->body);
         if (j["state"] == "ready") {
           if (j["candidates"].size() != 2) errors[std::size_t(i)] = "candidates: " + j["candidates"].dump();
