@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <csignal>
-#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -40,9 +39,7 @@ struct SendArgs {
 GcodeProgram read_checked_program(const std::string& file, const RobotProfile& profile) {
   std::ifstream in(file, std::ios::binary);
   if (!in) throw InputError("cannot read '" + file + "'");
-  std::error_code ec;
-  const auto bytes = std::filesystem::file_size(file, ec);
-  if (!ec && bytes > kInputLimits.max_file_bytes) throw LimitError("'" + file + "': " + limit_exceeded("bytes", bytes, kInputLimits.max_file_bytes).what());
+  check_file_bytes(file, kInputLimits.max_file_bytes);
   std::stringstream ss;
   ss << in.rdbuf();
   const std::string text = ss.str();

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstddef>
+#include <filesystem>
 #include <stdexcept>
 #include <string>
 
@@ -33,6 +34,14 @@ class LimitError : public std::runtime_error {
 
 inline LimitError limit_exceeded(const std::string& what, std::size_t found, std::size_t limit) {
   return LimitError(what + ": " + std::to_string(found) + " exceeds the limit of " + std::to_string(limit));
+}
+
+// Refuses a file on disk larger than `limit` bytes before it is read (a size that cannot be read is
+// left for the reader to report).
+inline void check_file_bytes(const std::string& path, std::size_t limit) {
+  std::error_code ec;
+  const auto bytes = std::filesystem::file_size(path, ec);
+  if (!ec && bytes > limit) throw LimitError("'" + path + "': " + limit_exceeded("bytes", bytes, limit).what());
 }
 
 }  // namespace aisketch

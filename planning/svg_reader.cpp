@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
-#include <filesystem>
 #include <fstream>
 #include <numbers>
 #include <sstream>
@@ -513,10 +512,7 @@ SvgDocument parse_svg(const std::string& text, const SvgReadOptions& options) {
 SvgDocument read_svg(const std::string& path, const SvgReadOptions& options) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError("cannot read '" + path + "'");
-  std::error_code ec;
-  const auto bytes = std::filesystem::file_size(path, ec);
-  if (!ec && bytes > options.limits.max_file_bytes)
-    throw LimitError("'" + path + "': " + limit_exceeded("bytes", bytes, options.limits.max_file_bytes).what());
+  check_file_bytes(path, options.limits.max_file_bytes);
   std::ostringstream ss;
   ss << in.rdbuf();
   const std::string text = ss.str();

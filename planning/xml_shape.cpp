@@ -10,27 +10,10 @@ std::size_t skip_past(std::string_view text, std::size_t from, std::string_view 
   return at == std::string_view::npos ? text.size() : at + terminator.size();
 }
 
-// Position just past the '>' that closes a tag opened at `from`, ignoring '>' inside quoted values;
-// sets `self_closing` when the tag ends in "/>".
-std::size_t skip_tag(std::string_view text, std::size_t from, bool& self_closing) {
-  char quote = '\0';
-  for (std::size_t i = from; i < text.size(); ++i) {
-    const char c = text[i];
-    if (quote) {
-      if (c == quote) quote = '\0';
-    } else if (c == '"' || c == '\'') {
-      quote = c;
-    } else if (c == '>') {
-      self_closing = i > from && text[i - 1] == '/';
-      return i + 1;
-    }
-  }
-  self_closing = true;
-  return text.size();
-}
-
-// A DOCTYPE may hold an internal subset in brackets, with its own '<' and '>'.
-std::size_t skip_doctype(std::string_view text, std::size_t from) {
+// Position just past the '>' that ends markup opened before `from`, ignoring '>' inside quoted
+// values and, with `subset` (a DOCTYPE), inside its bracketed internal subset; sets `self_closing`
+// when the markup ends in "/>" (or runs off the end).
+std::size_t skip_markup(std::string_view text, std::size_t from, bool subset, bool& self_closing) {
   int brackets = 0;
   char quote = '\0';
   for (std::size_t i = from; i < text.size(); ++i) {
@@ -39,14 +22,16 @@ std::size_t skip_doctype(std::string_view text, std::size_t from) {
       if (c == quote) quote = '\0';
     } else if (c == '"' || c == '\'') {
       quote = c;
-    } else if (c == '[') {
+    } else if (subset && c == '[') {
       ++brackets;
-    } else if (c == ']') {
+    } else if (subset && c == ']') {
       --brackets;
     } else if (c == '>' && brackets <= 0) {
+      self_closing = i > from && text[i - 1] == '/';
       return i + 1;
     }
   }
+  self_closing = true;
   return text.size();
 }
 
@@ -67,13 +52,14 @@ XmlShape measure_xml_shape(std::string_view text, int depth_limit, std::size_t e
     } else if (rest.starts_with("<?")) {
       i = skip_past(text, open + 2, "?>");
     } else if (rest.starts_with("<!")) {
-      i = skip_doctype(text, open + 2);
+      bool ignored = false;
+      i = skip_markup(text, open + 2, true, ignored);
     } else if (rest.starts_with("</")) {
       if (depth > 0) --depth;
       i = skip_past(text, open + 2, ">");
     } else {
       bool self_closing = false;
-      i = skip_tag(text, open + 1, self_closing);
+      i = skip_markup(text, open + 1, false, self_closing);
       ++shape.elements;
       if (!self_closing) {
         ++depth;

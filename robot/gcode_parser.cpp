@@ -9,6 +9,18 @@
 
 namespace aisketch {
 
+std::string strip_gcode_comments(const std::string& raw) {
+  std::string line;
+  int paren = 0;
+  for (char c : raw) {
+    if (c == ';') break;
+    if (c == '(') ++paren;
+    else if (c == ')') paren = std::max(0, paren - 1);
+    else if (!paren) line += c;
+  }
+  return line;
+}
+
 std::vector<GcodeCommand> parse_gcode(const std::string& text) {
   std::vector<GcodeCommand> out;
   std::istringstream in(text);
@@ -16,15 +28,7 @@ std::vector<GcodeCommand> parse_gcode(const std::string& text) {
   int line_no = 0;
   while (std::getline(in, raw)) {
     ++line_no;
-    std::string line;
-    int paren = 0;
-    for (char c : raw) {
-      if (c == ';') break;
-      if (c == '(') ++paren;
-      else if (c == ')') paren = std::max(0, paren - 1);
-      else if (!paren) line += c;
-    }
-    std::istringstream words(line);
+    std::istringstream words(strip_gcode_comments(raw));
     std::string w;
     GcodeCommand cmd;
     cmd.line_no = line_no;

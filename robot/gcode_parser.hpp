@@ -19,6 +19,9 @@ struct GcodeCommand {
   bool has(char w) const { return words.count(w) != 0; }
 };
 
+// A line without its comments (";" to the end of line, "(…)").
+std::string strip_gcode_comments(const std::string& line);
+
 // Comments (";" to the end of line, "(…)") are skipped. Throws std::invalid_argument naming the line of
 // a malformed word.
 std::vector<GcodeCommand> parse_gcode(const std::string& text);

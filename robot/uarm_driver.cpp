@@ -36,17 +36,9 @@ std::string error_meaning(const std::string& code) {
 
 namespace {
 
-// The words of a line without its comments (";" to the end, "(…)").
+// The words of a line without its comments.
 std::vector<std::string> command_words(const std::string& raw) {
-  std::string kept;
-  int paren = 0;
-  for (char c : raw) {
-    if (c == ';') break;
-    if (c == '(') ++paren;
-    else if (c == ')') paren = std::max(0, paren - 1);
-    else if (!paren) kept += c;
-  }
-  std::istringstream in(kept);
+  std::istringstream in(strip_gcode_comments(raw));
   std::vector<std::string> words;
   for (std::string w; in >> w;) words.push_back(w);
   return words;
