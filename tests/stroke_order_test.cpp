@@ -173,12 +173,19 @@ TEST_F(StrokeOrder, TimeLimitIsHonoured) {
   std::mt19937 rng(26);
   const auto strokes = random_strokes(rng, 3000);
   OrderOptions o;
-  o.time_limit_ms = 100;
   o.compute_bound = false;
+  // Baseline in the same process: construction alone (a zero budget), which is never cut short.
+  // Under a sanitizer or on a loaded machine it may take longer than the budget by itself.
+  o.time_limit_ms = 0;
+  OrderStats construction;
+  order_strokes(strokes, Vec2(0, 0), time_cost, o, &construction);
+  o.time_limit_ms = 100;
   OrderStats s;
   order_strokes(strokes, Vec2(0, 0), time_cost, o, &s);
-  // The budget covers the whole call (a margin for a loaded machine).
-  EXPECT_LT(s.runtime_ms, 100 * 1.1 + 40);
+  EXPECT_TRUE(s.hit_time_limit) << "3000 strokes cannot reach the kick limit in 100 ms";
+  // The budget covers the whole call: the search gets what construction left of it.
+  EXPECT_LT(s.runtime_ms, std::max(o.time_limit_ms, 1.5 * construction.runtime_ms) + 60)
+      << "construction alone took " << construction.runtime_ms << " ms";
 }
 
 TEST_F(StrokeOrder, DegenerateInputsGiveValidOrdersAndNaNIsNamed) {
