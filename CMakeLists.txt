@@ -28,6 +28,7 @@ include(AiSketchDependencies)
 set(AISKETCH_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data")
 
 add_subdirectory(core)
+add_subdirectory(io)
 add_subdirectory(kinematics)
 add_subdirectory(solvers)
 add_subdirectory(vision)

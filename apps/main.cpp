@@ -5,20 +5,20 @@
 
 #include <CLI/CLI.hpp>
 
-#include "apps/batch_command.hpp"
-#include "apps/bench_command.hpp"
-#include "apps/draw_command.hpp"
-#include "apps/mpi_shards.hpp"
-#include "apps/exit_codes.hpp"
-#include "apps/order_command.hpp"
-#include "apps/plan_command.hpp"
-#include "apps/send_command.hpp"
-#include "apps/serve_command.hpp"
-#include "apps/sketch_command.hpp"
-#include "apps/strokes_command.hpp"
-#include "apps/terminal_command.hpp"
-#include "apps/tradeoff_command.hpp"
-#include "apps/train_command.hpp"
+#include "apps/commands/batch_command.hpp"
+#include "apps/commands/bench_command.hpp"
+#include "apps/commands/draw_command.hpp"
+#include "apps/corpus/mpi_shards.hpp"
+#include "apps/pipeline/exit_codes.hpp"
+#include "apps/commands/order_command.hpp"
+#include "apps/commands/plan_command.hpp"
+#include "apps/commands/send_command.hpp"
+#include "apps/commands/serve_command.hpp"
+#include "apps/commands/sketch_command.hpp"
+#include "apps/commands/strokes_command.hpp"
+#include "apps/commands/terminal_command.hpp"
+#include "apps/commands/tradeoff_command.hpp"
+#include "apps/commands/train_command.hpp"
 
 int main(int argc, char** argv) {
   // Refuse decompression bombs inside OpenCV too; our own header check gives the friendly message.

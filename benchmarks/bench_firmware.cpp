@@ -14,10 +14,10 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
-#include "apps/corpus_files.hpp"
-#include "apps/corpus_inputs.hpp"
-#include "apps/plan_pipeline.hpp"
-#include "apps/plan_variants.hpp"
+#include "apps/corpus/corpus_files.hpp"
+#include "apps/corpus/corpus_inputs.hpp"
+#include "apps/pipeline/plan_pipeline.hpp"
+#include "apps/corpus/plan_variants.hpp"
 #include "benchmarks/report_format.hpp"
 #include "robot/firmware_time_estimator.hpp"
 #include "robot/feedrate.hpp"

@@ -5,6 +5,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "core/ink_mask.hpp"
 #include "kinematics/arm_collision.hpp"
 #include "kinematics/workcell.hpp"
 #include "planning/raster_input.hpp"
@@ -26,7 +27,7 @@ const RobotProfile& profile() {
 
 SketchRaster portrait_raster() {
   const Workcell cell(profile());
-  return fit_to_paper(binarize(testing::synthetic_portrait(), 0.5), cell.paper_width_mm(), cell.paper_height_mm());
+  return fit_to_paper(ink_mask(testing::synthetic_portrait(), 0.5), cell.paper_width_mm(), cell.paper_height_mm());
 }
 
 void BM_SkeletonStrokes(benchmark::State& state) {

@@ -14,7 +14,8 @@
 
 #include <CLI/CLI.hpp>
 
-#include "apps/corpus_files.hpp"
+#include "core/ink_mask.hpp"
+#include "apps/corpus/corpus_files.hpp"
 #include "benchmarks/report_format.hpp"
 #include "kinematics/robot_profile.hpp"
 #include "kinematics/workcell.hpp"
@@ -131,7 +132,7 @@ int main(int argc, char** argv) {
   std::map<std::string, std::vector<double>> time_s, dist, gap, rt, ratio;
   const PenUpTimeCost sequential(profile, true, false);
   for (const auto& path : sketches) {
-    const SketchRaster r = fit_to_paper(binarize(read_gray_image(path.string()), 0.5), cell.paper_width_mm(), cell.paper_height_mm());
+    const SketchRaster r = fit_to_paper(ink_mask(read_gray_image(path.string()), 0.5), cell.paper_width_mm(), cell.paper_height_mm());
     const auto strokes = extract_strokes_by_thinning(r);
     double greedy_time = 0;
     std::map<std::string, double> seq;

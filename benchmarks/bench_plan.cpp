@@ -12,10 +12,11 @@
 
 #include <CLI/CLI.hpp>
 
-#include "apps/corpus_files.hpp"
-#include "apps/plan_pipeline.hpp"
+#include "apps/corpus/corpus_files.hpp"
+#include "apps/pipeline/plan_pipeline.hpp"
+#include "apps/pipeline/plan_report.hpp"
+#include "apps/corpus/plan_variants.hpp"
 #include "benchmarks/report_format.hpp"
-#include "apps/plan_report.hpp"
 
 namespace fs = std::filesystem;
 using namespace aisketch;
@@ -27,8 +28,8 @@ int main(int argc, char** argv) {
   std::string modes = "naive,greedy,ours";
   app.add_option("--shared", shared)->capture_default_str();
   app.add_option("--variants", modes,
-                 "naive (paper extractor and order, trapezoid), greedy (paper extractor, greedy order, trapezoid), ours (trail cover, "
-                 "time order, optimal timing)")
+                 "Variants as for `aisketch bench` (apps/corpus/plan_variants.hpp): naive (paper extractor and order, trapezoid), greedy "
+                 "(paper extractor, greedy order, trapezoid), ours (trail cover, time order, optimal timing), each with :key=value settings")
       ->capture_default_str();
   app.add_option("--out", out, "Write the Markdown table here");
   CLI11_PARSE(app, argc, argv);
@@ -38,24 +39,22 @@ int main(int argc, char** argv) {
     std::cerr << "no AiSketcher sketches under " << shared << "/corpus/aisketcher\n";
     return 2;
   }
-  PlanOptions options;
-  options.profile = load_robot_profile(std::string(AISKETCH_BENCH_DATA_DIR) + "/robots/uarm_swift_pro_v4.json");
+  std::vector<Variant> variants;
+  try {
+    variants = parse_variants(modes, {});
+  } catch (const std::exception& e) {
+    std::cerr << e.what() << "\n";
+    return 2;
+  }
   std::ostringstream md;
   md << "| variant | sketches | strokes | total s | drawing s | travel s | lifts s | lower bound s | total / bound | vs naive | vs greedy | plan runtime ms |\n"
         "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   std::map<std::string, std::vector<double>> totals;
-  std::stringstream list(modes);
-  for (std::string mode; std::getline(list, mode, ',');) {
-    if (mode != "naive" && mode != "greedy" && mode != "ours") {
-      std::cerr << "unknown variant '" << mode << "' (naive, greedy, ours)\n";
-      return 2;
-    }
-    options.order.mode = mode == "naive" ? OrderMode::Paper : mode == "greedy" ? OrderMode::Greedy : OrderMode::Time;
-    options.timing = mode == "ours" ? "optimal" : "trapezoid";
-    options.extractor = mode == "ours" ? extractor_methods().front().name : "paper";  // naive and greedy draw the paper extractor's branches
+  for (const Variant& variant : variants) {
+    const std::string& mode = variant.label;
     std::map<std::string, std::vector<double>> f;
     for (const auto& p : sketches) {
-      options.input = p.string();
+      const PlanOptions options = plan_options_from(variant.flags, p.string());
       const PlanOutcome o = run_plan_pipeline(options);
       const auto r = make_plan_report(options, o);
       f["strokes"].push_back(r["strokes"].get<double>());

@@ -13,7 +13,8 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
-#include "apps/corpus_files.hpp"
+#include "core/ink_mask.hpp"
+#include "apps/corpus/corpus_files.hpp"
 #include "kinematics/robot_profile.hpp"
 #include "kinematics/workcell.hpp"
 #include "planning/fidelity.hpp"
@@ -61,17 +62,17 @@ int main(int argc, char** argv) {
   }
   const RobotProfile profile = load_robot_profile(std::string(AISKETCH_BENCH_DATA_DIR) + "/robots/uarm_swift_pro_v4.json");
   const Workcell cell(profile);
-  const std::vector<std::string> methods = {"medial", "skeleton", "fills", "thinning", "paper"};
+  const std::vector<std::string>& methods = extractor_method_names();
   std::map<std::string, Row> rows;
   nlohmann::json per = nlohmann::json::array();
   std::size_t done = 0;
   for (const fs::path& file : sketches) {
-    const SketchRaster sketch = fit_to_paper(binarize(read_gray_image(file.string(), {50.0, 0.5}), 0.5), cell.paper_width_mm(), cell.paper_height_mm());
+    const SketchRaster sketch = fit_to_paper(ink_mask(read_gray_image(file.string(), {kInputLimits.max_megapixels, 0.5}), 0.5), cell.paper_width_mm(), cell.paper_height_mm());
     nlohmann::json entry = {{"sketch", file.filename().string()}};
     std::map<std::string, double> length;
     for (const std::string& m : methods) {
       StrokeExtractorOptions o;
-      o.method = m;
+      o.method = parse_extractor_method(m);
       o.brush_mm = profile.pen_width_mm;
       o.speckle_px = 3;
       o.medial.outline_simplify_px = outline_px;

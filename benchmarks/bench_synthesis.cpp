@@ -13,10 +13,11 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "apps/model_paths.hpp"
-#include "apps/plan_pipeline.hpp"
+#include "core/ink_mask.hpp"
+#include "apps/pipeline/model_paths.hpp"
+#include "apps/pipeline/plan_pipeline.hpp"
 #include "benchmarks/report_format.hpp"
-#include "vision/image_file.hpp"
+#include "io/image_file.hpp"
 #include "vision/portrait_pipeline.hpp"
 #include "vision/sketch_agreement.hpp"
 #include "vision/sketch_postprocess.hpp"
@@ -151,7 +152,7 @@ int main(int argc, char** argv) {
     const Photo& ph = photos[i];
     std::cerr << "[" << i + 1 << "/" << photos.size() << "] " << ph.photo.filename().string() << std::endl;
     const cv::Mat photo = read_photo(ph.photo.string());
-    const cv::Mat paper = binarize_sketch(read_image_file(ph.paper.string(), {50.0, false}), 0.5);
+    const cv::Mat paper = sketch_picture(ink_mask(read_image_file(ph.paper.string(), {kInputLimits.max_megapixels, false}), 0.5));
     const PortraitResult pre = variants[0].pipeline->preprocess(photo);
     nlohmann::json row = {{"photo", ph.photo.filename().string()}, {"universal", pre.universal}};
     if (plan) {

@@ -11,9 +11,9 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "apps/corpus_files.hpp"
-#include "apps/plan_pipeline.hpp"
-#include "apps/portrait_outputs.hpp"
+#include "apps/corpus/corpus_files.hpp"
+#include "apps/pipeline/plan_pipeline.hpp"
+#include "apps/pipeline/portrait_outputs.hpp"
 #include "benchmarks/report_format.hpp"
 
 namespace fs = std::filesystem;

@@ -6,7 +6,7 @@
 include(GNUInstallDirs)
 
 install(TARGETS aisketch RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-# The networks' module, where the installed binary looks for it (apps/synthesis_module.hpp).
+# The networks' module, where the installed binary looks for it (apps/pipeline/synthesis_module.hpp).
 install(TARGETS aisketch_torch LIBRARY DESTINATION lib/aisketch)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/data/ DESTINATION ${CMAKE_INSTALL_DATADIR}/aisketch/data
         PATTERN "station" EXCLUDE)

@@ -13,6 +13,7 @@ namespace aisketch {
 
 struct InputLimits {
   std::size_t max_file_bytes = 64u << 20;      // an SVG or G-code file on disk
+  double max_megapixels = 50.0;                // a photo or raster sketch, from its header before decoding
   int max_svg_depth = 256;                     // element nesting (the XML reader recurses)
   std::size_t max_svg_elements = 200'000;      // elements in one SVG
   std::size_t max_path_commands = 1'000'000;   // path-data commands (M, L, C, A, …) in one SVG

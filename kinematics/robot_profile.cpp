@@ -1,6 +1,6 @@
 #include "kinematics/robot_profile.hpp"
 
-#include "kinematics/json_fields.hpp"
+#include "io/json_fields.hpp"
 #include "kinematics/workcell_check.hpp"
 
 namespace aisketch {

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "kinematics/json_fields.hpp"
+#include "io/json_fields.hpp"
 #include "kinematics/uarm_kinematics.hpp"
 #include "kinematics/workcell.hpp"
 

@@ -20,6 +20,6 @@ add_library(aisketch_planning STATIC
   trail_cover.cpp
   trail_joins.cpp)
 target_link_libraries(aisketch_planning
-  PUBLIC aisketch_vision aisketch_solvers aisketch_kinematics opencv_core opencv_imgproc opencv_imgcodecs opencv_ximgproc
-  PRIVATE Boost::headers CGAL::CGAL aisketch::ompl fcl)
+  PUBLIC aisketch_kinematics opencv_core
+  PRIVATE aisketch_io opencv_imgproc opencv_ximgproc Boost::headers CGAL::CGAL aisketch::ompl fcl)
 aisketch_warnings(aisketch_planning)

@@ -1,3 +1,7 @@
+// GCC 12 sees CGAL::is_simple_2's sweep read a point it has not set (-Wmaybe-uninitialized, at
+// CGAL/Polygon_2_algorithms_impl.h:136, only once inlined here at -O2); the sweep sets it before use.
+// Ignored for this file alone, which is CGAL's only caller of is_simple.
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #include "planning/cgal_outlines.hpp"
 
 #include <cmath>

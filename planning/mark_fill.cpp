@@ -177,7 +177,7 @@ std::vector<Stroke> fill_marks(const cv::Mat& marks, const SketchRaster& frame, 
         if (!std::isfinite(best) || !join_inside(dist, at, loops[best_loop][best_vertex], std::max(0.5, radius - 1.0))) break;
         used[best_loop] = true;
         const Loop& l = loops[best_loop];
-        for (std::size_t k = 0; k <= l.size(); ++k) path.push_back(l[(best_vertex + k) % l.size()]);
+        for (std::size_t step = 0; step <= l.size(); ++step) path.push_back(l[(best_vertex + step) % l.size()]);
       }
       paths.push_back(std::move(path));
     }
@@ -186,7 +186,7 @@ std::vector<Stroke> fill_marks(const cv::Mat& marks, const SketchRaster& frame, 
       if (entry_of_path) entry_of_path->push_back(path_entry[p]);
       Stroke s;
       s.kind = StrokeKind::Fill;
-      for (const cv::Point2d& p : path) s.points.push_back(frame.px_to_mm(Vec2(p.x + roi.x, p.y + roi.y)));
+      for (const cv::Point2d& q : path) s.points.push_back(frame.px_to_mm(Vec2(q.x + roi.x, q.y + roi.y)));
       out.push_back(std::move(s));
       ++st.paths;
     }

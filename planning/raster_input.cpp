@@ -2,18 +2,12 @@
 
 #include <opencv2/imgproc.hpp>
 
-#include "vision/image_file.hpp"
+#include "io/image_file.hpp"
 
 namespace aisketch {
 
 cv::Mat read_gray_image(const std::string& path, const RasterInputOptions& options) {
   return read_image_file(path, {options.max_megapixels, false});
-}
-
-cv::Mat binarize(const cv::Mat& gray, double threshold) {
-  cv::Mat ink;
-  cv::compare(gray, cv::Scalar(threshold * 255.0), ink, cv::CMP_LT);
-  return ink;
 }
 
 SketchRaster fit_to_paper(const cv::Mat& ink, double paper_width_mm, double paper_height_mm) {

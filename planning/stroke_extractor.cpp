@@ -6,6 +6,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "core/ink_mask.hpp"
 #include "planning/ink_coverage.hpp"
 #include "planning/ink_split.hpp"
 #include "planning/medial_axis.hpp"
@@ -64,43 +65,44 @@ std::vector<Stroke> fill_marks_from_lines(std::vector<Stroke> strokes, const cv:
 
 }  // namespace
 
-const std::vector<ExtractorMethod>& extractor_methods() {
-  static const std::vector<ExtractorMethod> methods = {
-      {"medial", "CGAL segment-Voronoi centre lines + fewest-trails cover with pen-down joins, black marks filled"},
-      {"skeleton", "the same with CGAL straight-skeleton centre lines"},
-      {"fills", "thinning + fewest-trails cover, tips pulled in, black marks filled"},
-      {"thinning", "thinning + fewest-trails cover"},
-      {"paper", "paper (thinning, one stroke per branch)"},
-  };
-  return methods;
+const std::vector<std::string>& extractor_method_names() {
+  static const std::vector<std::string> names = {"medial", "skeleton", "fills", "thinning", "paper"};
+  return names;
 }
 
-const char* extractor_description(const std::string& name) {
-  for (const auto& m : extractor_methods())
-    if (name == m.name) return m.description;
-  return "unknown";
-}
+std::string to_string(ExtractorMethod method) { return extractor_method_names().at(std::size_t(method)); }
 
-void check_extractor_method(const std::string& name) {
+ExtractorMethod parse_extractor_method(const std::string& name) {
+  const auto& names = extractor_method_names();
   std::string all;
-  for (const auto& m : extractor_methods()) {
-    if (name == m.name) return;
-    all += std::string(all.empty() ? "" : ", ") + "'" + m.name + "'";
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (names[i] == name) return ExtractorMethod(i);
+    all += std::string(all.empty() ? "" : ", ") + "'" + names[i] + "'";
   }
   throw std::invalid_argument("extractor must be one of " + all + ", not '" + name + "'");
 }
 
+const char* extractor_description(ExtractorMethod method) {
+  switch (method) {
+    case ExtractorMethod::Medial: return "CGAL segment-Voronoi centre lines + fewest-trails cover with pen-down joins, black marks filled";
+    case ExtractorMethod::Skeleton: return "the same with CGAL straight-skeleton centre lines";
+    case ExtractorMethod::Fills: return "thinning + fewest-trails cover, tips pulled in, black marks filled";
+    case ExtractorMethod::Thinning: return "thinning + fewest-trails cover";
+    case ExtractorMethod::Paper: return "paper (thinning, one stroke per branch)";
+  }
+  return "unknown";
+}
+
 std::vector<Stroke> extract_strokes(const SketchRaster& input, const StrokeExtractorOptions& o, ExtractionStats* stats) {
-  check_extractor_method(o.method);
   ExtractionStats st;
   SketchRaster sketch = input;
   if (o.speckle_px > 1) {
     sketch.ink = input.ink.clone();
-    st.specks_removed = remove_specks(sketch.ink, o.speckle_px);
+    st.specks_removed = remove_ink_specks(sketch.ink, o.speckle_px);
   }
   std::vector<Stroke> strokes;
   ThinningTracerOptions tracer = o.tracer;
-  if (o.method == "paper") {
+  if (o.method == ExtractorMethod::Paper) {
     tracer.tip_retract_mm = 0;
     if (o.paper_floor) {
       tracer.cover_trails = true;  // only to count the floor of the same drawing
@@ -110,8 +112,8 @@ std::vector<Stroke> extract_strokes(const SketchRaster& input, const StrokeExtra
     strokes = extract_strokes_by_thinning(sketch, tracer);
     st.line_strokes = int(strokes.size());
   } else {
-    const bool centre_lines = o.method == "medial" || o.method == "skeleton";
-    const bool fills = o.method == "fills" || centre_lines;
+    const bool centre_lines = o.method == ExtractorMethod::Medial || o.method == ExtractorMethod::Skeleton;
+    const bool fills = o.method == ExtractorMethod::Fills || centre_lines;
     tracer.cover_trails = true;
     tracer.tip_retract_mm = fills ? o.tip_retract_brushes * o.brush_mm : 0.0;
     const double brush_px = o.brush_mm / sketch.mm_per_px;
@@ -128,7 +130,7 @@ std::vector<Stroke> extract_strokes(const SketchRaster& input, const StrokeExtra
     if (centre_lines) {
       // CGAL's medial axis for the lines; what it cannot take (degenerate outlines) is thinned.
       MedialAxisOptions medial = o.medial;
-      medial.source = o.method == "medial" ? MedialAxisSource::segment_voronoi : MedialAxisSource::straight_skeleton;
+      medial.source = o.method == ExtractorMethod::Medial ? MedialAxisSource::segment_voronoi : MedialAxisSource::straight_skeleton;
       medial.simplify_px = tracer.simplify_px;  // the detail knob, as for thinning
       medial.pen_radius_px = 0.5 * brush_px;
       MedialAxis axis = medial_axis(lines, medial);

@@ -19,18 +19,18 @@
 
 namespace aisketch {
 
-// The methods, the default first, each with a one-line description for reports and --help.
-struct ExtractorMethod {
-  const char* name;
-  const char* description;
-};
-const std::vector<ExtractorMethod>& extractor_methods();
+enum class ExtractorMethod { Medial, Skeleton, Fills, Thinning, Paper };
+inline constexpr ExtractorMethod kDefaultExtractor = ExtractorMethod::Medial;
+
 // Throws std::invalid_argument naming the methods when `name` is not one of them.
-void check_extractor_method(const std::string& name);
-const char* extractor_description(const std::string& name);
+ExtractorMethod parse_extractor_method(const std::string& name);
+std::string to_string(ExtractorMethod method);
+const std::vector<std::string>& extractor_method_names();  // in enum order
+// One line for reports.
+const char* extractor_description(ExtractorMethod method);
 
 struct StrokeExtractorOptions {
-  std::string method = extractor_methods().front().name;  // see extractor_methods()
+  ExtractorMethod method = kDefaultExtractor;
   double brush_mm = 1.2;            // the pen's width on the paper
   ThinningTracerOptions tracer;     // smoothing and simplification (cover_trails follows the method)
   int speckle_px = 0;               // ink components below this area are dropped (and counted)
@@ -53,7 +53,6 @@ struct ExtractionStats {
   MarkFillStats marks;
 };
 
-// Throws std::invalid_argument for an unknown method.
 std::vector<Stroke> extract_strokes(const SketchRaster& sketch, const StrokeExtractorOptions& options, ExtractionStats* stats = nullptr);
 
 }  // namespace aisketch

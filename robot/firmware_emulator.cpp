@@ -18,6 +18,7 @@
 
 #include "robot/firmware_interpreter.hpp"
 #include "robot/firmware_time_estimator.hpp"
+#include "robot/firmware_vocabulary.hpp"
 #include "robot/grbl_planner.hpp"
 
 namespace aisketch {
@@ -138,29 +139,29 @@ struct FirmwareEmulator::Impl {
       if (sp != std::string::npos && sp + 1 < line.size()) line.erase(sp + 1, 1);
     }
     const auto chars = std::count_if(line.begin(), line.end(), [](char c) { return c != ' '; });
-    if (chars > options.max_line_chars) return reply(id, "E21");
+    if (chars > options.max_line_chars) return reply(id, firmware::code(firmware::Error::BadParameters));
     if (id == options.faults.power_loss_at) {
       powered = false;
       power_up(position);
-      return reply(id, "E24");
+      return reply(id, firmware::code(firmware::Error::PowerLost));
     }
     const std::optional<std::string> body = firmware_preprocess(line);
-    if (!body) return reply(id, "E20");
+    if (!body) return reply(id, firmware::code(firmware::Error::NotRecognized));
     const std::string cmd = body->substr(std::min(body->size(), std::to_string(id).size() + 1));
     if (!cmd.empty() && (cmd[0] == 'P' || cmd[0] == 'S')) {
-      if (cmd.rfind("P2220", 0) == 0) {
+      if (cmd.rfind(firmware::kQueryPosition, 0) == 0) {
         char buf[96];
         std::snprintf(buf, sizeof(buf), "$%d ok X%.2f Y%.2f Z%.2f", id, position.x(), position.y(), position.z());
         return reply(buf);
       }
-      return reply(id, "ok");
+      return reply(id, firmware::kOk);
     }
     const bool busy_fault = id == options.faults.busy_at && !busy_once;
     if (Clock::now() < busy_until || busy_fault || int(queue.size()) >= options.queue_lines) {
       if (busy_fault) busy_once = true, busy_until = Clock::now() + std::chrono::milliseconds(50);
       std::lock_guard<std::mutex> lock(mutex);
       ++stats.busy_replies;
-      return reply(id, "E23");
+      return reply(id, firmware::code(firmware::Error::BufferFull));
     }
     queue.push_back(line);
   }
@@ -305,7 +306,7 @@ struct FirmwareEmulator::Impl {
     running = false;
     complete_records();
     if (!records.empty() || closed) return;
-    for (const int id : pending_oks) reply(id, "ok");
+    for (const int id : pending_oks) reply(id, firmware::kOk);
     pending_oks.clear();
   }
 
@@ -348,7 +349,7 @@ struct FirmwareEmulator::Impl {
       const std::string noise = "\x7f\x03garbage\xff\r\n$$ ok\n";
       if (::write(master, noise.data(), noise.size()) < 0) closed = true;
     }
-    reply("@1");
+    reply(firmware::kStartupEvent);
     main_free_at = Clock::now();
     while (!stop && !closed) {
       receive();

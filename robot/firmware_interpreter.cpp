@@ -6,6 +6,8 @@
 #include <cstdlib>
 #include <stdexcept>
 
+#include "robot/firmware_vocabulary.hpp"
+
 namespace aisketch {
 
 namespace {
@@ -148,13 +150,13 @@ void FirmwareInterpreter::setting(const std::string& body) {
 }
 
 void FirmwareInterpreter::execute(FirmwareLine& out, int line_no) {
-  auto fail = [&](const char* code, std::string why) { out.error = FirmwareError{line_no, code, std::move(why)}; };
+  auto fail = [&](const std::string& code, std::string why) { out.error = FirmwareError{line_no, code, std::move(why)}; };
   std::vector<Word> words;
-  if (!split_words(out.body, words) || words.empty()) return fail("E20", "not a command the firmware parses");
+  if (!split_words(out.body, words) || words.empty()) return fail(firmware::code(firmware::Error::NotRecognized), "not a command the firmware parses");
   const Word& first = words.front();
   const int code = command_code(first.value);
   if (first.letter == 'M') return m_command(code, out, line_no);
-  if (first.letter != 'G') return fail("E20", "unknown command");
+  if (first.letter != 'G') return fail(firmware::code(firmware::Error::NotRecognized), "unknown command");
   if (code >= 2000) return;  // uArm G2xxx codes: accepted, not modelled
   int motion = -1;
   std::optional<double> x, y, z, f, p;
@@ -167,7 +169,7 @@ void FirmwareInterpreter::execute(FirmwareLine& out, int line_no) {
         else if (g == 21) inches_ = false;
         else if (g == 90) relative_ = false;
         else if (g == 91) relative_ = true;
-        else if (g != 4 && g != 94 && g != 17 && g != 54) return fail("E20", code_name('G', g) + " is not supported");
+        else if (g != 4 && g != 94 && g != 17 && g != 54) return fail(firmware::code(firmware::Error::NotRecognized), code_name('G', g) + " is not supported");
         break;
       }
       case 'X': x = w.value; break;
@@ -175,7 +177,7 @@ void FirmwareInterpreter::execute(FirmwareLine& out, int line_no) {
       case 'Z': z = w.value; break;
       case 'F': f = w.value; break;
       case 'P': p = w.value; break;
-      default: return fail("E20", std::string("word ") + w.letter + " is not supported");
+      default: return fail(firmware::code(firmware::Error::NotRecognized), std::string("word ") + w.letter + " is not supported");
     }
   }
   const double scale = inches_ ? 25.4 : 1.0;
@@ -197,35 +199,35 @@ void FirmwareInterpreter::execute(FirmwareLine& out, int line_no) {
 
 void FirmwareInterpreter::m_command(int code, FirmwareLine& out, int line_no) {
   const std::string rest = out.body.substr(1 + std::to_string(code).size());
-  auto fail = [&](const char* c, std::string why) { out.error = FirmwareError{line_no, c, std::move(why)}; };
+  auto fail = [&](const std::string& c, std::string why) { out.error = FirmwareError{line_no, c, std::move(why)}; };
   switch (code) {
     case 204: {  // uarm_cmd_m204 reads only "A<accel>"
       std::size_t i = 1;
       double a = 0;
-      if (rest.size() < 2 || rest[0] != 'A' || !read_number(rest, i, a)) return fail("E21", "M204 takes only A<acceleration> on firmware 4.10");
+      if (rest.size() < 2 || rest[0] != 'A' || !read_number(rest, i, a)) return fail(firmware::code(firmware::Error::BadParameters), "M204 takes only A<acceleration> on firmware 4.10");
       g0_accel_ = a;
       return;
     }
     case 2400:
-      if (rest.size() < 2 || rest[0] != 'S' || rest[1] < '0') fail("E21", "M2400 takes S<mode>");
+      if (rest.size() < 2 || rest[0] != 'S' || rest[1] < '0') fail(firmware::code(firmware::Error::BadParameters), "M2400 takes S<mode>");
       return;
     case 17: motors_on_ = true; return;
     case 18: case 2019: motors_on_ = false; return;
     case 2: case 30: out.sync = true; return;
     default:
       if (code >= 2000 || code == 3 || code == 5) return;  // uArm and end-effector codes: no motion
-      fail("E20", code_name('M', code) + " is not a firmware 4.10 command");
+      fail(firmware::code(firmware::Error::NotRecognized), code_name('M', code) + " is not a firmware 4.10 command");
   }
 }
 
 void FirmwareInterpreter::move(int mode, const Vec3& target, FirmwareLine& out, int line_no) {
   if (!motors_on_) {
-    out.error = FirmwareError{line_no, "E27", "the motors are off"};
+    out.error = FirmwareError{line_no, firmware::code(firmware::Error::MotorsOff), "the motors are off"};
     return;
   }
   JointAngles q;
   if (arm_.solve(target, q) != LimitViolation::None) {
-    out.error = FirmwareError{line_no, "E22", "target out of the arm's reach or joint limits"};
+    out.error = FirmwareError{line_no, firmware::code(firmware::Error::OutOfReach), "target out of the arm's reach or joint limits"};
     return;
   }
   out.mode = mode;

@@ -42,7 +42,7 @@ SegmentPeaks segment_peaks(const Trajectory& trajectory) {
 void GcodeLineWriter::comment(const std::string& text) { out_ << "; " << text << '\n'; }
 
 void GcodeLineWriter::command(const std::string& body) {
-  const std::string line = numbered_ ? "#" + std::to_string(id_++) + " " + body : body;
+  const std::string line = numbered_ ? std::string("#").append(std::to_string(id_++)).append(" ").append(body) : body;
   const auto chars = std::count_if(line.begin(), line.end(), [](char c) { return c != ' '; });
   if (max_chars_ > 0 && chars > max_chars_) {
     throw std::runtime_error("G-code line '" + line + "' is longer than the firmware's " + std::to_string(max_chars_) + " characters");

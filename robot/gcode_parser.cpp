@@ -53,7 +53,7 @@ std::vector<GcodeCommand> parse_gcode(const std::string& text) {
       }
       if (!std::isfinite(value) || std::abs(value) > 1e9)
         throw std::invalid_argument("G-code line " + std::to_string(line_no) + ": word '" + w + "' is not a finite number");
-      if (cmd.code.empty() && (letter == 'G' || letter == 'M')) cmd.code = std::string(1, letter) + w.substr(1);
+      if (cmd.code.empty() && (letter == 'G' || letter == 'M')) cmd.code = std::string(1, letter).append(w, 1);
       else cmd.words[letter] = value;
     }
     if (!cmd.code.empty()) out.push_back(std::move(cmd));

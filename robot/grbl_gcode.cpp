@@ -28,7 +28,7 @@ std::string trajectory_to_grbl_gcode(const Trajectory& trajectory, const RobotPr
     const TrajectorySample& s = trajectory.samples[i];
     if (!s.waypoint) continue;
     const Vec2 uv = cell.robot_to_paper(s.tool_mm);
-    const std::string xy = "X" + compact_number(uv.x(), 3) + " Y" + compact_number(cell.paper_height_mm() - uv.y(), 3);
+    const std::string xy = std::string("X").append(compact_number(uv.x(), 3)).append(" Y").append(compact_number(cell.paper_height_mm() - uv.y(), 3));
     const double f = std::max(1.0, peaks.tool_mm_s[i] * 60.0);
     if (s.phase == MotionPhase::Draw) {
       set_pen(true, f);

@@ -13,6 +13,7 @@
 
 #include "kinematics/uarm_kinematics.hpp"
 #include "robot/firmware_time_estimator.hpp"
+#include "robot/firmware_vocabulary.hpp"
 #include "robot/gcode_parser.hpp"
 #include "robot/serial_port.hpp"
 
@@ -21,16 +22,7 @@ namespace aisketch {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-std::string error_meaning(const std::string& code) {
-  if (code == "E20") return "command not recognized";
-  if (code == "E21") return "bad parameters or line too long";
-  if (code == "E22") return "target out of the arm's reach";
-  if (code == "E23") return "command buffer full";
-  if (code == "E24") return "power lost";
-  if (code == "E25") return "operation failed";
-  return "firmware error";
-}
+using firmware::meaning;
 
 }  // namespace
 
@@ -120,7 +112,7 @@ struct UarmDriver::Impl {
       if (line && line->rfind(tag, 0) != 0) stash.push_back(*line);
       if (line && line->rfind(tag, 0) == 0) {
         const std::string rest = line->substr(tag.size());
-        if (rest.rfind("ok", 0) != 0) throw std::runtime_error("the arm refused '" + body + "': " + rest + " (" + error_meaning(rest.substr(0, 3)) + ")");
+        if (rest.rfind(firmware::kOk, 0) != 0) throw std::runtime_error("the arm refused '" + body + "': " + rest + " (" + meaning(rest.substr(0, 3)) + ")");
         return rest;
       }
     }
@@ -209,7 +201,7 @@ StreamResult UarmDriver::stream(const GcodeProgram& program, std::size_t from, b
       try {
         static const std::regex pos(R"(X(-?[\d.]+) Y(-?[\d.]+) Z(-?[\d.]+))");
         std::smatch m;
-        const std::string r = impl_->command("P2220", 5.0);
+        const std::string r = impl_->command(firmware::kQueryPosition, 5.0);
         if (std::regex_search(r, m, pos)) here = Vec3(std::stod(m[1]), std::stod(m[2]), std::stod(m[3])), known = true;
       } catch (const std::runtime_error&) {
       }
@@ -243,7 +235,7 @@ StreamResult UarmDriver::stream(const GcodeProgram& program, std::size_t from, b
       std::size_t last_sent = next > from ? next - 1 : from;
       if (control && control->abort) {
         // Let what was sent finish (the answers come once the arm is idle), then pen up and home.
-        impl_->command("S1000 V0", 5.0);
+        impl_->command(firmware::kPauseQueue, 5.0);
         while (std::any_of(sent.begin(), sent.end(), [&](bool b) { return b; })) {
           const auto line = impl_->read_line(opt.reply_timeout_s);
           if (!line) break;
@@ -255,7 +247,7 @@ StreamResult UarmDriver::stream(const GcodeProgram& program, std::size_t from, b
             }
           }
         }
-        impl_->command("S1000 V1", 5.0);
+        impl_->command(firmware::kResumeQueue, 5.0);
         const std::size_t last = first_unacked();
         const Vec3 at = last > 0 ? program.target[last - 1] : impl_->profile.home_mm;
         impl_->command("G1 " + xyz(at + Vec3(0, 0, lift)) + " F100", opt.reply_timeout_s);
@@ -266,7 +258,7 @@ StreamResult UarmDriver::stream(const GcodeProgram& program, std::size_t from, b
       }
       const bool want_pause = control && control->pause;
       if (want_pause != paused) {
-        impl_->command(want_pause ? "S1000 V0" : "S1000 V1", 5.0);
+        impl_->command(want_pause ? firmware::kPauseQueue : firmware::kResumeQueue, 5.0);
         paused = want_pause;
       }
       const bool waiting = std::any_of(sent.begin(), sent.end(), [&](bool b) { return b; });
@@ -330,12 +322,12 @@ StreamResult UarmDriver::stream(const GcodeProgram& program, std::size_t from, b
       if (!sent[i]) continue;  // a reply to a line no longer in flight
       sent[i] = false;
       const std::string code = m[2];
-      if (code == "ok") {
+      if (code == firmware::kOk) {
         acked[i] = true;
-      } else if (code == "E23" || code == "E20" || code == "E21") {
+      } else if (firmware::worth_resending(code)) {
         if (++resends[i] > opt.max_resends) {
           result.refusal = code;
-          result.error = "line " + std::to_string(program.ids[i]) + " ('" + program.lines[i] + "'): " + code + " " + error_meaning(code) + ", " +
+          result.error = "line " + std::to_string(program.ids[i]) + " ('" + program.lines[i] + "'): " + code + " " + meaning(code) + ", " +
                          std::to_string(resends[i]) + " times";
           result.next_line = first_unacked();
           return result;
@@ -343,7 +335,7 @@ StreamResult UarmDriver::stream(const GcodeProgram& program, std::size_t from, b
         rewind = std::min(rewind, i);
       } else {
         result.refusal = code;
-          result.error = "line " + std::to_string(program.ids[i]) + " ('" + program.lines[i] + "'): " + code + " " + error_meaning(code) + "; stopped";
+          result.error = "line " + std::to_string(program.ids[i]) + " ('" + program.lines[i] + "'): " + code + " " + meaning(code) + "; stopped";
         result.next_line = std::min(first_unacked(), i);
         return result;
       }

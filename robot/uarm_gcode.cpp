@@ -14,7 +14,7 @@ namespace {
 constexpr double kMergeToleranceMm = 0.05;
 
 std::string xyz(const Vec3& p) {
-  return "X" + compact_number(p.x(), 2) + " Y" + compact_number(p.y(), 2) + " Z" + compact_number(p.z(), 2);
+  return std::string("X").append(compact_number(p.x(), 2)).append(" Y").append(compact_number(p.y(), 2)).append(" Z").append(compact_number(p.z(), 2));
 }
 
 }  // namespace

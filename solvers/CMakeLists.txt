@@ -8,6 +8,7 @@ add_library(aisketch_solvers STATIC
   order_bound.cpp
   point_index.cpp
   stroke_order.cpp
+  timing_mode.cpp
   tour.cpp
   topp/joint_path.cpp
   topp/phase_constraints.cpp

@@ -3,6 +3,7 @@ include(GoogleTest)
 add_library(aisketch_test_support STATIC support/synthetic_photos.cpp support/synthetic_sketches.cpp)
 target_include_directories(aisketch_test_support PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(aisketch_test_support PUBLIC opencv_core opencv_imgproc GTest::gtest)
+aisketch_warnings(aisketch_test_support)
 target_compile_definitions(aisketch_test_support PUBLIC
   AISKETCH_TEST_BINARY="$<TARGET_FILE:aisketch>"
   AISKETCH_TEST_DATA_DIR="${AISKETCH_DATA_DIR}"
@@ -10,30 +11,41 @@ target_compile_definitions(aisketch_test_support PUBLIC
 
 add_executable(make_fixtures make_fixtures.cpp)
 target_link_libraries(make_fixtures PRIVATE aisketch_test_support opencv_imgcodecs)
+aisketch_warnings(make_fixtures)
 
-# One suite per module; each links only what it tests.
+# One suite per module; each links only what it tests. LABEL is the ctest label that selects it:
+#   unit     one module's functions in-process, seconds each (scripts/test --quick runs these);
+#   process  the aisketch binary or the station run as processes, emulators in real time;
+#   corpus   the portrait corpora of ../shared (skipped when it is absent);
+#   web      the station page in a browser.
 # SERIAL: the suite's tests run alone, never beside another test (real-time emulators and 20-client
 # loads that two parallel tests on 2 cores can starve).
 function(aisketch_test name)
-  cmake_parse_arguments(T "SERIAL" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(T "SERIAL" "LABEL" "SOURCES;LIBS" ${ARGN})
+  if(NOT T_LABEL MATCHES "^(unit|process|corpus|web)$")
+    message(FATAL_ERROR "aisketch_test(${name}): LABEL must be unit, process, corpus or web, not '${T_LABEL}'")
+  endif()
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} aisketch_test_support GTest::gtest_main)
   aisketch_warnings(${name})
+  set(serial FALSE)
   if(T_SERIAL)
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
-  else()
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+    set(serial TRUE)
   endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 RUN_SERIAL ${serial} LABELS ${T_LABEL})
 endfunction()
 
-aisketch_test(kinematics_tests SOURCES kinematics_test.cpp robot_profile_test.cpp robot_models_test.cpp LIBS aisketch_kinematics)
-aisketch_test(planning_tests SOURCES raster_input_test.cpp stroke_extraction_test.cpp svg_reader_test.cpp svg_limits_test.cpp thinning_tracer_test.cpp trail_cover_test.cpp trail_joins_test.cpp pen_up_router_test.cpp LIBS aisketch_planning aisketch_robot)
-aisketch_test(solvers_tests SOURCES greedy_order_test.cpp optimal_timing_test.cpp stroke_order_test.cpp trapezoid_timing_test.cpp LIBS aisketch_solvers_ipopt aisketch_kinematics)
-aisketch_test(robot_tests SOURCES uarm_gcode_test.cpp gcode_dialects_test.cpp uarm_driver_test.cpp firmware_emulator_test.cpp LIBS aisketch_robot aisketch_solvers)
-aisketch_test(vision_tests SOURCES dlib_model_cache_test.cpp safetensors_test.cpp photo_input_test.cpp face_pipeline_test.cpp sketch_agreement_test.cpp sketch_postprocess_test.cpp LIBS aisketch_vision JPEG::JPEG opencv_imgcodecs dlib::dlib)
-aisketch_test(synthesis_tests SOURCES vgg_encoder_test.cpp synthesis_losses_test.cpp synthesis_training_test.cpp LIBS aisketch_synthesis torch nlohmann_json::nlohmann_json opencv_imgcodecs)
-aisketch_test(app_tests SOURCES plan_command_test.cpp hostile_input_test.cpp send_command_test.cpp command_matrix_test.cpp order_command_test.cpp corpus_plan_test.cpp draw_command_test.cpp bench_batch_test.cpp train_command_test.cpp LIBS aisketch_app opencv_imgcodecs)
+aisketch_test(core_tests LABEL unit SOURCES ink_mask_test.cpp LIBS aisketch_core opencv_imgproc)
+aisketch_test(kinematics_tests LABEL unit SOURCES kinematics_test.cpp robot_profile_test.cpp robot_models_test.cpp LIBS aisketch_kinematics)
+aisketch_test(planning_tests LABEL unit SOURCES raster_input_test.cpp stroke_extraction_test.cpp svg_reader_test.cpp svg_limits_test.cpp thinning_tracer_test.cpp trail_cover_test.cpp trail_joins_test.cpp pen_up_router_test.cpp LIBS aisketch_planning aisketch_robot aisketch_solvers aisketch_io opencv_imgproc opencv_imgcodecs opencv_ximgproc)
+aisketch_test(solvers_tests LABEL unit SOURCES greedy_order_test.cpp optimal_timing_test.cpp stroke_order_test.cpp trapezoid_timing_test.cpp LIBS aisketch_solvers_ipopt aisketch_kinematics)
+aisketch_test(robot_tests LABEL unit SOURCES uarm_gcode_test.cpp gcode_dialects_test.cpp uarm_driver_test.cpp firmware_emulator_test.cpp LIBS aisketch_robot aisketch_solvers)
+aisketch_test(vision_tests LABEL unit SOURCES dlib_model_cache_test.cpp safetensors_test.cpp photo_input_test.cpp face_pipeline_test.cpp sketch_agreement_test.cpp sketch_postprocess_test.cpp LIBS aisketch_vision JPEG::JPEG opencv_imgcodecs dlib::dlib)
+aisketch_test(synthesis_tests LABEL unit SOURCES vgg_encoder_test.cpp synthesis_losses_test.cpp synthesis_training_test.cpp LIBS aisketch_synthesis torch nlohmann_json::nlohmann_json opencv_imgcodecs)
+aisketch_test(app_tests LABEL process SOURCES plan_command_test.cpp hostile_input_test.cpp send_command_test.cpp command_matrix_test.cpp order_command_test.cpp draw_command_test.cpp bench_batch_test.cpp train_command_test.cpp LIBS aisketch_app opencv_imgcodecs)
 add_dependencies(app_tests aisketch)
+aisketch_test(corpus_tests LABEL corpus SOURCES corpus_plan_test.cpp LIBS aisketch_app opencv_imgcodecs opencv_ximgproc)
+add_dependencies(corpus_tests aisketch)
 # The fuzz harnesses (tests/fuzz) replayed on their seeds and committed findings, without libFuzzer.
 set(AISKETCH_FUZZ_HARNESSES svg_reader image_decode gcode_parser safetensors robot_profile train_config station_bodies)
 set(AISKETCH_FUZZ_REPLAY_SOURCES fuzz_regressions_test.cpp)
@@ -41,8 +53,9 @@ foreach(h IN LISTS AISKETCH_FUZZ_HARNESSES)
   list(APPEND AISKETCH_FUZZ_REPLAY_SOURCES fuzz/fuzz_${h}.cpp)
   set_source_files_properties(fuzz/fuzz_${h}.cpp PROPERTIES COMPILE_DEFINITIONS "AISKETCH_FUZZ_ENTRY=aisketch_fuzz_${h};AISKETCH_FUZZ_DATA_DIR=\"${AISKETCH_DATA_DIR}\"")
 endforeach()
-aisketch_test(fuzz_replay_tests SOURCES ${AISKETCH_FUZZ_REPLAY_SOURCES} LIBS aisketch_app)
-aisketch_test(station_tests SERIAL SOURCES job_store_test.cpp station_api_test.cpp station_process_test.cpp LIBS aisketch_app opencv_imgcodecs)
+aisketch_test(fuzz_replay_tests LABEL unit SOURCES ${AISKETCH_FUZZ_REPLAY_SOURCES} LIBS aisketch_app)
+aisketch_test(station_protocol_tests LABEL unit SOURCES terminal_protocol_test.cpp LIBS aisketch_app)
+aisketch_test(station_tests LABEL process SERIAL SOURCES job_store_test.cpp station_api_test.cpp station_process_test.cpp LIBS aisketch_app opencv_imgcodecs)
 add_dependencies(station_tests aisketch)
 
 # The station page end to end in headless Chromium (Playwright from tests/web; skipped, exit 77, when
@@ -50,11 +63,24 @@ add_dependencies(station_tests aisketch)
 find_program(AISKETCH_NODE node)
 if(AISKETCH_NODE)
   add_test(NAME web.station_e2e COMMAND ${AISKETCH_NODE} ${PROJECT_SOURCE_DIR}/tests/web/station_e2e.mjs)
-  set_tests_properties(web.station_e2e PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 400
+  set_tests_properties(web.station_e2e PROPERTIES LABELS web SKIP_RETURN_CODE 77 TIMEOUT 400
     ENVIRONMENT "AISKETCH_BIN=$<TARGET_FILE:aisketch>;AISKETCH_ARTIFACTS=${CMAKE_BINARY_DIR}/test-artifacts")
 endif()
 
 # The installed binary and the Debian package run from any folder (cmake --install, cpack -G DEB).
 add_test(NAME install.prefix COMMAND ${PROJECT_SOURCE_DIR}/tests/install_test.sh install ${CMAKE_BINARY_DIR})
 add_test(NAME install.deb COMMAND ${PROJECT_SOURCE_DIR}/tests/install_test.sh deb ${CMAKE_BINARY_DIR})
-set_tests_properties(install.prefix install.deb PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 RUN_SERIAL TRUE)
+set_tests_properties(install.prefix install.deb PROPERTIES LABELS process SKIP_RETURN_CODE 77 TIMEOUT 600 RUN_SERIAL TRUE)
+
+# The layer order of the source tree (cmake/check_layers.cmake), and the check failing on a planted
+# violation (a planning file that includes vision/).
+add_test(NAME layers.include_order COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${PROJECT_SOURCE_DIR}/cmake/check_layers.cmake)
+set(AISKETCH_PLANTED_LAYERS ${CMAKE_BINARY_DIR}/test-artifacts/planted-layers)
+file(MAKE_DIRECTORY ${AISKETCH_PLANTED_LAYERS}/planning)
+file(WRITE ${AISKETCH_PLANTED_LAYERS}/planning/peer.cpp "#include \"vision/portrait_pipeline.hpp\"\n")
+add_test(NAME layers.planted_violation_fails COMMAND ${CMAKE_COMMAND} -DROOT=${AISKETCH_PLANTED_LAYERS} -P ${PROJECT_SOURCE_DIR}/cmake/check_layers.cmake)
+set_tests_properties(layers.include_order layers.planted_violation_fails PROPERTIES LABELS unit)
+# CMake wraps the message's lines: any run of blanks may be a line break.
+set(AISKETCH_PLANTED_MESSAGE "planning/peer.cpp: #include .vision/portrait_pipeline.hpp. — planning/ may include only: core io kinematics solvers planning")
+string(REPLACE " " "[ \n]+" AISKETCH_PLANTED_MESSAGE "${AISKETCH_PLANTED_MESSAGE}")
+set_tests_properties(layers.planted_violation_fails PROPERTIES PASS_REGULAR_EXPRESSION "${AISKETCH_PLANTED_MESSAGE}")

@@ -9,9 +9,9 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 
-#include "apps/bench_summary.hpp"
-#include "apps/job_runner.hpp"
-#include "apps/tradeoff_command.hpp"
+#include "apps/corpus/bench_summary.hpp"
+#include "apps/corpus/job_runner.hpp"
+#include "apps/commands/tradeoff_command.hpp"
 #include "core/input_error.hpp"
 #include "tests/support/run_command.hpp"
 #include "tests/support/synthetic_sketches.hpp"

@@ -5,8 +5,9 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/ximgproc.hpp>
 
-#include "apps/corpus_files.hpp"
-#include "apps/plan_pipeline.hpp"
+#include "core/ink_mask.hpp"
+#include "apps/corpus/corpus_files.hpp"
+#include "apps/pipeline/plan_pipeline.hpp"
 #include "kinematics/workcell.hpp"
 #include "planning/raster_input.hpp"
 #include "planning/stroke_renderer.hpp"
@@ -36,7 +37,7 @@ TEST(CorpusPlan, EveryAiSketcherSketchPlansWithinLimitsAndReproducesTheInk) {
     // Every stroke's centre line lies on ink (drawn one pixel wide, within 1 px of it), and the pen,
     // drawing at its width, passes within 1 px of every pixel of the sketch's skeleton: every line is
     // drawn, in place. (How much of the ink the pen covers is the stroke benchmark's F-score.)
-    const SketchRaster r = fit_to_paper(binarize(read_gray_image(options.input), 0.5), cell.paper_width_mm(), cell.paper_height_mm());
+    const SketchRaster r = fit_to_paper(ink_mask(read_gray_image(options.input), 0.5), cell.paper_width_mm(), cell.paper_height_mm());
     const RenderFrame frame{r.ink.size(), 1.0 / r.mm_per_px, r.origin_mm};
     const cv::Mat drawn = render_ink(o.plan.strokes, frame, 0.5 * r.mm_per_px);
     const cv::Mat inked = render_ink(o.plan.strokes, frame, options.profile.pen_width_mm);

@@ -70,12 +70,12 @@ TEST_F(DlibModelCache, TheRawShapePredictorIsTheSameModel) {
   }
   // The counts after the magic: the initial shape's (at 8), then the number of cascades (after its floats).
   const std::size_t forests_at = 16 + 4 * std::size_t(original.num_parts()) * 2;
-  for (std::size_t at : {std::size_t(8), forests_at}) {
+  for (std::size_t offset : {std::size_t(8), forests_at}) {
     std::string damaged = bytes;
-    for (std::size_t i = 0; i < 8; ++i) damaged[at + i] = char(0xff);  // 2^64 - 1
+    for (std::size_t i = 0; i < 8; ++i) damaged[offset + i] = char(0xff);  // 2^64 - 1
     std::ofstream(raw, std::ios::binary | std::ios::trunc) << damaged;
     dlib::shape_predictor sp;
-    EXPECT_FALSE(read_raw_shape_predictor(raw, sp)) << "count at " << at;
+    EXPECT_FALSE(read_raw_shape_predictor(raw, sp)) << "count at " << offset;
   }
 }
 

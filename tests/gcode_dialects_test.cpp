@@ -190,7 +190,7 @@ TEST(FirmwareEstimator, ShortLinesAreSlowerThanOneLongLineOverTheSamePath) {
   // 17 blocks of look-ahead: a straight 100 mm line cut into 1 mm G1 lines runs far slower than one G1.
   const RobotProfile profile = load_robot_profile(testing::default_profile());
   std::string many = "#1 G1 X150 Y-50 Z0 F100\n", one = many + "#2 G1 X250 Y-50 Z0 F100\n";
-  for (int i = 1; i <= 100; ++i) many += "#" + std::to_string(i + 1) + " G1 X" + std::to_string(150 + i) + " Y-50 Z0 F100\n";
+  for (int i = 1; i <= 100; ++i) many.append("#").append(std::to_string(i + 1)).append(" G1 X").append(std::to_string(150 + i)).append(" Y-50 Z0 F100\n");
   const FirmwareEstimate a = estimate_firmware_time(many, profile), b = estimate_firmware_time(one, profile);
   EXPECT_GT(a.total_s, 1.5 * b.total_s);
 }

@@ -38,13 +38,13 @@ TEST_F(JobStoreTest, AJobGoesFromUploadToDoneAndEachStepIsRefusedOutOfTurn) {
   const std::string id = s.create_job(std::string("\x89PNG\0\1", 6), "arm");
   EXPECT_EQ(id.size(), 32u);  // 128 bits
   EXPECT_EQ(s.photo(id), std::string("\x89PNG\0\1", 6)) << "binary photos are kept byte for byte";
-  EXPECT_EQ(s.job(id).state, job_state::synthesizing);
+  EXPECT_EQ(s.job(id).state, JobState::Synthesizing);
   EXPECT_THROW(s.choose(id, 1), JobConflict);
   EXPECT_THROW(s.request_draw(id), JobConflict);
 
   s.set_candidates(id, two_candidates(), false);
   JobRecord r = s.job(id);
-  EXPECT_EQ(r.state, job_state::ready);
+  EXPECT_EQ(r.state, JobState::Ready);
   ASSERT_EQ(r.candidates.size(), 2u);
   EXPECT_EQ(r.candidates[1].style, "bold");
   EXPECT_TRUE(r.candidates[1].gcode.empty()) << "summaries carry no blobs";
@@ -66,11 +66,11 @@ TEST_F(JobStoreTest, AJobGoesFromUploadToDoneAndEachStepIsRefusedOutOfTurn) {
   EXPECT_EQ(a->from_line, 0);
   EXPECT_FALSE(s.take_next("arm-2")) << "one job, one robot";
   EXPECT_THROW(s.report("arm-2", id, {}), JobConflict);
-  EXPECT_FALSE(s.report("arm-1", id, {5, 10, 3.0, job_state::drawing, ""}));
-  EXPECT_FALSE(s.report("arm-1", id, {3, 10, 3.0, job_state::drawing, ""}));
+  EXPECT_FALSE(s.report("arm-1", id, {5, 10, 3.0, JobState::Drawing, ""}));
+  EXPECT_FALSE(s.report("arm-1", id, {3, 10, 3.0, JobState::Drawing, ""}));
   EXPECT_EQ(s.job(id).lines_done, 5) << "acknowledged lines never go back";
-  EXPECT_FALSE(s.report("arm-1", id, {10, 10, 0.0, job_state::done, ""}));
-  EXPECT_EQ(s.job(id).state, job_state::done);
+  EXPECT_FALSE(s.report("arm-1", id, {10, 10, 0.0, JobState::Done, ""}));
+  EXPECT_EQ(s.job(id).state, JobState::Done);
   EXPECT_THROW(s.cancel(id), JobConflict);
   EXPECT_THROW(s.request_draw(id), JobConflict);
   EXPECT_THROW(s.job("00000000000000000000000000000000"), JobNotFound);
@@ -86,12 +86,12 @@ TEST_F(JobStoreTest, TheQueueKeepsArrivalOrderOfDrawRequestsAndShowsPlaces) {
   for (const auto& id : pressed) s.request_draw(id);
   for (std::size_t i = 0; i < pressed.size(); ++i) EXPECT_EQ(s.job(pressed[i]).queue_position, int(i) + 1);
   s.cancel(pressed[2]);
-  EXPECT_EQ(s.job(pressed[2]).state, job_state::cancelled);
+  EXPECT_EQ(s.job(pressed[2]).state, JobState::Cancelled);
   EXPECT_EQ(s.job(pressed[3]).queue_position, 3) << "places close up after a cancel";
   std::vector<std::string> taken;
   while (auto a = s.take_next("arm")) {
     taken.push_back(a->job);
-    s.report("arm", a->job, {1, 1, 0, job_state::done, ""});
+    s.report("arm", a->job, {1, 1, 0, JobState::Done, ""});
   }
   std::vector<std::string> expected = pressed;
   expected.erase(expected.begin() + 2);
@@ -104,7 +104,7 @@ TEST_F(JobStoreTest, AReturningTerminalGetsItsOwnJobBackWhereItWasAcknowledged) 
   s.request_draw(a);
   s.request_draw(b);
   ASSERT_EQ(s.take_next("arm")->job, a);
-  s.report("arm", a, {42, 200, 10, job_state::drawing, ""});
+  s.report("arm", a, {42, 200, 10, JobState::Drawing, ""});
   // The terminal vanished; when it asks again it resumes a, not the next queued job.
   const auto again = s.take_next("arm");
   ASSERT_TRUE(again);
@@ -114,9 +114,9 @@ TEST_F(JobStoreTest, AReturningTerminalGetsItsOwnJobBackWhereItWasAcknowledged) 
   // A cancel while it is away is settled when it returns.
   s.cancel(a);
   EXPECT_TRUE(s.job(a).cancel_requested);
-  EXPECT_TRUE(s.report("arm", a, {43, 200, 10, job_state::drawing, ""})) << "the report answers: abort";
+  EXPECT_TRUE(s.report("arm", a, {43, 200, 10, JobState::Drawing, ""})) << "the report answers: abort";
   const auto next = s.take_next("arm");
-  EXPECT_EQ(s.job(a).state, job_state::cancelled);
+  EXPECT_EQ(s.job(a).state, JobState::Cancelled);
   ASSERT_TRUE(next);
   EXPECT_EQ(next->job, b);
 }
@@ -128,12 +128,12 @@ TEST_F(JobStoreTest, EverythingSurvivesReopeningTheDatabase) {
     id = ready_job(s, 2);
     s.request_draw(id);
     s.take_next("arm");
-    s.report("arm", id, {7, 300, 20, job_state::drawing, ""});
+    s.report("arm", id, {7, 300, 20, JobState::Drawing, ""});
     s.touch_terminal("arm");
   }
   JobStore s(db);
   const JobRecord r = s.job(id);
-  EXPECT_EQ(r.state, job_state::drawing);
+  EXPECT_EQ(r.state, JobState::Drawing);
   EXPECT_EQ(r.choice, 2);
   EXPECT_EQ(r.lines_done, 7);
   EXPECT_EQ(r.terminal, "arm");
@@ -193,7 +193,7 @@ TEST_F(JobStoreTest, OldPhotosAndEndedJobsSketchesLeaveTheDatabaseFile) {
   EXPECT_EQ(s.candidate_file(ended, 1, "gcode"), "#1 G0 X200 Y0 Z60\n") << "the drawing itself is not personal";
   EXPECT_EQ(s.candidate_file(waiting, 1, "sketch"), "PNG1");
   EXPECT_EQ(database_bytes(db).find(marker), std::string::npos) << "vacuumed: the bytes are gone from the file";
-  EXPECT_EQ(s.job(ended).state, job_state::cancelled) << "the job's record stays";
+  EXPECT_EQ(s.job(ended).state, JobState::Cancelled) << "the job's record stays";
 }
 
 }  // namespace aisketch

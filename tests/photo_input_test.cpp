@@ -12,7 +12,7 @@
 #include "core/input_error.hpp"
 #include "tests/support/image_bytes.hpp"
 #include "tests/support/test_paths.hpp"
-#include "vision/image_file.hpp"
+#include "io/image_file.hpp"
 #include "vision/portrait_pipeline.hpp"
 
 namespace aisketch {
@@ -139,7 +139,7 @@ TEST_F(PhotoInput, ExifOrientationIsHonoured) {
   EXPECT_GT(up.at<cv::Vec3b>(10, 30)[2], 180);  // red now top-right
   EXPECT_LT(up.at<cv::Vec3b>(10, 5)[2], 215);
   for (int o = 1; o <= 8; ++o) {
-    const cv::Mat m = read_photo(write("o" + std::to_string(o) + ".jpg", with_exif_orientation(jpeg, o)));
+    const cv::Mat m = read_photo(write(std::string("o").append(std::to_string(o)).append(".jpg"), with_exif_orientation(jpeg, o)));
     EXPECT_EQ(m.size(), o >= 5 ? cv::Size(40, 80) : cv::Size(80, 40)) << o;
     EXPECT_EQ(m.size(), apply_exif_orientation(marked(80, 40), o).size()) << o;
   }

@@ -10,7 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 
-#include "apps/output_dir.hpp"
+#include "apps/pipeline/output_dir.hpp"
 #include "planning/svg_reader.hpp"
 #include "tests/support/run_command.hpp"
 #include "tests/support/synthetic_sketches.hpp"

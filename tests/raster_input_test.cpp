@@ -6,9 +6,10 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "core/ink_mask.hpp"
 #include "core/input_error.hpp"
 #include "planning/raster_input.hpp"
-#include "vision/image_file.hpp"
+#include "io/image_file.hpp"
 #include "tests/support/image_bytes.hpp"
 #include "tests/support/test_paths.hpp"
 
@@ -53,7 +54,7 @@ TEST_F(RasterInput, GrayRgbAlphaAndSixteenBitAllReadAsGray) {
     ASSERT_EQ(out.type(), CV_8UC1) << name;
     EXPECT_EQ(out.at<uchar>(0, 0), 255) << name;
     EXPECT_EQ(out.at<uchar>(7, 7), 0) << name;
-    EXPECT_EQ(cv::countNonZero(binarize(out, 0.5)), 100) << name;
+    EXPECT_EQ(cv::countNonZero(ink_mask(out, 0.5)), 100) << name;
   }
 }
 

@@ -4,7 +4,7 @@
 
 #include <random>
 
-#include "kinematics/json_fields.hpp"
+#include "io/json_fields.hpp"
 #include "kinematics/robot_profile.hpp"
 #include "kinematics/uarm_kinematics.hpp"
 #include "kinematics/workcell.hpp"

@@ -4,7 +4,7 @@
 
 #include <fstream>
 
-#include "kinematics/json_fields.hpp"
+#include "io/json_fields.hpp"
 #include "kinematics/robot_profile.hpp"
 #include "tests/support/test_paths.hpp"
 

@@ -19,37 +19,6 @@ FaceLandmarks open_eyes() {
   return lm;
 }
 
-TEST(SketchPostprocess, SpecksUnderTheAreaGoAndEverythingElseStays) {
-  cv::Mat sketch(120, 200, CV_8UC1, cv::Scalar(255));
-  cv::line(sketch, {10, 10}, {190, 10}, cv::Scalar(0), 1);  // a thin line: 181 px
-  // Specks of 1, 10, 39 and 40 px; the last is kept. Diagonal neighbours belong to one component.
-  sketch.at<uchar>(50, 20) = 0;
-  sketch(cv::Rect(40, 50, 5, 2)).setTo(0);
-  sketch(cv::Rect(60, 50, 13, 3)).setTo(0);
-  sketch(cv::Rect(100, 50, 8, 5)).setTo(0);
-  for (int k = 0; k < 6; ++k) sketch.at<uchar>(90 + k, 20 + k) = 0;  // a 6-px diagonal: one speck
-  cv::Mat before = sketch.clone();
-  EXPECT_EQ(remove_sketch_specks(sketch, 40), 4);
-  EXPECT_EQ(cv::countNonZero(sketch == 0), 181 + 40);
-  EXPECT_EQ(cv::countNonZero((sketch == 0) & (before != 0)), 0);  // nothing is inked
-  EXPECT_EQ(remove_sketch_specks(sketch, 40), 0);
-  EXPECT_EQ(remove_sketch_specks(before, 0), 0);
-  EXPECT_EQ(remove_sketch_specks(before, 1), 0);
-}
-
-TEST(SketchPostprocess, BinarizesAtHalfGray) {
-  cv::Mat gray(1, 4, CV_8UC1);
-  gray.at<uchar>(0, 0) = 0;
-  gray.at<uchar>(0, 1) = 127;
-  gray.at<uchar>(0, 2) = 128;
-  gray.at<uchar>(0, 3) = 255;
-  const cv::Mat b = binarize_sketch(gray, 0.5);
-  EXPECT_EQ(b.at<uchar>(0, 0), 0);
-  EXPECT_EQ(b.at<uchar>(0, 1), 0);
-  EXPECT_EQ(b.at<uchar>(0, 2), 255);
-  EXPECT_EQ(b.at<uchar>(0, 3), 255);
-}
-
 TEST(SketchPostprocess, EyeballRenewalFillsBlankEyesOnly) {
   const FaceLandmarks lm = open_eyes();
   cv::Mat sketch(200, 300, CV_8UC1, cv::Scalar(255));

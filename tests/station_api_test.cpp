@@ -259,7 +259,7 @@ TEST_F(Station, AServerRestartLosesNothingAndTheDrawingGoesOn) {
   EXPECT_EQ(j["state"], "done");
   EXPECT_EQ(j["choice"], 1);
   EXPECT_EQ(j["candidates"].size(), 2u);
-  const auto waiting = server->store().jobs_in_state("synthesizing");
+  const auto waiting = server->store().jobs_in_state(JobState::Synthesizing);
   for (const auto& w : waiting) wait_state(w, "ready");
   const RobotProfile profile = load_robot_profile(testing::default_profile());
   const GcodeProgram program = GcodeProgram::parse(server->store().candidate_file(id, 1, "gcode"), profile);
@@ -382,7 +382,7 @@ TEST_F(Station, EveryTerminalEndpointRefusesAMissingOrWrongToken) {
     const auto basic = client().Post(path.c_str(), {{"Authorization", "Basic " + testing::kTerminalToken}}, "{}", "application/json");
     EXPECT_EQ(basic->status, 401) << path;
   }
-  EXPECT_EQ(server->store().job(id).state, job_state::queued) << "no refused request took the job";
+  EXPECT_EQ(server->store().job(id).state, JobState::Queued) << "no refused request took the job";
   EXPECT_EQ(terminal_post("/api/terminals/arm-1")->status, 200);
   EXPECT_EQ(terminal_post("/api/terminals/arm-1/next")->status, 200);
 }
@@ -462,7 +462,7 @@ TEST_F(Station, UploadsBeyondTheConcurrentCapGet429) {
   EXPECT_EQ(r->status, 429) << r->body;
   EXPECT_EQ(r->get_header_value("Retry-After"), "5");
   EXPECT_NE(r->body.find("photos already"), std::string::npos) << r->body;
-  EXPECT_TRUE(server->store().jobs_in_state(job_state::synthesizing).empty()) << "no job was made";
+  EXPECT_TRUE(server->store().jobs_in_state(JobState::Synthesizing).empty()) << "no job was made";
 }
 
 TEST_F(Station, ASlowClientIsDisconnectedAfterTheRequestTimeout) {

@@ -12,6 +12,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "core/ink_mask.hpp"
 #include "core/input_error.hpp"
 #include "planning/fidelity.hpp"
 #include "planning/ink_split.hpp"
@@ -113,8 +114,8 @@ TEST(StrokeExtractor, FillsRecoverBlackMarksAndTipsStopAtTheInk) {
   cv::line(ink, {200, 50}, {380, 60}, 255, 10);  // 1 mm: a line a little under the pen's width
   const SketchRaster r = raster(ink);
   StrokeExtractorOptions thinning, fills;
-  thinning.method = "thinning";
-  fills.method = "fills";
+  thinning.method = ExtractorMethod::Thinning;
+  fills.method = ExtractorMethod::Fills;
   ExtractionStats stats;
   const auto a = extract_strokes(r, thinning);
   const auto b = extract_strokes(r, fills, &stats);
@@ -125,9 +126,8 @@ TEST(StrokeExtractor, FillsRecoverBlackMarksAndTipsStopAtTheInk) {
   EXPECT_GT(fb.f_score, 0.95);
   EXPECT_GT(fb.precision, fa.precision) << "the line's end caps no longer overshoot";
   EXPECT_EQ(stats.trail_floor, 2u);
-  StrokeExtractorOptions nonsense;
-  nonsense.method = "nonsense";
-  EXPECT_THROW(extract_strokes(r, nonsense), std::invalid_argument);
+  EXPECT_THROW(parse_extractor_method("nonsense"), std::invalid_argument);
+  for (const std::string& name : extractor_method_names()) EXPECT_EQ(to_string(parse_extractor_method(name)), name);
 }
 
 TEST(StrokeExtractor, ALineRunningIntoAMarkGoesOnIntoItsFillWithoutALift) {
@@ -136,7 +136,7 @@ TEST(StrokeExtractor, ALineRunningIntoAMarkGoesOnIntoItsFillWithoutALift) {
   cv::line(ink, {135, 150}, {380, 120}, 255, 8);  // an eye's pupil and the line leading to it
   const SketchRaster r = raster(ink);
   StrokeExtractorOptions fills;
-  fills.method = "fills";
+  fills.method = ExtractorMethod::Fills;
   ExtractionStats stats;
   const auto strokes = extract_strokes(r, fills, &stats);
   EXPECT_EQ(stats.lines_into_fills, 1);
@@ -153,7 +153,7 @@ TEST_P(MedialAxisSources, ThickShapesGiveTheirCentreLinesWithoutSpursAndJunction
   const std::string method = GetParam();
   const auto extract = [&](const cv::Mat& ink, ExtractionStats* stats = nullptr) {
     StrokeExtractorOptions o;
-    o.method = method;
+    o.method = parse_extractor_method(method);
     return extract_strokes(raster(ink), o, stats);
   };
   cv::Mat bar = blank(400, 200);
@@ -202,7 +202,7 @@ TEST_P(MedialAxisSources, FreeEndsFollowTaperingTipsToAPenRadiusShortOfTheirEnd)
     cv::polylines(ink, tail, false, 255, bent ? 2 : 1);
     const cv::Point tip = tail.back();
     StrokeExtractorOptions o;
-    o.method = GetParam();
+    o.method = parse_extractor_method(GetParam());
     o.brush_mm = 0.4;  // 4 px: radius 2
     ExtractionStats stats;
     const auto strokes = extract_strokes(raster(ink), o, &stats);
@@ -250,7 +250,7 @@ TEST(StrokeExtractor, BadSketchesGiveValidResultsForEveryExtractor) {
     for (const std::string method : {"thinning", "fills", "medial", "skeleton", "paper"}) {
       for (const int speckle : {0, 3}) {
         StrokeExtractorOptions o;
-        o.method = method;
+        o.method = parse_extractor_method(method);
         o.speckle_px = speckle;
         ExtractionStats stats;
         const auto t0 = std::chrono::steady_clock::now();
@@ -291,11 +291,11 @@ TEST(StrokeExtractor, AHugeSketchIsRefusedFromItsHeaderBeforeDecoding) {
 TEST(StrokeExtractor, RandomDrawingsStayOnTheInkAndMeetTheirFloor) {
   for (uint32_t seed = 1; seed <= 12; ++seed) {
     const auto d = testing::random_line_drawing(seed, {320, 260}, 6, 2 + int(seed % 4) * 3);
-    const SketchRaster r = raster(binarize(d.image, 0.5));
+    const SketchRaster r = raster(ink_mask(d.image, 0.5));
     for (const std::string method : {"thinning", "fills", "medial", "skeleton"}) {
       const double line_mm = (2 + int(seed % 4) * 3) * r.mm_per_px;
       StrokeExtractorOptions o;
-      o.method = method;
+      o.method = parse_extractor_method(method);
       o.brush_mm = line_mm;  // a pen as wide as the lines
       ExtractionStats stats;
       const auto strokes = extract_strokes(r, o, &stats);

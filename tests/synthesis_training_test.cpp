@@ -167,7 +167,8 @@ TEST_F(SynthesisTraining, BadWeightsAndStylesAreRefusedByName) {
   EXPECT_THROW(AdainSynthesizer::load(so), std::runtime_error);
   // A tensor of the wrong shape: the message names it.
   SafetensorsFile f = read_safetensors(o.weights.string());
-  f.tensors["conv33.weight"].shape = {f.tensors["conv33.weight"].shape[0], 1, 1, f.tensors["conv33.weight"].values.size() / std::size_t(f.tensors["conv33.weight"].shape[0])};
+  TensorData& conv33 = f.tensors["conv33.weight"];
+  conv33.shape = {conv33.shape[0], 1, 1, int64_t(conv33.values.size() / std::size_t(conv33.shape[0]))};
   const std::string bad = (*dir_ / "bad.safetensors").string();
   write_safetensors(bad, f.tensors, f.metadata);
   so.model_path = bad;

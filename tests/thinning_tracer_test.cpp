@@ -4,6 +4,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "core/ink_mask.hpp"
 #include "planning/raster_input.hpp"
 #include "planning/stroke_renderer.hpp"
 #include "planning/thinning_tracer.hpp"
@@ -14,7 +15,7 @@ namespace {
 
 SketchRaster raster_of(const cv::Mat& drawing) {
   SketchRaster r;
-  r.ink = binarize(drawing, 0.5);
+  r.ink = ink_mask(drawing, 0.5);
   r.mm_per_px = 1.0;
   return r;
 }

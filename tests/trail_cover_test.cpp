@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <map>
+#include <numeric>
 #include <random>
 
 #include "planning/trail_cover.hpp"
@@ -14,6 +15,30 @@ namespace {
 void add_edge(StrokeGraph& g, int a, int b, int id) {
   const Vec2 mid = 0.5 * (g.nodes[std::size_t(a)] + g.nodes[std::size_t(b)]) + Vec2(1e-3 * (id + 1), 2e-3 * (id + 1) + (a == b ? 3.0 : 0.0));
   g.edges.push_back({a, b, {g.nodes[std::size_t(a)], mid, g.nodes[std::size_t(b)]}});
+}
+
+// The floor counted here from scratch, independently of trail_floor: components by repeated
+// relabelling, degrees with a loop counting twice.
+std::size_t floor_by_hand(const StrokeGraph& g) {
+  std::vector<int> label(g.nodes.size());
+  std::iota(label.begin(), label.end(), 0);
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (const auto& e : g.edges) {
+      const int low = std::min(label[std::size_t(e.a)], label[std::size_t(e.b)]);
+      for (const int v : {e.a, e.b})
+        if (label[std::size_t(v)] != low) { label[std::size_t(v)] = low; changed = true; }
+    }
+  }
+  std::vector<int> degree(g.nodes.size(), 0);
+  for (const auto& e : g.edges) { ++degree[std::size_t(e.a)]; ++degree[std::size_t(e.b)]; }
+  std::map<int, int> odd;  // component label → odd-degree nodes; only components with edges
+  for (const auto& e : g.edges) odd[label[std::size_t(e.a)]] += 0;
+  for (std::size_t v = 0; v < g.nodes.size(); ++v)
+    if (degree[v] % 2 == 1) odd[label[v]] += 1;
+  std::size_t total = 0;
+  for (const auto& [component, count] : odd) total += std::size_t(std::max(1, count / 2));
+  return total;
 }
 
 void expect_cover(const StrokeGraph& g, std::size_t expected_floor) {
@@ -78,7 +103,7 @@ TEST(TrailCover, RandomMultigraphsMeetTheFloor) {
     const int m = std::uniform_int_distribution<int>(0, 40)(rng);
     std::uniform_int_distribution<int> pick(0, n - 1);
     for (int k = 0; k < m; ++k) add_edge(g, pick(rng), pick(rng), k);  // loops and parallel edges allowed
-    expect_cover(g, trail_floor(g));
+    expect_cover(g, floor_by_hand(g));
   }
 }
 

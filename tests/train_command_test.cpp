@@ -2,8 +2,8 @@
 // and a non-zero exit before any work starts.
 #include <gtest/gtest.h>
 
-#include "apps/train_config.hpp"
-#include "kinematics/json_fields.hpp"
+#include "apps/commands/train_config.hpp"
+#include "io/json_fields.hpp"
 #include "tests/support/run_command.hpp"
 
 namespace aisketch {

@@ -41,7 +41,7 @@ TEST(UarmGcode, WaypointsBecomeShortNumberedLines) {
     if (line.rfind(";", 0) == 0) continue;
     const auto chars = std::count_if(line.begin(), line.end(), [](char c) { return c != ' '; });
     EXPECT_LT(chars, 50) << line;
-    ASSERT_EQ(line.rfind("#" + std::to_string(expected_id) + " ", 0), 0u) << line;
+    ASSERT_EQ(line.rfind(std::string("#").append(std::to_string(expected_id)).append(" "), 0), 0u) << line;
     ++expected_id;
     std::smatch m;
     if (std::regex_match(line, m, g1)) {

@@ -1,11 +1,10 @@
-# Photo → sketch: image files, face landmarks, alignment, parsing masks and the classical synthesizer.
+# Photo → sketch: face landmarks, alignment, parsing masks and the classical synthesizer.
 # The networks (libtorch) are the separate library in synthesis/.
 add_library(aisketch_vision STATIC
   dlib_model_cache.cpp
   face_alignment.cpp
   face_landmarks.cpp
   face_parsing.cpp
-  image_file.cpp
   landmark_parser.cpp
   memory_reuse.cpp
   portrait_masks.cpp
@@ -16,7 +15,7 @@ add_library(aisketch_vision STATIC
   sketch_postprocess.cpp
   xdog_synthesizer.cpp)
 target_link_libraries(aisketch_vision
-  PUBLIC aisketch_core opencv_core opencv_imgproc
+  PUBLIC aisketch_io opencv_core opencv_imgproc
   PRIVATE opencv_imgcodecs opencv_ximgproc opencv_video Threads::Threads nlohmann_json::nlohmann_json dlib::dlib)
 aisketch_warnings(aisketch_vision)
 set_target_properties(aisketch_vision PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -5,8 +5,9 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "core/ink_mask.hpp"
 #include "core/input_error.hpp"
-#include "vision/image_file.hpp"
+#include "io/image_file.hpp"
 #include "vision/sketch_postprocess.hpp"
 
 namespace aisketch {
@@ -113,7 +114,7 @@ PortraitResult PortraitPipeline::synthesize(PortraitResult r) const {
   cv::Mat hair;
   if (options_.hair_style > 0 && !r.universal) {
     const int style = (options_.hair_style - 1) % synthesizer_->style_count();
-    hair = binarize_sketch(style < options_.alternatives ? raw[std::size_t(style)] : synthesizer_->synthesize(r.portrait, style), options_.threshold);
+    hair = sketch_picture(ink_mask(style < options_.alternatives ? raw[std::size_t(style)] : synthesizer_->synthesize(r.portrait, style), options_.threshold));
   }
   std::array<std::optional<LocalSketch>, 2> brows;
   if (brows_ && !r.universal) brows = brows_->sketch_brows(r.aligned, *r.aligned_landmarks);
@@ -121,8 +122,9 @@ PortraitResult PortraitPipeline::synthesize(PortraitResult r) const {
   for (int i = 0; i < options_.alternatives; ++i) {
     PortraitCandidate c;
     c.style = synthesizer_->style_name(i % synthesizer_->style_count());
-    c.sketch = binarize_sketch(raw[std::size_t(i)], options_.threshold);
-    c.specks_removed = remove_sketch_specks(c.sketch, options_.min_speck_px);
+    cv::Mat ink = ink_mask(raw[std::size_t(i)], options_.threshold);
+    c.specks_removed = remove_ink_specks(ink, options_.min_speck_px);
+    c.sketch = sketch_picture(ink);
     if (!r.universal) {
       c.sketch = replace_brows(c.sketch, r.classes, brows);
       c.local_brows = brows[0].has_value() || brows[1].has_value();

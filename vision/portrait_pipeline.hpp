@@ -10,6 +10,7 @@
 
 #include <opencv2/core.hpp>
 
+#include "core/input_limits.hpp"
 #include "vision/brow_sketcher.hpp"
 #include "vision/face_alignment.hpp"
 #include "vision/face_landmarks.hpp"
@@ -21,7 +22,7 @@
 namespace aisketch {
 
 struct PhotoLimits {
-  double max_megapixels = 50.0;
+  double max_megapixels = kInputLimits.max_megapixels;
   int min_side_px = 16;
   double max_aspect = 8.0;  // longer side / shorter side
 };

@@ -5,33 +5,10 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/ximgproc.hpp>
 
+#include "core/ink_mask.hpp"
 #include "vision/face_parsing.hpp"
 
 namespace aisketch {
-
-cv::Mat binarize_sketch(const cv::Mat& gray, double threshold) {
-  cv::Mat out;
-  cv::threshold(gray, out, threshold * 255.0 - 0.5, 255, cv::THRESH_BINARY);
-  return out;
-}
-
-int remove_sketch_specks(cv::Mat& sketch, int min_area) {
-  if (min_area <= 1) return 0;
-  cv::Mat labels, stats, centroids;
-  const int n = cv::connectedComponentsWithStats(sketch == 0, labels, stats, centroids, 8, CV_32S);
-  std::vector<uchar> drop(std::size_t(n), 0);
-  int dropped = 0;
-  for (int i = 1; i < n; ++i)
-    if (stats.at<int>(i, cv::CC_STAT_AREA) < min_area) drop[std::size_t(i)] = 1, ++dropped;
-  if (dropped == 0) return 0;
-  for (int y = 0; y < sketch.rows; ++y) {
-    const int* l = labels.ptr<int>(y);
-    uchar* p = sketch.ptr<uchar>(y);
-    for (int x = 0; x < sketch.cols; ++x)
-      if (drop[std::size_t(l[x])]) p[x] = 255;
-  }
-  return dropped;
-}
 
 cv::Mat replace_brows(const cv::Mat& sketch, const cv::Mat& classes, const std::array<std::optional<LocalSketch>, 2>& brows) {
   cv::Mat out = sketch.clone();
@@ -42,7 +19,7 @@ cv::Mat replace_brows(const cv::Mat& sketch, const cv::Mat& classes, const std::
     if (r.area() == 0) continue;
     cv::Mat region = class_mask(classes, {cls[i]});
     cv::dilate(region, region, cv::getStructuringElement(cv::MORPH_ELLIPSE, {7, 7}));
-    cv::Mat local = binarize_sketch(brows[i]->sketch);
+    cv::Mat local = sketch_picture(ink_mask(brows[i]->sketch, 0.5));
     cv::Mat ink = local == 0, thin;
     cv::ximgproc::thinning(ink, thin, cv::ximgproc::THINNING_GUOHALL);
     cv::Mat pasted(sketch.size(), CV_8UC1, cv::Scalar(255));

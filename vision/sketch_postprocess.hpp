@@ -1,5 +1,5 @@
-// The paper's post-processing of a synthesized sketch: binarization, local brows pasted in, eyeball
-// renewal, and style fusion (the hair of a second sketch).
+// The paper's post-processing of a synthesized sketch: local brows pasted in, eyeball renewal, and
+// style fusion (the hair of a second sketch). Binarization and speck removal are core/ink_mask.hpp's.
 #pragma once
 
 #include <array>
@@ -10,13 +10,6 @@
 #include "vision/face_landmarks.hpp"
 
 namespace aisketch {
-
-// CV_8UC1 with 0 (ink) where gray < threshold · 255 and 255 (paper) elsewhere.
-cv::Mat binarize_sketch(const cv::Mat& gray, double threshold = 0.5);
-
-// Drops ink components (8-connected, 0 = ink) of fewer than min_area pixels: the decoder's dust, which only
-// costs pen lifts. Returns how many were dropped.
-int remove_sketch_specks(cv::Mat& sketch, int min_area);
 
 // A sketch of one region synthesized on its own (the local eyebrow network's output).
 struct LocalSketch {

@@ -1,3 +1,4 @@
+#include "core/ink_mask.hpp"
 #include "vision/xdog_synthesizer.hpp"
 
 #include <cmath>
@@ -140,18 +141,8 @@ cv::Mat XdogSynthesizer::synthesize(const cv::Mat& bgr, int style) const {
     cv::compare(smooth, s.dark_fill, dark, cv::CMP_LT);
     ink |= dark;
   }
-  cv::Mat labels, stats, centroids;
-  const int n = cv::connectedComponentsWithStats(ink, labels, stats, centroids, 8, CV_32S);
-  const int min_area = std::max(1, int(s.min_area_px * unit * unit));
-  std::vector<uchar> keep(std::size_t(n), 0);
-  for (int i = 1; i < n; ++i) keep[std::size_t(i)] = stats.at<int>(i, cv::CC_STAT_AREA) >= min_area;
-  cv::Mat out(gray.size(), CV_8UC1, cv::Scalar(255));
-  for (int y = 0; y < gray.rows; ++y) {
-    for (int x = 0; x < gray.cols; ++x) {
-      if (keep[std::size_t(labels.at<int>(y, x))]) out.at<uchar>(y, x) = 0;
-    }
-  }
-  return out;
+  remove_ink_specks(ink, std::max(1, int(s.min_area_px * unit * unit)));
+  return sketch_picture(ink);
 }
 
 }  // namespace aisketch

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <iostream>
 
-#include "apps/plan_outputs.hpp"
-#include "apps/plan_pipeline.hpp"
+#include "apps/pipeline/plan_outputs.hpp"
+#include "apps/pipeline/plan_pipeline.hpp"
 #include "core/input_error.hpp"
 #include "kinematics/workcell.hpp"
 #include "planning/stroke_renderer.hpp"
@@ -60,7 +60,7 @@ MadeCandidates CandidateMaker::make(const std::string& photo_bytes) const {
 }
 
 CandidateWorkers::CandidateWorkers(JobStore& store, const CandidateSettings& settings, int threads) : store_(store), settings_(settings) {
-  for (const std::string& id : store_.jobs_in_state(job_state::synthesizing)) queue_.push_back(id);
+  for (const std::string& id : store_.jobs_in_state(JobState::Synthesizing)) queue_.push_back(id);
   for (int i = 0; i < std::max(1, threads); ++i) threads_.emplace_back([this] { work(); });
 }
 
@@ -101,7 +101,7 @@ void CandidateWorkers::work() {
     }
     try {
       if (!maker) throw std::runtime_error("the station cannot synthesize: " + setup_error);
-      if (store_.job(id).state != job_state::synthesizing) continue;  // cancelled while waiting
+      if (store_.job(id).state != JobState::Synthesizing) continue;  // cancelled while waiting
       const MadeCandidates made = maker->make(store_.photo(id));
       store_.set_candidates(id, made.candidates, made.universal);
     } catch (const JobNotFound&) {

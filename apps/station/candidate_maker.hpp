@@ -11,8 +11,8 @@
 #include <thread>
 #include <vector>
 
-#include "apps/plan_flags.hpp"
-#include "apps/portrait_outputs.hpp"
+#include "apps/pipeline/plan_flags.hpp"
+#include "apps/pipeline/portrait_outputs.hpp"
 #include "apps/station/job_store.hpp"
 
 namespace aisketch {

@@ -9,8 +9,6 @@
 
 namespace aisketch {
 
-bool job_state::is_final(const std::string& s) { return s == done || s == failed || s == cancelled; }
-
 namespace {
 
 double now_s() { return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count(); }
@@ -140,7 +138,7 @@ std::string JobStore::create_job(const std::string& photo_bytes, const std::stri
   const std::string id = random_id();
   const double t = now_s();
   Statement s(db_, "INSERT INTO jobs(id, seq, created, updated, state, profile, photo) VALUES(?, ?, ?, ?, ?, ?, ?)");
-  s.bind(1, id).bind(2, next_seq(db_)).bind(3, t).bind(4, t).bind(5, std::string(job_state::synthesizing)).bind(6, profile).bind_blob(7, photo_bytes).step();
+  s.bind(1, id).bind(2, next_seq(db_)).bind(3, t).bind(4, t).bind(5, to_string(JobState::Synthesizing)).bind(6, profile).bind_blob(7, photo_bytes).step();
   changed();
   return id;
 }
@@ -154,7 +152,7 @@ JobRecord JobStore::job(const std::string& id) const {
   if (!s.step()) throw JobNotFound("no job '" + id + "'");
   JobRecord r;
   r.id = s.text(0);
-  r.state = s.text(1);
+  r.state = parse_job_state(s.text(1));
   r.error = s.text(2);
   r.terminal = s.text(3);
   r.profile = s.text(4);
@@ -166,7 +164,7 @@ JobRecord JobStore::job(const std::string& id) const {
   r.lines_done = s.integer(10);
   r.lines_total = s.integer(11);
   r.eta_s = s.real(12);
-  if (r.state == job_state::queued) {
+  if (r.state == JobState::Queued) {
     Statement q(db_, "SELECT COUNT(*) FROM jobs WHERE state = 'queued' AND queued_seq <= ?");
     q.bind(1, s.integer(13)).step();
     r.queue_position = int(q.integer(0));
@@ -198,10 +196,10 @@ std::string JobStore::candidate_file(const std::string& id, int index, const std
   return s.text(0);
 }
 
-std::vector<std::string> JobStore::jobs_in_state(const std::string& state) const {
+std::vector<std::string> JobStore::jobs_in_state(JobState state) const {
   std::lock_guard lock(mutex_);
   Statement s(db_, "SELECT id FROM jobs WHERE state = ? ORDER BY seq");
-  s.bind(1, state);
+  s.bind(1, to_string(state));
   std::vector<std::string> ids;
   while (s.step()) ids.push_back(s.text(0));
   return ids;
@@ -257,19 +255,19 @@ void JobStore::fail(const std::string& id, const std::string& error) {
 
 namespace {
 
-std::string state_of(sqlite3* db, const std::string& id) {
+JobState state_of(sqlite3* db, const std::string& id) {
   Statement s(db, "SELECT state FROM jobs WHERE id = ?");
   s.bind(1, id);
   if (!s.step()) throw JobNotFound("no job '" + id + "'");
-  return s.text(0);
+  return parse_job_state(s.text(0));
 }
 
 }  // namespace
 
 void JobStore::choose(const std::string& id, int index) {
   std::lock_guard lock(mutex_);
-  const std::string state = state_of(db_, id);
-  if (state != job_state::ready) throw JobConflict("job is " + state + "; a portrait can be chosen only while the job is ready");
+  const JobState state = state_of(db_, id);
+  if (state != JobState::Ready) throw JobConflict("job is " + to_string(state) + "; a portrait can be chosen only while the job is ready");
   Statement c(db_, "SELECT COUNT(*) FROM candidates WHERE job = ? AND idx = ?");
   c.bind(1, id).bind(2, int64_t(index)).step();
   if (c.integer(0) == 0) throw std::invalid_argument("candidate " + std::to_string(index) + " does not exist");
@@ -280,9 +278,9 @@ void JobStore::choose(const std::string& id, int index) {
 
 void JobStore::request_draw(const std::string& id) {
   std::lock_guard lock(mutex_);
-  const std::string state = state_of(db_, id);
-  if (state != job_state::ready) {
-    throw JobConflict(state == job_state::synthesizing ? "the candidates are not ready yet" : "job is already " + state + "; it cannot be started again");
+  const JobState state = state_of(db_, id);
+  if (state != JobState::Ready) {
+    throw JobConflict(state == JobState::Synthesizing ? "the candidates are not ready yet" : "job is already " + to_string(state) + "; it cannot be started again");
   }
   Statement c(db_, "SELECT choice FROM jobs WHERE id = ?");
   c.bind(1, id).step();
@@ -294,9 +292,9 @@ void JobStore::request_draw(const std::string& id) {
 
 void JobStore::cancel(const std::string& id) {
   std::lock_guard lock(mutex_);
-  const std::string state = state_of(db_, id);
-  if (job_state::is_final(state)) throw JobConflict("job is already " + state);
-  if (state == job_state::drawing) {
+  const JobState state = state_of(db_, id);
+  if (is_final(state)) throw JobConflict("job is already " + to_string(state));
+  if (state == JobState::Drawing) {
     Statement s(db_, "UPDATE jobs SET cancel_requested = 1, updated = ? WHERE id = ?");
     s.bind(1, now_s()).bind(2, id).step();
   } else {
@@ -353,16 +351,13 @@ bool JobStore::report(const std::string& terminal, const std::string& id, const 
   Statement j(db_, "SELECT state, terminal, cancel_requested, lines_done FROM jobs WHERE id = ?");
   j.bind(1, id);
   if (!j.step()) throw JobNotFound("no job '" + id + "'");
-  if (j.text(0) != job_state::drawing) return true;  // cancelled or finished meanwhile: stop
+  if (parse_job_state(j.text(0)) != JobState::Drawing) return true;  // cancelled or finished meanwhile: stop
   if (j.text(1) != terminal) throw JobConflict("job '" + id + "' is drawn by terminal '" + j.text(1) + "', not '" + terminal + "'");
   const bool cancel = j.integer(2) != 0;
-  std::string state = p.status;
-  if (state != job_state::drawing && state != job_state::done && state != job_state::failed && state != job_state::cancelled) {
-    throw std::invalid_argument("status must be drawing, done, failed or cancelled");
-  }
+  if (p.status != JobState::Drawing && !is_final(p.status)) throw std::invalid_argument("status must be drawing, done, failed or cancelled");
   const int64_t done_lines = std::max(j.integer(3), p.lines_done);  // acknowledged lines never go back
   Statement s(db_, "UPDATE jobs SET state = ?, lines_done = ?, lines_total = ?, eta_s = ?, error = ?, updated = ? WHERE id = ?");
-  s.bind(1, state).bind(2, done_lines).bind(3, p.lines_total).bind(4, p.eta_s).bind(5, p.error).bind(6, now_s()).bind(7, id).step();
+  s.bind(1, to_string(p.status)).bind(2, done_lines).bind(3, p.lines_total).bind(4, p.eta_s).bind(5, p.error).bind(6, now_s()).bind(7, id).step();
   changed();
   return cancel;
 }

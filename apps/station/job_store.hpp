@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "apps/station/job_state.hpp"
+
 struct sqlite3;
 
 namespace aisketch {
@@ -25,16 +27,6 @@ class JobNotFound : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-namespace job_state {
-inline constexpr const char* synthesizing = "synthesizing";  // candidates being made
-inline constexpr const char* ready = "ready";                // candidates shown; a choice may be made
-inline constexpr const char* queued = "queued";              // Draw pressed, waiting for a robot
-inline constexpr const char* drawing = "drawing";            // a robot terminal streams it
-inline constexpr const char* done = "done";
-inline constexpr const char* failed = "failed";
-inline constexpr const char* cancelled = "cancelled";
-bool is_final(const std::string& state);
-}  // namespace job_state
 
 struct Candidate {
   int index = 0;  // 1-based
@@ -45,7 +37,9 @@ struct Candidate {
 };
 
 struct JobRecord {
-  std::string id, state, error, terminal, profile;
+  std::string id;
+  JobState state = JobState::Synthesizing;
+  std::string error, terminal, profile;
   double created = 0, updated = 0;
   int choice = 0;  // 1-based; 0: none yet
   bool universal = false, cancel_requested = false;
@@ -65,7 +59,7 @@ struct Assignment {
 struct ProgressReport {
   int64_t lines_done = 0, lines_total = 0;
   double eta_s = 0;
-  std::string status = job_state::drawing;  // drawing, done, failed or cancelled
+  JobState status = JobState::Drawing;  // drawing, done, failed or cancelled
   std::string error;
 };
 
@@ -83,7 +77,7 @@ class JobStore {
   // A candidate's sketch or planned preview (PNG) or its G-code: which = "sketch", "preview" or
   // "gcode"; throws JobNotFound.
   std::string candidate_file(const std::string& id, int index, const std::string& which) const;
-  std::vector<std::string> jobs_in_state(const std::string& state) const;  // oldest first
+  std::vector<std::string> jobs_in_state(JobState state) const;  // oldest first
 
   void set_candidates(const std::string& id, const std::vector<Candidate>& candidates, bool universal);
   void fail(const std::string& id, const std::string& error);

@@ -12,7 +12,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "apps/data_paths.hpp"
+#include "apps/pipeline/data_paths.hpp"
+#include "apps/station/terminal_protocol.hpp"
 #include "core/input_error.hpp"
 
 namespace aisketch {
@@ -102,39 +103,39 @@ struct RobotTerminal::Impl {
     return j.value("next_line", std::size_t(0));
   }
 
-  nlohmann::json progress_body(const std::string& job, const StreamProgress& p, const std::string& status, const std::string& error = {}) {
-    return {{"job", job}, {"lines_done", p.lines_done}, {"lines_total", p.lines_total}, {"eta_s", p.eta_s}, {"status", status}, {"error", error}};
+  nlohmann::json progress_body(const std::string& job, const StreamProgress& p, JobState status, const std::string& error = {}) {
+    return to_json(ProgressMessage{job, {int64_t(p.lines_done), int64_t(p.lines_total), p.eta_s, status, error}});
   }
 
   // The final word on a job, retried while the server is away; false when stopped first.
-  bool report_final(const std::string& job, const StreamProgress& p, const std::string& status, const std::string& error,
+  bool report_final(const std::string& job, const StreamProgress& p, JobState status, const std::string& error,
                     const std::atomic<bool>& stop) {
     for (int attempt = 0;; ++attempt) {
       const auto [code, body] = post(base() + "/progress", progress_body(job, p, status, error));
       if (code != 0 && code < 500) return true;  // accepted, or refused for good (job cancelled meanwhile)
-      if (attempt == 0) emit(job, "server", p, "server unreachable; will report '" + status + "' when it is back");
+      if (attempt == 0) emit(job, "server", p, "server unreachable; will report '" + to_string(status) + "' when it is back");
       if (!nap(1.0, stop)) return false;
     }
   }
 
   // Streams one job; returns true when it ended (done, failed, cancelled), false when stopped.
-  bool draw(const nlohmann::json& a, const std::atomic<bool>& stop) {
-    const std::string job = a.value("job", "");
+  bool draw(const Assignment& a, const std::atomic<bool>& stop) {
+    const std::string& job = a.job;
     StreamProgress last;
     GcodeProgram program;
     try {
-      if (a.value("profile", "") != profile.name) {
-        throw std::invalid_argument("the job was planned for robot '" + a.value("profile", "") + "' but this terminal drives '" + profile.name + "'");
+      if (a.profile != profile.name) {
+        throw std::invalid_argument("the job was planned for robot '" + a.profile + "' but this terminal drives '" + profile.name + "'");
       }
-      program = GcodeProgram::parse(a.value("gcode", ""), profile);
+      program = GcodeProgram::parse(a.gcode, profile);
       if (program.lines.empty()) throw std::invalid_argument("the job's G-code has no commands");
     } catch (const std::exception& e) {
       emit(job, "failed", last, e.what());
-      report_final(job, last, "failed", e.what(), stop);
+      report_final(job, last, JobState::Failed, e.what(), stop);
       return true;
     }
-    std::size_t from = std::min<std::size_t>(a.value("from_line", std::size_t(0)), program.lines.size());
-    const bool resumed = a.value("resumed", false);
+    std::size_t from = std::min<std::size_t>(std::size_t(a.from_line), program.lines.size());
+    const bool resumed = a.resumed;
     if (resumed) from = std::min(std::max(from, saved_line(job)), program.lines.size());
     last.lines_total = program.lines.size();
     last.lines_done = from;
@@ -152,7 +153,7 @@ struct RobotTerminal::Impl {
         if (stop) control.abort = true;
         const StreamProgress p = last;
         lock.unlock();
-        const auto [code, body] = post(base() + "/progress", progress_body(job, p, "drawing"));
+        const auto [code, body] = post(base() + "/progress", progress_body(job, p, JobState::Drawing));
         lock.lock();
         if (code == 200 && body.is_object() && body.value("cancel", false)) {
           cancel_seen = true;
@@ -198,13 +199,13 @@ struct RobotTerminal::Impl {
     cv.notify_all();
     reporter.join();
     if (r.aborted && !cancel_seen) {  // stopped here: leave the job drawing, to be resumed
-      post(base() + "/progress", progress_body(job, last, "drawing"));
+      post(base() + "/progress", progress_body(job, last, JobState::Drawing));
       return false;
     }
-    const std::string status = r.completed ? "done" : cancel_seen ? "cancelled" : "failed";
+    const JobState status = r.completed ? JobState::Done : cancel_seen ? JobState::Cancelled : JobState::Failed;
     if (!o.state_file.empty()) std::filesystem::remove(o.state_file);
     const std::string error = r.completed || cancel_seen ? "" : r.error.empty() ? "the stream stopped" : r.error;
-    emit(job, status, last, error);
+    emit(job, to_string(status), last, error);
     report_final(job, last, status, error, stop);
     return true;
   }
@@ -244,9 +245,17 @@ struct RobotTerminal::Impl {
     bool server_down = false;
     while (!stop && (o.max_jobs < 0 || finished < o.max_jobs)) {
       const auto [code, body] = post(base() + "/next", {{"profile", profile.name}});
-      if (code == 200 && body.is_object()) {
+      if (code == 200) {
         server_down = false;
-        if (draw(body, stop)) ++finished;
+        Assignment a;
+        try {
+          a = assignment_from_json(body);
+        } catch (const std::invalid_argument& e) {
+          emit("", "server", {}, std::string("the server's assignment is malformed (") + e.what() + "); asking again");
+          nap(o.poll_s, stop);
+          continue;
+        }
+        if (draw(a, stop)) ++finished;
         continue;
       }
       if (code == 0 && !server_down) emit("", "server", {}, "cannot reach " + o.server + "; retrying");

@@ -9,6 +9,7 @@
 #include <memory>
 #include <string>
 
+#include "apps/pipeline/data_paths.hpp"
 #include "robot/firmware_emulator.hpp"
 #include "robot/uarm_driver.hpp"
 
@@ -18,7 +19,7 @@ struct TerminalOptions {
   std::string server = "http://127.0.0.1:8080";
   std::string name = "arm-1";      // the identity a returning terminal is known by
   std::string port = "emulator";   // serial device, or "emulator"
-  std::string profile = "uarm_swift_pro_v4";
+  std::string profile = kDefaultRobot;
   std::string token;               // the station's terminal token, sent as "Authorization: Bearer …"
   double emulator_speed = 1.0;     // with the emulator: run this many times faster than the arm
   double poll_s = 1.0;

@@ -17,11 +17,12 @@
 
 #include <nlohmann/json.hpp>
 
-#include "apps/plan_flags.hpp"
+#include "apps/pipeline/plan_flags.hpp"
 #include "apps/station/request_bodies.hpp"
+#include "apps/station/terminal_protocol.hpp"
 #include "apps/station/secrets.hpp"
 #include "core/input_error.hpp"
-#include "vision/image_file.hpp"
+#include "io/image_file.hpp"
 #include "vision/portrait_pipeline.hpp"
 
 namespace aisketch {
@@ -200,9 +201,9 @@ struct StationServer::Impl {
       candidates.push_back({{"index", c.index}, {"style", c.style}, {"seconds", c.seconds}, {"strokes", c.strokes}, {"lines", c.lines},
                             {"sketch", base + "/sketch.png"}, {"preview", base + "/preview.png"}, {"gcode", base + "/drawing.gcode"}});
     }
-    const double percent = r.state == job_state::done ? 100.0 : r.lines_total > 0 ? 100.0 * double(r.lines_done) / double(r.lines_total) : 0.0;
+    const double percent = r.state == JobState::Done ? 100.0 : r.lines_total > 0 ? 100.0 * double(r.lines_done) / double(r.lines_total) : 0.0;
     json j = {{"id", r.id},
-              {"state", r.state},
+              {"state", to_string(r.state)},
               {"created", r.created},
               {"updated", r.updated},
               {"error", r.error},
@@ -298,7 +299,7 @@ struct StationServer::Impl {
         if (!sink.is_writable() || !sink.write(out.data(), out.size())) return false;
         st->sent = std::chrono::steady_clock::now();
       }
-      if (job_state::is_final(r.state)) sink.done();
+      if (is_final(r.state)) sink.done();
       return true;
     });
   }
@@ -353,7 +354,7 @@ struct StationServer::Impl {
     http.Get("/app.js", [this](const httplib::Request&, httplib::Response& res) { res.set_content(app_js, "text/javascript; charset=utf-8"); });
     http.Get("/style.css", [this](const httplib::Request&, httplib::Response& res) { res.set_content(style_css, "text/css; charset=utf-8"); });
     http.Get("/api/health", [this](const httplib::Request&, httplib::Response& res) {
-      send_json(res, 200, {{"ok", true}, {"robot", robot_name}, {"queued", store.jobs_in_state(job_state::queued).size()}, {"keep_photos_h", o.keep_photos_h}});
+      send_json(res, 200, {{"ok", true}, {"robot", robot_name}, {"queued", store.jobs_in_state(JobState::Queued).size()}, {"keep_photos_h", o.keep_photos_h}});
     });
 
     http.Post("/api/jobs", [this](const httplib::Request& req, httplib::Response& res) { guarded(res, [&] { create_job(req, res); }); });
@@ -399,7 +400,7 @@ struct StationServer::Impl {
     http.Post(std::string("/api/terminals/") + kTerminal, [this](const httplib::Request& req, httplib::Response& res) {
       guarded(res, [&] {
         store.touch_terminal(req.matches[1]);
-        send_json(res, 200, {{"name", req.matches[1]}, {"robot", robot_name}, {"queued", store.jobs_in_state(job_state::queued).size()}});
+        send_json(res, 200, {{"name", req.matches[1]}, {"robot", robot_name}, {"queued", store.jobs_in_state(JobState::Queued).size()}});
       });
     });
     http.Post(std::string("/api/terminals/") + kTerminal + "/next", [this](const httplib::Request& req, httplib::Response& res) {
@@ -411,7 +412,7 @@ struct StationServer::Impl {
           res.status = 204;
           return;
         }
-        send_json(res, 200, {{"job", a->job}, {"profile", a->profile}, {"gcode", a->gcode}, {"from_line", a->from_line}, {"resumed", a->resumed}});
+        send_json(res, 200, to_json(*a));
       });
     });
     http.Post(std::string("/api/terminals/") + kTerminal + "/progress", [this](const httplib::Request& req, httplib::Response& res) {

@@ -23,7 +23,7 @@ pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 
 set(SANITIZE -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g -O1)
 
-file(GLOB KINEMATICS_SOURCES ${ROOT}/kinematics/*.cpp)
+file(GLOB KINEMATICS_SOURCES ${ROOT}/kinematics/*.cpp ${ROOT}/io/json_fields.cpp)
 file(GLOB ROBOT_SOURCES ${ROOT}/robot/*.cpp)
 
 function(aisketch_fuzzer name)
@@ -37,11 +37,12 @@ function(aisketch_fuzzer name)
 endfunction()
 
 aisketch_fuzzer(fuzz_svg_reader SOURCES ${ROOT}/planning/svg_reader.cpp ${ROOT}/planning/xml_shape.cpp LIBS Boost::headers opencv_core)
-aisketch_fuzzer(fuzz_image_decode SOURCES ${ROOT}/vision/image_file.cpp LIBS opencv_core opencv_imgproc opencv_imgcodecs)
+aisketch_fuzzer(fuzz_image_decode SOURCES ${ROOT}/io/image_file.cpp LIBS opencv_core opencv_imgproc opencv_imgcodecs)
 aisketch_fuzzer(fuzz_gcode_parser SOURCES ${ROBOT_SOURCES} ${KINEMATICS_SOURCES} LIBS nlohmann_json::nlohmann_json fcl opencv_core Threads::Threads util)
 aisketch_fuzzer(fuzz_safetensors SOURCES ${ROOT}/vision/safetensors_reader.cpp LIBS nlohmann_json::nlohmann_json)
 aisketch_fuzzer(fuzz_robot_profile SOURCES ${KINEMATICS_SOURCES} LIBS nlohmann_json::nlohmann_json fcl opencv_core)
-aisketch_fuzzer(fuzz_train_config SOURCES ${ROOT}/apps/train_config.cpp ${ROOT}/apps/corpus_files.cpp ${ROOT}/kinematics/json_fields.cpp
+aisketch_fuzzer(fuzz_train_config SOURCES ${ROOT}/apps/commands/train_config.cpp ${ROOT}/apps/corpus/corpus_files.cpp ${ROOT}/io/json_fields.cpp
                 LIBS nlohmann_json::nlohmann_json)
-aisketch_fuzzer(fuzz_station_bodies SOURCES ${ROOT}/apps/station/request_bodies.cpp ${ROOT}/vision/image_file.cpp
+aisketch_fuzzer(fuzz_station_bodies SOURCES ${ROOT}/apps/station/request_bodies.cpp ${ROOT}/apps/station/terminal_protocol.cpp
+                ${ROOT}/apps/station/job_state.cpp ${ROOT}/io/image_file.cpp
                 LIBS nlohmann_json::nlohmann_json PkgConfig::HTTPLIB opencv_core opencv_imgproc opencv_imgcodecs Threads::Threads)

@@ -5,7 +5,7 @@
 #include <string>
 
 #include "core/input_error.hpp"
-#include "vision/image_file.hpp"
+#include "io/image_file.hpp"
 
 // scripts/fuzz builds this as libFuzzer's entry point; ctest's replay (FuzzRegressions) gives it a
 // name of its own.

@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/input_error.hpp"
-#include "kinematics/json_fields.hpp"
+#include "io/json_fields.hpp"
 #include "kinematics/robot_profile.hpp"
 
 // scripts/fuzz builds this as libFuzzer's entry point; ctest's replay (FuzzRegressions) gives it a

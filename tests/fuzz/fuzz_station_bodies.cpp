@@ -10,7 +10,7 @@
 
 #include "apps/station/request_bodies.hpp"
 #include "core/input_error.hpp"
-#include "vision/image_file.hpp"
+#include "io/image_file.hpp"
 #include <httplib.h>
 
 namespace {

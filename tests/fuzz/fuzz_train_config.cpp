@@ -9,9 +9,9 @@
 #include <fstream>
 #include <string>
 
-#include "apps/train_config.hpp"
+#include "apps/commands/train_config.hpp"
 #include "core/input_error.hpp"
-#include "kinematics/json_fields.hpp"
+#include "io/json_fields.hpp"
 
 // scripts/fuzz builds this as libFuzzer's entry point; ctest's replay (FuzzRegressions) gives it a
 // name of its own.

@@ -36,10 +36,11 @@ inline CommandResult run_aisketch(const std::vector<std::string>& args, const st
   static int counter = 0;
   const auto base = std::filesystem::temp_directory_path() / ("aisketch-run-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
   std::string cmd = env.empty() ? "" : "env";
-  for (const auto& e : env) cmd += " " + shell_quote(e);
-  cmd += (cmd.empty() ? "" : " ") + shell_quote(aisketch_binary());
-  for (const auto& a : args) cmd += " " + shell_quote(a);
-  cmd += " >" + shell_quote(base.string() + ".out") + " 2>" + shell_quote(base.string() + ".err") + " </dev/null";
+  // append(), not "literal" + std::string: GCC 12 warns falsely (-Wrestrict) about the latter inlined.
+  for (const auto& e : env) cmd.append(" ").append(shell_quote(e));
+  cmd.append(cmd.empty() ? "" : " ").append(shell_quote(aisketch_binary()));
+  for (const auto& a : args) cmd.append(" ").append(shell_quote(a));
+  cmd.append(" >").append(shell_quote(base.string() + ".out")).append(" 2>").append(shell_quote(base.string() + ".err")).append(" </dev/null");
   const int status = std::system(cmd.c_str());
   CommandResult r;
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);

@@ -1,4 +1,4 @@
-// End-to-end: `aisketch serve --robot emulator` in a phone-sized headless Chromium. Upload the
+// End-to-end: `aisketch serve --terminal emulator` in a phone-sized headless Chromium. Upload the
 // project's face photo, pick a candidate, press Draw, and watch progress reach 100%. Screenshots go
 // to $AISKETCH_ARTIFACTS (default build/test-artifacts). The page runs under its Content-Security-
 // Policy with no violation, and states the photo retention. Exits 77 (skipped) without Chromium or
@@ -31,7 +31,7 @@ try {
 }
 
 const work = mkdtempSync(path.join(tmpdir(), "aisketch-e2e-"));
-const server = spawn(binary, ["serve", "--port", "0", "--json", "-q", "--robot", "emulator", "--emulator-speed", "40",
+const server = spawn(binary, ["serve", "--port", "0", "--json", "-q", "--terminal", "emulator", "--emulator-speed", "40",
   "--candidates", "2", "--db", path.join(work, "jobs.db")], { stdio: ["ignore", "pipe", "inherit"] });
 const url = await new Promise((resolve, reject) => {
   const timer = setTimeout(() => reject(new Error("the server did not start in 60 s")), 60000);

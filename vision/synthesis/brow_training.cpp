@@ -9,8 +9,9 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "core/ink_mask.hpp"
 #include "core/input_error.hpp"
-#include "vision/image_file.hpp"
+#include "io/image_file.hpp"
 #include "vision/safetensors_writer.hpp"
 #include "vision/sketch_postprocess.hpp"
 #include "vision/synthesis/brow_model_file.hpp"
@@ -47,8 +48,8 @@ std::vector<std::vector<PatchPair>> cut_pairs(const BrowTrainingSettings& st, st
   std::vector<std::vector<PatchPair>> out;
   for (std::size_t i = 0; i < st.pairs.size(); ++i) {
     if (progress) progress({int(i + 1), int(st.pairs.size()), 0, 0, 0, "data"});
-    const cv::Mat photo = read_image_file(st.pairs[i].first.string(), {50.0, true});
-    const cv::Mat sketch = read_image_file(st.pairs[i].second.string(), {50.0, false});
+    const cv::Mat photo = read_image_file(st.pairs[i].first.string(), {kInputLimits.max_megapixels, true});
+    const cv::Mat sketch = read_image_file(st.pairs[i].second.string(), {kInputLimits.max_megapixels, false});
     const auto lm = landmarker.detect(photo);
     if (!lm || photo.size() != sketch.size()) {
       skipped.push_back(st.pairs[i].first.string());
@@ -58,7 +59,7 @@ std::vector<std::vector<PatchPair>> cut_pairs(const BrowTrainingSettings& st, st
     for (int brow = 0; brow < 2; ++brow) {
       const cv::Rect box = brow_box(*lm, brow);
       cv::Mat s;
-      binarize_sketch(cut_patch(sketch, box, st.patch), 0.5).convertTo(s, CV_32F, 2.0 / 255.0, -1.0);
+      sketch_picture(ink_mask(cut_patch(sketch, box, st.patch), 0.5)).convertTo(s, CV_32F, 2.0 / 255.0, -1.0);
       face.push_back({normalize_photo_patch(cut_patch(photo, box, st.patch)), s});
     }
     out.push_back(std::move(face));

@@ -1,0 +1,133 @@
+#include "apps/pipeline/plan_flags.hpp"
+
+#include "apps/pipeline/data_paths.hpp"
+#include "core/input_error.hpp"
+#include "io/json_fields.hpp"
+#include "kinematics/workcell_check.hpp"
+
+#include <regex>
+
+namespace aisketch {
+
+void add_plan_flags(CLI::App* cmd, PlanFlags& f) {
+  cmd->add_option("--robot", f.robot, "Robot profile: a name under data/robots/ or a JSON path")->capture_default_str();
+  cmd->add_option("--threshold", f.threshold, "Ink where gray < threshold (0..1)")->check(CLI::Range(0.0, 1.0))->capture_default_str();
+  cmd->add_option("--sample-period", f.sample_period_s, "Trajectory sample period in seconds")->check(CLI::Range(0.001, 1.0))->capture_default_str();
+  cmd->add_option("--simplify-px", f.simplify_px, "Polyline simplification tolerance in sketch pixels")->check(CLI::Range(0.0, 10.0))->capture_default_str();
+  cmd->add_option("--preview-px-per-mm", f.preview_px_per_mm, "Resolution of preview.png")->check(CLI::Range(1.0, 40.0))->capture_default_str();
+  cmd->add_option("--order", f.order, "Stroke order: file, paper, greedy, greedy-distance+2opt, time")->capture_default_str();
+  cmd->add_option("--order-time-ms", f.order_time_ms, "Time budget of the order search")->check(CLI::Range(0.0, 600000.0))->capture_default_str();
+  cmd->add_option("--seed", f.seed, "Seed of the order search")->capture_default_str();
+  cmd->add_option("--extractor", f.extractor, kExtractorHelp)->capture_default_str();
+  cmd->add_option("--join-reach", f.join_reach_brushes, kJoinReachHelp)->check(CLI::Range(0.0, 20.0))->capture_default_str();
+  cmd->add_option("--join-off-ink", f.join_off_ink_px, kJoinOffInkHelp)->check(CLI::Range(0.0, 100.0))->capture_default_str();
+  cmd->add_option("--timing", f.timing, "optimal (blended corners, TOPP-RA) or trapezoid (stop at every vertex)")->capture_default_str();
+  cmd->add_option("--trajectory", f.trajectory,
+                  "trajectory.json: full (every sample), waypoints (the G-code's points only; for huge drawings) or none")
+      ->capture_default_str();
+  cmd->add_option("--corner-deviation", f.corner_deviation_mm, "Largest corner blending deviation in mm")->check(CLI::Range(0.0, 2.0))->capture_default_str();
+}
+
+ExtractorMethod parse_extractor_flag(const std::string& method) {
+  try {
+    return parse_extractor_method(method);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(std::string("--") + e.what());
+  }
+}
+
+PlanOptions plan_options_from(const PlanFlags& f, const std::string& input) {
+  PlanOptions options;
+  options.input = input;
+  options.threshold = f.threshold;
+  options.sample_period_s = f.sample_period_s;
+  options.extraction.tracer.simplify_px = f.simplify_px;
+  options.extraction.method = parse_extractor_flag(f.extractor);
+  try {
+    options.order.mode = parse_order_mode(f.order);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(e.what());
+  }
+  options.order.time_limit_ms = f.order_time_ms;
+  options.order.seed = f.seed;
+  try {
+    options.timing = parse_timing_mode(f.timing);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(std::string("--") + e.what());
+  }
+  options.corner_deviation_mm = f.corner_deviation_mm;
+  options.order.max_kicks = f.max_kicks;
+  options.simplify_mm = f.detail_mm;
+  options.min_stroke_mm = f.min_stroke_mm;
+  options.extraction.speckle_px = f.speckle_px;
+  options.extraction.join_reach_brushes = f.join_reach_brushes;
+  options.extraction.join_off_ink_px = f.join_off_ink_px;
+  options.measure_fidelity = f.measure_fidelity;
+  try {
+    options.trajectory = parse_trajectory_detail(f.trajectory);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(std::string("--") + e.what());
+  }
+  const std::string path = resolve_robot_profile(f.robot);
+  if (f.profile_overrides.empty()) {
+    options.profile = load_robot_profile(path);
+    return options;
+  }
+  nlohmann::json j = read_json_file(path);
+  for (const auto& [key, value] : f.profile_overrides) {
+    nlohmann::json::json_pointer ptr("/" + std::regex_replace(key, std::regex("\\."), "/"));
+    if (!j.contains(ptr)) throw InputError("--set profile." + key + ": the profile has no field '" + key + "'");
+    nlohmann::json& slot = j[ptr];
+    try {
+      slot = slot.is_number() ? nlohmann::json(std::stod(value)) : nlohmann::json(value);
+    } catch (const std::exception&) {
+      throw InputError("--set profile." + key + "=" + value + ": not a number");
+    }
+  }
+  try {
+    options.profile = robot_profile_from_json(j);
+    validate_workcell(options.profile);
+  } catch (const ConfigError& e) {
+    throw InputError(std::string("--set: ") + e.what());
+  }
+  return options;
+}
+
+void apply_setting(PlanFlags& f, const std::string& kv) {
+  const auto eq = kv.find('=');
+  if (eq == std::string::npos || eq == 0) throw InputError("--set '" + kv + "': expected key=value");
+  const std::string key = kv.substr(0, eq), value = kv.substr(eq + 1);
+  auto number = [&](double lo, double hi) {
+    double v = 0;
+    try {
+      std::size_t used = 0;
+      v = std::stod(value, &used);
+      if (used != value.size()) throw std::invalid_argument(value);
+    } catch (const std::exception&) {
+      throw InputError("--set " + key + "=" + value + ": not a number");
+    }
+    if (!(v >= lo && v <= hi)) throw InputError("--set " + key + "=" + value + ": outside " + std::to_string(lo) + "…" + std::to_string(hi));
+    return v;
+  };
+  if (key.rfind("profile.", 0) == 0) f.profile_overrides.emplace_back(key.substr(8), value);
+  else if (key == "threshold") f.threshold = number(0, 1);
+  else if (key == "simplify_px") f.simplify_px = number(0, 10);
+  else if (key == "sample_period_s") f.sample_period_s = number(0.001, 1);
+  else if (key == "order_time_ms") f.order_time_ms = number(0, 600000);
+  else if (key == "corner_deviation_mm") f.corner_deviation_mm = number(0, 2);
+  else if (key == "seed") f.seed = uint32_t(number(0, 4294967295.0));
+  else if (key == "max_kicks") f.max_kicks = long(number(-1, 1e9));
+  else if (key == "detail") f.detail_mm = number(0, 10);
+  else if (key == "min_stroke_mm") f.min_stroke_mm = number(0, 1000);
+  else if (key == "speckle_px") f.speckle_px = int(number(0, 1e7));
+  else if (key == "join_reach") f.join_reach_brushes = number(0, 20);
+  else if (key == "join_off_ink_px") f.join_off_ink_px = number(0, 100);
+  else if (key == "order") f.order = value;
+  else if (key == "timing") f.timing = value;
+  else if (key == "extractor") f.extractor = value;
+  else if (key == "robot") f.robot = value;
+  else if (key == "trajectory") f.trajectory = value;
+  else throw InputError("--set: unknown key '" + key + "' (threshold, simplify_px, sample_period_s, order, order_time_ms, seed, max_kicks, timing, extractor, corner_deviation_mm, robot, trajectory, detail, min_stroke_mm, speckle_px, join_reach, join_off_ink_px, profile.<field>)");
+}
+
+}  // namespace aisketch

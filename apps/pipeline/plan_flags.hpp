@@ -1,0 +1,60 @@
+// The planner's command-line flags, shared by `plan` and `draw`, and their translation to PlanOptions.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "robot/trajectory_json.hpp"
+#include <utility>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "apps/pipeline/data_paths.hpp"
+#include "apps/pipeline/plan_pipeline.hpp"
+
+namespace aisketch {
+
+// The --extractor help of every command that extracts strokes.
+inline constexpr const char* kJoinReachHelp = "medial and skeleton: odd trail ends this close, in pen widths, are joined pen-down along the ink to save a lift (0: never)";
+inline constexpr const char* kJoinOffInkHelp = "medial and skeleton: how much of such a join may run off the ink, in sketch pixels (0: none)";
+
+inline constexpr const char* kExtractorHelp =
+    "medial (CGAL segment-Voronoi centre lines as the fewest trails with pen-down joins, black marks filled), skeleton (the same from "
+    "CGAL's straight skeleton), fills (thinned centre lines, tips pulled in, marks filled), thinning (thinned centre lines, no fills) "
+    "or paper (one stroke per thinned branch)";
+
+struct PlanFlags {
+  std::string robot = kDefaultRobot;
+  double threshold = 0.5, sample_period_s = 0.02, preview_px_per_mm = 5.0, simplify_px = 0.5;
+  std::string order = to_string(OrderOptions{}.mode), timing = to_string(kDefaultTiming), extractor = to_string(kDefaultExtractor);
+  double corner_deviation_mm = 0.1;
+  double order_time_ms = 200.0;
+  uint32_t seed = 1;
+  long max_kicks = -1;
+  double detail_mm = -1.0;      // simplification tolerance in paper mm (overrides simplify_px when ≥ 0)
+  double min_stroke_mm = 0.0;
+  int speckle_px = StrokeExtractorOptions{}.speckle_px;
+  double join_reach_brushes = StrokeExtractorOptions{}.join_reach_brushes;
+  double join_off_ink_px = StrokeExtractorOptions{}.join_off_ink_px;
+  std::string trajectory = to_string(kDefaultTrajectoryDetail);  // trajectory.json: full, waypoints or none
+  bool measure_fidelity = false;  // fix the order search's kick count for runs that must repeat exactly
+  std::vector<std::pair<std::string, std::string>> profile_overrides;  // dotted profile field → value
+};
+
+// `--set key=value` for benches and studies: any flag above by its field name (threshold, simplify_px,
+// sample_period_s, order, order_time_ms, seed, max_kicks, timing, extractor, corner_deviation_mm,
+// robot, and the detail knobs detail (mm), min_stroke_mm, speckle_px, join_reach, join_off_ink_px) or any profile field as
+// profile.<dotted.path>. Throws InputError naming an unknown key or a
+// bad value.
+void apply_setting(PlanFlags& flags, const std::string& key_value);
+
+void add_plan_flags(CLI::App* cmd, PlanFlags& flags);
+
+// An unknown --extractor as an InputError that names the flag and the known methods.
+ExtractorMethod parse_extractor_flag(const std::string& method);
+
+// Loads the robot profile too; throws InputError / ConfigError naming the bad flag or field.
+PlanOptions plan_options_from(const PlanFlags& flags, const std::string& input);
+
+}  // namespace aisketch

@@ -1,0 +1,151 @@
+#include "apps/pipeline/plan_outputs.hpp"
+
+#include <chrono>
+#include <future>
+#include <iostream>
+#include <sstream>
+
+#include <opencv2/imgcodecs.hpp>
+
+#include "apps/pipeline/data_paths.hpp"
+#include "apps/pipeline/exit_codes.hpp"
+#include "apps/pipeline/plan_report.hpp"
+#include "kinematics/workcell.hpp"
+#include "planning/stroke_renderer.hpp"
+#include "planning/svg_writer.hpp"
+#include "robot/trajectory_json.hpp"
+#include "robot/firmware_time_estimator.hpp"
+#include "robot/gcode_writer.hpp"
+
+namespace aisketch {
+
+std::string png_bytes(const cv::Mat& img) {
+  std::vector<uchar> buf;
+  if (!cv::imencode(".png", img, buf)) throw std::runtime_error("cannot encode a PNG image");
+  return std::string(buf.begin(), buf.end());
+}
+
+nlohmann::json firmware_estimate_report(const std::string& gcode, const Trajectory& trajectory, const RobotProfile& profile) {
+  if (profile.gcode.dialect != "uarm_swift_pro_4") return {{"modelled", false}, {"why", "the firmware model covers uarm_swift_pro_4 only"}};
+  FirmwareModel board;
+  board.cpu = FirmwareCpu::avr();
+  auto ideal_run = std::async(std::launch::async, [&] { return estimate_firmware_time(gcode, profile, FirmwareModel{}); });
+  const FirmwareEstimate est = estimate_firmware_time(gcode, profile, board);
+  const FirmwareEstimate ideal = ideal_run.get();
+  // The k-th motion line is the k-th waypoint: compare the time the plan gives each with the board's.
+  std::vector<double> planned;
+  double last_t = 0.0;
+  for (const TrajectorySample& s : trajectory.samples) {
+    if (!s.waypoint) continue;
+    planned.push_back(s.t - last_t);
+    last_t = s.t;
+  }
+  struct Diff {
+    int line;
+    double planned, estimated;
+  };
+  std::vector<Diff> diffs;
+  for (std::size_t k = 0; k < est.line_s.size() && k < planned.size(); ++k) diffs.push_back({est.line_no[k], planned[k], est.line_s[k]});
+  std::sort(diffs.begin(), diffs.end(), [](const Diff& a, const Diff& b) { return a.estimated - a.planned > b.estimated - b.planned; });
+  nlohmann::json worst = nlohmann::json::array();
+  for (std::size_t k = 0; k < diffs.size() && k < 5; ++k) {
+    worst.push_back({{"line", diffs[k].line}, {"planned_s", diffs[k].planned}, {"estimated_s", diffs[k].estimated}});
+  }
+  nlohmann::json errors = nlohmann::json::array();
+  for (const FirmwareError& e : est.errors) errors.push_back({{"line", e.line_no}, {"reply", e.code}, {"why", e.why}});
+  const double total = trajectory.duration();
+  return {{"modelled", true},
+          {"model", "firmware 4.10 (Grbl 0.9j): 18-slot look-ahead, G1 in max(10, length*30/F) whole-step joint blocks, per-G1 acceleration, "
+                    "junction deviation 0.01, ATmega2560 CPU 3.07 ms/line + 4.69 ms/piece"},
+          {"planned_s", total},
+          {"firmware_s", est.total_s},
+          {"ideal_cpu_s", ideal.total_s},
+          {"pen_down_s", est.pen_down_s},
+          {"idle_s", est.idle_s},
+          {"ratio", total > 0 ? est.total_s / total : 0.0},
+          {"blocks", est.blocks},
+          {"lines", est.moves},
+          {"errors", errors},
+          {"largest_excess_lines", worst}};
+}
+
+PlanFiles write_plan_outputs(OutputDir& out, const PlanOptions& options, PlanOutcome& o, double preview_px_per_mm, const nlohmann::json& extra) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const Workcell cell(options.profile);
+  const double W = cell.paper_width_mm(), H = cell.paper_height_mm();
+  PlanFiles files;
+  files.within_limits = o.limit_issues.empty() && o.safety.ok();
+  // The G-code and its firmware estimate (the longest part) on one thread, the pictures on this one.
+  struct Written {
+    std::string gcode;
+    nlohmann::json firmware;
+  };
+  std::future<Written> written;
+  if (files.within_limits) {
+    written = std::async(std::launch::async, [&] {
+      Written w{trajectory_to_gcode(o.trajectory, options.profile), {}};
+      w.firmware = firmware_estimate_report(w.gcode, o.trajectory, options.profile);
+      return w;
+    });
+  }
+  out.write("plan.svg", plan_to_svg(o.plan, W, H, options.profile.pen_width_mm));
+  files.preview = render_plan_preview(o.plan, W, H, options.profile.pen_width_mm, preview_px_per_mm);
+  out.write("preview.png", png_bytes(files.preview));
+  nlohmann::json firmware;
+  if (files.within_limits) {
+    if (options.trajectory == TrajectoryDetail::none) out.discard("trajectory.json");
+    else out.write_with("trajectory.json", [&](std::ostream& os) { write_trajectory_json(os, o.trajectory, options.profile.name, options.trajectory); });
+    Written w = written.get();
+    out.write("drawing.gcode", w.gcode);
+    firmware = std::move(w.firmware);
+  } else {
+    out.discard("drawing.gcode");
+    out.discard("trajectory.json");
+  }
+  o.runtime_ms.emplace_back("write", std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+  files.report = make_plan_report(options, o);
+  if (!firmware.is_null()) {
+    files.report["firmware_estimate"] = firmware;
+    if (firmware.value("modelled", false)) files.report["time_s"]["firmware"] = firmware["firmware_s"];
+  }
+  nlohmann::json outputs = files.within_limits ? nlohmann::json{"plan.svg", "drawing.gcode", "preview.png", "report.json"}
+                                               : nlohmann::json{"plan.svg", "preview.png", "report.json"};
+  if (files.within_limits && options.trajectory != TrajectoryDetail::none) outputs.push_back("trajectory.json");
+  for (const auto& [key, value] : extra.items()) {
+    if (key == "outputs") {
+      for (const auto& name : value) outputs.push_back(name);
+    } else {
+      files.report[key] = value;
+    }
+  }
+  files.report["outputs"] = outputs;
+  files.report["data_dir"] = data_dir();
+  out.write("report.json", files.report.dump(2) + "\n");
+  return files;
+}
+
+int report_plan_limits(const PlanOutcome& o) {
+  if (o.limit_issues.empty() && o.safety.ok()) return exit_code::ok;
+  if (o.limit_issues.empty()) {
+    std::cerr << "error: the trajectory fails the safety check at " << o.safety.violations << " points (first: " << o.safety.first.front().describe()
+              << "); no G-code written" << std::endl;
+    return exit_code::outside_limits;
+  }
+  const LimitIssue& f = o.limit_issues.front();
+  std::cerr << "error: the plan leaves the robot's limits at " << o.limit_issues.size() << " samples (first at t=" << f.t << " s, tool ("
+            << f.tool_mm.x() << ", " << f.tool_mm.y() << ", " << f.tool_mm.z() << ") mm: " << to_string(f.violation) << "); no G-code written"
+            << std::endl;
+  return exit_code::outside_limits;
+}
+
+std::string plan_summary_line(const nlohmann::json& report) {
+  const auto& t = report["time_s"];
+  std::ostringstream os;
+  os << "planned " << report["strokes"] << " strokes, ";
+  if (t.contains("firmware")) os << t["firmware"].get<double>() << " s on the arm (firmware 4.10 model); plan ";
+  os << t["total"].get<double>() << " s (drawing " << t["drawing"].get<double>() << " s, travel "
+     << t["travel"].get<double>() << " s, lifts " << t["lifts"].get<double>() << " s)";
+  return os.str();
+}
+
+}  // namespace aisketch

@@ -1,0 +1,155 @@
+#include "apps/pipeline/plan_pipeline.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <fstream>
+
+#include <opencv2/core.hpp>
+
+#include "core/ink_mask.hpp"
+#include "kinematics/uarm_kinematics.hpp"
+#include "kinematics/workcell.hpp"
+#include "core/input_error.hpp"
+#include "core/input_limits.hpp"
+#include "planning/raster_input.hpp"
+#include "planning/stroke_filters.hpp"
+#include "planning/svg_reader.hpp"
+#include "solvers/optimal_timing.hpp"
+#include "solvers/trapezoid_timing.hpp"
+
+namespace aisketch {
+
+namespace {
+
+class StageClock {
+ public:
+  StageClock(StageTimes& out, const ProgressFn& progress) : out_(out), progress_(progress) {}
+  template <class F>
+  auto run(const std::string& name, F&& f) {
+    if (progress_) progress_(name);
+    const auto t0 = std::chrono::steady_clock::now();
+    auto result = f();
+    out_.emplace_back(name, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    return result;
+  }
+
+ private:
+  StageTimes& out_;
+  const ProgressFn& progress_;
+};
+
+}  // namespace
+
+std::string to_string(SketchFormat format) { return format == SketchFormat::Svg ? "svg" : "raster"; }
+
+bool looks_like_svg(const std::string& path) {
+  std::string ext = path.size() >= 4 ? path.substr(path.size() - 4) : "";
+  std::transform(ext.begin(), ext.end(), ext.begin(), ::tolower);
+  if (ext == ".svg") return true;
+  std::ifstream in(path, std::ios::binary);
+  std::string head(256, '\0');
+  in.read(head.data(), 256);
+  head.resize(static_cast<std::size_t>(in.gcount()));
+  const auto first = head.find_first_not_of(" \t\r\n\xEF\xBB\xBF");
+  return first != std::string::npos && head[first] == '<' && head.find("svg") != std::string::npos;
+}
+
+// Refuses, before ordering, a set of strokes too large for the stated limits.
+static void check_stroke_limits(const std::vector<Stroke>& strokes, const InputLimits& limits) {
+  if (strokes.size() > limits.max_strokes) throw limit_exceeded("strokes", strokes.size(), limits.max_strokes);
+  std::size_t points = 0;
+  for (const Stroke& s : strokes) points += s.points.size();
+  if (points > limits.max_points) throw limit_exceeded("stroke points", points, limits.max_points);
+}
+
+SketchStrokes extract_sketch_strokes(const PlanOptions& options, const ProgressFn& progress) {
+  SketchStrokes out;
+  StageClock clock(out.runtime_ms, progress);
+  const Workcell cell(options.profile);
+  const double W = cell.paper_width_mm(), H = cell.paper_height_mm();
+  if (options.raster.empty() && looks_like_svg(options.input)) {
+    out.format = SketchFormat::Svg;
+    out.strokes = clock.run("read", [&] { return fit_svg_to_paper(read_svg(options.input), W, H); });
+    clock.run("extract", [&] { return 0; });
+    if (out.strokes.empty()) out.warnings.push_back("the SVG has no drawable paths; the plan is empty");
+  } else {
+    out.format = SketchFormat::Raster;
+    out.on_paper = clock.run("read", [&] {
+      const cv::Mat gray = options.raster.empty() ? read_gray_image(options.input, {options.max_megapixels, options.threshold}) : options.raster;
+      return fit_to_paper(ink_mask(gray, options.threshold), W, H);
+    });
+    const SketchRaster& sketch = out.on_paper;
+    const int ink = cv::countNonZero(sketch.ink);
+    out.sketch = {sketch.ink.cols, sketch.ink.rows, sketch.mm_per_px, double(ink) / double(sketch.ink.total())};
+    if (out.sketch.ink_fraction >= 0.995)
+      throw InputError("'" + options.input + "': the sketch is all ink (black everywhere at threshold " + std::to_string(options.threshold) +
+                       "); is it inverted?");
+    if (ink == 0) out.warnings.push_back("the sketch has no ink at threshold " + std::to_string(options.threshold) + "; the plan is empty");
+    else if (out.sketch.ink_fraction > 0.5) out.warnings.push_back("more than half of the sketch is ink; is it inverted?");
+    StrokeExtractorOptions extraction = options.extraction;
+    extraction.brush_mm = options.profile.pen_width_mm;
+    if (options.simplify_mm >= 0) extraction.tracer.simplify_px = options.simplify_mm / sketch.mm_per_px;
+    out.strokes = clock.run("extract", [&] { return extract_strokes(sketch, extraction, &out.extraction); });
+    out.short_strokes_dropped = drop_short_strokes(out.strokes, options.min_stroke_mm);
+    if (options.measure_fidelity) {
+      // Against the sketch as given, before specks were dropped: what the drawing loses counts.
+      out.fidelity = measure_fidelity(sketch, out.strokes, options.profile.pen_width_mm);
+      out.fidelity->overlay.release();
+    }
+  }
+  return out;
+}
+
+PlanOutcome order_and_time_strokes(SketchStrokes extracted, const PlanOptions& options, const ProgressFn& progress, const StageProgress& within) {
+  PlanOutcome out;
+  out.format = extracted.format;
+  out.sketch = extracted.sketch;
+  out.extraction = extracted.extraction;
+  out.short_strokes_dropped = extracted.short_strokes_dropped;
+  out.fidelity = std::move(extracted.fidelity);
+  out.warnings = std::move(extracted.warnings);
+  out.runtime_ms = std::move(extracted.runtime_ms);
+  StageClock clock(out.runtime_ms, progress);
+  const Workcell cell(options.profile);
+  std::vector<Stroke> strokes = std::move(extracted.strokes);
+  check_stroke_limits(strokes, kInputLimits);
+  try {
+    validate_strokes(strokes, std::make_pair(Vec2(0, 0), Vec2(cell.paper_width_mm(), cell.paper_height_mm())));
+  } catch (const std::invalid_argument& e) {
+    throw InputError("'" + options.input + "': " + e.what());
+  }
+  OrderOptions order = options.order;
+  if (order.mode == OrderMode::File && out.format == SketchFormat::Raster) order.mode = OrderMode::Paper;
+  if (order.mode == OrderMode::Paper && out.format == SketchFormat::Svg) order.mode = OrderMode::File;
+  const bool optimal = options.timing == TimingMode::Optimal;
+  const PenUpTimeCost cost(options.profile, true, optimal);  // the move time the timing stage will spend
+  out.plan = clock.run("order", [&] { return order_strokes(std::move(strokes), cell.home_on_paper(), cost, order, &out.order); });
+  out.routing = clock.run("route", [&] { return route_pen_up_moves(out.plan, options.profile); });
+  out.trajectory = clock.run("time", [&] {
+    if (!optimal) return time_plan_trapezoidal(out.plan, options.profile, TrapezoidTimingOptions{options.sample_period_s});
+    OptimalTimingOptions t;
+    t.sample_period_s = options.sample_period_s;
+    t.max_corner_deviation_mm = options.corner_deviation_mm;
+    t.progress = within;
+    try {
+      return time_plan_optimal(out.plan, options.profile, t);
+    } catch (const std::invalid_argument& e) {
+      out.warnings.push_back(std::string("optimal timing failed (") + e.what() + "); trapezoidal timing used instead");
+      return time_plan_trapezoidal(out.plan, options.profile, TrapezoidTimingOptions{options.sample_period_s});  // the check names the point
+    }
+  });
+  out.limit_issues = clock.run("check", [&] {
+    auto issues = solve_joint_angles(out.trajectory, UarmKinematics(options.profile));
+    SafetyOptions safety;
+    safety.progress = within;
+    out.safety = check_trajectory_safety(out.trajectory, options.profile, safety);
+    return issues;
+  });
+  return out;
+}
+
+PlanOutcome run_plan_pipeline(const PlanOptions& options, const ProgressFn& progress, const StageProgress& within) {
+  return order_and_time_strokes(extract_sketch_strokes(options, progress), options, progress, within);
+}
+
+}  // namespace aisketch

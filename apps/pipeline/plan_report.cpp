@@ -1,0 +1,78 @@
+#include "apps/pipeline/plan_report.hpp"
+
+#include "kinematics/uarm_kinematics.hpp"
+
+namespace aisketch {
+
+nlohmann::json make_plan_report(const PlanOptions& options, const PlanOutcome& o) {
+  using nlohmann::json;
+  const auto& samples = o.trajectory.samples;
+  double down_mm = 0, up_mm = 0;
+  int lifts = 0;
+  for (std::size_t i = 1; i < samples.size(); ++i) {
+    const double d = (samples[i].tool_mm - samples[i - 1].tool_mm).norm();
+    if (samples[i].phase == MotionPhase::Draw) down_mm += d;
+    if (samples[i].phase == MotionPhase::Travel) up_mm += d;
+    if (samples[i - 1].pen_down && !samples[i].pen_down) ++lifts;
+  }
+  const PhaseTimes t = o.trajectory.phase_times();
+  json runtime = json::object();
+  double total_ms = 0;
+  for (const auto& [stage, ms] : o.runtime_ms) {
+    runtime[stage] = ms;
+    total_ms += ms;
+  }
+  runtime["total"] = total_ms;
+  json limits = {{"ok", o.limit_issues.empty()}, {"violations", o.limit_issues.size()}};
+  if (!o.limit_issues.empty()) {
+    const LimitIssue& f = o.limit_issues.front();
+    limits["first"] = {{"t_s", f.t}, {"tool_mm", {f.tool_mm.x(), f.tool_mm.y(), f.tool_mm.z()}}, {"violation", to_string(f.violation)}};
+  }
+  json safety = {{"ok", o.safety.ok()}, {"points_checked", o.safety.points_checked}, {"violations", o.safety.violations}};
+  if (!o.safety.first.empty()) {
+    const SafetyViolation& v = o.safety.first.front();
+    safety["first"] = {{"t_s", v.t}, {"what", v.what}, {"joint", v.joint}, {"value", v.value}, {"limit", v.limit}, {"text", v.describe()}};
+  }
+  json report = {
+      {"input", options.input},
+      {"input_kind", to_string(o.format)},
+      {"robot", options.profile.name},
+      {"extractor", extractor_description(options.extraction.method)},
+      {"order", {{"mode", o.order.mode},
+                 {"pen_up_time_s", o.order.pen_up_cost},
+                 {"pen_up_distance_mm", o.order.pen_up_distance},
+                 {"lower_bound_s", o.order.bound},
+                 {"bound_method", o.order.bound_method},
+                 {"gap_percent", o.order.gap_percent},
+                 {"exact", o.order.exact},
+                 {"runtime_ms", o.order.runtime_ms}}},
+      {"filters", {{"specks_removed", o.extraction.specks_removed}, {"short_strokes_dropped", o.short_strokes_dropped}}},
+      {"extraction",
+       {{"line_strokes", o.extraction.line_strokes},
+        {"fill_strokes", o.extraction.fill_strokes},
+        {"marks", o.extraction.marks.marks},
+        {"fill_loops", o.extraction.marks.loops},
+        {"fill_raster_fallbacks", o.extraction.marks.raster_fallbacks},
+        {"joins", o.extraction.joins.joins},
+        {"joins_mm", o.extraction.joins.joined_mm}}},
+      {"pen_up_routing", {{"obstacles", options.profile.obstacles.size()}, {"moves_checked", o.routing.checked}, {"moves_rerouted", o.routing.blocked}, {"runtime_ms", o.routing.planning_ms}}},
+      {"timing", options.timing == TimingMode::Optimal ? "topp-ra with blended corners (pen down), trapezoid (pen up)" : "trapezoid per segment"},
+      {"strokes", o.plan.steps.size()},
+      {"pen_lifts", lifts},
+      {"pen_down_mm", down_mm},
+      {"pen_up_mm", up_mm},
+      {"time_s", {{"total", o.trajectory.duration()}, {"drawing", t.draw}, {"travel", t.travel}, {"lifts", t.lift}}},
+      {"trajectory_samples", samples.size()},
+      {"limits", limits},
+      {"safety", safety},
+      {"runtime_ms", runtime},
+      {"warnings", o.warnings},
+  };
+  if (o.format == SketchFormat::Raster)
+    report["sketch"] = {{"width_px", o.sketch.width_px}, {"height_px", o.sketch.height_px}, {"mm_per_px", o.sketch.mm_per_px},
+                        {"ink_fraction", o.sketch.ink_fraction}};
+  if (o.fidelity) report["fidelity"] = {{"recall", o.fidelity->recall}, {"precision", o.fidelity->precision}, {"f_score", o.fidelity->f_score}};
+  return report;
+}
+
+}  // namespace aisketch

@@ -1,0 +1,150 @@
+#include "apps/pipeline/portrait_outputs.hpp"
+
+#include "apps/pipeline/data_paths.hpp"
+#include "apps/pipeline/plan_outputs.hpp"
+#include "core/input_error.hpp"
+#include "apps/pipeline/model_paths.hpp"
+#include "apps/pipeline/deferred_networks.hpp"
+#include "apps/pipeline/synthesis_module.hpp"
+#include "vision/xdog_synthesizer.hpp"
+
+namespace aisketch {
+
+void add_portrait_flags(CLI::App* cmd, PortraitFlags& f) {
+  cmd->add_option("--synth", f.synth, "Sketch synthesizer: adain (the trained network), xdog (classical flow-guided DoG) or auto (adain when its weights are found)")->capture_default_str();
+  cmd->add_option("--style", f.styles, "Sketch image(s) whose style the adain synthesizer copies (default: the model's three styles)");
+  cmd->add_option("--hair-style", f.hair_style, "Style fusion: every candidate's hair from this style (a sketch image, or a style number, 1-based)");
+  cmd->add_option("--encoder", f.encoder, "VGG encoder weights for adain (default: $AISKETCH_ENCODER, ~/.cache/aisketch/models, ../shared/models)");
+  cmd->add_option("--model", f.model, "AdaIN decoder weights (default: data/models/adain_sketch.safetensors)");
+  cmd->add_option("--brows", f.brows, "Local eyebrow network weights (default: data/models/eyebrow_pix2pix.safetensors)");
+  cmd->add_flag("!--no-local-brows", f.local_brows, "Keep the brows as the global synthesizer drew them");
+  cmd->add_option("--landmarks-model", f.landmarks_model, "dlib 68-landmark model (libdlib-data)")->capture_default_str();
+  cmd->add_option("--background", f.background,
+                  "Around the person: keep (as photographed), remove (white), or auto (remove only a cluttered background)")
+      ->capture_default_str();
+  cmd->add_option("--synth-scale", f.synth_scale, "adain: enlarge the photo by this for synthesis (finer lines; time grows with its square)")
+      ->check(CLI::Range(0.25, 4.0))
+      ->capture_default_str();
+  cmd->add_option("--sketch-threshold", f.sketch_threshold, "Binarization of the synthesized sketch (0..1)")->check(CLI::Range(0.0, 1.0))->capture_default_str();
+}
+
+namespace {
+
+bool is_number(const std::string& s) { return !s.empty() && s.find_first_not_of("0123456789") == std::string::npos; }
+
+const SynthesisPlugin& networks() {
+  std::string why;
+  const SynthesisPlugin* plugin = synthesis_module(&why);
+  if (!plugin) throw std::runtime_error(why);
+  return *plugin;
+}
+
+// w: the weights found (empty for --synth xdog, which looks for none). The network loads in the
+// background unless a style file is given: those are read now, so that a bad one is refused before
+// anything else runs, and the hair style's index is known.
+std::unique_ptr<SketchSynthesizer> make_synthesizer(const PortraitFlags& f, const SynthesisWeights& w, int* hair_index) {
+  const bool hair_file = !f.hair_style.empty() && !is_number(f.hair_style);
+  if (f.synth != "xdog") {
+    if (w.adain_ready()) {
+      AdainSynthesizerOptions o;
+      o.encoder_path = w.encoder, o.model_path = w.model, o.style_images = f.styles, o.scale = f.synth_scale;
+      if (!f.styles.empty() || hair_file) {
+        int added = -1;
+        std::unique_ptr<SketchSynthesizer> s = networks().load_adain(o, hair_file ? f.hair_style : std::string(), &added);
+        if (hair_file) *hair_index = added + 1;
+        return s;
+      }
+      return std::make_unique<DeferredSynthesizer>("adain", [o] { return networks().load_adain(o, {}, nullptr); });
+    }
+    if (f.synth == "adain") throw InputError("--synth adain: " + w.missing);
+    warn_once("warning: " + w.missing + "; using the classical xdog synthesizer (the encoder belongs in data/models/cd-vgg19-16x/, see data/models/README.md)");
+  }
+  if (!f.styles.empty() || hair_file) throw InputError("--style and --hair-style FILE need the adain synthesizer");
+  return std::make_unique<XdogSynthesizer>();
+}
+
+}  // namespace
+
+std::unique_ptr<PortraitPipeline> make_portrait_pipeline(const PortraitFlags& f) {
+  PortraitOptions options;
+  options.detector.shape_predictor_path = f.landmarks_model;
+  if (const std::string cache = cache_dir(); !cache.empty()) options.detector.model_cache_dir = cache + "/dlib";
+  options.alternatives = f.alternatives;
+  options.threshold = f.sketch_threshold;
+  options.background = parse_background_mode(f.background);
+  if (f.synth != "auto" && f.synth != "adain" && f.synth != "xdog") throw InputError("--synth must be 'auto', 'adain' or 'xdog', not '" + f.synth + "'");
+  const SynthesisWeights w = f.synth == "xdog" ? SynthesisWeights{} : find_synthesis_weights(f.encoder, f.model, f.brows);
+  int hair = is_number(f.hair_style) ? std::stoi(f.hair_style.substr(0, 6)) : 0;
+  std::unique_ptr<SketchSynthesizer> synth = make_synthesizer(f, w, &hair);
+  options.hair_style = hair;
+  const auto* deferred = dynamic_cast<const DeferredSynthesizer*>(synth.get());
+  auto pipeline = std::make_unique<PortraitPipeline>(options, std::move(synth));  // starts the face models' loaders
+  if (deferred) deferred->start();
+  if (f.local_brows && pipeline->synthesizer().name() == "adain" && !w.brows.empty()) {
+    const std::string brows = w.brows;
+    auto sketcher = std::make_unique<DeferredBrowSketcher>([brows] { return networks().load_brows(brows); });
+    sketcher->start();
+    pipeline->set_brow_sketcher(std::move(sketcher));
+  }
+  return pipeline;
+}
+
+const PortraitPipeline& default_portrait_pipeline() {
+  static const std::unique_ptr<PortraitPipeline> pipeline = make_portrait_pipeline(PortraitFlags{});
+  return *pipeline;
+}
+
+std::vector<std::pair<std::string, std::string>> portrait_files(const PortraitResult& r) {
+  std::vector<std::pair<std::string, std::string>> files;
+  auto put = [&](const std::string& name, const cv::Mat& img) { files.emplace_back(name, png_bytes(img)); };
+  put("aligned.png", r.aligned);
+  if (!r.universal) {
+    put("parsing.png", colorize_parsing(r.classes));
+    put("parsing_classes.png", r.classes);
+    put("sparsity_mask.png", r.sparsity);
+    put("portrait.png", r.portrait);
+  }
+  for (std::size_t i = 0; i < r.candidates.size(); ++i) put("sketch_" + std::to_string(i + 1) + ".png", r.candidates[i].sketch);
+  return files;
+}
+
+std::vector<std::string> write_portrait_files(OutputDir& out, const std::vector<std::pair<std::string, std::string>>& files) {
+  std::vector<std::string> names;
+  for (const auto& [name, bytes] : files) {
+    out.write(name, bytes);
+    names.push_back(name);
+  }
+  return names;
+}
+
+std::vector<std::string> write_portrait_files(OutputDir& out, const PortraitResult& r) { return write_portrait_files(out, portrait_files(r)); }
+
+nlohmann::json portrait_report(const std::string& photo, const PortraitPipeline& pipeline, const PortraitResult& r) {
+  nlohmann::json candidates = nlohmann::json::array();
+  for (std::size_t i = 0; i < r.candidates.size(); ++i) {
+    const auto& c = r.candidates[i];
+    const double ink = 1.0 - double(cv::countNonZero(c.sketch)) / double(c.sketch.total());
+    candidates.push_back({{"file", "sketch_" + std::to_string(i + 1) + ".png"}, {"style", c.style}, {"ink_fraction", ink}, {"eyeballs_renewed", c.eyeballs_renewed}, {"specks_removed", c.specks_removed}, {"local_brows", c.local_brows}});
+  }
+  nlohmann::json j = {{"photo", photo},
+                      {"synthesizer", pipeline.synthesizer().name()},
+                      {"path", r.universal ? "universal" : "face"},
+                      {"aligned_size", {r.aligned.cols, r.aligned.rows}},
+                      {"background", {{"removed", r.background_removed}, {"clutter", r.background_clutter}}},
+                      {"candidates", candidates},
+                      {"runtime_ms",
+                       {{"detect", r.timings.detect_ms},
+                        {"align", r.timings.align_ms},
+                        {"parse", r.timings.parse_ms},
+                        {"masks", r.timings.masks_ms},
+                        {"synthesis", r.timings.synthesis_ms},
+                        {"post", r.timings.post_ms}}}};
+  if (r.landmarks) {
+    const auto& b = r.landmarks->box;
+    const cv::Point2d e1 = r.landmarks->first_eye(), e2 = r.landmarks->second_eye();
+    j["face"] = {{"box", {b.x, b.y, b.width, b.height}}, {"eyes", {{e1.x, e1.y}, {e2.x, e2.y}}}};
+  }
+  return j;
+}
+
+}  // namespace aisketch

@@ -1,0 +1,43 @@
+// The photo → sketch stage as the commands use it: flags, building the pipeline, and the files and
+// report section it produces (aligned.png, parsing.png, sparsity_mask.png, sketch_N.png).
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include "apps/pipeline/output_dir.hpp"
+#include "vision/portrait_pipeline.hpp"
+#include "vision/synthesis/adain_synthesizer.hpp"
+
+namespace aisketch {
+
+struct PortraitFlags {
+  int alternatives = 1;
+  std::string synth = "auto";  // adain when its weights and encoder are found, else xdog (with one warning)
+  std::string landmarks_model = FaceDetectorOptions{}.shape_predictor_path;
+  double sketch_threshold = 0.5;
+  std::string background = "auto";                      // keep, remove, or auto (remove only a cluttered one)
+  double synth_scale = AdainSynthesizerOptions{}.scale;  // adain: the photo enlarged by this for synthesis
+  std::string hair_style;             // a style number (1-based) or a sketch image; empty: no style fusion
+  std::vector<std::string> styles;    // sketch images to use as the styles (adain)
+  std::string encoder, model, brows;  // weights; empty: the defaults (see model_paths.hpp)
+  bool local_brows = true;
+};
+
+void add_portrait_flags(CLI::App* cmd, PortraitFlags& flags);
+std::unique_ptr<PortraitPipeline> make_portrait_pipeline(const PortraitFlags& flags);
+// The default pipeline, built on first use and kept for the process (each bench or batch worker).
+const PortraitPipeline& default_portrait_pipeline();
+
+// Stages the files; returns their names.
+std::vector<std::string> write_portrait_files(OutputDir& out, const PortraitResult& result);
+// The same in two steps: the files encoded (name, PNG bytes; any thread), then staged in `out`.
+std::vector<std::pair<std::string, std::string>> portrait_files(const PortraitResult& result);
+std::vector<std::string> write_portrait_files(OutputDir& out, const std::vector<std::pair<std::string, std::string>>& files);
+nlohmann::json portrait_report(const std::string& photo, const PortraitPipeline& pipeline, const PortraitResult& result);
+
+}  // namespace aisketch

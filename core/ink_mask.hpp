@@ -1,0 +1,21 @@
+// The project's one ink convention, and its one binarizer and speck remover.
+// An ink mask is CV_8UC1 with 255 where there is ink and 0 on the paper: SketchRaster::ink, what the
+// planner reads. A sketch picture is the same drawing as people see it, dark ink on white paper (a
+// synthesizer's output, a PNG on disk); the binary picture of a mask is sketch_picture(mask).
+#pragma once
+
+#include <opencv2/core.hpp>
+
+namespace aisketch {
+
+// 255 where gray < threshold · 255 (the paper binarizes at 0.5), 0 elsewhere; any depth, one channel.
+cv::Mat ink_mask(const cv::Mat& gray, double threshold);
+
+// A mask as a binary picture: 0 (black ink) where the mask is set, 255 (paper) elsewhere.
+cv::Mat sketch_picture(const cv::Mat& ink_mask);
+
+// Drops the mask's 8-connected ink components of fewer than min_area_px pixels (dust that only costs
+// pen lifts) and returns how many it dropped; min_area_px ≤ 1 drops nothing.
+int remove_ink_specks(cv::Mat& ink_mask, int min_area_px);
+
+}  // namespace aisketch
