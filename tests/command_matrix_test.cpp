@@ -38,6 +38,8 @@ TEST(CommandMatrix, EveryCommandRefusesMissingGarbledAndMisflaggedInputWithCode2
       {{"plan", g("garbage.svg"), "-o", out}, "not well-formed XML"},
       {{"strokes", missing_img, "-o", out}, "cannot read"},
       {{"strokes", g("garbage.png"), "-o", out}, "not a PNG, JPEG"},
+      {{"strokes", g("garbage.svg"), "-o", out}, "strokes reads raster sketches"},
+      {{"serve", "--robot", "emulator", "--terminal", "/dev/ttyACM9", "--port", "0", "--db", g("jobs.db")}, "old spelling of --terminal"},
       {{"order", missing_svg, "-o", g("o.svg")}, "cannot read"},
       {{"order", g("garbage.svg"), "-o", g("o.svg")}, "not well-formed XML"},
       {{"bench", g("no-such-corpus"), "-o", out}, "neither a file nor a folder"},
@@ -64,7 +66,15 @@ TEST(CommandMatrix, EveryCommandRefusesMissingGarbledAndMisflaggedInputWithCode2
     const auto r = run_aisketch({command, "--no-such-flag"});
     EXPECT_EQ(r.exit_code, 2) << command << " with an unknown flag: " << r.err;
   }
+  EXPECT_FALSE(fs::exists(g("jobs.db"))) << "serve refused its flags before opening the database";
   fs::remove_all(dir);
+}
+
+TEST(CommandMatrix, ServeNamesItsInProcessTerminalTerminalAndKeepsRobotAsADeprecatedSpelling) {
+  const auto help = run_aisketch({"serve", "--help"});
+  EXPECT_EQ(help.exit_code, 0);
+  EXPECT_NE(help.out.find("--terminal"), std::string::npos) << help.out;
+  EXPECT_NE(help.out.find("Deprecated spelling of --terminal"), std::string::npos) << help.out;
 }
 
 }  // namespace aisketch
