@@ -47,20 +47,31 @@ std::size_t trail_floor(const StrokeGraph& g) {
   return total;
 }
 
-std::vector<Stroke> cover_with_trails(const StrokeGraph& g) {
+namespace {
+
+// The graph with the odd nodes of each component paired, nearest first, by virtual edges: every node
+// even, so each component has an Euler circuit. Virtual edges are numbered after the m real ones.
+struct EvenGraph {
+  const StrokeGraph& g;
+  std::size_t m = 0;
+  std::vector<std::vector<Adjacent>> adj;
+  std::vector<std::pair<int, int>> virtual_edges;
+  bool is_virtual(int edge) const { return std::size_t(edge) >= m; }
+  std::size_t edge_count() const { return m + virtual_edges.size(); }
+};
+
+EvenGraph pair_odd_nodes(const StrokeGraph& g) {
   const std::size_t n = g.nodes.size(), m = g.edges.size();
-  std::vector<std::vector<Adjacent>> adj(n);
+  EvenGraph eg{g, m, std::vector<std::vector<Adjacent>>(n), {}};
   for (std::size_t i = 0; i < m; ++i) {
-    adj[std::size_t(g.edges[i].a)].push_back({int(i), g.edges[i].b});
-    adj[std::size_t(g.edges[i].b)].push_back({int(i), g.edges[i].a});
+    eg.adj[std::size_t(g.edges[i].a)].push_back({int(i), g.edges[i].b});
+    eg.adj[std::size_t(g.edges[i].b)].push_back({int(i), g.edges[i].a});
   }
-  // Pair the odd nodes of each component, nearest first, with virtual edges.
   DisjointSets comp(n);
   for (const auto& e : g.edges) comp.join(std::size_t(e.a), std::size_t(e.b));
   std::vector<std::vector<int>> odd_by_comp(n);
   for (std::size_t v = 0; v < n; ++v)
-    if (adj[v].size() % 2) odd_by_comp[comp.find(v)].push_back(int(v));
-  std::vector<std::pair<int, int>> virtual_edges;
+    if (eg.adj[v].size() % 2) odd_by_comp[comp.find(v)].push_back(int(v));
   for (auto& odd : odd_by_comp) {
     std::vector<char> used(odd.size(), 0);
     for (std::size_t i = 0; i < odd.size(); ++i) {
@@ -74,96 +85,104 @@ std::vector<Stroke> cover_with_trails(const StrokeGraph& g) {
           if (d < best_d) { best_d = d; best = j; }
         }
       used[best] = 1;
-      const int id = int(m + virtual_edges.size());
-      virtual_edges.emplace_back(odd[i], odd[best]);
-      adj[std::size_t(odd[i])].push_back({id, odd[best]});
-      adj[std::size_t(odd[best])].push_back({id, odd[i]});
+      const int id = int(m + eg.virtual_edges.size());
+      eg.virtual_edges.emplace_back(odd[i], odd[best]);
+      eg.adj[std::size_t(odd[i])].push_back({id, odd[best]});
+      eg.adj[std::size_t(odd[best])].push_back({id, odd[i]});
     }
   }
-  const std::size_t total_edges = m + virtual_edges.size();
-  std::vector<char> used(total_edges, 0);
-  std::vector<std::size_t> cursor(n, 0);
-  std::vector<Stroke> out;
+  return eg;
+}
 
-  // Walks the circuit of the component containing `start` (Hierholzer with a stack), choosing at every
-  // node the unused edge that turns least; returns the circuit as (edge, forward) steps.
-  auto circuit = [&](int start) {
-    struct Frame { int node, edge; bool forward; };
-    std::vector<Frame> stack{{start, -1, true}}, path;
-    while (!stack.empty()) {
-      Frame& top = stack.back();
-      const int v = top.node;
-      Vec2 arriving(0, 0);
-      if (top.edge >= 0 && std::size_t(top.edge) < m) arriving = -leaving(g.edges[std::size_t(top.edge)], !top.forward);
-      int pick = -1;
-      double best = -2.0;
-      for (const Adjacent& a : adj[std::size_t(v)]) {
-        if (used[std::size_t(a.edge)]) continue;
-        double straight = -1.5;  // virtual edges only when nothing real is left here
-        if (std::size_t(a.edge) < m) {
-          const auto& e = g.edges[std::size_t(a.edge)];
-          const bool from_a = e.a == v;
-          straight = arriving.dot(leaving(e, from_a));
-        }
-        if (straight > best) { best = straight; pick = a.edge; }
+struct CircuitStep {
+  int node, edge;  // the node reached and the edge that reached it (−1 for the start)
+  bool forward;    // a real edge walked from its a to its b
+};
+
+// Walks the circuit of the component containing `start` (Hierholzer with a stack), choosing at every
+// node the unused edge that turns least; marks the edges it walks in `used`. path[0] is the start.
+std::vector<CircuitStep> walk_circuit(const EvenGraph& eg, int start, std::vector<char>& used) {
+  const StrokeGraph& g = eg.g;
+  std::vector<CircuitStep> stack{{start, -1, true}}, path;
+  while (!stack.empty()) {
+    CircuitStep& top = stack.back();
+    const int v = top.node;
+    Vec2 arriving(0, 0);
+    if (top.edge >= 0 && !eg.is_virtual(top.edge)) arriving = -leaving(g.edges[std::size_t(top.edge)], !top.forward);
+    int pick = -1;
+    double best = -2.0;
+    for (const Adjacent& a : eg.adj[std::size_t(v)]) {
+      if (used[std::size_t(a.edge)]) continue;
+      double straight = -1.5;  // virtual edges only when nothing real is left here
+      if (!eg.is_virtual(a.edge)) {
+        const auto& e = g.edges[std::size_t(a.edge)];
+        straight = arriving.dot(leaving(e, e.a == v));
       }
-      if (pick < 0) {
-        path.push_back(top);
-        stack.pop_back();
-        continue;
-      }
-      used[std::size_t(pick)] = 1;
-      int other;
-      bool forward = true;
-      if (std::size_t(pick) < m) {
-        const auto& e = g.edges[std::size_t(pick)];
-        forward = e.a == v;
-        other = forward ? e.b : e.a;
-      } else {
-        const auto& ve = virtual_edges[std::size_t(pick) - m];
-        other = ve.first == v ? ve.second : ve.first;
-      }
-      stack.push_back({other, pick, forward});
+      if (straight > best) { best = straight; pick = a.edge; }
     }
-    std::reverse(path.begin(), path.end());
-    return path;  // path[0] is the start; each later frame carries the edge that reached it
+    if (pick < 0) {
+      path.push_back(top);
+      stack.pop_back();
+      continue;
+    }
+    used[std::size_t(pick)] = 1;
+    int other;
+    bool forward = true;
+    if (!eg.is_virtual(pick)) {
+      const auto& e = g.edges[std::size_t(pick)];
+      forward = e.a == v;
+      other = forward ? e.b : e.a;
+    } else {
+      const auto& ve = eg.virtual_edges[std::size_t(pick) - eg.m];
+      other = ve.first == v ? ve.second : ve.first;
+    }
+    stack.push_back({other, pick, forward});
+  }
+  std::reverse(path.begin(), path.end());
+  return path;
+}
+
+// Cuts a circuit at its virtual edges into trails (one stroke each), rotated so that it begins right
+// after a virtual edge when it has one; a circuit without one that returns to its start is closed.
+void append_trails(const EvenGraph& eg, const std::vector<CircuitStep>& path, std::vector<Stroke>& out) {
+  std::size_t first = 1;
+  for (std::size_t k = 1; k < path.size(); ++k)
+    if (eg.is_virtual(path[k].edge)) { first = k + 1; break; }
+  Stroke current;
+  auto flush = [&](bool closed) {
+    if (current.points.size() >= 2) {
+      current.closed = closed && current.points.size() >= 3;
+      if (current.closed) current.points.pop_back();
+      out.push_back(current);
+    }
+    current = Stroke{};
   };
+  bool any_virtual = false;
+  for (std::size_t k = 0; k + 1 < path.size(); ++k) {
+    const CircuitStep& step = path[1 + (first - 1 + k) % (path.size() - 1)];
+    if (eg.is_virtual(step.edge)) {
+      any_virtual = true;
+      flush(false);
+      continue;
+    }
+    const auto& pts = eg.g.edges[std::size_t(step.edge)].points;
+    if (step.forward) current.points.insert(current.points.end(), pts.begin() + (current.points.empty() ? 0 : 1), pts.end());
+    else current.points.insert(current.points.end(), pts.rbegin() + (current.points.empty() ? 0 : 1), pts.rend());
+  }
+  const bool loop = !any_virtual && !current.points.empty() && (current.points.front() - current.points.back()).norm() < 1e-9;
+  flush(loop);
+}
 
-  for (std::size_t v = 0; v < n; ++v) {
+}  // namespace
+
+std::vector<Stroke> cover_with_trails(const StrokeGraph& g) {
+  const EvenGraph eg = pair_odd_nodes(g);
+  std::vector<char> used(eg.edge_count(), 0);
+  std::vector<Stroke> out;
+  for (std::size_t v = 0; v < g.nodes.size(); ++v) {
     // Start where an odd node is (or anywhere), so a virtual edge splits the circuit into trails.
-    if (std::all_of(adj[v].begin(), adj[v].end(), [&](const Adjacent& a) { return used[std::size_t(a.edge)]; })) continue;
-    const auto path = circuit(int(v));
-    // Rotate so that the circuit begins right after a virtual edge, if there is one.
-    std::size_t first = 1;
-    for (std::size_t k = 1; k < path.size(); ++k)
-      if (std::size_t(path[k].edge) >= m) { first = k + 1; break; }
-    std::vector<std::pair<int, bool>> steps;
-    for (std::size_t k = 0; k + 1 < path.size(); ++k) {
-      const auto& f = path[1 + (first - 1 + k) % (path.size() - 1)];
-      steps.emplace_back(f.edge, f.forward);
-    }
-    Stroke current;
-    auto flush = [&](bool closed) {
-      if (current.points.size() >= 2) {
-        current.closed = closed && current.points.size() >= 3;
-        if (current.closed) current.points.pop_back();
-        out.push_back(current);
-      }
-      current = Stroke{};
-    };
-    bool any_virtual = false;
-    for (const auto& [edge, forward] : steps) {
-      if (std::size_t(edge) >= m) {
-        any_virtual = true;
-        flush(false);
-        continue;
-      }
-      const auto& pts = g.edges[std::size_t(edge)].points;
-      if (forward) current.points.insert(current.points.end(), pts.begin() + (current.points.empty() ? 0 : 1), pts.end());
-      else current.points.insert(current.points.end(), pts.rbegin() + (current.points.empty() ? 0 : 1), pts.rend());
-    }
-    const bool loop = !any_virtual && !current.points.empty() && (current.points.front() - current.points.back()).norm() < 1e-9;
-    flush(loop);
+    if (std::all_of(eg.adj[v].begin(), eg.adj[v].end(), [&](const Adjacent& a) { return used[std::size_t(a.edge)]; })) continue;
+    append_trails(eg, walk_circuit(eg, int(v), used), out);
   }
   return out;
 }

@@ -13,6 +13,8 @@ add_library(aisketch_robot STATIC
   safety_check.cpp
   serial_port.cpp
   trajectory_json.cpp
+  driver_link.cpp
+  stream_session.cpp
   uarm_driver.cpp
   uarm_gcode.cpp)
 target_link_libraries(aisketch_robot PUBLIC aisketch_kinematics nlohmann_json::nlohmann_json PRIVATE Threads::Threads)

@@ -11,11 +11,13 @@
 
 #include <atomic>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "core/geometry.hpp"
 #include "kinematics/robot_profile.hpp"
+#include "robot/firmware_vocabulary.hpp"
 
 namespace aisketch {
 
@@ -29,7 +31,7 @@ struct DriverOptions {
   double reply_timeout_s = 30.0;  // silence with lines in flight longer than this stops the stream
   double busy_backoff_s = 0.05;
   int max_resends = 3;            // per line, after E20/E21 (garbled on the wire) or E23
-  std::string ready_prefix = "@1";
+  std::string ready_prefix = firmware::kStartupEvent;
 };
 
 struct StreamProgress {
