@@ -3,16 +3,66 @@
 #include <CGAL/Segment_Delaunay_graph_2.h>
 #include <CGAL/Segment_Delaunay_graph_filtered_traits_2.h>
 
+#include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <unordered_map>
 #include <utility>
 
+#include "planning/disjoint_sets.hpp"
+
 namespace aisketch {
+
+namespace {
+
+// The axis of one shape in a canonical form, appended to `g`. CGAL resolves cocircular sites (common
+// on pixel outlines) in an order that follows heap addresses, so the same shape can give different
+// triangulations from run to run: coincident Voronoi vertices joined by zero-length edges, numbered
+// differently. Merging the vertices that coincide (within 1e-7 px), numbering them by position and
+// sorting the edges makes the axis, and every stroke drawn from it, the same on every run.
+void append_canonical(const AxisGraph& local, AxisGraph& g) {
+  const std::size_t n = local.pos.size();
+  constexpr double kSame = 1e-7;
+  std::vector<std::size_t> by_x(n);
+  std::iota(by_x.begin(), by_x.end(), std::size_t(0));
+  const auto before = [&](std::size_t i, std::size_t j) {
+    return local.pos[i].x < local.pos[j].x || (local.pos[i].x == local.pos[j].x && local.pos[i].y < local.pos[j].y);
+  };
+  std::sort(by_x.begin(), by_x.end(), before);
+  DisjointSets same(n);
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = i + 1; j < n && local.pos[by_x[j]].x - local.pos[by_x[i]].x < kSame; ++j)
+      if (std::abs(local.pos[by_x[j]].y - local.pos[by_x[i]].y) < kSame) same.join(by_x[i], by_x[j]);
+  // Each cluster is represented by its first member in position order; clusters are numbered in that order.
+  std::vector<int> index(n, -1), cluster_index(n, -1);
+  const int base = int(g.pos.size());
+  for (const std::size_t v : by_x) {
+    const std::size_t root = same.find(v);
+    if (cluster_index[root] < 0) {
+      cluster_index[root] = int(g.pos.size()) - base;
+      g.pos.push_back(local.pos[v]);
+      g.time.push_back(local.time[v]);
+    } else {
+      double& t = g.time[std::size_t(base + cluster_index[root])];
+      t = std::min(t, local.time[v]);
+    }
+    index[v] = base + cluster_index[root];
+  }
+  std::vector<std::pair<int, int>> edges;
+  for (const auto& e : local.edges) {
+    const int a = index[std::size_t(e.a)], b = index[std::size_t(e.b)];
+    if (a != b) edges.emplace_back(std::min(a, b), std::max(a, b));
+  }
+  std::sort(edges.begin(), edges.end());
+  for (const auto& [a, b] : edges) g.edges.push_back({a, b});
+}
+
+}  // namespace
 
 // Edges between a segment and its own endpoint (the perpendiculars from reflex corners) and edges that
 // reach the outline (radius 0, at convex corners) are not part of the medial axis; parabolic arcs
 // become straight edges between their Voronoi vertices (the outline's vertices are about a pixel apart).
-bool add_segment_voronoi_axis(const outlines::PolygonWithHoles& shape, AxisGraph& g) {
+bool add_segment_voronoi_axis(const outlines::PolygonWithHoles& shape, AxisGraph& out) {
   using Gt = CGAL::Segment_Delaunay_graph_filtered_traits_without_intersections_2<outlines::K, CGAL::Field_with_sqrt_tag>;
   using Sdg = CGAL::Segment_Delaunay_graph_2<Gt>;
   std::vector<Gt::Point_2> points;
@@ -27,6 +77,7 @@ bool add_segment_voronoi_axis(const outlines::PolygonWithHoles& shape, AxisGraph
   Sdg sdg;
   sdg.insert_segments(points, segments.begin(), segments.end());
   if (sdg.number_of_vertices() < 3) return false;
+  AxisGraph g;
 
   auto inside = [&](const Gt::Point_2& p) {
     if (shape.outer_boundary().bounded_side(p) != CGAL::ON_BOUNDED_SIDE) return false;
@@ -63,6 +114,7 @@ bool add_segment_voronoi_axis(const outlines::PolygonWithHoles& shape, AxisGraph
     const int a = node(f), b = node(h);
     if (a >= 0 && b >= 0 && a != b) g.edges.push_back({a, b});
   }
+  append_canonical(g, out);
   return true;
 }
 
