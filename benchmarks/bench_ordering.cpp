@@ -50,38 +50,35 @@ struct Variant {
   double time_ms;
 };
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  CLI::App app{"Ordering benchmark: modes, gaps and scaling"};
-  std::string shared = std::getenv("AISKETCH_SHARED") ? std::getenv("AISKETCH_SHARED") : "../shared";
-  std::string out, profile_path = std::string(AISKETCH_BENCH_DATA_DIR) + "/robots/uarm_swift_pro_v4.json";
+// What every section shares: the robot, its costs, the order modes, and the options.
+struct Bench {
+  std::string shared;
   double time_ms = 200;
   bool quick = false;
-  app.add_option("--shared", shared, "Folder with the corpora")->capture_default_str();
-  app.add_option("--out", out, "Write the Markdown report here");
-  app.add_option("--robot", profile_path, "Robot profile")->capture_default_str();
-  app.add_option("--order-time-ms", time_ms, "Budget of the time mode")->capture_default_str();
-  app.add_flag("--quick", quick, "Fewer sketches and no 100k instance");
-  CLI11_PARSE(app, argc, argv);
+  RobotProfile profile;
+  Workcell cell;
+  PenUpTimeCost time_cost;
+  PenUpTimeCost cart_time;  // documents are not placed on the arm: Cartesian caps only
+  DistanceCost distance;
+  std::vector<Variant> variants;
 
-  const RobotProfile profile = load_robot_profile(profile_path);
-  const Workcell cell(profile);
-  const PenUpTimeCost time_cost(profile);
-  const PenUpTimeCost cart_time(profile, false);  // documents are not placed on the arm: Cartesian caps only
-  const DistanceCost distance;
-  std::ostringstream md;
-  md << "# Ordering benchmark\n\nProfile: " << profile.name << ". Time mode budget " << time_ms << " ms. Pen-up time includes lift and drop ("
-     << fmt(time_cost.lift_and_drop_seconds(), 3) << " s per move, overlapped with the sideways move once the pen is "
-     << profile.pen_clearance_mm << " mm up).\n\n";
+  Bench(std::string shared_dir, double time_limit_ms, bool quick_run, RobotProfile p)
+      : shared(std::move(shared_dir)),
+        time_ms(time_limit_ms),
+        quick(quick_run),
+        profile(std::move(p)),
+        cell(profile),
+        time_cost(profile),
+        cart_time(profile, false),
+        variants{{"file", OrderMode::File, false, 0},
+                 {"greedy", OrderMode::Greedy, false, 0},
+                 {"greedy-distance+2opt", OrderMode::GreedyDistance2Opt, false, 0},
+                 {"time", OrderMode::Time, false, time_limit_ms},
+                 {"time (distance objective, 900 ms)", OrderMode::Time, true, 900}} {}
+};
 
-  const std::vector<Variant> variants = {{"file", OrderMode::File, false, 0},
-                                         {"greedy", OrderMode::Greedy, false, 0},
-                                         {"greedy-distance+2opt", OrderMode::GreedyDistance2Opt, false, 0},
-                                         {"time", OrderMode::Time, false, time_ms},
-                                         {"time (distance objective, 900 ms)", OrderMode::Time, true, 900}};
-
-  // ---- plotter SVGs ----------------------------------------------------------------------------
+// Every mode on the plotter SVGs, against vpype's published figures.
+void plotter_section(const Bench& b, std::ostringstream& md) {
   md << "## Plotter benchmark SVGs (../shared/corpus/plotter_svg)\n\n"
         "Pen-up distance in the files' px, between consecutive paths (as vpype `stat` counts it); pen-up time in s with the "
         "profile's Cartesian caps; `greedy (vpype start)` keeps the first path first, as vpype's linesort does.\n\n"
@@ -89,13 +86,13 @@ int main(int argc, char** argv) {
   const std::map<std::string, std::pair<double, double>> vpype = {
       {"7k_lines", {19474, 15421}}, {"multi_skull", {41057, 30725}}, {"500_polylines", {14114, 10837}}};
   for (const std::string name : {"7k_lines", "multi_skull", "500_polylines"}) {
-    const fs::path path = fs::path(shared) / "corpus/plotter_svg" / (name + ".svg");
+    const fs::path path = fs::path(b.shared) / "corpus/plotter_svg" / (name + ".svg");
     if (!fs::exists(path)) {
       md << "| " << name << " | (absent) |||||||\n";
       continue;
     }
     const SvgDocument doc = read_svg(path.string());
-    const ScaledCost t_units(cart_time, doc.mm_per_user_unit);
+    const ScaledCost t_units(b.cart_time, doc.mm_per_user_unit);
     {
       const auto t0 = std::chrono::steady_clock::now();
       const auto steps = greedy_steps(doc.strokes, doc.strokes.front().points.front(), 0);
@@ -104,16 +101,15 @@ int main(int argc, char** argv) {
       md << "| " << name << " | " << doc.strokes.size() << " | greedy (vpype start) | " << fmt(d, 0) << " | "
          << fmt(d / vpype.at(name).first, 3) << " × greedy | | | | " << fmt(ms) << " |\n";
     }
-    for (const Variant& v : variants) {
+    for (const Variant& v : b.variants) {
       OrderOptions o;
       o.mode = v.mode;
       o.time_limit_ms = v.time_ms;
       o.bound_time_ms = 200;
       OrderStats s;
-      const Plan p = order_strokes(doc.strokes, Vec2(0, 0), v.distance_objective ? static_cast<const MoveCost&>(distance) : t_units, o, &s);
+      const Plan p = order_strokes(doc.strokes, Vec2(0, 0), v.distance_objective ? static_cast<const MoveCost&>(b.distance) : t_units, o, &s);
       const double d = between_paths(p.strokes, p.steps);
       const double t = Tour(p.strokes, Vec2(0, 0), p.steps).total(t_units);
-      OrderStats tb;
       const std::string vs = fmt(d / vpype.at(name).second, 3) + " × 2-opt";
       md << "| " << name << " | " << doc.strokes.size() << " | " << v.name << " | " << fmt(d, 0) << " | " << vs << " | " << fmt(t, 1) << " | "
          << (v.distance_objective ? "" : fmt(s.bound, 1)) << " | " << (v.distance_objective ? "" : fmt(s.gap_percent, 2)) << " | "
@@ -121,29 +117,31 @@ int main(int argc, char** argv) {
     }
     std::cerr << name << " done\n";
   }
+}
 
-  // ---- AiSketcher strokes ----------------------------------------------------------------------
-  std::vector<fs::path> sketches = aisketcher_sketches(shared);
-  if (quick && sketches.size() > 20) sketches.resize(20);
+// Every mode on the thinned strokes of the AiSketcher sketches, from home.
+void aisketcher_section(const Bench& b, std::ostringstream& md) {
+  std::vector<fs::path> sketches = aisketcher_sketches(b.shared);
+  if (b.quick && sketches.size() > 20) sketches.resize(20);
   md << "\n## AiSketcher sketches (" << sketches.size() << " sketches, thinning extractor, default profile from home)\n\n"
         "Medians over sketches; ratios are per sketch against `greedy`, then the median. Pen-up time with lifts overlapped "
         "(the default timing); `sequential` repeats `time` under the lift + transit + drop model.\n\n"
         "| mode | pen-up time s | ratio | pen-up distance mm | gap to bound % | runtime ms |\n|---|---|---|---|---|---|\n";
   std::map<std::string, std::vector<double>> time_s, dist, gap, rt, ratio;
-  const PenUpTimeCost sequential(profile, true, false);
+  const PenUpTimeCost sequential(b.profile, true, false);
   for (const auto& path : sketches) {
-    const SketchRaster r = fit_to_paper(ink_mask(read_gray_image(path.string()), 0.5), cell.paper_width_mm(), cell.paper_height_mm());
+    const SketchRaster r = fit_to_paper(ink_mask(read_gray_image(path.string()), 0.5), b.cell.paper_width_mm(), b.cell.paper_height_mm());
     const auto strokes = extract_strokes_by_thinning(r);
     double greedy_time = 0;
     std::map<std::string, double> seq;
     for (std::size_t vi = 0; vi < 5; ++vi) {
-      const Variant& v = vi < 4 ? variants[vi] : variants[3];
-      const MoveCost& cost = vi < 4 ? static_cast<const MoveCost&>(time_cost) : sequential;
+      const Variant& v = vi < 4 ? b.variants[vi] : b.variants[3];
+      const MoveCost& cost = vi < 4 ? static_cast<const MoveCost&>(b.time_cost) : sequential;
       OrderOptions o;
       o.mode = v.mode == OrderMode::File ? OrderMode::Paper : v.mode;
       o.time_limit_ms = v.time_ms;
       OrderStats s;
-      order_strokes(strokes, cell.home_on_paper(), cost, o, &s);
+      order_strokes(strokes, b.cell.home_on_paper(), cost, o, &s);
       if (v.mode == OrderMode::Greedy) greedy_time = s.pen_up_cost;
       const std::string key = vi == 0 ? "paper" : vi == 4 ? "time (sequential lifts)" : v.name;
       time_s[key].push_back(s.pen_up_cost);
@@ -160,8 +158,10 @@ int main(int argc, char** argv) {
        << fmt(median(dist[k]), 0) << " | " << fmt(median(gap[k]), 2) << " | " << fmt(median(rt[k]), 1) << " |\n";
   }
   std::cerr << "aisketcher done\n";
+}
 
-  // ---- gap to the exact optimum ----------------------------------------------------------------
+// The time mode's local search against Held-Karp on small random instances.
+void exact_gap_section(const Bench& b, std::ostringstream& md) {
   {
     std::mt19937 rng(5);
     std::uniform_real_distribution<double> u(0, 160);
@@ -175,13 +175,13 @@ int main(int argc, char** argv) {
         const Vec2 c(u(rng), u(rng));
         for (int k = 0, m = s.closed ? 5 : 3; k < m; ++k) s.points.push_back(c + Vec2(u(rng), u(rng)) * 0.1);
       }
-      const double best = exact_order(strokes, cell.home_on_paper(), time_cost).cost;
+      const double best = exact_order(strokes, b.cell.home_on_paper(), b.time_cost).cost;
       OrderOptions o;
       o.exact_up_to = 0;
       o.time_limit_ms = 20;
       o.compute_bound = false;
       OrderStats s;
-      order_strokes(strokes, cell.home_on_paper(), time_cost, o, &s);
+      order_strokes(strokes, b.cell.home_on_paper(), b.time_cost, o, &s);
       const double g = (s.pen_up_cost - best) / best;
       sum += g;
       worst = std::max(worst, g);
@@ -191,11 +191,13 @@ int main(int argc, char** argv) {
        << " random instances of 6–11 strokes (20% closed), exact Held–Karp DP as reference: mean gap " << fmt(100 * sum / instances, 3)
        << " %, worst " << fmt(100 * worst, 2) << " %, optimal in " << optimal << " of " << instances << ".\n";
   }
+}
 
-  // ---- scaling -----------------------------------------------------------------------------------
+// Construction and search runtime on 1k...100k random strokes.
+void scaling_section(const Bench& b, std::ostringstream& md) {
   md << "\n## Scaling on random strokes (uniform on the paper, 2-point lines)\n\n"
-        "| strokes | greedy construction ms | time mode total ms (budget " << time_ms << ") | pen-up time vs greedy |\n|---|---|---|---|\n";
-  for (int n : quick ? std::vector<int>{1000, 10000} : std::vector<int>{1000, 10000, 100000}) {
+        "| strokes | greedy construction ms | time mode total ms (budget " << b.time_ms << ") | pen-up time vs greedy |\n|---|---|---|---|\n";
+  for (int n : b.quick ? std::vector<int>{1000, 10000} : std::vector<int>{1000, 10000, 100000}) {
     std::mt19937 rng(9);
     std::uniform_real_distribution<double> u(0, 160), d(-2, 2);
     std::vector<Stroke> strokes{std::size_t(n)};
@@ -204,17 +206,43 @@ int main(int argc, char** argv) {
       s.points = {a, a + Vec2(d(rng), d(rng))};
     }
     const auto t0 = std::chrono::steady_clock::now();
-    const auto steps = greedy_steps(strokes, cell.home_on_paper());
+    const auto steps = greedy_steps(strokes, b.cell.home_on_paper());
     const double greedy_ms = ms_since(t0);
-    const double greedy_cost = Tour(strokes, cell.home_on_paper(), steps).total(time_cost);
+    const double greedy_cost = Tour(strokes, b.cell.home_on_paper(), steps).total(b.time_cost);
     OrderOptions o;
-    o.time_limit_ms = time_ms;
+    o.time_limit_ms = b.time_ms;
     o.compute_bound = false;
     OrderStats s;
-    order_strokes(strokes, cell.home_on_paper(), time_cost, o, &s);
+    order_strokes(strokes, b.cell.home_on_paper(), b.time_cost, o, &s);
     md << "| " << n << " | " << fmt(greedy_ms) << " | " << fmt(s.runtime_ms) << " | " << fmt(s.pen_up_cost / greedy_cost, 3) << " |\n";
     std::cerr << n << " done\n";
   }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Ordering benchmark: modes, gaps and scaling"};
+  std::string shared = std::getenv("AISKETCH_SHARED") ? std::getenv("AISKETCH_SHARED") : "../shared";
+  std::string out, profile_path = std::string(AISKETCH_BENCH_DATA_DIR) + "/robots/uarm_swift_pro_v4.json";
+  double time_ms = 200;
+  bool quick = false;
+  app.add_option("--shared", shared, "Folder with the corpora")->capture_default_str();
+  app.add_option("--out", out, "Write the Markdown report here");
+  app.add_option("--robot", profile_path, "Robot profile")->capture_default_str();
+  app.add_option("--order-time-ms", time_ms, "Budget of the time mode")->capture_default_str();
+  app.add_flag("--quick", quick, "Fewer sketches and no 100k instance");
+  CLI11_PARSE(app, argc, argv);
+
+  const Bench bench(shared, time_ms, quick, load_robot_profile(profile_path));
+  std::ostringstream md;
+  md << "# Ordering benchmark\n\nProfile: " << bench.profile.name << ". Time mode budget " << time_ms
+     << " ms. Pen-up time includes lift and drop (" << fmt(bench.time_cost.lift_and_drop_seconds(), 3)
+     << " s per move, overlapped with the sideways move once the pen is " << bench.profile.pen_clearance_mm << " mm up).\n\n";
+  plotter_section(bench, md);
+  aisketcher_section(bench, md);
+  exact_gap_section(bench, md);
+  scaling_section(bench, md);
 
   std::cout << md.str();
   if (!out.empty()) std::ofstream(out) << md.str();

@@ -19,6 +19,8 @@ cv::Mat sketch_picture(const cv::Mat& ink_mask) {
   return picture;
 }
 
+cv::Mat binary_picture(const cv::Mat& gray, double threshold) { return sketch_picture(ink_mask(gray, threshold)); }
+
 int remove_ink_specks(cv::Mat& ink, int min_area_px) {
   if (min_area_px <= 1 || ink.empty()) return 0;
   cv::Mat labels, stats, centroids;

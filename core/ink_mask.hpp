@@ -14,6 +14,9 @@ cv::Mat ink_mask(const cv::Mat& gray, double threshold);
 // A mask as a binary picture: 0 (black ink) where the mask is set, 255 (paper) elsewhere.
 cv::Mat sketch_picture(const cv::Mat& ink_mask);
 
+// A picture binarized: sketch_picture(ink_mask(gray, threshold)), black ink on white, CV_8UC1 0/255.
+cv::Mat binary_picture(const cv::Mat& gray, double threshold);
+
 // Drops the mask's 8-connected ink components of fewer than min_area_px pixels (dust that only costs
 // pen lifts) and returns how many it dropped; min_area_px ≤ 1 drops nothing.
 int remove_ink_specks(cv::Mat& ink_mask, int min_area_px);

@@ -71,6 +71,109 @@ bool join_inside(const cv::Mat& dist, cv::Point2d a, cv::Point2d b, double depth
   return true;
 }
 
+// The mark (component label) each entry belongs to: the one under it or within entry_reach_px of it; 0 for none.
+std::vector<int> marks_of_entries(const cv::Mat& labels, const SketchRaster& frame, const std::vector<Vec2>& entries_mm, int entry_reach_px) {
+  std::vector<int> entry_mark(entries_mm.size(), 0);
+  const int reach = std::max(0, entry_reach_px);
+  for (std::size_t e = 0; e < entries_mm.size(); ++e) {
+    const Vec2 px = frame.mm_to_px(entries_mm[e]);
+    for (int dy = -reach; dy <= reach && !entry_mark[e]; ++dy)
+      for (int dx = -reach; dx <= reach && !entry_mark[e]; ++dx) {
+        const int x = int(std::floor(px.x())) + dx, y = int(std::floor(px.y())) + dy;
+        if (x >= 0 && y >= 0 && x < labels.cols && y < labels.rows) entry_mark[e] = labels.at<int>(y, x);
+      }
+  }
+  return entry_mark;
+}
+
+// The loop distances inside a mark: the first half a brush in (the traced outline runs through the rim
+// pixels' centres), then one pitch further each time, while some mark is left to cover.
+std::vector<double> loop_offsets(double radius_px, double pitch_px, double deepest_px) {
+  std::vector<double> offsets;
+  for (double d = std::max(0.25, radius_px - 0.5); d < deepest_px; d += pitch_px) offsets.push_back(d);
+  if (offsets.empty()) offsets.push_back(std::max(0.25, deepest_px * 0.5));
+  return offsets;
+}
+
+// The offset loops of one mark, level by level (outermost first): CGAL's straight-skeleton offsets of
+// its outlines, or the distance-transform level sets when CGAL fails on any outline.
+std::vector<std::vector<Loop>> mark_levels(const cv::Mat& comp, const cv::Mat& dist, const std::vector<double>& offsets, double simplify_px,
+                                           MarkFillStats& st) {
+  std::vector<std::vector<Loop>> levels;
+  std::vector<PolygonWithHoles> shapes;
+  bool cgal_ok = outlines::component_outlines(comp, {simplify_px, 0.0}, shapes);
+  for (std::size_t c = 0; c < shapes.size() && cgal_ok; ++c) {
+    std::optional<std::vector<std::vector<Loop>>> got;
+    try {
+      got = cgal_offsets(shapes[c], offsets);
+    } catch (const std::exception&) {
+      got.reset();
+    }
+    if (!got) {
+      cgal_ok = false;
+      break;
+    }
+    for (std::size_t k = 0; k < got->size(); ++k) {
+      if (levels.size() <= k) levels.resize(k + 1);
+      for (auto& loop : (*got)[k]) levels[k].push_back(std::move(loop));
+    }
+  }
+  if (!cgal_ok || levels.empty()) {
+    ++st.raster_fallbacks;
+    levels = raster_offsets(dist, offsets, simplify_px);
+  }
+  return levels;
+}
+
+struct LoopVertex {
+  std::size_t loop = 0, vertex = 0;
+};
+
+// The vertex of the first `outer` loops nearest to `at`, in ROI pixels.
+LoopVertex nearest_outer_vertex(const std::vector<Loop>& loops, std::size_t outer, cv::Point2d at) {
+  LoopVertex got;
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t l = 0; l < outer; ++l)
+    for (std::size_t v = 0; v < loops[l].size(); ++v)
+      if (const double d = cv::norm(loops[l][v] - at); d < best) best = d, got = {l, v};
+  return got;
+}
+
+// One mark's pen paths, outside in: each loop joins the path at its point nearest to where the path
+// stands, while the join stays inside the mark (at least `join_depth` px from paper); otherwise a new
+// path starts. The first path starts at `first` (the vertex nearest the entry, or loop 0's start);
+// path_entry gets `entry` for that path and -1 for the others.
+std::vector<std::vector<cv::Point2d>> chain_loops(const std::vector<Loop>& loops, const cv::Mat& dist, double join_depth, LoopVertex first,
+                                                  int entry, std::vector<int>& path_entry) {
+  std::vector<bool> used(loops.size(), false);
+  std::vector<std::vector<cv::Point2d>> paths;
+  for (std::size_t k = 0; k < loops.size(); ++k) {
+    const std::size_t head = k == 0 ? first.loop : k == first.loop ? 0 : k;
+    if (used[head]) continue;
+    used[head] = true;
+    const std::size_t start = k == 0 ? first.vertex : 0;
+    std::vector<cv::Point2d> path;
+    for (std::size_t j = 0; j <= loops[head].size(); ++j) path.push_back(loops[head][(start + j) % loops[head].size()]);
+    path_entry.push_back(k == 0 ? entry : -1);
+    for (;;) {
+      const cv::Point2d at = path.back();
+      double best = std::numeric_limits<double>::infinity();
+      LoopVertex next;
+      for (std::size_t l = 0; l < loops.size(); ++l) {
+        if (used[l]) continue;
+        for (std::size_t v = 0; v < loops[l].size(); ++v)
+          if (const double d = cv::norm(loops[l][v] - at); d < best) best = d, next = {l, v};
+      }
+      if (!std::isfinite(best) || !join_inside(dist, at, loops[next.loop][next.vertex], join_depth)) break;
+      used[next.loop] = true;
+      const Loop& l = loops[next.loop];
+      for (std::size_t step = 0; step <= l.size(); ++step) path.push_back(l[(next.vertex + step) % l.size()]);
+    }
+    paths.push_back(std::move(path));
+  }
+  return paths;
+}
+
 }  // namespace
 
 std::vector<Stroke> fill_marks(const cv::Mat& marks, const SketchRaster& frame, const MarkFillOptions& o, MarkFillStats* stats,
@@ -81,17 +184,7 @@ std::vector<Stroke> fill_marks(const cv::Mat& marks, const SketchRaster& frame, 
   const double brush_px = o.brush_mm / frame.mm_per_px, radius = 0.5 * brush_px, pitch = std::max(0.5, o.pitch_brushes * brush_px);
   cv::Mat labels, cc_stats, centroids;
   const int n = cv::connectedComponentsWithStats(marks, labels, cc_stats, centroids, 8, CV_32S);
-  // Each entry belongs to the mark under it or within entry_reach_px of it.
-  std::vector<int> entry_mark(entries_mm.size(), 0);
-  const int reach = std::max(0, o.entry_reach_px);
-  for (std::size_t e = 0; e < entries_mm.size(); ++e) {
-    const Vec2 px = frame.mm_to_px(entries_mm[e]);
-    for (int dy = -reach; dy <= reach && !entry_mark[e]; ++dy)
-      for (int dx = -reach; dx <= reach && !entry_mark[e]; ++dx) {
-        const int x = int(std::floor(px.x())) + dx, y = int(std::floor(px.y())) + dy;
-        if (x >= 0 && y >= 0 && x < labels.cols && y < labels.rows) entry_mark[e] = labels.at<int>(y, x);
-      }
-  }
+  const std::vector<int> entry_mark = marks_of_entries(labels, frame, entries_mm, o.entry_reach_px);
   for (int i = 1; i < n; ++i) {
     ++st.marks;
     const cv::Rect box(cc_stats.at<int>(i, cv::CC_STAT_LEFT), cc_stats.at<int>(i, cv::CC_STAT_TOP), cc_stats.at<int>(i, cv::CC_STAT_WIDTH),
@@ -102,91 +195,27 @@ std::vector<Stroke> fill_marks(const cv::Mat& marks, const SketchRaster& frame, 
     cv::distanceTransform(comp, dist, cv::DIST_L2, cv::DIST_MASK_PRECISE);
     double deepest = 0;
     cv::minMaxLoc(dist, nullptr, &deepest);
-    // The first loop half a brush in (the traced outline runs through the rim pixels' centres), then
-    // one pitch further each time, while some mark is left to cover.
-    std::vector<double> offsets;
-    for (double d = std::max(0.25, radius - 0.5); d < deepest; d += pitch) offsets.push_back(d);
-    if (offsets.empty()) offsets.push_back(std::max(0.25, deepest * 0.5));
-
-    std::vector<std::vector<Loop>> levels;
-    std::vector<PolygonWithHoles> shapes;
-    bool cgal_ok = outlines::component_outlines(comp, {o.simplify_px, 0.0}, shapes);
-    for (std::size_t c = 0; c < shapes.size() && cgal_ok; ++c) {
-      std::optional<std::vector<std::vector<Loop>>> got;
-      try {
-        got = cgal_offsets(shapes[c], offsets);
-      } catch (const std::exception&) {
-        got.reset();
-      }
-      if (!got) {
-        cgal_ok = false;
-        break;
-      }
-      for (std::size_t k = 0; k < got->size(); ++k) {
-        if (levels.size() <= k) levels.resize(k + 1);
-        for (auto& loop : (*got)[k]) levels[k].push_back(std::move(loop));
-      }
-    }
-    if (!cgal_ok || levels.empty()) {
-      ++st.raster_fallbacks;
-      levels = raster_offsets(dist, offsets, o.simplify_px);
-    }
-
-    // Outside in: each loop joins the path at its point nearest to where the path stands, while the
-    // join stays inside the mark; otherwise a new path starts.
+    const std::vector<std::vector<Loop>> levels = mark_levels(comp, dist, loop_offsets(radius, pitch, deepest), o.simplify_px, st);
+    const std::size_t outer = levels.empty() ? 0 : levels.front().size();
     std::vector<Loop> loops;
-    for (auto& level : levels)
-      for (auto& loop : level) loops.push_back(std::move(loop));
+    for (const auto& level : levels) loops.insert(loops.end(), level.begin(), level.end());
     st.loops += int(loops.size());
-    std::vector<bool> used(loops.size(), false);
-    std::vector<std::vector<cv::Point2d>> paths;
-    // With an entry, the first path starts on the outermost loop nearest to it.
+
     int entry = -1;
     for (std::size_t e = 0; e < entries_mm.size() && entry < 0; ++e)
       if (entry_mark[e] == i) entry = int(e);
-    std::size_t first_loop = 0, first_vertex = 0;
+    LoopVertex first;
     if (entry >= 0 && !loops.empty()) {
       const Vec2 px = frame.mm_to_px(entries_mm[std::size_t(entry)]);
-      const cv::Point2d at(px.x() - roi.x, px.y() - roi.y);
-      double best = std::numeric_limits<double>::infinity();
-      const std::size_t outer = levels.empty() ? loops.size() : levels.front().size();
-      for (std::size_t l = 0; l < outer; ++l)
-        for (std::size_t v = 0; v < loops[l].size(); ++v)
-          if (const double d = cv::norm(loops[l][v] - at); d < best) best = d, first_loop = l, first_vertex = v;
+      first = nearest_outer_vertex(loops, outer, cv::Point2d(px.x() - roi.x, px.y() - roi.y));
     }
     std::vector<int> path_entry;
-    for (std::size_t k = 0; k < loops.size(); ++k) {
-      const std::size_t first = k == 0 ? first_loop : k == first_loop ? 0 : k;
-      if (used[first]) continue;
-      used[first] = true;
-      const std::size_t start = k == 0 ? first_vertex : 0;
-      std::vector<cv::Point2d> path;
-      for (std::size_t j = 0; j <= loops[first].size(); ++j) path.push_back(loops[first][(start + j) % loops[first].size()]);
-      path_entry.push_back(k == 0 ? entry : -1);
-      for (;;) {
-        const cv::Point2d at = path.back();
-        double best = std::numeric_limits<double>::infinity();
-        std::size_t best_loop = 0, best_vertex = 0;
-        for (std::size_t l = 0; l < loops.size(); ++l) {
-          if (used[l]) continue;
-          for (std::size_t v = 0; v < loops[l].size(); ++v) {
-            const double d = cv::norm(loops[l][v] - at);
-            if (d < best) best = d, best_loop = l, best_vertex = v;
-          }
-        }
-        if (!std::isfinite(best) || !join_inside(dist, at, loops[best_loop][best_vertex], std::max(0.5, radius - 1.0))) break;
-        used[best_loop] = true;
-        const Loop& l = loops[best_loop];
-        for (std::size_t step = 0; step <= l.size(); ++step) path.push_back(l[(best_vertex + step) % l.size()]);
-      }
-      paths.push_back(std::move(path));
-    }
+    const auto paths = chain_loops(loops, dist, std::max(0.5, radius - 1.0), first, entry, path_entry);
     for (std::size_t p = 0; p < paths.size(); ++p) {
-      const auto& path = paths[p];
       if (entry_of_path) entry_of_path->push_back(path_entry[p]);
       Stroke s;
       s.kind = StrokeKind::Fill;
-      for (const cv::Point2d& q : path) s.points.push_back(frame.px_to_mm(Vec2(q.x + roi.x, q.y + roi.y)));
+      for (const cv::Point2d& q : paths[p]) s.points.push_back(frame.px_to_mm(Vec2(q.x + roi.x, q.y + roi.y)));
       out.push_back(std::move(s));
       ++st.paths;
     }

@@ -7,6 +7,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "core/ink_mask.hpp"
+#include "core/named_enum.hpp"
 #include "planning/ink_coverage.hpp"
 #include "planning/ink_split.hpp"
 #include "planning/medial_axis.hpp"
@@ -73,13 +74,7 @@ const std::vector<std::string>& extractor_method_names() {
 std::string to_string(ExtractorMethod method) { return extractor_method_names().at(std::size_t(method)); }
 
 ExtractorMethod parse_extractor_method(const std::string& name) {
-  const auto& names = extractor_method_names();
-  std::string all;
-  for (std::size_t i = 0; i < names.size(); ++i) {
-    if (names[i] == name) return ExtractorMethod(i);
-    all += std::string(all.empty() ? "" : ", ") + "'" + names[i] + "'";
-  }
-  throw std::invalid_argument("extractor must be one of " + all + ", not '" + name + "'");
+  return parse_named<ExtractorMethod>(name, extractor_method_names(), "extractor");
 }
 
 const char* extractor_description(ExtractorMethod method) {

@@ -7,6 +7,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/named_enum.hpp"
+
 namespace aisketch {
 
 const char* to_string(MotionPhase phase) {
@@ -19,21 +21,16 @@ const char* to_string(MotionPhase phase) {
   return "?";
 }
 
-TrajectoryDetail parse_trajectory_detail(const std::string& name) {
-  for (TrajectoryDetail d : {TrajectoryDetail::full, TrajectoryDetail::waypoints, TrajectoryDetail::none}) {
-    if (name == to_string(d)) return d;
-  }
-  throw std::invalid_argument("trajectory must be 'full', 'waypoints' or 'none', not '" + name + "'");
+const std::vector<std::string>& trajectory_detail_names() {
+  static const std::vector<std::string> names = {"full", "waypoints", "none"};
+  return names;
 }
 
-const char* to_string(TrajectoryDetail detail) {
-  switch (detail) {
-    case TrajectoryDetail::full: return "full";
-    case TrajectoryDetail::waypoints: return "waypoints";
-    case TrajectoryDetail::none: return "none";
-  }
-  return "?";
+TrajectoryDetail parse_trajectory_detail(const std::string& name) {
+  return parse_named<TrajectoryDetail>(name, trajectory_detail_names(), "trajectory");
 }
+
+const char* to_string(TrajectoryDetail detail) { return trajectory_detail_names().at(std::size_t(detail)).c_str(); }
 
 void write_trajectory_json(std::ostream& os, const Trajectory& trajectory, const std::string& robot_name, TrajectoryDetail detail) {
   const PhaseTimes times = trajectory.phase_times();

@@ -5,6 +5,7 @@
 
 #include <ostream>
 #include <string>
+#include <vector>
 
 #include "core/trajectory.hpp"
 
@@ -14,6 +15,7 @@ enum class TrajectoryDetail { full, waypoints, none };
 constexpr TrajectoryDetail kDefaultTrajectoryDetail = TrajectoryDetail::full;
 TrajectoryDetail parse_trajectory_detail(const std::string& name);  // throws std::invalid_argument naming the choices
 const char* to_string(TrajectoryDetail detail);
+const std::vector<std::string>& trajectory_detail_names();  // in enum order
 
 void write_trajectory_json(std::ostream& out, const Trajectory& trajectory, const std::string& robot_name,
                            TrajectoryDetail detail = TrajectoryDetail::full);

@@ -5,6 +5,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/named_enum.hpp"
 #include "solvers/exact_order.hpp"
 #include "solvers/greedy_order.hpp"
 #include "solvers/local_search.hpp"
@@ -18,14 +19,7 @@ const std::vector<std::string>& order_mode_names() {
   return names;
 }
 
-OrderMode parse_order_mode(const std::string& name) {
-  const auto& n = order_mode_names();
-  for (std::size_t i = 0; i < n.size(); ++i)
-    if (n[i] == name) return OrderMode(i);
-  std::string all;
-  for (const auto& x : n) all += (all.empty() ? "" : ", ") + x;
-  throw std::invalid_argument("unknown order mode '" + name + "' (one of: " + all + ")");
-}
+OrderMode parse_order_mode(const std::string& name) { return parse_named<OrderMode>(name, order_mode_names(), "order"); }
 
 std::string to_string(OrderMode mode) { return order_mode_names().at(std::size_t(mode)); }
 

@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "core/named_enum.hpp"
+
 namespace aisketch {
 
 const std::vector<std::string>& timing_mode_names() {
@@ -11,11 +13,6 @@ const std::vector<std::string>& timing_mode_names() {
 
 std::string to_string(TimingMode mode) { return timing_mode_names().at(std::size_t(mode)); }
 
-TimingMode parse_timing_mode(const std::string& name) {
-  const auto& names = timing_mode_names();
-  for (std::size_t i = 0; i < names.size(); ++i)
-    if (names[i] == name) return TimingMode(i);
-  throw std::invalid_argument("timing must be 'optimal' or 'trapezoid', not '" + name + "'");
-}
+TimingMode parse_timing_mode(const std::string& name) { return parse_named<TimingMode>(name, timing_mode_names(), "timing"); }
 
 }  // namespace aisketch

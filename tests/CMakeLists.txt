@@ -35,7 +35,7 @@ function(aisketch_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 RUN_SERIAL ${serial} LABELS ${T_LABEL})
 endfunction()
 
-aisketch_test(core_tests LABEL unit SOURCES ink_mask_test.cpp LIBS aisketch_core opencv_imgproc)
+aisketch_test(core_tests LABEL unit SOURCES ink_mask_test.cpp named_enum_test.cpp LIBS aisketch_core opencv_imgproc)
 aisketch_test(kinematics_tests LABEL unit SOURCES kinematics_test.cpp robot_profile_test.cpp robot_models_test.cpp LIBS aisketch_kinematics)
 aisketch_test(planning_tests LABEL unit SOURCES raster_input_test.cpp stroke_extraction_test.cpp svg_reader_test.cpp svg_limits_test.cpp thinning_tracer_test.cpp trail_cover_test.cpp trail_joins_test.cpp pen_up_router_test.cpp LIBS aisketch_planning aisketch_robot aisketch_solvers aisketch_io opencv_imgproc opencv_imgcodecs opencv_ximgproc)
 aisketch_test(solvers_tests LABEL unit SOURCES greedy_order_test.cpp optimal_timing_test.cpp stroke_order_test.cpp trapezoid_timing_test.cpp LIBS aisketch_solvers_ipopt aisketch_kinematics)

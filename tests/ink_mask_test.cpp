@@ -87,5 +87,21 @@ TEST(InkMask, RandomMasksKeepExactlyTheComponentsAtLeastTheArea) {
   }
 }
 
+TEST(InkMask, BinaryPictureIsTheMaskAsAPicture) {
+  std::mt19937 rng(29);
+  for (int trial = 0; trial < 40; ++trial) {
+    cv::Mat gray(std::uniform_int_distribution<int>(1, 40)(rng), std::uniform_int_distribution<int>(1, 40)(rng), CV_8UC1);
+    cv::randu(gray, 0, 256);
+    const double t = std::uniform_real_distribution<double>(0.0, 1.0)(rng);
+    const cv::Mat picture = binary_picture(gray, t), mask = ink_mask(gray, t);
+    ASSERT_EQ(picture.type(), CV_8UC1);
+    for (int y = 0; y < gray.rows; ++y)
+      for (int x = 0; x < gray.cols; ++x) {
+        ASSERT_EQ(picture.at<uchar>(y, x), gray.at<uchar>(y, x) < t * 255 ? 0 : 255) << "trial " << trial;
+        ASSERT_EQ(picture.at<uchar>(y, x), mask.at<uchar>(y, x) ? 0 : 255) << "trial " << trial;
+      }
+  }
+}
+
 }  // namespace
 }  // namespace aisketch

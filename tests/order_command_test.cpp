@@ -63,7 +63,8 @@ TEST_F(OrderCommand, BadInputIsRefused) {
   EXPECT_FALSE(fs::exists(dir / "o.svg"));
   r = testing::run_aisketch({"order", write("ok.svg", random_svg(1, 3)), "-o", (dir / "o.svg").string(), "--order", "fastest", "-q"});
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("unknown order mode"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--order must be 'file'"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("not 'fastest'"), std::string::npos) << r.err;
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 
 #include "core/ink_mask.hpp"
 #include "core/input_error.hpp"
+#include "core/named_enum.hpp"
 #include "io/image_file.hpp"
 #include "vision/sketch_postprocess.hpp"
 
@@ -68,11 +69,13 @@ PortraitPipeline::PortraitPipeline(PortraitOptions options, std::unique_ptr<Sket
   }
 }
 
+const std::vector<std::string>& background_mode_names() {
+  static const std::vector<std::string> names = {"auto", "keep", "remove"};
+  return names;
+}
+
 BackgroundMode parse_background_mode(const std::string& name) {
-  if (name == "auto") return BackgroundMode::automatic;
-  if (name == "keep") return BackgroundMode::keep;
-  if (name == "remove") return BackgroundMode::remove;
-  throw InputError("--background must be 'auto', 'keep' or 'remove', not '" + name + "'");
+  return parse_named<BackgroundMode, InputError>(name, background_mode_names(), "--background");
 }
 
 PortraitResult PortraitPipeline::run(const cv::Mat& photo) const { return synthesize(preprocess(photo)); }
@@ -114,7 +117,7 @@ PortraitResult PortraitPipeline::synthesize(PortraitResult r) const {
   cv::Mat hair;
   if (options_.hair_style > 0 && !r.universal) {
     const int style = (options_.hair_style - 1) % synthesizer_->style_count();
-    hair = sketch_picture(ink_mask(style < options_.alternatives ? raw[std::size_t(style)] : synthesizer_->synthesize(r.portrait, style), options_.threshold));
+    hair = binary_picture(style < options_.alternatives ? raw[std::size_t(style)] : synthesizer_->synthesize(r.portrait, style), options_.threshold);
   }
   std::array<std::optional<LocalSketch>, 2> brows;
   if (brows_ && !r.universal) brows = brows_->sketch_brows(r.aligned, *r.aligned_landmarks);

@@ -36,6 +36,7 @@ cv::Mat decode_photo(const std::string& bytes, const std::string& name, const Ph
 // photographed; only a cluttered one (clutter above the limit) is removed. keep/remove force either.
 enum class BackgroundMode { automatic, keep, remove };
 BackgroundMode parse_background_mode(const std::string& name);  // "auto", "keep" or "remove"; InputError otherwise
+const std::vector<std::string>& background_mode_names();        // in enum order
 
 struct PortraitOptions {
   FaceDetectorOptions detector;

@@ -19,7 +19,7 @@ cv::Mat replace_brows(const cv::Mat& sketch, const cv::Mat& classes, const std::
     if (r.area() == 0) continue;
     cv::Mat region = class_mask(classes, {cls[i]});
     cv::dilate(region, region, cv::getStructuringElement(cv::MORPH_ELLIPSE, {7, 7}));
-    cv::Mat local = sketch_picture(ink_mask(brows[i]->sketch, 0.5));
+    cv::Mat local = binary_picture(brows[i]->sketch, 0.5);
     cv::Mat ink = local == 0, thin;
     cv::ximgproc::thinning(ink, thin, cv::ximgproc::THINNING_GUOHALL);
     cv::Mat pasted(sketch.size(), CV_8UC1, cv::Scalar(255));

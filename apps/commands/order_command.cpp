@@ -43,7 +43,7 @@ int run_order(const OrderArgs& a) {
   try {
     options.mode = parse_order_mode(a.order);
   } catch (const std::invalid_argument& e) {
-    throw InputError(e.what());
+    throw InputError(std::string("--") + e.what());
   }
   options.time_limit_ms = a.time_ms;
   options.seed = a.seed;

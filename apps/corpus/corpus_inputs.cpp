@@ -5,17 +5,18 @@
 #include <set>
 
 #include "core/input_error.hpp"
+#include "core/named_enum.hpp"
 
 namespace aisketch {
 
 namespace fs = std::filesystem;
 
-InputKind parse_input_kind(const std::string& from) {
-  if (from == "sketch") return InputKind::Sketch;
-  if (from == "svg") return InputKind::Svg;
-  if (from == "photo") return InputKind::Photo;
-  throw InputError("--from must be photo, sketch or svg, not '" + from + "'");
+const std::vector<std::string>& input_kind_names() {
+  static const std::vector<std::string> names = {"sketch", "svg", "photo"};
+  return names;
 }
+
+InputKind parse_input_kind(const std::string& from) { return parse_named<InputKind, InputError>(from, input_kind_names(), "--from"); }
 
 namespace {
 

@@ -10,6 +10,7 @@ namespace aisketch {
 
 enum class InputKind { Sketch, Svg, Photo };
 InputKind parse_input_kind(const std::string& from);  // "sketch", "svg", "photo"; InputError otherwise
+const std::vector<std::string>& input_kind_names();     // in enum order
 
 struct InputFile {
   std::string id;  // e.g. "aisketcher/with_preprocessing/a1_final.jpg"

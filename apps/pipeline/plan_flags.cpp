@@ -46,7 +46,7 @@ PlanOptions plan_options_from(const PlanFlags& f, const std::string& input) {
   try {
     options.order.mode = parse_order_mode(f.order);
   } catch (const std::invalid_argument& e) {
-    throw InputError(e.what());
+    throw InputError(std::string("--") + e.what());
   }
   options.order.time_limit_ms = f.order_time_ms;
   options.order.seed = f.seed;

@@ -59,7 +59,7 @@ std::vector<std::vector<PatchPair>> cut_pairs(const BrowTrainingSettings& st, st
     for (int brow = 0; brow < 2; ++brow) {
       const cv::Rect box = brow_box(*lm, brow);
       cv::Mat s;
-      sketch_picture(ink_mask(cut_patch(sketch, box, st.patch), 0.5)).convertTo(s, CV_32F, 2.0 / 255.0, -1.0);
+      binary_picture(cut_patch(sketch, box, st.patch), 0.5).convertTo(s, CV_32F, 2.0 / 255.0, -1.0);
       face.push_back({normalize_photo_patch(cut_patch(photo, box, st.patch)), s});
     }
     out.push_back(std::move(face));
