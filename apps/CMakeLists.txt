@@ -18,7 +18,7 @@ add_library(aisketch_pipeline STATIC
   pipeline/synthesis_module.cpp)
 target_link_libraries(aisketch_pipeline
   PUBLIC aisketch_planning aisketch_vision aisketch_robot aisketch_solvers aisketch_io CLI11::CLI11 opencv_imgproc
-  PRIVATE opencv_imgcodecs Threads::Threads OpenSSL::Crypto ${CMAKE_DL_LIBS})
+  PRIVATE Threads::Threads OpenSSL::Crypto ${CMAKE_DL_LIBS})
 target_compile_definitions(aisketch_pipeline PRIVATE AISKETCH_DEFAULT_DATA_DIR="${AISKETCH_DATA_DIR}" AISKETCH_DEFAULT_WEB_DIR="${PROJECT_SOURCE_DIR}/web"
   AISKETCH_DEFAULT_TORCH_MODULE_DIR="${CMAKE_BINARY_DIR}/apps")
 aisketch_warnings(aisketch_pipeline)
@@ -44,7 +44,7 @@ add_library(aisketch_station STATIC
   station/secrets.cpp
   station/station_server.cpp
   station/terminal_protocol.cpp)
-target_link_libraries(aisketch_station PUBLIC aisketch_pipeline PkgConfig::HTTPLIB SQLite::SQLite3 PRIVATE Threads::Threads OpenSSL::Crypto opencv_imgcodecs)
+target_link_libraries(aisketch_station PUBLIC aisketch_pipeline PkgConfig::HTTPLIB SQLite::SQLite3 PRIVATE Threads::Threads OpenSSL::Crypto)
 aisketch_warnings(aisketch_station)
 
 add_library(aisketch_commands STATIC
@@ -64,7 +64,7 @@ add_library(aisketch_commands STATIC
   commands/tradeoff_command.cpp
   commands/train_command.cpp
   commands/train_config.cpp)
-target_link_libraries(aisketch_commands PUBLIC aisketch_corpus aisketch_station PRIVATE Threads::Threads opencv_imgcodecs)
+target_link_libraries(aisketch_commands PUBLIC aisketch_corpus aisketch_station PRIVATE Threads::Threads)
 aisketch_warnings(aisketch_commands)
 
 # Everything the binary links, for the tests and benchmarks that drive whole commands.

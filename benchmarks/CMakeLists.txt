@@ -24,7 +24,7 @@ target_link_libraries(bench_strokes PRIVATE aisketch_app CLI11::CLI11)
 target_compile_definitions(bench_strokes PRIVATE AISKETCH_BENCH_DATA_DIR="${AISKETCH_DATA_DIR}")
 
 add_executable(bench_synthesis bench_synthesis.cpp)
-target_link_libraries(bench_synthesis PRIVATE aisketch_app aisketch_synthesis CLI11::CLI11 opencv_imgcodecs)
+target_link_libraries(bench_synthesis PRIVATE aisketch_app aisketch_synthesis aisketch_vision_eval CLI11::CLI11 opencv_imgcodecs)
 target_compile_definitions(bench_synthesis PRIVATE AISKETCH_BENCH_DATA_DIR="${AISKETCH_DATA_DIR}")
 
 add_executable(bench_firmware bench_firmware.cpp)

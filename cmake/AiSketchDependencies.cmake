@@ -26,6 +26,10 @@ macro(aisketch_find_pkgconfig prefix module debian_package)
 endmacro()
 
 aisketch_find_package(OpenCV "libopencv-dev and libopencv-contrib-dev" 4 COMPONENTS core imgproc imgcodecs ximgproc)
+# PNG and JPEG are read and written with libpng and libjpeg directly (io/png_codec, io/jpeg_codec), so
+# the aisketch binary never loads OpenCV's imgcodecs and the hundred libraries behind it.
+aisketch_find_package(PNG "libpng-dev")
+aisketch_find_package(JPEG "libjpeg-dev")
 aisketch_find_package(Eigen3 "libeigen3-dev" 3.4 NO_MODULE)
 aisketch_find_package(Boost "libboost-dev" 1.74)
 aisketch_find_package(CGAL "libcgal-dev")
@@ -47,7 +51,6 @@ endif()
 
 if(AISKETCH_BUILD_TESTS)
   aisketch_find_package(GTest "libgtest-dev and libgmock-dev")
-  aisketch_find_package(JPEG "libjpeg-dev")  # the tests write CMYK JPEGs, which OpenCV cannot
 endif()
 if(AISKETCH_BUILD_BENCHMARKS)
   aisketch_find_package(benchmark "libbenchmark-dev")

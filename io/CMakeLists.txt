@@ -1,11 +1,17 @@
 # Files in, checked: image files decoded to 8-bit pixels and JSON configuration read field by field
 # (ConfigError naming the bad field). Below every module that reads files: kinematics (robot
 # profiles), planning (raster sketches), vision (photos) and the apps (training configs).
+# PNG and JPEG go through libpng and libjpeg; other formats through OpenCV's imgcodecs, opened with
+# dlopen only when such a file arrives (io/opencv_decoder).
 add_library(aisketch_io STATIC
   image_file.cpp
-  json_fields.cpp)
+  jpeg_codec.cpp
+  json_fields.cpp
+  opencv_decoder.cpp
+  png_codec.cpp)
 target_link_libraries(aisketch_io
   PUBLIC aisketch_core opencv_core nlohmann_json::nlohmann_json
-  PRIVATE opencv_imgproc opencv_imgcodecs)
+  PRIVATE opencv_imgproc PNG::PNG JPEG::JPEG ${CMAKE_DL_LIBS})
+target_compile_definitions(aisketch_io PRIVATE AISKETCH_IMGCODECS_SONAME="$<TARGET_SONAME_FILE_NAME:opencv_imgcodecs>")
 aisketch_warnings(aisketch_io)
 set_target_properties(aisketch_io PROPERTIES POSITION_INDEPENDENT_CODE ON)

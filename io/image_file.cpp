@@ -1,14 +1,18 @@
 #include "io/image_file.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <cstdint>
 #include <fstream>
 #include <sstream>
 
 #include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "core/input_error.hpp"
+#include "io/jpeg_codec.hpp"
+#include "io/opencv_decoder.hpp"
+#include "io/png_codec.hpp"
 
 namespace aisketch {
 
@@ -175,6 +179,18 @@ cv::Mat apply_exif_orientation(const cv::Mat& img, int orientation) {
   return out;
 }
 
+void write_image_file(const std::string& path, const cv::Mat& image) {
+  std::string ext = path.substr(std::min(path.size(), path.find_last_of('.') == std::string::npos ? path.size() : path.find_last_of('.')));
+  for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+  std::string bytes;
+  if (ext == ".png") bytes = encode_png(image);
+  else if (ext == ".jpg" || ext == ".jpeg") bytes = encode_jpeg(image, 95);
+  else throw std::runtime_error("'" + path + "': images are written as .png or .jpg");
+  std::ofstream out(path, std::ios::binary);
+  out.write(bytes.data(), std::streamsize(bytes.size()));
+  if (!out) throw std::runtime_error("cannot write '" + path + "'");
+}
+
 cv::Mat read_image_file(const std::string& path, const ImageReadOptions& options) {
   return decode_image_bytes(read_whole_file(path), path, options);
 }
@@ -195,11 +211,14 @@ cv::Mat decode_image_bytes(const std::string& bytes, const std::string& path, co
        << " megapixels); the limit is " << options.max_megapixels;
     throw InputError(os.str());
   }
-  cv::Mat raw;
-  try {
-    raw = cv::imdecode(cv::Mat(1, int(bytes.size()), CV_8UC1, const_cast<char*>(bytes.data())), cv::IMREAD_UNCHANGED);
-  } catch (const cv::Exception&) {
-    raw.release();
+  bool other_colours = false;
+  cv::Mat raw = header.format == "png" ? decode_png(bytes) : header.format == "jpeg" ? decode_jpeg(bytes, &other_colours) : cv::Mat();
+  if (header.format != "png" && (header.format != "jpeg" || other_colours)) {
+    try {
+      raw = decode_with_opencv(bytes);
+    } catch (const std::runtime_error& e) {
+      throw std::runtime_error("'" + path + "': no decoder for " + header.format + " images: " + e.what());
+    }
   }
   if (raw.empty()) throw InputError("'" + path + "': the " + header.format + " data cannot be decoded (corrupt or truncated)");
 

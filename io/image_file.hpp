@@ -30,6 +30,10 @@ cv::Mat read_image_file(const std::string& path, const ImageReadOptions& options
 // The same for bytes already in memory (an upload); `name` only labels the messages.
 cv::Mat decode_image_bytes(const std::string& bytes, const std::string& name, const ImageReadOptions& options = {});
 
+// Writes a PNG (.png) or a JPEG (.jpg, .jpeg; quality 95, as cv::imwrite's default) chosen by the
+// path's extension; throws std::runtime_error naming the file when it cannot.
+void write_image_file(const std::string& path, const cv::Mat& image);
+
 // Turns stored pixels upright for an EXIF orientation value (1…8).
 cv::Mat apply_exif_orientation(const cv::Mat& img, int orientation);
 

@@ -21,5 +21,5 @@ add_library(aisketch_planning STATIC
   trail_joins.cpp)
 target_link_libraries(aisketch_planning
   PUBLIC aisketch_kinematics opencv_core
-  PRIVATE aisketch_io opencv_imgproc opencv_ximgproc Boost::headers CGAL::CGAL aisketch::ompl fcl)
+  PRIVATE aisketch_io opencv_imgproc Boost::headers CGAL::CGAL aisketch::ompl fcl)
 aisketch_warnings(aisketch_planning)

@@ -1,15 +1,14 @@
 #include "planning/thinning_tracer.hpp"
 
-#include <unordered_map>
-
-#include "planning/stroke_ends.hpp"
-#include "planning/trail_cover.hpp"
-
 #include <array>
+#include <unordered_map>
 #include <unordered_set>
 
 #include <opencv2/imgproc.hpp>
-#include <opencv2/ximgproc.hpp>
+
+#include "core/ink_thinning.hpp"
+#include "planning/stroke_ends.hpp"
+#include "planning/trail_cover.hpp"
 
 namespace aisketch {
 
@@ -172,10 +171,9 @@ std::vector<Vec2> chain_to_mm(const std::vector<cv::Point>& pixels, bool closed,
 std::vector<Stroke> extract_strokes_by_thinning(const SketchRaster& sketch, const ThinningTracerOptions& options, std::size_t* floor) {
   std::vector<Stroke> strokes;
   if (sketch.ink.empty() || cv::countNonZero(sketch.ink) == 0) return strokes;
-  cv::Mat padded, skeleton;
+  cv::Mat padded;
   cv::copyMakeBorder(sketch.ink, padded, 1, 1, 1, 1, cv::BORDER_CONSTANT, cv::Scalar(0));
-  cv::ximgproc::thinning(padded, skeleton, cv::ximgproc::THINNING_GUOHALL);
-  skeleton = skeleton(cv::Rect(1, 1, sketch.ink.cols, sketch.ink.rows)).clone();
+  const cv::Mat skeleton = thin_ink(padded)(cv::Rect(1, 1, sketch.ink.cols, sketch.ink.rows)).clone();
 
   std::vector<bool> closed;
   const auto chains = trace_skeleton(skeleton, &closed);

@@ -35,6 +35,8 @@ bin="$prefix/bin/aisketch"
 [ -x "$bin" ] || fail "$bin is missing"
 [ -f "$prefix/lib/aisketch/libaisketch_torch.so" ] || fail "the networks' module $prefix/lib/aisketch/libaisketch_torch.so is missing"
 if ldd "$bin" | grep -q libtorch; then fail "$bin links libtorch itself (it belongs in the module only)"; fi
+# OpenCV's imgcodecs (GDAL, GDCM and a hundred more) and ximgproc/video cost ~0.15 s of every start.
+if ldd "$bin" | grep -Eq 'libopencv_(imgcodecs|ximgproc|video)\.|libgdal'; then fail "$bin loads OpenCV's imgcodecs, ximgproc or video at start"; fi
 share="$prefix/share/aisketch"
 for f in data/robots/uarm_swift_pro_v4.json data/models/adain_sketch.safetensors data/models/cd-vgg19-16x/encoder4_distilled.safetensors \
          data/models/cd-vgg19-16x/LICENSE data/fixtures/astronaut.jpg web/index.html; do

@@ -11,11 +11,16 @@ add_library(aisketch_vision STATIC
   portrait_pipeline.cpp
   safetensors_reader.cpp
   safetensors_writer.cpp
-  sketch_agreement.cpp
   sketch_postprocess.cpp
   xdog_synthesizer.cpp)
 target_link_libraries(aisketch_vision
   PUBLIC aisketch_io opencv_core opencv_imgproc
-  PRIVATE opencv_imgcodecs opencv_ximgproc opencv_video Threads::Threads nlohmann_json::nlohmann_json dlib::dlib)
+  PRIVATE Threads::Threads nlohmann_json::nlohmann_json dlib::dlib)
 aisketch_warnings(aisketch_vision)
 set_target_properties(aisketch_vision PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# Agreement of a sketch with a reference (ECC registration, centre-line F): the benchmarks' and tests'
+# measure, kept out of the binary so it does not load opencv_video and the libraries behind it.
+add_library(aisketch_vision_eval STATIC sketch_agreement.cpp)
+target_link_libraries(aisketch_vision_eval PUBLIC aisketch_core opencv_core PRIVATE opencv_imgproc opencv_video)
+aisketch_warnings(aisketch_vision_eval)

@@ -2,7 +2,8 @@
 
 #include <opencv2/imgproc.hpp>
 #include <opencv2/video/tracking.hpp>
-#include <opencv2/ximgproc.hpp>
+
+#include "core/ink_thinning.hpp"
 
 namespace aisketch {
 
@@ -19,11 +20,7 @@ cv::Mat blurred(const cv::Mat& ink) {
 
 cv::Matx33d to33(const cv::Matx23d& m) { return {m(0, 0), m(0, 1), m(0, 2), m(1, 0), m(1, 1), m(1, 2), 0, 0, 1}; }
 
-cv::Mat thin(const cv::Mat& ink) {
-  cv::Mat t;
-  cv::ximgproc::thinning(ink, t, cv::ximgproc::THINNING_GUOHALL);
-  return t;
-}
+cv::Mat thin(const cv::Mat& ink) { return thin_ink(ink); }
 
 }  // namespace
 

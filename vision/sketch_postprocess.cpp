@@ -3,9 +3,9 @@
 #include <vector>
 
 #include <opencv2/imgproc.hpp>
-#include <opencv2/ximgproc.hpp>
 
 #include "core/ink_mask.hpp"
+#include "core/ink_thinning.hpp"
 #include "vision/face_parsing.hpp"
 
 namespace aisketch {
@@ -20,8 +20,7 @@ cv::Mat replace_brows(const cv::Mat& sketch, const cv::Mat& classes, const std::
     cv::Mat region = class_mask(classes, {cls[i]});
     cv::dilate(region, region, cv::getStructuringElement(cv::MORPH_ELLIPSE, {7, 7}));
     cv::Mat local = binary_picture(brows[i]->sketch, 0.5);
-    cv::Mat ink = local == 0, thin;
-    cv::ximgproc::thinning(ink, thin, cv::ximgproc::THINNING_GUOHALL);
+    const cv::Mat thin = thin_ink(local == 0);
     cv::Mat pasted(sketch.size(), CV_8UC1, cv::Scalar(255));
     cv::Mat placed = ~thin;
     placed(r - brows[i]->region.tl()).copyTo(pasted(r));

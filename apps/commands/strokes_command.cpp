@@ -5,13 +5,13 @@
 #include <memory>
 
 #include <nlohmann/json.hpp>
-#include <opencv2/imgcodecs.hpp>
 
 #include "apps/commands/command_guard.hpp"
 #include "apps/pipeline/data_paths.hpp"
 #include "apps/pipeline/exit_codes.hpp"
 #include "apps/pipeline/output_dir.hpp"
 #include "io/json_fields.hpp"
+#include "io/png_codec.hpp"
 #include "kinematics/workcell.hpp"
 #include "planning/fidelity.hpp"
 #include "core/input_error.hpp"
@@ -86,9 +86,7 @@ int run_strokes(const StrokesArgs& a) {
                                  {"extraction_ms", ms},
                                  {"warnings", extracted.warnings}};
   out.write("strokes.json", nlohmann::json{{"format", "aisketch-strokes"}, {"version", 1}, {"report", report}, {"strokes", list}}.dump() + "\n");
-  std::vector<uchar> png;
-  cv::imencode(".png", f.overlay, png);
-  out.write("overlay.png", std::string(png.begin(), png.end()));
+  out.write("overlay.png", encode_png(f.overlay));
   out.commit();
   if (a.json) std::cout << report.dump(2) << std::endl;
   else

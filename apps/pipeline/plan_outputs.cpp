@@ -5,13 +5,13 @@
 #include <iostream>
 #include <sstream>
 
-#include <opencv2/imgcodecs.hpp>
 
 #include "apps/pipeline/data_paths.hpp"
 #include "apps/pipeline/exit_codes.hpp"
 #include "apps/pipeline/plan_report.hpp"
 #include "kinematics/workcell.hpp"
 #include "planning/stroke_renderer.hpp"
+#include "io/png_codec.hpp"
 #include "planning/svg_writer.hpp"
 #include "robot/trajectory_json.hpp"
 #include "robot/firmware_time_estimator.hpp"
@@ -19,11 +19,7 @@
 
 namespace aisketch {
 
-std::string png_bytes(const cv::Mat& img) {
-  std::vector<uchar> buf;
-  if (!cv::imencode(".png", img, buf)) throw std::runtime_error("cannot encode a PNG image");
-  return std::string(buf.begin(), buf.end());
-}
+std::string png_bytes(const cv::Mat& img) { return encode_png(img); }
 
 nlohmann::json firmware_estimate_report(const std::string& gcode, const Trajectory& trajectory, const RobotProfile& profile) {
   if (profile.gcode.dialect != "uarm_swift_pro_4") return {{"modelled", false}, {"why", "the firmware model covers uarm_swift_pro_4 only"}};

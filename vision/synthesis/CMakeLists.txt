@@ -22,7 +22,7 @@ add_library(aisketch_synthesis STATIC
   vgg_network.cpp)
 target_link_libraries(aisketch_synthesis
   PUBLIC aisketch_vision opencv_core
-  PRIVATE torch opencv_imgproc opencv_imgcodecs nlohmann_json::nlohmann_json Eigen3::Eigen)
+  PRIVATE torch opencv_imgproc nlohmann_json::nlohmann_json Eigen3::Eigen)
 aisketch_warnings(aisketch_synthesis)
 
 # Position-independent, since the plugin module below links it (and what it links: vision, core).

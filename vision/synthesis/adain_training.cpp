@@ -6,10 +6,10 @@
 #include <stdexcept>
 
 #include <nlohmann/json.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "core/input_error.hpp"
+#include "io/image_file.hpp"
 #include "vision/safetensors_writer.hpp"
 #include "vision/synthesis/adain.hpp"
 #include "vision/synthesis/adain_model_file.hpp"
@@ -237,8 +237,8 @@ TrainingOutcome train_adain(const AdainTrainingSettings& st, const std::function
     fs::create_directories(st.output_dir / "validation");
     char name[64];
     std::snprintf(name, sizeof name, "step_%06d.jpg", step);
-    cv::imwrite((st.output_dir / "validation" / name).string(), grid);
-    cv::imwrite((st.output_dir / "validation.jpg").string(), grid);
+    write_image_file((st.output_dir / "validation" / name).string(), grid);
+    write_image_file((st.output_dir / "validation.jpg").string(), grid);
     g->train();
     return val_loss;
   };

@@ -6,7 +6,6 @@
 #include <random>
 
 #include <nlohmann/json.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "core/ink_mask.hpp"
@@ -148,7 +147,7 @@ BrowTrainingOutcome train_brows(const BrowTrainingSettings& st, const std::funct
     cv::Mat grid;
     cv::vconcat(rows, grid);
     cv::resize(grid, grid, {}, 2, 2, cv::INTER_NEAREST);
-    cv::imwrite((st.output_dir / "validation.png").string(), grid);
+    write_image_file((st.output_dir / "validation.png").string(), grid);
   };
   auto save = [&]() {
     write_safetensors((ckpt / "generator.safetensors").string(), torch_io::module_tensors(*g));

@@ -3,7 +3,6 @@
 #include <fstream>
 
 #include <nlohmann/json.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "core/ink_mask.hpp"
@@ -16,6 +15,19 @@
 namespace aisketch {
 
 namespace fs = std::filesystem;
+
+namespace {
+
+// A PNG this cache wrote earlier; empty when it is missing or damaged (the sample is then rebuilt).
+cv::Mat read_cached_png(const fs::path& path, bool color) {
+  try {
+    return read_image_file(path.string(), {kInputLimits.max_megapixels, color});
+  } catch (const std::exception&) {
+    return {};
+  }
+}
+
+}  // namespace
 
 std::vector<ContentSample> prepare_content(const std::vector<fs::path>& photos, const fs::path& cache_dir,
                                            const std::function<void(std::size_t, std::size_t)>& progress, std::vector<std::string>* skipped) {
@@ -43,8 +55,8 @@ std::vector<ContentSample> prepare_content(const std::vector<fs::path>& photos, 
         if (progress) progress(i + 1, photos.size());
         continue;
       }
-      s.portrait = cv::imread(portrait_png.string(), cv::IMREAD_COLOR);
-      s.mask = cv::imread(mask_png.string(), cv::IMREAD_GRAYSCALE);
+      s.portrait = read_cached_png(portrait_png, true);
+      s.mask = read_cached_png(mask_png, false);
     }
     if (s.portrait.empty() || s.mask.empty() || s.portrait.size() != s.mask.size()) {
       if (!pipeline) {
@@ -61,8 +73,8 @@ std::vector<ContentSample> prepare_content(const std::vector<fs::path>& photos, 
       }
       s.portrait = r.portrait;
       s.mask = r.sparsity;
-      cv::imwrite(portrait_png.string(), s.portrait);
-      cv::imwrite(mask_png.string(), s.mask);
+      write_image_file(portrait_png.string(), s.portrait);
+      write_image_file(mask_png.string(), s.mask);
       manifest[key] = stem;
       std::ofstream(manifest_path) << manifest.dump(1);
     }
