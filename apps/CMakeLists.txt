@@ -15,7 +15,9 @@ add_library(aisketch_pipeline STATIC
   pipeline/plan_pipeline.cpp
   pipeline/plan_report.cpp
   pipeline/portrait_outputs.cpp
-  pipeline/synthesis_module.cpp)
+  pipeline/stroke_ranks.cpp
+  pipeline/synthesis_module.cpp
+  pipeline/time_budget.cpp)
 target_link_libraries(aisketch_pipeline
   PUBLIC aisketch_planning aisketch_vision aisketch_robot aisketch_solvers aisketch_io CLI11::CLI11 opencv_imgproc
   PRIVATE Threads::Threads OpenSSL::Crypto ${CMAKE_DL_LIBS})

@@ -2,6 +2,7 @@ add_library(aisketch_planning STATIC
   fidelity.cpp
   pen_up_router.cpp
   stroke_filters.cpp
+  stroke_importance.cpp
   stroke_ends.cpp
   ink_coverage.cpp
   ink_split.cpp

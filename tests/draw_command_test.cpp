@@ -170,6 +170,24 @@ TEST_F(DrawCommand, TheDemoPhotoIsDrawnFromTheSittersFaceWithAnOverview) {
   EXPECT_NE(std::find(report["outputs"].begin(), report["outputs"].end(), "overview.png"), report["outputs"].end());
 }
 
+TEST_F(DrawCommand, ATimeBudgetKeepsTheFacialFeaturesAndRefusesWhatTheyCannotFit) {
+  const std::string photo = testing::data_dir() + "/fixtures/astronaut.jpg";
+  const auto r = run_aisketch({"draw", photo, "-o", (dir / "45").string(), "--time-budget", "45", "--json", "-q"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto b = nlohmann::json::parse(r.out)["time_budget"];
+  EXPECT_TRUE(b["met"].get<bool>()) << b;
+  EXPECT_LE(b["on_arm_s"].get<double>(), 45.0) << b;
+  EXPECT_GT(b["essential"].get<int>(), 0) << "the parsing marks brows, eyes, nose and lips: " << b;
+  EXPECT_GT(b["strokes_dropped"].get<int>(), 0) << b;
+  EXPECT_GT(b["shortest_s"].get<double>(), 0.0) << b;
+  // Under what the facial features alone take: refused with that time, nothing written.
+  const double shortest = b["shortest_s"].get<double>();
+  const auto refused = run_aisketch({"draw", photo, "-o", (dir / "under").string(), "--time-budget", std::to_string(shortest / 2), "-q"});
+  EXPECT_EQ(refused.exit_code, 3) << refused.err;
+  EXPECT_NE(refused.err.find("the facial features alone take"), std::string::npos) << refused.err;
+  EXPECT_FALSE(fs::exists(dir / "under" / "drawing.gcode"));
+}
+
 TEST_F(DrawCommand, APictureWithoutAFaceTakesTheUniversalPath) {
   const fs::path in = dir / "lines.png", out = dir / "universal";
   ASSERT_TRUE(cv::imwrite(in.string(), testing::random_line_drawing(3, {600, 450}, 25, 4).image));

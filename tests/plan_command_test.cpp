@@ -122,6 +122,37 @@ TEST_F(PlanCommand, TrajectoryDetailBoundsTheTrajectoryFile) {
   EXPECT_NE(bad.err.find("'full', 'waypoints' or 'none'"), std::string::npos) << bad.err;
 }
 
+TEST_F(PlanCommand, ATimeBudgetDropsTheLeastImportantStrokesUntilTheDrawingFits) {
+  const std::string sketch = write_image("portrait.png", testing::synthetic_portrait());
+  const auto full = run_aisketch({"plan", sketch, "-o", (dir / "full").string(), "--json", "-q"});
+  ASSERT_EQ(full.exit_code, 0) << full.err;
+  const auto f = nlohmann::json::parse(full.out);
+  EXPECT_FALSE(f.contains("time_budget"));
+  const double arm_s = f["time_s"].contains("firmware") ? f["time_s"]["firmware"].get<double>() : f["time_s"]["total"].get<double>();
+  for (const double share : {2.0, 0.6, 0.3}) {
+    const double budget = share * arm_s;
+    const auto r = run_aisketch({"plan", sketch, "-o", (dir / "budget").string(), "--time-budget", std::to_string(budget), "--json", "-q"});
+    ASSERT_EQ(r.exit_code, 0) << share << ": " << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    const auto& b = j["time_budget"];
+    EXPECT_TRUE(b["met"].get<bool>()) << b;
+    EXPECT_LE(b["on_arm_s"].get<double>(), budget + 1e-6) << b;
+    EXPECT_NEAR(b["on_arm_s"].get<double>(), j["time_s"].contains("firmware") ? j["time_s"]["firmware"].get<double>() : j["time_s"]["total"].get<double>(),
+                1e-6)
+        << "the budget holds for the time on the arm the report gives";
+    EXPECT_EQ(b["strokes_kept"].get<int>(), j["strokes"].get<int>());
+    if (share >= 1) EXPECT_EQ(b["strokes_dropped"].get<int>(), 0) << b;
+    else EXPECT_GT(b["strokes_dropped"].get<int>(), 0) << b;
+    EXPECT_EQ(b["essential"].get<int>(), 0) << "a plain sketch has no facial features";
+  }
+  // A budget that leaves nothing to draw is refused (limits: exit 3) and names what the best stroke takes.
+  const auto tiny = run_aisketch({"plan", sketch, "-o", (dir / "tiny").string(), "--time-budget", "0.01", "-q"});
+  EXPECT_EQ(tiny.exit_code, 3) << tiny.err;
+  EXPECT_NE(tiny.err.find("leaves nothing to draw"), std::string::npos) << tiny.err;
+  EXPECT_FALSE(fs::exists(dir / "tiny" / "drawing.gcode"));
+  EXPECT_EQ(run_aisketch({"plan", sketch, "-o", (dir / "neg").string(), "--time-budget", "-5", "-q"}).exit_code, 2);
+}
+
 TEST_F(PlanCommand, JsonFlagPrintsTheReport) {
   const std::string sketch = write_image("portrait.png", testing::synthetic_portrait(256, 320));
   const auto r = run_aisketch({"plan", sketch, "-o", (dir / "out").string(), "--json", "--quiet"});

@@ -12,6 +12,7 @@
 #include "apps/pipeline/plan_flags.hpp"
 #include "apps/pipeline/plan_outputs.hpp"
 #include "apps/pipeline/portrait_outputs.hpp"
+#include "apps/pipeline/stroke_ranks.hpp"
 #include "apps/commands/stage_progress_printer.hpp"
 #include "apps/commands/stop_signal.hpp"
 #include "core/input_error.hpp"
@@ -47,6 +48,7 @@ int run_draw(const DrawArgs& a) {
   stages.begin("sketch (detect, align, parse, synthesize)");
   const PortraitResult r = pipeline->run(photo);
   options.raster = r.candidates[std::size_t(a.pick - 1)].sketch;
+  options.stroke_ranks = stroke_ranks_from_parsing(r.classes, options.raster.size());  // what --time-budget keeps
   // The portrait's PNGs are encoded on the other core while the plan is made.
   auto encoded = std::async(std::launch::async, [&r] { return portrait_files(r); });
 

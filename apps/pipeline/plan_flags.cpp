@@ -25,6 +25,11 @@ void add_plan_flags(CLI::App* cmd, PlanFlags& f) {
   cmd->add_option("--trajectory", f.trajectory,
                   "trajectory.json: full (every sample), waypoints (the G-code's points only; for huge drawings) or none")
       ->capture_default_str();
+  cmd->add_option("--time-budget", f.time_budget_s,
+                  "Seconds the drawing may take on the arm: the least important strokes are dropped until it fits (facial features never; "
+                  "0: no budget)")
+      ->check(CLI::Range(0.0, 86400.0))
+      ->capture_default_str();
   cmd->add_option("--corner-deviation", f.corner_deviation_mm, "Largest corner blending deviation in mm")->check(CLI::Range(0.0, 2.0))->capture_default_str();
 }
 
@@ -59,6 +64,7 @@ PlanOptions plan_options_from(const PlanFlags& f, const std::string& input) {
   options.order.max_kicks = f.max_kicks;
   options.simplify_mm = f.detail_mm;
   options.min_stroke_mm = f.min_stroke_mm;
+  options.time_budget_s = f.time_budget_s;
   options.extraction.speckle_px = f.speckle_px;
   options.extraction.join_reach_brushes = f.join_reach_brushes;
   options.extraction.join_off_ink_px = f.join_off_ink_px;
@@ -119,6 +125,7 @@ void apply_setting(PlanFlags& f, const std::string& kv) {
   else if (key == "max_kicks") f.max_kicks = long(number(-1, 1e9));
   else if (key == "detail") f.detail_mm = number(0, 10);
   else if (key == "min_stroke_mm") f.min_stroke_mm = number(0, 1000);
+  else if (key == "time_budget") f.time_budget_s = number(0, 86400);
   else if (key == "speckle_px") f.speckle_px = int(number(0, 1e7));
   else if (key == "join_reach") f.join_reach_brushes = number(0, 20);
   else if (key == "join_off_ink_px") f.join_off_ink_px = number(0, 100);
@@ -127,7 +134,7 @@ void apply_setting(PlanFlags& f, const std::string& kv) {
   else if (key == "extractor") f.extractor = value;
   else if (key == "robot") f.robot = value;
   else if (key == "trajectory") f.trajectory = value;
-  else throw InputError("--set: unknown key '" + key + "' (threshold, simplify_px, sample_period_s, order, order_time_ms, seed, max_kicks, timing, extractor, corner_deviation_mm, robot, trajectory, detail, min_stroke_mm, speckle_px, join_reach, join_off_ink_px, profile.<field>)");
+  else throw InputError("--set: unknown key '" + key + "' (threshold, simplify_px, sample_period_s, order, order_time_ms, seed, max_kicks, timing, extractor, corner_deviation_mm, robot, trajectory, time_budget, detail, min_stroke_mm, speckle_px, join_reach, join_off_ink_px, profile.<field>)");
 }
 
 }  // namespace aisketch

@@ -1,10 +1,10 @@
 #include "apps/pipeline/plan_outputs.hpp"
 
 #include <chrono>
+#include <cmath>
 #include <future>
 #include <iostream>
 #include <sstream>
-
 
 #include "apps/pipeline/data_paths.hpp"
 #include "apps/pipeline/exit_codes.hpp"
@@ -141,6 +141,12 @@ std::string plan_summary_line(const nlohmann::json& report) {
   if (t.contains("firmware")) os << t["firmware"].get<double>() << " s on the arm (firmware 4.10 model); plan ";
   os << t["total"].get<double>() << " s (drawing " << t["drawing"].get<double>() << " s, travel "
      << t["travel"].get<double>() << " s, lifts " << t["lifts"].get<double>() << " s)";
+  if (report.contains("time_budget")) {
+    const auto& b = report["time_budget"];
+    os << "; time budget " << b["budget_s"].get<double>() << " s: " << b["strokes_dropped"] << " of "
+       << b["strokes_kept"].get<int>() + b["strokes_dropped"].get<int>() << " strokes dropped (" << std::lround(b["length_dropped_mm"].get<double>())
+       << " mm), the full drawing would take " << b["full_s"].get<double>() << " s";
+  }
   return os.str();
 }
 

@@ -13,7 +13,10 @@
 #include "core/input_limits.hpp"
 #include "planning/raster_input.hpp"
 #include "planning/stroke_filters.hpp"
+#include "planning/stroke_importance.hpp"
 #include "planning/svg_reader.hpp"
+#include "robot/firmware_time_estimator.hpp"
+#include "robot/gcode_writer.hpp"
 #include "solvers/optimal_timing.hpp"
 #include "solvers/trapezoid_timing.hpp"
 
@@ -37,6 +40,46 @@ class StageClock {
   StageTimes& out_;
   const ProgressFn& progress_;
 };
+
+// The plan's trajectory under the timing mode asked for; optimal timing that fails falls back to
+// trapezoidal timing with a warning.
+Trajectory time_plan(const Plan& plan, const PlanOptions& options, const StageProgress& within, std::vector<std::string>* warnings) {
+  if (options.timing != TimingMode::Optimal) return time_plan_trapezoidal(plan, options.profile, TrapezoidTimingOptions{options.sample_period_s});
+  OptimalTimingOptions t;
+  t.sample_period_s = options.sample_period_s;
+  t.max_corner_deviation_mm = options.corner_deviation_mm;
+  t.progress = within;
+  try {
+    return time_plan_optimal(plan, options.profile, t);
+  } catch (const std::invalid_argument& e) {
+    if (warnings) warnings->push_back(std::string("optimal timing failed (") + e.what() + "); trapezoidal timing used instead");
+    return time_plan_trapezoidal(plan, options.profile, TrapezoidTimingOptions{options.sample_period_s});  // the check names the point
+  }
+}
+
+// Seconds on the arm: the firmware 4.10 model's time for the plan's G-code with the board's CPU
+// (uarm_swift_pro_4 profiles, as the report's time on the arm), the plan's own time otherwise.
+double seconds_on_arm(const Trajectory& t, const RobotProfile& profile) {
+  if (profile.gcode.dialect != "uarm_swift_pro_4") return t.duration();
+  FirmwareModel board;
+  board.cpu = FirmwareCpu::avr();
+  return estimate_firmware_time(trajectory_to_gcode(t, profile), profile, board).total_s;
+}
+
+// The strokes that fit options.time_budget_s, probing each candidate set with a fast plan: the order
+// mode's greedy construction (file and paper orders kept), routing and the real timing.
+std::vector<Stroke> strokes_within_budget(const std::vector<Stroke>& strokes, const std::optional<SketchRaster>& frame, const PlanOptions& options,
+                                          const OrderOptions& order, const MoveCost& cost, Vec2 home, double budget_s, TimeBudgetReport* report) {
+  OrderOptions fast = order;
+  if (fast.mode != OrderMode::File && fast.mode != OrderMode::Paper) fast.mode = OrderMode::Greedy;
+  fast.compute_bound = false;
+  const auto probe = [&](const std::vector<Stroke>& candidate) {
+    Plan p = order_strokes(candidate, home, cost, fast);
+    route_pen_up_moves(p, options.profile);
+    return time_plan(p, options, {}, nullptr).duration();
+  };
+  return fit_time_budget(strokes, stroke_importance(strokes, frame, options.stroke_ranks), budget_s, probe, report);
+}
 
 }  // namespace
 
@@ -112,6 +155,8 @@ PlanOutcome order_and_time_strokes(SketchStrokes extracted, const PlanOptions& o
   StageClock clock(out.runtime_ms, progress);
   const Workcell cell(options.profile);
   std::vector<Stroke> strokes = std::move(extracted.strokes);
+  std::optional<SketchRaster> frame;
+  if (out.format == SketchFormat::Raster) frame = std::move(extracted.on_paper);
   check_stroke_limits(strokes, kInputLimits);
   try {
     validate_strokes(strokes, std::make_pair(Vec2(0, 0), Vec2(cell.paper_width_mm(), cell.paper_height_mm())));
@@ -123,21 +168,41 @@ PlanOutcome order_and_time_strokes(SketchStrokes extracted, const PlanOptions& o
   if (order.mode == OrderMode::Paper && out.format == SketchFormat::Svg) order.mode = OrderMode::File;
   const bool optimal = options.timing == TimingMode::Optimal;
   const PenUpTimeCost cost(options.profile, true, optimal);  // the move time the timing stage will spend
-  out.plan = clock.run("order", [&] { return order_strokes(std::move(strokes), cell.home_on_paper(), cost, order, &out.order); });
-  out.routing = clock.run("route", [&] { return route_pen_up_moves(out.plan, options.profile); });
-  out.trajectory = clock.run("time", [&] {
-    if (!optimal) return time_plan_trapezoidal(out.plan, options.profile, TrapezoidTimingOptions{options.sample_period_s});
-    OptimalTimingOptions t;
-    t.sample_period_s = options.sample_period_s;
-    t.max_corner_deviation_mm = options.corner_deviation_mm;
-    t.progress = within;
-    try {
-      return time_plan_optimal(out.plan, options.profile, t);
-    } catch (const std::invalid_argument& e) {
-      out.warnings.push_back(std::string("optimal timing failed (") + e.what() + "); trapezoidal timing used instead");
-      return time_plan_trapezoidal(out.plan, options.profile, TrapezoidTimingOptions{options.sample_period_s});  // the check names the point
+  const auto plan_strokes = [&](std::vector<Stroke> s) {
+    out.plan = clock.run("order", [&] { return order_strokes(std::move(s), cell.home_on_paper(), cost, order, &out.order); });
+    out.routing = clock.run("route", [&] { return route_pen_up_moves(out.plan, options.profile); });
+    out.trajectory = clock.run("time", [&] { return time_plan(out.plan, options, within, &out.warnings); });
+  };
+  if (options.time_budget_s <= 0) {
+    plan_strokes(std::move(strokes));
+  } else {
+    // The probes are fast plans (greedy order, the plan's own time). The budget holds for the time on
+    // the arm of the final plan; when that is over, the probes aim lower by the overshoot and below
+    // the set just tried, so each retry keeps fewer strokes (five tries at most).
+    const std::vector<Stroke> all = std::move(strokes);
+    double aim_s = options.time_budget_s;
+    for (int attempt = 0; attempt < 5; ++attempt) {
+      TimeBudgetReport report;
+      std::vector<Stroke> kept;
+      try {
+        kept = clock.run("budget", [&] { return strokes_within_budget(all, frame, options, order, cost, cell.home_on_paper(), aim_s, &report); });
+      } catch (const LimitError&) {
+        if (attempt == 0) throw;
+        break;  // aiming lower left too little: the last plan stands, over the budget (warned below)
+      }
+      report.budget_s = options.time_budget_s;
+      out.budget = report;
+      plan_strokes(std::move(kept));
+      out.budget->planned_s = out.trajectory.duration();
+      out.budget->on_arm_s = clock.run("budget", [&] { return seconds_on_arm(out.trajectory, options.profile); });
+      if (out.budget->on_arm_s <= options.time_budget_s || out.budget->strokes_kept == out.budget->essential) break;
+      aim_s = std::min(aim_s * options.time_budget_s / out.budget->on_arm_s * 0.99, out.budget->fitted_s * 0.999);
     }
-  });
+    if (out.budget->on_arm_s > options.time_budget_s) {
+      out.warnings.push_back("the drawing takes " + std::to_string(out.budget->on_arm_s) + " s on the arm, over the time budget of " +
+                             std::to_string(options.time_budget_s) + " s");
+    }
+  }
   out.limit_issues = clock.run("check", [&] {
     auto issues = solve_joint_angles(out.trajectory, UarmKinematics(options.profile));
     SafetyOptions safety;

@@ -11,6 +11,7 @@
 
 #include <opencv2/core.hpp>
 
+#include "apps/pipeline/time_budget.hpp"
 #include "core/input_limits.hpp"
 #include "core/plan.hpp"
 #include "core/progress.hpp"
@@ -44,6 +45,12 @@ struct PlanOptions {
   double sample_period_s = 0.02;
   double corner_deviation_mm = 0.1;
   TrajectoryDetail trajectory = kDefaultTrajectoryDetail;  // what trajectory.json keeps
+  // > 0: the least important strokes are dropped until the drawing fits this many seconds on the arm
+  // (apps/pipeline/time_budget.hpp); a budget the facial features alone exceed is a LimitError.
+  double time_budget_s = 0.0;
+  // What each sketch pixel draws, as planning/stroke_importance.hpp's StrokeRank (CV_8UC1, the raster's
+  // size; `draw` derives it from the face parsing). Empty: length and position decide what goes first.
+  cv::Mat stroke_ranks;
 };
 
 enum class SketchFormat { Raster, Svg };
@@ -80,6 +87,7 @@ struct PlanOutcome {
   int short_strokes_dropped = 0;
   ExtractionStats extraction;        // its specks_removed counts the one speck filter
   std::optional<Fidelity> fidelity;  // of the extracted strokes against the sketch (raster inputs, when asked)
+  std::optional<TimeBudgetReport> budget;  // when a time budget was asked for
   std::vector<LimitIssue> limit_issues;
   SafetyReport safety;
   std::vector<std::string> warnings;

@@ -18,8 +18,8 @@ nlohmann::json make_plan_report(const PlanOptions& options, const PlanOutcome& o
   const PhaseTimes t = o.trajectory.phase_times();
   json runtime = json::object();
   double total_ms = 0;
-  for (const auto& [stage, ms] : o.runtime_ms) {
-    runtime[stage] = ms;
+  for (const auto& [stage, ms] : o.runtime_ms) {  // a stage run more than once (a time budget's retries) sums
+    runtime[stage] = runtime.value(stage, 0.0) + ms;
     total_ms += ms;
   }
   runtime["total"] = total_ms;
@@ -71,6 +71,13 @@ nlohmann::json make_plan_report(const PlanOptions& options, const PlanOutcome& o
   if (o.format == SketchFormat::Raster)
     report["sketch"] = {{"width_px", o.sketch.width_px}, {"height_px", o.sketch.height_px}, {"mm_per_px", o.sketch.mm_per_px},
                         {"ink_fraction", o.sketch.ink_fraction}};
+  if (o.budget) {
+    const TimeBudgetReport& b = *o.budget;
+    report["time_budget"] = {{"budget_s", b.budget_s},       {"planned_s", b.planned_s}, {"on_arm_s", b.on_arm_s},         {"full_s", b.full_s}, {"fitted_s", b.fitted_s},
+                             {"shortest_s", b.shortest_s},   {"strokes_kept", b.strokes_kept},   {"strokes_dropped", b.strokes_dropped},
+                             {"essential", b.essential},     {"length_kept_mm", b.length_kept_mm}, {"length_dropped_mm", b.length_dropped_mm},
+                             {"probes", b.probes},           {"met", b.on_arm_s <= b.budget_s}};
+  }
   if (o.fidelity) report["fidelity"] = {{"recall", o.fidelity->recall}, {"precision", o.fidelity->precision}, {"f_score", o.fidelity->f_score}};
   return report;
 }

@@ -1,0 +1,90 @@
+#include "apps/pipeline/time_budget.hpp"
+
+#include <algorithm>
+#include <numeric>
+#include <sstream>
+#include <stdexcept>
+
+#include "core/input_limits.hpp"
+
+namespace aisketch {
+
+namespace {
+
+std::vector<Stroke> take(const std::vector<Stroke>& strokes, std::vector<std::size_t> which) {
+  std::sort(which.begin(), which.end());
+  std::vector<Stroke> out;
+  out.reserve(which.size());
+  for (const std::size_t i : which) out.push_back(strokes[i]);
+  return out;
+}
+
+std::string seconds(double s) {
+  std::ostringstream os;
+  os.setf(std::ios::fixed);
+  os.precision(1);
+  os << s << " s";
+  return os.str();
+}
+
+}  // namespace
+
+std::vector<Stroke> fit_time_budget(const std::vector<Stroke>& strokes, const std::vector<StrokeImportance>& importance, double budget_s,
+                                    const PlanTimeFn& probe, TimeBudgetReport* report) {
+  if (importance.size() != strokes.size()) throw std::invalid_argument("fit_time_budget: one importance per stroke");
+  if (!(budget_s > 0)) throw std::invalid_argument("fit_time_budget: the budget must be positive");
+  TimeBudgetReport r;
+  r.budget_s = budget_s;
+  std::vector<std::size_t> essential, others;
+  for (std::size_t i = 0; i < strokes.size(); ++i) (importance[i].essential ? essential : others).push_back(i);
+  // Most important first; ties keep the original order, so the result is deterministic.
+  std::stable_sort(others.begin(), others.end(), [&](std::size_t a, std::size_t b) { return importance[a].score > importance[b].score; });
+  r.essential = int(essential.size());
+  auto kept_with = [&](std::size_t k) {
+    std::vector<std::size_t> which = essential;
+    which.insert(which.end(), others.begin(), others.begin() + std::ptrdiff_t(k));
+    return which;
+  };
+  auto time_with = [&](std::size_t k) {
+    ++r.probes;
+    return probe(take(strokes, kept_with(k)));
+  };
+
+  r.full_s = time_with(others.size());
+  r.fitted_s = r.full_s;
+  std::size_t best = others.size();
+  if (r.full_s > budget_s) {
+    r.shortest_s = essential.empty() ? 0.0 : time_with(0);
+    if (r.shortest_s > budget_s) {
+      throw LimitError("a time budget of " + seconds(budget_s) + " cannot be met: the facial features alone take " + seconds(r.shortest_s) +
+                       " on the arm (the shortest possible drawing; the full drawing takes " + seconds(r.full_s) + ")");
+    }
+    // The largest k with time_with(k) ≤ budget: lo always fits, hi never does.
+    std::size_t lo = 0, hi = others.size();
+    r.fitted_s = r.shortest_s;
+    while (hi - lo > 1) {
+      const std::size_t mid = lo + (hi - lo) / 2;
+      const double t = time_with(mid);
+      if (t <= budget_s) lo = mid, r.fitted_s = t;
+      else hi = mid;
+    }
+    best = lo;
+    if (best == 0 && essential.empty() && !others.empty()) {
+      const double one = time_with(1);
+      throw LimitError("a time budget of " + seconds(budget_s) + " leaves nothing to draw: the most important stroke alone takes " + seconds(one) +
+                       " on the arm (the full drawing takes " + seconds(r.full_s) + ")");
+    }
+  } else {
+    r.shortest_s = 0.0;  // nothing to drop: not probed
+  }
+  const std::vector<std::size_t> kept = kept_with(best);
+  std::vector<bool> is_kept(strokes.size(), false);
+  for (const std::size_t i : kept) is_kept[i] = true;
+  for (std::size_t i = 0; i < strokes.size(); ++i) (is_kept[i] ? r.length_kept_mm : r.length_dropped_mm) += strokes[i].length();
+  r.strokes_kept = int(kept.size());
+  r.strokes_dropped = int(strokes.size() - kept.size());
+  if (report) *report = r;
+  return take(strokes, kept);
+}
+
+}  // namespace aisketch

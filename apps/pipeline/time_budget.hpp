@@ -1,0 +1,35 @@
+// `--time-budget S`: the strokes to draw so that the drawing fits S seconds on the arm. The essential
+// strokes (facial features) always stay; of the others the highest-scoring are kept (planning/
+// stroke_importance), as many as fit, found by a binary search over how many, each probe a fast
+// whole plan of the candidate set (greedy order, the real timing).
+#pragma once
+
+#include <functional>
+#include <vector>
+
+#include "core/stroke.hpp"
+#include "planning/stroke_importance.hpp"
+
+namespace aisketch {
+
+struct TimeBudgetReport {
+  double budget_s = 0.0;
+  double full_s = 0.0;      // every stroke, as the probe plans it
+  double fitted_s = 0.0;    // the kept strokes, as the probe plans them
+  double shortest_s = 0.0;  // the essential strokes alone, as the probe plans it (0: none, or nothing had to go)
+  double planned_s = 0.0;   // the final plan's own time (set by the pipeline)
+  double on_arm_s = 0.0;    // the final plan on the arm, what the budget holds for (the pipeline: the firmware model)
+  int strokes_kept = 0, strokes_dropped = 0, essential = 0;
+  double length_kept_mm = 0.0, length_dropped_mm = 0.0;
+  int probes = 0;
+};
+
+// Seconds on the arm of drawing these strokes.
+using PlanTimeFn = std::function<double(const std::vector<Stroke>&)>;
+
+// The kept strokes, in their original order. Throws LimitError naming the shortest possible time when
+// the essential strokes alone take longer than the budget, or when it leaves no stroke at all.
+std::vector<Stroke> fit_time_budget(const std::vector<Stroke>& strokes, const std::vector<StrokeImportance>& importance, double budget_s,
+                                    const PlanTimeFn& probe, TimeBudgetReport* report);
+
+}  // namespace aisketch

@@ -1,0 +1,161 @@
+// fit_time_budget with synthetic probes (additive stroke times, with and without noise) on random
+// instances: the essential strokes always stay, the kept others are the highest-scoring ones, the
+// result fits whenever anything can, the input order is kept, and impossible budgets are refused
+// naming the shortest time. stroke_ranks_from_parsing: which face classes rank how.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <numeric>
+#include <random>
+
+#include "apps/pipeline/stroke_ranks.hpp"
+#include "apps/pipeline/time_budget.hpp"
+#include "core/input_limits.hpp"
+#include "vision/face_parsing.hpp"
+
+namespace aisketch {
+namespace {
+
+// A horizontal line at height y (the tests use its index, to find it again); on the "arm" a stroke
+// takes 0.1 s per mm plus a 0.5 s lift, summed by additive_time.
+Stroke line(double y, double len) {
+  Stroke s;
+  s.points = {Vec2(0, y), Vec2(len, y)};
+  return s;
+}
+
+double additive_time(const std::vector<Stroke>& strokes) {
+  double t = 0;
+  for (const Stroke& s : strokes) t += 0.1 * s.length() + 0.5;
+  return t;
+}
+
+TEST(TimeBudget, RandomInstancesKeepTheEssentialAndTheBestAndFit) {
+  std::mt19937 rng(31);
+  for (int trial = 0; trial < 300; ++trial) {
+    const int n = std::uniform_int_distribution<int>(0, 60)(rng);
+    std::vector<Stroke> strokes;
+    std::vector<StrokeImportance> imp;
+    for (int i = 0; i < n; ++i) {
+      strokes.push_back(line(i, std::uniform_real_distribution<double>(0.5, 80)(rng)));
+      StrokeImportance x;
+      x.score = std::uniform_real_distribution<double>(0, 10)(rng);
+      x.essential = std::bernoulli_distribution(0.15)(rng);
+      imp.push_back(x);
+    }
+    std::vector<Stroke> essential;
+    for (int i = 0; i < n; ++i)
+      if (imp[std::size_t(i)].essential) essential.push_back(strokes[std::size_t(i)]);
+    const double full = additive_time(strokes), shortest = additive_time(essential);
+    const double budget = std::uniform_real_distribution<double>(0.2, std::max(1.0, full * 1.2))(rng);
+    TimeBudgetReport r;
+    std::vector<Stroke> kept;
+    try {
+      kept = fit_time_budget(strokes, imp, budget, additive_time, &r);
+    } catch (const LimitError& e) {
+      // Refused only when the essential strokes alone are over, or (none being essential) the most
+      // important stroke alone is: what is kept is always the most important ones.
+      const bool essentials_over = !essential.empty() && shortest > budget;
+      int best = -1;
+      for (int i = 0; i < n; ++i)
+        if (best < 0 || imp[std::size_t(i)].score > imp[std::size_t(best)].score) best = i;
+      const bool first_over = essential.empty() && best >= 0 && additive_time({strokes[std::size_t(best)]}) > budget;
+      EXPECT_TRUE(essentials_over || first_over) << "trial " << trial << ": " << e.what();
+      EXPECT_NE(std::string(e.what()).find("time budget"), std::string::npos);
+      continue;
+    }
+    EXPECT_LE(additive_time(kept), budget + 1e-9) << "trial " << trial;
+    EXPECT_EQ(r.strokes_kept, int(kept.size()));
+    EXPECT_EQ(r.strokes_kept + r.strokes_dropped, n);
+    if (full <= budget) {
+      EXPECT_EQ(r.strokes_dropped, 0) << "trial " << trial;
+    }
+    // Kept strokes come in input order (their y is their index), every essential one among them.
+    for (std::size_t k = 1; k < kept.size(); ++k) EXPECT_LT(kept[k - 1].points[0].y(), kept[k].points[0].y());
+    std::vector<bool> is_kept(std::size_t(n), false);
+    for (const Stroke& s : kept) is_kept[std::size_t(s.points[0].y())] = true;
+    double lowest_kept = 1e9, highest_dropped = -1;
+    for (int i = 0; i < n; ++i) {
+      if (imp[std::size_t(i)].essential) {
+        EXPECT_TRUE(is_kept[std::size_t(i)]) << "trial " << trial << ": essential stroke " << i << " dropped";
+        continue;
+      }
+      if (is_kept[std::size_t(i)]) lowest_kept = std::min(lowest_kept, imp[std::size_t(i)].score);
+      else highest_dropped = std::max(highest_dropped, imp[std::size_t(i)].score);
+    }
+    EXPECT_LE(highest_dropped, lowest_kept) << "trial " << trial << ": a stroke was dropped before a less important one";
+    // As many as fit: one more (the next most important) would not.
+    if (r.strokes_dropped > 0) {
+      int next = -1;
+      for (int i = 0; i < n; ++i)
+        if (!is_kept[std::size_t(i)] && (next < 0 || imp[std::size_t(i)].score > imp[std::size_t(next)].score)) next = i;
+      std::vector<Stroke> more = kept;
+      more.push_back(strokes[std::size_t(next)]);
+      EXPECT_GT(additive_time(more), budget) << "trial " << trial;
+    }
+  }
+}
+
+TEST(TimeBudget, TheFacialFeaturesAloneOverTheBudgetAreRefusedWithTheShortestTime) {
+  std::vector<Stroke> strokes = {line(0, 100), line(1, 10), line(2, 10)};
+  std::vector<StrokeImportance> imp(3);
+  imp[0].essential = true;
+  try {
+    fit_time_budget(strokes, imp, 5.0, additive_time, nullptr);
+    FAIL() << "a budget under the essential strokes' 10.5 s was accepted";
+  } catch (const LimitError& e) {
+    EXPECT_NE(std::string(e.what()).find("10.5 s"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("5.0 s"), std::string::npos) << e.what();
+  }
+  TimeBudgetReport r;
+  const auto kept = fit_time_budget(strokes, imp, 12.0, additive_time, &r);
+  EXPECT_EQ(kept.size(), 2u);  // the essential line (10.5 s) and one short line (1.5 s)
+  EXPECT_DOUBLE_EQ(r.shortest_s, 10.5);
+  EXPECT_DOUBLE_EQ(r.full_s, 13.5);
+  EXPECT_THROW(fit_time_budget(strokes, imp, 0.0, additive_time, nullptr), std::invalid_argument);
+  EXPECT_THROW(fit_time_budget(strokes, {}, 10.0, additive_time, nullptr), std::invalid_argument);
+}
+
+TEST(TimeBudget, NoisyProbesStillGiveAFittingSet) {
+  std::mt19937 rng(32);
+  for (int trial = 0; trial < 100; ++trial) {
+    std::vector<Stroke> strokes;
+    for (int i = 0; i < 40; ++i) strokes.push_back(line(i, std::uniform_real_distribution<double>(1, 50)(rng)));
+    std::vector<StrokeImportance> imp(40);
+    for (auto& x : imp) x.score = std::uniform_real_distribution<double>(0, 1)(rng);
+    // A probe that is not monotone: ±5% noise on top of the additive time (the order search's luck).
+    std::uniform_real_distribution<double> noise(0.95, 1.05);
+    std::vector<double> seen;
+    const auto probe = [&](const std::vector<Stroke>& s) {
+      const double t = additive_time(s) * noise(rng);
+      seen.push_back(t);
+      return t;
+    };
+    const double budget = std::uniform_real_distribution<double>(5, 80)(rng);
+    TimeBudgetReport r;
+    fit_time_budget(strokes, imp, budget, probe, &r);
+    EXPECT_EQ(r.probes, int(seen.size()));
+    EXPECT_LE(r.probes, 2 + 7) << "a binary search over 40 strokes";
+  }
+}
+
+TEST(StrokeRanks, FaceClassesRankAsDocumented) {
+  cv::Mat classes(40, 40, CV_8UC1, cv::Scalar(kBackground));
+  classes(cv::Rect(0, 0, 40, 20)).setTo(kHair);
+  classes(cv::Rect(10, 20, 20, 15)).setTo(kSkin);
+  classes(cv::Rect(15, 25, 4, 2)).setTo(kFirstEye);
+  classes(cv::Rect(0, 35, 40, 5)).setTo(kCloth);
+  const cv::Mat r = stroke_ranks_from_parsing(classes, classes.size(), 3);
+  EXPECT_EQ(r.at<uint8_t>(26, 16), uint8_t(StrokeRank::Feature));
+  EXPECT_EQ(r.at<uint8_t>(30, 20), uint8_t(StrokeRank::Contour));
+  EXPECT_EQ(r.at<uint8_t>(5, 20), uint8_t(StrokeRank::Texture)) << "deep inside the hair";
+  EXPECT_EQ(r.at<uint8_t>(19, 2), uint8_t(StrokeRank::Outline)) << "the hair's edge";
+  EXPECT_EQ(r.at<uint8_t>(30, 2), uint8_t(StrokeRank::Unknown)) << "background";
+  const cv::Mat big = stroke_ranks_from_parsing(classes, {80, 80}, 3);
+  EXPECT_EQ(big.size(), cv::Size(80, 80));
+  EXPECT_EQ(big.at<uint8_t>(52, 33), uint8_t(StrokeRank::Feature));
+  EXPECT_TRUE(stroke_ranks_from_parsing(cv::Mat(), {80, 80}).empty());
+}
+
+}  // namespace
+}  // namespace aisketch
