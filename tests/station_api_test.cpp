@@ -111,6 +111,20 @@ TEST_F(Station, AnUploadGetsCandidatesWithDrawingTimesImagesAndGcode) {
   EXPECT_EQ(health["ok"], true);
 }
 
+TEST_F(Station, WithATimeBudgetEveryPortraitOfferedFitsIt) {
+  configure = [](StationOptions& o) { o.candidates.plan.time_budget_s = 30; };
+  start_server();
+  const auto r = upload(testing::demo_face_bytes());
+  ASSERT_TRUE(r);
+  ASSERT_EQ(r->status, 201) << r->body;
+  const json j = wait_state(body(r)["id"], "ready");
+  ASSERT_GE(j["candidates"].size(), 1u);
+  for (const auto& c : j["candidates"]) {
+    EXPECT_LE(c["seconds"].get<double>(), 30.0) << c;  // the time on the arm, by the firmware model
+    EXPECT_GT(c["strokes"].get<int>(), 0);
+  }
+}
+
 TEST_F(Station, BadRequestsAreRefusedWithAStatusAndAMessage) {
   start_server();
   auto expect_error = [&](const httplib::Result& r, int status, const std::string& says) {

@@ -5,7 +5,9 @@
 
 #include "apps/pipeline/plan_outputs.hpp"
 #include "apps/pipeline/plan_pipeline.hpp"
+#include "apps/pipeline/stroke_ranks.hpp"
 #include "core/input_error.hpp"
+#include "core/input_limits.hpp"
 #include "kinematics/workcell.hpp"
 #include "planning/stroke_renderer.hpp"
 #include "robot/firmware_time_estimator.hpp"
@@ -26,10 +28,14 @@ MadeCandidates CandidateMaker::make(const std::string& photo_bytes) const {
   for (std::size_t i = 0; i < portrait.candidates.size(); ++i) {
     PlanOptions options = plan_options_from(settings_.plan, "candidate " + std::to_string(i + 1));
     options.raster = portrait.candidates[i].sketch;
+    options.stroke_ranks = stroke_ranks_from_parsing(portrait.classes, options.raster.size());  // what a time budget keeps
     PlanOutcome o;
     try {
       o = run_plan_pipeline(options);
     } catch (const InputError& e) {
+      last_refusal = e.what();
+      continue;
+    } catch (const LimitError& e) {  // a time budget too short for this portrait's features
       last_refusal = e.what();
       continue;
     }
