@@ -198,6 +198,16 @@ PlanOutcome order_and_time_strokes(SketchStrokes extracted, const PlanOptions& o
       if (out.budget->on_arm_s <= options.time_budget_s || out.budget->strokes_kept == out.budget->essential) break;
       aim_s = std::min(aim_s * options.time_budget_s / out.budget->on_arm_s * 0.99, out.budget->fitted_s * 0.999);
     }
+    // Fidelity (when asked) is of what is drawn: the kept strokes, against the whole sketch.
+    if (out.fidelity && frame && out.budget->strokes_dropped > 0) {
+      out.budget->f_full = out.fidelity->f_score;
+      out.fidelity = measure_fidelity(*frame, out.plan.strokes, options.profile.pen_width_mm);
+      out.fidelity->overlay.release();
+    }
+    if (out.fidelity) {
+      out.budget->f_kept = out.fidelity->f_score;
+      if (out.budget->f_full < 0) out.budget->f_full = out.fidelity->f_score;  // nothing was dropped
+    }
     if (out.budget->on_arm_s > options.time_budget_s) {
       out.warnings.push_back("the drawing takes " + std::to_string(out.budget->on_arm_s) + " s on the arm, over the time budget of " +
                              std::to_string(options.time_budget_s) + " s");

@@ -22,6 +22,7 @@ struct TimeBudgetReport {
   int strokes_kept = 0, strokes_dropped = 0, essential = 0;
   double length_kept_mm = 0.0, length_dropped_mm = 0.0;
   int probes = 0;
+  double f_full = -1.0, f_kept = -1.0;  // F of every stroke and of the kept ones against the sketch (-1: not measured)
 };
 
 // Seconds on the arm of drawing these strokes.
