@@ -7,8 +7,8 @@ set xlabel 'planned drawing time (s)'
 set ylabel 'fidelity F (strokes against sketch, 1 px)'
 set grid
 set key bottom right
-set xrange [43.5026:70.4289]
-set yrange [0.949218:0.979733]
+set xrange [44.0594:69.7947]
+set yrange [0.948897:0.979853]
 plot 'pareto_portraits.csv' using 1:2 with points pt 7 ps 0.3 lc rgb '#c8c8c8' title 'one input at one setting', \
      'pareto_settings.csv' using 1:2 with points pt 7 ps 1.2 lc rgb '#1f77b4' title 'a setting, corpus median (number: summary.md row)', \
      '' using 1:2:3 with labels offset 1.2,0.8 font ',9' notitle, \
