@@ -1,8 +1,8 @@
 #include "io/image_file.hpp"
 
-#include <algorithm>
 #include <cctype>
 #include <cstdint>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -180,7 +180,7 @@ cv::Mat apply_exif_orientation(const cv::Mat& img, int orientation) {
 }
 
 void write_image_file(const std::string& path, const cv::Mat& image) {
-  std::string ext = path.substr(std::min(path.size(), path.find_last_of('.') == std::string::npos ? path.size() : path.find_last_of('.')));
+  std::string ext = std::filesystem::path(path).extension().string();
   for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
   std::string bytes;
   if (ext == ".png") bytes = encode_png(image);

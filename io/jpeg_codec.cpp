@@ -19,13 +19,19 @@ struct ErrorJump {
 void jump_out(j_common_ptr cinfo) { std::longjmp(reinterpret_cast<ErrorJump*>(cinfo->err)->jump, 1); }
 void no_message(j_common_ptr) {}
 
+// libjpeg's error manager that jumps back instead of exiting and prints nothing.
+jpeg_error_mgr* quiet_jumping(ErrorJump& err) {
+  jpeg_std_error(&err.mgr);
+  err.mgr.error_exit = jump_out;
+  err.mgr.output_message = no_message;
+  return &err.mgr;
+}
+
 // Locals that outlive a longjmp live in the caller (`out`); nothing here has a destructor.
 bool decode_into(const std::string& bytes, cv::Mat& out, bool& other_colours) {
   jpeg_decompress_struct cinfo;
   ErrorJump err;
-  cinfo.err = jpeg_std_error(&err.mgr);
-  err.mgr.error_exit = jump_out;
-  err.mgr.output_message = no_message;
+  cinfo.err = quiet_jumping(err);
   if (setjmp(err.jump)) {
     jpeg_destroy_decompress(&cinfo);
     return false;
@@ -54,9 +60,7 @@ bool decode_into(const std::string& bytes, cv::Mat& out, bool& other_colours) {
 bool encode_into(const cv::Mat& image, int quality, unsigned char** buffer, unsigned long* size) {
   jpeg_compress_struct cinfo;
   ErrorJump err;
-  cinfo.err = jpeg_std_error(&err.mgr);
-  err.mgr.error_exit = jump_out;
-  err.mgr.output_message = no_message;
+  cinfo.err = quiet_jumping(err);
   if (setjmp(err.jump)) {
     jpeg_destroy_compress(&cinfo);
     return false;

@@ -160,6 +160,13 @@ class FirmwareRun {
 
 }  // namespace
 
+std::optional<double> seconds_on_board(const std::string& gcode, const RobotProfile& profile) {
+  if (profile.gcode.dialect != "uarm_swift_pro_4") return std::nullopt;
+  FirmwareModel board;
+  board.cpu = FirmwareCpu::avr();
+  return estimate_firmware_time(gcode, profile, board).total_s;
+}
+
 FirmwareEstimate estimate_firmware_time(const std::string& gcode, const RobotProfile& profile, const FirmwareModel& model) {
   if (profile.gcode.dialect != "uarm_swift_pro_4") throw std::invalid_argument("the firmware time model covers uarm_swift_pro_4 only, not " + profile.gcode.dialect);
   FirmwareRun run(profile, model);

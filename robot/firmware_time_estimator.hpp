@@ -53,4 +53,8 @@ struct FirmwareEstimate {
 // Throws std::invalid_argument for a profile whose dialect is not uarm_swift_pro_4.
 FirmwareEstimate estimate_firmware_time(const std::string& gcode, const RobotProfile& profile, const FirmwareModel& model = {});
 
+// What the arm takes for this G-code: the firmware 4.10 model's total with the board's CPU
+// (FirmwareCpu::avr), for uarm_swift_pro_4 profiles; nullopt for dialects the model does not cover.
+std::optional<double> seconds_on_board(const std::string& gcode, const RobotProfile& profile);
+
 }  // namespace aisketch

@@ -60,10 +60,7 @@ Trajectory time_plan(const Plan& plan, const PlanOptions& options, const StagePr
 // Seconds on the arm: the firmware 4.10 model's time for the plan's G-code with the board's CPU
 // (uarm_swift_pro_4 profiles, as the report's time on the arm), the plan's own time otherwise.
 double seconds_on_arm(const Trajectory& t, const RobotProfile& profile) {
-  if (profile.gcode.dialect != "uarm_swift_pro_4") return t.duration();
-  FirmwareModel board;
-  board.cpu = FirmwareCpu::avr();
-  return estimate_firmware_time(trajectory_to_gcode(t, profile), profile, board).total_s;
+  return seconds_on_board(trajectory_to_gcode(t, profile), profile).value_or(t.duration());
 }
 
 // The strokes that fit options.time_budget_s, probing each candidate set with a fast plan: the order

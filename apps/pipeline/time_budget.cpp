@@ -1,7 +1,6 @@
 #include "apps/pipeline/time_budget.hpp"
 
 #include <algorithm>
-#include <numeric>
 #include <sstream>
 #include <stdexcept>
 

@@ -49,12 +49,7 @@ MadeCandidates CandidateMaker::make(const std::string& photo_bytes) const {
     c.style = portrait.candidates[i].style;
     c.strokes = int(o.plan.steps.size());
     c.gcode = trajectory_to_gcode(o.trajectory, options.profile);
-    c.seconds = o.trajectory.duration();
-    if (options.profile.gcode.dialect == "uarm_swift_pro_4") {
-      FirmwareModel board;
-      board.cpu = FirmwareCpu::avr();
-      c.seconds = estimate_firmware_time(c.gcode, options.profile, board).total_s;  // what the arm takes, not the plan
-    }
+    c.seconds = seconds_on_board(c.gcode, options.profile).value_or(o.trajectory.duration());  // what the arm takes, not the plan
     c.lines = int(std::count(c.gcode.begin(), c.gcode.end(), '#'));
     c.sketch_png = png_bytes(portrait.candidates[i].sketch);
     c.preview_png = png_bytes(render_plan_preview(o.plan, cell.paper_width_mm(), cell.paper_height_mm(), options.profile.pen_width_mm,
