@@ -4,11 +4,18 @@
 // the server's peak memory stays under 1 GB.
 #include <gtest/gtest.h>
 
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <poll.h>
 #include <signal.h>
+#include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <atomic>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 #include <thread>
@@ -165,6 +172,55 @@ TEST(StationProcesses, AKilledTerminalResumesFromItsOwnRecordOfTheArm) {
   std::filesystem::remove_all(dir);
 }
 
+// A station that cannot accept for a moment (here: stopped with SIGSTOP; in use: its accepting thread
+// waiting for a core while candidate workers hold both) must still have the kernel complete and queue
+// the connections of a crowd of phones. cpp-httplib's own backlog of 5 let the sixth and later wait
+// for SYN retransmissions, and under load some were dropped.
+TEST(StationProcesses, ConnectionsArrivingWhileTheStationIsBusyAreQueuedAndServed) {
+  const auto dir = testing::temp_dir("station-backlog");
+  ChildProcess server({"serve", "--port", "0", "--json", "-q", "--db", (dir / "jobs.db").string(), "--candidates", "1", "--workers", "1"});
+  ASSERT_GT(server.port, 0) << "the server did not print its port";
+  ASSERT_EQ(::kill(server.pid, SIGSTOP), 0);
+  const int n = 40;
+  std::vector<int> socks;
+  for (int i = 0; i < n; ++i) {
+    const int s = ::socket(AF_INET, SOCK_STREAM | SOCK_NONBLOCK, 0);
+    ASSERT_GE(s, 0);
+    sockaddr_in a{};
+    a.sin_family = AF_INET;
+    a.sin_port = htons(uint16_t(server.port));
+    a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    const int rc = ::connect(s, reinterpret_cast<const sockaddr*>(&a), sizeof(a));
+    ASSERT_TRUE(rc == 0 || errno == EINPROGRESS) << std::strerror(errno);
+    socks.push_back(s);
+  }
+  // The kernel completes a queued connection at once; one it has no room for stays in progress.
+  int connected = 0;
+  for (int s : socks) {
+    pollfd p{s, POLLOUT, 0};
+    int err = 0;
+    socklen_t len = sizeof(err);
+    if (::poll(&p, 1, 2000) == 1 && ::getsockopt(s, SOL_SOCKET, SO_ERROR, &err, &len) == 0 && err == 0) ++connected;
+  }
+  EXPECT_EQ(connected, n) << "connections the kernel completed while the station could not accept";
+  ASSERT_EQ(::kill(server.pid, SIGCONT), 0);
+  int served = 0;
+  const std::string request = "GET /api/health HTTP/1.1\r\nHost: 127.0.0.1\r\nConnection: close\r\n\r\n";
+  for (int s : socks) {
+    if (::send(s, request.data(), request.size(), MSG_NOSIGNAL) != ssize_t(request.size())) continue;
+    std::string reply;
+    char buf[512];
+    for (pollfd p{s, POLLIN, 0}; ::poll(&p, 1, 10000) == 1;) {
+      const ssize_t got = ::recv(s, buf, sizeof(buf), 0);
+      if (got <= 0) break;
+      reply.append(buf, std::size_t(got));
+    }
+    if (reply.rfind("HTTP/1.1 200", 0) == 0) ++served;
+  }
+  for (int s : socks) ::close(s);
+  EXPECT_EQ(served, n);
+}
+
 TEST(StationProcesses, TwentyClientsUploadingAtOnceAllGetTheirCandidatesInBoundedMemory) {
   const auto dir = testing::temp_dir("station-load");
   // Twenty uploads at once from one address: within this test's own upload and rate limits.
@@ -199,6 +255,7 @@ TEST(StationProcesses, TwentyClientsUploadingAtOnceAllGetTheirCandidatesInBounde
       // that refuses it is not.
       auto r = c.Post("/api/jobs", httplib::MultipartFormDataItems{{"photo", photos[std::size_t(i)], "p.jpg", "image/jpeg"}});
       for (int retry = 0; !r && retry < 2; ++retry) {
+        std::fprintf(stderr, "client %d: no reply to its upload (%s), sent again\n", i, httplib::to_string(r.error()).c_str());
         std::this_thread::sleep_for(std::chrono::seconds(1));
         r = c.Post("/api/jobs", httplib::MultipartFormDataItems{{"photo", photos[std::size_t(i)], "p.jpg", "image/jpeg"}});
       }

@@ -2,6 +2,7 @@
 
 #include <httplib.h>
 #include <sys/file.h>
+#include <sys/socket.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -31,6 +32,7 @@ namespace {
 
 using nlohmann::json;
 
+constexpr int kListenBacklog = SOMAXCONN;  // the kernel caps it at net.core.somaxconn
 const char* kJobId = "([0-9a-f]{32})";
 const char* kTerminal = "([A-Za-z0-9_.-]{1,64})";
 
@@ -147,6 +149,7 @@ struct StationServer::Impl {
   std::mutex sweep_mutex;
   std::condition_variable sweep_cv;
   std::thread sweeper;  // photo retention
+  socket_t listening_socket = INVALID_SOCKET;  // the last socket httplib made to bind: the one it listens on
 
   explicit Impl(StationOptions options)
       : o(std::move(options)), lock(o.db), store(o.db), job_rate(o.max_jobs_per_minute), uploads(o.max_concurrent_uploads) {
@@ -306,9 +309,10 @@ struct StationServer::Impl {
 
   void routes() {
     // SO_REUSEADDR only: httplib's default SO_REUSEPORT would let a second server share the port.
-    http.set_socket_options([](socket_t sock) {
+    http.set_socket_options([this](socket_t sock) {
       int yes = 1;
       setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof(yes));
+      listening_socket = sock;
     });
     http.new_task_queue = [n = o.http_threads] { return new httplib::ThreadPool(std::size_t(n)); };
     http.set_read_timeout(o.request_timeout_s, 0);
@@ -435,9 +439,14 @@ int StationServer::bind() {
   if (o.port == 0) {
     const int port = impl_->http.bind_to_any_port(o.host);
     if (port <= 0) throw InputError("cannot listen on " + o.host);
-    return o.port = port;
+    o.port = port;
+  } else if (!impl_->http.bind_to_port(o.host, o.port)) {
+    throw InputError("cannot listen on " + o.host + ":" + std::to_string(o.port) + " (in use, or not an address of this machine)");
   }
-  if (!impl_->http.bind_to_port(o.host, o.port)) throw InputError("cannot listen on " + o.host + ":" + std::to_string(o.port) + " (in use, or not an address of this machine)");
+  // cpp-httplib 0.11 listens with a backlog of 5: twenty phones uploading at once overflow it while
+  // the accepting thread waits for a core, and the kernel drops their connections. Listening again
+  // on the bound socket sets the kernel's full backlog.
+  if (::listen(impl_->listening_socket, kListenBacklog) != 0) throw InputError("cannot listen on " + o.host + ":" + std::to_string(o.port));
   return o.port;
 }
 
