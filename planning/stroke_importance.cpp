@@ -10,6 +10,7 @@ namespace {
 
 double rank_weight(StrokeRank r) {
   switch (r) {
+    case StrokeRank::Background: return 0.02;  // a backdrop edge 100 mm long scores as 8 mm of texture
     case StrokeRank::Texture: return 0.25;
     case StrokeRank::Outline: return 1.0;
     case StrokeRank::Contour: return 2.0;
@@ -38,15 +39,15 @@ void for_each_sample(const Stroke& s, F&& f) {
 StrokeRank stroke_rank(const Stroke& stroke, const SketchRaster& frame, const cv::Mat& ranks) {
   if (ranks.empty()) return StrokeRank::Unknown;
   CV_Assert(ranks.type() == CV_8UC1);
-  std::array<int, 5> votes{};
+  std::array<int, kStrokeRankCount> votes{};
   for_each_sample(stroke, [&](const Vec2& p) {
     const Vec2 px = frame.mm_to_px(p);
     const int x = int(std::floor(px.x())), y = int(std::floor(px.y()));
-    const int r = x >= 0 && y >= 0 && x < ranks.cols && y < ranks.rows ? std::min<int>(ranks.at<uint8_t>(y, x), 4) : 0;
+    const int r = x >= 0 && y >= 0 && x < ranks.cols && y < ranks.rows ? std::min<int>(ranks.at<uint8_t>(y, x), kStrokeRankCount - 1) : 0;
     ++votes[std::size_t(r)];
   });
   int best = 0;
-  for (int r = 1; r < 5; ++r)
+  for (int r = 1; r < kStrokeRankCount; ++r)
     if (votes[std::size_t(r)] >= votes[std::size_t(best)] && votes[std::size_t(r)] > 0) best = r;
   return StrokeRank(best);
 }

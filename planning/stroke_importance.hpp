@@ -1,6 +1,7 @@
 // How much each stroke matters to the portrait, for dropping strokes to meet a drawing-time budget.
 // What a stroke draws comes from a rank map beside the sketch (the caller derives it, e.g. from the face
-// parsing classes): facial features are never dropped, then outlines go after contours, texture first.
+// parsing classes): facial features are never dropped, then contours, outlines, texture; the background
+// goes first.
 // Without a map (a plain sketch, an SVG), length and position alone decide.
 #pragma once
 
@@ -17,12 +18,14 @@ namespace aisketch {
 
 // Values of a rank map (CV_8UC1, the sketch's pixel grid); higher ranks are kept longer.
 enum class StrokeRank : uint8_t {
-  Unknown = 0,  // no information: length and position decide
-  Texture = 1,  // inside hair, beards, clothes: the first to go
-  Outline = 2,  // hair and clothes outlines, ears, neck
-  Contour = 3,  // the face's own outline and skin
-  Feature = 4,  // brows, eyes, nose, lips, mouth: always kept
+  Unknown = 0,     // no information: length and position decide
+  Background = 1,  // behind the person (a backdrop's edges, the photo's border): the first to go
+  Texture = 2,     // inside hair, beards, clothes
+  Outline = 3,     // hair and clothes outlines, ears, neck
+  Contour = 4,     // the face's own outline and skin
+  Feature = 5,     // brows, eyes, nose, lips, mouth and the lines just around them: always kept
 };
+constexpr int kStrokeRankCount = 6;
 
 struct StrokeImportance {
   double score = 0.0;      // larger = kept longer; comparable within one sketch only

@@ -46,6 +46,7 @@ class Improver {
         if (cost_ < best - kEps) {
           best = cost_;
           ++s.kicks_accepted;
+          s.last_improving_kick = s.kicks;
         } else {
           t_.mutable_steps() = saved;
           reindex(0, n_ - 1);

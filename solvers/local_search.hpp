@@ -21,6 +21,7 @@ struct LocalSearchOptions {
 struct LocalSearchStats {
   double start_cost = 0, end_cost = 0;
   long moves = 0, kicks = 0, kicks_accepted = 0;
+  long last_improving_kick = 0;  // 1-based; 0: no kick improved the tour
   bool hit_time_limit = false;
 };
 

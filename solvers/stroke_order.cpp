@@ -81,6 +81,7 @@ Plan order_strokes(std::vector<Stroke> strokes, const Vec2& home, const MoveCost
       ls.seed = o.seed;
       const LocalSearchStats r = improve_tour(tour, cost, ls);
       s.kicks = r.kicks;
+      s.last_improving_kick = r.last_improving_kick;
       s.hit_time_limit = r.hit_time_limit;
       steps = tour.steps();
       break;

@@ -45,6 +45,7 @@ struct OrderStats {
   double gap_percent = 0.0;      // (pen_up_cost − bound) / bound
   bool exact = false;
   long kicks = 0;
+  long last_improving_kick = 0;  // 1-based; 0: no kick improved the tour
   bool hit_time_limit = false;
 };
 

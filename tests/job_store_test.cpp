@@ -2,6 +2,7 @@
 // a terminal resuming its own job, progress only from the drawing terminal, and all of it surviving
 // a reopen of the database.
 #include <gtest/gtest.h>
+#include <sqlite3.h>
 
 #include <filesystem>
 #include <random>
@@ -142,6 +143,32 @@ TEST_F(JobStoreTest, EverythingSurvivesReopeningTheDatabase) {
   EXPECT_TRUE(s.terminal_online("arm", 60));
   EXPECT_FALSE(s.terminal_online("other", 60));
   EXPECT_EQ(s.take_next("arm")->from_line, 7);
+}
+
+TEST_F(JobStoreTest, EachJobKeepsItsDrawingTimeChoiceAndAnOlderDatabaseGainsIt) {
+  {
+    JobStore s(db);
+    EXPECT_EQ(s.job(s.create_job("p", "arm")).time_budget_s, -1.0) << "no choice: the station's";
+    EXPECT_EQ(s.job(s.create_job("p", "arm", 45)).time_budget_s, 45.0);
+    EXPECT_EQ(s.job(s.create_job("p", "arm", 0)).time_budget_s, 0.0) << "full detail";
+    EXPECT_EQ(s.job(s.create_job("p", "arm", -7)).time_budget_s, -1.0);
+  }
+  // A database written before jobs had the column: its jobs read as the station's choice.
+  const std::string old_db = (dir / "old.db").string();
+  sqlite3* raw = nullptr;
+  ASSERT_EQ(sqlite3_open(old_db.c_str(), &raw), SQLITE_OK);
+  const char* old_schema =
+      "CREATE TABLE jobs(id TEXT PRIMARY KEY, seq INTEGER NOT NULL, created REAL NOT NULL, updated REAL NOT NULL, state TEXT NOT NULL, "
+      "profile TEXT NOT NULL, photo BLOB NOT NULL, error TEXT NOT NULL DEFAULT '', universal INTEGER NOT NULL DEFAULT 0, "
+      "choice INTEGER NOT NULL DEFAULT 0, queued_seq INTEGER NOT NULL DEFAULT 0, terminal TEXT NOT NULL DEFAULT '', "
+      "lines_done INTEGER NOT NULL DEFAULT 0, lines_total INTEGER NOT NULL DEFAULT 0, eta_s REAL NOT NULL DEFAULT 0, "
+      "cancel_requested INTEGER NOT NULL DEFAULT 0);"
+      "INSERT INTO jobs(id, seq, created, updated, state, profile, photo) VALUES('0123456789abcdef0123456789abcdef', 1, 0, 0, 'synthesizing', 'arm', 'p');";
+  ASSERT_EQ(sqlite3_exec(raw, old_schema, nullptr, nullptr, nullptr), SQLITE_OK);
+  sqlite3_close(raw);
+  JobStore s(old_db);
+  EXPECT_EQ(s.job("0123456789abcdef0123456789abcdef").time_budget_s, -1.0);
+  EXPECT_EQ(s.job(s.create_job("p", "arm", 60)).time_budget_s, 60.0);
 }
 
 TEST_F(JobStoreTest, WaitersWakeOnChangesAndABadFileIsNamed) {

@@ -125,6 +125,41 @@ TEST_F(Station, WithATimeBudgetEveryPortraitOfferedFitsIt) {
   }
 }
 
+// The page's drawing-time choice travels with the upload: each job is planned to its own budget, and a
+// choice outside what the station accepts is refused before anything is stored.
+TEST_F(Station, EachUploadCarriesItsOwnDrawingTimeChoice) {
+  configure = [](StationOptions& o) { o.max_jobs_per_minute = 100; };  // eleven uploads from one address
+  start_server();
+  const json health = body(client().Get("/api/health"));
+  EXPECT_EQ(health["time_budget_s"], 0.0) << "full detail unless serve --time-budget says otherwise";
+  EXPECT_EQ(health["time_budget_choices"], json::array({45.0, 60.0, 90.0}));
+  auto upload_with = [&](const std::string& budget) {
+    return client().Post("/api/jobs", httplib::MultipartFormDataItems{{"photo", testing::demo_face_bytes(), "me.jpg", "image/jpeg"},
+                                                                     {"time_budget", budget, "", ""}});
+  };
+  const auto short_one = upload_with("30");
+  ASSERT_TRUE(short_one);
+  ASSERT_EQ(short_one->status, 201) << short_one->body;
+  EXPECT_EQ(body(short_one)["time_budget_s"], 30.0);
+  const auto full = upload_with("full");
+  ASSERT_TRUE(full);
+  ASSERT_EQ(full->status, 201) << full->body;
+  EXPECT_EQ(body(full)["time_budget_s"], 0.0);
+  const json a = wait_state(body(short_one)["id"], "ready");
+  const json b = wait_state(body(full)["id"], "ready");
+  ASSERT_GE(a["candidates"].size(), 1u);
+  for (const auto& c : a["candidates"]) EXPECT_LE(c["seconds"].get<double>(), 30.0) << c;
+  double longest = 0;
+  for (const auto& c : b["candidates"]) longest = std::max(longest, c["seconds"].get<double>());
+  EXPECT_GT(longest, 30.0) << "full detail of the demo face takes longer than 30 s";
+  for (const std::string bad : {"", "abc", "3", "-5", "1e9", "nan", "inf", "45s", "99999999999999999"}) {
+    const auto r = upload_with(bad);
+    ASSERT_TRUE(r);
+    EXPECT_EQ(r->status, 400) << "'" << bad << "': " << r->body;
+    EXPECT_NE(body(r)["error"].get<std::string>().find("time_budget"), std::string::npos) << r->body;
+  }
+}
+
 TEST_F(Station, BadRequestsAreRefusedWithAStatusAndAMessage) {
   start_server();
   auto expect_error = [&](const httplib::Result& r, int status, const std::string& says) {

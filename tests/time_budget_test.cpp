@@ -145,15 +145,35 @@ TEST(StrokeRanks, FaceClassesRankAsDocumented) {
   classes(cv::Rect(10, 20, 20, 15)).setTo(kSkin);
   classes(cv::Rect(15, 25, 4, 2)).setTo(kFirstEye);
   classes(cv::Rect(0, 35, 40, 5)).setTo(kCloth);
-  const cv::Mat r = stroke_ranks_from_parsing(classes, classes.size(), 3);
+  const cv::Mat r = stroke_ranks_from_parsing(classes, classes.size(), 3, 2);
   EXPECT_EQ(r.at<uint8_t>(26, 16), uint8_t(StrokeRank::Feature));
+  EXPECT_EQ(r.at<uint8_t>(28, 16), uint8_t(StrokeRank::Feature)) << "2 px below the eye: its lid's line";
+  EXPECT_EQ(r.at<uint8_t>(25, 20), uint8_t(StrokeRank::Feature)) << "2 px beside the eye";
+  EXPECT_EQ(r.at<uint8_t>(29, 16), uint8_t(StrokeRank::Contour)) << "3 px below the eye";
   EXPECT_EQ(r.at<uint8_t>(30, 20), uint8_t(StrokeRank::Contour));
   EXPECT_EQ(r.at<uint8_t>(5, 20), uint8_t(StrokeRank::Texture)) << "deep inside the hair";
   EXPECT_EQ(r.at<uint8_t>(19, 2), uint8_t(StrokeRank::Outline)) << "the hair's edge";
-  EXPECT_EQ(r.at<uint8_t>(30, 2), uint8_t(StrokeRank::Unknown)) << "background";
-  const cv::Mat big = stroke_ranks_from_parsing(classes, {80, 80}, 3);
+  EXPECT_EQ(r.at<uint8_t>(30, 2), uint8_t(StrokeRank::Background));
+  const cv::Mat none = stroke_ranks_from_parsing(classes, classes.size(), 3, 0);
+  EXPECT_EQ(none.at<uint8_t>(28, 16), uint8_t(StrokeRank::Contour)) << "no feature band";
+  const cv::Mat big = stroke_ranks_from_parsing(classes, {80, 80}, 3, 2);
   EXPECT_EQ(big.size(), cv::Size(80, 80));
   EXPECT_EQ(big.at<uint8_t>(52, 33), uint8_t(StrokeRank::Feature));
+  // Every rank is one of the documented values, and the band only ever raises a pixel to Feature.
+  std::mt19937 rng(7);
+  for (int trial = 0; trial < 50; ++trial) {
+    cv::Mat random_classes(30, 30, CV_8UC1);
+    cv::randu(random_classes, 0, kFaceClassCount);
+    const int band = std::uniform_int_distribution<int>(0, 4)(rng);
+    const cv::Mat banded = stroke_ranks_from_parsing(random_classes, random_classes.size(), 2, band);
+    const cv::Mat plain = stroke_ranks_from_parsing(random_classes, random_classes.size(), 2, 0);
+    for (int y = 0; y < 30; ++y)
+      for (int x = 0; x < 30; ++x) {
+        const uint8_t b = banded.at<uint8_t>(y, x), p = plain.at<uint8_t>(y, x);
+        ASSERT_LT(int(b), kStrokeRankCount);
+        ASSERT_TRUE(b == p || b == uint8_t(StrokeRank::Feature)) << "trial " << trial;
+      }
+  }
   EXPECT_TRUE(stroke_ranks_from_parsing(cv::Mat(), {80, 80}).empty());
 }
 

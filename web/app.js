@@ -62,7 +62,8 @@ function renderCandidates(job) {
   $("planned").hidden = !chosen;
   if (chosen) {
     if ($("planned-image").getAttribute("src") !== chosen.preview) $("planned-image").src = chosen.preview;
-    $("planned-time").textContent = `Planned drawing time: ${seconds(chosen.seconds)} (${chosen.lines} G-code lines).`;
+    const within = job.time_budget_s > 0 ? `, within the ${job.time_budget_s} s asked for` : "";
+    $("planned-time").textContent = `Planned drawing time: ${seconds(chosen.seconds)}${within} (${chosen.lines} G-code lines).`;
   }
   $("path-note").hidden = job.path !== "universal";
   $("path-note").textContent = "No face was found, so the whole picture was sketched.";
@@ -162,6 +163,7 @@ $("upload-form").addEventListener("submit", async (e) => {
   if (file.size > 20 * 1024 * 1024) return showError("The photo is over 20 MB.");
   const form = new FormData();
   form.append("photo", file);
+  form.append("time_budget", $("time-budget").value);
   $("upload-button").disabled = true;
   try {
     showError("");
@@ -206,8 +208,23 @@ if (saved) {
   show("upload");
 }
 
-// The operator's retention, as the server states it.
+// The drawing times the station offers, longest first after full detail, its own default selected.
+function offerBudgets(choices, standing) {
+  const times = choices.filter((c) => typeof c === "number" && c > 0);
+  if (standing > 0 && !times.includes(standing)) times.push(standing);
+  const select = $("time-budget");
+  for (const s of times.sort((a, b) => b - a)) {
+    const option = document.createElement("option");
+    option.value = String(s);
+    option.textContent = `${s} seconds`;
+    select.appendChild(option);
+  }
+  select.value = standing > 0 ? String(standing) : "full";
+}
+
+// The operator's retention and drawing times, as the server states them.
 fetch("/api/health").then((r) => r.json()).then((h) => {
+  if (Array.isArray(h.time_budget_choices)) offerBudgets(h.time_budget_choices, h.time_budget_s || 0);
   if (typeof h.keep_photos_h === "number") {
     document.getElementById("retention-hours").textContent = `after ${h.keep_photos_h >= 1 ? Math.round(h.keep_photos_h) : h.keep_photos_h.toFixed(2)} hours`;
   }

@@ -122,8 +122,12 @@ void add_serve_command(CLI::App& app, int* exit_code) {
   cmd->add_option("--emulator-speed", a->emulator_speed, "With --terminal emulator: run this many times faster than the arm")->check(CLI::Range(0.1, 10000.0))->capture_default_str();
   cmd->add_option("--set", a->settings, "Planner setting key=value (as for plan --set), repeatable");
   cmd->add_option("--time-budget", s.candidates.plan.time_budget_s,
-                  "Seconds each portrait may take on the arm: the least important strokes are dropped until it fits (0: full detail)")
+                  "Seconds each portrait may take on the arm unless the user chooses: the least important strokes are dropped until it fits (0: full detail)")
       ->check(CLI::Range(0.0, 86400.0))
+      ->capture_default_str();
+  cmd->add_option("--time-budget-choices", s.time_budget_choices, "Drawing times the page offers (s), besides full detail")
+      ->delimiter(',')
+      ->check(CLI::Range(kMinTimeBudgetS, kMaxTimeBudgetS))
       ->capture_default_str();
   cmd->add_option("--landmarks-model", s.candidates.portrait.landmarks_model, "dlib 68-landmark model")->capture_default_str();
   // Workers synthesize at once, and at 1.5× each needs 2.25× the memory: 1× keeps twenty clients under 1 GB.

@@ -64,18 +64,37 @@ double seconds_on_arm(const Trajectory& t, const RobotProfile& profile) {
 }
 
 // The strokes that fit options.time_budget_s, probing each candidate set with a fast plan: the order
-// mode's greedy construction (file and paper orders kept), routing and the real timing.
+// mode's greedy construction (file and paper orders kept), routing and the real timing. The arm takes
+// longer than the plan's own timing, and by more when fewer, farther apart strokes are kept (2-13% on
+// portraits at 45 s, where the whole drawing's ratio is about 1): so the fit is made twice, the second
+// time with the probes scaled by the arm's time over the plan's on the first fit's strokes.
 std::vector<Stroke> strokes_within_budget(const std::vector<Stroke>& strokes, const std::optional<SketchRaster>& frame, const PlanOptions& options,
                                           const OrderOptions& order, const MoveCost& cost, Vec2 home, double budget_s, TimeBudgetReport* report) {
   OrderOptions fast = order;
   if (fast.mode != OrderMode::File && fast.mode != OrderMode::Paper) fast.mode = OrderMode::Greedy;
   fast.compute_bound = false;
-  const auto probe = [&](const std::vector<Stroke>& candidate) {
+  const auto fast_plan = [&](const std::vector<Stroke>& candidate) {
     Plan p = order_strokes(candidate, home, cost, fast);
     route_pen_up_moves(p, options.profile);
-    return time_plan(p, options, {}, nullptr).duration();
+    return time_plan(p, options, {}, nullptr);
   };
-  return fit_time_budget(strokes, stroke_importance(strokes, frame, options.stroke_ranks), budget_s, probe, report);
+  const std::vector<StrokeImportance> importance = stroke_importance(strokes, frame, options.stroke_ranks);
+  const auto fit = [&](double to_arm, TimeBudgetReport* r) {
+    return fit_time_budget(strokes, importance, budget_s, [&](const std::vector<Stroke>& c) { return fast_plan(c).duration() * to_arm; }, r);
+  };
+  TimeBudgetReport first;
+  std::vector<Stroke> kept = fit(1.0, &first);
+  const Trajectory probe = fast_plan(kept);
+  const double to_arm = probe.duration() > 0 ? seconds_on_arm(probe, options.profile) / probe.duration() : 1.0;
+  if (to_arm <= 1.0 + 1e-3) {
+    if (report) *report = first;
+    return kept;
+  }
+  TimeBudgetReport second;
+  kept = fit(to_arm, &second);
+  second.probes += first.probes + 1;
+  if (report) *report = second;
+  return kept;
 }
 
 }  // namespace

@@ -29,13 +29,18 @@ uint8_t rank_of(int face_class) {
     case kNecklace: return uint8_t(StrokeRank::Outline);
     case kHair:
     case kCloth: return uint8_t(StrokeRank::Texture);  // their edge band is raised to Outline below
+    case kBackground: return uint8_t(StrokeRank::Background);
     default: return uint8_t(StrokeRank::Unknown);
   }
 }
 
+bool is_feature(int face_class) { return rank_of(face_class) == uint8_t(StrokeRank::Feature); }
+
+cv::Mat disc(int radius_px) { return cv::getStructuringElement(cv::MORPH_ELLIPSE, {2 * radius_px + 1, 2 * radius_px + 1}); }
+
 }  // namespace
 
-cv::Mat stroke_ranks_from_parsing(const cv::Mat& classes, cv::Size sketch_size, int outline_band_px) {
+cv::Mat stroke_ranks_from_parsing(const cv::Mat& classes, cv::Size sketch_size, int outline_band_px, int feature_band_px) {
   if (classes.empty()) return {};
   CV_Assert(classes.type() == CV_8UC1);
   cv::Mat c = classes;
@@ -45,13 +50,22 @@ cv::Mat stroke_ranks_from_parsing(const cv::Mat& classes, cv::Size sketch_size, 
   cv::Mat ranks;
   cv::LUT(c, lut, ranks);
   if (outline_band_px > 0) {
-    const cv::Mat kernel = cv::getStructuringElement(cv::MORPH_ELLIPSE, {2 * outline_band_px + 1, 2 * outline_band_px + 1});
+    const cv::Mat kernel = disc(outline_band_px);
     for (const int k : {int(kHair), int(kCloth)}) {
       const cv::Mat region = c == k;
       cv::Mat inside;
       cv::erode(region, inside, kernel, {-1, -1}, 1, cv::BORDER_REPLICATE);
       ranks.setTo(uint8_t(StrokeRank::Outline), region & ~inside);
     }
+  }
+  if (feature_band_px > 0) {
+    // An eyelid, a lip line or the nose's wing is drawn on the edge of its parsed region, often just
+    // outside it (the parsing and the sketch disagree by a few pixels): features reach that far.
+    cv::Mat features = cv::Mat::zeros(c.size(), CV_8UC1);
+    for (int k = 0; k < kFaceClassCount; ++k)
+      if (is_feature(k)) features.setTo(255, c == k);
+    cv::dilate(features, features, disc(feature_band_px));
+    ranks.setTo(uint8_t(StrokeRank::Feature), features);
   }
   return ranks;
 }

@@ -19,14 +19,16 @@ CandidateMaker::CandidateMaker(const CandidateSettings& settings) : settings_(se
 
 CandidateMaker::~CandidateMaker() = default;
 
-MadeCandidates CandidateMaker::make(const std::string& photo_bytes) const {
+MadeCandidates CandidateMaker::make(const std::string& photo_bytes, double time_budget_s) const {
+  PlanFlags plan = settings_.plan;
+  if (time_budget_s >= 0) plan.time_budget_s = time_budget_s;
   const cv::Mat photo = decode_photo(photo_bytes, "the uploaded photo");
   const PortraitResult portrait = pipeline_->run(photo);
   MadeCandidates made;
   made.universal = portrait.universal;
   std::string last_refusal;
   for (std::size_t i = 0; i < portrait.candidates.size(); ++i) {
-    PlanOptions options = plan_options_from(settings_.plan, "candidate " + std::to_string(i + 1));
+    PlanOptions options = plan_options_from(plan, "candidate " + std::to_string(i + 1));
     options.raster = portrait.candidates[i].sketch;
     options.stroke_ranks = stroke_ranks_from_parsing(portrait.classes, options.raster.size());  // what a time budget keeps
     PlanOutcome o;
@@ -102,8 +104,9 @@ void CandidateWorkers::work() {
     }
     try {
       if (!maker) throw std::runtime_error("the station cannot synthesize: " + setup_error);
-      if (store_.job(id).state != JobState::Synthesizing) continue;  // cancelled while waiting
-      const MadeCandidates made = maker->make(store_.photo(id));
+      const JobRecord job = store_.job(id);
+      if (job.state != JobState::Synthesizing) continue;  // cancelled while waiting
+      const MadeCandidates made = maker->make(store_.photo(id), job.time_budget_s);
       store_.set_candidates(id, made.candidates, made.universal);
     } catch (const JobNotFound&) {
     } catch (const std::exception& e) {

@@ -32,8 +32,9 @@ class CandidateMaker {
  public:
   explicit CandidateMaker(const CandidateSettings& settings);
   ~CandidateMaker();
-  // Throws InputError when the photo cannot be used or no candidate can be drawn.
-  MadeCandidates make(const std::string& photo_bytes) const;
+  // Throws InputError when the photo cannot be used or no candidate can be drawn. `time_budget_s`: the
+  // user's drawing-time choice in seconds on the arm (0: full detail; below 0: settings.plan's).
+  MadeCandidates make(const std::string& photo_bytes, double time_budget_s = -1) const;
 
  private:
   CandidateSettings settings_;

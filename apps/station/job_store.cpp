@@ -72,7 +72,7 @@ CREATE TABLE IF NOT EXISTS jobs(
   state TEXT NOT NULL, profile TEXT NOT NULL, photo BLOB NOT NULL, error TEXT NOT NULL DEFAULT '',
   universal INTEGER NOT NULL DEFAULT 0, choice INTEGER NOT NULL DEFAULT 0, queued_seq INTEGER NOT NULL DEFAULT 0,
   terminal TEXT NOT NULL DEFAULT '', lines_done INTEGER NOT NULL DEFAULT 0, lines_total INTEGER NOT NULL DEFAULT 0,
-  eta_s REAL NOT NULL DEFAULT 0, cancel_requested INTEGER NOT NULL DEFAULT 0);
+  eta_s REAL NOT NULL DEFAULT 0, cancel_requested INTEGER NOT NULL DEFAULT 0, time_budget_s REAL NOT NULL DEFAULT -1);
 CREATE TABLE IF NOT EXISTS candidates(
   job TEXT NOT NULL, idx INTEGER NOT NULL, style TEXT NOT NULL, seconds REAL NOT NULL, strokes INTEGER NOT NULL,
   lines INTEGER NOT NULL, sketch_png BLOB NOT NULL, preview_png BLOB NOT NULL, gcode TEXT NOT NULL, PRIMARY KEY(job, idx));
@@ -80,6 +80,13 @@ CREATE TABLE IF NOT EXISTS terminals(name TEXT PRIMARY KEY, last_seen REAL NOT N
 CREATE TABLE IF NOT EXISTS counters(name TEXT PRIMARY KEY, value INTEGER NOT NULL);
 INSERT OR IGNORE INTO counters VALUES('seq', 0);
 )sql";
+
+// A database made before jobs had their own time budget gains the column (-1: the station's).
+void add_missing_columns(sqlite3* db) {
+  Statement s(db, "SELECT COUNT(*) FROM pragma_table_info('jobs') WHERE name = 'time_budget_s'");
+  s.step();
+  if (s.integer(0) == 0) exec(db, "ALTER TABLE jobs ADD COLUMN time_budget_s REAL NOT NULL DEFAULT -1");
+}
 
 int64_t next_seq(sqlite3* db) {
   exec(db, "UPDATE counters SET value = value + 1 WHERE name = 'seq'");
@@ -109,6 +116,7 @@ JobStore::JobStore(const std::string& path) {
   try {
     exec(db_, "PRAGMA journal_mode=WAL; PRAGMA synchronous=NORMAL; PRAGMA secure_delete=ON;");
     exec(db_, kSchema);
+    add_missing_columns(db_);
   } catch (const std::runtime_error& e) {
     sqlite3_close(db_);
     throw std::runtime_error("'" + path + "' is not a usable job database: " + e.what());
@@ -133,12 +141,13 @@ uint64_t JobStore::wait_change(uint64_t seen, double timeout_s) const {
   return version_;
 }
 
-std::string JobStore::create_job(const std::string& photo_bytes, const std::string& profile) {
+std::string JobStore::create_job(const std::string& photo_bytes, const std::string& profile, double time_budget_s) {
   std::lock_guard lock(mutex_);
   const std::string id = random_id();
   const double t = now_s();
-  Statement s(db_, "INSERT INTO jobs(id, seq, created, updated, state, profile, photo) VALUES(?, ?, ?, ?, ?, ?, ?)");
-  s.bind(1, id).bind(2, next_seq(db_)).bind(3, t).bind(4, t).bind(5, to_string(JobState::Synthesizing)).bind(6, profile).bind_blob(7, photo_bytes).step();
+  Statement s(db_, "INSERT INTO jobs(id, seq, created, updated, state, profile, photo, time_budget_s) VALUES(?, ?, ?, ?, ?, ?, ?, ?)");
+  s.bind(1, id).bind(2, next_seq(db_)).bind(3, t).bind(4, t).bind(5, to_string(JobState::Synthesizing)).bind(6, profile).bind_blob(7, photo_bytes);
+  s.bind(8, time_budget_s < 0 ? -1.0 : time_budget_s).step();
   changed();
   return id;
 }
@@ -147,7 +156,7 @@ JobRecord JobStore::job(const std::string& id) const {
   std::lock_guard lock(mutex_);
   Statement s(db_,
               "SELECT id, state, error, terminal, profile, created, updated, choice, universal, cancel_requested, lines_done, lines_total, eta_s, "
-              "queued_seq FROM jobs WHERE id = ?");
+              "queued_seq, time_budget_s FROM jobs WHERE id = ?");
   s.bind(1, id);
   if (!s.step()) throw JobNotFound("no job '" + id + "'");
   JobRecord r;
@@ -164,6 +173,7 @@ JobRecord JobStore::job(const std::string& id) const {
   r.lines_done = s.integer(10);
   r.lines_total = s.integer(11);
   r.eta_s = s.real(12);
+  r.time_budget_s = s.real(14);
   if (r.state == JobState::Queued) {
     Statement q(db_, "SELECT COUNT(*) FROM jobs WHERE state = 'queued' AND queued_seq <= ?");
     q.bind(1, s.integer(13)).step();

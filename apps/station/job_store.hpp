@@ -46,6 +46,7 @@ struct JobRecord {
   int64_t lines_done = 0, lines_total = 0;
   double eta_s = 0;
   int queue_position = 0;  // 1 = next to be drawn; 0 when not queued
+  double time_budget_s = -1;  // the user's choice in seconds on the arm; 0: full detail; -1: the station's
   std::vector<Candidate> candidates;
 };
 
@@ -71,7 +72,8 @@ class JobStore {
   JobStore(const JobStore&) = delete;
   JobStore& operator=(const JobStore&) = delete;
 
-  std::string create_job(const std::string& photo_bytes, const std::string& profile);
+  // `time_budget_s`: the user's drawing-time choice (0: full detail, below 0: the station's default).
+  std::string create_job(const std::string& photo_bytes, const std::string& profile, double time_budget_s = -1);
   JobRecord job(const std::string& id) const;  // throws JobNotFound
   std::string photo(const std::string& id) const;
   // A candidate's sketch or planned preview (PNG) or its G-code: which = "sketch", "preview" or

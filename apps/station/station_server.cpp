@@ -6,12 +6,15 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
+#include <cstdlib>
 #include <condition_variable>
 #include <cstdio>
 #include <deque>
 #include <filesystem>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <thread>
 #include <fstream>
 #include <sstream>
@@ -35,6 +38,25 @@ using nlohmann::json;
 constexpr int kListenBacklog = SOMAXCONN;  // the kernel caps it at net.core.somaxconn
 const char* kJobId = "([0-9a-f]{32})";
 const char* kTerminal = "([A-Za-z0-9_.-]{1,64})";
+
+std::string seconds_text(double s) {
+  std::ostringstream t;
+  t << s << " s";
+  return t.str();
+}
+
+// The upload's optional `time_budget` field: "full" or 0 for full detail, else seconds on the arm
+// within [kMinTimeBudgetS, kMaxTimeBudgetS]; nothing otherwise.
+std::optional<double> parse_time_budget_field(const std::string& text) {
+  if (text == "full") return 0.0;
+  if (text.empty() || text.size() > 16) return std::nullopt;
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (end != text.c_str() + text.size() || !std::isfinite(v)) return std::nullopt;
+  if (v == 0) return 0.0;
+  if (v < kMinTimeBudgetS || v > kMaxTimeBudgetS) return std::nullopt;
+  return v;
+}
 
 void send_json(httplib::Response& res, int status, const json& body) {
   res.status = status;
@@ -216,6 +238,7 @@ struct StationServer::Impl {
               {"cancel_requested", r.cancel_requested},
               {"queue_position", r.queue_position},
               {"progress", {{"lines_done", r.lines_done}, {"lines_total", r.lines_total}, {"percent", percent}, {"eta_s", r.eta_s}}},
+              {"time_budget_s", r.time_budget_s < 0 ? o.candidates.plan.time_budget_s : r.time_budget_s},
               {"candidates", candidates}};
     if (!r.terminal.empty()) j["terminal"] = {{"name", r.terminal}, {"online", store.terminal_online(r.terminal, o.terminal_timeout_s)}};
     return j;
@@ -250,6 +273,12 @@ struct StationServer::Impl {
     const std::string& bytes = req.get_file_value("photo").content;  // the client's file name is not used
     if (bytes.size() > o.max_upload_bytes) return send_error(res, 413, "the photo is over " + std::to_string(o.max_upload_bytes >> 20) + " MB");
     if (bytes.empty()) return send_error(res, 400, "the photo is empty");
+    double time_budget_s = -1;  // the station's
+    if (req.has_file("time_budget")) {
+      const std::optional<double> b = parse_time_budget_field(req.get_file_value("time_budget").content);
+      if (!b) return send_error(res, 400, "time_budget must be 'full', 0 (full detail) or seconds on the arm from " + seconds_text(kMinTimeBudgetS) + " to " + seconds_text(kMaxTimeBudgetS));
+      time_budget_s = *b;
+    }
     try {
       sniff_image_header(bytes);
     } catch (const InputError& e) {
@@ -260,7 +289,7 @@ struct StationServer::Impl {
     } catch (const InputError& e) {
       return send_error(res, 422, e.what());
     }
-    const std::string id = store.create_job(bytes, robot_name);
+    const std::string id = store.create_job(bytes, robot_name, time_budget_s);
     workers->enqueue(id);
     res.set_header("Location", "/api/jobs/" + id);
     send_json(res, 201, job_json(store.job(id)));
@@ -358,7 +387,8 @@ struct StationServer::Impl {
     http.Get("/app.js", [this](const httplib::Request&, httplib::Response& res) { res.set_content(app_js, "text/javascript; charset=utf-8"); });
     http.Get("/style.css", [this](const httplib::Request&, httplib::Response& res) { res.set_content(style_css, "text/css; charset=utf-8"); });
     http.Get("/api/health", [this](const httplib::Request&, httplib::Response& res) {
-      send_json(res, 200, {{"ok", true}, {"robot", robot_name}, {"queued", store.jobs_in_state(JobState::Queued).size()}, {"keep_photos_h", o.keep_photos_h}});
+      send_json(res, 200, {{"ok", true}, {"robot", robot_name}, {"queued", store.jobs_in_state(JobState::Queued).size()}, {"keep_photos_h", o.keep_photos_h},
+                          {"time_budget_s", o.candidates.plan.time_budget_s}, {"time_budget_choices", o.time_budget_choices}});
     });
 
     http.Post("/api/jobs", [this](const httplib::Request& req, httplib::Response& res) { guarded(res, [&] { create_job(req, res); }); });

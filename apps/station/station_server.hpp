@@ -7,11 +7,16 @@
 #include <cstddef>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "apps/station/candidate_maker.hpp"
 #include "apps/station/job_store.hpp"
 
 namespace aisketch {
+
+// What a user may ask for as the upload's time_budget (seconds on the arm), besides full detail.
+constexpr double kMinTimeBudgetS = 5.0;
+constexpr double kMaxTimeBudgetS = 3600.0;
 
 struct StationOptions {
   std::string host = "127.0.0.1";
@@ -26,6 +31,7 @@ struct StationOptions {
   // Security (docs/station.md "Security"): every /api/terminals/* request must carry this token as
   // "Authorization: Bearer TOKEN" (401 otherwise); an empty token refuses every terminal.
   std::string terminal_token;
+  std::vector<double> time_budget_choices = {45, 60, 90};  // the page's drawing-time choices (s), besides full detail
   double keep_photos_h = 24.0;       // photos, and ended jobs' sketches, are deleted after this
   int max_concurrent_uploads = 4;    // photos being checked at once; more get 429
   int max_jobs_per_minute = 10;      // new jobs per client address per minute; more get 429

@@ -58,6 +58,14 @@ try {
   if (!/script-src 'self'/.test(headers["content-security-policy"] || "")) throw new Error(`no Content-Security-Policy on the page: ${JSON.stringify(headers)}`);
   if (headers["x-content-type-options"] !== "nosniff") throw new Error("no X-Content-Type-Options: nosniff on the page");
   await page.locator("#retention-hours").filter({ hasText: "after 24 hours" }).waitFor({ timeout: 10000 });
+  // The drawing-time choice: full detail (the station's default here) and the offered budgets.
+  await page.locator("#time-budget option[value='45']").waitFor({ state: "attached", timeout: 10000 });
+  const offered = await page.locator("#time-budget option").allTextContents();
+  if (offered.join("|") !== "Full detail|90 seconds|60 seconds|45 seconds") throw new Error(`drawing times offered: ${offered.join(", ")}`);
+  if (await page.locator("#time-budget").inputValue() !== "full") throw new Error("full detail is not the default choice");
+  await page.selectOption("#time-budget", "45");
+  mkdirSync(artifacts, { recursive: true });
+  await page.screenshot({ path: path.join(artifacts, "station-upload.png"), fullPage: true });
   await page.setInputFiles("#photo", photo);
   await page.click("#upload-button");
   await page.locator("[data-testid=candidate-1]").waitFor({ state: "visible", timeout: 120000 });
@@ -67,7 +75,7 @@ try {
   await page.click("[data-testid=candidate-1]");
   await page.locator("#draw-button").waitFor({ state: "visible" });
   const planned = await page.locator("#planned-time").textContent();
-  if (!/Planned drawing time: \d/.test(planned)) throw new Error(`no planned time shown: ${planned}`);
+  if (!/Planned drawing time: \d.*within the 45 s asked for/.test(planned)) throw new Error(`no planned time within the chosen 45 s shown: ${planned}`);
   await page.click("#draw-button");
   await page.locator("#drawing").waitFor({ state: "visible", timeout: 30000 });
   let lastPercent = 0;
@@ -83,6 +91,7 @@ try {
   const id = /job=([0-9a-f]{32})/.exec(page.url())?.[1];
   const job = await (await fetch(`${url}/api/jobs/${id}`)).json();
   if (job.state !== "done" || job.choice !== 1) throw new Error(`the API says ${JSON.stringify(job).slice(0, 300)}`);
+  if (job.time_budget_s !== 45 || !job.candidates.every((c) => c.seconds <= 45)) throw new Error(`the 45 s choice was not kept: ${JSON.stringify(job).slice(0, 400)}`);
   if (consoleErrors.length) throw new Error(`page errors: ${consoleErrors.join("; ")}`);
   console.log(`PASSED: uploaded, picked candidate 1 (${planned.trim()}), drew to 100%; screenshots in ${artifacts}`);
 } catch (e) {

@@ -1,0 +1,255 @@
+// Time-budget benchmark (`--time-budget S`, issue 20): what a budget keeps, on two corpora.
+//  - The AiSketcher paper's own sketches (../shared/corpus/aisketcher, plain sketches: no parsing, so
+//    length and position decide) at --paper-budget (60 s): how many fit, F of the kept strokes against
+//    the sketch, planning time.
+//  - Our portraits of the paper's photos (the `draw` pipeline, ranks from its face parsing) at each of
+//    --budgets: how many fit or are refused with their shortest time, F of the kept strokes against the
+//    full sketch, recall of the facial features' sketch pixels by the kept strokes (relative to the full
+//    drawing's), planning time with the budget.
+// Photos are split in a fixed way: every fourth in corpus order (index % 4 == 3) is held out; the rank
+// weights and feature band were tuned on the others, and the held-out rows are the figures to quote.
+// Times are seconds on the arm as the budget holds them (robot/seconds_on_board: firmware 4.10 with the
+// board's CPU); medians.
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <sstream>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include "apps/corpus/corpus_files.hpp"
+#include "apps/pipeline/plan_flags.hpp"
+#include "apps/pipeline/plan_pipeline.hpp"
+#include "apps/pipeline/portrait_outputs.hpp"
+#include "apps/pipeline/stroke_ranks.hpp"
+#include "benchmarks/report_format.hpp"
+#include "core/input_limits.hpp"
+#include "io/image_file.hpp"
+#include "planning/stroke_importance.hpp"
+#include "vision/memory_reuse.hpp"
+
+namespace fs = std::filesystem;
+using namespace aisketch;
+using nlohmann::json;
+
+namespace {
+
+bool held_out(std::size_t index) { return index % 4 == 3; }
+
+struct Row {
+  std::string name;
+  bool held_out = false;
+  bool fits = false, refused = false;
+  double full_s = 0, on_arm_s = 0, shortest_s = 0;
+  double f_kept = -1, feature_recall = -1;  // -1: not measured (refused, or no features)
+  double plan_ms = 0;
+  int kept = 0, dropped = 0;
+};
+
+double ms_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// The sketch's ink on the parsed facial features (not the band around them), as a sketch of its own.
+SketchRaster feature_pixels(const SketchRaster& frame, const cv::Mat& ranks_without_band) {
+  SketchRaster f = frame;
+  f.ink = frame.ink.clone();
+  f.ink.setTo(0, ranks_without_band != uint8_t(StrokeRank::Feature));
+  return f;
+}
+
+// One plan of `options` at `budget_s` (0: the full drawing), measured.
+// One plan of `options` at `budget_s`, timed as a user's plan runs (no fidelity); then measured:
+// F of the kept strokes against `on_paper`, and their recall of `features` (empty ink: not measured)
+// over the full drawing's, `full_feature_recall`.
+Row plan_row(PlanOptions options, double budget_s, const std::string& name, bool held, const SketchRaster& on_paper, const SketchRaster& features,
+             double full_feature_recall) {
+  Row row;
+  row.name = name, row.held_out = held;
+  options.time_budget_s = budget_s;
+  options.measure_fidelity = false;
+  const auto t0 = std::chrono::steady_clock::now();
+  try {
+    const PlanOutcome o = run_plan_pipeline(options);
+    row.plan_ms = ms_since(t0);
+    if (!o.budget) throw std::logic_error("no time_budget report");
+    row.fits = o.budget->on_arm_s <= budget_s;
+    row.full_s = o.budget->full_s, row.on_arm_s = o.budget->on_arm_s;
+    row.kept = o.budget->strokes_kept, row.dropped = o.budget->strokes_dropped;
+    const double pen = options.profile.pen_width_mm;
+    if (!on_paper.ink.empty()) row.f_kept = measure_fidelity(on_paper, o.plan.strokes, pen).f_score;
+    if (!features.ink.empty() && full_feature_recall > 0) row.feature_recall = measure_fidelity(features, o.plan.strokes, pen).recall / full_feature_recall;
+  } catch (const LimitError& e) {
+    row.plan_ms = ms_since(t0);
+    row.refused = true;
+    const std::string m = e.what();
+    const auto at = m.find("alone take ");
+    if (at != std::string::npos) row.shortest_s = std::atof(m.c_str() + at + 11);
+  }
+  return row;
+}
+
+std::vector<double> column(const std::vector<Row>& rows, bool held, double Row::*field, bool only_fitting) {
+  std::vector<double> v;
+  for (const Row& r : rows)
+    if (r.held_out == held && (!only_fitting || !r.refused) && r.*field >= 0) v.push_back(r.*field);
+  return v;
+}
+
+std::string share(const std::vector<Row>& rows, bool held, bool Row::*field) {
+  int n = 0, k = 0;
+  for (const Row& r : rows)
+    if (r.held_out == held) ++n, k += (r.*field) ? 1 : 0;
+  return std::to_string(k) + "/" + std::to_string(n);
+}
+
+std::string target_line(const std::string& what, double value, double target, bool at_least, int digits) {
+  const bool met = at_least ? value >= target : value <= target;
+  std::ostringstream s;
+  s << "- " << what << ": " << fmt(value, digits) << " (target " << (at_least ? "≥ " : "≤ ") << fmt(target, digits) << ") — "
+    << (met ? "met" : "missed by " + fmt(std::abs(value - target), digits));
+  return s.str();
+}
+
+json rows_json(const std::vector<Row>& rows) {
+  json a = json::array();
+  for (const Row& r : rows)
+    a.push_back({{"name", r.name},         {"held_out", r.held_out}, {"fits", r.fits},       {"refused", r.refused}, {"full_s", r.full_s},
+                 {"on_arm_s", r.on_arm_s}, {"shortest_s", r.shortest_s}, {"f_kept", r.f_kept}, {"feature_recall", r.feature_recall},
+                 {"plan_ms", r.plan_ms},   {"kept", r.kept},         {"dropped", r.dropped}});
+  return a;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Time-budget benchmark: the paper's sketches at one budget, our portraits of its photos at several"};
+  std::string shared = std::getenv("AISKETCH_SHARED") ? std::getenv("AISKETCH_SHARED") : "../shared", out;
+  std::vector<double> budgets = {30, 45, 60, 90};
+  double paper_budget = 60;
+  int limit = 0;
+  bool json_out = false;
+  app.add_option("--shared", shared)->capture_default_str();
+  app.add_option("--budgets", budgets, "Budgets for our portraits, seconds on the arm")->delimiter(',')->capture_default_str();
+  app.add_option("--paper-budget", paper_budget, "Budget for the paper's sketches (0: skip them)")->capture_default_str();
+  app.add_option("--limit", limit, "At most this many inputs of each corpus (0: all)")->capture_default_str();
+  app.add_option("--out", out, "Write time_budget.md and time_budget.json into this folder");
+  app.add_flag("--json", json_out, "Print the JSON instead of the Markdown");
+  CLI11_PARSE(app, argc, argv);
+  reuse_freed_memory();
+
+  const PlanFlags flags;
+  json result = {{"budgets", budgets}, {"paper_budget", paper_budget}};
+  std::ostringstream md;
+  md << "# Time-budget benchmark\n\n"
+        "`--time-budget S` keeps the most important strokes that fit S seconds on the arm (firmware 4.10 with the board's CPU). "
+        "Every fourth input in corpus order is held out (index % 4 == 3): the rank weights and the feature band were tuned on "
+        "the others. Medians; F of the kept strokes against the sketch they came from (`strokes`' fidelity).\n\n";
+
+  // The paper's sketches.
+  std::vector<Row> paper;
+  if (paper_budget > 0) {
+    std::vector<fs::path> sketches = aisketcher_sketches(shared);
+    if (limit > 0 && int(sketches.size()) > limit) sketches.resize(std::size_t(limit));
+    for (std::size_t i = 0; i < sketches.size(); ++i) {
+      std::cerr << "\rpaper sketches " << i + 1 << "/" << sketches.size() << std::flush;
+      const PlanOptions options = plan_options_from(flags, sketches[i].string());
+      const SketchRaster on_paper = extract_sketch_strokes(options).on_paper;
+      paper.push_back(plan_row(options, paper_budget, sketches[i].filename().string(), held_out(i), on_paper, SketchRaster{}, -1));
+    }
+    std::cerr << "\n";
+    result["paper"] = rows_json(paper);
+    md << "## The paper's sketches at " << fmt(paper_budget, 0) << " s (no parsing: length and position decide)\n\n"
+       << "| split | fit | refused | full s | on the arm s | F kept | plan ms |\n|---|---|---|---|---|---|---|\n";
+    for (const bool held : {false, true}) {
+      md << "| " << (held ? "held out" : "tuning") << " | " << share(paper, held, &Row::fits) << " | " << share(paper, held, &Row::refused) << " | "
+         << fmt(median(column(paper, held, &Row::full_s, true))) << " | " << fmt(median(column(paper, held, &Row::on_arm_s, true))) << " | "
+         << fmt(median(column(paper, held, &Row::f_kept, true)), 3) << " | " << fmt(median(column(paper, held, &Row::plan_ms, false)), 0) << " |\n";
+    }
+    md << "\n";
+  }
+
+  // Our portraits of the paper's photos.
+  std::vector<fs::path> photos = corpus_photos(shared, "aisketcher");
+  if (limit > 0 && int(photos.size()) > limit) photos.resize(std::size_t(limit));
+  std::map<double, std::vector<Row>> ours;
+  std::vector<double> full_plan_ms;  // the same portraits planned in full, for comparison
+  if (!photos.empty()) {
+    const auto pipeline = make_portrait_pipeline(PortraitFlags{});
+    for (std::size_t i = 0; i < photos.size(); ++i) {
+      std::cerr << "\rportraits " << i + 1 << "/" << photos.size() << std::flush;
+      const PortraitResult r = pipeline->run(read_photo(photos[i].string()));
+      PlanOptions options = plan_options_from(flags, photos[i].string());
+      options.raster = r.candidates.front().sketch;
+      options.stroke_ranks = stroke_ranks_from_parsing(r.classes, options.raster.size());
+      // The sketch and its feature pixels on the paper, the full drawing (timed) and its own recall of
+      // the features: the reference for the kept drawing's.
+      const SketchRaster on_paper = extract_sketch_strokes(options).on_paper;
+      SketchRaster features;
+      double full_recall = -1;
+      const auto t0 = std::chrono::steady_clock::now();
+      const PlanOutcome full = run_plan_pipeline(options);
+      full_plan_ms.push_back(ms_since(t0));
+      if (!r.classes.empty()) {
+        features = feature_pixels(on_paper, stroke_ranks_from_parsing(r.classes, on_paper.ink.size(), kOutlineBandPx, 0));
+        if (cv::countNonZero(features.ink) > 0) full_recall = measure_fidelity(features, full.plan.strokes, options.profile.pen_width_mm).recall;
+        else features = SketchRaster{};
+      }
+      for (const double b : budgets) ours[b].push_back(plan_row(options, b, photos[i].filename().string(), held_out(i), on_paper, features, full_recall));
+    }
+    std::cerr << "\n";
+    json o = json::object();
+    for (const auto& [b, rows] : ours) o[fmt(b, 0)] = rows_json(rows);
+    result["portraits"] = o;
+    result["full_plan_ms"] = full_plan_ms;
+    md << "## Our portraits of the paper's photos (ranks from the face parsing)\n\n"
+       << "| budget s | split | fit | refused | full s | on the arm s | F kept | feature recall | plan ms |\n|---|---|---|---|---|---|---|---|---|\n";
+    for (const auto& [b, rows] : ours)
+      for (const bool held : {false, true}) {
+        md << "| " << fmt(b, 0) << " | " << (held ? "held out" : "tuning") << " | " << share(rows, held, &Row::fits) << " | "
+           << share(rows, held, &Row::refused) << " | " << fmt(median(column(rows, held, &Row::full_s, true))) << " | "
+           << fmt(median(column(rows, held, &Row::on_arm_s, true))) << " | " << fmt(median(column(rows, held, &Row::f_kept, true)), 3) << " | "
+           << fmt(median(column(rows, held, &Row::feature_recall, true)), 3) << " | " << fmt(median(column(rows, held, &Row::plan_ms, false)), 0)
+           << " |\n";
+      }
+    md << "\nThe same portraits planned in full: " << fmt(median(full_plan_ms), 0) << " ms median.\n"
+       << "\nFeature recall: the share of the sketch's ink on the parsed brows, eyes, nose, lips and mouth that the kept strokes "
+          "cover, over the share the full drawing covers.\n\n";
+  }
+
+  // The issue's targets, on the held-out inputs.
+  md << "## Targets (held-out inputs)\n\n";
+  auto every_fits_or_refused = [](const std::vector<Row>& rows) {
+    int bad = 0;
+    for (const Row& r : rows)
+      if (r.held_out && !r.fits && !r.refused) ++bad;
+    return bad;
+  };
+  if (ours.count(45)) {
+    const auto& rows = ours[45];
+    md << "- `--time-budget 45` on our portraits: " << share(rows, true, &Row::fits) << " fit, " << share(rows, true, &Row::refused)
+       << " refused with their shortest time, " << every_fits_or_refused(rows) << " neither (target 0)\n"
+       << target_line("  F against the full sketch, median", median(column(rows, true, &Row::f_kept, true)), 0.85, true, 3) << "\n"
+       << target_line("  facial features' recall, median", median(column(rows, true, &Row::feature_recall, true)), 0.98, true, 3) << "\n"
+       << target_line("  planning with the budget, median ms", median(column(rows, true, &Row::plan_ms, false)), 400, false, 0) << "\n";
+  }
+  if (!paper.empty() && paper_budget == 60) {
+    int fit = 0, n = 0;
+    for (const Row& r : paper)
+      if (r.held_out) ++n, fit += r.fits ? 1 : 0;
+    md << "- `--time-budget 60` on the paper's sketches: " << fit << "/" << n << " fit (target: every one)\n"
+       << target_line("  F, median", median(column(paper, true, &Row::f_kept, true)), 0.92, true, 3) << "\n";
+  }
+  if (json_out) std::cout << result.dump(2) << std::endl;
+  else std::cout << md.str();
+  if (!out.empty()) {
+    fs::create_directories(out);
+    std::ofstream(fs::path(out) / "time_budget.md") << md.str();
+    std::ofstream(fs::path(out) / "time_budget.json") << result.dump(1) << "\n";
+  }
+  return 0;
+}
