@@ -53,14 +53,15 @@ TEST(TimeBudget, RandomInstancesKeepTheEssentialAndTheBestAndFit) {
     try {
       kept = fit_time_budget(strokes, imp, budget, additive_time, &r);
     } catch (const LimitError& e) {
-      // Refused only when the essential strokes alone are over, or (none being essential) the most
-      // important stroke alone is: what is kept is always the most important ones.
+      // Refused only when the essential strokes alone are over, or (none being essential) each of the
+      // most important strokes (kMaxOversizedStrokes of them, or all) alone is.
       const bool essentials_over = !essential.empty() && shortest > budget;
-      int best = -1;
-      for (int i = 0; i < n; ++i)
-        if (best < 0 || imp[std::size_t(i)].score > imp[std::size_t(best)].score) best = i;
-      const bool first_over = essential.empty() && best >= 0 && additive_time({strokes[std::size_t(best)]}) > budget;
-      EXPECT_TRUE(essentials_over || first_over) << "trial " << trial << ": " << e.what();
+      std::vector<int> by_score(std::size_t(n), 0);
+      std::iota(by_score.begin(), by_score.end(), 0);
+      std::stable_sort(by_score.begin(), by_score.end(), [&](int a, int b) { return imp[std::size_t(a)].score > imp[std::size_t(b)].score; });
+      bool top_over = essential.empty() && n > 0;
+      for (int k = 0; k < std::min(n, kMaxOversizedStrokes); ++k) top_over = top_over && additive_time({strokes[std::size_t(by_score[std::size_t(k)])]}) > budget;
+      EXPECT_TRUE(essentials_over || top_over) << "trial " << trial << ": " << e.what();
       EXPECT_NE(std::string(e.what()).find("time budget"), std::string::npos);
       continue;
     }
@@ -74,21 +75,40 @@ TEST(TimeBudget, RandomInstancesKeepTheEssentialAndTheBestAndFit) {
     for (std::size_t k = 1; k < kept.size(); ++k) EXPECT_LT(kept[k - 1].points[0].y(), kept[k].points[0].y());
     std::vector<bool> is_kept(std::size_t(n), false);
     for (const Stroke& s : kept) is_kept[std::size_t(s.points[0].y())] = true;
-    double lowest_kept = 1e9, highest_dropped = -1;
+    // The most important strokes that cannot fit beside the essential ones at all are passed over
+    // (strokes_oversized of them, in score order); after them, the kept strokes are the most important
+    // ones: no stroke is dropped before a less important one.
+    auto oversized = [&](int i) {
+      std::vector<Stroke> with = essential;
+      with.push_back(strokes[std::size_t(i)]);
+      return additive_time(with) > budget;
+    };
+    std::vector<int> rest;
     for (int i = 0; i < n; ++i) {
       if (imp[std::size_t(i)].essential) {
         EXPECT_TRUE(is_kept[std::size_t(i)]) << "trial " << trial << ": essential stroke " << i << " dropped";
-        continue;
+      } else {
+        rest.push_back(i);
       }
-      if (is_kept[std::size_t(i)]) lowest_kept = std::min(lowest_kept, imp[std::size_t(i)].score);
-      else highest_dropped = std::max(highest_dropped, imp[std::size_t(i)].score);
     }
-    EXPECT_LE(highest_dropped, lowest_kept) << "trial " << trial << ": a stroke was dropped before a less important one";
-    // As many as fit: one more (the next most important) would not.
-    if (r.strokes_dropped > 0) {
+    std::stable_sort(rest.begin(), rest.end(), [&](int a, int b) { return imp[std::size_t(a)].score > imp[std::size_t(b)].score; });
+    ASSERT_LE(r.strokes_oversized, std::min(int(rest.size()), kMaxOversizedStrokes));
+    for (int k = 0; k < r.strokes_oversized; ++k) {
+      EXPECT_FALSE(is_kept[std::size_t(rest[std::size_t(k)])]) << "trial " << trial;
+      EXPECT_TRUE(oversized(rest[std::size_t(k)])) << "trial " << trial << ": stroke " << rest[std::size_t(k)] << " passed over but it fits";
+    }
+    bool dropping = false;
+    for (std::size_t k = std::size_t(r.strokes_oversized); k < rest.size(); ++k) {
+      const bool kept_k = is_kept[std::size_t(rest[k])];
+      EXPECT_FALSE(dropping && kept_k) << "trial " << trial << ": a stroke was dropped before a less important one";
+      dropping = dropping || !kept_k;
+    }
+    // As many as fit: one more (the next most important not passed over) would not.
+    if (r.strokes_dropped > r.strokes_oversized) {
       int next = -1;
-      for (int i = 0; i < n; ++i)
-        if (!is_kept[std::size_t(i)] && (next < 0 || imp[std::size_t(i)].score > imp[std::size_t(next)].score)) next = i;
+      for (std::size_t k = std::size_t(r.strokes_oversized); k < rest.size() && next < 0; ++k)
+        if (!is_kept[std::size_t(rest[k])]) next = rest[k];
+      ASSERT_GE(next, 0);
       std::vector<Stroke> more = kept;
       more.push_back(strokes[std::size_t(next)]);
       EXPECT_GT(additive_time(more), budget) << "trial " << trial;
@@ -114,6 +134,29 @@ TEST(TimeBudget, TheFacialFeaturesAloneOverTheBudgetAreRefusedWithTheShortestTim
   EXPECT_DOUBLE_EQ(r.full_s, 13.5);
   EXPECT_THROW(fit_time_budget(strokes, imp, 0.0, additive_time, nullptr), std::invalid_argument);
   EXPECT_THROW(fit_time_budget(strokes, {}, 10.0, additive_time, nullptr), std::invalid_argument);
+}
+
+// The paper's d30 sketch: its most important stroke, a fill, alone takes far longer than the budget.
+// It is passed over, and the strokes after it are kept as they fit; the report counts it.
+TEST(TimeBudget, AStrokeTooLongForTheWholeBudgetDoesNotBlockTheRest) {
+  std::vector<Stroke> strokes = {line(0, 2000), line(1, 50), line(2, 40), line(3, 30)};
+  std::vector<StrokeImportance> imp(4);
+  imp[0].score = 100, imp[1].score = 3, imp[2].score = 2, imp[3].score = 1;
+  TimeBudgetReport r;
+  const std::vector<Stroke> kept = fit_time_budget(strokes, imp, 10.0, additive_time, &r);  // 5.5 + 4.5 s fit, not 3.5 more
+  ASSERT_EQ(kept.size(), 2u);
+  EXPECT_EQ(kept[0].points[0].y(), 1);
+  EXPECT_EQ(kept[1].points[0].y(), 2);
+  EXPECT_EQ(r.strokes_oversized, 1);
+  EXPECT_EQ(r.strokes_dropped, 2);
+  // Every stroke too long alone: refused, naming the most important one's time.
+  try {
+    fit_time_budget(strokes, imp, 3.0, additive_time, &r);
+    FAIL() << "a budget no stroke fits was accepted";
+  } catch (const LimitError& e) {
+    EXPECT_NE(std::string(e.what()).find("leaves nothing to draw: the most important stroke alone takes 200.5 s"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("as do the 3 next"), std::string::npos) << e.what();
+  }
 }
 
 TEST(TimeBudget, NoisyProbesStillGiveAFittingSet) {

@@ -77,7 +77,7 @@ nlohmann::json make_plan_report(const PlanOptions& options, const PlanOutcome& o
   if (o.budget) {
     const TimeBudgetReport& b = *o.budget;
     report["time_budget"] = {{"budget_s", b.budget_s},       {"planned_s", b.planned_s}, {"on_arm_s", b.on_arm_s},         {"full_s", b.full_s}, {"fitted_s", b.fitted_s},
-                             {"shortest_s", b.shortest_s},   {"strokes_kept", b.strokes_kept},   {"strokes_dropped", b.strokes_dropped},
+                             {"shortest_s", b.shortest_s},   {"strokes_kept", b.strokes_kept},   {"strokes_dropped", b.strokes_dropped}, {"strokes_oversized", b.strokes_oversized},
                              {"essential", b.essential},     {"length_kept_mm", b.length_kept_mm}, {"length_dropped_mm", b.length_dropped_mm},
                              {"probes", b.probes}, {"f_full", b.f_full}, {"f_kept", b.f_kept},           {"met", b.on_arm_s <= b.budget_s}};
   }

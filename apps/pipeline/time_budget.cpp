@@ -58,20 +58,38 @@ std::vector<Stroke> fit_time_budget(const std::vector<Stroke>& strokes, const st
       throw LimitError("a time budget of " + seconds(budget_s) + " cannot be met: the facial features alone take " + seconds(r.shortest_s) +
                        " on the arm (the shortest possible drawing; the full drawing takes " + seconds(r.full_s) + ")");
     }
-    // The largest k with time_with(k) ≤ budget: lo always fits, hi never does.
-    std::size_t lo = 0, hi = others.size();
-    r.fitted_s = r.shortest_s;
-    while (hi - lo > 1) {
-      const std::size_t mid = lo + (hi - lo) / 2;
-      const double t = time_with(mid);
-      if (t <= budget_s) lo = mid, r.fitted_s = t;
-      else hi = mid;
+    // The largest k with time_with(k) ≤ budget: lo always fits, hi never does. When not even the most
+    // important remaining stroke fits beside the essential ones (a fill that alone takes longer than
+    // the budget), it can never be kept: it is set aside, not left to block every stroke after it.
+    std::size_t hi = others.size();
+    double first_alone_s = -1;
+    for (;;) {
+      std::size_t lo = 0;
+      r.fitted_s = r.shortest_s;
+      while (hi - lo > 1) {
+        const std::size_t mid = lo + (hi - lo) / 2;
+        const double t = time_with(mid);
+        if (t <= budget_s) lo = mid, r.fitted_s = t;
+        else hi = mid;
+      }
+      best = lo;
+      if (best > 0 || others.empty() || r.strokes_oversized >= kMaxOversizedStrokes) break;
+      if (first_alone_s < 0) first_alone_s = time_with(1);  // the first one set aside, for the refusal
+      others.erase(others.begin());
+      ++r.strokes_oversized;
+      if (others.empty()) break;
+      hi = others.size();
+      const double t = time_with(hi);
+      if (t <= budget_s) {
+        best = hi, r.fitted_s = t;
+        break;
+      }
     }
-    best = lo;
-    if (best == 0 && essential.empty() && !others.empty()) {
-      const double one = time_with(1);
-      throw LimitError("a time budget of " + seconds(budget_s) + " leaves nothing to draw: the most important stroke alone takes " + seconds(one) +
-                       " on the arm (the full drawing takes " + seconds(r.full_s) + ")");
+    if (best == 0 && essential.empty()) {
+      throw LimitError("a time budget of " + seconds(budget_s) + " leaves nothing to draw: the most important stroke alone takes " +
+                       seconds(first_alone_s) + " on the arm" +
+                       (r.strokes_oversized > 1 ? ", as do the " + std::to_string(r.strokes_oversized - 1) + " next" : std::string()) +
+                       " (the full drawing takes " + seconds(r.full_s) + ")");
     }
   } else {
     r.shortest_s = 0.0;  // nothing to drop: not probed

@@ -20,6 +20,7 @@ struct TimeBudgetReport {
   double planned_s = 0.0;   // the final plan's own time (set by the pipeline)
   double on_arm_s = 0.0;    // the final plan on the arm, what the budget holds for (the pipeline: the firmware model)
   int strokes_kept = 0, strokes_dropped = 0, essential = 0;
+  int strokes_oversized = 0;  // of the dropped: those too long to fit beside the essential ones at all
   double length_kept_mm = 0.0, length_dropped_mm = 0.0;
   int probes = 0;
   double f_full = -1.0, f_kept = -1.0;  // F of every stroke and of the kept ones against the sketch (-1: not measured)
@@ -28,8 +29,14 @@ struct TimeBudgetReport {
 // Seconds on the arm of drawing these strokes.
 using PlanTimeFn = std::function<double(const std::vector<Stroke>&)>;
 
-// The kept strokes, in their original order. Throws LimitError naming the shortest possible time when
-// the essential strokes alone take longer than the budget, or when it leaves no stroke at all.
+// At most this many of the most important strokes are set aside as too long to fit at all before a
+// budget that fits none is refused.
+constexpr int kMaxOversizedStrokes = 16;
+
+// The kept strokes, in their original order: the essential ones and as many of the most important
+// others as fit, passing over a most important stroke that cannot fit beside the essential ones at
+// all (kMaxOversizedStrokes at most). Throws LimitError naming the shortest possible time when the
+// essential strokes alone take longer than the budget, or when it leaves no stroke at all.
 std::vector<Stroke> fit_time_budget(const std::vector<Stroke>& strokes, const std::vector<StrokeImportance>& importance, double budget_s,
                                     const PlanTimeFn& probe, TimeBudgetReport* report);
 
