@@ -153,6 +153,25 @@ TEST_F(PlanCommand, ATimeBudgetDropsTheLeastImportantStrokesUntilTheDrawingFits)
   EXPECT_EQ(run_aisketch({"plan", sketch, "-o", (dir / "neg").string(), "--time-budget", "-5", "-q"}).exit_code, 2);
 }
 
+// The pen's width from the command line: a finer pen draws the same sketch with more pen-down length
+// (a dark patch takes more passes), and the report says which pen was planned for.
+TEST_F(PlanCommand, PenWidthOverridesTheProfilesPen) {
+  const std::string sketch = write_image("portrait.png", testing::synthetic_portrait());
+  const auto standard = run_aisketch({"plan", sketch, "-o", (dir / "std").string(), "--json", "-q", "--trajectory", "none"});
+  const auto fine = run_aisketch({"plan", sketch, "-o", (dir / "fine").string(), "--json", "-q", "--trajectory", "none", "--pen-width", "0.5"});
+  ASSERT_EQ(standard.exit_code, 0) << standard.err;
+  ASSERT_EQ(fine.exit_code, 0) << fine.err;
+  const auto a = nlohmann::json::parse(standard.out), b = nlohmann::json::parse(fine.out);
+  EXPECT_DOUBLE_EQ(a["pen_width_mm"].get<double>(), 1.2) << "the default profile's marker";
+  EXPECT_DOUBLE_EQ(b["pen_width_mm"].get<double>(), 0.5);
+  EXPECT_GT(b["pen_down_mm"].get<double>(), a["pen_down_mm"].get<double>());
+  for (const std::string bad : {"0", "9", "thin"}) {
+    const auto r = run_aisketch({"plan", sketch, "-o", (dir / "bad").string(), "-q", "--pen-width", bad});
+    EXPECT_EQ(r.exit_code, 2) << bad << ": " << r.err;
+    EXPECT_NE(r.err.find("--pen-width"), std::string::npos) << r.err;
+  }
+}
+
 TEST_F(PlanCommand, JsonFlagPrintsTheReport) {
   const std::string sketch = write_image("portrait.png", testing::synthetic_portrait(256, 320));
   const auto r = run_aisketch({"plan", sketch, "-o", (dir / "out").string(), "--json", "--quiet"});

@@ -30,6 +30,9 @@ void add_plan_flags(CLI::App* cmd, PlanFlags& f) {
                   "0: no budget)")
       ->check(CLI::Range(0.0, 86400.0))
       ->capture_default_str();
+  cmd->add_option("--pen-width", f.pen_width_mm,
+                  "Pen width in mm instead of the profile's (1.2 mm marker; 0.8 mm, or 0.5 mm fineliner: finer eyes, longer drawings; see docs/data.md)")
+      ->check(CLI::Range(0.2, 5.0));
   cmd->add_option("--corner-deviation", f.corner_deviation_mm, "Largest corner blending deviation in mm")->check(CLI::Range(0.0, 2.0))->capture_default_str();
 }
 
@@ -75,12 +78,14 @@ PlanOptions plan_options_from(const PlanFlags& f, const std::string& input) {
     throw InputError(std::string("--") + e.what());
   }
   const std::string path = resolve_robot_profile(f.robot);
-  if (f.profile_overrides.empty()) {
+  std::vector<std::pair<std::string, std::string>> overrides = f.profile_overrides;
+  if (f.pen_width_mm > 0) overrides.emplace_back("pen.width_mm", std::to_string(f.pen_width_mm));
+  if (overrides.empty()) {
     options.profile = load_robot_profile(path);
     return options;
   }
   nlohmann::json j = read_json_file(path);
-  for (const auto& [key, value] : f.profile_overrides) {
+  for (const auto& [key, value] : overrides) {
     nlohmann::json::json_pointer ptr("/" + std::regex_replace(key, std::regex("\\."), "/"));
     if (!j.contains(ptr)) throw InputError("--set profile." + key + ": the profile has no field '" + key + "'");
     nlohmann::json& slot = j[ptr];
@@ -123,6 +128,7 @@ void apply_setting(PlanFlags& f, const std::string& kv) {
   else if (key == "corner_deviation_mm") f.corner_deviation_mm = number(0, 2);
   else if (key == "seed") f.seed = uint32_t(number(0, 4294967295.0));
   else if (key == "max_kicks") f.max_kicks = long(number(-1, 1e9));
+  else if (key == "pen_width") f.pen_width_mm = number(0.2, 5.0);
   else if (key == "detail") f.detail_mm = number(0, 10);
   else if (key == "min_stroke_mm") f.min_stroke_mm = number(0, 1000);
   else if (key == "time_budget") f.time_budget_s = number(0, 86400);
@@ -134,7 +140,7 @@ void apply_setting(PlanFlags& f, const std::string& kv) {
   else if (key == "extractor") f.extractor = value;
   else if (key == "robot") f.robot = value;
   else if (key == "trajectory") f.trajectory = value;
-  else throw InputError("--set: unknown key '" + key + "' (threshold, simplify_px, sample_period_s, order, order_time_ms, seed, max_kicks, timing, extractor, corner_deviation_mm, robot, trajectory, time_budget, detail, min_stroke_mm, speckle_px, join_reach, join_off_ink_px, profile.<field>)");
+  else throw InputError("--set: unknown key '" + key + "' (threshold, simplify_px, sample_period_s, order, order_time_ms, seed, max_kicks, timing, extractor, corner_deviation_mm, robot, trajectory, time_budget, pen_width, detail, min_stroke_mm, speckle_px, join_reach, join_off_ink_px, profile.<field>)");
 }
 
 }  // namespace aisketch

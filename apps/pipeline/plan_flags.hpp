@@ -35,6 +35,7 @@ struct PlanFlags {
   double detail_mm = -1.0;      // simplification tolerance in paper mm (overrides simplify_px when ≥ 0)
   double min_stroke_mm = 0.0;
   double time_budget_s = 0.0;  // > 0: drop the least important strokes until the drawing fits
+  double pen_width_mm = 0.0;   // > 0: the pen's width instead of the profile's (pen.width_mm)
   int speckle_px = StrokeExtractorOptions{}.speckle_px;
   double join_reach_brushes = StrokeExtractorOptions{}.join_reach_brushes;
   double join_off_ink_px = StrokeExtractorOptions{}.join_off_ink_px;
@@ -45,7 +46,7 @@ struct PlanFlags {
 
 // `--set key=value` for benches and studies: any flag above by its field name (threshold, simplify_px,
 // sample_period_s, order, order_time_ms, seed, max_kicks, timing, extractor, corner_deviation_mm,
-// robot, time_budget (s), and the detail knobs detail (mm), min_stroke_mm, speckle_px, join_reach, join_off_ink_px) or any profile field as
+// robot, time_budget (s), pen_width (mm), and the detail knobs detail (mm), min_stroke_mm, speckle_px, join_reach, join_off_ink_px) or any profile field as
 // profile.<dotted.path>. Throws InputError naming an unknown key or a
 // bad value.
 void apply_setting(PlanFlags& flags, const std::string& key_value);

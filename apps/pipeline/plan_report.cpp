@@ -37,6 +37,7 @@ nlohmann::json make_plan_report(const PlanOptions& options, const PlanOutcome& o
       {"input", options.input},
       {"input_kind", to_string(o.format)},
       {"robot", options.profile.name},
+      {"pen_width_mm", options.profile.pen_width_mm},
       {"extractor", extractor_description(options.extraction.method)},
       {"order", {{"mode", o.order.mode},
                  {"pen_up_time_s", o.order.pen_up_cost},
