@@ -44,7 +44,8 @@ function renderCandidates(job) {
       card.setAttribute("aria-pressed", "false");
       card.setAttribute("data-testid", `candidate-${c.index}`);
       const img = document.createElement("img");
-      img.src = c.sketch;
+      // Under a drawing-time budget the drawing leaves strokes out: show what will be drawn.
+      img.src = job.time_budget_s > 0 ? c.preview : c.sketch;
       img.alt = `Portrait ${c.index}, ${c.style} style`;
       const time = document.createElement("p");
       time.className = "time";

@@ -6,15 +6,12 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <cmath>
-#include <cstdlib>
 #include <condition_variable>
 #include <cstdio>
 #include <deque>
 #include <filesystem>
 #include <map>
 #include <mutex>
-#include <optional>
 #include <thread>
 #include <fstream>
 #include <sstream>
@@ -38,25 +35,6 @@ using nlohmann::json;
 constexpr int kListenBacklog = SOMAXCONN;  // the kernel caps it at net.core.somaxconn
 const char* kJobId = "([0-9a-f]{32})";
 const char* kTerminal = "([A-Za-z0-9_.-]{1,64})";
-
-std::string seconds_text(double s) {
-  std::ostringstream t;
-  t << s << " s";
-  return t.str();
-}
-
-// The upload's optional `time_budget` field: "full" or 0 for full detail, else seconds on the arm
-// within [kMinTimeBudgetS, kMaxTimeBudgetS]; nothing otherwise.
-std::optional<double> parse_time_budget_field(const std::string& text) {
-  if (text == "full") return 0.0;
-  if (text.empty() || text.size() > 16) return std::nullopt;
-  char* end = nullptr;
-  const double v = std::strtod(text.c_str(), &end);
-  if (end != text.c_str() + text.size() || !std::isfinite(v)) return std::nullopt;
-  if (v == 0) return 0.0;
-  if (v < kMinTimeBudgetS || v > kMaxTimeBudgetS) return std::nullopt;
-  return v;
-}
 
 void send_json(httplib::Response& res, int status, const json& body) {
   res.status = status;
@@ -273,12 +251,8 @@ struct StationServer::Impl {
     const std::string& bytes = req.get_file_value("photo").content;  // the client's file name is not used
     if (bytes.size() > o.max_upload_bytes) return send_error(res, 413, "the photo is over " + std::to_string(o.max_upload_bytes >> 20) + " MB");
     if (bytes.empty()) return send_error(res, 400, "the photo is empty");
-    double time_budget_s = -1;  // the station's
-    if (req.has_file("time_budget")) {
-      const std::optional<double> b = parse_time_budget_field(req.get_file_value("time_budget").content);
-      if (!b) return send_error(res, 400, "time_budget must be 'full', 0 (full detail) or seconds on the arm from " + seconds_text(kMinTimeBudgetS) + " to " + seconds_text(kMaxTimeBudgetS));
-      time_budget_s = *b;
-    }
+    // The user's drawing time (a refusal is std::invalid_argument: 400); without one, the station's.
+    const double time_budget_s = req.has_file("time_budget") ? time_budget_from_field(req.get_file_value("time_budget").content) : -1.0;
     try {
       sniff_image_header(bytes);
     } catch (const InputError& e) {

@@ -11,12 +11,9 @@
 
 #include "apps/station/candidate_maker.hpp"
 #include "apps/station/job_store.hpp"
+#include "apps/station/request_bodies.hpp"
 
 namespace aisketch {
-
-// What a user may ask for as the upload's time_budget (seconds on the arm), besides full detail.
-constexpr double kMinTimeBudgetS = 5.0;
-constexpr double kMaxTimeBudgetS = 3600.0;
 
 struct StationOptions {
   std::string host = "127.0.0.1";

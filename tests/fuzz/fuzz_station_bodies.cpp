@@ -1,5 +1,5 @@
 // libFuzzer harness: any bytes as the station's request bodies. The JSON bodies of a choice and of a
-// terminal's progress report go to the station's own readers; the same bytes go over loopback as a
+// terminal's progress report, and an upload's time_budget field, go to the station's own readers; the same bytes go over loopback as a
 // multipart/form-data upload (boundary from the first line) to an in-process httplib server whose
 // handler takes the photo field the way the station's upload handler does (sniff, then decode).
 #include <cstddef>
@@ -60,6 +60,11 @@ extern "C" int AISKETCH_FUZZ_ENTRY(const uint8_t* data, std::size_t size) {
   }
   try {
     (void)aisketch::progress_from_body(body);
+  } catch (const std::invalid_argument&) {
+  }
+  try {
+    const double b = aisketch::time_budget_from_field(body);
+    if (!(b == 0 || (b >= aisketch::kMinTimeBudgetS && b <= aisketch::kMaxTimeBudgetS))) __builtin_trap();
   } catch (const std::invalid_argument&) {
   }
   const std::size_t eol = body.find("\r\n");

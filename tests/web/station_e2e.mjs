@@ -70,6 +70,8 @@ try {
   await page.click("#upload-button");
   await page.locator("[data-testid=candidate-1]").waitFor({ state: "visible", timeout: 120000 });
   await page.locator("[data-testid=candidate-2]").waitFor({ state: "visible" });
+  const cardImage = await page.locator("[data-testid=candidate-1] img").getAttribute("src");
+  if (!/\/preview\.png$/.test(cardImage)) throw new Error(`under a 45 s budget a card shows ${cardImage}, not the planned preview`);
   mkdirSync(artifacts, { recursive: true });
   await page.screenshot({ path: path.join(artifacts, "station-candidates.png"), fullPage: true });
   await page.click("[data-testid=candidate-1]");
