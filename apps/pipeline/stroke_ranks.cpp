@@ -34,8 +34,6 @@ uint8_t rank_of(int face_class) {
   }
 }
 
-bool is_feature(int face_class) { return rank_of(face_class) == uint8_t(StrokeRank::Feature); }
-
 cv::Mat disc(int radius_px) { return cv::getStructuringElement(cv::MORPH_ELLIPSE, {2 * radius_px + 1, 2 * radius_px + 1}); }
 
 }  // namespace
@@ -49,6 +47,7 @@ cv::Mat stroke_ranks_from_parsing(const cv::Mat& classes, cv::Size sketch_size, 
   for (int k = 0; k < kFaceClassCount; ++k) lut.at<uint8_t>(0, k) = rank_of(k);
   cv::Mat ranks;
   cv::LUT(c, lut, ranks);
+  const cv::Mat features = ranks == uint8_t(StrokeRank::Feature);  // the parsed features, before any band
   if (outline_band_px > 0) {
     const cv::Mat kernel = disc(outline_band_px);
     for (const int k : {int(kHair), int(kCloth)}) {
@@ -61,11 +60,9 @@ cv::Mat stroke_ranks_from_parsing(const cv::Mat& classes, cv::Size sketch_size, 
   if (feature_band_px > 0) {
     // An eyelid, a lip line or the nose's wing is drawn on the edge of its parsed region, often just
     // outside it (the parsing and the sketch disagree by a few pixels): features reach that far.
-    cv::Mat features = cv::Mat::zeros(c.size(), CV_8UC1);
-    for (int k = 0; k < kFaceClassCount; ++k)
-      if (is_feature(k)) features.setTo(255, c == k);
-    cv::dilate(features, features, disc(feature_band_px));
-    ranks.setTo(uint8_t(StrokeRank::Feature), features);
+    cv::Mat around;
+    cv::dilate(features, around, disc(feature_band_px));
+    ranks.setTo(uint8_t(StrokeRank::Feature), around);
   }
   return ranks;
 }
