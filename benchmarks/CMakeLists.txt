@@ -31,6 +31,10 @@ add_executable(bench_firmware bench_firmware.cpp)
 target_link_libraries(bench_firmware PRIVATE aisketch_app CLI11::CLI11)
 target_compile_definitions(bench_firmware PRIVATE AISKETCH_BENCH_DATA_DIR="${AISKETCH_DATA_DIR}")
 
+add_executable(bench_cleanup bench_cleanup.cpp)
+target_link_libraries(bench_cleanup PRIVATE aisketch_app CLI11::CLI11 opencv_imgcodecs)
+target_compile_definitions(bench_cleanup PRIVATE AISKETCH_BENCH_DATA_DIR="${AISKETCH_DATA_DIR}")
+
 add_executable(bench_time_budget bench_time_budget.cpp)
 target_link_libraries(bench_time_budget PRIVATE aisketch_app CLI11::CLI11)
 target_compile_definitions(bench_time_budget PRIVATE AISKETCH_BENCH_DATA_DIR="${AISKETCH_DATA_DIR}")
@@ -41,6 +45,6 @@ target_link_libraries(bench_cold_draw PRIVATE CLI11::CLI11 nlohmann_json::nlohma
 target_compile_definitions(bench_cold_draw PRIVATE AISKETCH_BENCH_DATA_DIR="${AISKETCH_DATA_DIR}" AISKETCH_BENCH_BINARY="$<TARGET_FILE:aisketch>")
 add_dependencies(bench_cold_draw aisketch)
 
-foreach(bench bench_kinematics bench_ordering bench_plan bench_vision bench_kernels bench_strokes bench_synthesis bench_firmware bench_time_budget bench_cold_draw)
+foreach(bench bench_kinematics bench_ordering bench_plan bench_vision bench_kernels bench_strokes bench_synthesis bench_firmware bench_time_budget bench_cold_draw bench_cleanup)
   aisketch_warnings(${bench})
 endforeach()

@@ -4,6 +4,10 @@ add_library(aisketch_planning STATIC
   stroke_filters.cpp
   stroke_importance.cpp
   stroke_ends.cpp
+  stroke_cleanup.cpp
+  double_line_merge.cpp
+  gap_bridging.cpp
+  polyline_frames.cpp
   ink_coverage.cpp
   ink_split.cpp
   mark_fill.cpp

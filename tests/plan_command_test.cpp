@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "apps/pipeline/output_dir.hpp"
 #include "planning/svg_reader.hpp"
@@ -170,6 +171,37 @@ TEST_F(PlanCommand, PenWidthOverridesTheProfilesPen) {
     EXPECT_EQ(r.exit_code, 2) << bad << ": " << r.err;
     EXPECT_NE(r.err.find("--pen-width"), std::string::npos) << r.err;
   }
+}
+
+TEST_F(PlanCommand, CleanupMergesDoubledLinesAndBridgesBrokenOnesAndSaysSo) {
+  // A line drawn twice side by side (2 mm apart on the paper) and a line broken by a small gap.
+  cv::Mat sketch(400, 400, CV_8UC1, cv::Scalar(255));
+  cv::line(sketch, {60, 100}, {340, 100}, 0, 2);
+  cv::line(sketch, {70, 105}, {330, 105}, 0, 2);
+  cv::line(sketch, {60, 250}, {195, 250}, 0, 2);
+  cv::line(sketch, {202, 251}, {340, 251}, 0, 2);
+  const std::string path = write_image("doubled.png", sketch);
+  auto plan = [&](const std::string& mode) {
+    const auto r = run_aisketch({"plan", path, "-o", (dir / mode).string(), "--json", "-q", "--trajectory", "none", "--cleanup", mode});
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    return nlohmann::json::parse(r.out);
+  };
+  const auto none = plan("none"), all = plan("all"), merge = plan("merge"), bridge = plan("bridge");
+  EXPECT_EQ(none["strokes"], 4);
+  EXPECT_EQ(none["cleanup"]["mode"], "none");
+  EXPECT_EQ(none["cleanup"]["merges"], 0);
+  EXPECT_EQ(merge["cleanup"]["merges"], 1);
+  EXPECT_EQ(merge["cleanup"]["bridges"], 0);
+  EXPECT_EQ(merge["strokes"], 3);
+  EXPECT_EQ(bridge["cleanup"]["bridges"], 1);
+  EXPECT_EQ(bridge["strokes"], 3);
+  EXPECT_EQ(all["strokes"], 2);
+  EXPECT_EQ(all["cleanup"]["strokes_before"], 4);
+  EXPECT_EQ(all["cleanup"]["strokes_after"], 2);
+  EXPECT_LT(all["time_s"]["firmware"].get<double>(), none["time_s"]["firmware"].get<double>());
+  const auto r = run_aisketch({"plan", path, "-o", (dir / "bad").string(), "-q", "--cleanup", "tidy"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--cleanup must be 'none', 'merge', 'bridge' or 'all', not 'tidy'"), std::string::npos) << r.err;
 }
 
 TEST_F(PlanCommand, JsonFlagPrintsTheReport) {

@@ -26,7 +26,7 @@ namespace aisketch {
 namespace {
 
 struct StrokesArgs {
-  std::string input, outdir, robot = kDefaultRobot, extractor = to_string(kDefaultExtractor);
+  std::string input, outdir, robot = kDefaultRobot, extractor = to_string(kDefaultExtractor), cleanup = to_string(kDefaultCleanup);
   double threshold = PlanOptions{}.threshold, brush_mm = -1, detail_mm = -1;
   double join_reach_brushes = StrokeExtractorOptions{}.join_reach_brushes, join_off_ink_px = StrokeExtractorOptions{}.join_off_ink_px;
   int speckle_px = StrokeExtractorOptions{}.speckle_px;
@@ -38,6 +38,7 @@ int run_strokes(const StrokesArgs& a) {
   plan.input = a.input;
   plan.profile = load_robot_profile(resolve_robot_profile(a.robot));
   plan.extraction.method = parse_extractor_flag(a.extractor);
+  plan.cleanup.mode = parse_cleanup_flag(a.cleanup);
   if (looks_like_svg(a.input)) throw InputError("'" + a.input + "': strokes reads raster sketches; an SVG's paths are its strokes (plan or order it)");
   OutputDir out(a.outdir);
   const Workcell cell(plan.profile);
@@ -80,6 +81,13 @@ int run_strokes(const StrokesArgs& a) {
                                  {"specks_removed", stats.specks_removed},
                                  {"trail_floor", stats.trail_floor},
                                  {"joins", {{"added", stats.joins.joins}, {"candidates", stats.joins.candidates}, {"length_mm", stats.joins.joined_mm}}},
+                                 {"cleanup",
+                                  {{"mode", a.cleanup},
+                                   {"strokes_before", extracted.cleanup.strokes_before},
+                                   {"merges", extracted.cleanup.merge.merges},
+                                   {"merged_mm", extracted.cleanup.merge.merged_mm},
+                                   {"bridges", extracted.cleanup.bridge.bridges},
+                                   {"bridged_mm", extracted.cleanup.bridge.bridged_mm}}},
                                  {"pen_down_mm", length},
                                  {"brush_mm", brush},
                                  {"fidelity", {{"recall", f.recall}, {"precision", f.precision}, {"f_score", f.f_score}, {"tolerance_px", 1}}},
@@ -103,6 +111,7 @@ void add_strokes_command(CLI::App& app, int* exit_code) {
   cmd->add_option("SKETCH", args->input, "Raster line drawing")->required();
   cmd->add_option("-o,--output", args->outdir, "Output folder")->required();
   cmd->add_option("--extractor", args->extractor, kExtractorHelp)->capture_default_str();
+  cmd->add_option("--cleanup", args->cleanup, kCleanupHelp)->capture_default_str();
   cmd->add_option("--threshold", args->threshold, "Ink where gray < threshold")->check(CLI::Range(0.0, 1.0))->capture_default_str();
   cmd->add_option("--brush", args->brush_mm, "Brush width in mm for the fidelity render (default: the profile's pen width)");
   cmd->add_option("--robot", args->robot, "Robot profile (paper size, pen width)")->capture_default_str();

@@ -27,14 +27,15 @@ std::vector<Variant> parse_variants(const std::string& spec, const std::vector<s
     std::getline(parts, base, ':');
     Variant v;
     v.label = label.empty() ? rest : label;
-    const auto set = [&](ExtractorMethod extractor, OrderMode order, TimingMode timing) {
+    const auto set = [&](ExtractorMethod extractor, OrderMode order, TimingMode timing, CleanupMode cleanup) {
       v.flags.extractor = to_string(extractor);
+      v.flags.cleanup = to_string(cleanup);
       v.flags.order = to_string(order);
       v.flags.timing = to_string(timing);
     };
-    if (base == "naive") set(ExtractorMethod::Paper, OrderMode::Paper, TimingMode::Trapezoid);
-    else if (base == "greedy") set(ExtractorMethod::Paper, OrderMode::Greedy, TimingMode::Trapezoid);
-    else if (base == "ours") set(kDefaultExtractor, OrderMode::Time, kDefaultTiming);
+    if (base == "naive") set(ExtractorMethod::Paper, OrderMode::Paper, TimingMode::Trapezoid, CleanupMode::None);
+    else if (base == "greedy") set(ExtractorMethod::Paper, OrderMode::Greedy, TimingMode::Trapezoid, CleanupMode::None);
+    else if (base == "ours") set(kDefaultExtractor, OrderMode::Time, kDefaultTiming, kDefaultCleanup);
     else throw InputError("--variants: unknown variant '" + base + "' in '" + token + "' (naive, greedy, ours)");
     for (const auto& kv : common) apply_setting(v.flags, kv);
     for (std::string kv; std::getline(parts, kv, ':');) apply_setting(v.flags, kv);

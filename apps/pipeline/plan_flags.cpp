@@ -21,6 +21,7 @@ void add_plan_flags(CLI::App* cmd, PlanFlags& f) {
   cmd->add_option("--extractor", f.extractor, kExtractorHelp)->capture_default_str();
   cmd->add_option("--join-reach", f.join_reach_brushes, kJoinReachHelp)->check(CLI::Range(0.0, 20.0))->capture_default_str();
   cmd->add_option("--join-off-ink", f.join_off_ink_px, kJoinOffInkHelp)->check(CLI::Range(0.0, 100.0))->capture_default_str();
+  cmd->add_option("--cleanup", f.cleanup, kCleanupHelp)->capture_default_str();
   cmd->add_option("--timing", f.timing, "optimal (blended corners, TOPP-RA) or trapezoid (stop at every vertex)")->capture_default_str();
   cmd->add_option("--trajectory", f.trajectory,
                   "trajectory.json: full (every sample), waypoints (the G-code's points only; for huge drawings) or none")
@@ -34,6 +35,14 @@ void add_plan_flags(CLI::App* cmd, PlanFlags& f) {
                   "Pen width in mm instead of the profile's (1.2 mm marker; 0.8 mm, or 0.5 mm fineliner: finer eyes, longer drawings; see docs/data.md)")
       ->check(CLI::Range(0.2, 5.0));
   cmd->add_option("--corner-deviation", f.corner_deviation_mm, "Largest corner blending deviation in mm")->check(CLI::Range(0.0, 2.0))->capture_default_str();
+}
+
+CleanupMode parse_cleanup_flag(const std::string& mode) {
+  try {
+    return parse_cleanup_mode(mode);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(std::string("--") + e.what());
+  }
 }
 
 ExtractorMethod parse_extractor_flag(const std::string& method) {
@@ -71,6 +80,11 @@ PlanOptions plan_options_from(const PlanFlags& f, const std::string& input) {
   options.extraction.speckle_px = f.speckle_px;
   options.extraction.join_reach_brushes = f.join_reach_brushes;
   options.extraction.join_off_ink_px = f.join_off_ink_px;
+  options.cleanup.mode = parse_cleanup_flag(f.cleanup);
+  options.cleanup.bridge.max_gap_brushes = f.bridge_gap_brushes;
+  options.cleanup.bridge.max_turn_deg = f.bridge_turn_deg;
+  options.cleanup.merge.max_apart_brushes = f.merge_apart_brushes;
+  options.cleanup.merge.min_inner_run_mm = f.merge_inner_run_mm;
   options.measure_fidelity = f.measure_fidelity;
   try {
     options.trajectory = parse_trajectory_detail(f.trajectory);
@@ -138,9 +152,14 @@ void apply_setting(PlanFlags& f, const std::string& kv) {
   else if (key == "order") f.order = value;
   else if (key == "timing") f.timing = value;
   else if (key == "extractor") f.extractor = value;
+  else if (key == "cleanup") f.cleanup = value;
+  else if (key == "bridge_gap") f.bridge_gap_brushes = number(0, 10);
+  else if (key == "bridge_turn") f.bridge_turn_deg = number(0, 90);
+  else if (key == "merge_apart") f.merge_apart_brushes = number(0, 5);
+  else if (key == "merge_inner_run") f.merge_inner_run_mm = number(0, 1000);
   else if (key == "robot") f.robot = value;
   else if (key == "trajectory") f.trajectory = value;
-  else throw InputError("--set: unknown key '" + key + "' (threshold, simplify_px, sample_period_s, order, order_time_ms, seed, max_kicks, timing, extractor, corner_deviation_mm, robot, trajectory, time_budget, pen_width, detail, min_stroke_mm, speckle_px, join_reach, join_off_ink_px, profile.<field>)");
+  else throw InputError("--set: unknown key '" + key + "' (threshold, simplify_px, sample_period_s, order, order_time_ms, seed, max_kicks, timing, extractor, corner_deviation_mm, robot, trajectory, time_budget, pen_width, detail, min_stroke_mm, speckle_px, join_reach, join_off_ink_px, cleanup, bridge_gap, bridge_turn, merge_apart, merge_inner_run, profile.<field>)");
 }
 
 }  // namespace aisketch

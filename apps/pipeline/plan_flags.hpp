@@ -19,6 +19,13 @@ namespace aisketch {
 inline constexpr const char* kJoinReachHelp = "medial and skeleton: odd trail ends this close, in pen widths, are joined pen-down along the ink to save a lift (0: never)";
 inline constexpr const char* kJoinOffInkHelp = "medial and skeleton: how much of such a join may run off the ink, in sketch pixels (0: none)";
 
+inline constexpr const char* kCleanupHelp =
+    "Raster sketches: all (merge doubled lines into their centre line, then bridge broken lines), merge, bridge or none (the strokes as "
+    "extracted)";
+
+// An unknown --cleanup as an InputError that names the flag and the modes.
+CleanupMode parse_cleanup_flag(const std::string& mode);
+
 inline constexpr const char* kExtractorHelp =
     "medial (CGAL segment-Voronoi centre lines as the fewest trails with pen-down joins, black marks filled), skeleton (the same from "
     "CGAL's straight skeleton), fills (thinned centre lines, tips pulled in, marks filled), thinning (thinned centre lines, no fills) "
@@ -39,6 +46,11 @@ struct PlanFlags {
   int speckle_px = StrokeExtractorOptions{}.speckle_px;
   double join_reach_brushes = StrokeExtractorOptions{}.join_reach_brushes;
   double join_off_ink_px = StrokeExtractorOptions{}.join_off_ink_px;
+  std::string cleanup = to_string(kDefaultCleanup);
+  double bridge_gap_brushes = GapBridgeOptions{}.max_gap_brushes;
+  double bridge_turn_deg = GapBridgeOptions{}.max_turn_deg;
+  double merge_apart_brushes = DoubleLineOptions{}.max_apart_brushes;
+  double merge_inner_run_mm = DoubleLineOptions{}.min_inner_run_mm;
   std::string trajectory = to_string(kDefaultTrajectoryDetail);  // trajectory.json: full, waypoints or none
   bool measure_fidelity = false;  // fix the order search's kick count for runs that must repeat exactly
   std::vector<std::pair<std::string, std::string>> profile_overrides;  // dotted profile field → value
@@ -46,7 +58,8 @@ struct PlanFlags {
 
 // `--set key=value` for benches and studies: any flag above by its field name (threshold, simplify_px,
 // sample_period_s, order, order_time_ms, seed, max_kicks, timing, extractor, corner_deviation_mm,
-// robot, time_budget (s), pen_width (mm), and the detail knobs detail (mm), min_stroke_mm, speckle_px, join_reach, join_off_ink_px) or any profile field as
+// robot, time_budget (s), pen_width (mm), and the detail knobs detail (mm), min_stroke_mm, speckle_px, join_reach, join_off_ink_px, cleanup, and the clean-up's reaches bridge_gap (pen
+// widths), bridge_turn (degrees), merge_apart (pen widths), merge_inner_run (mm)) or any profile field as
 // profile.<dotted.path>. Throws InputError naming an unknown key or a
 // bad value.
 void apply_setting(PlanFlags& flags, const std::string& key_value);

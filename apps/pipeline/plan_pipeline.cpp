@@ -149,6 +149,13 @@ SketchStrokes extract_sketch_strokes(const PlanOptions& options, const ProgressF
     extraction.brush_mm = options.profile.pen_width_mm;
     if (options.simplify_mm >= 0) extraction.tracer.simplify_px = options.simplify_mm / sketch.mm_per_px;
     out.strokes = clock.run("extract", [&] { return extract_strokes(sketch, extraction, &out.extraction); });
+    out.cleanup = clock.run("cleanup", [&] {
+      // The facial features' lines lie close and parallel by nature (the lips, an eye's lids): never merged.
+      std::vector<char> features(out.strokes.size(), 0);
+      if (!options.stroke_ranks.empty())
+        for (std::size_t i = 0; i < out.strokes.size(); ++i) features[i] = stroke_rank(out.strokes[i], sketch, options.stroke_ranks) == StrokeRank::Feature;
+      return clean_up_strokes(out.strokes, options.profile.pen_width_mm, options.cleanup, features);
+    });
     out.short_strokes_dropped = drop_short_strokes(out.strokes, options.min_stroke_mm);
     if (options.measure_fidelity) {
       // Against the sketch as given, before specks were dropped: what the drawing loses counts.
@@ -164,6 +171,7 @@ PlanOutcome order_and_time_strokes(SketchStrokes extracted, const PlanOptions& o
   out.format = extracted.format;
   out.sketch = extracted.sketch;
   out.extraction = extracted.extraction;
+  out.cleanup = extracted.cleanup;
   out.short_strokes_dropped = extracted.short_strokes_dropped;
   out.fidelity = std::move(extracted.fidelity);
   out.warnings = std::move(extracted.warnings);

@@ -21,6 +21,7 @@
 #include "kinematics/trajectory_limits.hpp"
 #include "planning/fidelity.hpp"
 #include "planning/pen_up_router.hpp"
+#include "planning/stroke_cleanup.hpp"
 #include "planning/stroke_extractor.hpp"
 #include "robot/safety_check.hpp"
 #include "robot/trajectory_json.hpp"
@@ -39,6 +40,8 @@ struct PlanOptions {
   StrokeExtractorOptions extraction;
   double simplify_mm = -1.0;   // when ≥ 0, the simplification tolerance in paper mm (overrides extraction.tracer.simplify_px)
   double min_stroke_mm = 0.0;  // strokes shorter than this are dropped
+  // Raster sketches only: double-line merging and gap bridging after extraction (planning/stroke_cleanup.hpp).
+  StrokeCleanupOptions cleanup;
   bool measure_fidelity = false;
   OrderOptions order;
   TimingMode timing = kDefaultTiming;
@@ -71,6 +74,7 @@ struct SketchStrokes {
   SketchRaster on_paper;      // raster inputs: the binarized sketch on the paper, before specks were dropped
   std::vector<Stroke> strokes;
   ExtractionStats extraction;
+  StrokeCleanupStats cleanup;
   int short_strokes_dropped = 0;
   std::optional<Fidelity> fidelity;  // of the strokes against `on_paper` (when asked; no overlay)
   std::vector<std::string> warnings;
@@ -86,6 +90,7 @@ struct PlanOutcome {
   RouterStats routing;
   int short_strokes_dropped = 0;
   ExtractionStats extraction;        // its specks_removed counts the one speck filter
+  StrokeCleanupStats cleanup;
   std::optional<Fidelity> fidelity;  // of the extracted strokes against the sketch (raster inputs, when asked)
   std::optional<TimeBudgetReport> budget;  // when a time budget was asked for
   std::vector<LimitIssue> limit_issues;
