@@ -137,7 +137,7 @@ int main(int argc, char** argv) {
   int limit = 0;
   long kicks = 60;
   bool json_out = false, skip_paper = false;
-  std::vector<std::string> settings, mode_names = {"none", "merge", "bridge", "all"};
+  std::vector<std::string> settings, mode_names = {"merge", "bridge", "fit", "bridge+fit", "all", "auto"};
   app.add_option("--shared", shared)->capture_default_str();
   app.add_option("--limit", limit, "At most this many inputs of each corpus (0: all)")->capture_default_str();
   app.add_option("--kicks", kicks, "Order search kicks per plan (fixed, so that runs repeat)")->capture_default_str();
@@ -195,6 +195,7 @@ int main(int argc, char** argv) {
         const PortraitResult r = pipeline->run(read_photo(photos[i].string()));
         sketch = r.candidates.front().sketch;
         ranks = stroke_ranks_from_parsing(r.classes, sketch.size());
+        if (ranks.empty()) ranks = cv::Mat::zeros(sketch.size(), CV_8UC1);  // no parsing (the universal path): every pixel Unknown
         if (!cached.empty()) cv::imwrite(cached.string(), sketch), cv::imwrite(cached_ranks.string(), ranks);
       }
       PlanOptions options = plan_options_from(flags, photos[i].string());
@@ -230,10 +231,11 @@ int main(int argc, char** argv) {
     md << "## The paper's sketches\n\n";
     table(md, paper, modes);
   }
-  if (!ours.empty() && ours.front().runs.count(CleanupMode::All)) {
-    md << "## Targets (our portraits, held out, `all` against `none`)\n\n"
-       << target_line("drawing time on the arm, × none", median(values(ours, true, CleanupMode::All, &Run::on_arm_s, true)), 0.85, false, 3) << "\n"
-       << target_line("F against the sketch", median(values(ours, true, CleanupMode::All, &Run::f, false)), 0.95, true, 3) << "\n";
+  if (!ours.empty() && ours.front().runs.count(kDefaultCleanup)) {
+    md << "## Targets (our portraits, held out, the default `" << to_string(kDefaultCleanup) << "` against `none`)\n\n"
+       << target_line("drawing time on the arm, × none", median(values(ours, true, kDefaultCleanup, &Run::on_arm_s, true)), 0.85, false, 3) << "\n"
+       << target_line("F against the sketch", median(values(ours, true, kDefaultCleanup, &Run::f, false)), 0.95, true, 3) << "\n"
+       << "- F against the sketch without clean-up, for comparison: " << fmt(median(values(ours, true, CleanupMode::None, &Run::f, false)), 3) << "\n";
   }
   json result = {{"kicks", kicks}, {"portraits", inputs_json(ours)}, {"paper", inputs_json(paper)}};
   if (json_out) std::cout << result.dump(2) << std::endl;

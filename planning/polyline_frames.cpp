@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include <opencv2/imgproc.hpp>
 
 namespace aisketch {
 
@@ -58,22 +57,64 @@ std::vector<PolylineSample> resample_polyline(const std::vector<Vec2>& points, b
   return out;
 }
 
-std::vector<Vec2> simplify_polyline(const std::vector<Vec2>& points, bool closed, double tolerance_mm) {
-  if (points.size() < 3 || tolerance_mm <= 0) return points;
-  // approxPolyDP takes 32-bit points: work in micrometres around the first point to keep precision.
-  const Vec2 o = points.front();
-  std::vector<cv::Point2f> scaled;
-  scaled.reserve(points.size());
-  for (const Vec2& p : points) scaled.emplace_back(float((p.x() - o.x()) * 1000.0), float((p.y() - o.y()) * 1000.0));
-  std::vector<cv::Point2f> simple;
-  cv::approxPolyDP(scaled, simple, tolerance_mm * 1000.0, closed);
-  std::vector<Vec2> out;
-  out.reserve(simple.size());
-  for (const auto& q : simple) out.emplace_back(o.x() + q.x / 1000.0, o.y() + q.y / 1000.0);
-  if (!closed) {
-    out.front() = points.front();
-    out.back() = points.back();
+namespace {
+
+double segment_distance(const Vec2& p, const Vec2& a, const Vec2& b) {
+  const Vec2 d = b - a;
+  const double l2 = d.squaredNorm();
+  const double t = l2 > 0 ? std::clamp((p - a).dot(d) / l2, 0.0, 1.0) : 0.0;
+  return (a + t * d - p).norm();
+}
+
+// Douglas–Peucker on points[first..last] (both kept) by the distance to the segment, not to its line,
+// so a hairpin that runs back past a segment's end is not cut off: marks the vertices to keep.
+void mark_kept(const std::vector<Vec2>& points, std::size_t first, std::size_t last, double tolerance, double chord_ratio, std::vector<char>& keep) {
+  std::vector<std::pair<std::size_t, std::size_t>> todo{{first, last}};
+  while (!todo.empty()) {
+    const auto [a, b] = todo.back();
+    todo.pop_back();
+    double worst = -1.0;
+    std::size_t at = a;
+    for (std::size_t k = a + 1; k < b; ++k) {
+      const double d = segment_distance(points[k], points[a], points[b]);
+      if (d > worst) worst = d, at = k;
+    }
+    const double allowed = chord_ratio > 0 ? std::min(tolerance, chord_ratio * (points[b] - points[a]).norm()) : tolerance;
+    if (worst > allowed) {
+      keep[at] = 1;
+      todo.emplace_back(a, at);
+      todo.emplace_back(at, b);
+    }
   }
+}
+
+}  // namespace
+
+std::vector<Vec2> simplify_polyline(const std::vector<Vec2>& points, bool closed, double tolerance_mm, double chord_ratio) {
+  if (points.size() < 3 || tolerance_mm <= 0) return points;
+  const std::size_t n = points.size();
+  std::vector<char> keep(n, 0);
+  keep[0] = 1;
+  if (closed) {
+    // Around a loop: the first point and the one farthest from it split it into two open runs.
+    std::size_t far = 1;
+    for (std::size_t k = 1; k < n; ++k)
+      if ((points[k] - points[0]).squaredNorm() > (points[far] - points[0]).squaredNorm()) far = k;
+    keep[far] = 1;
+    std::vector<Vec2> ring = points;
+    ring.push_back(points.front());
+    std::vector<char> ring_keep(n + 1, 0);
+    mark_kept(ring, 0, far, tolerance_mm, chord_ratio, ring_keep);
+    mark_kept(ring, far, n, tolerance_mm, chord_ratio, ring_keep);
+    for (std::size_t k = 0; k < n; ++k) keep[k] = keep[k] || ring_keep[k];
+  } else {
+    keep[n - 1] = 1;
+    mark_kept(points, 0, n - 1, tolerance_mm, chord_ratio, keep);
+  }
+  std::vector<Vec2> out;
+  for (std::size_t k = 0; k < n; ++k)
+    if (keep[k]) out.push_back(points[k]);
+  if (closed && out.size() < 3) return points;  // a loop too small to fit stays as it is
   return out;
 }
 

@@ -22,7 +22,9 @@ struct PolylineSample {
 // the last at its end; a polyline of no length gives one sample with a zero tangent.
 std::vector<PolylineSample> resample_polyline(const std::vector<Vec2>& points, bool closed, double step_mm);
 
-// Douglas–Peucker within tolerance_mm (the ends kept).
-std::vector<Vec2> simplify_polyline(const std::vector<Vec2>& points, bool closed, double tolerance_mm);
+// Douglas–Peucker within tolerance_mm of the segments (an open polyline's ends kept; a closed one that would fall
+// below three points is returned as it is).
+// With chord_ratio > 0, a chord may also stray by at most that share of its own length.
+std::vector<Vec2> simplify_polyline(const std::vector<Vec2>& points, bool closed, double tolerance_mm, double chord_ratio = 0.0);
 
 }  // namespace aisketch

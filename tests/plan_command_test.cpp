@@ -199,9 +199,14 @@ TEST_F(PlanCommand, CleanupMergesDoubledLinesAndBridgesBrokenOnesAndSaysSo) {
   EXPECT_EQ(all["cleanup"]["strokes_before"], 4);
   EXPECT_EQ(all["cleanup"]["strokes_after"], 2);
   EXPECT_LT(all["time_s"]["firmware"].get<double>(), none["time_s"]["firmware"].get<double>());
+  // The default on a plain sketch: bridged and fitted, not merged (an artist's close lines are meant).
+  const auto automatic = plan("auto");
+  EXPECT_EQ(automatic["cleanup"]["steps"], "bridge+fit");
+  EXPECT_EQ(automatic["cleanup"]["merges"], 0);
+  EXPECT_EQ(automatic["strokes"], 3);
   const auto r = run_aisketch({"plan", path, "-o", (dir / "bad").string(), "-q", "--cleanup", "tidy"});
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("--cleanup must be 'none', 'merge', 'bridge' or 'all', not 'tidy'"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--cleanup must be 'none', 'merge', 'bridge', 'fit', 'bridge+fit', 'all' or 'auto', not 'tidy'"), std::string::npos) << r.err;
 }
 
 TEST_F(PlanCommand, JsonFlagPrintsTheReport) {

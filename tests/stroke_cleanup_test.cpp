@@ -294,10 +294,69 @@ TEST(DoubleLineMerge, RandomStrokeSetsStayWithinReachBothWays) {
   }
 }
 
+TEST(StrokeCleanup, FittingDrawsACurveWithFewerVerticesWithinTheTolerance) {
+  Stroke arc;
+  for (int k = 0; k <= 200; ++k) arc.points.emplace_back(50 + 20 * std::cos(k * M_PI / 200), 50 + 20 * std::sin(k * M_PI / 200));
+  Stroke loop;
+  loop.closed = true;
+  for (int k = 0; k < 100; ++k) loop.points.emplace_back(100 + 5 * std::cos(k * 2 * M_PI / 100), 50 + 5 * std::sin(k * 2 * M_PI / 100));
+  Stroke dot = line({{10, 10}, {10.05, 10}});
+  std::vector<Stroke> s = {arc, loop, dot};
+  StrokeCleanupOptions o;
+  o.mode = CleanupMode::Fit;
+  const StrokeCleanupStats st = clean_up_strokes(s, kPen, o);
+  EXPECT_EQ(st.strokes_after, 3);
+  EXPECT_EQ(st.vertices_before, 201u + 100u + 2u);
+  EXPECT_LT(st.vertices_after, 60u);
+  EXPECT_EQ(s[0].points.front(), arc.points.front());
+  EXPECT_EQ(s[0].points.back(), arc.points.back());
+  for (std::size_t i = 0; i < 2; ++i) {
+    const Stroke& in = i == 0 ? arc : loop;
+    for (const Vec2& p : in.points) EXPECT_LE(distance_to(p, s[i]), o.fit_tolerance_brushes * kPen + 1e-6);
+    EXPECT_GE(s[i].points.size(), i == 0 ? 2u : 3u);
+  }
+  EXPECT_EQ(s[2].points.size(), 2u);
+  // A stroke to keep as traced keeps every vertex.
+  std::vector<Stroke> kept = {arc, loop};
+  clean_up_strokes(kept, kPen, o, [&](const Stroke& x) { return x.closed; });
+  EXPECT_LT(kept[0].points.size(), arc.points.size());
+  EXPECT_EQ(kept[1].points.size(), loop.points.size());
+}
+
+TEST(StrokeCleanup, RandomStrokesFitWithinTheToleranceAndKeepTheirEnds) {
+  std::mt19937 rng(8);
+  std::uniform_real_distribution<double> pos(0, 60), step(-0.6, 0.6);
+  StrokeCleanupOptions o;
+  o.mode = CleanupMode::Fit;
+  for (int trial = 0; trial < 300; ++trial) {
+    std::vector<Stroke> in(1 + rng() % 6);
+    for (Stroke& s : in) {
+      Vec2 p(pos(rng), pos(rng));
+      const int n = 1 + int(rng() % 80);
+      for (int k = 0; k < n; ++k) s.points.push_back(p += Vec2(step(rng) + 0.3, step(rng)));
+      s.closed = n > 3 && rng() % 5 == 0;
+      if (rng() % 6 == 0) s.kind = StrokeKind::Fill;
+    }
+    std::vector<Stroke> out = in;
+    clean_up_strokes(out, kPen, o);
+    ASSERT_EQ(out.size(), in.size());
+    for (std::size_t i = 0; i < in.size(); ++i) {
+      EXPECT_LE(out[i].points.size(), in[i].points.size());
+      EXPECT_EQ(out[i].closed, in[i].closed);
+      EXPECT_EQ(out[i].kind, in[i].kind);
+      if (!in[i].closed) {
+        EXPECT_EQ(out[i].points.front(), in[i].points.front()) << trial;
+        EXPECT_EQ(out[i].points.back(), in[i].points.back()) << trial;
+      }
+      for (const Vec2& p : in[i].points) ASSERT_LE(distance_to(p, out[i]), o.fit_tolerance_brushes * kPen + 1e-3) << trial;
+    }
+  }
+}
+
 TEST(StrokeCleanup, ModesParseByNameAndEachRunsOnlyItsSteps) {
   for (const std::string& name : cleanup_mode_names()) EXPECT_EQ(to_string(parse_cleanup_mode(name)), name);
   EXPECT_THROW(parse_cleanup_mode("merge+bridge"), std::invalid_argument);
-  EXPECT_EQ(to_string(kDefaultCleanup), "all");
+  EXPECT_EQ(to_string(kDefaultCleanup), "auto");
   const std::vector<Stroke> doubled_and_broken = {straight({10, 10}, {40, 10}, 6), straight({10.5, 11.5}, {39, 11.5}, 6), straight({41.5, 10}, {60, 10})};
   auto run = [&](CleanupMode m) {
     std::vector<Stroke> s = doubled_and_broken;
@@ -312,11 +371,24 @@ TEST(StrokeCleanup, ModesParseByNameAndEachRunsOnlyItsSteps) {
   EXPECT_EQ(run(CleanupMode::Merge).merge.merges, 1);
   EXPECT_EQ(run(CleanupMode::Merge).bridge.bridges, 0);
   EXPECT_EQ(run(CleanupMode::Bridge).merge.merges, 0);
+  EXPECT_EQ(run(CleanupMode::Fit).strokes_after, 3);
+  EXPECT_LT(run(CleanupMode::Fit).vertices_after, run(CleanupMode::Fit).vertices_before);
+  EXPECT_EQ(run(CleanupMode::Bridge).vertices_after, run(CleanupMode::Bridge).vertices_before);
   const StrokeCleanupStats all = run(CleanupMode::All);
   EXPECT_EQ(all.merge.merges, 1);
   EXPECT_EQ(all.bridge.bridges, 1);
   EXPECT_EQ(all.strokes_after, 1);
   EXPECT_LT(all.pen_down_after_mm, all.pen_down_before_mm);
+  // Auto: everything where the features are known, no merging in a plain sketch.
+  std::vector<Stroke> plain = doubled_and_broken, ranked = doubled_and_broken;
+  StrokeCleanupOptions automatic;
+  const StrokeCleanupStats p = clean_up_strokes(plain, kPen, automatic);
+  EXPECT_EQ(p.mode, CleanupMode::BridgeFit);
+  EXPECT_EQ(p.merge.merges, 0);
+  EXPECT_EQ(p.bridge.bridges, 1);
+  const StrokeCleanupStats r = clean_up_strokes(ranked, kPen, automatic, [](const Stroke&) { return false; });
+  EXPECT_EQ(r.mode, CleanupMode::All);
+  EXPECT_EQ(r.merge.merges, 1);
 }
 
 }  // namespace

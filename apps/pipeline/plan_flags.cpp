@@ -22,6 +22,11 @@ void add_plan_flags(CLI::App* cmd, PlanFlags& f) {
   cmd->add_option("--join-reach", f.join_reach_brushes, kJoinReachHelp)->check(CLI::Range(0.0, 20.0))->capture_default_str();
   cmd->add_option("--join-off-ink", f.join_off_ink_px, kJoinOffInkHelp)->check(CLI::Range(0.0, 100.0))->capture_default_str();
   cmd->add_option("--cleanup", f.cleanup, kCleanupHelp)->capture_default_str();
+  cmd->add_option("--fit-tolerance", f.fit_tolerance_brushes,
+                  "Clean-up's fit: how far, in pen widths, a stroke redrawn with fewer vertices may stray from the traced one (facial features "
+                  "are drawn as traced; 0: no fit)")
+      ->check(CLI::Range(0.0, 2.0))
+      ->capture_default_str();
   cmd->add_option("--timing", f.timing, "optimal (blended corners, TOPP-RA) or trapezoid (stop at every vertex)")->capture_default_str();
   cmd->add_option("--trajectory", f.trajectory,
                   "trajectory.json: full (every sample), waypoints (the G-code's points only; for huge drawings) or none")
@@ -85,6 +90,7 @@ PlanOptions plan_options_from(const PlanFlags& f, const std::string& input) {
   options.cleanup.bridge.max_turn_deg = f.bridge_turn_deg;
   options.cleanup.merge.max_apart_brushes = f.merge_apart_brushes;
   options.cleanup.merge.min_inner_run_mm = f.merge_inner_run_mm;
+  options.cleanup.fit_tolerance_brushes = f.fit_tolerance_brushes;
   options.measure_fidelity = f.measure_fidelity;
   try {
     options.trajectory = parse_trajectory_detail(f.trajectory);
@@ -157,9 +163,10 @@ void apply_setting(PlanFlags& f, const std::string& kv) {
   else if (key == "bridge_turn") f.bridge_turn_deg = number(0, 90);
   else if (key == "merge_apart") f.merge_apart_brushes = number(0, 5);
   else if (key == "merge_inner_run") f.merge_inner_run_mm = number(0, 1000);
+  else if (key == "fit_tolerance") f.fit_tolerance_brushes = number(0, 2);
   else if (key == "robot") f.robot = value;
   else if (key == "trajectory") f.trajectory = value;
-  else throw InputError("--set: unknown key '" + key + "' (threshold, simplify_px, sample_period_s, order, order_time_ms, seed, max_kicks, timing, extractor, corner_deviation_mm, robot, trajectory, time_budget, pen_width, detail, min_stroke_mm, speckle_px, join_reach, join_off_ink_px, cleanup, bridge_gap, bridge_turn, merge_apart, merge_inner_run, profile.<field>)");
+  else throw InputError("--set: unknown key '" + key + "' (threshold, simplify_px, sample_period_s, order, order_time_ms, seed, max_kicks, timing, extractor, corner_deviation_mm, robot, trajectory, time_budget, pen_width, detail, min_stroke_mm, speckle_px, join_reach, join_off_ink_px, cleanup, bridge_gap, bridge_turn, merge_apart, merge_inner_run, fit_tolerance, profile.<field>)");
 }
 
 }  // namespace aisketch

@@ -20,8 +20,8 @@ inline constexpr const char* kJoinReachHelp = "medial and skeleton: odd trail en
 inline constexpr const char* kJoinOffInkHelp = "medial and skeleton: how much of such a join may run off the ink, in sketch pixels (0: none)";
 
 inline constexpr const char* kCleanupHelp =
-    "Raster sketches: all (merge doubled lines into their centre line, then bridge broken lines), merge, bridge or none (the strokes as "
-    "extracted)";
+    "Raster sketches: all (merge doubled lines into their centre line, bridge broken lines, then fit each stroke with fewer vertices), "
+    "merge, bridge, fit or none (the strokes as extracted)";
 
 // An unknown --cleanup as an InputError that names the flag and the modes.
 CleanupMode parse_cleanup_flag(const std::string& mode);
@@ -51,6 +51,7 @@ struct PlanFlags {
   double bridge_turn_deg = GapBridgeOptions{}.max_turn_deg;
   double merge_apart_brushes = DoubleLineOptions{}.max_apart_brushes;
   double merge_inner_run_mm = DoubleLineOptions{}.min_inner_run_mm;
+  double fit_tolerance_brushes = StrokeCleanupOptions{}.fit_tolerance_brushes;
   std::string trajectory = to_string(kDefaultTrajectoryDetail);  // trajectory.json: full, waypoints or none
   bool measure_fidelity = false;  // fix the order search's kick count for runs that must repeat exactly
   std::vector<std::pair<std::string, std::string>> profile_overrides;  // dotted profile field → value
@@ -59,7 +60,7 @@ struct PlanFlags {
 // `--set key=value` for benches and studies: any flag above by its field name (threshold, simplify_px,
 // sample_period_s, order, order_time_ms, seed, max_kicks, timing, extractor, corner_deviation_mm,
 // robot, time_budget (s), pen_width (mm), and the detail knobs detail (mm), min_stroke_mm, speckle_px, join_reach, join_off_ink_px, cleanup, and the clean-up's reaches bridge_gap (pen
-// widths), bridge_turn (degrees), merge_apart (pen widths), merge_inner_run (mm)) or any profile field as
+// widths), bridge_turn (degrees), merge_apart (pen widths), merge_inner_run (mm), fit_tolerance (pen widths)) or any profile field as
 // profile.<dotted.path>. Throws InputError naming an unknown key or a
 // bad value.
 void apply_setting(PlanFlags& flags, const std::string& key_value);

@@ -150,11 +150,12 @@ SketchStrokes extract_sketch_strokes(const PlanOptions& options, const ProgressF
     if (options.simplify_mm >= 0) extraction.tracer.simplify_px = options.simplify_mm / sketch.mm_per_px;
     out.strokes = clock.run("extract", [&] { return extract_strokes(sketch, extraction, &out.extraction); });
     out.cleanup = clock.run("cleanup", [&] {
-      // The facial features' lines lie close and parallel by nature (the lips, an eye's lids): never merged.
-      std::vector<char> features(out.strokes.size(), 0);
+      // The facial features' lines lie close and parallel by nature (the lips, an eye's lids) and
+      // curve tightly: drawn as traced.
+      KeepAsTraced feature;
       if (!options.stroke_ranks.empty())
-        for (std::size_t i = 0; i < out.strokes.size(); ++i) features[i] = stroke_rank(out.strokes[i], sketch, options.stroke_ranks) == StrokeRank::Feature;
-      return clean_up_strokes(out.strokes, options.profile.pen_width_mm, options.cleanup, features);
+        feature = [&](const Stroke& s) { return stroke_rank(s, sketch, options.stroke_ranks) == StrokeRank::Feature; };
+      return clean_up_strokes(out.strokes, options.profile.pen_width_mm, options.cleanup, feature);
     });
     out.short_strokes_dropped = drop_short_strokes(out.strokes, options.min_stroke_mm);
     if (options.measure_fidelity) {
