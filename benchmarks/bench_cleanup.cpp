@@ -137,7 +137,7 @@ int main(int argc, char** argv) {
   int limit = 0;
   long kicks = 60;
   bool json_out = false, skip_paper = false;
-  std::vector<std::string> settings, mode_names = {"merge", "bridge", "fit", "bridge+fit", "all", "auto"};
+  std::vector<std::string> settings, mode_names = {"merge", "bridge", "fit", "auto"};
   app.add_option("--shared", shared)->capture_default_str();
   app.add_option("--limit", limit, "At most this many inputs of each corpus (0: all)")->capture_default_str();
   app.add_option("--kicks", kicks, "Order search kicks per plan (fixed, so that runs repeat)")->capture_default_str();

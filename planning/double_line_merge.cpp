@@ -53,6 +53,11 @@ DoubleLineStats merge_double_lines(std::vector<Stroke>& strokes, double pen_mm, 
   if (apart <= 0 || strokes.size() < 2 || o.step_mm <= 0) return st;
   const double min_cos = std::cos(o.max_angle_deg * M_PI / 180.0);
 
+  // Moved lines stay within the strokes' bounding box (the paper holds it; smoothed offsets near an
+  // edge could otherwise push a point a fraction of a millimetre past it).
+  Vec2 lo = Vec2::Constant(1e300), hi = Vec2::Constant(-1e300);
+  for (const Stroke& s : strokes)
+    for (const Vec2& p : s.points) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
   std::vector<std::vector<PolylineSample>> samples(strokes.size());
   std::vector<char> live(strokes.size(), 0), removed(strokes.size(), 0);
   std::vector<int> version(strokes.size(), 0);
@@ -161,7 +166,7 @@ DoubleLineStats merge_double_lines(std::vector<Stroke>& strokes, double pen_mm, 
     }
     std::vector<Vec2> shifted;
     shifted.reserve(sb.size());
-    for (std::size_t j = 0; j < sb.size(); ++j) shifted.push_back(sb[j].p + offset[j]);
+    for (std::size_t j = 0; j < sb.size(); ++j) shifted.push_back((sb[j].p + offset[j]).cwiseMax(lo).cwiseMin(hi));
     strokes[bs].points = simplify_polyline(shifted, strokes[bs].closed, o.simplify_mm);
     // The moved samples, carried to the new sampling by arc-length fraction.
     std::vector<char> was_moved(sb.size());

@@ -29,7 +29,8 @@ struct DoubleLineStats {
   int pieces_dropped = 0;     // leftovers shorter than min_piece_mm
 };
 
-// Merges in place; strokes untouched keep their order, leftover pieces come last. Strokes whose
+// Merges in place; strokes untouched keep their order, leftover pieces come last. Every point stays
+// within the bounding box of the strokes given. Strokes whose
 // entry in `keep` is set (e.g. a facial feature's: an upper lip beside the line between the lips)
 // are neither cut nor moved; an empty `keep` protects none.
 DoubleLineStats merge_double_lines(std::vector<Stroke>& strokes, double pen_mm, const DoubleLineOptions& options, const std::vector<char>& keep = {});

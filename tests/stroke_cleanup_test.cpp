@@ -281,8 +281,13 @@ TEST(DoubleLineMerge, RandomStrokeSetsStayWithinReachBothWays) {
     const DoubleLineStats st = merge_double_lines(out, kPen, o);
     EXPECT_LE(st.merged_mm, total_length(in) + 1e-9);
     EXPECT_LE(total_length(out), total_length(in) + 1e-6) << trial;
-    // Nothing is drawn where there was no line; no line is left undrawn farther than the reach (plus
-    // a leftover piece too short to keep).
+    // Nothing leaves the strokes' bounding box (the paper); nothing is drawn where there was no line;
+    // no line is left undrawn farther than the reach (plus a leftover piece too short to keep).
+    Vec2 lo = Vec2::Constant(1e300), hi = Vec2::Constant(-1e300);
+    for (const Stroke& s : in)
+      for (const Vec2& p : s.points) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+    for (const Stroke& s : out)
+      for (const Vec2& p : s.points) ASSERT_TRUE((p.array() >= lo.array()).all() && (p.array() <= hi.array()).all()) << trial << ": " << p.transpose();
     for (const Stroke& s : out)
       for (const PolylineSample& q : resample_polyline(s.points, s.closed, 0.5)) ASSERT_LE(distance_to(q.p, in), 0.5 * reach + 0.1) << trial;
     for (const Stroke& s : in)
