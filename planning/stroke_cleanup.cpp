@@ -47,8 +47,9 @@ StrokeCleanupStats clean_up_strokes(std::vector<Stroke>& strokes, double pen_mm,
   if (mode == CleanupMode::Bridge || mode == CleanupMode::BridgeFit || mode == CleanupMode::All) st.bridge = bridge_gaps(strokes, pen_mm, o.bridge);
   if ((mode == CleanupMode::Fit || mode == CleanupMode::BridgeFit || mode == CleanupMode::All) && o.fit_tolerance_brushes > 0) {
     const std::vector<char> k = kept();
+    const double chord_ratio = keep ? 0.0 : o.fit_chord_ratio;
     for (std::size_t i = 0; i < strokes.size(); ++i)
-      if (!k[i]) strokes[i].points = simplify_polyline(strokes[i].points, strokes[i].closed, o.fit_tolerance_brushes * pen_mm, o.fit_chord_ratio);
+      if (!k[i]) strokes[i].points = simplify_polyline(strokes[i].points, strokes[i].closed, o.fit_tolerance_brushes * pen_mm, chord_ratio);
   }
   st.strokes_after = int(strokes.size());
   st.pen_down_after_mm = pen_down_mm(strokes);

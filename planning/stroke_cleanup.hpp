@@ -31,7 +31,10 @@ const std::vector<std::string>& cleanup_mode_names();  // in enum order
 struct StrokeCleanupOptions {
   CleanupMode mode = kDefaultCleanup;
   double fit_tolerance_brushes = 0.25;  // fit: the most a fitted stroke may stray from the traced one, pen widths
-  double fit_chord_ratio = 0.04;        // fit: and at most this share of the chord's length, so tight curves (an eye) keep their vertices
+  // fit, where no `keep` test knows the features: a chord may also stray by at most this share of its
+  // own length, so the tight curves of a plain sketch's eyes keep their vertices (with a `keep` test
+  // the features are drawn as traced, and the tolerance alone bounds the rest)
+  double fit_chord_ratio = 0.04;
   DoubleLineOptions merge;
   GapBridgeOptions bridge;
 };

@@ -328,6 +328,19 @@ TEST(StrokeCleanup, FittingDrawsACurveWithFewerVerticesWithinTheTolerance) {
   EXPECT_EQ(kept[1].points.size(), loop.points.size());
 }
 
+TEST(StrokeCleanup, WithoutKnownFeaturesATightCurveKeepsMoreVertices) {
+  Stroke eye;  // half an eye's outline, radius 3 mm
+  for (int k = 0; k <= 60; ++k) eye.points.emplace_back(50 + 3 * std::cos(k * M_PI / 60), 50 + 3 * std::sin(k * M_PI / 60));
+  StrokeCleanupOptions o;
+  o.mode = CleanupMode::Fit;
+  std::vector<Stroke> plain = {eye}, parsed = {eye};
+  clean_up_strokes(plain, kPen, o);
+  clean_up_strokes(parsed, kPen, o, [](const Stroke&) { return false; });  // features known: this one is not one
+  EXPECT_GT(plain[0].points.size(), parsed[0].points.size() + 4);
+  for (const Stroke* s : {&plain[0], &parsed[0]})
+    for (const Vec2& p : eye.points) EXPECT_LE(distance_to(p, *s), o.fit_tolerance_brushes * kPen + 1e-6);
+}
+
 TEST(StrokeCleanup, RandomStrokesFitWithinTheToleranceAndKeepTheirEnds) {
   std::mt19937 rng(8);
   std::uniform_real_distribution<double> pos(0, 60), step(-0.6, 0.6);
