@@ -46,6 +46,8 @@ struct Row {
   bool fits = false, refused = false;
   double full_s = 0, on_arm_s = 0, shortest_s = 0;
   double f_kept = -1, feature_recall = -1;  // -1: not measured (refused, or no features)
+  double f_full = -1;     // the full drawing's F against the sketch
+  double f_ceiling = -1;  // F if the whole budget drew at the pen's top speed (see speed_ceiling)
   double plan_ms = 0;
   int kept = 0, dropped = 0;
 };
@@ -93,6 +95,16 @@ Row plan_row(PlanOptions options, double budget_s, const std::string& name, bool
   return row;
 }
 
+// The F a budget of `budget_s` could reach at best, if every second of it drew pen-down at the profile's
+// top drawing speed (no lifts, no moves between strokes, no slowing at corners), each millimetre
+// covering the sketch as the full drawing's average millimetre does: recall scales with the share of
+// the full drawing's pen-down length that fits, precision stays the full drawing's.
+double speed_ceiling(const Fidelity& full, double full_length_mm, double budget_s, double draw_speed_mm_s) {
+  const double share = full_length_mm > 0 ? std::min(1.0, budget_s * draw_speed_mm_s / full_length_mm) : 1.0;
+  const double r = full.recall * share, p = full.precision;
+  return r + p > 0 ? 2 * r * p / (r + p) : 0.0;
+}
+
 std::vector<double> column(const std::vector<Row>& rows, bool held, double Row::*field, bool only_fitting) {
   std::vector<double> v;
   for (const Row& r : rows)
@@ -119,7 +131,7 @@ json rows_json(const std::vector<Row>& rows) {
   json a = json::array();
   for (const Row& r : rows)
     a.push_back({{"name", r.name},         {"held_out", r.held_out}, {"fits", r.fits},       {"refused", r.refused}, {"full_s", r.full_s},
-                 {"on_arm_s", r.on_arm_s}, {"shortest_s", r.shortest_s}, {"f_kept", r.f_kept}, {"feature_recall", r.feature_recall},
+                 {"on_arm_s", r.on_arm_s}, {"shortest_s", r.shortest_s}, {"f_kept", r.f_kept}, {"feature_recall", r.feature_recall}, {"f_full", r.f_full}, {"f_ceiling", r.f_ceiling},
                  {"plan_ms", r.plan_ms},   {"kept", r.kept},         {"dropped", r.dropped}});
   return a;
 }
@@ -178,6 +190,7 @@ int main(int argc, char** argv) {
   if (limit > 0 && int(photos.size()) > limit) photos.resize(std::size_t(limit));
   std::map<double, std::vector<Row>> ours;
   std::vector<double> full_plan_ms;  // the same portraits planned in full, for comparison
+  double draw_speed = 0;             // the profile's, mm/s
   if (!photos.empty()) {
     const auto pipeline = make_portrait_pipeline(PortraitFlags{});
     for (std::size_t i = 0; i < photos.size(); ++i) {
@@ -199,7 +212,16 @@ int main(int argc, char** argv) {
         if (cv::countNonZero(features.ink) > 0) full_recall = measure_fidelity(features, full.plan.strokes, options.profile.pen_width_mm).recall;
         else features = SketchRaster{};
       }
-      for (const double b : budgets) ours[b].push_back(plan_row(options, b, photos[i].filename().string(), held_out(i), on_paper, features, full_recall));
+      draw_speed = options.profile.motion.draw_speed_mm_s.value;
+      const Fidelity full_fidelity = measure_fidelity(on_paper, full.plan.strokes, options.profile.pen_width_mm);
+      double full_length = 0;
+      for (const Stroke& s : full.plan.strokes) full_length += s.length();
+      for (const double b : budgets) {
+        Row row = plan_row(options, b, photos[i].filename().string(), held_out(i), on_paper, features, full_recall);
+        row.f_full = full_fidelity.f_score;
+        row.f_ceiling = speed_ceiling(full_fidelity, full_length, b, options.profile.motion.draw_speed_mm_s.value);
+        ours[b].push_back(row);
+      }
     }
     std::cerr << "\n";
     json o = json::object();
@@ -207,18 +229,24 @@ int main(int argc, char** argv) {
     result["portraits"] = o;
     result["full_plan_ms"] = full_plan_ms;
     md << "## Our portraits of the paper's photos (ranks from the face parsing)\n\n"
-       << "| budget s | split | fit | refused | full s | on the arm s | F kept | feature recall | plan ms |\n|---|---|---|---|---|---|---|---|---|\n";
+       << "| budget s | split | fit | refused | full s | on the arm s | F kept | F full | F ceiling | feature recall | plan ms |\n"
+          "|---|---|---|---|---|---|---|---|---|---|---|\n";
     for (const auto& [b, rows] : ours)
       for (const bool held : {false, true}) {
         md << "| " << fmt(b, 0) << " | " << (held ? "held out" : "tuning") << " | " << share(rows, held, &Row::fits) << " | "
            << share(rows, held, &Row::refused) << " | " << fmt(median(column(rows, held, &Row::full_s, true))) << " | "
            << fmt(median(column(rows, held, &Row::on_arm_s, true))) << " | " << fmt(median(column(rows, held, &Row::f_kept, true)), 3) << " | "
+           << fmt(median(column(rows, held, &Row::f_full, true)), 3) << " | " << fmt(median(column(rows, held, &Row::f_ceiling, true)), 3) << " | "
            << fmt(median(column(rows, held, &Row::feature_recall, true)), 3) << " | " << fmt(median(column(rows, held, &Row::plan_ms, false)), 0)
            << " |\n";
       }
     md << "\nThe same portraits planned in full: " << fmt(median(full_plan_ms), 0) << " ms median.\n"
        << "\nFeature recall: the share of the sketch's ink on the parsed brows, eyes, nose, lips and mouth that the kept strokes "
-          "cover, over the share the full drawing covers.\n\n";
+          "cover, over the share the full drawing covers. F full: the whole drawing's F against the sketch (what the clean-up "
+          "leaves). F ceiling: the best a budget could reach if all of it drew pen-down at the profile's top drawing speed ("
+       << fmt(draw_speed, 0)
+       << " mm/s; no lifts, no moves between strokes, no corners), each millimetre covering the sketch as well as the full "
+          "drawing's average one: recall scaled by the share of the full pen-down length that fits, the full drawing's precision.\n\n";
   }
 
   // The targets, on the held-out inputs.
@@ -233,7 +261,9 @@ int main(int argc, char** argv) {
     const auto& rows = ours[45];
     md << "- `--time-budget 45` on our portraits: " << share(rows, true, &Row::fits) << " fit, " << share(rows, true, &Row::refused)
        << " refused with their shortest time, " << every_fits_or_refused(rows) << " neither (target 0)\n"
-       << target_line("  F against the full sketch, median", median(column(rows, true, &Row::f_kept, true)), 0.85, true, 3) << "\n"
+       << target_line("  F against the full sketch, median", median(column(rows, true, &Row::f_kept, true)), 0.85, true, 3)
+       << " (its speed ceiling " << fmt(median(column(rows, true, &Row::f_ceiling, true)), 3) << ", the full drawing's F "
+       << fmt(median(column(rows, true, &Row::f_full, true)), 3) << ")\n"
        << target_line("  facial features' recall, median", median(column(rows, true, &Row::feature_recall, true)), 0.98, true, 3) << "\n"
        << target_line("  planning with the budget, median ms", median(column(rows, true, &Row::plan_ms, false)), 400, false, 0) << "\n";
   }

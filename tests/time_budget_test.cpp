@@ -11,6 +11,11 @@
 #include "apps/pipeline/stroke_ranks.hpp"
 #include "apps/pipeline/time_budget.hpp"
 #include "core/input_limits.hpp"
+#include "kinematics/workcell.hpp"
+#include "solvers/move_cost.hpp"
+#include "solvers/optimal_timing.hpp"
+#include "solvers/stroke_order.hpp"
+#include "support/test_paths.hpp"
 #include "vision/face_parsing.hpp"
 
 namespace aisketch {
@@ -28,6 +33,18 @@ double additive_time(const std::vector<Stroke>& strokes) {
   double t = 0;
   for (const Stroke& s : strokes) t += 0.1 * s.length() + 0.5;
   return t;
+}
+
+// fit_time_budget's probe: additive_time of the strokes it names, checking that they are named once
+// each, in ascending order.
+PlanTimeFn additive_probe(const std::vector<Stroke>& strokes) {
+  return [&strokes](const std::vector<std::size_t>& which) {
+    EXPECT_TRUE(std::is_sorted(which.begin(), which.end()));
+    EXPECT_TRUE(std::adjacent_find(which.begin(), which.end()) == which.end());
+    std::vector<Stroke> subset;
+    for (const std::size_t i : which) subset.push_back(strokes.at(i));
+    return additive_time(subset);
+  };
 }
 
 TEST(TimeBudget, RandomInstancesKeepTheEssentialAndTheBestAndFit) {
@@ -51,7 +68,7 @@ TEST(TimeBudget, RandomInstancesKeepTheEssentialAndTheBestAndFit) {
     TimeBudgetReport r;
     std::vector<Stroke> kept;
     try {
-      kept = fit_time_budget(strokes, imp, budget, additive_time, &r);
+      kept = fit_time_budget(strokes, imp, budget, additive_probe(strokes), &r);
     } catch (const LimitError& e) {
       // Refused only when the essential strokes alone are over, or (none being essential) each of the
       // most important strokes (kMaxOversizedStrokes of them, or all) alone is.
@@ -121,19 +138,19 @@ TEST(TimeBudget, TheFacialFeaturesAloneOverTheBudgetAreRefusedWithTheShortestTim
   std::vector<StrokeImportance> imp(3);
   imp[0].essential = true;
   try {
-    fit_time_budget(strokes, imp, 5.0, additive_time, nullptr);
+    fit_time_budget(strokes, imp, 5.0, additive_probe(strokes), nullptr);
     FAIL() << "a budget under the essential strokes' 10.5 s was accepted";
   } catch (const LimitError& e) {
     EXPECT_NE(std::string(e.what()).find("10.5 s"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("5.0 s"), std::string::npos) << e.what();
   }
   TimeBudgetReport r;
-  const auto kept = fit_time_budget(strokes, imp, 12.0, additive_time, &r);
+  const auto kept = fit_time_budget(strokes, imp, 12.0, additive_probe(strokes), &r);
   EXPECT_EQ(kept.size(), 2u);  // the essential line (10.5 s) and one short line (1.5 s)
   EXPECT_DOUBLE_EQ(r.shortest_s, 10.5);
   EXPECT_DOUBLE_EQ(r.full_s, 13.5);
-  EXPECT_THROW(fit_time_budget(strokes, imp, 0.0, additive_time, nullptr), std::invalid_argument);
-  EXPECT_THROW(fit_time_budget(strokes, {}, 10.0, additive_time, nullptr), std::invalid_argument);
+  EXPECT_THROW(fit_time_budget(strokes, imp, 0.0, additive_probe(strokes), nullptr), std::invalid_argument);
+  EXPECT_THROW(fit_time_budget(strokes, {}, 10.0, additive_probe(strokes), nullptr), std::invalid_argument);
 }
 
 // The paper's d30 sketch: its most important stroke, a fill, alone takes far longer than the budget.
@@ -143,7 +160,7 @@ TEST(TimeBudget, AStrokeTooLongForTheWholeBudgetDoesNotBlockTheRest) {
   std::vector<StrokeImportance> imp(4);
   imp[0].score = 100, imp[1].score = 3, imp[2].score = 2, imp[3].score = 1;
   TimeBudgetReport r;
-  const std::vector<Stroke> kept = fit_time_budget(strokes, imp, 10.0, additive_time, &r);  // 5.5 + 4.5 s fit, not 3.5 more
+  const std::vector<Stroke> kept = fit_time_budget(strokes, imp, 10.0, additive_probe(strokes), &r);  // 5.5 + 4.5 s fit, not 3.5 more
   ASSERT_EQ(kept.size(), 2u);
   EXPECT_EQ(kept[0].points[0].y(), 1);
   EXPECT_EQ(kept[1].points[0].y(), 2);
@@ -151,7 +168,7 @@ TEST(TimeBudget, AStrokeTooLongForTheWholeBudgetDoesNotBlockTheRest) {
   EXPECT_EQ(r.strokes_dropped, 2);
   // Every stroke too long alone: refused, naming the most important one's time.
   try {
-    fit_time_budget(strokes, imp, 3.0, additive_time, &r);
+    fit_time_budget(strokes, imp, 3.0, additive_probe(strokes), &r);
     FAIL() << "a budget no stroke fits was accepted";
   } catch (const LimitError& e) {
     EXPECT_NE(std::string(e.what()).find("leaves nothing to draw: the most important stroke alone takes 200.5 s"), std::string::npos) << e.what();
@@ -169,8 +186,9 @@ TEST(TimeBudget, NoisyProbesStillGiveAFittingSet) {
     // A probe that is not monotone: ±5% noise on top of the additive time (the order search's luck).
     std::uniform_real_distribution<double> noise(0.95, 1.05);
     std::vector<double> seen;
-    const auto probe = [&](const std::vector<Stroke>& s) {
-      const double t = additive_time(s) * noise(rng);
+    const PlanTimeFn additive = additive_probe(strokes);
+    const auto probe = [&](const std::vector<std::size_t>& which) {
+      const double t = additive(which) * noise(rng);
       seen.push_back(t);
       return t;
     };
@@ -180,6 +198,79 @@ TEST(TimeBudget, NoisyProbesStillGiveAFittingSet) {
     EXPECT_EQ(r.probes, int(seen.size()));
     EXPECT_LE(r.probes, 2 + 7) << "a binary search over 40 strokes";
   }
+}
+
+// Random polylines on the v4 paper (u, v in mm from its corner), some of them closed.
+std::vector<Stroke> random_paper_strokes(std::mt19937& rng, int n) {
+  std::uniform_real_distribution<double> at(10, 150), step(-12, 12);
+  std::vector<Stroke> out;
+  for (int i = 0; i < n; ++i) {
+    Stroke s;
+    Vec2 p(at(rng), at(rng));
+    const int m = std::uniform_int_distribution<int>(2, 9)(rng);
+    for (int k = 0; k < m; ++k) {
+      s.points.push_back(p);
+      p = Vec2(std::clamp(p.x() + step(rng), 1.0, 159.0), std::clamp(p.y() + step(rng), 1.0, 159.0));
+    }
+    s.closed = m > 3 && std::bernoulli_distribution(0.2)(rng);
+    out.push_back(s);
+  }
+  return out;
+}
+
+TEST(TimeBudget, StrokeDrawSecondsSplitTheDrawingAndAddUpToWholePlans) {
+  const RobotProfile profile = load_robot_profile(testing::default_profile());
+  const Workcell cell(profile);
+  const PenUpTimeCost cost(profile, true, true);
+  OrderOptions greedy;
+  greedy.mode = OrderMode::Greedy;
+  greedy.compute_bound = false;
+  std::mt19937 rng(33);
+  for (int trial = 0; trial < 12; ++trial) {
+    const std::vector<Stroke> strokes = random_paper_strokes(rng, std::uniform_int_distribution<int>(1, 25)(rng));
+    OrderStats whole_stats;
+    const Plan whole = order_strokes(strokes, cell.home_on_paper(), cost, greedy, &whole_stats);
+    const Trajectory t = time_plan_optimal(whole, profile);
+    const AdditiveTime additive = additive_time_of(whole, t, whole_stats.pen_up_cost);
+    ASSERT_TRUE(additive.valid());
+    std::vector<std::size_t> all(strokes.size());
+    std::iota(all.begin(), all.end(), std::size_t(0));
+    EXPECT_NEAR(additive.seconds(all, whole_stats.pen_up_cost), t.duration(), 1e-6) << "the whole plan, by construction";
+    const std::vector<double> draw_s = stroke_draw_seconds(whole, t);
+    ASSERT_EQ(draw_s.size(), strokes.size()) << "trial " << trial;
+    double sum = 0;
+    for (const double d : draw_s) {
+      EXPECT_GT(d, 0.0);
+      sum += d;
+    }
+    EXPECT_NEAR(sum, t.phase_times().draw, 1e-9) << "trial " << trial;
+    // A subset's whole plan takes its strokes' drawing times plus its pen-up moves' cost.
+    std::vector<std::size_t> which;
+    for (std::size_t i = 0; i < strokes.size(); ++i)
+      if (std::bernoulli_distribution(0.5)(rng)) which.push_back(i);
+    if (which.empty()) which.push_back(0);
+    std::vector<Stroke> subset;
+    for (const std::size_t i : which) subset.push_back(strokes[i]);
+    OrderStats stats;
+    const Plan part = order_strokes(subset, cell.home_on_paper(), cost, greedy, &stats);
+    const double estimate = additive.seconds(which, stats.pen_up_cost);
+    const double real = time_plan_optimal(part, profile).duration();
+    EXPECT_NEAR(estimate, real, 0.05 * real + 0.1) << "trial " << trial << ": " << which.size() << " of " << strokes.size() << " strokes";
+  }
+  // Dots (one point, or a point repeated) draw nothing: they take no drawing time, the others theirs.
+  std::vector<Stroke> with_dots = random_paper_strokes(rng, 5);
+  Stroke dot, repeated;
+  dot.points = {Vec2(80, 80)};
+  repeated.points = {Vec2(40, 120), Vec2(40, 120)};
+  with_dots.insert(with_dots.begin() + 2, dot);
+  with_dots.push_back(repeated);
+  const Plan p = order_strokes(with_dots, cell.home_on_paper(), cost, greedy);
+  const Trajectory tp = time_plan_optimal(p, profile);
+  const std::vector<double> split = stroke_draw_seconds(p, tp);
+  ASSERT_EQ(split.size(), with_dots.size());
+  EXPECT_EQ(split[2], 0.0);
+  EXPECT_EQ(split.back(), 0.0);
+  EXPECT_NEAR(std::accumulate(split.begin(), split.end(), 0.0), tp.phase_times().draw, 1e-9);
 }
 
 TEST(StrokeRanks, FaceClassesRankAsDocumented) {

@@ -63,11 +63,14 @@ double seconds_on_arm(const Trajectory& t, const RobotProfile& profile) {
   return seconds_on_board(trajectory_to_gcode(t, profile), profile).value_or(t.duration());
 }
 
-// The strokes that fit options.time_budget_s, probing each candidate set with a fast plan: the order
-// mode's greedy construction (file and paper orders kept), routing and the real timing. The arm takes
-// longer than the plan's own timing, and by more when fewer, farther apart strokes are kept (2-13% on
-// portraits at 45 s, where the whole drawing's ratio is about 1): so the fit is made twice, the second
-// time with the probes scaled by the arm's time over the plan's on the first fit's strokes.
+// The strokes that fit options.time_budget_s. A probe of a candidate set is the order mode's greedy
+// construction (file and paper orders kept) under the pen-up time cost, plus each kept stroke's own
+// drawing time, taken once from a fast plan of every stroke (AdditiveTime): the strokes are drawn rest
+// to rest, so only the moves between them change with the set. (Where that split fails, each
+// probe is a whole fast plan: order, routing, timing.) The arm takes longer than the plan's own timing,
+// and by more when fewer, farther apart strokes are kept (2-13% on portraits at 45 s, where the whole
+// drawing's ratio is about 1): so the fit is made twice, the second time with the probes scaled by the
+// arm's time over the probe's on the first fit's strokes.
 std::vector<Stroke> strokes_within_budget(const std::vector<Stroke>& strokes, const std::optional<SketchRaster>& frame, const PlanOptions& options,
                                           const OrderOptions& order, const MoveCost& cost, Vec2 home, double budget_s, TimeBudgetReport* report) {
   OrderOptions fast = order;
@@ -78,15 +81,34 @@ std::vector<Stroke> strokes_within_budget(const std::vector<Stroke>& strokes, co
     route_pen_up_moves(p, options.profile);
     return time_plan(p, options, {}, nullptr);
   };
+  const auto subset = [&](const std::vector<std::size_t>& which) {
+    std::vector<Stroke> c;
+    c.reserve(which.size());
+    for (const std::size_t i : which) c.push_back(strokes[i]);
+    return c;
+  };
+  AdditiveTime additive;
+  {
+    OrderStats stats;
+    Plan whole = order_strokes(strokes, home, cost, fast, &stats);
+    route_pen_up_moves(whole, options.profile);
+    additive = additive_time_of(whole, time_plan(whole, options, {}, nullptr), stats.pen_up_cost);
+  }
+  const auto plan_seconds = [&](const std::vector<std::size_t>& which) {
+    if (!additive.valid()) return fast_plan(subset(which)).duration();
+    OrderStats stats;
+    order_strokes(subset(which), home, cost, fast, &stats);
+    return additive.seconds(which, stats.pen_up_cost);
+  };
   const std::vector<StrokeImportance> importance = stroke_importance(strokes, frame, options.stroke_ranks);
   const auto fit = [&](double to_arm, TimeBudgetReport* r) {
-    return fit_time_budget(strokes, importance, budget_s, [&](const std::vector<Stroke>& c) { return fast_plan(c).duration() * to_arm; }, r);
+    return fit_time_budget(strokes, importance, budget_s, [&](const std::vector<std::size_t>& which) { return plan_seconds(which) * to_arm; }, r);
   };
   TimeBudgetReport first;
   std::vector<Stroke> kept = fit(1.0, &first);
   const Trajectory probe = fast_plan(kept);
-  const double to_arm = probe.duration() > 0 ? seconds_on_arm(probe, options.profile) / probe.duration() : 1.0;
-  if (to_arm <= 1.0 + 1e-3) {
+  const double to_arm = first.fitted_s > 0 ? seconds_on_arm(probe, options.profile) / first.fitted_s : 1.0;  // the arm over the probe
+  if (std::abs(to_arm - 1.0) <= 1e-3) {
     if (report) *report = first;
     return kept;
   }

@@ -28,6 +28,47 @@ std::string seconds(double s) {
 
 }  // namespace
 
+std::vector<double> stroke_draw_seconds(const Plan& plan, const Trajectory& trajectory) {
+  std::vector<double> runs;
+  bool in_run = false;
+  for (std::size_t i = 1; i < trajectory.samples.size(); ++i) {
+    const bool draw = trajectory.samples[i].phase == MotionPhase::Draw;
+    if (draw && !in_run) runs.push_back(0.0);
+    if (draw) runs.back() += trajectory.samples[i].t - trajectory.samples[i - 1].t;
+    in_run = draw;
+  }
+  // A step of no length (a dot: the pen goes down and up again) draws no run.
+  std::vector<double> out(plan.strokes.size(), 0.0);
+  std::size_t run = 0;
+  for (const PlanStep& step : plan.steps) {
+    if (step.stroke >= out.size()) return {};
+    const std::vector<Vec2> pts = plan.drawn_points(step);
+    double length = 0;
+    for (std::size_t i = 1; i < pts.size(); ++i) length += (pts[i] - pts[i - 1]).norm();
+    if (length <= 1e-9) continue;
+    if (run >= runs.size()) return {};
+    out[step.stroke] = runs[run++];
+  }
+  if (run != runs.size()) return {};
+  return out;
+}
+
+double AdditiveTime::seconds(const std::vector<std::size_t>& kept, double pen_up_cost) const {
+  double t = pen_up_cost + per_move_s * double(kept.size() + 1);
+  for (const std::size_t i : kept) t += draw_s.at(i);
+  return t;
+}
+
+AdditiveTime additive_time_of(const Plan& plan, const Trajectory& trajectory, double whole_pen_up_cost) {
+  AdditiveTime a;
+  a.draw_s = stroke_draw_seconds(plan, trajectory);
+  if (!a.valid()) return a;
+  double drawing = 0;
+  for (const double d : a.draw_s) drawing += d;
+  a.per_move_s = (trajectory.duration() - drawing - whole_pen_up_cost) / double(plan.steps.size() + 1);
+  return a;
+}
+
 std::vector<Stroke> fit_time_budget(const std::vector<Stroke>& strokes, const std::vector<StrokeImportance>& importance, double budget_s,
                                     const PlanTimeFn& probe, TimeBudgetReport* report) {
   if (importance.size() != strokes.size()) throw std::invalid_argument("fit_time_budget: one importance per stroke");
@@ -46,7 +87,9 @@ std::vector<Stroke> fit_time_budget(const std::vector<Stroke>& strokes, const st
   };
   auto time_with = [&](std::size_t k) {
     ++r.probes;
-    return probe(take(strokes, kept_with(k)));
+    std::vector<std::size_t> which = kept_with(k);
+    std::sort(which.begin(), which.end());
+    return probe(which);
   };
 
   r.full_s = time_with(others.size());

@@ -7,7 +7,9 @@
 #include <functional>
 #include <vector>
 
+#include "core/plan.hpp"
 #include "core/stroke.hpp"
+#include "core/trajectory.hpp"
 #include "planning/stroke_importance.hpp"
 
 namespace aisketch {
@@ -26,8 +28,29 @@ struct TimeBudgetReport {
   double f_full = -1.0, f_kept = -1.0;  // F of every stroke and of the kept ones against the sketch (-1: not measured)
 };
 
-// Seconds on the arm of drawing these strokes.
-using PlanTimeFn = std::function<double(const std::vector<Stroke>&)>;
+// Seconds on the arm of drawing the strokes `kept` names (indices into fit_time_budget's strokes,
+// ascending).
+using PlanTimeFn = std::function<double(const std::vector<std::size_t>& kept)>;
+
+// Seconds of drawing each of `plan`'s strokes (indexed as plan.strokes) in its timed trajectory: the
+// k-th run of pen-down drawing samples is the k-th step's. Each stroke is drawn from rest to rest, so
+// its time does not depend on the others, and a probe can add them up with the pen-up moves' cost.
+// A dot (a stroke of no length) takes none. Empty when the runs do not match the steps.
+std::vector<double> stroke_draw_seconds(const Plan& plan, const Trajectory& trajectory);
+
+// A probe's seconds: the kept strokes' drawing times, the pen-up moves' cost of their order, and for
+// each of those moves what the timed plan spent beyond its cost (the moves from and to home run in 3-D
+// from the home height, and moves end on the sample grid): measured on the whole plan as
+// (duration − drawing − cost) / moves.
+struct AdditiveTime {
+  std::vector<double> draw_s;   // per stroke (stroke_draw_seconds)
+  double per_move_s = 0.0;      // timed beyond the cost, per pen-up move
+  bool valid() const { return !draw_s.empty(); }
+  // `pen_up_cost`: of the kept strokes' order, home to home, over kept.size() + 1 moves.
+  double seconds(const std::vector<std::size_t>& kept, double pen_up_cost) const;
+};
+// `whole_pen_up_cost`: the order's cost of `plan` (OrderStats::pen_up_cost). Invalid when the split is.
+AdditiveTime additive_time_of(const Plan& plan, const Trajectory& trajectory, double whole_pen_up_cost);
 
 // At most this many of the most important strokes are set aside as too long to fit at all before a
 // budget that fits none is refused.
