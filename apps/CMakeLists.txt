@@ -10,6 +10,7 @@ add_library(aisketch_pipeline STATIC
   pipeline/model_paths.cpp
   pipeline/output_dir.cpp
   pipeline/overview_figure.cpp
+  pipeline/pen_catalog.cpp
   pipeline/plan_flags.cpp
   pipeline/plan_outputs.cpp
   pipeline/plan_pipeline.cpp

@@ -47,6 +47,7 @@ struct Row {
   double full_s = 0, on_arm_s = 0, shortest_s = 0;
   double f_kept = -1, feature_recall = -1;  // -1: not measured (refused, or no features)
   double f_full = -1;     // the full drawing's F against the sketch
+  double length_share = -1;  // of the pen-down length, the share kept
   double f_ceiling = -1;  // F if the whole budget drew at the pen's top speed (see speed_ceiling)
   double plan_ms = 0;
   int kept = 0, dropped = 0;
@@ -82,6 +83,8 @@ Row plan_row(PlanOptions options, double budget_s, const std::string& name, bool
     row.fits = o.budget->on_arm_s <= budget_s;
     row.full_s = o.budget->full_s, row.on_arm_s = o.budget->on_arm_s;
     row.kept = o.budget->strokes_kept, row.dropped = o.budget->strokes_dropped;
+    const double length = o.budget->length_kept_mm + o.budget->length_dropped_mm;
+    if (length > 0) row.length_share = o.budget->length_kept_mm / length;
     const double pen = options.profile.pen_width_mm;
     if (!on_paper.ink.empty()) row.f_kept = measure_fidelity(on_paper, o.plan.strokes, pen).f_score;
     if (!features.ink.empty() && full_feature_recall > 0) row.feature_recall = measure_fidelity(features, o.plan.strokes, pen).recall / full_feature_recall;
@@ -131,7 +134,7 @@ json rows_json(const std::vector<Row>& rows) {
   json a = json::array();
   for (const Row& r : rows)
     a.push_back({{"name", r.name},         {"held_out", r.held_out}, {"fits", r.fits},       {"refused", r.refused}, {"full_s", r.full_s},
-                 {"on_arm_s", r.on_arm_s}, {"shortest_s", r.shortest_s}, {"f_kept", r.f_kept}, {"feature_recall", r.feature_recall}, {"f_full", r.f_full}, {"f_ceiling", r.f_ceiling},
+                 {"on_arm_s", r.on_arm_s}, {"shortest_s", r.shortest_s}, {"f_kept", r.f_kept}, {"feature_recall", r.feature_recall}, {"f_full", r.f_full}, {"f_ceiling", r.f_ceiling}, {"length_share", r.length_share},
                  {"plan_ms", r.plan_ms},   {"kept", r.kept},         {"dropped", r.dropped}});
   return a;
 }
@@ -229,20 +232,20 @@ int main(int argc, char** argv) {
     result["portraits"] = o;
     result["full_plan_ms"] = full_plan_ms;
     md << "## Our portraits of the paper's photos (ranks from the face parsing)\n\n"
-       << "| budget s | split | fit | refused | full s | on the arm s | F kept | F full | F ceiling | feature recall | plan ms |\n"
-          "|---|---|---|---|---|---|---|---|---|---|---|\n";
+       << "| budget s | split | fit | refused | full s | on the arm s | length kept | F kept | F full | F ceiling | feature recall | plan ms |\n"
+          "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     for (const auto& [b, rows] : ours)
       for (const bool held : {false, true}) {
         md << "| " << fmt(b, 0) << " | " << (held ? "held out" : "tuning") << " | " << share(rows, held, &Row::fits) << " | "
            << share(rows, held, &Row::refused) << " | " << fmt(median(column(rows, held, &Row::full_s, true))) << " | "
-           << fmt(median(column(rows, held, &Row::on_arm_s, true))) << " | " << fmt(median(column(rows, held, &Row::f_kept, true)), 3) << " | "
-           << fmt(median(column(rows, held, &Row::f_full, true)), 3) << " | " << fmt(median(column(rows, held, &Row::f_ceiling, true)), 3) << " | "
+           << fmt(median(column(rows, held, &Row::on_arm_s, true))) << " | " << fmt(median(column(rows, held, &Row::length_share, true)), 2) << " | "
+           << fmt(median(column(rows, held, &Row::f_kept, true)), 3) << " | " << fmt(median(column(rows, held, &Row::f_full, true)), 3) << " | " << fmt(median(column(rows, held, &Row::f_ceiling, true)), 3) << " | "
            << fmt(median(column(rows, held, &Row::feature_recall, true)), 3) << " | " << fmt(median(column(rows, held, &Row::plan_ms, false)), 0)
            << " |\n";
       }
     md << "\nThe same portraits planned in full: " << fmt(median(full_plan_ms), 0) << " ms median.\n"
        << "\nFeature recall: the share of the sketch's ink on the parsed brows, eyes, nose, lips and mouth that the kept strokes "
-          "cover, over the share the full drawing covers. F full: the whole drawing's F against the sketch (what the clean-up "
+          "cover, over the share the full drawing covers. Length kept: the kept strokes' share of the full drawing's pen-down length. F full: the whole drawing's F against the sketch (what the clean-up "
           "leaves). F ceiling: the best a budget could reach if all of it drew pen-down at the profile's top drawing speed ("
        << fmt(draw_speed, 0)
        << " mm/s; no lifts, no moves between strokes, no corners), each millimetre covering the sketch as well as the full "
@@ -262,7 +265,8 @@ int main(int argc, char** argv) {
     md << "- `--time-budget 45` on our portraits: " << share(rows, true, &Row::fits) << " fit, " << share(rows, true, &Row::refused)
        << " refused with their shortest time, " << every_fits_or_refused(rows) << " neither (target 0)\n"
        << target_line("  F against the full sketch, median", median(column(rows, true, &Row::f_kept, true)), 0.85, true, 3)
-       << " (its speed ceiling " << fmt(median(column(rows, true, &Row::f_ceiling, true)), 3) << ", the full drawing's F "
+       << " (the kept strokes are " << fmt(100 * median(column(rows, true, &Row::length_share, true)), 0)
+       << "% of the pen-down length; the speed ceiling " << fmt(median(column(rows, true, &Row::f_ceiling, true)), 3) << ", the full drawing's F "
        << fmt(median(column(rows, true, &Row::f_full, true)), 3) << ")\n"
        << target_line("  facial features' recall, median", median(column(rows, true, &Row::feature_recall, true)), 0.98, true, 3) << "\n"
        << target_line("  planning with the budget, median ms", median(column(rows, true, &Row::plan_ms, false)), 400, false, 0) << "\n";

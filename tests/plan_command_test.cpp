@@ -173,6 +173,26 @@ TEST_F(PlanCommand, PenWidthOverridesTheProfilesPen) {
   }
 }
 
+// A named pen (data/pens.json) plans at its width, like the same --pen-width; an unknown one or two
+// pens at once are refused with exit code 2 and one line naming the flag.
+TEST_F(PlanCommand, NamedPensPlanAtTheirWidth) {
+  const std::string sketch = write_image("portrait.png", testing::synthetic_portrait());
+  const auto named = run_aisketch({"plan", sketch, "-o", (dir / "brush").string(), "--json", "-q", "--trajectory", "none", "--pen", "brush"});
+  const auto width = run_aisketch({"plan", sketch, "-o", (dir / "two").string(), "--json", "-q", "--trajectory", "none", "--pen-width", "2"});
+  ASSERT_EQ(named.exit_code, 0) << named.err;
+  ASSERT_EQ(width.exit_code, 0) << width.err;
+  const auto a = nlohmann::json::parse(named.out), b = nlohmann::json::parse(width.out);
+  EXPECT_DOUBLE_EQ(a["pen_width_mm"].get<double>(), 2.0);
+  EXPECT_DOUBLE_EQ(a["pen_down_mm"].get<double>(), b["pen_down_mm"].get<double>()) << "the same plan as --pen-width 2";
+  const auto unknown = run_aisketch({"plan", sketch, "-o", (dir / "bad").string(), "-q", "--pen", "crayon"});
+  EXPECT_EQ(unknown.exit_code, 2) << unknown.err;
+  EXPECT_NE(unknown.err.find("--pen: unknown pen 'crayon'"), std::string::npos) << unknown.err;
+  const auto both = run_aisketch({"plan", sketch, "-o", (dir / "bad").string(), "-q", "--pen", "brush", "--pen-width", "1"});
+  EXPECT_EQ(both.exit_code, 2) << both.err;
+  EXPECT_NE(both.err.find("two pens"), std::string::npos) << both.err;
+  EXPECT_FALSE(fs::exists(dir / "bad" / "drawing.gcode"));
+}
+
 TEST_F(PlanCommand, CleanupMergesDoubledLinesAndBridgesBrokenOnesAndSaysSo) {
   // A line drawn twice side by side (2 mm apart on the paper) and a line broken by a small gap.
   cv::Mat sketch(400, 400, CV_8UC1, cv::Scalar(255));

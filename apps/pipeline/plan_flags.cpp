@@ -1,6 +1,7 @@
 #include "apps/pipeline/plan_flags.hpp"
 
 #include "apps/pipeline/data_paths.hpp"
+#include "apps/pipeline/pen_catalog.hpp"
 #include "core/input_error.hpp"
 #include "io/json_fields.hpp"
 #include "kinematics/workcell_check.hpp"
@@ -39,6 +40,7 @@ void add_plan_flags(CLI::App* cmd, PlanFlags& f) {
   cmd->add_option("--pen-width", f.pen_width_mm,
                   "Pen width in mm instead of the profile's (1.2 mm marker; 0.8 mm, or 0.5 mm fineliner: finer eyes, longer drawings; see docs/data.md)")
       ->check(CLI::Range(0.2, 5.0));
+  cmd->add_option("--pen", f.pen, "A named pen instead of the profile's: fineliner (0.5 mm), pen (0.8), marker (1.2, the default) or brush (2); data/pens.json");
   cmd->add_option("--corner-deviation", f.corner_deviation_mm, "Largest corner blending deviation in mm")->check(CLI::Range(0.0, 2.0))->capture_default_str();
 }
 
@@ -99,7 +101,10 @@ PlanOptions plan_options_from(const PlanFlags& f, const std::string& input) {
   }
   const std::string path = resolve_robot_profile(f.robot);
   std::vector<std::pair<std::string, std::string>> overrides = f.profile_overrides;
+  if (!f.pen.empty() && f.pen_width_mm > 0)
+    throw InputError("--pen " + f.pen + " and --pen-width " + std::to_string(f.pen_width_mm) + " name two pens; give one");
   if (f.pen_width_mm > 0) overrides.emplace_back("pen.width_mm", std::to_string(f.pen_width_mm));
+  if (!f.pen.empty()) overrides.emplace_back("pen.width_mm", std::to_string(find_pen(load_pen_catalog(pen_catalog_path()), f.pen).width_mm));
   if (overrides.empty()) {
     options.profile = load_robot_profile(path);
     return options;
@@ -149,6 +154,7 @@ void apply_setting(PlanFlags& f, const std::string& kv) {
   else if (key == "seed") f.seed = uint32_t(number(0, 4294967295.0));
   else if (key == "max_kicks") f.max_kicks = long(number(-1, 1e9));
   else if (key == "pen_width") f.pen_width_mm = number(0.2, 5.0);
+  else if (key == "pen") f.pen = value;
   else if (key == "detail") f.detail_mm = number(0, 10);
   else if (key == "min_stroke_mm") f.min_stroke_mm = number(0, 1000);
   else if (key == "time_budget") f.time_budget_s = number(0, 86400);
@@ -166,7 +172,7 @@ void apply_setting(PlanFlags& f, const std::string& kv) {
   else if (key == "fit_tolerance") f.fit_tolerance_brushes = number(0, 2);
   else if (key == "robot") f.robot = value;
   else if (key == "trajectory") f.trajectory = value;
-  else throw InputError("--set: unknown key '" + key + "' (threshold, simplify_px, sample_period_s, order, order_time_ms, seed, max_kicks, timing, extractor, corner_deviation_mm, robot, trajectory, time_budget, pen_width, detail, min_stroke_mm, speckle_px, join_reach, join_off_ink_px, cleanup, bridge_gap, bridge_turn, merge_apart, merge_inner_run, fit_tolerance, profile.<field>)");
+  else throw InputError("--set: unknown key '" + key + "' (threshold, simplify_px, sample_period_s, order, order_time_ms, seed, max_kicks, timing, extractor, corner_deviation_mm, robot, trajectory, time_budget, pen_width, pen, detail, min_stroke_mm, speckle_px, join_reach, join_off_ink_px, cleanup, bridge_gap, bridge_turn, merge_apart, merge_inner_run, fit_tolerance, profile.<field>)");
 }
 
 }  // namespace aisketch

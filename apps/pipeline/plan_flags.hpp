@@ -43,6 +43,7 @@ struct PlanFlags {
   double min_stroke_mm = 0.0;
   double time_budget_s = 0.0;  // > 0: drop the least important strokes until the drawing fits
   double pen_width_mm = 0.0;   // > 0: the pen's width instead of the profile's (pen.width_mm)
+  std::string pen;             // non-empty: a named pen's width instead (data/pens.json); not with pen_width_mm
   int speckle_px = StrokeExtractorOptions{}.speckle_px;
   double join_reach_brushes = StrokeExtractorOptions{}.join_reach_brushes;
   double join_off_ink_px = StrokeExtractorOptions{}.join_off_ink_px;
@@ -59,7 +60,7 @@ struct PlanFlags {
 
 // `--set key=value` for benches and studies: any flag above by its field name (threshold, simplify_px,
 // sample_period_s, order, order_time_ms, seed, max_kicks, timing, extractor, corner_deviation_mm,
-// robot, time_budget (s), pen_width (mm), and the detail knobs detail (mm), min_stroke_mm, speckle_px, join_reach, join_off_ink_px, cleanup, and the clean-up's reaches bridge_gap (pen
+// robot, time_budget (s), pen_width (mm), pen (a name from data/pens.json), and the detail knobs detail (mm), min_stroke_mm, speckle_px, join_reach, join_off_ink_px, cleanup, and the clean-up's reaches bridge_gap (pen
 // widths), bridge_turn (degrees), merge_apart (pen widths), merge_inner_run (mm), fit_tolerance (pen widths)) or any profile field as
 // profile.<dotted.path>. Throws InputError naming an unknown key or a
 // bad value.
