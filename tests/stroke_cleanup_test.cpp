@@ -328,16 +328,24 @@ TEST(StrokeCleanup, FittingDrawsACurveWithFewerVerticesWithinTheTolerance) {
   EXPECT_EQ(kept[1].points.size(), loop.points.size());
 }
 
-TEST(StrokeCleanup, WithoutKnownFeaturesATightCurveKeepsMoreVertices) {
+// The chord limit (off by default) keeps more vertices on a plain sketch's tight curve; where the
+// features are known it never applies. Either way the fit stays within the tolerance.
+TEST(StrokeCleanup, AChordLimitKeepsMoreVerticesOnAPlainSketchsTightCurve) {
   Stroke eye;  // half an eye's outline, radius 3 mm
   for (int k = 0; k <= 60; ++k) eye.points.emplace_back(50 + 3 * std::cos(k * M_PI / 60), 50 + 3 * std::sin(k * M_PI / 60));
   StrokeCleanupOptions o;
   o.mode = CleanupMode::Fit;
-  std::vector<Stroke> plain = {eye}, parsed = {eye};
+  EXPECT_EQ(o.fit_chord_ratio, 0.0) << "off by default";
+  std::vector<Stroke> plain = {eye}, parsed = {eye}, limited = {eye}, limited_parsed = {eye};
   clean_up_strokes(plain, kPen, o);
   clean_up_strokes(parsed, kPen, o, [](const Stroke&) { return false; });  // features known: this one is not one
-  EXPECT_GT(plain[0].points.size(), parsed[0].points.size() + 4);
-  for (const Stroke* s : {&plain[0], &parsed[0]})
+  EXPECT_EQ(plain[0].points.size(), parsed[0].points.size());
+  o.fit_chord_ratio = 0.04;
+  clean_up_strokes(limited, kPen, o);
+  clean_up_strokes(limited_parsed, kPen, o, [](const Stroke&) { return false; });
+  EXPECT_GT(limited[0].points.size(), plain[0].points.size() + 4);
+  EXPECT_EQ(limited_parsed[0].points.size(), parsed[0].points.size());
+  for (const Stroke* s : {&plain[0], &parsed[0], &limited[0], &limited_parsed[0]})
     for (const Vec2& p : eye.points) EXPECT_LE(distance_to(p, *s), o.fit_tolerance_brushes * kPen + 1e-6);
 }
 

@@ -93,6 +93,7 @@ PlanOptions plan_options_from(const PlanFlags& f, const std::string& input) {
   options.cleanup.merge.max_apart_brushes = f.merge_apart_brushes;
   options.cleanup.merge.min_inner_run_mm = f.merge_inner_run_mm;
   options.cleanup.fit_tolerance_brushes = f.fit_tolerance_brushes;
+  options.cleanup.fit_chord_ratio = f.fit_chord_ratio;
   options.measure_fidelity = f.measure_fidelity;
   try {
     options.trajectory = parse_trajectory_detail(f.trajectory);
@@ -170,9 +171,10 @@ void apply_setting(PlanFlags& f, const std::string& kv) {
   else if (key == "merge_apart") f.merge_apart_brushes = number(0, 5);
   else if (key == "merge_inner_run") f.merge_inner_run_mm = number(0, 1000);
   else if (key == "fit_tolerance") f.fit_tolerance_brushes = number(0, 2);
+  else if (key == "fit_chord_ratio") f.fit_chord_ratio = number(0, 1);
   else if (key == "robot") f.robot = value;
   else if (key == "trajectory") f.trajectory = value;
-  else throw InputError("--set: unknown key '" + key + "' (threshold, simplify_px, sample_period_s, order, order_time_ms, seed, max_kicks, timing, extractor, corner_deviation_mm, robot, trajectory, time_budget, pen_width, pen, detail, min_stroke_mm, speckle_px, join_reach, join_off_ink_px, cleanup, bridge_gap, bridge_turn, merge_apart, merge_inner_run, fit_tolerance, profile.<field>)");
+  else throw InputError("--set: unknown key '" + key + "' (threshold, simplify_px, sample_period_s, order, order_time_ms, seed, max_kicks, timing, extractor, corner_deviation_mm, robot, trajectory, time_budget, pen_width, pen, detail, min_stroke_mm, speckle_px, join_reach, join_off_ink_px, cleanup, bridge_gap, bridge_turn, merge_apart, merge_inner_run, fit_tolerance, fit_chord_ratio, profile.<field>)");
 }
 
 }  // namespace aisketch

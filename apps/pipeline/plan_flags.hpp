@@ -53,6 +53,7 @@ struct PlanFlags {
   double merge_apart_brushes = DoubleLineOptions{}.max_apart_brushes;
   double merge_inner_run_mm = DoubleLineOptions{}.min_inner_run_mm;
   double fit_tolerance_brushes = StrokeCleanupOptions{}.fit_tolerance_brushes;
+  double fit_chord_ratio = StrokeCleanupOptions{}.fit_chord_ratio;
   std::string trajectory = to_string(kDefaultTrajectoryDetail);  // trajectory.json: full, waypoints or none
   bool measure_fidelity = false;  // fix the order search's kick count for runs that must repeat exactly
   std::vector<std::pair<std::string, std::string>> profile_overrides;  // dotted profile field → value
@@ -61,7 +62,7 @@ struct PlanFlags {
 // `--set key=value` for benches and studies: any flag above by its field name (threshold, simplify_px,
 // sample_period_s, order, order_time_ms, seed, max_kicks, timing, extractor, corner_deviation_mm,
 // robot, time_budget (s), pen_width (mm), pen (a name from data/pens.json), and the detail knobs detail (mm), min_stroke_mm, speckle_px, join_reach, join_off_ink_px, cleanup, and the clean-up's reaches bridge_gap (pen
-// widths), bridge_turn (degrees), merge_apart (pen widths), merge_inner_run (mm), fit_tolerance (pen widths)) or any profile field as
+// widths), bridge_turn (degrees), merge_apart (pen widths), merge_inner_run (mm), fit_tolerance (pen widths), fit_chord_ratio) or any profile field as
 // profile.<dotted.path>. Throws InputError naming an unknown key or a
 // bad value.
 void apply_setting(PlanFlags& flags, const std::string& key_value);
