@@ -65,7 +65,7 @@ nlohmann::json plan_row(const InputFile& input, InputKind kind, const Variant& v
   if (o.limit_issues.empty() && o.safety.ok()) {
     // Writing the G-code (and the firmware estimate of report.json) is a stage of `plan` too.
     const auto tw = Clock::now();
-    const std::string gcode = trajectory_to_gcode(o.trajectory, options.profile);
+    const std::string gcode = o.gcode.empty() ? trajectory_to_gcode(o.trajectory, options.profile) : o.gcode;
     report["firmware_estimate"] = firmware_estimate_report(gcode, o.trajectory, options.profile);
     report["firmware_estimate"].erase("largest_excess_lines");
     report["firmware_estimate"].erase("model");

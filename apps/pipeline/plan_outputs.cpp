@@ -79,7 +79,7 @@ PlanFiles write_plan_outputs(OutputDir& out, const PlanOptions& options, PlanOut
   std::future<Written> written;
   if (files.within_limits) {
     written = std::async(std::launch::async, [&] {
-      Written w{trajectory_to_gcode(o.trajectory, options.profile), {}};
+      Written w{o.gcode.empty() ? trajectory_to_gcode(o.trajectory, options.profile) : o.gcode, {}};
       w.firmware = firmware_estimate_report(w.gcode, o.trajectory, options.profile);
       return w;
     });

@@ -241,7 +241,10 @@ PlanOutcome order_and_time_strokes(SketchStrokes extracted, const PlanOptions& o
       out.budget = report;
       plan_strokes(std::move(kept));
       out.budget->planned_s = out.trajectory.duration();
-      out.budget->on_arm_s = clock.run("budget", [&] { return seconds_on_arm(out.trajectory, options.profile); });
+      out.budget->on_arm_s = clock.run("budget", [&] {
+        out.gcode = trajectory_to_gcode(out.trajectory, options.profile);  // written once: the write stage reuses it
+        return seconds_on_board(out.gcode, options.profile).value_or(out.trajectory.duration());
+      });
       if (out.budget->on_arm_s <= options.time_budget_s || out.budget->strokes_kept == out.budget->essential) break;
       aim_s = std::min(aim_s * options.time_budget_s / out.budget->on_arm_s * 0.99, out.budget->fitted_s * 0.999);
     }

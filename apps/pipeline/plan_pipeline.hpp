@@ -93,6 +93,7 @@ struct PlanOutcome {
   StrokeCleanupStats cleanup;
   std::optional<Fidelity> fidelity;  // of the extracted strokes against the sketch (raster inputs, when asked)
   std::optional<TimeBudgetReport> budget;  // when a time budget was asked for
+  std::string gcode;  // the G-code of `trajectory` where a stage already wrote it (the budget's check on the arm); else empty
   std::vector<LimitIssue> limit_issues;
   SafetyReport safety;
   std::vector<std::string> warnings;

@@ -50,7 +50,7 @@ MadeCandidates CandidateMaker::make(const std::string& photo_bytes, double time_
     c.index = int(made.candidates.size()) + 1;
     c.style = portrait.candidates[i].style;
     c.strokes = int(o.plan.steps.size());
-    c.gcode = trajectory_to_gcode(o.trajectory, options.profile);
+    c.gcode = o.gcode.empty() ? trajectory_to_gcode(o.trajectory, options.profile) : o.gcode;
     c.seconds = seconds_on_board(c.gcode, options.profile).value_or(o.trajectory.duration());  // what the arm takes, not the plan
     c.lines = int(std::count(c.gcode.begin(), c.gcode.end(), '#'));
     c.sketch_png = png_bytes(portrait.candidates[i].sketch);
