@@ -37,8 +37,6 @@ using nlohmann::json;
 
 namespace {
 
-bool held_out(std::size_t index) { return index % 4 == 3; }
-
 struct Run {
   double on_arm_s = 0, f = 0, pen_down_mm = 0, cleanup_ms = 0;
   int strokes = 0, merges = 0, bridges = 0;
@@ -119,14 +117,6 @@ json inputs_json(const std::vector<Input>& inputs) {
     a.push_back({{"name", in.name}, {"held_out", in.held_out}, {"runs", runs}});
   }
   return a;
-}
-
-std::string target_line(const std::string& what, double value, double target, bool at_least, int digits) {
-  const bool met = at_least ? value >= target : value <= target;
-  std::ostringstream s;
-  s << "- " << what << ": " << fmt(value, digits) << " (target " << (at_least ? "≥ " : "≤ ") << fmt(target, digits) << ") — "
-    << (met ? "met" : "missed by " + fmt(std::abs(value - target), digits));
-  return s.str();
 }
 
 }  // namespace

@@ -38,8 +38,6 @@ using nlohmann::json;
 
 namespace {
 
-bool held_out(std::size_t index) { return index % 4 == 3; }
-
 struct Row {
   std::string name;
   bool held_out = false;
@@ -120,14 +118,6 @@ std::string share(const std::vector<Row>& rows, bool held, bool Row::*field) {
   for (const Row& r : rows)
     if (r.held_out == held) ++n, k += (r.*field) ? 1 : 0;
   return std::to_string(k) + "/" + std::to_string(n);
-}
-
-std::string target_line(const std::string& what, double value, double target, bool at_least, int digits) {
-  const bool met = at_least ? value >= target : value <= target;
-  std::ostringstream s;
-  s << "- " << what << ": " << fmt(value, digits) << " (target " << (at_least ? "≥ " : "≤ ") << fmt(target, digits) << ") — "
-    << (met ? "met" : "missed by " + fmt(std::abs(value - target), digits));
-  return s.str();
 }
 
 json rows_json(const std::vector<Row>& rows) {

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/segment_douglas_peucker.hpp"
+
 
 namespace aisketch {
 
@@ -59,33 +61,13 @@ std::vector<PolylineSample> resample_polyline(const std::vector<Vec2>& points, b
 
 namespace {
 
-double segment_distance(const Vec2& p, const Vec2& a, const Vec2& b) {
-  const Vec2 d = b - a;
-  const double l2 = d.squaredNorm();
-  const double t = l2 > 0 ? std::clamp((p - a).dot(d) / l2, 0.0, 1.0) : 0.0;
-  return (a + t * d - p).norm();
-}
-
-// Douglas–Peucker on points[first..last] (both kept) by the distance to the segment, not to its line,
-// so a hairpin that runs back past a segment's end is not cut off: marks the vertices to keep.
+// Douglas–Peucker on points[first..last] (both kept) within the tolerance and, with chord_ratio > 0,
+// that share of each chord's length: marks the vertices to keep.
 void mark_kept(const std::vector<Vec2>& points, std::size_t first, std::size_t last, double tolerance, double chord_ratio, std::vector<char>& keep) {
-  std::vector<std::pair<std::size_t, std::size_t>> todo{{first, last}};
-  while (!todo.empty()) {
-    const auto [a, b] = todo.back();
-    todo.pop_back();
-    double worst = -1.0;
-    std::size_t at = a;
-    for (std::size_t k = a + 1; k < b; ++k) {
-      const double d = segment_distance(points[k], points[a], points[b]);
-      if (d > worst) worst = d, at = k;
-    }
-    const double allowed = chord_ratio > 0 ? std::min(tolerance, chord_ratio * (points[b] - points[a]).norm()) : tolerance;
-    if (worst > allowed) {
-      keep[at] = 1;
-      todo.emplace_back(a, at);
-      todo.emplace_back(at, b);
-    }
-  }
+  mark_douglas_peucker(
+      points, first, last,
+      [&](std::size_t a, std::size_t b) { return chord_ratio > 0 ? std::min(tolerance, chord_ratio * (points[b] - points[a]).norm()) : tolerance; },
+      keep);
 }
 
 }  // namespace

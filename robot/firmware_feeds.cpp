@@ -3,41 +3,11 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/segment_douglas_peucker.hpp"
 #include "kinematics/uarm_kinematics.hpp"
 #include "robot/firmware_time_estimator.hpp"
 
 namespace aisketch {
-
-namespace {
-
-double distance_to_segment(const Vec3& p, const Vec3& a, const Vec3& b) {
-  const Vec3 d = b - a;
-  const double l2 = d.squaredNorm();
-  const double t = l2 > 0 ? std::clamp((p - a).dot(d) / l2, 0.0, 1.0) : 0.0;
-  return (p - (a + t * d)).norm();
-}
-
-// Douglas–Peucker over pts[first..last], both kept; marks the kept points.
-void simplify(const std::vector<Vec3>& pts, std::size_t first, std::size_t last, double tol, std::vector<bool>& keep) {
-  std::vector<std::pair<std::size_t, std::size_t>> stack{{first, last}};
-  while (!stack.empty()) {
-    const auto [a, b] = stack.back();
-    stack.pop_back();
-    double worst = -1;
-    std::size_t at = a;
-    for (std::size_t k = a + 1; k < b; ++k) {
-      const double d = distance_to_segment(pts[k], pts[a], pts[b]);
-      if (d > worst) worst = d, at = k;
-    }
-    if (worst > tol) {
-      keep[at] = true;
-      stack.push_back({a, at});
-      stack.push_back({at, b});
-    }
-  }
-}
-
-}  // namespace
 
 std::vector<FirmwareMove> firmware_moves(const Trajectory& trajectory, double tolerance_mm) {
   std::vector<Vec3> pts;
@@ -54,7 +24,7 @@ std::vector<FirmwareMove> firmware_moves(const Trajectory& trajectory, double to
     if (i < pts.size() && (i == 1 || draw[i] == draw[i - 1])) continue;
     keep[start] = true;
     keep[i - 1] = true;
-    if (i - 1 > start) simplify(pts, start, i - 1, tolerance_mm, keep);
+    if (i - 1 > start) mark_douglas_peucker(pts, start, i - 1, [&](std::size_t, std::size_t) { return tolerance_mm; }, keep);
     start = i - 1;
   }
   std::vector<FirmwareMove> out;

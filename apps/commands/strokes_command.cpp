@@ -19,6 +19,7 @@
 #include "planning/svg_writer.hpp"
 #include "apps/pipeline/plan_flags.hpp"
 #include "apps/pipeline/plan_pipeline.hpp"
+#include "apps/pipeline/plan_report.hpp"
 #include "planning/stroke_extractor.hpp"
 
 namespace aisketch {
@@ -81,16 +82,7 @@ int run_strokes(const StrokesArgs& a) {
                                  {"specks_removed", stats.specks_removed},
                                  {"trail_floor", stats.trail_floor},
                                  {"joins", {{"added", stats.joins.joins}, {"candidates", stats.joins.candidates}, {"length_mm", stats.joins.joined_mm}}},
-                                 {"cleanup",
-                                  {{"mode", a.cleanup},
-                                   {"steps", to_string(extracted.cleanup.mode)},
-                                   {"strokes_before", extracted.cleanup.strokes_before},
-                                   {"merges", extracted.cleanup.merge.merges},
-                                   {"merged_mm", extracted.cleanup.merge.merged_mm},
-                                   {"bridges", extracted.cleanup.bridge.bridges},
-                                   {"bridged_mm", extracted.cleanup.bridge.bridged_mm},
-                                   {"vertices_before", extracted.cleanup.vertices_before},
-                                   {"vertices_after", extracted.cleanup.vertices_after}}},
+                                 {"cleanup", cleanup_report(plan.cleanup.mode, extracted.cleanup)},
                                  {"pen_down_mm", length},
                                  {"brush_mm", brush},
                                  {"fidelity", {{"recall", f.recall}, {"precision", f.precision}, {"f_score", f.f_score}, {"tolerance_px", 1}}},

@@ -4,6 +4,22 @@
 
 namespace aisketch {
 
+nlohmann::json cleanup_report(CleanupMode asked, const StrokeCleanupStats& c) {
+  return {{"mode", to_string(asked)},
+          {"steps", to_string(c.mode)},
+          {"strokes_before", c.strokes_before},
+          {"strokes_after", c.strokes_after},
+          {"pen_down_before_mm", c.pen_down_before_mm},
+          {"pen_down_after_mm", c.pen_down_after_mm},
+          {"merges", c.merge.merges},
+          {"merged_mm", c.merge.merged_mm},
+          {"lines_merged_whole", c.merge.strokes_removed},
+          {"bridges", c.bridge.bridges},
+          {"bridged_mm", c.bridge.bridged_mm},
+          {"vertices_before", c.vertices_before},
+          {"vertices_after", c.vertices_after}};
+}
+
 nlohmann::json make_plan_report(const PlanOptions& options, const PlanOutcome& o) {
   using nlohmann::json;
   const auto& samples = o.trajectory.samples;
@@ -51,20 +67,7 @@ nlohmann::json make_plan_report(const PlanOptions& options, const PlanOutcome& o
                  {"hit_time_limit", o.order.hit_time_limit},
                  {"runtime_ms", o.order.runtime_ms}}},
       {"filters", {{"specks_removed", o.extraction.specks_removed}, {"short_strokes_dropped", o.short_strokes_dropped}}},
-      {"cleanup",
-       {{"mode", to_string(options.cleanup.mode)},
-        {"steps", to_string(o.cleanup.mode)},
-        {"strokes_before", o.cleanup.strokes_before},
-        {"strokes_after", o.cleanup.strokes_after},
-        {"pen_down_before_mm", o.cleanup.pen_down_before_mm},
-        {"pen_down_after_mm", o.cleanup.pen_down_after_mm},
-        {"merges", o.cleanup.merge.merges},
-        {"merged_mm", o.cleanup.merge.merged_mm},
-        {"lines_merged_whole", o.cleanup.merge.strokes_removed},
-        {"bridges", o.cleanup.bridge.bridges},
-        {"bridged_mm", o.cleanup.bridge.bridged_mm},
-        {"vertices_before", o.cleanup.vertices_before},
-        {"vertices_after", o.cleanup.vertices_after}}},
+      {"cleanup", cleanup_report(options.cleanup.mode, o.cleanup)},
       {"extraction",
        {{"line_strokes", o.extraction.line_strokes},
         {"fill_strokes", o.extraction.fill_strokes},

@@ -42,10 +42,7 @@ std::vector<double> stroke_draw_seconds(const Plan& plan, const Trajectory& traj
   std::size_t run = 0;
   for (const PlanStep& step : plan.steps) {
     if (step.stroke >= out.size()) return {};
-    const std::vector<Vec2> pts = plan.drawn_points(step);
-    double length = 0;
-    for (std::size_t i = 1; i < pts.size(); ++i) length += (pts[i] - pts[i - 1]).norm();
-    if (length <= 1e-9) continue;
+    if (plan.strokes[step.stroke].length() <= 1e-9) continue;
     if (run >= runs.size()) return {};
     out[step.stroke] = runs[run++];
   }
