@@ -32,6 +32,7 @@ add_library(aisketch_corpus STATIC
   corpus/bench_summary.cpp
   corpus/corpus_files.cpp
   corpus/corpus_inputs.cpp
+  corpus/held_out_split.cpp
   corpus/job_runner.cpp
   corpus/mpi_shards.cpp
   corpus/plan_variants.cpp)
@@ -42,6 +43,7 @@ add_library(aisketch_station STATIC
   station/candidate_maker.cpp
   station/job_state.cpp
   station/job_store.cpp
+  station/portrait_queue.cpp
   station/request_bodies.cpp
   station/robot_terminal.cpp
   station/secrets.cpp

@@ -1,8 +1,13 @@
 // Synthesis benchmark against the AiSketcher paper's own sketches of the same photos
-// (../shared/corpus/aisketcher with_preprocessing and without_preprocessing): line agreement (centre-line
-// F-score at 3 px after an affine registration), ink ratio, stroke count and planned drawing time, and
-// synthesis time, for the classical xdog synthesizer, the AdaIN ablations found under --ablations, and
-// the full model (committed decoder, local brows, post-processing). Renders a picture grid.
+// (../shared/corpus/aisketcher with_preprocessing and without_preprocessing), for the classical xdog
+// synthesizer, the AdaIN ablations found under --ablations, decoders named with --model, and the full
+// model (committed decoder, local brows, post-processing). Per photo, against the paper's sketch:
+// line agreement (centre-line F at 3 px after an affine registration), pen-down (centre-line) length,
+// stroke count and drawing time on the arm (the firmware model, ATmega2560 CPU) of both under the same
+// planner, the share of pen-down length in strokes under 3 mm, and the ink outside the person's
+// silhouette grown by 10 px. Medians on the held-out quarter (data/splits/aisketcher.json: no training
+// saw those photos or sketches) and on all photos. Renders a picture grid of held-out photos
+// (photo | paper | ours | our planned drawing).
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
@@ -14,17 +19,23 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "core/ink_mask.hpp"
+#include "apps/corpus/held_out_split.hpp"
 #include "apps/pipeline/model_paths.hpp"
 #include "apps/pipeline/plan_pipeline.hpp"
 #include "benchmarks/report_format.hpp"
+#include "core/ink_mask.hpp"
 #include "io/image_file.hpp"
+#include "kinematics/workcell.hpp"
+#include "planning/stroke_renderer.hpp"
+#include "robot/firmware_time_estimator.hpp"
+#include "robot/gcode_writer.hpp"
+#include "vision/face_parsing.hpp"
+#include "vision/memory_reuse.hpp"
 #include "vision/portrait_pipeline.hpp"
 #include "vision/sketch_agreement.hpp"
 #include "vision/sketch_postprocess.hpp"
 #include "vision/synthesis/adain_synthesizer.hpp"
 #include "vision/synthesis/brow_synthesizer.hpp"
-#include "vision/memory_reuse.hpp"
 #include "vision/xdog_synthesizer.hpp"
 
 namespace fs = std::filesystem;
@@ -32,10 +43,31 @@ using namespace aisketch;
 
 namespace {
 
+constexpr double kShortStrokeMm = 3.0;   // strokes shorter than this are "dashes"
+constexpr int kSilhouetteGrowPx = 10;    // the person's silhouette grown by this before counting ink outside it
+
+// One sketch through the planner: what a person and the arm see of it.
+struct SketchMeasure {
+  double strokes = 0, pen_down_mm = 0, short_share = 0, on_arm_s = 0;
+  cv::Mat preview;
+};
+
+struct PhotoRow {
+  bool held_out = false, plain_background = false;
+  SketchMeasure paper;
+};
+
+// Per variant, one entry per photo (in photo order).
+struct VariantRow {
+  double f = 0, ink_ratio = 0, synth_ms = 0, outside_share = 0;
+  SketchMeasure ours;
+};
+
 struct Variant {
   std::string name, description;
   std::unique_ptr<PortraitPipeline> pipeline;
-  std::vector<double> f, f_aligned, f_unaligned, ink_ratio, strokes, drawing_s, synth_ms;
+  std::vector<VariantRow> rows;
+  bool own_preprocess = false;  // its front-end differs from the first variant's (padding fill off)
 };
 
 struct Photo {
@@ -75,43 +107,75 @@ cv::Mat cell(const cv::Mat& img, int h) {
   return out;
 }
 
-double drawing_time(const cv::Mat& sketch, PlanOptions options, const std::string& name, double* strokes) {
+// A line of small text at the cell's foot (in place).
+cv::Mat labelled(cv::Mat img, const std::string& text) {
+  cv::putText(img, text, {6, img.rows - 8}, cv::FONT_HERSHEY_SIMPLEX, 0.45, cv::Scalar(40, 40, 200), 1, cv::LINE_AA);
+  return img;
+}
+
+SketchMeasure measure_sketch(const cv::Mat& sketch, PlanOptions options, const std::string& name, bool preview) {
   options.input = name;
   options.raster = sketch;
   const PlanOutcome o = run_plan_pipeline(options);
-  *strokes = double(o.plan.strokes.size());
-  return o.trajectory.samples.empty() ? 0.0 : o.trajectory.samples.back().t;
+  SketchMeasure m;
+  m.strokes = double(o.plan.strokes.size());
+  double short_mm = 0;
+  for (const Stroke& s : o.plan.strokes) {
+    const double len = s.length();
+    m.pen_down_mm += len;
+    if (len < kShortStrokeMm) short_mm += len;
+  }
+  m.short_share = m.pen_down_mm > 0 ? short_mm / m.pen_down_mm : 0;
+  m.on_arm_s = o.trajectory.samples.empty() ? 0.0 : seconds_on_board(trajectory_to_gcode(o.trajectory, options.profile), options.profile).value_or(o.trajectory.duration());
+  if (preview) {
+    const Workcell wc(options.profile);
+    m.preview = render_plan_preview(o.plan, wc.paper_width_mm(), wc.paper_height_mm(), options.profile.pen_width_mm, 3.0);
+  }
+  return m;
 }
 
-// At most `limit` photos of each set (0: all), in corpus order.
-std::vector<Photo> take_photos(const std::vector<Photo>& all, int limit) {
+// Ink outside the person (every parsed class but the background) grown by kSilhouetteGrowPx, as a
+// share of all ink; 0 without a parsing.
+double ink_outside_silhouette(const cv::Mat& sketch, const cv::Mat& classes) {
+  if (classes.empty()) return 0;
+  cv::Mat person = classes != kBackground, grown;
+  if (person.size() != sketch.size()) cv::resize(person, person, sketch.size(), 0, 0, cv::INTER_NEAREST);
+  cv::dilate(person, grown, cv::getStructuringElement(cv::MORPH_ELLIPSE, {2 * kSilhouetteGrowPx + 1, 2 * kSilhouetteGrowPx + 1}));
+  const cv::Mat ink = sketch < 128;
+  const int all = cv::countNonZero(ink);
+  return all > 0 ? cv::countNonZero(ink & ~grown) / double(all) : 0.0;
+}
+
+// At most `limit` photos of each set (0: all), in corpus order; only the held-out ones if asked.
+std::vector<Photo> take_photos(const std::vector<Photo>& all, int limit, const HeldOutSplit& split, bool held_out_only) {
   std::vector<Photo> photos;
   std::map<bool, int> taken;
   for (const Photo& p : all)
-    if (limit == 0 || taken[p.aligned_set]++ < limit) photos.push_back(p);
+    if ((!held_out_only || split.held_out(p.photo)) && (limit == 0 || taken[p.aligned_set]++ < limit)) photos.push_back(p);
   return photos;
 }
 
-// xdog, then the AdaIN ablations found under `ablations`, then the full model; AdaIN variants use the
-// paper's own sketches as their style.
-std::vector<Variant> load_variants(const std::string& ablations, const std::vector<std::string>& paper_sketches, int threads) {
+// xdog, then the AdaIN ablations found under `ablations`, the decoders of --model, then the full
+// model; AdaIN variants use the paper's training-split sketches as their style.
+std::vector<Variant> load_variants(const std::string& ablations, const std::vector<std::string>& models, const std::vector<std::string>& style_sketches,
+                                   int threads, bool xdog, bool post_ablation) {
   const SynthesisWeights w = find_synthesis_weights();
   std::vector<Variant> variants;
-  auto adain = [&](const std::string& name, const std::string& description, const std::string& model, bool full) {
+  auto adain = [&](const std::string& name, const std::string& description, const std::string& model, bool full, PortraitOptions po = {}) {
     AdainSynthesizerOptions o;
     o.encoder_path = w.encoder, o.model_path = model, o.model_styles = false, o.threads = threads;
     auto s = AdainSynthesizer::load(o);
-    s->add_style("paper", paper_sketches);  // the paper's default style: the moments of its own sketches
-    PortraitOptions po;
-    po.renew_eyeballs = full;
-    Variant v{name, description, std::make_unique<PortraitPipeline>(po, std::move(s)), {}, {}, {}, {}, {}, {}, {}};
+    s->add_style("paper", style_sketches);  // the paper's default style: the moments of its own (training-split) sketches
+    po.renew_eyeballs = po.renew_eyeballs && full;
+    po.open_filled_eyes = po.open_filled_eyes && full;
+    Variant v{name, description, std::make_unique<PortraitPipeline>(po, std::move(s)), {}, !po.fill_padding};
     if (full && !w.brows.empty()) v.pipeline->set_brow_sketcher(BrowSynthesizer::load(w.brows));
     variants.push_back(std::move(v));
   };
-  variants.push_back({"xdog", "classical flow-guided DoG, post-processed", std::make_unique<PortraitPipeline>(PortraitOptions{}, std::make_unique<XdogSynthesizer>()),
-                      {}, {}, {}, {}, {}, {}, {}});
+  if (xdog) variants.push_back({"xdog", "classical flow-guided DoG, post-processed", std::make_unique<PortraitPipeline>(PortraitOptions{}, std::make_unique<XdogSynthesizer>()), {}});
   if (!w.adain_ready()) {
     std::cerr << "warning: " << w.missing << "; only xdog is measured" << std::endl;
+    if (variants.empty()) variants.push_back({"xdog", "classical flow-guided DoG, post-processed", std::make_unique<PortraitPipeline>(PortraitOptions{}, std::make_unique<XdogSynthesizer>()), {}});
     return variants;
   }
   const std::pair<const char*, const char*> runs[] = {{"base", "AdaIN base (content + style)"},
@@ -125,14 +189,22 @@ std::vector<Variant> load_variants(const std::string& ablations, const std::vect
     if (!ablations.empty() && fs::exists(m)) adain(dir, description, m.string(), false);
     else if (!ablations.empty()) std::cerr << "warning: no '" << dir << "' ablation under '" << ablations << "'" << std::endl;
   }
+  for (const std::string& spec : models) {
+    const auto eq = spec.find('=');
+    const std::string name = eq == std::string::npos ? fs::path(spec).stem().string() : spec.substr(0, eq);
+    const std::string path = eq == std::string::npos ? spec : spec.substr(eq + 1);
+    adain(name, "decoder " + fs::path(path).filename().string() + ", local brows, post-processing", path, true);
+  }
+  if (post_ablation) {
+    PortraitOptions no_padding, no_eyes;
+    no_padding.fill_padding = false;
+    no_eyes.open_filled_eyes = false;
+    adain("full-no-padding-fill", "full model without filling the photo's padding", w.model, true, no_padding);
+    adain("full-no-eye-redraw", "full model without redrawing filled eyes", w.model, true, no_eyes);
+  }
   adain("full", "full model: committed decoder, local brows, post-processing", w.model, true);
   return variants;
 }
-
-// The paper's own sketches, measured the same way as the variants.
-struct PaperColumn {
-  std::vector<double> strokes, drawing_s, ink;
-};
 
 // Two starting guesses for registering a sketch of `pre` onto the paper's: the same framing as ours
 // (scaled), or the photo's framing.
@@ -145,65 +217,132 @@ std::vector<cv::Matx23d> registration_guesses(const PortraitResult& pre, const c
           cv::Matx23d(via_photo(0, 0), via_photo(0, 1), via_photo(0, 2), via_photo(1, 0), via_photo(1, 1), via_photo(1, 2))};
 }
 
-// One photo through every variant: appends to each variant's columns and the paper's, returns the
-// photo's JSON row and its grid cells (photo | paper | variants).
-nlohmann::json measure_photo(const Photo& ph, std::vector<Variant>& variants, const PlanOptions& plan_options, bool plan, PaperColumn& paper_col,
-                             std::vector<cv::Mat>& cells) {
+nlohmann::json measure_json(const SketchMeasure& m) {
+  return {{"strokes", m.strokes}, {"pen_down_mm", m.pen_down_mm}, {"short_share", m.short_share}, {"on_arm_s", m.on_arm_s}};
+}
+
+// One photo through every variant: appends a row to each variant and returns the photo's JSON and
+// its grid cells (photo | paper | the grid variant's sketch | its planned drawing).
+nlohmann::json measure_photo(const Photo& ph, bool held_out, std::vector<Variant>& variants, const std::string& grid_variant, const PlanOptions& plan_options,
+                             PhotoRow& prow, std::vector<cv::Mat>& cells) {
   const cv::Mat photo = read_photo(ph.photo.string());
   const cv::Mat paper = binary_picture(read_image_file(ph.paper.string(), {kInputLimits.max_megapixels, false}), 0.5);
-  const PortraitResult pre = variants[0].pipeline->preprocess(photo);
-  nlohmann::json row = {{"photo", ph.photo.filename().string()}, {"universal", pre.universal}};
-  if (plan) {
-    double strokes = 0;
-    paper_col.drawing_s.push_back(drawing_time(paper, plan_options, ph.paper.string(), &strokes));
-    paper_col.strokes.push_back(strokes);
-    row["paper"] = {{"strokes", strokes}, {"drawing_s", paper_col.drawing_s.back()}};
-  }
-  paper_col.ink.push_back(1.0 - cv::countNonZero(paper) / double(paper.total()));
+  const auto shared_front = std::find_if(variants.begin(), variants.end(), [](const Variant& v) { return !v.own_preprocess; });
+  const PortraitResult pre = shared_front->pipeline->preprocess(photo);  // "full" is always one
+  prow.held_out = held_out;
+  prow.plain_background = !pre.background_removed && !pre.universal;
+  prow.paper = measure_sketch(paper, plan_options, ph.paper.string(), false);
+  nlohmann::json row = {{"photo", ph.photo.filename().string()}, {"set", ph.aligned_set ? "with_preprocessing" : "without_preprocessing"},
+                        {"held_out", held_out}, {"universal", pre.universal}, {"plain_background", prow.plain_background},
+                        {"paper", measure_json(prow.paper)}};
   const std::vector<cv::Matx23d> guesses = registration_guesses(pre, photo, paper);
-  cells = {cell(photo, 200), cell(paper, 200)};
+  cells = {cell(photo, 240), cell(paper, 240)};
   for (Variant& v : variants) {
-    const PortraitResult r = v.pipeline->synthesize(pre);
+    const bool in_grid = held_out && v.name == grid_variant;
+    const PortraitResult r = v.own_preprocess ? v.pipeline->run(photo) : v.pipeline->synthesize(pre);
     const cv::Mat& sketch = r.candidates[0].sketch;
-    const SketchAgreement a = compare_sketches(sketch, paper, guesses);
-    v.f.push_back(a.f);
-    (ph.aligned_set ? v.f_aligned : v.f_unaligned).push_back(a.f);
-    v.ink_ratio.push_back(a.ink_reference > 0 ? a.ink_ours / a.ink_reference : 0);
-    v.synth_ms.push_back(r.timings.synthesis_ms);
-    nlohmann::json vr = {{"f", a.f}, {"precision", a.precision}, {"recall", a.recall}, {"ecc", a.correlation}, {"ink", a.ink_ours},
-                         {"ink_paper", a.ink_reference}, {"synthesis_ms", r.timings.synthesis_ms}};
-    if (plan) {
-      double strokes = 0;
-      v.drawing_s.push_back(drawing_time(sketch, plan_options, ph.photo.string(), &strokes));
-      v.strokes.push_back(strokes);
-      vr["strokes"] = strokes, vr["drawing_s"] = v.drawing_s.back();
+    const SketchAgreement a = compare_sketches(sketch, paper, v.own_preprocess ? registration_guesses(r, photo, paper) : guesses);
+    VariantRow vr;
+    vr.f = a.f;
+    vr.ink_ratio = a.ink_reference > 0 ? a.ink_ours / a.ink_reference : 0;
+    vr.synth_ms = r.timings.synthesis_ms;
+    vr.outside_share = ink_outside_silhouette(sketch, r.classes);
+    vr.ours = measure_sketch(sketch, plan_options, ph.photo.string(), in_grid);
+    row[v.name] = measure_json(vr.ours);
+    row[v.name].update({{"f", a.f}, {"precision", a.precision}, {"recall", a.recall}, {"ecc", a.correlation}, {"ink", a.ink_ours},
+                        {"ink_paper", a.ink_reference}, {"ink_outside_silhouette", vr.outside_share}, {"synthesis_ms", vr.synth_ms}});
+    if (in_grid) {
+      cells.push_back(cell(sketch, 240));
+      cells.push_back(labelled(cell(vr.ours.preview, 240), fmt(vr.ours.on_arm_s) + " s on the arm"));
+      labelled(cells[1], fmt(prow.paper.on_arm_s) + " s on the arm");
     }
-    row[v.name] = vr;
-    cells.push_back(cell(sketch, 200));
+    v.rows.push_back(std::move(vr));
   }
   return row;
 }
 
-// The Markdown table of medians, and the same medians as JSON.
-std::string summary_table(const std::vector<Variant>& variants, const PaperColumn& paper_col, const std::vector<Photo>& photos, bool plan,
-                          nlohmann::json& summary) {
-  std::ostringstream md;
-  md << "| synthesizer | median F (all) | median F (aligned set) | median F (photo-framed set) | ink / paper's (median) | strokes (median) | drawing s (median) | synthesis ms (median) |\n";
-  md << "|---|---|---|---|---|---|---|---|\n";
-  md << "| the paper's sketches | 1 | 1 | 1 | 1 | " << (plan ? fmt(median(paper_col.strokes), 0) : "–") << " | "
-     << (plan ? fmt(median(paper_col.drawing_s)) : "–") << " | – |\n";
-  summary = nlohmann::json::object();
-  for (const Variant& v : variants) {
-    md << "| " << v.name << ": " << v.description << " | " << fmt(median(v.f), 3) << " | " << fmt(median(v.f_aligned), 3) << " | " << fmt(median(v.f_unaligned), 3)
-       << " | " << fmt(median(v.ink_ratio), 2) << " | " << (plan ? fmt(median(v.strokes), 0) : "–") << " | " << (plan ? fmt(median(v.drawing_s)) : "–")
-       << " | " << fmt(median(v.synth_ms), 0) << " |\n";
-    summary[v.name] = {{"median_f", median(v.f)}, {"median_f_aligned", median(v.f_aligned)}, {"median_f_unaligned", median(v.f_unaligned)},
-                       {"median_ink_ratio", median(v.ink_ratio)}, {"median_strokes", median(v.strokes)}, {"median_drawing_s", median(v.drawing_s)},
-                       {"median_synthesis_ms", median(v.synth_ms)}};
+double ratio(double ours, double paper) { return paper > 0 ? ours / paper : 0.0; }
+
+// The medians of one variant over the photos `take` accepts.
+struct Medians {
+  double f = 0, ink = 0, length = 0, strokes = 0, time = 0, short_share = 0, outside_plain = 0, synth_ms = 0, on_arm_s = 0;
+  int photos = 0, plain = 0;
+};
+
+Medians medians_of(const Variant& v, const std::vector<PhotoRow>& prows, const std::function<bool(const PhotoRow&)>& take) {
+  std::vector<double> f, ink, len, st, t, sh, out, ms, arm;
+  Medians m;
+  for (std::size_t i = 0; i < prows.size(); ++i) {
+    if (!take(prows[i])) continue;
+    const VariantRow& r = v.rows[i];
+    const SketchMeasure& p = prows[i].paper;
+    f.push_back(r.f), ink.push_back(r.ink_ratio), ms.push_back(r.synth_ms), arm.push_back(r.ours.on_arm_s);
+    len.push_back(ratio(r.ours.pen_down_mm, p.pen_down_mm)), st.push_back(ratio(r.ours.strokes, p.strokes)), t.push_back(ratio(r.ours.on_arm_s, p.on_arm_s));
+    sh.push_back(r.ours.short_share);
+    if (prows[i].plain_background) out.push_back(r.outside_share);
+    ++m.photos;
   }
+  m.plain = int(out.size());
+  m.f = median(f), m.ink = median(ink), m.length = median(len), m.strokes = median(st), m.time = median(t), m.short_share = median(sh);
+  m.outside_plain = median(out), m.synth_ms = median(ms), m.on_arm_s = median(arm);
+  return m;
+}
+
+nlohmann::json medians_json(const Medians& m) {
+  return {{"photos", m.photos},          {"median_f", m.f},
+          {"median_ink_ratio", m.ink},   {"median_length_ratio", m.length},
+          {"median_stroke_ratio", m.strokes}, {"median_time_ratio", m.time},
+          {"median_on_arm_s", m.on_arm_s}, {"median_short_stroke_share", m.short_share},
+          {"plain_background_photos", m.plain}, {"median_ink_outside_silhouette_plain", m.outside_plain},
+          {"median_synthesis_ms", m.synth_ms}};
+}
+
+std::string table(const std::vector<Variant>& variants, const std::vector<PhotoRow>& prows, const std::function<bool(const PhotoRow&)>& take,
+                  nlohmann::json& out) {
+  std::vector<double> paper_s, paper_short;
+  for (const PhotoRow& p : prows)
+    if (take(p)) paper_s.push_back(p.paper.on_arm_s), paper_short.push_back(p.paper.short_share);
+  std::ostringstream md;
+  md << "| synthesizer | F | ink ×paper | length ×paper | strokes ×paper | time on arm ×paper | on arm s | pen-down in strokes < 3 mm | ink outside silhouette (plain backgrounds) | synthesis ms |\n";
+  md << "|---|---|---|---|---|---|---|---|---|---|\n";
+  md << "| the paper's sketches | 1 | 1 | 1 | 1 | 1 | " << fmt(median(paper_s)) << " | " << fmt(100 * median(paper_short)) << " % | – | – |\n";
+  out = nlohmann::json::object();
+  out["paper"] = {{"median_on_arm_s", median(paper_s)}, {"median_short_stroke_share", median(paper_short)}};
+  for (const Variant& v : variants) {
+    const Medians m = medians_of(v, prows, take);
+    md << "| " << v.name << ": " << v.description << " | " << fmt(m.f, 3) << " | " << fmt(m.ink, 2) << " | " << fmt(m.length, 2) << " | "
+       << fmt(m.strokes, 2) << " | " << fmt(m.time, 2) << " | " << fmt(m.on_arm_s) << " | " << fmt(100 * m.short_share) << " % | "
+       << fmt(100 * m.outside_plain, 2) << " % (" << m.plain << ") | " << fmt(m.synth_ms, 0) << " |\n";
+    out[v.name] = medians_json(m);
+  }
+  return md.str();
+}
+
+// Both tables (held-out quarter first), the targets of issue 19 for the last variant, and the notes.
+std::string report(const std::vector<Variant>& variants, const std::vector<PhotoRow>& prows, const std::vector<Photo>& photos, nlohmann::json& summary) {
+  std::ostringstream md;
+  const auto held = [](const PhotoRow& p) { return p.held_out; };
+  const auto every = [](const PhotoRow&) { return true; };
+  const int n_held = int(std::count_if(prows.begin(), prows.end(), held));
+  summary = nlohmann::json::object();
+  md << "## Held-out quarter (" << n_held << " photos no training saw)\n\n" << table(variants, prows, held, summary["held_out"]) << "\n";
+  if (n_held > 0) {
+    const Medians m = medians_of(variants.back(), prows, held);
+    md << "Targets (issue 19), " << variants.back().name << " on the held-out quarter:\n\n"
+       << target_line("line F against the paper's sketch", m.f, 0.68, true, 3) << "\n"
+       << target_line("centre-line length × the paper's", m.length, 1.15, false, 2) << "\n"
+       << target_line("strokes × the paper's", m.strokes, 1.3, false, 2) << "\n"
+       << target_line("drawing time on the arm × the paper's sketch", m.time, 1.15, false, 2) << "\n"
+       << target_line("ink outside the silhouette on plain backgrounds, %", 100 * m.outside_plain, 1.0, false, 2) << "\n\n";
+  }
+  if (int(prows.size()) > n_held) md << "## All " << prows.size() << " photos\n\n" << table(variants, prows, every, summary["all"]) << "\n";
   const auto in_set = [&](bool aligned) { return std::count_if(photos.begin(), photos.end(), [&](const Photo& p) { return p.aligned_set == aligned; }); };
-  md << "\n" << photos.size() << " photos (" << in_set(true) << " aligned by the paper, " << in_set(false)
-     << " in the photo's framing); F: centre lines at 3 px after an affine ECC registration of our sketch onto the paper's; drawing time: our planner on each binarized sketch (uArm Swift Pro V4).\n";
+  md << photos.size() << " photos (" << in_set(true) << " aligned by the paper, " << in_set(false)
+     << " in the photo's framing). Medians of per-photo values; ×paper is ours over the paper's sketch of the same photo. F: centre lines at 3 px after an "
+        "affine ECC registration of our sketch onto the paper's. Length, strokes and time: both sketches binarized and planned by the same planner "
+        "(uArm Swift Pro V4, defaults), time on the arm by the firmware model with the board's CPU. Short strokes: under "
+     << kShortStrokeMm << " mm. Ink outside the silhouette: sketch pixels beyond every parsed class but the background grown by " << kSilhouetteGrowPx
+     << " px, on the photos whose background was kept (plain). Style of the AdaIN rows: the moments of the paper's training-split sketches.\n";
   return md.str();
 }
 
@@ -212,39 +351,67 @@ std::string summary_table(const std::vector<Variant>& variants, const PaperColum
 int main(int argc, char** argv) {
   CLI::App app{"Synthesis benchmark against the AiSketcher paper's sketches"};
   std::string shared = std::getenv("AISKETCH_SHARED") ? std::getenv("AISKETCH_SHARED") : "../shared", out, ablations, grid;
+  std::string split_path = std::string(AISKETCH_BENCH_DATA_DIR) + "/splits/aisketcher.json";
+  std::vector<std::string> models;
+  std::string grid_variant = "full";
   int limit = 0, threads = 2, grid_photos = 12;
-  bool plan = true;
+  bool held_out_only = false, xdog = true, json_out = false, post_ablation = false;
   app.add_option("--shared", shared)->capture_default_str();
   app.add_option("--out", out, "Write the Markdown report here (and a .json beside it)");
-  app.add_option("--grid", grid, "Write the picture grid (photo | paper | variants) here");
+  app.add_option("--grid", grid, "Write the picture grid of held-out photos here: photo | paper | ours (the --grid-variant) | our planned drawing");
+  app.add_option("--grid-variant", grid_variant, "Whose sketches the grid shows (default: the full model)");
   app.add_option("--grid-photos", grid_photos)->capture_default_str();
   app.add_option("--ablations", ablations, "Folder with the ablation decoders: base, consistency, global, compositional (.safetensors, or training runs with model.safetensors)");
+  app.add_option("--model", models, "Also measure this decoder (NAME=PATH or PATH), with the full model's brows and post-processing; repeatable");
+  app.add_option("--split", split_path, "The held-out split")->capture_default_str();
+  app.add_flag("--held-out-only", held_out_only, "Measure only the held-out quarter");
+  app.add_flag("!--no-xdog", xdog, "Skip the classical synthesizer");
+  app.add_flag("--post-ablation", post_ablation, "Also measure the full model without the padding fill and without the filled-eye redraw");
   app.add_option("--limit", limit, "Use at most this many photos of each set (0: all)");
   app.add_option("--threads", threads)->capture_default_str();
-  app.add_flag("!--no-plan", plan, "Skip stroke counts and drawing times");
+  app.add_flag("--json", json_out, "Print the summary as JSON instead of Markdown");
   CLI11_PARSE(app, argc, argv);
   reuse_freed_memory();
 
+  HeldOutSplit split;
+  try {
+    split = HeldOutSplit::load(split_path);
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << std::endl;
+    return 2;
+  }
   const std::vector<Photo> all = corpus(shared);
   if (all.empty()) {
     std::cerr << "error: no AiSketcher photos under '" << shared << "/corpus/aisketcher'" << std::endl;
     return 2;
   }
-  const std::vector<Photo> photos = take_photos(all, limit);
-  std::vector<std::string> paper_sketches;
-  for (const Photo& p : all) paper_sketches.push_back(p.paper.string());
-  std::vector<Variant> variants = load_variants(ablations, paper_sketches, threads);
+  const std::vector<Photo> photos = take_photos(all, limit, split, held_out_only);
+  std::vector<std::string> style_sketches;
+  for (const Photo& p : all)
+    if (!split.held_out(p.paper)) style_sketches.push_back(p.paper.string());
+  std::vector<Variant> variants;
+  try {
+    variants = load_variants(ablations, models, style_sketches, threads, xdog, post_ablation);
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << std::endl;
+    return 2;
+  }
+  if (std::none_of(variants.begin(), variants.end(), [&](const Variant& v) { return v.name == grid_variant; }))
+    grid_variant = variants.back().name;
 
   PlanOptions plan_options;
   plan_options.profile = load_robot_profile(std::string(AISKETCH_BENCH_DATA_DIR) + "/robots/uarm_swift_pro_v4.json");
-  PaperColumn paper_col;
+  std::vector<PhotoRow> prows;
   std::vector<cv::Mat> grid_rows;
   nlohmann::json per_photo = nlohmann::json::array();
   for (std::size_t i = 0; i < photos.size(); ++i) {
-    std::cerr << "[" << i + 1 << "/" << photos.size() << "] " << photos[i].photo.filename().string() << std::endl;
+    const bool held = split.held_out(photos[i].photo);
+    std::cerr << "[" << i + 1 << "/" << photos.size() << "] " << photos[i].photo.filename().string() << (held ? " (held out)" : "") << std::endl;
     std::vector<cv::Mat> cells;
-    per_photo.push_back(measure_photo(photos[i], variants, plan_options, plan, paper_col, cells));
-    if (int(grid_rows.size()) < grid_photos && (i % std::max<std::size_t>(1, photos.size() / std::size_t(grid_photos)) == 0)) {
+    PhotoRow prow;
+    per_photo.push_back(measure_photo(photos[i], held, variants, grid_variant, plan_options, prow, cells));
+    prows.push_back(prow);
+    if (held && cells.size() == 4 && int(grid_rows.size()) < grid_photos) {
       cv::Mat r;
       cv::hconcat(cells, r);
       grid_rows.push_back(r);
@@ -252,17 +419,18 @@ int main(int argc, char** argv) {
   }
 
   nlohmann::json summary;
-  const std::string md = summary_table(variants, paper_col, photos, plan, summary);
-  std::cout << md;
+  const std::string md = report(variants, prows, photos, summary);
+  if (json_out) std::cout << summary.dump(1) << "\n";
+  else std::cout << md;
   if (!out.empty()) {
-    fs::create_directories(fs::path(out).parent_path());
+    if (fs::path(out).has_parent_path()) fs::create_directories(fs::path(out).parent_path());
     std::ofstream(out) << md;
     std::ofstream(fs::path(out).replace_extension(".json")) << nlohmann::json{{"summary", summary}, {"photos", per_photo}}.dump(1) << "\n";
   }
   if (!grid.empty() && !grid_rows.empty()) {
     cv::Mat g;
     cv::vconcat(grid_rows, g);
-    fs::create_directories(fs::path(grid).parent_path());
+    if (fs::path(grid).has_parent_path()) fs::create_directories(fs::path(grid).parent_path());
     cv::imwrite(grid, g, {cv::IMWRITE_JPEG_QUALITY, 80});
   }
   return 0;

@@ -36,6 +36,31 @@ TEST(SketchPostprocess, EyeballRenewalFillsBlankEyesOnly) {
   EXPECT_EQ(blank.at<uchar>(100, 100), 255);
 }
 
+// A filled eye becomes lids and a pupil: less ink, the pupil at the centre, the lids along the
+// landmarks, white between them; an eye drawn as lines and a closed eye are left alone.
+TEST(SketchPostprocess, FilledEyesAreRedrawnAsLidsAndAPupil) {
+  const FaceLandmarks lm = open_eyes();
+  cv::Mat sketch(200, 300, CV_8UC1, cv::Scalar(255));
+  cv::ellipse(sketch, {100, 100}, {22, 10}, 0, 0, 360, cv::Scalar(0), -1);  // first eye: a blob
+  cv::ellipse(sketch, {200, 100}, {20, 8}, 0, 0, 360, cv::Scalar(0), 2);     // second eye: an outline
+  const cv::Mat before = sketch.clone();
+  EXPECT_EQ(open_filled_eyes(sketch, lm), 1);
+  EXPECT_EQ(sketch.at<uchar>(100, 100), 0) << "pupil";
+  EXPECT_EQ(sketch.at<uchar>(92, 92), 0) << "upper lid through landmark 37";
+  EXPECT_EQ(sketch.at<uchar>(100, 86), 255) << "white between pupil and the eye's corner";
+  cv::Mat first = sketch(cv::Rect(70, 80, 60, 40)) < 128, first_before = before(cv::Rect(70, 80, 60, 40)) < 128;
+  EXPECT_LT(cv::countNonZero(first), cv::countNonZero(first_before));
+  EXPECT_EQ(cv::norm(sketch(cv::Rect(170, 80, 60, 40)), before(cv::Rect(170, 80, 60, 40)), cv::NORM_L1), 0.0) << "the outlined eye is untouched";
+  EXPECT_EQ(open_filled_eyes(sketch, lm), 0) << "idempotent";
+
+  FaceLandmarks closed = lm;
+  for (int i : {37, 38}) closed.points[std::size_t(i)].y = 99;
+  for (int i : {40, 41}) closed.points[std::size_t(i)].y = 101;
+  cv::Mat blob(200, 300, CV_8UC1, cv::Scalar(255));
+  cv::ellipse(blob, {100, 100}, {22, 4}, 0, 0, 360, cv::Scalar(0), -1);
+  EXPECT_EQ(open_filled_eyes(blob, closed), 0);
+}
+
 TEST(SketchPostprocess, StyleFusionTakesOnlyTheHair) {
   cv::Mat classes(100, 100, CV_8UC1, cv::Scalar(kSkin));
   classes(cv::Rect(0, 0, 100, 30)).setTo(kHair);

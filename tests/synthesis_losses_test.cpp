@@ -3,6 +3,7 @@
 // differences for every loss.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <functional>
 
 #include "vision/synthesis/adain.hpp"
@@ -62,6 +63,62 @@ TEST(Losses, HandMadeValues) {
   EXPECT_NEAR(style_loss(g, f).item<double>(), 4 * 0.25, 1e-9);
 }
 
+// A vertical artist's line at column `col` of an n×n image, its far map for `tol` (0 within 1 px,
+// rising by 1/tol a pixel beyond), and an output (3 channels, 1 = paper) with ink on the columns given.
+struct PairedCase {
+  torch::Tensor target, far;
+  static PairedCase line(int n, int col, int tol) {
+    PairedCase c{torch::zeros({1, 1, n, n}, torch::kFloat64), torch::zeros({1, 1, n, n}, torch::kFloat64)};
+    for (int x = 0; x < n; ++x) {
+      c.target.index_put_({0, 0, torch::indexing::Slice(), x}, x == col ? 1.0 : 0.0);
+      c.far.index_put_({0, 0, torch::indexing::Slice(), x}, std::clamp((std::abs(x - col) - 1.0) / tol, 0.0, 1.0));
+    }
+    return c;
+  }
+};
+
+torch::Tensor output_with_ink(int n, const std::vector<int>& cols) {
+  torch::Tensor o = torch::ones({1, 3, n, n}, torch::kFloat64);
+  for (int x : cols) o.index_put_({0, torch::indexing::Slice(), torch::indexing::Slice(), x}, 0.0);
+  return o;
+}
+
+TEST(Losses, PairedLossForgivesSmallShiftsAndCountsStrayAndMissedInk) {
+  const int n = 16, tol = 3;
+  const PairedCase c = PairedCase::line(n, 8, tol);
+  const double artist = n + kPairedInkFloor * n * n;  // the artist's ink in pixels, + the floor
+  EXPECT_NEAR(paired_loss(output_with_ink(n, {8}), c.target, c.far, tol).item<double>(), 0.0, 1e-12);
+  EXPECT_NEAR(paired_loss(output_with_ink(n, {9}), c.target, c.far, tol).item<double>(), 0.0, 1e-12) << "1 px off is on the line";
+  EXPECT_NEAR(paired_loss(output_with_ink(n, {10}), c.target, c.far, tol).item<double>(), (n / 3.0) / artist, 1e-12) << "2 px off: a third of far";
+  EXPECT_NEAR(paired_loss(output_with_ink(n, {}), c.target, c.far, tol).item<double>(), n / artist, 1e-12) << "nothing drawn: all missed";
+  // A line further away than the tolerance misses the artist's and strays fully.
+  EXPECT_NEAR(paired_loss(output_with_ink(n, {14}), c.target, c.far, tol).item<double>(), 2 * n / artist, 1e-12);
+  EXPECT_THROW(paired_loss(output_with_ink(n, {}), c.target, c.far.slice(2, 0, 4), tol), std::invalid_argument);
+}
+
+TEST(Losses, PairedLossRisesWithStrayInkOnRandomSketches) {
+  for (int seed = 0; seed < 20; ++seed) {
+    torch::manual_seed(uint64_t(seed));
+    const int n = 12, tol = int(seed % 3) + 1;
+    const torch::Tensor target = (torch::rand({2, 1, n, n}, torch::kFloat64) < 0.1).to(torch::kFloat64);
+    const torch::Tensor far = torch::rand({2, 1, n, n}, torch::kFloat64) * (1.0 - target);
+    const torch::Tensor out = torch::rand({2, 3, n, n}, torch::kFloat64);
+    const double base = paired_loss(out, target, far, tol).item<double>();
+    EXPECT_GE(base, 0.0) << seed;
+    // Counting ink as further from the artist's lines never lowers the loss.
+    EXPECT_GE(paired_loss(out, target, (far + 0.3).clamp(0.0, 1.0), tol).item<double>(), base - 1e-12) << seed;
+    // Nothing drawn misses all of the artist's ink; the artist's own picture scores 0.
+    const torch::Tensor ink = target.sum({1, 2, 3});
+    EXPECT_NEAR(paired_loss(torch::ones({2, 3, n, n}, torch::kFloat64), target, far, tol).item<double>(),
+                (ink / (ink + kPairedInkFloor * n * n)).mean().item<double>(), 1e-12);
+    // Stray ink on blank paper is bounded by the floor: a black crop costs at most 1 / floor.
+    EXPECT_LE(paired_loss(torch::zeros({2, 3, n, n}, torch::kFloat64), torch::zeros({2, 1, n, n}, torch::kFloat64), torch::ones({2, 1, n, n}, torch::kFloat64), tol)
+                  .item<double>(),
+              1.0 / kPairedInkFloor + 1e-9);
+    EXPECT_NEAR(paired_loss((1.0 - target).expand({2, 3, n, n}), target, far, tol).item<double>(), 0.0, 1e-12) << seed;
+  }
+}
+
 // Central differences on a few entries against autograd, in double precision.
 void expect_gradient_matches(const std::function<torch::Tensor(const torch::Tensor&)>& loss, torch::Tensor x) {
   x = x.clone().set_requires_grad(true);
@@ -92,6 +149,10 @@ TEST(Losses, GradientsMatchFiniteDifferences) {
         return style_loss(f, style);
       },
       rnd({2, 3, 5, 5}, 11));
+  const torch::Tensor target_ink = (torch::rand({2, 1, 4, 4}, torch::kFloat64) < 0.3).to(torch::kFloat64);
+  const torch::Tensor far = torch::rand({2, 1, 4, 4}, torch::kFloat64) * (1.0 - target_ink);
+  // Tolerance 0 keeps the maximum pooling out: its subgradient is not a derivative at ties.
+  expect_gradient_matches([&](const torch::Tensor& x) { return paired_loss(x, target_ink, far, 0); }, rnd({2, 3, 4, 4}, 14, 0.2, 0.5));
   // AdaIN itself, through the content features.
   const Moments s = channel_moments(rnd({1, 3, 4, 4}, 12, 2.0, 1.0));
   expect_gradient_matches([&](const torch::Tensor& x) { return adain(x, s).pow(3).mean(); }, rnd({1, 3, 4, 4}, 13));

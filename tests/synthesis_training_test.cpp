@@ -17,6 +17,7 @@
 #include "vision/synthesis/adain_training.hpp"
 #include "vision/synthesis/brow_synthesizer.hpp"
 #include "vision/synthesis/brow_training.hpp"
+#include "vision/synthesis/training_set.hpp"
 #include "vision/xdog_synthesizer.hpp"
 #include "tests/support/random_vgg.hpp"
 #include "tests/support/synthetic_photos.hpp"
@@ -131,6 +132,50 @@ TEST_F(SynthesisTraining, AFewStepsLowerTheLossAndWriteEveryArtefact) {
   }
   EXPECT_EQ(synth->add_style(styles_[2].string()), 1);
   EXPECT_EQ(synth->style_count(), 2);
+}
+
+// Paired supervision: the artist's sketch (here the photo's own dark edges, framed as the photo) is
+// carried into the aligned frame, and a few steps toward it lower the paired term.
+TEST_F(SynthesisTraining, PairedTrainingLowersThePairedLoss) {
+  auto s = settings("paired", 40);
+  for (std::size_t i = 0; i < photos_.size(); ++i) {
+    cv::Mat gray, edges;
+    cv::cvtColor(cv::imread(photos_[i].string()), gray, cv::COLOR_BGR2GRAY);
+    cv::Canny(gray, edges, 40, 120);
+    cv::dilate(edges, edges, cv::Mat());
+    const fs::path sketch = *dir_ / ("artist" + std::to_string(i) + ".png");
+    cv::imwrite(sketch.string(), 255 - edges);
+    s.paired.emplace_back(photos_[i], sketch);
+  }
+  s.weights.paired = 10, s.paired_share = 1.0, s.paired_tolerance_px = 2;
+  const TrainingOutcome o = train_adain(s);
+  EXPECT_TRUE(o.finished);
+  const std::vector<double> paired = column(s.output_dir / "loss.csv", "paired");
+  ASSERT_EQ(paired.size(), 8u);
+  for (double v : paired) EXPECT_TRUE(std::isfinite(v) && v >= 0);
+  EXPECT_LT(paired.back(), 0.9 * paired.front());
+}
+
+TEST(AlignSketch, ASketchFramedAsThePhotoLandsWhereTheAlignmentPutsThePhoto) {
+  cv::RNG rng(3);
+  for (int trial = 0; trial < 20; ++trial) {
+    const cv::Size photo(rng.uniform(200, 400), rng.uniform(200, 400)), aligned(160, 200);
+    const double k = rng.uniform(0.3, 0.7), a = rng.uniform(-0.3, 0.3);
+    const cv::Matx23d to_aligned(k * std::cos(a), -k * std::sin(a), rng.uniform(0.0, 40.0), k * std::sin(a), k * std::cos(a), rng.uniform(0.0, 40.0));
+    const cv::Point2d dot(rng.uniform(0.3, 0.7) * photo.width, rng.uniform(0.3, 0.7) * photo.height);
+    // The artist drew at twice the photo's size: a dot of radius 12 there, 6 on the photo.
+    cv::Mat sketch(photo.height * 2, photo.width * 2, CV_8UC1, cv::Scalar(255));
+    cv::circle(sketch, dot * 2, 12, cv::Scalar(0), cv::FILLED);
+    const cv::Mat out = align_sketch(sketch, photo, to_aligned, aligned);
+    ASSERT_EQ(out.size(), aligned);
+    const cv::Point2d want = to_aligned * cv::Vec3d(dot.x, dot.y, 1.0);
+    if (want.x < 8 || want.y < 8 || want.x > aligned.width - 8 || want.y > aligned.height - 8) continue;
+    const cv::Moments m = cv::moments(out < 128, true);
+    ASSERT_GT(m.m00, 0) << trial;
+    EXPECT_NEAR(m.m10 / m.m00, want.x, 1.0) << trial;
+    EXPECT_NEAR(m.m01 / m.m00, want.y, 1.0) << trial;
+    EXPECT_NEAR(m.m00, CV_PI * 36 * k * k, 0.35 * CV_PI * 36 * k * k + 4) << trial;
+  }
 }
 
 TEST_F(SynthesisTraining, AResumedRunEndsExactlyWhereAnUninterruptedOneDoes) {

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "apps/commands/train_config.hpp"
+#include "apps/corpus/held_out_split.hpp"
 #include "io/json_fields.hpp"
 #include "tests/support/run_command.hpp"
 
@@ -37,7 +38,8 @@ TEST(TrainCommand, TheCommittedConfigurationsLoad) {
   const TrainConfig global = load_train_config(root + "global.json", shared);
   EXPECT_EQ(global.model, "adain");
   EXPECT_GT(global.adain.content_photos.size(), 400u);
-  EXPECT_GT(global.adain.style_sketches.size(), 130u);
+  EXPECT_GT(global.adain.style_sketches.size(), 100u);
+  EXPECT_TRUE(global.adain.paired.empty());
   EXPECT_EQ(global.adain.export_styles.size(), 3u);
   EXPECT_EQ(global.adain.weights.sparsity, 10.0);
   const TrainConfig brows = load_train_config(root + "eyebrow.json", shared);
@@ -49,6 +51,36 @@ TEST(TrainCommand, TheCommittedConfigurationsLoad) {
   }
   EXPECT_EQ(load_train_config(root + "ablations/base.json", shared).adain.weights.consistency, 0.0);
   EXPECT_EQ(load_train_config(root + "ablations/global.json", shared).adain.sparsity, SparsityKind::global);
+}
+
+// No held-out photo or sketch reaches any list a trainer reads, and the pairs are the rest of the
+// paper's photos with a _final sketch, each beside its own photo.
+TEST(TrainCommand, TheHeldOutQuarterIsInNoTrainingList) {
+  AISKETCH_REQUIRE_SHARED(shared);
+  const std::string root = std::string(AISKETCH_TEST_SOURCE_DIR) + "/data/train/";
+  const HeldOutSplit split = HeldOutSplit::load(std::string(AISKETCH_TEST_SOURCE_DIR) + "/data/splits/aisketcher.json");
+  for (const char* name : {"global.json", "paired.json", "paired_scratch.json", "ablations/base.json", "ablations/compositional.json"}) {
+    const AdainTrainingSettings s = load_train_config(root + name, shared).adain;
+    std::size_t aisketcher_photos = 0;
+    for (const auto& p : s.content_photos) {
+      EXPECT_FALSE(split.held_out(p)) << name << ": " << p;
+      aisketcher_photos += !aisketcher_key(p).empty();
+    }
+    EXPECT_EQ(aisketcher_photos, 98u - split.size()) << name;
+    for (const auto& p : s.style_sketches) EXPECT_FALSE(split.held_out(p)) << name << ": " << p;
+    for (const auto& st : s.export_styles)
+      for (const auto& p : st.sketches) EXPECT_FALSE(split.held_out(p)) << name << ": " << p;
+    for (const auto& [photo, sketch] : s.paired) {
+      EXPECT_FALSE(split.held_out(photo) || split.held_out(sketch)) << name << ": " << photo;
+      EXPECT_EQ(aisketcher_key(photo), aisketcher_key(sketch));
+    }
+  }
+  const AdainTrainingSettings paired = load_train_config(root + "paired.json", shared).adain;
+  EXPECT_EQ(paired.paired.size(), 80u - 20u);  // 40 + 40 photos with a _final sketch, 10 + 10 held out
+  EXPECT_GT(paired.weights.paired, 0.0);
+  EXPECT_EQ(paired.scale, 1.5);
+  EXPECT_TRUE(fs::is_regular_file(paired.init_decoder)) << paired.init_decoder;
+  EXPECT_TRUE(load_train_config(root + "paired_scratch.json", shared).adain.init_decoder.empty());
 }
 
 }  // namespace

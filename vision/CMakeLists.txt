@@ -8,6 +8,7 @@ add_library(aisketch_vision STATIC
   landmark_parser.cpp
   memory_reuse.cpp
   portrait_masks.cpp
+  photo_padding.cpp
   portrait_pipeline.cpp
   safetensors_reader.cpp
   safetensors_writer.cpp

@@ -9,6 +9,7 @@
 #include "core/input_error.hpp"
 #include "core/named_enum.hpp"
 #include "io/image_file.hpp"
+#include "vision/photo_padding.hpp"
 #include "vision/sketch_postprocess.hpp"
 
 namespace aisketch {
@@ -80,9 +81,10 @@ BackgroundMode parse_background_mode(const std::string& name) {
 
 PortraitResult PortraitPipeline::run(const cv::Mat& photo) const { return synthesize(preprocess(photo)); }
 
-PortraitResult PortraitPipeline::preprocess(const cv::Mat& photo) const {
+PortraitResult PortraitPipeline::preprocess(const cv::Mat& original) const {
   PortraitResult r;
   Stopwatch clock;
+  const cv::Mat photo = options_.fill_padding ? fill_photo_padding(original, {}, &r.padding_filled_px) : original;
   r.landmarks = landmarker_.detect(photo);
   r.timings.detect_ms = clock.lap();
   r.universal = !r.landmarks.has_value();
@@ -132,6 +134,7 @@ PortraitResult PortraitPipeline::synthesize(PortraitResult r) const {
       c.sketch = replace_brows(c.sketch, r.classes, brows);
       c.local_brows = brows[0].has_value() || brows[1].has_value();
       if (!hair.empty()) c.sketch = fuse_hair_style(c.sketch, hair, r.classes);
+      if (options_.open_filled_eyes) c.eyes_opened = open_filled_eyes(c.sketch, *r.aligned_landmarks);
       if (options_.renew_eyeballs) c.eyeballs_renewed = renew_eyeballs(c.sketch, *r.aligned_landmarks);
     }
     r.candidates.push_back(std::move(c));

@@ -47,6 +47,8 @@ struct PortraitOptions {
   double threshold = 0.5;      // binarization of the synthesized sketch
   int min_speck_px = 40;       // ink components smaller than this are dropped after binarization
   bool renew_eyeballs = true;
+  bool open_filled_eyes = true;  // an eye synthesis filled with ink is redrawn as lids and a pupil
+  bool fill_padding = true;    // fill flat padding at the photo's edge (photo_padding.hpp) before detection
   BackgroundMode background = BackgroundMode::automatic;
   double clutter_limit = 0.1;  // automatic removes a background with more Canny edges per pixel than this
   int hair_style = 0;          // style fusion: when > 0, every candidate's hair comes from this style (1-based)
@@ -57,6 +59,7 @@ struct PortraitCandidate {
   std::string style;
   cv::Mat sketch;  // CV_8UC1, 0 ink, 255 paper
   int eyeballs_renewed = 0;
+  int eyes_opened = 0;  // filled eyes redrawn as lids and a pupil
   int specks_removed = 0;
   bool local_brows = false;  // the brows come from the local eyebrow network
 };
@@ -76,6 +79,7 @@ struct PortraitResult {
   cv::Mat sparsity;                        // M′ (empty on the universal path)
   cv::Mat portrait;                        // what synthesis sees: aligned, with the background white if removed
   bool background_removed = false;
+  int padding_filled_px = 0;               // flat padding at the photo's edge, filled before anything else (photo_padding.hpp)
   double background_clutter = 0;           // see background_clutter(); 0 on the universal path
   std::vector<PortraitCandidate> candidates;
   PortraitTimings timings;

@@ -29,6 +29,35 @@ cv::Mat replace_brows(const cv::Mat& sketch, const cv::Mat& classes, const std::
   return out;
 }
 
+int open_filled_eyes(cv::Mat& sketch, const FaceLandmarks& lm, double fill_limit) {
+  int redrawn = 0;
+  const cv::Rect frame(0, 0, sketch.cols, sketch.rows);
+  for (int first : {36, 42}) {
+    std::vector<cv::Point> eye;
+    for (int k = 0; k < 6; ++k) eye.emplace_back(int(std::lround(lm.points[std::size_t(first + k)].x)), int(std::lround(lm.points[std::size_t(first + k)].y)));
+    const double width = cv::norm(eye[3] - eye[0]);
+    const double opening = 0.5 * (cv::norm(eye[1] - eye[5]) + cv::norm(eye[2] - eye[4]));
+    if (width < 6 || opening < 0.18 * width) continue;  // too small to redraw, or closed
+    const cv::Rect box = cv::boundingRect(eye) & frame;
+    if (box.area() == 0) continue;
+    cv::Mat inside = cv::Mat::zeros(sketch.size(), CV_8UC1);
+    cv::fillConvexPoly(inside, eye, cv::Scalar(255));
+    const int area = cv::countNonZero(inside(box));
+    if (area == 0 || cv::countNonZero((sketch(box) < 128) & inside(box)) < fill_limit * area) continue;
+    // Clear the eye and a rim of a tenth of its width, then lids and pupil.
+    const int rim = std::max(1, int(std::lround(0.1 * width)));
+    cv::dilate(inside, inside, cv::getStructuringElement(cv::MORPH_ELLIPSE, {2 * rim + 1, 2 * rim + 1}));
+    sketch.setTo(255, inside);
+    const int thick = std::max(2, int(std::lround(width / 20)));
+    const std::vector<cv::Point> upper = {eye[0], eye[1], eye[2], eye[3]}, lower = {eye[3], eye[4], eye[5], eye[0]};
+    cv::polylines(sketch, std::vector<std::vector<cv::Point>>{upper, lower}, false, cv::Scalar(0), thick, cv::LINE_8);
+    const cv::Point2d c = first == 36 ? lm.first_eye() : lm.second_eye();
+    cv::circle(sketch, {int(std::lround(c.x)), int(std::lround(c.y))}, std::max(2, int(std::lround(0.35 * opening))), cv::Scalar(0), -1, cv::LINE_8);
+    ++redrawn;
+  }
+  return redrawn;
+}
+
 int renew_eyeballs(cv::Mat& sketch, const FaceLandmarks& lm) {
   int drawn = 0;
   for (int first : {36, 42}) {

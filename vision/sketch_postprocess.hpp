@@ -21,6 +21,11 @@ struct LocalSketch {
 // local brow sketches, thinned first. Brows without a local sketch are kept as they are.
 cv::Mat replace_brows(const cv::Mat& sketch, const cv::Mat& classes, const std::array<std::optional<LocalSketch>, 2>& brows);
 
+// An open eye that synthesis filled with ink (more than fill_limit of the eye's polygon, landmarks
+// 36–41 and 42–47) is redrawn as the paper draws eyes: its ink is cleared, the upper and lower lids
+// are drawn along the landmarks, and a pupil goes in the middle. Returns how many eyes were redrawn.
+int open_filled_eyes(cv::Mat& sketch, const FaceLandmarks& landmarks, double fill_limit = 0.7);
+
 // Draws a black spot at each open eye whose centre is blank, as the paper's eyeball renewal.
 // Returns how many spots were drawn.
 int renew_eyeballs(cv::Mat& sketch, const FaceLandmarks& landmarks);

@@ -130,9 +130,8 @@ void add_serve_command(CLI::App& app, int* exit_code) {
       ->check(CLI::Range(kMinTimeBudgetS, kMaxTimeBudgetS))
       ->capture_default_str();
   cmd->add_option("--landmarks-model", s.candidates.portrait.landmarks_model, "dlib 68-landmark model")->capture_default_str();
-  // Workers synthesize at once, and at 1.5× each needs 2.25× the memory: 1× keeps twenty clients under 1 GB.
-  s.candidates.portrait.synth_scale = 1.0;
-  cmd->add_option("--synth-scale", s.candidates.portrait.synth_scale, "adain: enlarge photos by this for synthesis (finer lines, more memory per worker)")
+  // The workers share one portrait pipeline (apps/station/portrait_queue.hpp), so the station synthesizes as `draw` does.
+  cmd->add_option("--synth-scale", s.candidates.portrait.synth_scale, "adain: enlarge photos by this for synthesis (finer lines; time grows with its square)")
       ->check(CLI::Range(0.25, 4.0))
       ->capture_default_str();
   cmd->add_flag("--json", a->json, "Print the bound address as one JSON line on stdout");

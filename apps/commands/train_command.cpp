@@ -37,6 +37,7 @@ class ProgressPrinter {
     if (!phase_changed && p.step != p.steps && now - last_ < std::chrono::seconds(5)) return;
     last_ = now, last_phase_ = p.phase;
     if (p.phase == "data") std::fprintf(stderr, "preparing photos %d/%d\n", p.step, p.steps);
+    else if (p.phase == "pairs") std::fprintf(stderr, "preparing photo/sketch pairs %d/%d\n", p.step, p.steps);
     else if (p.phase == "train")
       std::fprintf(stderr, "step %d/%d  loss %.4g  %.2f s/step  ETA %dh%02dm\n", p.step, p.steps, p.loss, p.seconds_per_step, int(p.eta_s / 3600),
                    int(p.eta_s / 60) % 60);

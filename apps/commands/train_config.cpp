@@ -3,6 +3,8 @@
 #include <filesystem>
 
 #include "apps/corpus/corpus_files.hpp"
+#include "apps/corpus/held_out_split.hpp"
+#include "apps/pipeline/data_paths.hpp"
 #include "io/json_fields.hpp"
 
 namespace aisketch {
@@ -58,6 +60,43 @@ std::vector<fs::path> content_photos(const nlohmann::json& root, const std::stri
   return out;
 }
 
+// The AiSketcher photos with the paper's own sketch of them (NAME.jpg beside NAME_final.jpg).
+std::vector<std::pair<fs::path, fs::path>> aisketcher_pairs(const fs::path& shared) {
+  std::vector<std::pair<fs::path, fs::path>> out;
+  for (const fs::path& photo : corpus_photos(shared.string(), "aisketcher")) {
+    const fs::path sketch = photo.parent_path() / (photo.stem().string() + "_final.jpg");
+    if (fs::exists(sketch)) out.emplace_back(photo, sketch);
+  }
+  return out;
+}
+
+void read_paired(const JsonFields& j, const fs::path& shared, AdainTrainingSettings& s) {
+  if (!j.has("paired")) return;
+  const JsonFields p = j.object("paired");
+  if (p.text_or("corpus", "aisketcher") != "aisketcher") p.fail("corpus", "must be 'aisketcher' (the paper's photos with their sketches)");
+  s.paired = aisketcher_pairs(shared);
+  if (s.paired.empty()) p.fail("corpus", std::string("no AiSketcher photo with a _final sketch under '").append(shared.string()).append("'"));
+  s.weights.paired = p.number_or("weight", 10, 0, 1e6);
+  s.paired_share = p.number_or("share", s.paired_share, 0, 1);
+  s.paired_tolerance_px = int(p.number_or("tolerance_px", s.paired_tolerance_px, 0, 32));
+}
+
+// Every held-out photo and sketch leaves every list (data/splits/aisketcher.json unless
+// "held_out_split" names another file under the data folder).
+void drop_held_out(const JsonFields& j, AdainTrainingSettings& s) {
+  const fs::path split_path = j.has("held_out_split") ? fs::path(data_dir()) / j.text("held_out_split") : default_held_out_split_path();
+  if (!fs::exists(split_path)) j.fail("held_out_split", std::string("'").append(split_path.string()).append("' does not exist"));
+  const HeldOutSplit split = HeldOutSplit::load(split_path);
+  s.content_photos = split.training(s.content_photos);
+  s.style_sketches = split.training(s.style_sketches);
+  for (NamedStyle& ns : s.export_styles) ns.sketches = split.training(ns.sketches);
+  std::vector<std::pair<fs::path, fs::path>> pairs;
+  for (const auto& pr : s.paired)
+    if (!split.held_out(pr.first) && !split.held_out(pr.second)) pairs.push_back(pr);
+  s.paired = pairs;
+  s.held_out_split = split_path;
+}
+
 void read_adain(const nlohmann::json& root, const fs::path& shared, AdainTrainingSettings& s) {
   const JsonFields j(root, "");
   s.encoder = shared_file(j, "encoder", shared);
@@ -97,6 +136,13 @@ void read_adain(const nlohmann::json& root, const fs::path& shared, AdainTrainin
     s.weights.consistency = w.number_or("consistency", 1, 0, 1e6);
     s.weights.sparsity = w.number_or("sparsity", 10, 0, 1e6);
   }
+  read_paired(j, shared, s);
+  if (j.has("init_decoder")) {
+    s.init_decoder = fs::path(data_dir()) / j.text("init_decoder");
+    if (!fs::is_regular_file(s.init_decoder)) j.fail("init_decoder", std::string("'").append(s.init_decoder.string()).append("' is not a file"));
+  }
+  s.scale = j.number_or("scale", s.scale, 0.25, 4);
+  drop_held_out(j, s);
   s.crop = integer(j, "crop", 256, 32, 1024);
   if (s.crop % 8) j.fail("crop", "must be a multiple of 8");
   s.batch = integer(j, "batch", 4, 1, 256);

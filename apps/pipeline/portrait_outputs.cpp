@@ -124,13 +124,14 @@ nlohmann::json portrait_report(const std::string& photo, const PortraitPipeline&
   for (std::size_t i = 0; i < r.candidates.size(); ++i) {
     const auto& c = r.candidates[i];
     const double ink = 1.0 - double(cv::countNonZero(c.sketch)) / double(c.sketch.total());
-    candidates.push_back({{"file", "sketch_" + std::to_string(i + 1) + ".png"}, {"style", c.style}, {"ink_fraction", ink}, {"eyeballs_renewed", c.eyeballs_renewed}, {"specks_removed", c.specks_removed}, {"local_brows", c.local_brows}});
+    candidates.push_back({{"file", "sketch_" + std::to_string(i + 1) + ".png"}, {"style", c.style}, {"ink_fraction", ink}, {"eyeballs_renewed", c.eyeballs_renewed}, {"eyes_opened", c.eyes_opened}, {"specks_removed", c.specks_removed}, {"local_brows", c.local_brows}});
   }
   nlohmann::json j = {{"photo", photo},
                       {"synthesizer", pipeline.synthesizer().name()},
                       {"path", r.universal ? "universal" : "face"},
                       {"aligned_size", {r.aligned.cols, r.aligned.rows}},
                       {"background", {{"removed", r.background_removed}, {"clutter", r.background_clutter}}},
+                      {"padding_filled_px", r.padding_filled_px},
                       {"candidates", candidates},
                       {"runtime_ms",
                        {{"detect", r.timings.detect_ms},

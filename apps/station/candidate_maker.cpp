@@ -15,7 +15,7 @@
 
 namespace aisketch {
 
-CandidateMaker::CandidateMaker(const CandidateSettings& settings) : settings_(settings), pipeline_(make_portrait_pipeline(settings.portrait)) {}
+CandidateMaker::CandidateMaker(const CandidateSettings& settings) : settings_(settings), portraits_(std::make_unique<PortraitQueue>(settings.portrait)) {}
 
 CandidateMaker::~CandidateMaker() = default;
 
@@ -23,7 +23,7 @@ MadeCandidates CandidateMaker::make(const std::string& photo_bytes, double time_
   PlanFlags plan = settings_.plan;
   if (time_budget_s >= 0) plan.time_budget_s = time_budget_s;
   const cv::Mat photo = decode_photo(photo_bytes, "the uploaded photo");
-  const PortraitResult portrait = pipeline_->run(photo);
+  const PortraitResult portrait = portraits_->run(photo);
   MadeCandidates made;
   made.universal = portrait.universal;
   std::string last_refusal;
@@ -62,7 +62,8 @@ MadeCandidates CandidateMaker::make(const std::string& photo_bytes, double time_
   return made;
 }
 
-CandidateWorkers::CandidateWorkers(JobStore& store, const CandidateSettings& settings, int threads) : store_(store), settings_(settings) {
+CandidateWorkers::CandidateWorkers(JobStore& store, const CandidateSettings& settings, int threads)
+    : store_(store), settings_(settings), maker_(settings) {
   for (const std::string& id : store_.jobs_in_state(JobState::Synthesizing)) queue_.push_back(id);
   for (int i = 0; i < std::max(1, threads); ++i) threads_.emplace_back([this] { work(); });
 }
@@ -85,14 +86,6 @@ void CandidateWorkers::enqueue(const std::string& job) {
 }
 
 void CandidateWorkers::work() {
-  std::unique_ptr<CandidateMaker> maker;
-  std::string setup_error;
-  try {
-    maker = std::make_unique<CandidateMaker>(settings_);
-  } catch (const std::exception& e) {
-    setup_error = e.what();
-    std::cerr << "error: candidate worker cannot start: " << setup_error << std::endl;
-  }
   for (;;) {
     std::string id;
     {
@@ -103,10 +96,9 @@ void CandidateWorkers::work() {
       queue_.pop_front();
     }
     try {
-      if (!maker) throw std::runtime_error("the station cannot synthesize: " + setup_error);
       const JobRecord job = store_.job(id);
       if (job.state != JobState::Synthesizing) continue;  // cancelled while waiting
-      const MadeCandidates made = maker->make(store_.photo(id), job.time_budget_s);
+      const MadeCandidates made = maker_.make(store_.photo(id), job.time_budget_s);
       store_.set_candidates(id, made.candidates, made.universal);
     } catch (const JobNotFound&) {
     } catch (const std::exception& e) {

@@ -30,46 +30,76 @@ namespace {
 
 struct Batch {
   torch::Tensor content, mask, style;
+  int paired = 0;  // the first `paired` crops have a target
+  torch::Tensor target_ink, far;  // paired×1×H×W
 };
 
 struct LossParts {
-  torch::Tensor total, content, style, consistency, sparsity;
+  torch::Tensor total, content, style, consistency, sparsity, paired;
 };
 
-cv::Mat fit_to_crop(const cv::Mat& img, int crop) {
-  if (img.cols >= crop && img.rows >= crop) return img;
-  const double s = double(crop) / std::min(img.cols, img.rows);
-  cv::Mat out;
-  cv::resize(img, out, {}, s, s, cv::INTER_LINEAR);
+cv::Mat scaled_to_train(const cv::Mat& img, double scale, int crop, int interpolation) {
+  cv::Mat out = img;
+  if (scale != 1.0) cv::resize(img, out, {}, scale, scale, interpolation);
+  if (out.cols >= crop && out.rows >= crop) return out;
+  const double s = double(crop) / std::min(out.cols, out.rows);
+  cv::resize(out, out, {}, s, s, interpolation);
   return out;
+}
+
+// 0 on and beside the artist's lines, rising linearly to 1 at tolerance_px beyond (CV_32F).
+cv::Mat far_from_lines(const cv::Mat& target, int tolerance_px) {
+  cv::Mat dist, far;
+  cv::distanceTransform(target, dist, cv::DIST_L2, cv::DIST_MASK_PRECISE);  // paper pixels: distance to the nearest ink
+  dist.convertTo(far, CV_32F, 1.0 / std::max(1, tolerance_px), -1.0 / std::max(1, tolerance_px));
+  cv::min(cv::max(far, 0.0), 1.0, far);
+  return far;
 }
 
 class Sampler {
  public:
-  Sampler(std::vector<ContentSample> content, std::vector<cv::Mat> styles, int crop) : content_(std::move(content)), styles_(std::move(styles)), crop_(crop) {
-    for (auto& c : content_) {
-      c.portrait = fit_to_crop(c.portrait, crop_);
-      c.mask = fit_to_crop(c.mask, crop_);
-    }
-    for (auto& s : styles_) s = fit_to_crop(s, crop_);
+  Sampler(std::vector<ContentSample> content, std::vector<ContentSample> pairs, std::vector<cv::Mat> styles, const AdainTrainingSettings& st)
+      : content_(std::move(content)), pairs_(std::move(pairs)), styles_(std::move(styles)), crop_(st.crop), share_(st.paired_share) {
+    for (auto* set : {&content_, &pairs_})
+      for (auto& c : *set) {
+        c.portrait = scaled_to_train(c.portrait, st.scale, crop_, cv::INTER_LINEAR);
+        c.mask = scaled_to_train(c.mask, st.scale, crop_, cv::INTER_NEAREST);
+        if (!c.target.empty()) {
+          c.target = scaled_to_train(c.target, st.scale, crop_, cv::INTER_LINEAR);
+          cv::threshold(c.target, c.target, 127, 255, cv::THRESH_BINARY);
+          far_.push_back(far_from_lines(c.target, st.paired_tolerance_px));
+        }
+      }
+    for (auto& s : styles_) s = scaled_to_train(s, 1.0, crop_, cv::INTER_LINEAR);
   }
 
   Batch batch(int n, std::mt19937& rng, SparsityKind sparsity) const {
-    std::vector<torch::Tensor> c, m, s;
+    std::vector<torch::Tensor> c, m, s, t, f;
+    int paired = 0;
+    for (int i = 0; i < n; ++i)
+      if (!pairs_.empty() && (content_.empty() || std::uniform_real_distribution<double>(0, 1)(rng) < share_)) ++paired;
     for (int i = 0; i < n; ++i) {
-      const ContentSample& cs = content_[rng() % content_.size()];
+      const bool is_pair = i < paired;
+      const std::size_t k = rng() % (is_pair ? pairs_.size() : content_.size());
+      const ContentSample& cs = is_pair ? pairs_[k] : content_[k];
       const cv::Rect r = random_rect(cs.portrait.size(), rng);
       const bool flip = rng() & 1;
-      cv::Mat p = cs.portrait(r).clone(), k = cs.mask(r).clone();
-      if (flip) cv::flip(p, p, 1), cv::flip(k, k, 1);
+      cv::Mat p = cs.portrait(r).clone(), mk = cs.mask(r).clone();
+      if (flip) cv::flip(p, p, 1), cv::flip(mk, mk, 1);
       c.push_back(torch_io::image_tensor(p));
-      m.push_back(sparsity == SparsityKind::global ? torch::ones({1, 1, crop_, crop_}) : torch_io::gray_tensor(k));
+      m.push_back(sparsity == SparsityKind::global ? torch::ones({1, 1, crop_, crop_}) : torch_io::gray_tensor(mk));
+      if (is_pair) {
+        cv::Mat ink = cs.target(r) < 128, far = far_[k](r).clone();
+        if (flip) cv::flip(ink, ink, 1), cv::flip(far, far, 1);
+        t.push_back(torch_io::gray_tensor(ink));
+        f.push_back(torch::from_blob(far.data, {1, 1, far.rows, far.cols}, torch::kFloat32).clone());
+      }
       s.push_back(torch_io::image_tensor(style_crop(styles_[rng() % styles_.size()], rng)));
     }
-    return {torch::cat(c), torch::cat(m), torch::cat(s)};
+    Batch b{torch::cat(c), torch::cat(m), torch::cat(s), paired, {}, {}};
+    if (paired > 0) b.target_ink = torch::cat(t), b.far = torch::cat(f);
+    return b;
   }
-
-  const std::vector<cv::Mat>& styles() const { return styles_; }
 
  private:
   cv::Rect random_rect(cv::Size size, std::mt19937& rng) const {
@@ -88,9 +118,11 @@ class Sampler {
     return best.clone();
   }
 
-  std::vector<ContentSample> content_;
+  std::vector<ContentSample> content_, pairs_;
+  std::vector<cv::Mat> far_;  // per pair
   std::vector<cv::Mat> styles_;
   int crop_;
+  double share_;
 };
 
 // Scaled to fit an h×h cell, white around it, so grids of portraits of any aspect line up.
@@ -100,6 +132,20 @@ cv::Mat letterbox(const cv::Mat& img, int h) {
   cv::resize(img, scaled, {}, s, s, cv::INTER_AREA);
   scaled.copyTo(cell(cv::Rect((h - scaled.cols) / 2, (h - scaled.rows) / 2, scaled.cols, scaled.rows)));
   return cell;
+}
+
+// The first pairs as the trainer sees them: the artist's lines in red over the aligned photo, so a
+// misregistered pair is seen before it is trained on.
+void write_pair_overlays(const std::vector<ContentSample>& pairs, const fs::path& path) {
+  std::vector<cv::Mat> cells;
+  for (std::size_t i = 0; i < pairs.size() && i < 8; ++i) {
+    cv::Mat over = pairs[i].portrait.clone();
+    over.setTo(cv::Scalar(0, 0, 255), pairs[i].target < 128);
+    cells.push_back(letterbox(over, 256));
+  }
+  cv::Mat row;
+  cv::hconcat(cells, row);
+  write_image_file(path.string(), row);
 }
 
 LossParts compute_losses(const VggNetwork& f, SketchDecoder& g, const Batch& b, const AdainTrainingSettings& st) {
@@ -117,7 +163,11 @@ LossParts compute_losses(const VggNetwork& f, SketchDecoder& g, const Batch& b, 
   p.style = style_loss(out_feats, style_feats);
   p.consistency = st.weights.consistency > 0 ? self_consistency_loss(g->forward(style_feats[3]), b.style) : torch::zeros({});
   p.sparsity = st.sparsity != SparsityKind::none && st.weights.sparsity > 0 ? sparsity_loss(out, b.mask) : torch::zeros({});
-  p.total = st.weights.content * p.content + st.weights.style * p.style + st.weights.consistency * p.consistency + st.weights.sparsity * p.sparsity;
+  p.paired = b.paired > 0 && st.weights.paired > 0
+                 ? paired_loss(out.slice(0, 0, b.paired), b.target_ink, b.far, st.paired_tolerance_px)
+                 : torch::zeros({});
+  p.total = st.weights.content * p.content + st.weights.style * p.style + st.weights.consistency * p.consistency + st.weights.sparsity * p.sparsity +
+            st.weights.paired * p.paired;
   return p;
 }
 
@@ -131,6 +181,8 @@ void check(const AdainTrainingSettings& s) {
   if (s.crop < 32 || s.crop % 8) throw InputError("crop must be a multiple of 8, at least 32");
   if (s.batch < 1 || s.steps < 1) throw InputError("batch and steps must be at least 1");
   if (s.export_styles.empty()) throw InputError("the model needs at least one exported style");
+  if (s.scale < 0.25 || s.scale > 4) throw InputError("scale must be within [0.25, 4]");
+  if (s.paired_share < 0 || s.paired_share > 1) throw InputError("paired share must be within [0, 1]");
 }
 
 }  // namespace
@@ -158,9 +210,18 @@ TrainingOutcome train_adain(const AdainTrainingSettings& st, const std::function
   std::vector<ContentSample> train, val;
   for (std::size_t i = 0; i < all.size(); ++i) (i % every == every / 2 ? val : train).push_back(std::move(all[i]));
   if (val.empty()) val.push_back(train.back());
+  std::vector<ContentSample> pairs;
+  if (!st.paired.empty() && st.weights.paired > 0) {
+    pairs = prepare_pairs(
+        st.paired, st.cache_dir.empty() ? st.output_dir / "cache" : st.cache_dir,
+        [&](std::size_t done, std::size_t total) { report({int(done), int(total), 0, 0, 0, "pairs"}); }, &outcome.skipped_photos);
+    if (pairs.empty()) throw InputError("none of the paired photos has a usable face");
+    write_pair_overlays(pairs, st.output_dir / "pairs.jpg");
+  }
+  const std::size_t paired_count = pairs.size();
   std::vector<cv::Mat> styles;
   for (const auto& p : st.style_sketches) styles.push_back(load_style_sketch(p));
-  const Sampler sampler(std::move(train), styles, st.crop);
+  const Sampler sampler(std::move(train), std::move(pairs), styles, st);
 
   torch::manual_seed(st.seed);
   SketchDecoder g(f.widths());
@@ -173,6 +234,8 @@ TrainingOutcome train_adain(const AdainTrainingSettings& st, const std::function
     step = state.at("step").get<int>();
     torch_io::load_module_tensors(*g, read_safetensors(weights_path.string()), "checkpoint '" + weights_path.string() + "'");
     torch::load(adam, adam_path.string());
+  } else if (!st.init_decoder.empty()) {
+    torch_io::load_module_tensors(*g, read_safetensors(st.init_decoder.string()), "initial decoder '" + st.init_decoder.string() + "'");
   }
   outcome.first_step = step;
 
@@ -188,16 +251,19 @@ TrainingOutcome train_adain(const AdainTrainingSettings& st, const std::function
   Batch val_batch;
   {
     std::mt19937 vr(st.seed + 977);
-    const Sampler val_sampler(val, {val_style}, st.crop);
+    const Sampler val_sampler(val, {}, {val_style}, st);
     val_batch = val_sampler.batch(std::min<int>(4, int(val.size()) * 2), vr, st.sparsity);
   }
-  TrainingLog log(st.output_dir / "loss.csv", {"total", "content", "style", "consistency", "sparsity", "val_total"}, step);
+  TrainingLog log(st.output_dir / "loss.csv", {"total", "content", "style", "consistency", "sparsity", "paired", "val_total"}, step);
   const std::map<std::string, std::string> meta = {
       {"encoder", st.encoder.filename().string()},      {"sparsity", sparsity_name(st.sparsity)},
-      {"weights", nlohmann::json{{"content", st.weights.content}, {"style", st.weights.style}, {"consistency", st.weights.consistency}, {"sparsity", st.weights.sparsity}}.dump()},
+      {"weights", nlohmann::json{{"content", st.weights.content}, {"style", st.weights.style}, {"consistency", st.weights.consistency}, {"sparsity", st.weights.sparsity}, {"paired", st.weights.paired}}.dump()},
       {"crop", std::to_string(st.crop)},                {"batch", std::to_string(st.batch)},
       {"learning_rate", std::to_string(st.learning_rate)}, {"seed", std::to_string(st.seed)},
-      {"content_photos", std::to_string(all.size())}};
+      {"content_photos", std::to_string(all.size())},    {"paired_photos", std::to_string(paired_count)},
+      {"scale", std::to_string(st.scale)},              {"paired_tolerance_px", std::to_string(st.paired_tolerance_px)},
+      {"held_out_split", st.held_out_split.filename().string()},
+      {"init_decoder", st.init_decoder.filename().string()}};
 
   auto save = [&](double last_loss) {
     report({step, st.steps, last_loss, 0, 0, "checkpoint"});
@@ -258,7 +324,7 @@ TrainingOutcome train_adain(const AdainTrainingSettings& st, const std::function
     ++step;
     last_loss = p.total.item<double>();
     if (!std::isfinite(last_loss)) throw std::runtime_error("training diverged at step " + std::to_string(step) + " (loss is not finite)");
-    window.add({last_loss, p.content.item<double>(), p.style.item<double>(), p.consistency.item<double>(), p.sparsity.item<double>()});
+    window.add({last_loss, p.content.item<double>(), p.style.item<double>(), p.consistency.item<double>(), p.sparsity.item<double>(), p.paired.item<double>()});
     pace.end_step();
     const bool validation_due = st.validation_every > 0 && step % st.validation_every == 0;
     if (step % st.log_every == 0 || validation_due || step == st.steps) {

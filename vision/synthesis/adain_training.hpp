@@ -1,5 +1,6 @@
 // Trains the AdaIN sketch decoder g against the fixed encoder f: content, style, self-consistency and
-// (compositional or global) sparsity losses, Adam. Resumable: decoder, optimizer and step are saved
+// (compositional or global) sparsity losses, Adam; optionally a paired term toward artists' sketches of
+// some of the photos (synthesis_losses.hpp: paired_loss). Resumable: decoder, optimizer and step are saved
 // every checkpoint_every steps and picked up again from output_dir; batches depend only on the seed
 // and the step, so a resumed run sees the same data it would have seen.
 #pragma once
@@ -7,6 +8,7 @@
 #include <filesystem>
 #include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace aisketch {
@@ -15,6 +17,7 @@ enum class SparsityKind { none, global, compositional };
 
 struct SynthesisLossWeights {
   double content = 1.0, style = 1.0, consistency = 1.0, sparsity = 10.0;
+  double paired = 0.0;  // off unless pairs are given
 };
 
 // A style the exported model carries: the relu4_1 moments averaged over some sketches.
@@ -26,11 +29,18 @@ struct NamedStyle {
 struct AdainTrainingSettings {
   std::filesystem::path encoder;
   std::vector<std::filesystem::path> content_photos, style_sketches;
+  // (photo, the artist's sketch of it framed as the photo) for the paired term.
+  std::vector<std::pair<std::filesystem::path, std::filesystem::path>> paired;
+  double paired_share = 0.5;  // of each batch's crops, on average, drawn from the pairs
+  int paired_tolerance_px = 3;  // at the training scale
   std::vector<NamedStyle> export_styles;
   std::filesystem::path output_dir, cache_dir;
+  std::filesystem::path init_decoder;    // a model file whose decoder a fresh run starts from (empty: random, seed)
+  std::filesystem::path held_out_split;  // recorded in the model's metadata; the lists above are already without it
   SynthesisLossWeights weights;
   SparsityKind sparsity = SparsityKind::compositional;
   int crop = 256, batch = 4, steps = 20000;
+  double scale = 1.0;  // photos (and targets) enlarged by this before cropping: the pipeline synthesizes at --synth-scale
   double learning_rate = 1e-4;
   unsigned seed = 1;
   int threads = 2;
@@ -42,7 +52,7 @@ struct AdainTrainingSettings {
 struct TrainingProgress {
   int step = 0, steps = 0;
   double loss = 0, seconds_per_step = 0, eta_s = 0;
-  std::string phase;  // "data", "train", "checkpoint", "validation"
+  std::string phase;  // "data", "pairs", "train", "checkpoint", "validation"
 };
 
 struct TrainingOutcome {
