@@ -55,6 +55,7 @@ struct SketchMeasure {
 struct PhotoRow {
   bool held_out = false, plain_background = false;
   SketchMeasure paper;
+  double paper_outside_share = 0;  // the paper's sketch, registered into our frame, against our silhouette
 };
 
 // Per variant, one entry per photo (in photo order).
@@ -168,6 +169,7 @@ std::vector<Variant> load_variants(const std::string& ablations, const std::vect
     s->add_style("paper", style_sketches);  // the paper's default style: the moments of its own (training-split) sketches
     po.renew_eyeballs = po.renew_eyeballs && full;
     po.open_filled_eyes = po.open_filled_eyes && full;
+    po.drop_background_ink = po.drop_background_ink && full;
     Variant v{name, description, std::make_unique<PortraitPipeline>(po, std::move(s)), {}, !po.fill_padding};
     if (full && !w.brows.empty()) v.pipeline->set_brow_sketcher(BrowSynthesizer::load(w.brows));
     variants.push_back(std::move(v));
@@ -196,9 +198,11 @@ std::vector<Variant> load_variants(const std::string& ablations, const std::vect
     adain(name, "decoder " + fs::path(path).filename().string() + ", local brows, post-processing", path, true);
   }
   if (post_ablation) {
-    PortraitOptions no_padding, no_eyes;
+    PortraitOptions no_padding, no_eyes, no_background;
     no_padding.fill_padding = false;
     no_eyes.open_filled_eyes = false;
+    no_background.drop_background_ink = false;
+    adain("full-keeping-background-ink", "full model without dropping ink beside the person", w.model, true, no_background);
     adain("full-no-padding-fill", "full model without filling the photo's padding", w.model, true, no_padding);
     adain("full-no-eye-redraw", "full model without redrawing filled eyes", w.model, true, no_eyes);
   }
@@ -256,6 +260,14 @@ nlohmann::json measure_photo(const Photo& ph, bool held_out, std::vector<Variant
       cells.push_back(labelled(cell(vr.ours.preview, 240), fmt(vr.ours.on_arm_s) + " s on the arm"));
       labelled(cells[1], fmt(prow.paper.on_arm_s) + " s on the arm");
     }
+    if (&v == &variants.back() && !pre.classes.empty()) {
+      // The paper's sketch in our frame (the inverse of the registration just found), against the same silhouette.
+      cv::Mat back, in_ours;
+      cv::invertAffineTransform(cv::Mat(a.ours_to_reference), back);
+      cv::warpAffine(paper, in_ours, back, sketch.size(), cv::INTER_NEAREST, cv::BORDER_CONSTANT, cv::Scalar(255));
+      prow.paper_outside_share = ink_outside_silhouette(in_ours, pre.classes);
+      row["paper"]["ink_outside_silhouette"] = prow.paper_outside_share;
+    }
     v.rows.push_back(std::move(vr));
   }
   return row;
@@ -299,15 +311,20 @@ nlohmann::json medians_json(const Medians& m) {
 
 std::string table(const std::vector<Variant>& variants, const std::vector<PhotoRow>& prows, const std::function<bool(const PhotoRow&)>& take,
                   nlohmann::json& out) {
-  std::vector<double> paper_s, paper_short;
+  std::vector<double> paper_s, paper_short, paper_out;
   for (const PhotoRow& p : prows)
-    if (take(p)) paper_s.push_back(p.paper.on_arm_s), paper_short.push_back(p.paper.short_share);
+    if (take(p)) {
+      paper_s.push_back(p.paper.on_arm_s), paper_short.push_back(p.paper.short_share);
+      if (p.plain_background) paper_out.push_back(p.paper_outside_share);
+    }
   std::ostringstream md;
   md << "| synthesizer | F | ink ×paper | length ×paper | strokes ×paper | time on arm ×paper | on arm s | pen-down in strokes < 3 mm | ink outside silhouette (plain backgrounds) | synthesis ms |\n";
   md << "|---|---|---|---|---|---|---|---|---|---|\n";
-  md << "| the paper's sketches | 1 | 1 | 1 | 1 | 1 | " << fmt(median(paper_s)) << " | " << fmt(100 * median(paper_short)) << " % | – | – |\n";
+  md << "| the paper's sketches | 1 | 1 | 1 | 1 | 1 | " << fmt(median(paper_s)) << " | " << fmt(100 * median(paper_short)) << " % | "
+     << fmt(100 * median(paper_out), 2) << " % (" << paper_out.size() << ") | – |\n";
   out = nlohmann::json::object();
-  out["paper"] = {{"median_on_arm_s", median(paper_s)}, {"median_short_stroke_share", median(paper_short)}};
+  out["paper"] = {{"median_on_arm_s", median(paper_s)}, {"median_short_stroke_share", median(paper_short)},
+                  {"median_ink_outside_silhouette_plain", median(paper_out)}};
   for (const Variant& v : variants) {
     const Medians m = medians_of(v, prows, take);
     md << "| " << v.name << ": " << v.description << " | " << fmt(m.f, 3) << " | " << fmt(m.ink, 2) << " | " << fmt(m.length, 2) << " | "
@@ -342,7 +359,8 @@ std::string report(const std::vector<Variant>& variants, const std::vector<Photo
         "affine ECC registration of our sketch onto the paper's. Length, strokes and time: both sketches binarized and planned by the same planner "
         "(uArm Swift Pro V4, defaults), time on the arm by the firmware model with the board's CPU. Short strokes: under "
      << kShortStrokeMm << " mm. Ink outside the silhouette: sketch pixels beyond every parsed class but the background grown by " << kSilhouetteGrowPx
-     << " px, on the photos whose background was kept (plain). Style of the AdaIN rows: the moments of the paper's training-split sketches.\n";
+     << " px, on the photos whose background was kept (plain); the paper's row registers the paper's sketch into our frame (the inverse of the "
+        "full model's registration), so it shows how much of a good drawing that silhouette misses. Style of the AdaIN rows: the moments of the paper's training-split sketches.\n";
   return md.str();
 }
 
@@ -366,7 +384,7 @@ int main(int argc, char** argv) {
   app.add_option("--split", split_path, "The held-out split")->capture_default_str();
   app.add_flag("--held-out-only", held_out_only, "Measure only the held-out quarter");
   app.add_flag("!--no-xdog", xdog, "Skip the classical synthesizer");
-  app.add_flag("--post-ablation", post_ablation, "Also measure the full model without the padding fill and without the filled-eye redraw");
+  app.add_flag("--post-ablation", post_ablation, "Also measure the full model without the padding fill, without the filled-eye redraw and without dropping ink beside the person");
   app.add_option("--limit", limit, "Use at most this many photos of each set (0: all)");
   app.add_option("--threads", threads)->capture_default_str();
   app.add_flag("--json", json_out, "Print the summary as JSON instead of Markdown");

@@ -61,6 +61,40 @@ TEST(SketchPostprocess, FilledEyesAreRedrawnAsLidsAndAPupil) {
   EXPECT_EQ(open_filled_eyes(blob, closed), 0);
 }
 
+// Random strokes around a person-shaped parsing: every stroke wholly beside the grown person goes,
+// every stroke on the person or crossing into them stays, whatever their number and place.
+TEST(SketchPostprocess, InkBesideThePersonIsDroppedAndInkOnThemKept) {
+  cv::RNG rng(17);
+  for (int trial = 0; trial < 25; ++trial) {
+    cv::Mat classes(300, 240, CV_8UC1, cv::Scalar(kBackground));
+    cv::ellipse(classes, {120, 140}, {60, 80}, 0, 0, 360, cv::Scalar(kSkin), -1);
+    cv::Mat grown;
+    cv::dilate(classes != kBackground, grown, cv::getStructuringElement(cv::MORPH_ELLIPSE, {21, 21}));
+    cv::Mat sketch(classes.size(), CV_8UC1, cv::Scalar(255)), expected;
+    cv::Mat beside_ink = cv::Mat::zeros(classes.size(), CV_8UC1);
+    int beside = 0;
+    for (int k = 0; k < 12; ++k) {
+      cv::Mat one(classes.size(), CV_8UC1, cv::Scalar(255));
+      const cv::Point a(rng.uniform(0, 240), rng.uniform(0, 300)), b = a + cv::Point(rng.uniform(-30, 30), rng.uniform(-30, 30));
+      cv::line(one, a, b, cv::Scalar(0), 2);
+      // Keep the strokes apart, so each is one component.
+      cv::Mat grown_ink, existing = sketch < 128;
+      cv::dilate(one < 128, grown_ink, cv::Mat(), {-1, -1}, 2);
+      if (cv::countNonZero(grown_ink & existing) > 0) continue;
+      const int total = cv::countNonZero(one < 128), outside = cv::countNonZero((one < 128) & ~grown);
+      if (outside > 0.8 * total && outside < total) continue;  // borderline strokes prove nothing either way
+      sketch.setTo(0, one < 128);
+      if (outside == total) ++beside, beside_ink.setTo(255, one < 128);
+    }
+    expected = sketch.clone();
+    expected.setTo(255, beside_ink);
+    EXPECT_EQ(drop_background_ink(sketch, classes), beside) << trial;
+    EXPECT_EQ(cv::norm(sketch, expected, cv::NORM_L1), 0.0) << trial << ": exactly the strokes wholly beside the person went";
+  }
+  cv::Mat empty_classes, sketch(10, 10, CV_8UC1, cv::Scalar(0));
+  EXPECT_EQ(drop_background_ink(sketch, empty_classes), 0) << "no parsing: nothing is known to be beside the person";
+}
+
 TEST(SketchPostprocess, StyleFusionTakesOnlyTheHair) {
   cv::Mat classes(100, 100, CV_8UC1, cv::Scalar(kSkin));
   classes(cv::Rect(0, 0, 100, 30)).setTo(kHair);

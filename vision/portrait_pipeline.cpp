@@ -134,6 +134,7 @@ PortraitResult PortraitPipeline::synthesize(PortraitResult r) const {
       c.sketch = replace_brows(c.sketch, r.classes, brows);
       c.local_brows = brows[0].has_value() || brows[1].has_value();
       if (!hair.empty()) c.sketch = fuse_hair_style(c.sketch, hair, r.classes);
+      if (options_.drop_background_ink) c.background_strokes_dropped = drop_background_ink(c.sketch, r.classes);
       if (options_.open_filled_eyes) c.eyes_opened = open_filled_eyes(c.sketch, *r.aligned_landmarks);
       if (options_.renew_eyeballs) c.eyeballs_renewed = renew_eyeballs(c.sketch, *r.aligned_landmarks);
     }

@@ -48,6 +48,7 @@ struct PortraitOptions {
   int min_speck_px = 40;       // ink components smaller than this are dropped after binarization
   bool renew_eyeballs = true;
   bool open_filled_eyes = true;  // an eye synthesis filled with ink is redrawn as lids and a pupil
+  bool drop_background_ink = true;  // ink beside the person, not on them (a kept backdrop's edges), is dropped
   bool fill_padding = true;    // fill flat padding at the photo's edge (photo_padding.hpp) before detection
   BackgroundMode background = BackgroundMode::automatic;
   double clutter_limit = 0.1;  // automatic removes a background with more Canny edges per pixel than this
@@ -60,6 +61,7 @@ struct PortraitCandidate {
   cv::Mat sketch;  // CV_8UC1, 0 ink, 255 paper
   int eyeballs_renewed = 0;
   int eyes_opened = 0;  // filled eyes redrawn as lids and a pupil
+  int background_strokes_dropped = 0;  // ink components beside the person
   int specks_removed = 0;
   bool local_brows = false;  // the brows come from the local eyebrow network
 };

@@ -30,6 +30,12 @@ int open_filled_eyes(cv::Mat& sketch, const FaceLandmarks& landmarks, double fil
 // Returns how many spots were drawn.
 int renew_eyeballs(cv::Mat& sketch, const FaceLandmarks& landmarks);
 
+// Ink strokes that lie beside the person, not on them: 8-connected ink components with more than
+// `outside_share` of their pixels outside the person (every class of `classes` but the background)
+// grown by grow_px. They are the edges and texture of a backdrop kept as photographed. Returns how
+// many components were dropped.
+int drop_background_ink(cv::Mat& sketch, const cv::Mat& classes, int grow_px = 10, double outside_share = 0.9);
+
 // The hair region of `base` replaced by that of `hair_style` (same size).
 cv::Mat fuse_hair_style(const cv::Mat& base, const cv::Mat& hair_style, const cv::Mat& classes);
 
