@@ -183,12 +183,13 @@ std::vector<Variant> load_variants(const std::string& ablations, const std::vect
   const std::pair<const char*, const char*> runs[] = {{"base", "AdaIN base (content + style)"},
                                                       {"consistency", "+ self-consistency"},
                                                       {"global", "+ global sparsity"},
-                                                      {"compositional", "+ compositional sparsity"}};
+                                                      {"compositional", "+ compositional sparsity"},
+                                                      {"unpaired", "the decoder before paired supervision (12,045 steps), local brows, post-processing"}};
   for (const auto& [dir, description] : runs) {
     // A committed decoder (DIR/base.safetensors) or a training run's export (DIR/base/model.safetensors).
     fs::path m = fs::path(ablations) / (std::string(dir) + ".safetensors");
     if (!fs::exists(m)) m = fs::path(ablations) / dir / "model.safetensors";
-    if (!ablations.empty() && fs::exists(m)) adain(dir, description, m.string(), false);
+    if (!ablations.empty() && fs::exists(m)) adain(dir, description, m.string(), std::string(dir) == "unpaired");
     else if (!ablations.empty()) std::cerr << "warning: no '" << dir << "' ablation under '" << ablations << "'" << std::endl;
   }
   for (const std::string& spec : models) {
@@ -206,7 +207,7 @@ std::vector<Variant> load_variants(const std::string& ablations, const std::vect
     adain("full-no-padding-fill", "full model without filling the photo's padding", w.model, true, no_padding);
     adain("full-no-eye-redraw", "full model without redrawing filled eyes", w.model, true, no_eyes);
   }
-  adain("full", "full model: committed decoder, local brows, post-processing", w.model, true);
+  adain("full", "full model: committed decoder (paired supervision), local brows, post-processing", w.model, true);
   return variants;
 }
 

@@ -183,7 +183,8 @@ TEST_F(PlanCommand, NamedPensPlanAtTheirWidth) {
   ASSERT_EQ(width.exit_code, 0) << width.err;
   const auto a = nlohmann::json::parse(named.out), b = nlohmann::json::parse(width.out);
   EXPECT_DOUBLE_EQ(a["pen_width_mm"].get<double>(), 2.0);
-  EXPECT_DOUBLE_EQ(a["pen_down_mm"].get<double>(), b["pen_down_mm"].get<double>()) << "the same plan as --pen-width 2";
+  // The same plan as --pen-width 2, up to the rounding of sums taken in another order.
+  EXPECT_NEAR(a["pen_down_mm"].get<double>(), b["pen_down_mm"].get<double>(), 1e-9 * b["pen_down_mm"].get<double>());
   const auto unknown = run_aisketch({"plan", sketch, "-o", (dir / "bad").string(), "-q", "--pen", "crayon"});
   EXPECT_EQ(unknown.exit_code, 2) << unknown.err;
   EXPECT_NE(unknown.err.find("--pen: unknown pen 'crayon'"), std::string::npos) << unknown.err;
