@@ -29,7 +29,6 @@
 #include "planning/stroke_renderer.hpp"
 #include "robot/firmware_time_estimator.hpp"
 #include "robot/gcode_writer.hpp"
-#include "vision/face_parsing.hpp"
 #include "vision/memory_reuse.hpp"
 #include "vision/portrait_pipeline.hpp"
 #include "vision/sketch_agreement.hpp"
@@ -139,9 +138,7 @@ SketchMeasure measure_sketch(const cv::Mat& sketch, PlanOptions options, const s
 // share of all ink; 0 without a parsing.
 double ink_outside_silhouette(const cv::Mat& sketch, const cv::Mat& classes) {
   if (classes.empty()) return 0;
-  cv::Mat person = classes != kBackground, grown;
-  if (person.size() != sketch.size()) cv::resize(person, person, sketch.size(), 0, 0, cv::INTER_NEAREST);
-  cv::dilate(person, grown, cv::getStructuringElement(cv::MORPH_ELLIPSE, {2 * kSilhouetteGrowPx + 1, 2 * kSilhouetteGrowPx + 1}));
+  const cv::Mat grown = grown_person_mask(classes, sketch.size(), kSilhouetteGrowPx);
   const cv::Mat ink = sketch < 128;
   const int all = cv::countNonZero(ink);
   return all > 0 ? cv::countNonZero(ink & ~grown) / double(all) : 0.0;
@@ -174,10 +171,10 @@ std::vector<Variant> load_variants(const std::string& ablations, const std::vect
     if (full && !w.brows.empty()) v.pipeline->set_brow_sketcher(BrowSynthesizer::load(w.brows));
     variants.push_back(std::move(v));
   };
-  if (xdog) variants.push_back({"xdog", "classical flow-guided DoG, post-processed", std::make_unique<PortraitPipeline>(PortraitOptions{}, std::make_unique<XdogSynthesizer>()), {}});
+  if (xdog || !w.adain_ready())
+    variants.push_back({"xdog", "classical flow-guided DoG, post-processed", std::make_unique<PortraitPipeline>(PortraitOptions{}, std::make_unique<XdogSynthesizer>()), {}});
   if (!w.adain_ready()) {
     std::cerr << "warning: " << w.missing << "; only xdog is measured" << std::endl;
-    if (variants.empty()) variants.push_back({"xdog", "classical flow-guided DoG, post-processed", std::make_unique<PortraitPipeline>(PortraitOptions{}, std::make_unique<XdogSynthesizer>()), {}});
     return variants;
   }
   const std::pair<const char*, const char*> runs[] = {{"base", "AdaIN base (content + style)"},

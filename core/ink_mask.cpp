@@ -29,14 +29,17 @@ int remove_ink_specks(cv::Mat& ink, int min_area_px) {
   int removed = 0;
   for (int i = 1; i < n; ++i)
     if (stats.at<int>(i, cv::CC_STAT_AREA) < min_area_px) drop[std::size_t(i)] = 1, ++removed;
-  if (removed == 0) return 0;
-  for (int y = 0; y < ink.rows; ++y) {
+  if (removed > 0) clear_labelled(ink, labels, drop);
+  return removed;
+}
+
+void clear_labelled(cv::Mat& mask, const cv::Mat& labels, const std::vector<uchar>& drop) {
+  for (int y = 0; y < mask.rows; ++y) {
     const int* l = labels.ptr<int>(y);
-    uchar* p = ink.ptr<uchar>(y);
-    for (int x = 0; x < ink.cols; ++x)
+    uchar* p = mask.ptr<uchar>(y);
+    for (int x = 0; x < mask.cols; ++x)
       if (drop[std::size_t(l[x])]) p[x] = 0;
   }
-  return removed;
 }
 
 }  // namespace aisketch

@@ -4,6 +4,8 @@
 // synthesizer's output, a PNG on disk); the binary picture of a mask is sketch_picture(mask).
 #pragma once
 
+#include <vector>
+
 #include <opencv2/core.hpp>
 
 namespace aisketch {
@@ -16,6 +18,10 @@ cv::Mat sketch_picture(const cv::Mat& ink_mask);
 
 // A picture binarized: sketch_picture(ink_mask(gray, threshold)), black ink on white, CV_8UC1 0/255.
 cv::Mat binary_picture(const cv::Mat& gray, double threshold);
+
+// Sets to 0 every pixel of `mask` whose label (CV_32S, as cv::connectedComponents gives) is marked
+// in `drop`; `drop` has one entry per label.
+void clear_labelled(cv::Mat& mask, const cv::Mat& labels, const std::vector<uchar>& drop);
 
 // Drops the mask's 8-connected ink components of fewer than min_area_px pixels (dust that only costs
 // pen lifts) and returns how many it dropped; min_area_px ≤ 1 drops nothing.

@@ -80,13 +80,17 @@ int renew_eyeballs(cv::Mat& sketch, const FaceLandmarks& lm) {
   return drawn;
 }
 
+cv::Mat grown_person_mask(const cv::Mat& classes, cv::Size size, int grow_px) {
+  cv::Mat person = classes != kBackground;
+  if (person.size() != size) cv::resize(person, person, size, 0, 0, cv::INTER_NEAREST);
+  if (grow_px > 0) cv::dilate(person, person, cv::getStructuringElement(cv::MORPH_ELLIPSE, {2 * grow_px + 1, 2 * grow_px + 1}));
+  return person;
+}
+
 int drop_background_ink(cv::Mat& sketch, const cv::Mat& classes, int grow_px, double outside_share) {
   if (classes.empty() || sketch.empty()) return 0;
-  cv::Mat person = classes != 0;  // kBackground
-  if (person.size() != sketch.size()) cv::resize(person, person, sketch.size(), 0, 0, cv::INTER_NEAREST);
-  if (grow_px > 0) cv::dilate(person, person, cv::getStructuringElement(cv::MORPH_ELLIPSE, {2 * grow_px + 1, 2 * grow_px + 1}));
-  cv::Mat labels;
-  const cv::Mat ink = sketch < 128;
+  const cv::Mat person = grown_person_mask(classes, sketch.size(), grow_px);
+  cv::Mat labels, ink = sketch < 128;
   const int n = cv::connectedComponents(ink, labels, 8, CV_32S);
   std::vector<int> total(std::size_t(n), 0), outside(std::size_t(n), 0);
   for (int y = 0; y < labels.rows; ++y) {
@@ -95,17 +99,14 @@ int drop_background_ink(cv::Mat& sketch, const cv::Mat& classes, int grow_px, do
     for (int x = 0; x < labels.cols; ++x)
       if (l[x] > 0) ++total[std::size_t(l[x])], outside[std::size_t(l[x])] += p[x] == 0;
   }
-  std::vector<uint8_t> drop(std::size_t(n), 0);
+  std::vector<uchar> drop(std::size_t(n), 0);
   int dropped = 0;
   for (int k = 1; k < n; ++k)
     if (outside[std::size_t(k)] > outside_share * total[std::size_t(k)]) drop[std::size_t(k)] = 1, ++dropped;
   if (dropped == 0) return 0;
-  for (int y = 0; y < labels.rows; ++y) {
-    const int* l = labels.ptr<int>(y);
-    uint8_t* s = sketch.ptr<uint8_t>(y);
-    for (int x = 0; x < labels.cols; ++x)
-      if (drop[std::size_t(l[x])]) s[x] = 255;
-  }
+  const cv::Mat before = ink.clone();
+  clear_labelled(ink, labels, drop);
+  sketch.setTo(255, before != ink);
   return dropped;
 }
 

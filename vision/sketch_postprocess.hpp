@@ -30,6 +30,10 @@ int open_filled_eyes(cv::Mat& sketch, const FaceLandmarks& landmarks, double fil
 // Returns how many spots were drawn.
 int renew_eyeballs(cv::Mat& sketch, const FaceLandmarks& landmarks);
 
+// The person (every class of `classes` but the background) at `size`, grown by grow_px: CV_8UC1,
+// 255 on the person.
+cv::Mat grown_person_mask(const cv::Mat& classes, cv::Size size, int grow_px);
+
 // Ink strokes that lie beside the person, not on them: 8-connected ink components with more than
 // `outside_share` of their pixels outside the person (every class of `classes` but the background)
 // grown by grow_px. They are the edges and texture of a backdrop kept as photographed. Returns how

@@ -201,8 +201,9 @@ TrainingOutcome train_adain(const AdainTrainingSettings& st, const std::function
   fs::create_directories(ckpt);
 
   const VggNetwork f = VggNetwork::load(st.encoder.string());
+  const fs::path cache = st.cache_dir.empty() ? st.output_dir / "cache" : st.cache_dir;
   std::vector<ContentSample> all = prepare_content(
-      st.content_photos, st.cache_dir.empty() ? st.output_dir / "cache" : st.cache_dir,
+      st.content_photos, cache,
       [&](std::size_t done, std::size_t total) { report({int(done), int(total), 0, 0, 0, "data"}); }, &outcome.skipped_photos);
   if (all.size() < 2) throw InputError("fewer than two content photos have a usable face");
   // Every k-th photo is held out for validation.
@@ -213,7 +214,7 @@ TrainingOutcome train_adain(const AdainTrainingSettings& st, const std::function
   std::vector<ContentSample> pairs;
   if (!st.paired.empty() && st.weights.paired > 0) {
     pairs = prepare_pairs(
-        st.paired, st.cache_dir.empty() ? st.output_dir / "cache" : st.cache_dir,
+        st.paired, cache,
         [&](std::size_t done, std::size_t total) { report({int(done), int(total), 0, 0, 0, "pairs"}); }, &outcome.skipped_photos);
     if (pairs.empty()) throw InputError("none of the paired photos has a usable face");
     write_pair_overlays(pairs, st.output_dir / "pairs.jpg");
