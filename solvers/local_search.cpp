@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <deque>
 #include <random>
 
@@ -38,7 +39,12 @@ class Improver {
     double best = cost_;
     if (o_.kicks && n_ >= 8) {
       std::vector<PlanStep> saved;
+      const long stall = o_.stall_kicks_per_stroke > 0 ? std::max(kMinStallKicks, long(std::ceil(o_.stall_kicks_per_stroke * double(n_)))) : -1;
       while (!out_of_time() && (o_.max_kicks < 0 || s.kicks < o_.max_kicks)) {
+        if (stall > 0 && s.kicks - s.last_improving_kick >= stall) {
+          s.stalled = true;
+          break;
+        }
         saved = t_.steps();
         kick();
         descend();

@@ -9,10 +9,18 @@
 
 namespace aisketch {
 
+// The search stops once this many kicks in a row, per stroke, have not improved the tour (and never
+// before kMinStallKicks of them): on the 80 paper sketches and 12 of our portraits, 3 per stroke
+// ends no worse than running the whole 200 ms budget did before the move cost was prepared, in a
+// median of about 60 ms (benchmarks/results/ordering.md).
+inline constexpr double kStallKicksPerStroke = 3.0;
+inline constexpr long kMinStallKicks = 200;
+
 struct LocalSearchOptions {
   int neighbours = 8;             // candidate list length per stroke end
   double time_limit_ms = 200.0;   // wall-clock budget for the whole improvement
   long max_kicks = -1;            // iterated-local-search kicks; −1 = until the time limit
+  double stall_kicks_per_stroke = kStallKicksPerStroke;  // 0: no stall stop, run to the limits above
   bool or_opt = true;             // false: 2-opt and flips only (the vpype --two-opt baseline)
   bool kicks = true;
   uint32_t seed = 1;
@@ -23,6 +31,7 @@ struct LocalSearchStats {
   long moves = 0, kicks = 0, kicks_accepted = 0;
   long last_improving_kick = 0;  // 1-based; 0: no kick improved the tour
   bool hit_time_limit = false;
+  bool stalled = false;  // stopped because no kick improved the tour for the stall count
 };
 
 LocalSearchStats improve_tour(Tour& tour, const MoveCost& cost, const LocalSearchOptions& options);

@@ -2,6 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <unordered_map>
+#include <utility>
 
 namespace aisketch {
 
@@ -25,21 +29,74 @@ PenUpTimeCost::PenUpTimeCost(const RobotProfile& p, bool joint_limits, bool over
 
 double PenUpTimeCost::cartesian_s(double d) const { return rest_to_rest_seconds(d, v_, acc_); }
 
-double PenUpTimeCost::joint_seconds(const Vec3& a, const Vec3& b) const {
-  const auto qa = kin_.inverse(a), qb = kin_.inverse(b);
+namespace {
+
+double joint_move_seconds(const std::optional<JointAngles>& qa, const std::optional<JointAngles>& qb, double jv, double ja) {
   if (!qa || !qb) return 0.0;  // unreachable points are the limit checker's to report
   const double dq = std::max({std::abs(qa->base - qb->base), std::abs(qa->lower - qb->lower), std::abs(qa->upper - qb->upper)});
-  return rest_to_rest_seconds(dq, jv_, ja_);
+  return rest_to_rest_seconds(dq, jv, ja);
 }
 
-double PenUpTimeCost::joint_s(const Vec2& a, const Vec2& b) const {
-  const double lift = cell_.pen_up_z() - cell_.pen_down_z();
-  return joint_seconds(cell_.paper_to_robot(a, lift), cell_.paper_to_robot(b, lift));
+// PenUpTimeCost with the end poses of a fixed set of points computed once. A move between two of
+// them costs a hash lookup per end instead of six inverse kinematics.
+class PreparedPenUpTimeCost final : public MoveCost {
+ public:
+  PreparedPenUpTimeCost(const PenUpTimeCost& cost, const std::vector<Vec2>& points) : cost_(cost) {
+    poses_.reserve(points.size());
+    for (const Vec2& p : points) poses_.try_emplace(key(p), cost.end_pose(p));
+  }
+  double operator()(const Vec2& a, const Vec2& b) const override {
+    const auto ia = poses_.find(key(a)), ib = poses_.find(key(b));
+    if (ia == poses_.end() || ib == poses_.end()) return cost_(a, b);
+    return cost_.between(a, ia->second, b, ib->second);
+  }
+  double lower_bound(double d) const override { return cost_.lower_bound(d); }
+
+ private:
+  using Key = std::pair<uint64_t, uint64_t>;
+  struct KeyHash {
+    std::size_t operator()(const Key& k) const { return std::size_t(k.first * 0x9E3779B97F4A7C15ull ^ (k.second + 0x7F4A7C159E3779B9ull + (k.first << 6))); }
+  };
+  static Key key(const Vec2& p) {
+    Key k;
+    const double x = p.x() == 0.0 ? 0.0 : p.x(), y = p.y() == 0.0 ? 0.0 : p.y();  // −0 and +0 are one point
+    std::memcpy(&k.first, &x, sizeof x);
+    std::memcpy(&k.second, &y, sizeof y);
+    return k;
+  }
+
+  const PenUpTimeCost& cost_;
+  std::unordered_map<Key, PenUpTimeCost::EndPose, KeyHash> poses_;
+};
+
+}  // namespace
+
+std::unique_ptr<MoveCost> MoveCost::prepared(const std::vector<Vec2>&) const { return nullptr; }
+
+std::unique_ptr<MoveCost> ScaledCost::prepared(const std::vector<Vec2>& points) const {
+  std::vector<Vec2> scaled;
+  scaled.reserve(points.size());
+  for (const Vec2& p : points) scaled.push_back(p * s_);
+  std::shared_ptr<MoveCost> inner = inner_.prepared(scaled);
+  if (!inner) return nullptr;
+  // The scaled cost refers to the prepared inner one, which this wrapper keeps alive.
+  class Owning final : public MoveCost {
+   public:
+    Owning(std::shared_ptr<MoveCost> in, double s) : in_(std::move(in)), scaled_(*in_, s) {}
+    double operator()(const Vec2& a, const Vec2& b) const override { return scaled_(a, b); }
+    double lower_bound(double d) const override { return scaled_.lower_bound(d); }
+
+   private:
+    std::shared_ptr<MoveCost> in_;
+    ScaledCost scaled_;
+  };
+  return std::make_unique<Owning>(std::move(inner), s_);
 }
 
-double PenUpTimeCost::transit_seconds(const Vec2& a, const Vec2& b) const {
-  const double cart = cartesian_s((a - b).norm());
-  return joints_ ? std::max(cart, joint_s(a, b)) : cart;
+double PenUpTimeCost::joint_seconds(const Vec3& a, const Vec3& b) const { return joint_move_seconds(kin_.inverse(a), kin_.inverse(b), jv_, ja_); }
+
+std::optional<JointAngles> PenUpTimeCost::raised_pose(const Vec2& p) const {
+  return kin_.inverse(cell_.paper_to_robot(p, cell_.pen_up_z() - cell_.pen_down_z()));
 }
 
 double PenUpTimeCost::vertical_s(const Vec2& p) const {
@@ -48,21 +105,49 @@ double PenUpTimeCost::vertical_s(const Vec2& p) const {
   return std::max(cart, joint_seconds(cell_.paper_to_robot(p), cell_.paper_to_robot(p, cell_.pen_up_z() - cell_.pen_down_z())));
 }
 
-PenUpMoveTiming PenUpTimeCost::move_timing(const Vec2& a, const Vec2& b) const {
+PenUpTimeCost::EndPose PenUpTimeCost::end_pose(const Vec2& p) const {
+  EndPose e;
+  e.vertical_s = vertical_s(p);
+  if (joints_) e.raised = raised_pose(p);
+  return e;
+}
+
+double PenUpTimeCost::transit_from_poses(const Vec2& a, const EndPose& pa, const Vec2& b, const EndPose& pb) const {
+  const double cart = cartesian_s((a - b).norm());
+  return joints_ ? std::max(cart, joint_move_seconds(pa.raised, pb.raised, jv_, ja_)) : cart;
+}
+
+double PenUpTimeCost::transit_seconds(const Vec2& a, const Vec2& b) const {
+  const double cart = cartesian_s((a - b).norm());
+  return joints_ ? std::max(cart, joint_move_seconds(raised_pose(a), raised_pose(b), jv_, ja_)) : cart;
+}
+
+PenUpMoveTiming PenUpTimeCost::timing_from_poses(const Vec2& a, const EndPose& pa, const Vec2& b, const EndPose& pb) const {
   PenUpMoveTiming m;
-  m.lift_s = vertical_s(a);
-  m.drop_s = vertical_s(b);
+  m.lift_s = pa.vertical_s;
+  m.drop_s = pb.vertical_s;
   // A slower lift is the Cartesian one stretched in time: the clearance height comes later alike.
   m.clear_up_s = clear_s_ * m.lift_s / (0.5 * lift_drop_s_);
   m.clear_down_s = clear_s_ * m.drop_s / (0.5 * lift_drop_s_);
-  m.transit_s = transit_seconds(a, b);
+  m.transit_s = transit_from_poses(a, pa, b, pb);
   m.total_s = std::max(m.lift_s + m.drop_s, m.clear_up_s + m.transit_s + m.clear_down_s);
   m.sideways_start_s = m.clear_up_s + 0.5 * (m.total_s - m.clear_up_s - m.transit_s - m.clear_down_s);
   return m;
 }
 
+PenUpMoveTiming PenUpTimeCost::move_timing(const Vec2& a, const Vec2& b) const { return timing_from_poses(a, end_pose(a), b, end_pose(b)); }
+
+double PenUpTimeCost::between(const Vec2& a, const EndPose& pa, const Vec2& b, const EndPose& pb) const {
+  return overlap_ ? timing_from_poses(a, pa, b, pb).total_s : combine(transit_from_poses(a, pa, b, pb));
+}
+
 double PenUpTimeCost::operator()(const Vec2& a, const Vec2& b) const {
-  return overlap_ ? move_timing(a, b).total_s : combine(transit_seconds(a, b));
+  if (!overlap_) return combine(transit_seconds(a, b));  // the lift's poses are not needed
+  return between(a, end_pose(a), b, end_pose(b));
+}
+
+std::unique_ptr<MoveCost> PenUpTimeCost::prepared(const std::vector<Vec2>& points) const {
+  return std::make_unique<PreparedPenUpTimeCost>(*this, points);
 }
 
 }  // namespace aisketch

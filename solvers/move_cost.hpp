@@ -3,6 +3,8 @@
 #pragma once
 
 #include <memory>
+#include <optional>
+#include <vector>
 
 #include "core/geometry.hpp"
 #include "kinematics/robot_profile.hpp"
@@ -18,6 +20,10 @@ class MoveCost {
   virtual double operator()(const Vec2& from, const Vec2& to) const = 0;
   // A lower bound of operator() that depends on the distance alone and grows with it.
   virtual double lower_bound(double distance_mm) const = 0;
+  // The same cost, equal bit for bit, made faster between the given points (their per-point work,
+  // such as inverse kinematics, done once); other points cost what they cost here. Null when this
+  // cost has nothing to prepare. The result refers to this cost and must not outlive it.
+  virtual std::unique_ptr<MoveCost> prepared(const std::vector<Vec2>& points) const;
 };
 
 // Straight-line pen-up distance in millimetres (what vpype and other plotter tools minimize).
@@ -44,9 +50,19 @@ struct PenUpMoveTiming {
 
 class PenUpTimeCost final : public MoveCost {
  public:
+  // What a move needs of one of its ends: the pen's rise (or fall) there, and the raised pose.
+  struct EndPose {
+    double vertical_s = 0;
+    std::optional<JointAngles> raised;
+  };
+
   explicit PenUpTimeCost(const RobotProfile& profile, bool joint_limits = true, bool overlap = true);
   double operator()(const Vec2& a, const Vec2& b) const override;
   double lower_bound(double d) const override { return combine(cartesian_s(d)); }
+  std::unique_ptr<MoveCost> prepared(const std::vector<Vec2>& points) const override;
+  EndPose end_pose(const Vec2& p) const;
+  // operator() from the two ends' poses.
+  double between(const Vec2& a, const EndPose& pa, const Vec2& b, const EndPose& pb) const;
   double lift_and_drop_seconds() const { return lift_drop_s_; }
   double clearance_seconds() const { return clear_s_; }
   double transit_seconds(const Vec2& a, const Vec2& b) const;
@@ -57,8 +73,10 @@ class PenUpTimeCost final : public MoveCost {
 
  private:
   double cartesian_s(double d) const;
-  double joint_s(const Vec2& a, const Vec2& b) const;
   double vertical_s(const Vec2& p) const;  // raising (or lowering) the pen at p
+  std::optional<JointAngles> raised_pose(const Vec2& p) const;
+  double transit_from_poses(const Vec2& a, const EndPose& pa, const Vec2& b, const EndPose& pb) const;
+  PenUpMoveTiming timing_from_poses(const Vec2& a, const EndPose& pa, const Vec2& b, const EndPose& pb) const;
   double v_, acc_, jv_, ja_, lift_drop_s_, clear_s_;
   bool joints_, overlap_;
   Workcell cell_;
@@ -71,6 +89,7 @@ class ScaledCost final : public MoveCost {
   ScaledCost(const MoveCost& inner, double mm_per_unit) : inner_(inner), s_(mm_per_unit) {}
   double operator()(const Vec2& a, const Vec2& b) const override { return inner_(a * s_, b * s_); }
   double lower_bound(double d) const override { return inner_.lower_bound(d * s_); }
+  std::unique_ptr<MoveCost> prepared(const std::vector<Vec2>& points) const override;
 
  private:
   const MoveCost& inner_;

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <memory>
 #include <sstream>
 #include <stdexcept>
 
@@ -35,12 +36,33 @@ void validate_strokes(const std::vector<Stroke>& strokes, const std::optional<st
     }
 }
 
-Plan order_strokes(std::vector<Stroke> strokes, const Vec2& home, const MoveCost& cost, const OrderOptions& o, OrderStats* stats) {
+namespace {
+
+// Every point a move can start or end at: home, the ends of open strokes, every vertex of closed ones.
+std::vector<Vec2> move_ends(const std::vector<Stroke>& strokes, const Vec2& home) {
+  std::vector<Vec2> out = {home};
+  for (const Stroke& s : strokes) {
+    if (s.points.empty()) continue;
+    if (s.closed) {
+      out.insert(out.end(), s.points.begin(), s.points.end());
+    } else {
+      out.push_back(s.points.front());
+      out.push_back(s.points.back());
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+Plan order_strokes(std::vector<Stroke> strokes, const Vec2& home, const MoveCost& given_cost, const OrderOptions& o, OrderStats* stats) {
   validate_strokes(strokes);
   const auto t0 = std::chrono::steady_clock::now();
   Plan plan;
   plan.home_mm = home;
   plan.strokes = std::move(strokes);
+  const std::unique_ptr<MoveCost> fast_cost = o.mode == OrderMode::Time ? given_cost.prepared(move_ends(plan.strokes, home)) : nullptr;
+  const MoveCost& cost = fast_cost ? *fast_cost : given_cost;
   std::vector<PlanStep> steps, empty;
   std::size_t drawable = 0;
   for (std::size_t i = 0; i < plan.strokes.size(); ++i) {
@@ -78,11 +100,13 @@ Plan order_strokes(std::vector<Stroke> strokes, const Vec2& home, const MoveCost
       // The budget covers the whole call: construction is never cut short, the search gets the rest.
       ls.time_limit_ms = std::max(0.0, o.time_limit_ms - std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
       ls.max_kicks = o.max_kicks;
+      ls.stall_kicks_per_stroke = o.stall_kicks_per_stroke;
       ls.seed = o.seed;
       const LocalSearchStats r = improve_tour(tour, cost, ls);
       s.kicks = r.kicks;
       s.last_improving_kick = r.last_improving_kick;
       s.hit_time_limit = r.hit_time_limit;
+      s.stalled = r.stalled;
       steps = tour.steps();
       break;
     }

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/plan.hpp"
+#include "solvers/local_search.hpp"
 #include "solvers/move_cost.hpp"
 
 namespace aisketch {
@@ -28,6 +29,7 @@ struct OrderOptions {
   OrderMode mode = OrderMode::Time;
   double time_limit_ms = 200.0;   // anytime budget of the whole call; the greedy construction always completes
   long max_kicks = -1;            // fix the kick count for runs that must repeat exactly
+  double stall_kicks_per_stroke = kStallKicksPerStroke;  // stop after this many kicks per stroke without a gain; 0: never
   uint32_t seed = 1;
   bool compute_bound = true;
   double bound_time_ms = 100.0;
@@ -47,6 +49,7 @@ struct OrderStats {
   long kicks = 0;
   long last_improving_kick = 0;  // 1-based; 0: no kick improved the tour
   bool hit_time_limit = false;
+  bool stalled = false;          // the search stopped on its own, no kick having improved the tour for a while
 };
 
 // Rejects NaN or infinite coordinates, and points outside [lo, hi] when given, naming the stroke.

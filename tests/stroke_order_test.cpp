@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cmath>
 #include <random>
 
 #include "solvers/exact_order.hpp"
@@ -188,6 +189,43 @@ TEST_F(StrokeOrder, TimeLimitIsHonoured) {
       << "construction alone took " << construction.runtime_ms << " ms";
 }
 
+TEST_F(StrokeOrder, TheSearchStopsOnItsOwnOnceKicksStall) {
+  std::mt19937 rng(27);
+  for (int trial = 0; trial < 8; ++trial) {
+    const int n = std::uniform_int_distribution<int>(20, 150)(rng);
+    const auto strokes = random_strokes(rng, n);
+    OrderOptions o;
+    o.time_limit_ms = 600000;  // never reached: the stall ends the search
+    o.compute_bound = false;
+    o.stall_kicks_per_stroke = trial % 2 ? 1.0 : 3.0;
+    OrderStats s;
+    const Plan plan = order_strokes(strokes, Vec2(0, 0), time_cost, o, &s);
+    check_permutation(plan.steps, plan.strokes);
+    EXPECT_TRUE(s.stalled);
+    EXPECT_FALSE(s.hit_time_limit);
+    const long stall = std::max(kMinStallKicks, long(std::ceil(o.stall_kicks_per_stroke * n)));
+    EXPECT_EQ(s.kicks - s.last_improving_kick, stall) << n << " strokes";
+    // The same search again ends at the same kick with the same tour.
+    OrderStats again;
+    const Plan second = order_strokes(strokes, Vec2(0, 0), time_cost, o, &again);
+    EXPECT_EQ(again.kicks, s.kicks);
+    EXPECT_EQ(again.pen_up_cost, s.pen_up_cost);
+    ASSERT_EQ(second.steps.size(), plan.steps.size());
+    for (std::size_t k = 0; k < plan.steps.size(); ++k) EXPECT_EQ(second.steps[k].stroke, plan.steps[k].stroke);
+  }
+  // Without the stall stop, a kick budget is run to its end.
+  const auto strokes = random_strokes(rng, 40);
+  OrderOptions o;
+  o.time_limit_ms = 600000;
+  o.compute_bound = false;
+  o.stall_kicks_per_stroke = 0;
+  o.max_kicks = 3 * kMinStallKicks;
+  OrderStats s;
+  order_strokes(strokes, Vec2(0, 0), time_cost, o, &s);
+  EXPECT_FALSE(s.stalled);
+  EXPECT_EQ(s.kicks, o.max_kicks);
+}
+
 TEST_F(StrokeOrder, DegenerateInputsGiveValidOrdersAndNaNIsNamed) {
   const Vec2 home(0, 0);
   for (const auto& mode : order_mode_names()) {
@@ -241,6 +279,67 @@ TEST_F(StrokeOrder, MoveTimeMatchesItsClosedForm) {
     const Vec2 p(u(rng), u(rng)), q(u(rng), u(rng));
     EXPECT_NEAR(time_cost(p, q), time_cost(q, p), 1e-9);
     EXPECT_LE(time_cost.lower_bound((p - q).norm()), time_cost(p, q) + 1e-12);
+  }
+}
+
+// A cost that hides PenUpTimeCost's preparation, so the search runs on the unprepared cost.
+class Unprepared final : public MoveCost {
+ public:
+  explicit Unprepared(const MoveCost& c) : c_(c) {}
+  double operator()(const Vec2& a, const Vec2& b) const override { return c_(a, b); }
+  double lower_bound(double d) const override { return c_.lower_bound(d); }
+
+ private:
+  const MoveCost& c_;
+};
+
+TEST_F(StrokeOrder, PreparedCostsEqualTheirCostBitForBit) {
+  std::mt19937 rng(5);
+  // Points on the paper and far off it (out of the arm's reach, where the joints add nothing).
+  std::uniform_real_distribution<double> u(-40, 220), far(-2000, 2000);
+  const PenUpTimeCost variants[] = {PenUpTimeCost(profile, true, true), PenUpTimeCost(profile, true, false),
+                                    PenUpTimeCost(profile, false, true), PenUpTimeCost(profile, false, false)};
+  for (const PenUpTimeCost& cost : variants) {
+    std::vector<Vec2> pts;
+    for (int i = 0; i < 60; ++i) pts.push_back(i % 10 == 9 ? Vec2(far(rng), far(rng)) : Vec2(u(rng), u(rng)));
+    pts.push_back(Vec2(-0.0, 0.0));
+    const auto fast = cost.prepared(pts);
+    ASSERT_TRUE(fast);
+    const ScaledCost scaled(cost, 0.5);
+    const auto fast_scaled = scaled.prepared(pts);
+    ASSERT_TRUE(fast_scaled);
+    std::vector<Vec2> probe = pts;
+    for (int i = 0; i < 20; ++i) probe.push_back(Vec2(u(rng), u(rng)));  // not prepared
+    probe.push_back(Vec2(0.0, -0.0));
+    for (const Vec2& a : probe)
+      for (const Vec2& b : probe) {
+        ASSERT_EQ((*fast)(a, b), cost(a, b));
+        ASSERT_EQ((*fast_scaled)(a, b), scaled(a, b));
+      }
+    EXPECT_EQ(fast->lower_bound(37.0), cost.lower_bound(37.0));
+  }
+  EXPECT_FALSE(distance.prepared({Vec2(1, 2)}));
+}
+
+TEST_F(StrokeOrder, PreparedCostGivesTheSameSearch) {
+  std::mt19937 rng(8);
+  const Unprepared slow(time_cost);
+  for (int trial = 0; trial < 10; ++trial) {
+    const auto strokes = random_strokes(rng, std::uniform_int_distribution<int>(12, 90)(rng));
+    OrderOptions o;
+    o.max_kicks = 300;
+    o.time_limit_ms = 60000;
+    OrderStats fast_stats, slow_stats;
+    const Plan a = order_strokes(strokes, Vec2(0, 0), time_cost, o, &fast_stats);
+    const Plan b = order_strokes(strokes, Vec2(0, 0), slow, o, &slow_stats);
+    ASSERT_EQ(a.steps.size(), b.steps.size());
+    for (std::size_t k = 0; k < a.steps.size(); ++k) {
+      EXPECT_EQ(a.steps[k].stroke, b.steps[k].stroke);
+      EXPECT_EQ(a.steps[k].reversed, b.steps[k].reversed);
+      EXPECT_EQ(a.steps[k].start_vertex, b.steps[k].start_vertex);
+    }
+    EXPECT_EQ(fast_stats.pen_up_cost, slow_stats.pen_up_cost);
+    EXPECT_EQ(fast_stats.kicks, slow_stats.kicks);
   }
 }
 

@@ -86,6 +86,7 @@ int run_order(const OrderArgs& a) {
       {"exact", stats.exact},
       {"kicks", stats.kicks},
       {"hit_time_limit", stats.hit_time_limit},
+      {"stalled", stats.stalled},
       {"runtime_ms", stats.runtime_ms},
   };
   if (a.json) std::cout << report.dump(2) << std::endl;

@@ -18,6 +18,10 @@ void add_plan_flags(CLI::App* cmd, PlanFlags& f) {
   cmd->add_option("--preview-px-per-mm", f.preview_px_per_mm, "Resolution of preview.png")->check(CLI::Range(1.0, 40.0))->capture_default_str();
   cmd->add_option("--order", f.order, "Stroke order: file, paper, greedy, greedy-distance+2opt, time")->capture_default_str();
   cmd->add_option("--order-time-ms", f.order_time_ms, "Time budget of the order search")->check(CLI::Range(0.0, 600000.0))->capture_default_str();
+  cmd->add_option("--order-stall", f.order_stall_kicks,
+                  "The order search stops after this many kicks per stroke without a gain (0: it runs to --order-time-ms)")
+      ->check(CLI::Range(0.0, 1e6))
+      ->capture_default_str();
   cmd->add_option("--seed", f.seed, "Seed of the order search")->capture_default_str();
   cmd->add_option("--extractor", f.extractor, kExtractorHelp)->capture_default_str();
   cmd->add_option("--join-reach", f.join_reach_brushes, kJoinReachHelp)->check(CLI::Range(0.0, 20.0))->capture_default_str();
@@ -81,6 +85,7 @@ PlanOptions plan_options_from(const PlanFlags& f, const std::string& input) {
   }
   options.corner_deviation_mm = f.corner_deviation_mm;
   options.order.max_kicks = f.max_kicks;
+  options.order.stall_kicks_per_stroke = f.order_stall_kicks;
   options.simplify_mm = f.detail_mm;
   options.min_stroke_mm = f.min_stroke_mm;
   options.time_budget_s = f.time_budget_s;
@@ -154,6 +159,7 @@ void apply_setting(PlanFlags& f, const std::string& kv) {
   else if (key == "corner_deviation_mm") f.corner_deviation_mm = number(0, 2);
   else if (key == "seed") f.seed = uint32_t(number(0, 4294967295.0));
   else if (key == "max_kicks") f.max_kicks = long(number(-1, 1e9));
+  else if (key == "order_stall") f.order_stall_kicks = number(0, 1e6);
   else if (key == "pen_width") f.pen_width_mm = number(0.2, 5.0);
   else if (key == "pen") f.pen = value;
   else if (key == "detail") f.detail_mm = number(0, 10);
@@ -174,7 +180,7 @@ void apply_setting(PlanFlags& f, const std::string& kv) {
   else if (key == "fit_chord_ratio") f.fit_chord_ratio = number(0, 1);
   else if (key == "robot") f.robot = value;
   else if (key == "trajectory") f.trajectory = value;
-  else throw InputError("--set: unknown key '" + key + "' (threshold, simplify_px, sample_period_s, order, order_time_ms, seed, max_kicks, timing, extractor, corner_deviation_mm, robot, trajectory, time_budget, pen_width, pen, detail, min_stroke_mm, speckle_px, join_reach, join_off_ink_px, cleanup, bridge_gap, bridge_turn, merge_apart, merge_inner_run, fit_tolerance, fit_chord_ratio, profile.<field>)");
+  else throw InputError("--set: unknown key '" + key + "' (threshold, simplify_px, sample_period_s, order, order_time_ms, order_stall, seed, max_kicks, timing, extractor, corner_deviation_mm, robot, trajectory, time_budget, pen_width, pen, detail, min_stroke_mm, speckle_px, join_reach, join_off_ink_px, cleanup, bridge_gap, bridge_turn, merge_apart, merge_inner_run, fit_tolerance, fit_chord_ratio, profile.<field>)");
 }
 
 }  // namespace aisketch

@@ -36,7 +36,8 @@ struct PlanFlags {
   double threshold = 0.5, sample_period_s = 0.02, preview_px_per_mm = 5.0, simplify_px = 0.5;
   std::string order = to_string(OrderOptions{}.mode), timing = to_string(kDefaultTiming), extractor = to_string(kDefaultExtractor);
   double corner_deviation_mm = 0.1;
-  double order_time_ms = 200.0;
+  double order_time_ms = OrderOptions{}.time_limit_ms;
+  double order_stall_kicks = OrderOptions{}.stall_kicks_per_stroke;
   uint32_t seed = 1;
   long max_kicks = -1;
   double detail_mm = -1.0;      // simplification tolerance in paper mm (overrides simplify_px when ≥ 0)
@@ -60,7 +61,7 @@ struct PlanFlags {
 };
 
 // `--set key=value` for benches and studies: any flag above by its field name (threshold, simplify_px,
-// sample_period_s, order, order_time_ms, seed, max_kicks, timing, extractor, corner_deviation_mm,
+// sample_period_s, order, order_time_ms, order_stall (kicks per stroke), seed, max_kicks, timing, extractor, corner_deviation_mm,
 // robot, time_budget (s), pen_width (mm), pen (a name from data/pens.json), and the detail knobs detail (mm), min_stroke_mm, speckle_px, join_reach, join_off_ink_px, cleanup, and the clean-up's reaches bridge_gap (pen
 // widths), bridge_turn (degrees), merge_apart (pen widths), merge_inner_run (mm), fit_tolerance (pen widths), fit_chord_ratio) or any profile field as
 // profile.<dotted.path>. Throws InputError naming an unknown key or a

@@ -65,6 +65,7 @@ nlohmann::json make_plan_report(const PlanOptions& options, const PlanOutcome& o
                  {"kicks", o.order.kicks},
                  {"last_improving_kick", o.order.last_improving_kick},
                  {"hit_time_limit", o.order.hit_time_limit},
+                 {"stalled", o.order.stalled},
                  {"runtime_ms", o.order.runtime_ms}}},
       {"filters", {{"specks_removed", o.extraction.specks_removed}, {"short_strokes_dropped", o.short_strokes_dropped}}},
       {"cleanup", cleanup_report(options.cleanup.mode, o.cleanup)},
