@@ -117,6 +117,7 @@ MedialAxis medial_axis(const SketchRaster& lines, const MedialAxisOptions& o) {
   cv::Mat labels, stats, centroids;
   const int n = cv::connectedComponentsWithStats(lines.ink, labels, stats, centroids, 8, CV_32S);
   for (int i = 1; i < n; ++i) {
+    report_progress(o.progress, std::size_t(i - 1), std::size_t(n - 1));
     ++out.components;
     const cv::Rect box(stats.at<int>(i, cv::CC_STAT_LEFT), stats.at<int>(i, cv::CC_STAT_TOP), stats.at<int>(i, cv::CC_STAT_WIDTH), stats.at<int>(i, cv::CC_STAT_HEIGHT));
     const cv::Rect roi = (box + cv::Size(4, 4) - cv::Point(2, 2)) & cv::Rect(0, 0, labels.cols, labels.rows);

@@ -8,6 +8,7 @@
 
 #include <opencv2/core.hpp>
 
+#include "core/progress.hpp"
 #include "core/sketch_raster.hpp"
 #include "planning/trail_cover.hpp"
 
@@ -25,6 +26,7 @@ struct MedialAxisOptions {
   double simplify_px = 0.5;          // Douglas–Peucker on the branches (ends exact); the extractor passes its detail tolerance
   double pen_radius_px = 0.0;        // > 0: free ends run on along tapering tips to this short of the ink's end
   double tip_reach_px = 12.0;        // how far at most
+  StageProgress progress;            // ink components done out of all; may throw to stop
 };
 
 struct MedialAxis {

@@ -128,6 +128,7 @@ std::vector<Stroke> extract_strokes(const SketchRaster& input, const StrokeExtra
       medial.source = o.method == ExtractorMethod::Medial ? MedialAxisSource::segment_voronoi : MedialAxisSource::straight_skeleton;
       medial.simplify_px = tracer.simplify_px;  // the detail knob, as for thinning
       medial.pen_radius_px = 0.5 * brush_px;
+      medial.progress = o.progress;
       MedialAxis axis = medial_axis(lines, medial);
       st.medial_fallbacks = axis.fallbacks;
       // No tip retraction: the skeleton's ends already sit about half a line width inside the tips,

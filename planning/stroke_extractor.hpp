@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "core/progress.hpp"
 #include "core/sketch_raster.hpp"
 #include "core/stroke.hpp"
 #include "planning/mark_fill.hpp"
@@ -42,6 +43,7 @@ struct StrokeExtractorOptions {
   double join_reach_brushes = 4.0;  // medial, skeleton: odd nodes this close (brush widths) may be joined pen-down to save a lift (0: never)
   double join_off_ink_px = 0.0;     // medial, skeleton: how much of such a join may leave the ink (grown by 1 px)
   bool paper_floor = false;         // paper: also trace the graph once more to report its trail floor
+  StageProgress progress;           // medial, skeleton: ink components done out of all; may throw to stop
 };
 
 struct ExtractionStats {

@@ -70,7 +70,13 @@ class Improver {
   // ---- bookkeeping -------------------------------------------------------------------------------
   bool out_of_time() {
     if (++clock_checks_ % 64 != 0) return timed_out_;
-    timed_out_ = Clock::now() >= deadline_;
+    const auto now = Clock::now();
+    timed_out_ = now >= deadline_;
+    if (o_.progress && now >= next_report_) {
+      next_report_ = now + std::chrono::milliseconds(100);
+      const double spent_ms = o_.time_limit_ms - std::chrono::duration<double, std::milli>(deadline_ - now).count();
+      o_.progress(std::size_t(std::clamp(spent_ms, 0.0, o_.time_limit_ms)), std::size_t(o_.time_limit_ms));
+    }
     return timed_out_;
   }
   void reindex(long a, long b) {
@@ -255,7 +261,7 @@ class Improver {
   std::deque<std::size_t> queue_;
   std::vector<char> queued_;
   std::mt19937 rng_;
-  Clock::time_point deadline_;
+  Clock::time_point deadline_, next_report_ = Clock::now();
   long moves_ = 0, clock_checks_ = 0;
   double cost_ = 0;  // the tour's total, kept up to date by every move
   bool or_opt_ = false;

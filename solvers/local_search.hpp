@@ -5,6 +5,7 @@
 
 #include <cstdint>
 
+#include "core/progress.hpp"
 #include "solvers/tour.hpp"
 
 namespace aisketch {
@@ -24,6 +25,7 @@ struct LocalSearchOptions {
   bool or_opt = true;             // false: 2-opt and flips only (the vpype --two-opt baseline)
   bool kicks = true;
   uint32_t seed = 1;
+  StageProgress progress;  // milliseconds spent out of time_limit_ms, a few times a second; may throw to stop
 };
 
 struct LocalSearchStats {

@@ -1,5 +1,6 @@
 #include "solvers/stroke_order.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <memory>
@@ -101,6 +102,13 @@ Plan order_strokes(std::vector<Stroke> strokes, const Vec2& home, const MoveCost
       ls.time_limit_ms = std::max(0.0, o.time_limit_ms - std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
       ls.max_kicks = o.max_kicks;
       ls.stall_kicks_per_stroke = o.stall_kicks_per_stroke;
+      if (o.progress) {
+        // The search's own budget is what construction left: report against the whole call's.
+        const double before_ms = o.time_limit_ms - ls.time_limit_ms;
+        ls.progress = [&o, before_ms](std::size_t done, std::size_t) {
+          o.progress(std::size_t(std::min(o.time_limit_ms, before_ms + double(done))), std::size_t(o.time_limit_ms));
+        };
+      }
       ls.seed = o.seed;
       const LocalSearchStats r = improve_tour(tour, cost, ls);
       s.kicks = r.kicks;

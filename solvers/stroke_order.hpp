@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/plan.hpp"
+#include "core/progress.hpp"
 #include "solvers/local_search.hpp"
 #include "solvers/move_cost.hpp"
 
@@ -34,6 +35,7 @@ struct OrderOptions {
   bool compute_bound = true;
   double bound_time_ms = 100.0;
   std::size_t exact_up_to = 10;   // Time mode solves instances this small exactly
+  StageProgress progress;         // Time mode: milliseconds of the budget spent; may throw to stop
 };
 
 struct OrderStats {

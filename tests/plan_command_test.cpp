@@ -4,8 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-
+#include <cstdio>
 #include <fstream>
+#include <sstream>
 
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -156,6 +157,28 @@ TEST_F(PlanCommand, ATimeBudgetDropsTheLeastImportantStrokesUntilTheDrawingFits)
 
 // The pen's width from the command line: a finer pen draws the same sketch with more pen-down length
 // (a dark patch takes more passes), and the report says which pen was planned for.
+// "[k/N] stage" lines on stderr: numbered 1, 2, ... and ending at N, with and without a time budget.
+TEST_F(PlanCommand, StagesAreCountedToTheirTotal) {
+  const std::string sketch = write_image("portrait.png", testing::synthetic_portrait());
+  for (const std::vector<std::string>& extra : {std::vector<std::string>{}, std::vector<std::string>{"--time-budget", "600"}}) {
+    std::vector<std::string> args = {"plan", sketch, "-o", (dir / "staged").string()};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const auto r = run_aisketch(args);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    std::istringstream lines(r.err);
+    std::string line;
+    int k = 0, n = 0;
+    while (std::getline(lines, line)) {
+      int a = 0, b = 0;
+      if (std::sscanf(line.c_str(), "[%d/%d]", &a, &b) != 2) continue;
+      EXPECT_EQ(a, ++k) << line;
+      n = b;
+    }
+    EXPECT_GT(k, 5) << r.err;
+    EXPECT_EQ(k, n) << r.err;
+  }
+}
+
 TEST_F(PlanCommand, PenWidthOverridesTheProfilesPen) {
   const std::string sketch = write_image("portrait.png", testing::synthetic_portrait());
   const auto standard = run_aisketch({"plan", sketch, "-o", (dir / "std").string(), "--json", "-q", "--trajectory", "none"});

@@ -269,6 +269,39 @@ TEST(StrokeExtractor, BadSketchesGiveValidResultsForEveryExtractor) {
   }
 }
 
+TEST(StrokeExtractor, TheCentreLineExtractorsReportTheirComponentsAndStopWhenTold) {
+  std::mt19937 rng(31);
+  for (const ExtractorMethod method : {ExtractorMethod::Medial, ExtractorMethod::Skeleton}) {
+    cv::Mat ink = blank(400, 300);
+    for (int i = 0; i < 25; ++i) {
+      const cv::Point a(std::uniform_int_distribution<int>(10, 390)(rng), std::uniform_int_distribution<int>(10, 290)(rng));
+      cv::line(ink, a, a + cv::Point(std::uniform_int_distribution<int>(-40, 40)(rng), std::uniform_int_distribution<int>(-40, 40)(rng)), 255, 3);
+    }
+    cv::Mat labels;
+    const std::size_t components = std::size_t(cv::connectedComponents(ink, labels, 8)) - 1;
+    StrokeExtractorOptions o;
+    o.method = method;
+    std::vector<std::pair<std::size_t, std::size_t>> heard;
+    o.progress = [&](std::size_t done, std::size_t total) { heard.emplace_back(done, total); };
+    const auto strokes = extract_strokes(raster(ink), o);
+    EXPECT_FALSE(strokes.empty());
+    ASSERT_FALSE(heard.empty());
+    for (std::size_t k = 0; k < heard.size(); ++k) {
+      EXPECT_LT(heard[k].first, heard[k].second);
+      if (k > 0) {
+        EXPECT_GE(heard[k].first, heard[k - 1].first);
+      }
+    }
+    // The line ink is every component here (no marks at this width).
+    EXPECT_EQ(heard.back().second, components) << to_string(method);
+    // A callback that throws stops the extraction.
+    o.progress = [](std::size_t done, std::size_t) {
+      if (done >= 3) throw std::runtime_error("stop");
+    };
+    EXPECT_THROW(extract_strokes(raster(ink), o), std::runtime_error);
+  }
+}
+
 TEST(StrokeExtractor, AHugeSketchIsRefusedFromItsHeaderBeforeDecoding) {
   // A PNG that says 20,000 x 20,000 (400 megapixels): refused from the header, nothing decoded.
   std::string png = "\x89PNG\r\n\x1a\n";

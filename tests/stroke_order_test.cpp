@@ -226,6 +226,28 @@ TEST_F(StrokeOrder, TheSearchStopsOnItsOwnOnceKicksStall) {
   EXPECT_EQ(s.kicks, o.max_kicks);
 }
 
+TEST_F(StrokeOrder, TheSearchReportsItsBudgetSpentAndStopsWhenTold) {
+  std::mt19937 rng(28);
+  const auto strokes = random_strokes(rng, 3000);
+  OrderOptions o;
+  o.compute_bound = false;
+  o.stall_kicks_per_stroke = 0;
+  o.time_limit_ms = 300;
+  std::vector<std::pair<std::size_t, std::size_t>> heard;
+  o.progress = [&](std::size_t done, std::size_t total) { heard.emplace_back(done, total); };
+  order_strokes(strokes, Vec2(0, 0), time_cost, o);
+  ASSERT_FALSE(heard.empty());
+  for (std::size_t k = 0; k < heard.size(); ++k) {
+    EXPECT_EQ(heard[k].second, 300u);
+    EXPECT_LE(heard[k].first, 300u);
+    if (k > 0) {
+      EXPECT_GE(heard[k].first, heard[k - 1].first);
+    }
+  }
+  o.progress = [](std::size_t, std::size_t) { throw std::runtime_error("stop"); };
+  EXPECT_THROW(order_strokes(strokes, Vec2(0, 0), time_cost, o), std::runtime_error);
+}
+
 TEST_F(StrokeOrder, DegenerateInputsGiveValidOrdersAndNaNIsNamed) {
   const Vec2 home(0, 0);
   for (const auto& mode : order_mode_names()) {

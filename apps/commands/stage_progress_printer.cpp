@@ -1,5 +1,7 @@
 #include "apps/commands/stage_progress_printer.hpp"
 
+#include <algorithm>
+
 #include <cstdio>
 #include <iostream>
 
@@ -34,7 +36,8 @@ void StageProgressPrinter::begin(const std::string& stage) {
   started_ = std::chrono::steady_clock::now();
   done_ = 0;
   total_ = 0;
-  if (!quiet_) std::cerr << "[" << ++stage_ << "/" << stage_count_ << "] " << stage << std::endl;
+  stage_count_ = std::max(stage_count_, ++stage_);  // a retried stage (the time budget's) runs past the count
+  if (!quiet_) std::cerr << "[" << stage_ << "/" << stage_count_ << "] " << stage << std::endl;
 }
 
 StageProgress StageProgressPrinter::within() {

@@ -143,7 +143,7 @@ static void check_stroke_limits(const std::vector<Stroke>& strokes, const InputL
   if (points > limits.max_points) throw limit_exceeded("stroke points", points, limits.max_points);
 }
 
-SketchStrokes extract_sketch_strokes(const PlanOptions& options, const ProgressFn& progress) {
+SketchStrokes extract_sketch_strokes(const PlanOptions& options, const ProgressFn& progress, const StageProgress& within) {
   SketchStrokes out;
   StageClock clock(out.runtime_ms, progress);
   const Workcell cell(options.profile);
@@ -170,6 +170,7 @@ SketchStrokes extract_sketch_strokes(const PlanOptions& options, const ProgressF
     StrokeExtractorOptions extraction = options.extraction;
     extraction.brush_mm = options.profile.pen_width_mm;
     if (options.simplify_mm >= 0) extraction.tracer.simplify_px = options.simplify_mm / sketch.mm_per_px;
+    extraction.progress = within;
     out.strokes = clock.run("extract", [&] { return extract_strokes(sketch, extraction, &out.extraction); });
     out.cleanup = clock.run("cleanup", [&] {
       // The facial features' lines lie close and parallel by nature (the lips, an eye's lids) and
@@ -211,6 +212,7 @@ PlanOutcome order_and_time_strokes(SketchStrokes extracted, const PlanOptions& o
     throw InputError("'" + options.input + "': " + e.what());
   }
   OrderOptions order = options.order;
+  order.progress = within;
   if (order.mode == OrderMode::File && out.format == SketchFormat::Raster) order.mode = OrderMode::Paper;
   if (order.mode == OrderMode::Paper && out.format == SketchFormat::Svg) order.mode = OrderMode::File;
   const bool optimal = options.timing == TimingMode::Optimal;
@@ -241,7 +243,7 @@ PlanOutcome order_and_time_strokes(SketchStrokes extracted, const PlanOptions& o
       out.budget = report;
       plan_strokes(std::move(kept));
       out.budget->planned_s = out.trajectory.duration();
-      out.budget->on_arm_s = clock.run("budget", [&] {
+      out.budget->on_arm_s = clock.run("budget check", [&] {
         out.gcode = trajectory_to_gcode(out.trajectory, options.profile);  // written once: the write stage reuses it
         return seconds_on_board(out.gcode, options.profile).value_or(out.trajectory.duration());
       });
@@ -273,8 +275,13 @@ PlanOutcome order_and_time_strokes(SketchStrokes extracted, const PlanOptions& o
   return out;
 }
 
+int plan_stage_count(const PlanOptions& options) {
+  const bool svg = options.raster.empty() && looks_like_svg(options.input);
+  return 6 + (svg ? 0 : 1) + (options.time_budget_s > 0 ? 2 : 0);
+}
+
 PlanOutcome run_plan_pipeline(const PlanOptions& options, const ProgressFn& progress, const StageProgress& within) {
-  return order_and_time_strokes(extract_sketch_strokes(options, progress), options, progress, within);
+  return order_and_time_strokes(extract_sketch_strokes(options, progress, within), options, progress, within);
 }
 
 }  // namespace aisketch

@@ -101,12 +101,16 @@ struct PlanOutcome {
 };
 
 // Throws InputError for unusable input and LimitError for input past core/input_limits.hpp.
-SketchStrokes extract_sketch_strokes(const PlanOptions& options, const ProgressFn& progress = {});
+SketchStrokes extract_sketch_strokes(const PlanOptions& options, const ProgressFn& progress = {}, const StageProgress& within = {});
 
 // The robot's limit violations are reported in the outcome, not thrown. `within` hears the counts
 // inside the long stages (and may throw Interrupted).
 PlanOutcome order_and_time_strokes(SketchStrokes extracted, const PlanOptions& options, const ProgressFn& progress = {},
                                    const StageProgress& within = {});
+
+// How many stages run_plan_pipeline announces: read, extract, cleanup (rasters only), the time
+// budget's fit and check (with a budget, again on each retry), order, route, time, check.
+int plan_stage_count(const PlanOptions& options);
 
 // Both halves. `progress` hears each stage's name as it starts.
 PlanOutcome run_plan_pipeline(const PlanOptions& options, const ProgressFn& progress = {}, const StageProgress& within = {});
