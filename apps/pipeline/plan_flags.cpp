@@ -92,6 +92,7 @@ PlanOptions plan_options_from(const PlanFlags& f, const std::string& input) {
   options.extraction.speckle_px = f.speckle_px;
   options.extraction.join_reach_brushes = f.join_reach_brushes;
   options.extraction.join_off_ink_px = f.join_off_ink_px;
+  options.extraction.medial.outline_smooth_px = f.outline_smooth_px;
   options.cleanup.mode = parse_cleanup_flag(f.cleanup);
   options.cleanup.bridge.max_gap_brushes = f.bridge_gap_brushes;
   options.cleanup.bridge.max_turn_deg = f.bridge_turn_deg;
@@ -168,6 +169,7 @@ void apply_setting(PlanFlags& f, const std::string& kv) {
   else if (key == "speckle_px") f.speckle_px = int(number(0, 1e7));
   else if (key == "join_reach") f.join_reach_brushes = number(0, 20);
   else if (key == "join_off_ink_px") f.join_off_ink_px = number(0, 100);
+  else if (key == "outline_smooth") f.outline_smooth_px = number(0, 20);
   else if (key == "order") f.order = value;
   else if (key == "timing") f.timing = value;
   else if (key == "extractor") f.extractor = value;
@@ -180,7 +182,7 @@ void apply_setting(PlanFlags& f, const std::string& kv) {
   else if (key == "fit_chord_ratio") f.fit_chord_ratio = number(0, 1);
   else if (key == "robot") f.robot = value;
   else if (key == "trajectory") f.trajectory = value;
-  else throw InputError("--set: unknown key '" + key + "' (threshold, simplify_px, sample_period_s, order, order_time_ms, order_stall, seed, max_kicks, timing, extractor, corner_deviation_mm, robot, trajectory, time_budget, pen_width, pen, detail, min_stroke_mm, speckle_px, join_reach, join_off_ink_px, cleanup, bridge_gap, bridge_turn, merge_apart, merge_inner_run, fit_tolerance, fit_chord_ratio, profile.<field>)");
+  else throw InputError("--set: unknown key '" + key + "' (threshold, simplify_px, sample_period_s, order, order_time_ms, order_stall, seed, max_kicks, timing, extractor, corner_deviation_mm, robot, trajectory, time_budget, pen_width, pen, detail, min_stroke_mm, speckle_px, join_reach, join_off_ink_px, outline_smooth, cleanup, bridge_gap, bridge_turn, merge_apart, merge_inner_run, fit_tolerance, fit_chord_ratio, profile.<field>)");
 }
 
 }  // namespace aisketch

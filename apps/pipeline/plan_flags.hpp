@@ -48,6 +48,7 @@ struct PlanFlags {
   int speckle_px = StrokeExtractorOptions{}.speckle_px;
   double join_reach_brushes = StrokeExtractorOptions{}.join_reach_brushes;
   double join_off_ink_px = StrokeExtractorOptions{}.join_off_ink_px;
+  double outline_smooth_px = MedialAxisOptions{}.outline_smooth_px;  // medial, skeleton: Gaussian along the ink's outline, sketch px
   std::string cleanup = to_string(kDefaultCleanup);
   double bridge_gap_brushes = GapBridgeOptions{}.max_gap_brushes;
   double bridge_turn_deg = GapBridgeOptions{}.max_turn_deg;
@@ -62,7 +63,7 @@ struct PlanFlags {
 
 // `--set key=value` for benches and studies: any flag above by its field name (threshold, simplify_px,
 // sample_period_s, order, order_time_ms, order_stall (kicks per stroke), seed, max_kicks, timing, extractor, corner_deviation_mm,
-// robot, time_budget (s), pen_width (mm), pen (a name from data/pens.json), and the detail knobs detail (mm), min_stroke_mm, speckle_px, join_reach, join_off_ink_px, cleanup, and the clean-up's reaches bridge_gap (pen
+// robot, time_budget (s), pen_width (mm), pen (a name from data/pens.json), and the detail knobs detail (mm), min_stroke_mm, speckle_px, join_reach, join_off_ink_px, outline_smooth (px), cleanup, and the clean-up's reaches bridge_gap (pen
 // widths), bridge_turn (degrees), merge_apart (pen widths), merge_inner_run (mm), fit_tolerance (pen widths), fit_chord_ratio) or any profile field as
 // profile.<dotted.path>. Throws InputError naming an unknown key or a
 // bad value.
