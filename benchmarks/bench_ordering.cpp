@@ -125,25 +125,28 @@ void aisketcher_section(const Bench& b, std::ostringstream& md) {
   if (b.quick && sketches.size() > 20) sketches.resize(20);
   md << "\n## AiSketcher sketches (" << sketches.size() << " sketches, thinning extractor, default profile from home)\n\n"
         "Medians over sketches; ratios are per sketch against `greedy`, then the median. Pen-up time with lifts overlapped "
-        "(the default timing); `sequential` repeats `time` under the lift + transit + drop model.\n\n"
+        "(the default timing); `sequential` repeats `time` under the lift + transit + drop model; `no stall stop` runs `time` to "
+        "its whole budget instead of stopping once its kicks stall.\n\n"
         "| mode | pen-up time s | ratio | pen-up distance mm | gap to bound % | runtime ms |\n|---|---|---|---|---|---|\n";
   std::map<std::string, std::vector<double>> time_s, dist, gap, rt, ratio;
+  std::vector<double> stall_over_whole;  // the stall stop's pen-up time over the whole budget's, per sketch
   const PenUpTimeCost sequential(b.profile, true, false);
   for (const auto& path : sketches) {
     const SketchRaster r = fit_to_paper(ink_mask(read_gray_image(path.string()), 0.5), b.cell.paper_width_mm(), b.cell.paper_height_mm());
     const auto strokes = extract_strokes_by_thinning(r);
     double greedy_time = 0;
     std::map<std::string, double> seq;
-    for (std::size_t vi = 0; vi < 5; ++vi) {
+    for (std::size_t vi = 0; vi < 6; ++vi) {
       const Variant& v = vi < 4 ? b.variants[vi] : b.variants[3];
-      const MoveCost& cost = vi < 4 ? static_cast<const MoveCost&>(b.time_cost) : sequential;
+      const MoveCost& cost = vi != 4 ? static_cast<const MoveCost&>(b.time_cost) : sequential;
       OrderOptions o;
       o.mode = v.mode == OrderMode::File ? OrderMode::Paper : v.mode;
       o.time_limit_ms = v.time_ms;
+      if (vi == 5) o.stall_kicks_per_stroke = 0;
       OrderStats s;
       order_strokes(strokes, b.cell.home_on_paper(), cost, o, &s);
       if (v.mode == OrderMode::Greedy) greedy_time = s.pen_up_cost;
-      const std::string key = vi == 0 ? "paper" : vi == 4 ? "time (sequential lifts)" : v.name;
+      const std::string key = vi == 0 ? "paper" : vi == 4 ? "time (sequential lifts)" : vi == 5 ? "time (no stall stop)" : v.name;
       time_s[key].push_back(s.pen_up_cost);
       dist[key].push_back(s.pen_up_distance);
       gap[key].push_back(s.gap_percent);
@@ -151,11 +154,17 @@ void aisketcher_section(const Bench& b, std::ostringstream& md) {
     }
     for (auto& [k, v] : time_s)
       if (k != "time (sequential lifts)") ratio[k].push_back(v.back() / greedy_time);
+    stall_over_whole.push_back(time_s["time"].back() / time_s["time (no stall stop)"].back());
   }
-  for (const std::string k : {"paper", "greedy", "greedy-distance+2opt", "time", "time (sequential lifts)"}) {
+  for (const std::string k : {"paper", "greedy", "greedy-distance+2opt", "time", "time (no stall stop)", "time (sequential lifts)"}) {
     if (time_s[k].empty()) continue;
     md << "| " << k << " | " << fmt(median(time_s[k])) << " | " << (ratio[k].empty() ? "" : fmt(median(ratio[k]), 3)) << " | "
        << fmt(median(dist[k]), 0) << " | " << fmt(median(gap[k]), 2) << " | " << fmt(median(rt[k]), 1) << " |\n";
+  }
+  if (!stall_over_whole.empty()) {
+    md << "\nThe stall stop against the whole " << fmt(b.time_ms, 0) << " ms budget, pen-up time per sketch: median "
+       << fmt(median(stall_over_whole), 4) << " ×, worst " << fmt(*std::max_element(stall_over_whole.begin(), stall_over_whole.end()), 4)
+       << " ×, best " << fmt(*std::min_element(stall_over_whole.begin(), stall_over_whole.end()), 4) << " ×.\n";
   }
   std::cerr << "aisketcher done\n";
 }
