@@ -22,7 +22,7 @@ namespace {
 
 struct OrderArgs {
   std::string input, output, order = "time", objective = "time", robot = kDefaultRobot;
-  double time_ms = 200.0, stroke_width = -1.0;
+  double time_ms = OrderOptions{}.time_limit_ms, stall = OrderOptions{}.stall_kicks_per_stroke, stroke_width = -1.0;
   std::vector<double> home{0.0, 0.0};
   uint32_t seed = 1;
   bool json = false, quiet = false;
@@ -46,6 +46,7 @@ int run_order(const OrderArgs& a) {
     throw InputError(std::string("--") + e.what());
   }
   options.time_limit_ms = a.time_ms;
+  options.stall_kicks_per_stroke = a.stall;
   options.seed = a.seed;
   // The document is not placed on the arm, so the time model uses the profile's Cartesian caps only.
   const PenUpTimeCost time_mm(profile, false);
@@ -107,6 +108,9 @@ void add_order_command(CLI::App& app, int* exit_code) {
   cmd->add_option("--order", args->order, "file, greedy, greedy-distance+2opt or time")->capture_default_str();
   cmd->add_option("--objective", args->objective, "What 'time' mode minimizes: time or distance")->capture_default_str();
   cmd->add_option("--order-time-ms", args->time_ms, "Time budget of the search")->check(CLI::Range(0.0, 600000.0))->capture_default_str();
+  cmd->add_option("--order-stall", args->stall, "Stop after this many kicks per path without a gain (0: run to the budget)")
+      ->check(CLI::Range(0.0, 1e6))
+      ->capture_default_str();
   cmd->add_option("--seed", args->seed, "Seed of the search")->capture_default_str();
   cmd->add_option("--home", args->home, "Start and end point X Y in the document's user units")->expected(2)->capture_default_str();
   cmd->add_option("--robot", args->robot, "Robot profile whose pen-up caps define time")->capture_default_str();
