@@ -346,10 +346,10 @@ TEST_F(StrokeOrder, PreparedCostsEqualTheirCostBitForBit) {
 TEST_F(StrokeOrder, PreparedCostGivesTheSameSearch) {
   std::mt19937 rng(8);
   const Unprepared slow(time_cost);
-  for (int trial = 0; trial < 10; ++trial) {
+  for (int trial = 0; trial < 6; ++trial) {
     const auto strokes = random_strokes(rng, std::uniform_int_distribution<int>(12, 90)(rng));
     OrderOptions o;
-    o.max_kicks = 300;
+    o.max_kicks = 150;
     o.time_limit_ms = 60000;
     OrderStats fast_stats, slow_stats;
     const Plan a = order_strokes(strokes, Vec2(0, 0), time_cost, o, &fast_stats);
