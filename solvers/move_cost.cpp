@@ -96,31 +96,26 @@ std::unique_ptr<MoveCost> ScaledCost::prepared(const std::vector<Vec2>& points) 
 double PenUpTimeCost::joint_seconds(const Vec3& a, const Vec3& b) const { return joint_move_seconds(kin_.inverse(a), kin_.inverse(b), jv_, ja_); }
 
 std::optional<JointAngles> PenUpTimeCost::raised_pose(const Vec2& p) const {
+  if (!joints_) return std::nullopt;
   return kin_.inverse(cell_.paper_to_robot(p, cell_.pen_up_z() - cell_.pen_down_z()));
-}
-
-double PenUpTimeCost::vertical_s(const Vec2& p) const {
-  const double cart = 0.5 * lift_drop_s_;
-  if (!joints_) return cart;
-  return std::max(cart, joint_seconds(cell_.paper_to_robot(p), cell_.paper_to_robot(p, cell_.pen_up_z() - cell_.pen_down_z())));
 }
 
 PenUpTimeCost::EndPose PenUpTimeCost::end_pose(const Vec2& p) const {
   EndPose e;
-  e.vertical_s = vertical_s(p);
-  if (joints_) e.raised = raised_pose(p);
+  e.raised = raised_pose(p);
+  // The pen's rise takes the longer of the Cartesian move and the slowest joint's, from the pose on
+  // the paper to the raised one.
+  e.vertical_s = 0.5 * lift_drop_s_;
+  if (joints_) e.vertical_s = std::max(e.vertical_s, joint_move_seconds(kin_.inverse(cell_.paper_to_robot(p)), e.raised, jv_, ja_));
   return e;
 }
 
-double PenUpTimeCost::transit_from_poses(const Vec2& a, const EndPose& pa, const Vec2& b, const EndPose& pb) const {
+double PenUpTimeCost::transit_between(const Vec2& a, const std::optional<JointAngles>& qa, const Vec2& b, const std::optional<JointAngles>& qb) const {
   const double cart = cartesian_s((a - b).norm());
-  return joints_ ? std::max(cart, joint_move_seconds(pa.raised, pb.raised, jv_, ja_)) : cart;
+  return joints_ ? std::max(cart, joint_move_seconds(qa, qb, jv_, ja_)) : cart;
 }
 
-double PenUpTimeCost::transit_seconds(const Vec2& a, const Vec2& b) const {
-  const double cart = cartesian_s((a - b).norm());
-  return joints_ ? std::max(cart, joint_move_seconds(raised_pose(a), raised_pose(b), jv_, ja_)) : cart;
-}
+double PenUpTimeCost::transit_seconds(const Vec2& a, const Vec2& b) const { return transit_between(a, raised_pose(a), b, raised_pose(b)); }
 
 PenUpMoveTiming PenUpTimeCost::timing_from_poses(const Vec2& a, const EndPose& pa, const Vec2& b, const EndPose& pb) const {
   PenUpMoveTiming m;
@@ -129,7 +124,7 @@ PenUpMoveTiming PenUpTimeCost::timing_from_poses(const Vec2& a, const EndPose& p
   // A slower lift is the Cartesian one stretched in time: the clearance height comes later alike.
   m.clear_up_s = clear_s_ * m.lift_s / (0.5 * lift_drop_s_);
   m.clear_down_s = clear_s_ * m.drop_s / (0.5 * lift_drop_s_);
-  m.transit_s = transit_from_poses(a, pa, b, pb);
+  m.transit_s = transit_between(a, pa.raised, b, pb.raised);
   m.total_s = std::max(m.lift_s + m.drop_s, m.clear_up_s + m.transit_s + m.clear_down_s);
   m.sideways_start_s = m.clear_up_s + 0.5 * (m.total_s - m.clear_up_s - m.transit_s - m.clear_down_s);
   return m;
@@ -138,7 +133,7 @@ PenUpMoveTiming PenUpTimeCost::timing_from_poses(const Vec2& a, const EndPose& p
 PenUpMoveTiming PenUpTimeCost::move_timing(const Vec2& a, const Vec2& b) const { return timing_from_poses(a, end_pose(a), b, end_pose(b)); }
 
 double PenUpTimeCost::between(const Vec2& a, const EndPose& pa, const Vec2& b, const EndPose& pb) const {
-  return overlap_ ? timing_from_poses(a, pa, b, pb).total_s : combine(transit_from_poses(a, pa, b, pb));
+  return overlap_ ? timing_from_poses(a, pa, b, pb).total_s : combine(transit_between(a, pa.raised, b, pb.raised));
 }
 
 double PenUpTimeCost::operator()(const Vec2& a, const Vec2& b) const {

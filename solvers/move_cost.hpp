@@ -73,9 +73,8 @@ class PenUpTimeCost final : public MoveCost {
 
  private:
   double cartesian_s(double d) const;
-  double vertical_s(const Vec2& p) const;  // raising (or lowering) the pen at p
-  std::optional<JointAngles> raised_pose(const Vec2& p) const;
-  double transit_from_poses(const Vec2& a, const EndPose& pa, const Vec2& b, const EndPose& pb) const;
+  std::optional<JointAngles> raised_pose(const Vec2& p) const;  // empty without joint limits, or out of reach
+  double transit_between(const Vec2& a, const std::optional<JointAngles>& qa, const Vec2& b, const std::optional<JointAngles>& qb) const;
   PenUpMoveTiming timing_from_poses(const Vec2& a, const EndPose& pa, const Vec2& b, const EndPose& pb) const;
   double v_, acc_, jv_, ja_, lift_drop_s_, clear_s_;
   bool joints_, overlap_;

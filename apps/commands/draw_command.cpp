@@ -38,8 +38,8 @@ int run_draw(const DrawArgs& a) {
     throw InputError("--pick " + std::to_string(a.pick) + " is beyond --alternatives " + std::to_string(a.portrait.alternatives));
   }
   PlanOptions options = plan_options_from(a.plan, a.input);
-  options.raster = cv::Mat(1, 1, CV_8UC1);  // the sketch is a raster: count its stages as such
-  StageProgressPrinter stages(2 + plan_stage_count(options) + 1, a.quiet);  // models, sketch, the plan, the write
+  // Models, sketch, the plan of the sketch's raster, the write.
+  StageProgressPrinter stages(2 + plan_stage_count(SketchFormat::Raster, options) + 1, a.quiet);
   stages.begin("load models and photo");
   const cv::Mat photo = read_photo(a.input);  // a bad photo is refused before the models load
   // Never destroyed: the process ends right after this command, and tearing the models down took

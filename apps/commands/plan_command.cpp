@@ -24,7 +24,7 @@ struct PlanArgs {
 int run_plan(const PlanArgs& a) {
   install_interrupt_handlers();
   const PlanOptions options = plan_options_from(a.flags, a.input);
-  StageProgressPrinter stages(plan_stage_count(options) + 1, a.quiet);  // and the write
+  StageProgressPrinter stages(plan_stage_count(input_format(options), options) + 1, a.quiet);  // and the write
   OutputDir out(a.outdir);  // fail on an unwritable folder before the work
 
   PlanOutcome o = run_plan_pipeline(options, [&](const std::string& name) { stages.begin(name); }, stages.within());

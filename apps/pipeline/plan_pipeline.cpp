@@ -148,7 +148,7 @@ SketchStrokes extract_sketch_strokes(const PlanOptions& options, const ProgressF
   StageClock clock(out.runtime_ms, progress);
   const Workcell cell(options.profile);
   const double W = cell.paper_width_mm(), H = cell.paper_height_mm();
-  if (options.raster.empty() && looks_like_svg(options.input)) {
+  if (input_format(options) == SketchFormat::Svg) {
     out.format = SketchFormat::Svg;
     out.strokes = clock.run("read", [&] { return fit_svg_to_paper(read_svg(options.input), W, H); });
     clock.run("extract", [&] { return 0; });
@@ -275,9 +275,12 @@ PlanOutcome order_and_time_strokes(SketchStrokes extracted, const PlanOptions& o
   return out;
 }
 
-int plan_stage_count(const PlanOptions& options) {
-  const bool svg = options.raster.empty() && looks_like_svg(options.input);
-  return 6 + (svg ? 0 : 1) + (options.time_budget_s > 0 ? 2 : 0);
+SketchFormat input_format(const PlanOptions& options) {
+  return options.raster.empty() && looks_like_svg(options.input) ? SketchFormat::Svg : SketchFormat::Raster;
+}
+
+int plan_stage_count(SketchFormat format, const PlanOptions& options) {
+  return 6 + (format == SketchFormat::Svg ? 0 : 1) + (options.time_budget_s > 0 ? 2 : 0);
 }
 
 PlanOutcome run_plan_pipeline(const PlanOptions& options, const ProgressFn& progress, const StageProgress& within) {

@@ -108,9 +108,13 @@ SketchStrokes extract_sketch_strokes(const PlanOptions& options, const ProgressF
 PlanOutcome order_and_time_strokes(SketchStrokes extracted, const PlanOptions& options, const ProgressFn& progress = {},
                                    const StageProgress& within = {});
 
-// How many stages run_plan_pipeline announces: read, extract, cleanup (rasters only), the time
-// budget's fit and check (with a budget, again on each retry), order, route, time, check.
-int plan_stage_count(const PlanOptions& options);
+// What the pipeline plans from: the raster handed over in options.raster, else the input file (an SVG
+// by its name or its first bytes, else an image).
+SketchFormat input_format(const PlanOptions& options);
+
+// How many stages run_plan_pipeline announces for such input: read, extract, cleanup (rasters only),
+// the time budget's fit and check (with a budget, again on each retry), order, route, time, check.
+int plan_stage_count(SketchFormat format, const PlanOptions& options);
 
 // Both halves. `progress` hears each stage's name as it starts.
 PlanOutcome run_plan_pipeline(const PlanOptions& options, const ProgressFn& progress = {}, const StageProgress& within = {});
