@@ -2,7 +2,8 @@
 // SVGs, our portraits) is written as firmware 4.x G-code and run through ../shared/tools/fwsim (the
 // firmware's own planner, a separate GPL program) and through robot/firmware_time_estimator, with and
 // without the board's CPU cost. Prints, against the targets of issue 18: firmware errors, the
-// estimator's worst relative error, the firmware time of `ours` and of `naive`, and their ratio.
+// estimator's worst relative error, the firmware time of `ours` and of `naive`, and their ratio, and
+// ours against a lower bound for the firmware (robot/firmware_time_bound.hpp), part by part.
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -19,6 +20,7 @@
 #include "apps/pipeline/plan_pipeline.hpp"
 #include "apps/corpus/plan_variants.hpp"
 #include "benchmarks/report_format.hpp"
+#include "robot/firmware_time_bound.hpp"
 #include "robot/firmware_time_estimator.hpp"
 #include "robot/feedrate.hpp"
 #include "robot/gcode_lines.hpp"
@@ -61,6 +63,8 @@ std::string per_waypoint_gcode(const Trajectory& trajectory, const RobotProfile&
 struct Row {
   std::string corpus, input, variant;
   double fw = 0, fw_cpu = 0, est = 0, est_cpu = 0, planned = 0, baseline_cpu = 0;
+  double fw_cpu_pen_down = 0;                     // fwsim's pen-down share of fw_cpu
+  double bound = 0, bound_down = 0, bound_up = 0;  // robot/firmware_time_bound (first variant only)
   int fw_errors = 0, est_errors = 0, lines = 0;
 };
 
@@ -138,6 +142,7 @@ int main(int argc, char** argv) {
         }
         r.fw = a.value("total_s", 0.0);
         r.fw_cpu = b.value("total_s", 0.0);
+        r.fw_cpu_pen_down = b.value("pen_down_s", 0.0);
         r.fw_errors = a.contains("errors") ? a["errors"].value("count", 0) : 0;
         FirmwareModel ideal, avr;
         avr.cpu = FirmwareCpu::avr();
@@ -147,6 +152,10 @@ int main(int argc, char** argv) {
         r.est_cpu = estimate_firmware_time(gcode, options.profile, avr).total_s;
         r.lines = e.moves;
         if (&v == &variants.front()) {
+          const FirmwareTimeBound bound = firmware_time_bound(o.plan, gcode, options.profile);
+          r.bound = bound.total_s();
+          r.bound_down = bound.pen_down_s;
+          r.bound_up = bound.pen_up_s;
           std::ofstream(file) << per_waypoint_gcode(o.trajectory, options.profile);
           const nlohmann::json base = run_fwsim(fwsim, file, start, true);
           if (base.is_object()) r.baseline_cpu = base.value("total_s", 0.0);
@@ -211,6 +220,29 @@ int main(int argc, char** argv) {
        << "× | " << (targeted ? (m <= 0.40 ? "yes" : "no") : "(no target)") << " |\n";
   }
   {
+    // Against the firmware's lower bound (robot/firmware_time_bound.hpp), per file, then the median; and
+    // per part, to show where the gap is. The bound of ours over naive's time is the least ratio to
+    // naive these strokes allow.
+    std::vector<double> ratio, down, up, floor_vs_naive;
+    for (const Row& r : rows) {
+      if (r.corpus != "aisketcher" || r.variant != variants[0].label || r.bound <= 0) continue;
+      ratio.push_back(r.fw_cpu / r.bound);
+      down.push_back(r.fw_cpu_pen_down / r.bound_down);
+      up.push_back((r.fw_cpu - r.fw_cpu_pen_down) / r.bound_up);
+      const auto it = fw_cpu_of.find({r.input, "naive"});
+      if (it != fw_cpu_of.end() && it->second > 0) floor_vs_naive.push_back(r.bound / it->second);
+    }
+    if (!ratio.empty()) {
+      const double m = median(ratio);
+      md << "| firmware time (CPU on) of the AiSketcher sketches ≤ 1.10× a lower bound for the firmware, median per file | " << fmt(m, 3)
+         << "× (pen down " << fmt(median(down), 3) << "× its bound, pen up " << fmt(median(up), 3) << "×) | " << (m <= 1.10 ? "yes" : "no") << " |\n";
+      if (!floor_vs_naive.empty()) {
+        md << "| the lower bound of " << variants[0].label << " over naive's firmware time, median per file (the least ratio these strokes allow) | "
+           << fmt(median(floor_vs_naive), 3) << "× | (no target) |\n";
+      }
+    }
+  }
+  {
     std::vector<double> ratio, base;
     for (const Row& r : rows) {
       if (r.corpus != "aisketcher" || r.variant != variants[0].label || r.baseline_cpu <= 0) continue;
@@ -229,7 +261,8 @@ int main(int argc, char** argv) {
     nlohmann::json j = nlohmann::json::array();
     for (const Row& r : rows) {
       j.push_back({{"corpus", r.corpus}, {"input", r.input}, {"variant", r.variant}, {"planned_s", r.planned}, {"fwsim_s", r.fw}, {"fwsim_cpu_s", r.fw_cpu},
-                   {"estimate_s", r.est}, {"estimate_cpu_s", r.est_cpu}, {"fwsim_errors", r.fw_errors}, {"estimate_errors", r.est_errors}, {"lines", r.lines}});
+                   {"estimate_s", r.est}, {"estimate_cpu_s", r.est_cpu}, {"fwsim_cpu_pen_down_s", r.fw_cpu_pen_down},
+                   {"bound_s", r.bound}, {"bound_pen_down_s", r.bound_down}, {"bound_pen_up_s", r.bound_up}, {"fwsim_errors", r.fw_errors}, {"estimate_errors", r.est_errors}, {"lines", r.lines}});
     }
     std::ofstream(json_out) << j.dump(1) << "\n";
   }

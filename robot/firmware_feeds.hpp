@@ -20,6 +20,7 @@ struct FirmwareMove {
   Vec3 to{0, 0, 0};    // robot frame, mm
   bool draw = false;   // the pen is down along the move
   double feed = 0;     // F, joint units/min
+  bool rapid = false;  // written as a G0 (robot/rapid_moves.hpp), else a G1
 };
 
 // Waypoints merged where dropping one moves the path by at most tolerance_mm (Douglas–Peucker).

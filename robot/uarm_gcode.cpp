@@ -1,10 +1,12 @@
 #include "robot/uarm_gcode.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "robot/feedrate.hpp"
 #include "robot/firmware_feeds.hpp"
 #include "robot/gcode_lines.hpp"
+#include "robot/rapid_moves.hpp"
 
 namespace aisketch {
 
@@ -22,13 +24,32 @@ std::string xyz(const Vec3& p) {
 std::string trajectory_to_uarm_gcode(const Trajectory& trajectory, const RobotProfile& profile) {
   const GcodeSettings& g = profile.gcode;
   std::vector<FirmwareMove> moves = firmware_moves(trajectory, kMergeToleranceMm);
+  // To the written precision first, so that what is checked below is what the board gets.
+  for (FirmwareMove& m : moves) {
+    for (int k = 0; k < 3; ++k) m.to[k] = std::round(m.to[k] * 100.0) / 100.0;
+  }
+  // Moves go as G0 where its bent path is safe (pen up) or straight enough (pen down); the first move
+  // stays a G1, since it starts from wherever the arm is.
+  const UarmKinematics arm(profile);
+  for (std::size_t i = 1; i < moves.size(); ++i) {
+    const Vec3& from = moves[i - 1].to;
+    moves[i].rapid = moves[i].draw ? rapid_draws_straight(arm, from, moves[i].to) : rapid_is_safe(arm, profile, from, moves[i].to);
+  }
   auto render = [&](const std::vector<FirmwareMove>& ms) {
     GcodeLineWriter w(true, g.max_line_chars);
     w.comment("AiSketch drawing for " + profile.name + "; " + std::to_string(ms.size()) + " moves, " + compact_number(trajectory.duration(), 2) +
               " s planned");
     w.comment("F is firmware 4.x joint speed: units of " + compact_number(g.joint_unit_deg, 2) + " deg per minute, at most " + compact_number(g.max_feedrate, 0));
     w.command("M2400 S" + std::to_string(g.work_mode));
-    for (const FirmwareMove& m : ms) w.command("G1 " + xyz(m.to) + " F" + compact_number(std::clamp(m.feed, 0.01, g.max_feedrate), 2));
+    double g0_accel = -1;  // what the board holds is unknown until the first M204
+    for (const FirmwareMove& m : ms) {
+      if (m.rapid) {
+        const double a = m.draw ? kDrawG0Accel : kTravelG0Accel;
+        if (a != g0_accel) w.command("M204 A" + compact_number(a, 2));
+        g0_accel = a;
+      }
+      w.command(std::string(m.rapid ? "G0 " : "G1 ") + xyz(m.to) + " F" + compact_number(std::clamp(m.feed, 0.01, g.max_feedrate), 2));
+    }
     return w.str();
   };
   tune_feeds(moves, profile, render);

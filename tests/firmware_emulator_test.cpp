@@ -161,7 +161,7 @@ TEST_F(EmulatorTest, MotionTimesAreTheFirmwareModels) {
   ASSERT_TRUE(solve_joint_angles(t, UarmKinematics(profile)).empty());
   const std::string gcode = trajectory_to_gcode(t, profile);
   EmulatorOptions o;
-  o.time_scale = 0.02;
+  o.time_scale = 0.1;  // at 0.02 the host's scheduling jitter (a millisecond is 50 board ms) starves the planner
   FirmwareEmulator emu(profile, o);
   DriverOptions d;
   d.time_scale = o.time_scale;

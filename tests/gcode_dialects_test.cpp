@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <random>
 
 #include "kinematics/trajectory_limits.hpp"
@@ -11,6 +12,7 @@
 #include "robot/firmware_time_estimator.hpp"
 #include "robot/gcode_parser.hpp"
 #include "robot/gcode_writer.hpp"
+#include "robot/rapid_moves.hpp"
 #include "solvers/greedy_order.hpp"
 #include "solvers/trapezoid_timing.hpp"
 #include "tests/support/test_paths.hpp"
@@ -102,11 +104,107 @@ TEST(Gcode, FirmwareFourSetsPenModeAndOnlyCommandsFirmware410Accepts) {
     const auto cmds = parse_gcode(gcode);
     ASSERT_GE(cmds.size(), 3u);
     EXPECT_EQ(cmds[0].code, "M2400");
-    for (std::size_t i = 1; i < cmds.size(); ++i) EXPECT_EQ(cmds[i].code, "G1") << "line " << cmds[i].line_no;
+    EXPECT_EQ(cmds[1].code, "G1") << "the first move starts from wherever the arm is, so it is never a G0";
+    // M204 only as A, only where a G0 follows, and each G0 at its phase's acceleration.
+    double g0_accel = -1;
+    Vec3 at = profile.home_mm;
+    for (std::size_t i = 1; i < cmds.size(); ++i) {
+      const GcodeCommand& c = cmds[i];
+      if (c.code == "M204") {
+        EXPECT_EQ(c.words.size(), 1u) << "line " << c.line_no;
+        ASSERT_TRUE(c.has('A')) << "line " << c.line_no;
+        EXPECT_NE(c.words.at('A'), g0_accel) << "an M204 that changes nothing, line " << c.line_no;
+        g0_accel = c.words.at('A');
+        ASSERT_LT(i + 1, cmds.size());
+        EXPECT_EQ(cmds[i + 1].code, "G0") << "line " << c.line_no;
+        continue;
+      }
+      ASSERT_TRUE(c.code == "G1" || c.code == "G0") << "line " << c.line_no;
+      const Vec3 to(c.words.at('X'), c.words.at('Y'), c.words.at('Z'));
+      if (c.code == "G0") {
+        const bool drawing = at.z() <= profile.paper.z_mm + 1e-3 && to.z() <= profile.paper.z_mm + 1e-3;
+        EXPECT_EQ(g0_accel, drawing ? kDrawG0Accel : kTravelG0Accel) << "line " << c.line_no;
+      }
+      at = to;
+    }
     const FirmwareEstimate est = estimate_firmware_time(gcode, profile);
     EXPECT_TRUE(est.errors.empty()) << est.errors.front().code << " on line " << est.errors.front().line_no << ": " << est.errors.front().why;
     EXPECT_EQ(est.long_lines, 0);
   }
+}
+
+// Every G0 the 4.x writer emits, followed as firmware 4.10 runs it (the joints' straight line, here
+// at 400 points): a pen-up one stays on or above the paper and moves sideways below clearance height
+// only where it leaves or meets the paper; a pen-down one stays on its straight line.
+TEST(Gcode, FirmwareFourRapidsStayClearOfThePaperAlongTheirJointPath) {
+  const RobotProfile profile = load_robot_profile(testing::default_profile());
+  const UarmKinematics arm(profile);
+  const double paper = profile.paper.z_mm, clear = paper + profile.pen_clearance_mm;
+  int rapids = 0, drawing_rapids = 0, lifts_as_g1 = 0;
+  for (unsigned seed = 1; seed <= 40; ++seed) {
+    // Odd seeds: long random lines; even ones: random walks of 1–4 mm steps, as portraits are drawn.
+    std::string gcode;
+    if (seed % 2) {
+      gcode = trajectory_to_gcode(random_drawing(profile, seed), profile);
+    } else {
+      const Workcell cell(profile);
+      std::mt19937 rng(seed);
+      std::uniform_real_distribution<double> u(20, cell.paper_width_mm() - 20), v(20, cell.paper_height_mm() - 20), step(1, 4), turn(-0.8, 0.8);
+      std::vector<Stroke> strokes(6);
+      for (Stroke& st : strokes) {
+        Vec2 p(u(rng), v(rng));
+        double heading = turn(rng) * 4;
+        for (int i = 0; i < 12; ++i, heading += turn(rng)) {
+          st.points.push_back(p);
+          p += step(rng) * Vec2(std::cos(heading), std::sin(heading));
+        }
+      }
+      Trajectory t = time_plan_trapezoidal(order_greedy(strokes, cell.home_on_paper()), profile);
+      ASSERT_TRUE(solve_joint_angles(t, UarmKinematics(profile)).empty());
+      gcode = trajectory_to_gcode(t, profile);
+    }
+    Vec3 at = profile.home_mm;
+    for (const GcodeCommand& c : parse_gcode(gcode)) {
+      if (c.code != "G0" && c.code != "G1") continue;
+      const Vec3 to(c.words.at('X'), c.words.at('Y'), c.words.at('Z'));
+      const bool drawing = at.z() <= paper + 1e-3 && to.z() <= paper + 1e-3;
+      if (c.code == "G0" && drawing) {
+        // A drawing G0 draws its straight line within the rapid deviation.
+        ++drawing_rapids;
+        const auto qa = arm.inverse(at), qb = arm.inverse(to);
+        ASSERT_TRUE(qa && qb) << "line " << c.line_no;
+        const Vec3 ab = to - at;
+        for (int k = 0; k <= 400; ++k) {
+          const double s = k / 400.0;
+          const Vec3 p = arm.forward({qa->base + s * (qb->base - qa->base), qa->lower + s * (qb->lower - qa->lower), qa->upper + s * (qb->upper - qa->upper)});
+          const double t = std::clamp((p - at).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
+          ASSERT_LE((p - (at + t * ab)).norm(), kDrawRapidDeviationMm + 1e-4) << "line " << c.line_no << " at " << s;
+        }
+        at = to;
+        continue;
+      }
+      const bool vertical = std::hypot(to.x() - at.x(), to.y() - at.y()) < 1e-6;
+      if (c.code == "G1" && vertical && std::min(at.z(), to.z()) <= paper + 1e-3 && c.line_no > 4) ++lifts_as_g1;
+      if (c.code == "G0") {
+        ++rapids;
+        const auto qa = arm.inverse(at), qb = arm.inverse(to);
+        ASSERT_TRUE(qa && qb) << "line " << c.line_no;
+        for (int k = 0; k <= 400; ++k) {
+          const double s = k / 400.0;
+          const Vec3 p = arm.forward({qa->base + s * (qb->base - qa->base), qa->lower + s * (qb->lower - qa->lower), qa->upper + s * (qb->upper - qa->upper)});
+          ASSERT_GE(p.z(), paper - 0.02) << "line " << c.line_no << " at " << s;
+          if (p.z() < clear - 0.02) {
+            const double off = std::min(std::hypot(p.x() - at.x(), p.y() - at.y()), std::hypot(p.x() - to.x(), p.y() - to.y()));
+            ASSERT_LE(off, 0.1) << "sideways below clearance, line " << c.line_no << " at " << s;
+          }
+        }
+      }
+      at = to;
+    }
+  }
+  EXPECT_GT(rapids, 100) << "pen-up moves go as G0 where that is safe";
+  EXPECT_GT(drawing_rapids, 100) << "and short pen-down lines";
+  EXPECT_EQ(lifts_as_g1, 0) << "a lift from or a drop onto the paper is always safe as a G0";
 }
 
 TEST(Gcode, MalformedWordsNameTheLine) {

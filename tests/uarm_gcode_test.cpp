@@ -36,7 +36,7 @@ TEST(UarmGcode, WaypointsBecomeShortNumberedLines) {
   std::istringstream in(gcode);
   std::string line;
   int expected_id = 1, moves = 0;
-  const std::regex g1(R"(#(\d+) G1 X(-?[\d.]+) Y(-?[\d.]+) Z(-?[\d.]+) F([\d.]+))");
+  const std::regex g1(R"(#(\d+) G[01] X(-?[\d.]+) Y(-?[\d.]+) Z(-?[\d.]+) F([\d.]+))");
   while (std::getline(in, line)) {
     if (line.rfind(";", 0) == 0) continue;
     const auto chars = std::count_if(line.begin(), line.end(), [](char c) { return c != ' '; });
@@ -48,7 +48,7 @@ TEST(UarmGcode, WaypointsBecomeShortNumberedLines) {
       ++moves;
       EXPECT_LE(std::stod(m[5]), 100.0);
       EXPECT_GT(std::stod(m[5]), 0.0);
-    } else {
+    } else if (line.find(" M204 ") == std::string::npos) {
       EXPECT_EQ(line, "#1 M2400 S3");
     }
   }

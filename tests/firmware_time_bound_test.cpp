@@ -1,0 +1,71 @@
+// robot/firmware_time_bound: never above what the firmware takes (its planner without the CPU, as
+// the estimator models it within 0.25% of fwsim), and exact on its parts by hand.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+#include "kinematics/trajectory_limits.hpp"
+#include "kinematics/uarm_kinematics.hpp"
+#include "kinematics/workcell.hpp"
+#include "robot/firmware_time_bound.hpp"
+#include "robot/firmware_time_estimator.hpp"
+#include "robot/gcode_writer.hpp"
+#include "solvers/greedy_order.hpp"
+#include "solvers/optimal_timing.hpp"
+#include "tests/support/test_paths.hpp"
+
+namespace aisketch {
+namespace {
+
+TEST(FirmwareTimeBound, OneStraightStrokeIsItsLengthAtTheCapAndTwoHops) {
+  const RobotProfile profile = load_robot_profile(testing::default_profile());
+  const Workcell cell(profile);
+  std::vector<Stroke> strokes(1);
+  strokes[0].points = {{20, 30}, {20, 110}};
+  const Plan plan = order_greedy(strokes, cell.home_on_paper());
+  Trajectory t = time_plan_optimal(plan, profile);
+  ASSERT_TRUE(solve_joint_angles(t, UarmKinematics(profile)).empty());
+  const FirmwareTimeBound b = firmware_time_bound(plan, trajectory_to_gcode(t, profile), profile);
+  EXPECT_NEAR(b.pen_down_mm, 80.0, 0.02);
+  EXPECT_NEAR(b.pen_down_s, 80.0 / profile.motion.draw_speed_mm_s.value, 1e-3);
+  // Home to one end and the other end back, each over clearance height: the ordering bound sees the
+  // stroke at its nearer end twice, and never more than the tour.
+  const double c2 = 2 * profile.pen_clearance_mm, v = profile.motion.travel_speed_mm_s.value;
+  const double d1 = (Vec2(20, 30) - plan.home_mm).norm(), d2 = (Vec2(20, 110) - plan.home_mm).norm();
+  EXPECT_NEAR(b.pen_up_s, 2 * std::hypot(std::min(d1, d2), c2) / v, 1e-6);
+  EXPECT_LE(b.pen_up_s, (std::hypot(d1, c2) + std::hypot(d2, c2)) / v);
+}
+
+TEST(FirmwareTimeBound, NeverAboveTheFirmwaresTimeOnRandomDrawings) {
+  const RobotProfile profile = load_robot_profile(testing::default_profile());
+  const Workcell cell(profile);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(0, cell.paper_width_mm()), v(0, cell.paper_height_mm());
+  FirmwareModel ideal;
+  for (int trial = 0; trial < 25; ++trial) {
+    std::vector<Stroke> strokes(1 + rng() % 20);
+    double length = 0;
+    for (Stroke& s : strokes) {
+      const int n = 2 + int(rng() % 6);
+      for (int i = 0; i < n; ++i) s.points.emplace_back(u(rng), v(rng));
+      for (std::size_t i = 1; i < s.points.size(); ++i) length += (s.points[i] - s.points[i - 1]).norm();
+    }
+    const Plan plan = order_greedy(strokes, cell.home_on_paper());
+    Trajectory t = time_plan_optimal(plan, profile);
+    ASSERT_TRUE(solve_joint_angles(t, UarmKinematics(profile)).empty());
+    const std::string gcode = trajectory_to_gcode(t, profile);
+    const FirmwareTimeBound b = firmware_time_bound(plan, gcode, profile);
+    const FirmwareEstimate e = estimate_firmware_time(gcode, profile, ideal);
+    ASSERT_TRUE(e.errors.empty()) << trial;
+    EXPECT_LE(b.total_s(), e.total_s) << trial;
+    EXPECT_LE(b.pen_down_s, e.pen_down_s * 1.0001) << trial;
+    EXPECT_LE(b.pen_down_mm, length + 1e-6) << "blended corners only shorten the path, trial " << trial;
+    EXPECT_GT(b.pen_down_mm, 0.95 * length) << trial;
+    EXPECT_GT(b.pen_up_s, 0.0);
+  }
+}
+
+}  // namespace
+}  // namespace aisketch
