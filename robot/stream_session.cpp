@@ -30,8 +30,8 @@ StreamSession::StreamSession(DriverLink& link, const GcodeProgram& program, std:
       t0_(Clock::now()),
       last_heard_(Clock::now()),
       chain_base_(from),
-      // The margin has a floor in wall-clock time too (20 ms), for a sped-up emulator on a loaded machine.
-      margin_s_(std::max(opt_.pace_margin_s, 0.02 / opt_.time_scale)),
+      // The margin has a floor in wall-clock time too (5 ms), for a sped-up emulator on a loaded machine.
+      margin_s_(std::max(opt_.pace_margin_s, 0.005 / opt_.time_scale)),
       stretch_(1.0 + opt_.pace_slack),
       last_done_reported_(n_ + 1) {
   for (std::size_t i = 0; i < n_; ++i) index_of_[program.ids[i]] = i;

@@ -137,10 +137,10 @@ TEST_F(Station, EachUploadCarriesItsOwnDrawingTimeChoice) {
     return client().Post("/api/jobs", httplib::MultipartFormDataItems{{"photo", testing::demo_face_bytes(), "me.jpg", "image/jpeg"},
                                                                      {"time_budget", budget, "", ""}});
   };
-  const auto short_one = upload_with("30");
+  const auto short_one = upload_with("20");
   ASSERT_TRUE(short_one);
   ASSERT_EQ(short_one->status, 201) << short_one->body;
-  EXPECT_EQ(body(short_one)["time_budget_s"], 30.0);
+  EXPECT_EQ(body(short_one)["time_budget_s"], 20.0);
   const auto full = upload_with("full");
   ASSERT_TRUE(full);
   ASSERT_EQ(full->status, 201) << full->body;
@@ -148,10 +148,10 @@ TEST_F(Station, EachUploadCarriesItsOwnDrawingTimeChoice) {
   const json a = wait_state(body(short_one)["id"], "ready");
   const json b = wait_state(body(full)["id"], "ready");
   ASSERT_GE(a["candidates"].size(), 1u);
-  for (const auto& c : a["candidates"]) EXPECT_LE(c["seconds"].get<double>(), 30.0) << c;
+  for (const auto& c : a["candidates"]) EXPECT_LE(c["seconds"].get<double>(), 20.0) << c;
   double longest = 0;
   for (const auto& c : b["candidates"]) longest = std::max(longest, c["seconds"].get<double>());
-  EXPECT_GT(longest, 30.0) << "full detail of the demo face takes longer than 30 s";
+  EXPECT_GT(longest, 20.0) << "full detail of the demo face takes longer than 20 s";
   for (const std::string bad : {"", "abc", "3", "-5", "1e9", "nan", "inf", "45s", "99999999999999999"}) {
     const auto r = upload_with(bad);
     ASSERT_TRUE(r);
