@@ -67,7 +67,7 @@ struct Variant {
   std::string name, description;
   std::unique_ptr<PortraitPipeline> pipeline;
   std::vector<VariantRow> rows;
-  bool own_preprocess = false;  // its front-end differs from the first variant's (padding fill off)
+  bool own_preprocess = false;  // its front-end differs from the first variant's (padding fill off, or the alignment's blur)
 };
 
 struct Photo {
@@ -167,7 +167,9 @@ std::vector<Variant> load_variants(const std::string& ablations, const std::vect
     po.renew_eyeballs = po.renew_eyeballs && full;
     po.open_filled_eyes = po.open_filled_eyes && full;
     po.drop_background_ink = po.drop_background_ink && full;
-    Variant v{name, description, std::make_unique<PortraitPipeline>(po, std::move(s)), {}, !po.fill_padding};
+    po.drop_outside_ink = po.drop_outside_ink && full;
+    const bool own_front = !po.fill_padding || po.alignment.outside_blur_px != AlignmentSpec{}.outside_blur_px;
+    Variant v{name, description, std::make_unique<PortraitPipeline>(po, std::move(s)), {}, own_front};
     if (full && !w.brows.empty()) v.pipeline->set_brow_sketcher(BrowSynthesizer::load(w.brows));
     variants.push_back(std::move(v));
   };
@@ -196,12 +198,15 @@ std::vector<Variant> load_variants(const std::string& ablations, const std::vect
     adain(name, "decoder " + fs::path(path).filename().string() + ", local brows, post-processing", path, true);
   }
   if (post_ablation) {
-    PortraitOptions no_padding, no_eyes, no_background;
+    PortraitOptions no_padding, no_eyes, no_background, no_outside;
     no_padding.fill_padding = false;
+    no_outside.drop_outside_ink = false;
+    no_outside.alignment.outside_blur_px = 0;
     no_eyes.open_filled_eyes = false;
     no_background.drop_background_ink = false;
     adain("full-keeping-background-ink", "full model without dropping ink beside the person", w.model, true, no_background);
     adain("full-no-padding-fill", "full model without filling the photo's padding", w.model, true, no_padding);
+    adain("full-keeping-beyond-photo", "full model without blurring, or dropping the ink of, the crop beyond the photo", w.model, true, no_outside);
     adain("full-no-eye-redraw", "full model without redrawing filled eyes", w.model, true, no_eyes);
   }
   adain("full", "full model: committed decoder (paired supervision), local brows, post-processing", w.model, true);

@@ -110,6 +110,57 @@ TEST(FaceAlignment, AWarpedPhotoPutsThePupilsOnTheTargets) {
   }
 }
 
+// A photo cropped narrow around the face: the aligned crop reaches beyond it on both sides. `outside`
+// marks exactly the pixels that map outside the photo (up to the interpolation's one-pixel seam),
+// and the border repeated there is blurred instead of streaked.
+TEST(FaceAlignment, TheCropBeyondThePhotoIsMarkedAndBlurred) {
+  const auto face = testing::synthetic_face(1.0);
+  FaceLandmarks lm;
+  for (int i = 0; i < 6; ++i) lm.points[std::size_t(36 + i)] = face.first_eye, lm.points[std::size_t(42 + i)] = face.second_eye;
+  const AlignedFace whole = align_face(face.photo, lm);
+  const int margin = int(std::min(face.first_eye.x, face.photo.cols - face.second_eye.x) * 0.6);
+  const cv::Rect keep(margin, 0, face.photo.cols - 2 * margin, face.photo.rows);
+  cv::Mat narrow = face.photo(keep).clone();
+  // Horizontal detail at the photo's left edge, which a plain repeated border would smear into streaks.
+  for (int y = 0; y < narrow.rows; y += 8) narrow.row(y).colRange(0, 3).setTo(cv::Scalar(0, 0, 0));
+  FaceLandmarks shifted = lm;
+  for (auto& p : shifted.points) p.x -= margin;
+  const AlignedFace a = align_face(narrow, shifted);
+  ASSERT_FALSE(a.outside.empty());
+  EXPECT_GT(cv::countNonZero(a.outside), whole.outside.empty() ? 0 : cv::countNonZero(whole.outside) + 1000) << "the narrow photo leaves more beyond it";
+  ASSERT_EQ(a.outside.size(), a.image.size());
+  const cv::Matx23d& t = a.transform;
+  const double det = t(0, 0) * t(1, 1) - t(0, 1) * t(1, 0);
+  int wrong = 0, checked = 0;
+  for (int y = 0; y < a.image.rows; y += 7) {
+    for (int x = 0; x < a.image.cols; x += 7) {
+      // Aligned → source, by the inverse of the similarity.
+      const double dx = x - t(0, 2), dy = y - t(1, 2);
+      const double sx = (t(1, 1) * dx - t(0, 1) * dy) / det, sy = (-t(1, 0) * dx + t(0, 0) * dy) / det;
+      const bool beyond = sx < -1 || sy < -1 || sx > narrow.cols || sy > narrow.rows;
+      const bool within = sx > 1 && sy > 1 && sx < narrow.cols - 2 && sy < narrow.rows - 2;
+      if (!beyond && !within) continue;
+      ++checked;
+      wrong += (a.outside.at<uchar>(y, x) != 0) != beyond;
+    }
+  }
+  EXPECT_GT(checked, 1000);
+  EXPECT_EQ(wrong, 0);
+  // Left of the photo the rows no longer alternate between the black marks and the face's colour.
+  cv::Mat gray;
+  cv::cvtColor(a.image, gray, cv::COLOR_BGR2GRAY);
+  double worst_step = 0;
+  for (int y = 1; y < gray.rows; ++y) {
+    if (!a.outside.at<uchar>(y, 2) || !a.outside.at<uchar>(y - 1, 2)) continue;
+    worst_step = std::max(worst_step, std::abs(double(gray.at<uchar>(y, 2)) - gray.at<uchar>(y - 1, 2)));
+  }
+  EXPECT_LT(worst_step, 20.0);
+  AlignmentSpec unblurred;
+  unblurred.outside_blur_px = 0;
+  const AlignedFace streaked = align_face(narrow, shifted, unblurred);
+  EXPECT_EQ(cv::countNonZero(streaked.outside != a.outside), 0);
+}
+
 class ParsedFace : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {

@@ -95,6 +95,29 @@ TEST(SketchPostprocess, InkBesideThePersonIsDroppedAndInkOnThemKept) {
   EXPECT_EQ(drop_background_ink(sketch, empty_classes), 0) << "no parsing: nothing is known to be beside the person";
 }
 
+TEST(SketchPostprocess, InkBeyondThePhotoIsDropped) {
+  cv::Mat sketch(100, 80, CV_8UC1, cv::Scalar(255));
+  cv::line(sketch, {0, 50}, {79, 50}, cv::Scalar(0), 3);  // crosses into the band beyond the photo
+  cv::circle(sketch, {40, 20}, 8, cv::Scalar(0), 2);
+  cv::Mat outside(100, 80, CV_8UC1, cv::Scalar(0));
+  outside.colRange(0, 10).setTo(255);
+  const int ink_before = cv::countNonZero(sketch < 128);
+  cv::Mat s = sketch.clone();
+  const int cleared = drop_ink_outside_photo(s, outside);
+  EXPECT_EQ(cleared, cv::countNonZero((sketch < 128) & outside));
+  EXPECT_EQ(cv::countNonZero(s < 128), ink_before - cleared);
+  EXPECT_EQ(cv::countNonZero((s < 128) & outside), 0);
+  EXPECT_EQ(cv::countNonZero((s != sketch) & (outside == 0)), 0) << "ink on the photo is kept";
+  // A mask at another size is scaled to the sketch's; an empty one changes nothing.
+  cv::Mat half;
+  cv::resize(outside, half, {40, 50}, 0, 0, cv::INTER_NEAREST);
+  cv::Mat s2 = sketch.clone();
+  EXPECT_EQ(drop_ink_outside_photo(s2, half), cleared);
+  cv::Mat s3 = sketch.clone();
+  EXPECT_EQ(drop_ink_outside_photo(s3, cv::Mat()), 0);
+  EXPECT_EQ(cv::countNonZero(s3 != sketch), 0);
+}
+
 TEST(SketchPostprocess, StyleFusionTakesOnlyTheHair) {
   cv::Mat classes(100, 100, CV_8UC1, cv::Scalar(kSkin));
   classes(cv::Rect(0, 0, 100, 30)).setTo(kHair);

@@ -40,6 +40,17 @@ AlignedFace align_face(const cv::Mat& bgr, const FaceLandmarks& landmarks, const
     }
   }
   cv::warpAffine(source, out.image, cv::Mat(m), size, cv::INTER_LINEAR, cv::BORDER_REPLICATE);
+  cv::Mat inside;
+  cv::warpAffine(cv::Mat(source.size(), CV_8UC1, cv::Scalar(255)), inside, cv::Mat(m), size, cv::INTER_LINEAR, cv::BORDER_CONSTANT, cv::Scalar(0));
+  const cv::Mat outside = inside < 128;
+  if (cv::countNonZero(outside) > 0) {
+    out.outside = outside;
+    if (spec.outside_blur_px > 0) {
+      cv::Mat blurred;
+      cv::GaussianBlur(out.image, blurred, {0, 0}, spec.outside_blur_px);
+      blurred.copyTo(out.image, outside);
+    }
+  }
   out.landmarks = landmarks.transformed(out.transform);
   return out;
 }

@@ -97,6 +97,7 @@ PortraitResult PortraitPipeline::preprocess(const cv::Mat& original) const {
   } else {
     AlignedFace a = align_face(photo, *r.landmarks, options_.alignment);
     r.aligned = a.image;
+    r.outside_photo = a.outside;
     r.to_aligned = a.transform;
     r.aligned_landmarks = a.landmarks;
     r.timings.align_ms = clock.lap();
@@ -135,6 +136,7 @@ PortraitResult PortraitPipeline::synthesize(PortraitResult r) const {
       c.local_brows = brows[0].has_value() || brows[1].has_value();
       if (!hair.empty()) c.sketch = fuse_hair_style(c.sketch, hair, r.classes);
       if (options_.drop_background_ink) c.background_strokes_dropped = drop_background_ink(c.sketch, r.classes);
+      if (options_.drop_outside_ink) c.outside_ink_dropped_px = drop_ink_outside_photo(c.sketch, r.outside_photo);
       if (options_.open_filled_eyes) c.eyes_opened = open_filled_eyes(c.sketch, *r.aligned_landmarks);
       if (options_.renew_eyeballs) c.eyeballs_renewed = renew_eyeballs(c.sketch, *r.aligned_landmarks);
     }

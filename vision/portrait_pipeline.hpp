@@ -49,6 +49,7 @@ struct PortraitOptions {
   bool renew_eyeballs = true;
   bool open_filled_eyes = true;  // an eye synthesis filled with ink is redrawn as lids and a pupil
   bool drop_background_ink = true;  // ink beside the person, not on them (a kept backdrop's edges), is dropped
+  bool drop_outside_ink = true;  // ink where the aligned crop lies beyond the photo is dropped
   bool fill_padding = true;    // fill flat padding at the photo's edge (photo_padding.hpp) before detection
   BackgroundMode background = BackgroundMode::automatic;
   double clutter_limit = 0.1;  // automatic removes a background with more Canny edges per pixel than this
@@ -62,6 +63,7 @@ struct PortraitCandidate {
   int eyeballs_renewed = 0;
   int eyes_opened = 0;  // filled eyes redrawn as lids and a pupil
   int background_strokes_dropped = 0;  // ink components beside the person
+  int outside_ink_dropped_px = 0;      // ink where the crop lies beyond the photo
   int specks_removed = 0;
   bool local_brows = false;  // the brows come from the local eyebrow network
 };
@@ -76,6 +78,7 @@ struct PortraitResult {
   std::optional<FaceLandmarks> landmarks;  // in the source photo
   std::optional<FaceLandmarks> aligned_landmarks;
   cv::Mat aligned;                         // the photo synthesis saw before background removal
+  cv::Mat outside_photo;                   // 255 where `aligned` lies beyond the photo (face_alignment.hpp); empty when nowhere
   cv::Matx23d to_aligned;                  // source photo pixel → aligned pixel
   cv::Mat classes;                         // FaceClass per aligned pixel (empty on the universal path)
   cv::Mat sparsity;                        // M′ (empty on the universal path)

@@ -110,6 +110,16 @@ int drop_background_ink(cv::Mat& sketch, const cv::Mat& classes, int grow_px, do
   return dropped;
 }
 
+int drop_ink_outside_photo(cv::Mat& sketch, const cv::Mat& outside) {
+  if (outside.empty() || sketch.empty()) return 0;
+  cv::Mat mask = outside;
+  if (mask.size() != sketch.size()) cv::resize(outside, mask, sketch.size(), 0, 0, cv::INTER_NEAREST);
+  const cv::Mat cleared = (sketch < 128) & mask;
+  const int n = cv::countNonZero(cleared);
+  sketch.setTo(255, cleared);
+  return n;
+}
+
 cv::Mat fuse_hair_style(const cv::Mat& base, const cv::Mat& hair_style, const cv::Mat& classes) {
   cv::Mat hair = class_mask(classes, {kHair});
   cv::dilate(hair, hair, cv::getStructuringElement(cv::MORPH_ELLIPSE, {5, 5}));

@@ -40,6 +40,10 @@ cv::Mat grown_person_mask(const cv::Mat& classes, cv::Size size, int grow_px);
 // many components were dropped.
 int drop_background_ink(cv::Mat& sketch, const cv::Mat& classes, int grow_px = 10, double outside_share = 0.9);
 
+// Ink where the aligned crop lies beyond the photo (`outside`, 255 there, from align_face): what is
+// drawn there was never photographed. Returns how many ink pixels were cleared.
+int drop_ink_outside_photo(cv::Mat& sketch, const cv::Mat& outside);
+
 // The hair region of `base` replaced by that of `hair_style` (same size).
 cv::Mat fuse_hair_style(const cv::Mat& base, const cv::Mat& hair_style, const cv::Mat& classes);
 

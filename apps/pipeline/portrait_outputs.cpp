@@ -124,7 +124,7 @@ nlohmann::json portrait_report(const std::string& photo, const PortraitPipeline&
   for (std::size_t i = 0; i < r.candidates.size(); ++i) {
     const auto& c = r.candidates[i];
     const double ink = 1.0 - double(cv::countNonZero(c.sketch)) / double(c.sketch.total());
-    candidates.push_back({{"file", "sketch_" + std::to_string(i + 1) + ".png"}, {"style", c.style}, {"ink_fraction", ink}, {"eyeballs_renewed", c.eyeballs_renewed}, {"eyes_opened", c.eyes_opened}, {"background_strokes_dropped", c.background_strokes_dropped}, {"specks_removed", c.specks_removed}, {"local_brows", c.local_brows}});
+    candidates.push_back({{"file", "sketch_" + std::to_string(i + 1) + ".png"}, {"style", c.style}, {"ink_fraction", ink}, {"eyeballs_renewed", c.eyeballs_renewed}, {"eyes_opened", c.eyes_opened}, {"background_strokes_dropped", c.background_strokes_dropped}, {"outside_photo_ink_dropped_px", c.outside_ink_dropped_px}, {"specks_removed", c.specks_removed}, {"local_brows", c.local_brows}});
   }
   nlohmann::json j = {{"photo", photo},
                       {"synthesizer", pipeline.synthesizer().name()},
@@ -132,6 +132,7 @@ nlohmann::json portrait_report(const std::string& photo, const PortraitPipeline&
                       {"aligned_size", {r.aligned.cols, r.aligned.rows}},
                       {"background", {{"removed", r.background_removed}, {"clutter", r.background_clutter}}},
                       {"padding_filled_px", r.padding_filled_px},
+                      {"beyond_photo_px", r.outside_photo.empty() ? 0 : cv::countNonZero(r.outside_photo)},
                       {"candidates", candidates},
                       {"runtime_ms",
                        {{"detect", r.timings.detect_ms},
