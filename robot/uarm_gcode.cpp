@@ -28,7 +28,7 @@ std::string trajectory_to_uarm_gcode(const Trajectory& trajectory, const RobotPr
   for (FirmwareMove& m : moves) {
     for (int k = 0; k < 3; ++k) m.to[k] = std::round(m.to[k] * 100.0) / 100.0;
   }
-  // Moves go as G0 where its bent path is safe (pen up) or straight enough (pen down); the first move
+  // Moves go as G0 where their bent path is safe (pen up) or straight enough (pen down); the first move
   // stays a G1, since it starts from wherever the arm is.
   const UarmKinematics arm(profile);
   for (std::size_t i = 1; i < moves.size(); ++i) {

@@ -133,6 +133,19 @@ TEST(Gcode, FirmwareFourSetsPenModeAndOnlyCommandsFirmware410Accepts) {
   }
 }
 
+// The tool at 401 evenly spaced points of the joints' straight line from a to b, as firmware 4.10
+// moves a G0 (computed here, independently of robot/rapid_moves); empty if an end is out of reach.
+std::vector<Vec3> joint_line(const UarmKinematics& arm, const Vec3& a, const Vec3& b) {
+  const auto qa = arm.inverse(a), qb = arm.inverse(b);
+  std::vector<Vec3> path;
+  if (!qa || !qb) return path;
+  for (int k = 0; k <= 400; ++k) {
+    const double s = k / 400.0;
+    path.push_back(arm.forward({qa->base + s * (qb->base - qa->base), qa->lower + s * (qb->lower - qa->lower), qa->upper + s * (qb->upper - qa->upper)}));
+  }
+  return path;
+}
+
 // Every G0 the 4.x writer emits, followed as firmware 4.10 runs it (the joints' straight line, here
 // at 400 points): a pen-up one stays on or above the paper and moves sideways below clearance height
 // only where it leaves or meets the paper; a pen-down one stays on its straight line.
@@ -171,14 +184,13 @@ TEST(Gcode, FirmwareFourRapidsStayClearOfThePaperAlongTheirJointPath) {
       if (c.code == "G0" && drawing) {
         // A drawing G0 draws its straight line within the rapid deviation.
         ++drawing_rapids;
-        const auto qa = arm.inverse(at), qb = arm.inverse(to);
-        ASSERT_TRUE(qa && qb) << "line " << c.line_no;
+        const std::vector<Vec3> path = joint_line(arm, at, to);
+        ASSERT_FALSE(path.empty()) << "line " << c.line_no;
         const Vec3 ab = to - at;
-        for (int k = 0; k <= 400; ++k) {
-          const double s = k / 400.0;
-          const Vec3 p = arm.forward({qa->base + s * (qb->base - qa->base), qa->lower + s * (qb->lower - qa->lower), qa->upper + s * (qb->upper - qa->upper)});
+        for (std::size_t k = 0; k < path.size(); ++k) {
+          const Vec3& p = path[k];
           const double t = std::clamp((p - at).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
-          ASSERT_LE((p - (at + t * ab)).norm(), kDrawRapidDeviationMm + 1e-4) << "line " << c.line_no << " at " << s;
+          ASSERT_LE((p - (at + t * ab)).norm(), kDrawRapidDeviationMm + 1e-4) << "line " << c.line_no << " at point " << k;
         }
         at = to;
         continue;
@@ -187,15 +199,14 @@ TEST(Gcode, FirmwareFourRapidsStayClearOfThePaperAlongTheirJointPath) {
       if (c.code == "G1" && vertical && std::min(at.z(), to.z()) <= paper + 1e-3 && c.line_no > 4) ++lifts_as_g1;
       if (c.code == "G0") {
         ++rapids;
-        const auto qa = arm.inverse(at), qb = arm.inverse(to);
-        ASSERT_TRUE(qa && qb) << "line " << c.line_no;
-        for (int k = 0; k <= 400; ++k) {
-          const double s = k / 400.0;
-          const Vec3 p = arm.forward({qa->base + s * (qb->base - qa->base), qa->lower + s * (qb->lower - qa->lower), qa->upper + s * (qb->upper - qa->upper)});
-          ASSERT_GE(p.z(), paper - 0.02) << "line " << c.line_no << " at " << s;
+        const std::vector<Vec3> path = joint_line(arm, at, to);
+        ASSERT_FALSE(path.empty()) << "line " << c.line_no;
+        for (std::size_t k = 0; k < path.size(); ++k) {
+          const Vec3& p = path[k];
+          ASSERT_GE(p.z(), paper - 0.02) << "line " << c.line_no << " at point " << k;
           if (p.z() < clear - 0.02) {
             const double off = std::min(std::hypot(p.x() - at.x(), p.y() - at.y()), std::hypot(p.x() - to.x(), p.y() - to.y()));
-            ASSERT_LE(off, 0.1) << "sideways below clearance, line " << c.line_no << " at " << s;
+            ASSERT_LE(off, 0.1) << "sideways below clearance, line " << c.line_no << " at point " << k;
           }
         }
       }
