@@ -16,7 +16,7 @@ struct DoubleLineOptions {
   double max_apart_brushes = 2.0;  // centre lines closer than this (pen widths) are one line drawn twice
   double max_angle_deg = 25.0;     // and this near parallel
   double min_end_run_mm = 3.0;     // a doubled stretch at an end of the shorter line is merged from this long
-  double min_inner_run_mm = 12.0;  // one inside it only from this long
+  double min_inner_run_mm = 5.0;   // one inside it only from this long
   double min_piece_mm = 2.0;       // what is left of the shorter line is dropped when shorter
   double step_mm = 0.5;            // sampling along the lines
   double simplify_mm = 0.05;       // Douglas–Peucker tolerance of a moved line

@@ -232,14 +232,16 @@ TEST(DoubleLineMerge, LinesFartherApartCrossingOrFillsAreLeftAlone) {
 
 TEST(DoubleLineMerge, AShortDoubledStretchInsideALineIsNotCutOutButOneAtItsEndIs) {
   // The bent line runs 1.5 mm beside the 100 mm one only between x = 47 and 53 (its middle), then
-  // turns away: cutting that stretch would split it in two.
+  // turns away: cutting that stretch, shorter than an inside run must be, would split it in two.
+  DoubleLineOptions o;
+  o.min_inner_run_mm = 12.0;
   Stroke bent = line({{30, 20}, {47, 1.5}, {53, 1.5}, {70, 20}});
   std::vector<Stroke> middle = {straight({0, 0}, {100, 0}, 10), bent};
-  EXPECT_EQ(merge_double_lines(middle, kPen, {}).merges, 0);
+  EXPECT_EQ(merge_double_lines(middle, kPen, o).merges, 0);
   // The same 6 mm stretch at its end: cut, and the rest of the line kept.
   Stroke hook = line({{30, 20}, {47, 1.5}, {53, 1.5}});
   std::vector<Stroke> end = {straight({0, 0}, {100, 0}, 10), hook};
-  const DoubleLineStats st = merge_double_lines(end, kPen, {});
+  const DoubleLineStats st = merge_double_lines(end, kPen, o);
   EXPECT_EQ(st.merges, 1);
   EXPECT_EQ(st.strokes_removed, 0);
   ASSERT_EQ(end.size(), 2u);
