@@ -14,9 +14,12 @@ namespace aisketch {
 
 namespace {
 
-// Pieces of a polyline between vertices where it turns back by more than max_turn_deg. Repeated
-// points are dropped first, so that a cusp drawn as A, B, B, A is still seen.
-std::vector<std::vector<Vec2>> split_at_cusps(const std::vector<Vec2>& input, double max_turn_deg = 150.0) {
+constexpr double kCuspTurnDeg = 150.0;     // a turn no blending arc rounds
+constexpr double kUnblendedTurnDeg = 0.1;  // with no blending, the turns the arm must stop at
+
+// Pieces of a polyline between vertices where it turns by more than max_turn_deg. Repeated points
+// are dropped first, so that a cusp drawn as A, B, B, A is still seen.
+std::vector<std::vector<Vec2>> split_at_cusps(const std::vector<Vec2>& input, double max_turn_deg) {
   std::vector<Vec2> pts;
   for (const Vec2& p : input)
     if (pts.empty() || (p - pts.back()).norm() > 1e-9) pts.push_back(p);
@@ -64,8 +67,8 @@ Trajectory time_plan_optimal(const Plan& plan, const RobotProfile& profile, cons
     }
     first = false;
     // Where the stroke doubles back no arc can blend the corner: the arm stops there, so each piece
-    // between such cusps is timed on its own, from rest to rest.
-    for (const auto& piece : split_at_cusps(pts)) {
+    // between such cusps is timed on its own, from rest to rest. Without blending, every corner is one.
+    for (const auto& piece : split_at_cusps(pts, o.max_corner_deviation_mm > 0 ? kCuspTurnDeg : kUnblendedTurnDeg)) {
       report_progress(o.progress, std::min(vertices_done, vertices_total), vertices_total);
       vertices_done += piece.size() - 1;  // pieces share their end vertices
       if (b.sample_count() > o.max_samples) throw limit_exceeded("trajectory samples", b.sample_count(), o.max_samples);

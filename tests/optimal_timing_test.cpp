@@ -150,6 +150,22 @@ TEST_F(OptimalTiming, RandomPlansKeepEveryLimitOnTheirSamples) {
   }
 }
 
+// --corner-deviation 0: no corner is blended, so the arm stops at every corner, and every limit
+// still holds (the command line allows 0).
+TEST_F(OptimalTiming, ZeroCornerDeviationStopsAtEveryCornerWithinTheLimits) {
+  std::mt19937 rng(37);
+  OptimalTimingOptions o;
+  o.max_corner_deviation_mm = 0.0;
+  for (int trial = 0; trial < 20; ++trial) {
+    std::vector<Stroke> strokes(4);
+    for (auto& s : strokes) s.points = random_polyline(rng, 3 + trial % 8, 6.0);
+    const Plan plan = order_greedy(strokes, cell.home_on_paper());
+    Trajectory traj = time_plan_optimal(plan, profile, o);
+    ASSERT_TRUE(solve_joint_angles(traj, kin).empty());
+    expect_draw_samples_within_limits(traj, "trial " + std::to_string(trial));
+  }
+}
+
 // Strokes that double back on themselves, with the turning point repeated (A, B, B, A): the arm must
 // stop at every cusp, so no sample may show the jump in joint velocity a pass through it would need.
 TEST_F(OptimalTiming, CuspsWithRepeatedPointsStillStopTheArm) {
