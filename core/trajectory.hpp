@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "core/geometry.hpp"
+#include "core/path_tolerance.hpp"
 
 namespace aisketch {
 
@@ -26,6 +27,9 @@ struct PhaseTimes {
 
 struct Trajectory {
   std::vector<TrajectorySample> samples;
+  // How far the drawn path may stray from the plan's strokes (mm): the timing's corner blending took
+  // its share of it, and a G-code writer may take its own (core/path_tolerance.hpp).
+  double path_tolerance_mm = kDefaultPathToleranceMm;
 
   double duration() const { return samples.empty() ? 0.0 : samples.back().t - samples.front().t; }
 

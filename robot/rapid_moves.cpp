@@ -50,7 +50,7 @@ bool rapid_is_safe(const UarmKinematics& arm, const RobotProfile& profile, const
   return true;
 }
 
-bool rapid_draws_straight(const UarmKinematics& arm, const Vec3& a, const Vec3& b) {
+bool rapid_draws_straight(const UarmKinematics& arm, const Vec3& a, const Vec3& b, double bow_mm) {
   JointAngles qa, qb;
   if (arm.solve(a, qa) != LimitViolation::None || arm.solve(b, qb) != LimitViolation::None) return false;
   const Vec3 ab = b - a;
@@ -59,7 +59,7 @@ bool rapid_draws_straight(const UarmKinematics& arm, const Vec3& a, const Vec3& 
   for (int i = 1; i < n; ++i) {
     const Vec3 p = arm.forward(lerp(qa, qb, double(i) / n));
     const double t = len2 > 0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-    if ((p - (a + t * ab)).norm() > kDrawRapidDeviationMm) return false;
+    if ((p - (a + t * ab)).norm() > bow_mm) return false;
   }
   return true;
 }

@@ -5,8 +5,8 @@
 // - A pen-up move may be a G0 where that bent path is as safe as the straight one: it never goes
 //   below the paper, and it moves sideways (more than kRapidSmearMm from where it leaves or meets
 //   the paper) only at clearance height or above. It runs at kTravelG0Accel, the firmware's default.
-// - A pen-down move may be a G0 where the bent path stays within kDrawRapidDeviationMm of the
-//   straight line (short lines: the bow grows with the square of the length). It runs at
+// - A pen-down move may be a G0 where the bent path stays within a bow (the writer's share of the
+//   path tolerance, core/path_tolerance.hpp) of the straight line (short lines: the bow grows with the square of the length). It runs at
 //   kDrawG0Accel on every joint, the most a G1 ever gives the base, so no joint is driven harder
 //   than a G1 at F ≥ 18 would drive it.
 // Millimetres, robot frame; accelerations in firmware units (80°) per s².
@@ -20,7 +20,6 @@ namespace aisketch {
 
 constexpr double kRapidSmearMm = 0.05;   // sideways drift allowed below clearance height
 constexpr double kRapidPaperTolMm = 0.01;  // how far below the paper the bent path may reach
-constexpr double kDrawRapidDeviationMm = 0.02;  // a drawing G0's bow off its straight line
 constexpr double kTravelG0Accel = 10.0;  // defaults_generic.h's G0 acceleration
 constexpr double kDrawG0Accel = 1.3;     // mc_line's cap on the base joint's G1 acceleration
 
@@ -33,8 +32,8 @@ std::optional<Vec3> rapid_point(const UarmKinematics& arm, const Vec3& a, const 
 // those moves as straight lines) or an end is out of reach.
 bool rapid_is_safe(const UarmKinematics& arm, const RobotProfile& profile, const Vec3& a, const Vec3& b);
 
-// Whether a pen-down G0 from a to b draws their straight line within kDrawRapidDeviationMm, checked
-// at samples no more than 0.5 mm apart (and at least 8). False where an end is out of reach.
-bool rapid_draws_straight(const UarmKinematics& arm, const Vec3& a, const Vec3& b);
+// Whether a pen-down G0 from a to b draws their straight line within bow_mm, checked at samples no
+// more than 0.5 mm apart (and at least 8). False where an end is out of reach.
+bool rapid_draws_straight(const UarmKinematics& arm, const Vec3& a, const Vec3& b, double bow_mm);
 
 }  // namespace aisketch

@@ -12,9 +12,6 @@ namespace aisketch {
 
 namespace {
 
-// How far merging a trajectory's waypoints into longer G1 lines may move the path (mm).
-constexpr double kMergeToleranceMm = 0.05;
-
 std::string xyz(const Vec3& p) {
   return std::string("X").append(compact_number(p.x(), 2)).append(" Y").append(compact_number(p.y(), 2)).append(" Z").append(compact_number(p.z(), 2));
 }
@@ -23,7 +20,9 @@ std::string xyz(const Vec3& p) {
 
 std::string trajectory_to_uarm_gcode(const Trajectory& trajectory, const RobotProfile& profile) {
   const GcodeSettings& g = profile.gcode;
-  std::vector<FirmwareMove> moves = firmware_moves(trajectory, kMergeToleranceMm);
+  // Merging straight runs and bending drawing G0s take the writer's share of the path tolerance.
+  const PathToleranceShares share = share_path_tolerance(trajectory.path_tolerance_mm);
+  std::vector<FirmwareMove> moves = firmware_moves(trajectory, share.merge_mm);
   // To the written precision first, so that what is checked below is what the board gets.
   for (FirmwareMove& m : moves) {
     for (int k = 0; k < 3; ++k) m.to[k] = std::round(m.to[k] * 100.0) / 100.0;
@@ -33,7 +32,7 @@ std::string trajectory_to_uarm_gcode(const Trajectory& trajectory, const RobotPr
   const UarmKinematics arm(profile);
   for (std::size_t i = 1; i < moves.size(); ++i) {
     const Vec3& from = moves[i - 1].to;
-    moves[i].rapid = moves[i].draw ? rapid_draws_straight(arm, from, moves[i].to) : rapid_is_safe(arm, profile, from, moves[i].to);
+    moves[i].rapid = moves[i].draw ? rapid_draws_straight(arm, from, moves[i].to, share.bow_mm) : rapid_is_safe(arm, profile, from, moves[i].to);
   }
   auto render = [&](const std::vector<FirmwareMove>& ms) {
     GcodeLineWriter w(true, g.max_line_chars);

@@ -1,5 +1,5 @@
 // uArm G-code. Firmware 4.x: `#<id> G1 X Y Z F` lines through the trajectory's waypoints, straight
-// runs merged within 0.05 mm, each F the highest at which firmware 4.10 keeps the tool under the
+// runs merged within the writer's share of the trajectory's path tolerance (core/path_tolerance.hpp), each F the highest at which firmware 4.10 keeps the tool under the
 // profile's drawing or travel speed (robot/firmware_feeds.hpp), `M2400` pen mode first. Moves whose
 // joint-space path stays safe (pen up) or straight (pen down) are `G0` instead
 // (robot/rapid_moves.hpp), each run of them after the `M204 A` of its kind: firmware 4.10 parses

@@ -48,9 +48,8 @@ SampledPath blend_and_sample(const std::vector<Vec2>& input, double max_dev, dou
     turn[i] = phi;
     const double a = std::abs(phi);
     if (a < 1e-9 || a > 3.14159) continue;  // straight on, or a reversal that no arc can blend
-    const double r_dev = max_dev / (1.0 / std::cos(a / 2) - 1.0);
     const double t_max = 0.5 * std::min((pts[i] - pts[i - 1]).norm(), (pts[i + 1] - pts[i]).norm());
-    const double t = std::min(r_dev * std::tan(a / 2), t_max);
+    const double t = std::min(max_dev / std::sin(a / 2), t_max);
     tangent[i] = t;
     radius[i] = t / std::tan(a / 2);
   }

@@ -1,6 +1,9 @@
-// Replaces each interior corner of a polyline with a circular arc tangent to both segments and no
-// farther than max_deviation from the corner, then samples the smooth path by arc length, so the arm
-// can keep moving through corners instead of stopping at every vertex.
+// Replaces each interior corner of a polyline with a circular arc tangent to both segments, then
+// samples the smooth path by arc length, so the arm can keep moving through corners instead of
+// stopping at every vertex. The arc, and the chord between its ends (what a controller that draws
+// straight lines between the knots draws, as firmware 4.x does), stay within max_deviation of the
+// polyline, and the corner within max_deviation of them: the corner lies tangent·sin(turn/2) from
+// the chord's middle, and the arc runs between the two.
 #pragma once
 
 #include <vector>

@@ -34,6 +34,11 @@ std::vector<std::vector<Vec2>> split_at_cusps(const std::vector<Vec2>& input, do
   return out;
 }
 
+Trajectory with_tolerance(Trajectory t, double tolerance_mm) {
+  t.path_tolerance_mm = tolerance_mm;
+  return t;
+}
+
 }  // namespace
 
 Trajectory time_plan_optimal(const Plan& plan, const RobotProfile& profile, const OptimalTimingOptions& o) {
@@ -44,6 +49,7 @@ Trajectory time_plan_optimal(const Plan& plan, const RobotProfile& profile, cons
   lim.speed_deg_s = profile.motion.joint_speed_deg_s.value * o.speed_margin;
   lim.accel_deg_s2 = profile.motion.joint_accel_deg_s2.value * o.accel_margin;
   lim.path_speed_mm_s = profile.motion.draw_speed_mm_s.value;
+  const double blend_mm = share_path_tolerance(o.max_corner_deviation_mm).blend_mm;
   TrajectoryBuilder b(profile, o.sample_period_s);
   b.start(cell.home());
   bool first = true;
@@ -68,14 +74,14 @@ Trajectory time_plan_optimal(const Plan& plan, const RobotProfile& profile, cons
     first = false;
     // Where the stroke doubles back no arc can blend the corner: the arm stops there, so each piece
     // between such cusps is timed on its own, from rest to rest. Without blending, every corner is one.
-    for (const auto& piece : split_at_cusps(pts, o.max_corner_deviation_mm > 0 ? kCuspTurnDeg : kUnblendedTurnDeg)) {
+    for (const auto& piece : split_at_cusps(pts, blend_mm > 0 ? kCuspTurnDeg : kUnblendedTurnDeg)) {
       report_progress(o.progress, std::min(vertices_done, vertices_total), vertices_total);
       vertices_done += piece.size() - 1;  // pieces share their end vertices
       if (b.sample_count() > o.max_samples) throw limit_exceeded("trajectory samples", b.sample_count(), o.max_samples);
       double length = 0;
       for (std::size_t i = 1; i < piece.size(); ++i) length += (piece[i] - piece[i - 1]).norm();
       if (length <= 1e-9) continue;
-      const SampledPath path = blend_and_sample(piece, o.max_corner_deviation_mm, std::min(o.grid_mm, length / 8));
+      const SampledPath path = blend_and_sample(piece, blend_mm, std::min(o.grid_mm, length / 8));
       const PhaseProfile prof = solve_reachability(joint_phase_constraints(joint_path(path, cell, kin), lim));
       std::vector<Vec3> xyz(path.p.size());
       for (std::size_t i = 0; i < path.p.size(); ++i) xyz[i] = cell.paper_to_robot(path.p[i]);
@@ -84,11 +90,11 @@ Trajectory time_plan_optimal(const Plan& plan, const RobotProfile& profile, cons
   }
   if (plan.moves.size() > plan.steps.size() && !plan.moves[plan.steps.size()].via.empty()) {
     b.routed_move(plan.moves[plan.steps.size()].via, cell.home(), !first);
-    return b.take();
+    return with_tolerance(b.take(), o.max_corner_deviation_mm);
   }
   if (!first) b.line_to(b.position() + Vec3(0, 0, profile.pen_lift_mm), v_travel, MotionPhase::Lift);
   b.line_to(cell.home(), v_travel, MotionPhase::Travel);
-  return b.take();
+  return with_tolerance(b.take(), o.max_corner_deviation_mm);
 }
 
 }  // namespace aisketch

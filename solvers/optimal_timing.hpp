@@ -5,6 +5,7 @@
 #pragma once
 
 #include "core/input_limits.hpp"
+#include "core/path_tolerance.hpp"
 #include "core/plan.hpp"
 #include "core/progress.hpp"
 #include "core/trajectory.hpp"
@@ -13,7 +14,7 @@
 namespace aisketch {
 
 struct OptimalTimingOptions {
-  double max_corner_deviation_mm = 0.1;
+  double max_corner_deviation_mm = kDefaultPathToleranceMm;  // the drawn path's allowance; corners get their share (core/path_tolerance.hpp)
   double grid_mm = 0.5;            // phase-plane grid spacing along each stroke
   double sample_period_s = 0.02;   // pen-up sample spacing
   double speed_margin = 0.98;      // plan against these shares of the joint limits, so that the

@@ -14,6 +14,7 @@
 #include "robot/gcode_writer.hpp"
 #include "robot/rapid_moves.hpp"
 #include "solvers/greedy_order.hpp"
+#include "solvers/optimal_timing.hpp"
 #include "solvers/trapezoid_timing.hpp"
 #include "tests/support/test_paths.hpp"
 
@@ -190,7 +191,7 @@ TEST(Gcode, FirmwareFourRapidsStayClearOfThePaperAlongTheirJointPath) {
         for (std::size_t k = 0; k < path.size(); ++k) {
           const Vec3& p = path[k];
           const double t = std::clamp((p - at).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
-          ASSERT_LE((p - (at + t * ab)).norm(), kDrawRapidDeviationMm + 1e-4) << "line " << c.line_no << " at point " << k;
+          ASSERT_LE((p - (at + t * ab)).norm(), share_path_tolerance(kDefaultPathToleranceMm).bow_mm + 1e-4) << "line " << c.line_no << " at point " << k;
         }
         at = to;
         continue;
@@ -216,6 +217,82 @@ TEST(Gcode, FirmwareFourRapidsStayClearOfThePaperAlongTheirJointPath) {
   EXPECT_GT(rapids, 100) << "pen-up moves go as G0 where that is safe";
   EXPECT_GT(drawing_rapids, 100) << "and short pen-down lines";
   EXPECT_EQ(lifts_as_g1, 0) << "a lift from or a drop onto the paper is always safe as a G0";
+}
+
+// The path firmware 4.10 is sent along (G1 lines straight, drawing G0s along the joints' line) stays
+// within the path tolerance of the plan's strokes, and every stroke vertex within it of that path:
+// corner blending, merged lines, drawing G0s and rounding together, at several tolerances.
+TEST(Gcode, FirmwareFourDrawnPathStaysWithinThePathToleranceOfTheStrokes) {
+  const RobotProfile profile = load_robot_profile(testing::default_profile());
+  const UarmKinematics arm(profile);
+  const Workcell cell(profile);
+  const double paper = profile.paper.z_mm;
+  auto distance_to = [](const Vec2& p, const std::vector<Vec2>& line) {
+    double best = 1e300;
+    for (std::size_t i = 0; i + 1 < line.size(); ++i) {
+      const Vec2 ab = line[i + 1] - line[i];
+      const double t = ab.squaredNorm() > 0 ? std::clamp((p - line[i]).dot(ab) / ab.squaredNorm(), 0.0, 1.0) : 0.0;
+      best = std::min(best, (p - (line[i] + t * ab)).norm());
+    }
+    if (line.size() == 1) best = (p - line[0]).norm();
+    return best;
+  };
+  for (const double tolerance : {0.04, kDefaultPathToleranceMm, 0.4}) {
+    for (unsigned seed = 1; seed <= 6; ++seed) {
+      std::mt19937 rng(seed);
+      std::uniform_real_distribution<double> u(30, cell.paper_width_mm() - 30), v(30, cell.paper_height_mm() - 30), step(0.5, 4), turn(-1.2, 1.2);
+      std::vector<Stroke> strokes(5);
+      for (Stroke& st : strokes) {
+        Vec2 p(u(rng), v(rng));
+        double heading = turn(rng) * 3;
+        for (int i = 0; i < 25; ++i, heading += turn(rng)) {
+          st.points.push_back(p);
+          p += step(rng) * Vec2(std::cos(heading), std::sin(heading));
+        }
+      }
+      OptimalTimingOptions o;
+      o.max_corner_deviation_mm = tolerance;
+      Trajectory t = time_plan_optimal(order_greedy(strokes, cell.home_on_paper()), profile, o);
+      ASSERT_TRUE(solve_joint_angles(t, arm).empty());
+      EXPECT_DOUBLE_EQ(t.path_tolerance_mm, tolerance);
+      std::vector<std::vector<Vec2>> robot_strokes;
+      for (const Stroke& st : strokes) {
+        std::vector<Vec2> r;
+        for (const Vec2& q : st.points) r.push_back(cell.paper_to_robot(q).head<2>());
+        robot_strokes.push_back(r);
+      }
+      std::vector<Vec2> drawn;  // every drawn point, 0.02 mm apart at most along G1 lines
+      Vec3 at = profile.home_mm;
+      int lines = 0;
+      for (const GcodeCommand& c : parse_gcode(trajectory_to_gcode(t, profile))) {
+        if (c.code != "G0" && c.code != "G1") continue;
+        const Vec3 to(c.words.at('X'), c.words.at('Y'), c.words.at('Z'));
+        if (at.z() <= paper + 1e-3 && to.z() <= paper + 1e-3) {
+          ++lines;
+          std::vector<Vec3> path = c.code == "G0" ? joint_line(arm, at, to) : std::vector<Vec3>{};
+          if (c.code == "G1") {
+            const int n = std::max(1, int(std::ceil((to - at).norm() / 0.02)));
+            for (int k = 0; k <= n; ++k) path.push_back(at + (to - at) * (double(k) / n));
+          }
+          for (const Vec3& p : path) {
+            double best = 1e300;
+            for (const auto& r : robot_strokes) best = std::min(best, distance_to(p.head<2>(), r));
+            ASSERT_LE(best, tolerance + 1e-3) << "tolerance " << tolerance << " seed " << seed << " line " << c.line_no;
+            drawn.push_back(p.head<2>());
+          }
+        }
+        at = to;
+      }
+      EXPECT_GT(lines, 20);
+      for (const auto& r : robot_strokes) {
+        for (const Vec2& q : r) {
+          double best = 1e300;
+          for (const Vec2& d : drawn) best = std::min(best, (d - q).norm());
+          ASSERT_LE(best, tolerance + 0.02) << "a stroke vertex left undrawn; tolerance " << tolerance << " seed " << seed;
+        }
+      }
+    }
+  }
 }
 
 TEST(Gcode, MalformedWordsNameTheLine) {

@@ -93,12 +93,20 @@ TEST_F(OptimalTiming, BlendedCornersStayWithinTheirDeviation) {
     double poly = 0;
     for (std::size_t i = 1; i < line.size(); ++i) poly += (line[i] - line[i - 1]).norm();
     EXPECT_LE(path.length(), poly + 1e-9);
+    std::vector<Vec2> chords;  // the knots joined by straight lines, as firmware 4.x draws them
     for (std::size_t i = 0; i < path.p.size(); ++i) {
       EXPECT_LE(distance_to_polyline(path.p[i], line), dev + 1e-9);
+      if (path.knot[i]) chords.push_back(path.p[i]);
       if (i > 0) {
         EXPECT_GT(path.s[i], path.s[i - 1]);
         EXPECT_LE((path.p[i] - path.p[i - 1]).norm(), path.s[i] - path.s[i - 1] + 1e-9);
       }
+    }
+    for (std::size_t i = 1; i < chords.size(); ++i)
+      for (int k = 1; k < 20; ++k) EXPECT_LE(distance_to_polyline(chords[i - 1] + (chords[i] - chords[i - 1]) * (k / 20.0), line), dev + 1e-9) << trial;
+    for (const Vec2& corner : line) {
+      EXPECT_LE(distance_to_polyline(corner, path.p), dev + 1e-9) << "a corner cut too far, trial " << trial;
+      EXPECT_LE(distance_to_polyline(corner, chords), dev + 1e-9) << "a chord cuts a corner too far, trial " << trial;
     }
   }
 }

@@ -45,7 +45,7 @@ void add_plan_flags(CLI::App* cmd, PlanFlags& f) {
                   "Pen width in mm instead of the profile's (1.2 mm marker; 0.8 mm, or 0.5 mm fineliner: finer eyes, longer drawings; see docs/data.md)")
       ->check(CLI::Range(0.2, 5.0));
   cmd->add_option("--pen", f.pen, "A named pen instead of the profile's: fineliner (0.5 mm), pen (0.8), marker (1.2, the default) or brush (2); data/pens.json");
-  cmd->add_option("--corner-deviation", f.corner_deviation_mm, "Largest corner blending deviation in mm")->check(CLI::Range(0.0, 2.0))->capture_default_str();
+  cmd->add_option("--corner-deviation", f.corner_deviation_mm, "How far, in mm, the path the arm is sent along may stray from the strokes: corner blending, the G-code's merged lines and its drawing G0s share it (0: sharp corners)")->check(CLI::Range(0.0, 2.0))->capture_default_str();
 }
 
 CleanupMode parse_cleanup_flag(const std::string& mode) {

@@ -35,7 +35,7 @@ struct PlanFlags {
   std::string robot = kDefaultRobot;
   double threshold = 0.5, sample_period_s = 0.02, preview_px_per_mm = 5.0, simplify_px = 0.5;
   std::string order = to_string(OrderOptions{}.mode), timing = to_string(kDefaultTiming), extractor = to_string(kDefaultExtractor);
-  double corner_deviation_mm = 0.1;
+  double corner_deviation_mm = kDefaultPathToleranceMm;
   double order_time_ms = OrderOptions{}.time_limit_ms;
   double order_stall_kicks = OrderOptions{}.stall_kicks_per_stroke;
   uint32_t seed = 1;

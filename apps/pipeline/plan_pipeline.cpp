@@ -44,7 +44,12 @@ class StageClock {
 // The plan's trajectory under the timing mode asked for; optimal timing that fails falls back to
 // trapezoidal timing with a warning.
 Trajectory time_plan(const Plan& plan, const PlanOptions& options, const StageProgress& within, std::vector<std::string>* warnings) {
-  if (options.timing != TimingMode::Optimal) return time_plan_trapezoidal(plan, options.profile, TrapezoidTimingOptions{options.sample_period_s});
+  auto trapezoid = [&] {
+    Trajectory t = time_plan_trapezoidal(plan, options.profile, TrapezoidTimingOptions{options.sample_period_s});
+    t.path_tolerance_mm = options.corner_deviation_mm;  // no corner is blended; the writer may take its share
+    return t;
+  };
+  if (options.timing != TimingMode::Optimal) return trapezoid();
   OptimalTimingOptions t;
   t.sample_period_s = options.sample_period_s;
   t.max_corner_deviation_mm = options.corner_deviation_mm;
@@ -53,7 +58,7 @@ Trajectory time_plan(const Plan& plan, const PlanOptions& options, const StagePr
     return time_plan_optimal(plan, options.profile, t);
   } catch (const std::invalid_argument& e) {
     if (warnings) warnings->push_back(std::string("optimal timing failed (") + e.what() + "); trapezoidal timing used instead");
-    return time_plan_trapezoidal(plan, options.profile, TrapezoidTimingOptions{options.sample_period_s});  // the check names the point
+    return trapezoid();  // the check names the point
   }
 }
 

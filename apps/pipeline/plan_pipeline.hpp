@@ -13,6 +13,7 @@
 
 #include "apps/pipeline/time_budget.hpp"
 #include "core/input_limits.hpp"
+#include "core/path_tolerance.hpp"
 #include "core/plan.hpp"
 #include "core/progress.hpp"
 #include "core/sketch_raster.hpp"
@@ -46,7 +47,7 @@ struct PlanOptions {
   OrderOptions order;
   TimingMode timing = kDefaultTiming;
   double sample_period_s = 0.02;
-  double corner_deviation_mm = 0.1;
+  double corner_deviation_mm = kDefaultPathToleranceMm;
   TrajectoryDetail trajectory = kDefaultTrajectoryDetail;  // what trajectory.json keeps
   // > 0: the least important strokes are dropped until the drawing fits this many seconds on the arm
   // (apps/pipeline/time_budget.hpp); a budget the facial features alone exceed is a LimitError.
