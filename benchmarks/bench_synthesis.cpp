@@ -1,7 +1,7 @@
 // Synthesis benchmark against the AiSketcher paper's own sketches of the same photos
 // (../shared/corpus/aisketcher with_preprocessing and without_preprocessing), for the classical xdog
 // synthesizer, the AdaIN ablations found under --ablations, decoders named with --model, and the full
-// model (committed decoder, local brows, post-processing). Per photo, against the paper's sketch:
+// model (committed decoder, brows from the photo, post-processing). Per photo, against the paper's sketch:
 // line agreement (centre-line F at 3 px after an affine registration), pen-down (centre-line) length,
 // stroke count and drawing time on the arm (the firmware model, ATmega2560 CPU) of both under the same
 // planner, the share of pen-down length in strokes under 3 mm, and the ink outside the person's
@@ -183,7 +183,7 @@ std::vector<Variant> load_variants(const std::string& ablations, const std::vect
                                                       {"consistency", "+ self-consistency"},
                                                       {"global", "+ global sparsity"},
                                                       {"compositional", "+ compositional sparsity"},
-                                                      {"unpaired", "the decoder before paired supervision (12,045 steps), local brows, post-processing"}};
+                                                      {"unpaired", "the decoder before paired supervision (12,045 steps), brows from the photo, post-processing"}};
   for (const auto& [dir, description] : runs) {
     // A committed decoder (DIR/base.safetensors) or a training run's export (DIR/base/model.safetensors).
     fs::path m = fs::path(ablations) / (std::string(dir) + ".safetensors");
@@ -195,10 +195,12 @@ std::vector<Variant> load_variants(const std::string& ablations, const std::vect
     const auto eq = spec.find('=');
     const std::string name = eq == std::string::npos ? fs::path(spec).stem().string() : spec.substr(0, eq);
     const std::string path = eq == std::string::npos ? spec : spec.substr(eq + 1);
-    adain(name, "decoder " + fs::path(path).filename().string() + ", local brows, post-processing", path, true);
+    adain(name, "decoder " + fs::path(path).filename().string() + ", brows from the photo, post-processing", path, true);
   }
   if (post_ablation) {
-    PortraitOptions no_padding, no_eyes, no_background, no_outside;
+    PortraitOptions no_padding, no_eyes, no_background, no_outside, network_brows, global_brows;
+    network_brows.brows = BrowSource::network;
+    global_brows.brows = BrowSource::global;
     no_padding.fill_padding = false;
     no_outside.drop_outside_ink = false;
     no_outside.alignment.outside_blur_px = 0;
@@ -208,8 +210,10 @@ std::vector<Variant> load_variants(const std::string& ablations, const std::vect
     adain("full-no-padding-fill", "full model without filling the photo's padding", w.model, true, no_padding);
     adain("full-keeping-beyond-photo", "full model without blurring, or dropping the ink of, the crop beyond the photo", w.model, true, no_outside);
     adain("full-no-eye-redraw", "full model without redrawing filled eyes", w.model, true, no_eyes);
+    adain("full-network-brows", "full model with the local eyebrow network's brows (thinned) instead of the photo's", w.model, true, network_brows);
+    adain("full-global-brows", "full model with the brows as the decoder drew them", w.model, true, global_brows);
   }
-  adain("full", "full model: committed decoder (paired supervision), local brows, post-processing", w.model, true);
+  adain("full", "full model: committed decoder (paired supervision), brows from the photo, post-processing", w.model, true);
   return variants;
 }
 

@@ -12,6 +12,7 @@ add_library(aisketch_vision STATIC
   portrait_pipeline.cpp
   safetensors_reader.cpp
   safetensors_writer.cpp
+  photo_brows.cpp
   sketch_postprocess.cpp
   xdog_synthesizer.cpp)
 target_link_libraries(aisketch_vision

@@ -9,6 +9,7 @@
 #include "core/input_error.hpp"
 #include "core/named_enum.hpp"
 #include "io/image_file.hpp"
+#include "vision/photo_brows.hpp"
 #include "vision/photo_padding.hpp"
 #include "vision/sketch_postprocess.hpp"
 
@@ -79,6 +80,15 @@ BackgroundMode parse_background_mode(const std::string& name) {
   return parse_named<BackgroundMode, InputError>(name, background_mode_names(), "--background");
 }
 
+const std::vector<std::string>& brow_source_names() {
+  static const std::vector<std::string> names = {"global", "network", "photo"};
+  return names;
+}
+
+BrowSource parse_brow_source(const std::string& name) { return parse_named<BrowSource, InputError>(name, brow_source_names(), "--brows-from"); }
+
+std::string to_string(BrowSource source) { return brow_source_names()[std::size_t(source)]; }
+
 PortraitResult PortraitPipeline::run(const cv::Mat& photo) const { return synthesize(preprocess(photo)); }
 
 PortraitResult PortraitPipeline::preprocess(const cv::Mat& original) const {
@@ -123,7 +133,8 @@ PortraitResult PortraitPipeline::synthesize(PortraitResult r) const {
     hair = binary_picture(style < options_.alternatives ? raw[std::size_t(style)] : synthesizer_->synthesize(r.portrait, style), options_.threshold);
   }
   std::array<std::optional<LocalSketch>, 2> brows;
-  if (brows_ && !r.universal) brows = brows_->sketch_brows(r.aligned, *r.aligned_landmarks);
+  if (!r.universal && options_.brows == BrowSource::network && brows_) brows = brows_->sketch_brows(r.aligned, *r.aligned_landmarks);
+  if (!r.universal && options_.brows == BrowSource::photo) brows = photo_brows(r.aligned, r.classes, *r.aligned_landmarks);
   r.timings.synthesis_ms = clock.lap();
   for (int i = 0; i < options_.alternatives; ++i) {
     PortraitCandidate c;
@@ -133,7 +144,7 @@ PortraitResult PortraitPipeline::synthesize(PortraitResult r) const {
     c.sketch = sketch_picture(ink);
     if (!r.universal) {
       c.sketch = replace_brows(c.sketch, r.classes, brows);
-      c.local_brows = brows[0].has_value() || brows[1].has_value();
+      c.brows_replaced = int(brows[0].has_value()) + int(brows[1].has_value());
       if (!hair.empty()) c.sketch = fuse_hair_style(c.sketch, hair, r.classes);
       if (options_.drop_background_ink) c.background_strokes_dropped = drop_background_ink(c.sketch, r.classes);
       if (options_.drop_outside_ink) c.outside_ink_dropped_px = drop_ink_outside_photo(c.sketch, r.outside_photo);

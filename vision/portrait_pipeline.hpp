@@ -38,6 +38,16 @@ enum class BackgroundMode { automatic, keep, remove };
 BackgroundMode parse_background_mode(const std::string& name);  // "auto", "keep" or "remove"; InputError otherwise
 const std::vector<std::string>& background_mode_names();        // in enum order
 
+// Where the brows come from. global: as the global synthesizer drew them (often a thin outline);
+// network: the local eyebrow network's, thinned to centre lines (needs set_brow_sketcher); photo:
+// filled shapes taken from the photo, as the paper's sketches draw brows (photo_brows.hpp). A brow
+// that network or photo does not find stays as the global synthesizer drew it.
+enum class BrowSource { global, network, photo };
+inline constexpr BrowSource kDefaultBrowSource = BrowSource::photo;
+BrowSource parse_brow_source(const std::string& name);  // "global", "network" or "photo"; InputError otherwise
+const std::vector<std::string>& brow_source_names();    // in enum order
+std::string to_string(BrowSource source);
+
 struct PortraitOptions {
   FaceDetectorOptions detector;
   AlignmentSpec alignment;
@@ -46,6 +56,7 @@ struct PortraitOptions {
   int alternatives = 1;        // candidate sketches, one per style in turn
   double threshold = 0.5;      // binarization of the synthesized sketch
   int min_speck_px = 40;       // ink components smaller than this are dropped after binarization
+  BrowSource brows = kDefaultBrowSource;
   bool renew_eyeballs = true;
   bool open_filled_eyes = true;  // an eye synthesis filled with ink is redrawn as lids and a pupil
   bool drop_background_ink = true;  // ink beside the person, not on them (a kept backdrop's edges), is dropped
@@ -65,7 +76,7 @@ struct PortraitCandidate {
   int background_strokes_dropped = 0;  // ink components beside the person
   int outside_ink_dropped_px = 0;      // ink where the crop lies beyond the photo
   int specks_removed = 0;
-  bool local_brows = false;  // the brows come from the local eyebrow network
+  int brows_replaced = 0;  // brows drawn by options.brows (not global): 0, 1 or 2
 };
 
 struct PortraitTimings {
@@ -98,7 +109,9 @@ class PortraitPipeline {
   PortraitResult preprocess(const cv::Mat& photo_bgr) const;
   PortraitResult synthesize(PortraitResult preprocessed) const;
   const SketchSynthesizer& synthesizer() const { return *synthesizer_; }
-  // The local eyebrow network; without one the brows stay as the global synthesizer drew them.
+  const PortraitOptions& options() const { return options_; }
+  // The local eyebrow network, used when options.brows is network; without one the brows stay as the
+  // global synthesizer drew them.
   void set_brow_sketcher(std::unique_ptr<BrowSketcher> brows) { brows_ = std::move(brows); }
 
  private:

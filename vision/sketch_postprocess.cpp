@@ -19,10 +19,9 @@ cv::Mat replace_brows(const cv::Mat& sketch, const cv::Mat& classes, const std::
     if (r.area() == 0) continue;
     cv::Mat region = class_mask(classes, {cls[i]});
     cv::dilate(region, region, cv::getStructuringElement(cv::MORPH_ELLIPSE, {7, 7}));
-    cv::Mat local = binary_picture(brows[i]->sketch, 0.5);
-    const cv::Mat thin = thin_ink(local == 0);
+    const cv::Mat ink = binary_picture(brows[i]->sketch, 0.5) == 0;
     cv::Mat pasted(sketch.size(), CV_8UC1, cv::Scalar(255));
-    cv::Mat placed = ~thin;
+    const cv::Mat placed = ~(brows[i]->filled ? ink : thin_ink(ink));
     placed(r - brows[i]->region.tl()).copyTo(pasted(r));
     pasted.copyTo(out, region);
   }

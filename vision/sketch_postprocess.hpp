@@ -13,12 +13,13 @@ namespace aisketch {
 
 // A sketch of one region synthesized on its own (the local eyebrow network's output).
 struct LocalSketch {
-  cv::Rect region;  // where it goes in the global sketch
-  cv::Mat sketch;   // gray, region-sized
+  cv::Rect region;      // where it goes in the global sketch
+  cv::Mat sketch;       // gray, region-sized
+  bool filled = false;  // pasted as drawn (a filled brow), not thinned to its centre lines
 };
 
 // Replaces the brow regions (classes first/second brow, slightly grown) of the global sketch with the
-// local brow sketches, thinned first. Brows without a local sketch are kept as they are.
+// local brow sketches, thinned first unless `filled`. Brows without a local sketch are kept as they are.
 cv::Mat replace_brows(const cv::Mat& sketch, const cv::Mat& classes, const std::array<std::optional<LocalSketch>, 2>& brows);
 
 // An open eye that synthesis filled with ink (more than fill_limit of the eye's polygon, landmarks

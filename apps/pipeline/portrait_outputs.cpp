@@ -17,7 +17,11 @@ void add_portrait_flags(CLI::App* cmd, PortraitFlags& f) {
   cmd->add_option("--encoder", f.encoder, "VGG encoder weights for adain (default: $AISKETCH_ENCODER, ~/.cache/aisketch/models, ../shared/models)");
   cmd->add_option("--model", f.model, "AdaIN decoder weights (default: data/models/adain_sketch.safetensors)");
   cmd->add_option("--brows", f.brows, "Local eyebrow network weights (default: data/models/eyebrow_pix2pix.safetensors)");
-  cmd->add_flag("!--no-local-brows", f.local_brows, "Keep the brows as the global synthesizer drew them");
+  cmd->add_option("--brows-from", f.brows_from,
+                  "photo (filled shapes from the photo's dark brow hair, as the paper draws brows), network (the local eyebrow network's, thinned to lines) or global (as the synthesizer drew them); a brow not found stays global")
+      ->check(CLI::IsMember(brow_source_names()))
+      ->capture_default_str();
+  cmd->add_flag("!--no-local-brows", f.local_brows, "The same as --brows-from global");
   cmd->add_option("--landmarks-model", f.landmarks_model, "dlib 68-landmark model (libdlib-data)")->capture_default_str();
   cmd->add_option("--background", f.background,
                   "Around the person: keep (as photographed), remove (white), or auto (remove only a cluttered background)")
@@ -72,6 +76,7 @@ std::unique_ptr<PortraitPipeline> make_portrait_pipeline(const PortraitFlags& f)
   options.alternatives = f.alternatives;
   options.threshold = f.sketch_threshold;
   options.background = parse_background_mode(f.background);
+  options.brows = f.local_brows ? parse_brow_source(f.brows_from) : BrowSource::global;
   if (f.synth != "auto" && f.synth != "adain" && f.synth != "xdog") throw InputError("--synth must be 'auto', 'adain' or 'xdog', not '" + f.synth + "'");
   const SynthesisWeights w = f.synth == "xdog" ? SynthesisWeights{} : find_synthesis_weights(f.encoder, f.model, f.brows);
   int hair = is_number(f.hair_style) ? std::stoi(f.hair_style.substr(0, 6)) : 0;
@@ -80,7 +85,7 @@ std::unique_ptr<PortraitPipeline> make_portrait_pipeline(const PortraitFlags& f)
   const auto* deferred = dynamic_cast<const DeferredSynthesizer*>(synth.get());
   auto pipeline = std::make_unique<PortraitPipeline>(options, std::move(synth));  // starts the face models' loaders
   if (deferred) deferred->start();
-  if (f.local_brows && pipeline->synthesizer().name() == "adain" && !w.brows.empty()) {
+  if (options.brows == BrowSource::network && pipeline->synthesizer().name() == "adain" && !w.brows.empty()) {
     const std::string brows = w.brows;
     auto sketcher = std::make_unique<DeferredBrowSketcher>([brows] { return networks().load_brows(brows); });
     sketcher->start();
@@ -124,7 +129,7 @@ nlohmann::json portrait_report(const std::string& photo, const PortraitPipeline&
   for (std::size_t i = 0; i < r.candidates.size(); ++i) {
     const auto& c = r.candidates[i];
     const double ink = 1.0 - double(cv::countNonZero(c.sketch)) / double(c.sketch.total());
-    candidates.push_back({{"file", "sketch_" + std::to_string(i + 1) + ".png"}, {"style", c.style}, {"ink_fraction", ink}, {"eyeballs_renewed", c.eyeballs_renewed}, {"eyes_opened", c.eyes_opened}, {"background_strokes_dropped", c.background_strokes_dropped}, {"outside_photo_ink_dropped_px", c.outside_ink_dropped_px}, {"specks_removed", c.specks_removed}, {"local_brows", c.local_brows}});
+    candidates.push_back({{"file", "sketch_" + std::to_string(i + 1) + ".png"}, {"style", c.style}, {"ink_fraction", ink}, {"eyeballs_renewed", c.eyeballs_renewed}, {"eyes_opened", c.eyes_opened}, {"background_strokes_dropped", c.background_strokes_dropped}, {"outside_photo_ink_dropped_px", c.outside_ink_dropped_px}, {"specks_removed", c.specks_removed}, {"brows_replaced", c.brows_replaced}});
   }
   nlohmann::json j = {{"photo", photo},
                       {"synthesizer", pipeline.synthesizer().name()},
@@ -133,6 +138,7 @@ nlohmann::json portrait_report(const std::string& photo, const PortraitPipeline&
                       {"background", {{"removed", r.background_removed}, {"clutter", r.background_clutter}}},
                       {"padding_filled_px", r.padding_filled_px},
                       {"beyond_photo_px", r.outside_photo.empty() ? 0 : cv::countNonZero(r.outside_photo)},
+                      {"brows_from", to_string(pipeline.options().brows)},
                       {"candidates", candidates},
                       {"runtime_ms",
                        {{"detect", r.timings.detect_ms},
