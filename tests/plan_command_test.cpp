@@ -414,9 +414,10 @@ TEST(StrokesCommand, WritesStrokesAndAFidelityOverlay) {
   const cv::Mat overlay = cv::imread((out / "overlay.png").string());
   EXPECT_EQ(overlay.cols, 512);
   // The paper extractor draws one stroke per branch of the thinned graph, so never fewer strokes
-  // than the trail cover of the same graph; the default also fills the thick ink they both miss.
-  const auto paper = testing::run_aisketch({"strokes", sketch, "-o", (dir / "paper").string(), "--json", "--extractor", "paper", "--brush", "0.6"});
-  const auto thinning = testing::run_aisketch({"strokes", sketch, "-o", (dir / "thinning").string(), "--json", "--extractor", "thinning", "--brush", "0.6"});
+  // than the trail cover of the same graph (both as extracted: the clean-up's bridges join either's
+  // pieces); the default also fills the thick ink they both miss.
+  const auto paper = testing::run_aisketch({"strokes", sketch, "-o", (dir / "paper").string(), "--json", "--extractor", "paper", "--brush", "0.6", "--cleanup", "none"});
+  const auto thinning = testing::run_aisketch({"strokes", sketch, "-o", (dir / "thinning").string(), "--json", "--extractor", "thinning", "--brush", "0.6", "--cleanup", "none"});
   ASSERT_EQ(paper.exit_code, 0) << paper.err;
   ASSERT_EQ(thinning.exit_code, 0) << thinning.err;
   const auto p = nlohmann::json::parse(paper.out), t = nlohmann::json::parse(thinning.out);

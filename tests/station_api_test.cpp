@@ -292,7 +292,7 @@ TEST_F(Station, AServerRestartLosesNothingAndTheDrawingGoesOn) {
   const std::string id = ready_job(1);
   ASSERT_EQ(post("/api/jobs/" + id + "/draw")->status, 202);
   std::atomic<bool> restarted{false};
-  TerminalRun t(url(), 15.0, 1);
+  TerminalRun t(url(), 5.0, 1);
   wait_for(id, [](const json& j) { return j["state"] == "drawing" && j["progress"]["percent"].get<double>() > 10; });
   const int at_port = port;
   stop_server();
@@ -305,7 +305,7 @@ TEST_F(Station, AServerRestartLosesNothingAndTheDrawingGoesOn) {
   start_server(at_port);
   t.join();
   const json j = job(id);
-  EXPECT_EQ(j["state"], "done");
+  EXPECT_EQ(j["state"], "done") << j.dump() << " lost " << t.terminal->emulator()->stats().bytes_lost << " busy " << t.terminal->emulator()->stats().busy_replies;
   EXPECT_EQ(j["choice"], 1);
   EXPECT_EQ(j["candidates"].size(), 2u);
   const auto waiting = server->store().jobs_in_state(JobState::Synthesizing);
