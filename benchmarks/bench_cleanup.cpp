@@ -222,10 +222,15 @@ int main(int argc, char** argv) {
     table(md, paper, modes);
   }
   if (!ours.empty() && ours.front().runs.count(kDefaultCleanup)) {
+    const double f_none = median(values(ours, true, CleanupMode::None, &Run::f, false));
     md << "## Targets (our portraits, held out, the default `" << to_string(kDefaultCleanup) << "` against `none`)\n\n"
        << target_line("drawing time on the arm, × none", median(values(ours, true, kDefaultCleanup, &Run::on_arm_s, true)), 0.85, false, 3) << "\n"
        << target_line("F against the sketch", median(values(ours, true, kDefaultCleanup, &Run::f, false)), 0.95, true, 3) << "\n"
-       << "- F against the sketch without clean-up, for comparison: " << fmt(median(values(ours, true, CleanupMode::None, &Run::f, false)), 3) << "\n";
+       << "- F against the sketch without clean-up, for comparison: " << fmt(f_none, 3)
+       << (f_none < 0.95 ? " — itself under 0.95: the strokes as extracted already miss that much of the sketch (a 1.2 mm pen over the "
+                           "network's thin, close lines), so no clean-up can reach the target; the clean-up's own cost is the difference"
+                         : "")
+       << "\n";
   }
   json result = {{"kicks", kicks}, {"portraits", inputs_json(ours)}, {"paper", inputs_json(paper)}};
   if (json_out) std::cout << result.dump(2) << std::endl;

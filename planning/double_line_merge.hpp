@@ -13,7 +13,7 @@
 namespace aisketch {
 
 struct DoubleLineOptions {
-  double max_apart_brushes = 2.0;  // centre lines closer than this (pen widths) are one line drawn twice
+  double max_apart_brushes = 2.25;  // centre lines closer than this (pen widths) are one line drawn twice
   double max_angle_deg = 25.0;     // and this near parallel
   double min_end_run_mm = 3.0;     // a doubled stretch at an end of the shorter line is merged from this long
   double min_inner_run_mm = 5.0;   // one inside it only from this long

@@ -219,7 +219,7 @@ TEST(DoubleLineMerge, StrokesToKeepAreNeitherCutNorMoved) {
 }
 
 TEST(DoubleLineMerge, LinesFartherApartCrossingOrFillsAreLeftAlone) {
-  std::vector<Stroke> apart = {straight({10, 10}, {40, 10}), straight({10, 13}, {40, 13})};  // 3 mm > 2 pen widths
+  std::vector<Stroke> apart = {straight({10, 10}, {40, 10}), straight({10, 13}, {40, 13})};  // 3 mm > 2.25 pen widths
   EXPECT_EQ(merge_double_lines(apart, kPen, {}).merges, 0);
   std::vector<Stroke> crossing = {straight({10, 10}, {40, 10}), straight({25, 0}, {25, 20})};
   EXPECT_EQ(merge_double_lines(crossing, kPen, {}).merges, 0);
