@@ -11,6 +11,8 @@
 #include <iostream>
 #include <map>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
@@ -206,6 +208,9 @@ int main(int argc, char** argv) {
   md << "| 0 firmware errors over every corpus plan | " << fw_errors << " | " << (fw_errors == 0 ? "yes" : "no") << " |\n";
   md << "| estimator within 2% of fwsim on every file, without the CPU model | " << fmt(100 * worst, 2) << "% | " << (worst <= 0.02 ? "yes" : "no") << " |\n";
   md << "| estimator within 2% of fwsim on every file, with the CPU model | " << fmt(100 * worst_cpu, 2) << "% | " << (worst_cpu <= 0.02 ? "yes" : "no") << " |\n";
+  // Each missed target with by how much and, from the same figures, why.
+  std::vector<std::string> misses;
+  double vs_naive = -1;
   // Ours against every other variant, per file, then the median; issue 18's target is 0.40× naive.
   for (std::size_t k = 1; k < variants.size(); ++k) {
     std::vector<double> ratio;
@@ -216,6 +221,7 @@ int main(int argc, char** argv) {
     }
     const double m = median(ratio);
     const bool targeted = variants[k].label == "naive";
+    if (targeted) vs_naive = m;
     md << "| firmware time (CPU on) of " << variants[0].label << (targeted ? " ≤ 0.40× " : " against ") << variants[k].label << ", median per file | " << fmt(m, 3)
        << "× | " << (targeted ? (m <= 0.40 ? "yes" : "no") : "(no target)") << " |\n";
   }
@@ -236,9 +242,20 @@ int main(int argc, char** argv) {
       const double m = median(ratio);
       md << "| firmware time (CPU on) of the AiSketcher sketches ≤ 1.10× a lower bound for the firmware, median per file | " << fmt(m, 3)
          << "× (pen down " << fmt(median(down), 3) << "× its bound, pen up " << fmt(median(up), 3) << "×) | " << (m <= 1.10 ? "yes" : "no") << " |\n";
+      if (m > 1.10)
+        misses.push_back("≤ 1.10× the lower bound: missed by " + fmt(m - 1.10, 3) + "×. The pen-down part is " + fmt(median(down), 3) +
+                         "× its bound; the pen-up part " + fmt(median(up), 3) +
+                         "×, since that bound leaves out acceleration and a pen-up move (a lift, a hop of a few millimetres, a drop) spends "
+                         "most of its time accelerating: the gap says more about the bound than about the file.");
       if (!floor_vs_naive.empty()) {
+        const double floor = median(floor_vs_naive);
         md << "| the lower bound of " << variants[0].label << " over naive's firmware time, median per file (the least ratio these strokes allow) | "
-           << fmt(median(floor_vs_naive), 3) << "× | (no target) |\n";
+           << fmt(floor, 3) << "× | (no target) |\n";
+        if (vs_naive > 0.40)
+          misses.push_back("≤ 0.40× naive: missed by " + fmt(vs_naive - 0.40, 3) + "×. It cannot be met with these strokes under the profile's caps: the lower bound of " +
+                           variants[0].label + " is already " + fmt(floor, 3) +
+                           "× naive's time (its pen-down length at the drawing cap takes that long); only fewer pen-down millimetres or a "
+                           "higher drawing cap would reach it.");
       }
     }
   }
@@ -254,6 +271,10 @@ int main(int argc, char** argv) {
       md << "| firmware time (CPU on) of the AiSketcher sketches ≤ 0.85× the per-waypoint G-code of the same plans, median | " << fmt(m, 3) << "× ("
          << fmt(median(by["aisketcher"][variants[0].label])) << " s against " << fmt(median(base)) << " s) | " << (m <= 0.85 ? "yes" : "no") << " |\n";
     }
+  }
+  if (!misses.empty()) {
+    md << "\nMissed, and why:\n\n";
+    for (const std::string& m : misses) md << "- " << m << "\n";
   }
   std::cout << md.str();
   if (!out.empty()) std::ofstream(out) << md.str();
