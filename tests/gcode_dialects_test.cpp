@@ -35,6 +35,28 @@ Trajectory random_drawing(const RobotProfile& profile, uint32_t seed) {
   return t;
 }
 
+// Strokes as portraits are drawn: random walks of short steps that turn a little each time.
+struct WalkShape {
+  double margin_mm;  // start points at least this far inside the paper
+  int strokes, points;
+  double step_min_mm, step_max_mm, max_turn_rad, first_heading_scale;
+};
+
+std::vector<Stroke> random_walks(std::mt19937& rng, const Workcell& cell, const WalkShape& w) {
+  std::uniform_real_distribution<double> u(w.margin_mm, cell.paper_width_mm() - w.margin_mm), v(w.margin_mm, cell.paper_height_mm() - w.margin_mm),
+      step(w.step_min_mm, w.step_max_mm), turn(-w.max_turn_rad, w.max_turn_rad);
+  std::vector<Stroke> strokes(std::size_t(w.strokes));
+  for (Stroke& st : strokes) {
+    Vec2 p(u(rng), v(rng));
+    double heading = turn(rng) * w.first_heading_scale;
+    for (int i = 0; i < w.points; ++i, heading += turn(rng)) {
+      st.points.push_back(p);
+      p += step(rng) * Vec2(std::cos(heading), std::sin(heading));
+    }
+  }
+  return strokes;
+}
+
 class Dialects : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(Dialects, WhatIsWrittenParsesBackToTheWaypoints) {
@@ -163,16 +185,7 @@ TEST(Gcode, FirmwareFourRapidsStayClearOfThePaperAlongTheirJointPath) {
     } else {
       const Workcell cell(profile);
       std::mt19937 rng(seed);
-      std::uniform_real_distribution<double> u(20, cell.paper_width_mm() - 20), v(20, cell.paper_height_mm() - 20), step(1, 4), turn(-0.8, 0.8);
-      std::vector<Stroke> strokes(6);
-      for (Stroke& st : strokes) {
-        Vec2 p(u(rng), v(rng));
-        double heading = turn(rng) * 4;
-        for (int i = 0; i < 12; ++i, heading += turn(rng)) {
-          st.points.push_back(p);
-          p += step(rng) * Vec2(std::cos(heading), std::sin(heading));
-        }
-      }
+      const std::vector<Stroke> strokes = random_walks(rng, cell, {20, 6, 12, 1, 4, 0.8, 4});
       Trajectory t = time_plan_trapezoidal(order_greedy(strokes, cell.home_on_paper()), profile);
       ASSERT_TRUE(solve_joint_angles(t, UarmKinematics(profile)).empty());
       gcode = trajectory_to_gcode(t, profile);
@@ -240,16 +253,7 @@ TEST(Gcode, FirmwareFourDrawnPathStaysWithinThePathToleranceOfTheStrokes) {
   for (const double tolerance : {0.04, kDefaultPathToleranceMm, 0.4}) {
     for (unsigned seed = 1; seed <= 6; ++seed) {
       std::mt19937 rng(seed);
-      std::uniform_real_distribution<double> u(30, cell.paper_width_mm() - 30), v(30, cell.paper_height_mm() - 30), step(0.5, 4), turn(-1.2, 1.2);
-      std::vector<Stroke> strokes(5);
-      for (Stroke& st : strokes) {
-        Vec2 p(u(rng), v(rng));
-        double heading = turn(rng) * 3;
-        for (int i = 0; i < 25; ++i, heading += turn(rng)) {
-          st.points.push_back(p);
-          p += step(rng) * Vec2(std::cos(heading), std::sin(heading));
-        }
-      }
+      const std::vector<Stroke> strokes = random_walks(rng, cell, {30, 5, 25, 0.5, 4, 1.2, 3});
       OptimalTimingOptions o;
       o.max_corner_deviation_mm = tolerance;
       Trajectory t = time_plan_optimal(order_greedy(strokes, cell.home_on_paper()), profile, o);
