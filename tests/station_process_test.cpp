@@ -94,7 +94,7 @@ struct ChildProcess {
 };
 
 TEST(StationProcesses, ServerAndRobotTerminalAsTwoProcessesDrawAJob) {
-  const auto dir = testing::temp_dir("station-two");
+  const testing::ScratchDir dir("station-two");  // before the server: removed after it stops
   ChildProcess server({"serve", "--port", "0", "--json", "-q", "--db", (dir / "jobs.db").string(), "--candidates", "1", "--workers", "1"});
   ASSERT_GT(server.port, 0) << "the server did not print its port";
   const std::string url = "http://127.0.0.1:" + std::to_string(server.port);
@@ -118,11 +118,10 @@ TEST(StationProcesses, ServerAndRobotTerminalAsTwoProcessesDrawAJob) {
   EXPECT_EQ(done["terminal"]["name"], "arm-1");
   EXPECT_EQ(done["progress"]["lines_done"], done["progress"]["lines_total"]);
   EXPECT_EQ(server.stop(), 0);
-  std::filesystem::remove_all(dir);
 }
 
 TEST(StationProcesses, AKilledTerminalResumesFromItsOwnRecordOfTheArm) {
-  const auto dir = testing::temp_dir("station-kill");
+  const testing::ScratchDir dir("station-kill");  // before the server: removed after it stops
   ChildProcess server({"serve", "--port", "0", "--json", "-q", "--db", (dir / "jobs.db").string(), "--candidates", "1", "--workers", "1"});
   ASSERT_GT(server.port, 0);
   const std::string url = "http://127.0.0.1:" + std::to_string(server.port), state = (dir / "arm.json").string();
@@ -169,7 +168,6 @@ TEST(StationProcesses, AKilledTerminalResumesFromItsOwnRecordOfTheArm) {
   EXPECT_EQ(job()["state"], "done");
   EXPECT_FALSE(std::filesystem::exists(state)) << "the record goes with the finished job";
   EXPECT_EQ(server.stop(), 0);
-  std::filesystem::remove_all(dir);
 }
 
 // A station that cannot accept for a moment (here: stopped with SIGSTOP; in use: its accepting thread
@@ -177,7 +175,7 @@ TEST(StationProcesses, AKilledTerminalResumesFromItsOwnRecordOfTheArm) {
 // the connections of a crowd of phones. cpp-httplib's own backlog of 5 let the sixth and later wait
 // for SYN retransmissions, and under load some were dropped.
 TEST(StationProcesses, ConnectionsArrivingWhileTheStationIsBusyAreQueuedAndServed) {
-  const auto dir = testing::temp_dir("station-backlog");
+  const testing::ScratchDir dir("station-backlog");  // before the server: removed after it stops
   ChildProcess server({"serve", "--port", "0", "--json", "-q", "--db", (dir / "jobs.db").string(), "--candidates", "1", "--workers", "1"});
   ASSERT_GT(server.port, 0) << "the server did not print its port";
   ASSERT_EQ(::kill(server.pid, SIGSTOP), 0);
@@ -222,7 +220,7 @@ TEST(StationProcesses, ConnectionsArrivingWhileTheStationIsBusyAreQueuedAndServe
 }
 
 TEST(StationProcesses, TwentyClientsUploadingAtOnceAllGetTheirCandidatesInBoundedMemory) {
-  const auto dir = testing::temp_dir("station-load");
+  const testing::ScratchDir dir("station-load");  // before the server: removed after it stops
   // Twenty uploads at once from one address: within this test's own upload and rate limits.
   ChildProcess server({"serve", "--port", "0", "--json", "-q", "--db", (dir / "jobs.db").string(), "--candidates", "2", "--workers", "2", "--uploads", "20",
                        "--jobs-per-minute", "100"});
@@ -311,7 +309,6 @@ TEST(StationProcesses, TwentyClientsUploadingAtOnceAllGetTheirCandidatesInBounde
   EXPECT_LT(peak_kb, 1024 * 1024) << "server peak memory " << peak_kb / 1024 << " MB";
   std::cout << "station load: " << clients << " clients, server peak RSS " << peak_kb / 1024 << " MB" << std::endl;
   EXPECT_EQ(server.stop(), 0) << "SIGTERM stops the server cleanly";
-  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

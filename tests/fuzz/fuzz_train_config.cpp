@@ -20,11 +20,16 @@
 #endif
 
 extern "C" int AISKETCH_FUZZ_ENTRY(const uint8_t* data, std::size_t size) {
-  static const std::filesystem::path dir = [] {
-    const auto d = std::filesystem::temp_directory_path() / ("aisketch-fuzz-train-" + std::to_string(::getpid()));
-    std::filesystem::create_directories(d / "shared");
-    return d;
-  }();
+  // One scratch folder per process, removed when it exits.
+  static const struct Scratch {
+    std::filesystem::path path = std::filesystem::temp_directory_path() / ("aisketch-fuzz-train-" + std::to_string(::getpid()));
+    Scratch() { std::filesystem::create_directories(path / "shared"); }
+    ~Scratch() {
+      std::error_code ec;
+      std::filesystem::remove_all(path, ec);
+    }
+  } scratch;
+  const std::filesystem::path& dir = scratch.path;
   const std::string path = (dir / "config.json").string();
   std::ofstream(path, std::ios::binary | std::ios::trunc).write(reinterpret_cast<const char*>(data), std::streamsize(size));
   try {
