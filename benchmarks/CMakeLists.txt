@@ -16,7 +16,7 @@ target_compile_definitions(bench_vision PRIVATE AISKETCH_BENCH_DATA_DIR="${AISKE
 
 add_executable(bench_kernels bench_kernels.cpp ${PROJECT_SOURCE_DIR}/tests/support/synthetic_sketches.cpp)
 target_include_directories(bench_kernels PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(bench_kernels PRIVATE aisketch_planning aisketch_vision aisketch_solvers opencv_imgproc opencv_ximgproc benchmark::benchmark)
+target_link_libraries(bench_kernels PRIVATE aisketch_planning aisketch_robot aisketch_vision aisketch_solvers opencv_imgproc opencv_ximgproc benchmark::benchmark)
 target_compile_definitions(bench_kernels PRIVATE AISKETCH_BENCH_DATA_DIR="${AISKETCH_DATA_DIR}")
 
 add_executable(bench_strokes bench_strokes.cpp)

@@ -1,5 +1,6 @@
 // Google Benchmark microbenchmarks of the planner's hot kernels: skeleton extraction of a portrait,
-// the ordering's pen-up move cost, the TOPP-RA timing pass of a stroke, the FCL pose check, and the
+// the ordering's pen-up move costs (the planner's and firmware 4.x's, direct and prepared as the
+// search uses them), the TOPP-RA timing pass of a stroke, the FCL pose check, and the
 // FDoG synthesizer. Run with scripts/bench (or directly).
 #include <benchmark/benchmark.h>
 
@@ -10,6 +11,7 @@
 #include "kinematics/workcell.hpp"
 #include "planning/raster_input.hpp"
 #include "planning/thinning_tracer.hpp"
+#include "robot/firmware_pen_up_cost.hpp"
 #include "solvers/greedy_order.hpp"
 #include "solvers/move_cost.hpp"
 #include "solvers/optimal_timing.hpp"
@@ -45,6 +47,32 @@ void BM_PenUpMoveCost(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_PenUpMoveCost);
+
+void BM_FirmwarePenUpMoveCost(benchmark::State& state) {
+  const FirmwarePenUpCost cost(profile());
+  double u = 1;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(cost(Vec2(u, 20), Vec2(140 - u, 130)));
+    u = u > 130 ? 1 : u + 0.37;
+  }
+}
+BENCHMARK(BM_FirmwarePenUpMoveCost);
+
+// The search's form of a cost: prepared for 400 stroke ends, evaluated between them.
+void prepared_cost_loop(benchmark::State& state, const MoveCost& cost) {
+  std::vector<Vec2> ends;
+  for (int i = 0; i < 400; ++i) ends.emplace_back(5 + (i * 37) % 150, 5 + (i * 53) % 150);
+  const std::unique_ptr<MoveCost> fast = cost.prepared(ends);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize((*fast)(ends[i], ends[(i * 7 + 3) % ends.size()]));
+    i = (i + 1) % ends.size();
+  }
+}
+void BM_PenUpMoveCostPrepared(benchmark::State& state) { prepared_cost_loop(state, PenUpTimeCost(profile())); }
+BENCHMARK(BM_PenUpMoveCostPrepared);
+void BM_FirmwarePenUpMoveCostPrepared(benchmark::State& state) { prepared_cost_loop(state, FirmwarePenUpCost(profile())); }
+BENCHMARK(BM_FirmwarePenUpMoveCostPrepared);
 
 void BM_TimingPassOfThePortrait(benchmark::State& state) {
   const Workcell cell(profile());

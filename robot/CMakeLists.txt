@@ -3,6 +3,7 @@ add_library(aisketch_robot STATIC
   firmware_emulator.cpp
   firmware_feeds.cpp
   firmware_interpreter.cpp
+  firmware_pen_up_cost.cpp
   firmware_time_bound.cpp
   firmware_time_estimator.cpp
   gcode_lines.cpp
@@ -17,6 +18,7 @@ add_library(aisketch_robot STATIC
   driver_link.cpp
   stream_session.cpp
   uarm_driver.cpp
+  pen_up_heights.cpp
   rapid_moves.cpp
   uarm_gcode.cpp)
 target_link_libraries(aisketch_robot PUBLIC aisketch_solvers aisketch_kinematics nlohmann_json::nlohmann_json PRIVATE Threads::Threads)

@@ -55,6 +55,8 @@ class GrblPlanner {
   // The caller makes room first with execute_oldest() when full().
   bool add(const std::array<std::int32_t, 3>& target_steps, double feed, const std::array<double, 3>& axis_accel, int tag, double tool_mm = 0);
 
+  // Where the axes stand (absolute steps); only while no block is queued.
+  void set_position(const std::array<std::int32_t, 3>& steps) { position_ = steps; }
   bool full() const { return tail_ == next_head_; }
   bool empty() const { return head_ == tail_; }
   int count() const { return (head_ - tail_ + kSlots) % kSlots; }

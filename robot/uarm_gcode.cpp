@@ -6,6 +6,7 @@
 #include "robot/feedrate.hpp"
 #include "robot/firmware_feeds.hpp"
 #include "robot/gcode_lines.hpp"
+#include "robot/pen_up_heights.hpp"
 #include "robot/rapid_moves.hpp"
 
 namespace aisketch {
@@ -27,9 +28,10 @@ std::string trajectory_to_uarm_gcode(const Trajectory& trajectory, const RobotPr
   for (FirmwareMove& m : moves) {
     for (int k = 0; k < 3; ++k) m.to[k] = std::round(m.to[k] * 100.0) / 100.0;
   }
+  const UarmKinematics arm(profile);
+  place_pen_up_hops(moves, arm, profile);
   // Moves go as G0 where their bent path is safe (pen up) or straight enough (pen down); the first move
   // stays a G1, since it starts from wherever the arm is.
-  const UarmKinematics arm(profile);
   for (std::size_t i = 1; i < moves.size(); ++i) {
     const Vec3& from = moves[i - 1].to;
     moves[i].rapid = moves[i].draw ? rapid_draws_straight(arm, from, moves[i].to, share.bow_mm) : rapid_is_safe(arm, profile, from, moves[i].to);

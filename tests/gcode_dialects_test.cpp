@@ -12,6 +12,7 @@
 #include "robot/firmware_time_estimator.hpp"
 #include "robot/gcode_parser.hpp"
 #include "robot/gcode_writer.hpp"
+#include "robot/pen_up_heights.hpp"
 #include "robot/rapid_moves.hpp"
 #include "solvers/greedy_order.hpp"
 #include "solvers/optimal_timing.hpp"
@@ -94,13 +95,21 @@ TEST_P(Dialects, WhatIsWrittenParsesBackToTheWaypoints) {
         if (s.waypoint) waypoints.push_back(&s);
       ASSERT_LE(path.size(), waypoints.size());
       // Firmware 4.x merges straight runs: its points are waypoints, in order, and every waypoint left
-      // out lies within the merge tolerance of the line that replaced it.
+      // out lies within the merge tolerance of the line that replaced it. Its pen-up hops may cross
+      // at another height, from clearance up to the highest tried (robot/pen_up_heights.hpp).
+      const double clear = profile.paper.z_mm + profile.pen_clearance_mm;
+      const double highest = clear + kPenUpHeightSteps[std::size(kPenUpHeightSteps) - 1];
+      auto written_as = [&](const Vec3& written, const Vec3& planned) {
+        if ((written - planned).norm() < 0.01) return true;
+        const bool same_spot = (written - planned).head<2>().norm() < 0.01;
+        return same_spot && planned.z() >= clear - 0.01 && written.z() >= clear - 0.01 && written.z() <= highest + 0.01;
+      };
       std::size_t w = 0;
       for (std::size_t i = 0; i < path.size(); ++i) {
         const std::size_t from = w;
-        while (w < waypoints.size() && (path[i].tool_mm - waypoints[w]->tool_mm).norm() >= 0.01) ++w;
+        while (w < waypoints.size() && !written_as(path[i].tool_mm, waypoints[w]->tool_mm)) ++w;
         ASSERT_LT(w, waypoints.size()) << "point " << i << " is no waypoint";
-        if (i > 0) {
+        if (i > 0 && path[i].pen_down && path[i - 1].pen_down) {
           const Vec3 a = path[i - 1].tool_mm, b = path[i].tool_mm;
           for (std::size_t k = from; k < w; ++k) {
             const Vec3 p = waypoints[k]->tool_mm;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <fstream>
+#include <optional>
 
 #include <opencv2/core.hpp>
 
@@ -15,6 +16,7 @@
 #include "planning/stroke_filters.hpp"
 #include "planning/stroke_importance.hpp"
 #include "planning/svg_reader.hpp"
+#include "robot/firmware_pen_up_cost.hpp"
 #include "robot/firmware_time_estimator.hpp"
 #include "robot/gcode_writer.hpp"
 #include "solvers/optimal_timing.hpp"
@@ -222,8 +224,14 @@ PlanOutcome order_and_time_strokes(SketchStrokes extracted, const PlanOptions& o
   if (order.mode == OrderMode::Paper && out.format == SketchFormat::Svg) order.mode = OrderMode::File;
   const bool optimal = options.timing == TimingMode::Optimal;
   const PenUpTimeCost cost(options.profile, true, optimal);  // the move time the timing stage will spend
+  // The order minimizes what the arm spends between strokes: firmware 4.x's own time for the pen-up
+  // moves as written, where that model covers the profile; the timing stage's move time otherwise.
+  // (The time budget's probes keep the latter: they add it to the plan's own drawing times.)
+  std::optional<FirmwarePenUpCost> board_cost;
+  if (FirmwarePenUpCost::applies_to(options.profile)) board_cost.emplace(options.profile);
+  const MoveCost& order_cost = board_cost ? static_cast<const MoveCost&>(*board_cost) : cost;
   const auto plan_strokes = [&](std::vector<Stroke> s) {
-    out.plan = clock.run("order", [&] { return order_strokes(std::move(s), cell.home_on_paper(), cost, order, &out.order); });
+    out.plan = clock.run("order", [&] { return order_strokes(std::move(s), cell.home_on_paper(), order_cost, order, &out.order); });
     out.routing = clock.run("route", [&] { return route_pen_up_moves(out.plan, options.profile); });
     out.trajectory = clock.run("time", [&] { return time_plan(out.plan, options, within, &out.warnings); });
   };

@@ -1,6 +1,7 @@
 #include "apps/pipeline/plan_report.hpp"
 
 #include "kinematics/uarm_kinematics.hpp"
+#include "robot/firmware_pen_up_cost.hpp"
 
 namespace aisketch {
 
@@ -56,6 +57,7 @@ nlohmann::json make_plan_report(const PlanOptions& options, const PlanOutcome& o
       {"pen_width_mm", options.profile.pen_width_mm},
       {"extractor", extractor_description(options.extraction.method)},
       {"order", {{"mode", o.order.mode},
+                 {"cost", FirmwarePenUpCost::applies_to(options.profile) ? "firmware 4.10 time of the written pen-up moves" : "planned pen-up move time"},
                  {"pen_up_time_s", o.order.pen_up_cost},
                  {"pen_up_distance_mm", o.order.pen_up_distance},
                  {"lower_bound_s", o.order.bound},

@@ -1,0 +1,216 @@
+#include "robot/firmware_pen_up_cost.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <tuple>
+#include <unordered_map>
+#include <utility>
+
+#include "robot/grbl_planner.hpp"
+#include "robot/rapid_moves.hpp"
+
+namespace aisketch {
+
+namespace {
+
+constexpr double kStepsPerDeg = 80.0;  // 6400 steps per 80° unit
+constexpr double kStepsPerUnit = 6400.0;
+constexpr double kMaxFeed = 100.0;           // units/min
+constexpr double kJunctionDeviation = 0.01;  // units, $11
+constexpr double kAxisAccel = kTravelG0Accel * 3600.0;  // units/min², every axis alike for a G0
+
+std::array<std::int32_t, 3> steps_of(const JointAngles& q) {
+  return {std::int32_t(std::lround(q.lower * kStepsPerDeg)), std::int32_t(std::lround(q.upper * kStepsPerDeg)), std::int32_t(std::lround(q.base * kStepsPerDeg))};
+}
+
+Vec3 units_of(const std::array<std::int32_t, 3>& s) { return Vec3(s[0], s[1], s[2]) / kStepsPerUnit; }
+
+// A G0 block's acceleration along unit direction u (units/min²): the axes share one cap, so the one
+// that moves most sets it.
+double block_accel(const Vec3& u) { return kAxisAccel / u.cwiseAbs().maxCoeff(); }
+
+// Grbl's junction speed² limit between blocks with unit directions `in` and `out`, at acceleration a.
+double junction_sqr(const Vec3& in, const Vec3& out, double a) {
+  const double cos_theta = -in.dot(out);
+  if (cos_theta > 0.999999) return 0.0;
+  const double sin_half = std::sqrt(0.5 * (1.0 - std::max(cos_theta, -0.999999)));
+  return std::max(0.0, a * kJunctionDeviation * sin_half / (1.0 - sin_half));
+}
+
+// The G0 F of a hop of tool_mm over the given joint units: the ceiling, unless a triangle profile at
+// that F would carry the tool faster than the travel speed on average over the hop.
+double hop_feed(double units, double tool_mm, double travel_mm_s) {
+  if (units <= 0 || tool_mm <= 0) return kMaxFeed;
+  const double peak_units_s = std::min(kMaxFeed / 60.0, std::sqrt(kTravelG0Accel * units));
+  const double tool_per_unit = tool_mm / units;
+  if (peak_units_s * tool_per_unit <= travel_mm_s) return kMaxFeed;
+  return std::clamp(travel_mm_s / tool_per_unit * 60.0, 1.0, kMaxFeed);
+}
+
+// Seconds of the lift at a, the hop and the drop at b, from rest to rest, as Grbl plans three blocks
+// in a ring that never fills: junction speeds, a reverse and a forward pass, each block's ramp.
+// Grbl takes a junction's acceleration from the block after it, which makes a move and its reverse
+// differ by a little; the smaller of the two blocks' is taken here, so the cost is symmetric as the
+// ordering needs.
+double lift_hop_drop_seconds(const FirmwarePenUpCost::End& a, const FirmwarePenUpCost::End& b, double tool_mm, double travel_mm_s) {
+  struct Block {
+    double length, accel, nominal_sqr, entry_sqr;
+  };
+  const double lift_nominal_sqr = kMaxFeed * kMaxFeed;
+  std::array<Block, 3> blocks{};
+  int n = 0;
+  if (a.length > 0) blocks[std::size_t(n++)] = {a.length, a.accel, lift_nominal_sqr, 0.0};
+  const bool hop = a.raised_steps != b.raised_steps;
+  const Vec3 d = b.raised - a.raised;
+  const double hop_length = hop ? d.norm() : 0.0;
+  if (hop) {
+    const Vec3 u = d / hop_length;
+    const double f = hop_feed(hop_length, tool_mm, travel_mm_s), accel = block_accel(u);
+    double entry = 0;
+    if (a.length > 0) entry = std::min({junction_sqr(a.up, u, std::min(accel, a.accel)), f * f, lift_nominal_sqr});
+    blocks[std::size_t(n++)] = {hop_length, accel, f * f, entry};
+    if (b.length > 0) blocks[std::size_t(n++)] = {b.length, b.accel, lift_nominal_sqr, std::min({junction_sqr(u, -b.up, std::min(accel, b.accel)), f * f, lift_nominal_sqr})};
+  } else if (b.length > 0) {
+    // Up and straight back down: a reversal, which Grbl takes from a stop.
+    blocks[std::size_t(n++)] = {b.length, b.accel, lift_nominal_sqr, 0.0};
+  }
+  // Reverse pass from a stop after the last block, then the forward pass from a stop before the first.
+  double exit_sqr = 0;
+  for (int k = n - 1; k >= 0; --k) {
+    Block& blk = blocks[std::size_t(k)];
+    blk.entry_sqr = std::min(blk.entry_sqr, exit_sqr + 2 * blk.accel * blk.length);
+    exit_sqr = blk.entry_sqr;
+  }
+  if (n > 0) blocks[0].entry_sqr = 0;
+  for (int k = 0; k + 1 < n; ++k) {
+    const Block& blk = blocks[std::size_t(k)];
+    Block& next = blocks[std::size_t(k + 1)];
+    next.entry_sqr = std::min(next.entry_sqr, blk.entry_sqr + 2 * blk.accel * blk.length);
+  }
+  double minutes = 0, top = 0;
+  for (int k = 0; k < n; ++k) {
+    const Block& blk = blocks[std::size_t(k)];
+    const double exit = k + 1 < n ? std::sqrt(blocks[std::size_t(k + 1)].entry_sqr) : 0.0;
+    minutes += grbl_block_minutes(blk.length, blk.entry_sqr, exit, blk.nominal_sqr, blk.accel, top);
+  }
+  return 60.0 * minutes;
+}
+
+// FirmwarePenUpCost between a fixed set of points: each point's end computed once, and each pair's
+// cost remembered (for up to kCachedEnds points; the search asks for the same pairs again and again).
+class PreparedFirmwarePenUpCost final : public MoveCost {
+ public:
+  static constexpr std::size_t kCachedEnds = 1024;  // 8 MB of remembered pairs at most
+
+  PreparedFirmwarePenUpCost(const FirmwarePenUpCost& cost, const std::vector<Vec2>& points) : cost_(cost) {
+    index_.reserve(points.size());
+    for (const Vec2& p : points) {
+      if (index_.try_emplace(key(p), ends_.size()).second) {
+        ends_.push_back(cost.end(p));
+        points_.push_back(p);
+      }
+    }
+    if (ends_.size() <= kCachedEnds) pairs_.assign(ends_.size() * ends_.size(), -1.0);
+  }
+  double operator()(const Vec2& a, const Vec2& b) const override {
+    const auto ia = index_.find(key(a)), ib = index_.find(key(b));
+    if (ia == index_.end() || ib == index_.end()) return cost_(a, b);
+    const std::size_t i = std::min(ia->second, ib->second), j = std::max(ia->second, ib->second);
+    if (pairs_.empty()) return cost_.between(points_[i], ends_[i], points_[j], ends_[j]);
+    double& c = pairs_[i * ends_.size() + j];
+    if (c < 0) c = cost_.between(points_[i], ends_[i], points_[j], ends_[j]);
+    return c;
+  }
+  double lower_bound(double d) const override { return cost_.lower_bound(d); }
+
+ private:
+  using Key = std::pair<uint64_t, uint64_t>;
+  struct KeyHash {
+    std::size_t operator()(const Key& k) const { return std::size_t(k.first * 0x9E3779B97F4A7C15ull ^ (k.second + 0x7F4A7C159E3779B9ull + (k.first << 6))); }
+  };
+  static Key key(const Vec2& p) {
+    Key k;
+    const double x = p.x() == 0.0 ? 0.0 : p.x(), y = p.y() == 0.0 ? 0.0 : p.y();  // −0 and +0 are one point
+    std::memcpy(&k.first, &x, sizeof x);
+    std::memcpy(&k.second, &y, sizeof y);
+    return k;
+  }
+  const FirmwarePenUpCost& cost_;
+  std::unordered_map<Key, std::size_t, KeyHash> index_;
+  std::vector<FirmwarePenUpCost::End> ends_;
+  std::vector<Vec2> points_;
+  mutable std::vector<double> pairs_;  // −1: not yet asked for
+};
+
+}  // namespace
+
+FirmwarePenUpCost::FirmwarePenUpCost(const RobotProfile& profile)
+    : cell_(profile), kin_(profile), travel_mm_s_(profile.motion.travel_speed_mm_s.value), clearance_mm_(profile.pen_clearance_mm) {
+  // The shortest lift over a grid of the paper.
+  double shortest = 1e9;
+  for (int i = 0; i <= 8; ++i) {
+    for (int j = 0; j <= 8; ++j) {
+      const End e = end(Vec2(cell_.paper_width_mm() * i / 8.0, cell_.paper_height_mm() * j / 8.0));
+      if (e.reachable) shortest = std::min(shortest, e.length);
+    }
+  }
+  min_lift_units_ = shortest < 1e9 ? shortest : 0.0;
+  // The most tool travel per joint unit: short steps in eight directions over the same grid.
+  double most = 0;
+  for (int i = 0; i <= 8; ++i) {
+    for (int j = 0; j <= 8; ++j) {
+      const Vec2 p(cell_.paper_width_mm() * i / 8.0, cell_.paper_height_mm() * j / 8.0);
+      const auto q0 = kin_.inverse(cell_.paper_to_robot(p, clearance_mm_));
+      if (!q0) continue;
+      for (int k = 0; k < 8; ++k) {
+        const Vec2 step = 2.0 * Vec2(std::cos(k * M_PI / 4), std::sin(k * M_PI / 4));
+        const auto q1 = kin_.inverse(cell_.paper_to_robot(p + step, clearance_mm_));
+        if (!q1) continue;
+        const double units = std::sqrt(std::pow(q1->base - q0->base, 2) + std::pow(q1->lower - q0->lower, 2) + std::pow(q1->upper - q0->upper, 2)) / 80.0;
+        if (units > 0) most = std::max(most, step.norm() / units);
+      }
+    }
+  }
+  mm_per_unit_ = most > 0 ? most : 1e9;
+}
+
+// The move runs from rest to rest along at least a lift, a drop and the fewest joint units the
+// distance allows, at no more than √3 times the G0 acceleration along its path (the axis moving
+// most sets a block's) and the G0's top speed; a tenth off for the grid the extremes come from.
+double FirmwarePenUpCost::lower_bound(double d) const {
+  const double units = 2.0 * min_lift_units_ + d / mm_per_unit_;
+  const double a = std::sqrt(3.0) * kTravelG0Accel, v = kMaxFeed / 60.0;  // units/s², units/s
+  return 0.9 * (units <= v * v / a ? 2.0 * std::sqrt(units / a) : units / v + v / a);
+}
+
+FirmwarePenUpCost::End FirmwarePenUpCost::end(const Vec2& p) const {
+  End e;
+  const auto q0 = kin_.inverse(cell_.paper_to_robot(p)), q1 = kin_.inverse(cell_.paper_to_robot(p, clearance_mm_));
+  if (!q0 || !q1) return e;
+  e.reachable = true;
+  e.raised_steps = steps_of(*q1);
+  e.raised = units_of(e.raised_steps);
+  const Vec3 lift = e.raised - units_of(steps_of(*q0));
+  e.length = lift.norm();
+  if (e.length > 0) {
+    e.up = lift / e.length;
+    e.accel = block_accel(e.up);
+  }
+  return e;
+}
+
+double FirmwarePenUpCost::between(const Vec2& a, const End& ea, const Vec2& b, const End& eb) const {
+  if (!ea.reachable || !eb.reachable) return 0.0;
+  // One direction for both, so that rounding cannot tell a move from its reverse.
+  const bool swap = std::tie(eb.raised_steps, eb.length) < std::tie(ea.raised_steps, ea.length);
+  return swap ? lift_hop_drop_seconds(eb, ea, (b - a).norm(), travel_mm_s_) : lift_hop_drop_seconds(ea, eb, (a - b).norm(), travel_mm_s_);
+}
+
+double FirmwarePenUpCost::operator()(const Vec2& a, const Vec2& b) const { return between(a, end(a), b, end(b)); }
+
+std::unique_ptr<MoveCost> FirmwarePenUpCost::prepared(const std::vector<Vec2>& points) const {
+  return std::make_unique<PreparedFirmwarePenUpCost>(*this, points);
+}
+
+}  // namespace aisketch
