@@ -144,12 +144,16 @@ double ink_outside_silhouette(const cv::Mat& sketch, const cv::Mat& classes) {
   return all > 0 ? cv::countNonZero(ink & ~grown) / double(all) : 0.0;
 }
 
-// At most `limit` photos of each set (0: all), in corpus order; only the held-out ones if asked.
-std::vector<Photo> take_photos(const std::vector<Photo>& all, int limit, const HeldOutSplit& split, bool held_out_only) {
+// At most `limit` photos of each set (0: all), in corpus order; only the held-out ones, or only the
+// tuning ones (the rest), if asked.
+std::vector<Photo> take_photos(const std::vector<Photo>& all, int limit, const HeldOutSplit& split, bool held_out_only, bool tuning_only) {
   std::vector<Photo> photos;
   std::map<bool, int> taken;
-  for (const Photo& p : all)
-    if ((!held_out_only || split.held_out(p.photo)) && (limit == 0 || taken[p.aligned_set]++ < limit)) photos.push_back(p);
+  for (const Photo& p : all) {
+    const bool held = split.held_out(p.photo);
+    if ((held_out_only && !held) || (tuning_only && held)) continue;
+    if (limit == 0 || taken[p.aligned_set]++ < limit) photos.push_back(p);
+  }
   return photos;
 }
 
@@ -168,6 +172,7 @@ std::vector<Variant> load_variants(const std::string& ablations, const std::vect
     po.open_filled_eyes = po.open_filled_eyes && full;
     po.drop_background_ink = po.drop_background_ink && full;
     po.drop_outside_ink = po.drop_outside_ink && full;
+    if (!full) po.texture_dash_px = 0;
     const bool own_front = !po.fill_padding || po.alignment.outside_blur_px != AlignmentSpec{}.outside_blur_px;
     Variant v{name, description, std::make_unique<PortraitPipeline>(po, std::move(s)), {}, own_front};
     if (full && !w.brows.empty()) v.pipeline->set_brow_sketcher(BrowSynthesizer::load(w.brows));
@@ -198,7 +203,8 @@ std::vector<Variant> load_variants(const std::string& ablations, const std::vect
     adain(name, "decoder " + fs::path(path).filename().string() + ", brows from the photo, post-processing", path, true);
   }
   if (post_ablation) {
-    PortraitOptions no_padding, no_eyes, no_background, no_outside, network_brows, global_brows;
+    PortraitOptions no_padding, no_eyes, no_background, no_outside, network_brows, global_brows, no_dashes;
+    no_dashes.texture_dash_px = 0;
     network_brows.brows = BrowSource::network;
     global_brows.brows = BrowSource::global;
     no_padding.fill_padding = false;
@@ -209,6 +215,7 @@ std::vector<Variant> load_variants(const std::string& ablations, const std::vect
     adain("full-keeping-background-ink", "full model without dropping ink beside the person", w.model, true, no_background);
     adain("full-no-padding-fill", "full model without filling the photo's padding", w.model, true, no_padding);
     adain("full-keeping-beyond-photo", "full model without blurring, or dropping the ink of, the crop beyond the photo", w.model, true, no_outside);
+    adain("full-keeping-texture-dashes", "full model without dropping the short dashes of hair and clothes texture", w.model, true, no_dashes);
     adain("full-no-eye-redraw", "full model without redrawing filled eyes", w.model, true, no_eyes);
     adain("full-network-brows", "full model with the local eyebrow network's brows (thinned) instead of the photo's", w.model, true, network_brows);
     adain("full-global-brows", "full model with the brows as the decoder drew them", w.model, true, global_brows);
@@ -349,7 +356,7 @@ std::string report(const std::vector<Variant>& variants, const std::vector<Photo
   const auto every = [](const PhotoRow&) { return true; };
   const int n_held = int(std::count_if(prows.begin(), prows.end(), held));
   summary = nlohmann::json::object();
-  md << "## Held-out quarter (" << n_held << " photos no training saw)\n\n" << table(variants, prows, held, summary["held_out"]) << "\n";
+  if (n_held > 0) md << "## Held-out quarter (" << n_held << " photos no training saw)\n\n" << table(variants, prows, held, summary["held_out"]) << "\n";
   if (n_held > 0) {
     const Medians m = medians_of(variants.back(), prows, held);
     md << "Targets (issue 19), " << variants.back().name << " on the held-out quarter:\n\n"
@@ -359,7 +366,8 @@ std::string report(const std::vector<Variant>& variants, const std::vector<Photo
        << target_line("drawing time on the arm × the paper's sketch", m.time, 1.15, false, 2) << "\n"
        << target_line("ink outside the silhouette on plain backgrounds, %", 100 * m.outside_plain, 1.0, false, 2) << "\n\n";
   }
-  if (int(prows.size()) > n_held) md << "## All " << prows.size() << " photos\n\n" << table(variants, prows, every, summary["all"]) << "\n";
+  if (n_held == 0) md << "## Tuning split (" << prows.size() << " photos, none held out)\n\n" << table(variants, prows, every, summary["tuning"]) << "\n";
+  else if (int(prows.size()) > n_held) md << "## All " << prows.size() << " photos\n\n" << table(variants, prows, every, summary["all"]) << "\n";
   const auto in_set = [&](bool aligned) { return std::count_if(photos.begin(), photos.end(), [&](const Photo& p) { return p.aligned_set == aligned; }); };
   md << photos.size() << " photos (" << in_set(true) << " aligned by the paper, " << in_set(false)
      << " in the photo's framing). Medians of per-photo values; ×paper is ours over the paper's sketch of the same photo. F: centre lines at 3 px after an "
@@ -380,7 +388,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> models;
   std::string grid_variant = "full";
   int limit = 0, threads = 2, grid_photos = 12;
-  bool held_out_only = false, xdog = true, json_out = false, post_ablation = false;
+  bool held_out_only = false, tuning_only = false, xdog = true, json_out = false, post_ablation = false;
   app.add_option("--shared", shared)->capture_default_str();
   app.add_option("--out", out, "Write the Markdown report here (and a .json beside it)");
   app.add_option("--grid", grid, "Write the picture grid of held-out photos here: photo | paper | ours (the --grid-variant) | our planned drawing");
@@ -389,9 +397,10 @@ int main(int argc, char** argv) {
   app.add_option("--ablations", ablations, "Folder with the ablation decoders: base, consistency, global, compositional (.safetensors, or training runs with model.safetensors)");
   app.add_option("--model", models, "Also measure this decoder (NAME=PATH or PATH), with the full model's brows and post-processing; repeatable");
   app.add_option("--split", split_path, "The held-out split")->capture_default_str();
-  app.add_flag("--held-out-only", held_out_only, "Measure only the held-out quarter");
+  auto* held_flag = app.add_flag("--held-out-only", held_out_only, "Measure only the held-out quarter");
+  app.add_flag("--tuning-only", tuning_only, "Measure only the photos outside the held-out quarter (to tune on)")->excludes(held_flag);
   app.add_flag("!--no-xdog", xdog, "Skip the classical synthesizer");
-  app.add_flag("--post-ablation", post_ablation, "Also measure the full model without the padding fill, without the filled-eye redraw and without dropping ink beside the person");
+  app.add_flag("--post-ablation", post_ablation, "Also measure the full model without the padding fill, without the filled-eye redraw, without dropping ink beside the person or texture dashes, and with the other brows");
   app.add_option("--limit", limit, "Use at most this many photos of each set (0: all)");
   app.add_option("--threads", threads)->capture_default_str();
   app.add_flag("--json", json_out, "Print the summary as JSON instead of Markdown");
@@ -410,7 +419,7 @@ int main(int argc, char** argv) {
     std::cerr << "error: no AiSketcher photos under '" << shared << "/corpus/aisketcher'" << std::endl;
     return 2;
   }
-  const std::vector<Photo> photos = take_photos(all, limit, split, held_out_only);
+  const std::vector<Photo> photos = take_photos(all, limit, split, held_out_only, tuning_only);
   std::vector<std::string> style_sketches;
   for (const Photo& p : all)
     if (!split.held_out(p.paper)) style_sketches.push_back(p.paper.string());

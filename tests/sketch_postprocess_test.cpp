@@ -95,6 +95,56 @@ TEST(SketchPostprocess, InkBesideThePersonIsDroppedAndInkOnThemKept) {
   EXPECT_EQ(drop_background_ink(sketch, empty_classes), 0) << "no parsing: nothing is known to be beside the person";
 }
 
+// Random strokes of random lengths over a region (the hair, say) and beside it: exactly the strokes
+// no longer than the limit and mostly inside the region go; long ones, and short ones outside, stay.
+TEST(SketchPostprocess, ShortDashesOfARegionsTextureAreDroppedAndLongStrokesKept) {
+  cv::RNG rng(19);
+  int dropped_total = 0, kept_short = 0, kept_long = 0;
+  for (int trial = 0; trial < 30; ++trial) {
+    cv::Mat region(300, 240, CV_8UC1, cv::Scalar(0));
+    cv::rectangle(region, {20, 20}, {220, 150}, cv::Scalar(255), -1);
+    const int limit = rng.uniform(10, 50);
+    cv::Mat sketch(region.size(), CV_8UC1, cv::Scalar(255)), expected;
+    cv::Mat dash_ink = cv::Mat::zeros(region.size(), CV_8UC1);
+    int dashes = 0;
+    for (int k = 0; k < 15; ++k) {
+      cv::Mat one(region.size(), CV_8UC1, cv::Scalar(255));
+      const int reach = k % 2 ? limit : 70;  // half of them about as short as the limit
+      const cv::Point a(rng.uniform(5, 235), rng.uniform(5, 295)), b = a + cv::Point(rng.uniform(-reach, reach), rng.uniform(-reach, reach));
+      cv::line(one, a, b, cv::Scalar(0), 3);
+      cv::Mat grown_ink, existing = sketch < 128;
+      cv::dilate(one < 128, grown_ink, cv::Mat(), {-1, -1}, 2);
+      if (cv::countNonZero(grown_ink & existing) > 0) continue;  // each stroke its own component
+      const cv::Rect box = cv::boundingRect(one < 128);
+      const int total = cv::countNonZero(one < 128), inside = cv::countNonZero((one < 128) & region);
+      if (std::abs(inside - 0.5 * total) < 0.1 * total || std::abs(std::max(box.width, box.height) - limit) < 2) continue;  // borderline
+      sketch.setTo(0, one < 128);
+      const bool dash = std::max(box.width, box.height) <= limit && inside > 0.5 * total;
+      if (dash) ++dashes, dash_ink.setTo(255, one < 128);
+      else if (std::max(box.width, box.height) <= limit) ++kept_short;
+      else ++kept_long;
+    }
+    expected = sketch.clone();
+    expected.setTo(255, dash_ink);
+    EXPECT_EQ(drop_texture_dashes(sketch, region, limit), dashes) << trial;
+    EXPECT_EQ(cv::norm(sketch, expected, cv::NORM_L1), 0.0) << trial << ": exactly the short strokes in the region went";
+    dropped_total += dashes;
+  }
+  EXPECT_GT(dropped_total, 30);
+  EXPECT_GT(kept_short, 10) << "short strokes outside the region were tried";
+  EXPECT_GT(kept_long, 30);
+  // A region mask at another size is scaled to the sketch's; no region or no limit changes nothing.
+  cv::Mat sketch(100, 100, CV_8UC1, cv::Scalar(255));
+  cv::line(sketch, {40, 40}, {50, 45}, cv::Scalar(0), 3);
+  cv::Mat half(50, 50, CV_8UC1, cv::Scalar(255));
+  cv::Mat s = sketch.clone();
+  EXPECT_EQ(drop_texture_dashes(s, cv::Mat(), 40), 0);
+  EXPECT_EQ(drop_texture_dashes(s, half, 0), 0);
+  EXPECT_EQ(cv::countNonZero(s != sketch), 0);
+  EXPECT_EQ(drop_texture_dashes(s, half, 40), 1);
+  EXPECT_EQ(cv::countNonZero(s < 128), 0);
+}
+
 TEST(SketchPostprocess, InkBeyondThePhotoIsDropped) {
   cv::Mat sketch(100, 80, CV_8UC1, cv::Scalar(255));
   cv::line(sketch, {0, 50}, {79, 50}, cv::Scalar(0), 3);  // crosses into the band beyond the photo

@@ -147,6 +147,9 @@ PortraitResult PortraitPipeline::synthesize(PortraitResult r) const {
       c.brows_replaced = int(brows[0].has_value()) + int(brows[1].has_value());
       if (!hair.empty()) c.sketch = fuse_hair_style(c.sketch, hair, r.classes);
       if (options_.drop_background_ink) c.background_strokes_dropped = drop_background_ink(c.sketch, r.classes);
+      if (options_.texture_dash_px > 0) {
+        c.texture_dashes_dropped = drop_texture_dashes(c.sketch, class_mask(r.classes, {kHair, kCloth}), options_.texture_dash_px);
+      }
       if (options_.drop_outside_ink) c.outside_ink_dropped_px = drop_ink_outside_photo(c.sketch, r.outside_photo);
       if (options_.open_filled_eyes) c.eyes_opened = open_filled_eyes(c.sketch, *r.aligned_landmarks);
       if (options_.renew_eyeballs) c.eyeballs_renewed = renew_eyeballs(c.sketch, *r.aligned_landmarks);

@@ -60,6 +60,9 @@ struct PortraitOptions {
   bool renew_eyeballs = true;
   bool open_filled_eyes = true;  // an eye synthesis filled with ink is redrawn as lids and a pupil
   bool drop_background_ink = true;  // ink beside the person, not on them (a kept backdrop's edges), is dropped
+  // Dashes of hair and clothes texture no longer than this (aligned-face pixels, about 9 mm drawn)
+  // are dropped (sketch_postprocess.hpp); 0 keeps them. Tuned on the training split (docs/benchmarks.md).
+  int texture_dash_px = 40;
   bool drop_outside_ink = true;  // ink where the aligned crop lies beyond the photo is dropped
   bool fill_padding = true;    // fill flat padding at the photo's edge (photo_padding.hpp) before detection
   BackgroundMode background = BackgroundMode::automatic;
@@ -74,6 +77,7 @@ struct PortraitCandidate {
   int eyeballs_renewed = 0;
   int eyes_opened = 0;  // filled eyes redrawn as lids and a pupil
   int background_strokes_dropped = 0;  // ink components beside the person
+  int texture_dashes_dropped = 0;      // short dashes in the hair and clothes
   int outside_ink_dropped_px = 0;      // ink where the crop lies beyond the photo
   int specks_removed = 0;
   int brows_replaced = 0;  // brows drawn by options.brows (not global): 0, 1 or 2

@@ -109,6 +109,32 @@ int drop_background_ink(cv::Mat& sketch, const cv::Mat& classes, int grow_px, do
   return dropped;
 }
 
+int drop_texture_dashes(cv::Mat& sketch, const cv::Mat& region, int max_extent_px, double inside_share) {
+  if (region.empty() || sketch.empty() || max_extent_px <= 0) return 0;
+  cv::Mat in = region;
+  if (in.size() != sketch.size()) cv::resize(region, in, sketch.size(), 0, 0, cv::INTER_NEAREST);
+  cv::Mat labels, stats, centroids, ink = sketch < 128;
+  const int n = cv::connectedComponentsWithStats(ink, labels, stats, centroids, 8, CV_32S);
+  std::vector<int> inside(std::size_t(n), 0);
+  for (int y = 0; y < labels.rows; ++y) {
+    const int* l = labels.ptr<int>(y);
+    const uint8_t* r = in.ptr<uint8_t>(y);
+    for (int x = 0; x < labels.cols; ++x)
+      if (l[x] > 0 && r[x]) ++inside[std::size_t(l[x])];
+  }
+  std::vector<uchar> drop(std::size_t(n), 0);
+  int dropped = 0;
+  for (int k = 1; k < n; ++k) {
+    const bool short_dash = std::max(stats.at<int>(k, cv::CC_STAT_WIDTH), stats.at<int>(k, cv::CC_STAT_HEIGHT)) <= max_extent_px;
+    if (short_dash && inside[std::size_t(k)] > inside_share * stats.at<int>(k, cv::CC_STAT_AREA)) drop[std::size_t(k)] = 1, ++dropped;
+  }
+  if (dropped == 0) return 0;
+  const cv::Mat before = ink.clone();
+  clear_labelled(ink, labels, drop);
+  sketch.setTo(255, before != ink);
+  return dropped;
+}
+
 int drop_ink_outside_photo(cv::Mat& sketch, const cv::Mat& outside) {
   if (outside.empty() || sketch.empty()) return 0;
   cv::Mat mask = outside;

@@ -41,6 +41,12 @@ cv::Mat grown_person_mask(const cv::Mat& classes, cv::Size size, int grow_px);
 // many components were dropped.
 int drop_background_ink(cv::Mat& sketch, const cv::Mat& classes, int grow_px = 10, double outside_share = 0.9);
 
+// Short dashes in the texture of a region (the knit or print of clothes, the strands of hair): 8-connected
+// ink components no longer than max_extent_px on either side of their bounding box, with more than
+// `inside_share` of their pixels in `region` (255 there, any size: resized to the sketch's). The
+// paper draws such regions by their outlines and a few long strokes. Returns how many were dropped.
+int drop_texture_dashes(cv::Mat& sketch, const cv::Mat& region, int max_extent_px, double inside_share = 0.5);
+
 // Ink where the aligned crop lies beyond the photo (`outside`, 255 there, from align_face): what is
 // drawn there was never photographed. Returns how many ink pixels were cleared.
 int drop_ink_outside_photo(cv::Mat& sketch, const cv::Mat& outside);

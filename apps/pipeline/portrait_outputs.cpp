@@ -30,6 +30,10 @@ void add_portrait_flags(CLI::App* cmd, PortraitFlags& f) {
       ->check(CLI::Range(0.25, 4.0))
       ->capture_default_str();
   cmd->add_option("--sketch-threshold", f.sketch_threshold, "Binarization of the synthesized sketch (0..1)")->check(CLI::Range(0.0, 1.0))->capture_default_str();
+  cmd->add_option("--texture-dashes", f.texture_dash_px,
+                  "Drop the dashes of hair and clothes texture up to this long, in aligned-face pixels (40: about 9 mm drawn; 0: keep them)")
+      ->check(CLI::Range(0, 1000))
+      ->capture_default_str();
 }
 
 namespace {
@@ -75,6 +79,7 @@ std::unique_ptr<PortraitPipeline> make_portrait_pipeline(const PortraitFlags& f)
   if (const std::string cache = cache_dir(); !cache.empty()) options.detector.model_cache_dir = cache + "/dlib";
   options.alternatives = f.alternatives;
   options.threshold = f.sketch_threshold;
+  options.texture_dash_px = f.texture_dash_px;
   options.background = parse_background_mode(f.background);
   options.brows = f.local_brows ? parse_brow_source(f.brows_from) : BrowSource::global;
   if (f.synth != "auto" && f.synth != "adain" && f.synth != "xdog") throw InputError("--synth must be 'auto', 'adain' or 'xdog', not '" + f.synth + "'");
@@ -129,7 +134,7 @@ nlohmann::json portrait_report(const std::string& photo, const PortraitPipeline&
   for (std::size_t i = 0; i < r.candidates.size(); ++i) {
     const auto& c = r.candidates[i];
     const double ink = 1.0 - double(cv::countNonZero(c.sketch)) / double(c.sketch.total());
-    candidates.push_back({{"file", "sketch_" + std::to_string(i + 1) + ".png"}, {"style", c.style}, {"ink_fraction", ink}, {"eyeballs_renewed", c.eyeballs_renewed}, {"eyes_opened", c.eyes_opened}, {"background_strokes_dropped", c.background_strokes_dropped}, {"outside_photo_ink_dropped_px", c.outside_ink_dropped_px}, {"specks_removed", c.specks_removed}, {"brows_replaced", c.brows_replaced}});
+    candidates.push_back({{"file", "sketch_" + std::to_string(i + 1) + ".png"}, {"style", c.style}, {"ink_fraction", ink}, {"eyeballs_renewed", c.eyeballs_renewed}, {"eyes_opened", c.eyes_opened}, {"background_strokes_dropped", c.background_strokes_dropped}, {"texture_dashes_dropped", c.texture_dashes_dropped}, {"outside_photo_ink_dropped_px", c.outside_ink_dropped_px}, {"specks_removed", c.specks_removed}, {"brows_replaced", c.brows_replaced}});
   }
   nlohmann::json j = {{"photo", photo},
                       {"synthesizer", pipeline.synthesizer().name()},

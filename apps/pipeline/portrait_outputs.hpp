@@ -19,7 +19,8 @@ struct PortraitFlags {
   int alternatives = 1;
   std::string synth = "auto";  // adain when its weights and encoder are found, else xdog (with one warning)
   std::string landmarks_model = FaceDetectorOptions{}.shape_predictor_path;
-  double sketch_threshold = 0.5;
+  double sketch_threshold = PortraitOptions{}.threshold;
+  int texture_dash_px = PortraitOptions{}.texture_dash_px;  // 0 keeps the dashes of hair and clothes texture
   std::string background = "auto";                      // keep, remove, or auto (remove only a cluttered one)
   double synth_scale = AdainSynthesizerOptions{}.scale;  // adain: the photo enlarged by this for synthesis
   std::string hair_style;             // a style number (1-based) or a sketch image; empty: no style fusion
