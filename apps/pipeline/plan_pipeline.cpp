@@ -77,9 +77,11 @@ double seconds_on_arm(const Trajectory& t, const RobotProfile& profile) {
 // probe is a whole fast plan: order, routing, timing.) The arm takes longer than the plan's own timing,
 // and by more when fewer, farther apart strokes are kept (2-13% on portraits at 45 s, where the whole
 // drawing's ratio is about 1): so the fit is made twice, the second time with the probes scaled by the
-// arm's time over the probe's on the first fit's strokes.
+// arm's time over the probe's on the first fit's strokes, those strokes planned as the final plan
+// will be (its order mode and `final_cost`, which may be the firmware's own).
 std::vector<Stroke> strokes_within_budget(const std::vector<Stroke>& strokes, const std::optional<SketchRaster>& frame, const PlanOptions& options,
-                                          const OrderOptions& order, const MoveCost& cost, Vec2 home, double budget_s, TimeBudgetReport* report) {
+                                          const OrderOptions& order, const MoveCost& cost, const MoveCost& final_cost, Vec2 home, double budget_s,
+                                          TimeBudgetReport* report) {
   OrderOptions fast = order;
   if (fast.mode != OrderMode::File && fast.mode != OrderMode::Paper) fast.mode = OrderMode::Greedy;
   fast.compute_bound = false;
@@ -113,7 +115,12 @@ std::vector<Stroke> strokes_within_budget(const std::vector<Stroke>& strokes, co
   };
   TimeBudgetReport first;
   std::vector<Stroke> kept = fit(1.0, &first);
-  const Trajectory probe = fast_plan(kept);
+  OrderOptions final_order = order;
+  final_order.compute_bound = false;
+  final_order.progress = {};
+  Plan final_plan = order_strokes(kept, home, final_cost, final_order);
+  route_pen_up_moves(final_plan, options.profile);
+  const Trajectory probe = time_plan(final_plan, options, {}, nullptr);
   const double to_arm = first.fitted_s > 0 ? seconds_on_arm(probe, options.profile) / first.fitted_s : 1.0;  // the arm over the probe
   if (std::abs(to_arm - 1.0) <= 1e-3) {
     if (report) *report = first;
@@ -247,7 +254,7 @@ PlanOutcome order_and_time_strokes(SketchStrokes extracted, const PlanOptions& o
       TimeBudgetReport report;
       std::vector<Stroke> kept;
       try {
-        kept = clock.run("budget", [&] { return strokes_within_budget(all, frame, options, order, cost, cell.home_on_paper(), aim_s, &report); });
+        kept = clock.run("budget", [&] { return strokes_within_budget(all, frame, options, order, cost, order_cost, cell.home_on_paper(), aim_s, &report); });
       } catch (const LimitError&) {
         if (attempt == 0) throw;
         break;  // aiming lower left too little: the last plan stands, over the budget (warned below)
