@@ -2,13 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <tuple>
 #include <unordered_map>
 #include <utility>
 
 #include "robot/grbl_planner.hpp"
 #include "robot/rapid_moves.hpp"
+#include "solvers/point_key.hpp"
 
 namespace aisketch {
 
@@ -106,7 +106,7 @@ class PreparedFirmwarePenUpCost final : public MoveCost {
   PreparedFirmwarePenUpCost(const FirmwarePenUpCost& cost, const std::vector<Vec2>& points) : cost_(cost) {
     index_.reserve(points.size());
     for (const Vec2& p : points) {
-      if (index_.try_emplace(key(p), ends_.size()).second) {
+      if (index_.try_emplace(point_key(p), ends_.size()).second) {
         ends_.push_back(cost.end(p));
         points_.push_back(p);
       }
@@ -114,7 +114,7 @@ class PreparedFirmwarePenUpCost final : public MoveCost {
     if (ends_.size() <= kCachedEnds) pairs_.assign(ends_.size() * ends_.size(), -1.0);
   }
   double operator()(const Vec2& a, const Vec2& b) const override {
-    const auto ia = index_.find(key(a)), ib = index_.find(key(b));
+    const auto ia = index_.find(point_key(a)), ib = index_.find(point_key(b));
     if (ia == index_.end() || ib == index_.end()) return cost_(a, b);
     const std::size_t i = std::min(ia->second, ib->second), j = std::max(ia->second, ib->second);
     if (pairs_.empty()) return cost_.between(points_[i], ends_[i], points_[j], ends_[j]);
@@ -125,19 +125,8 @@ class PreparedFirmwarePenUpCost final : public MoveCost {
   double lower_bound(double d) const override { return cost_.lower_bound(d); }
 
  private:
-  using Key = std::pair<uint64_t, uint64_t>;
-  struct KeyHash {
-    std::size_t operator()(const Key& k) const { return std::size_t(k.first * 0x9E3779B97F4A7C15ull ^ (k.second + 0x7F4A7C159E3779B9ull + (k.first << 6))); }
-  };
-  static Key key(const Vec2& p) {
-    Key k;
-    const double x = p.x() == 0.0 ? 0.0 : p.x(), y = p.y() == 0.0 ? 0.0 : p.y();  // −0 and +0 are one point
-    std::memcpy(&k.first, &x, sizeof x);
-    std::memcpy(&k.second, &y, sizeof y);
-    return k;
-  }
   const FirmwarePenUpCost& cost_;
-  std::unordered_map<Key, std::size_t, KeyHash> index_;
+  std::unordered_map<PointKey, std::size_t, PointKeyHash> index_;
   std::vector<FirmwarePenUpCost::End> ends_;
   std::vector<Vec2> points_;
   mutable std::vector<double> pairs_;  // −1: not yet asked for

@@ -3,9 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <cstring>
 #include <unordered_map>
 #include <utility>
+
+#include "solvers/point_key.hpp"
 
 namespace aisketch {
 
@@ -43,30 +44,18 @@ class PreparedPenUpTimeCost final : public MoveCost {
  public:
   PreparedPenUpTimeCost(const PenUpTimeCost& cost, const std::vector<Vec2>& points) : cost_(cost) {
     poses_.reserve(points.size());
-    for (const Vec2& p : points) poses_.try_emplace(key(p), cost.end_pose(p));
+    for (const Vec2& p : points) poses_.try_emplace(point_key(p), cost.end_pose(p));
   }
   double operator()(const Vec2& a, const Vec2& b) const override {
-    const auto ia = poses_.find(key(a)), ib = poses_.find(key(b));
+    const auto ia = poses_.find(point_key(a)), ib = poses_.find(point_key(b));
     if (ia == poses_.end() || ib == poses_.end()) return cost_(a, b);
     return cost_.between(a, ia->second, b, ib->second);
   }
   double lower_bound(double d) const override { return cost_.lower_bound(d); }
 
  private:
-  using Key = std::pair<uint64_t, uint64_t>;
-  struct KeyHash {
-    std::size_t operator()(const Key& k) const { return std::size_t(k.first * 0x9E3779B97F4A7C15ull ^ (k.second + 0x7F4A7C159E3779B9ull + (k.first << 6))); }
-  };
-  static Key key(const Vec2& p) {
-    Key k;
-    const double x = p.x() == 0.0 ? 0.0 : p.x(), y = p.y() == 0.0 ? 0.0 : p.y();  // −0 and +0 are one point
-    std::memcpy(&k.first, &x, sizeof x);
-    std::memcpy(&k.second, &y, sizeof y);
-    return k;
-  }
-
   const PenUpTimeCost& cost_;
-  std::unordered_map<Key, PenUpTimeCost::EndPose, KeyHash> poses_;
+  std::unordered_map<PointKey, PenUpTimeCost::EndPose, PointKeyHash> poses_;
 };
 
 }  // namespace
