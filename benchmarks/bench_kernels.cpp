@@ -38,24 +38,17 @@ void BM_SkeletonStrokes(benchmark::State& state) {
 }
 BENCHMARK(BM_SkeletonStrokes)->Unit(benchmark::kMillisecond);
 
-void BM_PenUpMoveCost(benchmark::State& state) {
-  const PenUpTimeCost cost(profile());
+// A cost between points swept across the paper, each pair new.
+void direct_cost_loop(benchmark::State& state, const MoveCost& cost) {
   double u = 1;
   for (auto _ : state) {
     benchmark::DoNotOptimize(cost(Vec2(u, 20), Vec2(140 - u, 130)));
     u = u > 130 ? 1 : u + 0.37;
   }
 }
+void BM_PenUpMoveCost(benchmark::State& state) { direct_cost_loop(state, PenUpTimeCost(profile())); }
 BENCHMARK(BM_PenUpMoveCost);
-
-void BM_FirmwarePenUpMoveCost(benchmark::State& state) {
-  const FirmwarePenUpCost cost(profile());
-  double u = 1;
-  for (auto _ : state) {
-    benchmark::DoNotOptimize(cost(Vec2(u, 20), Vec2(140 - u, 130)));
-    u = u > 130 ? 1 : u + 0.37;
-  }
-}
+void BM_FirmwarePenUpMoveCost(benchmark::State& state) { direct_cost_loop(state, FirmwarePenUpCost(profile())); }
 BENCHMARK(BM_FirmwarePenUpMoveCost);
 
 // The search's form of a cost: prepared for 400 stroke ends, evaluated between them.
