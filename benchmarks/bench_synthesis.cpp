@@ -8,6 +8,7 @@
 // silhouette grown by 10 px. Medians on the held-out quarter (data/splits/aisketcher.json: no training
 // saw those photos or sketches) and on all photos. Renders a picture grid of held-out photos
 // (photo | paper | ours | our planned drawing).
+#include <array>
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
@@ -24,6 +25,7 @@
 #include "apps/pipeline/plan_pipeline.hpp"
 #include "benchmarks/report_format.hpp"
 #include "core/ink_mask.hpp"
+#include "core/ink_thinning.hpp"
 #include "io/image_file.hpp"
 #include "kinematics/workcell.hpp"
 #include "planning/stroke_renderer.hpp"
@@ -144,6 +146,56 @@ double ink_outside_silhouette(const cv::Mat& sketch, const cv::Mat& classes) {
   return all > 0 ? cv::countNonZero(ink & ~grown) / double(all) : 0.0;
 }
 
+// Where the paper's centre lines go without one of ours within kLineTolerancePx, and ours without
+// one of the paper's, both in our frame: each side's line pixels and those unmatched, by the region our parsing put them in (the person's outline is
+// the band of kOutlineBandPx either side of the silhouette's edge, before the class is looked at).
+nlohmann::json missed_by_region(const cv::Mat& ours, const cv::Mat& paper_in_ours, const cv::Mat& parsed) {
+  constexpr double kLineTolerancePx = 3.0;
+  cv::Mat classes = parsed;
+  if (classes.size() != ours.size()) cv::resize(parsed, classes, ours.size(), 0, 0, cv::INTER_NEAREST);
+  constexpr int kOutlineBandPx = 6;
+  const cv::Mat theirs = thin_ink(paper_in_ours < 128), mine = thin_ink(ours < 128);
+  cv::Mat dist;
+  cv::distanceTransform(mine == 0, dist, cv::DIST_L2, 3);
+  const cv::Mat person = grown_person_mask(classes, ours.size(), 0);
+  cv::Mat edge_dist_in, edge_dist_out;
+  cv::distanceTransform(person, edge_dist_in, cv::DIST_L2, 3);
+  cv::distanceTransform(~person, edge_dist_out, cv::DIST_L2, 3);
+  auto region = [&](int y, int x) -> const char* {
+    const float to_edge = person.at<uint8_t>(y, x) ? edge_dist_in.at<float>(y, x) : edge_dist_out.at<float>(y, x);
+    if (to_edge <= kOutlineBandPx) return "outline";
+    switch (classes.at<uint8_t>(y, x)) {
+      case kBackground: return "background";
+      case kHair: case kHat: return "hair";
+      case kNeck: case kCloth: case kNecklace: return "neck_cloth";
+      case kFirstEye: case kSecondEye: case kGlasses: return "eyes";
+      case kFirstBrow: case kSecondBrow: return "brows";
+      case kNose: return "nose";
+      case kMouth: case kUpperLip: case kLowerLip: return "mouth";
+      default: return "face";
+    }
+  };
+  cv::Mat dist_theirs;
+  cv::distanceTransform(theirs == 0, dist_theirs, cv::DIST_L2, 3);
+  std::map<std::string, std::array<int, 4>> counts;  // region → paper's line pixels, those missed, our line pixels, those stray
+  for (int y = 0; y < theirs.rows; ++y)
+    for (int x = 0; x < theirs.cols; ++x) {
+      if (theirs.at<uint8_t>(y, x)) {
+        auto& c = counts[region(y, x)];
+        ++c[0];
+        if (dist.at<float>(y, x) > kLineTolerancePx) ++c[1];
+      }
+      if (mine.at<uint8_t>(y, x)) {
+        auto& c = counts[region(y, x)];
+        ++c[2];
+        if (dist_theirs.at<float>(y, x) > kLineTolerancePx) ++c[3];
+      }
+    }
+  nlohmann::json out = nlohmann::json::object();
+  for (const auto& [name, c] : counts) out[name] = {{"paper_px", c[0]}, {"missed_px", c[1]}, {"ours_px", c[2]}, {"stray_px", c[3]}};
+  return out;
+}
+
 // At most `limit` photos of each set (0: all), in corpus order; only the held-out ones, or only the
 // tuning ones (the rest), if asked.
 std::vector<Photo> take_photos(const std::vector<Photo>& all, int limit, const HeldOutSplit& split, bool held_out_only, bool tuning_only) {
@@ -157,10 +209,33 @@ std::vector<Photo> take_photos(const std::vector<Photo>& all, int limit, const H
   return photos;
 }
 
+// The full model's post-processing as --full-option KEY=VALUE sets it, for tuning sweeps on the
+// tuning photos; throws, naming the key or value, on anything else.
+PortraitOptions full_options(const std::vector<std::string>& settings) {
+  PortraitOptions po;
+  for (const std::string& kv : settings) {
+    const auto eq = kv.find('=');
+    const std::string key = kv.substr(0, eq), value = eq == std::string::npos ? "" : kv.substr(eq + 1);
+    double v = 0;
+    try {
+      std::size_t used = 0;
+      v = std::stod(value, &used);
+      if (used != value.size()) throw std::invalid_argument(value);
+    } catch (const std::exception&) {
+      throw std::invalid_argument("--full-option '" + kv + "': the value must be a number");
+    }
+    if (key == "threshold" && v > 0 && v < 1) po.threshold = v;
+    else if (key == "min-speck" && v >= 0) po.min_speck_px = int(v);
+    else if (key == "texture-dashes" && v >= 0) po.texture_dash_px = int(v);
+    else throw std::invalid_argument("--full-option '" + kv + "': the key must be threshold (0..1), min-speck or texture-dashes (px, >= 0)");
+  }
+  return po;
+}
+
 // xdog, then the AdaIN ablations found under `ablations`, the decoders of --model, then the full
 // model; AdaIN variants use the paper's training-split sketches as their style.
 std::vector<Variant> load_variants(const std::string& ablations, const std::vector<std::string>& models, const std::vector<std::string>& style_sketches,
-                                   int threads, bool xdog, bool post_ablation) {
+                                   int threads, bool xdog, bool post_ablation, const PortraitOptions& full_post) {
   const SynthesisWeights w = find_synthesis_weights();
   std::vector<Variant> variants;
   auto adain = [&](const std::string& name, const std::string& description, const std::string& model, bool full, PortraitOptions po = {}) {
@@ -220,7 +295,7 @@ std::vector<Variant> load_variants(const std::string& ablations, const std::vect
     adain("full-network-brows", "full model with the local eyebrow network's brows (thinned) instead of the photo's", w.model, true, network_brows);
     adain("full-global-brows", "full model with the brows as the decoder drew them", w.model, true, global_brows);
   }
-  adain("full", "full model: committed decoder (paired supervision), brows from the photo, post-processing", w.model, true);
+  adain("full", "full model: committed decoder (paired supervision), brows from the photo, post-processing", w.model, true, full_post);
   return variants;
 }
 
@@ -281,6 +356,7 @@ nlohmann::json measure_photo(const Photo& ph, bool held_out, std::vector<Variant
       cv::warpAffine(paper, in_ours, back, sketch.size(), cv::INTER_NEAREST, cv::BORDER_CONSTANT, cv::Scalar(255));
       prow.paper_outside_share = ink_outside_silhouette(in_ours, pre.classes);
       row["paper"]["ink_outside_silhouette"] = prow.paper_outside_share;
+      row[v.name]["missed_by_region"] = missed_by_region(sketch, in_ours, pre.classes);
     }
     v.rows.push_back(std::move(vr));
   }
@@ -385,7 +461,7 @@ int main(int argc, char** argv) {
   CLI::App app{"Synthesis benchmark against the AiSketcher paper's sketches"};
   std::string shared = std::getenv("AISKETCH_SHARED") ? std::getenv("AISKETCH_SHARED") : "../shared", out, ablations, grid;
   std::string split_path = std::string(AISKETCH_BENCH_DATA_DIR) + "/splits/aisketcher.json";
-  std::vector<std::string> models;
+  std::vector<std::string> models, full_settings;
   std::string grid_variant = "full";
   int limit = 0, threads = 2, grid_photos = 12;
   bool held_out_only = false, tuning_only = false, xdog = true, json_out = false, post_ablation = false;
@@ -401,6 +477,7 @@ int main(int argc, char** argv) {
   app.add_flag("--tuning-only", tuning_only, "Measure only the photos outside the held-out quarter (to tune on)")->excludes(held_flag);
   app.add_flag("!--no-xdog", xdog, "Skip the classical synthesizer");
   app.add_flag("--post-ablation", post_ablation, "Also measure the full model without the padding fill, without the filled-eye redraw, without dropping ink beside the person or texture dashes, and with the other brows");
+  app.add_option("--full-option", full_settings, "Run the full model with this post-processing setting, KEY=VALUE: threshold, min-speck, texture-dashes (repeatable; for sweeps on --tuning-only)");
   app.add_option("--limit", limit, "Use at most this many photos of each set (0: all)");
   app.add_option("--threads", threads)->capture_default_str();
   app.add_flag("--json", json_out, "Print the summary as JSON instead of Markdown");
@@ -425,7 +502,7 @@ int main(int argc, char** argv) {
     if (!split.held_out(p.paper)) style_sketches.push_back(p.paper.string());
   std::vector<Variant> variants;
   try {
-    variants = load_variants(ablations, models, style_sketches, threads, xdog, post_ablation);
+    variants = load_variants(ablations, models, style_sketches, threads, xdog, post_ablation, full_options(full_settings));
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << std::endl;
     return 2;

@@ -6,14 +6,15 @@
 #include <cstdlib>
 #include <stdexcept>
 
+#include "robot/firmware_constants.hpp"
 #include "robot/firmware_vocabulary.hpp"
 
 namespace aisketch {
 
 namespace {
 
-constexpr double kStepsPerDeg = 80.0;
-constexpr double kG1MaxFeed = 100.0;
+using firmware::kStepsPerDeg;
+constexpr double kG1MaxFeed = firmware::kMaxFeed;
 constexpr double kBaseAccelCap = 1.3;  // units/s², G1 only
 constexpr unsigned kMinPieces = 10;
 constexpr double kPiecesPerMmPerFeed = 30.0;

@@ -18,6 +18,7 @@
 #include "core/geometry.hpp"
 #include "kinematics/robot_profile.hpp"
 #include "kinematics/uarm_kinematics.hpp"
+#include "robot/firmware_constants.hpp"
 
 namespace aisketch {
 
@@ -89,7 +90,7 @@ class FirmwareInterpreter {
   std::array<std::int32_t, 3> steps_{0, 0, 0};
   Vec3 commanded_;
   double g0_accel_;
-  double junction_deviation_ = 0.01;
+  double junction_deviation_ = firmware::kJunctionDeviation;
   double feed_ = 0.0;
   int modal_motion_ = -1;
   bool inches_ = false, relative_ = false, motors_on_ = true;

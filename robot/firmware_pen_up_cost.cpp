@@ -6,6 +6,7 @@
 #include <unordered_map>
 #include <utility>
 
+#include "robot/firmware_constants.hpp"
 #include "robot/grbl_planner.hpp"
 #include "robot/rapid_moves.hpp"
 #include "solvers/point_key.hpp"
@@ -14,12 +15,14 @@ namespace aisketch {
 
 namespace {
 
-constexpr double kStepsPerDeg = 80.0;  // 6400 steps per 80° unit
-constexpr double kStepsPerUnit = 6400.0;
-constexpr double kMaxFeed = 100.0;           // units/min
-constexpr double kJunctionDeviation = 0.01;  // units, $11
+using firmware::kJunctionDeviation;
+using firmware::kMaxFeed;
+using firmware::kStepsPerDeg;
+using firmware::kStepsPerUnit;
 constexpr double kAxisAccel = kTravelG0Accel * 3600.0;  // units/min², every axis alike for a G0
 
+// Steps from the zero angles, rounded. Only differences of them are used, so the power-up pose the
+// board counts from (FirmwareInterpreter) drops out, up to a step.
 std::array<std::int32_t, 3> steps_of(const JointAngles& q) {
   return {std::int32_t(std::lround(q.lower * kStepsPerDeg)), std::int32_t(std::lround(q.upper * kStepsPerDeg)), std::int32_t(std::lround(q.base * kStepsPerDeg))};
 }
@@ -136,31 +139,26 @@ class PreparedFirmwarePenUpCost final : public MoveCost {
 
 FirmwarePenUpCost::FirmwarePenUpCost(const RobotProfile& profile)
     : cell_(profile), kin_(profile), travel_mm_s_(profile.motion.travel_speed_mm_s.value), clearance_mm_(profile.pen_clearance_mm) {
-  // The shortest lift over a grid of the paper.
-  double shortest = 1e9;
-  for (int i = 0; i <= 8; ++i) {
-    for (int j = 0; j <= 8; ++j) {
-      const End e = end(Vec2(cell_.paper_width_mm() * i / 8.0, cell_.paper_height_mm() * j / 8.0));
-      if (e.reachable) shortest = std::min(shortest, e.length);
-    }
-  }
-  min_lift_units_ = shortest < 1e9 ? shortest : 0.0;
-  // The most tool travel per joint unit: short steps in eight directions over the same grid.
-  double most = 0;
+  // Over a 9 × 9 grid of the paper: the shortest lift, and the most tool travel per joint unit
+  // (short steps in eight directions at clearance height).
+  double shortest = 1e9, most = 0;
   for (int i = 0; i <= 8; ++i) {
     for (int j = 0; j <= 8; ++j) {
       const Vec2 p(cell_.paper_width_mm() * i / 8.0, cell_.paper_height_mm() * j / 8.0);
+      const End e = end(p);
+      if (e.reachable) shortest = std::min(shortest, e.length);
       const auto q0 = kin_.inverse(cell_.paper_to_robot(p, clearance_mm_));
       if (!q0) continue;
       for (int k = 0; k < 8; ++k) {
         const Vec2 step = 2.0 * Vec2(std::cos(k * M_PI / 4), std::sin(k * M_PI / 4));
         const auto q1 = kin_.inverse(cell_.paper_to_robot(p + step, clearance_mm_));
         if (!q1) continue;
-        const double units = std::sqrt(std::pow(q1->base - q0->base, 2) + std::pow(q1->lower - q0->lower, 2) + std::pow(q1->upper - q0->upper, 2)) / 80.0;
+        const double units = std::sqrt(std::pow(q1->base - q0->base, 2) + std::pow(q1->lower - q0->lower, 2) + std::pow(q1->upper - q0->upper, 2)) / firmware::kDegPerUnit;
         if (units > 0) most = std::max(most, step.norm() / units);
       }
     }
   }
+  min_lift_units_ = shortest < 1e9 ? shortest : 0.0;
   mm_per_unit_ = most > 0 ? most : 1e9;
 }
 

@@ -20,7 +20,7 @@ class FirmwareRun {
  public:
   FirmwareRun(const RobotProfile& profile, const FirmwareModel& model)
       : model_(model), interpreter_(profile, model.start_mm.value_or(profile.home_mm), model.g0_accel),
-        planner_(GrblPlanner::Settings{model.junction_deviation, {1e5, 1e5, 1e5}, 6400.0}, [this](const ExecutedBlock& b) { on_executed(b); }) {}
+        planner_(GrblPlanner::Settings{model.junction_deviation, {1e5, 1e5, 1e5}, firmware::kStepsPerUnit}, [this](const ExecutedBlock& b) { on_executed(b); }) {}
 
   void run(const std::string& text) {
     std::istringstream in(text);

@@ -26,7 +26,7 @@ struct FirmwareCpu {
 };
 
 struct FirmwareModel {
-  double junction_deviation = 0.01;  // units, $11 on a fresh board
+  double junction_deviation = firmware::kJunctionDeviation;  // units, $11
   double g0_accel = 10.0;            // units/s², $120–$122 on a fresh board; M204 A changes it
   FirmwareCpu cpu;                   // zero: the board plans infinitely fast
   int window = 0;                    // 0: the host streams ahead and the ring stays full

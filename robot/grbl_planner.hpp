@@ -12,6 +12,8 @@
 #include <cstdint>
 #include <functional>
 
+#include "robot/firmware_constants.hpp"
+
 namespace aisketch {
 
 struct GrblBlock {
@@ -43,9 +45,9 @@ class GrblPlanner {
   static constexpr int kSlots = 18;  // BLOCK_BUFFER_SIZE of the Swift Pro build; one slot stays empty
 
   struct Settings {
-    double junction_deviation = 0.01;                 // units ($11)
+    double junction_deviation = firmware::kJunctionDeviation;  // units ($11)
     std::array<double, 3> max_rate{1e5, 1e5, 1e5};    // units/min per axis ($110–$112)
-    double steps_per_unit = 6400.0;                   // $100–$102
+    double steps_per_unit = firmware::kStepsPerUnit;  // $100–$102
   };
 
   explicit GrblPlanner(Settings settings, std::function<void(const ExecutedBlock&)> on_executed);

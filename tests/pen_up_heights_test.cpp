@@ -7,18 +7,13 @@
 
 #include "robot/pen_up_heights.hpp"
 #include "robot/rapid_moves.hpp"
-#include "tests/support/test_paths.hpp"
+#include "tests/support/default_arm_fixture.hpp"
 
 namespace aisketch {
 namespace {
 
-class PenUpHeights : public ::testing::Test {
+class PenUpHeights : public testing::DefaultArm {
  protected:
-  RobotProfile profile = load_robot_profile(testing::default_profile());
-  UarmKinematics arm{profile};
-  double paper = profile.paper.z_mm;
-  double clear = profile.paper.z_mm + profile.pen_clearance_mm;
-
   // A stroke ending at a, a hop at heights h1 (over a) and h2 (over b), and a stroke starting at b.
   std::vector<FirmwareMove> hop(const Vec2& a, const Vec2& b, double h1, double h2) const {
     auto at = [&](const Vec2& p, double z) { return Vec3(std::round(p.x() * 100) / 100, std::round(p.y() * 100) / 100, std::round(z * 100) / 100); };

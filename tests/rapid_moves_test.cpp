@@ -7,7 +7,7 @@
 
 #include "kinematics/workcell.hpp"
 #include "robot/rapid_moves.hpp"
-#include "tests/support/test_paths.hpp"
+#include "tests/support/default_arm_fixture.hpp"
 
 namespace aisketch {
 namespace {
@@ -30,12 +30,8 @@ Walk walk(const UarmKinematics& arm, const RobotProfile& profile, const Vec3& a,
   return w;
 }
 
-class RapidMoves : public ::testing::Test {
+class RapidMoves : public testing::DefaultArm {
  protected:
-  RobotProfile profile = load_robot_profile(testing::default_profile());
-  UarmKinematics arm{profile};
-  double paper = profile.paper.z_mm;
-  double clear = profile.paper.z_mm + profile.pen_clearance_mm;
   Vec3 centre{(profile.paper.x_mm[0] + profile.paper.x_mm[1]) / 2, (profile.paper.y_mm[0] + profile.paper.y_mm[1]) / 2, profile.paper.z_mm};
 };
 

@@ -1,5 +1,6 @@
 #include "vision/sketch_postprocess.hpp"
 
+#include <algorithm>
 #include <vector>
 
 #include <opencv2/imgproc.hpp>
@@ -86,53 +87,57 @@ cv::Mat grown_person_mask(const cv::Mat& classes, cv::Size size, int grow_px) {
   return person;
 }
 
-int drop_background_ink(cv::Mat& sketch, const cv::Mat& classes, int grow_px, double outside_share) {
-  if (classes.empty() || sketch.empty()) return 0;
-  const cv::Mat person = grown_person_mask(classes, sketch.size(), grow_px);
-  cv::Mat labels, ink = sketch < 128;
-  const int n = cv::connectedComponents(ink, labels, 8, CV_32S);
-  std::vector<int> total(std::size_t(n), 0), outside(std::size_t(n), 0);
+namespace {
+
+// Per label of `labels` (n of them, 0 the paper): how many of its pixels `mask` marks.
+std::vector<int> labelled_pixels_in(const cv::Mat& labels, int n, const cv::Mat& mask) {
+  std::vector<int> count(std::size_t(n), 0);
   for (int y = 0; y < labels.rows; ++y) {
     const int* l = labels.ptr<int>(y);
-    const uint8_t* p = person.ptr<uint8_t>(y);
+    const uint8_t* m = mask.ptr<uint8_t>(y);
     for (int x = 0; x < labels.cols; ++x)
-      if (l[x] > 0) ++total[std::size_t(l[x])], outside[std::size_t(l[x])] += p[x] == 0;
+      if (l[x] > 0 && m[x]) ++count[std::size_t(l[x])];
   }
-  std::vector<uchar> drop(std::size_t(n), 0);
-  int dropped = 0;
-  for (int k = 1; k < n; ++k)
-    if (outside[std::size_t(k)] > outside_share * total[std::size_t(k)]) drop[std::size_t(k)] = 1, ++dropped;
+  return count;
+}
+
+// Clears from the sketch the ink components marked in `drop`; returns how many that is.
+int clear_components(cv::Mat& sketch, const cv::Mat& labels, const std::vector<uchar>& drop) {
+  const int dropped = int(std::count(drop.begin(), drop.end(), uchar(1)));
   if (dropped == 0) return 0;
+  cv::Mat ink = sketch < 128;
   const cv::Mat before = ink.clone();
   clear_labelled(ink, labels, drop);
   sketch.setTo(255, before != ink);
   return dropped;
 }
 
+}  // namespace
+
+int drop_background_ink(cv::Mat& sketch, const cv::Mat& classes, int grow_px, double outside_share) {
+  if (classes.empty() || sketch.empty()) return 0;
+  const cv::Mat person = grown_person_mask(classes, sketch.size(), grow_px);
+  cv::Mat labels, stats, centroids;
+  const int n = cv::connectedComponentsWithStats(sketch < 128, labels, stats, centroids, 8, CV_32S);
+  const std::vector<int> outside = labelled_pixels_in(labels, n, person == 0);
+  std::vector<uchar> drop(std::size_t(n), 0);
+  for (int k = 1; k < n; ++k) drop[std::size_t(k)] = outside[std::size_t(k)] > outside_share * stats.at<int>(k, cv::CC_STAT_AREA);
+  return clear_components(sketch, labels, drop);
+}
+
 int drop_texture_dashes(cv::Mat& sketch, const cv::Mat& region, int max_extent_px, double inside_share) {
   if (region.empty() || sketch.empty() || max_extent_px <= 0) return 0;
   cv::Mat in = region;
   if (in.size() != sketch.size()) cv::resize(region, in, sketch.size(), 0, 0, cv::INTER_NEAREST);
-  cv::Mat labels, stats, centroids, ink = sketch < 128;
-  const int n = cv::connectedComponentsWithStats(ink, labels, stats, centroids, 8, CV_32S);
-  std::vector<int> inside(std::size_t(n), 0);
-  for (int y = 0; y < labels.rows; ++y) {
-    const int* l = labels.ptr<int>(y);
-    const uint8_t* r = in.ptr<uint8_t>(y);
-    for (int x = 0; x < labels.cols; ++x)
-      if (l[x] > 0 && r[x]) ++inside[std::size_t(l[x])];
-  }
+  cv::Mat labels, stats, centroids;
+  const int n = cv::connectedComponentsWithStats(sketch < 128, labels, stats, centroids, 8, CV_32S);
+  const std::vector<int> inside = labelled_pixels_in(labels, n, in);
   std::vector<uchar> drop(std::size_t(n), 0);
-  int dropped = 0;
   for (int k = 1; k < n; ++k) {
     const bool short_dash = std::max(stats.at<int>(k, cv::CC_STAT_WIDTH), stats.at<int>(k, cv::CC_STAT_HEIGHT)) <= max_extent_px;
-    if (short_dash && inside[std::size_t(k)] > inside_share * stats.at<int>(k, cv::CC_STAT_AREA)) drop[std::size_t(k)] = 1, ++dropped;
+    drop[std::size_t(k)] = short_dash && inside[std::size_t(k)] > inside_share * stats.at<int>(k, cv::CC_STAT_AREA);
   }
-  if (dropped == 0) return 0;
-  const cv::Mat before = ink.clone();
-  clear_labelled(ink, labels, drop);
-  sketch.setTo(255, before != ink);
-  return dropped;
+  return clear_components(sketch, labels, drop);
 }
 
 int drop_ink_outside_photo(cv::Mat& sketch, const cv::Mat& outside) {

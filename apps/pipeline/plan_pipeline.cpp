@@ -85,10 +85,16 @@ std::vector<Stroke> strokes_within_budget(const std::vector<Stroke>& strokes, co
   OrderOptions fast = order;
   if (fast.mode != OrderMode::File && fast.mode != OrderMode::Paper) fast.mode = OrderMode::Greedy;
   fast.compute_bound = false;
-  const auto fast_plan = [&](const std::vector<Stroke>& candidate) {
-    Plan p = order_strokes(candidate, home, cost, fast);
-    route_pen_up_moves(p, options.profile);
-    return time_plan(p, options, {}, nullptr);
+  // Ordered under a cost, routed and timed, as the final plan will be but unclocked.
+  struct Planned {
+    Plan plan;
+    Trajectory trajectory;
+  };
+  const auto plan_of = [&](std::vector<Stroke> candidate, const MoveCost& c, const OrderOptions& o, OrderStats* stats) {
+    Planned p{order_strokes(std::move(candidate), home, c, o, stats), {}};
+    route_pen_up_moves(p.plan, options.profile);
+    p.trajectory = time_plan(p.plan, options, {}, nullptr);
+    return p;
   };
   const auto subset = [&](const std::vector<std::size_t>& which) {
     std::vector<Stroke> c;
@@ -99,12 +105,11 @@ std::vector<Stroke> strokes_within_budget(const std::vector<Stroke>& strokes, co
   AdditiveTime additive;
   {
     OrderStats stats;
-    Plan whole = order_strokes(strokes, home, cost, fast, &stats);
-    route_pen_up_moves(whole, options.profile);
-    additive = additive_time_of(whole, time_plan(whole, options, {}, nullptr), stats.pen_up_cost);
+    const Planned whole = plan_of(strokes, cost, fast, &stats);
+    additive = additive_time_of(whole.plan, whole.trajectory, stats.pen_up_cost);
   }
   const auto plan_seconds = [&](const std::vector<std::size_t>& which) {
-    if (!additive.valid()) return fast_plan(subset(which)).duration();
+    if (!additive.valid()) return plan_of(subset(which), cost, fast, nullptr).trajectory.duration();
     OrderStats stats;
     order_strokes(subset(which), home, cost, fast, &stats);
     return additive.seconds(which, stats.pen_up_cost);
@@ -118,10 +123,8 @@ std::vector<Stroke> strokes_within_budget(const std::vector<Stroke>& strokes, co
   OrderOptions final_order = order;
   final_order.compute_bound = false;
   final_order.progress = {};
-  Plan final_plan = order_strokes(kept, home, final_cost, final_order);
-  route_pen_up_moves(final_plan, options.profile);
-  const Trajectory probe = time_plan(final_plan, options, {}, nullptr);
-  const double to_arm = first.fitted_s > 0 ? seconds_on_arm(probe, options.profile) / first.fitted_s : 1.0;  // the arm over the probe
+  const Planned probe = plan_of(kept, final_cost, final_order, nullptr);
+  const double to_arm = first.fitted_s > 0 ? seconds_on_arm(probe.trajectory, options.profile) / first.fitted_s : 1.0;  // the arm over the probe
   if (std::abs(to_arm - 1.0) <= 1e-3) {
     if (report) *report = first;
     return kept;

@@ -1,0 +1,15 @@
+// The uArm Swift Pro 4.10 board's fixed numbers that every model of it (interpreter, Grbl planner,
+// time estimator, pen-up cost) must share: the joint step scale, the feed ceiling and the fresh
+// board's junction deviation. Units: the firmware's joint unit is 80° (6400 steps); feeds are
+// units/min.
+#pragma once
+
+namespace aisketch::firmware {
+
+constexpr double kStepsPerDeg = 80.0;           // steps of each joint's motor per degree
+constexpr double kDegPerUnit = 80.0;            // one Grbl unit of a joint axis
+constexpr double kStepsPerUnit = kStepsPerDeg * kDegPerUnit;  // $100–$102
+constexpr double kMaxFeed = 100.0;              // units/min: F is capped here (G0 and G1)
+constexpr double kJunctionDeviation = 0.01;     // units, $11 on a fresh board
+
+}  // namespace aisketch::firmware
