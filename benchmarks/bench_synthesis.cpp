@@ -263,12 +263,13 @@ std::vector<Variant> load_variants(const std::string& ablations, const std::vect
                                                       {"consistency", "+ self-consistency"},
                                                       {"global", "+ global sparsity"},
                                                       {"compositional", "+ compositional sparsity"},
-                                                      {"unpaired", "the decoder before paired supervision (12,045 steps), brows from the photo, post-processing"}};
+                                                      {"unpaired", "the decoder before paired supervision (12,045 steps), brows from the photo, post-processing"},
+                                                      {"paired-10", "the first paired fine-tune (paired weight 10, 1,305 steps), brows from the photo, post-processing"}};
   for (const auto& [dir, description] : runs) {
     // A committed decoder (DIR/base.safetensors) or a training run's export (DIR/base/model.safetensors).
     fs::path m = fs::path(ablations) / (std::string(dir) + ".safetensors");
     if (!fs::exists(m)) m = fs::path(ablations) / dir / "model.safetensors";
-    if (!ablations.empty() && fs::exists(m)) adain(dir, description, m.string(), std::string(dir) == "unpaired");
+    if (!ablations.empty() && fs::exists(m)) adain(dir, description, m.string(), std::string(dir) == "unpaired" || std::string(dir) == "paired-10");
     else if (!ablations.empty()) std::cerr << "warning: no '" << dir << "' ablation under '" << ablations << "'" << std::endl;
   }
   for (const std::string& spec : models) {

@@ -59,7 +59,7 @@ TEST(TrainCommand, TheHeldOutQuarterIsInNoTrainingList) {
   AISKETCH_REQUIRE_SHARED(shared);
   const std::string root = std::string(AISKETCH_TEST_SOURCE_DIR) + "/data/train/";
   const HeldOutSplit split = HeldOutSplit::load(std::string(AISKETCH_TEST_SOURCE_DIR) + "/data/splits/aisketcher.json");
-  for (const char* name : {"global.json", "paired.json", "paired_scratch.json", "ablations/base.json", "ablations/compositional.json"}) {
+  for (const char* name : {"global.json", "paired.json", "paired_30.json", "paired_scratch.json", "ablations/base.json", "ablations/compositional.json"}) {
     const AdainTrainingSettings s = load_train_config(root + name, shared).adain;
     std::size_t aisketcher_photos = 0;
     for (const auto& p : s.content_photos) {
@@ -81,6 +81,11 @@ TEST(TrainCommand, TheHeldOutQuarterIsInNoTrainingList) {
   EXPECT_EQ(paired.scale, 1.5);
   EXPECT_TRUE(fs::is_regular_file(paired.init_decoder)) << paired.init_decoder;
   EXPECT_TRUE(load_train_config(root + "paired_scratch.json", shared).adain.init_decoder.empty());
+  // The committed decoder's run starts from the first fine-tune, kept as an ablation.
+  const AdainTrainingSettings stronger = load_train_config(root + "paired_30.json", shared).adain;
+  EXPECT_EQ(stronger.paired.size(), paired.paired.size());
+  EXPECT_GT(stronger.weights.paired, paired.weights.paired);
+  EXPECT_TRUE(fs::is_regular_file(stronger.init_decoder)) << stronger.init_decoder;
 }
 
 }  // namespace

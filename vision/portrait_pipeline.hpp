@@ -60,9 +60,9 @@ struct PortraitOptions {
   bool renew_eyeballs = true;
   bool open_filled_eyes = true;  // an eye synthesis filled with ink is redrawn as lids and a pupil
   bool drop_background_ink = true;  // ink beside the person, not on them (a kept backdrop's edges), is dropped
-  // Dashes of hair and clothes texture no longer than this (aligned-face pixels, about 9 mm drawn)
+  // Dashes of hair and clothes texture no longer than this (aligned-face pixels, about 7 mm drawn)
   // are dropped (sketch_postprocess.hpp); 0 keeps them. Tuned on the training split (docs/benchmarks.md).
-  int texture_dash_px = 40;
+  int texture_dash_px = 30;
   bool drop_outside_ink = true;  // ink where the aligned crop lies beyond the photo is dropped
   bool fill_padding = true;    // fill flat padding at the photo's edge (photo_padding.hpp) before detection
   BackgroundMode background = BackgroundMode::automatic;
