@@ -31,7 +31,7 @@ void add_portrait_flags(CLI::App* cmd, PortraitFlags& f) {
       ->capture_default_str();
   cmd->add_option("--sketch-threshold", f.sketch_threshold, "Binarization of the synthesized sketch (0..1)")->check(CLI::Range(0.0, 1.0))->capture_default_str();
   cmd->add_option("--texture-dashes", f.texture_dash_px,
-                  "Drop the dashes of hair and clothes texture up to this long, in aligned-face pixels (40: about 9 mm drawn; 0: keep them)")
+                  "Drop the dashes of hair and clothes texture up to this long, in aligned-face pixels (30: about 7 mm drawn; 0: keep them)")
       ->check(CLI::Range(0, 1000))
       ->capture_default_str();
 }
