@@ -26,6 +26,7 @@
 #include "benchmarks/report_format.hpp"
 #include "core/ink_mask.hpp"
 #include "core/ink_thinning.hpp"
+#include "core/number_text.hpp"
 #include "io/image_file.hpp"
 #include "kinematics/workcell.hpp"
 #include "planning/stroke_renderer.hpp"
@@ -216,14 +217,9 @@ PortraitOptions full_options(const std::vector<std::string>& settings) {
   for (const std::string& kv : settings) {
     const auto eq = kv.find('=');
     const std::string key = kv.substr(0, eq), value = eq == std::string::npos ? "" : kv.substr(eq + 1);
-    double v = 0;
-    try {
-      std::size_t used = 0;
-      v = std::stod(value, &used);
-      if (used != value.size()) throw std::invalid_argument(value);
-    } catch (const std::exception&) {
-      throw std::invalid_argument("--full-option '" + kv + "': the value must be a number");
-    }
+    const std::optional<double> parsed = parse_number(value);
+    if (!parsed) throw std::invalid_argument("--full-option '" + kv + "': the value must be a number");
+    const double v = *parsed;
     if (key == "threshold" && v > 0 && v < 1) po.threshold = v;
     else if (key == "min-speck" && v >= 0) po.min_speck_px = int(v);
     else if (key == "texture-dashes" && v >= 0) po.texture_dash_px = int(v);

@@ -3,6 +3,7 @@
 #include "apps/pipeline/data_paths.hpp"
 #include "apps/pipeline/pen_catalog.hpp"
 #include "core/input_error.hpp"
+#include "core/number_text.hpp"
 #include "io/json_fields.hpp"
 #include "kinematics/workcell_check.hpp"
 
@@ -141,14 +142,9 @@ void apply_setting(PlanFlags& f, const std::string& kv) {
   if (eq == std::string::npos || eq == 0) throw InputError("--set '" + kv + "': expected key=value");
   const std::string key = kv.substr(0, eq), value = kv.substr(eq + 1);
   auto number = [&](double lo, double hi) {
-    double v = 0;
-    try {
-      std::size_t used = 0;
-      v = std::stod(value, &used);
-      if (used != value.size()) throw std::invalid_argument(value);
-    } catch (const std::exception&) {
-      throw InputError("--set " + key + "=" + value + ": not a number");
-    }
+    const std::optional<double> parsed = parse_number(value);
+    if (!parsed) throw InputError("--set " + key + "=" + value + ": not a number");
+    const double v = *parsed;
     if (!(v >= lo && v <= hi)) throw InputError("--set " + key + "=" + value + ": outside " + std::to_string(lo) + "…" + std::to_string(hi));
     return v;
   };
