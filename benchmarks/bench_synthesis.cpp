@@ -198,13 +198,15 @@ nlohmann::json missed_by_region(const cv::Mat& ours, const cv::Mat& paper_in_our
 }
 
 // At most `limit` photos of each set (0: all), in corpus order; only the held-out ones, or only the
-// tuning ones (the rest), if asked.
-std::vector<Photo> take_photos(const std::vector<Photo>& all, int limit, const HeldOutSplit& split, bool held_out_only, bool tuning_only) {
+// tuning ones (the rest), or only the tuning ones that `validation` holds out, if asked.
+std::vector<Photo> take_photos(const std::vector<Photo>& all, int limit, const HeldOutSplit& split, bool held_out_only, bool tuning_only,
+                               const HeldOutSplit& validation) {
   std::vector<Photo> photos;
   std::map<bool, int> taken;
   for (const Photo& p : all) {
     const bool held = split.held_out(p.photo);
     if ((held_out_only && !held) || (tuning_only && held)) continue;
+    if (validation.size() > 0 && (held || !validation.held_out(p.photo))) continue;
     if (limit == 0 || taken[p.aligned_set]++ < limit) photos.push_back(p);
   }
   return photos;
@@ -228,11 +230,12 @@ PortraitOptions full_options(const std::vector<std::string>& settings) {
   return po;
 }
 
-// xdog, then the AdaIN ablations found under `ablations`, the decoders of --model, then the full
-// model; AdaIN variants use the paper's training-split sketches as their style.
+// xdog, then the AdaIN ablations found under `ablations`, the decoders of --model (with the full
+// model's post-processing), then the full model (the committed decoder unless `full_decoder` names
+// one); AdaIN variants use the paper's training-split sketches as their style.
 std::vector<Variant> load_variants(const std::string& ablations, const std::vector<std::string>& models, const std::vector<std::string>& style_sketches,
-                                   int threads, bool xdog, bool post_ablation, const PortraitOptions& full_post) {
-  const SynthesisWeights w = find_synthesis_weights();
+                                   int threads, bool xdog, bool post_ablation, const PortraitOptions& full_post, const std::string& full_decoder) {
+  const SynthesisWeights w = find_synthesis_weights({}, full_decoder);
   std::vector<Variant> variants;
   auto adain = [&](const std::string& name, const std::string& description, const std::string& model, bool full, PortraitOptions po = {}) {
     AdainSynthesizerOptions o;
@@ -272,7 +275,7 @@ std::vector<Variant> load_variants(const std::string& ablations, const std::vect
     const auto eq = spec.find('=');
     const std::string name = eq == std::string::npos ? fs::path(spec).stem().string() : spec.substr(0, eq);
     const std::string path = eq == std::string::npos ? spec : spec.substr(eq + 1);
-    adain(name, "decoder " + fs::path(path).filename().string() + ", brows from the photo, post-processing", path, true);
+    adain(name, "decoder " + fs::path(path).filename().string() + ", brows from the photo, post-processing", path, true, full_post);
   }
   if (post_ablation) {
     PortraitOptions no_padding, no_eyes, no_background, no_outside, network_brows, global_brows, no_dashes;
@@ -292,7 +295,9 @@ std::vector<Variant> load_variants(const std::string& ablations, const std::vect
     adain("full-network-brows", "full model with the local eyebrow network's brows (thinned) instead of the photo's", w.model, true, network_brows);
     adain("full-global-brows", "full model with the brows as the decoder drew them", w.model, true, global_brows);
   }
-  adain("full", "full model: committed decoder (paired supervision), brows from the photo, post-processing", w.model, true, full_post);
+  adain("full",
+        std::string("full model: ").append(full_decoder.empty() ? "committed decoder (paired supervision)" : "decoder " + fs::path(full_decoder).filename().string()).append(", brows from the photo, post-processing"),
+        w.model, true, full_post);
   return variants;
 }
 
@@ -423,7 +428,8 @@ std::string table(const std::vector<Variant>& variants, const std::vector<PhotoR
 }
 
 // Both tables (held-out quarter first), the targets of issue 19 for the last variant, and the notes.
-std::string report(const std::vector<Variant>& variants, const std::vector<PhotoRow>& prows, const std::vector<Photo>& photos, nlohmann::json& summary) {
+std::string report(const std::vector<Variant>& variants, const std::vector<PhotoRow>& prows, const std::vector<Photo>& photos, bool validation,
+                   nlohmann::json& summary) {
   std::ostringstream md;
   const auto held = [](const PhotoRow& p) { return p.held_out; };
   const auto every = [](const PhotoRow&) { return true; };
@@ -439,7 +445,10 @@ std::string report(const std::vector<Variant>& variants, const std::vector<Photo
        << target_line("drawing time on the arm × the paper's sketch", m.time, 1.15, false, 2) << "\n"
        << target_line("ink outside the silhouette on plain backgrounds, %", 100 * m.outside_plain, 1.0, false, 2) << "\n\n";
   }
-  if (n_held == 0) md << "## Tuning split (" << prows.size() << " photos, none held out)\n\n" << table(variants, prows, every, summary["tuning"]) << "\n";
+  if (n_held == 0 && validation)
+    md << "## Validation photos (" << prows.size() << " tuning photos the validation split keeps from training)\n\n"
+       << table(variants, prows, every, summary["validation"]) << "\n";
+  else if (n_held == 0) md << "## Tuning split (" << prows.size() << " photos, none held out)\n\n" << table(variants, prows, every, summary["tuning"]) << "\n";
   else if (int(prows.size()) > n_held) md << "## All " << prows.size() << " photos\n\n" << table(variants, prows, every, summary["all"]) << "\n";
   const auto in_set = [&](bool aligned) { return std::count_if(photos.begin(), photos.end(), [&](const Photo& p) { return p.aligned_set == aligned; }); };
   md << photos.size() << " photos (" << in_set(true) << " aligned by the paper, " << in_set(false)
@@ -457,9 +466,9 @@ std::string report(const std::vector<Variant>& variants, const std::vector<Photo
 int main(int argc, char** argv) {
   CLI::App app{"Synthesis benchmark against the AiSketcher paper's sketches"};
   std::string shared = std::getenv("AISKETCH_SHARED") ? std::getenv("AISKETCH_SHARED") : "../shared", out, ablations, grid;
-  std::string split_path = std::string(AISKETCH_BENCH_DATA_DIR) + "/splits/aisketcher.json";
+  std::string split_path = std::string(AISKETCH_BENCH_DATA_DIR) + "/splits/aisketcher.json", validation_path;
   std::vector<std::string> models, full_settings;
-  std::string grid_variant = "full";
+  std::string grid_variant = "full", full_decoder;
   int limit = 0, threads = 2, grid_photos = 12;
   bool held_out_only = false, tuning_only = false, xdog = true, json_out = false, post_ablation = false;
   app.add_option("--shared", shared)->capture_default_str();
@@ -468,10 +477,14 @@ int main(int argc, char** argv) {
   app.add_option("--grid-variant", grid_variant, "Whose sketches the grid shows (default: the full model)");
   app.add_option("--grid-photos", grid_photos)->capture_default_str();
   app.add_option("--ablations", ablations, "Folder with the ablation decoders: base, consistency, global, compositional (.safetensors, or training runs with model.safetensors)");
+  app.add_option("--full-decoder", full_decoder, "The full model's (and --post-ablation rows') decoder instead of the committed one");
   app.add_option("--model", models, "Also measure this decoder (NAME=PATH or PATH), with the full model's brows and post-processing; repeatable");
   app.add_option("--split", split_path, "The held-out split")->capture_default_str();
   auto* held_flag = app.add_flag("--held-out-only", held_out_only, "Measure only the held-out quarter");
   app.add_flag("--tuning-only", tuning_only, "Measure only the photos outside the held-out quarter (to tune on)")->excludes(held_flag);
+  app.add_option("--validation-split", validation_path,
+                 "Measure only the tuning photos this split also holds out (e.g. data/splits/aisketcher_validation.json), for decoders trained with it")
+      ->excludes(held_flag);
   app.add_flag("!--no-xdog", xdog, "Skip the classical synthesizer");
   app.add_flag("--post-ablation", post_ablation, "Also measure the full model without the padding fill, without the filled-eye redraw, without dropping ink beside the person or texture dashes, and with the other brows");
   app.add_option("--full-option", full_settings, "Run the full model with this post-processing setting, KEY=VALUE: threshold, min-speck, texture-dashes (repeatable; for sweeps on --tuning-only)");
@@ -481,9 +494,10 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   reuse_freed_memory();
 
-  HeldOutSplit split;
+  HeldOutSplit split, validation;
   try {
     split = HeldOutSplit::load(split_path);
+    if (!validation_path.empty()) validation = HeldOutSplit::load(validation_path);
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << std::endl;
     return 2;
@@ -493,13 +507,24 @@ int main(int argc, char** argv) {
     std::cerr << "error: no AiSketcher photos under '" << shared << "/corpus/aisketcher'" << std::endl;
     return 2;
   }
-  const std::vector<Photo> photos = take_photos(all, limit, split, held_out_only, tuning_only);
+  if (!validation_path.empty())
+    for (const Photo& p : all)
+      if (split.held_out(p.photo) && !validation.held_out(p.photo)) {
+        std::cerr << "error: --validation-split '" << validation_path << "' does not hold out " << p.photo.filename().string()
+                  << ", which --split holds out: a decoder trained with it has seen the held-out quarter" << std::endl;
+        return 2;
+      }
+  const std::vector<Photo> photos = take_photos(all, limit, split, held_out_only, tuning_only, validation);
+  if (photos.empty()) {
+    std::cerr << "error: no photo is left to measure (check --validation-split and --limit)" << std::endl;
+    return 2;
+  }
   std::vector<std::string> style_sketches;
   for (const Photo& p : all)
     if (!split.held_out(p.paper)) style_sketches.push_back(p.paper.string());
   std::vector<Variant> variants;
   try {
-    variants = load_variants(ablations, models, style_sketches, threads, xdog, post_ablation, full_options(full_settings));
+    variants = load_variants(ablations, models, style_sketches, threads, xdog, post_ablation, full_options(full_settings), full_decoder);
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << std::endl;
     return 2;
@@ -527,7 +552,7 @@ int main(int argc, char** argv) {
   }
 
   nlohmann::json summary;
-  const std::string md = report(variants, prows, photos, summary);
+  const std::string md = report(variants, prows, photos, !validation_path.empty(), summary);
   if (json_out) std::cout << summary.dump(1) << "\n";
   else std::cout << md;
   if (!out.empty()) {

@@ -29,6 +29,28 @@ TEST(HeldOutSplit, TheCommittedSplitIsAQuarterOfEachFolder) {
   EXPECT_EQ(per_folder["three_styles"], 4);
 }
 
+// The validation split holds out the quarter and a fifth of the remaining pairs, one in four of each
+// pair folder's photos from the second on, so that tuning on it never touches the held-out quarter.
+TEST(HeldOutSplit, TheValidationSplitAddsAFifthOfThePairsToTheQuarter) {
+  const HeldOutSplit quarter = HeldOutSplit::load(testing::data_dir() + "/splits/aisketcher.json");
+  const HeldOutSplit validation = HeldOutSplit::load(testing::data_dir() + "/splits/aisketcher_validation.json");
+  EXPECT_EQ(validation.size(), quarter.size() + 20u);
+  int extra = 0;
+  for (const char* folder : {"with_preprocessing", "without_preprocessing", "three_styles"})
+    for (int i = 1; i <= 40; ++i)
+      for (const char* letter : {"a", "d", "n", "t"}) {
+        const fs::path photo = kCorpus / folder / std::string(letter).append(std::to_string(i)).append(".jpg");
+        if (quarter.held_out(photo)) EXPECT_TRUE(validation.held_out(photo)) << photo;
+        else if (validation.held_out(photo)) {
+          ++extra;
+          EXPECT_NE(std::string(folder), "three_styles") << photo;  // only photos with the paper's _final sketch
+        }
+      }
+  EXPECT_EQ(extra, 20);
+  EXPECT_TRUE(validation.held_out(kCorpus / "with_preprocessing" / "a2_final.jpg"));
+  EXPECT_FALSE(validation.held_out(kCorpus / "with_preprocessing" / "a3.jpg"));
+}
+
 TEST(HeldOutSplit, APhotoAndItsSketchesShareOneKey) {
   const HeldOutSplit split = HeldOutSplit::load(testing::data_dir() + "/splits/aisketcher.json");
   for (const char* f : {"a4.jpg", "a4_final.jpg"}) EXPECT_TRUE(split.held_out(kCorpus / "with_preprocessing" / f)) << f;

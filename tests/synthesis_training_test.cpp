@@ -3,8 +3,10 @@
 // the exported weights drive the synthesizers, and bad weights or styles are refused by name.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 
 #include <opencv2/imgcodecs.hpp>
@@ -107,6 +109,7 @@ TEST_F(SynthesisTraining, AFewStepsLowerTheLossAndWriteEveryArtefact) {
   EXPECT_EQ(column(s.output_dir / "loss.csv", "val_total").size(), 4u);
   for (const char* f : {"model.safetensors", "loss.png", "loss.svg", "loss.gp", "validation.jpg", "validation/step_000040.jpg", "checkpoint/adam.pt"})
     EXPECT_TRUE(fs::exists(s.output_dir / f)) << f;
+  EXPECT_FALSE(fs::exists(s.output_dir / "exports"));  // kept only when asked
 
   // The exported model drives the synthesizer: any size in, the same size out, gray sketch.
   AdainSynthesizerOptions so;
@@ -132,6 +135,24 @@ TEST_F(SynthesisTraining, AFewStepsLowerTheLossAndWriteEveryArtefact) {
   }
   EXPECT_EQ(synth->add_style(styles_[2].string()), 1);
   EXPECT_EQ(synth->style_count(), 2);
+}
+
+// keep_exports_from keeps a copy of each export from that step on, byte for byte the model file of
+// that step, so late exports can be averaged after the run.
+TEST_F(SynthesisTraining, KeptExportsAreTheModelFileOfEachLateCheckpoint) {
+  auto s = settings("kept", 20);
+  s.keep_exports_from = 10;
+  const TrainingOutcome o = train_adain(s);
+  std::vector<std::string> kept;
+  for (const auto& e : fs::directory_iterator(s.output_dir / "exports")) kept.push_back(e.path().filename().string());
+  std::sort(kept.begin(), kept.end());
+  EXPECT_EQ(kept, (std::vector<std::string>{"step-000010.safetensors", "step-000015.safetensors", "step-000020.safetensors"}));
+  const auto bytes = [](const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  EXPECT_EQ(bytes(s.output_dir / "exports" / "step-000020.safetensors"), bytes(o.weights));
+  EXPECT_NE(bytes(s.output_dir / "exports" / "step-000010.safetensors"), bytes(o.weights));
 }
 
 // Paired supervision: the artist's sketch (here the photo's own dark edges, framed as the photo) is

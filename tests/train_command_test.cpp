@@ -86,6 +86,16 @@ TEST(TrainCommand, TheHeldOutQuarterIsInNoTrainingList) {
   EXPECT_EQ(stronger.paired.size(), paired.paired.size());
   EXPECT_GT(stronger.weights.paired, paired.weights.paired);
   EXPECT_TRUE(fs::is_regular_file(stronger.init_decoder)) << stronger.init_decoder;
+  // The validation decoder's run trains on the pairs outside the validation split only, and keeps
+  // its late exports for averaging.
+  const HeldOutSplit validation = HeldOutSplit::load(std::string(AISKETCH_TEST_SOURCE_DIR) + "/data/splits/aisketcher_validation.json");
+  const AdainTrainingSettings tuned = load_train_config(root + "validation_paired_30.json", shared).adain;
+  EXPECT_EQ(tuned.paired.size(), paired.paired.size() - 20u);
+  for (const auto& [photo, sketch] : tuned.paired) EXPECT_FALSE(validation.held_out(photo) || validation.held_out(sketch)) << photo;
+  for (const auto& p : tuned.content_photos) EXPECT_FALSE(validation.held_out(p)) << p;
+  EXPECT_EQ(tuned.weights.paired, stronger.weights.paired);
+  EXPECT_GT(tuned.keep_exports_from, 0);
+  EXPECT_LE(tuned.keep_exports_from, tuned.steps);
 }
 
 }  // namespace

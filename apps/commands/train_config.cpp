@@ -149,6 +149,7 @@ void read_adain(const nlohmann::json& root, const fs::path& shared, AdainTrainin
   read_schedule(j, s);
   s.validation_fraction = j.number_or("validation_fraction", 0.05, 0.001, 0.5);
   s.validation_photos = integer(j, "validation_photos", 4, 1, 64);
+  s.keep_exports_from = integer(j, "keep_exports_from", 0, 0, 10000000);
 }
 
 void read_brow_config(const nlohmann::json& root, const fs::path& shared, BrowTrainingSettings& s) {

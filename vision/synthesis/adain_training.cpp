@@ -1,6 +1,7 @@
 #include "vision/synthesis/adain_training.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <random>
 #include <stdexcept>
@@ -281,6 +282,12 @@ TrainingOutcome train_adain(const AdainTrainingSettings& st, const std::function
     m["train_loss"] = std::to_string(last_loss);
     outcome.weights = st.output_dir / "model.safetensors";
     save_adain_model(outcome.weights.string(), g, export_styles, m);
+    if (st.keep_exports_from > 0 && step >= st.keep_exports_from) {
+      char name[32];
+      std::snprintf(name, sizeof name, "step-%06d.safetensors", step);
+      fs::create_directories(st.output_dir / "exports");
+      fs::copy_file(outcome.weights, st.output_dir / "exports" / name, fs::copy_options::overwrite_existing);
+    }
     log.plot(st.output_dir / "loss.png", "AdaIN sketch decoder, step " + std::to_string(step));
   };
 

@@ -47,6 +47,9 @@ struct AdainTrainingSettings {
   int log_every = 10, checkpoint_every = 200, validation_every = 1000, validation_photos = 4;
   double validation_fraction = 0.05;
   double max_minutes = 0;  // stop (after a checkpoint) once this much wall time has passed; 0: no limit
+  // Each checkpoint's model file is also kept as exports/step-NNNNNN.safetensors from this step on
+  // (for averaging the late exports); 0: only model.safetensors, overwritten.
+  int keep_exports_from = 0;
 };
 
 struct TrainingProgress {
