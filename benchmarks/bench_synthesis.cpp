@@ -213,19 +213,33 @@ std::vector<Photo> take_photos(const std::vector<Photo>& all, int limit, const H
 }
 
 // The full model's post-processing as --full-option KEY=VALUE sets it, for tuning sweeps on the
-// tuning photos; throws, naming the key or value, on anything else.
+// tuning or validation photos; throws, naming the key or value, on anything else.
 PortraitOptions full_options(const std::vector<std::string>& settings) {
   PortraitOptions po;
   for (const std::string& kv : settings) {
     const auto eq = kv.find('=');
     const std::string key = kv.substr(0, eq), value = eq == std::string::npos ? "" : kv.substr(eq + 1);
+    if (key == "brows") {
+      const auto& names = brow_source_names();
+      const auto it = std::find(names.begin(), names.end(), value);
+      if (it == names.end()) throw std::invalid_argument("--full-option '" + kv + "': brows must be photo, global or network");
+      po.brows = BrowSource(it - names.begin());
+      continue;
+    }
     const std::optional<double> parsed = parse_number(value);
     if (!parsed) throw std::invalid_argument("--full-option '" + kv + "': the value must be a number");
     const double v = *parsed;
+    const bool on_off = v == 0 || v == 1;
     if (key == "threshold" && v > 0 && v < 1) po.threshold = v;
     else if (key == "min-speck" && v >= 0) po.min_speck_px = int(v);
     else if (key == "texture-dashes" && v >= 0) po.texture_dash_px = int(v);
-    else throw std::invalid_argument("--full-option '" + kv + "': the key must be threshold (0..1), min-speck or texture-dashes (px, >= 0)");
+    else if (key == "padding-fill" && on_off) po.fill_padding = v == 1;
+    else if (key == "eye-redraw" && on_off) po.open_filled_eyes = v == 1;
+    else if (key == "drop-background-ink" && on_off) po.drop_background_ink = v == 1;
+    else
+      throw std::invalid_argument("--full-option '" + kv +
+                                  "': the key must be threshold (0..1), min-speck or texture-dashes (px, >= 0), padding-fill, eye-redraw or "
+                                  "drop-background-ink (0 or 1), or brows (photo, global or network)");
   }
   return po;
 }
@@ -322,8 +336,11 @@ nlohmann::json measure_photo(const Photo& ph, bool held_out, std::vector<Variant
                              PhotoRow& prow, std::vector<cv::Mat>& cells) {
   const cv::Mat photo = read_photo(ph.photo.string());
   const cv::Mat paper = binary_picture(read_image_file(ph.paper.string(), {kInputLimits.max_megapixels, false}), 0.5);
-  const auto shared_front = std::find_if(variants.begin(), variants.end(), [](const Variant& v) { return !v.own_preprocess; });
-  const PortraitResult pre = shared_front->pipeline->preprocess(photo);  // "full" is always one
+  // The front-end most variants share (the first's when every variant has its own, as a --full-option
+  // changing the front-end makes the full model's).
+  auto shared_front = std::find_if(variants.begin(), variants.end(), [](const Variant& v) { return !v.own_preprocess; });
+  if (shared_front == variants.end()) shared_front = variants.begin();
+  const PortraitResult pre = shared_front->pipeline->preprocess(photo);
   prow.held_out = held_out;
   prow.plain_background = !pre.background_removed && !pre.universal;
   prow.paper = measure_sketch(paper, plan_options, ph.paper.string(), false);
@@ -487,7 +504,7 @@ int main(int argc, char** argv) {
       ->excludes(held_flag);
   app.add_flag("!--no-xdog", xdog, "Skip the classical synthesizer");
   app.add_flag("--post-ablation", post_ablation, "Also measure the full model without the padding fill, without the filled-eye redraw, without dropping ink beside the person or texture dashes, and with the other brows");
-  app.add_option("--full-option", full_settings, "Run the full model with this post-processing setting, KEY=VALUE: threshold, min-speck, texture-dashes (repeatable; for sweeps on --tuning-only)");
+  app.add_option("--full-option", full_settings, "Run the full model with this post-processing setting, KEY=VALUE: threshold, min-speck, texture-dashes, padding-fill, eye-redraw, drop-background-ink, brows (repeatable; for sweeps on --tuning-only or --validation-split)");
   app.add_option("--limit", limit, "Use at most this many photos of each set (0: all)");
   app.add_option("--threads", threads)->capture_default_str();
   app.add_flag("--json", json_out, "Print the summary as JSON instead of Markdown");

@@ -94,6 +94,11 @@ TEST(Losses, PairedLossForgivesSmallShiftsAndCountsStrayAndMissedInk) {
   // A line further away than the tolerance misses the artist's and strays fully.
   EXPECT_NEAR(paired_loss(output_with_ink(n, {14}), c.target, c.far, tol).item<double>(), 2 * n / artist, 1e-12);
   EXPECT_THROW(paired_loss(output_with_ink(n, {}), c.target, c.far.slice(2, 0, 4), tol), std::invalid_argument);
+  // The missed weight scales the missed share only: stray ink costs the same, missed lines more.
+  EXPECT_NEAR(paired_loss(output_with_ink(n, {}), c.target, c.far, tol, 2.5).item<double>(), 2.5 * n / artist, 1e-12);
+  EXPECT_NEAR(paired_loss(output_with_ink(n, {8, 14}), c.target, c.far, tol, 2.5).item<double>(), n / artist, 1e-12) << "stray only";
+  EXPECT_NEAR(paired_loss(output_with_ink(n, {14}), c.target, c.far, tol, 0.0).item<double>(), n / artist, 1e-12) << "missed ignored";
+  EXPECT_THROW(paired_loss(output_with_ink(n, {}), c.target, c.far, tol, -1.0), std::invalid_argument);
 }
 
 TEST(Losses, PairedLossRisesWithStrayInkOnRandomSketches) {

@@ -54,14 +54,16 @@ struct PortraitOptions {
   LandmarkParserOptions parser;
   SparsityMaskOptions sparsity;
   int alternatives = 1;        // candidate sketches, one per style in turn
-  double threshold = 0.5;      // binarization of the synthesized sketch
+  // Binarization of the synthesized sketch: ink where gray < threshold. 0.6 (was 0.5) keeps the
+  // decoder's fainter lines; tuned on the validation split (docs/benchmarks.md).
+  double threshold = 0.6;
   int min_speck_px = 40;       // ink components smaller than this are dropped after binarization
   BrowSource brows = kDefaultBrowSource;
   bool renew_eyeballs = true;
   bool open_filled_eyes = true;  // an eye synthesis filled with ink is redrawn as lids and a pupil
   bool drop_background_ink = true;  // ink beside the person, not on them (a kept backdrop's edges), is dropped
   // Dashes of hair and clothes texture no longer than this (aligned-face pixels, about 7 mm drawn)
-  // are dropped (sketch_postprocess.hpp); 0 keeps them. Tuned on the training split (docs/benchmarks.md).
+  // are dropped (sketch_postprocess.hpp); 0 keeps them. Tuned on the tuning photos (docs/benchmarks.md).
   int texture_dash_px = 30;
   bool drop_outside_ink = true;  // ink where the aligned crop lies beyond the photo is dropped
   bool fill_padding = true;    // fill flat padding at the photo's edge (photo_padding.hpp) before detection

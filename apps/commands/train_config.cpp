@@ -79,6 +79,7 @@ void read_paired(const JsonFields& j, const fs::path& shared, AdainTrainingSetti
   s.weights.paired = p.number_or("weight", 10, 0, 1e6);
   s.paired_share = p.number_or("share", s.paired_share, 0, 1);
   s.paired_tolerance_px = int(p.number_or("tolerance_px", s.paired_tolerance_px, 0, 32));
+  s.paired_missed_weight = p.number_or("missed_weight", s.paired_missed_weight, 0, 100);
 }
 
 // Every held-out photo and sketch leaves every list (data/splits/aisketcher.json unless

@@ -165,7 +165,7 @@ LossParts compute_losses(const VggNetwork& f, SketchDecoder& g, const Batch& b, 
   p.consistency = st.weights.consistency > 0 ? self_consistency_loss(g->forward(style_feats[3]), b.style) : torch::zeros({});
   p.sparsity = st.sparsity != SparsityKind::none && st.weights.sparsity > 0 ? sparsity_loss(out, b.mask) : torch::zeros({});
   p.paired = b.paired > 0 && st.weights.paired > 0
-                 ? paired_loss(out.slice(0, 0, b.paired), b.target_ink, b.far, st.paired_tolerance_px)
+                 ? paired_loss(out.slice(0, 0, b.paired), b.target_ink, b.far, st.paired_tolerance_px, st.paired_missed_weight)
                  : torch::zeros({});
   p.total = st.weights.content * p.content + st.weights.style * p.style + st.weights.consistency * p.consistency + st.weights.sparsity * p.sparsity +
             st.weights.paired * p.paired;
@@ -264,6 +264,7 @@ TrainingOutcome train_adain(const AdainTrainingSettings& st, const std::function
       {"learning_rate", std::to_string(st.learning_rate)}, {"seed", std::to_string(st.seed)},
       {"content_photos", std::to_string(all.size())},    {"paired_photos", std::to_string(paired_count)},
       {"scale", std::to_string(st.scale)},              {"paired_tolerance_px", std::to_string(st.paired_tolerance_px)},
+      {"paired_missed_weight", std::to_string(st.paired_missed_weight)},
       {"held_out_split", st.held_out_split.filename().string()},
       {"init_decoder", st.init_decoder.filename().string()}};
 

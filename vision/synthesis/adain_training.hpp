@@ -33,6 +33,7 @@ struct AdainTrainingSettings {
   std::vector<std::pair<std::filesystem::path, std::filesystem::path>> paired;
   double paired_share = 0.5;  // of each batch's crops, on average, drawn from the pairs
   int paired_tolerance_px = 3;  // at the training scale
+  double paired_missed_weight = 1.0;  // the paired term's missed-line share against its stray-ink share
   std::vector<NamedStyle> export_styles;
   std::filesystem::path output_dir, cache_dir;
   std::filesystem::path init_decoder;    // a model file whose decoder a fresh run starts from (empty: random, seed)

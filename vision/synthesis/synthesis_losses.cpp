@@ -30,12 +30,13 @@ torch::Tensor sparsity_loss(const torch::Tensor& output, const torch::Tensor& ma
   return (mask * (1.0 - output.mean(1, true)).abs()).mean();
 }
 
-torch::Tensor paired_loss(const torch::Tensor& output, const torch::Tensor& target_ink, const torch::Tensor& far, int tolerance_px) {
+torch::Tensor paired_loss(const torch::Tensor& output, const torch::Tensor& target_ink, const torch::Tensor& far, int tolerance_px, double missed_weight) {
   const auto same = [&](const torch::Tensor& t) {
     return t.dim() == 4 && t.size(1) == 1 && t.size(0) == output.size(0) && t.size(2) == output.size(2) && t.size(3) == output.size(3);
   };
   if (output.dim() != 4 || !same(target_ink) || !same(far) || tolerance_px < 0)
     throw std::invalid_argument("paired_loss: the target ink and far maps must be N×1×H×W of the output's size");
+  if (!(missed_weight >= 0)) throw std::invalid_argument("paired_loss: the missed weight must be >= 0");
   namespace F = torch::nn::functional;
   const torch::Tensor ink = (1.0 - output.mean(1, true)).clamp(0.0, 1.0);
   const torch::Tensor covered =
@@ -46,7 +47,7 @@ torch::Tensor paired_loss(const torch::Tensor& output, const torch::Tensor& targ
   const torch::Tensor artist = target_ink.sum(per_image) + kPairedInkFloor * double(output.size(2) * output.size(3));
   const torch::Tensor stray = (ink * far).sum(per_image) / artist;
   const torch::Tensor missed = (target_ink * (1.0 - covered)).sum(per_image) / artist;
-  return (stray + missed).mean();
+  return (stray + missed_weight * missed).mean();
 }
 
 }  // namespace aisketch

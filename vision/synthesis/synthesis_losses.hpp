@@ -25,8 +25,11 @@ torch::Tensor sparsity_loss(const torch::Tensor& output, const torch::Tensor& ma
 // bounded), averaged over the batch: our ink weighted by `far` (0 on and beside
 // the artist's lines, rising to 1 at `tolerance_px` beyond; N×1×H×W), plus the artist's ink
 // (`target_ink`, 1 on their lines, N×1×H×W) with none of ours within tolerance_px. Our ink is
-// 1 − gray(output), clamped to [0, 1]. 0 for a perfect match; an empty output scores a little under 1.
+// 1 − gray(output), clamped to [0, 1]. 0 for a perfect match; an empty output scores a little under 1
+// (times `missed_weight`, the weight of the missed term against the stray one: above 1 leans the
+// decoder toward recall).
 inline constexpr double kPairedInkFloor = 0.02;
-torch::Tensor paired_loss(const torch::Tensor& output, const torch::Tensor& target_ink, const torch::Tensor& far, int tolerance_px);
+torch::Tensor paired_loss(const torch::Tensor& output, const torch::Tensor& target_ink, const torch::Tensor& far, int tolerance_px,
+                          double missed_weight = 1.0);
 
 }  // namespace aisketch
