@@ -5,9 +5,10 @@
 // line agreement (centre-line F at 3 px after an affine registration), pen-down (centre-line) length,
 // stroke count and drawing time on the arm (the firmware model, ATmega2560 CPU) of both under the same
 // planner, the share of pen-down length in strokes under 3 mm, and the ink outside the person's
-// silhouette grown by 10 px. Medians on the held-out quarter (data/splits/aisketcher.json: no training
-// saw those photos or sketches) and on all photos. Renders a picture grid of held-out photos
-// (photo | paper | ours | our planned drawing).
+// silhouette grown by 10 px (and the part of it the paper does not draw). Medians on the held-out
+// quarter (data/splits/aisketcher.json: no training saw those photos or sketches) and on all photos,
+// or on the validation photos of --validation-split alone (for tuning). Renders a picture grid of
+// held-out photos (photo | paper | ours | our planned drawing).
 #include <array>
 #include <cstdlib>
 #include <fstream>
@@ -63,6 +64,7 @@ struct PhotoRow {
 // Per variant, one entry per photo (in photo order).
 struct VariantRow {
   double f = 0, ink_ratio = 0, synth_ms = 0, outside_share = 0;
+  double stray_outside_share = 0;  // of the ink outside the silhouette, that farther than 3 px from the paper's lines, as a share of all ink
   SketchMeasure ours;
 };
 
@@ -145,6 +147,21 @@ double ink_outside_silhouette(const cv::Mat& sketch, const cv::Mat& classes) {
   const cv::Mat ink = sketch < 128;
   const int all = cv::countNonZero(ink);
   return all > 0 ? cv::countNonZero(ink & ~grown) / double(all) : 0.0;
+}
+
+// The part of ink_outside_silhouette that the paper's sketch (in our frame) has no ink within
+// kStrayTolerancePx of: the backdrop's edges and dashes, not the hair and shoulders our parsing
+// misses and the paper draws.
+double stray_ink_outside_silhouette(const cv::Mat& sketch, const cv::Mat& classes, const cv::Mat& paper_in_ours) {
+  constexpr double kStrayTolerancePx = 3.0;
+  if (classes.empty()) return 0;
+  const cv::Mat grown = grown_person_mask(classes, sketch.size(), kSilhouetteGrowPx);
+  const cv::Mat ink = sketch < 128;
+  const int all = cv::countNonZero(ink);
+  if (all == 0) return 0;
+  cv::Mat to_paper;
+  cv::distanceTransform(paper_in_ours >= 128, to_paper, cv::DIST_L2, 3);
+  return cv::countNonZero(ink & ~grown & (to_paper > kStrayTolerancePx)) / double(all);
 }
 
 // Where the paper's centre lines go without one of ours within kLineTolerancePx, and ours without
@@ -359,20 +376,26 @@ nlohmann::json measure_photo(const Photo& ph, bool held_out, std::vector<Variant
     vr.ink_ratio = a.ink_reference > 0 ? a.ink_ours / a.ink_reference : 0;
     vr.synth_ms = r.timings.synthesis_ms;
     vr.outside_share = ink_outside_silhouette(sketch, r.classes);
+    cv::Mat paper_in_ours;  // the paper's sketch in this variant's frame (the inverse of its registration)
+    {
+      cv::Mat back;
+      cv::invertAffineTransform(cv::Mat(a.ours_to_reference), back);
+      cv::warpAffine(paper, paper_in_ours, back, sketch.size(), cv::INTER_NEAREST, cv::BORDER_CONSTANT, cv::Scalar(255));
+    }
+    vr.stray_outside_share = stray_ink_outside_silhouette(sketch, r.classes, paper_in_ours);
     vr.ours = measure_sketch(sketch, plan_options, ph.photo.string(), in_grid);
     row[v.name] = measure_json(vr.ours);
     row[v.name].update({{"f", a.f}, {"precision", a.precision}, {"recall", a.recall}, {"ecc", a.correlation}, {"ink", a.ink_ours},
-                        {"ink_paper", a.ink_reference}, {"ink_outside_silhouette", vr.outside_share}, {"synthesis_ms", vr.synth_ms}});
+                        {"ink_paper", a.ink_reference}, {"ink_outside_silhouette", vr.outside_share},
+                        {"stray_ink_outside_silhouette", vr.stray_outside_share}, {"synthesis_ms", vr.synth_ms}});
     if (in_grid) {
       cells.push_back(cell(sketch, 240));
       cells.push_back(labelled(cell(vr.ours.preview, 240), fmt(vr.ours.on_arm_s) + " s on the arm"));
       labelled(cells[1], fmt(prow.paper.on_arm_s) + " s on the arm");
     }
     if (&v == &variants.back() && !pre.classes.empty()) {
-      // The paper's sketch in our frame (the inverse of the registration just found), against the same silhouette.
-      cv::Mat back, in_ours;
-      cv::invertAffineTransform(cv::Mat(a.ours_to_reference), back);
-      cv::warpAffine(paper, in_ours, back, sketch.size(), cv::INTER_NEAREST, cv::BORDER_CONSTANT, cv::Scalar(255));
+      // The paper's sketch in our frame, against the same silhouette.
+      const cv::Mat& in_ours = paper_in_ours;
       prow.paper_outside_share = ink_outside_silhouette(in_ours, pre.classes);
       row["paper"]["ink_outside_silhouette"] = prow.paper_outside_share;
       row[v.name]["missed_by_region"] = missed_by_region(sketch, in_ours, pre.classes);
@@ -386,12 +409,12 @@ double ratio(double ours, double paper) { return paper > 0 ? ours / paper : 0.0;
 
 // The medians of one variant over the photos `take` accepts.
 struct Medians {
-  double f = 0, ink = 0, length = 0, strokes = 0, time = 0, short_share = 0, outside_plain = 0, synth_ms = 0, on_arm_s = 0;
+  double f = 0, ink = 0, length = 0, strokes = 0, time = 0, short_share = 0, outside_plain = 0, stray_outside_plain = 0, synth_ms = 0, on_arm_s = 0;
   int photos = 0, plain = 0;
 };
 
 Medians medians_of(const Variant& v, const std::vector<PhotoRow>& prows, const std::function<bool(const PhotoRow&)>& take) {
-  std::vector<double> f, ink, len, st, t, sh, out, ms, arm;
+  std::vector<double> f, ink, len, st, t, sh, out, stray, ms, arm;
   Medians m;
   for (std::size_t i = 0; i < prows.size(); ++i) {
     if (!take(prows[i])) continue;
@@ -400,12 +423,12 @@ Medians medians_of(const Variant& v, const std::vector<PhotoRow>& prows, const s
     f.push_back(r.f), ink.push_back(r.ink_ratio), ms.push_back(r.synth_ms), arm.push_back(r.ours.on_arm_s);
     len.push_back(ratio(r.ours.pen_down_mm, p.pen_down_mm)), st.push_back(ratio(r.ours.strokes, p.strokes)), t.push_back(ratio(r.ours.on_arm_s, p.on_arm_s));
     sh.push_back(r.ours.short_share);
-    if (prows[i].plain_background) out.push_back(r.outside_share);
+    if (prows[i].plain_background) out.push_back(r.outside_share), stray.push_back(r.stray_outside_share);
     ++m.photos;
   }
   m.plain = int(out.size());
   m.f = median(f), m.ink = median(ink), m.length = median(len), m.strokes = median(st), m.time = median(t), m.short_share = median(sh);
-  m.outside_plain = median(out), m.synth_ms = median(ms), m.on_arm_s = median(arm);
+  m.outside_plain = median(out), m.stray_outside_plain = median(stray), m.synth_ms = median(ms), m.on_arm_s = median(arm);
   return m;
 }
 
@@ -415,7 +438,14 @@ nlohmann::json medians_json(const Medians& m) {
           {"median_stroke_ratio", m.strokes}, {"median_time_ratio", m.time},
           {"median_on_arm_s", m.on_arm_s}, {"median_short_stroke_share", m.short_share},
           {"plain_background_photos", m.plain}, {"median_ink_outside_silhouette_plain", m.outside_plain},
-          {"median_synthesis_ms", m.synth_ms}};
+          {"median_stray_ink_outside_silhouette_plain", m.stray_outside_plain}, {"median_synthesis_ms", m.synth_ms}};
+}
+
+double median_paper_outside(const std::vector<PhotoRow>& prows, const std::function<bool(const PhotoRow&)>& take) {
+  std::vector<double> v;
+  for (const PhotoRow& p : prows)
+    if (take(p) && p.plain_background) v.push_back(p.paper_outside_share);
+  return median(v);
 }
 
 std::string table(const std::vector<Variant>& variants, const std::vector<PhotoRow>& prows, const std::function<bool(const PhotoRow&)>& take,
@@ -427,10 +457,10 @@ std::string table(const std::vector<Variant>& variants, const std::vector<PhotoR
       if (p.plain_background) paper_out.push_back(p.paper_outside_share);
     }
   std::ostringstream md;
-  md << "| synthesizer | F | ink ×paper | length ×paper | strokes ×paper | time on arm ×paper | on arm s | pen-down in strokes < 3 mm | ink outside silhouette (plain backgrounds) | synthesis ms |\n";
-  md << "|---|---|---|---|---|---|---|---|---|---|\n";
+  md << "| synthesizer | F | ink ×paper | length ×paper | strokes ×paper | time on arm ×paper | on arm s | pen-down in strokes < 3 mm | ink outside silhouette (plain backgrounds) | of it, away from the paper's lines | synthesis ms |\n";
+  md << "|---|---|---|---|---|---|---|---|---|---|---|\n";
   md << "| the paper's sketches | 1 | 1 | 1 | 1 | 1 | " << fmt(median(paper_s)) << " | " << fmt(100 * median(paper_short)) << " % | "
-     << fmt(100 * median(paper_out), 2) << " % (" << paper_out.size() << ") | – |\n";
+     << fmt(100 * median(paper_out), 2) << " % (" << paper_out.size() << ") | 0 % | – |\n";
   out = nlohmann::json::object();
   out["paper"] = {{"median_on_arm_s", median(paper_s)}, {"median_short_stroke_share", median(paper_short)},
                   {"median_ink_outside_silhouette_plain", median(paper_out)}};
@@ -438,7 +468,7 @@ std::string table(const std::vector<Variant>& variants, const std::vector<PhotoR
     const Medians m = medians_of(v, prows, take);
     md << "| " << v.name << ": " << v.description << " | " << fmt(m.f, 3) << " | " << fmt(m.ink, 2) << " | " << fmt(m.length, 2) << " | "
        << fmt(m.strokes, 2) << " | " << fmt(m.time, 2) << " | " << fmt(m.on_arm_s) << " | " << fmt(100 * m.short_share) << " % | "
-       << fmt(100 * m.outside_plain, 2) << " % (" << m.plain << ") | " << fmt(m.synth_ms, 0) << " |\n";
+       << fmt(100 * m.outside_plain, 2) << " % (" << m.plain << ") | " << fmt(100 * m.stray_outside_plain, 2) << " % | " << fmt(m.synth_ms, 0) << " |\n";
     out[v.name] = medians_json(m);
   }
   return md.str();
@@ -460,7 +490,9 @@ std::string report(const std::vector<Variant>& variants, const std::vector<Photo
        << target_line("centre-line length × the paper's", m.length, 1.15, false, 2) << "\n"
        << target_line("strokes × the paper's", m.strokes, 1.3, false, 2) << "\n"
        << target_line("drawing time on the arm × the paper's sketch", m.time, 1.15, false, 2) << "\n"
-       << target_line("ink outside the silhouette on plain backgrounds, %", 100 * m.outside_plain, 1.0, false, 2) << "\n\n";
+       << target_line("ink outside the silhouette on plain backgrounds, %", 100 * m.outside_plain, 1.0, false, 2) << "\n"
+       << "- of it, farther than 3 px from the paper's own lines (what the paper does not draw), %: " << fmt(100 * m.stray_outside_plain, 2)
+       << " (the paper's sketches have " << fmt(100 * median_paper_outside(prows, held), 2) << " % of their ink outside the same silhouette)\n\n";
   }
   if (n_held == 0 && validation)
     md << "## Validation photos (" << prows.size() << " tuning photos the validation split keeps from training)\n\n"
@@ -474,7 +506,9 @@ std::string report(const std::vector<Variant>& variants, const std::vector<Photo
         "(uArm Swift Pro V4, defaults), time on the arm by the firmware model with the board's CPU. Short strokes: under "
      << kShortStrokeMm << " mm. Ink outside the silhouette: sketch pixels beyond every parsed class but the background grown by " << kSilhouetteGrowPx
      << " px, on the photos whose background was kept (plain); the paper's row registers the paper's sketch into our frame (the inverse of the "
-        "full model's registration), so it shows how much of a good drawing that silhouette misses. Style of the AdaIN rows: the moments of the paper's training-split sketches.\n";
+        "full model's registration), so it shows how much of a good drawing that silhouette misses; \"away from the paper's lines\": the part of "
+        "our ink outside the silhouette with none of the paper's ink within 3 px (the paper's sketch registered into each variant's frame), so "
+        "the hair and shoulders the paper also draws are not counted. Style of the AdaIN rows: the moments of the paper's training-split sketches.\n";
   return md.str();
 }
 
