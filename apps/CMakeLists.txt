@@ -18,7 +18,9 @@ add_library(aisketch_pipeline STATIC
   pipeline/portrait_outputs.cpp
   pipeline/stroke_ranks.cpp
   pipeline/synthesis_module.cpp
-  pipeline/time_budget.cpp)
+  pipeline/test_card.cpp
+  pipeline/time_budget.cpp
+  pipeline/user_profile.cpp)
 target_link_libraries(aisketch_pipeline
   PUBLIC aisketch_planning aisketch_vision aisketch_robot aisketch_solvers aisketch_io CLI11::CLI11 opencv_imgproc
   PRIVATE Threads::Threads OpenSSL::Crypto ${CMAKE_DL_LIBS})
@@ -55,6 +57,7 @@ aisketch_warnings(aisketch_station)
 add_library(aisketch_commands STATIC
   commands/batch_command.cpp
   commands/bench_command.cpp
+  commands/calibrate_command.cpp
   commands/command_guard.cpp
   commands/draw_command.cpp
   commands/order_command.cpp

@@ -7,6 +7,7 @@
 
 #include "apps/commands/batch_command.hpp"
 #include "apps/commands/bench_command.hpp"
+#include "apps/commands/calibrate_command.hpp"
 #include "apps/commands/draw_command.hpp"
 #include "apps/corpus/mpi_shards.hpp"
 #include "apps/pipeline/exit_codes.hpp"
@@ -36,6 +37,7 @@ int main(int argc, char** argv) {
   aisketch::add_bench_command(app, &exit_code);
   aisketch::add_tradeoff_command(app, &exit_code);
   aisketch::add_send_command(app, &exit_code);
+  aisketch::add_calibrate_command(app, &exit_code);
   aisketch::add_serve_command(app, &exit_code);
   aisketch::add_terminal_command(app, &exit_code);
   aisketch::add_train_command(app, &exit_code);

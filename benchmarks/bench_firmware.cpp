@@ -68,6 +68,10 @@ struct Row {
   double fw_cpu_pen_down = 0;                     // fwsim's pen-down share of fw_cpu
   double bound = 0, bound_down = 0, bound_up = 0;  // robot/firmware_time_bound (first variant only)
   int fw_errors = 0, est_errors = 0, lines = 0;
+  // fwsim's board_wear: setting saves (M204, $N=), EEPROM bytes written, M204s outside A = 0~5; and
+  // the estimator's count of saves after the first move.
+  int saves = 0, eeprom_bytes = 0, m204_outside = 0, saves_after_first_move = 0;
+  double m204_max = 0;
 };
 
 double rel(double a, double b) { return b > 0 ? std::abs(a - b) / b : 0.0; }
@@ -146,12 +150,23 @@ int main(int argc, char** argv) {
         r.fw_cpu = b.value("total_s", 0.0);
         r.fw_cpu_pen_down = b.value("pen_down_s", 0.0);
         r.fw_errors = a.contains("errors") ? a["errors"].value("count", 0) : 0;
+        if (b.contains("board_wear")) {
+          const nlohmann::json& w = b["board_wear"];
+          r.saves = w.value("lines_that_saved_settings", 0);
+          r.eeprom_bytes = w.value("eeprom_byte_writes", 0);
+          if (w.contains("m204")) {
+            r.m204_outside = w["m204"].value("outside_documented_0_to_5", 0);
+            r.m204_max = w["m204"].value("max_a", 0.0);
+          }
+        }
         FirmwareModel ideal, avr;
         avr.cpu = FirmwareCpu::avr();
         const FirmwareEstimate e = estimate_firmware_time(gcode, options.profile, ideal);
         r.est = e.total_s;
         r.est_errors = int(e.errors.size());
-        r.est_cpu = estimate_firmware_time(gcode, options.profile, avr).total_s;
+        const FirmwareEstimate ec = estimate_firmware_time(gcode, options.profile, avr);
+        r.est_cpu = ec.total_s;
+        r.saves_after_first_move = ec.board_wear.saves_after_first_move;
         r.lines = e.moves;
         if (&v == &variants.front()) {
           const FirmwareTimeBound bound = firmware_time_bound(o.plan, gcode, options.profile);
@@ -172,9 +187,12 @@ int main(int argc, char** argv) {
 
   std::ostringstream md;
   md << "# Firmware 4.10 time: fwsim against robot/firmware_time_estimator\n\n"
-        "Every plan written as firmware 4.x G-code; fwsim from the profile's home (`--start`), without and with `--avr-cpu`.\n\n"
-        "| corpus | variant | files | planned s | fwsim s | fwsim+CPU s | estimator err max | err max (CPU) | err median | fw errors |\n"
-        "|---|---|---|---|---|---|---|---|---|---|\n";
+        "Every plan written as firmware 4.x G-code; fwsim from the profile's home (`--start`), without and with `--avr-cpu`. "
+        "The board-wear columns are fwsim's `board_wear` (with `--avr-cpu`): lines that saved a setting to the EEPROM, the bytes they wrote, "
+        "and the M204 accelerations against the documented A = 0~5.\n\n"
+        "| corpus | variant | files | planned s | fwsim s | fwsim+CPU s | estimator err max | err max (CPU) | err median | fw errors | setting saves per file, max | EEPROM bytes per file, max | M204 A max | M204 outside 0–5 |\n"
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  int most_saves = 0, outside_total = 0, late_saves = 0;
   double worst = 0, worst_cpu = 0;
   int fw_errors = 0;
   std::map<std::string, std::map<std::string, std::vector<double>>> by;  // corpus → variant → fw_cpu
@@ -183,7 +201,8 @@ int main(int argc, char** argv) {
     (void)inputs;
     for (const Variant& v : variants) {
       std::vector<double> planned, fw, fwc, err, errc;
-      int errors = 0;
+      int errors = 0, saves = 0, bytes = 0, outside = 0;
+      double a_max = 0;
       for (const Row& r : rows) {
         if (r.corpus != corpus || r.variant != v.label) continue;
         planned.push_back(r.planned);
@@ -192,6 +211,8 @@ int main(int argc, char** argv) {
         err.push_back(rel(r.est, r.fw));
         errc.push_back(rel(r.est_cpu, r.fw_cpu));
         errors += r.fw_errors;
+        saves = std::max(saves, r.saves), bytes = std::max(bytes, r.eeprom_bytes), outside += r.m204_outside, a_max = std::max(a_max, r.m204_max);
+        late_saves += r.saves_after_first_move;
         fw_cpu_of[{r.input, r.variant}] = r.fw_cpu;
       }
       if (fw.empty()) continue;
@@ -201,11 +222,17 @@ int main(int argc, char** argv) {
       fw_errors += errors;
       by[corpus][v.label] = fwc;
       md << "| " << corpus << " | " << v.label << " | " << fw.size() << " | " << fmt(median(planned)) << " | " << fmt(median(fw)) << " | " << fmt(median(fwc))
-         << " | " << fmt(100 * emax, 2) << "% | " << fmt(100 * ecmax, 2) << "% | " << fmt(100 * median(err), 2) << "% | " << errors << " |\n";
+         << " | " << fmt(100 * emax, 2) << "% | " << fmt(100 * ecmax, 2) << "% | " << fmt(100 * median(err), 2) << "% | " << errors << " | " << saves << " | " << bytes
+         << " | " << fmt(a_max, 1) << " | " << outside << " |\n";
+      most_saves = std::max(most_saves, saves);
+      outside_total += outside;
     }
   }
   md << "\nTimes are medians over the files.\n\n## Targets\n\n| target | measured | met |\n|---|---|---|\n";
   md << "| 0 firmware errors over every corpus plan | " << fw_errors << " | " << (fw_errors == 0 ? "yes" : "no") << " |\n";
+  md << "| at most 1 setting save per file (fwsim board_wear), none after the first move | " << most_saves << " at most, " << late_saves << " after a move | "
+     << (most_saves <= 1 && late_saves == 0 ? "yes" : "no") << " |\n";
+  md << "| 0 accelerations outside the documented A = 0~5 | " << outside_total << " | " << (outside_total == 0 ? "yes" : "no") << " |\n";
   md << "| estimator within 2% of fwsim on every file, without the CPU model | " << fmt(100 * worst, 2) << "% | " << (worst <= 0.02 ? "yes" : "no") << " |\n";
   md << "| estimator within 2% of fwsim on every file, with the CPU model | " << fmt(100 * worst_cpu, 2) << "% | " << (worst_cpu <= 0.02 ? "yes" : "no") << " |\n";
   // Each missed target with by how much and, from the same figures, why.
@@ -283,7 +310,9 @@ int main(int argc, char** argv) {
     for (const Row& r : rows) {
       j.push_back({{"corpus", r.corpus}, {"input", r.input}, {"variant", r.variant}, {"planned_s", r.planned}, {"fwsim_s", r.fw}, {"fwsim_cpu_s", r.fw_cpu},
                    {"estimate_s", r.est}, {"estimate_cpu_s", r.est_cpu}, {"fwsim_cpu_pen_down_s", r.fw_cpu_pen_down},
-                   {"bound_s", r.bound}, {"bound_pen_down_s", r.bound_down}, {"bound_pen_up_s", r.bound_up}, {"fwsim_errors", r.fw_errors}, {"estimate_errors", r.est_errors}, {"lines", r.lines}});
+                   {"bound_s", r.bound}, {"bound_pen_down_s", r.bound_down}, {"bound_pen_up_s", r.bound_up}, {"fwsim_errors", r.fw_errors}, {"estimate_errors", r.est_errors}, {"lines", r.lines},
+                   {"setting_saves", r.saves}, {"eeprom_byte_writes", r.eeprom_bytes}, {"m204_max_a", r.m204_max}, {"m204_outside_documented", r.m204_outside},
+                   {"saves_after_first_move", r.saves_after_first_move}});
     }
     std::ofstream(json_out) << j.dump(1) << "\n";
   }

@@ -1,4 +1,5 @@
 add_library(aisketch_kinematics STATIC
+  paper_plane.cpp
   robot_profile.cpp
   uarm_kinematics.cpp
   workcell_check.cpp

@@ -62,9 +62,12 @@ ArmCollisionChecker::ArmCollisionChecker(const RobotProfile& profile) : impl_(st
     }
     impl_->obstacles.push_back({o.name, std::make_shared<fcl::CollisionObjectd>(shape, tf)});
   }
-  // The table: everything below the paper (n·x <= d).
-  impl_->obstacles.push_back({"table", std::make_shared<fcl::CollisionObjectd>(
-                                           std::make_shared<fcl::Halfspaced>(Eigen::Vector3d::UnitZ(), profile.paper.z_mm), fcl::Transform3d::Identity())});
+  // The table: everything below the paper's plane (n·x <= d).
+  const PaperArea& paper = profile.paper;
+  const Eigen::Vector3d normal = Eigen::Vector3d(-paper.slope_x, -paper.slope_y, 1.0).normalized();
+  const Eigen::Vector3d centre(0.5 * (paper.x_mm[0] + paper.x_mm[1]), 0.5 * (paper.y_mm[0] + paper.y_mm[1]), paper.z_mm);
+  impl_->obstacles.push_back({"table", std::make_shared<fcl::CollisionObjectd>(std::make_shared<fcl::Halfspaced>(normal, normal.dot(centre)),
+                                                                              fcl::Transform3d::Identity())});
 }
 
 ArmCollisionChecker::ArmCollisionChecker(ArmCollisionChecker&&) noexcept = default;

@@ -1,5 +1,6 @@
 #include "kinematics/robot_profile.hpp"
 
+#include "core/named_enum.hpp"
 #include "io/json_fields.hpp"
 #include "kinematics/workcell_check.hpp"
 
@@ -12,7 +13,47 @@ MotionCap read_cap(const JsonFields& motion, const std::string& key, double min,
   return MotionCap{cap.number("value", min, max), cap.text("source")};
 }
 
+// {"value": v, "source": "document" | "measurement" | "calibration", "reference": "…"}: within
+// [min, documented] unless the user's own calibration set it, then within [min, max].
+SourcedLimit read_limit(const JsonFields& parent, const std::string& key, const SourcedLimit& fallback, double min, double documented, double max) {
+  if (!parent.has(key)) return fallback;
+  JsonFields f = parent.object(key);
+  SourcedLimit l;
+  const std::string source = f.text("source");
+  try {
+    l.source = parse_limit_source(source);
+  } catch (const std::invalid_argument& e) {
+    f.fail("source", e.what());
+  }
+  l.value = f.number("value", min, max);
+  if (l.value > documented && l.source != LimitSource::Calibration) {
+    f.fail("value", "is " + std::to_string(l.value) + ", past the documented " + std::to_string(documented) +
+                        "; only the user's own calibration (\"source\": \"calibration\") may go past it");
+  }
+  l.reference = f.text("reference");
+  return l;
+}
+
+FirmwareSettings read_firmware_settings(const JsonFields& root) {
+  FirmwareSettings s;
+  if (!root.has("firmware_settings")) return s;
+  JsonFields f = root.object("firmware_settings");
+  const double doc = FirmwareSettings::kDocumentedMaxG0Accel;
+  s.g0_accel = read_limit(f, "g0_accel", s.g0_accel, 0.05, doc, 50.0);
+  s.pen_down_base_accel = read_limit(f, "pen_down_base_accel", s.pen_down_base_accel, 0.05, doc, 50.0);
+  s.pen_down_arm_accel = read_limit(f, "pen_down_arm_accel", s.pen_down_arm_accel, 0.05, doc, 50.0);
+  if (f.has("board_g0_accel")) s.board_g0_accel = f.number("board_g0_accel", 0.0, 1000.0);
+  return s;
+}
+
 }  // namespace
+
+const std::vector<std::string>& limit_source_names() {
+  static const std::vector<std::string> names{"document", "measurement", "calibration"};
+  return names;
+}
+LimitSource parse_limit_source(const std::string& name) { return parse_named<LimitSource>(name, limit_source_names(), "a limit's source"); }
+const std::string& limit_source_name(LimitSource s) { return limit_source_names().at(std::size_t(s)); }
 
 RobotProfile robot_profile_from_json(const nlohmann::json& j) {
   JsonFields root(j, "");
@@ -44,6 +85,9 @@ RobotProfile robot_profile_from_json(const nlohmann::json& j) {
   p.paper.x_mm = paper.range("x_mm", -1000.0, 1000.0);
   p.paper.y_mm = paper.range("y_mm", -1000.0, 1000.0);
   p.paper.z_mm = paper.number("z_mm", -500.0, 500.0);
+  // A tilted paper (calibrate measures it): at most 0.2 mm of height per mm, about 11°.
+  p.paper.slope_x = paper.number_or("slope_x", 0.0, -0.2, 0.2);
+  p.paper.slope_y = paper.number_or("slope_y", 0.0, -0.2, 0.2);
 
   JsonFields pen = root.object("pen");
   p.pen_lift_mm = pen.number("lift_mm", 0.5, 100.0);
@@ -52,7 +96,7 @@ RobotProfile robot_profile_from_json(const nlohmann::json& j) {
 
   auto home = root.vector<3>("home_mm");
   p.home_mm = Vec3(home[0], home[1], home[2]);
-  if (p.home_mm.z() < p.paper.z_mm + p.pen_lift_mm) root.fail("home_mm", "must lie at or above the pen-up height");
+  if (p.home_mm.z() < p.paper.z_max() + p.pen_lift_mm) root.fail("home_mm", "must lie at or above the pen-up height");
 
   JsonFields m = root.object("motion");
   p.motion.draw_speed_mm_s = read_cap(m, "draw_speed_mm_s", 0.1, 2000.0);
@@ -73,6 +117,8 @@ RobotProfile robot_profile_from_json(const nlohmann::json& j) {
   p.gcode.max_feedrate = gc.number("max_feedrate", 1.0, 100000.0);
   p.gcode.joint_unit_deg = gc.number("joint_unit_deg", 1e-3, 3600.0);
   p.gcode.max_line_chars = static_cast<int>(gc.number("max_line_chars", 20, 1000));
+  p.firmware_settings = read_firmware_settings(root);
+  if (root.has("firmware_settings") && p.gcode.dialect != "uarm_swift_pro_4") root.fail("firmware_settings", "applies to firmware 4.x profiles only");
   if (root.has("collision")) {
     JsonFields c = root.object("collision");
     p.link_radius_mm = c.number_or("link_radius_mm", p.link_radius_mm, 0.0, 100.0);

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <optional>
 #include <string>
 #include <vector>
@@ -44,13 +45,60 @@ struct MotionLimits {
   MotionCap joint_accel_deg_s2{400.0, "calibrate"};
 };
 
-// The paper as a rectangle of the robot frame (x forward from the base, y to the left, z up).
+// The paper as a rectangle of the robot frame (x forward from the base, y to the left, z up), lying
+// on a plane: z_mm at the rectangle's centre, rising by slope_x mm per mm of x and slope_y per mm of y
+// (both 0 unless `aisketch calibrate` measured the user's paper).
 struct PaperArea {
   std::array<double, 2> x_mm{130.0, 290.0};
   std::array<double, 2> y_mm{-80.0, 80.0};
   double z_mm = 0.0;
+  double slope_x = 0.0, slope_y = 0.0;
   double width_mm() const { return y_mm[1] - y_mm[0]; }
   double height_mm() const { return x_mm[1] - x_mm[0]; }
+  // The paper's height under the robot-frame point (x, y).
+  double z_at(double x, double y) const {
+    return z_mm + slope_x * (x - 0.5 * (x_mm[0] + x_mm[1])) + slope_y * (y - 0.5 * (y_mm[0] + y_mm[1]));
+  }
+  bool tilted() const { return slope_x != 0.0 || slope_y != 0.0; }
+  // The lowest and highest paper height over the rectangle.
+  double z_min() const { return z_mm - 0.5 * (std::abs(slope_x) * height_mm() + std::abs(slope_y) * width_mm()); }
+  double z_max() const { return z_mm + 0.5 * (std::abs(slope_x) * height_mm() + std::abs(slope_y) * width_mm()); }
+};
+
+// Where a limit's value comes from: the vendor's document, a measurement, or the user's own calibration
+// of their arm (`aisketch calibrate`). Only a calibration may go past what the vendor documents.
+enum class LimitSource { Document, Measurement, Calibration };
+const std::vector<std::string>& limit_source_names();
+LimitSource parse_limit_source(const std::string& name);
+const std::string& limit_source_name(LimitSource s);
+
+struct SourcedLimit {
+  double value = 0.0;
+  LimitSource source = LimitSource::Document;
+  std::string reference;  // which document, measurement or calibration
+};
+
+// Firmware 4.x's G0 acceleration and the caps on pen-down motion, in firmware units (80°) per s².
+// `M204 A` and `$N=` save to the board's EEPROM (an erase/write cycle of each changed byte, about
+// 3.4 ms with interrupts off), so a drawing sends at most one, at its start, and none when the board
+// is known to hold the value already.
+struct FirmwareSettings {
+  static constexpr double kDocumentedMaxG0Accel = 5.0;  // protocol V4.2.0, M204: "A=0~5"
+  SourcedLimit g0_accel{kDocumentedMaxG0Accel, LimitSource::Document,
+                        "uArm Swift Pro Protocol V4.2.0 (SwiftProForArduino doc/), M204: A=0~5"};
+  // A pen-down G0 runs only where no joint then accelerates harder than these: the most a G1 ever
+  // drives each joint (mc_line: 0.5 + 0.045·F per joint, the base capped at 1.3).
+  SourcedLimit pen_down_base_accel{1.3, LimitSource::Document,
+                                   "SwiftProForArduino V4.10.0 motion_control.c caps a G1's base acceleration at 1.3; "
+                                   "protocol V4.2.0 suggests A1.3"};
+  SourcedLimit pen_down_arm_accel{5.0, LimitSource::Document, "SwiftProForArduino V4.10.0 motion_control.c: 0.5 + 0.045·F at F100"};
+  // The G0 acceleration the board's EEPROM holds, when known (calibrate records the one it saved);
+  // a fresh board holds 10 (defaults_generic.h).
+  std::optional<double> board_g0_accel;
+  static constexpr double kFreshBoardG0Accel = 10.0;
+  double board_g0_accel_or_fresh() const { return board_g0_accel.value_or(kFreshBoardG0Accel); }
+  // Whether a drawing must save g0_accel first.
+  bool needs_save() const { return !board_g0_accel || *board_g0_accel != g0_accel.value; }
 };
 
 // Things in the workcell the arm and pen must not touch (an ink pot, paper clamps), robot frame, mm.
@@ -86,6 +134,7 @@ struct RobotProfile {
   Vec3 home_mm{200.0, 0.0, 60.0};
   MotionLimits motion;
   GcodeSettings gcode;
+  FirmwareSettings firmware_settings;  // firmware 4.x (the "firmware_settings" object; defaults elsewhere)
   std::vector<Obstacle> obstacles;
   double link_radius_mm = 12.0;  // collision capsules of the lower and upper arm and the tool head
   double pen_radius_mm = 4.0;    // and of the pen

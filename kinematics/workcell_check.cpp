@@ -43,7 +43,7 @@ void validate_workcell(const RobotProfile& profile) {
   const PaperArea& paper = profile.paper;
   const double cx = 0.5 * (paper.x_mm[0] + paper.x_mm[1]), cy = 0.5 * (paper.y_mm[0] + paper.y_mm[1]);
   for (const Obstacle& o : profile.obstacles) {
-    if (o.min_mm.z() >= paper.z_mm + profile.pen_lift_mm) continue;  // hangs above the pen's travel
+    if (o.min_mm.z() >= paper.z_max() + profile.pen_lift_mm) continue;  // hangs above the pen's travel
     const double ox = std::max(0.0, std::min(o.max_mm.x(), paper.x_mm[1]) - std::max(o.min_mm.x(), paper.x_mm[0]));
     const double oy = std::max(0.0, std::min(o.max_mm.y(), paper.y_mm[1]) - std::max(o.min_mm.y(), paper.y_mm[0]));
     const bool centre = cx > o.min_mm.x() && cx < o.max_mm.x() && cy > o.min_mm.y() && cy < o.max_mm.y();

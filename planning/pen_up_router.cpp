@@ -35,7 +35,7 @@ class Router {
 
   // The first collision along the move as the timing stage runs it.
   std::optional<CollisionHit> direct_hit(const Vec3& from, const Vec3& to) const {
-    const double z_from = from.z() - cell_.pen_down_z(), z_to = to.z() - cell_.pen_down_z();
+    const double z_from = cell_.height_above_paper(from), z_to = cell_.height_above_paper(to);
     const Vec3 a = z_from < profile_.pen_lift_mm ? Vec3(from + Vec3(0, 0, profile_.pen_lift_mm - z_from)) : from;
     const Vec3 b = z_to < profile_.pen_lift_mm ? Vec3(to + Vec3(0, 0, profile_.pen_lift_mm - z_to)) : to;
     // The overlapped move leaves sideways once the pen is `clearance` up, so that level is checked too.
@@ -65,7 +65,7 @@ class Router {
     space->setBounds(bounds);
     space->setLongestValidSegmentFraction(0.005);
     og::SimpleSetup ss(space);
-    const double min_z = cell_.pen_down_z() + profile_.pen_clearance_mm;
+    const double min_z = profile_.paper.z_max() + profile_.pen_clearance_mm;  // above the highest paper
     ss.setStateValidityChecker([this, min_z](const ob::State* s) {
       const auto* v = s->as<ob::RealVectorStateSpace::StateType>();
       const JointAngles q{v->values[0], v->values[1], v->values[2]};
@@ -105,9 +105,9 @@ class Router {
     std::vector<Vec3> via;
     for (std::size_t k = 1; k + 1 < kept.size(); ++k) {
       const Vec2 uv = cell_.robot_to_paper(kept[k]);
-      via.emplace_back(uv.x(), uv.y(), kept[k].z() - cell_.pen_down_z());
+      via.emplace_back(uv.x(), uv.y(), cell_.height_above_paper(kept[k]));
     }
-    if (via.empty()) via.emplace_back(cell_.robot_to_paper(a).x(), cell_.robot_to_paper(a).y(), a.z() - cell_.pen_down_z());
+    if (via.empty()) via.emplace_back(cell_.robot_to_paper(a).x(), cell_.robot_to_paper(a).y(), cell_.height_above_paper(a));
     return via;
   }
 
@@ -154,8 +154,8 @@ RouterStats route_pen_up_moves(Plan& plan, const RobotProfile& profile, const Ro
     if (const auto hit = router.direct_hit(at, to)) {
       ++stats.blocked;
       const Vec3 lift(0, 0, profile.pen_lift_mm);
-      const Vec3 a = at.z() - cell.pen_down_z() < profile.pen_lift_mm ? Vec3(at + lift) : at;
-      const Vec3 b = to.z() - cell.pen_down_z() < profile.pen_lift_mm ? Vec3(to + lift) : to;
+      const Vec3 a = cell.height_above_paper(at) < profile.pen_lift_mm ? Vec3(at + lift) : at;
+      const Vec3 b = cell.height_above_paper(to) < profile.pen_lift_mm ? Vec3(to + lift) : to;
       for (const auto& [p, from] : {std::pair{a, true}, std::pair{b, false}}) {
         if (const auto under = router.endpoint_hit(p)) {
           throw InputError(endpoint_name(plan, k, from) + (from ? " ends" : " starts") + " under an obstacle (" + under->describe() +

@@ -79,14 +79,19 @@ struct FirmwareEmulator::Impl {
   bool powered = true, corrupted_once = false, busy_once = false;
   Clock::time_point busy_until = Clock::time_point::min();
 
-  Impl(const RobotProfile& p, EmulatorOptions o) : profile(p), options(o), position(p.home_mm) {
+  double eeprom_g0_accel;     // survives power-ups and reconnects, as the board's EEPROM does
+  std::size_t next_hand = 0;  // the next of options.hand
+
+  Impl(const RobotProfile& p, EmulatorOptions o)
+      : profile(p), options(o), position(p.home_mm), eeprom_g0_accel(p.firmware_settings.board_g0_accel_or_fresh()) {
     if (options.cpu) cpu = FirmwareCpu::avr();
+    stats.g0_accel = eeprom_g0_accel;
     power_up(position);
   }
 
   // The board's state at power-up with the tool at `at` (the step origin).
   void power_up(const Vec3& at) {
-    interpreter.emplace(profile, at);
+    interpreter.emplace(profile, at, eeprom_g0_accel);
     planner.emplace(GrblPlanner::Settings{}, [this](const ExecutedBlock& b) { last_started = b; });
     queue.clear();
     records.clear();
@@ -150,6 +155,11 @@ struct FirmwareEmulator::Impl {
     const std::string cmd = body->substr(std::min(body->size(), std::to_string(id).size() + 1));
     if (!cmd.empty() && (cmd[0] == 'P' || cmd[0] == 'S')) {
       if (cmd.rfind(firmware::kQueryPosition, 0) == 0) {
+        // The motors released, the user's hand has moved the arm to its next spot.
+        if (!interpreter->motors_on() && next_hand < options.hand.size()) {
+          std::lock_guard<std::mutex> lock(mutex);
+          position = options.hand[next_hand++];
+        }
         char buf[96];
         std::snprintf(buf, sizeof(buf), "$%d ok X%.2f Y%.2f Z%.2f", id, position.x(), position.y(), position.z());
         return reply(buf);
@@ -173,8 +183,22 @@ struct FirmwareEmulator::Impl {
     main_free_at = std::max(main_free_at, now) + seconds(cpu.line_s * options.time_scale);
     const int id = line_id(line);
     const Vec3 from = interpreter->commanded_mm();
+    const bool motors_were_on = interpreter->motors_on();
     const FirmwareLine fl = interpreter->interpret(line, id);
     if (fl.error) return reply(id, fl.error->code);
+    if (fl.saves_settings) {
+      eeprom_g0_accel = interpreter->g0_accel();
+      std::lock_guard<std::mutex> lock(mutex);
+      ++stats.setting_saves;
+      stats.g0_accel = eeprom_g0_accel;
+    }
+    if (!motors_were_on && interpreter->motors_on()) {
+      // M17 after a release: update_motor_position() counts steps from where the encoders say the arm is
+      // (plan_sync_position, gc_sync_position). Nothing moved with the motors off, so the ring is empty.
+      interpreter.emplace(profile, position, eeprom_g0_accel);
+      planner.emplace(GrblPlanner::Settings{}, [this](const ExecutedBlock& b) { last_started = b; });
+      last_block_end.reset();
+    }
     Record r;
     r.id = id;
     r.motion = fl.mode >= 0;

@@ -9,7 +9,12 @@
 //   (robot/grbl_planner.hpp) and a stepper that starts when the ring is full or the main loop has
 //   nothing left to do, each block timed on the plan it has when it starts;
 // - `$n ok` for a G/M line only once the arm is idle (report_parse_result); P and S lines answered at once;
-// - P2220 position reports, and injected faults.
+// - P2220 position reports (from the joint encoders, as the board reads them), `M2019` releasing the
+//   motors so that a hand can move the arm (calibration: `hand`), `M17` locking them where the hand
+//   left it (the board re-reads its encoders: update_motor_position);
+// - an EEPROM that keeps the G0 acceleration `M204 A` saves across reconnects, starting from what the
+//   profile records of the board (a fresh board's 10 otherwise), and counts the setting saves;
+// - injected faults.
 #pragma once
 
 #include <memory>
@@ -38,6 +43,9 @@ struct EmulatorOptions {
   int max_line_chars = 50;  // without spaces, "#n" included
   bool cpu = true;          // the ATmega2560's time per line and per piece
   EmulatorFaults faults;
+  // Calibration: where the user's hand puts the pen while the motors are released, in turn; each P2220
+  // asked with the motors off first moves the arm to the next one (then it stays at the last).
+  std::vector<Vec3> hand;
 };
 
 // A straight tool move the emulated arm executed.
@@ -54,6 +62,8 @@ struct EmulatorStats {
   long bytes_lost = 0;    // dropped by a full receive buffer
   int busy_replies = 0;   // E23 answers
   int blocks = 0;
+  int setting_saves = 0;      // M204 A and $N= lines run: each rewrote the settings block in EEPROM
+  double g0_accel = 0;        // what the EEPROM holds now
 };
 
 class FirmwareEmulator {

@@ -4,6 +4,7 @@
 #include <cctype>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <stdexcept>
 
 #include "robot/firmware_constants.hpp"
@@ -94,7 +95,7 @@ unsigned firmware_g1_pieces(double length_mm, double feed) {
 }
 
 FirmwareInterpreter::FirmwareInterpreter(const RobotProfile& profile, const Vec3& start_mm, double g0_accel)
-    : arm_(profile), commanded_(start_mm), g0_accel_(g0_accel) {
+    : arm_(profile), commanded_(start_mm), g0_accel_(g0_accel), initial_g0_accel_(g0_accel) {
   const auto q = arm_.inverse(start_mm);
   if (!q) throw std::invalid_argument("the firmware model's start position is out of the arm's reach");
   init_ = *q;
@@ -122,7 +123,7 @@ FirmwareLine FirmwareInterpreter::interpret(const std::string& raw, int line_no)
   if (body[0] == '$') {
     out.kind = FirmwareLine::Kind::Setting;
     out.body = body;
-    setting(body);
+    setting(body, out);
     return out;
   }
   if (body[0] == '#') {
@@ -141,13 +142,40 @@ FirmwareLine FirmwareInterpreter::interpret(const std::string& raw, int line_no)
   return out;
 }
 
-void FirmwareInterpreter::setting(const std::string& body) {
+void FirmwareInterpreter::setting(const std::string& body, FirmwareLine& out) {
   const auto eq = body.find('=');
   if (eq == std::string::npos) return;  // "$$", "$#", …: reports, no motion
   const long n = std::strtol(body.c_str() + 1, nullptr, 10);
   const double v = std::strtod(body.c_str() + eq + 1, nullptr);
   if (n == 11) junction_deviation_ = v;
   else if (n >= 120 && n <= 122) g0_accel_ = v;
+  out.saves_settings = true;
+  out.eeprom_bytes = store_setting(n, v);
+}
+
+// The bytes of setting n's float that change when it becomes v (Grbl's checksum byte seldom changes:
+// fwsim, which runs the firmware's own settings code, is the authority). Settings 120–122 are stored
+// as units/min² (×3600). A setting no line set before holds, as
+// far as this model knows, the fresh board's value: the G0 acceleration the interpreter started with,
+// else something other than v.
+int FirmwareInterpreter::store_setting(long n, double v) {
+  const float scale = n >= 120 && n <= 122 ? 3600.0f : 1.0f;
+  const float now = float(v) * scale;
+  auto it = std::find_if(stored_.begin(), stored_.end(), [n](const auto& e) { return e.first == n; });
+  std::optional<float> before;
+  if (it != stored_.end()) before = it->second;
+  else if (n >= 120 && n <= 122) before = float(initial_g0_accel_) * scale;
+  int bytes = 4;
+  if (before) {
+    unsigned char a[4], b[4];
+    std::memcpy(a, &*before, 4);
+    std::memcpy(b, &now, 4);
+    bytes = 0;
+    for (int k = 0; k < 4; ++k) bytes += a[k] != b[k];
+  }
+  if (it != stored_.end()) it->second = now;
+  else stored_.emplace_back(n, now);
+  return bytes;
 }
 
 void FirmwareInterpreter::execute(FirmwareLine& out, int line_no) {
@@ -207,6 +235,10 @@ void FirmwareInterpreter::m_command(int code, FirmwareLine& out, int line_no) {
       double a = 0;
       if (rest.size() < 2 || rest[0] != 'A' || !read_number(rest, i, a)) return fail(firmware::code(firmware::Error::BadParameters), "M204 takes only A<acceleration> on firmware 4.10");
       g0_accel_ = a;
+      // settings_store_global_setting(120 … 122, A): three saves of the settings block.
+      out.saves_settings = true;
+      out.m204_accel = a;
+      for (long n = 120; n <= 122; ++n) out.eeprom_bytes += store_setting(n, a);
       return;
     }
     case 2400:

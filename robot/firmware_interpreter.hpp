@@ -12,6 +12,7 @@
 #include <array>
 #include <cstdint>
 #include <optional>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -47,6 +48,12 @@ struct FirmwareLine {
   bool sync = false;            // waits until every queued block has run (G4, M2, M30)
   double dwell_s = 0;           // G4 P
   Vec3 target{0, 0, 0};         // commanded tool position after the line (mm)
+  // A setting save (`M204 A`, `$N=V`): settings_store_global_setting rewrites the settings block in
+  // the board's EEPROM, each byte whose value changes one erase/write cycle (eeprom_put_char skips the
+  // others) of about 3.4 ms with interrupts off.
+  bool saves_settings = false;
+  int eeprom_bytes = 0;          // bytes of the setting's float it changes (stored ×3600 for 120–122)
+  std::optional<double> m204_accel;  // the A of an accepted M204
 };
 
 // The firmware constants a host must respect.
@@ -56,6 +63,7 @@ struct FirmwareLimits {
   static constexpr int kQueueLines = 20;   // commands queued before E23
   static constexpr int kRxBytes = 128;     // serial receive buffer; bytes beyond it are lost
   static constexpr int kPlannerBlocks = 17;
+  static constexpr double kEepromByteS = 3.4e-3;  // ATmega2560 datasheet: one EEPROM byte write
 };
 
 // The Cartesian pieces mc_line cuts a G1 of this length (mm) at feed F into: max(10, ⌊length·30/F⌋)
@@ -74,12 +82,14 @@ class FirmwareInterpreter {
   // Junction deviation set by "$11=" (units), and the G0 acceleration (units/s²).
   double junction_deviation() const { return junction_deviation_; }
   double g0_accel() const { return g0_accel_; }
+  bool motors_on() const { return motors_on_; }
   // Where the last piece handed on puts the tool (step-quantised), and the commanded position.
   Vec3 tool_mm() const;
   const Vec3& commanded_mm() const { return commanded_; }
 
  private:
-  void setting(const std::string& body);
+  void setting(const std::string& body, FirmwareLine& out);
+  int store_setting(long n, double v);
   void execute(FirmwareLine& out, int line_no);
   void m_command(int code, FirmwareLine& out, int line_no);
   void move(int mode, const Vec3& target, FirmwareLine& out, int line_no);
@@ -89,8 +99,9 @@ class FirmwareInterpreter {
   JointAngles init_;
   std::array<std::int32_t, 3> steps_{0, 0, 0};
   Vec3 commanded_;
-  double g0_accel_;
+  double g0_accel_, initial_g0_accel_;
   double junction_deviation_ = firmware::kJunctionDeviation;
+  std::vector<std::pair<long, float>> stored_;  // settings as the EEPROM holds them, where a line changed them
   double feed_ = 0.0;
   int modal_motion_ = -1;
   bool inches_ = false, relative_ = false, motors_on_ = true;

@@ -19,7 +19,6 @@ using firmware::kJunctionDeviation;
 using firmware::kMaxFeed;
 using firmware::kStepsPerDeg;
 using firmware::kStepsPerUnit;
-constexpr double kAxisAccel = kTravelG0Accel * 3600.0;  // units/min², every axis alike for a G0
 
 // Steps from the zero angles, rounded. Only differences of them are used, so the power-up pose the
 // board counts from (FirmwareInterpreter) drops out, up to a step.
@@ -29,9 +28,9 @@ std::array<std::int32_t, 3> steps_of(const JointAngles& q) {
 
 Vec3 units_of(const std::array<std::int32_t, 3>& s) { return Vec3(s[0], s[1], s[2]) / kStepsPerUnit; }
 
-// A G0 block's acceleration along unit direction u (units/min²): the axes share one cap, so the one
-// that moves most sets it.
-double block_accel(const Vec3& u) { return kAxisAccel / u.cwiseAbs().maxCoeff(); }
+// A G0 block's acceleration along unit direction u (units/min²) with every axis capped at
+// g0_accel (units/s²): the axis that moves most sets it.
+double block_accel(const Vec3& u, double g0_accel) { return g0_accel * 3600.0 / u.cwiseAbs().maxCoeff(); }
 
 // Grbl's junction speed² limit between blocks with unit directions `in` and `out`, at acceleration a.
 double junction_sqr(const Vec3& in, const Vec3& out, double a) {
@@ -43,9 +42,9 @@ double junction_sqr(const Vec3& in, const Vec3& out, double a) {
 
 // The G0 F of a hop of tool_mm over the given joint units: the ceiling, unless a triangle profile at
 // that F would carry the tool faster than the travel speed on average over the hop.
-double hop_feed(double units, double tool_mm, double travel_mm_s) {
+double hop_feed(double units, double tool_mm, double travel_mm_s, double g0_accel) {
   if (units <= 0 || tool_mm <= 0) return kMaxFeed;
-  const double peak_units_s = std::min(kMaxFeed / 60.0, std::sqrt(kTravelG0Accel * units));
+  const double peak_units_s = std::min(kMaxFeed / 60.0, std::sqrt(g0_accel * units));
   const double tool_per_unit = tool_mm / units;
   if (peak_units_s * tool_per_unit <= travel_mm_s) return kMaxFeed;
   return std::clamp(travel_mm_s / tool_per_unit * 60.0, 1.0, kMaxFeed);
@@ -56,7 +55,7 @@ double hop_feed(double units, double tool_mm, double travel_mm_s) {
 // Grbl takes a junction's acceleration from the block after it, which makes a move and its reverse
 // differ by a little; the smaller of the two blocks' is taken here, so the cost is symmetric as the
 // ordering needs.
-double lift_hop_drop_seconds(const FirmwarePenUpCost::End& a, const FirmwarePenUpCost::End& b, double tool_mm, double travel_mm_s) {
+double lift_hop_drop_seconds(const FirmwarePenUpCost::End& a, const FirmwarePenUpCost::End& b, double tool_mm, double travel_mm_s, double g0_accel) {
   struct Block {
     double length, accel, nominal_sqr, entry_sqr;
   };
@@ -69,7 +68,7 @@ double lift_hop_drop_seconds(const FirmwarePenUpCost::End& a, const FirmwarePenU
   const double hop_length = hop ? d.norm() : 0.0;
   if (hop) {
     const Vec3 u = d / hop_length;
-    const double f = hop_feed(hop_length, tool_mm, travel_mm_s), accel = block_accel(u);
+    const double f = hop_feed(hop_length, tool_mm, travel_mm_s, g0_accel), accel = block_accel(u, g0_accel);
     double entry = 0;
     if (a.length > 0) entry = std::min({junction_sqr(a.up, u, std::min(accel, a.accel)), f * f, lift_nominal_sqr});
     blocks[std::size_t(n++)] = {hop_length, accel, f * f, entry};
@@ -138,7 +137,11 @@ class PreparedFirmwarePenUpCost final : public MoveCost {
 }  // namespace
 
 FirmwarePenUpCost::FirmwarePenUpCost(const RobotProfile& profile)
-    : cell_(profile), kin_(profile), travel_mm_s_(profile.motion.travel_speed_mm_s.value), clearance_mm_(profile.pen_clearance_mm) {
+    : cell_(profile),
+      kin_(profile),
+      travel_mm_s_(profile.motion.travel_speed_mm_s.value),
+      clearance_mm_(profile.pen_clearance_mm),
+      g0_accel_(profile.firmware_settings.g0_accel.value) {
   // Over a 9 × 9 grid of the paper: the shortest lift, and the most tool travel per joint unit
   // (short steps in eight directions at clearance height).
   double shortest = 1e9, most = 0;
@@ -167,7 +170,7 @@ FirmwarePenUpCost::FirmwarePenUpCost(const RobotProfile& profile)
 // most sets a block's) and the G0's top speed; a tenth off for the grid the extremes come from.
 double FirmwarePenUpCost::lower_bound(double d) const {
   const double units = 2.0 * min_lift_units_ + d / mm_per_unit_;
-  const double a = std::sqrt(3.0) * kTravelG0Accel, v = kMaxFeed / 60.0;  // units/s², units/s
+  const double a = std::sqrt(3.0) * g0_accel_, v = kMaxFeed / 60.0;  // units/s², units/s
   return 0.9 * (units <= v * v / a ? 2.0 * std::sqrt(units / a) : units / v + v / a);
 }
 
@@ -182,7 +185,7 @@ FirmwarePenUpCost::End FirmwarePenUpCost::end(const Vec2& p) const {
   e.length = lift.norm();
   if (e.length > 0) {
     e.up = lift / e.length;
-    e.accel = block_accel(e.up);
+    e.accel = block_accel(e.up, g0_accel_);
   }
   return e;
 }
@@ -191,7 +194,7 @@ double FirmwarePenUpCost::between(const Vec2& a, const End& ea, const Vec2& b, c
   if (!ea.reachable || !eb.reachable) return 0.0;
   // One direction for both, so that rounding cannot tell a move from its reverse.
   const bool swap = std::tie(eb.raised_steps, eb.length) < std::tie(ea.raised_steps, ea.length);
-  return swap ? lift_hop_drop_seconds(eb, ea, (b - a).norm(), travel_mm_s_) : lift_hop_drop_seconds(ea, eb, (a - b).norm(), travel_mm_s_);
+  return swap ? lift_hop_drop_seconds(eb, ea, (b - a).norm(), travel_mm_s_, g0_accel_) : lift_hop_drop_seconds(ea, eb, (a - b).norm(), travel_mm_s_, g0_accel_);
 }
 
 double FirmwarePenUpCost::operator()(const Vec2& a, const Vec2& b) const { return between(a, end(a), b, end(b)); }

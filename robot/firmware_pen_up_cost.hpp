@@ -1,6 +1,6 @@
 // What a pen-up move between two drawn points costs on firmware 4.10, as the 4.x writer writes it
 // (robot/uarm_gcode.hpp with robot/pen_up_heights.hpp): a G0 up to the clearance height, a G0 across
-// and a G0 down, each one joint-space block at the travel G0 acceleration (kTravelG0Accel), timed by
+// and a G0 down, each one joint-space block at the profile's G0 acceleration (firmware_settings), timed by
 // the firmware's own planner (robot/grbl_planner.hpp: junction speeds between the three, at rest
 // before and after). The hop's F is 100, the firmware's ceiling, unless the tool would then pass the
 // profile's travel speed on average, as robot/firmware_feeds.hpp tunes it. This is the ordering's cost
@@ -8,7 +8,7 @@
 // further and times a Cartesian motion the board does not run, and costs every hop shorter than about
 // 9 mm the same, where the board's time still grows with the hop.
 // Left out, being the same for every order: the board's CPU for the five lines of a move (a hop
-// never waits on it) and the M204 lines. Left out as rare: hops that bow too much for a G0 and cross
+// never waits on it) and the drawing's one M204 line. Left out as rare: hops that bow too much for a G0 and cross
 // as a G1. Seconds; points in paper millimetres.
 #pragma once
 
@@ -55,6 +55,7 @@ class FirmwarePenUpCost final : public MoveCost {
   Workcell cell_;
   UarmKinematics kin_;
   double travel_mm_s_, clearance_mm_;
+  double g0_accel_;            // units/s², every axis's cap for a G0
   double min_lift_units_ = 0;  // the shortest lift to clearance anywhere on the paper (joint units)
   double mm_per_unit_ = 1e9;   // the most the tool moves per joint unit anywhere on the paper
 };

@@ -19,7 +19,7 @@ namespace {
 class FirmwareRun {
  public:
   FirmwareRun(const RobotProfile& profile, const FirmwareModel& model)
-      : model_(model), interpreter_(profile, model.start_mm.value_or(profile.home_mm), model.g0_accel),
+      : model_(model), interpreter_(profile, model.start_mm.value_or(profile.home_mm), model.g0_accel.value_or(profile.firmware_settings.board_g0_accel_or_fresh())),
         planner_(GrblPlanner::Settings{model.junction_deviation, {1e5, 1e5, 1e5}, firmware::kStepsPerUnit}, [this](const ExecutedBlock& b) { on_executed(b); }) {}
 
   void run(const std::string& text) {
@@ -46,6 +46,7 @@ class FirmwareRun {
     const double z_from = interpreter_.tool_mm().z();
     const FirmwareLine line = interpreter_.interpret(raw, line_no);
     if (line.kind == FirmwareLine::Kind::Setting && line.body.rfind("$11=", 0) == 0) planner_.set_junction_deviation(interpreter_.junction_deviation());
+    if (line.saves_settings && !line.error) count_save(line);
     if (line.kind != FirmwareLine::Kind::Command && line.kind != FirmwareLine::Kind::Async) return;
     if (int(line.body.size()) >= FirmwareLimits::kCommandSlot) ++est_.long_lines;
     main_clock_ += model_.cpu.line_s;
@@ -68,6 +69,26 @@ class FirmwareRun {
       // The "ok"s come only once the arm is idle: the host's next batch waits for the arm to stop.
       sync();
       in_window_ = 0;
+    }
+  }
+
+  // A setting save: its EEPROM bytes, each of which the main loop waits for (with the CPU model).
+  void count_save(const FirmwareLine& line) {
+    BoardWear& w = est_.board_wear;
+    ++w.setting_saves;
+    w.eeprom_byte_writes += line.eeprom_bytes;
+    if (!motion_lines_.empty()) ++w.saves_after_first_move;
+    if (line.m204_accel) {
+      const double a = *line.m204_accel;
+      w.m204_min = w.m204_count == 0 ? a : std::min(w.m204_min, a);
+      w.m204_max = w.m204_count == 0 ? a : std::max(w.m204_max, a);
+      ++w.m204_count;
+      if (a < 0.0 || a > FirmwareSettings::kDocumentedMaxG0Accel) ++w.m204_outside_documented;
+    }
+    if (model_.cpu.line_s > 0) {
+      const double wait = line.eeprom_bytes * FirmwareLimits::kEepromByteS;
+      main_clock_ += wait;
+      est_.cpu_busy_s += wait;
     }
   }
 

@@ -27,11 +27,24 @@ struct FirmwareCpu {
 
 struct FirmwareModel {
   double junction_deviation = firmware::kJunctionDeviation;  // units, $11
-  double g0_accel = 10.0;            // units/s², $120–$122 on a fresh board; M204 A changes it
+  // units/s², what $120–$122 hold before the file (M204 A changes it); empty: what the profile
+  // records of the board (firmware_settings.board_g0_accel), else a fresh board's 10.
+  std::optional<double> g0_accel;
   FirmwareCpu cpu;                   // zero: the board plans infinitely fast
   int window = 0;                    // 0: the host streams ahead and the ring stays full
   std::optional<Vec3> start_mm;      // tool position at power-up (the step origin); empty: profile.home_mm
   double pen_tolerance_mm = 0.5;     // a line is pen-down when it stays within this of the lowest Z
+};
+
+// What a file does to the board's EEPROM (fwsim's `board_wear`): lines that saved a setting (`M204 A`,
+// `$N=`), the bytes they changed, how many of those lines come after the first move, and the M204
+// accelerations outside the documented A = 0~5.
+struct BoardWear {
+  int setting_saves = 0;
+  int eeprom_byte_writes = 0;
+  int saves_after_first_move = 0;
+  int m204_count = 0, m204_outside_documented = 0;
+  double m204_min = 0.0, m204_max = 0.0;
 };
 
 struct FirmwareEstimate {
@@ -48,6 +61,7 @@ struct FirmwareEstimate {
   std::vector<double> ready_s;  // per file line: when the board has planned it and takes the next one from its buffer
   std::vector<FirmwareError> errors;
   int long_lines = 0;         // lines of 50 or more characters after the "#n" (they overrun the board's slot)
+  BoardWear board_wear;
 };
 
 // Throws std::invalid_argument for a profile whose dialect is not uarm_swift_pro_4.

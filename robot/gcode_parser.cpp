@@ -64,7 +64,6 @@ std::vector<GcodeCommand> parse_gcode(const std::string& text) {
 std::vector<ToolpathPoint> gcode_toolpath(const std::string& text, const RobotProfile& profile) {
   const std::vector<GcodeCommand> cmds = parse_gcode(text);
   std::vector<ToolpathPoint> path;
-  const double paper_z = profile.paper.z_mm;
   if (profile.gcode.dialect == "grbl") {
     const Workcell cell(profile);
     double x = 0, y = 0, z = profile.pen_lift_mm, feed = 0;
@@ -94,7 +93,9 @@ std::vector<ToolpathPoint> gcode_toolpath(const std::string& text, const RobotPr
     if (c.has('Z')) p.z() = c.words.at('Z');
     if (c.has('F')) feed = c.words.at('F');
     const bool rapid = c.code == "G0" && profile.gcode.dialect != "uarm_swift_pro_3";
-    path.push_back({p, p.z() <= paper_z + 1e-3, rapid, feed, c.line_no});
+    // Written to 0.01 mm: on a tilted paper the height under the rounded x, y differs by a little more.
+    const double tol = profile.paper.tilted() ? 0.02 : 1e-3;
+    path.push_back({p, p.z() <= profile.paper.z_at(p.x(), p.y()) + tol, rapid, feed, c.line_no});
   }
   return path;
 }

@@ -25,12 +25,14 @@ bool rapid_is_safe(const UarmKinematics& arm, const RobotProfile& profile, const
   if (!profile.obstacles.empty()) return false;
   JointAngles qa, qb;
   if (arm.solve(a, qa) != LimitViolation::None || arm.solve(b, qb) != LimitViolation::None) return false;
-  const double paper = profile.paper.z_mm, clear = paper + profile.pen_clearance_mm;
+  const PaperArea& paper = profile.paper;
+  const double clear_above = profile.pen_clearance_mm, clear = paper.z_max() + clear_above;
   auto breaks_a_rule = [&](double s) {
     const Vec3 p = arm.forward(lerp(qa, qb, s));
-    if (p.z() < paper - kRapidPaperTolMm) return true;
+    const double above = p.z() - paper.z_at(p.x(), p.y());
+    if (above < -kRapidPaperTolMm) return true;
     // Below clearance the pen may only be rising from, or falling onto, the spot it touches there.
-    return p.z() < clear - kRapidPaperTolMm && std::min(horizontal(p, a), horizontal(p, b)) > kRapidSmearMm;
+    return above < clear_above - kRapidPaperTolMm && std::min(horizontal(p, a), horizontal(p, b)) > kRapidSmearMm;
   };
   // Samples at most 0.25 mm of the straight line apart; an interval that comes within that of
   // clearance height is walked again at 1/32 of its length, so a crossing is not stepped over.
@@ -62,6 +64,23 @@ bool rapid_draws_straight(const UarmKinematics& arm, const Vec3& a, const Vec3& 
     if ((p - (a + t * ab)).norm() > bow_mm) return false;
   }
   return true;
+}
+
+std::optional<std::array<double, 3>> rapid_joint_accels(const UarmKinematics& arm, const Vec3& a, const Vec3& b, double g0_accel) {
+  JointAngles qa, qb;
+  if (arm.solve(a, qa) != LimitViolation::None || arm.solve(b, qb) != LimitViolation::None) return std::nullopt;
+  const Vec3 d(std::abs(qb.lower - qa.lower), std::abs(qb.upper - qa.upper), std::abs(qb.base - qa.base));
+  const double most = d.maxCoeff();
+  if (most <= 0) return std::array<double, 3>{0.0, 0.0, 0.0};
+  return std::array<double, 3>{g0_accel * d[0] / most, g0_accel * d[1] / most, g0_accel * d[2] / most};
+}
+
+bool rapid_draw_within_accel(const UarmKinematics& arm, const FirmwareSettings& settings, const Vec3& a, const Vec3& b) {
+  const auto acc = rapid_joint_accels(arm, a, b, settings.g0_accel.value);
+  if (!acc) return false;
+  constexpr double kSlack = 1e-9;
+  return (*acc)[0] <= settings.pen_down_arm_accel.value + kSlack && (*acc)[1] <= settings.pen_down_arm_accel.value + kSlack &&
+         (*acc)[2] <= settings.pen_down_base_accel.value + kSlack;
 }
 
 }  // namespace aisketch

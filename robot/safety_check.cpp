@@ -28,7 +28,7 @@ SafetyReport check_trajectory_safety(const Trajectory& traj, const RobotProfile&
     if (r.first.size() < o.keep) r.first.push_back({t, what, joint, value, limit});
   };
   const auto& S = traj.samples;
-  const double z_paper = p.paper.z_mm;
+  auto above_paper = [&](const Vec3& x) { return x.z() - p.paper.z_at(x.x(), x.y()); };
   auto joints_at = [&](const Vec3& x, double t) {
     JointAngles q;
     const LimitViolation v = kin.solve(x, q);
@@ -59,10 +59,10 @@ SafetyReport check_trajectory_safety(const Trajectory& traj, const RobotProfile&
       ++r.points_checked;
       if (down) {
         const bool inside = x.x() >= p.paper.x_mm[0] - tol && x.x() <= p.paper.x_mm[1] + tol && x.y() >= p.paper.y_mm[0] - tol &&
-                            x.y() <= p.paper.y_mm[1] + tol && std::abs(x.z() - z_paper) <= 1e-6;
-        if (!inside) flag(t, "off paper", -1, x.z(), z_paper);
-      } else if (sideways && x.z() < z_paper + p.pen_clearance_mm - 1e-6) {
-        flag(t, "pen-up clearance", -1, x.z() - z_paper, p.pen_clearance_mm);
+                            x.y() <= p.paper.y_mm[1] + tol && std::abs(above_paper(x)) <= 1e-6;
+        if (!inside) flag(t, "off paper", -1, x.z(), p.paper.z_at(x.x(), x.y()));
+      } else if (sideways && above_paper(x) < p.pen_clearance_mm - 1e-6) {
+        flag(t, "pen-up clearance", -1, above_paper(x), p.pen_clearance_mm);
       }
     }
   }

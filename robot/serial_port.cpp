@@ -24,6 +24,10 @@ SerialPort::SerialPort(const std::string& device, int baud) : device_(device) {
   cfmakeraw(&tio);
   tio.c_cflag |= CLOCAL | CREAD | CS8;
   tio.c_cflag &= ~tcflag_t(PARENB | CSTOPB);
+  // Opening the port raises DTR, and the board's auto-reset circuit reboots it: its motors let go for
+  // a moment and a raised arm drops. That first open cannot be helped; without HUPCL, closing the port
+  // leaves DTR up, so the next open (a reconnect, `send` after `calibrate`) does not reset the board.
+  tio.c_cflag &= ~tcflag_t(HUPCL);
   const speed_t speed = baud == 115200 ? B115200 : baud == 9600 ? B9600 : B115200;
   cfsetispeed(&tio, speed);
   cfsetospeed(&tio, speed);

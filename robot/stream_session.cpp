@@ -118,6 +118,25 @@ void StreamSession::resume_over_last_line() {
   link_.command("G1 " + xyz(back) + f, opt_.reply_timeout_s);
 }
 
+// The board never notices a lost step, but P2220 reads its joint encoders: once the drawing has run,
+// the arm should stand on its last target.
+void StreamSession::check_where_the_arm_stands() {
+  std::size_t last = n_;
+  while (last > 0 && !program_.motion[last - 1]) --last;
+  if (last == 0) return;
+  try {
+    static const std::regex pos(R"(X(-?[\d.]+) Y(-?[\d.]+) Z(-?[\d.]+))");
+    std::smatch m;
+    const std::string r = link_.command(firmware::kQueryPosition, 5.0);
+    if (!std::regex_search(r, m, pos)) return;
+    const Vec3 here(std::stod(m[1]), std::stod(m[2]), std::stod(m[3]));
+    result_.end_position = here;
+    result_.end_offset_mm = (here - program_.target[last - 1]).norm();
+  } catch (const std::runtime_error&) {
+    // No answer: nothing known either way.
+  }
+}
+
 StreamResult StreamSession::abort_and_home() {
   // Let what was sent finish (the answers come once the arm is idle), then pen up and home.
   link_.command(firmware::kPauseQueue, 5.0);
@@ -254,6 +273,7 @@ StreamResult StreamSession::run(bool lift_first) {
     result_.completed = true;
     result_.next_line = n_;
     report(true);
+    check_where_the_arm_stands();
   } catch (const PortClosed& e) {
     result_.disconnected = true;
     // The answers never came (the arm was not idle): the model says how far it got.

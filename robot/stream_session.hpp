@@ -38,6 +38,7 @@ class StreamSession {
   void report(bool force);
 
   void drain_stale_replies();
+  void check_where_the_arm_stands(); // P2220 (the encoders) against the last target: result_.end_offset_mm
   void resume_over_last_line();     // lift where the arm stands, move over the last line run and down
   StreamResult abort_and_home();
   bool resend_from_refused_line();  // false (and result_ filled) when a later line already ran

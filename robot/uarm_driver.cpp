@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <map>
+#include <regex>
 #include <sstream>
 #include <stdexcept>
 
@@ -92,6 +93,16 @@ void UarmDriver::wait_ready() {
 StreamResult UarmDriver::stream(const GcodeProgram& program, std::size_t from, bool lift_first, StreamControl* control,
                                 const std::function<void(const StreamProgress&)>& progress) {
   return StreamSession(*impl_, program, from, control, progress).run(lift_first);
+}
+
+std::string UarmDriver::command(const std::string& body, double timeout_s) { return impl_->command(body, timeout_s); }
+
+Vec3 UarmDriver::position() {
+  static const std::regex pos(R"(X(-?[\d.]+) Y(-?[\d.]+) Z(-?[\d.]+))");
+  const std::string r = impl_->command(firmware::kQueryPosition, 5.0);
+  std::smatch m;
+  if (!std::regex_search(r, m, pos)) throw std::runtime_error("the arm answered P2220 with '" + r + "', not a position");
+  return Vec3(std::stod(m[1]), std::stod(m[2]), std::stod(m[3]));
 }
 
 }  // namespace aisketch

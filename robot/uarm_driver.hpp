@@ -12,6 +12,7 @@
 #include <atomic>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -52,6 +53,14 @@ struct StreamResult {
                               // disconnect, predicted: the resume checks it against where the arm stands)
   std::string error;          // empty when completed or aborted on request
   std::string refusal;        // the arm's error code ("E22", …) when it refused a line and stopped the stream
+  // Completed streams: where the joint encoders say the arm stands (P2220) and how far that is from the
+  // last line's target. The board never notices a lost step; a drawing that lost some ends off target.
+  std::optional<Vec3> end_position;
+  std::optional<double> end_offset_mm;
+  // An offset past this is reported as lost steps: the encoders read 4096 counts a turn (0.09°, about
+  // 0.5 mm of tool at full reach), and the firmware's own position check (M2123) acts past 0.5°.
+  static constexpr double kLostStepOffsetMm = 2.0;
+  bool lost_steps() const { return end_offset_mm && *end_offset_mm > kLostStepOffsetMm; }
 };
 
 // One G-code file as the driver streams it: its numbered command lines in order.
@@ -78,6 +87,12 @@ class UarmDriver {
   // moves over and down to the target of line from − 1, so that nothing is drawn twice or skipped.
   StreamResult stream(const GcodeProgram& program, std::size_t from, bool lift_first, StreamControl* control = nullptr,
                       const std::function<void(const StreamProgress&)>& progress = {});
+  // One control command (numbered apart from a drawing's lines) and its reply after "$n " ("ok …");
+  // throws std::runtime_error when the arm refuses it or stays silent for timeout_s. Firmware 4.10
+  // answers a G/M line only once the arm is idle.
+  std::string command(const std::string& body, double timeout_s = 30.0);
+  // Where the joint encoders say the tool is (P2220), robot frame mm.
+  Vec3 position();
 
  private:
   struct Impl;

@@ -32,23 +32,23 @@ std::string trajectory_to_uarm_gcode(const Trajectory& trajectory, const RobotPr
   place_pen_up_hops(moves, arm, profile);
   // Moves go as G0 where their bent path is safe (pen up) or straight enough (pen down); the first move
   // stays a G1, since it starts from wherever the arm is.
+  const FirmwareSettings& fw = profile.firmware_settings;
   for (std::size_t i = 1; i < moves.size(); ++i) {
     const Vec3& from = moves[i - 1].to;
-    moves[i].rapid = moves[i].draw ? rapid_draws_straight(arm, from, moves[i].to, share.bow_mm) : rapid_is_safe(arm, profile, from, moves[i].to);
+    moves[i].rapid = moves[i].draw ? rapid_draws_straight(arm, from, moves[i].to, share.bow_mm) && rapid_draw_within_accel(arm, fw, from, moves[i].to)
+                                   : rapid_is_safe(arm, profile, from, moves[i].to);
   }
+  // The one setting a drawing saves, before its first move, and only where the board does not hold it
+  // already and some G0 needs it: the EEPROM is not written again for the rest of the drawing.
+  const bool any_rapid = std::any_of(moves.begin(), moves.end(), [](const FirmwareMove& m) { return m.rapid; });
   auto render = [&](const std::vector<FirmwareMove>& ms) {
     GcodeLineWriter w(true, g.max_line_chars);
     w.comment("AiSketch drawing for " + profile.name + "; " + std::to_string(ms.size()) + " moves, " + compact_number(trajectory.duration(), 2) +
               " s planned");
     w.comment("F is firmware 4.x joint speed: units of " + compact_number(g.joint_unit_deg, 2) + " deg per minute, at most " + compact_number(g.max_feedrate, 0));
     w.command("M2400 S" + std::to_string(g.work_mode));
-    double g0_accel = -1;  // what the board holds is unknown until the first M204
+    if (any_rapid && fw.needs_save()) w.command("M204 A" + compact_number(fw.g0_accel.value, 2));
     for (const FirmwareMove& m : ms) {
-      if (m.rapid) {
-        const double a = m.draw ? kDrawG0Accel : kTravelG0Accel;
-        if (a != g0_accel) w.command("M204 A" + compact_number(a, 2));
-        g0_accel = a;
-      }
       w.command(std::string(m.rapid ? "G0 " : "G1 ") + xyz(m.to) + " F" + compact_number(std::clamp(m.feed, 0.01, g.max_feedrate), 2));
     }
     return w.str();

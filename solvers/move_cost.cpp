@@ -86,7 +86,7 @@ double PenUpTimeCost::joint_seconds(const Vec3& a, const Vec3& b) const { return
 
 std::optional<JointAngles> PenUpTimeCost::raised_pose(const Vec2& p) const {
   if (!joints_) return std::nullopt;
-  return kin_.inverse(cell_.paper_to_robot(p, cell_.pen_up_z() - cell_.pen_down_z()));
+  return kin_.inverse(cell_.paper_to_robot(p, cell_.pen_lift_mm()));
 }
 
 PenUpTimeCost::EndPose PenUpTimeCost::end_pose(const Vec2& p) const {

@@ -112,7 +112,8 @@ void TrajectoryBuilder::pen_up_move(const Vec3& to) {
       TrajectorySample s;
       s.t = last.t + tau * stretch;
       s.tool_mm = end ? to : Vec3(from + (to - from) * frac);
-      if (!end) s.tool_mm.z() = from.z() + z;
+      // Heights from the paper under the tool: on a tilted paper it changes linearly along the move.
+      if (!end) s.tool_mm.z() = from.z() + (to.z() - from.z()) * frac + z;
       const bool sideways = tau > x0 + 1e-12 && tau - x0 <= t_xy + 1e-12 && d > 0;
       s.phase = sideways ? MotionPhase::Travel : (tau < 0.5 * T ? MotionPhase::Lift : MotionPhase::Drop);
       s.pen_down = end;
@@ -136,7 +137,7 @@ void TrajectoryBuilder::routed_move(const std::vector<Vec3>& via, const Vec3& to
   const double v = profile_.motion.travel_speed_mm_s.value, lift_mm = profile_.pen_lift_mm;
   if (lift) line_to(position() + Vec3(0, 0, lift_mm), v, MotionPhase::Lift);
   for (const Vec3& p : via) line_to(cell_.paper_to_robot(p.head<2>(), p.z()), v, MotionPhase::Travel);
-  const bool on_paper = to.z() <= cell_.pen_down_z() + 1e-9;
+  const bool on_paper = cell_.height_above_paper(to) <= 1e-9;
   if (!on_paper) {
     line_to(to, v, MotionPhase::Travel);
     return;

@@ -43,7 +43,7 @@ aisketch_test(solvers_tests LABEL unit SOURCES greedy_order_test.cpp optimal_tim
 aisketch_test(robot_tests LABEL unit SERIAL SOURCES uarm_gcode_test.cpp rapid_moves_test.cpp pen_up_heights_test.cpp firmware_pen_up_cost_test.cpp firmware_time_bound_test.cpp gcode_dialects_test.cpp uarm_driver_test.cpp firmware_emulator_test.cpp LIBS aisketch_robot aisketch_solvers)
 aisketch_test(vision_tests LABEL unit SOURCES dlib_model_cache_test.cpp safetensors_test.cpp photo_input_test.cpp face_pipeline_test.cpp sketch_agreement_test.cpp sketch_postprocess_test.cpp photo_brows_test.cpp photo_padding_test.cpp LIBS aisketch_vision aisketch_vision_eval JPEG::JPEG opencv_imgcodecs dlib::dlib)
 aisketch_test(synthesis_tests LABEL unit SOURCES vgg_encoder_test.cpp synthesis_losses_test.cpp synthesis_training_test.cpp LIBS aisketch_synthesis torch nlohmann_json::nlohmann_json opencv_imgcodecs)
-aisketch_test(app_tests LABEL process SOURCES plan_command_test.cpp hostile_input_test.cpp send_command_test.cpp command_matrix_test.cpp order_command_test.cpp draw_command_test.cpp bench_batch_test.cpp train_command_test.cpp LIBS aisketch_app opencv_imgcodecs)
+aisketch_test(app_tests LABEL process SOURCES plan_command_test.cpp hostile_input_test.cpp send_command_test.cpp calibrate_command_test.cpp command_matrix_test.cpp order_command_test.cpp draw_command_test.cpp bench_batch_test.cpp train_command_test.cpp LIBS aisketch_app opencv_imgcodecs)
 add_dependencies(app_tests aisketch)
 aisketch_test(corpus_tests LABEL corpus SOURCES corpus_plan_test.cpp LIBS aisketch_app opencv_imgcodecs opencv_ximgproc)
 add_dependencies(corpus_tests aisketch)

@@ -50,6 +50,9 @@ TEST(CommandMatrix, EveryCommandRefusesMissingGarbledAndMisflaggedInputWithCode2
       {{"train", "--config", g("missing.json")}, "cannot read"},
       {{"train", "--config", g("garbage.json")}, "not valid JSON"},
       {{"terminal", "--token-file", g("missing.token")}, "cannot read the terminal token file"},
+      {{"calibrate", "--robot", g("missing.json"), "-o", g("mine.json")}, "cannot read"},
+      {{"calibrate", "--robot", g("garbage.json"), "-o", g("mine.json")}, "not valid JSON"},
+      {{"calibrate", "--port", g("no-such-tty"), "-o", g("mine.json")}, "cannot open serial port"},
   };
   for (const BadRun& run : runs) {
     std::vector<std::string> args = run.args;
@@ -62,7 +65,7 @@ TEST(CommandMatrix, EveryCommandRefusesMissingGarbledAndMisflaggedInputWithCode2
       EXPECT_NE(r.err.find(run.says), std::string::npos) << what << ": " << r.err;
     }
   }
-  for (const char* command : {"draw", "sketch", "plan", "strokes", "order", "bench", "tradeoff", "batch", "send", "serve", "terminal", "train"}) {
+  for (const char* command : {"draw", "sketch", "plan", "strokes", "order", "bench", "tradeoff", "batch", "send", "serve", "terminal", "train", "calibrate"}) {
     const auto r = run_aisketch({command, "--no-such-flag"});
     EXPECT_EQ(r.exit_code, 2) << command << " with an unknown flag: " << r.err;
   }

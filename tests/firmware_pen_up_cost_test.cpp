@@ -68,12 +68,13 @@ TEST_F(FirmwarePenUpCostTest, IsWhatTheFirmwareTakesForTheWrittenMove) {
     const double d = (a - b).norm();
     if (d <= 30) {
       // The stroke's last line runs into the lift, and the drop into the next line, at some speed the
-      // cost (which starts and ends at rest) leaves out: about 0.02 s over.
-      EXPECT_NEAR(c, fw + 0.022, 0.015 + 0.05 * fw) << i << ": hop of " << d << " mm from " << a.transpose() << " to " << b.transpose();
+      // cost (which starts and ends at rest) leaves out: about 0.045 s over at the documented A5 (0.02 s
+      // at the firmware's default A10), the same for every move, so no order gains by it.
+      EXPECT_NEAR(c, fw + 0.045, 0.015 + 0.05 * fw) << i << ": hop of " << d << " mm from " << a.transpose() << " to " << b.transpose();
     } else {
       // Longer hops that bow too much for a G0 cross as a slower G1, which the cost leaves out.
       EXPECT_GT(c, 0.75 * fw) << i << ": hop of " << d << " mm";
-      EXPECT_LT(c, 1.05 * fw + 0.03) << i << ": hop of " << d << " mm";
+      EXPECT_LT(c, 1.05 * fw + 0.06) << i << ": hop of " << d << " mm";  // the same run-in as above
     }
   }
 }

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <sstream>
 
 #include "kinematics/trajectory_limits.hpp"
 #include "kinematics/uarm_kinematics.hpp"
@@ -127,6 +128,42 @@ TEST_P(Dialects, WhatIsWrittenParsesBackToTheWaypoints) {
   }
 }
 
+// M204 and $N= save to the board's EEPROM: no writer saves more than one setting per drawing, none
+// after the first move, and none outside the documented 0–5; the firmware model counts the same.
+TEST_P(Dialects, NoWriterSavesMoreThanOneSettingOrAnyAfterTheFirstMove) {
+  RobotProfile profile = load_robot_profile(testing::default_profile());
+  profile.gcode.dialect = GetParam();
+  for (uint32_t seed = 1; seed <= 8; ++seed) {
+    const std::string gcode = trajectory_to_gcode(random_drawing(profile, seed), profile);
+    int saves = 0;
+    bool moved = false;
+    for (const GcodeCommand& c : parse_gcode(gcode)) {
+      if (c.code == "G0" || c.code == "G1") moved = true;
+      if (c.code == "M204") {
+        ++saves;
+        EXPECT_FALSE(moved) << "line " << c.line_no;
+        EXPECT_GE(c.words.at('A'), 0.0);
+        EXPECT_LE(c.words.at('A'), FirmwareSettings::kDocumentedMaxG0Accel);
+      }
+    }
+    std::istringstream lines(gcode);
+    for (std::string line; std::getline(lines, line);) {
+      const std::string body = line.substr(0, line.find(';'));
+      EXPECT_EQ(body.find('$'), std::string::npos) << "a $N= setting line: " << line;
+    }
+    EXPECT_LE(saves, 1) << "seed " << seed;
+    if (GetParam() != "uarm_swift_pro_4") {
+      EXPECT_EQ(saves, 0);
+      continue;
+    }
+    const BoardWear wear = estimate_firmware_time(gcode, profile).board_wear;
+    EXPECT_EQ(wear.setting_saves, saves);
+    EXPECT_EQ(wear.saves_after_first_move, 0);
+    EXPECT_EQ(wear.m204_outside_documented, 0);
+    EXPECT_LE(wear.eeprom_byte_writes, 12) << "one M204: three floats";
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(All, Dialects, ::testing::Values("uarm_swift_pro_4", "uarm_swift_pro_3", "grbl"));
 
 TEST(Gcode, FirmwareFourSetsPenModeAndOnlyCommandsFirmware410Accepts) {
@@ -136,33 +173,64 @@ TEST(Gcode, FirmwareFourSetsPenModeAndOnlyCommandsFirmware410Accepts) {
     const auto cmds = parse_gcode(gcode);
     ASSERT_GE(cmds.size(), 3u);
     EXPECT_EQ(cmds[0].code, "M2400");
-    EXPECT_EQ(cmds[1].code, "G1") << "the first move starts from wherever the arm is, so it is never a G0";
-    // M204 only as A, only where a G0 follows, and each G0 at its phase's acceleration.
-    double g0_accel = -1;
+    const std::size_t first_move = cmds[1].code == "M204" ? 2 : 1;
+    EXPECT_EQ(cmds[first_move].code, "G1") << "the first move starts from wherever the arm is, so it is never a G0";
+    // One M204, only as A, within the documented 0–5, before the first move and only where some G0
+    // follows; no setting saved after it. Each pen-down G0 drives no joint harder than a G1 may (the
+    // joints' share of the move, computed here from the kinematics).
+    const FirmwareSettings& fw = profile.firmware_settings;
+    const UarmKinematics arm(profile);
+    int m204 = 0, g0 = 0;
+    bool moved = false;
     Vec3 at = profile.home_mm;
     for (std::size_t i = 1; i < cmds.size(); ++i) {
       const GcodeCommand& c = cmds[i];
       if (c.code == "M204") {
+        ++m204;
+        EXPECT_FALSE(moved) << "a setting saved after the first move, line " << c.line_no;
         EXPECT_EQ(c.words.size(), 1u) << "line " << c.line_no;
         ASSERT_TRUE(c.has('A')) << "line " << c.line_no;
-        EXPECT_NE(c.words.at('A'), g0_accel) << "an M204 that changes nothing, line " << c.line_no;
-        g0_accel = c.words.at('A');
-        ASSERT_LT(i + 1, cmds.size());
-        EXPECT_EQ(cmds[i + 1].code, "G0") << "line " << c.line_no;
+        EXPECT_EQ(c.words.at('A'), fw.g0_accel.value) << "line " << c.line_no;
+        EXPECT_LE(c.words.at('A'), FirmwareSettings::kDocumentedMaxG0Accel);
         continue;
       }
       ASSERT_TRUE(c.code == "G1" || c.code == "G0") << "line " << c.line_no;
+      moved = true;
       const Vec3 to(c.words.at('X'), c.words.at('Y'), c.words.at('Z'));
       if (c.code == "G0") {
+        ++g0;
         const bool drawing = at.z() <= profile.paper.z_mm + 1e-3 && to.z() <= profile.paper.z_mm + 1e-3;
-        EXPECT_EQ(g0_accel, drawing ? kDrawG0Accel : kTravelG0Accel) << "line " << c.line_no;
+        const auto qa = arm.inverse(at), qb = arm.inverse(to);
+        ASSERT_TRUE(qa && qb) << "line " << c.line_no;
+        const Vec3 d(std::abs(qb->lower - qa->lower), std::abs(qb->upper - qa->upper), std::abs(qb->base - qa->base));
+        if (drawing && d.maxCoeff() > 0) {
+          const Vec3 acc = fw.g0_accel.value * d / d.maxCoeff();
+          EXPECT_LE(acc[2], fw.pen_down_base_accel.value + 1e-6) << "base driven too hard pen-down, line " << c.line_no;
+          EXPECT_LE(std::max(acc[0], acc[1]), fw.pen_down_arm_accel.value + 1e-6) << "line " << c.line_no;
+        }
       }
       at = to;
     }
+    EXPECT_EQ(m204, g0 > 0 ? 1 : 0) << "seed " << seed;
     const FirmwareEstimate est = estimate_firmware_time(gcode, profile);
     EXPECT_TRUE(est.errors.empty()) << est.errors.front().code << " on line " << est.errors.front().line_no << ": " << est.errors.front().why;
     EXPECT_EQ(est.long_lines, 0);
   }
+}
+
+TEST(Gcode, FirmwareFourSavesNothingWhereTheBoardHoldsTheAccelerationAlready) {
+  RobotProfile profile = load_robot_profile(testing::default_profile());
+  const Trajectory t = random_drawing(profile, 3);
+  const std::string fresh = trajectory_to_gcode(t, profile);
+  profile.firmware_settings.board_g0_accel = profile.firmware_settings.g0_accel.value;
+  const std::string known = trajectory_to_gcode(t, profile);
+  EXPECT_NE(fresh.find("M204 A"), std::string::npos);
+  EXPECT_EQ(known.find("M204"), std::string::npos);
+  // The model starts from what the profile says the board holds, so both time alike.
+  const FirmwareEstimate a = estimate_firmware_time(fresh, profile), b = estimate_firmware_time(known, profile);
+  EXPECT_EQ(b.board_wear.setting_saves, 0);
+  EXPECT_EQ(a.board_wear.setting_saves, 1);
+  EXPECT_NEAR(a.total_s, b.total_s, 1e-3);
 }
 
 // The tool at 401 evenly spaced points of the joints' straight line from a to b, as firmware 4.10

@@ -15,6 +15,7 @@
 #include "apps/pipeline/exit_codes.hpp"
 #include "core/input_error.hpp"
 #include "core/input_limits.hpp"
+#include "robot/gcode_lines.hpp"
 #include "robot/gcode_precheck.hpp"
 #include "robot/firmware_emulator.hpp"
 #include "robot/uarm_driver.hpp"
@@ -119,6 +120,15 @@ int run_send(const SendArgs& a) {
   nlohmann::json report = {{"file", a.file},          {"port", a.port},       {"completed", r.completed}, {"aborted", r.aborted},
                            {"lines", program.lines.size()}, {"next_line", r.next_line}, {"error", r.error},
                            {"predicted_s", program.done_s.empty() ? 0.0 : program.done_s.back()}};
+  if (r.end_offset_mm) {
+    report["end_offset_mm"] = *r.end_offset_mm;
+    report["lost_steps"] = r.lost_steps();
+  }
+  if (r.lost_steps() && !a.quiet) {
+    std::cerr << "warning: the arm's encoders put it " << compact_number(*r.end_offset_mm, 1)
+              << " mm from where the drawing ended: it lost steps (the board does not notice). Lower the accelerations (aisketch calibrate), "
+                 "then power the arm off and on, or send M17, before the next drawing\n";
+  }
   if (emulator) {
     // What the emulated board saw, in the arm's seconds: the share of the drawing it stood still
     // between blocks for want of input is the driver's figure of merit.
@@ -128,7 +138,9 @@ int run_send(const SendArgs& a) {
                           {"starved_share", st.moving_s > 0 ? st.starved_s / (st.moving_s + st.starved_s) : 0.0},
                           {"bytes_lost", st.bytes_lost},
                           {"busy_replies", st.busy_replies},
-                          {"blocks", st.blocks}};
+                          {"blocks", st.blocks},
+                          {"setting_saves", st.setting_saves},
+                          {"g0_accel", st.g0_accel}};
   }
   if (a.json) std::cout << report.dump(2) << std::endl;
   if (r.completed) {

@@ -31,8 +31,8 @@ inline std::string slurp(const std::filesystem::path& p) {
   return ss.str();
 }
 
-// env: NAME=VALUE settings for this run only.
-inline CommandResult run_aisketch(const std::vector<std::string>& args, const std::vector<std::string>& env = {}) {
+// env: NAME=VALUE settings for this run only; input: what the command reads on stdin (nothing: /dev/null).
+inline CommandResult run_aisketch(const std::vector<std::string>& args, const std::vector<std::string>& env = {}, const std::string* input = nullptr) {
   static int counter = 0;
   const auto base = std::filesystem::temp_directory_path() / ("aisketch-run-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
   std::string cmd = env.empty() ? "" : "env";
@@ -40,7 +40,9 @@ inline CommandResult run_aisketch(const std::vector<std::string>& args, const st
   for (const auto& e : env) cmd.append(" ").append(shell_quote(e));
   cmd.append(cmd.empty() ? "" : " ").append(shell_quote(aisketch_binary()));
   for (const auto& a : args) cmd.append(" ").append(shell_quote(a));
-  cmd.append(" >").append(shell_quote(base.string() + ".out")).append(" 2>").append(shell_quote(base.string() + ".err")).append(" </dev/null");
+  const std::string in_file = input ? base.string() + ".in" : std::string("/dev/null");
+  if (input) std::ofstream(in_file, std::ios::binary) << *input;
+  cmd.append(" >").append(shell_quote(base.string() + ".out")).append(" 2>").append(shell_quote(base.string() + ".err")).append(" <").append(shell_quote(in_file));
   const int status = std::system(cmd.c_str());
   CommandResult r;
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
@@ -48,7 +50,12 @@ inline CommandResult run_aisketch(const std::vector<std::string>& args, const st
   r.err = slurp(base.string() + ".err");
   std::filesystem::remove(base.string() + ".out");
   std::filesystem::remove(base.string() + ".err");
+  if (input) std::filesystem::remove(in_file);
   return r;
+}
+
+inline CommandResult run_aisketch_with_input(const std::vector<std::string>& args, const std::string& input, const std::vector<std::string>& env = {}) {
+  return run_aisketch(args, env, &input);
 }
 
 }  // namespace aisketch::testing
