@@ -86,12 +86,12 @@ struct FirmwareSettings {
   static constexpr double kDocumentedMaxG0Accel = 5.0;  // protocol V4.2.0, M204: "A=0~5"
   SourcedLimit g0_accel{kDocumentedMaxG0Accel, LimitSource::Document,
                         "uArm Swift Pro Protocol V4.2.0 (SwiftProForArduino doc/), M204: A=0~5"};
-  // A pen-down G0 runs only where no joint then accelerates harder than these: the most a G1 ever
-  // drives each joint (mc_line: 0.5 + 0.045·F per joint, the base capped at 1.3).
-  SourcedLimit pen_down_base_accel{1.3, LimitSource::Document,
-                                   "SwiftProForArduino V4.10.0 motion_control.c caps a G1's base acceleration at 1.3; "
-                                   "protocol V4.2.0 suggests A1.3"};
-  SourcedLimit pen_down_arm_accel{5.0, LimitSource::Document, "SwiftProForArduino V4.10.0 motion_control.c: 0.5 + 0.045·F at F100"};
+  // A pen-down G0 runs only where no joint then accelerates harder than these (a user's calibration may
+  // set them lower than the G0 acceleration). By default the documented range, which a G0 gives every
+  // joint; holding the base to 1.3 (firmware 4.10's cap on a G1's base) costs time
+  // on the arm (docs/benchmarks.md, "Within the documented limits").
+  SourcedLimit pen_down_base_accel{kDocumentedMaxG0Accel, LimitSource::Document, "uArm Swift Pro Protocol V4.2.0, M204: A=0~5"};
+  SourcedLimit pen_down_arm_accel{kDocumentedMaxG0Accel, LimitSource::Document, "uArm Swift Pro Protocol V4.2.0, M204: A=0~5"};
   // The G0 acceleration the board's EEPROM holds, when known (calibrate records the one it saved);
   // a fresh board holds 10 (defaults_generic.h).
   std::optional<double> board_g0_accel;

@@ -223,7 +223,7 @@ TEST(StationProcesses, TwentyClientsUploadingAtOnceAllGetTheirCandidatesInBounde
   const testing::ScratchDir dir("station-load");  // before the server: removed after it stops
   // Twenty uploads at once from one address: within this test's own upload and rate limits.
   ChildProcess server({"serve", "--port", "0", "--json", "-q", "--db", (dir / "jobs.db").string(), "--candidates", "2", "--workers", "2", "--uploads", "20",
-                       "--jobs-per-minute", "100"});
+                       "--jobs-per-minute", "100", "--request-timeout", "60"});
   ASSERT_GT(server.port, 0) << "the server did not print its port";
   const int clients = 20;
   // Each client sends its own photo: the project's face at a different size.
@@ -248,17 +248,10 @@ TEST(StationProcesses, TwentyClientsUploadingAtOnceAllGetTheirCandidatesInBounde
       c.set_connection_timeout(60, 0);
       go.fetch_add(1);
       while (go.load() < clients) std::this_thread::yield();  // all at once
-      // An upload that got no reply at all (the connection dropped while two workers hold both
-      // cores: seen for 1-2 of the 20 in full ctest runs) is sent again, twice at most; a reply
-      // that refuses it is not.
+      // Each upload is sent once and must be answered: a dropped connection is a failure.
       auto r = c.Post("/api/jobs", httplib::MultipartFormDataItems{{"photo", photos[std::size_t(i)], "p.jpg", "image/jpeg"}});
-      for (int retry = 0; !r && retry < 2; ++retry) {
-        std::fprintf(stderr, "client %d: no reply to its upload (%s), sent again\n", i, httplib::to_string(r.error()).c_str());
-        std::this_thread::sleep_for(std::chrono::seconds(1));
-        r = c.Post("/api/jobs", httplib::MultipartFormDataItems{{"photo", photos[std::size_t(i)], "p.jpg", "image/jpeg"}});
-      }
       if (!r || r->status != 201) {
-        errors[std::size_t(i)] = r ? r->body : "no reply";
+        errors[std::size_t(i)] = r ? r->body : std::string("no reply to the upload: ").append(httplib::to_string(r.error()));
         return;
       }
       const std::string id = json::parse(r->body)["id"];

@@ -115,6 +115,9 @@ void add_serve_command(CLI::App& app, int* exit_code) {
   cmd->add_option("--uploads", s.max_concurrent_uploads, "Photos checked at once; more get HTTP 429")->check(CLI::Range(1, 64))->capture_default_str();
   cmd->add_option("--jobs-per-minute", s.max_jobs_per_minute, "New jobs per client address per minute; more get HTTP 429")->check(CLI::Range(1, 100000))->capture_default_str();
   cmd->add_option("--candidates", s.candidates.portrait.alternatives, "Portraits offered per photo, one style each")->check(CLI::Range(1, 12))->capture_default_str();
+  cmd->add_option("--request-timeout", s.request_timeout_s,
+                  "Seconds a client may take to send a request (the first one on a new connection included) or read a reply; a slow client holds a thread no longer")
+      ->check(CLI::Range(1, 600))->capture_default_str();
   cmd->add_option("--workers", s.workers, "Threads synthesizing and planning candidates")->check(CLI::Range(1, 16))->capture_default_str();
   cmd->add_option("--terminal", a->terminal, "Run a robot terminal in-process on 'emulator' or a serial device, or 'none' (external terminals)")->capture_default_str();
   cmd->add_option("--robot", a->deprecated_robot, "Deprecated spelling of --terminal (goes in the next release)")->group("Deprecated");

@@ -320,7 +320,10 @@ struct StationServer::Impl {
     http.new_task_queue = [n = o.http_threads] { return new httplib::ThreadPool(std::size_t(n)); };
     http.set_read_timeout(o.request_timeout_s, 0);
     http.set_write_timeout(o.request_timeout_s, 0);
-    http.set_keep_alive_timeout(std::min(5, o.request_timeout_s));
+    // cpp-httplib waits this long for every request on a connection, the first one too: a shorter
+    // wait than the request timeout closed, without a reply, the connections of clients that got no
+    // CPU for a few seconds between connecting and sending.
+    http.set_keep_alive_timeout(o.request_timeout_s);
     // Before a body is read: terminals must show the token, and a client over its job rate is refused
     // without its upload being received.
     http.set_pre_routing_handler([this](const httplib::Request& req, httplib::Response& res) {
