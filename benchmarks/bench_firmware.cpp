@@ -72,6 +72,19 @@ struct Row {
   // the estimator's count of saves after the first move.
   int saves = 0, eeprom_bytes = 0, m204_outside = 0, saves_after_first_move = 0;
   double m204_max = 0;
+  std::vector<double> accel_alt_s{};  // the same plan written under each of kAccelAlternatives (fwsim, CPU on)
+};
+
+// The same plans written under other G0 accelerations than the profile's documented default, to show
+// what staying within A = 0~5 costs: the G0 acceleration, and the cap on a pen-down G0's base joint.
+struct AccelAlternative {
+  const char* name;
+  double g0_accel, pen_down_base_accel;
+};
+constexpr AccelAlternative kAccelAlternatives[] = {
+    {"A10 throughout (a fresh board's default, past the documented 0~5)", 10.0, 10.0},
+    {"A5, the base held to 1.3 in pen-down G0s (firmware 4.10's cap on a G1's base)", 5.0, 1.3},
+    {"A1.3 throughout (the protocol document's suggestion)", 1.3, 1.3},
 };
 
 double rel(double a, double b) { return b > 0 ? std::abs(a - b) / b : 0.0; }
@@ -173,6 +186,17 @@ int main(int argc, char** argv) {
           r.bound = bound.total_s();
           r.bound_down = bound.pen_down_s;
           r.bound_up = bound.pen_up_s;
+          if (corpus == "aisketcher") {
+            for (const AccelAlternative& alt : kAccelAlternatives) {
+              RobotProfile p = options.profile;
+              p.firmware_settings.g0_accel.value = alt.g0_accel;
+              p.firmware_settings.pen_down_base_accel.value = alt.pen_down_base_accel;
+              p.firmware_settings.pen_down_arm_accel.value = std::max(alt.g0_accel, p.firmware_settings.pen_down_arm_accel.value);
+              std::ofstream(file) << trajectory_to_gcode(o.trajectory, p);
+              const nlohmann::json alt_run = run_fwsim(fwsim, file, start, true);
+              r.accel_alt_s.push_back(alt_run.is_object() ? alt_run.value("total_s", 0.0) : 0.0);
+            }
+          }
           std::ofstream(file) << per_waypoint_gcode(o.trajectory, options.profile);
           const nlohmann::json base = run_fwsim(fwsim, file, start, true);
           if (base.is_object()) r.baseline_cpu = base.value("total_s", 0.0);
@@ -299,6 +323,28 @@ int main(int argc, char** argv) {
          << fmt(median(by["aisketcher"][variants[0].label])) << " s against " << fmt(median(base)) << " s) | " << (m <= 0.85 ? "yes" : "no") << " |\n";
     }
   }
+  {
+    // What the documented limits cost: the first variant's plans of the AiSketcher sketches, written
+    // under each alternative, against the default (fwsim with the CPU, medians of per-file ratios).
+    std::vector<double> base;
+    std::vector<std::vector<double>> alt(std::size(kAccelAlternatives)), ratio(std::size(kAccelAlternatives));
+    for (const Row& r : rows) {
+      if (r.corpus != "aisketcher" || r.variant != variants[0].label || r.accel_alt_s.size() != std::size(kAccelAlternatives)) continue;
+      base.push_back(r.fw_cpu);
+      for (std::size_t k = 0; k < r.accel_alt_s.size(); ++k) {
+        alt[k].push_back(r.accel_alt_s[k]);
+        if (r.fw_cpu > 0 && r.accel_alt_s[k] > 0) ratio[k].push_back(r.accel_alt_s[k] / r.fw_cpu);
+      }
+    }
+    if (!base.empty()) {
+      md << "\n## What the documented limits cost\n\n" << variants[0].label << "'s plans of the " << base.size()
+         << " AiSketcher sketches, each written again under another G0 acceleration (fwsim with the CPU, medians).\n\n"
+         << "| G0 acceleration | time on the arm | against the default, median per file |\n|---|---|---|\n"
+         << "| **A5 (the default: the documented maximum, one M204 per drawing)** | " << fmt(median(base)) << " s | 1 |\n";
+      for (std::size_t k = 0; k < alt.size(); ++k)
+        md << "| " << kAccelAlternatives[k].name << " | " << fmt(median(alt[k])) << " s | " << fmt(median(ratio[k]), 3) << "× |\n";
+    }
+  }
   if (!misses.empty()) {
     md << "\nMissed, and why:\n\n";
     for (const std::string& m : misses) md << "- " << m << "\n";
@@ -312,7 +358,7 @@ int main(int argc, char** argv) {
                    {"estimate_s", r.est}, {"estimate_cpu_s", r.est_cpu}, {"fwsim_cpu_pen_down_s", r.fw_cpu_pen_down},
                    {"bound_s", r.bound}, {"bound_pen_down_s", r.bound_down}, {"bound_pen_up_s", r.bound_up}, {"fwsim_errors", r.fw_errors}, {"estimate_errors", r.est_errors}, {"lines", r.lines},
                    {"setting_saves", r.saves}, {"eeprom_byte_writes", r.eeprom_bytes}, {"m204_max_a", r.m204_max}, {"m204_outside_documented", r.m204_outside},
-                   {"saves_after_first_move", r.saves_after_first_move}});
+                   {"saves_after_first_move", r.saves_after_first_move}, {"accel_alternatives_s", r.accel_alt_s}});
     }
     std::ofstream(json_out) << j.dump(1) << "\n";
   }
