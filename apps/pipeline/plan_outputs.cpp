@@ -62,7 +62,15 @@ nlohmann::json firmware_estimate_report(const std::string& gcode, const Trajecto
           {"blocks", est.blocks},
           {"lines", est.moves},
           {"errors", errors},
-          {"largest_excess_lines", worst}};
+          {"largest_excess_lines", worst},
+          {"board_wear",
+           {{"setting_saves", est.board_wear.setting_saves},
+            {"eeprom_byte_writes", est.board_wear.eeprom_byte_writes},
+            {"saves_after_first_move", est.board_wear.saves_after_first_move},
+            {"m204_count", est.board_wear.m204_count},
+            {"m204_outside_documented", est.board_wear.m204_outside_documented},
+            {"g0_accel", profile.firmware_settings.g0_accel.value},
+            {"g0_accel_source", limit_source_name(profile.firmware_settings.g0_accel.source)}}}};
 }
 
 PlanFiles write_plan_outputs(OutputDir& out, const PlanOptions& options, PlanOutcome& o, double preview_px_per_mm, const nlohmann::json& extra) {

@@ -3,6 +3,7 @@
 #include <httplib.h>
 
 #include <chrono>
+#include <cmath>
 #include <condition_variable>
 #include <filesystem>
 #include <fstream>
@@ -205,6 +206,11 @@ struct RobotTerminal::Impl {
     const JobState status = r.completed ? JobState::Done : cancel_seen ? JobState::Cancelled : JobState::Failed;
     if (!o.state_file.empty()) std::filesystem::remove(o.state_file);
     const std::string error = r.completed || cancel_seen ? "" : r.error.empty() ? "the stream stopped" : r.error;
+    // The board never notices a lost step; its encoders, asked after the drawing, do.
+    if (r.lost_steps())
+      emit(job, "lost-steps", last,
+           "the arm's encoders put it " + std::to_string(int(std::lround(*r.end_offset_mm))) +
+               " mm from where the drawing ended: it lost steps; lower the speed and acceleration (aisketch calibrate) and power the arm off and on");
     emit(job, to_string(status), last, error);
     report_final(job, last, status, error, stop);
     return true;
