@@ -1,5 +1,7 @@
 #include "kinematics/robot_profile.hpp"
 
+#include <sstream>
+
 #include "core/named_enum.hpp"
 #include "io/json_fields.hpp"
 #include "kinematics/workcell_check.hpp"
@@ -22,13 +24,14 @@ SourcedLimit read_limit(const JsonFields& parent, const std::string& key, const 
   const std::string source = f.text("source");
   try {
     l.source = parse_limit_source(source);
-  } catch (const std::invalid_argument& e) {
-    f.fail("source", e.what());
+  } catch (const std::invalid_argument&) {
+    f.fail("source", "must be " + quoted_choices(limit_source_names()) + ", not '" + source + "'");
   }
   l.value = f.number("value", min, max);
   if (l.value > documented && l.source != LimitSource::Calibration) {
-    f.fail("value", "is " + std::to_string(l.value) + ", past the documented " + std::to_string(documented) +
-                        "; only the user's own calibration (\"source\": \"calibration\") may go past it");
+    std::ostringstream why;
+    why << "is " << l.value << ", past the documented " << documented << "; only the user's own calibration (\"source\": \"calibration\") may go past it";
+    f.fail("value", why.str());
   }
   l.reference = f.text("reference");
   return l;

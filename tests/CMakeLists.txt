@@ -37,7 +37,7 @@ endfunction()
 
 aisketch_test(core_tests LABEL unit SOURCES ink_mask_test.cpp ink_thinning_test.cpp named_enum_test.cpp LIBS aisketch_core opencv_imgproc opencv_ximgproc)
 aisketch_test(io_tests LABEL unit SOURCES image_codecs_test.cpp LIBS aisketch_io opencv_imgproc opencv_imgcodecs PNG::PNG)
-aisketch_test(kinematics_tests LABEL unit SOURCES kinematics_test.cpp robot_profile_test.cpp robot_models_test.cpp LIBS aisketch_kinematics)
+aisketch_test(kinematics_tests LABEL unit SOURCES kinematics_test.cpp paper_plane_test.cpp robot_profile_test.cpp robot_models_test.cpp LIBS aisketch_kinematics)
 aisketch_test(planning_tests LABEL unit SOURCES raster_input_test.cpp stroke_cleanup_test.cpp stroke_extraction_test.cpp stroke_importance_test.cpp svg_reader_test.cpp svg_limits_test.cpp thinning_tracer_test.cpp trail_cover_test.cpp trail_joins_test.cpp pen_up_router_test.cpp LIBS aisketch_planning aisketch_robot aisketch_solvers aisketch_io opencv_imgproc opencv_imgcodecs opencv_ximgproc)
 aisketch_test(solvers_tests LABEL unit SOURCES greedy_order_test.cpp optimal_timing_test.cpp stroke_order_test.cpp trapezoid_timing_test.cpp LIBS aisketch_solvers_ipopt aisketch_kinematics)
 aisketch_test(robot_tests LABEL unit SERIAL SOURCES uarm_gcode_test.cpp rapid_moves_test.cpp pen_up_heights_test.cpp firmware_pen_up_cost_test.cpp firmware_time_bound_test.cpp gcode_dialects_test.cpp uarm_driver_test.cpp firmware_emulator_test.cpp LIBS aisketch_robot aisketch_solvers)

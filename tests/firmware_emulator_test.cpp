@@ -181,3 +181,52 @@ TEST_F(EmulatorTest, MotionTimesAreTheFirmwareModels) {
 
 }  // namespace
 }  // namespace aisketch
+
+namespace aisketch {
+
+// Calibration's side of the board: with the motors released a hand moves the arm, P2220 reads where
+// the encoders say it is, M17 locks it there and the board counts its steps from that pose.
+TEST_F(EmulatorTest, AReleasedArmGoesWhereTheHandPutsItAndM17CountsFromThere) {
+  EmulatorOptions o;
+  o.time_scale = 0.01;
+  o.hand = {Vec3(250, 40, 1.5), Vec3(160, -50, 0.5)};
+  FirmwareEmulator emu(profile, o);
+  UarmDriver arm(emu.device(), profile, DriverOptions{});
+  arm.wait_ready();
+  EXPECT_LT((arm.position() - profile.home_mm).norm(), 0.01) << "motors on: the hand has no say";
+  arm.command("M2019");
+  EXPECT_LT((arm.position() - Vec3(250, 40, 1.5)).norm(), 0.01);
+  EXPECT_LT((arm.position() - Vec3(160, -50, 0.5)).norm(), 0.01);
+  EXPECT_LT((arm.position() - Vec3(160, -50, 0.5)).norm(), 0.01) << "the last spot stays";
+  EXPECT_THROW(arm.command("G1 X200 Y0 Z60 F50"), std::runtime_error) << "motors off: E27";
+  arm.command("M17");
+  // A move from where the hand left it, not from where the board last drove it.
+  arm.command("G1 X160 Y-50 Z10.5 F20");
+  EXPECT_LT((arm.position() - Vec3(160, -50, 10.5)).norm(), 0.05);
+  const auto moves = emu.executed();
+  ASSERT_FALSE(moves.empty());
+  EXPECT_LT((moves.back().from - Vec3(160, -50, 0.5)).norm(), 0.01);
+}
+
+// M204 saves to the EEPROM: the value outlives a reconnect, each save is counted, and the board
+// starts from what the profile records of it.
+TEST_F(EmulatorTest, TheEepromKeepsTheG0AccelerationAndCountsItsSaves) {
+  EmulatorOptions o;
+  o.time_scale = 0.01;
+  RobotProfile p = profile;
+  p.firmware_settings.board_g0_accel = 3.0;
+  FirmwareEmulator emu(p, o);
+  EXPECT_DOUBLE_EQ(emu.stats().g0_accel, 3.0);
+  {
+    UarmDriver arm(emu.device(), p, DriverOptions{});
+    arm.wait_ready();
+    arm.command("M204 A4.5");
+    arm.command("M204 A2");
+  }
+  EXPECT_EQ(emu.stats().setting_saves, 2);
+  EXPECT_DOUBLE_EQ(emu.stats().g0_accel, 2.0);
+  emu.reconnect();
+  EXPECT_DOUBLE_EQ(emu.stats().g0_accel, 2.0);
+}
+
+}  // namespace aisketch

@@ -33,6 +33,34 @@ TEST(RobotProfile, ShippedProfileHasTheFirmwareConstants) {
   EXPECT_DOUBLE_EQ(p.paper.width_mm(), 160.0);
 }
 
+// The G0 acceleration and the pen-down caps stay within the documented A = 0~5 unless the user's own
+// calibration set them; the source is one of three names; firmware settings belong to 4.x profiles.
+TEST(RobotProfile, FirmwareSettingsPastTheDocumentedRangeNeedACalibration) {
+  const RobotProfile shipped = load_robot_profile(testing::default_profile());
+  EXPECT_LE(shipped.firmware_settings.g0_accel.value, FirmwareSettings::kDocumentedMaxG0Accel);
+  EXPECT_EQ(shipped.firmware_settings.g0_accel.source, LimitSource::Document);
+  EXPECT_FALSE(shipped.firmware_settings.board_g0_accel) << "a shipped profile cannot know the user's board";
+  for (const char* key : {"g0_accel", "pen_down_base_accel", "pen_down_arm_accel"}) {
+    nlohmann::json j = default_json();
+    j["firmware_settings"][key]["value"] = 6.0;
+    const std::string err = error_of(j);
+    EXPECT_NE(err.find(std::string("firmware_settings.") + key + ".value"), std::string::npos) << err;
+    EXPECT_NE(err.find("documented"), std::string::npos) << err;
+    j["firmware_settings"][key]["source"] = "calibration";
+    EXPECT_EQ(error_of(j), "") << key;
+    EXPECT_DOUBLE_EQ(robot_profile_from_json(j).firmware_settings.g0_accel.value, std::string(key) == "g0_accel" ? 6.0 : 5.0);
+  }
+  nlohmann::json j = default_json();
+  j["firmware_settings"]["g0_accel"]["source"] = "a forum post";
+  EXPECT_NE(error_of(j).find("'document', 'measurement' or 'calibration'"), std::string::npos) << error_of(j);
+  j = default_json();
+  j["gcode"]["dialect"] = "grbl";
+  EXPECT_NE(error_of(j).find("firmware 4.x profiles only"), std::string::npos) << error_of(j);
+  j = default_json();
+  j["paper"]["slope_x"] = 0.3;
+  EXPECT_NE(error_of(j).find("paper.slope_x"), std::string::npos) << error_of(j);
+}
+
 TEST(RobotProfile, EveryMissingLeafIsNamed) {
   const nlohmann::json base = default_json();
   int checked = 0;
