@@ -81,10 +81,23 @@ UarmDriver::UarmDriver(const std::string& device, const RobotProfile& profile, D
 UarmDriver::~UarmDriver() = default;
 
 void UarmDriver::wait_ready() {
-  const auto deadline = Clock::now() + std::chrono::duration<double>(impl_->options.ready_timeout_s);
+  const auto start = Clock::now();
+  const auto deadline = start + std::chrono::duration<double>(impl_->options.ready_timeout_s);
+  const auto probe_from = start + std::chrono::duration<double>(impl_->options.ready_probe_after_s);
   while (Clock::now() < deadline) {
     const auto line = impl_->port.read_line(0.2);
     if (line && line->rfind(impl_->options.ready_prefix, 0) == 0) return;
+    // A board that was not reset by this open (the port was closed without HUPCL) prints no ready
+    // line; one that answers a position query is ready all the same.
+    if (!line && Clock::now() >= probe_from) {
+      try {
+        impl_->command(firmware::kQueryPosition, 1.0);
+        return;
+      } catch (const PortClosed&) {
+        throw;
+      } catch (const std::runtime_error&) {
+      }
+    }
   }
   throw std::runtime_error("no ready line ('" + impl_->options.ready_prefix + "') from the arm on " + impl_->port.device() + " within " +
                            std::to_string(int(impl_->options.ready_timeout_s)) + " s");

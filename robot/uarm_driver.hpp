@@ -32,6 +32,9 @@ struct DriverOptions {
   double pace_margin_s = 0.02;
   double time_scale = 1.0;        // the arm's time per model second (0.01 for an emulator at 100×)
   double ready_timeout_s = 10.0;
+  // With no ready line by then, a position query (P2220) is tried each second: a board this open did
+  // not reset (DTR stayed up since the last close) prints none. After the boot's beep (about 1 s).
+  double ready_probe_after_s = 4.0;
   double reply_timeout_s = 30.0;  // silence with lines in flight longer than this stops the stream
   double busy_backoff_s = 0.05;
   int max_resends = 3;            // per line, after E20/E21 (garbled on the wire) or E23
@@ -81,7 +84,8 @@ class UarmDriver {
   UarmDriver(const std::string& device, const RobotProfile& profile, DriverOptions options = {});
   ~UarmDriver();
 
-  // Reads until the firmware's ready line (garbage before it is ignored); throws on timeout.
+  // Reads until the firmware's ready line (garbage before it is ignored), or, past
+  // ready_probe_after_s without one, until the board answers a position query; throws on timeout.
   void wait_ready();
   // Streams lines [from, end). With lift_first, first lifts the pen where the arm stands (P2220) and
   // moves over and down to the target of line from − 1, so that nothing is drawn twice or skipped.

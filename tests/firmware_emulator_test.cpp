@@ -230,3 +230,27 @@ TEST_F(EmulatorTest, TheEepromKeepsTheG0AccelerationAndCountsItsSaves) {
 }
 
 }  // namespace aisketch
+
+namespace aisketch {
+
+// A second open of a board this open did not reset (DTR stayed up: the driver clears HUPCL) brings no
+// ready line; the driver finds the board ready by a position query instead.
+TEST_F(EmulatorTest, ABoardThatWasNotResetIsFoundReadyByAQuery) {
+  EmulatorOptions o;
+  o.time_scale = 0.01;
+  FirmwareEmulator emu(profile, o);
+  {
+    UarmDriver first(emu.device(), profile, DriverOptions{});
+    first.wait_ready();
+  }
+  DriverOptions d;
+  d.ready_probe_after_s = 0.3;
+  d.ready_timeout_s = 3.0;
+  UarmDriver second(emu.device(), profile, d);
+  const auto t0 = Clock::now();
+  EXPECT_NO_THROW(second.wait_ready());
+  EXPECT_LT(std::chrono::duration<double>(Clock::now() - t0).count(), 2.0);
+  EXPECT_LT((second.position() - profile.home_mm).norm(), 0.01);
+}
+
+}  // namespace aisketch
