@@ -1,6 +1,7 @@
 #include "robot/driver_link.hpp"
 
 #include <chrono>
+#include <regex>
 #include <stdexcept>
 
 #include "robot/firmware_vocabulary.hpp"
@@ -33,6 +34,14 @@ std::string DriverLink::command(const std::string& body, double timeout_s) {
     }
   }
   throw std::runtime_error("no reply from the arm to '" + body + "' within " + std::to_string(int(timeout_s)) + " s");
+}
+
+std::optional<Vec3> DriverLink::position(double timeout_s) {
+  static const std::regex pos(R"(X(-?[\d.]+) Y(-?[\d.]+) Z(-?[\d.]+))");
+  const std::string r = command(firmware::kQueryPosition, timeout_s);
+  std::smatch m;
+  if (!std::regex_search(r, m, pos)) return std::nullopt;
+  return Vec3(std::stod(m[1]), std::stod(m[2]), std::stod(m[3]));
 }
 
 }  // namespace aisketch

@@ -27,6 +27,9 @@ struct DriverLink {
   // Sends one control command and returns its reply after "$n " ("ok …"); throws std::runtime_error
   // when the arm refuses it or does not answer within timeout_s, PortClosed when the port vanishes.
   std::string command(const std::string& body, double timeout_s);
+  // P2220: where the joint encoders put the tool (robot frame, mm); nullopt when the reply holds no
+  // position. Throws as command() does.
+  std::optional<Vec3> position(double timeout_s);
 };
 
 }  // namespace aisketch

@@ -91,10 +91,7 @@ void StreamSession::resume_over_last_line() {
   Vec3 here = program_.target[from_ - 1];
   bool known = false;
   try {
-    static const std::regex pos(R"(X(-?[\d.]+) Y(-?[\d.]+) Z(-?[\d.]+))");
-    std::smatch m;
-    const std::string r = link_.command(firmware::kQueryPosition, 5.0);
-    if (std::regex_search(r, m, pos)) here = Vec3(std::stod(m[1]), std::stod(m[2]), std::stod(m[3])), known = true;
+    if (const auto at = link_.position(5.0)) here = *at, known = true;
   } catch (const std::runtime_error&) {
   }
   // `from` is predicted; the line the arm last ran is the one nearest to it whose target is where
@@ -125,13 +122,10 @@ void StreamSession::check_where_the_arm_stands() {
   while (last > 0 && !program_.motion[last - 1]) --last;
   if (last == 0) return;
   try {
-    static const std::regex pos(R"(X(-?[\d.]+) Y(-?[\d.]+) Z(-?[\d.]+))");
-    std::smatch m;
-    const std::string r = link_.command(firmware::kQueryPosition, 5.0);
-    if (!std::regex_search(r, m, pos)) return;
-    const Vec3 here(std::stod(m[1]), std::stod(m[2]), std::stod(m[3]));
-    result_.end_position = here;
-    result_.end_offset_mm = (here - program_.target[last - 1]).norm();
+    const auto here = link_.position(5.0);
+    if (!here) return;
+    result_.end_position = *here;
+    result_.end_offset_mm = (*here - program_.target[last - 1]).norm();
   } catch (const std::runtime_error&) {
     // No answer: nothing known either way.
   }

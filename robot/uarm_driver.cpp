@@ -2,7 +2,6 @@
 
 #include <chrono>
 #include <map>
-#include <regex>
 #include <sstream>
 #include <stdexcept>
 
@@ -111,11 +110,9 @@ StreamResult UarmDriver::stream(const GcodeProgram& program, std::size_t from, b
 std::string UarmDriver::command(const std::string& body, double timeout_s) { return impl_->command(body, timeout_s); }
 
 Vec3 UarmDriver::position() {
-  static const std::regex pos(R"(X(-?[\d.]+) Y(-?[\d.]+) Z(-?[\d.]+))");
-  const std::string r = impl_->command(firmware::kQueryPosition, 5.0);
-  std::smatch m;
-  if (!std::regex_search(r, m, pos)) throw std::runtime_error("the arm answered P2220 with '" + r + "', not a position");
-  return Vec3(std::stod(m[1]), std::stod(m[2]), std::stod(m[3]));
+  const auto at = impl_->position(5.0);
+  if (!at) throw std::runtime_error("the arm answered P2220 without a position");
+  return *at;
 }
 
 }  // namespace aisketch

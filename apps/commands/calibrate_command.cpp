@@ -110,8 +110,7 @@ int run_calibrate(const CalibrateArgs& a) {
   const RobotProfile base = load_robot_profile(base_path);
   if (base.gcode.dialect != "uarm_swift_pro_4") throw InputError("calibrate drives firmware 4.x arms; the profile's dialect is " + base.gcode.dialect);
   const std::string out = a.out.empty() ? default_user_profile_path() : a.out;
-  if (out.empty()) throw InputError("no path for the user's profile: give -o");
-  if (is_shipped_profile_path(out)) throw InputError("'" + out + "' is where the shipped profiles live; calibrate writes the user's own profile elsewhere (-o)");
+  check_user_profile_path(out);  // before the arm moves
   json profile_json = read_json_file(base_path);
   RobotProfile profile = base;
 

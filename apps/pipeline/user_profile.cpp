@@ -29,11 +29,15 @@ bool is_shipped_profile_path(const std::string& path) {
   return !ec && folder == shipped;
 }
 
-void write_user_profile(const nlohmann::json& j, const std::string& path) {
+void check_user_profile_path(const std::string& path) {
   if (path.empty()) throw InputError("no path for the user's profile: give -o, or set HOME or XDG_CONFIG_HOME");
   if (is_shipped_profile_path(path)) {
     throw InputError("'" + path + "' is where the shipped profiles live; calibrate writes the user's own profile elsewhere (-o)");
   }
+}
+
+void write_user_profile(const nlohmann::json& j, const std::string& path) {
+  check_user_profile_path(path);
   robot_profile_from_json(j);  // the fields, before anything is written
   const fs::path target = fs::absolute(path);
   std::error_code ec;
