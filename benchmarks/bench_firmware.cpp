@@ -3,7 +3,9 @@
 // firmware's own planner, a separate GPL program) and through robot/firmware_time_estimator, with and
 // without the board's CPU cost. Prints, against the targets of issue 18: firmware errors, the
 // estimator's worst relative error, the firmware time of `ours` and of `naive`, and their ratio, and
-// ours against a lower bound for the firmware (robot/firmware_time_bound.hpp), part by part.
+// every plan against a lower bound for the firmware (robot/firmware_time_bound.hpp), corpus by corpus and
+// part by part, and that the bound never exceeds fwsim.
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -66,7 +68,8 @@ struct Row {
   std::string corpus, input, variant;
   double fw = 0, fw_cpu = 0, est = 0, est_cpu = 0, planned = 0, baseline_cpu = 0;
   double fw_cpu_pen_down = 0;                     // fwsim's pen-down share of fw_cpu
-  double bound = 0, bound_down = 0, bound_up = 0;  // robot/firmware_time_bound (first variant only)
+  double bound = 0, bound_down = 0, bound_up = 0, bound_up_order = 0;  // robot/firmware_time_bound
+  double order_gap_percent = 0;  // the ordering's own gap (solvers/order_bound.hpp under its cost)
   int fw_errors = 0, est_errors = 0, lines = 0;
   // fwsim's board_wear: setting saves (M204, $N=), EEPROM bytes written, M204s outside A = 0~5; and
   // the estimator's count of saves after the first move.
@@ -181,11 +184,15 @@ int main(int argc, char** argv) {
         r.est_cpu = ec.total_s;
         r.saves_after_first_move = ec.board_wear.saves_after_first_move;
         r.lines = e.moves;
-        if (&v == &variants.front()) {
+        {
           const FirmwareTimeBound bound = firmware_time_bound(o.plan, gcode, options.profile);
           r.bound = bound.total_s();
           r.bound_down = bound.pen_down_s;
           r.bound_up = bound.pen_up_s;
+          r.bound_up_order = bound.pen_up_order_s;
+          r.order_gap_percent = o.order.gap_percent;
+        }
+        if (&v == &variants.front()) {
           if (corpus == "aisketcher") {
             for (const AccelAlternative& alt : kAccelAlternatives) {
               RobotProfile p = options.profile;
@@ -276,10 +283,40 @@ int main(int argc, char** argv) {
     md << "| firmware time (CPU on) of " << variants[0].label << (targeted ? " ≤ 0.40× " : " against ") << variants[k].label << ", median per file | " << fmt(m, 3)
        << "× | " << (targeted ? (m <= 0.40 ? "yes" : "no") : "(no target)") << " |\n";
   }
+  std::ostringstream bound_md;
   {
     // Against the firmware's lower bound (robot/firmware_time_bound.hpp), per file, then the median; and
-    // per part, to show where the gap is. The bound of ours over naive's time is the least ratio to
-    // naive these strokes allow.
+    // per part, to show where the gap is: pen down (fwsim's pen-down time over its bound), pen up
+    // (fwsim's other time over its bound), and within pen up the plan's order under the bound's move
+    // cost over the bound (what a better order could win at most). The bound must never exceed fwsim.
+    bound_md << "\n## Against the lower bound\n\n"
+                "robot/firmware_time_bound.hpp: the least time firmware 4.10 can take for each plan's strokes in any order and direction "
+                "(report.json `time_s.on_arm_lower_bound`). Medians of per-file ratios, fwsim with the CPU; the last two columns are the "
+                "highest bound over fwsim's time of any file (at most 1 where the bound holds).\n\n"
+                "| corpus | variant | files | fwsim+CPU over the bound | pen down | pen up | the plan's order over the pen-up bound | order gap (the ordering's own bound) | bound over fwsim+CPU, max | bound over fwsim, max |\n"
+                "|---|---|---|---|---|---|---|---|---|---|\n";
+    double worst_valid = 0;
+    for (const auto& [corpus, inputs] : corpora) {
+      (void)inputs;
+      for (const Variant& v : variants) {
+        std::vector<double> ratio, down, up, order, gap;
+        double over_cpu = 0, over = 0;
+        for (const Row& r : rows) {
+          if (r.corpus != corpus || r.variant != v.label || r.bound <= 0) continue;
+          ratio.push_back(r.fw_cpu / r.bound);
+          if (r.bound_down > 0) down.push_back(r.fw_cpu_pen_down / r.bound_down);
+          if (r.bound_up > 0) up.push_back((r.fw_cpu - r.fw_cpu_pen_down) / r.bound_up), order.push_back(r.bound_up_order / r.bound_up);
+          gap.push_back(r.order_gap_percent);
+          over_cpu = std::max(over_cpu, r.bound / r.fw_cpu);
+          over = std::max(over, r.bound / r.fw);
+        }
+        if (ratio.empty()) continue;
+        worst_valid = std::max({worst_valid, over_cpu, over});
+        bound_md << "| " << corpus << " | " << v.label << " | " << ratio.size() << " | " << fmt(median(ratio), 3) << "× | " << fmt(median(down), 3) << "× | "
+                 << fmt(median(up), 3) << "× | " << fmt(median(order), 3) << "× | " << fmt(median(gap), 1) << "% | " << fmt(over_cpu, 3) << " | " << fmt(over, 3)
+                 << " |\n";
+      }
+    }
     std::vector<double> ratio, down, up, floor_vs_naive;
     for (const Row& r : rows) {
       if (r.corpus != "aisketcher" || r.variant != variants[0].label || r.bound <= 0) continue;
@@ -289,15 +326,15 @@ int main(int argc, char** argv) {
       const auto it = fw_cpu_of.find({r.input, "naive"});
       if (it != fw_cpu_of.end() && it->second > 0) floor_vs_naive.push_back(r.bound / it->second);
     }
+    md << "| the lower bound never above fwsim's time (with and without the CPU), over every corpus plan: the highest ratio | " << fmt(worst_valid, 3) << " | "
+       << (worst_valid <= 1.0 ? "yes" : "no") << " |\n";
     if (!ratio.empty()) {
       const double m = median(ratio);
-      md << "| firmware time (CPU on) of the AiSketcher sketches ≤ 1.10× a lower bound for the firmware, median per file | " << fmt(m, 3)
-         << "× (pen down " << fmt(median(down), 3) << "× its bound, pen up " << fmt(median(up), 3) << "×) | " << (m <= 1.10 ? "yes" : "no") << " |\n";
-      if (m > 1.10)
-        misses.push_back("≤ 1.10× the lower bound: missed by " + fmt(m - 1.10, 3) + "×. The pen-down part is " + fmt(median(down), 3) +
-                         "× its bound; the pen-up part " + fmt(median(up), 3) +
-                         "×, since that bound leaves out acceleration and a pen-up move (a lift, a hop of a few millimetres, a drop) spends "
-                         "most of its time accelerating: the gap says more about the bound than about the file.");
+      md << "| firmware time (CPU on) of the AiSketcher sketches ≤ 1.08× the lower bound (moonshot 1.05×), median per file | " << fmt(m, 3) << "× (pen down "
+         << fmt(median(down), 3) << "× its bound, pen up " << fmt(median(up), 3) << "×) | " << (m <= 1.05 ? "yes, and the moonshot" : m <= 1.08 ? "yes" : "no") << " |\n";
+      if (m > 1.08)
+        misses.push_back("≤ 1.08× the lower bound: missed by " + fmt(m - 1.08, 3) + "×. The pen-down part is " + fmt(median(down), 3) + "× its bound; the pen-up part " +
+                         fmt(median(up), 3) + "× (the table below splits it).");
       if (!floor_vs_naive.empty()) {
         const double floor = median(floor_vs_naive);
         md << "| the lower bound of " << variants[0].label << " over naive's firmware time, median per file (the least ratio these strokes allow) | "
@@ -345,6 +382,7 @@ int main(int argc, char** argv) {
         md << "| " << kAccelAlternatives[k].name << " | " << fmt(median(alt[k])) << " s | " << fmt(median(ratio[k]), 3) << "× |\n";
     }
   }
+  md << bound_md.str();
   if (!misses.empty()) {
     md << "\nMissed, and why:\n\n";
     for (const std::string& m : misses) md << "- " << m << "\n";
@@ -356,7 +394,7 @@ int main(int argc, char** argv) {
     for (const Row& r : rows) {
       j.push_back({{"corpus", r.corpus}, {"input", r.input}, {"variant", r.variant}, {"planned_s", r.planned}, {"fwsim_s", r.fw}, {"fwsim_cpu_s", r.fw_cpu},
                    {"estimate_s", r.est}, {"estimate_cpu_s", r.est_cpu}, {"fwsim_cpu_pen_down_s", r.fw_cpu_pen_down},
-                   {"bound_s", r.bound}, {"bound_pen_down_s", r.bound_down}, {"bound_pen_up_s", r.bound_up}, {"fwsim_errors", r.fw_errors}, {"estimate_errors", r.est_errors}, {"lines", r.lines},
+                   {"bound_s", r.bound}, {"bound_pen_down_s", r.bound_down}, {"bound_pen_up_s", r.bound_up}, {"bound_pen_up_order_s", r.bound_up_order}, {"order_gap_percent", r.order_gap_percent}, {"fwsim_errors", r.fw_errors}, {"estimate_errors", r.est_errors}, {"lines", r.lines},
                    {"setting_saves", r.saves}, {"eeprom_byte_writes", r.eeprom_bytes}, {"m204_max_a", r.m204_max}, {"m204_outside_documented", r.m204_outside},
                    {"saves_after_first_move", r.saves_after_first_move}, {"accel_alternatives_s", r.accel_alt_s}});
     }

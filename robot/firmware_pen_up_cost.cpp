@@ -55,48 +55,58 @@ double hop_feed(double units, double tool_mm, double travel_mm_s, double g0_acce
 // Grbl takes a junction's acceleration from the block after it, which makes a move and its reverse
 // differ by a little; the smaller of the two blocks' is taken here, so the cost is symmetric as the
 // ordering needs.
-double lift_hop_drop_seconds(const FirmwarePenUpCost::End& a, const FirmwarePenUpCost::End& b, double tool_mm, double travel_mm_s, double g0_accel) {
+double lift_hop_drop_seconds(const FirmwarePenUpCost::End& a, const FirmwarePenUpCost::End& b, double tool_mm, double travel_mm_s, double g0_accel,
+                             double clearance_mm, const FirmwarePenUpCost::Boundary& edge = {}) {
   struct Block {
-    double length, accel, nominal_sqr, entry_sqr;
+    double length, accel, nominal_sqr, entry_sqr, tool_mm;
   };
   const double lift_nominal_sqr = kMaxFeed * kMaxFeed;
+  // A junction's acceleration: the smaller block's for the ordering (symmetric), the larger for a bound.
+  auto pick = [&edge](double x, double y) { return edge.ceiling_feed ? std::max(x, y) : std::min(x, y); };
   std::array<Block, 3> blocks{};
   int n = 0;
-  if (a.length > 0) blocks[std::size_t(n++)] = {a.length, a.accel, lift_nominal_sqr, 0.0};
+  if (a.length > 0) blocks[std::size_t(n++)] = {a.length, a.accel, lift_nominal_sqr, lift_nominal_sqr, clearance_mm};
   const bool hop = a.raised_steps != b.raised_steps;
   const Vec3 d = b.raised - a.raised;
   const double hop_length = hop ? d.norm() : 0.0;
   if (hop) {
     const Vec3 u = d / hop_length;
-    const double f = hop_feed(hop_length, tool_mm, travel_mm_s, g0_accel), accel = block_accel(u, g0_accel);
-    double entry = 0;
-    if (a.length > 0) entry = std::min({junction_sqr(a.up, u, std::min(accel, a.accel)), f * f, lift_nominal_sqr});
-    blocks[std::size_t(n++)] = {hop_length, accel, f * f, entry};
-    if (b.length > 0) blocks[std::size_t(n++)] = {b.length, b.accel, lift_nominal_sqr, std::min({junction_sqr(u, -b.up, std::min(accel, b.accel)), f * f, lift_nominal_sqr})};
+    const double f = edge.ceiling_feed ? kMaxFeed : hop_feed(hop_length, tool_mm, travel_mm_s, g0_accel), accel = block_accel(u, g0_accel);
+    double entry = a.length > 0 ? 0.0 : f * f;  // without a lift the hop meets whatever came before
+    if (a.length > 0) entry = std::min({junction_sqr(a.up, u, pick(accel, a.accel)), f * f, lift_nominal_sqr});
+    blocks[std::size_t(n++)] = {hop_length, accel, f * f, entry, tool_mm};
+    if (b.length > 0)
+      blocks[std::size_t(n++)] = {b.length, b.accel, lift_nominal_sqr, std::min({junction_sqr(u, -b.up, pick(accel, b.accel)), f * f, lift_nominal_sqr}), clearance_mm};
   } else if (b.length > 0) {
     // Up and straight back down: a reversal, which Grbl takes from a stop.
-    blocks[std::size_t(n++)] = {b.length, b.accel, lift_nominal_sqr, 0.0};
+    blocks[std::size_t(n++)] = {b.length, b.accel, lift_nominal_sqr, 0.0, clearance_mm};
   }
-  // Reverse pass from a stop after the last block, then the forward pass from a stop before the first.
-  double exit_sqr = 0;
+  // Reverse pass from the exit speed after the last block (a stop unless edge says otherwise), then the
+  // forward pass from the entry speed before the first.
+  double exit_sqr = n > 0 ? std::min(edge.exit_sqr, blocks[std::size_t(n - 1)].nominal_sqr) : 0.0;
+  const double last_exit_sqr = exit_sqr;
   for (int k = n - 1; k >= 0; --k) {
     Block& blk = blocks[std::size_t(k)];
     blk.entry_sqr = std::min(blk.entry_sqr, exit_sqr + 2 * blk.accel * blk.length);
     exit_sqr = blk.entry_sqr;
   }
-  if (n > 0) blocks[0].entry_sqr = 0;
+  if (n > 0) blocks[0].entry_sqr = std::min(blocks[0].entry_sqr, std::min(edge.entry_sqr, blocks[0].nominal_sqr));
   for (int k = 0; k + 1 < n; ++k) {
     const Block& blk = blocks[std::size_t(k)];
     Block& next = blocks[std::size_t(k + 1)];
     next.entry_sqr = std::min(next.entry_sqr, blk.entry_sqr + 2 * blk.accel * blk.length);
   }
-  double minutes = 0, top = 0;
+  double seconds = 0, top = 0;
   for (int k = 0; k < n; ++k) {
     const Block& blk = blocks[std::size_t(k)];
-    const double exit = k + 1 < n ? std::sqrt(blocks[std::size_t(k + 1)].entry_sqr) : 0.0;
-    minutes += grbl_block_minutes(blk.length, blk.entry_sqr, exit, blk.nominal_sqr, blk.accel, top);
+    const double exit = k + 1 < n ? std::sqrt(blocks[std::size_t(k + 1)].entry_sqr) : std::sqrt(last_exit_sqr);
+    double t = 60.0 * grbl_block_minutes(blk.length, blk.entry_sqr, exit, blk.nominal_sqr, blk.accel, top);
+    // The passes give every block its pointwise highest speed, so each block's time bounds it alone,
+    // and so does its tool travel at the cap.
+    if (edge.cap_mm_s > 0) t = std::max(t, blk.tool_mm / edge.cap_mm_s);
+    seconds += t;
   }
-  return 60.0 * minutes;
+  return seconds;
 }
 
 // FirmwarePenUpCost between a fixed set of points: each point's end computed once, and each pair's
@@ -136,12 +146,14 @@ class PreparedFirmwarePenUpCost final : public MoveCost {
 
 }  // namespace
 
-FirmwarePenUpCost::FirmwarePenUpCost(const RobotProfile& profile)
+FirmwarePenUpCost::FirmwarePenUpCost(const RobotProfile& profile) : FirmwarePenUpCost(profile, profile.firmware_settings.g0_accel.value) {}
+
+FirmwarePenUpCost::FirmwarePenUpCost(const RobotProfile& profile, double g0_accel)
     : cell_(profile),
       kin_(profile),
       travel_mm_s_(profile.motion.travel_speed_mm_s.value),
       clearance_mm_(profile.pen_clearance_mm),
-      g0_accel_(profile.firmware_settings.g0_accel.value) {
+      g0_accel_(g0_accel) {
   // Over a 9 × 9 grid of the paper: the shortest lift, and the most tool travel per joint unit
   // (short steps in eight directions at clearance height).
   double shortest = 1e9, most = 0;
@@ -194,10 +206,25 @@ double FirmwarePenUpCost::between(const Vec2& a, const End& ea, const Vec2& b, c
   if (!ea.reachable || !eb.reachable) return 0.0;
   // One direction for both, so that rounding cannot tell a move from its reverse.
   const bool swap = std::tie(eb.raised_steps, eb.length) < std::tie(ea.raised_steps, ea.length);
-  return swap ? lift_hop_drop_seconds(eb, ea, (b - a).norm(), travel_mm_s_, g0_accel_) : lift_hop_drop_seconds(ea, eb, (a - b).norm(), travel_mm_s_, g0_accel_);
+  return swap ? lift_hop_drop_seconds(eb, ea, (b - a).norm(), travel_mm_s_, g0_accel_, clearance_mm_) : lift_hop_drop_seconds(ea, eb, (a - b).norm(), travel_mm_s_, g0_accel_, clearance_mm_);
 }
 
 double FirmwarePenUpCost::operator()(const Vec2& a, const Vec2& b) const { return between(a, end(a), b, end(b)); }
+
+double FirmwarePenUpCost::between(const Vec2& a, const End& ea, const Vec2& b, const End& eb, const Boundary& edge) const {
+  if (!ea.reachable || !eb.reachable) return 0.0;
+  return lift_hop_drop_seconds(ea, eb, edge.hop_tool_mm >= 0 ? edge.hop_tool_mm : (a - b).norm(), travel_mm_s_, g0_accel_, clearance_mm_, edge);
+}
+
+FirmwarePenUpCost::End FirmwarePenUpCost::resting_at(const Vec3& robot_mm) const {
+  End e;
+  const auto q = kin_.inverse(robot_mm);
+  if (!q) return e;
+  e.reachable = true;
+  e.raised_steps = steps_of(*q);
+  e.raised = units_of(e.raised_steps);
+  return e;
+}
 
 std::unique_ptr<MoveCost> FirmwarePenUpCost::prepared(const std::vector<Vec2>& points) const {
   return std::make_unique<PreparedFirmwarePenUpCost>(*this, points);

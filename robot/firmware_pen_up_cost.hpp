@@ -43,13 +43,33 @@ class FirmwarePenUpCost final : public MoveCost {
   // (those moves are routed around them, and written as planned).
   static bool applies_to(const RobotProfile& profile) { return profile.gcode.dialect == "uarm_swift_pro_4" && profile.obstacles.empty(); }
 
+  // How a move meets what comes before and after it, for the time bound (robot/firmware_time_bound.hpp);
+  // the ordering leaves it. entry_sqr, exit_sqr: the highest speed² (units/min)² the board can carry
+  // into the lift and out of the drop (0: from and to a stop). ceiling_feed: the hop at the F ceiling
+  // instead of the writer's feed, and each junction at the larger of its blocks' accelerations.
+  // cap_mm_s > 0: no block faster than its tool travel at this speed (the lift and drop travel the
+  // clearance, the hop hop_tool_mm, or the two points' distance where negative).
+  struct Boundary {
+    double entry_sqr = 0, exit_sqr = 0;
+    bool ceiling_feed = false;
+    double cap_mm_s = 0;
+    double hop_tool_mm = -1;
+  };
+
   explicit FirmwarePenUpCost(const RobotProfile& profile);
+  // With another G0 acceleration than the profile's (units/s²).
+  FirmwarePenUpCost(const RobotProfile& profile, double g0_accel);
   double operator()(const Vec2& a, const Vec2& b) const override;
   double lower_bound(double distance_mm) const override;
   std::unique_ptr<MoveCost> prepared(const std::vector<Vec2>& points) const override;
   End end(const Vec2& p) const;
   // operator() from the two ends (0 where either is out of reach: the limit check reports those).
   double between(const Vec2& a, const End& ea, const Vec2& b, const End& eb) const;
+  // The lift at a, the hop and the drop at b in that direction, meeting its neighbours as edge says.
+  double between(const Vec2& a, const End& ea, const Vec2& b, const End& eb, const Boundary& edge) const;
+  // An end standing at a robot-frame pose with no lift (home): the move from it is a hop and a drop.
+  End resting_at(const Vec3& robot_mm) const;
+  double g0_accel() const { return g0_accel_; }
 
  private:
   Workcell cell_;

@@ -1,6 +1,8 @@
 #include "solvers/order_bound.hpp"
 
 #include <algorithm>
+#include <array>
+#include <memory>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -19,99 +21,168 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-// A stroke's candidate ends as seen by the bound: open strokes their two ends, closed strokes a
-// disc around their vertices (any vertex may be the anchor).
-struct EndSet {
-  Vec2 a, b;                       // open: the two ends; closed: centre (a == b)
-  double radius = 0;               // closed: every vertex lies within radius of the centre
-  const std::vector<Vec2>* loop = nullptr;  // closed: the vertices, for exact distances when few
+// The pen's entries and exits as nodes: an open stroke gives two (its ends, joined by the stroke,
+// which every tour draws), a closed stroke one (entered and left at the same vertex, any of them).
+struct EndNode {
+  std::size_t stroke = 0;               // index into the stroke list the bound was given
+  bool forced = false;                  // an open stroke's end: one of its two tour edges is the stroke
+  std::vector<Vec2> candidates;         // open: the end; closed: every vertex
 };
 
-EndSet end_set(const Stroke& s) {
-  if (!s.closed) return {s.points.front(), s.points.back(), 0.0, nullptr};
-  Vec2 c(0, 0);
-  for (const Vec2& p : s.points) c += p;
-  c /= double(s.points.size());
-  double r = 0;
-  for (const Vec2& p : s.points) r = std::max(r, (p - c).norm());
-  return {c, c, r, &s.points};
-}
-
-double gap(const EndSet& s, const EndSet& t) {
-  const std::size_t ns = s.loop ? s.loop->size() : 2, nt = t.loop ? t.loop->size() : 2;
-  if ((s.loop || t.loop) && ns * nt <= 64) {  // exact closest pair
-    auto ends = [](const EndSet& e) { return e.loop ? *e.loop : std::vector<Vec2>{e.a, e.b}; };
-    const auto ps = ends(s), pt = ends(t);
-    double d = std::numeric_limits<double>::infinity();
-    for (const Vec2& p : ps)
-      for (const Vec2& q : pt) d = std::min(d, (p - q).norm());
-    return d;
+// Exact cost between two nodes: the cheapest pair of their candidates, visited by distance and cut off
+// where the distance-only bound already reaches the best found (it grows with distance).
+double node_cost(const EndNode& x, const EndNode& y, const MoveCost& cost) {
+  if (x.candidates.size() == 1 && y.candidates.size() == 1) return cost(x.candidates[0], y.candidates[0]);
+  std::vector<std::pair<double, std::pair<std::size_t, std::size_t>>> pairs;
+  pairs.reserve(x.candidates.size() * y.candidates.size());
+  for (std::size_t i = 0; i < x.candidates.size(); ++i)
+    for (std::size_t j = 0; j < y.candidates.size(); ++j) pairs.push_back({(x.candidates[i] - y.candidates[j]).norm(), {i, j}});
+  std::sort(pairs.begin(), pairs.end());
+  double best = std::numeric_limits<double>::infinity();
+  for (const auto& [d, ij] : pairs) {
+    if (cost.lower_bound(d) >= best) break;
+    best = std::min(best, cost(x.candidates[ij.first], y.candidates[ij.second]));
   }
-  const double d = std::min({(s.a - t.a).norm(), (s.a - t.b).norm(), (s.b - t.a).norm(), (s.b - t.b).norm()});
-  return std::max(0.0, d - s.radius - t.radius);
+  return best;
 }
 
-// Minimum spanning tree of nodes 1..n under w(i,j) + π_i + π_j (dense Prim); fills degree.
-double prim(const std::vector<float>& w, std::size_t n, const std::vector<double>& pi, std::vector<int>& degree) {
-  std::vector<double> key(n + 1, std::numeric_limits<double>::infinity());
-  std::vector<int> parent(n + 1, -1);
-  std::vector<char> in(n + 1, 0);
-  double total = 0;
-  key[1] = 0;
-  for (std::size_t it = 0; it < n; ++it) {
-    std::size_t u = 0;
-    double best = std::numeric_limits<double>::infinity();
-    for (std::size_t v = 1; v <= n; ++v)
-      if (!in[v] && key[v] < best) { best = key[v]; u = v; }
-    in[u] = 1;
-    total += best;
-    if (parent[u] > 0) { ++degree[u]; ++degree[std::size_t(parent[u])]; }
-    const float* row = &w[(u - 1) * n];
-    for (std::size_t v = 1; v <= n; ++v) {
-      if (in[v]) continue;
-      const double c = row[v - 1] + pi[u] + pi[v];
-      if (c < key[v]) { key[v] = c; parent[v] = int(u); }
+double closest(const EndNode& x, const EndNode& y) {
+  double d = std::numeric_limits<double>::infinity();
+  for (const Vec2& p : x.candidates)
+    for (const Vec2& q : y.candidates) d = std::min(d, (p - q).norm());
+  return d;
+}
+
+// Held–Karp 1-tree bound over the end nodes, with the strokes as forced edges: a tour minus home is a
+// spanning tree of the ends that holds every stroke, so the minimum such tree (a spanning tree of the
+// strokes, each link at the cheapest pair of their ends) plus home's two cheapest links bounds it,
+// and node penalties π (subgradient ascent towards every end having one pen-up link, closed strokes
+// two) tighten it. Weights are the move cost itself between each node and its exact_neighbours
+// nearest, and the distance-only bound beyond.
+OrderBound held_karp_ends(const std::vector<Stroke>& strokes, const std::vector<std::size_t>& ids, const Vec2& home, const MoveCost& cost_in,
+                          const BoundOptions& o) {
+  std::vector<EndNode> nodes;
+  std::vector<std::array<int, 2>> of_stroke;  // node indices per stroke (second −1 for closed)
+  std::vector<Vec2> all_points;
+  for (std::size_t k = 0; k < ids.size(); ++k) {
+    const Stroke& s = strokes[ids[k]];
+    if (s.closed) {
+      of_stroke.push_back({int(nodes.size()), -1});
+      nodes.push_back({k, false, s.points});
+    } else {
+      of_stroke.push_back({int(nodes.size()), int(nodes.size()) + 1});
+      nodes.push_back({k, true, {s.points.front()}});
+      nodes.push_back({k, true, {s.points.back()}});
+    }
+    for (std::size_t k2 = s.closed ? nodes.size() - 1 : nodes.size() - 2; k2 < nodes.size(); ++k2)
+      for (const Vec2& p : nodes[k2].candidates) all_points.push_back(p);
+  }
+  all_points.push_back(home);
+  const std::unique_ptr<MoveCost> fast = cost_in.prepared(all_points);
+  const MoveCost& cost = fast ? *fast : cost_in;
+  const std::size_t m = nodes.size(), n = ids.size();
+
+  // Weights: distance-only bound everywhere, the exact cost to each node's nearest.
+  std::vector<float> w(m * m, 0.0f);
+  std::vector<float> dist(m * m, 0.0f);
+  for (std::size_t x = 0; x < m; ++x)
+    for (std::size_t y = x + 1; y < m; ++y) dist[x * m + y] = dist[y * m + x] = float(closest(nodes[x], nodes[y]) * (1.0 - 1e-6));
+  std::vector<char> exact(m * m, 0);
+  const std::size_t k_near = std::min<std::size_t>(m - 1, m <= o.exact_all_up_to ? m - 1 : o.exact_neighbours);
+  std::vector<std::size_t> order(m);
+  for (std::size_t x = 0; x < m; ++x) {
+    std::iota(order.begin(), order.end(), 0);
+    if (k_near < m - 1) {
+      std::nth_element(order.begin(), order.begin() + long(k_near), order.end(),
+                       [&](std::size_t a, std::size_t b) { return dist[x * m + a] < dist[x * m + b]; });
+    }
+    for (std::size_t r = 0; r <= std::min(k_near, m - 1); ++r) {
+      const std::size_t y = order[r];
+      if (y != x) exact[x * m + y] = exact[y * m + x] = 1;
     }
   }
-  return total;
-}
+  for (std::size_t x = 0; x < m; ++x) {
+    for (std::size_t y = x + 1; y < m; ++y) {
+      if (nodes[x].stroke == nodes[y].stroke) continue;
+      const double c = exact[x * m + y] ? node_cost(nodes[x], nodes[y], cost) : cost.lower_bound(dist[x * m + y]);
+      // float rounding must not lift the bound: shave a relative epsilon off every weight.
+      w[x * m + y] = w[y * m + x] = std::nextafter(float(c) * (1.0f - 1e-6f), 0.0f);
+    }
+  }
+  std::vector<double> home_w(m);
+  for (std::size_t x = 0; x < m; ++x) {
+    double c = std::numeric_limits<double>::infinity();
+    for (const Vec2& p : nodes[x].candidates) c = std::min(c, cost(home, p));
+    home_w[x] = c * (1.0 - 1e-9);
+  }
 
-OrderBound held_karp(const std::vector<EndSet>& ends, const std::vector<double>& home_w, const MoveCost& cost, const BoundOptions& o) {
-  const std::size_t n = ends.size();
-  std::vector<float> w(n * n);
-  for (std::size_t i = 0; i < n; ++i)
-    for (std::size_t j = 0; j < n; ++j) w[i * n + j] = float(i == j ? 0.0 : cost.lower_bound(gap(ends[i], ends[j])));
-  // float rounding must not lift the bound: shave a relative epsilon off every weight.
-  for (float& x : w) x = std::nextafter(x * (1.0f - 1e-6f), 0.0f);
-  std::vector<double> pi(n + 1, 0.0);
-  OrderBound best{0.0, "held-karp-1tree", 0};
+  std::vector<double> pi(m, 0.0);
+  OrderBound best{0.0, "held-karp-ends", 0};
   const auto deadline = Clock::now() + std::chrono::microseconds(long(o.time_limit_ms * 1000));
   double lambda = 2.0;
   int since_better = 0;
+  std::vector<double> key(n);
+  std::vector<std::array<int, 2>> link(n);  // the tree link's (in-tree node, this stroke's node)
+  std::vector<char> in(n);
+  std::vector<int> degree(m);
   for (int it = 0; it < o.max_iterations; ++it) {
-    std::vector<int> degree(n + 1, 0);
-    double tree = prim(w, n, pi, degree);
-    // The two cheapest edges from home (node 0, π_0 = 0).
+    std::fill(key.begin(), key.end(), std::numeric_limits<double>::infinity());
+    std::fill(in.begin(), in.end(), 0);
+    std::fill(degree.begin(), degree.end(), 0);
+    double value = 0;
+    key[0] = 0;
+    link[0] = {-1, -1};
+    for (std::size_t step = 0; step < n; ++step) {
+      std::size_t u = 0;
+      double b = std::numeric_limits<double>::infinity();
+      for (std::size_t v = 0; v < n; ++v)
+        if (!in[v] && key[v] < b) { b = key[v]; u = v; }
+      in[u] = 1;
+      value += b;
+      if (link[u][0] >= 0) { ++degree[std::size_t(link[u][0])]; ++degree[std::size_t(link[u][1])]; }
+      for (int xi : of_stroke[u]) {
+        if (xi < 0) continue;
+        const std::size_t x = std::size_t(xi);
+        const float* row = &w[x * m];
+        for (std::size_t v = 0; v < n; ++v) {
+          if (in[v]) continue;
+          for (int yi : of_stroke[v]) {
+            if (yi < 0) continue;
+            const double c = row[yi] + pi[x] + pi[std::size_t(yi)];
+            if (c < key[v]) { key[v] = c; link[v] = {xi, yi}; }
+          }
+        }
+      }
+    }
+    // Home's two cheapest links, to two different nodes.
     std::size_t h1 = 0, h2 = 0;
     double c1 = std::numeric_limits<double>::infinity(), c2 = c1;
-    for (std::size_t v = 1; v <= n; ++v) {
-      const double c = home_w[v - 1] + pi[v];
-      if (c < c1) { c2 = c1; h2 = h1; c1 = c; h1 = v; }
-      else if (c < c2) { c2 = c; h2 = v; }
+    for (std::size_t x = 0; x < m; ++x) {
+      const double c = home_w[x] + pi[x];
+      if (c < c1) { c2 = c1; h2 = h1; c1 = c; h1 = x; }
+      else if (c < c2) { c2 = c; h2 = x; }
     }
-    tree += c1 + c2;
+    value += c1 + c2;
     ++degree[h1];
     ++degree[h2];
-    const double value = tree - 2.0 * std::accumulate(pi.begin() + 1, pi.end(), 0.0);
+    double pi_sum = 0;
+    for (std::size_t x = 0; x < m; ++x) {
+      pi_sum += pi[x];
+      if (nodes[x].forced) value += pi[x];  // the stroke's own edge, in every tree
+    }
+    value -= 2.0 * pi_sum;
     best.iterations = it + 1;
     if (value > best.value + 1e-12) { best.value = value; since_better = 0; }
     else if (++since_better >= 10) { lambda /= 2; since_better = 0; }
     double norm = 0;
-    for (std::size_t v = 1; v <= n; ++v) norm += double(degree[v] - 2) * (degree[v] - 2);
+    for (std::size_t x = 0; x < m; ++x) {
+      const int g = degree[x] + (nodes[x].forced ? 1 : 0) - 2;
+      norm += double(g) * g;
+    }
     if (norm == 0 || lambda < 1e-6 || Clock::now() > deadline) break;
     const double target = o.upper_bound > 0 ? o.upper_bound : 1.05 * best.value + 1e-9;
     const double step = lambda * std::max(target - value, 1e-9 * (1 + std::abs(value))) / norm;
-    for (std::size_t v = 1; v <= n; ++v) pi[v] += step * (degree[v] - 2);
+    for (std::size_t x = 0; x < m; ++x) pi[x] += step * (degree[x] + (nodes[x].forced ? 1 : 0) - 2);
   }
   return best;
 }
@@ -175,10 +246,13 @@ OrderBound delaunay_one_tree(const std::vector<Stroke>& strokes, const std::vect
 
 OrderBound order_lower_bound(const std::vector<Stroke>& strokes, const Vec2& home, const MoveCost& cost, const BoundOptions& options) {
   std::vector<std::size_t> ids;
-  for (std::size_t i = 0; i < strokes.size(); ++i)
-    if (!strokes[i].points.empty()) ids.push_back(i);
+  std::size_t ends = 0;
+  for (std::size_t i = 0; i < strokes.size(); ++i) {
+    if (strokes[i].points.empty()) continue;
+    ids.push_back(i);
+    ends += strokes[i].closed ? 1 : 2;
+  }
   if (ids.empty()) return {0.0, "trivial", 0};
-  std::vector<EndSet> ends;
   std::vector<double> home_w;
   for (std::size_t k : ids) {
     const Stroke& s = strokes[k];
@@ -186,12 +260,17 @@ OrderBound order_lower_bound(const std::vector<Stroke>& strokes, const Vec2& hom
     if (s.closed) for (const Vec2& p : s.points) d = std::min(d, (p - home).norm());
     else d = std::min((s.points.front() - home).norm(), (s.points.back() - home).norm());
     home_w.push_back(cost.lower_bound(d));
-    ends.push_back(end_set(s));
   }
-  if (ids.size() == 1) return {2.0 * home_w[0], "trivial", 0};
+  if (ids.size() == 1) {  // exact: out to the stroke and back, at its best end or start vertex
+    const Stroke& s = strokes[ids[0]];
+    double c = std::numeric_limits<double>::infinity();
+    if (s.closed) for (const Vec2& p : s.points) c = std::min(c, cost(home, p) + cost(p, home));
+    else c = std::min(cost(home, s.points.front()) + cost(s.points.back(), home), cost(home, s.points.back()) + cost(s.points.front(), home));
+    return {c * (1.0 - 1e-9), "exact", 0};
+  }
   const OrderBound plain = delaunay_one_tree(strokes, ids, home_w, cost);
-  if (ids.size() > options.dense_limit) return plain;
-  OrderBound hk = held_karp(ends, home_w, cost, options);
+  if (ends > options.dense_limit) return plain;
+  OrderBound hk = held_karp_ends(strokes, ids, home, cost, options);
   return hk.value >= plain.value ? hk : plain;  // both are valid; keep the stronger
 }
 

@@ -10,6 +10,8 @@
 #include "robot/firmware_pen_up_cost.hpp"
 #include "robot/firmware_time_estimator.hpp"
 #include "robot/uarm_gcode.hpp"
+#include "solvers/exact_order.hpp"
+#include "solvers/order_bound.hpp"
 #include "solvers/trajectory_builder.hpp"
 #include "tests/support/test_paths.hpp"
 
@@ -110,6 +112,38 @@ TEST_F(FirmwarePenUpCostTest, KeepsTheMoveCostContract) {
   }
   EXPECT_LT(cost.lower_bound(1.0), cost.lower_bound(10.0));
   EXPECT_GT(cost(pts[0], pts[0]), 0.0) << "a lift and a drop, even in place";
+}
+
+}  // namespace
+}  // namespace aisketch
+
+namespace aisketch {
+namespace {
+
+// The ordering bound under this cost (solvers/order_bound: Held–Karp over the stroke ends with the cost
+// itself) never exceeds the exact optimum on small random drawings, and sits close under it.
+TEST_F(FirmwarePenUpCostTest, TheOrderBoundNeverExceedsTheExactOptimumAndIsClose) {
+  std::mt19937 rng(41);
+  std::uniform_real_distribution<double> u(5, cell.paper_width_mm() - 5), v(5, cell.paper_height_mm() - 5), step(-12, 12);
+  const Vec2 home = cell.home_on_paper();
+  double share = 0;
+  const int trials = 40;
+  for (int trial = 0; trial < trials; ++trial) {
+    std::vector<Stroke> strokes(2 + rng() % 7);
+    for (Stroke& s : strokes) {
+      s.closed = rng() % 5 == 0;
+      Vec2 p(u(rng), v(rng));
+      for (int i = 0, n = 2 + int(rng() % 4); i < n; ++i) {
+        s.points.push_back(p);
+        p = (p + Vec2(step(rng), step(rng))).cwiseMax(Vec2(1, 1)).cwiseMin(Vec2(cell.paper_width_mm() - 1, cell.paper_height_mm() - 1));
+      }
+    }
+    const ExactOrder best = exact_order(strokes, home, cost);
+    const OrderBound bound = order_lower_bound(strokes, home, cost);
+    EXPECT_LE(bound.value, best.cost * (1 + 1e-9)) << trial;
+    share += bound.value / best.cost;
+  }
+  EXPECT_GT(share / trials, 0.95) << "mean bound over the optimum";
 }
 
 }  // namespace

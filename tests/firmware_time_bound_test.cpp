@@ -19,7 +19,7 @@
 namespace aisketch {
 namespace {
 
-TEST(FirmwareTimeBound, OneStraightStrokeIsItsLengthAtTheCapAndTwoHops) {
+TEST(FirmwareTimeBound, OneStraightStrokeIsItsLengthAtTheCapAndTheTwoHomeMovesNearlyAsRun) {
   const RobotProfile profile = load_robot_profile(testing::default_profile());
   const Workcell cell(profile);
   std::vector<Stroke> strokes(1);
@@ -27,15 +27,21 @@ TEST(FirmwareTimeBound, OneStraightStrokeIsItsLengthAtTheCapAndTwoHops) {
   const Plan plan = order_greedy(strokes, cell.home_on_paper());
   Trajectory t = time_plan_optimal(plan, profile);
   ASSERT_TRUE(solve_joint_angles(t, UarmKinematics(profile)).empty());
-  const FirmwareTimeBound b = firmware_time_bound(plan, trajectory_to_gcode(t, profile), profile);
+  const std::string gcode = trajectory_to_gcode(t, profile);
+  const FirmwareTimeBound b = firmware_time_bound(plan, gcode, profile);
   EXPECT_NEAR(b.pen_down_mm, 80.0, 0.02);
-  EXPECT_NEAR(b.pen_down_s, 80.0 / profile.motion.draw_speed_mm_s.value, 1e-3);
-  // Home to one end and the other end back, each over clearance height: the ordering bound sees the
-  // stroke at its nearer end twice, and never more than the tour.
-  const double c2 = 2 * profile.pen_clearance_mm, v = profile.motion.travel_speed_mm_s.value;
-  const double d1 = (Vec2(20, 30) - plan.home_mm).norm(), d2 = (Vec2(20, 110) - plan.home_mm).norm();
-  EXPECT_NEAR(b.pen_up_s, 2 * std::hypot(std::min(d1, d2), c2) / v, 1e-6);
-  EXPECT_LE(b.pen_up_s, (std::hypot(d1, c2) + std::hypot(d2, c2)) / v);
+  // A straight line: at the cap all along but where its pieces turn (the joints' path bends a little).
+  const double at_cap = 80.0 / profile.motion.draw_speed_mm_s.value;
+  EXPECT_GE(b.pen_down_s, at_cap * (1 - 1e-3));
+  EXPECT_LE(b.pen_down_s, at_cap * 1.02);
+  EXPECT_EQ(b.drawn_runs, 1);
+  EXPECT_EQ(b.ends_matched, 2);
+  EXPECT_EQ(b.pen_up_method, "exact") << plan.strokes.size() << " " << plan.strokes[0].points.size();
+  // Out from home and back, as the board runs them at most (the file's hops may cross higher).
+  const FirmwareEstimate e = estimate_firmware_time(gcode, profile, FirmwareModel{});
+  const double pen_up_run = e.total_s - e.pen_down_s;
+  EXPECT_LE(b.pen_up_s, pen_up_run);
+  EXPECT_GE(b.pen_up_s, 0.7 * pen_up_run);
 }
 
 TEST(FirmwareTimeBound, NeverAboveTheFirmwaresTimeOnRandomDrawings) {
@@ -60,6 +66,7 @@ TEST(FirmwareTimeBound, NeverAboveTheFirmwaresTimeOnRandomDrawings) {
     const FirmwareEstimate e = estimate_firmware_time(gcode, profile, ideal);
     ASSERT_TRUE(e.errors.empty()) << trial;
     EXPECT_LE(b.total_s(), e.total_s) << trial;
+    EXPECT_EQ(b.ends_matched, 2 * int(strokes.size())) << "every stroke end is a run end of the file, trial " << trial;
     EXPECT_LE(b.pen_down_s, e.pen_down_s * 1.0001) << trial;
     EXPECT_LE(b.pen_down_mm, length + 1e-6) << "blended corners only shorten the path, trial " << trial;
     EXPECT_GT(b.pen_down_mm, 0.95 * length) << trial;

@@ -77,6 +77,13 @@ TEST_F(PlanCommand, WritesFiveAgreeingOutputs) {
   EXPECT_NEAR(t["total"].get<double>(), traj["samples"].back()[0].get<double>(), 1e-3);
   EXPECT_EQ(report["trajectory_samples"].get<std::size_t>(), traj["samples"].size());
   EXPECT_GT(report["pen_down_mm"].get<double>(), 500);
+  // The arm's time and the least it could take for these strokes in any order (robot/firmware_time_bound).
+  const double on_arm = t["firmware"].get<double>(), floor = t["on_arm_lower_bound"].get<double>();
+  EXPECT_GT(floor, 0.5 * on_arm);
+  EXPECT_LE(floor, on_arm);
+  const auto& lb = report["firmware_estimate"]["lower_bound"];
+  EXPECT_NEAR(lb["pen_down_s"].get<double>() + lb["pen_up_s"].get<double>(), floor, 1e-9);
+  EXPECT_NEAR(lb["ratio"].get<double>(), on_arm / floor, 1e-9);
   for (const std::string stage : {"read", "extract", "order", "time", "check", "write"}) EXPECT_TRUE(report["runtime_ms"].contains(stage)) << stage;
   // plan.svg: one path per stroke; the preview is a real image of the paper.
   const std::string svg = testing::slurp(out / "plan.svg");

@@ -87,7 +87,8 @@ TEST_F(StrokeOrder, EveryModeDrawsEveryStrokeOnceAndKeepsGeometry) {
 
 TEST_F(StrokeOrder, ExactBeatsOrTiesEveryHeuristicAndNoneBeatsTheBound) {
   std::mt19937 rng(22);
-  double gap_sum = 0;
+  const DistanceCost distance;
+  double gap_sum = 0, bound_share = 0, distance_share = 0;
   int instances = 0;
   for (int trial = 0; trial < 200; ++trial) {
     const int n = std::uniform_int_distribution<int>(1, 9)(rng);
@@ -98,6 +99,12 @@ TEST_F(StrokeOrder, ExactBeatsOrTiesEveryHeuristicAndNoneBeatsTheBound) {
     EXPECT_NEAR(exact_tour.total(time_cost), best.cost, 1e-9);
     const OrderBound bound = order_lower_bound(strokes, home, time_cost);
     EXPECT_LE(bound.value, best.cost * (1 + 1e-9));
+    bound_share += bound.value / best.cost;
+    // The same under the straight-line distance, whose exact optimum is another order.
+    const ExactOrder shortest = exact_order(strokes, home, distance);
+    const double by_distance = order_lower_bound(strokes, home, distance).value;
+    EXPECT_LE(by_distance, shortest.cost * (1 + 1e-9));
+    distance_share += by_distance / shortest.cost;
     for (const std::string mode : {"file", "greedy", "greedy-distance+2opt"}) {
       OrderOptions o;
       o.mode = parse_order_mode(mode);
@@ -117,6 +124,9 @@ TEST_F(StrokeOrder, ExactBeatsOrTiesEveryHeuristicAndNoneBeatsTheBound) {
     ++instances;
   }
   EXPECT_LT(gap_sum / instances, 0.01) << "mean gap of the local search to the optimum";
+  // Tight as well as valid: the stroke-end Held–Karp bound sits close under the optimum on average.
+  EXPECT_GT(bound_share / instances, 0.97) << "mean bound over the optimum (time)";
+  EXPECT_GT(distance_share / instances, 0.96) << "mean bound over the optimum (distance)";
 }
 
 TEST_F(StrokeOrder, BoundHoldsOnLargerInstancesForBothMethods) {

@@ -66,11 +66,11 @@ nlohmann::json plan_row(const InputFile& input, InputKind kind, const Variant& v
     // Writing the G-code (and the firmware estimate of report.json) is a stage of `plan` too.
     const auto tw = Clock::now();
     const std::string gcode = o.gcode.empty() ? trajectory_to_gcode(o.trajectory, options.profile) : o.gcode;
-    report["firmware_estimate"] = firmware_estimate_report(gcode, o.trajectory, options.profile);
+    report["firmware_estimate"] = firmware_estimate_report(gcode, o.trajectory, options.profile, &o.plan);
     report["firmware_estimate"].erase("largest_excess_lines");
     report["firmware_estimate"].erase("model");
     report["firmware_estimate"]["errors"] = report["firmware_estimate"].value("errors", nlohmann::json::array()).size();
-    if (report["firmware_estimate"].value("modelled", false)) report["time_s"]["firmware"] = report["firmware_estimate"]["firmware_s"];
+    set_time_on_arm(report, report["firmware_estimate"]);
     const double write_ms = std::chrono::duration<double, std::milli>(Clock::now() - tw).count();
     report["runtime_ms"]["write"] = write_ms;
     report["runtime_ms"]["total"] = report["runtime_ms"]["total"].get<double>() + write_ms;

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <future>
+#include <optional>
 #include <iostream>
 #include <sstream>
 
@@ -14,6 +15,7 @@
 #include "io/png_codec.hpp"
 #include "planning/svg_writer.hpp"
 #include "robot/trajectory_json.hpp"
+#include "robot/firmware_time_bound.hpp"
 #include "robot/firmware_time_estimator.hpp"
 #include "robot/gcode_writer.hpp"
 
@@ -21,12 +23,14 @@ namespace aisketch {
 
 std::string png_bytes(const cv::Mat& img) { return encode_png(img); }
 
-nlohmann::json firmware_estimate_report(const std::string& gcode, const Trajectory& trajectory, const RobotProfile& profile) {
+nlohmann::json firmware_estimate_report(const std::string& gcode, const Trajectory& trajectory, const RobotProfile& profile, const Plan* plan) {
   if (profile.gcode.dialect != "uarm_swift_pro_4") return {{"modelled", false}, {"why", "the firmware model covers uarm_swift_pro_4 only"}};
   FirmwareModel board;
   board.cpu = FirmwareCpu::avr();
   auto ideal_run = std::async(std::launch::async, [&] { return estimate_firmware_time(gcode, profile, FirmwareModel{}); });
   const FirmwareEstimate est = estimate_firmware_time(gcode, profile, board);
+  std::optional<FirmwareTimeBound> bound;
+  if (plan) bound = firmware_time_bound(*plan, gcode, profile);
   const FirmwareEstimate ideal = ideal_run.get();
   // The k-th motion line is the k-th waypoint: compare the time the plan gives each with the board's.
   std::vector<double> planned;
@@ -50,7 +54,15 @@ nlohmann::json firmware_estimate_report(const std::string& gcode, const Trajecto
   nlohmann::json errors = nlohmann::json::array();
   for (const FirmwareError& e : est.errors) errors.push_back({{"line", e.line_no}, {"reply", e.code}, {"why", e.why}});
   const double total = trajectory.duration();
-  return {{"modelled", true},
+  nlohmann::json lower;
+  if (bound) {
+    lower = {{"total_s", bound->total_s()},
+             {"pen_down_s", bound->pen_down_s},
+             {"pen_up_s", bound->pen_up_s},
+             {"pen_up_method", bound->pen_up_method},
+             {"ratio", bound->total_s() > 0 ? est.total_s / bound->total_s() : 0.0}};
+  }
+  nlohmann::json report = {{"modelled", true},
           {"model", "firmware 4.10 (Grbl 0.9j): 18-slot look-ahead, G1 in max(10, length*30/F) whole-step joint blocks, per-G1 acceleration, "
                     "junction deviation 0.01, ATmega2560 CPU 3.07 ms/line + 4.69 ms/piece"},
           {"planned_s", total},
@@ -71,6 +83,14 @@ nlohmann::json firmware_estimate_report(const std::string& gcode, const Trajecto
             {"m204_outside_documented", est.board_wear.m204_outside_documented},
             {"g0_accel", profile.firmware_settings.g0_accel.value},
             {"g0_accel_source", limit_source_name(profile.firmware_settings.g0_accel.source)}}}};
+  if (!lower.is_null()) report["lower_bound"] = lower;
+  return report;
+}
+
+void set_time_on_arm(nlohmann::json& report, const nlohmann::json& firmware) {
+  if (!firmware.value("modelled", false)) return;
+  report["time_s"]["firmware"] = firmware["firmware_s"];
+  if (firmware.contains("lower_bound")) report["time_s"]["on_arm_lower_bound"] = firmware["lower_bound"]["total_s"];
 }
 
 PlanFiles write_plan_outputs(OutputDir& out, const PlanOptions& options, PlanOutcome& o, double preview_px_per_mm, const nlohmann::json& extra) {
@@ -88,7 +108,7 @@ PlanFiles write_plan_outputs(OutputDir& out, const PlanOptions& options, PlanOut
   if (files.within_limits) {
     written = std::async(std::launch::async, [&] {
       Written w{o.gcode.empty() ? trajectory_to_gcode(o.trajectory, options.profile) : o.gcode, {}};
-      w.firmware = firmware_estimate_report(w.gcode, o.trajectory, options.profile);
+      w.firmware = firmware_estimate_report(w.gcode, o.trajectory, options.profile, &o.plan);
       return w;
     });
   }
@@ -110,7 +130,7 @@ PlanFiles write_plan_outputs(OutputDir& out, const PlanOptions& options, PlanOut
   files.report = make_plan_report(options, o);
   if (!firmware.is_null()) {
     files.report["firmware_estimate"] = firmware;
-    if (firmware.value("modelled", false)) files.report["time_s"]["firmware"] = firmware["firmware_s"];
+    set_time_on_arm(files.report, firmware);
   }
   nlohmann::json outputs = files.within_limits ? nlohmann::json{"plan.svg", "drawing.gcode", "preview.png", "report.json"}
                                                : nlohmann::json{"plan.svg", "preview.png", "report.json"};
