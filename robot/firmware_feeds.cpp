@@ -65,7 +65,7 @@ FeedTuning tune_feeds(std::vector<FirmwareMove>& moves, const RobotProfile& prof
   // Rounds that raise F under the caps and lower it over them, then rounds that only lower it where a
   // line is over its cap (a lower F is never faster anywhere), until the file is within every cap.
   constexpr int kRaiseRounds = 8, kRepairRounds = 12;
-  constexpr double kAim = 0.97;  // aim a little under each cap: neighbours' changes move a line's top speed too
+  constexpr double kAim = 0.995;  // aim just under each cap: neighbours' changes move a line's top speed too, and the repair rounds catch those
   for (int round = 0; round < kRaiseRounds + kRepairRounds; ++round) {
     const FirmwareEstimate est = estimate_firmware_time(render(moves), profile, board);
     if (est.line_peak_mm_s.size() != moves.size() || !est.errors.empty()) break;  // the model cannot run it as written: keep what we had
@@ -83,7 +83,12 @@ FeedTuning tune_feeds(std::vector<FirmwareMove>& moves, const RobotProfile& prof
     for (std::size_t i = 0; i < moves.size(); ++i) {
       const double peak = est.line_peak_mm_s[i], cap = cap_of(moves[i]);
       const double ratio = peak > 1e-9 ? kAim * cap / peak : 2.0;
-      if (peak > cap) moves[i].feed = std::max(floor_f[i], moves[i].feed * std::max(0.3, ratio));
+      // While raising, never below the floor (a top speed read from a few truncated steps can be off).
+      // Repairing, as low as it takes, and below the top speed the joints reached (a line that never
+      // reaches its F, short or still accelerating, does not slow for a lower F above that speed): a
+      // lower F is never faster anywhere, so the repair converges.
+      if (peak > cap && raising) moves[i].feed = std::max(floor_f[i], moves[i].feed * std::max(0.3, ratio));
+      else if (peak > cap) moves[i].feed = std::max(0.01, std::min(moves[i].feed, est.line_peak_feed[i]) * std::max(0.3, ratio));
       else if (raising) moves[i].feed = std::min(max_f, moves[i].feed * std::min(1.6, ratio));
     }
   }

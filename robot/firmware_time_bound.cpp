@@ -45,17 +45,18 @@ double junction_sqr(const Vec3& in, const Vec3& out, double a, double deviation)
   return std::max(0.0, a * deviation * sin_half / (1.0 - sin_half));
 }
 
-// Each block's least time within a stroke of blocks whose start and end are free: the reverse and the
+// Each block's least time within a stroke of blocks entered and left at no more than the given speeds²
+// ((units/min)², the junction limits with the drop before and the lift after): the reverse and the
 // forward pass give every block its highest entry speed (junctions at the larger of their two blocks'
 // accelerations, so either direction is covered; no block above the joint speed at which its line
 // carries the tool at the drawing cap, the line's joint travel per tool millimetre taken over the
 // whole line as the estimator reads the tool's speed), then each block's ramp. Seconds.
-double stroke_seconds(const std::vector<DrawBlock>& b, double deviation) {
+double stroke_seconds(const std::vector<DrawBlock>& b, double deviation, double entry_sqr, double exit_sqr) {
   const std::size_t n = b.size();
   if (n == 0) return 0.0;
   std::vector<double> entry(n + 1);  // entry[n]: the exit of the last block
-  entry[0] = b.front().nominal_sqr;
-  entry[n] = b.back().nominal_sqr;
+  entry[0] = std::min(b.front().nominal_sqr, entry_sqr);
+  entry[n] = std::min(b.back().nominal_sqr, exit_sqr);
   for (std::size_t k = 1; k < n; ++k)
     entry[k] = std::min({b[k - 1].nominal_sqr, b[k].nominal_sqr, junction_sqr(b[k - 1].unit, b[k].unit, std::max(b[k - 1].accel, b[k].accel), deviation)});
   for (std::size_t k = n; k-- > 0;) entry[k] = std::min(entry[k], entry[k + 1] + 2 * b[k].accel * b[k].length);
@@ -79,7 +80,8 @@ struct RunEnd {
 };
 
 struct FileDrawing {
-  double pen_down_mm = 0, pen_down_s = 0;
+  double pen_down_mm = 0;
+  std::vector<std::vector<DrawBlock>> runs_blocks;  // run k ends at ends[2k] (its start) and ends[2k + 1]
   double deviation = firmware::kJunctionDeviation;
   double g0_accel = 0;  // units/s², the last M204 A before the first move (the pen-up moves run at it)
   int runs = 0;
@@ -95,11 +97,11 @@ FileDrawing read_drawing(const std::string& gcode, const RobotProfile& profile) 
   Vec2 run_start{0, 0};
   auto close_run = [&](const Vec2& last_paper) {
     if (run.empty()) return;
-    out.pen_down_s += stroke_seconds(run, out.deviation);
     for (const DrawBlock& b : run) out.pen_down_mm += b.tool_mm;
     out.ends.push_back({run_start, -run.front().unit, run.front().accel, run.front().nominal_sqr});
     out.ends.push_back({last_paper, run.back().unit, run.back().accel, run.back().nominal_sqr});
     ++out.runs;
+    out.runs_blocks.push_back(std::move(run));
     run.clear();
   };
   std::istringstream in(gcode);
@@ -169,6 +171,14 @@ class MoveBoundCost final : public MoveCost {
     return std::min(pen_.between(a, ia.end, b, ib.end, forward), pen_.between(b, ib.end, a, ia.end, backward));
   }
   double lower_bound(double d) const override { return d / travel_mm_s_; }
+  // The highest speed² the board carries between a run's end block and the lift there (or the drop
+  // there and the block reversed, the same angle): Grbl's junction limit at the larger acceleration of
+  // the two, and no faster than the block's own top speed.
+  double speed_sqr(const RunEnd& e, const FirmwarePenUpCost::End& lift) const {
+    const double j = lift.length > 0 ? junction_sqr(e.outward, lift.up, std::max(e.accel, lift.accel), deviation_) : kMaxFeed * kMaxFeed;
+    return std::min(e.nominal_sqr, j);
+  }
+  double speed_sqr(const RunEnd& e) const { return speed_sqr(e, pen_.end(e.paper)); }
   int matched() const {
     int k = 0;
     for (const auto& [key, i] : cache_) k += i.matched ? 1 : 0;
@@ -192,14 +202,15 @@ class MoveBoundCost final : public MoveCost {
     } else {
       i.end = pen_.end(p);
       i.speed_sqr = kMaxFeed * kMaxFeed;  // a point the file does not draw from or to: anything
+      // Every run of the file that ends here (coincident ends of two runs: the faster).
+      double best = -1;
       for (const RunEnd& e : ends_) {
         if ((e.paper - p).norm() > kEndMatchMm) continue;
+        best = std::max(best, speed_sqr(e, i.end));
+      }
+      if (best >= 0) {
         i.matched = true;
-        // Into the lift (the run's block, then up), or out of the drop (down, then the run's block
-        // reversed, the same angle): Grbl's junction limit, at the larger acceleration of the two.
-        const double j = i.end.length > 0 ? junction_sqr(e.outward, i.end.up, std::max(e.accel, i.end.accel), deviation_) : kMaxFeed * kMaxFeed;
-        i.speed_sqr = std::min(e.nominal_sqr, j);
-        break;
+        i.speed_sqr = best;
       }
     }
     return cache_.emplace(key, i).first->second;
@@ -221,10 +232,12 @@ FirmwareTimeBound firmware_time_bound(const Plan& plan, const std::string& gcode
   const FileDrawing drawing = read_drawing(gcode, profile);
   FirmwareTimeBound b;
   b.pen_down_mm = drawing.pen_down_mm;
-  b.pen_down_s = drawing.pen_down_s;
   b.drawn_runs = drawing.runs;
   // A pen-up G1 hop runs at up to the G1's acceleration at the ceiling: the pen-up blocks get the larger.
   const MoveBoundCost cost(profile, std::max(drawing.g0_accel, kG1ArmAccelAtCeiling), drawing.deviation, plan.home_mm, drawing.ends);
+  for (std::size_t k = 0; k < drawing.runs_blocks.size(); ++k) {
+    b.pen_down_s += stroke_seconds(drawing.runs_blocks[k], drawing.deviation, cost.speed_sqr(drawing.ends[2 * k]), cost.speed_sqr(drawing.ends[2 * k + 1]));
+  }
   BoundOptions bo;
   bo.time_limit_ms = options.time_limit_ms;
   if (!plan.steps.empty()) bo.upper_bound = b.pen_up_order_s = Tour(plan.strokes, plan.home_mm, plan.steps).total(cost);

@@ -3,10 +3,12 @@
 // The file's blocks split into pen-down blocks (drawing lines) and pen-up blocks (every other motion);
 // each part is bounded apart and the two add up, since a block's time depends only on its own ramp.
 // - Pen down: every drawing block at the fastest the firmware's planner allows it, block by block:
-//   Grbl's reverse and forward passes over each stroke's blocks with unlimited look-ahead, nothing
-//   limiting the speed where the stroke starts or ends, every line at the highest F and acceleration
+//   Grbl's reverse and forward passes over each stroke's blocks with unlimited look-ahead, entered and
+//   left at the highest speed Grbl's junction limit allows between the stroke's end block and the drop
+//   or lift there (the same angle in either direction), every line at the highest F and acceleration
 //   its kind allows (G1: F 100, 0.5 + 0.045·100 units/s² per joint, the base 1.3; G0: the file's
-//   M204 A), and never faster than the drawing speed cap carries the tool over the block. The passes
+//   M204 A), and no joint faster than the speed at which its line carries the tool at the drawing cap
+//   (the line's joint travel per tool millimetre, as the estimator reads the tool's speed). The passes
 //   give the pointwise highest speed any run of these blocks can reach, so each block's time is a
 //   bound whatever runs before or after it.
 // - Pen up: the ordering bound (solvers/order_bound.hpp: Held–Karp over the strokes' ends) under the

@@ -162,6 +162,7 @@ class FirmwareRun {
       est_.line_s.push_back(t);
       const std::size_t k = std::size_t(m.line_no - 1);
       est_.line_peak_mm_s.push_back(line_joint_[k] > 0 ? line_peak_[k] * line_tool_[k] / line_joint_[k] : 0.0);
+      est_.line_peak_feed.push_back(60.0 * line_peak_[k]);
       ++est_.moves;
       if (t > 0 && std::max(m.z_from, m.z_to) <= pen_z + model_.pen_tolerance_mm) est_.pen_down_s += t;
     }

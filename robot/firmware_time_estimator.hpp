@@ -58,6 +58,7 @@ struct FirmwareEstimate {
   std::vector<int> line_no;   // one entry per motion line that moved, in file order
   std::vector<double> line_s; // its time
   std::vector<double> line_peak_mm_s;  // the tool's top speed on it (mm/s, from the blocks' top speeds)
+  std::vector<double> line_peak_feed;  // the joints' top speed on it (units/min, what F caps)
   std::vector<double> ready_s;  // per file line: when the board has planned it and takes the next one from its buffer
   std::vector<FirmwareError> errors;
   int long_lines = 0;         // lines of 50 or more characters after the "#n" (they overrun the board's slot)
