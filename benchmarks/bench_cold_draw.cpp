@@ -2,8 +2,9 @@
 // where the time went (report.json's stages; "start + exit" is what the process spends outside
 // run_draw: loading its libraries, and ending). Photos: the first --count of the APDrawing test photos
 // under ../shared (never trained on), else the project's demo photos. The first run fills the per-user
-// cache of dlib's models (vision/dlib_model_cache.hpp) and is reported apart. Target (issue 21):
-// median ≤ 2.0 s on 10 photos, 2 cores.
+// cache of dlib's models (vision/dlib_model_cache.hpp) and is reported apart. Targets: median ≤ 2.0 s
+// (issue 21) and ≤ 0.8 s (issue 41) on 10 photos, on a quiet machine: the report names the machine's
+// cores and its load average before and after the runs, and each stage's share of the median draw.
 #include <sys/wait.h>
 
 #include <chrono>
@@ -13,6 +14,9 @@
 #include <iostream>
 #include <map>
 #include <sstream>
+#include <thread>
+
+#include <stdlib.h>
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
@@ -24,7 +28,7 @@ using namespace aisketch;
 
 namespace {
 
-constexpr double kTargetS = 2.0;
+constexpr double kTargetS = 2.0, kTightTargetS = 0.8;
 
 std::string quote(const std::string& s) {
   std::string q = "'";
@@ -79,6 +83,8 @@ int main(int argc, char** argv) {
   const std::string env = "AISKETCH_CACHE=" + quote(cache);
   const std::vector<fs::path> list = photos(shared, AISKETCH_BENCH_DATA_DIR, count);
 
+  double load_before[3] = {0, 0, 0}, load_after[3] = {0, 0, 0};
+  if (getloadavg(load_before, 3) < 0) load_before[0] = -1;
   // The first run ever fills the model cache: timed, reported apart, not in the median.
   const double first = timed_draw(bin, list.front(), work / "first", env);
   std::cerr << "bench_cold_draw: first run (fills the model cache) " << fmt(first, 2) << " s" << std::endl;
@@ -115,26 +121,33 @@ int main(int argc, char** argv) {
     }
   }
   fs::remove_all(work);
+  if (getloadavg(load_after, 3) < 0) load_after[0] = -1;
+  const unsigned cores = std::thread::hardware_concurrency();
 
   const double med = median(walls);
   std::ostringstream md;
   md << "# Cold `aisketch draw`\n\n"
      << "One new process per photo (" << list.size() << " photos" << (rounds > 1 ? " × " + std::to_string(rounds) + " rounds" : "")
-     << "), wall time from exec to exit, 2 cores; the model cache filled by one earlier run (" << fmt(first, 2) << " s).\n\n"
-     << "| | median s | min s | max s |\n|---|---:|---:|---:|\n"
-     << "| **whole draw** | **" << fmt(med, 2) << "** | " << fmt(walls.empty() ? 0 : *std::min_element(walls.begin(), walls.end()), 2) << " | "
+     << "), wall time from exec to exit, " << cores << " cores, load average " << fmt(load_before[0], 2) << " before the runs and "
+     << fmt(load_after[0], 2) << " after (1 minute); the model cache filled by one earlier run (" << fmt(first, 2) << " s). "
+     << "A stage's share is its median over the median draw; the sketch's and the plan's stages overlap where they run on two threads, "
+     << "so the shares need not add up to 1.\n\n"
+     << "| | median s | share | min s | max s |\n|---|---:|---:|---:|---:|\n"
+     << "| **whole draw** | **" << fmt(med, 2) << "** | 1 | " << fmt(walls.empty() ? 0 : *std::min_element(walls.begin(), walls.end()), 2) << " | "
      << fmt(walls.empty() ? 0 : *std::max_element(walls.begin(), walls.end()), 2) << " |\n";
   for (const auto& [name, v] : stages) {
-    md << "| " << name << " | " << fmt(median(v), 3) << " | " << fmt(*std::min_element(v.begin(), v.end()), 3) << " | " << fmt(*std::max_element(v.begin(), v.end()), 3)
-       << " |\n";
+    md << "| " << name << " | " << fmt(median(v), 3) << " | " << fmt(med > 0 ? median(v) / med : 0.0, 3) << " | " << fmt(*std::min_element(v.begin(), v.end()), 3)
+       << " | " << fmt(*std::max_element(v.begin(), v.end()), 3) << " |\n";
   }
-  md << "\nTarget: median ≤ " << fmt(kTargetS, 1) << " s: **" << (med <= kTargetS && failures == 0 ? "met" : "missed") << "** (" << fmt(med, 2) << " s";
+  auto verdict = [&](double target) { return std::string(med <= target && failures == 0 ? "met" : "missed"); };
+  md << "\nTargets: median ≤ " << fmt(kTargetS, 1) << " s (issue 21): **" << verdict(kTargetS) << "**; median ≤ " << fmt(kTightTargetS, 1)
+     << " s (issue 41): **" << verdict(kTightTargetS) << "** (" << fmt(med, 2) << " s";
   if (failures) md << ", " << failures << " runs failed";
   md << ").\n";
   std::cout << md.str();
   if (!out.empty()) std::ofstream(out) << md.str();
   if (!json_out.empty()) {
-    std::ofstream(json_out) << nlohmann::json{{"median_s", med}, {"target_s", kTargetS}, {"first_run_s", first}, {"failures", failures}, {"runs", rows}}.dump(2) << "\n";
+    std::ofstream(json_out) << nlohmann::json{{"median_s", med}, {"target_s", kTargetS}, {"tight_target_s", kTightTargetS}, {"cores", cores}, {"load_before", load_before[0]}, {"load_after", load_after[0]}, {"first_run_s", first}, {"failures", failures}, {"runs", rows}}.dump(2) << "\n";
   }
   return failures ? 1 : 0;
 }

@@ -1,6 +1,8 @@
-// Whole-plan benchmark on the AiSketcher paper's sketches: the estimated drawing time split (drawing,
-// travel, lifts) of naive, greedy and our planner as `aisketch plan` computes it, against a lower
-// bound, with per-sketch ratios.
+// Whole-plan benchmark on the AiSketcher paper's sketches: the planner's own time split (drawing,
+// travel, lifts) of naive, greedy and our planner as `aisketch plan` computes it, against its lower
+// bound, with per-sketch ratios; then the time on the arm (the firmware 4.10 model with its CPU, the
+// time a user reads) against the arm's lower bound (report.json time_s.on_arm_lower_bound,
+// robot/firmware_time_bound.hpp), and the planning time against issue 41's 250 ms.
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
@@ -13,10 +15,12 @@
 #include <CLI/CLI.hpp>
 
 #include "apps/corpus/corpus_files.hpp"
+#include "apps/pipeline/plan_outputs.hpp"
 #include "apps/pipeline/plan_pipeline.hpp"
 #include "apps/pipeline/plan_report.hpp"
 #include "apps/corpus/plan_variants.hpp"
 #include "benchmarks/report_format.hpp"
+#include "robot/gcode_writer.hpp"
 
 namespace fs = std::filesystem;
 using namespace aisketch;
@@ -47,8 +51,14 @@ int main(int argc, char** argv) {
     return 2;
   }
   std::ostringstream md;
-  md << "| variant | sketches | strokes | total s | drawing s | travel s | lifts s | lower bound s | total / bound | vs naive | vs greedy | plan runtime ms |\n"
+  md << "## The planner's own time (time_s.planned)\n\n"
+        "| variant | sketches | strokes | total s | drawing s | travel s | lifts s | lower bound s | total / bound | vs naive | vs greedy | plan runtime ms |\n"
         "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  std::ostringstream arm;
+  arm << "## On the arm (firmware 4.10 with its CPU)\n\n"
+         "| variant | on the arm s | arm's lower bound s | on the arm / bound | pen-down part | pen-up part | planning ms (plan, no write) | planning ms, max |\n"
+         "|---|---|---|---|---|---|---|---|\n";
+  double ours_ratio = 0, ours_runtime = 0;
   std::map<std::string, std::vector<double>> totals;
   for (const Variant& variant : variants) {
     const std::string& mode = variant.label;
@@ -70,6 +80,17 @@ int main(int argc, char** argv) {
       order_strokes(o.plan.strokes, o.plan.home_mm, overlapped, bo, &bs);
       f["bound"].push_back(r["pen_down_mm"].get<double>() / options.profile.motion.draw_speed_mm_s.value + bs.bound);
       totals[mode].push_back(r["time_s"]["total"].get<double>());
+      if (o.limit_issues.empty() && o.safety.ok()) {
+        const std::string gcode = o.gcode.empty() ? trajectory_to_gcode(o.trajectory, options.profile) : o.gcode;
+        const nlohmann::json fw = firmware_estimate_report(gcode, o.trajectory, options.profile, &o.plan);
+        if (fw.value("modelled", false) && fw.contains("lower_bound")) {
+          f["arm"].push_back(fw["firmware_s"].get<double>());
+          f["arm_bound"].push_back(fw["lower_bound"]["total_s"].get<double>());
+          f["arm_ratio"].push_back(fw["lower_bound"]["ratio"].get<double>());
+          f["arm_down"].push_back(fw["lower_bound"]["pen_down_s"].get<double>());
+          f["arm_up"].push_back(fw["lower_bound"]["pen_up_s"].get<double>());
+        }
+      }
     }
     auto ratio_to = [&](const std::string& base) {
       if (totals[base].size() != totals[mode].size()) return std::string("");
@@ -83,7 +104,20 @@ int main(int argc, char** argv) {
        << fmt(median(f["t_drawing"])) << " | " << fmt(median(f["t_travel"])) << " | " << fmt(median(f["t_lifts"])) << " | " << fmt(median(f["bound"]))
        << " | " << fmt(median(over_bound), 3) << " | " << ratio_to("naive") << " | " << ratio_to("greedy") << " | " << fmt(median(f["runtime"]), 0)
        << " |\n";
+    if (!f["arm"].empty()) {
+      arm << "| " << mode << " | " << fmt(median(f["arm"])) << " | " << fmt(median(f["arm_bound"])) << " | " << fmt(median(f["arm_ratio"]), 3) << "× | "
+          << fmt(median(f["arm_down"])) << " s | " << fmt(median(f["arm_up"])) << " s | " << fmt(median(f["runtime"]), 0) << " | "
+          << fmt(*std::max_element(f["runtime"].begin(), f["runtime"].end()), 0) << " |\n";
+      if (mode == "ours") ours_ratio = median(f["arm_ratio"]), ours_runtime = median(f["runtime"]);
+    }
     std::cerr << mode << " done\n";
+  }
+  md << "\n" << arm.str();
+  if (ours_ratio > 0) {
+    md << "\n## Targets (issue 41)\n\n| target | measured | met |\n|---|---|---|\n"
+       << "| ours on the arm ≤ 1.08× its lower bound (moonshot 1.05×), median per sketch | " << fmt(ours_ratio, 3) << "× | "
+       << (ours_ratio <= 1.05 ? "yes, and the moonshot" : ours_ratio <= 1.08 ? "yes" : "no") << " |\n"
+       << "| planning ≤ 250 ms per sketch, median | " << fmt(ours_runtime, 0) << " ms | " << (ours_runtime <= 250 ? "yes" : "no") << " |\n";
   }
   std::cout << md.str();
   if (!out.empty()) std::ofstream(out) << "# Plan benchmark (medians over the AiSketcher sketches)\n\n" << md.str();

@@ -30,7 +30,9 @@ nlohmann::json firmware_estimate_report(const std::string& gcode, const Trajecto
   auto ideal_run = std::async(std::launch::async, [&] { return estimate_firmware_time(gcode, profile, FirmwareModel{}); });
   const FirmwareEstimate est = estimate_firmware_time(gcode, profile, board);
   std::optional<FirmwareTimeBound> bound;
+  const auto bound_t0 = std::chrono::steady_clock::now();
   if (plan) bound = firmware_time_bound(*plan, gcode, profile);
+  const double bound_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - bound_t0).count();
   const FirmwareEstimate ideal = ideal_run.get();
   // The k-th motion line is the k-th waypoint: compare the time the plan gives each with the board's.
   std::vector<double> planned;
@@ -60,7 +62,8 @@ nlohmann::json firmware_estimate_report(const std::string& gcode, const Trajecto
              {"pen_down_s", bound->pen_down_s},
              {"pen_up_s", bound->pen_up_s},
              {"pen_up_method", bound->pen_up_method},
-             {"ratio", bound->total_s() > 0 ? est.total_s / bound->total_s() : 0.0}};
+             {"ratio", bound->total_s() > 0 ? est.total_s / bound->total_s() : 0.0},
+             {"runtime_ms", bound_ms}};
   }
   nlohmann::json report = {{"modelled", true},
           {"model", "firmware 4.10 (Grbl 0.9j): 18-slot look-ahead, G1 in max(10, length*30/F) whole-step joint blocks, per-G1 acceleration, "
