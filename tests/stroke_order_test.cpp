@@ -87,7 +87,6 @@ TEST_F(StrokeOrder, EveryModeDrawsEveryStrokeOnceAndKeepsGeometry) {
 
 TEST_F(StrokeOrder, ExactBeatsOrTiesEveryHeuristicAndNoneBeatsTheBound) {
   std::mt19937 rng(22);
-  const DistanceCost distance;
   double gap_sum = 0, bound_share = 0, distance_share = 0;
   int instances = 0;
   for (int trial = 0; trial < 200; ++trial) {
