@@ -6,6 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "kinematics/workcell.hpp"
 #include "robot/firmware_interpreter.hpp"
 #include "robot/grbl_planner.hpp"
 
@@ -19,7 +20,7 @@ namespace {
 class FirmwareRun {
  public:
   FirmwareRun(const RobotProfile& profile, const FirmwareModel& model)
-      : model_(model), interpreter_(profile, model.start_mm.value_or(profile.home_mm), model.g0_accel.value_or(profile.firmware_settings.board_g0_accel_or_fresh())),
+      : model_(model), cell_(profile), interpreter_(profile, model.start_mm.value_or(profile.home_mm), model.g0_accel.value_or(profile.firmware_settings.board_g0_accel_or_fresh())),
         planner_(GrblPlanner::Settings{model.junction_deviation, {1e5, 1e5, 1e5}, firmware::kStepsPerUnit}, [this](const ExecutedBlock& b) { on_executed(b); }) {}
 
   void run(const std::string& text) {
@@ -43,7 +44,7 @@ class FirmwareRun {
 
  private:
   void one_line(const std::string& raw, int line_no) {
-    const double z_from = interpreter_.tool_mm().z();
+    const double z_from = cell_.height_above_paper(interpreter_.tool_mm());
     const FirmwareLine line = interpreter_.interpret(raw, line_no);
     if (line.kind == FirmwareLine::Kind::Setting && line.body.rfind("$11=", 0) == 0) planner_.set_junction_deviation(interpreter_.junction_deviation());
     if (line.saves_settings && !line.error) count_save(line);
@@ -64,7 +65,7 @@ class FirmwareRun {
       piece();
       planner_.add(p.steps, p.feed, p.accel, line_no, p.tool_mm);
     }
-    if (line.mode >= 0 && !line.error) motion_lines_.push_back({line_no, z_from, interpreter_.tool_mm().z()});
+    if (line.mode >= 0 && !line.error) motion_lines_.push_back({line_no, z_from, cell_.height_above_paper(interpreter_.tool_mm())});
     if (model_.window > 0 && line.kind == FirmwareLine::Kind::Command && ++in_window_ == model_.window) {
       // The "ok"s come only once the arm is idle: the host's next batch waits for the arm to stop.
       sync();
@@ -94,7 +95,7 @@ class FirmwareRun {
 
   struct MotionLine {
     int line_no;
-    double z_from, z_to;
+    double z_from, z_to;  // the tool's height above the paper's plane (mm) before and after
   };
   enum class Reason { Full, Due, Drain };
 
@@ -169,6 +170,7 @@ class FirmwareRun {
   }
 
   FirmwareModel model_;
+  Workcell cell_;
   FirmwareInterpreter interpreter_;
   GrblPlanner planner_;
   int in_window_ = 0;

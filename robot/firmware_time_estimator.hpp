@@ -33,7 +33,7 @@ struct FirmwareModel {
   FirmwareCpu cpu;                   // zero: the board plans infinitely fast
   int window = 0;                    // 0: the host streams ahead and the ring stays full
   std::optional<Vec3> start_mm;      // tool position at power-up (the step origin); empty: profile.home_mm
-  double pen_tolerance_mm = 0.5;     // a line is pen-down when it stays within this of the lowest Z
+  double pen_tolerance_mm = 0.5;     // a line is pen-down when it stays within this of the lowest height above the paper
 };
 
 // What a file does to the board's EEPROM (fwsim's `board_wear`): lines that saved a setting (`M204 A`,
@@ -51,7 +51,7 @@ struct FirmwareEstimate {
   double total_s = 0.0;
   double motion_s = 0.0;    // stepper busy
   double idle_s = 0.0;      // the arm standing still waiting for the board or the host
-  double pen_down_s = 0.0;  // motion lines at the drawing height
+  double pen_down_s = 0.0;  // motion lines at the drawing height (above the paper's plane, tilted or not)
   double cpu_busy_s = 0.0;
   int blocks = 0, moves = 0;
   int blocks_on_short_lookahead = 0;  // CPU model: blocks the stepper reached before the next piece

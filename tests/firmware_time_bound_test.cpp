@@ -44,13 +44,20 @@ TEST(FirmwareTimeBound, OneStraightStrokeIsItsLengthAtTheCapAndTheTwoHomeMovesNe
   EXPECT_GE(b.pen_up_s, 0.7 * pen_up_run);
 }
 
-TEST(FirmwareTimeBound, NeverAboveTheFirmwaresTimeOnRandomDrawings) {
-  const RobotProfile profile = load_robot_profile(testing::default_profile());
+// On flat paper and on paper tilted as calibrate may measure it (the pen-down lines then change
+// height along the paper).
+class FirmwareTimeBoundOnPaper : public ::testing::TestWithParam<bool> {};
+
+TEST_P(FirmwareTimeBoundOnPaper, NeverAboveTheFirmwaresTimeOnRandomDrawings) {
+  RobotProfile profile = load_robot_profile(testing::default_profile());
+  if (GetParam()) profile.paper.slope_x = 0.02, profile.paper.slope_y = -0.01;
   const Workcell cell(profile);
-  std::mt19937 rng(7);
+  std::mt19937 rng(GetParam() ? 8 : 7);
   std::uniform_real_distribution<double> u(0, cell.paper_width_mm()), v(0, cell.paper_height_mm());
   FirmwareModel ideal;
-  for (int trial = 0; trial < 25; ++trial) {
+  const int trials = 25;
+  double ratio_sum = 0;
+  for (int trial = 0; trial < trials; ++trial) {
     std::vector<Stroke> strokes(1 + rng() % 20);
     double length = 0;
     for (Stroke& s : strokes) {
@@ -71,8 +78,13 @@ TEST(FirmwareTimeBound, NeverAboveTheFirmwaresTimeOnRandomDrawings) {
     EXPECT_LE(b.pen_down_mm, length + 1e-6) << "blended corners only shorten the path, trial " << trial;
     EXPECT_GT(b.pen_down_mm, 0.95 * length) << trial;
     EXPECT_GT(b.pen_up_s, 0.0);
+    ratio_sum += e.total_s / b.total_s();
   }
+  // Tight as well as valid: greedy orders of random lines run close above it.
+  EXPECT_LT(ratio_sum / trials, 1.25) << "mean firmware time over the bound";
 }
+
+INSTANTIATE_TEST_SUITE_P(FlatAndTilted, FirmwareTimeBoundOnPaper, ::testing::Bool());
 
 }  // namespace
 }  // namespace aisketch
