@@ -46,7 +46,26 @@ double node_cost(const EndNode& x, const EndNode& y, const MoveCost& cost) {
   return best;
 }
 
-double closest(const EndNode& x, const EndNode& y) {
+// A node's candidates as a disc: its centre and the radius that holds them all.
+struct Disc {
+  Vec2 centre{0, 0};
+  double radius = 0;
+};
+
+Disc disc_of(const EndNode& x) {
+  Vec2 c(0, 0);
+  for (const Vec2& p : x.candidates) c += p;
+  c /= double(x.candidates.size());
+  double r = 0;
+  for (const Vec2& p : x.candidates) r = std::max(r, (p - c).norm());
+  return {c, r};
+}
+
+// The closest distance between two nodes' candidates, exact where they are few, else a lower bound
+// of it from their discs (enough for the distance-only weights, which it keeps valid, and for
+// choosing each node's nearest).
+double closest(const EndNode& x, const Disc& dx, const EndNode& y, const Disc& dy) {
+  if (x.candidates.size() * y.candidates.size() > 64) return std::max(0.0, (dx.centre - dy.centre).norm() - dx.radius - dy.radius);
   double d = std::numeric_limits<double>::infinity();
   for (const Vec2& p : x.candidates)
     for (const Vec2& q : y.candidates) d = std::min(d, (p - q).norm());
@@ -85,8 +104,10 @@ OrderBound held_karp_ends(const std::vector<Stroke>& strokes, const std::vector<
   // Weights: distance-only bound everywhere, the exact cost to each node's nearest.
   std::vector<float> w(m * m, 0.0f);
   std::vector<float> dist(m * m, 0.0f);
+  std::vector<Disc> discs;
+  for (const EndNode& x : nodes) discs.push_back(disc_of(x));
   for (std::size_t x = 0; x < m; ++x)
-    for (std::size_t y = x + 1; y < m; ++y) dist[x * m + y] = dist[y * m + x] = float(closest(nodes[x], nodes[y]) * (1.0 - 1e-6));
+    for (std::size_t y = x + 1; y < m; ++y) dist[x * m + y] = dist[y * m + x] = float(closest(nodes[x], discs[x], nodes[y], discs[y]) * (1.0 - 1e-6));
   std::vector<char> exact(m * m, 0);
   const std::size_t k_near = std::min<std::size_t>(m - 1, m <= o.exact_all_up_to ? m - 1 : o.exact_neighbours);
   std::vector<std::size_t> order(m);
@@ -104,7 +125,9 @@ OrderBound held_karp_ends(const std::vector<Stroke>& strokes, const std::vector<
   for (std::size_t x = 0; x < m; ++x) {
     for (std::size_t y = x + 1; y < m; ++y) {
       if (nodes[x].stroke == nodes[y].stroke) continue;
-      const double c = exact[x * m + y] ? node_cost(nodes[x], nodes[y], cost) : cost.lower_bound(dist[x * m + y]);
+      // The cost itself where it is cheap to find (large loops on both sides: their distance-only bound).
+      const bool cheap = nodes[x].candidates.size() * nodes[y].candidates.size() <= 4096;
+      const double c = exact[x * m + y] && cheap ? node_cost(nodes[x], nodes[y], cost) : cost.lower_bound(dist[x * m + y]);
       // float rounding must not lift the bound: shave a relative epsilon off every weight.
       w[x * m + y] = w[y * m + x] = std::nextafter(float(c) * (1.0f - 1e-6f), 0.0f);
     }
