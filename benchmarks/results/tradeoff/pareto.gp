@@ -7,7 +7,7 @@ set xlabel 'planned drawing time (s)'
 set ylabel 'fidelity F (strokes against sketch, 1 px)'
 set grid
 set key bottom right
-set xrange [37.3272:41.5328]
+set xrange [36.5301:40.7268]
 set yrange [0.947911:0.973742]
 plot 'pareto_portraits.csv' using 1:2 with points pt 7 ps 0.3 lc rgb '#c8c8c8' title 'one input at one setting', \
      'pareto_settings.csv' using 1:2 with points pt 7 ps 1.2 lc rgb '#1f77b4' title 'a setting, corpus median (number: summary.md row)', \
