@@ -16,7 +16,6 @@ namespace {
 
 using firmware::kStepsPerDeg;
 constexpr double kG1MaxFeed = firmware::kMaxFeed;
-constexpr double kBaseAccelCap = 1.3;  // units/s², G1 only
 constexpr unsigned kMinPieces = 10;
 constexpr double kPiecesPerMmPerFeed = 30.0;
 
@@ -274,8 +273,8 @@ void FirmwareInterpreter::move(int mode, const Vec3& target, FirmwareLine& out, 
   } else {
     feed = std::min(feed, kG1MaxFeed);
     pieces = firmware_g1_pieces((target - from).norm(), feed);
-    const double a = (0.5 + feed * 4.5 / 100.0) * 3600.0;
-    accel = {a, a, std::min(a, kBaseAccelCap * 3600.0)};
+    const double a = firmware::g1_accel(feed) * 3600.0;
+    accel = {a, a, std::min(a, firmware::kG1BaseAccelCap * 3600.0)};
   }
   const Vec3 delta = (target - from) / double(pieces);
   out.pieces.reserve(pieces);

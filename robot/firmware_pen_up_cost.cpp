@@ -33,12 +33,7 @@ Vec3 units_of(const std::array<std::int32_t, 3>& s) { return Vec3(s[0], s[1], s[
 double block_accel(const Vec3& u, double g0_accel) { return g0_accel * 3600.0 / u.cwiseAbs().maxCoeff(); }
 
 // Grbl's junction speed² limit between blocks with unit directions `in` and `out`, at acceleration a.
-double junction_sqr(const Vec3& in, const Vec3& out, double a) {
-  const double cos_theta = -in.dot(out);
-  if (cos_theta > 0.999999) return 0.0;
-  const double sin_half = std::sqrt(0.5 * (1.0 - std::max(cos_theta, -0.999999)));
-  return std::max(0.0, a * kJunctionDeviation * sin_half / (1.0 - sin_half));
-}
+double junction_sqr(const Vec3& in, const Vec3& out, double a) { return grbl_junction_sqr(-in.dot(out), a, kJunctionDeviation); }
 
 // The G0 F of a hop of tool_mm over the given joint units: the ceiling, unless a triangle profile at
 // that F would carry the tool faster than the travel speed on average over the hop.
@@ -213,7 +208,7 @@ double FirmwarePenUpCost::operator()(const Vec2& a, const Vec2& b) const { retur
 
 double FirmwarePenUpCost::between(const Vec2& a, const End& ea, const Vec2& b, const End& eb, const Boundary& edge) const {
   if (!ea.reachable || !eb.reachable) return 0.0;
-  return lift_hop_drop_seconds(ea, eb, edge.hop_tool_mm >= 0 ? edge.hop_tool_mm : (a - b).norm(), travel_mm_s_, g0_accel_, clearance_mm_, edge);
+  return lift_hop_drop_seconds(ea, eb, (a - b).norm(), travel_mm_s_, g0_accel_, clearance_mm_, edge);
 }
 
 FirmwarePenUpCost::End FirmwarePenUpCost::resting_at(const Vec3& robot_mm) const {

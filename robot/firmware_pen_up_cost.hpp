@@ -48,12 +48,11 @@ class FirmwarePenUpCost final : public MoveCost {
   // into the lift and out of the drop (0: from and to a stop). ceiling_feed: the hop at the F ceiling
   // instead of the writer's feed, and each junction at the larger of its blocks' accelerations.
   // cap_mm_s > 0: no block faster than its tool travel at this speed (the lift and drop travel the
-  // clearance, the hop hop_tool_mm, or the two points' distance where negative).
+  // clearance, the hop at least the two points' distance on the paper).
   struct Boundary {
     double entry_sqr = 0, exit_sqr = 0;
     bool ceiling_feed = false;
     double cap_mm_s = 0;
-    double hop_tool_mm = -1;
   };
 
   explicit FirmwarePenUpCost(const RobotProfile& profile);
@@ -69,7 +68,6 @@ class FirmwarePenUpCost final : public MoveCost {
   double between(const Vec2& a, const End& ea, const Vec2& b, const End& eb, const Boundary& edge) const;
   // An end standing at a robot-frame pose with no lift (home): the move from it is a hop and a drop.
   End resting_at(const Vec3& robot_mm) const;
-  double g0_accel() const { return g0_accel_; }
 
  private:
   Workcell cell_;

@@ -23,8 +23,8 @@ namespace {
 using firmware::kMaxFeed;
 using firmware::kStepsPerUnit;
 
-constexpr double kG1ArmAccelAtCeiling = 0.5 + 0.045 * kMaxFeed;  // units/s², firmware_interpreter.cpp
-constexpr double kG1BaseAccelCap = 1.3;
+constexpr double kG1ArmAccelAtCeiling = firmware::g1_accel(kMaxFeed);  // units/s²
+using firmware::kG1BaseAccelCap;
 constexpr double kPenDownToleranceMm = 0.25;  // a line is drawing when both its ends lie this close to the paper
 constexpr double kEndMatchMm = 0.02;          // a plan's stroke end is a file run's end this close (written at 0.01 mm)
 
@@ -38,12 +38,7 @@ struct DrawBlock {
 };
 
 // Grbl's junction speed² limit between blocks of unit directions `in` then `out` at acceleration a.
-double junction_sqr(const Vec3& in, const Vec3& out, double a, double deviation) {
-  const double cos_theta = -in.dot(out);
-  if (cos_theta > 0.999999) return 0.0;
-  const double sin_half = std::sqrt(0.5 * (1.0 - std::max(cos_theta, -0.999999)));
-  return std::max(0.0, a * deviation * sin_half / (1.0 - sin_half));
-}
+double junction_sqr(const Vec3& in, const Vec3& out, double a, double deviation) { return grbl_junction_sqr(-in.dot(out), a, deviation); }
 
 // Each block's least time within a stroke of blocks entered and left at no more than the given speeds²
 // ((units/min)², the junction limits with the drop before and the lift after): the reverse and the
@@ -84,7 +79,6 @@ struct FileDrawing {
   std::vector<std::vector<DrawBlock>> runs_blocks;  // run k ends at ends[2k] (its start) and ends[2k + 1]
   double deviation = firmware::kJunctionDeviation;
   double g0_accel = 0;  // units/s², the last M204 A before the first move (the pen-up moves run at it)
-  int runs = 0;
   std::vector<RunEnd> ends;
 };
 
@@ -100,7 +94,6 @@ FileDrawing read_drawing(const std::string& gcode, const RobotProfile& profile) 
     for (const DrawBlock& b : run) out.pen_down_mm += b.tool_mm;
     out.ends.push_back({run_start, -run.front().unit, run.front().accel, run.front().nominal_sqr});
     out.ends.push_back({last_paper, run.back().unit, run.back().accel, run.back().nominal_sqr});
-    ++out.runs;
     out.runs_blocks.push_back(std::move(run));
     run.clear();
   };
@@ -166,8 +159,7 @@ class MoveBoundCost final : public MoveCost {
     const Info& ia = info(a);
     const Info& ib = info(b);
     // The hop travels at least the two points' distance on the paper (from home: across it).
-    const double d = (a - b).norm() * (1 - 1e-9);
-    FirmwarePenUpCost::Boundary forward{ia.speed_sqr, ib.speed_sqr, true, travel_mm_s_, d}, backward{ib.speed_sqr, ia.speed_sqr, true, travel_mm_s_, d};
+    FirmwarePenUpCost::Boundary forward{ia.speed_sqr, ib.speed_sqr, true, travel_mm_s_}, backward{ib.speed_sqr, ia.speed_sqr, true, travel_mm_s_};
     return std::min(pen_.between(a, ia.end, b, ib.end, forward), pen_.between(b, ib.end, a, ia.end, backward));
   }
   double lower_bound(double d) const override { return d / travel_mm_s_; }
@@ -232,7 +224,7 @@ FirmwareTimeBound firmware_time_bound(const Plan& plan, const std::string& gcode
   const FileDrawing drawing = read_drawing(gcode, profile);
   FirmwareTimeBound b;
   b.pen_down_mm = drawing.pen_down_mm;
-  b.drawn_runs = drawing.runs;
+  b.drawn_runs = int(drawing.runs_blocks.size());
   // A pen-up G1 hop runs at up to the G1's acceleration at the ceiling: the pen-up blocks get the larger.
   const MoveBoundCost cost(profile, std::max(drawing.g0_accel, kG1ArmAccelAtCeiling), drawing.deviation, plan.home_mm, drawing.ends);
   for (std::size_t k = 0; k < drawing.runs_blocks.size(); ++k) {

@@ -36,6 +36,12 @@ double grbl_block_minutes(double L, double v0sq, double v1, double vnsq, double 
   return t;
 }
 
+double grbl_junction_sqr(double cos_theta, double accel, double deviation) {
+  if (cos_theta > 0.999999) return 0.0;
+  const double sin_half = std::sqrt(0.5 * (1.0 - std::max(cos_theta, -0.999999)));
+  return std::max(0.0, accel * deviation * sin_half / (1.0 - sin_half));
+}
+
 GrblPlanner::GrblPlanner(Settings settings, std::function<void(const ExecutedBlock&)> on_executed)
     : settings_(settings), on_executed_(std::move(on_executed)) {}
 
@@ -66,12 +72,8 @@ bool GrblPlanner::add(const std::array<std::int32_t, 3>& target_steps, double fe
   }
   if (empty()) {
     b.entry_sqr = b.max_junction_sqr = 0;
-  } else if (cos_theta > 0.999999) {
-    b.max_junction_sqr = 0;
   } else {
-    cos_theta = std::max(cos_theta, -0.999999);
-    const double sin_half = std::sqrt(0.5 * (1.0 - cos_theta));
-    b.max_junction_sqr = std::max(0.0, b.accel * settings_.junction_deviation * sin_half / (1.0 - sin_half));
+    b.max_junction_sqr = grbl_junction_sqr(cos_theta, b.accel, settings_.junction_deviation);
   }
   b.nominal_sqr = feed * feed;
   b.max_entry_sqr = std::min(b.max_junction_sqr, std::min(b.nominal_sqr, previous_nominal_sqr_));

@@ -36,6 +36,11 @@ struct ExecutedBlock {
   double top_speed = 0;
 };
 
+// Grbl's limit on the speed² through a junction whose blocks' unit directions meet at cos_theta =
+// −in·out (1: a full reversal, −1: straight on), for the block after it accelerating at `accel`
+// (units/min²) and junction deviation `deviation` (units); (units/min)².
+double grbl_junction_sqr(double cos_theta, double accel, double deviation);
+
 // The time in minutes of a block of length L, entry speed² v0sq, exit speed v1, nominal speed² vnsq and
 // acceleration a; vtop receives the top speed reached.
 double grbl_block_minutes(double L, double v0sq, double v1, double vnsq, double a, double& vtop);

@@ -93,9 +93,8 @@ OrderBound held_karp_ends(const std::vector<Stroke>& strokes, const std::vector<
       nodes.push_back({k, true, {s.points.front()}});
       nodes.push_back({k, true, {s.points.back()}});
     }
-    for (std::size_t k2 = s.closed ? nodes.size() - 1 : nodes.size() - 2; k2 < nodes.size(); ++k2)
-      for (const Vec2& p : nodes[k2].candidates) all_points.push_back(p);
   }
+  for (const EndNode& x : nodes) all_points.insert(all_points.end(), x.candidates.begin(), x.candidates.end());
   all_points.push_back(home);
   const std::unique_ptr<MoveCost> fast = cost_in.prepared(all_points);
   const MoveCost& cost = fast ? *fast : cost_in;
