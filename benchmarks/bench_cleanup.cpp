@@ -27,8 +27,8 @@
 #include "apps/pipeline/stroke_ranks.hpp"
 #include "benchmarks/report_format.hpp"
 #include "io/image_file.hpp"
-#include "robot/firmware_time_estimator.hpp"
-#include "robot/gcode_writer.hpp"
+#include "robot/firmware/firmware_time_estimator.hpp"
+#include "robot/gcode/gcode_writer.hpp"
 #include "vision/memory_reuse.hpp"
 
 namespace fs = std::filesystem;

@@ -3,7 +3,7 @@
 // firmware's own planner, a separate GPL program) and through robot/firmware_time_estimator, with and
 // without the board's CPU cost. Prints, against the targets of issue 18: firmware errors, the
 // estimator's worst relative error, the firmware time of `ours` and of `naive`, and their ratio, and
-// every plan against a lower bound for the firmware (robot/firmware_time_bound.hpp), corpus by corpus and
+// every plan against a lower bound for the firmware (robot/firmware/firmware_time_bound.hpp), corpus by corpus and
 // part by part, and that the bound never exceeds fwsim.
 #include <algorithm>
 #include <cstdio>
@@ -24,11 +24,11 @@
 #include "apps/pipeline/plan_pipeline.hpp"
 #include "apps/corpus/plan_variants.hpp"
 #include "benchmarks/report_format.hpp"
-#include "robot/firmware_time_bound.hpp"
-#include "robot/firmware_time_estimator.hpp"
-#include "robot/feedrate.hpp"
-#include "robot/gcode_lines.hpp"
-#include "robot/gcode_writer.hpp"
+#include "robot/firmware/firmware_time_bound.hpp"
+#include "robot/firmware/firmware_time_estimator.hpp"
+#include "robot/gcode/feedrate.hpp"
+#include "robot/gcode/gcode_lines.hpp"
+#include "robot/gcode/gcode_writer.hpp"
 
 namespace fs = std::filesystem;
 using namespace aisketch;
@@ -285,12 +285,12 @@ int main(int argc, char** argv) {
   }
   std::ostringstream bound_md;
   {
-    // Against the firmware's lower bound (robot/firmware_time_bound.hpp), per file, then the median; and
+    // Against the firmware's lower bound (robot/firmware/firmware_time_bound.hpp), per file, then the median; and
     // per part, to show where the gap is: pen down (fwsim's pen-down time over its bound), pen up
     // (fwsim's other time over its bound), and within pen up the plan's order under the bound's move
     // cost over the bound (what a better order could win at most). The bound must never exceed fwsim.
     bound_md << "\n## Against the lower bound\n\n"
-                "robot/firmware_time_bound.hpp: the least time firmware 4.10 can take for each plan's strokes in any order and direction "
+                "robot/firmware/firmware_time_bound.hpp: the least time firmware 4.10 can take for each plan's strokes in any order and direction "
                 "(report.json `time_s.on_arm_lower_bound`). Medians of per-file ratios, fwsim with the CPU; the last two columns are the "
                 "highest bound over fwsim's time of any file (at most 1 where the bound holds).\n\n"
                 "| corpus | variant | files | fwsim+CPU over the bound | pen down | pen up | the plan's order over the pen-up bound | order gap (the ordering's own bound) | bound over fwsim+CPU, max | bound over fwsim, max |\n"

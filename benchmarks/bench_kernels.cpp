@@ -11,7 +11,7 @@
 #include "kinematics/workcell.hpp"
 #include "planning/raster_input.hpp"
 #include "planning/thinning_tracer.hpp"
-#include "robot/firmware_pen_up_cost.hpp"
+#include "robot/firmware/firmware_pen_up_cost.hpp"
 #include "solvers/greedy_order.hpp"
 #include "solvers/move_cost.hpp"
 #include "solvers/optimal_timing.hpp"

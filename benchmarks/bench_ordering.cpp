@@ -20,7 +20,7 @@
 #include "kinematics/robot_profile.hpp"
 #include "kinematics/workcell.hpp"
 #include "planning/raster_input.hpp"
-#include "planning/svg_reader.hpp"
+#include "io/svg_reader.hpp"
 #include "planning/thinning_tracer.hpp"
 #include "solvers/exact_order.hpp"
 #include "solvers/greedy_order.hpp"

@@ -2,7 +2,7 @@
 // travel, lifts) of naive, greedy and our planner as `aisketch plan` computes it, against its lower
 // bound, with per-sketch ratios; then the time on the arm (the firmware 4.10 model with its CPU, the
 // time a user reads) against the arm's lower bound (report.json time_s.on_arm_lower_bound,
-// robot/firmware_time_bound.hpp), and the planning time against issue 41's 250 ms.
+// robot/firmware/firmware_time_bound.hpp), and the planning time against issue 41's 250 ms.
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
@@ -20,7 +20,7 @@
 #include "apps/pipeline/plan_report.hpp"
 #include "apps/corpus/plan_variants.hpp"
 #include "benchmarks/report_format.hpp"
-#include "robot/gcode_writer.hpp"
+#include "robot/gcode/gcode_writer.hpp"
 
 namespace fs = std::filesystem;
 using namespace aisketch;
@@ -69,7 +69,8 @@ int main(int argc, char** argv) {
       const auto r = make_plan_report(options, o);
       f["strokes"].push_back(r["strokes"].get<double>());
       f["lifts"].push_back(r["pen_lifts"].get<double>());
-      for (const std::string k : {"total", "drawing", "travel", "lifts"}) f["t_" + k].push_back(r["time_s"][k].get<double>());
+      f["t_total"].push_back(r["time_s"]["planned"].get<double>());
+      for (const std::string k : {"drawing", "travel", "lifts"}) f["t_" + k].push_back(r["time_s"]["planned_" + k].get<double>());
       f["runtime"].push_back(r["runtime_ms"]["total"].get<double>());
       // Lower bound: every pen-down millimetre at the speed cap, plus the ordering bound on the
       // pen-up moves under the overlapped move time (which no variant beats).
@@ -79,7 +80,7 @@ int main(int argc, char** argv) {
       const PenUpTimeCost overlapped(options.profile);
       order_strokes(o.plan.strokes, o.plan.home_mm, overlapped, bo, &bs);
       f["bound"].push_back(r["pen_down_mm"].get<double>() / options.profile.motion.draw_speed_mm_s.value + bs.bound);
-      totals[mode].push_back(r["time_s"]["total"].get<double>());
+      totals[mode].push_back(r["time_s"]["planned"].get<double>());
       if (o.limit_issues.empty() && o.safety.ok()) {
         const std::string gcode = o.gcode.empty() ? trajectory_to_gcode(o.trajectory, options.profile) : o.gcode;
         const nlohmann::json fw = firmware_estimate_report(gcode, o.trajectory, options.profile, &o.plan);

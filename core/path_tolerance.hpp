@@ -2,7 +2,7 @@
 // allowance is shared between the stages that bend it:
 // - the written G-code's rounding to 0.01 mm moves each end of a line by at most kWrittenRoundingMm;
 // - the firmware 4.x writer merges straight runs of the trajectory's waypoints within merge_mm, and
-//   lets a pen-down G0's joint-space bow stray by at most bow_mm (robot/rapid_moves.hpp);
+//   lets a pen-down G0's joint-space bow stray by at most bow_mm (robot/firmware/rapid_moves.hpp);
 // - the corner blending takes the rest: each arc, and each chord between its ends (what a controller
 //   that draws straight lines between the waypoints draws), within blend_mm of the stroke.
 // These add up at worst, so the path the arm is commanded along stays within the total of the strokes.

@@ -55,6 +55,13 @@ const std::vector<std::string>& limit_source_names() {
   static const std::vector<std::string> names{"document", "measurement", "calibration"};
   return names;
 }
+const std::vector<std::string>& gcode_dialect_names() {
+  static const std::vector<std::string> names{"uarm_swift_pro_4", "uarm_swift_pro_3", "grbl"};
+  return names;
+}
+GcodeDialect parse_gcode_dialect(const std::string& name) { return parse_named<GcodeDialect>(name, gcode_dialect_names(), "gcode.dialect"); }
+const std::string& gcode_dialect_name(GcodeDialect d) { return gcode_dialect_names().at(std::size_t(d)); }
+
 LimitSource parse_limit_source(const std::string& name) { return parse_named<LimitSource>(name, limit_source_names(), "a limit's source"); }
 const std::string& limit_source_name(LimitSource s) { return limit_source_names().at(std::size_t(s)); }
 
@@ -109,9 +116,11 @@ RobotProfile robot_profile_from_json(const nlohmann::json& j) {
   p.motion.joint_accel_deg_s2 = read_cap(m, "joint_accel_deg_s2", 1.0, 100000.0);
 
   JsonFields gc = root.object("gcode");
-  p.gcode.dialect = gc.text("dialect");
-  if (p.gcode.dialect != "uarm_swift_pro_4" && p.gcode.dialect != "uarm_swift_pro_3" && p.gcode.dialect != "grbl") {
-    gc.fail("dialect", "is '" + p.gcode.dialect + "', expected 'uarm_swift_pro_4', 'uarm_swift_pro_3' or 'grbl'");
+  const std::string dialect = gc.text("dialect");
+  try {
+    p.gcode.dialect = parse_gcode_dialect(dialect);
+  } catch (const std::invalid_argument&) {
+    gc.fail("dialect", "is '" + dialect + "', expected " + quoted_choices(gcode_dialect_names()));
   }
   p.gcode.pen_command = gc.text_or("pen_command", "z");
   if (p.gcode.pen_command != "z" && p.gcode.pen_command != "m3m5") gc.fail("pen_command", "is '" + p.gcode.pen_command + "', expected 'z' or 'm3m5'");
@@ -121,7 +130,7 @@ RobotProfile robot_profile_from_json(const nlohmann::json& j) {
   p.gcode.joint_unit_deg = gc.number("joint_unit_deg", 1e-3, 3600.0);
   p.gcode.max_line_chars = static_cast<int>(gc.number("max_line_chars", 20, 1000));
   p.firmware_settings = read_firmware_settings(root);
-  if (root.has("firmware_settings") && p.gcode.dialect != "uarm_swift_pro_4") root.fail("firmware_settings", "applies to firmware 4.x profiles only");
+  if (root.has("firmware_settings") && p.gcode.dialect != GcodeDialect::UarmSwiftPro4) root.fail("firmware_settings", "applies to firmware 4.x profiles only");
   if (root.has("collision")) {
     JsonFields c = root.object("collision");
     p.link_radius_mm = c.number_or("link_radius_mm", p.link_radius_mm, 0.0, 100.0);

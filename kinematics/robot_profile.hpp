@@ -111,10 +111,17 @@ struct Obstacle {
   double radius_mm = 0.0;
 };
 
-// Dialects: "uarm_swift_pro_4" (numbered G1 with F in joint units), "uarm_swift_pro_3" (numbered G0
-// with F in mm/min) and "grbl" (plain G0/G1 in paper millimetres, pen by Z or M3/M5).
+// The G-code a profile's arm takes: UarmSwiftPro4 "uarm_swift_pro_4" (numbered G1 with F in joint
+// units; the only dialect with a firmware model), UarmSwiftPro3 "uarm_swift_pro_3" (numbered G0 with F
+// in mm/min) and Grbl "grbl" (plain G0/G1 in paper millimetres, pen by Z or M3/M5). Compared only as
+// the enum; the name is parsed once, when the profile is read.
+enum class GcodeDialect { UarmSwiftPro4, UarmSwiftPro3, Grbl };
+const std::vector<std::string>& gcode_dialect_names();
+GcodeDialect parse_gcode_dialect(const std::string& name);  // std::invalid_argument naming the choices
+const std::string& gcode_dialect_name(GcodeDialect d);
+
 struct GcodeSettings {
-  std::string dialect = "uarm_swift_pro_4";
+  GcodeDialect dialect = GcodeDialect::UarmSwiftPro4;
   std::string pen_command = "z";  // grbl only: "z" (Z moves) or "m3m5" (servo: M3 S<down>, M5)
   int servo_down = 30;            // grbl m3m5: the M3 S value that puts the pen down
   int work_mode = 3;              // M2400 S<mode>: the pen holder

@@ -17,9 +17,6 @@ add_library(aisketch_planning STATIC
   straight_skeleton_axis.cpp
   stroke_extractor.cpp
   raster_input.cpp
-  svg_reader.cpp
-  xml_shape.cpp
-  svg_writer.cpp
   stroke_renderer.cpp
   thinning_tracer.cpp
   trail_cover.cpp

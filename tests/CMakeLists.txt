@@ -40,7 +40,7 @@ aisketch_test(io_tests LABEL unit SOURCES image_codecs_test.cpp LIBS aisketch_io
 aisketch_test(kinematics_tests LABEL unit SOURCES kinematics_test.cpp paper_plane_test.cpp robot_profile_test.cpp robot_models_test.cpp LIBS aisketch_kinematics)
 aisketch_test(planning_tests LABEL unit SOURCES raster_input_test.cpp stroke_cleanup_test.cpp stroke_extraction_test.cpp stroke_importance_test.cpp svg_reader_test.cpp svg_limits_test.cpp thinning_tracer_test.cpp trail_cover_test.cpp trail_joins_test.cpp pen_up_router_test.cpp LIBS aisketch_planning aisketch_robot aisketch_solvers aisketch_io opencv_imgproc opencv_imgcodecs opencv_ximgproc)
 aisketch_test(solvers_tests LABEL unit SOURCES greedy_order_test.cpp optimal_timing_test.cpp stroke_order_test.cpp trapezoid_timing_test.cpp LIBS aisketch_solvers_ipopt aisketch_kinematics)
-aisketch_test(robot_tests LABEL unit SERIAL SOURCES uarm_gcode_test.cpp rapid_moves_test.cpp pen_up_heights_test.cpp firmware_pen_up_cost_test.cpp firmware_time_bound_test.cpp gcode_dialects_test.cpp uarm_driver_test.cpp firmware_emulator_test.cpp LIBS aisketch_robot aisketch_solvers)
+aisketch_test(robot_tests LABEL unit SERIAL SOURCES uarm_gcode_test.cpp rapid_moves_test.cpp pen_up_heights_test.cpp firmware_pen_up_cost_test.cpp firmware_time_bound_test.cpp arm_motion_test.cpp gcode_dialects_test.cpp uarm_driver_test.cpp firmware_emulator_test.cpp LIBS aisketch_robot aisketch_solvers)
 aisketch_test(vision_tests LABEL unit SOURCES dlib_model_cache_test.cpp safetensors_test.cpp photo_input_test.cpp face_pipeline_test.cpp sketch_agreement_test.cpp sketch_postprocess_test.cpp photo_brows_test.cpp photo_padding_test.cpp LIBS aisketch_vision aisketch_vision_eval JPEG::JPEG opencv_imgcodecs dlib::dlib)
 aisketch_test(synthesis_tests LABEL unit SOURCES vgg_encoder_test.cpp synthesis_losses_test.cpp synthesis_training_test.cpp LIBS aisketch_synthesis torch nlohmann_json::nlohmann_json opencv_imgcodecs)
 aisketch_test(app_tests LABEL process SOURCES plan_command_test.cpp hostile_input_test.cpp send_command_test.cpp calibrate_command_test.cpp command_matrix_test.cpp order_command_test.cpp draw_command_test.cpp bench_batch_test.cpp train_command_test.cpp LIBS aisketch_app opencv_imgcodecs)
@@ -86,3 +86,32 @@ set_tests_properties(layers.include_order layers.planted_violation_fails PROPERT
 set(AISKETCH_PLANTED_MESSAGE "planning/peer.cpp: #include .vision/portrait_pipeline.hpp. — planning/ may include only: core io kinematics solvers planning")
 string(REPLACE " " "[ \n]+" AISKETCH_PLANTED_MESSAGE "${AISKETCH_PLANTED_MESSAGE}")
 set_tests_properties(layers.planted_violation_fails PROPERTIES PASS_REGULAR_EXPRESSION "${AISKETCH_PLANTED_MESSAGE}")
+# robot/'s rooms are ordered too: a G-code writer that includes the driver fails.
+set(AISKETCH_PLANTED_ROOMS ${CMAKE_BINARY_DIR}/test-artifacts/planted-robot-rooms)
+file(MAKE_DIRECTORY ${AISKETCH_PLANTED_ROOMS}/robot/gcode)
+file(WRITE ${AISKETCH_PLANTED_ROOMS}/robot/gcode/writer.cpp "#include \"robot/driver/uarm_driver.hpp\"\n")
+add_test(NAME layers.planted_robot_room_fails COMMAND ${CMAKE_COMMAND} -DROOT=${AISKETCH_PLANTED_ROOMS} -P ${PROJECT_SOURCE_DIR}/cmake/check_layers.cmake)
+set(AISKETCH_PLANTED_ROOM_MESSAGE "robot/gcode/writer.cpp: #include .robot/driver/uarm_driver.hpp. — robot/gcode/ may include only: core io kinematics solvers robot/firmware robot/gcode")
+string(REPLACE " " "[ \n]+" AISKETCH_PLANTED_ROOM_MESSAGE "${AISKETCH_PLANTED_ROOM_MESSAGE}")
+set_tests_properties(layers.planted_robot_room_fails PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "${AISKETCH_PLANTED_ROOM_MESSAGE}")
+
+# The docs check (scripts/check-docs): every figure in README.md and docs/ is in the results file it
+# cites, and every results file named is one a script writes; and the check failing on a planted
+# drift (a README figure its results file does not hold).
+find_program(AISKETCH_PYTHON3 python3)
+if(AISKETCH_PYTHON3)
+  add_test(NAME docs.figures COMMAND ${AISKETCH_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/check-docs ${PROJECT_SOURCE_DIR})
+  set(AISKETCH_PLANTED_DOCS ${CMAKE_BINARY_DIR}/test-artifacts/planted-docs)
+  file(MAKE_DIRECTORY ${AISKETCH_PLANTED_DOCS}/docs ${AISKETCH_PLANTED_DOCS}/scripts ${AISKETCH_PLANTED_DOCS}/benchmarks/results)
+  file(WRITE ${AISKETCH_PLANTED_DOCS}/scripts/bench "build/benchmarks/bench_plan --out \"$out/plan.md\"\n")
+  file(WRITE ${AISKETCH_PLANTED_DOCS}/benchmarks/results/plan.md "| ours | 38.43 s |\n")
+  file(WRITE ${AISKETCH_PLANTED_DOCS}/README.md "# Planted\n\n## Headline figures\n\nOurs takes 38.4 s, greedy 48.7 s ([plan.md](benchmarks/results/plan.md)).\n")
+  add_test(NAME docs.planted_drift_fails COMMAND ${AISKETCH_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/check-docs ${AISKETCH_PLANTED_DOCS})
+  set_tests_properties(docs.planted_drift_fails PROPERTIES PASS_REGULAR_EXPRESSION "README.md:5: 48.7 is not in plan.md")
+  set_tests_properties(docs.figures docs.planted_drift_fails PROPERTIES LABELS docs)
+endif()
+
+# House style: every C++ file of the product, the tests and the benchmarks as .clang-format has it
+# (skipped, exit 77, without clang-format).
+add_test(NAME style.clang_format COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-format)
+set_tests_properties(style.clang_format PROPERTIES LABELS docs SKIP_RETURN_CODE 77)

@@ -48,7 +48,7 @@ TEST_F(BenchBatch, BenchWritesOneRowPerInputAndVariantWithEveryFigure) {
   std::set<std::string> inputs;
   for (const auto& row : rs) {
     inputs.insert(row["input"].get<std::string>());
-    for (const char* key : {"key", "input", "variant", "ok", "strokes", "time_s/total", "time_s/drawing", "runtime_ms/total", "peak_rss_mb", "safety/ok"}) {
+    for (const char* key : {"key", "input", "variant", "ok", "strokes", "time_s/on_arm", "time_s/planned", "time_s/planned_drawing", "runtime_ms/total", "peak_rss_mb", "safety/ok"}) {
       EXPECT_TRUE(row.contains(key)) << key;
     }
     EXPECT_TRUE(row["ok"].get<bool>()) << row.dump();
@@ -61,7 +61,7 @@ TEST_F(BenchBatch, BenchWritesOneRowPerInputAndVariantWithEveryFigure) {
   int lines = 0;
   while (std::getline(csv, line)) ++lines;
   EXPECT_EQ(lines, 8);
-  for (const char* col : {"input", "variant", "time_s/total", "peak_rss_mb"}) EXPECT_NE(header.find(col), std::string::npos) << col;
+  for (const char* col : {"input", "variant", "time_s/on_arm", "time_s/planned", "peak_rss_mb"}) EXPECT_NE(header.find(col), std::string::npos) << col;
   const std::string md = testing::slurp(out / "summary.md");
   EXPECT_NE(md.find("| naive |"), std::string::npos);
   EXPECT_NE(md.find("| ours |"), std::string::npos);
@@ -106,7 +106,7 @@ TEST_F(BenchBatch, AKilledBenchResumesWithoutLossOrDoubleCounting) {
 
 TEST(BenchSummary, RatiosAreComputedPerInputOverInputsBothPlanned) {
   auto row = [](const std::string& in, const std::string& v, double t, bool ok = true) {
-    return nlohmann::json{{"input", in}, {"variant", v}, {"ok", ok}, {"time_s/total", t}};
+    return nlohmann::json{{"input", in}, {"variant", v}, {"ok", ok}, {"time_s/on_arm", t}};
   };
   const std::vector<nlohmann::json> rows = {row("a", "base", 100), row("a", "new", 50),  row("b", "base", 10),
                                             row("b", "new", 8),    row("c", "base", 40), row("c", "new", 1, false),  // failed: left out

@@ -9,7 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "kinematics/robot_profile.hpp"
-#include "robot/gcode_parser.hpp"
+#include "robot/gcode/gcode_parser.hpp"
 #include "tests/support/run_command.hpp"
 
 namespace aisketch {

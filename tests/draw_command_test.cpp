@@ -148,7 +148,7 @@ TEST_F(DrawCommand, DrawGoesFromPhotoToCheckedGcode) {
   const auto report = nlohmann::json::parse(r.out);
   EXPECT_EQ(report["vision"]["path"], "face");
   EXPECT_GT(report["strokes"].get<int>(), 3);
-  EXPECT_GT(report["time_s"]["total"].get<double>(), 1.0);
+  EXPECT_GT(report["time_s"]["planned"].get<double>(), 1.0);
   EXPECT_EQ(report["cleanup"]["steps"], "all") << "a parsed portrait gets every clean-up step, its features drawn as traced";
   for (const auto& name : report["outputs"]) EXPECT_TRUE(fs::exists(out / name.get<std::string>())) << name;
   EXPECT_NE(testing::slurp(out / "drawing.gcode").find("G1"), std::string::npos);

@@ -9,11 +9,11 @@
 #include <regex>
 #include <thread>
 
-#include "robot/firmware_emulator.hpp"
-#include "robot/firmware_time_estimator.hpp"
-#include "robot/gcode_writer.hpp"
-#include "robot/serial_port.hpp"
-#include "robot/uarm_driver.hpp"
+#include "robot/firmware/firmware_emulator.hpp"
+#include "robot/firmware/firmware_time_estimator.hpp"
+#include "robot/gcode/gcode_writer.hpp"
+#include "robot/driver/serial_port.hpp"
+#include "robot/driver/uarm_driver.hpp"
 #include "kinematics/trajectory_limits.hpp"
 #include "kinematics/workcell.hpp"
 #include "solvers/greedy_order.hpp"

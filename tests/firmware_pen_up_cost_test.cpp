@@ -7,9 +7,9 @@
 #include <random>
 
 #include "kinematics/workcell.hpp"
-#include "robot/firmware_pen_up_cost.hpp"
-#include "robot/firmware_time_estimator.hpp"
-#include "robot/uarm_gcode.hpp"
+#include "robot/firmware/firmware_pen_up_cost.hpp"
+#include "robot/firmware/firmware_time_estimator.hpp"
+#include "robot/gcode/uarm_gcode.hpp"
 #include "solvers/exact_order.hpp"
 #include "solvers/order_bound.hpp"
 #include "solvers/trajectory_builder.hpp"

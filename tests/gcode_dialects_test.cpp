@@ -10,11 +10,11 @@
 #include "kinematics/trajectory_limits.hpp"
 #include "kinematics/uarm_kinematics.hpp"
 #include "kinematics/workcell.hpp"
-#include "robot/firmware_time_estimator.hpp"
-#include "robot/gcode_parser.hpp"
-#include "robot/gcode_writer.hpp"
-#include "robot/pen_up_heights.hpp"
-#include "robot/rapid_moves.hpp"
+#include "robot/firmware/firmware_time_estimator.hpp"
+#include "robot/gcode/gcode_parser.hpp"
+#include "robot/gcode/gcode_writer.hpp"
+#include "robot/gcode/pen_up_heights.hpp"
+#include "robot/firmware/rapid_moves.hpp"
 #include "solvers/greedy_order.hpp"
 #include "solvers/optimal_timing.hpp"
 #include "solvers/trapezoid_timing.hpp"
@@ -63,7 +63,7 @@ class Dialects : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(Dialects, WhatIsWrittenParsesBackToTheWaypoints) {
   RobotProfile profile = load_robot_profile(testing::default_profile());
-  profile.gcode.dialect = GetParam();
+  profile.gcode.dialect = parse_gcode_dialect(GetParam());
   for (uint32_t seed = 1; seed <= 5; ++seed) {
     const Trajectory t = random_drawing(profile, seed);
     const std::string gcode = trajectory_to_gcode(t, profile);
@@ -97,7 +97,7 @@ TEST_P(Dialects, WhatIsWrittenParsesBackToTheWaypoints) {
       ASSERT_LE(path.size(), waypoints.size());
       // Firmware 4.x merges straight runs: its points are waypoints, in order, and every waypoint left
       // out lies within the merge tolerance of the line that replaced it. Its pen-up hops may cross
-      // at another height, from clearance up to the highest tried (robot/pen_up_heights.hpp).
+      // at another height, from clearance up to the highest tried (robot/gcode/pen_up_heights.hpp).
       const double clear = profile.paper.z_mm + profile.pen_clearance_mm;
       const double highest = clear + kPenUpHeightSteps[std::size(kPenUpHeightSteps) - 1];
       auto written_as = [&](const Vec3& written, const Vec3& planned) {
@@ -132,7 +132,7 @@ TEST_P(Dialects, WhatIsWrittenParsesBackToTheWaypoints) {
 // after the first move, and none outside the documented 0–5; the firmware model counts the same.
 TEST_P(Dialects, NoWriterSavesMoreThanOneSettingOrAnyAfterTheFirstMove) {
   RobotProfile profile = load_robot_profile(testing::default_profile());
-  profile.gcode.dialect = GetParam();
+  profile.gcode.dialect = parse_gcode_dialect(GetParam());
   for (uint32_t seed = 1; seed <= 8; ++seed) {
     const std::string gcode = trajectory_to_gcode(random_drawing(profile, seed), profile);
     int saves = 0;

@@ -7,7 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "planning/svg_reader.hpp"
+#include "io/svg_reader.hpp"
 #include "tests/support/run_command.hpp"
 
 namespace aisketch {

@@ -5,8 +5,8 @@
 #include <cmath>
 #include <random>
 
-#include "robot/pen_up_heights.hpp"
-#include "robot/rapid_moves.hpp"
+#include "robot/gcode/pen_up_heights.hpp"
+#include "robot/firmware/rapid_moves.hpp"
 #include "tests/support/default_arm_fixture.hpp"
 
 namespace aisketch {

@@ -6,7 +6,7 @@
 #include "kinematics/arm_collision.hpp"
 #include "kinematics/workcell.hpp"
 #include "planning/pen_up_router.hpp"
-#include "robot/safety_check.hpp"
+#include "robot/motion/safety_check.hpp"
 #include "solvers/greedy_order.hpp"
 #include "solvers/optimal_timing.hpp"
 #include "solvers/trapezoid_timing.hpp"

@@ -13,7 +13,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "apps/pipeline/output_dir.hpp"
-#include "planning/svg_reader.hpp"
+#include "io/svg_reader.hpp"
 #include "tests/support/run_command.hpp"
 #include "tests/support/synthetic_sketches.hpp"
 
@@ -60,25 +60,37 @@ class PlanCommand : public ::testing::Test {
   }
 };
 
-TEST_F(PlanCommand, WritesFiveAgreeingOutputs) {
+TEST_F(PlanCommand, WritesAgreeingOutputsWhoseTrajectoryIsTheArmsMotion) {
   const std::string sketch = write_image("portrait.png", testing::synthetic_portrait());
   const fs::path out = dir / "out";
   const auto r = run_aisketch({"plan", sketch, "-o", out.string()});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_EQ(files_in(out), (std::vector<std::string>{"drawing.gcode", "plan.svg", "preview.png", "report.json", "trajectory.json"}));
+  EXPECT_EQ(files_in(out), (std::vector<std::string>{"drawing.gcode", "plan.svg", "planned_trajectory.json", "preview.png", "report.json", "trajectory.json"}));
   const auto report = nlohmann::json::parse(testing::slurp(out / "report.json"));
   const auto traj = nlohmann::json::parse(testing::slurp(out / "trajectory.json"));
+  const auto planned = nlohmann::json::parse(testing::slurp(out / "planned_trajectory.json"));
   EXPECT_GT(report["strokes"].get<int>(), 10);  // a real drawing (20 strokes since the pen-down joins)
   EXPECT_EQ(report["pen_lifts"], report["strokes"]);
   EXPECT_TRUE(report["limits"]["ok"].get<bool>());
   const auto& t = report["time_s"];
-  EXPECT_NEAR(t["total"].get<double>(), t["drawing"].get<double>() + t["travel"].get<double>() + t["lifts"].get<double>(), 1e-6);
-  // The reported time is the written trajectory's.
-  EXPECT_NEAR(t["total"].get<double>(), traj["samples"].back()[0].get<double>(), 1e-3);
-  EXPECT_EQ(report["trajectory_samples"].get<std::size_t>(), traj["samples"].size());
+  EXPECT_EQ(t["on_arm_clock"], "firmware");
+  EXPECT_EQ(report["trajectory_clock"], "firmware");
+  EXPECT_NEAR(t["planned"].get<double>(), t["planned_drawing"].get<double>() + t["planned_travel"].get<double>() + t["planned_lifts"].get<double>(), 1e-6);
+  // trajectory.json is the arm's motion and ends when the arm ends; the planner's own trajectory is
+  // planned_trajectory.json, and its time is time_s.planned.
+  EXPECT_NEAR(traj["samples"].back()[0].get<double>(), t["on_arm"].get<double>(), 0.01 * t["on_arm"].get<double>());
+  EXPECT_NEAR(t["planned"].get<double>(), planned["samples"].back()[0].get<double>(), 1e-3);
+  EXPECT_EQ(report["trajectory_samples"].get<std::size_t>(), planned["samples"].size());
+  EXPECT_TRUE(report["safety"]["arm_motion"]["ok"].get<bool>()) << report["safety"]["arm_motion"];
+  // The arm's motion reaches the G-code's waypoints: as many line ends as the planned trajectory has.
+  std::size_t arm_waypoints = 0, planned_waypoints = 0;
+  for (const auto& row : traj["samples"]) arm_waypoints += row[9].get<int>();
+  for (const auto& row : planned["samples"]) planned_waypoints += row[9].get<int>();
+  EXPECT_GE(arm_waypoints + 5, planned_waypoints);
+  EXPECT_GT(arm_waypoints, std::size_t(report["strokes"].get<int>()));
   EXPECT_GT(report["pen_down_mm"].get<double>(), 500);
   // The arm's time and the least it could take for these strokes in any order (robot/firmware_time_bound).
-  const double on_arm = t["firmware"].get<double>(), floor = t["on_arm_lower_bound"].get<double>();
+  const double on_arm = t["on_arm"].get<double>(), floor = t["on_arm_lower_bound"].get<double>();
   EXPECT_GT(floor, 0.5 * on_arm);
   EXPECT_LE(floor, on_arm);
   const auto& lb = report["firmware_estimate"]["lower_bound"];
@@ -116,8 +128,8 @@ TEST_F(PlanCommand, TrajectoryDetailBoundsTheTrajectoryFile) {
   bool all_waypoints = true;
   for (const auto& row : some["samples"]) all_waypoints = all_waypoints && row[9].get<int>() == 1;
   EXPECT_TRUE(all_waypoints);
-  EXPECT_NEAR(some["duration_s"].get<double>(), report["time_s"]["total"].get<double>(), 1e-3);
-  EXPECT_NEAR(some["samples"].back()[0].get<double>(), report["time_s"]["total"].get<double>(), 1e-3) << "the last point is the end";
+  EXPECT_NEAR(some["duration_s"].get<double>(), report["time_s"]["on_arm"].get<double>(), 1e-3);
+  EXPECT_NEAR(some["samples"].back()[0].get<double>(), report["time_s"]["on_arm"].get<double>(), 1e-3) << "the last point is the end";
   EXPECT_TRUE(fs::exists(sparse / "drawing.gcode"));
 
   const auto none = run_aisketch({"plan", sketch, "-o", full.string(), "--trajectory", "none", "--json", "-q"});
@@ -137,7 +149,7 @@ TEST_F(PlanCommand, ATimeBudgetDropsTheLeastImportantStrokesUntilTheDrawingFits)
   ASSERT_EQ(full.exit_code, 0) << full.err;
   const auto f = nlohmann::json::parse(full.out);
   EXPECT_FALSE(f.contains("time_budget"));
-  const double arm_s = f["time_s"].contains("firmware") ? f["time_s"]["firmware"].get<double>() : f["time_s"]["total"].get<double>();
+  const double arm_s = f["time_s"]["on_arm"].get<double>();
   for (const double share : {2.0, 0.6, 0.3}) {
     const double budget = share * arm_s;
     const auto r = run_aisketch({"plan", sketch, "-o", (dir / "budget").string(), "--time-budget", std::to_string(budget), "--json", "-q"});
@@ -146,8 +158,7 @@ TEST_F(PlanCommand, ATimeBudgetDropsTheLeastImportantStrokesUntilTheDrawingFits)
     const auto& b = j["time_budget"];
     EXPECT_TRUE(b["met"].get<bool>()) << b;
     EXPECT_LE(b["on_arm_s"].get<double>(), budget + 1e-6) << b;
-    EXPECT_NEAR(b["on_arm_s"].get<double>(), j["time_s"].contains("firmware") ? j["time_s"]["firmware"].get<double>() : j["time_s"]["total"].get<double>(),
-                1e-6)
+    EXPECT_NEAR(b["on_arm_s"].get<double>(), j["time_s"]["on_arm"].get<double>(), 1e-6)
         << "the budget holds for the time on the arm the report gives";
     EXPECT_EQ(b["strokes_kept"].get<int>(), j["strokes"].get<int>());
     if (share >= 1) EXPECT_EQ(b["strokes_dropped"].get<int>(), 0) << b;
@@ -249,7 +260,7 @@ TEST_F(PlanCommand, CleanupMergesDoubledLinesAndBridgesBrokenOnesAndSaysSo) {
   EXPECT_EQ(all["strokes"], 2);
   EXPECT_EQ(all["cleanup"]["strokes_before"], 4);
   EXPECT_EQ(all["cleanup"]["strokes_after"], 2);
-  EXPECT_LT(all["time_s"]["firmware"].get<double>(), none["time_s"]["firmware"].get<double>());
+  EXPECT_LT(all["time_s"]["on_arm"].get<double>(), none["time_s"]["on_arm"].get<double>());
   // The default on a plain sketch: bridged and fitted, not merged (an artist's close lines are meant).
   const auto automatic = plan("auto");
   EXPECT_EQ(automatic["cleanup"]["steps"], "bridge+fit");

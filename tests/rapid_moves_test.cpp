@@ -6,7 +6,7 @@
 #include <random>
 
 #include "kinematics/workcell.hpp"
-#include "robot/rapid_moves.hpp"
+#include "robot/firmware/rapid_moves.hpp"
 #include "tests/support/default_arm_fixture.hpp"
 
 namespace aisketch {

@@ -48,7 +48,7 @@ TEST(RobotModels, EachModelHasItsOwnConstants) {
   EXPECT_DOUBLE_EQ(v3.geometry.tool_height_mm, 74.43);
   EXPECT_DOUBLE_EQ(v3.limits.lower_arm[0], 0.0);
   EXPECT_DOUBLE_EQ(v3.limits.upper_arm[0], 0.0);
-  EXPECT_EQ(v3.gcode.dialect, "uarm_swift_pro_3");
+  EXPECT_EQ(v3.gcode.dialect, GcodeDialect::UarmSwiftPro3);
   const RobotProfile metal = load_robot_profile(profile_path("uarm_metal"));
   EXPECT_DOUBLE_EQ(metal.geometry.lower_arm_mm, 148.25);
   EXPECT_DOUBLE_EQ(metal.geometry.upper_arm_mm, 160.2);

@@ -9,8 +9,8 @@
 
 #include "core/input_error.hpp"
 #include "core/input_limits.hpp"
-#include "planning/svg_reader.hpp"
-#include "planning/xml_shape.hpp"
+#include "io/svg_reader.hpp"
+#include "io/xml_shape.hpp"
 
 namespace aisketch {
 namespace {

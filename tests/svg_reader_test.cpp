@@ -4,7 +4,7 @@
 #include <numbers>
 
 #include "core/input_error.hpp"
-#include "planning/svg_reader.hpp"
+#include "io/svg_reader.hpp"
 
 namespace aisketch {
 namespace {

@@ -8,9 +8,9 @@
 
 #include "kinematics/trajectory_limits.hpp"
 #include "kinematics/workcell.hpp"
-#include "robot/firmware_emulator.hpp"
-#include "robot/gcode_writer.hpp"
-#include "robot/uarm_driver.hpp"
+#include "robot/firmware/firmware_emulator.hpp"
+#include "robot/gcode/gcode_writer.hpp"
+#include "robot/driver/uarm_driver.hpp"
 #include "solvers/greedy_order.hpp"
 #include "solvers/optimal_timing.hpp"
 #include "tests/support/drawn_segments.hpp"

@@ -7,8 +7,8 @@
 
 #include "kinematics/trajectory_limits.hpp"
 #include "kinematics/workcell.hpp"
-#include "robot/feedrate.hpp"
-#include "robot/uarm_gcode.hpp"
+#include "robot/gcode/feedrate.hpp"
+#include "robot/gcode/uarm_gcode.hpp"
 #include "solvers/greedy_order.hpp"
 #include "solvers/trapezoid_timing.hpp"
 #include "tests/support/test_paths.hpp"

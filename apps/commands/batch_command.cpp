@@ -35,7 +35,8 @@ struct BatchArgs {
 nlohmann::json summary_of(const nlohmann::json& report) {
   nlohmann::json s;
   for (const char* k : {"strokes", "pen_lifts", "pen_down_mm"}) s[k] = report.value(k, nlohmann::json());
-  s["time_s/total"] = report["time_s"].value("total", 0.0);
+  s["time_s/on_arm"] = report["time_s"].value("on_arm", 0.0);
+  s["time_s/planned"] = report["time_s"].value("planned", 0.0);
   return s;
 }
 

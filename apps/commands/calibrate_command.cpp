@@ -20,9 +20,9 @@
 #include "io/json_fields.hpp"
 #include "kinematics/paper_plane.hpp"
 #include "kinematics/robot_profile.hpp"
-#include "robot/firmware_emulator.hpp"
-#include "robot/gcode_lines.hpp"
-#include "robot/uarm_driver.hpp"
+#include "robot/firmware/firmware_emulator.hpp"
+#include "robot/gcode/gcode_lines.hpp"
+#include "robot/driver/uarm_driver.hpp"
 
 namespace aisketch {
 
@@ -108,7 +108,7 @@ PaperPlaneFit measure_plane(UarmDriver& arm, const RobotProfile& profile, const 
 int run_calibrate(const CalibrateArgs& a) {
   const std::string base_path = resolve_robot_profile(a.robot);
   const RobotProfile base = load_robot_profile(base_path);
-  if (base.gcode.dialect != "uarm_swift_pro_4") throw InputError("calibrate drives firmware 4.x arms; the profile's dialect is " + base.gcode.dialect);
+  if (base.gcode.dialect != GcodeDialect::UarmSwiftPro4) throw InputError("calibrate drives firmware 4.x arms; the profile's dialect is " + gcode_dialect_name(base.gcode.dialect));
   const std::string out = a.out.empty() ? default_user_profile_path() : a.out;
   check_user_profile_path(out);  // before the arm moves
   json profile_json = read_json_file(base_path);

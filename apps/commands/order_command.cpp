@@ -12,8 +12,8 @@
 #include "apps/pipeline/output_dir.hpp"
 #include "io/json_fields.hpp"
 #include "core/input_error.hpp"
-#include "planning/svg_reader.hpp"
-#include "planning/svg_writer.hpp"
+#include "io/svg_reader.hpp"
+#include "io/svg_writer.hpp"
 #include "solvers/stroke_order.hpp"
 
 namespace aisketch {

@@ -15,10 +15,10 @@
 #include "apps/pipeline/exit_codes.hpp"
 #include "core/input_error.hpp"
 #include "core/input_limits.hpp"
-#include "robot/gcode_lines.hpp"
-#include "robot/gcode_precheck.hpp"
-#include "robot/firmware_emulator.hpp"
-#include "robot/uarm_driver.hpp"
+#include "robot/gcode/gcode_lines.hpp"
+#include "robot/gcode/gcode_precheck.hpp"
+#include "robot/firmware/firmware_emulator.hpp"
+#include "robot/driver/uarm_driver.hpp"
 
 namespace aisketch {
 
@@ -68,7 +68,7 @@ GcodeProgram read_checked_program(const std::string& file, const RobotProfile& p
 
 int run_send(const SendArgs& a) {
   const RobotProfile profile = load_robot_profile(resolve_robot_profile(a.robot));
-  if (profile.gcode.dialect != "uarm_swift_pro_4") throw InputError("send streams firmware 4.x G-code; the profile's dialect is " + profile.gcode.dialect);
+  if (profile.gcode.dialect != GcodeDialect::UarmSwiftPro4) throw InputError("send streams firmware 4.x G-code; the profile's dialect is " + gcode_dialect_name(profile.gcode.dialect));
   const GcodeProgram program = read_checked_program(a.file, profile);
 
   std::unique_ptr<FirmwareEmulator> emulator;

@@ -16,7 +16,7 @@
 #include "planning/fidelity.hpp"
 #include "core/input_error.hpp"
 #include "planning/raster_input.hpp"
-#include "planning/svg_writer.hpp"
+#include "io/svg_writer.hpp"
 #include "apps/pipeline/plan_flags.hpp"
 #include "apps/pipeline/plan_pipeline.hpp"
 #include "apps/pipeline/plan_report.hpp"

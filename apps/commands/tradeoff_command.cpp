@@ -13,7 +13,7 @@
 #include "apps/commands/command_guard.hpp"
 #include "apps/corpus/corpus_inputs.hpp"
 #include "apps/pipeline/exit_codes.hpp"
-#include "core/gnuplot_plot.hpp"
+#include "io/gnuplot_plot.hpp"
 #include "apps/corpus/job_runner.hpp"
 #include "apps/corpus/plan_variants.hpp"
 #include "core/input_error.hpp"
@@ -169,7 +169,7 @@ int run_tradeoff(const TradeoffArgs& a) {
   std::ofstream(fs::path(a.outdir) / "results.csv") << rows_to_csv(rows);
 
   // The arm's time: the firmware's, where the profile's dialect has a firmware model, else the planned one.
-  auto drawing_time = [](const nlohmann::json& r) { return r.contains("time_s/firmware") ? r["time_s/firmware"].get<double>() : r["time_s/total"].get<double>(); };
+  auto drawing_time = [](const nlohmann::json& r) { return r["time_s/on_arm"].get<double>(); };
   std::vector<std::pair<double, double>> corpus, all;
   for (const std::string& l : labels) {
     std::vector<double> t, f;

@@ -1,6 +1,6 @@
 #include "apps/corpus/bench_summary.hpp"
 
-#include "core/gnuplot_plot.hpp"
+#include "io/gnuplot_plot.hpp"
 
 #include <unistd.h>
 
@@ -71,22 +71,26 @@ std::string summary_markdown(const std::vector<nlohmann::json>& rows, const std:
   std::set<std::string> inputs;
   for (const auto& r : rows) inputs.insert(r.value("input", ""));
   md << "# Bench summary\n\nMeasured on " << machine_line() << ".\n\n" << inputs.size() << " inputs × " << variants.size() << " variants; times in seconds of the written trajectory; ratios are "
-     << "computed per input against `" << baseline << "`, then summarized.\n\n";
-  md << "| variant | ok | failed | total s (median) | p10 | p90 | drawing s | travel s | lifts s | strokes | firmware s | vs " << baseline
-     << " (median) | p10 | p90 | runtime ms (median) | peak MB (max) |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+     << "computed per input against `" << baseline << "`, then summarized. \"On the arm\" is the arm's time (report.json `time_s.on_arm`: the firmware "
+     << "4.10 model for firmware 4.x profiles, else the planned time); \"planned\" is the planner's own model of the trajectory (`time_s.planned`).\n\n";
+  md << "| variant | ok | failed | on the arm s (median) | p10 | p90 | on the arm vs " << baseline << " (median) | planned s (median) | p10 | p90 | planned drawing s | travel s | lifts s | strokes | planned vs " << baseline
+     << " (median) | p10 | p90 | runtime ms (median) | peak MB (max) |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const std::string& v : variants) {
     int ok = 0, failed = 0;
     for (const auto& r : rows) {
       if (r.value("variant", "") != v) continue;
       (r.value("ok", false) ? ok : failed)++;
     }
-    const auto total = values_of(rows, v, "time_s/total");
-    const RatioStats ratio = per_input_ratio(rows, v, baseline);
+    const auto total = values_of(rows, v, "time_s/planned");
+    const auto on_arm = values_of(rows, v, "time_s/on_arm");
+    const RatioStats ratio = per_input_ratio(rows, v, baseline, "time_s/planned");
+    const RatioStats arm_ratio = per_input_ratio(rows, v, baseline, "time_s/on_arm");
     const auto mem = values_of(rows, v, "peak_rss_mb");
-    md << "| " << v << " | " << ok << " | " << failed << " | " << fixed(quantile(total, 0.5), 1) << " | " << fixed(quantile(total, 0.1), 1) << " | "
-       << fixed(quantile(total, 0.9), 1) << " | " << fixed(quantile(values_of(rows, v, "time_s/drawing"), 0.5), 1) << " | "
-       << fixed(quantile(values_of(rows, v, "time_s/travel"), 0.5), 1) << " | " << fixed(quantile(values_of(rows, v, "time_s/lifts"), 0.5), 1) << " | "
-       << fixed(quantile(values_of(rows, v, "strokes"), 0.5), 0) << " | " << fixed(quantile(values_of(rows, v, "time_s/firmware"), 0.5), 1) << " | "
+    md << "| " << v << " | " << ok << " | " << failed << " | " << fixed(quantile(on_arm, 0.5), 1) << " | " << fixed(quantile(on_arm, 0.1), 1) << " | "
+       << fixed(quantile(on_arm, 0.9), 1) << " | " << fixed(arm_ratio.median, 3) << " | " << fixed(quantile(total, 0.5), 1) << " | " << fixed(quantile(total, 0.1), 1) << " | "
+       << fixed(quantile(total, 0.9), 1) << " | " << fixed(quantile(values_of(rows, v, "time_s/planned_drawing"), 0.5), 1) << " | "
+       << fixed(quantile(values_of(rows, v, "time_s/planned_travel"), 0.5), 1) << " | " << fixed(quantile(values_of(rows, v, "time_s/planned_lifts"), 0.5), 1) << " | "
+       << fixed(quantile(values_of(rows, v, "strokes"), 0.5), 0) << " | "
        << fixed(ratio.median, 3) << " | " << fixed(ratio.p10, 3) << " | " << fixed(ratio.p90, 3) << " | "
        << fixed(quantile(values_of(rows, v, "runtime_ms/total"), 0.5), 0) << " | " << fixed(mem.empty() ? 0.0 : *std::max_element(mem.begin(), mem.end()), 0)
        << " |\n";
@@ -144,14 +148,14 @@ void write_bench_plots(const std::filesystem::path& dir, const std::vector<nlohm
     std::ostringstream csv;
     csv << "# index,variant,p10_s,p25_s,median_s,p75_s,p90_s\n";
     for (std::size_t i = 0; i < variants.size(); ++i) {
-      const auto v = values_of(rows, variants[i], "time_s/total");
+      const auto v = values_of(rows, variants[i], "time_s/on_arm");
       if (v.empty()) continue;
       csv << i + 1 << "," << csv_text(variants[i]) << "," << quantile(v, 0.1) << "," << quantile(v, 0.25) << "," << quantile(v, 0.5) << ","
           << quantile(v, 0.75) << "," << quantile(v, 0.9) << "\n";
     }
     write("boxplot_total.csv", csv.str());
     render_gnuplot(dir / "boxplot_total",
-                   "set title 'Planned drawing time per input'\n"
+                   "set title 'Drawing time on the arm per input'\n"
                    "set xlabel 'planner variant'\nset ylabel 'drawing time (s)'\n"
                    "set grid ytics\nset yrange [0:*]\nset xrange [0.4:" + std::to_string(variants.size()) + ".6]\n"
                    "set boxwidth 0.45\nset style fill empty\nset key top right\n"
@@ -165,7 +169,7 @@ void write_bench_plots(const std::filesystem::path& dir, const std::vector<nlohm
     csv << "# variant,drawing_s,travel_s,lifts_s (medians)\n";
     for (const auto& v : variants) {
       csv << csv_text(v);
-      for (const char* part : {"time_s/drawing", "time_s/travel", "time_s/lifts"}) csv << "," << quantile(values_of(rows, v, part), 0.5);
+      for (const char* part : {"time_s/planned_drawing", "time_s/planned_travel", "time_s/planned_lifts"}) csv << "," << quantile(values_of(rows, v, part), 0.5);
       csv << "\n";
     }
     write("breakdown.csv", csv.str());

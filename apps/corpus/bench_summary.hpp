@@ -18,7 +18,7 @@ struct RatioStats {
 
 // time(variant) / time(baseline) per input, over the inputs both planned; `metric` is a row field.
 RatioStats per_input_ratio(const std::vector<nlohmann::json>& rows, const std::string& variant, const std::string& baseline,
-                           const std::string& metric = "time_s/total");
+                           const std::string& metric = "time_s/on_arm");
 
 double quantile(std::vector<double> values, double q);
 

@@ -8,7 +8,7 @@
 #include "apps/pipeline/plan_report.hpp"
 #include "apps/pipeline/portrait_outputs.hpp"
 #include "core/input_error.hpp"
-#include "robot/gcode_writer.hpp"
+#include "robot/gcode/gcode_writer.hpp"
 
 namespace aisketch {
 
@@ -78,7 +78,7 @@ nlohmann::json plan_row(const InputFile& input, InputKind kind, const Variant& v
   if (!vision.is_null()) report["vision"] = vision;
   nlohmann::json row = {{"input", input.id}, {"variant", variant.label}, {"ok", o.limit_issues.empty() && o.safety.ok()}};
   const nlohmann::json flat = report.flatten();
-  for (const auto& [k, v] : flat.items()) row[k.substr(1)] = v;  // "/time_s/total" → "time_s/total"
+  for (const auto& [k, v] : flat.items()) row[k.substr(1)] = v;  // "/time_s/on_arm" → "time_s/on_arm"
   row["wall_ms"] = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
   return row;
 }

@@ -59,8 +59,8 @@ cv::Mat overview_figure(const std::vector<OverviewPanel>& panels, int panel_heig
 std::string arm_time_caption(const nlohmann::json& report) {
   char buf[96];
   const auto& t = report.at("time_s");
-  if (t.contains("firmware")) std::snprintf(buf, sizeof buf, "drawing: %.1f s on the arm (firmware 4.10)", t["firmware"].get<double>());
-  else std::snprintf(buf, sizeof buf, "drawing: %.1f s planned", t.at("total").get<double>());
+  if (t.value("on_arm_clock", "") == "firmware") std::snprintf(buf, sizeof buf, "drawing: %.1f s on the arm (firmware 4.10)", t.at("on_arm").get<double>());
+  else std::snprintf(buf, sizeof buf, "drawing: %.1f s planned", t.at("planned").get<double>());
   return buf;
 }
 

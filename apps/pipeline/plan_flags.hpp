@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <string>
 
-#include "robot/trajectory_json.hpp"
+#include "robot/motion/trajectory_json.hpp"
 #include <utility>
 #include <vector>
 

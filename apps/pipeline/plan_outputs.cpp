@@ -13,22 +13,27 @@
 #include "kinematics/workcell.hpp"
 #include "planning/stroke_renderer.hpp"
 #include "io/png_codec.hpp"
-#include "planning/svg_writer.hpp"
-#include "robot/trajectory_json.hpp"
-#include "robot/firmware_time_bound.hpp"
-#include "robot/firmware_time_estimator.hpp"
-#include "robot/gcode_writer.hpp"
+#include "io/svg_writer.hpp"
+#include "robot/motion/trajectory_json.hpp"
+#include "robot/firmware/arm_motion.hpp"
+#include "robot/firmware/firmware_time_bound.hpp"
+#include "robot/motion/safety_check.hpp"
+#include "robot/firmware/firmware_time_estimator.hpp"
+#include "robot/gcode/gcode_writer.hpp"
 
 namespace aisketch {
 
 std::string png_bytes(const cv::Mat& img) { return encode_png(img); }
 
-nlohmann::json firmware_estimate_report(const std::string& gcode, const Trajectory& trajectory, const RobotProfile& profile, const Plan* plan) {
-  if (profile.gcode.dialect != "uarm_swift_pro_4") return {{"modelled", false}, {"why", "the firmware model covers uarm_swift_pro_4 only"}};
+nlohmann::json firmware_estimate_report(const std::string& gcode, const Trajectory& trajectory, const RobotProfile& profile, const Plan* plan,
+                                        Trajectory* arm_motion, double period_s) {
+  if (profile.gcode.dialect != GcodeDialect::UarmSwiftPro4) return {{"modelled", false}, {"why", "the firmware model covers uarm_swift_pro_4 only"}};
   FirmwareModel board;
   board.cpu = FirmwareCpu::avr();
+  board.record_blocks = arm_motion != nullptr;
   auto ideal_run = std::async(std::launch::async, [&] { return estimate_firmware_time(gcode, profile, FirmwareModel{}); });
   const FirmwareEstimate est = estimate_firmware_time(gcode, profile, board);
+  if (arm_motion) *arm_motion = sample_arm_motion(est, profile, board, period_s);
   std::optional<FirmwareTimeBound> bound;
   const auto bound_t0 = std::chrono::steady_clock::now();
   if (plan) bound = firmware_time_bound(*plan, gcode, profile);
@@ -92,7 +97,8 @@ nlohmann::json firmware_estimate_report(const std::string& gcode, const Trajecto
 
 void set_time_on_arm(nlohmann::json& report, const nlohmann::json& firmware) {
   if (!firmware.value("modelled", false)) return;
-  report["time_s"]["firmware"] = firmware["firmware_s"];
+  report["time_s"]["on_arm"] = firmware["firmware_s"];
+  report["time_s"]["on_arm_clock"] = "firmware";
   if (firmware.contains("lower_bound")) report["time_s"]["on_arm_lower_bound"] = firmware["lower_bound"]["total_s"];
 }
 
@@ -106,12 +112,15 @@ PlanFiles write_plan_outputs(OutputDir& out, const PlanOptions& options, PlanOut
   struct Written {
     std::string gcode;
     nlohmann::json firmware;
+    Trajectory arm;  // the arm's motion (firmware 4.x profiles); empty otherwise
+    SafetyReport arm_safety;
   };
   std::future<Written> written;
   if (files.within_limits) {
     written = std::async(std::launch::async, [&] {
       Written w{o.gcode.empty() ? trajectory_to_gcode(o.trajectory, options.profile) : o.gcode, {}};
-      w.firmware = firmware_estimate_report(w.gcode, o.trajectory, options.profile, &o.plan);
+      w.firmware = firmware_estimate_report(w.gcode, o.trajectory, options.profile, &o.plan, &w.arm, options.sample_period_s);
+      if (!w.arm.samples.empty()) w.arm_safety = check_trajectory_safety(w.arm, options.profile, arm_motion_safety_options());
       return w;
     });
   }
@@ -119,15 +128,40 @@ PlanFiles write_plan_outputs(OutputDir& out, const PlanOptions& options, PlanOut
   files.preview = render_plan_preview(o.plan, W, H, options.profile.pen_width_mm, preview_px_per_mm);
   out.write("preview.png", png_bytes(files.preview));
   nlohmann::json firmware;
+  std::optional<SafetyReport> arm_safety;
+  Written w;
   if (files.within_limits) {
-    if (options.trajectory == TrajectoryDetail::none) out.discard("trajectory.json");
-    else out.write_with("trajectory.json", [&](std::ostream& os) { write_trajectory_json(os, o.trajectory, options.profile.name, options.trajectory); });
-    Written w = written.get();
+    w = written.get();
+    if (!w.arm.samples.empty()) arm_safety = w.arm_safety;
+    if (!w.arm.samples.empty() && !w.arm_safety.ok()) {
+      // The arm's own motion (its G0s' joint-space paths included) fails where the plan did not:
+      // nothing is written for the arm, and the plan's check reports it.
+      for (SafetyViolation v : w.arm_safety.first) {
+        v.what = "the arm's motion: " + v.what;
+        if (o.safety.first.size() < 10) o.safety.first.push_back(v);
+      }
+      o.safety.violations += w.arm_safety.violations;
+      files.within_limits = false;
+    }
+  }
+  if (files.within_limits) {
+    // trajectory.json is the motion the arm makes where the firmware model has it; the planner's own
+    // trajectory is then planned_trajectory.json.
+    const bool arm = !w.arm.samples.empty();
+    if (options.trajectory == TrajectoryDetail::none) {
+      out.discard("trajectory.json");
+      out.discard("planned_trajectory.json");
+    } else {
+      out.write_with("trajectory.json", [&](std::ostream& os) { write_trajectory_json(os, arm ? w.arm : o.trajectory, options.profile.name, options.trajectory); });
+      if (arm) out.write_with("planned_trajectory.json", [&](std::ostream& os) { write_trajectory_json(os, o.trajectory, options.profile.name, options.trajectory); });
+      else out.discard("planned_trajectory.json");
+    }
     out.write("drawing.gcode", w.gcode);
     firmware = std::move(w.firmware);
   } else {
     out.discard("drawing.gcode");
     out.discard("trajectory.json");
+    out.discard("planned_trajectory.json");
   }
   o.runtime_ms.emplace_back("write", std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
   files.report = make_plan_report(options, o);
@@ -137,7 +171,12 @@ PlanFiles write_plan_outputs(OutputDir& out, const PlanOptions& options, PlanOut
   }
   nlohmann::json outputs = files.within_limits ? nlohmann::json{"plan.svg", "drawing.gcode", "preview.png", "report.json"}
                                                : nlohmann::json{"plan.svg", "preview.png", "report.json"};
-  if (files.within_limits && options.trajectory != TrajectoryDetail::none) outputs.push_back("trajectory.json");
+  if (files.within_limits && options.trajectory != TrajectoryDetail::none) {
+    outputs.push_back("trajectory.json");
+    if (arm_safety && options.profile.gcode.dialect == GcodeDialect::UarmSwiftPro4) outputs.push_back("planned_trajectory.json");
+  }
+  files.report["trajectory_clock"] = arm_safety ? "firmware" : "planned";
+  if (arm_safety) files.report["safety"]["arm_motion"] = safety_report_json(*arm_safety);
   for (const auto& [key, value] : extra.items()) {
     if (key == "outputs") {
       for (const auto& name : value) outputs.push_back(name);
@@ -169,9 +208,10 @@ std::string plan_summary_line(const nlohmann::json& report) {
   const auto& t = report["time_s"];
   std::ostringstream os;
   os << "planned " << report["strokes"] << " strokes, ";
-  if (t.contains("firmware")) os << t["firmware"].get<double>() << " s on the arm (firmware 4.10 model); plan ";
-  os << t["total"].get<double>() << " s (drawing " << t["drawing"].get<double>() << " s, travel "
-     << t["travel"].get<double>() << " s, lifts " << t["lifts"].get<double>() << " s)";
+  if (t.value("on_arm_clock", "") == "firmware") os << t["on_arm"].get<double>() << " s on the arm (firmware 4.10 model); planned ";
+  else os << "no firmware model for this profile: planned ";
+  os << t["planned"].get<double>() << " s (drawing " << t["planned_drawing"].get<double>() << " s, travel "
+     << t["planned_travel"].get<double>() << " s, lifts " << t["planned_lifts"].get<double>() << " s)";
   if (report.contains("time_budget")) {
     const auto& b = report["time_budget"];
     os << "; time budget " << b["budget_s"].get<double>() << " s: " << b["strokes_dropped"] << " of "

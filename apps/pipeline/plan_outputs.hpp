@@ -28,10 +28,13 @@ PlanFiles write_plan_outputs(OutputDir& out, const PlanOptions& options, PlanOut
 // report.json's "firmware_estimate": the firmware 4.x model's time for the written G-code against the
 // planned time, with the lines where the firmware is predicted to take longest beyond the plan, and,
 // given the plan, "lower_bound": the least time firmware 4.10 can take for its strokes in any order
-// (robot/firmware_time_bound.hpp), its parts and the estimate's ratio to it.
-nlohmann::json firmware_estimate_report(const std::string& gcode, const Trajectory& trajectory, const RobotProfile& profile, const Plan* plan = nullptr);
+// (robot/firmware/firmware_time_bound.hpp), its parts and the estimate's ratio to it.
+// arm_motion, when given and the profile has a firmware model: the arm's motion sampled from the same
+// run (robot/firmware/arm_motion.hpp) every period_s seconds.
+nlohmann::json firmware_estimate_report(const std::string& gcode, const Trajectory& trajectory, const RobotProfile& profile, const Plan* plan = nullptr,
+                                        Trajectory* arm_motion = nullptr, double period_s = 0.02);
 
-// report.json's time_s.firmware and time_s.on_arm_lower_bound from a firmware_estimate_report.
+// report.json's time_s.on_arm (on_arm_clock "firmware") and time_s.on_arm_lower_bound from a firmware_estimate_report.
 void set_time_on_arm(nlohmann::json& report, const nlohmann::json& firmware);
 
 // exit_code::ok within limits; otherwise prints the first violation to stderr and returns outside_limits.

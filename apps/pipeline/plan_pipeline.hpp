@@ -24,8 +24,8 @@
 #include "planning/pen_up_router.hpp"
 #include "planning/stroke_cleanup.hpp"
 #include "planning/stroke_extractor.hpp"
-#include "robot/safety_check.hpp"
-#include "robot/trajectory_json.hpp"
+#include "robot/motion/safety_check.hpp"
+#include "robot/motion/trajectory_json.hpp"
 #include "solvers/stroke_order.hpp"
 #include "solvers/timing_mode.hpp"
 

@@ -1,7 +1,8 @@
 #include "apps/pipeline/plan_report.hpp"
 
 #include "kinematics/uarm_kinematics.hpp"
-#include "robot/firmware_pen_up_cost.hpp"
+#include "robot/firmware/firmware_pen_up_cost.hpp"
+#include "robot/motion/safety_check.hpp"
 
 namespace aisketch {
 
@@ -45,11 +46,7 @@ nlohmann::json make_plan_report(const PlanOptions& options, const PlanOutcome& o
     const LimitIssue& f = o.limit_issues.front();
     limits["first"] = {{"t_s", f.t}, {"tool_mm", {f.tool_mm.x(), f.tool_mm.y(), f.tool_mm.z()}}, {"violation", to_string(f.violation)}};
   }
-  json safety = {{"ok", o.safety.ok()}, {"points_checked", o.safety.points_checked}, {"violations", o.safety.violations}};
-  if (!o.safety.first.empty()) {
-    const SafetyViolation& v = o.safety.first.front();
-    safety["first"] = {{"t_s", v.t}, {"what", v.what}, {"joint", v.joint}, {"value", v.value}, {"limit", v.limit}, {"text", v.describe()}};
-  }
+  const json safety = safety_report_json(o.safety);
   json report = {
       {"input", options.input},
       {"input_kind", to_string(o.format)},
@@ -85,7 +82,15 @@ nlohmann::json make_plan_report(const PlanOptions& options, const PlanOutcome& o
       {"pen_lifts", lifts},
       {"pen_down_mm", down_mm},
       {"pen_up_mm", up_mm},
-      {"time_s", {{"total", o.trajectory.duration()}, {"drawing", t.draw}, {"travel", t.travel}, {"lifts", t.lift}}},
+      // The arm's time is the planner's own until write_plan_outputs has the firmware model's
+      // (set_time_on_arm); on_arm_clock says which it is.
+      {"time_s",
+       {{"on_arm", o.trajectory.duration()},
+        {"on_arm_clock", "planned"},
+        {"planned", o.trajectory.duration()},
+        {"planned_drawing", t.draw},
+        {"planned_travel", t.travel},
+        {"planned_lifts", t.lift}}},
       {"trajectory_samples", samples.size()},
       {"limits", limits},
       {"safety", safety},

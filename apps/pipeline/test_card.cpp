@@ -6,7 +6,7 @@
 
 #include "apps/pipeline/plan_pipeline.hpp"
 #include "kinematics/workcell.hpp"
-#include "robot/gcode_writer.hpp"
+#include "robot/gcode/gcode_writer.hpp"
 
 namespace aisketch {
 
@@ -58,7 +58,7 @@ RobotProfile test_card_row_profile(const RobotProfile& profile, const TestCardRo
 }
 
 std::string test_card_gcode(const RobotProfile& profile, const std::vector<TestCardRow>& rows, double* board_after) {
-  if (profile.gcode.dialect != "uarm_swift_pro_4") throw std::invalid_argument("the test card is drawn by firmware 4.x arms only");
+  if (profile.gcode.dialect != GcodeDialect::UarmSwiftPro4) throw std::invalid_argument("the test card is drawn by firmware 4.x arms only");
   std::string gcode;
   double board = profile.firmware_settings.board_g0_accel_or_fresh();
   for (std::size_t k = 0; k < rows.size(); ++k) {

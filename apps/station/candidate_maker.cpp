@@ -10,8 +10,8 @@
 #include "core/input_limits.hpp"
 #include "kinematics/workcell.hpp"
 #include "planning/stroke_renderer.hpp"
-#include "robot/firmware_time_estimator.hpp"
-#include "robot/gcode_writer.hpp"
+#include "robot/firmware/firmware_time_estimator.hpp"
+#include "robot/gcode/gcode_writer.hpp"
 
 namespace aisketch {
 

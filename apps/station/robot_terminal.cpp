@@ -36,7 +36,7 @@ struct RobotTerminal::Impl {
 
   Impl(TerminalOptions options, std::function<void(const TerminalEvent&)> cb)
       : o(std::move(options)), on_event(std::move(cb)), profile(load_robot_profile(resolve_robot_profile(o.profile))), client(o.server) {
-    if (profile.gcode.dialect != "uarm_swift_pro_4") throw InputError("the terminal streams firmware 4.x G-code; profile '" + o.profile + "' uses " + profile.gcode.dialect);
+    if (profile.gcode.dialect != GcodeDialect::UarmSwiftPro4) throw InputError("the terminal streams firmware 4.x G-code; profile '" + o.profile + "' uses " + gcode_dialect_name(profile.gcode.dialect));
     client.set_connection_timeout(3, 0);
     client.set_bearer_token_auth(o.token.c_str());
     client.set_read_timeout(10, 0);

@@ -10,8 +10,8 @@
 #include <string>
 
 #include "apps/pipeline/data_paths.hpp"
-#include "robot/firmware_emulator.hpp"
-#include "robot/uarm_driver.hpp"
+#include "robot/firmware/firmware_emulator.hpp"
+#include "robot/driver/uarm_driver.hpp"
 
 namespace aisketch {
 

@@ -26,7 +26,7 @@ pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 set(SANITIZE -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g -O1)
 
 file(GLOB KINEMATICS_SOURCES ${ROOT}/kinematics/*.cpp ${ROOT}/io/json_fields.cpp)
-file(GLOB ROBOT_SOURCES ${ROOT}/robot/*.cpp)
+file(GLOB_RECURSE ROBOT_SOURCES ${ROOT}/robot/*.cpp)
 # The image reader: PNG and JPEG through libpng and libjpeg, the rest through OpenCV's imgcodecs (dlopen).
 set(IMAGE_SOURCES ${ROOT}/io/image_file.cpp ${ROOT}/io/png_codec.cpp ${ROOT}/io/jpeg_codec.cpp ${ROOT}/io/opencv_decoder.cpp)
 set(IMAGE_LIBS opencv_core opencv_imgproc PNG::PNG JPEG::JPEG ${CMAKE_DL_LIBS})
@@ -41,7 +41,7 @@ function(aisketch_fuzzer name)
   target_link_libraries(${name} PRIVATE Eigen3::Eigen ${F_LIBS})
 endfunction()
 
-aisketch_fuzzer(fuzz_svg_reader SOURCES ${ROOT}/planning/svg_reader.cpp ${ROOT}/planning/xml_shape.cpp LIBS Boost::headers opencv_core)
+aisketch_fuzzer(fuzz_svg_reader SOURCES ${ROOT}/io/svg_reader.cpp ${ROOT}/io/xml_shape.cpp LIBS Boost::headers opencv_core)
 aisketch_fuzzer(fuzz_image_decode SOURCES ${IMAGE_SOURCES} LIBS ${IMAGE_LIBS})
 aisketch_fuzzer(fuzz_gcode_parser SOURCES ${ROBOT_SOURCES} ${KINEMATICS_SOURCES} LIBS nlohmann_json::nlohmann_json fcl opencv_core Threads::Threads util)
 aisketch_fuzzer(fuzz_safetensors SOURCES ${ROOT}/vision/safetensors_reader.cpp LIBS nlohmann_json::nlohmann_json)

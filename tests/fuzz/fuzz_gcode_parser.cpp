@@ -7,9 +7,9 @@
 #include <vector>
 
 #include "kinematics/robot_profile.hpp"
-#include "robot/gcode_parser.hpp"
-#include "robot/gcode_precheck.hpp"
-#include "robot/uarm_driver.hpp"
+#include "robot/gcode/gcode_parser.hpp"
+#include "robot/gcode/gcode_precheck.hpp"
+#include "robot/driver/uarm_driver.hpp"
 
 namespace {
 const std::vector<aisketch::RobotProfile>& profiles() {
@@ -18,7 +18,7 @@ const std::vector<aisketch::RobotProfile>& profiles() {
     for (const char* name : {"uarm_swift_pro_v4", "uarm_swift_pro_v3"})
       v.push_back(aisketch::load_robot_profile(std::string(AISKETCH_FUZZ_DATA_DIR) + "/robots/" + name + ".json"));
     v.push_back(v.front());
-    v.back().gcode.dialect = "grbl";
+    v.back().gcode.dialect = aisketch::GcodeDialect::Grbl;
     return v;
   }();
   return p;

@@ -5,7 +5,7 @@
 #include <string>
 
 #include "core/input_error.hpp"
-#include "planning/svg_reader.hpp"
+#include "io/svg_reader.hpp"
 
 // scripts/fuzz builds this as libFuzzer's entry point; ctest's replay (FuzzRegressions) gives it a
 // name of its own.

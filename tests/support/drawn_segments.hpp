@@ -8,8 +8,8 @@
 #include <utility>
 #include <vector>
 
-#include "robot/firmware_emulator.hpp"
-#include "robot/uarm_driver.hpp"
+#include "robot/firmware/firmware_emulator.hpp"
+#include "robot/driver/uarm_driver.hpp"
 
 namespace aisketch::testing {
 

@@ -5,7 +5,7 @@
 #include <limits>
 #include <sstream>
 
-#include "core/gnuplot_plot.hpp"
+#include "io/gnuplot_plot.hpp"
 
 namespace aisketch {
 

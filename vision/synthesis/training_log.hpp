@@ -1,6 +1,6 @@
 // A trainer's loss log: one CSV row per logged step (appended, so a resumed run continues the file)
 // and a plot of every column against the step, on a log scale, drawn by gnuplot (loss.gp beside the
-// CSV renders loss.png and loss.svg; see core/gnuplot_plot.hpp).
+// CSV renders loss.png and loss.svg; see io/gnuplot_plot.hpp).
 #pragma once
 
 #include <filesystem>
