@@ -53,7 +53,8 @@ Run plan_once(PlanOptions options, CleanupMode mode) {
   options.measure_fidelity = true;
   const PlanOutcome o = run_plan_pipeline(options);
   Run r;
-  r.on_arm_s = seconds_on_board(trajectory_to_gcode(o.trajectory, options.profile), options.profile).value_or(o.trajectory.duration());
+  r.on_arm_s = seconds_on_board(trajectory_to_gcode(o.trajectory, options.profile), options.profile)
+                   .value_or(o.trajectory.duration());
   r.f = o.fidelity ? o.fidelity->f_score : 0.0;
   r.strokes = int(o.plan.strokes.size());
   for (const Stroke& s : o.plan.strokes) r.pen_down_mm += s.length();
@@ -64,7 +65,8 @@ Run plan_once(PlanOptions options, CleanupMode mode) {
   return r;
 }
 
-std::vector<double> values(const std::vector<Input>& inputs, bool held, CleanupMode mode, double Run::*field, bool relative) {
+std::vector<double> values(const std::vector<Input>& inputs, bool held, CleanupMode mode, double Run::*field,
+                           bool relative) {
   std::vector<double> v;
   for (const Input& in : inputs) {
     if (in.held_out != held) continue;
@@ -79,30 +81,38 @@ std::vector<double> values(const std::vector<Input>& inputs, bool held, CleanupM
   return v;
 }
 
-std::vector<double> counts(const std::vector<Input>& inputs, bool held, CleanupMode mode, int Run::*field, bool relative) {
+std::vector<double> counts(const std::vector<Input>& inputs, bool held, CleanupMode mode, int Run::*field,
+                           bool relative) {
   std::vector<double> v;
   for (const Input& in : inputs) {
     if (in.held_out != held) continue;
     const double base = in.runs.at(CleanupMode::None).*field, x = in.runs.at(mode).*field;
-    if (!relative) v.push_back(x);
-    else if (base > 0) v.push_back(x / base);
+    if (!relative)
+      v.push_back(x);
+    else if (base > 0)
+      v.push_back(x / base);
   }
   return v;
 }
 
 void table(std::ostringstream& md, const std::vector<Input>& inputs, const std::vector<CleanupMode>& modes) {
-  md << "| clean-up | split | inputs | on the arm s | × none | F | strokes | × none | pen-down × none | merges | bridges | clean-up ms |\n"
+  md << "| clean-up | split | inputs | on the arm s | × none | F | strokes | × none | pen-down × none | merges | "
+        "bridges | clean-up ms |\n"
         "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const CleanupMode m : modes)
     for (const bool held : {false, true}) {
       const auto n = values(inputs, held, m, &Run::on_arm_s, false).size();
       if (n == 0) continue;
       md << "| " << to_string(m) << " | " << (held ? "held out" : "tuning") << " | " << n << " | "
-         << fmt(median(values(inputs, held, m, &Run::on_arm_s, false))) << " | " << fmt(median(values(inputs, held, m, &Run::on_arm_s, true)), 3) << " | "
-         << fmt(median(values(inputs, held, m, &Run::f, false)), 3) << " | " << fmt(median(counts(inputs, held, m, &Run::strokes, false)), 0) << " | "
-         << fmt(median(counts(inputs, held, m, &Run::strokes, true)), 3) << " | " << fmt(median(values(inputs, held, m, &Run::pen_down_mm, true)), 3)
-         << " | " << fmt(median(counts(inputs, held, m, &Run::merges, false)), 0) << " | " << fmt(median(counts(inputs, held, m, &Run::bridges, false)), 0)
-         << " | " << fmt(median(values(inputs, held, m, &Run::cleanup_ms, false)), 1) << " |\n";
+         << fmt(median(values(inputs, held, m, &Run::on_arm_s, false))) << " | "
+         << fmt(median(values(inputs, held, m, &Run::on_arm_s, true)), 3) << " | "
+         << fmt(median(values(inputs, held, m, &Run::f, false)), 3) << " | "
+         << fmt(median(counts(inputs, held, m, &Run::strokes, false)), 0) << " | "
+         << fmt(median(counts(inputs, held, m, &Run::strokes, true)), 3) << " | "
+         << fmt(median(values(inputs, held, m, &Run::pen_down_mm, true)), 3) << " | "
+         << fmt(median(counts(inputs, held, m, &Run::merges, false)), 0) << " | "
+         << fmt(median(counts(inputs, held, m, &Run::bridges, false)), 0) << " | "
+         << fmt(median(values(inputs, held, m, &Run::cleanup_ms, false)), 1) << " |\n";
     }
   md << "\n";
 }
@@ -112,8 +122,9 @@ json inputs_json(const std::vector<Input>& inputs) {
   for (const Input& in : inputs) {
     json runs = json::object();
     for (const auto& [m, r] : in.runs)
-      runs[to_string(m)] = {{"on_arm_s", r.on_arm_s}, {"f", r.f},         {"strokes", r.strokes},       {"pen_down_mm", r.pen_down_mm},
-                            {"merges", r.merges},     {"bridges", r.bridges}, {"cleanup_ms", r.cleanup_ms}};
+      runs[to_string(m)] = {{"on_arm_s", r.on_arm_s},       {"f", r.f},           {"strokes", r.strokes},
+                            {"pen_down_mm", r.pen_down_mm}, {"merges", r.merges}, {"bridges", r.bridges},
+                            {"cleanup_ms", r.cleanup_ms}};
     a.push_back({{"name", in.name}, {"held_out", in.held_out}, {"runs", runs}});
   }
   return a;
@@ -134,7 +145,9 @@ int main(int argc, char** argv) {
   app.add_option("--cache", cache, "Keep our portraits' sketches in this folder and reuse them");
   app.add_option("--set", settings, "key=value planner settings, as `bench --set`");
   app.add_flag("--no-paper", skip_paper, "Only our portraits");
-  app.add_option("--modes", mode_names, "Clean-up modes to compare (none is always run: the ratios are against it)")->delimiter(',')->capture_default_str();
+  app.add_option("--modes", mode_names, "Clean-up modes to compare (none is always run: the ratios are against it)")
+      ->delimiter(',')
+      ->capture_default_str();
   app.add_option("--out", out, "Write cleanup.md and cleanup.json into this folder");
   app.add_flag("--json", json_out, "Print the JSON instead of the Markdown");
   CLI11_PARSE(app, argc, argv);
@@ -185,7 +198,8 @@ int main(int argc, char** argv) {
         const PortraitResult r = pipeline->run(read_photo(photos[i].string()));
         sketch = r.candidates.front().sketch;
         ranks = stroke_ranks_from_parsing(r.classes, sketch.size());
-        if (ranks.empty()) ranks = cv::Mat::zeros(sketch.size(), CV_8UC1);  // no parsing (the universal path): every pixel Unknown
+        if (ranks.empty())
+          ranks = cv::Mat::zeros(sketch.size(), CV_8UC1);  // no parsing (the universal path): every pixel Unknown
         if (!cached.empty()) cv::imwrite(cached.string(), sketch), cv::imwrite(cached_ranks.string(), ranks);
       }
       PlanOptions options = plan_options_from(flags, photos[i].string());
@@ -202,16 +216,21 @@ int main(int argc, char** argv) {
     if (limit > 0 && int(sketches.size()) > limit) sketches.resize(std::size_t(limit));
     for (std::size_t i = 0; i < sketches.size(); ++i) {
       std::cerr << "\rpaper sketches " << i + 1 << "/" << sketches.size() << std::flush;
-      paper.push_back(plan_all(plan_options_from(flags, sketches[i].string()), sketches[i].filename().string(), held_out(i)));
+      paper.push_back(
+          plan_all(plan_options_from(flags, sketches[i].string()), sketches[i].filename().string(), held_out(i)));
     }
     std::cerr << "\n";
   }
 
   std::ostringstream md;
   md << "# Stroke clean-up benchmark\n\n"
-        "Each input planned once per `--cleanup` mode with the same order search (" << kicks << " kicks). On the arm: firmware 4.10 with the "
-        "board's CPU (the time the report gives). × none: per input, over the same input planned without clean-up; medians. F: the drawn "
-        "strokes against the sketch (`strokes`' fidelity). Every fourth input in corpus order is held out (index % 4 == 3); the reaches were "
+        "Each input planned once per `--cleanup` mode with the same order search ("
+     << kicks
+     << " kicks). On the arm: firmware 4.10 with the "
+        "board's CPU (the time the report gives). × none: per input, over the same input planned without clean-up; "
+        "medians. F: the drawn "
+        "strokes against the sketch (`strokes`' fidelity). Every fourth input in corpus order is held out (index % 4 "
+        "== 3); the reaches were "
         "tuned on the others.\n\n";
   if (!ours.empty()) {
     md << "## Our portraits of the paper's photos\n\n";
@@ -224,17 +243,25 @@ int main(int argc, char** argv) {
   if (!ours.empty() && ours.front().runs.count(kDefaultCleanup)) {
     const double f_none = median(values(ours, true, CleanupMode::None, &Run::f, false));
     md << "## Targets (our portraits, held out, the default `" << to_string(kDefaultCleanup) << "` against `none`)\n\n"
-       << target_line("drawing time on the arm, × none", median(values(ours, true, kDefaultCleanup, &Run::on_arm_s, true)), 0.85, false, 3) << "\n"
-       << target_line("F against the sketch", median(values(ours, true, kDefaultCleanup, &Run::f, false)), 0.95, true, 3) << "\n"
+       << target_line("drawing time on the arm, × none",
+                      median(values(ours, true, kDefaultCleanup, &Run::on_arm_s, true)), 0.85, false, 3)
+       << "\n"
+       << target_line("F against the sketch", median(values(ours, true, kDefaultCleanup, &Run::f, false)), 0.95, true,
+                      3)
+       << "\n"
        << "- F against the sketch without clean-up, for comparison: " << fmt(f_none, 3)
-       << (f_none < 0.95 ? " — itself under 0.95: the strokes as extracted already miss that much of the sketch (a 1.2 mm pen over the "
-                           "network's thin, close lines), so no clean-up can reach the target; the clean-up's own cost is the difference"
+       << (f_none < 0.95 ? " — itself under 0.95: the strokes as extracted already miss that much of the sketch (a 1.2 "
+                           "mm pen over the "
+                           "network's thin, close lines), so no clean-up can reach the target; the clean-up's own cost "
+                           "is the difference"
                          : "")
        << "\n";
   }
   json result = {{"kicks", kicks}, {"portraits", inputs_json(ours)}, {"paper", inputs_json(paper)}};
-  if (json_out) std::cout << result.dump(2) << std::endl;
-  else std::cout << md.str();
+  if (json_out)
+    std::cout << result.dump(2) << std::endl;
+  else
+    std::cout << md.str();
   if (!out.empty()) {
     fs::create_directories(out);
     std::ofstream(fs::path(out) / "cleanup.md") << md.str();

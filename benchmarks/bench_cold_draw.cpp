@@ -38,7 +38,8 @@ std::string quote(const std::string& s) {
 
 // Wall seconds of one `draw`, or a negative number when it failed.
 double timed_draw(const std::string& bin, const fs::path& photo, const fs::path& out, const std::string& env) {
-  const std::string cmd = env + " " + quote(bin) + " draw " + quote(photo.string()) + " -o " + quote(out.string()) + " -q >/dev/null 2>&1";
+  const std::string cmd =
+      env + " " + quote(bin) + " draw " + quote(photo.string()) + " -o " + quote(out.string()) + " -q >/dev/null 2>&1";
   const auto t0 = std::chrono::steady_clock::now();
   const int rc = std::system(cmd.c_str());
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -72,7 +73,8 @@ int main(int argc, char** argv) {
   app.add_option("--aisketch", bin, "The aisketch binary to time")->capture_default_str();
   app.add_option("--count", count, "Photos")->check(CLI::Range(1, 1000))->capture_default_str();
   app.add_option("--rounds", rounds, "Times each photo is drawn")->check(CLI::Range(1, 100))->capture_default_str();
-  app.add_option("--cache", cache, "The model cache folder to use (default: a fresh one under the system's temporary folder)");
+  app.add_option("--cache", cache,
+                 "The model cache folder to use (default: a fresh one under the system's temporary folder)");
   app.add_option("--out", out, "Write the Markdown report here");
   app.add_option("--json", json_out, "Write every run as JSON here");
   CLI11_PARSE(app, argc, argv);
@@ -97,8 +99,9 @@ int main(int argc, char** argv) {
     for (std::size_t i = 0; i < list.size(); ++i) {
       const fs::path dir = work / ("run-" + std::to_string(i));
       const double wall = timed_draw(bin, list[i], dir, env);
-      std::cerr << "bench_cold_draw: [" << (round * list.size() + i + 1) << "/" << rounds * list.size() << "] " << list[i].filename().string() << " "
-                << (wall < 0 ? std::string("FAILED") : fmt(wall, 2) + " s") << std::endl;
+      std::cerr << "bench_cold_draw: [" << (round * list.size() + i + 1) << "/" << rounds * list.size() << "] "
+                << list[i].filename().string() << " " << (wall < 0 ? std::string("FAILED") : fmt(wall, 2) + " s")
+                << std::endl;
       if (wall < 0) {
         ++failures;
         continue;
@@ -109,11 +112,14 @@ int main(int argc, char** argv) {
       if (r.is_object()) {
         const double inside = r.value("draw_runtime_ms", 0.0) / 1000.0;
         stages["start + exit"].push_back(wall - inside);
-        for (const auto& [k, v] : r["vision"]["runtime_ms"].items()) stages["sketch: " + k].push_back(v.get<double>() / 1000.0);
+        for (const auto& [k, v] : r["vision"]["runtime_ms"].items())
+          stages["sketch: " + k].push_back(v.get<double>() / 1000.0);
         for (const auto& [k, v] : r["runtime_ms"].items()) {
           if (k != "total") stages["plan: " + k].push_back(v.get<double>() / 1000.0);
         }
-        row["report"] = {{"vision_ms", r["vision"]["runtime_ms"]}, {"plan_ms", r["runtime_ms"]}, {"draw_runtime_ms", r["draw_runtime_ms"]}};
+        row["report"] = {{"vision_ms", r["vision"]["runtime_ms"]},
+                         {"plan_ms", r["runtime_ms"]},
+                         {"draw_runtime_ms", r["draw_runtime_ms"]}};
       }
       walls.push_back(wall);
       rows.push_back(row);
@@ -127,27 +133,36 @@ int main(int argc, char** argv) {
   const double med = median(walls);
   std::ostringstream md;
   md << "# Cold `aisketch draw`\n\n"
-     << "One new process per photo (" << list.size() << " photos" << (rounds > 1 ? " × " + std::to_string(rounds) + " rounds" : "")
-     << "), wall time from exec to exit, " << cores << " cores, load average " << fmt(load_before[0], 2) << " before the runs and "
-     << fmt(load_after[0], 2) << " after (1 minute); the model cache filled by one earlier run (" << fmt(first, 2) << " s). "
-     << "A stage's share is its median over the median draw; the sketch's and the plan's stages overlap where they run on two threads, "
+     << "One new process per photo (" << list.size() << " photos"
+     << (rounds > 1 ? " × " + std::to_string(rounds) + " rounds" : "") << "), wall time from exec to exit, " << cores
+     << " cores, load average " << fmt(load_before[0], 2) << " before the runs and " << fmt(load_after[0], 2)
+     << " after (1 minute); the model cache filled by one earlier run (" << fmt(first, 2) << " s). "
+     << "A stage's share is its median over the median draw; the sketch's and the plan's stages overlap where they run "
+        "on two threads, "
      << "so the shares need not add up to 1.\n\n"
      << "| | median s | share | min s | max s |\n|---|---:|---:|---:|---:|\n"
-     << "| **whole draw** | **" << fmt(med, 2) << "** | 1 | " << fmt(walls.empty() ? 0 : *std::min_element(walls.begin(), walls.end()), 2) << " | "
+     << "| **whole draw** | **" << fmt(med, 2) << "** | 1 | "
+     << fmt(walls.empty() ? 0 : *std::min_element(walls.begin(), walls.end()), 2) << " | "
      << fmt(walls.empty() ? 0 : *std::max_element(walls.begin(), walls.end()), 2) << " |\n";
   for (const auto& [name, v] : stages) {
-    md << "| " << name << " | " << fmt(median(v), 3) << " | " << fmt(med > 0 ? median(v) / med : 0.0, 3) << " | " << fmt(*std::min_element(v.begin(), v.end()), 3)
-       << " | " << fmt(*std::max_element(v.begin(), v.end()), 3) << " |\n";
+    md << "| " << name << " | " << fmt(median(v), 3) << " | " << fmt(med > 0 ? median(v) / med : 0.0, 3) << " | "
+       << fmt(*std::min_element(v.begin(), v.end()), 3) << " | " << fmt(*std::max_element(v.begin(), v.end()), 3)
+       << " |\n";
   }
   auto verdict = [&](double target) { return std::string(med <= target && failures == 0 ? "met" : "missed"); };
-  md << "\nTargets: median ≤ " << fmt(kTargetS, 1) << " s (issue 21): **" << verdict(kTargetS) << "**; median ≤ " << fmt(kTightTargetS, 1)
-     << " s (issue 41): **" << verdict(kTightTargetS) << "** (" << fmt(med, 2) << " s";
+  md << "\nTargets: median ≤ " << fmt(kTargetS, 1) << " s (issue 21): **" << verdict(kTargetS) << "**; median ≤ "
+     << fmt(kTightTargetS, 1) << " s (issue 41): **" << verdict(kTightTargetS) << "** (" << fmt(med, 2) << " s";
   if (failures) md << ", " << failures << " runs failed";
   md << ").\n";
   std::cout << md.str();
   if (!out.empty()) std::ofstream(out) << md.str();
   if (!json_out.empty()) {
-    std::ofstream(json_out) << nlohmann::json{{"median_s", med}, {"target_s", kTargetS}, {"tight_target_s", kTightTargetS}, {"cores", cores}, {"load_before", load_before[0]}, {"load_after", load_after[0]}, {"first_run_s", first}, {"failures", failures}, {"runs", rows}}.dump(2) << "\n";
+    std::ofstream(json_out)
+        << nlohmann::json{{"median_s", med},      {"target_s", kTargetS},          {"tight_target_s", kTightTargetS},
+                          {"cores", cores},       {"load_before", load_before[0]}, {"load_after", load_after[0]},
+                          {"first_run_s", first}, {"failures", failures},          {"runs", rows}}
+               .dump(2)
+        << "\n";
   }
   return failures ? 1 : 0;
 }

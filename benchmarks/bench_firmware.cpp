@@ -38,7 +38,8 @@ namespace {
 // fwsim's JSON for one file; empty when it failed.
 nlohmann::json run_fwsim(const std::string& fwsim, const fs::path& gcode, const Vec3& start, bool cpu) {
   std::ostringstream cmd;
-  cmd << "'" << fwsim << "' '" << gcode.string() << "' --start " << start.x() << "," << start.y() << "," << start.z() << (cpu ? " --avr-cpu" : "") << " 2>/dev/null";
+  cmd << "'" << fwsim << "' '" << gcode.string() << "' --start " << start.x() << "," << start.y() << "," << start.z()
+      << (cpu ? " --avr-cpu" : "") << " 2>/dev/null";
   FILE* p = popen(cmd.str().c_str(), "r");
   if (!p) return {};
   std::string out;
@@ -57,9 +58,10 @@ std::string per_waypoint_gcode(const Trajectory& trajectory, const RobotProfile&
   for (std::size_t i = 0; i < trajectory.samples.size(); ++i) {
     const TrajectorySample& s = trajectory.samples[i];
     if (!s.waypoint) continue;
-    const double f = i == 0 ? profile.gcode.max_feedrate : feedrate_for_joint_speed(peaks.joint_deg_s[i], profile.gcode);
-    w.command("G1 X" + compact_number(s.tool_mm.x(), 2) + " Y" + compact_number(s.tool_mm.y(), 2) + " Z" + compact_number(s.tool_mm.z(), 2) + " F" +
-              compact_number(f, 2));
+    const double f =
+        i == 0 ? profile.gcode.max_feedrate : feedrate_for_joint_speed(peaks.joint_deg_s[i], profile.gcode);
+    w.command("G1 X" + compact_number(s.tool_mm.x(), 2) + " Y" + compact_number(s.tool_mm.y(), 2) + " Z" +
+              compact_number(s.tool_mm.z(), 2) + " F" + compact_number(f, 2));
   }
   return w.str();
 }
@@ -67,7 +69,7 @@ std::string per_waypoint_gcode(const Trajectory& trajectory, const RobotProfile&
 struct Row {
   std::string corpus, input, variant;
   double fw = 0, fw_cpu = 0, est = 0, est_cpu = 0, planned = 0, baseline_cpu = 0;
-  double fw_cpu_pen_down = 0;                     // fwsim's pen-down share of fw_cpu
+  double fw_cpu_pen_down = 0;                                          // fwsim's pen-down share of fw_cpu
   double bound = 0, bound_down = 0, bound_up = 0, bound_up_order = 0;  // robot/firmware_time_bound
   double order_gap_percent = 0;  // the ordering's own gap (solvers/order_bound.hpp under its cost)
   int fw_errors = 0, est_errors = 0, lines = 0;
@@ -96,11 +98,14 @@ double rel(double a, double b) { return b > 0 ? std::abs(a - b) / b : 0.0; }
 
 int main(int argc, char** argv) {
   CLI::App app{"Firmware 4.10 time of every corpus plan: fwsim against our estimator, ours against naive"};
-  std::string shared = std::getenv("AISKETCH_SHARED") ? std::getenv("AISKETCH_SHARED") : "../shared", out, json_out, portraits;
+  std::string shared = std::getenv("AISKETCH_SHARED") ? std::getenv("AISKETCH_SHARED") : "../shared", out, json_out,
+              portraits;
   std::string variants_spec = "ours,naive";
   std::size_t limit = 0;
   app.add_option("--shared", shared, "The shared data folder (corpora, tools/fwsim)")->capture_default_str();
-  app.add_option("--variants", variants_spec, "Planner variants (apps/plan_variants); the first is the one measured against the others")->capture_default_str();
+  app.add_option("--variants", variants_spec,
+                 "Planner variants (apps/plan_variants); the first is the one measured against the others")
+      ->capture_default_str();
   app.add_option("--portraits", portraits, "A folder of our own portrait sketches (PNG) to include");
   app.add_option("--limit", limit, "Plan at most this many inputs per corpus (0: all)");
   std::string only = "aisketcher,plotter_svg,portraits";
@@ -117,12 +122,15 @@ int main(int argc, char** argv) {
   std::vector<std::pair<std::string, std::vector<InputFile>>> corpora;
   {
     std::vector<InputFile> sketches;
-    for (const fs::path& p : aisketcher_sketches(shared)) sketches.push_back({fs::relative(p, shared + "/corpus").string(), p});
+    for (const fs::path& p : aisketcher_sketches(shared))
+      sketches.push_back({fs::relative(p, shared + "/corpus").string(), p});
     corpora.emplace_back("aisketcher", sketches);
     std::vector<InputFile> svgs;
-    if (fs::is_directory(shared + "/corpus/plotter_svg")) svgs = collect_inputs({shared + "/corpus/plotter_svg"}, InputKind::Svg);
+    if (fs::is_directory(shared + "/corpus/plotter_svg"))
+      svgs = collect_inputs({shared + "/corpus/plotter_svg"}, InputKind::Svg);
     corpora.emplace_back("plotter_svg", svgs);
-    std::vector<InputFile> ours = {{"demo_portrait.png", fs::path(AISKETCH_BENCH_DATA_DIR) / "fixtures/demo_portrait.png"}};
+    std::vector<InputFile> ours = {
+        {"demo_portrait.png", fs::path(AISKETCH_BENCH_DATA_DIR) / "fixtures/demo_portrait.png"}};
     if (!portraits.empty()) {
       for (const InputFile& f : collect_inputs({portraits}, InputKind::Sketch)) ours.push_back(f);
     }
@@ -198,7 +206,8 @@ int main(int argc, char** argv) {
               RobotProfile p = options.profile;
               p.firmware_settings.g0_accel.value = alt.g0_accel;
               p.firmware_settings.pen_down_base_accel.value = alt.pen_down_base_accel;
-              p.firmware_settings.pen_down_arm_accel.value = std::max(alt.g0_accel, p.firmware_settings.pen_down_arm_accel.value);
+              p.firmware_settings.pen_down_arm_accel.value =
+                  std::max(alt.g0_accel, p.firmware_settings.pen_down_arm_accel.value);
               std::ofstream(file) << trajectory_to_gcode(o.trajectory, p);
               const nlohmann::json alt_run = run_fwsim(fwsim, file, start, true);
               r.accel_alt_s.push_back(alt_run.is_object() ? alt_run.value("total_s", 0.0) : 0.0);
@@ -209,8 +218,8 @@ int main(int argc, char** argv) {
           if (base.is_object()) r.baseline_cpu = base.value("total_s", 0.0);
         }
         rows.push_back(r);
-        std::cerr << "  " << corpus << " " << input.id << " " << v.label << ": fwsim " << fmt(r.fw, 2) << " / " << fmt(r.fw_cpu, 2) << " s, ours "
-                  << fmt(r.est, 2) << " / " << fmt(r.est_cpu, 2) << " s\n";
+        std::cerr << "  " << corpus << " " << input.id << " " << v.label << ": fwsim " << fmt(r.fw, 2) << " / "
+                  << fmt(r.fw_cpu, 2) << " s, ours " << fmt(r.est, 2) << " / " << fmt(r.est_cpu, 2) << " s\n";
       }
     }
   }
@@ -218,10 +227,14 @@ int main(int argc, char** argv) {
 
   std::ostringstream md;
   md << "# Firmware 4.10 time: fwsim against robot/firmware_time_estimator\n\n"
-        "Every plan written as firmware 4.x G-code; fwsim from the profile's home (`--start`), without and with `--avr-cpu`. "
-        "The board-wear columns are fwsim's `board_wear` (with `--avr-cpu`): lines that saved a setting to the EEPROM, the bytes they wrote, "
+        "Every plan written as firmware 4.x G-code; fwsim from the profile's home (`--start`), without and with "
+        "`--avr-cpu`. "
+        "The board-wear columns are fwsim's `board_wear` (with `--avr-cpu`): lines that saved a setting to the EEPROM, "
+        "the bytes they wrote, "
         "and the M204 accelerations against the documented A = 0~5.\n\n"
-        "| corpus | variant | files | planned s | fwsim s | fwsim+CPU s | estimator err max | err max (CPU) | err median | fw errors | setting saves per file, max | EEPROM bytes per file, max | M204 A max | M204 outside 0–5 |\n"
+        "| corpus | variant | files | planned s | fwsim s | fwsim+CPU s | estimator err max | err max (CPU) | err "
+        "median | fw errors | setting saves per file, max | EEPROM bytes per file, max | M204 A max | M204 outside 0–5 "
+        "|\n"
         "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   int most_saves = 0, outside_total = 0, late_saves = 0;
   double worst = 0, worst_cpu = 0;
@@ -242,30 +255,38 @@ int main(int argc, char** argv) {
         err.push_back(rel(r.est, r.fw));
         errc.push_back(rel(r.est_cpu, r.fw_cpu));
         errors += r.fw_errors;
-        saves = std::max(saves, r.saves), bytes = std::max(bytes, r.eeprom_bytes), outside += r.m204_outside, a_max = std::max(a_max, r.m204_max);
+        saves = std::max(saves, r.saves), bytes = std::max(bytes, r.eeprom_bytes), outside += r.m204_outside,
+        a_max = std::max(a_max, r.m204_max);
         late_saves += r.saves_after_first_move;
         fw_cpu_of[{r.input, r.variant}] = r.fw_cpu;
       }
       if (fw.empty()) continue;
-      const double emax = *std::max_element(err.begin(), err.end()), ecmax = *std::max_element(errc.begin(), errc.end());
+      const double emax = *std::max_element(err.begin(), err.end()),
+                   ecmax = *std::max_element(errc.begin(), errc.end());
       worst = std::max(worst, emax);
       worst_cpu = std::max(worst_cpu, ecmax);
       fw_errors += errors;
       by[corpus][v.label] = fwc;
-      md << "| " << corpus << " | " << v.label << " | " << fw.size() << " | " << fmt(median(planned)) << " | " << fmt(median(fw)) << " | " << fmt(median(fwc))
-         << " | " << fmt(100 * emax, 2) << "% | " << fmt(100 * ecmax, 2) << "% | " << fmt(100 * median(err), 2) << "% | " << errors << " | " << saves << " | " << bytes
-         << " | " << fmt(a_max, 1) << " | " << outside << " |\n";
+      md << "| " << corpus << " | " << v.label << " | " << fw.size() << " | " << fmt(median(planned)) << " | "
+         << fmt(median(fw)) << " | " << fmt(median(fwc)) << " | " << fmt(100 * emax, 2) << "% | " << fmt(100 * ecmax, 2)
+         << "% | " << fmt(100 * median(err), 2) << "% | " << errors << " | " << saves << " | " << bytes << " | "
+         << fmt(a_max, 1) << " | " << outside << " |\n";
       most_saves = std::max(most_saves, saves);
       outside_total += outside;
     }
   }
   md << "\nTimes are medians over the files.\n\n## Targets\n\n| target | measured | met |\n|---|---|---|\n";
-  md << "| 0 firmware errors over every corpus plan | " << fw_errors << " | " << (fw_errors == 0 ? "yes" : "no") << " |\n";
-  md << "| at most 1 setting save per file (fwsim board_wear), none after the first move | " << most_saves << " at most, " << late_saves << " after a move | "
-     << (most_saves <= 1 && late_saves == 0 ? "yes" : "no") << " |\n";
-  md << "| 0 accelerations outside the documented A = 0~5 | " << outside_total << " | " << (outside_total == 0 ? "yes" : "no") << " |\n";
-  md << "| estimator within 2% of fwsim on every file, without the CPU model | " << fmt(100 * worst, 2) << "% | " << (worst <= 0.02 ? "yes" : "no") << " |\n";
-  md << "| estimator within 2% of fwsim on every file, with the CPU model | " << fmt(100 * worst_cpu, 2) << "% | " << (worst_cpu <= 0.02 ? "yes" : "no") << " |\n";
+  md << "| 0 firmware errors over every corpus plan | " << fw_errors << " | " << (fw_errors == 0 ? "yes" : "no")
+     << " |\n";
+  md << "| at most 1 setting save per file (fwsim board_wear), none after the first move | " << most_saves
+     << " at most, " << late_saves << " after a move | " << (most_saves <= 1 && late_saves == 0 ? "yes" : "no")
+     << " |\n";
+  md << "| 0 accelerations outside the documented A = 0~5 | " << outside_total << " | "
+     << (outside_total == 0 ? "yes" : "no") << " |\n";
+  md << "| estimator within 2% of fwsim on every file, without the CPU model | " << fmt(100 * worst, 2) << "% | "
+     << (worst <= 0.02 ? "yes" : "no") << " |\n";
+  md << "| estimator within 2% of fwsim on every file, with the CPU model | " << fmt(100 * worst_cpu, 2) << "% | "
+     << (worst_cpu <= 0.02 ? "yes" : "no") << " |\n";
   // Each missed target with by how much and, from the same figures, why.
   std::vector<std::string> misses;
   double vs_naive = -1;
@@ -280,8 +301,9 @@ int main(int argc, char** argv) {
     const double m = median(ratio);
     const bool targeted = variants[k].label == "naive";
     if (targeted) vs_naive = m;
-    md << "| firmware time (CPU on) of " << variants[0].label << (targeted ? " ≤ 0.40× " : " against ") << variants[k].label << ", median per file | " << fmt(m, 3)
-       << "× | " << (targeted ? (m <= 0.40 ? "yes" : "no") : "(no target)") << " |\n";
+    md << "| firmware time (CPU on) of " << variants[0].label << (targeted ? " ≤ 0.40× " : " against ")
+       << variants[k].label << ", median per file | " << fmt(m, 3) << "× | "
+       << (targeted ? (m <= 0.40 ? "yes" : "no") : "(no target)") << " |\n";
   }
   std::ostringstream bound_md;
   {
@@ -289,12 +311,16 @@ int main(int argc, char** argv) {
     // per part, to show where the gap is: pen down (fwsim's pen-down time over its bound), pen up
     // (fwsim's other time over its bound), and within pen up the plan's order under the bound's move
     // cost over the bound (what a better order could win at most). The bound must never exceed fwsim.
-    bound_md << "\n## Against the lower bound\n\n"
-                "robot/firmware/firmware_time_bound.hpp: the least time firmware 4.10 can take for each plan's strokes in any order and direction "
-                "(report.json `time_s.on_arm_lower_bound`). Medians of per-file ratios, fwsim with the CPU; the last two columns are the "
-                "highest bound over fwsim's time of any file (at most 1 where the bound holds).\n\n"
-                "| corpus | variant | files | fwsim+CPU over the bound | pen down | pen up | the plan's order over the pen-up bound | order gap (the ordering's own bound) | bound over fwsim+CPU, max | bound over fwsim, max |\n"
-                "|---|---|---|---|---|---|---|---|---|---|\n";
+    bound_md
+        << "\n## Against the lower bound\n\n"
+           "robot/firmware/firmware_time_bound.hpp: the least time firmware 4.10 can take for each plan's strokes in "
+           "any order and direction "
+           "(report.json `time_s.on_arm_lower_bound`). Medians of per-file ratios, fwsim with the CPU; the last two "
+           "columns are the "
+           "highest bound over fwsim's time of any file (at most 1 where the bound holds).\n\n"
+           "| corpus | variant | files | fwsim+CPU over the bound | pen down | pen up | the plan's order over the "
+           "pen-up bound | order gap (the ordering's own bound) | bound over fwsim+CPU, max | bound over fwsim, max |\n"
+           "|---|---|---|---|---|---|---|---|---|---|\n";
     double worst_valid = 0;
     for (const auto& [corpus, inputs] : corpora) {
       (void)inputs;
@@ -305,16 +331,17 @@ int main(int argc, char** argv) {
           if (r.corpus != corpus || r.variant != v.label || r.bound <= 0) continue;
           ratio.push_back(r.fw_cpu / r.bound);
           if (r.bound_down > 0) down.push_back(r.fw_cpu_pen_down / r.bound_down);
-          if (r.bound_up > 0) up.push_back((r.fw_cpu - r.fw_cpu_pen_down) / r.bound_up), order.push_back(r.bound_up_order / r.bound_up);
+          if (r.bound_up > 0)
+            up.push_back((r.fw_cpu - r.fw_cpu_pen_down) / r.bound_up), order.push_back(r.bound_up_order / r.bound_up);
           gap.push_back(r.order_gap_percent);
           over_cpu = std::max(over_cpu, r.bound / r.fw_cpu);
           over = std::max(over, r.bound / r.fw);
         }
         if (ratio.empty()) continue;
         worst_valid = std::max({worst_valid, over_cpu, over});
-        bound_md << "| " << corpus << " | " << v.label << " | " << ratio.size() << " | " << fmt(median(ratio), 3) << "× | " << fmt(median(down), 3) << "× | "
-                 << fmt(median(up), 3) << "× | " << fmt(median(order), 3) << "× | " << fmt(median(gap), 1) << "% | " << fmt(over_cpu, 3) << " | " << fmt(over, 3)
-                 << " |\n";
+        bound_md << "| " << corpus << " | " << v.label << " | " << ratio.size() << " | " << fmt(median(ratio), 3)
+                 << "× | " << fmt(median(down), 3) << "× | " << fmt(median(up), 3) << "× | " << fmt(median(order), 3)
+                 << "× | " << fmt(median(gap), 1) << "% | " << fmt(over_cpu, 3) << " | " << fmt(over, 3) << " |\n";
       }
     }
     std::vector<double> ratio, down, up, floor_vs_naive;
@@ -326,23 +353,34 @@ int main(int argc, char** argv) {
       const auto it = fw_cpu_of.find({r.input, "naive"});
       if (it != fw_cpu_of.end() && it->second > 0) floor_vs_naive.push_back(r.bound / it->second);
     }
-    md << "| the lower bound never above fwsim's time (with and without the CPU), over every corpus plan: the highest ratio | " << fmt(worst_valid, 3) << " | "
-       << (worst_valid <= 1.0 ? "yes" : "no") << " |\n";
+    md << "| the lower bound never above fwsim's time (with and without the CPU), over every corpus plan: the highest "
+          "ratio | "
+       << fmt(worst_valid, 3) << " | " << (worst_valid <= 1.0 ? "yes" : "no") << " |\n";
     if (!ratio.empty()) {
       const double m = median(ratio);
-      md << "| firmware time (CPU on) of the AiSketcher sketches ≤ 1.08× the lower bound (moonshot 1.05×), median per file | " << fmt(m, 3) << "× (pen down "
-         << fmt(median(down), 3) << "× its bound, pen up " << fmt(median(up), 3) << "×) | " << (m <= 1.05 ? "yes, and the moonshot" : m <= 1.08 ? "yes" : "no") << " |\n";
+      md << "| firmware time (CPU on) of the AiSketcher sketches ≤ 1.08× the lower bound (moonshot 1.05×), median per "
+            "file | "
+         << fmt(m, 3) << "× (pen down " << fmt(median(down), 3) << "× its bound, pen up " << fmt(median(up), 3)
+         << "×) | "
+         << (m <= 1.05   ? "yes, and the moonshot"
+             : m <= 1.08 ? "yes"
+                         : "no")
+         << " |\n";
       if (m > 1.08)
-        misses.push_back("≤ 1.08× the lower bound: missed by " + fmt(m - 1.08, 3) + "×. The pen-down part is " + fmt(median(down), 3) + "× its bound; the pen-up part " +
-                         fmt(median(up), 3) + "× (the table below splits it).");
+        misses.push_back("≤ 1.08× the lower bound: missed by " + fmt(m - 1.08, 3) + "×. The pen-down part is " +
+                         fmt(median(down), 3) + "× its bound; the pen-up part " + fmt(median(up), 3) +
+                         "× (the table below splits it).");
       if (!floor_vs_naive.empty()) {
         const double floor = median(floor_vs_naive);
-        md << "| the lower bound of " << variants[0].label << " over naive's firmware time, median per file (the least ratio these strokes allow) | "
-           << fmt(floor, 3) << "× | (no target) |\n";
+        md << "| the lower bound of " << variants[0].label
+           << " over naive's firmware time, median per file (the least ratio these strokes allow) | " << fmt(floor, 3)
+           << "× | (no target) |\n";
         if (vs_naive > 0.40)
-          misses.push_back("≤ 0.40× naive: missed by " + fmt(vs_naive - 0.40, 3) + "×. It cannot be met with these strokes under the profile's caps: the lower bound of " +
+          misses.push_back("≤ 0.40× naive: missed by " + fmt(vs_naive - 0.40, 3) +
+                           "×. It cannot be met with these strokes under the profile's caps: the lower bound of " +
                            variants[0].label + " is already " + fmt(floor, 3) +
-                           "× naive's time (its pen-down length at the drawing cap takes that long); only fewer pen-down millimetres or a "
+                           "× naive's time (its pen-down length at the drawing cap takes that long); only fewer "
+                           "pen-down millimetres or a "
                            "higher drawing cap would reach it.");
       }
     }
@@ -356,8 +394,10 @@ int main(int argc, char** argv) {
     }
     if (!ratio.empty()) {
       const double m = median(ratio);
-      md << "| firmware time (CPU on) of the AiSketcher sketches ≤ 0.85× the per-waypoint G-code of the same plans, median | " << fmt(m, 3) << "× ("
-         << fmt(median(by["aisketcher"][variants[0].label])) << " s against " << fmt(median(base)) << " s) | " << (m <= 0.85 ? "yes" : "no") << " |\n";
+      md << "| firmware time (CPU on) of the AiSketcher sketches ≤ 0.85× the per-waypoint G-code of the same plans, "
+            "median | "
+         << fmt(m, 3) << "× (" << fmt(median(by["aisketcher"][variants[0].label])) << " s against " << fmt(median(base))
+         << " s) | " << (m <= 0.85 ? "yes" : "no") << " |\n";
     }
   }
   {
@@ -366,7 +406,9 @@ int main(int argc, char** argv) {
     std::vector<double> base;
     std::vector<std::vector<double>> alt(std::size(kAccelAlternatives)), ratio(std::size(kAccelAlternatives));
     for (const Row& r : rows) {
-      if (r.corpus != "aisketcher" || r.variant != variants[0].label || r.accel_alt_s.size() != std::size(kAccelAlternatives)) continue;
+      if (r.corpus != "aisketcher" || r.variant != variants[0].label ||
+          r.accel_alt_s.size() != std::size(kAccelAlternatives))
+        continue;
       base.push_back(r.fw_cpu);
       for (std::size_t k = 0; k < r.accel_alt_s.size(); ++k) {
         alt[k].push_back(r.accel_alt_s[k]);
@@ -374,12 +416,15 @@ int main(int argc, char** argv) {
       }
     }
     if (!base.empty()) {
-      md << "\n## What the documented limits cost\n\n" << variants[0].label << "'s plans of the " << base.size()
+      md << "\n## What the documented limits cost\n\n"
+         << variants[0].label << "'s plans of the " << base.size()
          << " AiSketcher sketches, each written again under another G0 acceleration (fwsim with the CPU, medians).\n\n"
          << "| G0 acceleration | time on the arm | against the default, median per file |\n|---|---|---|\n"
-         << "| **A5 (the default: the documented maximum, one M204 per drawing)** | " << fmt(median(base)) << " s | 1 |\n";
+         << "| **A5 (the default: the documented maximum, one M204 per drawing)** | " << fmt(median(base))
+         << " s | 1 |\n";
       for (std::size_t k = 0; k < alt.size(); ++k)
-        md << "| " << kAccelAlternatives[k].name << " | " << fmt(median(alt[k])) << " s | " << fmt(median(ratio[k]), 3) << "× |\n";
+        md << "| " << kAccelAlternatives[k].name << " | " << fmt(median(alt[k])) << " s | " << fmt(median(ratio[k]), 3)
+           << "× |\n";
     }
   }
   md << bound_md.str();
@@ -392,11 +437,29 @@ int main(int argc, char** argv) {
   if (!json_out.empty()) {
     nlohmann::json j = nlohmann::json::array();
     for (const Row& r : rows) {
-      j.push_back({{"corpus", r.corpus}, {"input", r.input}, {"variant", r.variant}, {"planned_s", r.planned}, {"fwsim_s", r.fw}, {"fwsim_cpu_s", r.fw_cpu},
-                   {"estimate_s", r.est}, {"estimate_cpu_s", r.est_cpu}, {"fwsim_cpu_pen_down_s", r.fw_cpu_pen_down},
-                   {"bound_s", r.bound}, {"bound_pen_down_s", r.bound_down}, {"bound_pen_up_s", r.bound_up}, {"bound_pen_up_order_s", r.bound_up_order}, {"order_gap_percent", r.order_gap_percent}, {"fwsim_errors", r.fw_errors}, {"estimate_errors", r.est_errors}, {"lines", r.lines},
-                   {"setting_saves", r.saves}, {"eeprom_byte_writes", r.eeprom_bytes}, {"m204_max_a", r.m204_max}, {"m204_outside_documented", r.m204_outside},
-                   {"saves_after_first_move", r.saves_after_first_move}, {"accel_alternatives_s", r.accel_alt_s}});
+      j.push_back({{"corpus", r.corpus},
+                   {"input", r.input},
+                   {"variant", r.variant},
+                   {"planned_s", r.planned},
+                   {"fwsim_s", r.fw},
+                   {"fwsim_cpu_s", r.fw_cpu},
+                   {"estimate_s", r.est},
+                   {"estimate_cpu_s", r.est_cpu},
+                   {"fwsim_cpu_pen_down_s", r.fw_cpu_pen_down},
+                   {"bound_s", r.bound},
+                   {"bound_pen_down_s", r.bound_down},
+                   {"bound_pen_up_s", r.bound_up},
+                   {"bound_pen_up_order_s", r.bound_up_order},
+                   {"order_gap_percent", r.order_gap_percent},
+                   {"fwsim_errors", r.fw_errors},
+                   {"estimate_errors", r.est_errors},
+                   {"lines", r.lines},
+                   {"setting_saves", r.saves},
+                   {"eeprom_byte_writes", r.eeprom_bytes},
+                   {"m204_max_a", r.m204_max},
+                   {"m204_outside_documented", r.m204_outside},
+                   {"saves_after_first_move", r.saves_after_first_move},
+                   {"accel_alternatives_s", r.accel_alt_s}});
     }
     std::ofstream(json_out) << j.dump(1) << "\n";
   }

@@ -23,7 +23,8 @@ namespace {
 using namespace aisketch;
 
 const RobotProfile& profile() {
-  static const RobotProfile p = load_robot_profile(std::string(AISKETCH_BENCH_DATA_DIR) + "/robots/uarm_swift_pro_v4.json");
+  static const RobotProfile p =
+      load_robot_profile(std::string(AISKETCH_BENCH_DATA_DIR) + "/robots/uarm_swift_pro_v4.json");
   return p;
 }
 
@@ -64,7 +65,9 @@ void prepared_cost_loop(benchmark::State& state, const MoveCost& cost) {
 }
 void BM_PenUpMoveCostPrepared(benchmark::State& state) { prepared_cost_loop(state, PenUpTimeCost(profile())); }
 BENCHMARK(BM_PenUpMoveCostPrepared);
-void BM_FirmwarePenUpMoveCostPrepared(benchmark::State& state) { prepared_cost_loop(state, FirmwarePenUpCost(profile())); }
+void BM_FirmwarePenUpMoveCostPrepared(benchmark::State& state) {
+  prepared_cost_loop(state, FirmwarePenUpCost(profile()));
+}
 BENCHMARK(BM_FirmwarePenUpMoveCostPrepared);
 
 void BM_TimingPassOfThePortrait(benchmark::State& state) {

@@ -80,9 +80,11 @@ struct Bench {
 // Every mode on the plotter SVGs, against vpype's published figures.
 void plotter_section(const Bench& b, std::ostringstream& md) {
   md << "## Plotter benchmark SVGs (../shared/corpus/plotter_svg)\n\n"
-        "Pen-up distance in the files' px, between consecutive paths (as vpype `stat` counts it); pen-up time in s with the "
+        "Pen-up distance in the files' px, between consecutive paths (as vpype `stat` counts it); pen-up time in s "
+        "with the "
         "profile's Cartesian caps; `greedy (vpype start)` keeps the first path first, as vpype's linesort does.\n\n"
-        "| file | paths | mode | pen-up distance | vs vpype | pen-up time s | bound s | gap % | runtime ms |\n|---|---|---|---|---|---|---|---|---|\n";
+        "| file | paths | mode | pen-up distance | vs vpype | pen-up time s | bound s | gap % | runtime ms "
+        "|\n|---|---|---|---|---|---|---|---|---|\n";
   const std::map<std::string, std::pair<double, double>> vpype = {
       {"7k_lines", {19474, 15421}}, {"multi_skull", {41057, 30725}}, {"500_polylines", {14114, 10837}}};
   for (const std::string name : {"7k_lines", "multi_skull", "500_polylines"}) {
@@ -107,13 +109,14 @@ void plotter_section(const Bench& b, std::ostringstream& md) {
       o.time_limit_ms = v.time_ms;
       o.bound_time_ms = 200;
       OrderStats s;
-      const Plan p = order_strokes(doc.strokes, Vec2(0, 0), v.distance_objective ? static_cast<const MoveCost&>(b.distance) : t_units, o, &s);
+      const Plan p = order_strokes(doc.strokes, Vec2(0, 0),
+                                   v.distance_objective ? static_cast<const MoveCost&>(b.distance) : t_units, o, &s);
       const double d = between_paths(p.strokes, p.steps);
       const double t = Tour(p.strokes, Vec2(0, 0), p.steps).total(t_units);
       const std::string vs = fmt(d / vpype.at(name).second, 3) + " × 2-opt";
-      md << "| " << name << " | " << doc.strokes.size() << " | " << v.name << " | " << fmt(d, 0) << " | " << vs << " | " << fmt(t, 1) << " | "
-         << (v.distance_objective ? "" : fmt(s.bound, 1)) << " | " << (v.distance_objective ? "" : fmt(s.gap_percent, 2)) << " | "
-         << fmt(s.runtime_ms) << " |\n";
+      md << "| " << name << " | " << doc.strokes.size() << " | " << v.name << " | " << fmt(d, 0) << " | " << vs << " | "
+         << fmt(t, 1) << " | " << (v.distance_objective ? "" : fmt(s.bound, 1)) << " | "
+         << (v.distance_objective ? "" : fmt(s.gap_percent, 2)) << " | " << fmt(s.runtime_ms) << " |\n";
     }
     std::cerr << name << " done\n";
   }
@@ -123,16 +126,21 @@ void plotter_section(const Bench& b, std::ostringstream& md) {
 void aisketcher_section(const Bench& b, std::ostringstream& md) {
   std::vector<fs::path> sketches = aisketcher_sketches(b.shared);
   if (b.quick && sketches.size() > 20) sketches.resize(20);
-  md << "\n## AiSketcher sketches (" << sketches.size() << " sketches, thinning extractor, default profile from home)\n\n"
-        "Medians over sketches; ratios are per sketch against `greedy`, then the median. Pen-up time with lifts overlapped "
-        "(the default timing); `sequential` repeats `time` under the lift + transit + drop model; `no stall stop` runs `time` to "
+  md << "\n## AiSketcher sketches (" << sketches.size()
+     << " sketches, thinning extractor, default profile from home)\n\n"
+        "Medians over sketches; ratios are per sketch against `greedy`, then the median. Pen-up time with lifts "
+        "overlapped "
+        "(the default timing); `sequential` repeats `time` under the lift + transit + drop model; `no stall stop` runs "
+        "`time` to "
         "its whole budget instead of stopping once its kicks stall.\n\n"
-        "| mode | pen-up time s | ratio | pen-up distance mm | gap to bound % | runtime ms |\n|---|---|---|---|---|---|\n";
+        "| mode | pen-up time s | ratio | pen-up distance mm | gap to bound % | runtime ms "
+        "|\n|---|---|---|---|---|---|\n";
   std::map<std::string, std::vector<double>> time_s, dist, gap, rt, ratio;
   std::vector<double> stall_over_whole;  // the stall stop's pen-up time over the whole budget's, per sketch
   const PenUpTimeCost sequential(b.profile, true, false);
   for (const auto& path : sketches) {
-    const SketchRaster r = fit_to_paper(ink_mask(read_gray_image(path.string()), 0.5), b.cell.paper_width_mm(), b.cell.paper_height_mm());
+    const SketchRaster r =
+        fit_to_paper(ink_mask(read_gray_image(path.string()), 0.5), b.cell.paper_width_mm(), b.cell.paper_height_mm());
     const auto strokes = extract_strokes_by_thinning(r);
     double greedy_time = 0;
     std::map<std::string, double> seq;
@@ -146,7 +154,10 @@ void aisketcher_section(const Bench& b, std::ostringstream& md) {
       OrderStats s;
       order_strokes(strokes, b.cell.home_on_paper(), cost, o, &s);
       if (v.mode == OrderMode::Greedy) greedy_time = s.pen_up_cost;
-      const std::string key = vi == 0 ? "paper" : vi == 4 ? "time (sequential lifts)" : vi == 5 ? "time (no stall stop)" : v.name;
+      const std::string key = vi == 0   ? "paper"
+                              : vi == 4 ? "time (sequential lifts)"
+                              : vi == 5 ? "time (no stall stop)"
+                                        : v.name;
       time_s[key].push_back(s.pen_up_cost);
       dist[key].push_back(s.pen_up_distance);
       gap[key].push_back(s.gap_percent);
@@ -156,15 +167,18 @@ void aisketcher_section(const Bench& b, std::ostringstream& md) {
       if (k != "time (sequential lifts)") ratio[k].push_back(v.back() / greedy_time);
     stall_over_whole.push_back(time_s["time"].back() / time_s["time (no stall stop)"].back());
   }
-  for (const std::string k : {"paper", "greedy", "greedy-distance+2opt", "time", "time (no stall stop)", "time (sequential lifts)"}) {
+  for (const std::string k :
+       {"paper", "greedy", "greedy-distance+2opt", "time", "time (no stall stop)", "time (sequential lifts)"}) {
     if (time_s[k].empty()) continue;
-    md << "| " << k << " | " << fmt(median(time_s[k])) << " | " << (ratio[k].empty() ? "" : fmt(median(ratio[k]), 3)) << " | "
-       << fmt(median(dist[k]), 0) << " | " << fmt(median(gap[k]), 2) << " | " << fmt(median(rt[k]), 1) << " |\n";
+    md << "| " << k << " | " << fmt(median(time_s[k])) << " | " << (ratio[k].empty() ? "" : fmt(median(ratio[k]), 3))
+       << " | " << fmt(median(dist[k]), 0) << " | " << fmt(median(gap[k]), 2) << " | " << fmt(median(rt[k]), 1)
+       << " |\n";
   }
   if (!stall_over_whole.empty()) {
     md << "\nThe stall stop against the whole " << fmt(b.time_ms, 0) << " ms budget, pen-up time per sketch: median "
-       << fmt(median(stall_over_whole), 4) << " ×, worst " << fmt(*std::max_element(stall_over_whole.begin(), stall_over_whole.end()), 4)
-       << " ×, best " << fmt(*std::min_element(stall_over_whole.begin(), stall_over_whole.end()), 4) << " ×.\n";
+       << fmt(median(stall_over_whole), 4) << " ×, worst "
+       << fmt(*std::max_element(stall_over_whole.begin(), stall_over_whole.end()), 4) << " ×, best "
+       << fmt(*std::min_element(stall_over_whole.begin(), stall_over_whole.end()), 4) << " ×.\n";
   }
   std::cerr << "aisketcher done\n";
 }
@@ -196,16 +210,18 @@ void exact_gap_section(const Bench& b, std::ostringstream& md) {
       worst = std::max(worst, g);
       optimal += g < 1e-9;
     }
-    md << "\n## Gap of the time mode's local search to the exact optimum\n\n" << instances
-       << " random instances of 6–11 strokes (20% closed), exact Held–Karp DP as reference: mean gap " << fmt(100 * sum / instances, 3)
-       << " %, worst " << fmt(100 * worst, 2) << " %, optimal in " << optimal << " of " << instances << ".\n";
+    md << "\n## Gap of the time mode's local search to the exact optimum\n\n"
+       << instances << " random instances of 6–11 strokes (20% closed), exact Held–Karp DP as reference: mean gap "
+       << fmt(100 * sum / instances, 3) << " %, worst " << fmt(100 * worst, 2) << " %, optimal in " << optimal << " of "
+       << instances << ".\n";
   }
 }
 
 // Construction and search runtime on 1k...100k random strokes.
 void scaling_section(const Bench& b, std::ostringstream& md) {
   md << "\n## Scaling on random strokes (uniform on the paper, 2-point lines)\n\n"
-        "| strokes | greedy construction ms | time mode total ms (budget " << b.time_ms << ") | pen-up time vs greedy |\n|---|---|---|---|\n";
+        "| strokes | greedy construction ms | time mode total ms (budget "
+     << b.time_ms << ") | pen-up time vs greedy |\n|---|---|---|---|\n";
   for (int n : b.quick ? std::vector<int>{1000, 10000} : std::vector<int>{1000, 10000, 100000}) {
     std::mt19937 rng(9);
     std::uniform_real_distribution<double> u(0, 160), d(-2, 2);
@@ -223,7 +239,8 @@ void scaling_section(const Bench& b, std::ostringstream& md) {
     o.compute_bound = false;
     OrderStats s;
     order_strokes(strokes, b.cell.home_on_paper(), b.time_cost, o, &s);
-    md << "| " << n << " | " << fmt(greedy_ms) << " | " << fmt(s.runtime_ms) << " | " << fmt(s.pen_up_cost / greedy_cost, 3) << " |\n";
+    md << "| " << n << " | " << fmt(greedy_ms) << " | " << fmt(s.runtime_ms) << " | "
+       << fmt(s.pen_up_cost / greedy_cost, 3) << " |\n";
     std::cerr << n << " done\n";
   }
 }
@@ -247,7 +264,8 @@ int main(int argc, char** argv) {
   std::ostringstream md;
   md << "# Ordering benchmark\n\nProfile: " << bench.profile.name << ". Time mode budget " << time_ms
      << " ms. Pen-up time includes lift and drop (" << fmt(bench.time_cost.lift_and_drop_seconds(), 3)
-     << " s per move, overlapped with the sideways move once the pen is " << bench.profile.pen_clearance_mm << " mm up).\n\n";
+     << " s per move, overlapped with the sideways move once the pen is " << bench.profile.pen_clearance_mm
+     << " mm up).\n\n";
   plotter_section(bench, md);
   aisketcher_section(bench, md);
   exact_gap_section(bench, md);

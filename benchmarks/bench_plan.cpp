@@ -25,15 +25,16 @@
 namespace fs = std::filesystem;
 using namespace aisketch;
 
-
 int main(int argc, char** argv) {
   CLI::App app{"Plan benchmark on the AiSketcher sketches"};
   std::string shared = std::getenv("AISKETCH_SHARED") ? std::getenv("AISKETCH_SHARED") : "../shared", out;
   std::string modes = "naive,greedy,ours";
   app.add_option("--shared", shared)->capture_default_str();
   app.add_option("--variants", modes,
-                 "Variants as for `aisketch bench` (apps/corpus/plan_variants.hpp): naive (paper extractor and order, trapezoid), greedy "
-                 "(paper extractor, greedy order, trapezoid), ours (trail cover, time order, optimal timing), each with :key=value settings")
+                 "Variants as for `aisketch bench` (apps/corpus/plan_variants.hpp): naive (paper extractor and order, "
+                 "trapezoid), greedy "
+                 "(paper extractor, greedy order, trapezoid), ours (trail cover, time order, optimal timing), each "
+                 "with :key=value settings")
       ->capture_default_str();
   app.add_option("--out", out, "Write the Markdown table here");
   CLI11_PARSE(app, argc, argv);
@@ -52,11 +53,13 @@ int main(int argc, char** argv) {
   }
   std::ostringstream md;
   md << "## The planner's own time (time_s.planned)\n\n"
-        "| variant | sketches | strokes | total s | drawing s | travel s | lifts s | lower bound s | total / bound | vs naive | vs greedy | plan runtime ms |\n"
+        "| variant | sketches | strokes | total s | drawing s | travel s | lifts s | lower bound s | total / bound | "
+        "vs naive | vs greedy | plan runtime ms |\n"
         "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   std::ostringstream arm;
   arm << "## On the arm (firmware 4.10 with its CPU)\n\n"
-         "| variant | on the arm s | arm's lower bound s | on the arm / bound | pen-down part | pen-up part | planning ms (plan, no write) | planning ms, max |\n"
+         "| variant | on the arm s | arm's lower bound s | on the arm / bound | pen-down part | pen-up part | planning "
+         "ms (plan, no write) | planning ms, max |\n"
          "|---|---|---|---|---|---|---|---|\n";
   double ours_ratio = 0, ours_runtime = 0;
   std::map<std::string, std::vector<double>> totals;
@@ -70,7 +73,8 @@ int main(int argc, char** argv) {
       f["strokes"].push_back(r["strokes"].get<double>());
       f["lifts"].push_back(r["pen_lifts"].get<double>());
       f["t_total"].push_back(r["time_s"]["planned"].get<double>());
-      for (const std::string k : {"drawing", "travel", "lifts"}) f["t_" + k].push_back(r["time_s"]["planned_" + k].get<double>());
+      for (const std::string k : {"drawing", "travel", "lifts"})
+        f["t_" + k].push_back(r["time_s"]["planned_" + k].get<double>());
       f["runtime"].push_back(r["runtime_ms"]["total"].get<double>());
       // Lower bound: every pen-down millimetre at the speed cap, plus the ordering bound on the
       // pen-up moves under the overlapped move time (which no variant beats).
@@ -101,13 +105,14 @@ int main(int argc, char** argv) {
     };
     std::vector<double> over_bound;
     for (std::size_t i = 0; i < f["t_total"].size(); ++i) over_bound.push_back(f["t_total"][i] / f["bound"][i]);
-    md << "| " << mode << " | " << sketches.size() << " | " << fmt(median(f["strokes"]), 0) << " | " << fmt(median(f["t_total"])) << " | "
-       << fmt(median(f["t_drawing"])) << " | " << fmt(median(f["t_travel"])) << " | " << fmt(median(f["t_lifts"])) << " | " << fmt(median(f["bound"]))
-       << " | " << fmt(median(over_bound), 3) << " | " << ratio_to("naive") << " | " << ratio_to("greedy") << " | " << fmt(median(f["runtime"]), 0)
-       << " |\n";
+    md << "| " << mode << " | " << sketches.size() << " | " << fmt(median(f["strokes"]), 0) << " | "
+       << fmt(median(f["t_total"])) << " | " << fmt(median(f["t_drawing"])) << " | " << fmt(median(f["t_travel"]))
+       << " | " << fmt(median(f["t_lifts"])) << " | " << fmt(median(f["bound"])) << " | " << fmt(median(over_bound), 3)
+       << " | " << ratio_to("naive") << " | " << ratio_to("greedy") << " | " << fmt(median(f["runtime"]), 0) << " |\n";
     if (!f["arm"].empty()) {
-      arm << "| " << mode << " | " << fmt(median(f["arm"])) << " | " << fmt(median(f["arm_bound"])) << " | " << fmt(median(f["arm_ratio"]), 3) << "× | "
-          << fmt(median(f["arm_down"])) << " s | " << fmt(median(f["arm_up"])) << " s | " << fmt(median(f["runtime"]), 0) << " | "
+      arm << "| " << mode << " | " << fmt(median(f["arm"])) << " | " << fmt(median(f["arm_bound"])) << " | "
+          << fmt(median(f["arm_ratio"]), 3) << "× | " << fmt(median(f["arm_down"])) << " s | "
+          << fmt(median(f["arm_up"])) << " s | " << fmt(median(f["runtime"]), 0) << " | "
           << fmt(*std::max_element(f["runtime"].begin(), f["runtime"].end()), 0) << " |\n";
       if (mode == "ours") ours_ratio = median(f["arm_ratio"]), ours_runtime = median(f["runtime"]);
     }
@@ -116,9 +121,14 @@ int main(int argc, char** argv) {
   md << "\n" << arm.str();
   if (ours_ratio > 0) {
     md << "\n## Targets (issue 41)\n\n| target | measured | met |\n|---|---|---|\n"
-       << "| ours on the arm ≤ 1.08× its lower bound (moonshot 1.05×), median per sketch | " << fmt(ours_ratio, 3) << "× | "
-       << (ours_ratio <= 1.05 ? "yes, and the moonshot" : ours_ratio <= 1.08 ? "yes" : "no") << " |\n"
-       << "| planning ≤ 250 ms per sketch, median | " << fmt(ours_runtime, 0) << " ms | " << (ours_runtime <= 250 ? "yes" : "no") << " |\n";
+       << "| ours on the arm ≤ 1.08× its lower bound (moonshot 1.05×), median per sketch | " << fmt(ours_ratio, 3)
+       << "× | "
+       << (ours_ratio <= 1.05   ? "yes, and the moonshot"
+           : ours_ratio <= 1.08 ? "yes"
+                                : "no")
+       << " |\n"
+       << "| planning ≤ 250 ms per sketch, median | " << fmt(ours_runtime, 0) << " ms | "
+       << (ours_runtime <= 250 ? "yes" : "no") << " |\n";
   }
   std::cout << md.str();
   if (!out.empty()) std::ofstream(out) << "# Plan benchmark (medians over the AiSketcher sketches)\n\n" << md.str();

@@ -44,13 +44,23 @@ int main(int argc, char** argv) {
   std::string shared = std::getenv("AISKETCH_SHARED") ? std::getenv("AISKETCH_SHARED") : "../shared", out, json_out;
   int repeats = 3;
   double outline_px = MedialAxisOptions{}.outline_simplify_px, smooth_px = MedialAxisOptions{}.outline_smooth_px;
-  double join_reach = StrokeExtractorOptions{}.join_reach_brushes, join_off_ink = StrokeExtractorOptions{}.join_off_ink_px;
+  double join_reach = StrokeExtractorOptions{}.join_reach_brushes,
+         join_off_ink = StrokeExtractorOptions{}.join_off_ink_px;
   app.add_option("--shared", shared)->capture_default_str();
-  app.add_option("--repeats", repeats, "Timed extractions per sketch (the fastest counts)")->check(CLI::Range(1, 20))->capture_default_str();
-  app.add_option("--outline-simplify", outline_px, "medial: outline simplification in sketch px")->capture_default_str();
-  app.add_option("--outline-smooth", smooth_px, "medial: Gaussian smoothing along the outline in sketch px (0: none)")->capture_default_str();
-  app.add_option("--join-reach", join_reach, "medial, skeleton: pen-down joins between odd nodes this close, in brush widths (0: none)")->check(CLI::Range(0.0, 10.0))->capture_default_str();
-  app.add_option("--join-off-ink", join_off_ink, "medial: how much of a join may leave the ink, sketch px")->check(CLI::Range(0.0, 100.0))->capture_default_str();
+  app.add_option("--repeats", repeats, "Timed extractions per sketch (the fastest counts)")
+      ->check(CLI::Range(1, 20))
+      ->capture_default_str();
+  app.add_option("--outline-simplify", outline_px, "medial: outline simplification in sketch px")
+      ->capture_default_str();
+  app.add_option("--outline-smooth", smooth_px, "medial: Gaussian smoothing along the outline in sketch px (0: none)")
+      ->capture_default_str();
+  app.add_option("--join-reach", join_reach,
+                 "medial, skeleton: pen-down joins between odd nodes this close, in brush widths (0: none)")
+      ->check(CLI::Range(0.0, 10.0))
+      ->capture_default_str();
+  app.add_option("--join-off-ink", join_off_ink, "medial: how much of a join may leave the ink, sketch px")
+      ->check(CLI::Range(0.0, 100.0))
+      ->capture_default_str();
   app.add_option("--out", out, "Write the Markdown table here");
   app.add_option("--json", json_out, "Write per-sketch figures here");
   CLI11_PARSE(app, argc, argv);
@@ -60,14 +70,17 @@ int main(int argc, char** argv) {
     std::cerr << "no AiSketcher sketches under " << shared << "/corpus/aisketcher\n";
     return 2;
   }
-  const RobotProfile profile = load_robot_profile(std::string(AISKETCH_BENCH_DATA_DIR) + "/robots/uarm_swift_pro_v4.json");
+  const RobotProfile profile =
+      load_robot_profile(std::string(AISKETCH_BENCH_DATA_DIR) + "/robots/uarm_swift_pro_v4.json");
   const Workcell cell(profile);
   const std::vector<std::string>& methods = extractor_method_names();
   std::map<std::string, Row> rows;
   nlohmann::json per = nlohmann::json::array();
   std::size_t done = 0;
   for (const fs::path& file : sketches) {
-    const SketchRaster sketch = fit_to_paper(ink_mask(read_gray_image(file.string(), {kInputLimits.max_megapixels, 0.5}), 0.5), cell.paper_width_mm(), cell.paper_height_mm());
+    const SketchRaster sketch =
+        fit_to_paper(ink_mask(read_gray_image(file.string(), {kInputLimits.max_megapixels, 0.5}), 0.5),
+                     cell.paper_width_mm(), cell.paper_height_mm());
     nlohmann::json entry = {{"sketch", file.filename().string()}};
     std::map<std::string, double> length;
     for (const std::string& m : methods) {
@@ -85,9 +98,11 @@ int main(int argc, char** argv) {
       for (int r = 0; r < repeats; ++r) {
         const auto t0 = std::chrono::steady_clock::now();
         strokes = extract_strokes(sketch, o, &stats);
-        best_ms = std::min(best_ms, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+        best_ms =
+            std::min(best_ms, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
       }
-      if (m == "paper") stats.trail_floor = std::size_t(entry["thinning"]["floor"]);  // the same drawing's thinning graph
+      if (m == "paper")
+        stats.trail_floor = std::size_t(entry["thinning"]["floor"]);  // the same drawing's thinning graph
       const Fidelity f = measure_fidelity(sketch, strokes, profile.pen_width_mm);
       double len = 0;
       for (const Stroke& s : strokes) len += s.length();
@@ -101,8 +116,16 @@ int main(int argc, char** argv) {
       row.fills += std::size_t(stats.fill_strokes);
       row.joins += std::size_t(stats.joins.joins);
       row.floor += stats.trail_floor;  // each extractor's own graph (fills: lines and marks; paper: the thinning graph)
-      entry[m] = {{"f", f.f_score}, {"recall", f.recall}, {"precision", f.precision}, {"strokes", strokes.size()}, {"fills", stats.fill_strokes},
-                  {"floor", stats.trail_floor}, {"joins", stats.joins.joins}, {"join_candidates", stats.joins.candidates}, {"pen_down_mm", len}, {"ms", best_ms}};
+      entry[m] = {{"f", f.f_score},
+                  {"recall", f.recall},
+                  {"precision", f.precision},
+                  {"strokes", strokes.size()},
+                  {"fills", stats.fill_strokes},
+                  {"floor", stats.trail_floor},
+                  {"joins", stats.joins.joins},
+                  {"join_candidates", stats.joins.candidates},
+                  {"pen_down_mm", len},
+                  {"ms", best_ms}};
     }
     for (const std::string& m : methods) rows[m].length.push_back(length[m] / std::max(1e-9, length["paper"]));
     per.push_back(entry);
@@ -110,16 +133,25 @@ int main(int argc, char** argv) {
   }
   std::ostringstream md;
   md << std::fixed;
-  md << "| extractor | sketches | median F | min F | below 0.93 | median recall | median precision | strokes | fills | joins | trail floor | strokes / floor | vs paper strokes | pen-down vs paper (median) | median ms | max ms |\n"
+  md << "| extractor | sketches | median F | min F | below 0.93 | median recall | median precision | strokes | fills | "
+        "joins | trail floor | strokes / floor | vs paper strokes | pen-down vs paper (median) | median ms | max ms |\n"
         "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const std::string& m : methods) {
     const Row& r = rows[m];
     const auto below = std::count_if(r.f.begin(), r.f.end(), [](double f) { return f < 0.93; });
-    md << "| " << (m == "medial" ? "medial (default: CGAL segment Voronoi, joins, fills)" : m == "skeleton" ? "skeleton (CGAL straight skeleton, joins, fills)" : m == "fills" ? "fills (tips, marks filled)" : m == "thinning" ? "thinning" : "paper") << " | " << r.f.size() << " | " << std::setprecision(3) << median(r.f) << " | "
-       << *std::min_element(r.f.begin(), r.f.end()) << " | " << below << " | " << median(r.recall) << " | " << median(r.precision) << " | " << r.strokes << " | "
-       << r.fills << " | " << r.joins << " | " << r.floor << " | " << double(r.strokes) / double(std::max<std::size_t>(1, r.floor)) << " | "
-       << double(r.strokes) / double(std::max<std::size_t>(1, rows["paper"].strokes)) << " | " << median(r.length) << " | " << std::setprecision(1) << median(r.ms)
-       << " | " << *std::max_element(r.ms.begin(), r.ms.end()) << " |\n";
+    md << "| "
+       << (m == "medial"     ? "medial (default: CGAL segment Voronoi, joins, fills)"
+           : m == "skeleton" ? "skeleton (CGAL straight skeleton, joins, fills)"
+           : m == "fills"    ? "fills (tips, marks filled)"
+           : m == "thinning" ? "thinning"
+                             : "paper")
+       << " | " << r.f.size() << " | " << std::setprecision(3) << median(r.f) << " | "
+       << *std::min_element(r.f.begin(), r.f.end()) << " | " << below << " | " << median(r.recall) << " | "
+       << median(r.precision) << " | " << r.strokes << " | " << r.fills << " | " << r.joins << " | " << r.floor << " | "
+       << double(r.strokes) / double(std::max<std::size_t>(1, r.floor)) << " | "
+       << double(r.strokes) / double(std::max<std::size_t>(1, rows["paper"].strokes)) << " | " << median(r.length)
+       << " | " << std::setprecision(1) << median(r.ms) << " | " << *std::max_element(r.ms.begin(), r.ms.end())
+       << " |\n";
   }
   std::cout << md.str();
   if (!out.empty()) std::ofstream(out) << md.str();

@@ -46,8 +46,8 @@ using namespace aisketch;
 
 namespace {
 
-constexpr double kShortStrokeMm = 3.0;   // strokes shorter than this are "dashes"
-constexpr int kSilhouetteGrowPx = 10;    // the person's silhouette grown by this before counting ink outside it
+constexpr double kShortStrokeMm = 3.0;  // strokes shorter than this are "dashes"
+constexpr int kSilhouetteGrowPx = 10;   // the person's silhouette grown by this before counting ink outside it
 
 // One sketch through the planner: what a person and the arm see of it.
 struct SketchMeasure {
@@ -64,7 +64,8 @@ struct PhotoRow {
 // Per variant, one entry per photo (in photo order).
 struct VariantRow {
   double f = 0, ink_ratio = 0, synth_ms = 0, outside_share = 0;
-  double stray_outside_share = 0;  // of the ink outside the silhouette, that farther than 3 px from the paper's lines, as a share of all ink
+  double stray_outside_share =
+      0;  // of the ink outside the silhouette, that farther than 3 px from the paper's lines, as a share of all ink
   SketchMeasure ours;
 };
 
@@ -72,7 +73,8 @@ struct Variant {
   std::string name, description;
   std::unique_ptr<PortraitPipeline> pipeline;
   std::vector<VariantRow> rows;
-  bool own_preprocess = false;  // its front-end differs from the first variant's (padding fill off, or the alignment's blur)
+  bool own_preprocess =
+      false;  // its front-end differs from the first variant's (padding fill off, or the alignment's blur)
 };
 
 struct Photo {
@@ -83,14 +85,16 @@ struct Photo {
 // Every NAME.jpg beside a NAME_final.jpg in the two folders, in natural order.
 std::vector<Photo> corpus(const fs::path& shared) {
   std::vector<Photo> out;
-  for (const auto& [dir, aligned] : {std::pair{"with_preprocessing", true}, std::pair{"without_preprocessing", false}}) {
+  for (const auto& [dir, aligned] :
+       {std::pair{"with_preprocessing", true}, std::pair{"without_preprocessing", false}}) {
     const fs::path base = shared / "corpus/aisketcher" / dir;
     if (!fs::is_directory(base)) continue;
     std::vector<Photo> set;
     for (const auto& e : fs::directory_iterator(base)) {
       const std::string stem = e.path().stem().string();
       const fs::path sketch = base / (stem + "_final.jpg");
-      if (e.path().extension() == ".jpg" && stem.find("_final") == std::string::npos && fs::exists(sketch)) set.push_back({e.path(), sketch, aligned});
+      if (e.path().extension() == ".jpg" && stem.find("_final") == std::string::npos && fs::exists(sketch))
+        set.push_back({e.path(), sketch, aligned});
     }
     std::sort(set.begin(), set.end(), [](const Photo& x, const Photo& y) {
       const std::string a = x.photo.stem().string(), b = y.photo.stem().string();
@@ -131,10 +135,14 @@ SketchMeasure measure_sketch(const cv::Mat& sketch, PlanOptions options, const s
     if (len < kShortStrokeMm) short_mm += len;
   }
   m.short_share = m.pen_down_mm > 0 ? short_mm / m.pen_down_mm : 0;
-  m.on_arm_s = o.trajectory.samples.empty() ? 0.0 : seconds_on_board(trajectory_to_gcode(o.trajectory, options.profile), options.profile).value_or(o.trajectory.duration());
+  m.on_arm_s = o.trajectory.samples.empty()
+                   ? 0.0
+                   : seconds_on_board(trajectory_to_gcode(o.trajectory, options.profile), options.profile)
+                         .value_or(o.trajectory.duration());
   if (preview) {
     const Workcell wc(options.profile);
-    m.preview = render_plan_preview(o.plan, wc.paper_width_mm(), wc.paper_height_mm(), options.profile.pen_width_mm, 3.0);
+    m.preview =
+        render_plan_preview(o.plan, wc.paper_width_mm(), wc.paper_height_mm(), options.profile.pen_width_mm, 3.0);
   }
   return m;
 }
@@ -184,18 +192,27 @@ nlohmann::json missed_by_region(const cv::Mat& ours, const cv::Mat& paper_in_our
     if (to_edge <= kOutlineBandPx) return "outline";
     switch (classes.at<uint8_t>(y, x)) {
       case kBackground: return "background";
-      case kHair: case kHat: return "hair";
-      case kNeck: case kCloth: case kNecklace: return "neck_cloth";
-      case kFirstEye: case kSecondEye: case kGlasses: return "eyes";
-      case kFirstBrow: case kSecondBrow: return "brows";
+      case kHair:
+      case kHat: return "hair";
+      case kNeck:
+      case kCloth:
+      case kNecklace: return "neck_cloth";
+      case kFirstEye:
+      case kSecondEye:
+      case kGlasses: return "eyes";
+      case kFirstBrow:
+      case kSecondBrow: return "brows";
       case kNose: return "nose";
-      case kMouth: case kUpperLip: case kLowerLip: return "mouth";
+      case kMouth:
+      case kUpperLip:
+      case kLowerLip: return "mouth";
       default: return "face";
     }
   };
   cv::Mat dist_theirs;
   cv::distanceTransform(theirs == 0, dist_theirs, cv::DIST_L2, 3);
-  std::map<std::string, std::array<int, 4>> counts;  // region → paper's line pixels, those missed, our line pixels, those stray
+  std::map<std::string, std::array<int, 4>>
+      counts;  // region → paper's line pixels, those missed, our line pixels, those stray
   for (int y = 0; y < theirs.rows; ++y)
     for (int x = 0; x < theirs.cols; ++x) {
       if (theirs.at<uint8_t>(y, x)) {
@@ -210,14 +227,15 @@ nlohmann::json missed_by_region(const cv::Mat& ours, const cv::Mat& paper_in_our
       }
     }
   nlohmann::json out = nlohmann::json::object();
-  for (const auto& [name, c] : counts) out[name] = {{"paper_px", c[0]}, {"missed_px", c[1]}, {"ours_px", c[2]}, {"stray_px", c[3]}};
+  for (const auto& [name, c] : counts)
+    out[name] = {{"paper_px", c[0]}, {"missed_px", c[1]}, {"ours_px", c[2]}, {"stray_px", c[3]}};
   return out;
 }
 
 // At most `limit` photos of each set (0: all), in corpus order; only the held-out ones, or only the
 // tuning ones (the rest), or only the tuning ones that `validation` holds out, if asked.
-std::vector<Photo> take_photos(const std::vector<Photo>& all, int limit, const HeldOutSplit& split, bool held_out_only, bool tuning_only,
-                               const HeldOutSplit& validation) {
+std::vector<Photo> take_photos(const std::vector<Photo>& all, int limit, const HeldOutSplit& split, bool held_out_only,
+                               bool tuning_only, const HeldOutSplit& validation) {
   std::vector<Photo> photos;
   std::map<bool, int> taken;
   for (const Photo& p : all) {
@@ -239,7 +257,8 @@ PortraitOptions full_options(const std::vector<std::string>& settings) {
     if (key == "brows") {
       const auto& names = brow_source_names();
       const auto it = std::find(names.begin(), names.end(), value);
-      if (it == names.end()) throw std::invalid_argument("--full-option '" + kv + "': brows must be photo, global or network");
+      if (it == names.end())
+        throw std::invalid_argument("--full-option '" + kv + "': brows must be photo, global or network");
       po.brows = BrowSource(it - names.begin());
       continue;
     }
@@ -247,16 +266,23 @@ PortraitOptions full_options(const std::vector<std::string>& settings) {
     if (!parsed) throw std::invalid_argument("--full-option '" + kv + "': the value must be a number");
     const double v = *parsed;
     const bool on_off = v == 0 || v == 1;
-    if (key == "threshold" && v > 0 && v < 1) po.threshold = v;
-    else if (key == "min-speck" && v >= 0) po.min_speck_px = int(v);
-    else if (key == "texture-dashes" && v >= 0) po.texture_dash_px = int(v);
-    else if (key == "padding-fill" && on_off) po.fill_padding = v == 1;
-    else if (key == "eye-redraw" && on_off) po.open_filled_eyes = v == 1;
-    else if (key == "drop-background-ink" && on_off) po.drop_background_ink = v == 1;
+    if (key == "threshold" && v > 0 && v < 1)
+      po.threshold = v;
+    else if (key == "min-speck" && v >= 0)
+      po.min_speck_px = int(v);
+    else if (key == "texture-dashes" && v >= 0)
+      po.texture_dash_px = int(v);
+    else if (key == "padding-fill" && on_off)
+      po.fill_padding = v == 1;
+    else if (key == "eye-redraw" && on_off)
+      po.open_filled_eyes = v == 1;
+    else if (key == "drop-background-ink" && on_off)
+      po.drop_background_ink = v == 1;
     else
-      throw std::invalid_argument("--full-option '" + kv +
-                                  "': the key must be threshold (0..1), min-speck or texture-dashes (px, >= 0), padding-fill, eye-redraw or "
-                                  "drop-background-ink (0 or 1), or brows (photo, global or network)");
+      throw std::invalid_argument(
+          "--full-option '" + kv +
+          "': the key must be threshold (0..1), min-speck or texture-dashes (px, >= 0), padding-fill, eye-redraw or "
+          "drop-background-ink (0 or 1), or brows (photo, global or network)");
   }
   return po;
 }
@@ -264,15 +290,19 @@ PortraitOptions full_options(const std::vector<std::string>& settings) {
 // xdog, then the AdaIN ablations found under `ablations`, the decoders of --model (with the full
 // model's post-processing), then the full model (the committed decoder unless `full_decoder` names
 // one); AdaIN variants use the paper's training-split sketches as their style.
-std::vector<Variant> load_variants(const std::string& ablations, const std::vector<std::string>& models, const std::vector<std::string>& style_sketches,
-                                   int threads, bool xdog, bool post_ablation, const PortraitOptions& full_post, const std::string& full_decoder) {
+std::vector<Variant> load_variants(const std::string& ablations, const std::vector<std::string>& models,
+                                   const std::vector<std::string>& style_sketches, int threads, bool xdog,
+                                   bool post_ablation, const PortraitOptions& full_post,
+                                   const std::string& full_decoder) {
   const SynthesisWeights w = find_synthesis_weights({}, full_decoder);
   std::vector<Variant> variants;
-  auto adain = [&](const std::string& name, const std::string& description, const std::string& model, bool full, PortraitOptions po = {}) {
+  auto adain = [&](const std::string& name, const std::string& description, const std::string& model, bool full,
+                   PortraitOptions po = {}) {
     AdainSynthesizerOptions o;
     o.encoder_path = w.encoder, o.model_path = model, o.model_styles = false, o.threads = threads;
     auto s = AdainSynthesizer::load(o);
-    s->add_style("paper", style_sketches);  // the paper's default style: the moments of its own (training-split) sketches
+    s->add_style("paper",
+                 style_sketches);  // the paper's default style: the moments of its own (training-split) sketches
     po.renew_eyeballs = po.renew_eyeballs && full;
     po.open_filled_eyes = po.open_filled_eyes && full;
     po.drop_background_ink = po.drop_background_ink && full;
@@ -284,29 +314,37 @@ std::vector<Variant> load_variants(const std::string& ablations, const std::vect
     variants.push_back(std::move(v));
   };
   if (xdog || !w.adain_ready())
-    variants.push_back({"xdog", "classical flow-guided DoG, post-processed", std::make_unique<PortraitPipeline>(PortraitOptions{}, std::make_unique<XdogSynthesizer>()), {}});
+    variants.push_back({"xdog",
+                        "classical flow-guided DoG, post-processed",
+                        std::make_unique<PortraitPipeline>(PortraitOptions{}, std::make_unique<XdogSynthesizer>()),
+                        {}});
   if (!w.adain_ready()) {
     std::cerr << "warning: " << w.missing << "; only xdog is measured" << std::endl;
     return variants;
   }
-  const std::pair<const char*, const char*> runs[] = {{"base", "AdaIN base (content + style)"},
-                                                      {"consistency", "+ self-consistency"},
-                                                      {"global", "+ global sparsity"},
-                                                      {"compositional", "+ compositional sparsity"},
-                                                      {"unpaired", "the decoder before paired supervision (12,045 steps), brows from the photo, post-processing"},
-                                                      {"paired-10", "the first paired fine-tune (paired weight 10, 1,305 steps), brows from the photo, post-processing"}};
+  const std::pair<const char*, const char*> runs[] = {
+      {"base", "AdaIN base (content + style)"},
+      {"consistency", "+ self-consistency"},
+      {"global", "+ global sparsity"},
+      {"compositional", "+ compositional sparsity"},
+      {"unpaired", "the decoder before paired supervision (12,045 steps), brows from the photo, post-processing"},
+      {"paired-10",
+       "the first paired fine-tune (paired weight 10, 1,305 steps), brows from the photo, post-processing"}};
   for (const auto& [dir, description] : runs) {
     // A committed decoder (DIR/base.safetensors) or a training run's export (DIR/base/model.safetensors).
     fs::path m = fs::path(ablations) / (std::string(dir) + ".safetensors");
     if (!fs::exists(m)) m = fs::path(ablations) / dir / "model.safetensors";
-    if (!ablations.empty() && fs::exists(m)) adain(dir, description, m.string(), std::string(dir) == "unpaired" || std::string(dir) == "paired-10");
-    else if (!ablations.empty()) std::cerr << "warning: no '" << dir << "' ablation under '" << ablations << "'" << std::endl;
+    if (!ablations.empty() && fs::exists(m))
+      adain(dir, description, m.string(), std::string(dir) == "unpaired" || std::string(dir) == "paired-10");
+    else if (!ablations.empty())
+      std::cerr << "warning: no '" << dir << "' ablation under '" << ablations << "'" << std::endl;
   }
   for (const std::string& spec : models) {
     const auto eq = spec.find('=');
     const std::string name = eq == std::string::npos ? fs::path(spec).stem().string() : spec.substr(0, eq);
     const std::string path = eq == std::string::npos ? spec : spec.substr(eq + 1);
-    adain(name, "decoder " + fs::path(path).filename().string() + ", brows from the photo, post-processing", path, true, full_post);
+    adain(name, "decoder " + fs::path(path).filename().string() + ", brows from the photo, post-processing", path, true,
+          full_post);
   }
   if (post_ablation) {
     PortraitOptions no_padding, no_eyes, no_background, no_outside, network_brows, global_brows, no_dashes;
@@ -318,16 +356,23 @@ std::vector<Variant> load_variants(const std::string& ablations, const std::vect
     no_outside.alignment.outside_blur_px = 0;
     no_eyes.open_filled_eyes = false;
     no_background.drop_background_ink = false;
-    adain("full-keeping-background-ink", "full model without dropping ink beside the person", w.model, true, no_background);
+    adain("full-keeping-background-ink", "full model without dropping ink beside the person", w.model, true,
+          no_background);
     adain("full-no-padding-fill", "full model without filling the photo's padding", w.model, true, no_padding);
-    adain("full-keeping-beyond-photo", "full model without blurring, or dropping the ink of, the crop beyond the photo", w.model, true, no_outside);
-    adain("full-keeping-texture-dashes", "full model without dropping the short dashes of hair and clothes texture", w.model, true, no_dashes);
+    adain("full-keeping-beyond-photo", "full model without blurring, or dropping the ink of, the crop beyond the photo",
+          w.model, true, no_outside);
+    adain("full-keeping-texture-dashes", "full model without dropping the short dashes of hair and clothes texture",
+          w.model, true, no_dashes);
     adain("full-no-eye-redraw", "full model without redrawing filled eyes", w.model, true, no_eyes);
-    adain("full-network-brows", "full model with the local eyebrow network's brows (thinned) instead of the photo's", w.model, true, network_brows);
+    adain("full-network-brows", "full model with the local eyebrow network's brows (thinned) instead of the photo's",
+          w.model, true, network_brows);
     adain("full-global-brows", "full model with the brows as the decoder drew them", w.model, true, global_brows);
   }
   adain("full",
-        std::string("full model: ").append(full_decoder.empty() ? "committed decoder (paired supervision)" : "decoder " + fs::path(full_decoder).filename().string()).append(", brows from the photo, post-processing"),
+        std::string("full model: ")
+            .append(full_decoder.empty() ? "committed decoder (paired supervision)"
+                                         : "decoder " + fs::path(full_decoder).filename().string())
+            .append(", brows from the photo, post-processing"),
         w.model, true, full_post);
   return variants;
 }
@@ -335,34 +380,40 @@ std::vector<Variant> load_variants(const std::string& ablations, const std::vect
 // Two starting guesses for registering a sketch of `pre` onto the paper's: the same framing as ours
 // (scaled), or the photo's framing.
 std::vector<cv::Matx23d> registration_guesses(const PortraitResult& pre, const cv::Mat& photo, const cv::Mat& paper) {
-  const cv::Matx33d to_aligned(pre.to_aligned(0, 0), pre.to_aligned(0, 1), pre.to_aligned(0, 2), pre.to_aligned(1, 0), pre.to_aligned(1, 1),
-                               pre.to_aligned(1, 2), 0, 0, 1);
+  const cv::Matx33d to_aligned(pre.to_aligned(0, 0), pre.to_aligned(0, 1), pre.to_aligned(0, 2), pre.to_aligned(1, 0),
+                               pre.to_aligned(1, 1), pre.to_aligned(1, 2), 0, 0, 1);
   const double s_photo = double(paper.cols) / photo.cols, s_same = double(paper.cols) / pre.aligned.cols;
   const cv::Matx33d via_photo = cv::Matx33d(s_photo, 0, 0, 0, s_photo, 0, 0, 0, 1) * to_aligned.inv();
-  return {cv::Matx23d(s_same, 0, 0, 0, s_same, 0),
-          cv::Matx23d(via_photo(0, 0), via_photo(0, 1), via_photo(0, 2), via_photo(1, 0), via_photo(1, 1), via_photo(1, 2))};
+  return {cv::Matx23d(s_same, 0, 0, 0, s_same, 0), cv::Matx23d(via_photo(0, 0), via_photo(0, 1), via_photo(0, 2),
+                                                               via_photo(1, 0), via_photo(1, 1), via_photo(1, 2))};
 }
 
 nlohmann::json measure_json(const SketchMeasure& m) {
-  return {{"strokes", m.strokes}, {"pen_down_mm", m.pen_down_mm}, {"short_share", m.short_share}, {"on_arm_s", m.on_arm_s}};
+  return {
+      {"strokes", m.strokes}, {"pen_down_mm", m.pen_down_mm}, {"short_share", m.short_share}, {"on_arm_s", m.on_arm_s}};
 }
 
 // One photo through every variant: appends a row to each variant and returns the photo's JSON and
 // its grid cells (photo | paper | the grid variant's sketch | its planned drawing).
-nlohmann::json measure_photo(const Photo& ph, bool held_out, std::vector<Variant>& variants, const std::string& grid_variant, const PlanOptions& plan_options,
-                             PhotoRow& prow, std::vector<cv::Mat>& cells) {
+nlohmann::json measure_photo(const Photo& ph, bool held_out, std::vector<Variant>& variants,
+                             const std::string& grid_variant, const PlanOptions& plan_options, PhotoRow& prow,
+                             std::vector<cv::Mat>& cells) {
   const cv::Mat photo = read_photo(ph.photo.string());
   const cv::Mat paper = binary_picture(read_image_file(ph.paper.string(), {kInputLimits.max_megapixels, false}), 0.5);
   // The front-end most variants share (the first's when every variant has its own, as a --full-option
   // changing the front-end makes the full model's).
-  auto shared_front = std::find_if(variants.begin(), variants.end(), [](const Variant& v) { return !v.own_preprocess; });
+  auto shared_front =
+      std::find_if(variants.begin(), variants.end(), [](const Variant& v) { return !v.own_preprocess; });
   if (shared_front == variants.end()) shared_front = variants.begin();
   const PortraitResult pre = shared_front->pipeline->preprocess(photo);
   prow.held_out = held_out;
   prow.plain_background = !pre.background_removed && !pre.universal;
   prow.paper = measure_sketch(paper, plan_options, ph.paper.string(), false);
-  nlohmann::json row = {{"photo", ph.photo.filename().string()}, {"set", ph.aligned_set ? "with_preprocessing" : "without_preprocessing"},
-                        {"held_out", held_out}, {"universal", pre.universal}, {"plain_background", prow.plain_background},
+  nlohmann::json row = {{"photo", ph.photo.filename().string()},
+                        {"set", ph.aligned_set ? "with_preprocessing" : "without_preprocessing"},
+                        {"held_out", held_out},
+                        {"universal", pre.universal},
+                        {"plain_background", prow.plain_background},
                         {"paper", measure_json(prow.paper)}};
   const std::vector<cv::Matx23d> guesses = registration_guesses(pre, photo, paper);
   cells = {cell(photo, 240), cell(paper, 240)};
@@ -370,7 +421,8 @@ nlohmann::json measure_photo(const Photo& ph, bool held_out, std::vector<Variant
     const bool in_grid = held_out && v.name == grid_variant;
     const PortraitResult r = v.own_preprocess ? v.pipeline->run(photo) : v.pipeline->synthesize(pre);
     const cv::Mat& sketch = r.candidates[0].sketch;
-    const SketchAgreement a = compare_sketches(sketch, paper, v.own_preprocess ? registration_guesses(r, photo, paper) : guesses);
+    const SketchAgreement a =
+        compare_sketches(sketch, paper, v.own_preprocess ? registration_guesses(r, photo, paper) : guesses);
     VariantRow vr;
     vr.f = a.f;
     vr.ink_ratio = a.ink_reference > 0 ? a.ink_ours / a.ink_reference : 0;
@@ -380,14 +432,21 @@ nlohmann::json measure_photo(const Photo& ph, bool held_out, std::vector<Variant
     {
       cv::Mat back;
       cv::invertAffineTransform(cv::Mat(a.ours_to_reference), back);
-      cv::warpAffine(paper, paper_in_ours, back, sketch.size(), cv::INTER_NEAREST, cv::BORDER_CONSTANT, cv::Scalar(255));
+      cv::warpAffine(paper, paper_in_ours, back, sketch.size(), cv::INTER_NEAREST, cv::BORDER_CONSTANT,
+                     cv::Scalar(255));
     }
     vr.stray_outside_share = stray_ink_outside_silhouette(sketch, r.classes, paper_in_ours);
     vr.ours = measure_sketch(sketch, plan_options, ph.photo.string(), in_grid);
     row[v.name] = measure_json(vr.ours);
-    row[v.name].update({{"f", a.f}, {"precision", a.precision}, {"recall", a.recall}, {"ecc", a.correlation}, {"ink", a.ink_ours},
-                        {"ink_paper", a.ink_reference}, {"ink_outside_silhouette", vr.outside_share},
-                        {"stray_ink_outside_silhouette", vr.stray_outside_share}, {"synthesis_ms", vr.synth_ms}});
+    row[v.name].update({{"f", a.f},
+                        {"precision", a.precision},
+                        {"recall", a.recall},
+                        {"ecc", a.correlation},
+                        {"ink", a.ink_ours},
+                        {"ink_paper", a.ink_reference},
+                        {"ink_outside_silhouette", vr.outside_share},
+                        {"stray_ink_outside_silhouette", vr.stray_outside_share},
+                        {"synthesis_ms", vr.synth_ms}});
     if (in_grid) {
       cells.push_back(cell(sketch, 240));
       cells.push_back(labelled(cell(vr.ours.preview, 240), fmt(vr.ours.on_arm_s) + " s on the arm"));
@@ -409,11 +468,13 @@ double ratio(double ours, double paper) { return paper > 0 ? ours / paper : 0.0;
 
 // The medians of one variant over the photos `take` accepts.
 struct Medians {
-  double f = 0, ink = 0, length = 0, strokes = 0, time = 0, short_share = 0, outside_plain = 0, stray_outside_plain = 0, synth_ms = 0, on_arm_s = 0;
+  double f = 0, ink = 0, length = 0, strokes = 0, time = 0, short_share = 0, outside_plain = 0, stray_outside_plain = 0,
+         synth_ms = 0, on_arm_s = 0;
   int photos = 0, plain = 0;
 };
 
-Medians medians_of(const Variant& v, const std::vector<PhotoRow>& prows, const std::function<bool(const PhotoRow&)>& take) {
+Medians medians_of(const Variant& v, const std::vector<PhotoRow>& prows,
+                   const std::function<bool(const PhotoRow&)>& take) {
   std::vector<double> f, ink, len, st, t, sh, out, stray, ms, arm;
   Medians m;
   for (std::size_t i = 0; i < prows.size(); ++i) {
@@ -421,24 +482,33 @@ Medians medians_of(const Variant& v, const std::vector<PhotoRow>& prows, const s
     const VariantRow& r = v.rows[i];
     const SketchMeasure& p = prows[i].paper;
     f.push_back(r.f), ink.push_back(r.ink_ratio), ms.push_back(r.synth_ms), arm.push_back(r.ours.on_arm_s);
-    len.push_back(ratio(r.ours.pen_down_mm, p.pen_down_mm)), st.push_back(ratio(r.ours.strokes, p.strokes)), t.push_back(ratio(r.ours.on_arm_s, p.on_arm_s));
+    len.push_back(ratio(r.ours.pen_down_mm, p.pen_down_mm)), st.push_back(ratio(r.ours.strokes, p.strokes)),
+        t.push_back(ratio(r.ours.on_arm_s, p.on_arm_s));
     sh.push_back(r.ours.short_share);
     if (prows[i].plain_background) out.push_back(r.outside_share), stray.push_back(r.stray_outside_share);
     ++m.photos;
   }
   m.plain = int(out.size());
-  m.f = median(f), m.ink = median(ink), m.length = median(len), m.strokes = median(st), m.time = median(t), m.short_share = median(sh);
-  m.outside_plain = median(out), m.stray_outside_plain = median(stray), m.synth_ms = median(ms), m.on_arm_s = median(arm);
+  m.f = median(f), m.ink = median(ink), m.length = median(len), m.strokes = median(st), m.time = median(t),
+  m.short_share = median(sh);
+  m.outside_plain = median(out), m.stray_outside_plain = median(stray), m.synth_ms = median(ms),
+  m.on_arm_s = median(arm);
   return m;
 }
 
 nlohmann::json medians_json(const Medians& m) {
-  return {{"photos", m.photos},          {"median_f", m.f},
-          {"median_ink_ratio", m.ink},   {"median_length_ratio", m.length},
-          {"median_stroke_ratio", m.strokes}, {"median_time_ratio", m.time},
-          {"median_on_arm_s", m.on_arm_s}, {"median_short_stroke_share", m.short_share},
-          {"plain_background_photos", m.plain}, {"median_ink_outside_silhouette_plain", m.outside_plain},
-          {"median_stray_ink_outside_silhouette_plain", m.stray_outside_plain}, {"median_synthesis_ms", m.synth_ms}};
+  return {{"photos", m.photos},
+          {"median_f", m.f},
+          {"median_ink_ratio", m.ink},
+          {"median_length_ratio", m.length},
+          {"median_stroke_ratio", m.strokes},
+          {"median_time_ratio", m.time},
+          {"median_on_arm_s", m.on_arm_s},
+          {"median_short_stroke_share", m.short_share},
+          {"plain_background_photos", m.plain},
+          {"median_ink_outside_silhouette_plain", m.outside_plain},
+          {"median_stray_ink_outside_silhouette_plain", m.stray_outside_plain},
+          {"median_synthesis_ms", m.synth_ms}};
 }
 
 double median_paper_outside(const std::vector<PhotoRow>& prows, const std::function<bool(const PhotoRow&)>& take) {
@@ -448,8 +518,8 @@ double median_paper_outside(const std::vector<PhotoRow>& prows, const std::funct
   return median(v);
 }
 
-std::string table(const std::vector<Variant>& variants, const std::vector<PhotoRow>& prows, const std::function<bool(const PhotoRow&)>& take,
-                  nlohmann::json& out) {
+std::string table(const std::vector<Variant>& variants, const std::vector<PhotoRow>& prows,
+                  const std::function<bool(const PhotoRow&)>& take, nlohmann::json& out) {
   std::vector<double> paper_s, paper_short, paper_out;
   for (const PhotoRow& p : prows)
     if (take(p)) {
@@ -457,32 +527,39 @@ std::string table(const std::vector<Variant>& variants, const std::vector<PhotoR
       if (p.plain_background) paper_out.push_back(p.paper_outside_share);
     }
   std::ostringstream md;
-  md << "| synthesizer | F | ink ×paper | length ×paper | strokes ×paper | time on arm ×paper | on arm s | pen-down in strokes < 3 mm | ink outside silhouette (plain backgrounds) | of it, away from the paper's lines | synthesis ms |\n";
+  md << "| synthesizer | F | ink ×paper | length ×paper | strokes ×paper | time on arm ×paper | on arm s | pen-down in "
+        "strokes < 3 mm | ink outside silhouette (plain backgrounds) | of it, away from the paper's lines | synthesis "
+        "ms |\n";
   md << "|---|---|---|---|---|---|---|---|---|---|---|\n";
-  md << "| the paper's sketches | 1 | 1 | 1 | 1 | 1 | " << fmt(median(paper_s)) << " | " << fmt(100 * median(paper_short)) << " % | "
-     << fmt(100 * median(paper_out), 2) << " % (" << paper_out.size() << ") | 0 % | – |\n";
+  md << "| the paper's sketches | 1 | 1 | 1 | 1 | 1 | " << fmt(median(paper_s)) << " | "
+     << fmt(100 * median(paper_short)) << " % | " << fmt(100 * median(paper_out), 2) << " % (" << paper_out.size()
+     << ") | 0 % | – |\n";
   out = nlohmann::json::object();
-  out["paper"] = {{"median_on_arm_s", median(paper_s)}, {"median_short_stroke_share", median(paper_short)},
+  out["paper"] = {{"median_on_arm_s", median(paper_s)},
+                  {"median_short_stroke_share", median(paper_short)},
                   {"median_ink_outside_silhouette_plain", median(paper_out)}};
   for (const Variant& v : variants) {
     const Medians m = medians_of(v, prows, take);
-    md << "| " << v.name << ": " << v.description << " | " << fmt(m.f, 3) << " | " << fmt(m.ink, 2) << " | " << fmt(m.length, 2) << " | "
-       << fmt(m.strokes, 2) << " | " << fmt(m.time, 2) << " | " << fmt(m.on_arm_s) << " | " << fmt(100 * m.short_share) << " % | "
-       << fmt(100 * m.outside_plain, 2) << " % (" << m.plain << ") | " << fmt(100 * m.stray_outside_plain, 2) << " % | " << fmt(m.synth_ms, 0) << " |\n";
+    md << "| " << v.name << ": " << v.description << " | " << fmt(m.f, 3) << " | " << fmt(m.ink, 2) << " | "
+       << fmt(m.length, 2) << " | " << fmt(m.strokes, 2) << " | " << fmt(m.time, 2) << " | " << fmt(m.on_arm_s) << " | "
+       << fmt(100 * m.short_share) << " % | " << fmt(100 * m.outside_plain, 2) << " % (" << m.plain << ") | "
+       << fmt(100 * m.stray_outside_plain, 2) << " % | " << fmt(m.synth_ms, 0) << " |\n";
     out[v.name] = medians_json(m);
   }
   return md.str();
 }
 
 // Both tables (held-out quarter first), the targets of issue 19 for the last variant, and the notes.
-std::string report(const std::vector<Variant>& variants, const std::vector<PhotoRow>& prows, const std::vector<Photo>& photos, bool validation,
-                   nlohmann::json& summary) {
+std::string report(const std::vector<Variant>& variants, const std::vector<PhotoRow>& prows,
+                   const std::vector<Photo>& photos, bool validation, nlohmann::json& summary) {
   std::ostringstream md;
   const auto held = [](const PhotoRow& p) { return p.held_out; };
   const auto every = [](const PhotoRow&) { return true; };
   const int n_held = int(std::count_if(prows.begin(), prows.end(), held));
   summary = nlohmann::json::object();
-  if (n_held > 0) md << "## Held-out quarter (" << n_held << " photos no training saw)\n\n" << table(variants, prows, held, summary["held_out"]) << "\n";
+  if (n_held > 0)
+    md << "## Held-out quarter (" << n_held << " photos no training saw)\n\n"
+       << table(variants, prows, held, summary["held_out"]) << "\n";
   if (n_held > 0) {
     const Medians m = medians_of(variants.back(), prows, held);
     md << "Targets (issue 19), " << variants.back().name << " on the held-out quarter:\n\n"
@@ -490,25 +567,41 @@ std::string report(const std::vector<Variant>& variants, const std::vector<Photo
        << target_line("centre-line length × the paper's", m.length, 1.15, false, 2) << "\n"
        << target_line("strokes × the paper's", m.strokes, 1.3, false, 2) << "\n"
        << target_line("drawing time on the arm × the paper's sketch", m.time, 1.15, false, 2) << "\n"
-       << target_line("ink outside the silhouette on plain backgrounds, %", 100 * m.outside_plain, 1.0, false, 2) << "\n"
-       << "- of it, farther than 3 px from the paper's own lines (what the paper does not draw), %: " << fmt(100 * m.stray_outside_plain, 2)
-       << " (the paper's sketches have " << fmt(100 * median_paper_outside(prows, held), 2) << " % of their ink outside the same silhouette)\n\n";
+       << target_line("ink outside the silhouette on plain backgrounds, %", 100 * m.outside_plain, 1.0, false, 2)
+       << "\n"
+       << "- of it, farther than 3 px from the paper's own lines (what the paper does not draw), %: "
+       << fmt(100 * m.stray_outside_plain, 2) << " (the paper's sketches have "
+       << fmt(100 * median_paper_outside(prows, held), 2) << " % of their ink outside the same silhouette)\n\n";
   }
   if (n_held == 0 && validation)
     md << "## Validation photos (" << prows.size() << " tuning photos the validation split keeps from training)\n\n"
        << table(variants, prows, every, summary["validation"]) << "\n";
-  else if (n_held == 0) md << "## Tuning split (" << prows.size() << " photos, none held out)\n\n" << table(variants, prows, every, summary["tuning"]) << "\n";
-  else if (int(prows.size()) > n_held) md << "## All " << prows.size() << " photos\n\n" << table(variants, prows, every, summary["all"]) << "\n";
-  const auto in_set = [&](bool aligned) { return std::count_if(photos.begin(), photos.end(), [&](const Photo& p) { return p.aligned_set == aligned; }); };
+  else if (n_held == 0)
+    md << "## Tuning split (" << prows.size() << " photos, none held out)\n\n"
+       << table(variants, prows, every, summary["tuning"]) << "\n";
+  else if (int(prows.size()) > n_held)
+    md << "## All " << prows.size() << " photos\n\n" << table(variants, prows, every, summary["all"]) << "\n";
+  const auto in_set = [&](bool aligned) {
+    return std::count_if(photos.begin(), photos.end(), [&](const Photo& p) { return p.aligned_set == aligned; });
+  };
   md << photos.size() << " photos (" << in_set(true) << " aligned by the paper, " << in_set(false)
-     << " in the photo's framing). Medians of per-photo values; ×paper is ours over the paper's sketch of the same photo. F: centre lines at 3 px after an "
-        "affine ECC registration of our sketch onto the paper's. Length, strokes and time: both sketches binarized and planned by the same planner "
-        "(uArm Swift Pro V4, defaults), time on the arm by the firmware model with the board's CPU. Short strokes: under "
-     << kShortStrokeMm << " mm. Ink outside the silhouette: sketch pixels beyond every parsed class but the background grown by " << kSilhouetteGrowPx
-     << " px, on the photos whose background was kept (plain); the paper's row registers the paper's sketch into our frame (the inverse of the "
-        "full model's registration), so it shows how much of a good drawing that silhouette misses; \"away from the paper's lines\": the part of "
-        "our ink outside the silhouette with none of the paper's ink within 3 px (the paper's sketch registered into each variant's frame), so "
-        "the hair and shoulders the paper also draws are not counted. Style of the AdaIN rows: the moments of the paper's training-split sketches.\n";
+     << " in the photo's framing). Medians of per-photo values; ×paper is ours over the paper's sketch of the same "
+        "photo. F: centre lines at 3 px after an "
+        "affine ECC registration of our sketch onto the paper's. Length, strokes and time: both sketches binarized and "
+        "planned by the same planner "
+        "(uArm Swift Pro V4, defaults), time on the arm by the firmware model with the board's CPU. Short strokes: "
+        "under "
+     << kShortStrokeMm
+     << " mm. Ink outside the silhouette: sketch pixels beyond every parsed class but the background grown by "
+     << kSilhouetteGrowPx
+     << " px, on the photos whose background was kept (plain); the paper's row registers the paper's sketch into our "
+        "frame (the inverse of the "
+        "full model's registration), so it shows how much of a good drawing that silhouette misses; \"away from the "
+        "paper's lines\": the part of "
+        "our ink outside the silhouette with none of the paper's ink within 3 px (the paper's sketch registered into "
+        "each variant's frame), so "
+        "the hair and shoulders the paper also draws are not counted. Style of the AdaIN rows: the moments of the "
+        "paper's training-split sketches.\n";
   return md.str();
 }
 
@@ -516,7 +609,8 @@ std::string report(const std::vector<Variant>& variants, const std::vector<Photo
 
 int main(int argc, char** argv) {
   CLI::App app{"Synthesis benchmark against the AiSketcher paper's sketches"};
-  std::string shared = std::getenv("AISKETCH_SHARED") ? std::getenv("AISKETCH_SHARED") : "../shared", out, ablations, grid;
+  std::string shared = std::getenv("AISKETCH_SHARED") ? std::getenv("AISKETCH_SHARED") : "../shared", out, ablations,
+              grid;
   std::string split_path = std::string(AISKETCH_BENCH_DATA_DIR) + "/splits/aisketcher.json", validation_path;
   std::vector<std::string> models, full_settings;
   std::string grid_variant = "full", full_decoder;
@@ -524,21 +618,35 @@ int main(int argc, char** argv) {
   bool held_out_only = false, tuning_only = false, xdog = true, json_out = false, post_ablation = false;
   app.add_option("--shared", shared)->capture_default_str();
   app.add_option("--out", out, "Write the Markdown report here (and a .json beside it)");
-  app.add_option("--grid", grid, "Write the picture grid of held-out photos here: photo | paper | ours (the --grid-variant) | our planned drawing");
+  app.add_option("--grid", grid,
+                 "Write the picture grid of held-out photos here: photo | paper | ours (the --grid-variant) | our "
+                 "planned drawing");
   app.add_option("--grid-variant", grid_variant, "Whose sketches the grid shows (default: the full model)");
   app.add_option("--grid-photos", grid_photos)->capture_default_str();
-  app.add_option("--ablations", ablations, "Folder with the ablation decoders: base, consistency, global, compositional (.safetensors, or training runs with model.safetensors)");
-  app.add_option("--full-decoder", full_decoder, "The full model's (and --post-ablation rows') decoder instead of the committed one");
-  app.add_option("--model", models, "Also measure this decoder (NAME=PATH or PATH), with the full model's brows and post-processing; repeatable");
+  app.add_option("--ablations", ablations,
+                 "Folder with the ablation decoders: base, consistency, global, compositional (.safetensors, or "
+                 "training runs with model.safetensors)");
+  app.add_option("--full-decoder", full_decoder,
+                 "The full model's (and --post-ablation rows') decoder instead of the committed one");
+  app.add_option(
+      "--model", models,
+      "Also measure this decoder (NAME=PATH or PATH), with the full model's brows and post-processing; repeatable");
   app.add_option("--split", split_path, "The held-out split")->capture_default_str();
   auto* held_flag = app.add_flag("--held-out-only", held_out_only, "Measure only the held-out quarter");
-  app.add_flag("--tuning-only", tuning_only, "Measure only the photos outside the held-out quarter (to tune on)")->excludes(held_flag);
+  app.add_flag("--tuning-only", tuning_only, "Measure only the photos outside the held-out quarter (to tune on)")
+      ->excludes(held_flag);
   app.add_option("--validation-split", validation_path,
-                 "Measure only the tuning photos this split also holds out (e.g. data/splits/aisketcher_validation.json), for decoders trained with it")
+                 "Measure only the tuning photos this split also holds out (e.g. "
+                 "data/splits/aisketcher_validation.json), for decoders trained with it")
       ->excludes(held_flag);
   app.add_flag("!--no-xdog", xdog, "Skip the classical synthesizer");
-  app.add_flag("--post-ablation", post_ablation, "Also measure the full model without the padding fill, without the filled-eye redraw, without dropping ink beside the person or texture dashes, and with the other brows");
-  app.add_option("--full-option", full_settings, "Run the full model with this post-processing setting, KEY=VALUE: threshold, min-speck, texture-dashes, padding-fill, eye-redraw, drop-background-ink, brows (repeatable; for sweeps on --tuning-only or --validation-split)");
+  app.add_flag("--post-ablation", post_ablation,
+               "Also measure the full model without the padding fill, without the filled-eye redraw, without dropping "
+               "ink beside the person or texture dashes, and with the other brows");
+  app.add_option("--full-option", full_settings,
+                 "Run the full model with this post-processing setting, KEY=VALUE: threshold, min-speck, "
+                 "texture-dashes, padding-fill, eye-redraw, drop-background-ink, brows (repeatable; for sweeps on "
+                 "--tuning-only or --validation-split)");
   app.add_option("--limit", limit, "Use at most this many photos of each set (0: all)");
   app.add_option("--threads", threads)->capture_default_str();
   app.add_flag("--json", json_out, "Print the summary as JSON instead of Markdown");
@@ -561,7 +669,8 @@ int main(int argc, char** argv) {
   if (!validation_path.empty())
     for (const Photo& p : all)
       if (split.held_out(p.photo) && !validation.held_out(p.photo)) {
-        std::cerr << "error: --validation-split '" << validation_path << "' does not hold out " << p.photo.filename().string()
+        std::cerr << "error: --validation-split '" << validation_path << "' does not hold out "
+                  << p.photo.filename().string()
                   << ", which --split holds out: a decoder trained with it has seen the held-out quarter" << std::endl;
         return 2;
       }
@@ -575,7 +684,8 @@ int main(int argc, char** argv) {
     if (!split.held_out(p.paper)) style_sketches.push_back(p.paper.string());
   std::vector<Variant> variants;
   try {
-    variants = load_variants(ablations, models, style_sketches, threads, xdog, post_ablation, full_options(full_settings), full_decoder);
+    variants = load_variants(ablations, models, style_sketches, threads, xdog, post_ablation,
+                             full_options(full_settings), full_decoder);
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << std::endl;
     return 2;
@@ -590,7 +700,8 @@ int main(int argc, char** argv) {
   nlohmann::json per_photo = nlohmann::json::array();
   for (std::size_t i = 0; i < photos.size(); ++i) {
     const bool held = split.held_out(photos[i].photo);
-    std::cerr << "[" << i + 1 << "/" << photos.size() << "] " << photos[i].photo.filename().string() << (held ? " (held out)" : "") << std::endl;
+    std::cerr << "[" << i + 1 << "/" << photos.size() << "] " << photos[i].photo.filename().string()
+              << (held ? " (held out)" : "") << std::endl;
     std::vector<cv::Mat> cells;
     PhotoRow prow;
     per_photo.push_back(measure_photo(photos[i], held, variants, grid_variant, plan_options, prow, cells));
@@ -604,12 +715,15 @@ int main(int argc, char** argv) {
 
   nlohmann::json summary;
   const std::string md = report(variants, prows, photos, !validation_path.empty(), summary);
-  if (json_out) std::cout << summary.dump(1) << "\n";
-  else std::cout << md;
+  if (json_out)
+    std::cout << summary.dump(1) << "\n";
+  else
+    std::cout << md;
   if (!out.empty()) {
     if (fs::path(out).has_parent_path()) fs::create_directories(fs::path(out).parent_path());
     std::ofstream(out) << md;
-    std::ofstream(fs::path(out).replace_extension(".json")) << nlohmann::json{{"summary", summary}, {"photos", per_photo}}.dump(1) << "\n";
+    std::ofstream(fs::path(out).replace_extension(".json"))
+        << nlohmann::json{{"summary", summary}, {"photos", per_photo}}.dump(1) << "\n";
   }
   if (!grid.empty() && !grid_rows.empty()) {
     cv::Mat g;

@@ -44,9 +44,9 @@ struct Row {
   bool fits = false, refused = false;
   double full_s = 0, on_arm_s = 0, shortest_s = 0;
   double f_kept = -1, feature_recall = -1;  // -1: not measured (refused, or no features)
-  double f_full = -1;     // the full drawing's F against the sketch
-  double length_share = -1;  // of the pen-down length, the share kept
-  double f_ceiling = -1;  // F if the whole budget drew at the pen's top speed (see speed_ceiling)
+  double f_full = -1;                       // the full drawing's F against the sketch
+  double length_share = -1;                 // of the pen-down length, the share kept
+  double f_ceiling = -1;                    // F if the whole budget drew at the pen's top speed (see speed_ceiling)
   double plan_ms = 0;
   int kept = 0, dropped = 0;
 };
@@ -67,8 +67,8 @@ SketchRaster feature_pixels(const SketchRaster& frame, const cv::Mat& ranks_with
 // One plan of `options` at `budget_s`, timed as a user's plan runs (no fidelity); then measured:
 // F of the kept strokes against `on_paper`, and their recall of `features` (empty ink: not measured)
 // over the full drawing's, `full_feature_recall`.
-Row plan_row(PlanOptions options, double budget_s, const std::string& name, bool held, const SketchRaster& on_paper, const SketchRaster& features,
-             double full_feature_recall) {
+Row plan_row(PlanOptions options, double budget_s, const std::string& name, bool held, const SketchRaster& on_paper,
+             const SketchRaster& features, double full_feature_recall) {
   Row row;
   row.name = name, row.held_out = held;
   options.time_budget_s = budget_s;
@@ -85,7 +85,8 @@ Row plan_row(PlanOptions options, double budget_s, const std::string& name, bool
     if (length > 0) row.length_share = o.budget->length_kept_mm / length;
     const double pen = options.profile.pen_width_mm;
     if (!on_paper.ink.empty()) row.f_kept = measure_fidelity(on_paper, o.plan.strokes, pen).f_score;
-    if (!features.ink.empty() && full_feature_recall > 0) row.feature_recall = measure_fidelity(features, o.plan.strokes, pen).recall / full_feature_recall;
+    if (!features.ink.empty() && full_feature_recall > 0)
+      row.feature_recall = measure_fidelity(features, o.plan.strokes, pen).recall / full_feature_recall;
   } catch (const LimitError& e) {
     row.plan_ms = ms_since(t0);
     row.refused = true;
@@ -123,9 +124,21 @@ std::string share(const std::vector<Row>& rows, bool held, bool Row::*field) {
 json rows_json(const std::vector<Row>& rows) {
   json a = json::array();
   for (const Row& r : rows)
-    a.push_back({{"name", r.name},         {"held_out", r.held_out}, {"fits", r.fits},       {"refused", r.refused}, {"full_s", r.full_s},
-                 {"on_arm_s", r.on_arm_s}, {"shortest_s", r.shortest_s}, {"f_kept", r.f_kept}, {"feature_recall", r.feature_recall}, {"f_full", r.f_full}, {"f_ceiling", r.f_ceiling}, {"length_share", r.length_share},
-                 {"plan_ms", r.plan_ms},   {"kept", r.kept},         {"dropped", r.dropped}});
+    a.push_back({{"name", r.name},
+                 {"held_out", r.held_out},
+                 {"fits", r.fits},
+                 {"refused", r.refused},
+                 {"full_s", r.full_s},
+                 {"on_arm_s", r.on_arm_s},
+                 {"shortest_s", r.shortest_s},
+                 {"f_kept", r.f_kept},
+                 {"feature_recall", r.feature_recall},
+                 {"f_full", r.f_full},
+                 {"f_ceiling", r.f_ceiling},
+                 {"length_share", r.length_share},
+                 {"plan_ms", r.plan_ms},
+                 {"kept", r.kept},
+                 {"dropped", r.dropped}});
   return a;
 }
 
@@ -139,8 +152,11 @@ int main(int argc, char** argv) {
   int limit = 0;
   bool json_out = false;
   app.add_option("--shared", shared)->capture_default_str();
-  app.add_option("--budgets", budgets, "Budgets for our portraits, seconds on the arm")->delimiter(',')->capture_default_str();
-  app.add_option("--paper-budget", paper_budget, "Budget for the paper's sketches (0: skip them)")->capture_default_str();
+  app.add_option("--budgets", budgets, "Budgets for our portraits, seconds on the arm")
+      ->delimiter(',')
+      ->capture_default_str();
+  app.add_option("--paper-budget", paper_budget, "Budget for the paper's sketches (0: skip them)")
+      ->capture_default_str();
   app.add_option("--limit", limit, "At most this many inputs of each corpus (0: all)")->capture_default_str();
   app.add_option("--out", out, "Write time_budget.md and time_budget.json into this folder");
   app.add_flag("--json", json_out, "Print the JSON instead of the Markdown");
@@ -151,8 +167,10 @@ int main(int argc, char** argv) {
   json result = {{"budgets", budgets}, {"paper_budget", paper_budget}};
   std::ostringstream md;
   md << "# Time-budget benchmark\n\n"
-        "`--time-budget S` keeps the most important strokes that fit S seconds on the arm (firmware 4.10 with the board's CPU). "
-        "Every fourth input in corpus order is held out (index % 4 == 3): the rank weights and the feature band were tuned on "
+        "`--time-budget S` keeps the most important strokes that fit S seconds on the arm (firmware 4.10 with the "
+        "board's CPU). "
+        "Every fourth input in corpus order is held out (index % 4 == 3): the rank weights and the feature band were "
+        "tuned on "
         "the others. Medians; F of the kept strokes against the sketch they came from (`strokes`' fidelity).\n\n";
 
   // The paper's sketches.
@@ -164,16 +182,19 @@ int main(int argc, char** argv) {
       std::cerr << "\rpaper sketches " << i + 1 << "/" << sketches.size() << std::flush;
       const PlanOptions options = plan_options_from(flags, sketches[i].string());
       const SketchRaster on_paper = extract_sketch_strokes(options).on_paper;
-      paper.push_back(plan_row(options, paper_budget, sketches[i].filename().string(), held_out(i), on_paper, SketchRaster{}, -1));
+      paper.push_back(
+          plan_row(options, paper_budget, sketches[i].filename().string(), held_out(i), on_paper, SketchRaster{}, -1));
     }
     std::cerr << "\n";
     result["paper"] = rows_json(paper);
     md << "## The paper's sketches at " << fmt(paper_budget, 0) << " s (no parsing: length and position decide)\n\n"
        << "| split | fit | refused | full s | on the arm s | F kept | plan ms |\n|---|---|---|---|---|---|---|\n";
     for (const bool held : {false, true}) {
-      md << "| " << (held ? "held out" : "tuning") << " | " << share(paper, held, &Row::fits) << " | " << share(paper, held, &Row::refused) << " | "
-         << fmt(median(column(paper, held, &Row::full_s, true))) << " | " << fmt(median(column(paper, held, &Row::on_arm_s, true))) << " | "
-         << fmt(median(column(paper, held, &Row::f_kept, true)), 3) << " | " << fmt(median(column(paper, held, &Row::plan_ms, false)), 0) << " |\n";
+      md << "| " << (held ? "held out" : "tuning") << " | " << share(paper, held, &Row::fits) << " | "
+         << share(paper, held, &Row::refused) << " | " << fmt(median(column(paper, held, &Row::full_s, true))) << " | "
+         << fmt(median(column(paper, held, &Row::on_arm_s, true))) << " | "
+         << fmt(median(column(paper, held, &Row::f_kept, true)), 3) << " | "
+         << fmt(median(column(paper, held, &Row::plan_ms, false)), 0) << " |\n";
     }
     md << "\n";
   }
@@ -201,9 +222,12 @@ int main(int argc, char** argv) {
       const PlanOutcome full = run_plan_pipeline(options);
       full_plan_ms.push_back(ms_since(t0));
       if (!r.classes.empty()) {
-        features = feature_pixels(on_paper, stroke_ranks_from_parsing(r.classes, on_paper.ink.size(), kOutlineBandPx, 0));
-        if (cv::countNonZero(features.ink) > 0) full_recall = measure_fidelity(features, full.plan.strokes, options.profile.pen_width_mm).recall;
-        else features = SketchRaster{};
+        features =
+            feature_pixels(on_paper, stroke_ranks_from_parsing(r.classes, on_paper.ink.size(), kOutlineBandPx, 0));
+        if (cv::countNonZero(features.ink) > 0)
+          full_recall = measure_fidelity(features, full.plan.strokes, options.profile.pen_width_mm).recall;
+        else
+          features = SketchRaster{};
       }
       draw_speed = options.profile.motion.draw_speed_mm_s.value;
       const Fidelity full_fidelity = measure_fidelity(on_paper, full.plan.strokes, options.profile.pen_width_mm);
@@ -222,24 +246,33 @@ int main(int argc, char** argv) {
     result["portraits"] = o;
     result["full_plan_ms"] = full_plan_ms;
     md << "## Our portraits of the paper's photos (ranks from the face parsing)\n\n"
-       << "| budget s | split | fit | refused | full s | on the arm s | length kept | F kept | F full | F ceiling | feature recall | plan ms |\n"
+       << "| budget s | split | fit | refused | full s | on the arm s | length kept | F kept | F full | F ceiling | "
+          "feature recall | plan ms |\n"
           "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     for (const auto& [b, rows] : ours)
       for (const bool held : {false, true}) {
-        md << "| " << fmt(b, 0) << " | " << (held ? "held out" : "tuning") << " | " << share(rows, held, &Row::fits) << " | "
-           << share(rows, held, &Row::refused) << " | " << fmt(median(column(rows, held, &Row::full_s, true))) << " | "
-           << fmt(median(column(rows, held, &Row::on_arm_s, true))) << " | " << fmt(median(column(rows, held, &Row::length_share, true)), 2) << " | "
-           << fmt(median(column(rows, held, &Row::f_kept, true)), 3) << " | " << fmt(median(column(rows, held, &Row::f_full, true)), 3) << " | " << fmt(median(column(rows, held, &Row::f_ceiling, true)), 3) << " | "
-           << fmt(median(column(rows, held, &Row::feature_recall, true)), 3) << " | " << fmt(median(column(rows, held, &Row::plan_ms, false)), 0)
-           << " |\n";
+        md << "| " << fmt(b, 0) << " | " << (held ? "held out" : "tuning") << " | " << share(rows, held, &Row::fits)
+           << " | " << share(rows, held, &Row::refused) << " | " << fmt(median(column(rows, held, &Row::full_s, true)))
+           << " | " << fmt(median(column(rows, held, &Row::on_arm_s, true))) << " | "
+           << fmt(median(column(rows, held, &Row::length_share, true)), 2) << " | "
+           << fmt(median(column(rows, held, &Row::f_kept, true)), 3) << " | "
+           << fmt(median(column(rows, held, &Row::f_full, true)), 3) << " | "
+           << fmt(median(column(rows, held, &Row::f_ceiling, true)), 3) << " | "
+           << fmt(median(column(rows, held, &Row::feature_recall, true)), 3) << " | "
+           << fmt(median(column(rows, held, &Row::plan_ms, false)), 0) << " |\n";
       }
     md << "\nThe same portraits planned in full: " << fmt(median(full_plan_ms), 0) << " ms median.\n"
-       << "\nFeature recall: the share of the sketch's ink on the parsed brows, eyes, nose, lips and mouth that the kept strokes "
-          "cover, over the share the full drawing covers. Length kept: the kept strokes' share of the full drawing's pen-down length. F full: the whole drawing's F against the sketch (what the clean-up "
-          "leaves). F ceiling: the best a budget could reach if all of it drew pen-down at the profile's top drawing speed ("
+       << "\nFeature recall: the share of the sketch's ink on the parsed brows, eyes, nose, lips and mouth that the "
+          "kept strokes "
+          "cover, over the share the full drawing covers. Length kept: the kept strokes' share of the full drawing's "
+          "pen-down length. F full: the whole drawing's F against the sketch (what the clean-up "
+          "leaves). F ceiling: the best a budget could reach if all of it drew pen-down at the profile's top drawing "
+          "speed ("
        << fmt(draw_speed, 0)
-       << " mm/s; no lifts, no moves between strokes, no corners), each millimetre covering the sketch as well as the full "
-          "drawing's average one: recall scaled by the share of the full pen-down length that fits, the full drawing's precision.\n\n";
+       << " mm/s; no lifts, no moves between strokes, no corners), each millimetre covering the sketch as well as the "
+          "full "
+          "drawing's average one: recall scaled by the share of the full pen-down length that fits, the full drawing's "
+          "precision.\n\n";
   }
 
   // The targets, on the held-out inputs.
@@ -252,14 +285,20 @@ int main(int argc, char** argv) {
   };
   if (ours.count(45)) {
     const auto& rows = ours[45];
-    md << "- `--time-budget 45` on our portraits: " << share(rows, true, &Row::fits) << " fit, " << share(rows, true, &Row::refused)
-       << " refused with their shortest time, " << every_fits_or_refused(rows) << " neither (target 0)\n"
-       << target_line("  F against the full sketch, median", median(column(rows, true, &Row::f_kept, true)), 0.85, true, 3)
+    md << "- `--time-budget 45` on our portraits: " << share(rows, true, &Row::fits) << " fit, "
+       << share(rows, true, &Row::refused) << " refused with their shortest time, " << every_fits_or_refused(rows)
+       << " neither (target 0)\n"
+       << target_line("  F against the full sketch, median", median(column(rows, true, &Row::f_kept, true)), 0.85, true,
+                      3)
        << " (the kept strokes are " << fmt(100 * median(column(rows, true, &Row::length_share, true)), 0)
-       << "% of the pen-down length; the speed ceiling " << fmt(median(column(rows, true, &Row::f_ceiling, true)), 3) << ", the full drawing's F "
-       << fmt(median(column(rows, true, &Row::f_full, true)), 3) << ")\n"
-       << target_line("  facial features' recall, median", median(column(rows, true, &Row::feature_recall, true)), 0.98, true, 3) << "\n"
-       << target_line("  planning with the budget, median ms", median(column(rows, true, &Row::plan_ms, false)), 400, false, 0) << "\n";
+       << "% of the pen-down length; the speed ceiling " << fmt(median(column(rows, true, &Row::f_ceiling, true)), 3)
+       << ", the full drawing's F " << fmt(median(column(rows, true, &Row::f_full, true)), 3) << ")\n"
+       << target_line("  facial features' recall, median", median(column(rows, true, &Row::feature_recall, true)), 0.98,
+                      true, 3)
+       << "\n"
+       << target_line("  planning with the budget, median ms", median(column(rows, true, &Row::plan_ms, false)), 400,
+                      false, 0)
+       << "\n";
   }
   if (!paper.empty() && paper_budget == 60) {
     int fit = 0, n = 0;
@@ -268,8 +307,10 @@ int main(int argc, char** argv) {
     md << "- `--time-budget 60` on the paper's sketches: " << fit << "/" << n << " fit (target: every one)\n"
        << target_line("  F, median", median(column(paper, true, &Row::f_kept, true)), 0.92, true, 3) << "\n";
   }
-  if (json_out) std::cout << result.dump(2) << std::endl;
-  else std::cout << md.str();
+  if (json_out)
+    std::cout << result.dump(2) << std::endl;
+  else
+    std::cout << md.str();
   if (!out.empty()) {
     fs::create_directories(out);
     std::ofstream(fs::path(out) / "time_budget.md") << md.str();

@@ -59,7 +59,8 @@ int main(int argc, char** argv) {
   pipeline->run(cv::Mat(64, 64, CV_8UC3, cv::Scalar(128, 128, 128)));
 
   std::ostringstream md;
-  md << "| corpus | photos | face found | preprocess ms (median) | synthesis ms (median) | draw ms (median, p90) | drawing time s (median) |\n"
+  md << "| corpus | photos | face found | preprocess ms (median) | synthesis ms (median) | draw ms (median, p90) | "
+        "drawing time s (median) |\n"
         "|---|---|---|---|---|---|---|\n";
   std::vector<double> eye_err, pupil_err, iou;
   for (const std::string corpus : {"aisketcher", "apdrawing", "cufs"}) {
@@ -87,14 +88,17 @@ int main(int argc, char** argv) {
       }
       if (corpus == "apdrawing" && !r.universal) {
         const fs::path stem = photo_path.stem();
-        const auto truth = read_landmarks5(photo_path.parent_path().parent_path() / "landmarks5" / (stem.string() + ".txt"));
+        const auto truth =
+            read_landmarks5(photo_path.parent_path().parent_path() / "landmarks5" / (stem.string() + ".txt"));
         if (truth.size() >= 2) {
           eye_err.push_back(cv::norm(r.landmarks->first_eye() - truth[0]));
           eye_err.push_back(cv::norm(r.landmarks->second_eye() - truth[1]));
           pupil_err.push_back(cv::norm(locate_pupil(photo, *r.landmarks, 36) - truth[0]));
           pupil_err.push_back(cv::norm(locate_pupil(photo, *r.landmarks, 42) - truth[1]));
         }
-        const cv::Mat mask = cv::imread((photo_path.parent_path().parent_path() / "background_masks" / photo_path.filename()).string(), cv::IMREAD_GRAYSCALE);
+        const cv::Mat mask =
+            cv::imread((photo_path.parent_path().parent_path() / "background_masks" / photo_path.filename()).string(),
+                       cv::IMREAD_GRAYSCALE);
         if (!mask.empty()) {
           // The masks are soft, white on the portrait: threshold at half, then bring them into the aligned frame.
           const AlignedFace a = align_face(photo, *r.landmarks);
@@ -106,15 +110,20 @@ int main(int argc, char** argv) {
       }
       if (++done % 20 == 0) std::cerr << corpus << ": " << done << "/" << photos.size() << "\n";
     }
-    md << "| " << corpus << " | " << photos.size() << " | " << found << " (" << fmt(100.0 * found / double(photos.size()), 0) << "%) | " << fmt(median(pre), 0)
-       << " | " << fmt(median(synth), 0) << " | " << (draw.empty() ? "–" : fmt(median(draw), 0) + ", " + fmt(quantile(draw, 0.9), 0)) << " | "
+    md << "| " << corpus << " | " << photos.size() << " | " << found << " ("
+       << fmt(100.0 * found / double(photos.size()), 0) << "%) | " << fmt(median(pre), 0) << " | "
+       << fmt(median(synth), 0) << " | "
+       << (draw.empty() ? "–" : fmt(median(draw), 0) + ", " + fmt(quantile(draw, 0.9), 0)) << " | "
        << (drawing_s.empty() ? "–" : fmt(median(drawing_s), 1)) << " |\n";
   }
-  md << "\nAPDrawing (39 aligned photos): eye-centre error against the 5-point landmarks, median " << fmt(median(eye_err), 2) << " px, p90 "
-     << fmt(quantile(eye_err, 0.9), 2) << " px with the eye centre as the mean of the six dlib eye-contour points, median " << fmt(median(pupil_err), 2)
-     << " px, p90 " << fmt(quantile(pupil_err, 0.9), 2) << " px with the located pupil (`locate_pupil`, what alignment uses; at 512 px). Background IoU against "
-     << "the masks (soft masks, white on the portrait, thresholded at 128 and warped into the aligned frame): median " << fmt(median(iou), 3)
-     << ", p10 " << fmt(quantile(iou, 0.1), 3) << ", worst " << fmt(quantile(iou, 0.0), 3) << ".\n";
+  md << "\nAPDrawing (39 aligned photos): eye-centre error against the 5-point landmarks, median "
+     << fmt(median(eye_err), 2) << " px, p90 " << fmt(quantile(eye_err, 0.9), 2)
+     << " px with the eye centre as the mean of the six dlib eye-contour points, median " << fmt(median(pupil_err), 2)
+     << " px, p90 " << fmt(quantile(pupil_err, 0.9), 2)
+     << " px with the located pupil (`locate_pupil`, what alignment uses; at 512 px). Background IoU against "
+     << "the masks (soft masks, white on the portrait, thresholded at 128 and warped into the aligned frame): median "
+     << fmt(median(iou), 3) << ", p10 " << fmt(quantile(iou, 0.1), 3) << ", worst " << fmt(quantile(iou, 0.0), 3)
+     << ".\n";
   std::cout << md.str();
   if (!out.empty()) std::ofstream(out) << md.str();
   return 0;

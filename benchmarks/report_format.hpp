@@ -32,8 +32,8 @@ inline bool held_out(std::size_t index) { return index % 4 == 3; }
 inline std::string target_line(const std::string& what, double value, double target, bool at_least, int digits) {
   const bool met = at_least ? value >= target : value <= target;
   std::ostringstream s;
-  s << "- " << what << ": " << fmt(value, digits) << " (target " << (at_least ? "≥ " : "≤ ") << fmt(target, digits) << ") — "
-    << (met ? "met" : "missed by " + fmt(std::abs(value - target), digits));
+  s << "- " << what << ": " << fmt(value, digits) << " (target " << (at_least ? "≥ " : "≤ ") << fmt(target, digits)
+    << ") — " << (met ? "met" : "missed by " + fmt(std::abs(value - target), digits));
   return s.str();
 }
 

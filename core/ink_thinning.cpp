@@ -16,8 +16,8 @@ using Table = std::array<std::array<uint8_t, 256>, 2>;
 Table deletion_table() {
   Table t{};
   for (int n = 0; n < 256; ++n) {
-    const int p2 = n & 1, p3 = (n >> 1) & 1, p4 = (n >> 2) & 1, p5 = (n >> 3) & 1, p6 = (n >> 4) & 1, p7 = (n >> 5) & 1, p8 = (n >> 6) & 1,
-              p9 = (n >> 7) & 1;
+    const int p2 = n & 1, p3 = (n >> 1) & 1, p4 = (n >> 2) & 1, p5 = (n >> 3) & 1, p6 = (n >> 4) & 1, p7 = (n >> 5) & 1,
+              p8 = (n >> 6) & 1, p9 = (n >> 7) & 1;
     // C: the 8-connected components of ink around the pixel; N: its neighbour count in pairs.
     const int c = ((1 - p2) & (p3 | p4)) + ((1 - p4) & (p5 | p6)) + ((1 - p6) & (p7 | p8)) + ((1 - p8) & (p9 | p2));
     const int n1 = (p9 | p2) + (p3 | p4) + (p5 | p6) + (p7 | p8);
@@ -50,8 +50,8 @@ cv::Mat thin_ink(const cv::Mat& ink_mask) {
         const uint8_t* down = img.ptr<uint8_t>(y + 1);
         for (int x = 1; x + 1 < cols; ++x) {
           if (!row[x]) continue;
-          const int n = up[x] | (up[x + 1] << 1) | (row[x + 1] << 2) | (down[x + 1] << 3) | (down[x] << 4) | (down[x - 1] << 5) | (row[x - 1] << 6) |
-                        (up[x - 1] << 7);
+          const int n = up[x] | (up[x + 1] << 1) | (row[x + 1] << 2) | (down[x + 1] << 3) | (down[x] << 4) |
+                        (down[x - 1] << 5) | (row[x - 1] << 6) | (up[x - 1] << 7);
           if (table[std::size_t(iter)][std::size_t(n)]) doomed.emplace_back(x, y);
         }
       }

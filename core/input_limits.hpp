@@ -12,17 +12,17 @@
 namespace aisketch {
 
 struct InputLimits {
-  std::size_t max_file_bytes = 64u << 20;      // an SVG or G-code file on disk
-  double max_megapixels = 50.0;                // a photo or raster sketch, from its header before decoding
-  int max_svg_depth = 256;                     // element nesting (the XML reader recurses)
-  std::size_t max_svg_elements = 200'000;      // elements in one SVG
-  std::size_t max_path_commands = 1'000'000;   // path-data commands (M, L, C, A, …) in one SVG
-  std::size_t max_points = 300'000;            // polyline vertices after flattening or extraction
-  std::size_t max_strokes = 150'000;           // strokes handed to ordering
-  std::size_t max_plan_samples = 3'000'000;    // trajectory samples (about 16 h at the 20 ms default period)
-  std::size_t max_gcode_lines = 800'000;       // lines of a G-code file streamed by `send` (its control
-                                               // commands are numbered from 900000)
-  std::size_t max_firmware_pieces = 2'000'000; // planner pieces firmware 4.10 would cut a `send` file into
+  std::size_t max_file_bytes = 64u << 20;       // an SVG or G-code file on disk
+  double max_megapixels = 50.0;                 // a photo or raster sketch, from its header before decoding
+  int max_svg_depth = 256;                      // element nesting (the XML reader recurses)
+  std::size_t max_svg_elements = 200'000;       // elements in one SVG
+  std::size_t max_path_commands = 1'000'000;    // path-data commands (M, L, C, A, …) in one SVG
+  std::size_t max_points = 300'000;             // polyline vertices after flattening or extraction
+  std::size_t max_strokes = 150'000;            // strokes handed to ordering
+  std::size_t max_plan_samples = 3'000'000;     // trajectory samples (about 16 h at the 20 ms default period)
+  std::size_t max_gcode_lines = 800'000;        // lines of a G-code file streamed by `send` (its control
+                                                // commands are numbered from 900000)
+  std::size_t max_firmware_pieces = 2'000'000;  // planner pieces firmware 4.10 would cut a `send` file into
 };
 
 inline constexpr InputLimits kInputLimits{};

@@ -25,7 +25,8 @@ template <class E, class Error = std::invalid_argument>
 E parse_named(const std::string& name, const std::vector<std::string>& names, const std::string& what) {
   for (std::size_t i = 0; i < names.size(); ++i)
     if (names[i] == name) return E(i);
-  throw Error(std::string(what).append(" must be ").append(quoted_choices(names)).append(", not '").append(name).append("'"));
+  throw Error(
+      std::string(what).append(" must be ").append(quoted_choices(names)).append(", not '").append(name).append("'"));
 }
 
 }  // namespace aisketch

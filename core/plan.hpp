@@ -25,9 +25,9 @@ struct PenUpMove {
 
 struct Plan {
   std::vector<Stroke> strokes;
-  std::vector<PlanStep> steps;    // drawing order; each stroke appears once
-  std::vector<PenUpMove> moves;   // steps.size() + 1 moves: home → first, between strokes, last → home
-  Vec2 home_mm{0.0, 0.0};         // where the pen starts and ends, in the paper frame
+  std::vector<PlanStep> steps;   // drawing order; each stroke appears once
+  std::vector<PenUpMove> moves;  // steps.size() + 1 moves: home → first, between strokes, last → home
+  Vec2 home_mm{0.0, 0.0};        // where the pen starts and ends, in the paper frame
 
   // The points of a step in drawing order (closed strokes end back at their start vertex).
   std::vector<Vec2> drawn_points(const PlanStep& step) const {

@@ -24,7 +24,8 @@ double distance_to_segment(const V& p, const V& a, const V& b) {
 // dropped vertex lies within allowed(a, b) of the chord points[a]–points[b] that replaces it. The
 // ends themselves are the caller's to mark.
 template <class V, class Allowed, class Keep>
-void mark_douglas_peucker(const std::vector<V>& points, std::size_t first, std::size_t last, const Allowed& allowed, Keep& keep) {
+void mark_douglas_peucker(const std::vector<V>& points, std::size_t first, std::size_t last, const Allowed& allowed,
+                          Keep& keep) {
   std::vector<std::pair<std::size_t, std::size_t>> todo{{first, last}};
   while (!todo.empty()) {
     const auto [a, b] = todo.back();

@@ -12,12 +12,12 @@ namespace aisketch {
 enum class MotionPhase { Draw, Travel, Lift, Drop };
 
 struct TrajectorySample {
-  double t = 0.0;                            // seconds from the start
-  std::array<double, 3> joints_deg{};        // base, lower arm (θa), upper arm (θb)
-  Vec3 tool_mm{0.0, 0.0, 0.0};               // pen tip in the robot frame
+  double t = 0.0;                      // seconds from the start
+  std::array<double, 3> joints_deg{};  // base, lower arm (θa), upper arm (θb)
+  Vec3 tool_mm{0.0, 0.0, 0.0};         // pen tip in the robot frame
   bool pen_down = false;
-  MotionPhase phase = MotionPhase::Travel;   // the motion that leads from the previous sample to this one
-  bool waypoint = false;                     // ends one straight motion segment (one G-code line)
+  MotionPhase phase = MotionPhase::Travel;  // the motion that leads from the previous sample to this one
+  bool waypoint = false;                    // ends one straight motion segment (one G-code line)
 };
 
 struct PhaseTimes {

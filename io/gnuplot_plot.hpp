@@ -53,12 +53,13 @@ inline PlotResult render_gnuplot(const std::filesystem::path& base, const std::s
   const std::filesystem::path script = base.string() + ".gp";
   {
     std::ofstream gp(script, std::ios::trunc);
-    gp << "# " << name << ".gp: renders " << name << ".png and " << name << ".svg; rerun with `gnuplot " << name << ".gp` in this folder.\n"
+    gp << "# " << name << ".gp: renders " << name << ".png and " << name << ".svg; rerun with `gnuplot " << name
+       << ".gp` in this folder.\n"
        << "set datafile separator ','\n"
        << "set terminal pngcairo size " << size.width << "," << size.height << " enhanced font 'Liberation Sans,11'\n"
        << "set output '" << name << ".png'\n"
-       << body << (body.empty() || body.back() == '\n' ? "" : "\n")
-       << "set terminal svg size " << size.width << "," << size.height << " dynamic enhanced font 'Liberation Sans,11'\n"
+       << body << (body.empty() || body.back() == '\n' ? "" : "\n") << "set terminal svg size " << size.width << ","
+       << size.height << " dynamic enhanced font 'Liberation Sans,11'\n"
        << "set output '" << name << ".svg'\n"
        << "replot\n"
        << "unset output\n";
@@ -67,14 +68,16 @@ inline PlotResult render_gnuplot(const std::filesystem::path& base, const std::s
   PlotResult r;
   const std::string gnuplot = gnuplot_detail::program();
   if (gnuplot.empty()) {
-    r.message = "gnuplot is not installed: wrote the data and " + script.filename().string() + " without rendering (apt-get install gnuplot-nox)";
+    r.message = "gnuplot is not installed: wrote the data and " + script.filename().string() +
+                " without rendering (apt-get install gnuplot-nox)";
     static bool warned = false;
     if (!warned) std::cerr << "warning: " << r.message << std::endl;
     warned = true;
     return r;
   }
   const std::filesystem::path dir = base.parent_path().empty() ? std::filesystem::path(".") : base.parent_path();
-  const std::string cmd = "cd " + gnuplot_detail::quoted(dir.string()) + " && " + gnuplot_detail::quoted(gnuplot) + " " + gnuplot_detail::quoted(name + ".gp") + " 2>&1";
+  const std::string cmd = "cd " + gnuplot_detail::quoted(dir.string()) + " && " + gnuplot_detail::quoted(gnuplot) +
+                          " " + gnuplot_detail::quoted(name + ".gp") + " 2>&1";
   std::string out;
   if (FILE* p = popen(cmd.c_str(), "r")) {
     char buf[512];
@@ -83,7 +86,8 @@ inline PlotResult render_gnuplot(const std::filesystem::path& base, const std::s
     r.rendered = rc == 0;
   }
   if (!r.rendered) {
-    r.message = "gnuplot could not render " + script.filename().string() + (out.empty() ? "" : ": " + out.substr(0, 300));
+    r.message =
+        "gnuplot could not render " + script.filename().string() + (out.empty() ? "" : ": " + out.substr(0, 300));
     std::cerr << "warning: " << r.message << std::endl;
   }
   return r;

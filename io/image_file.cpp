@@ -19,10 +19,13 @@ namespace aisketch {
 namespace {
 
 uint32_t be32(const std::string& b, std::size_t i) {
-  return (uint32_t(uint8_t(b[i])) << 24) | (uint32_t(uint8_t(b[i + 1])) << 16) | (uint32_t(uint8_t(b[i + 2])) << 8) | uint8_t(b[i + 3]);
+  return (uint32_t(uint8_t(b[i])) << 24) | (uint32_t(uint8_t(b[i + 1])) << 16) | (uint32_t(uint8_t(b[i + 2])) << 8) |
+         uint8_t(b[i + 3]);
 }
 uint32_t be16(const std::string& b, std::size_t i) { return (uint32_t(uint8_t(b[i])) << 8) | uint8_t(b[i + 1]); }
-uint32_t le16(const std::string& b, std::size_t i) { return uint32_t(uint8_t(b[i])) | (uint32_t(uint8_t(b[i + 1])) << 8); }
+uint32_t le16(const std::string& b, std::size_t i) {
+  return uint32_t(uint8_t(b[i])) | (uint32_t(uint8_t(b[i + 1])) << 8);
+}
 uint32_t le32(const std::string& b, std::size_t i) { return le16(b, i) | (le16(b, i + 2) << 16); }
 uint32_t le24(const std::string& b, std::size_t i) { return le16(b, i) | (uint32_t(uint8_t(b[i + 2])) << 16); }
 
@@ -53,8 +56,10 @@ TiffFields read_tiff_ifd0(const std::string& b, std::size_t base, std::size_t en
 
 ImageHeader sniff_png(const std::string& b) {
   if (b.size() < 33 || b.compare(12, 4, "IHDR") != 0) throw InputError("truncated PNG header");
-  if (b.find("acTL") != std::string::npos && b.find("acTL") < b.find("IDAT")) throw InputError("animated PNG is not supported; save one frame as a still image");
-  if (b.find("IEND", b.size() >= 16 ? b.size() - 16 : 0) == std::string::npos) throw InputError("truncated PNG (no IEND chunk)");
+  if (b.find("acTL") != std::string::npos && b.find("acTL") < b.find("IDAT"))
+    throw InputError("animated PNG is not supported; save one frame as a still image");
+  if (b.find("IEND", b.size() >= 16 ? b.size() - 16 : 0) == std::string::npos)
+    throw InputError("truncated PNG (no IEND chunk)");
   return {"png", int(be32(b, 16)), int(be32(b, 20)), 1};
 }
 
@@ -62,10 +67,19 @@ ImageHeader sniff_jpeg(const std::string& b) {
   std::size_t i = 2;
   ImageHeader h{"jpeg", 0, 0, 1};
   while (i + 9 < b.size()) {
-    if (uint8_t(b[i]) != 0xFF) { ++i; continue; }
+    if (uint8_t(b[i]) != 0xFF) {
+      ++i;
+      continue;
+    }
     const uint8_t marker = uint8_t(b[i + 1]);
-    if (marker == 0xFF) { ++i; continue; }
-    if (marker == 0xD8 || marker == 0x01 || (marker >= 0xD0 && marker <= 0xD7)) { i += 2; continue; }
+    if (marker == 0xFF) {
+      ++i;
+      continue;
+    }
+    if (marker == 0xD8 || marker == 0x01 || (marker >= 0xD0 && marker <= 0xD7)) {
+      i += 2;
+      continue;
+    }
     const uint32_t len = be16(b, i + 2);
     if (marker == 0xE1 && len >= 8 && i + 2 + len <= b.size() && b.compare(i + 4, 6, std::string("Exif\0\0", 6)) == 0) {
       h.orientation = read_tiff_ifd0(b, i + 10, i + 2 + len).orientation;
@@ -128,10 +142,14 @@ std::string read_whole_file(const std::string& path) {
 
 cv::Mat to_8bit(const cv::Mat& raw) {
   cv::Mat img;
-  if (raw.depth() == CV_8U) img = raw;
-  else if (raw.depth() == CV_16U) raw.convertTo(img, CV_8U, 1.0 / 257.0);
-  else if (raw.depth() == CV_32F || raw.depth() == CV_64F) raw.convertTo(img, CV_8U, 255.0);
-  else raw.convertTo(img, CV_8U);
+  if (raw.depth() == CV_8U)
+    img = raw;
+  else if (raw.depth() == CV_16U)
+    raw.convertTo(img, CV_8U, 1.0 / 257.0);
+  else if (raw.depth() == CV_32F || raw.depth() == CV_64F)
+    raw.convertTo(img, CV_8U, 255.0);
+  else
+    raw.convertTo(img, CV_8U);
   return img;
 }
 
@@ -172,7 +190,10 @@ cv::Mat apply_exif_orientation(const cv::Mat& img, int orientation) {
     case 4: cv::flip(img, out, 0); break;
     case 5: cv::transpose(img, out); break;
     case 6: cv::rotate(img, out, cv::ROTATE_90_CLOCKWISE); break;
-    case 7: cv::transpose(img, out); cv::rotate(out, out, cv::ROTATE_180); break;
+    case 7:
+      cv::transpose(img, out);
+      cv::rotate(out, out, cv::ROTATE_180);
+      break;
     case 8: cv::rotate(img, out, cv::ROTATE_90_COUNTERCLOCKWISE); break;
     default: out = img; break;
   }
@@ -183,9 +204,12 @@ void write_image_file(const std::string& path, const cv::Mat& image) {
   std::string ext = std::filesystem::path(path).extension().string();
   for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
   std::string bytes;
-  if (ext == ".png") bytes = encode_png(image);
-  else if (ext == ".jpg" || ext == ".jpeg") bytes = encode_jpeg(image, 95);
-  else throw std::runtime_error("'" + path + "': images are written as .png or .jpg");
+  if (ext == ".png")
+    bytes = encode_png(image);
+  else if (ext == ".jpg" || ext == ".jpeg")
+    bytes = encode_jpeg(image, 95);
+  else
+    throw std::runtime_error("'" + path + "': images are written as .png or .jpg");
   std::ofstream out(path, std::ios::binary);
   out.write(bytes.data(), std::streamsize(bytes.size()));
   if (!out) throw std::runtime_error("cannot write '" + path + "'");
@@ -212,7 +236,9 @@ cv::Mat decode_image_bytes(const std::string& bytes, const std::string& path, co
     throw InputError(os.str());
   }
   bool other_colours = false;
-  cv::Mat raw = header.format == "png" ? decode_png(bytes) : header.format == "jpeg" ? decode_jpeg(bytes, &other_colours) : cv::Mat();
+  cv::Mat raw = header.format == "png"    ? decode_png(bytes)
+                : header.format == "jpeg" ? decode_jpeg(bytes, &other_colours)
+                                          : cv::Mat();
   if (header.format != "png" && (header.format != "jpeg" || other_colours)) {
     try {
       raw = decode_with_opencv(bytes);
@@ -220,7 +246,8 @@ cv::Mat decode_image_bytes(const std::string& bytes, const std::string& path, co
       throw std::runtime_error("'" + path + "': no decoder for " + header.format + " images: " + e.what());
     }
   }
-  if (raw.empty()) throw InputError("'" + path + "': the " + header.format + " data cannot be decoded (corrupt or truncated)");
+  if (raw.empty())
+    throw InputError("'" + path + "': the " + header.format + " data cannot be decoded (corrupt or truncated)");
 
   cv::Mat img = to_8bit(raw);
   cv::Mat bgr;

@@ -39,7 +39,8 @@ bool decode_into(const std::string& bytes, cv::Mat& out, bool& other_colours) {
   jpeg_create_decompress(&cinfo);
   jpeg_mem_src(&cinfo, reinterpret_cast<const unsigned char*>(bytes.data()), static_cast<unsigned long>(bytes.size()));
   jpeg_read_header(&cinfo, TRUE);
-  if (cinfo.jpeg_color_space == JCS_CMYK || cinfo.jpeg_color_space == JCS_YCCK || (cinfo.num_components != 1 && cinfo.num_components != 3)) {
+  if (cinfo.jpeg_color_space == JCS_CMYK || cinfo.jpeg_color_space == JCS_YCCK ||
+      (cinfo.num_components != 1 && cinfo.num_components != 3)) {
     other_colours = true;
     jpeg_destroy_decompress(&cinfo);
     return false;

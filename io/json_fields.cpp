@@ -11,7 +11,8 @@ void JsonFields::fail(const std::string& key, const std::string& why) const {
 }
 
 const nlohmann::json& JsonFields::at(const std::string& key) const {
-  if (!node_.is_object()) throw ConfigError("'" + (path_.empty() ? std::string("(root)") : path_) + "' must be an object");
+  if (!node_.is_object())
+    throw ConfigError("'" + (path_.empty() ? std::string("(root)") : path_) + "' must be an object");
   auto it = node_.find(key);
   if (it == node_.end()) fail(key, "is missing");
   return *it;
@@ -33,7 +34,8 @@ double JsonFields::number(const std::string& key, double min, double max) const 
   const auto& v = at(key);
   if (!v.is_number()) fail(key, "must be a number");
   const double x = v.get<double>();
-  if (!std::isfinite(x) || x < min || x > max) fail(key, "is " + v.dump() + ", expected a value in " + range_text(min, max));
+  if (!std::isfinite(x) || x < min || x > max)
+    fail(key, "is " + v.dump() + ", expected a value in " + range_text(min, max));
   return x;
 }
 
@@ -72,7 +74,8 @@ std::array<double, N> JsonFields::vector(const std::string& key) const {
   if (!v.is_array() || v.size() != N) fail(key, "must be an array of " + std::to_string(N) + " numbers");
   std::array<double, N> out{};
   for (std::size_t i = 0; i < N; ++i) {
-    if (!v[i].is_number() || !std::isfinite(v[i].get<double>())) fail(key, "must be an array of " + std::to_string(N) + " finite numbers");
+    if (!v[i].is_number() || !std::isfinite(v[i].get<double>()))
+      fail(key, "must be an array of " + std::to_string(N) + " finite numbers");
     out[i] = v[i].get<double>();
   }
   return out;

@@ -31,7 +31,8 @@ const Library& library() {
     void* handle = ::dlopen(AISKETCH_IMGCODECS_SONAME, RTLD_NOW | RTLD_LOCAL);
     if (!handle) {
       const char* e = ::dlerror();
-      lib.why = std::string("cannot load ").append(AISKETCH_IMGCODECS_SONAME).append(": ").append(e ? e : "unknown error");
+      lib.why =
+          std::string("cannot load ").append(AISKETCH_IMGCODECS_SONAME).append(": ").append(e ? e : "unknown error");
       return;
     }
     lib.imdecode = reinterpret_cast<Imdecode>(::dlsym(handle, kImdecodeSymbol));

@@ -66,7 +66,8 @@ bool decode_into(const std::string& bytes, cv::Mat& out, std::vector<png_bytep>&
   if (channels >= 3) png_set_bgr(png);
   png_set_interlace_handling(png);
   png_read_update_info(png, info);
-  if (png_get_channels(png, info) != channels || png_get_rowbytes(png, info) != png_size_t(width) * png_size_t(channels) * (bit_depth == 16 ? 2 : 1)) {
+  if (png_get_channels(png, info) != channels ||
+      png_get_rowbytes(png, info) != png_size_t(width) * png_size_t(channels) * (bit_depth == 16 ? 2 : 1)) {
     png_destroy_read_struct(&png, &info, nullptr);
     return false;
   }
@@ -93,13 +94,15 @@ bool encode_into(const cv::Mat& image, std::string& out, std::vector<png_bytep>&
   }
   png_set_write_fn(png, &out, write_to_string, flush_nothing);
   const int channels = image.channels();
-  const int color_type = channels == 1 ? PNG_COLOR_TYPE_GRAY : channels == 3 ? PNG_COLOR_TYPE_RGB : PNG_COLOR_TYPE_RGB_ALPHA;
+  const int color_type = channels == 1   ? PNG_COLOR_TYPE_GRAY
+                         : channels == 3 ? PNG_COLOR_TYPE_RGB
+                                         : PNG_COLOR_TYPE_RGB_ALPHA;
   const int bit_depth = image.depth() == CV_16U ? 16 : 8;
   png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_SUB);
   png_set_compression_level(png, Z_BEST_SPEED);
   png_set_compression_strategy(png, Z_RLE);
-  png_set_IHDR(png, info, png_uint_32(image.cols), png_uint_32(image.rows), bit_depth, color_type, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_BASE,
-               PNG_FILTER_TYPE_BASE);
+  png_set_IHDR(png, info, png_uint_32(image.cols), png_uint_32(image.rows), bit_depth, color_type, PNG_INTERLACE_NONE,
+               PNG_COMPRESSION_TYPE_BASE, PNG_FILTER_TYPE_BASE);
   png_write_info(png, info);
   if (channels >= 3) png_set_bgr(png);
   if (bit_depth == 16) png_set_swap(png);

@@ -41,9 +41,14 @@ class NumberScanner {
     if (i_ < s_.size() && (s_[i_] == '-' || s_[i_] == '+')) ++i_;
     bool dot = false, digits = false;
     while (i_ < s_.size()) {
-      if (std::isdigit(uchar())) { digits = true; ++i_; }
-      else if (s_[i_] == '.' && !dot) { dot = true; ++i_; }
-      else break;
+      if (std::isdigit(uchar())) {
+        digits = true;
+        ++i_;
+      } else if (s_[i_] == '.' && !dot) {
+        dot = true;
+        ++i_;
+      } else
+        break;
     }
     if (i_ < s_.size() && (s_[i_] == 'e' || s_[i_] == 'E') && digits) {
       std::size_t j = i_ + 1;
@@ -58,7 +63,10 @@ class NumberScanner {
       // Accept the literal spellings of non-finite values so they can be refused with a clear message.
       for (const char* word : {"nan", "NaN", "NAN", "inf", "Inf", "INF", "infinity", "Infinity"}) {
         const std::size_t n = std::char_traits<char>::length(word);
-        if (s_.compare(i_, n, word) == 0) { i_ += n; return std::numeric_limits<double>::quiet_NaN(); }
+        if (s_.compare(i_, n, word) == 0) {
+          i_ += n;
+          return std::numeric_limits<double>::quiet_NaN();
+        }
       }
       throw InputError("malformed number near '" + s_.substr(start, 20) + "'");
     }
@@ -75,9 +83,18 @@ class NumberScanner {
     if (i_ < s_.size() && (s_[i_] == '0' || s_[i_] == '1')) return s_[i_++] == '1';
     throw InputError("malformed arc flag in path data");
   }
-  bool done() { skip_separators(); return i_ >= s_.size(); }
-  char peek() { skip_separators(); return i_ < s_.size() ? s_[i_] : '\0'; }
-  char take() { skip_separators(); return s_[i_++]; }
+  bool done() {
+    skip_separators();
+    return i_ >= s_.size();
+  }
+  char peek() {
+    skip_separators();
+    return i_ < s_.size() ? s_[i_] : '\0';
+  }
+  char take() {
+    skip_separators();
+    return s_[i_++];
+  }
 
  private:
   unsigned char uchar() const { return static_cast<unsigned char>(s_[i_]); }
@@ -120,7 +137,9 @@ Affine parse_transform(const std::string& text) {
     const std::size_t open = text.find('(', i);
     if (open == std::string::npos) break;
     std::string name = text.substr(i, open - i);
-    name.erase(std::remove_if(name.begin(), name.end(), [](char c) { return std::isspace(static_cast<unsigned char>(c)) || c == ','; }), name.end());
+    name.erase(std::remove_if(name.begin(), name.end(),
+                              [](char c) { return std::isspace(static_cast<unsigned char>(c)) || c == ','; }),
+               name.end());
     const std::size_t close = text.find(')', open);
     if (close == std::string::npos) throw InputError("malformed transform '" + text + "'");
     const std::string args_text = text.substr(open + 1, close - open - 1);
@@ -129,7 +148,8 @@ Affine parse_transform(const std::string& text) {
     while (sc.at_number()) a.push_back(sc.number());
     Affine t = Affine::Identity();
     auto need = [&](std::size_t lo, std::size_t hi) {
-      if (a.size() < lo || a.size() > hi) throw InputError("transform " + name + " has " + std::to_string(a.size()) + " arguments");
+      if (a.size() < lo || a.size() > hi)
+        throw InputError("transform " + name + " has " + std::to_string(a.size()) + " arguments");
     };
     constexpr double kDeg = std::numbers::pi / 180.0;
     if (name == "matrix") {
@@ -169,7 +189,8 @@ struct Budget {
   const InputLimits& limits;
   std::size_t commands = 0, points = 0;
   void command() {
-    if (++commands > limits.max_path_commands) throw limit_exceeded("path commands in the SVG", commands, limits.max_path_commands);
+    if (++commands > limits.max_path_commands)
+      throw limit_exceeded("path commands in the SVG", commands, limits.max_path_commands);
   }
   void add_points(std::size_t n) {
     points += n;
@@ -183,10 +204,18 @@ class PathBuilder {
  public:
   PathBuilder(double tolerance, Budget& budget) : tol_(tolerance), budget_(budget) {}
 
-  void move_to(Vec2 p) { finish(false); push(p); start_ = p; }
-  void line_to(Vec2 p) { ensure_started(); push(p); }
+  void move_to(Vec2 p) {
+    finish(false);
+    push(p);
+    start_ = p;
+  }
+  void line_to(Vec2 p) {
+    ensure_started();
+    push(p);
+  }
   void close() {
-    if (current_.points.size() > 1 && (current_.points.back() - current_.points.front()).norm() < 1e-12) current_.points.pop_back();
+    if (current_.points.size() > 1 && (current_.points.back() - current_.points.front()).norm() < 1e-12)
+      current_.points.pop_back();
     finish(true);
     push(start_);  // drawing continues from the subpath start
     pending_restart_ = true;
@@ -202,7 +231,10 @@ class PathBuilder {
   }
   void arc_to(double rx, double ry, double angle_deg, bool large, bool sweep, Vec2 p);
   Vec2 current_point() const { return current_.points.empty() ? start_ : current_.points.back(); }
-  std::vector<Stroke> take() { finish(false); return std::move(out_); }
+  std::vector<Stroke> take() {
+    finish(false);
+    return std::move(out_);
+  }
 
  private:
   void push(Vec2 p) {
@@ -210,11 +242,18 @@ class PathBuilder {
     current_.points.push_back(p);
   }
   void ensure_started() {
-    if (pending_restart_) { current_.points.clear(); push(start_); pending_restart_ = false; }
+    if (pending_restart_) {
+      current_.points.clear();
+      push(start_);
+      pending_restart_ = false;
+    }
     if (current_.points.empty()) push(start_);
   }
   void finish(bool closed) {
-    if (pending_restart_) { current_.points.clear(); pending_restart_ = false; }
+    if (pending_restart_) {
+      current_.points.clear();
+      pending_restart_ = false;
+    }
     if (current_.points.size() >= 2 || (current_.points.size() == 1 && closed)) {
       current_.closed = closed && current_.points.size() >= 3;
       out_.push_back(current_);
@@ -251,12 +290,18 @@ void PathBuilder::arc_to(double rx, double ry, double angle_deg, bool large, boo
   const Vec2 p0 = current_.points.back();
   rx = std::abs(rx);
   ry = std::abs(ry);
-  if (rx < 1e-12 || ry < 1e-12 || (p - p0).norm() < 1e-12) { line_to(p); return; }
+  if (rx < 1e-12 || ry < 1e-12 || (p - p0).norm() < 1e-12) {
+    line_to(p);
+    return;
+  }
   const double phi = angle_deg * std::numbers::pi / 180.0, cp = std::cos(phi), sp = std::sin(phi);
   const Vec2 h = (p0 - p) / 2.0;
   const Vec2 q(cp * h.x() + sp * h.y(), -sp * h.x() + cp * h.y());
   const double lambda = q.x() * q.x() / (rx * rx) + q.y() * q.y() / (ry * ry);
-  if (lambda > 1.0) { rx *= std::sqrt(lambda); ry *= std::sqrt(lambda); }
+  if (lambda > 1.0) {
+    rx *= std::sqrt(lambda);
+    ry *= std::sqrt(lambda);
+  }
   const double num = rx * rx * ry * ry - rx * rx * q.y() * q.y() - ry * ry * q.x() * q.x();
   const double den = rx * rx * q.y() * q.y() + ry * ry * q.x() * q.x();
   double coef = std::sqrt(std::max(0.0, num / den));
@@ -272,7 +317,8 @@ void PathBuilder::arc_to(double rx, double ry, double angle_deg, bool large, boo
   const double r = std::max(rx, ry);
   const double step = 2.0 * std::acos(std::clamp(1.0 - tol_ / r, -1.0, 1.0));
   const double pieces = std::ceil(std::abs(dtheta) / std::max(step, 1e-3));
-  if (!std::isfinite(pieces) || !std::isfinite(centre.x()) || !std::isfinite(centre.y())) throw InputError("an arc's geometry is not finite");
+  if (!std::isfinite(pieces) || !std::isfinite(centre.x()) || !std::isfinite(centre.y()))
+    throw InputError("an arc's geometry is not finite");
   const int n = int(std::clamp(pieces, 1.0, 10000.0));
   for (int k = 1; k <= n; ++k) {
     const double t = theta1 + dtheta * k / n;
@@ -288,19 +334,41 @@ std::vector<Stroke> parse_path_data(const std::string& d, double tol, Budget& bu
   Vec2 last_control(0, 0);
   char last_cmd = '\0';
   while (!sc.done()) {
-    if (std::isalpha(static_cast<unsigned char>(sc.peek()))) cmd = sc.take();
-    else if (cmd == '\0') throw InputError("path data must start with a command");
+    if (std::isalpha(static_cast<unsigned char>(sc.peek())))
+      cmd = sc.take();
+    else if (cmd == '\0')
+      throw InputError("path data must start with a command");
     const bool rel = std::islower(static_cast<unsigned char>(cmd));
     const Vec2 cur = b.current_point();
-    auto pt = [&]() { const double x = sc.finite_number(); const double y = sc.finite_number(); return rel ? cur + Vec2(x, y) : Vec2(x, y); };
+    auto pt = [&]() {
+      const double x = sc.finite_number();
+      const double y = sc.finite_number();
+      return rel ? cur + Vec2(x, y) : Vec2(x, y);
+    };
     const char up = char(std::toupper(static_cast<unsigned char>(cmd)));
     budget.command();
     switch (up) {
-      case 'M': b.move_to(pt()); cmd = rel ? 'l' : 'L'; break;
+      case 'M':
+        b.move_to(pt());
+        cmd = rel ? 'l' : 'L';
+        break;
       case 'L': b.line_to(pt()); break;
-      case 'H': { const double x = sc.finite_number(); b.line_to(Vec2(rel ? cur.x() + x : x, cur.y())); break; }
-      case 'V': { const double y = sc.finite_number(); b.line_to(Vec2(cur.x(), rel ? cur.y() + y : y)); break; }
-      case 'C': { const Vec2 c1 = pt(), c2 = pt(), p = pt(); b.cubic_to(c1, c2, p); last_control = c2; break; }
+      case 'H': {
+        const double x = sc.finite_number();
+        b.line_to(Vec2(rel ? cur.x() + x : x, cur.y()));
+        break;
+      }
+      case 'V': {
+        const double y = sc.finite_number();
+        b.line_to(Vec2(cur.x(), rel ? cur.y() + y : y));
+        break;
+      }
+      case 'C': {
+        const Vec2 c1 = pt(), c2 = pt(), p = pt();
+        b.cubic_to(c1, c2, p);
+        last_control = c2;
+        break;
+      }
       case 'S': {
         const bool smooth = last_cmd == 'C' || last_cmd == 'S';
         const Vec2 c1 = smooth ? 2 * cur - last_control : cur;
@@ -309,7 +377,12 @@ std::vector<Stroke> parse_path_data(const std::string& d, double tol, Budget& bu
         last_control = c2;
         break;
       }
-      case 'Q': { const Vec2 c = pt(), p = pt(); b.quad_to(c, p); last_control = c; break; }
+      case 'Q': {
+        const Vec2 c = pt(), p = pt();
+        b.quad_to(c, p);
+        last_control = c;
+        break;
+      }
       case 'T': {
         const bool smooth = last_cmd == 'Q' || last_cmd == 'T';
         const Vec2 c = smooth ? 2 * cur - last_control : cur;
@@ -362,7 +435,8 @@ double number_attr(const pt::ptree& node, const std::string& name, double fallba
 }
 
 std::vector<Stroke> ellipse_strokes(double cx, double cy, double rx, double ry, double tol, Budget& budget) {
-  if (!std::isfinite(cx) || !std::isfinite(cy) || !std::isfinite(rx) || !std::isfinite(ry)) throw InputError("a circle or ellipse has a coordinate that is not finite");
+  if (!std::isfinite(cx) || !std::isfinite(cy) || !std::isfinite(rx) || !std::isfinite(ry))
+    throw InputError("a circle or ellipse has a coordinate that is not finite");
   if (rx <= 0 || ry <= 0) return {};
   const double r = std::max(rx, ry);
   const double step = 2.0 * std::acos(std::clamp(1.0 - tol / r, -1.0, 1.0));
@@ -403,7 +477,8 @@ struct Walker {
       if (!s.points.empty()) found.push_back(s);
     } else if (name == "line") {
       Stroke s;
-      s.points = {Vec2(number_attr(node, "x1", 0), number_attr(node, "y1", 0)), Vec2(number_attr(node, "x2", 0), number_attr(node, "y2", 0))};
+      s.points = {Vec2(number_attr(node, "x1", 0), number_attr(node, "y1", 0)),
+                  Vec2(number_attr(node, "x2", 0), number_attr(node, "y2", 0))};
       budget.add_points(2);
       found.push_back(s);
     } else if (name == "rect") {
@@ -420,7 +495,8 @@ struct Walker {
       const double r = number_attr(node, "r", 0);
       found = ellipse_strokes(number_attr(node, "cx", 0), number_attr(node, "cy", 0), r, r, tol, budget);
     } else if (name == "ellipse") {
-      found = ellipse_strokes(number_attr(node, "cx", 0), number_attr(node, "cy", 0), number_attr(node, "rx", 0), number_attr(node, "ry", 0), tol, budget);
+      found = ellipse_strokes(number_attr(node, "cx", 0), number_attr(node, "cy", 0), number_attr(node, "rx", 0),
+                              number_attr(node, "ry", 0), tol, budget);
     }
     for (Stroke& s : found) {
       for (Vec2& p : s.points) p = t * p;
@@ -470,7 +546,8 @@ SvgDocument parse_svg(const std::string& text, const SvgReadOptions& options) {
       if (!sc.at_number()) throw InputError("malformed viewBox '" + vb + "'");
       x = sc.number();
     }
-    if (!(v[2] > 0 && v[3] > 0) || !std::isfinite(v[0] + v[1] + v[2] + v[3])) throw InputError("viewBox must have a positive, finite size");
+    if (!(v[2] > 0 && v[3] > 0) || !std::isfinite(v[0] + v[1] + v[2] + v[3]))
+      throw InputError("viewBox must have a positive, finite size");
     doc.view_x = v[0];
     doc.view_y = v[1];
     doc.view_width = v[2];
@@ -493,14 +570,18 @@ SvgDocument parse_svg(const std::string& text, const SvgReadOptions& options) {
 
   for (const Stroke& s : doc.strokes)
     for (const Vec2& p : s.points)
-      if (!std::isfinite(p.x()) || !std::isfinite(p.y()) || std::abs(p.x()) > options.max_abs_coordinate || std::abs(p.y()) > options.max_abs_coordinate)
-        throw InputError("coordinate (" + std::to_string(p.x()) + ", " + std::to_string(p.y()) + ") is not finite or beyond ±" +
-                         std::to_string(options.max_abs_coordinate));
+      if (!std::isfinite(p.x()) || !std::isfinite(p.y()) || std::abs(p.x()) > options.max_abs_coordinate ||
+          std::abs(p.y()) > options.max_abs_coordinate)
+        throw InputError("coordinate (" + std::to_string(p.x()) + ", " + std::to_string(p.y()) +
+                         ") is not finite or beyond ±" + std::to_string(options.max_abs_coordinate));
 
   if (!have_box && !doc.strokes.empty()) {
     Vec2 lo(1e300, 1e300), hi(-1e300, -1e300);
     for (const Stroke& s : doc.strokes)
-      for (const Vec2& p : s.points) { lo = lo.cwiseMin(p); hi = hi.cwiseMax(p); }
+      for (const Vec2& p : s.points) {
+        lo = lo.cwiseMin(p);
+        hi = hi.cwiseMax(p);
+      }
     doc.view_x = lo.x();
     doc.view_y = lo.y();
     doc.view_width = std::max(hi.x() - lo.x(), 1e-9);
@@ -539,7 +620,8 @@ std::vector<Stroke> fit_svg_to_paper(const SvgDocument& doc, double paper_width_
   const double s = std::min(paper_width_mm / size.x(), paper_height_mm / size.y());
   const Vec2 offset((paper_width_mm - size.x() * s) / 2, (paper_height_mm - size.y() * s) / 2);
   for (Stroke& st : out)
-    for (Vec2& p : st.points) p = (offset + (p - lo) * s).cwiseMax(Vec2(0, 0)).cwiseMin(Vec2(paper_width_mm, paper_height_mm));
+    for (Vec2& p : st.points)
+      p = (offset + (p - lo) * s).cwiseMax(Vec2(0, 0)).cwiseMin(Vec2(paper_width_mm, paper_height_mm));
   return out;
 }
 

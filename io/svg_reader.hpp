@@ -11,18 +11,18 @@
 namespace aisketch {
 
 struct SvgDocument {
-  std::vector<Stroke> strokes;       // user units, all transforms applied
-  double view_x = 0.0, view_y = 0.0; // the drawing's box (viewBox, else width/height, else the ink's bounds)
+  std::vector<Stroke> strokes;        // user units, all transforms applied
+  double view_x = 0.0, view_y = 0.0;  // the drawing's box (viewBox, else width/height, else the ink's bounds)
   double view_width = 0.0, view_height = 0.0;
-  std::string unit = "px";           // unit of the root width/height ("mm", "px", "in", …)
+  std::string unit = "px";                            // unit of the root width/height ("mm", "px", "in", …)
   std::string width_attr, height_attr, viewbox_attr;  // the root's own attributes, to write back
   double mm_per_user_unit = 25.4 / 96.0;
 };
 
 struct SvgReadOptions {
-  double flatten_tolerance = 1e-4;   // curve flattening error, as a fraction of the drawing's diagonal
-  double max_abs_coordinate = 1e7;   // larger coordinates are refused as corrupt
-  InputLimits limits = kInputLimits; // file size, nesting, elements, path commands, points
+  double flatten_tolerance = 1e-4;    // curve flattening error, as a fraction of the drawing's diagonal
+  double max_abs_coordinate = 1e7;    // larger coordinates are refused as corrupt
+  InputLimits limits = kInputLimits;  // file size, nesting, elements, path commands, points
 };
 
 // Throws InputError naming the file and the problem (not XML, no <svg> root, NaN or huge coordinates),

@@ -19,10 +19,14 @@ void write_number(std::ostringstream& os, double v) {
 std::string xml_escape(const std::string& s) {
   std::string out;
   for (char c : s) {
-    if (c == '"') out += "&quot;";
-    else if (c == '&') out += "&amp;";
-    else if (c == '<') out += "&lt;";
-    else out += c;
+    if (c == '"')
+      out += "&quot;";
+    else if (c == '&')
+      out += "&amp;";
+    else if (c == '<')
+      out += "&lt;";
+    else
+      out += c;
   }
   return out;
 }
@@ -40,8 +44,8 @@ std::string plan_to_svg(const Plan& plan, double paper_width_mm, double paper_he
   return plan_to_svg_document(plan, w.str() + "mm", h.str() + "mm", vb.str(), pen_width_mm);
 }
 
-std::string plan_to_svg_document(const Plan& plan, const std::string& width, const std::string& height, const std::string& viewbox,
-                                 double stroke_width) {
+std::string plan_to_svg_document(const Plan& plan, const std::string& width, const std::string& height,
+                                 const std::string& viewbox, double stroke_width) {
   std::ostringstream os;
   os << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
   os << "<svg xmlns=\"http://www.w3.org/2000/svg\"";

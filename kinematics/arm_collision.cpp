@@ -22,7 +22,8 @@ fcl::Transform3d segment_pose(const Eigen::Vector3d& a, const Eigen::Vector3d& b
   fcl::Transform3d tf = fcl::Transform3d::Identity();
   const Eigen::Vector3d d = b - a;
   tf.translation() = 0.5 * (a + b);
-  if (d.norm() > 1e-12) tf.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), d.normalized()).toRotationMatrix();
+  if (d.norm() > 1e-12)
+    tf.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), d.normalized()).toRotationMatrix();
   return tf;
 }
 
@@ -65,9 +66,11 @@ ArmCollisionChecker::ArmCollisionChecker(const RobotProfile& profile) : impl_(st
   // The table: everything below the paper's plane (n·x <= d).
   const PaperArea& paper = profile.paper;
   const Eigen::Vector3d normal = Eigen::Vector3d(-paper.slope_x, -paper.slope_y, 1.0).normalized();
-  const Eigen::Vector3d centre(0.5 * (paper.x_mm[0] + paper.x_mm[1]), 0.5 * (paper.y_mm[0] + paper.y_mm[1]), paper.z_mm);
-  impl_->obstacles.push_back({"table", std::make_shared<fcl::CollisionObjectd>(std::make_shared<fcl::Halfspaced>(normal, normal.dot(centre)),
-                                                                              fcl::Transform3d::Identity())});
+  const Eigen::Vector3d centre(0.5 * (paper.x_mm[0] + paper.x_mm[1]), 0.5 * (paper.y_mm[0] + paper.y_mm[1]),
+                               paper.z_mm);
+  impl_->obstacles.push_back(
+      {"table", std::make_shared<fcl::CollisionObjectd>(std::make_shared<fcl::Halfspaced>(normal, normal.dot(centre)),
+                                                        fcl::Transform3d::Identity())});
 }
 
 ArmCollisionChecker::ArmCollisionChecker(ArmCollisionChecker&&) noexcept = default;
@@ -104,10 +107,12 @@ std::optional<CollisionHit> ArmCollisionChecker::check(const JointAngles& q) con
   }
   // The pen itself against obstacles (not the table) down to its tip.
   if (has_obstacles()) {
-    fcl::CollisionObjectd tip(std::make_shared<fcl::Sphered>(std::max(rp, 1e-3)), fcl::Transform3d(Eigen::Translation3d(j[4] + Eigen::Vector3d(0, 0, rp))));
+    fcl::CollisionObjectd tip(std::make_shared<fcl::Sphered>(std::max(rp, 1e-3)),
+                              fcl::Transform3d(Eigen::Translation3d(j[4] + Eigen::Vector3d(0, 0, rp))));
     for (std::size_t k = 0; k + 1 < impl_->obstacles.size(); ++k) {
       fcl::CollisionResultd result;
-      if (fcl::collide(&tip, impl_->obstacles[k].object.get(), request, result) > 0) return CollisionHit{"pen", impl_->obstacles[k].name};
+      if (fcl::collide(&tip, impl_->obstacles[k].object.get(), request, result) > 0)
+        return CollisionHit{"pen", impl_->obstacles[k].name};
     }
   }
   return std::nullopt;

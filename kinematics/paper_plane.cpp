@@ -21,17 +21,20 @@ std::string mm(double v) {
 }  // namespace
 
 PaperPlaneFit fit_paper_plane(const std::vector<Vec3>& touched, const PaperArea& paper) {
-  if (touched.size() < 3) throw std::invalid_argument("a plane needs at least 3 touched points, got " + std::to_string(touched.size()));
+  if (touched.size() < 3)
+    throw std::invalid_argument("a plane needs at least 3 touched points, got " + std::to_string(touched.size()));
   const double cx = 0.5 * (paper.x_mm[0] + paper.x_mm[1]), cy = 0.5 * (paper.y_mm[0] + paper.y_mm[1]);
   double x_lo = 1e9, x_hi = -1e9, y_lo = 1e9, y_hi = -1e9;
   for (const Vec3& p : touched) {
-    if (!std::isfinite(p.x()) || !std::isfinite(p.y()) || !std::isfinite(p.z())) throw std::invalid_argument("a touched point is not a finite position");
+    if (!std::isfinite(p.x()) || !std::isfinite(p.y()) || !std::isfinite(p.z()))
+      throw std::invalid_argument("a touched point is not a finite position");
     x_lo = std::min(x_lo, p.x()), x_hi = std::max(x_hi, p.x());
     y_lo = std::min(y_lo, p.y()), y_hi = std::max(y_hi, p.y());
   }
   if (x_hi - x_lo < kMinSpanMm || y_hi - y_lo < kMinSpanMm) {
-    throw std::invalid_argument("the touched points span " + mm(x_hi - x_lo) + " in x and " + mm(y_hi - y_lo) + " in y; touch spots at least " +
-                                mm(kMinSpanMm) + " apart both ways, near the paper's corners");
+    throw std::invalid_argument("the touched points span " + mm(x_hi - x_lo) + " in x and " + mm(y_hi - y_lo) +
+                                " in y; touch spots at least " + mm(kMinSpanMm) +
+                                " apart both ways, near the paper's corners");
   }
   // z = z0 + sx (x − cx) + sy (y − cy), least squares.
   Eigen::MatrixXd a(Eigen::Index(touched.size()), 3);
@@ -52,7 +55,8 @@ PaperPlaneFit fit_paper_plane(const std::vector<Vec3>& touched, const PaperArea&
   }
   cov /= double(touched.size());
   const double across = std::sqrt(std::max(0.0, Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(cov).eigenvalues()(0)));
-  if (across < 0.25 * kMinSpanMm) throw std::invalid_argument("the touched points lie nearly on one line; touch spots at three corners of the paper");
+  if (across < 0.25 * kMinSpanMm)
+    throw std::invalid_argument("the touched points lie nearly on one line; touch spots at three corners of the paper");
   const Eigen::Vector3d c = a.colPivHouseholderQr().solve(b);
   PaperPlaneFit fit;
   fit.z_mm = c(0), fit.slope_x = c(1), fit.slope_y = c(2);
@@ -63,8 +67,9 @@ PaperPlaneFit fit_paper_plane(const std::vector<Vec3>& touched, const PaperArea&
   fit.tilt_deg = std::atan(std::hypot(fit.slope_x, fit.slope_y)) * 180.0 / M_PI;
   if (std::abs(fit.slope_x) > kMaxSlope || std::abs(fit.slope_y) > kMaxSlope) {
     char buf[160];
-    std::snprintf(buf, sizeof(buf), "the paper tilts %.1f degrees (slopes %.3f, %.3f): lay it flatter, at most %.3f mm per mm", fit.tilt_deg, fit.slope_x,
-                  fit.slope_y, kMaxSlope);
+    std::snprintf(buf, sizeof(buf),
+                  "the paper tilts %.1f degrees (slopes %.3f, %.3f): lay it flatter, at most %.3f mm per mm",
+                  fit.tilt_deg, fit.slope_x, fit.slope_y, kMaxSlope);
     throw std::invalid_argument(buf);
   }
   return fit;

@@ -14,10 +14,10 @@
 namespace aisketch {
 
 struct PaperPlaneFit {
-  double z_mm = 0.0;          // at the paper rectangle's centre
+  double z_mm = 0.0;  // at the paper rectangle's centre
   double slope_x = 0.0, slope_y = 0.0;
   double max_residual_mm = 0.0;  // the farthest touched point from the plane, vertically
-  double tilt_deg = 0.0;      // the plane's angle to level
+  double tilt_deg = 0.0;         // the plane's angle to level
 };
 
 // Throws std::invalid_argument (naming why) for fewer than 3 points, points that span too little of the

@@ -17,7 +17,8 @@ MotionCap read_cap(const JsonFields& motion, const std::string& key, double min,
 
 // {"value": v, "source": "document" | "measurement" | "calibration", "reference": "…"}: within
 // [min, documented] unless the user's own calibration set it, then within [min, max].
-SourcedLimit read_limit(const JsonFields& parent, const std::string& key, const SourcedLimit& fallback, double min, double documented, double max) {
+SourcedLimit read_limit(const JsonFields& parent, const std::string& key, const SourcedLimit& fallback, double min,
+                        double documented, double max) {
   if (!parent.has(key)) return fallback;
   JsonFields f = parent.object(key);
   SourcedLimit l;
@@ -30,7 +31,8 @@ SourcedLimit read_limit(const JsonFields& parent, const std::string& key, const 
   l.value = f.number("value", min, max);
   if (l.value > documented && l.source != LimitSource::Calibration) {
     std::ostringstream why;
-    why << "is " << l.value << ", past the documented " << documented << "; only the user's own calibration (\"source\": \"calibration\") may go past it";
+    why << "is " << l.value << ", past the documented " << documented
+        << "; only the user's own calibration (\"source\": \"calibration\") may go past it";
     f.fail("value", why.str());
   }
   l.reference = f.text("reference");
@@ -59,10 +61,14 @@ const std::vector<std::string>& gcode_dialect_names() {
   static const std::vector<std::string> names{"uarm_swift_pro_4", "uarm_swift_pro_3", "grbl"};
   return names;
 }
-GcodeDialect parse_gcode_dialect(const std::string& name) { return parse_named<GcodeDialect>(name, gcode_dialect_names(), "gcode.dialect"); }
+GcodeDialect parse_gcode_dialect(const std::string& name) {
+  return parse_named<GcodeDialect>(name, gcode_dialect_names(), "gcode.dialect");
+}
 const std::string& gcode_dialect_name(GcodeDialect d) { return gcode_dialect_names().at(std::size_t(d)); }
 
-LimitSource parse_limit_source(const std::string& name) { return parse_named<LimitSource>(name, limit_source_names(), "a limit's source"); }
+LimitSource parse_limit_source(const std::string& name) {
+  return parse_named<LimitSource>(name, limit_source_names(), "a limit's source");
+}
 const std::string& limit_source_name(LimitSource s) { return limit_source_names().at(std::size_t(s)); }
 
 RobotProfile robot_profile_from_json(const nlohmann::json& j) {
@@ -71,7 +77,8 @@ RobotProfile robot_profile_from_json(const nlohmann::json& j) {
   p.name = root.text("name");
   p.model = root.text("model");
   p.firmware = root.text("firmware");
-  if (p.firmware != "4.x" && p.firmware != "3.x" && p.firmware != "metal") root.fail("firmware", "is '" + p.firmware + "', expected '4.x', '3.x' or 'metal'");
+  if (p.firmware != "4.x" && p.firmware != "3.x" && p.firmware != "metal")
+    root.fail("firmware", "is '" + p.firmware + "', expected '4.x', '3.x' or 'metal'");
 
   JsonFields g = root.object("geometry");
   p.geometry.lower_arm_mm = g.number("lower_arm_mm", 10.0, 1000.0);
@@ -123,14 +130,16 @@ RobotProfile robot_profile_from_json(const nlohmann::json& j) {
     gc.fail("dialect", "is '" + dialect + "', expected " + quoted_choices(gcode_dialect_names()));
   }
   p.gcode.pen_command = gc.text_or("pen_command", "z");
-  if (p.gcode.pen_command != "z" && p.gcode.pen_command != "m3m5") gc.fail("pen_command", "is '" + p.gcode.pen_command + "', expected 'z' or 'm3m5'");
+  if (p.gcode.pen_command != "z" && p.gcode.pen_command != "m3m5")
+    gc.fail("pen_command", "is '" + p.gcode.pen_command + "', expected 'z' or 'm3m5'");
   p.gcode.servo_down = static_cast<int>(gc.number_or("servo_down", 30, 0, 10000));
   p.gcode.work_mode = static_cast<int>(gc.number("work_mode", 0, 9));
   p.gcode.max_feedrate = gc.number("max_feedrate", 1.0, 100000.0);
   p.gcode.joint_unit_deg = gc.number("joint_unit_deg", 1e-3, 3600.0);
   p.gcode.max_line_chars = static_cast<int>(gc.number("max_line_chars", 20, 1000));
   p.firmware_settings = read_firmware_settings(root);
-  if (root.has("firmware_settings") && p.gcode.dialect != GcodeDialect::UarmSwiftPro4) root.fail("firmware_settings", "applies to firmware 4.x profiles only");
+  if (root.has("firmware_settings") && p.gcode.dialect != GcodeDialect::UarmSwiftPro4)
+    root.fail("firmware_settings", "applies to firmware 4.x profiles only");
   if (root.has("collision")) {
     JsonFields c = root.object("collision");
     p.link_radius_mm = c.number_or("link_radius_mm", p.link_radius_mm, 0.0, 100.0);

@@ -90,8 +90,10 @@ struct FirmwareSettings {
   // set them lower than the G0 acceleration). By default the documented range, which a G0 gives every
   // joint; holding the base to 1.3 (firmware 4.10's cap on a G1's base) costs time
   // on the arm (docs/benchmarks.md, "Within the documented limits").
-  SourcedLimit pen_down_base_accel{kDocumentedMaxG0Accel, LimitSource::Document, "uArm Swift Pro Protocol V4.2.0, M204: A=0~5"};
-  SourcedLimit pen_down_arm_accel{kDocumentedMaxG0Accel, LimitSource::Document, "uArm Swift Pro Protocol V4.2.0, M204: A=0~5"};
+  SourcedLimit pen_down_base_accel{kDocumentedMaxG0Accel, LimitSource::Document,
+                                   "uArm Swift Pro Protocol V4.2.0, M204: A=0~5"};
+  SourcedLimit pen_down_arm_accel{kDocumentedMaxG0Accel, LimitSource::Document,
+                                  "uArm Swift Pro Protocol V4.2.0, M204: A=0~5"};
   // The G0 acceleration the board's EEPROM holds, when known (calibrate records the one it saved);
   // a fresh board holds 10 (defaults_generic.h).
   std::optional<double> board_g0_accel;

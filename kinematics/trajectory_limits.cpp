@@ -11,8 +11,10 @@ std::vector<LimitIssue> solve_joint_angles(Trajectory& trajectory, const UarmKin
     TrajectorySample& s = trajectory.samples[i];
     JointAngles q;
     const LimitViolation v = kinematics.solve(s.tool_mm, q);
-    if (v == LimitViolation::Unreachable) s.joints_deg = {kNaN, kNaN, kNaN};
-    else s.joints_deg = {q.base, q.lower, q.upper};
+    if (v == LimitViolation::Unreachable)
+      s.joints_deg = {kNaN, kNaN, kNaN};
+    else
+      s.joints_deg = {q.base, q.lower, q.upper};
     if (v != LimitViolation::None) issues.push_back({i, s.t, s.tool_mm, v});
   }
   return issues;

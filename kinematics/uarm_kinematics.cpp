@@ -26,8 +26,10 @@ std::string to_string(LimitViolation v) {
 
 Vec3 UarmKinematics::forward(const JointAngles& q) const {
   const double a = q.lower * kDeg, b = q.upper * kDeg, phi = (q.base - 90.0) * kDeg;
-  const double r = g_.lower_arm_mm * std::cos(a) + g_.upper_arm_mm * std::cos(b) + g_.base_to_shoulder_mm + g_.tool_front_mm;
-  const double z = g_.lower_arm_mm * std::sin(a) - g_.upper_arm_mm * std::sin(b) + g_.shoulder_height_mm - g_.tool_height_mm;
+  const double r =
+      g_.lower_arm_mm * std::cos(a) + g_.upper_arm_mm * std::cos(b) + g_.base_to_shoulder_mm + g_.tool_front_mm;
+  const double z =
+      g_.lower_arm_mm * std::sin(a) - g_.upper_arm_mm * std::sin(b) + g_.shoulder_height_mm - g_.tool_height_mm;
   return Vec3(r * std::cos(phi), r * std::sin(phi), z);
 }
 
@@ -72,9 +74,8 @@ Eigen::Matrix3d UarmKinematics::jacobian(const JointAngles& q) const {
   const double dr_da = -A * std::sin(a), dr_db = -B * std::sin(b);
   const double dz_da = A * std::cos(a), dz_db = -B * std::cos(b);
   Eigen::Matrix3d J;
-  J << -r * std::sin(phi), dr_da * std::cos(phi), dr_db * std::cos(phi),
-        r * std::cos(phi), dr_da * std::sin(phi), dr_db * std::sin(phi),
-        0.0,               dz_da,                 dz_db;
+  J << -r * std::sin(phi), dr_da * std::cos(phi), dr_db * std::cos(phi), r * std::cos(phi), dr_da * std::sin(phi),
+      dr_db * std::sin(phi), 0.0, dz_da, dz_db;
   return J;
 }
 

@@ -11,7 +11,8 @@ namespace aisketch {
 
 class Workcell {
  public:
-  explicit Workcell(const RobotProfile& profile) : paper_(profile.paper), lift_mm_(profile.pen_lift_mm), home_(profile.home_mm) {}
+  explicit Workcell(const RobotProfile& profile)
+      : paper_(profile.paper), lift_mm_(profile.pen_lift_mm), home_(profile.home_mm) {}
 
   Vec3 paper_to_robot(const Vec2& uv, double height_above_paper_mm = 0.0) const {
     const double x = paper_.x_mm[1] - uv.y(), y = paper_.y_mm[1] - uv.x();

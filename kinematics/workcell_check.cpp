@@ -29,9 +29,11 @@ void validate_workcell(const RobotProfile& profile) {
     const LimitViolation v = arm.solve(p, q);
     if (v != LimitViolation::None) throw ConfigError(what + " " + point_text(p) + " is out of reach: " + to_string(v));
   };
-  const std::array<std::pair<const char*, Vec2>, 4> corners = {{{"top-left", {0, 0}}, {"top-right", {W, 0}}, {"bottom-right", {W, H}}, {"bottom-left", {0, H}}}};
+  const std::array<std::pair<const char*, Vec2>, 4> corners = {
+      {{"top-left", {0, 0}}, {"top-right", {W, 0}}, {"bottom-right", {W, H}}, {"bottom-left", {0, H}}}};
   for (double lift : {0.0, profile.pen_lift_mm}) {
-    for (const auto& [name, uv] : corners) reachable(cell.paper_to_robot(uv, lift), std::string("paper corner ") + name);
+    for (const auto& [name, uv] : corners)
+      reachable(cell.paper_to_robot(uv, lift), std::string("paper corner ") + name);
   }
   const int nu = std::max(2, int(std::ceil(W / 5.0))), nv = std::max(2, int(std::ceil(H / 5.0)));
   for (double lift : {0.0, profile.pen_lift_mm}) {
@@ -48,7 +50,8 @@ void validate_workcell(const RobotProfile& profile) {
     const double oy = std::max(0.0, std::min(o.max_mm.y(), paper.y_mm[1]) - std::max(o.min_mm.y(), paper.y_mm[0]));
     const bool centre = cx > o.min_mm.x() && cx < o.max_mm.x() && cy > o.min_mm.y() && cy < o.max_mm.y();
     if (centre || ox * oy > 0.25 * paper.width_mm() * paper.height_mm()) {
-      throw ConfigError("obstacle '" + o.name + "' covers the paper; move it or the paper (clamps at the edges are fine)");
+      throw ConfigError("obstacle '" + o.name +
+                        "' covers the paper; move it or the paper (clamps at the edges are fine)");
     }
   }
 }

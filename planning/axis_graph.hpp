@@ -26,8 +26,12 @@ struct AxisGraph {
     }
     return adj;
   }
-  int other(int e, int v) const { return edges[std::size_t(e)].a == v ? edges[std::size_t(e)].b : edges[std::size_t(e)].a; }
-  double length(int e) const { return cv::norm(pos[std::size_t(edges[std::size_t(e)].a)] - pos[std::size_t(edges[std::size_t(e)].b)]); }
+  int other(int e, int v) const {
+    return edges[std::size_t(e)].a == v ? edges[std::size_t(e)].b : edges[std::size_t(e)].a;
+  }
+  double length(int e) const {
+    return cv::norm(pos[std::size_t(edges[std::size_t(e)].a)] - pos[std::size_t(edges[std::size_t(e)].b)]);
+  }
 };
 
 }  // namespace aisketch

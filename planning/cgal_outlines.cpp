@@ -78,8 +78,10 @@ bool component_outlines(const cv::Mat& component, const OutlineOptions& options,
     std::vector<Polygon> holes;
     for (int h = hierarchy[c][2]; h >= 0; h = hierarchy[std::size_t(h)][0]) {
       const auto hole = to_polygon(contours[std::size_t(h)], options, false);
-      if (hole) holes.push_back(*hole);
-      else if (cv::contourArea(contours[std::size_t(h)]) > 2.0) return false;  // a real hole that will not make a polygon
+      if (hole)
+        holes.push_back(*hole);
+      else if (cv::contourArea(contours[std::size_t(h)]) > 2.0)
+        return false;  // a real hole that will not make a polygon
     }
     if (!valid_with_holes(*outer, holes)) return false;
     out.emplace_back(*outer, holes.begin(), holes.end());

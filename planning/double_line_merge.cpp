@@ -34,7 +34,9 @@ class SampleGrid {
   }
 
  private:
-  static long long pack(long x, long y) { return (static_cast<long long>(x) << 32) ^ static_cast<long long>(static_cast<unsigned int>(y)); }
+  static long long pack(long x, long y) {
+    return (static_cast<long long>(x) << 32) ^ static_cast<long long>(static_cast<unsigned int>(y));
+  }
   long long key(const Vec2& p) const { return pack(long(std::floor(p.x() / cell_)), long(std::floor(p.y() / cell_))); }
   double cell_;
   std::unordered_map<long long, std::vector<Entry>> cells_;
@@ -47,7 +49,8 @@ struct Partner {
 
 }  // namespace
 
-DoubleLineStats merge_double_lines(std::vector<Stroke>& strokes, double pen_mm, const DoubleLineOptions& o, const std::vector<char>& keep) {
+DoubleLineStats merge_double_lines(std::vector<Stroke>& strokes, double pen_mm, const DoubleLineOptions& o,
+                                   const std::vector<char>& keep) {
   DoubleLineStats st;
   const double apart = o.max_apart_brushes * pen_mm;
   if (apart <= 0 || strokes.size() < 2 || o.step_mm <= 0) return st;
@@ -66,14 +69,16 @@ DoubleLineStats merge_double_lines(std::vector<Stroke>& strokes, double pen_mm, 
   std::vector<std::size_t> order;
   for (std::size_t i = 0; i < strokes.size(); ++i) {
     const Stroke& s = strokes[i];
-    if (s.kind != StrokeKind::Line || s.points.size() < 2 || s.length() < 1e-6 || (i < keep.size() && keep[i])) continue;
+    if (s.kind != StrokeKind::Line || s.points.size() < 2 || s.length() < 1e-6 || (i < keep.size() && keep[i]))
+      continue;
     samples[i] = resample_polyline(s.points, s.closed, o.step_mm);
     moved[i].assign(samples[i].size(), 0);
     live[i] = 1;
     grid.add(i, 0, samples[i]);
     order.push_back(i);
   }
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return strokes[a].length() < strokes[b].length(); });
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return strokes[a].length() < strokes[b].length(); });
 
   auto nearest_parallel = [&](const PolylineSample& q, std::size_t self, long only) {
     Partner best;
@@ -111,9 +116,11 @@ DoubleLineStats merge_double_lines(std::vector<Stroke>& strokes, double pen_mm, 
     // Samples doubled by b: those whose nearest parallel neighbour on b is within reach (not only
     // those b is nearest for, so a third line in between does not cut the stretch).
     std::vector<char> doubled(n, 0);
-    for (std::size_t i = 0; i < n; ++i) doubled[i] = !moved[a][i] && (partner[i].stroke == b || nearest_parallel(sa[i], a, b).stroke == b);
+    for (std::size_t i = 0; i < n; ++i)
+      doubled[i] = !moved[a][i] && (partner[i].stroke == b || nearest_parallel(sa[i], a, b).stroke == b);
     for (std::size_t i = 1; i + 1 < n; ++i)  // one- and two-sample holes close
-      if (!doubled[i] && !moved[a][i] && doubled[i - 1] && (doubled[i + 1] || (i + 2 < n && doubled[i + 2]))) doubled[i] = 1;
+      if (!doubled[i] && !moved[a][i] && doubled[i - 1] && (doubled[i + 1] || (i + 2 < n && doubled[i + 2])))
+        doubled[i] = 1;
 
     // The stretches to merge.
     std::vector<char> cut(n, 0);
@@ -131,7 +138,8 @@ DoubleLineStats merge_double_lines(std::vector<Stroke>& strokes, double pen_mm, 
         while (j + 1 < n && doubled[j + 1]) ++j;
         const double len = sa[j].s - sa[i].s;
         const bool at_end = i == 0 || j == n - 1;
-        if (len >= (at_end ? o.min_end_run_mm : o.min_inner_run_mm)) std::fill(cut.begin() + long(i), cut.begin() + long(j) + 1, char(1));
+        if (len >= (at_end ? o.min_end_run_mm : o.min_inner_run_mm))
+          std::fill(cut.begin() + long(i), cut.begin() + long(j) + 1, char(1));
         i = j + 1;
       }
     }
@@ -151,7 +159,8 @@ DoubleLineStats merge_double_lines(std::vector<Stroke>& strokes, double pen_mm, 
       const Vec2 normal(-sb[j].tangent.y(), sb[j].tangent.x());
       for (const PolylineSample& c : cut_samples) {
         const double d = (c.p - sb[j].p).norm();
-        if (d <= best && std::abs(c.tangent.dot(sb[j].tangent)) >= min_cos) best = d, offset[j] = 0.5 * (c.p - sb[j].p).dot(normal) * normal;
+        if (d <= best && std::abs(c.tangent.dot(sb[j].tangent)) >= min_cos)
+          best = d, offset[j] = 0.5 * (c.p - sb[j].p).dot(normal) * normal;
       }
     }
     const int taper = std::max(1, int(std::lround(pen_mm / o.step_mm)));

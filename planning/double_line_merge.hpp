@@ -14,25 +14,26 @@ namespace aisketch {
 
 struct DoubleLineOptions {
   double max_apart_brushes = 2.25;  // centre lines closer than this (pen widths) are one line drawn twice
-  double max_angle_deg = 25.0;     // and this near parallel
-  double min_end_run_mm = 3.0;     // a doubled stretch at an end of the shorter line is merged from this long
-  double min_inner_run_mm = 5.0;   // one inside it only from this long
-  double min_piece_mm = 2.0;       // what is left of the shorter line is dropped when shorter
-  double step_mm = 0.5;            // sampling along the lines
-  double simplify_mm = 0.05;       // Douglas–Peucker tolerance of a moved line
+  double max_angle_deg = 25.0;      // and this near parallel
+  double min_end_run_mm = 3.0;      // a doubled stretch at an end of the shorter line is merged from this long
+  double min_inner_run_mm = 5.0;    // one inside it only from this long
+  double min_piece_mm = 2.0;        // what is left of the shorter line is dropped when shorter
+  double step_mm = 0.5;             // sampling along the lines
+  double simplify_mm = 0.05;        // Douglas–Peucker tolerance of a moved line
 };
 
 struct DoubleLineStats {
-  int merges = 0;             // doubled stretches drawn once
-  double merged_mm = 0.0;     // their length on the shorter lines (pen-down length saved)
-  int strokes_removed = 0;    // shorter lines merged whole
-  int pieces_dropped = 0;     // leftovers shorter than min_piece_mm
+  int merges = 0;           // doubled stretches drawn once
+  double merged_mm = 0.0;   // their length on the shorter lines (pen-down length saved)
+  int strokes_removed = 0;  // shorter lines merged whole
+  int pieces_dropped = 0;   // leftovers shorter than min_piece_mm
 };
 
 // Merges in place; strokes untouched keep their order, leftover pieces come last. Every point stays
 // within the bounding box of the strokes given. Strokes whose
 // entry in `keep` is set (e.g. a facial feature's: an upper lip beside the line between the lips)
 // are neither cut nor moved; an empty `keep` protects none.
-DoubleLineStats merge_double_lines(std::vector<Stroke>& strokes, double pen_mm, const DoubleLineOptions& options, const std::vector<char>& keep = {});
+DoubleLineStats merge_double_lines(std::vector<Stroke>& strokes, double pen_mm, const DoubleLineOptions& options,
+                                   const std::vector<char>& keep = {});
 
 }  // namespace aisketch

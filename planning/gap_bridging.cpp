@@ -13,7 +13,7 @@ namespace {
 
 struct End {
   std::size_t stroke;
-  bool back;  // the stroke's last point (else its first)
+  bool back;    // the stroke's last point (else its first)
   Vec2 p, out;  // position; unit direction leaving the line there (zero for a dot)
 };
 
@@ -22,9 +22,7 @@ struct Bridge {
   double gap, cost;
 };
 
-double angle_deg(const Vec2& u, const Vec2& v) {
-  return std::acos(std::clamp(u.dot(v), -1.0, 1.0)) * 180.0 / M_PI;
-}
+double angle_deg(const Vec2& u, const Vec2& v) { return std::acos(std::clamp(u.dot(v), -1.0, 1.0)) * 180.0 / M_PI; }
 
 }  // namespace
 
@@ -43,7 +41,9 @@ GapBridgeStats bridge_gaps(std::vector<Stroke>& strokes, double pen_mm, const Ga
 
   // Candidate pairs from a grid of gap-sized cells.
   std::map<std::pair<long, long>, std::vector<std::size_t>> cells;
-  auto cell_of = [&](const Vec2& p) { return std::pair<long, long>(long(std::floor(p.x() / max_gap)), long(std::floor(p.y() / max_gap))); };
+  auto cell_of = [&](const Vec2& p) {
+    return std::pair<long, long>(long(std::floor(p.x() / max_gap)), long(std::floor(p.y() / max_gap)));
+  };
   for (std::size_t e = 0; e < ends.size(); ++e) cells[cell_of(ends[e].p)].push_back(e);
   std::vector<Bridge> bridges;
   for (std::size_t e = 0; e < ends.size(); ++e) {
@@ -112,7 +112,7 @@ GapBridgeStats bridge_gaps(std::vector<Stroke>& strokes, double pen_mm, const Ga
         const End& next = ends[std::size_t(link[std::size_t(e)])];
         s = next.stroke;
         e = next.back ? front_end[s] : back_end[s];  // leave s through its other end
-        if (s == i) break;  // cannot happen: chains are paths
+        if (s == i) break;                           // cannot happen: chains are paths
       }
       // s is the chain's first stroke; e is its free end.
       entered_at_front = !ends[std::size_t(e)].back;

@@ -14,10 +14,10 @@
 namespace aisketch {
 
 struct GapBridgeOptions {
-  double max_gap_brushes = 3.0;   // longest bridge, pen widths
-  double snap_brushes = 0.5;      // ends this close are joined whatever their directions, pen widths
-  double max_turn_deg = 50.0;     // the most each line's end direction may turn onto the bridge
-  double tangent_mm = 2.0;        // arc length over which an end's direction is measured
+  double max_gap_brushes = 3.0;  // longest bridge, pen widths
+  double snap_brushes = 0.5;     // ends this close are joined whatever their directions, pen widths
+  double max_turn_deg = 50.0;    // the most each line's end direction may turn onto the bridge
+  double tangent_mm = 2.0;       // arc length over which an end's direction is measured
 };
 
 struct GapBridgeStats {

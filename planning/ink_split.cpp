@@ -4,7 +4,8 @@
 
 namespace aisketch {
 
-InkSplit split_ink(const cv::Mat& ink, double brush_px, double mark_width_brushes, double max_elongation, int min_mark_area_px) {
+InkSplit split_ink(const cv::Mat& ink, double brush_px, double mark_width_brushes, double max_elongation,
+                   int min_mark_area_px) {
   CV_Assert(ink.type() == CV_8UC1);
   InkSplit out;
   out.marks = cv::Mat::zeros(ink.size(), CV_8UC1);

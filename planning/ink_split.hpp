@@ -16,6 +16,7 @@ struct InkSplit {
 // brush_px: the pen's width in sketch pixels. A candidate mark whose area exceeds max_elongation
 // times its largest inscribed disc's is a thick line and stays a line; so do marks under
 // min_mark_area_px (at least a brush width squared).
-InkSplit split_ink(const cv::Mat& ink, double brush_px, double mark_width_brushes = 2.5, double max_elongation = 8.0, int min_mark_area_px = 0);
+InkSplit split_ink(const cv::Mat& ink, double brush_px, double mark_width_brushes = 2.5, double max_elongation = 8.0,
+                   int min_mark_area_px = 0);
 
 }  // namespace aisketch

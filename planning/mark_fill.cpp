@@ -20,7 +20,8 @@ using outlines::PolygonWithHoles;
 using Loop = std::vector<cv::Point2d>;  // closed, in sketch pixels (continuous, pixel centres at +0.5)
 
 // Offset loops of one outline with its holes at the given distances inside; empty on failure.
-std::optional<std::vector<std::vector<Loop>>> cgal_offsets(const PolygonWithHoles& pwh, const std::vector<double>& offsets) {
+std::optional<std::vector<std::vector<Loop>>> cgal_offsets(const PolygonWithHoles& pwh,
+                                                           const std::vector<double>& offsets) {
   const auto ss = CGAL::create_interior_straight_skeleton_2(pwh, K());
   if (!ss) return std::nullopt;
   std::vector<std::vector<Loop>> levels;
@@ -30,7 +31,8 @@ std::optional<std::vector<std::vector<Loop>>> cgal_offsets(const PolygonWithHole
     std::vector<Loop> level;
     for (const auto& poly : polys) {
       Loop loop;
-      for (auto v = poly->vertices_begin(); v != poly->vertices_end(); ++v) loop.emplace_back(CGAL::to_double(v->x()), CGAL::to_double(v->y()));
+      for (auto v = poly->vertices_begin(); v != poly->vertices_end(); ++v)
+        loop.emplace_back(CGAL::to_double(v->x()), CGAL::to_double(v->y()));
       if (loop.size() >= 3) level.push_back(std::move(loop));
     }
     levels.push_back(std::move(level));
@@ -39,7 +41,8 @@ std::optional<std::vector<std::vector<Loop>>> cgal_offsets(const PolygonWithHole
 }
 
 // The same on the raster: outlines of the distance-transform level sets.
-std::vector<std::vector<Loop>> raster_offsets(const cv::Mat& dist, const std::vector<double>& offsets, double simplify_px) {
+std::vector<std::vector<Loop>> raster_offsets(const cv::Mat& dist, const std::vector<double>& offsets,
+                                              double simplify_px) {
   std::vector<std::vector<Loop>> levels;
   for (const double d : offsets) {
     const cv::Mat inside = dist > d + 0.5;
@@ -72,7 +75,8 @@ bool join_inside(const cv::Mat& dist, cv::Point2d a, cv::Point2d b, double depth
 }
 
 // The mark (component label) each entry belongs to: the one under it or within entry_reach_px of it; 0 for none.
-std::vector<int> marks_of_entries(const cv::Mat& labels, const SketchRaster& frame, const std::vector<Vec2>& entries_mm, int entry_reach_px) {
+std::vector<int> marks_of_entries(const cv::Mat& labels, const SketchRaster& frame, const std::vector<Vec2>& entries_mm,
+                                  int entry_reach_px) {
   std::vector<int> entry_mark(entries_mm.size(), 0);
   const int reach = std::max(0, entry_reach_px);
   for (std::size_t e = 0; e < entries_mm.size(); ++e) {
@@ -97,8 +101,8 @@ std::vector<double> loop_offsets(double radius_px, double pitch_px, double deepe
 
 // The offset loops of one mark, level by level (outermost first): CGAL's straight-skeleton offsets of
 // its outlines, or the distance-transform level sets when CGAL fails on any outline.
-std::vector<std::vector<Loop>> mark_levels(const cv::Mat& comp, const cv::Mat& dist, const std::vector<double>& offsets, double simplify_px,
-                                           MarkFillStats& st) {
+std::vector<std::vector<Loop>> mark_levels(const cv::Mat& comp, const cv::Mat& dist, const std::vector<double>& offsets,
+                                           double simplify_px, MarkFillStats& st) {
   std::vector<std::vector<Loop>> levels;
   std::vector<PolygonWithHoles> shapes;
   bool cgal_ok = outlines::component_outlines(comp, {simplify_px, 0.0}, shapes);
@@ -143,8 +147,9 @@ LoopVertex nearest_outer_vertex(const std::vector<Loop>& loops, std::size_t oute
 // stands, while the join stays inside the mark (at least `join_depth` px from paper); otherwise a new
 // path starts. The first path starts at `first` (the vertex nearest the entry, or loop 0's start);
 // path_entry gets `entry` for that path and -1 for the others.
-std::vector<std::vector<cv::Point2d>> chain_loops(const std::vector<Loop>& loops, const cv::Mat& dist, double join_depth, LoopVertex first,
-                                                  int entry, std::vector<int>& path_entry) {
+std::vector<std::vector<cv::Point2d>> chain_loops(const std::vector<Loop>& loops, const cv::Mat& dist,
+                                                  double join_depth, LoopVertex first, int entry,
+                                                  std::vector<int>& path_entry) {
   std::vector<bool> used(loops.size(), false);
   std::vector<std::vector<cv::Point2d>> paths;
   for (std::size_t k = 0; k < loops.size(); ++k) {
@@ -176,26 +181,29 @@ std::vector<std::vector<cv::Point2d>> chain_loops(const std::vector<Loop>& loops
 
 }  // namespace
 
-std::vector<Stroke> fill_marks(const cv::Mat& marks, const SketchRaster& frame, const MarkFillOptions& o, MarkFillStats* stats,
-                               const std::vector<Vec2>& entries_mm, std::vector<int>* entry_of_path) {
+std::vector<Stroke> fill_marks(const cv::Mat& marks, const SketchRaster& frame, const MarkFillOptions& o,
+                               MarkFillStats* stats, const std::vector<Vec2>& entries_mm,
+                               std::vector<int>* entry_of_path) {
   CV_Assert(marks.type() == CV_8UC1);
   MarkFillStats st;
   std::vector<Stroke> out;
-  const double brush_px = o.brush_mm / frame.mm_per_px, radius = 0.5 * brush_px, pitch = std::max(0.5, o.pitch_brushes * brush_px);
+  const double brush_px = o.brush_mm / frame.mm_per_px, radius = 0.5 * brush_px,
+               pitch = std::max(0.5, o.pitch_brushes * brush_px);
   cv::Mat labels, cc_stats, centroids;
   const int n = cv::connectedComponentsWithStats(marks, labels, cc_stats, centroids, 8, CV_32S);
   const std::vector<int> entry_mark = marks_of_entries(labels, frame, entries_mm, o.entry_reach_px);
   for (int i = 1; i < n; ++i) {
     ++st.marks;
-    const cv::Rect box(cc_stats.at<int>(i, cv::CC_STAT_LEFT), cc_stats.at<int>(i, cv::CC_STAT_TOP), cc_stats.at<int>(i, cv::CC_STAT_WIDTH),
-                       cc_stats.at<int>(i, cv::CC_STAT_HEIGHT));
+    const cv::Rect box(cc_stats.at<int>(i, cv::CC_STAT_LEFT), cc_stats.at<int>(i, cv::CC_STAT_TOP),
+                       cc_stats.at<int>(i, cv::CC_STAT_WIDTH), cc_stats.at<int>(i, cv::CC_STAT_HEIGHT));
     const cv::Rect roi = (box + cv::Size(4, 4) - cv::Point(2, 2)) & cv::Rect(0, 0, marks.cols, marks.rows);
     const cv::Mat comp = labels(roi) == i;
     cv::Mat dist;
     cv::distanceTransform(comp, dist, cv::DIST_L2, cv::DIST_MASK_PRECISE);
     double deepest = 0;
     cv::minMaxLoc(dist, nullptr, &deepest);
-    const std::vector<std::vector<Loop>> levels = mark_levels(comp, dist, loop_offsets(radius, pitch, deepest), o.simplify_px, st);
+    const std::vector<std::vector<Loop>> levels =
+        mark_levels(comp, dist, loop_offsets(radius, pitch, deepest), o.simplify_px, st);
     const std::size_t outer = levels.empty() ? 0 : levels.front().size();
     std::vector<Loop> loops;
     for (const auto& level : levels) loops.insert(loops.end(), level.begin(), level.end());

@@ -26,7 +26,8 @@ struct MarkFillStats {
 // entries_mm: where lines run into marks (paper mm); a mark an entry touches starts its first path
 // at the outline point nearest to it, so that the line can go on into the fill without a lift;
 // entry_of_path (one per returned stroke) tells which entry a path starts at, or -1.
-std::vector<Stroke> fill_marks(const cv::Mat& marks, const SketchRaster& frame, const MarkFillOptions& options, MarkFillStats* stats = nullptr,
-                               const std::vector<Vec2>& entries_mm = {}, std::vector<int>* entry_of_path = nullptr);
+std::vector<Stroke> fill_marks(const cv::Mat& marks, const SketchRaster& frame, const MarkFillOptions& options,
+                               MarkFillStats* stats = nullptr, const std::vector<Vec2>& entries_mm = {},
+                               std::vector<int>* entry_of_path = nullptr);
 
 }  // namespace aisketch

@@ -15,7 +15,8 @@ namespace {
 // Follows a branch from a leaf, edge by edge: visit(edge, node reached) returns false to stop; it stops
 // too at a node off the chain (degree ≠ 2) or after max_edges. Returns the last node reached.
 template <class Visit>
-int follow_branch(const AxisGraph& g, const std::vector<std::vector<int>>& adj, int leaf, std::size_t max_edges, Visit visit) {
+int follow_branch(const AxisGraph& g, const std::vector<std::vector<int>>& adj, int leaf, std::size_t max_edges,
+                  Visit visit) {
   int at = leaf, e = adj[std::size_t(leaf)][0];
   for (std::size_t n = 0; n < max_edges; ++n) {
     at = g.other(e, at);
@@ -40,7 +41,8 @@ int prune_spurs(AxisGraph& g, double factor) {
         length += g.length(e);
         return true;
       });
-      if (adj[std::size_t(at)].size() >= 3 && length < factor * g.time[std::size_t(at)] + 1.0) doomed.insert(doomed.end(), walk.begin(), walk.end());
+      if (adj[std::size_t(at)].size() >= 3 && length < factor * g.time[std::size_t(at)] + 1.0)
+        doomed.insert(doomed.end(), walk.begin(), walk.end());
     }
     if (doomed.empty()) break;
     for (const int e : doomed)
@@ -90,7 +92,8 @@ int extend_tips(AxisGraph& g, const cv::Mat& ink, double pen_radius, double reac
       if (!moved) break;
     }
     // Back off a pen radius along the followed path.
-    const std::size_t keep = path.size() > 1 ? std::size_t(std::max(0.0, double(path.size() - 1) - pen_radius / kStep)) : 0;
+    const std::size_t keep =
+        path.size() > 1 ? std::size_t(std::max(0.0, double(path.size() - 1) - pen_radius / kStep)) : 0;
     if (keep < 1) continue;
     int last = int(v);
     for (std::size_t k = 2; k <= keep; k += 2) {  // a vertex every pixel
@@ -119,15 +122,18 @@ MedialAxis medial_axis(const SketchRaster& lines, const MedialAxisOptions& o) {
   for (int i = 1; i < n; ++i) {
     report_progress(o.progress, std::size_t(i - 1), std::size_t(n - 1));
     ++out.components;
-    const cv::Rect box(stats.at<int>(i, cv::CC_STAT_LEFT), stats.at<int>(i, cv::CC_STAT_TOP), stats.at<int>(i, cv::CC_STAT_WIDTH), stats.at<int>(i, cv::CC_STAT_HEIGHT));
+    const cv::Rect box(stats.at<int>(i, cv::CC_STAT_LEFT), stats.at<int>(i, cv::CC_STAT_TOP),
+                       stats.at<int>(i, cv::CC_STAT_WIDTH), stats.at<int>(i, cv::CC_STAT_HEIGHT));
     const cv::Rect roi = (box + cv::Size(4, 4) - cv::Point(2, 2)) & cv::Rect(0, 0, labels.cols, labels.rows);
     const cv::Mat comp = labels(roi) == i;
     std::vector<outlines::PolygonWithHoles> shapes;
     AxisGraph g;
-    bool ok = stats.at<int>(i, cv::CC_STAT_AREA) >= 6 && outlines::component_outlines(comp, {o.outline_simplify_px, o.outline_smooth_px}, shapes);
+    bool ok = stats.at<int>(i, cv::CC_STAT_AREA) >= 6 &&
+              outlines::component_outlines(comp, {o.outline_simplify_px, o.outline_smooth_px}, shapes);
     for (std::size_t s = 0; s < shapes.size() && ok; ++s) {
       try {
-        ok = o.source == MedialAxisSource::segment_voronoi ? add_segment_voronoi_axis(shapes[s], g) : add_straight_skeleton_axis(shapes[s], g);
+        ok = o.source == MedialAxisSource::segment_voronoi ? add_segment_voronoi_axis(shapes[s], g)
+                                                           : add_straight_skeleton_axis(shapes[s], g);
       } catch (const std::exception&) {
         ok = false;
       }
@@ -157,7 +163,8 @@ MedialAxis medial_axis(const SketchRaster& lines, const MedialAxisOptions& o) {
     // Merged positions; then chains through degree-2 nodes become the graph's edges.
     std::vector<cv::Point2d> sum(g.pos.size(), {0, 0});
     std::vector<int> count(g.pos.size(), 0);
-    for (std::size_t v = 0; v < g.pos.size(); ++v) sum[std::size_t(find(int(v)))] += g.pos[v], ++count[std::size_t(find(int(v)))];
+    for (std::size_t v = 0; v < g.pos.size(); ++v)
+      sum[std::size_t(find(int(v)))] += g.pos[v], ++count[std::size_t(find(int(v)))];
     AxisGraph m;
     std::vector<int> id(g.pos.size(), -1);
     for (auto& e : g.edges) {
@@ -197,8 +204,10 @@ MedialAxis medial_axis(const SketchRaster& lines, const MedialAxisOptions& o) {
         e = next;
       }
       std::vector<cv::Point2f> simple;
-      if (chain.size() > 2) cv::approxPolyDP(chain, simple, o.simplify_px, false);
-      else simple = chain;
+      if (chain.size() > 2)
+        cv::approxPolyDP(chain, simple, o.simplify_px, false);
+      else
+        simple = chain;
       StrokeGraph::Edge edge;
       edge.a = gnode(start);
       edge.b = gnode(at);

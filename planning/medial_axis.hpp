@@ -23,15 +23,15 @@ struct MedialAxisOptions {
   double outline_simplify_px = 0.5;  // contour simplification before the skeleton
   double outline_smooth_px = 0.7;    // Gaussian along the contour before simplifying (sub-pixel outline)
   double spur_factor = 1.5;          // prune leaf branches shorter than this × the half-width at their junction
-  double simplify_px = 0.5;          // Douglas–Peucker on the branches (ends exact); the extractor passes its detail tolerance
-  double pen_radius_px = 0.0;        // > 0: free ends run on along tapering tips to this short of the ink's end
-  double tip_reach_px = 12.0;        // how far at most
-  StageProgress progress;            // ink components done out of all; may throw to stop
+  double simplify_px = 0.5;  // Douglas–Peucker on the branches (ends exact); the extractor passes its detail tolerance
+  double pen_radius_px = 0.0;  // > 0: free ends run on along tapering tips to this short of the ink's end
+  double tip_reach_px = 12.0;  // how far at most
+  StageProgress progress;      // ink components done out of all; may throw to stop
 };
 
 struct MedialAxis {
-  StrokeGraph graph;   // paper millimetres
-  cv::Mat leftover;    // ink of the components the skeleton could not take (CV_8UC1, may be all zero)
+  StrokeGraph graph;  // paper millimetres
+  cv::Mat leftover;   // ink of the components the skeleton could not take (CV_8UC1, may be all zero)
   int components = 0, fallbacks = 0, spurs_pruned = 0, junctions_merged = 0, tips_extended = 0;
 };
 

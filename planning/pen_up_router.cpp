@@ -40,7 +40,8 @@ class Router {
     const Vec3 b = z_to < profile_.pen_lift_mm ? Vec3(to + Vec3(0, 0, profile_.pen_lift_mm - z_to)) : to;
     // The overlapped move leaves sideways once the pen is `clearance` up, so that level is checked too.
     const Vec3 c(0, 0, profile_.pen_clearance_mm);
-    const Vec3 ca = z_from < profile_.pen_clearance_mm ? Vec3(from + c) : from, cb = z_to < profile_.pen_clearance_mm ? Vec3(to + c) : to;
+    const Vec3 ca = z_from < profile_.pen_clearance_mm ? Vec3(from + c) : from,
+               cb = z_to < profile_.pen_clearance_mm ? Vec3(to + c) : to;
     for (const auto& [p, q] : {std::pair{from, a}, std::pair{a, b}, std::pair{b, to}, std::pair{ca, cb}}) {
       if (auto hit = collision_.check_segment(p, q, options_.check_step_mm)) return hit;
     }
@@ -107,7 +108,8 @@ class Router {
       const Vec2 uv = cell_.robot_to_paper(kept[k]);
       via.emplace_back(uv.x(), uv.y(), cell_.height_above_paper(kept[k]));
     }
-    if (via.empty()) via.emplace_back(cell_.robot_to_paper(a).x(), cell_.robot_to_paper(a).y(), cell_.height_above_paper(a));
+    if (via.empty())
+      via.emplace_back(cell_.robot_to_paper(a).x(), cell_.robot_to_paper(a).y(), cell_.height_above_paper(a));
     return via;
   }
 
@@ -158,14 +160,15 @@ RouterStats route_pen_up_moves(Plan& plan, const RobotProfile& profile, const Ro
       const Vec3 b = cell.height_above_paper(to) < profile.pen_lift_mm ? Vec3(to + lift) : to;
       for (const auto& [p, from] : {std::pair{a, true}, std::pair{b, false}}) {
         if (const auto under = router.endpoint_hit(p)) {
-          throw InputError(endpoint_name(plan, k, from) + (from ? " ends" : " starts") + " under an obstacle (" + under->describe() +
-                           " with the pen lifted); move the obstacle or the drawing");
+          throw InputError(endpoint_name(plan, k, from) + (from ? " ends" : " starts") + " under an obstacle (" +
+                           under->describe() + " with the pen lifted); move the obstacle or the drawing");
         }
       }
       std::vector<Vec3> via = router.detour(a, b);
       if (via.empty()) {
-        throw InputError("no collision-free pen-up move from " + endpoint_name(plan, k, true) + " to " + endpoint_name(plan, k, false) +
-                         " (the direct move: " + hit->describe() + "; OMPL found no way around in " + std::to_string(options.time_limit_s) + " s)");
+        throw InputError("no collision-free pen-up move from " + endpoint_name(plan, k, true) + " to " +
+                         endpoint_name(plan, k, false) + " (the direct move: " + hit->describe() +
+                         "; OMPL found no way around in " + std::to_string(options.time_limit_s) + " s)");
       }
       if (k < plan.moves.size()) plan.moves[k].via = std::move(via);
     }

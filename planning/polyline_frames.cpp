@@ -5,7 +5,6 @@
 
 #include "core/segment_douglas_peucker.hpp"
 
-
 namespace aisketch {
 
 Vec2 end_direction(const std::vector<Vec2>& points, bool at_back, double over_mm) {
@@ -63,16 +62,20 @@ namespace {
 
 // Douglas–Peucker on points[first..last] (both kept) within the tolerance and, with chord_ratio > 0,
 // that share of each chord's length: marks the vertices to keep.
-void mark_kept(const std::vector<Vec2>& points, std::size_t first, std::size_t last, double tolerance, double chord_ratio, std::vector<char>& keep) {
+void mark_kept(const std::vector<Vec2>& points, std::size_t first, std::size_t last, double tolerance,
+               double chord_ratio, std::vector<char>& keep) {
   mark_douglas_peucker(
       points, first, last,
-      [&](std::size_t a, std::size_t b) { return chord_ratio > 0 ? std::min(tolerance, chord_ratio * (points[b] - points[a]).norm()) : tolerance; },
+      [&](std::size_t a, std::size_t b) {
+        return chord_ratio > 0 ? std::min(tolerance, chord_ratio * (points[b] - points[a]).norm()) : tolerance;
+      },
       keep);
 }
 
 }  // namespace
 
-std::vector<Vec2> simplify_polyline(const std::vector<Vec2>& points, bool closed, double tolerance_mm, double chord_ratio) {
+std::vector<Vec2> simplify_polyline(const std::vector<Vec2>& points, bool closed, double tolerance_mm,
+                                    double chord_ratio) {
   if (points.size() < 3 || tolerance_mm <= 0) return points;
   const std::size_t n = points.size();
   std::vector<char> keep(n, 0);

@@ -25,6 +25,7 @@ std::vector<PolylineSample> resample_polyline(const std::vector<Vec2>& points, b
 // Douglas–Peucker within tolerance_mm of the segments (an open polyline's ends kept; a closed one that would fall
 // below three points is returned as it is).
 // With chord_ratio > 0, a chord may also stray by at most that share of its own length.
-std::vector<Vec2> simplify_polyline(const std::vector<Vec2>& points, bool closed, double tolerance_mm, double chord_ratio = 0.0);
+std::vector<Vec2> simplify_polyline(const std::vector<Vec2>& points, bool closed, double tolerance_mm,
+                                    double chord_ratio = 0.0);
 
 }  // namespace aisketch

@@ -63,7 +63,8 @@ void append_canonical(const AxisGraph& local, AxisGraph& g) {
 // reach the outline (radius 0, at convex corners) are not part of the medial axis; parabolic arcs
 // become straight edges between their Voronoi vertices (the outline's vertices are about a pixel apart).
 bool add_segment_voronoi_axis(const outlines::PolygonWithHoles& shape, AxisGraph& out) {
-  using Gt = CGAL::Segment_Delaunay_graph_filtered_traits_without_intersections_2<outlines::K, CGAL::Field_with_sqrt_tag>;
+  using Gt =
+      CGAL::Segment_Delaunay_graph_filtered_traits_without_intersections_2<outlines::K, CGAL::Field_with_sqrt_tag>;
   using Sdg = CGAL::Segment_Delaunay_graph_2<Gt>;
   std::vector<Gt::Point_2> points;
   std::vector<std::pair<std::size_t, std::size_t>> segments;
@@ -86,7 +87,8 @@ bool add_segment_voronoi_axis(const outlines::PolygonWithHoles& shape, AxisGraph
     return true;
   };
   auto radius = [](const Gt::Site_2& s, const Gt::Point_2& p) {
-    return std::sqrt(CGAL::to_double(s.is_point() ? CGAL::squared_distance(s.point(), p) : CGAL::squared_distance(s.segment(), p)));
+    return std::sqrt(
+        CGAL::to_double(s.is_point() ? CGAL::squared_distance(s.point(), p) : CGAL::squared_distance(s.segment(), p)));
   };
   // Each Voronoi vertex (a Delaunay face) once: its node, or -1 when it lies outside or on the outline.
   std::unordered_map<const void*, int> node_of;

@@ -57,6 +57,7 @@ struct StrokeCleanupStats {
 using KeepAsTraced = std::function<bool(const Stroke&)>;
 
 // In place; pen_mm is the pen's width (the steps' reaches are in pen widths).
-StrokeCleanupStats clean_up_strokes(std::vector<Stroke>& strokes, double pen_mm, const StrokeCleanupOptions& options, const KeepAsTraced& keep = {});
+StrokeCleanupStats clean_up_strokes(std::vector<Stroke>& strokes, double pen_mm, const StrokeCleanupOptions& options,
+                                    const KeepAsTraced& keep = {});
 
 }  // namespace aisketch

@@ -20,8 +20,9 @@ namespace {
 // Fills the marks; open lines that end at a mark (within keep_tips) go on into its fill without a lift: the fill
 // starts on the mark's outline nearest the line's end, and the pen-down step between them must stay
 // on the ink (1 px tolerance). Returns the lines not joined, then the fills (joined or not).
-std::vector<Stroke> fill_marks_from_lines(std::vector<Stroke> strokes, const cv::Mat& marks, const SketchRaster& sketch, const cv::Mat& keep_tips,
-                                          MarkFillOptions fill, double brush_px, ExtractionStats& st) {
+std::vector<Stroke> fill_marks_from_lines(std::vector<Stroke> strokes, const cv::Mat& marks, const SketchRaster& sketch,
+                                          const cv::Mat& keep_tips, MarkFillOptions fill, double brush_px,
+                                          ExtractionStats& st) {
   std::vector<Vec2> entries;
   std::vector<std::pair<std::size_t, bool>> entry_end;  // (line stroke, at its front)
   for (std::size_t k = 0; k < strokes.size(); ++k) {
@@ -44,7 +45,8 @@ std::vector<Stroke> fill_marks_from_lines(std::vector<Stroke> strokes, const cv:
     const int e = entry_of[f];
     const bool usable = e >= 0 && !line_used[entry_end[std::size_t(e)].first];
     const auto [k, front] = usable ? entry_end[std::size_t(e)] : std::pair<std::size_t, bool>{0, false};
-    if (!usable || off_ink_px(sketch, front ? strokes[k].points.front() : strokes[k].points.back(), fills[f].points.front()) > 0) {
+    if (!usable ||
+        off_ink_px(sketch, front ? strokes[k].points.front() : strokes[k].points.back(), fills[f].points.front()) > 0) {
       joined.push_back(std::move(fills[f]));
       continue;
     }
@@ -79,7 +81,8 @@ ExtractorMethod parse_extractor_method(const std::string& name) {
 
 const char* extractor_description(ExtractorMethod method) {
   switch (method) {
-    case ExtractorMethod::Medial: return "CGAL segment-Voronoi centre lines + fewest-trails cover with pen-down joins, black marks filled";
+    case ExtractorMethod::Medial:
+      return "CGAL segment-Voronoi centre lines + fewest-trails cover with pen-down joins, black marks filled";
     case ExtractorMethod::Skeleton: return "the same with CGAL straight-skeleton centre lines";
     case ExtractorMethod::Fills: return "thinning + fewest-trails cover, tips pulled in, black marks filled";
     case ExtractorMethod::Thinning: return "thinning + fewest-trails cover";
@@ -88,7 +91,8 @@ const char* extractor_description(ExtractorMethod method) {
   return "unknown";
 }
 
-std::vector<Stroke> extract_strokes(const SketchRaster& input, const StrokeExtractorOptions& o, ExtractionStats* stats) {
+std::vector<Stroke> extract_strokes(const SketchRaster& input, const StrokeExtractorOptions& o,
+                                    ExtractionStats* stats) {
   ExtractionStats st;
   SketchRaster sketch = input;
   if (o.speckle_px > 1) {
@@ -113,8 +117,10 @@ std::vector<Stroke> extract_strokes(const SketchRaster& input, const StrokeExtra
     tracer.tip_retract_mm = fills ? o.tip_retract_brushes * o.brush_mm : 0.0;
     const double brush_px = o.brush_mm / sketch.mm_per_px;
     InkSplit split;
-    if (fills) split = split_ink(sketch.ink, brush_px, o.mark_width_brushes, o.mark_max_elongation);
-    else split.lines = sketch.ink, split.marks = cv::Mat::zeros(sketch.ink.size(), CV_8UC1);
+    if (fills)
+      split = split_ink(sketch.ink, brush_px, o.mark_width_brushes, o.mark_max_elongation);
+    else
+      split.lines = sketch.ink, split.marks = cv::Mat::zeros(sketch.ink.size(), CV_8UC1);
     SketchRaster lines = sketch;
     lines.ink = split.lines;
     if (split.mark_count > 0) {
@@ -125,7 +131,8 @@ std::vector<Stroke> extract_strokes(const SketchRaster& input, const StrokeExtra
     if (centre_lines) {
       // CGAL's medial axis for the lines; what it cannot take (degenerate outlines) is thinned.
       MedialAxisOptions medial = o.medial;
-      medial.source = o.method == ExtractorMethod::Medial ? MedialAxisSource::segment_voronoi : MedialAxisSource::straight_skeleton;
+      medial.source =
+          o.method == ExtractorMethod::Medial ? MedialAxisSource::segment_voronoi : MedialAxisSource::straight_skeleton;
       medial.simplify_px = tracer.simplify_px;  // the detail knob, as for thinning
       medial.pen_radius_px = 0.5 * brush_px;
       medial.progress = o.progress;

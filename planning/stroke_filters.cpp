@@ -10,7 +10,8 @@ int drop_short_strokes(std::vector<Stroke>& strokes, double min_mm) {
   strokes.erase(std::remove_if(strokes.begin(), strokes.end(),
                                [&](const Stroke& s) {
                                  double len = s.length();
-                                 if (s.closed && s.points.size() > 1) len += (s.points.front() - s.points.back()).norm();
+                                 if (s.closed && s.points.size() > 1)
+                                   len += (s.points.front() - s.points.back()).norm();
                                  return len < min_mm;
                                }),
                 strokes.end());

@@ -43,7 +43,9 @@ StrokeRank stroke_rank(const Stroke& stroke, const SketchRaster& frame, const cv
   for_each_sample(stroke, [&](const Vec2& p) {
     const Vec2 px = frame.mm_to_px(p);
     const int x = int(std::floor(px.x())), y = int(std::floor(px.y()));
-    const int r = x >= 0 && y >= 0 && x < ranks.cols && y < ranks.rows ? std::min<int>(ranks.at<uint8_t>(y, x), kStrokeRankCount - 1) : 0;
+    const int r = x >= 0 && y >= 0 && x < ranks.cols && y < ranks.rows
+                      ? std::min<int>(ranks.at<uint8_t>(y, x), kStrokeRankCount - 1)
+                      : 0;
     ++votes[std::size_t(r)];
   });
   int best = 0;
@@ -52,7 +54,8 @@ StrokeRank stroke_rank(const Stroke& stroke, const SketchRaster& frame, const cv
   return StrokeRank(best);
 }
 
-std::vector<StrokeImportance> stroke_importance(const std::vector<Stroke>& strokes, const std::optional<SketchRaster>& frame, const cv::Mat& ranks) {
+std::vector<StrokeImportance> stroke_importance(const std::vector<Stroke>& strokes,
+                                                const std::optional<SketchRaster>& frame, const cv::Mat& ranks) {
   std::vector<StrokeImportance> out(strokes.size());
   // The centre of the drawing: its strokes' points weighted by length; the radius: the farthest point.
   Vec2 centre(0, 0);

@@ -36,7 +36,8 @@ struct StrokeImportance {
 // `frame` places `ranks` on the paper (raster inputs); without it, or with an empty map, every stroke is
 // Unknown. The score is the stroke's length in mm times its rank's weight times its centrality (1 at
 // the centre of the drawing's strokes, ½ at the farthest stroke point).
-std::vector<StrokeImportance> stroke_importance(const std::vector<Stroke>& strokes, const std::optional<SketchRaster>& frame = std::nullopt,
+std::vector<StrokeImportance> stroke_importance(const std::vector<Stroke>& strokes,
+                                                const std::optional<SketchRaster>& frame = std::nullopt,
                                                 const cv::Mat& ranks = {});
 
 // The rank most of a stroke's points lie on (ties: the higher); Unknown off the map.

@@ -16,8 +16,8 @@ cv::Point to_px(const Vec2& mm, const RenderFrame& f) {
   return {int(std::lround(p.x())), int(std::lround(p.y()))};
 }
 
-void draw_polyline(cv::Mat& img, const std::vector<Vec2>& pts, bool closed, const RenderFrame& f, const cv::Scalar& colour,
-                   int thickness, int line_type) {
+void draw_polyline(cv::Mat& img, const std::vector<Vec2>& pts, bool closed, const RenderFrame& f,
+                   const cv::Scalar& colour, int thickness, int line_type) {
   if (pts.empty()) return;
   std::vector<cv::Point> px;
   px.reserve(pts.size());
@@ -40,8 +40,11 @@ cv::Mat render_ink(const std::vector<Stroke>& strokes, const RenderFrame& frame,
   return ink;
 }
 
-cv::Mat render_plan_preview(const Plan& plan, double paper_width_mm, double paper_height_mm, double width_mm, double px_per_mm) {
-  RenderFrame f{cv::Size(int(std::ceil(paper_width_mm * px_per_mm)), int(std::ceil(paper_height_mm * px_per_mm))), px_per_mm, {0, 0}};
+cv::Mat render_plan_preview(const Plan& plan, double paper_width_mm, double paper_height_mm, double width_mm,
+                            double px_per_mm) {
+  RenderFrame f{cv::Size(int(std::ceil(paper_width_mm * px_per_mm)), int(std::ceil(paper_height_mm * px_per_mm))),
+                px_per_mm,
+                {0, 0}};
   cv::Mat img(f.size, CV_8UC3, cv::Scalar(255, 255, 255));
   const int t = brush_px(width_mm, px_per_mm);
   for (const PenUpMove& m : plan.moves) {
@@ -50,7 +53,8 @@ cv::Mat render_plan_preview(const Plan& plan, double paper_width_mm, double pape
     path.push_back(m.to);
     draw_polyline(img, path, false, f, cv::Scalar(235, 200, 170), 1, cv::LINE_AA);
   }
-  for (const PlanStep& step : plan.steps) draw_polyline(img, plan.drawn_points(step), false, f, cv::Scalar(0, 0, 0), t, cv::LINE_AA);
+  for (const PlanStep& step : plan.steps)
+    draw_polyline(img, plan.drawn_points(step), false, f, cv::Scalar(0, 0, 0), t, cv::LINE_AA);
   cv::rectangle(img, cv::Rect(0, 0, f.size.width, f.size.height), cv::Scalar(200, 200, 200), 1);
   return img;
 }

@@ -11,7 +11,7 @@
 namespace aisketch {
 
 struct RenderFrame {
-  cv::Size size;             // pixels
+  cv::Size size;  // pixels
   double px_per_mm = 1.0;
   Vec2 origin_mm{0.0, 0.0};  // paper position of the raster's top-left corner
 };
@@ -20,6 +20,7 @@ struct RenderFrame {
 cv::Mat render_ink(const std::vector<Stroke>& strokes, const RenderFrame& frame, double width_mm);
 
 // A colour preview of a plan: pen-down strokes in black at brush width, pen-up moves as faint lines.
-cv::Mat render_plan_preview(const Plan& plan, double paper_width_mm, double paper_height_mm, double width_mm, double px_per_mm);
+cv::Mat render_plan_preview(const Plan& plan, double paper_width_mm, double paper_height_mm, double width_mm,
+                            double px_per_mm);
 
 }  // namespace aisketch

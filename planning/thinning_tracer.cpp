@@ -22,7 +22,9 @@ class SkeletonGraph {
  public:
   explicit SkeletonGraph(const cv::Mat& skel) : on_(skel) {}
 
-  bool on(cv::Point p) const { return p.x >= 0 && p.y >= 0 && p.x < on_.cols && p.y < on_.rows && on_.at<uchar>(p) != 0; }
+  bool on(cv::Point p) const {
+    return p.x >= 0 && p.y >= 0 && p.x < on_.cols && p.y < on_.rows && on_.at<uchar>(p) != 0;
+  }
 
   template <class F>
   void for_each_neighbour(cv::Point p, F&& f) const {
@@ -64,7 +66,10 @@ void smooth_chain(std::vector<cv::Point2f>& c, bool closed, int passes) {
   std::vector<cv::Point2f> next(n);
   for (int pass = 0; pass < passes; ++pass) {
     for (std::size_t i = 0; i < n; ++i) {
-      if (!closed && (i == 0 || i + 1 == n)) { next[i] = c[i]; continue; }
+      if (!closed && (i == 0 || i + 1 == n)) {
+        next[i] = c[i];
+        continue;
+      }
       const cv::Point2f& a = c[(i + n - 1) % n];
       const cv::Point2f& b = c[(i + 1) % n];
       next[i] = 0.25f * a + 0.5f * c[i] + 0.25f * b;
@@ -135,7 +140,9 @@ std::vector<std::vector<cv::Point>> trace_skeleton(const cv::Mat& skeleton, std:
       if (!skeleton.at<uchar>(p) || visited.at<uchar>(p)) continue;
       visited.at<uchar>(p) = 1;
       cv::Point first{-1, -1};
-      g.for_each_neighbour(p, [&](cv::Point q) { if (first.x < 0) first = q; });
+      g.for_each_neighbour(p, [&](cv::Point q) {
+        if (first.x < 0) first = q;
+      });
       if (first.x < 0) continue;
       chains.push_back(walk(p, first));
       is_closed.push_back(chains.back().front() == chains.back().back());
@@ -147,8 +154,8 @@ std::vector<std::vector<cv::Point>> trace_skeleton(const cv::Mat& skeleton, std:
 namespace {
 
 // Smoothed and simplified chain in paper millimetres (ends kept).
-std::vector<Vec2> chain_to_mm(const std::vector<cv::Point>& pixels, bool closed, const SketchRaster& sketch, const ThinningTracerOptions& o,
-                              bool* still_closed) {
+std::vector<Vec2> chain_to_mm(const std::vector<cv::Point>& pixels, bool closed, const SketchRaster& sketch,
+                              const ThinningTracerOptions& o, bool* still_closed) {
   std::vector<cv::Point2f> chain(pixels.begin(), pixels.end());
   if (closed) chain.pop_back();
   if (!closed && chain.size() > 1 && chain_length(chain) <= 1.5) {  // a speck: one dot at its middle
@@ -158,8 +165,10 @@ std::vector<Vec2> chain_to_mm(const std::vector<cv::Point>& pixels, bool closed,
   }
   smooth_chain(chain, closed, o.smooth_passes);
   std::vector<cv::Point2f> simple;
-  if (chain.size() > 2) cv::approxPolyDP(chain, simple, o.simplify_px, closed);
-  else simple = chain;
+  if (chain.size() > 2)
+    cv::approxPolyDP(chain, simple, o.simplify_px, closed);
+  else
+    simple = chain;
   *still_closed = closed && simple.size() >= 3;
   std::vector<Vec2> out;
   for (const cv::Point2f& p : simple) out.push_back(sketch.px_to_mm(Vec2(p.x + 0.5, p.y + 0.5)));
@@ -168,7 +177,8 @@ std::vector<Vec2> chain_to_mm(const std::vector<cv::Point>& pixels, bool closed,
 
 }  // namespace
 
-std::vector<Stroke> extract_strokes_by_thinning(const SketchRaster& sketch, const ThinningTracerOptions& options, std::size_t* floor) {
+std::vector<Stroke> extract_strokes_by_thinning(const SketchRaster& sketch, const ThinningTracerOptions& options,
+                                                std::size_t* floor) {
   std::vector<Stroke> strokes;
   if (sketch.ink.empty() || cv::countNonZero(sketch.ink) == 0) return strokes;
   cv::Mat padded;
@@ -209,7 +219,10 @@ std::vector<Stroke> extract_strokes_by_thinning(const SketchRaster& sketch, cons
       }
     return id;
   };
-  struct RawEdge { int a, b; std::size_t chain; };
+  struct RawEdge {
+    int a, b;
+    std::size_t chain;
+  };
   std::vector<RawEdge> raw;
   for (std::size_t i = 0; i < chains.size(); ++i) {
     const auto& c = chains[i];
@@ -239,7 +252,10 @@ std::vector<Stroke> extract_strokes_by_thinning(const SketchRaster& sketch, cons
   std::vector<int> count;
   for (const auto& [key, id] : node_of_pixel) {
     auto [it, inserted] = compact.emplace(node_key(id), int(sum.size()));
-    if (inserted) { sum.emplace_back(0, 0); count.push_back(0); }
+    if (inserted) {
+      sum.emplace_back(0, 0);
+      count.push_back(0);
+    }
     sum[std::size_t(it->second)] += sketch.px_to_mm(Vec2(key % cols + 0.5, key / cols + 0.5));
     ++count[std::size_t(it->second)];
   }

@@ -82,7 +82,10 @@ EvenGraph pair_odd_nodes(const StrokeGraph& g) {
       for (std::size_t j = 0; j < odd.size(); ++j)
         if (!used[j]) {
           const double d = (g.nodes[std::size_t(odd[i])] - g.nodes[std::size_t(odd[j])]).squaredNorm();
-          if (d < best_d) { best_d = d; best = j; }
+          if (d < best_d) {
+            best_d = d;
+            best = j;
+          }
         }
       used[best] = 1;
       const int id = int(m + eg.virtual_edges.size());
@@ -118,7 +121,10 @@ std::vector<CircuitStep> walk_circuit(const EvenGraph& eg, int start, std::vecto
         const auto& e = g.edges[std::size_t(a.edge)];
         straight = arriving.dot(leaving(e, e.a == v));
       }
-      if (straight > best) { best = straight; pick = a.edge; }
+      if (straight > best) {
+        best = straight;
+        pick = a.edge;
+      }
     }
     if (pick < 0) {
       path.push_back(top);
@@ -147,7 +153,10 @@ std::vector<CircuitStep> walk_circuit(const EvenGraph& eg, int start, std::vecto
 void append_trails(const EvenGraph& eg, const std::vector<CircuitStep>& path, std::vector<Stroke>& out) {
   std::size_t first = 1;
   for (std::size_t k = 1; k < path.size(); ++k)
-    if (eg.is_virtual(path[k].edge)) { first = k + 1; break; }
+    if (eg.is_virtual(path[k].edge)) {
+      first = k + 1;
+      break;
+    }
   Stroke current;
   auto flush = [&](bool closed) {
     if (current.points.size() >= 2) {
@@ -166,10 +175,13 @@ void append_trails(const EvenGraph& eg, const std::vector<CircuitStep>& path, st
       continue;
     }
     const auto& pts = eg.g.edges[std::size_t(step.edge)].points;
-    if (step.forward) current.points.insert(current.points.end(), pts.begin() + (current.points.empty() ? 0 : 1), pts.end());
-    else current.points.insert(current.points.end(), pts.rbegin() + (current.points.empty() ? 0 : 1), pts.rend());
+    if (step.forward)
+      current.points.insert(current.points.end(), pts.begin() + (current.points.empty() ? 0 : 1), pts.end());
+    else
+      current.points.insert(current.points.end(), pts.rbegin() + (current.points.empty() ? 0 : 1), pts.rend());
   }
-  const bool loop = !any_virtual && !current.points.empty() && (current.points.front() - current.points.back()).norm() < 1e-9;
+  const bool loop =
+      !any_virtual && !current.points.empty() && (current.points.front() - current.points.back()).norm() < 1e-9;
   flush(loop);
 }
 
@@ -181,7 +193,8 @@ std::vector<Stroke> cover_with_trails(const StrokeGraph& g) {
   std::vector<Stroke> out;
   for (std::size_t v = 0; v < g.nodes.size(); ++v) {
     // Start where an odd node is (or anywhere), so a virtual edge splits the circuit into trails.
-    if (std::all_of(eg.adj[v].begin(), eg.adj[v].end(), [&](const Adjacent& a) { return used[std::size_t(a.edge)]; })) continue;
+    if (std::all_of(eg.adj[v].begin(), eg.adj[v].end(), [&](const Adjacent& a) { return used[std::size_t(a.edge)]; }))
+      continue;
     append_trails(eg, walk_circuit(eg, int(v), used), out);
   }
   return out;

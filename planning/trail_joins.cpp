@@ -55,7 +55,8 @@ std::vector<int> match_exactly(int n, const std::vector<Candidate>& cands, const
     mask &= ~(std::size_t(1) << i);
     if (c < 0) continue;
     picked.push_back(c);
-    const int j = local[std::size_t(cands[std::size_t(c)].a)] == i ? local[std::size_t(cands[std::size_t(c)].b)] : local[std::size_t(cands[std::size_t(c)].a)];
+    const int j = local[std::size_t(cands[std::size_t(c)].a)] == i ? local[std::size_t(cands[std::size_t(c)].b)]
+                                                                   : local[std::size_t(cands[std::size_t(c)].a)];
     mask &= ~(std::size_t(1) << j);
   }
   return picked;
@@ -64,7 +65,8 @@ std::vector<int> match_exactly(int n, const std::vector<Candidate>& cands, const
 // Large clusters: shortest candidates first.
 std::vector<int> match_greedily(const std::vector<Candidate>& cands, const std::vector<int>& in_cluster) {
   std::vector<int> order = in_cluster;
-  std::sort(order.begin(), order.end(), [&](int x, int y) { return cands[std::size_t(x)].length < cands[std::size_t(y)].length; });
+  std::sort(order.begin(), order.end(),
+            [&](int x, int y) { return cands[std::size_t(x)].length < cands[std::size_t(y)].length; });
   std::map<int, bool> taken;
   std::vector<int> picked;
   for (const int c : order) {
@@ -78,7 +80,8 @@ std::vector<int> match_greedily(const std::vector<Candidate>& cands, const std::
 
 // The matching over the candidates not banned: clusters of the candidate graph matched on their own,
 // exactly up to exact_nodes odd nodes, greedily beyond.
-std::vector<int> match(const std::vector<Candidate>& cands, const std::vector<char>& banned, const std::vector<int>& odd, std::size_t n, int exact_nodes) {
+std::vector<int> match(const std::vector<Candidate>& cands, const std::vector<char>& banned,
+                       const std::vector<int>& odd, std::size_t n, int exact_nodes) {
   DisjointSets cluster(n);
   for (std::size_t c = 0; c < cands.size(); ++c)
     if (!banned[c]) cluster.join(std::size_t(cands[c].a), std::size_t(cands[c].b));
@@ -119,7 +122,9 @@ TrailJoinStats join_odd_nodes(StrokeGraph& g, const SketchRaster& sketch, const 
   // Candidates: odd pairs within reach (a grid of reach-sized cells), the join on the ink.
   const double reach_mm = o.reach_px * sketch.mm_per_px;
   std::map<std::pair<long, long>, std::vector<int>> cells;
-  auto cell_of = [&](const Vec2& p) { return std::pair<long, long>(long(std::floor(p.x() / reach_mm)), long(std::floor(p.y() / reach_mm))); };
+  auto cell_of = [&](const Vec2& p) {
+    return std::pair<long, long>(long(std::floor(p.x() / reach_mm)), long(std::floor(p.y() / reach_mm)));
+  };
   for (const int v : odd) cells[cell_of(g.nodes[std::size_t(v)])].push_back(v);
   std::vector<Candidate> cands;
   for (const int v : odd) {
@@ -161,7 +166,8 @@ TrailJoinStats join_odd_nodes(StrokeGraph& g, const SketchRaster& sketch, const 
     DisjointSets joined = comp;
     for (const int c : picked) joined.join(std::size_t(cands[std::size_t(c)].a), std::size_t(cands[std::size_t(c)].b));
     std::vector<char> matched(n, 0);
-    for (const int c : picked) matched[std::size_t(cands[std::size_t(c)].a)] = matched[std::size_t(cands[std::size_t(c)].b)] = 1;
+    for (const int c : picked)
+      matched[std::size_t(cands[std::size_t(c)].a)] = matched[std::size_t(cands[std::size_t(c)].b)] = 1;
     std::map<std::size_t, int> odd_left, longest;
     for (const int v : odd)
       if (!matched[std::size_t(v)]) ++odd_left[joined.find(std::size_t(v))];

@@ -9,7 +9,7 @@ namespace {
 
 struct Piece {
   bool arc = false;
-  Vec2 a, b;             // line: from a to b; arc: from a to b around centre
+  Vec2 a, b;  // line: from a to b; arc: from a to b around centre
   Vec2 centre{0, 0};
   double radius = 0, start_angle = 0, sweep = 0;
   double length() const { return arc ? radius * std::abs(sweep) : (b - a).norm(); }

@@ -13,9 +13,9 @@
 namespace aisketch {
 
 struct SampledPath {
-  std::vector<double> s;      // arc length at each sample, from 0
-  std::vector<Vec2> p;        // position at each sample
-  std::vector<char> knot;     // 1 where a line meets an arc (the path's own vertices), and at both ends
+  std::vector<double> s;   // arc length at each sample, from 0
+  std::vector<Vec2> p;     // position at each sample
+  std::vector<char> knot;  // 1 where a line meets an arc (the path's own vertices), and at both ends
   double length() const { return s.empty() ? 0.0 : s.back(); }
 };
 

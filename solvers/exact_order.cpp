@@ -17,7 +17,8 @@ ExactOrder exact_order(const std::vector<Stroke>& strokes, const Vec2& home, con
   for (std::size_t i = 0; i < strokes.size(); ++i)
     if (!strokes[i].points.empty()) ids.push_back(i);
   const std::size_t n = ids.size();
-  if (n > kExactOrderMaxStrokes) throw std::invalid_argument("exact ordering is limited to " + std::to_string(kExactOrderMaxStrokes) + " strokes");
+  if (n > kExactOrderMaxStrokes)
+    throw std::invalid_argument("exact ordering is limited to " + std::to_string(kExactOrderMaxStrokes) + " strokes");
   ExactOrder out;
   if (n == 0) {
     out.cost = cost(home, home);
@@ -27,7 +28,8 @@ ExactOrder exact_order(const std::vector<Stroke>& strokes, const Vec2& home, con
   for (std::size_t k = 0; k < n; ++k) {
     const Stroke& s = strokes[ids[k]];
     if (s.closed) {
-      for (std::size_t v = 0; v < s.points.size(); ++v) opts[k].push_back({s.points[v], s.points[v], {ids[k], false, v}});
+      for (std::size_t v = 0; v < s.points.size(); ++v)
+        opts[k].push_back({s.points[v], s.points[v], {ids[k], false, v}});
     } else {
       opts[k].push_back({s.points.front(), s.points.back(), {ids[k], false, 0}});
       if (s.points.size() > 1) opts[k].push_back({s.points.back(), s.points.front(), {ids[k], true, 0}});
@@ -42,7 +44,8 @@ ExactOrder exact_order(const std::vector<Stroke>& strokes, const Vec2& home, con
   std::vector<double> best(masks * states, kInf);
   std::vector<int> from(masks * states, -1);
   for (std::size_t k = 0; k < n; ++k)
-    for (std::size_t o = 0; o < opts[k].size(); ++o) best[(std::size_t(1) << k) * states + base[k] + o] = cost(home, opts[k][o].entry);
+    for (std::size_t o = 0; o < opts[k].size(); ++o)
+      best[(std::size_t(1) << k) * states + base[k] + o] = cost(home, opts[k][o].entry);
   for (std::size_t mask = 1; mask < masks; ++mask)
     for (std::size_t k = 0; k < n; ++k) {
       if (!(mask >> k & 1)) continue;
@@ -69,7 +72,10 @@ ExactOrder exact_order(const std::vector<Stroke>& strokes, const Vec2& home, con
   for (std::size_t k = 0; k < n; ++k)
     for (std::size_t o = 0; o < opts[k].size(); ++o) {
       const double c = best[full * states + base[k] + o] + cost(opts[k][o].exit, home);
-      if (c < best_total) { best_total = c; best_state = base[k] + o; }
+      if (c < best_total) {
+        best_total = c;
+        best_state = base[k] + o;
+      }
     }
   // Walk back.
   std::size_t mask = full, state = best_state;

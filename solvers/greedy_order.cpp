@@ -4,8 +4,12 @@
 
 namespace aisketch {
 
-std::vector<PlanStep> greedy_steps(const std::vector<Stroke>& strokes, const Vec2& start, std::optional<std::size_t> first_stroke) {
-  struct Candidate { std::size_t stroke, vertex; bool back; };
+std::vector<PlanStep> greedy_steps(const std::vector<Stroke>& strokes, const Vec2& start,
+                                   std::optional<std::size_t> first_stroke) {
+  struct Candidate {
+    std::size_t stroke, vertex;
+    bool back;
+  };
   std::vector<Vec2> pts;
   std::vector<Candidate> what;
   std::vector<std::vector<int>> of_stroke(strokes.size());
@@ -33,7 +37,8 @@ std::vector<PlanStep> greedy_steps(const std::vector<Stroke>& strokes, const Vec
     const Stroke& s = strokes[step.stroke];
     pen = s.closed ? s.points[step.start_vertex] : (step.reversed ? s.points.front() : s.points.back());
   };
-  if (first_stroke && *first_stroke < strokes.size() && !strokes[*first_stroke].points.empty()) take({*first_stroke, false, 0});
+  if (first_stroke && *first_stroke < strokes.size() && !strokes[*first_stroke].points.empty())
+    take({*first_stroke, false, 0});
   while (index.size() > 0) {
     const Candidate& c = what[std::size_t(index.nearest(pen))];
     take({c.stroke, c.back, strokes[c.stroke].closed ? c.vertex : 0});

@@ -18,7 +18,13 @@ constexpr double kEps = 1e-10;
 class Improver {
  public:
   Improver(Tour& tour, const MoveCost& cost, const LocalSearchOptions& o)
-      : t_(tour), c_(cost), o_(o), n_(long(tour.size())), pos_(tour.size()), queued_(tour.size(), 0), rng_(o.seed),
+      : t_(tour),
+        c_(cost),
+        o_(o),
+        n_(long(tour.size())),
+        pos_(tour.size()),
+        queued_(tour.size(), 0),
+        rng_(o.seed),
         deadline_(Clock::now() + std::chrono::microseconds(long(o.time_limit_ms * 1000.0))) {
     reindex(0, n_ - 1);
     build_candidates();
@@ -39,7 +45,9 @@ class Improver {
     double best = cost_;
     if (o_.kicks && n_ >= 8) {
       std::vector<PlanStep> saved;
-      const long stall = o_.stall_kicks_per_stroke > 0 ? std::max(kMinStallKicks, long(std::ceil(o_.stall_kicks_per_stroke * double(n_)))) : -1;
+      const long stall = o_.stall_kicks_per_stroke > 0
+                             ? std::max(kMinStallKicks, long(std::ceil(o_.stall_kicks_per_stroke * double(n_))))
+                             : -1;
       while (!out_of_time() && (o_.max_kicks < 0 || s.kicks < o_.max_kicks)) {
         if (stall > 0 && s.kicks - s.last_improving_kick >= stall) {
           s.stalled = true;
@@ -126,7 +134,10 @@ class Improver {
     std::reverse(st.begin() + a, st.begin() + b + 1);
     for (long k = a; k <= b; ++k) st[std::size_t(k)].reversed = !st[std::size_t(k)].reversed;
     reindex(a, b);
-    push(a - 1); push(a); push(b); push(b + 1);
+    push(a - 1);
+    push(a);
+    push(b);
+    push(b + 1);
     ++moves_;
   }
 
@@ -165,7 +176,12 @@ class Improver {
     st.insert(st.begin() + insert_at, seg.begin(), seg.end());
     const long lo = std::min(i, insert_at), hi = std::max(last, insert_at + L - 1);
     reindex(lo, hi);
-    push(i - 1); push(i); push(insert_at - 1); push(insert_at); push(insert_at + L - 1); push(insert_at + L);
+    push(i - 1);
+    push(i);
+    push(insert_at - 1);
+    push(insert_at);
+    push(insert_at + L - 1);
+    push(insert_at + L);
     ++moves_;
     return true;
   }
@@ -180,12 +196,16 @@ class Improver {
     double best = now;
     for (std::size_t v = 0; v < s.points.size(); ++v) {
       const double c = c_(a, s.points[v]) + c_(s.points[v], b);
-      if (c < best - kEps) { best = c; best_v = v; }
+      if (c < best - kEps) {
+        best = c;
+        best_v = v;
+      }
     }
     if (best_v == t_.steps()[std::size_t(k)].start_vertex) return false;
     cost_ += best - now;
     t_.mutable_steps()[std::size_t(k)].start_vertex = best_v;
-    push(k - 1); push(k + 1);
+    push(k - 1);
+    push(k + 1);
     ++moves_;
     return true;
   }
@@ -234,7 +254,8 @@ class Improver {
   void kick() {
     const long w = std::min<long>(n_, 12);
     const long start = std::uniform_int_distribution<long>(0, n_ - w)(rng_);
-    std::vector<long> cut = {std::uniform_int_distribution<long>(1, w - 1)(rng_), std::uniform_int_distribution<long>(1, w - 1)(rng_),
+    std::vector<long> cut = {std::uniform_int_distribution<long>(1, w - 1)(rng_),
+                             std::uniform_int_distribution<long>(1, w - 1)(rng_),
                              std::uniform_int_distribution<long>(1, w - 1)(rng_)};
     std::sort(cut.begin(), cut.end());
     if (cut[0] == cut[1] || cut[1] == cut[2]) return;

@@ -18,11 +18,11 @@ inline constexpr double kStallKicksPerStroke = 3.0;
 inline constexpr long kMinStallKicks = 200;
 
 struct LocalSearchOptions {
-  int neighbours = 8;             // candidate list length per stroke end
-  double time_limit_ms = 200.0;   // wall-clock budget for the whole improvement
-  long max_kicks = -1;            // iterated-local-search kicks; −1 = until the time limit
+  int neighbours = 8;                                    // candidate list length per stroke end
+  double time_limit_ms = 200.0;                          // wall-clock budget for the whole improvement
+  long max_kicks = -1;                                   // iterated-local-search kicks; −1 = until the time limit
   double stall_kicks_per_stroke = kStallKicksPerStroke;  // 0: no stall stop, run to the limits above
-  bool or_opt = true;             // false: 2-opt and flips only (the vpype --two-opt baseline)
+  bool or_opt = true;                                    // false: 2-opt and flips only (the vpype --two-opt baseline)
   bool kicks = true;
   uint32_t seed = 1;
   StageProgress progress;  // milliseconds spent out of time_limit_ms, a few times a second; may throw to stop

@@ -21,7 +21,8 @@ PenUpTimeCost::PenUpTimeCost(const RobotProfile& p, bool joint_limits, bool over
       acc_(p.motion.cartesian_accel_mm_s2.value),
       jv_(p.motion.joint_speed_deg_s.value),
       ja_(p.motion.joint_accel_deg_s2.value),
-      lift_drop_s_(2.0 * rest_to_rest_seconds(p.pen_lift_mm, p.motion.travel_speed_mm_s.value, p.motion.cartesian_accel_mm_s2.value)),
+      lift_drop_s_(2.0 * rest_to_rest_seconds(p.pen_lift_mm, p.motion.travel_speed_mm_s.value,
+                                              p.motion.cartesian_accel_mm_s2.value)),
       clear_s_(std::sqrt(2.0 * p.pen_clearance_mm / p.motion.cartesian_accel_mm_s2.value)),
       joints_(joint_limits),
       overlap_(overlap),
@@ -32,9 +33,11 @@ double PenUpTimeCost::cartesian_s(double d) const { return rest_to_rest_seconds(
 
 namespace {
 
-double joint_move_seconds(const std::optional<JointAngles>& qa, const std::optional<JointAngles>& qb, double jv, double ja) {
+double joint_move_seconds(const std::optional<JointAngles>& qa, const std::optional<JointAngles>& qb, double jv,
+                          double ja) {
   if (!qa || !qb) return 0.0;  // unreachable points are the limit checker's to report
-  const double dq = std::max({std::abs(qa->base - qb->base), std::abs(qa->lower - qb->lower), std::abs(qa->upper - qb->upper)});
+  const double dq =
+      std::max({std::abs(qa->base - qb->base), std::abs(qa->lower - qb->lower), std::abs(qa->upper - qb->upper)});
   return rest_to_rest_seconds(dq, jv, ja);
 }
 
@@ -82,7 +85,9 @@ std::unique_ptr<MoveCost> ScaledCost::prepared(const std::vector<Vec2>& points) 
   return std::make_unique<Owning>(std::move(inner), s_);
 }
 
-double PenUpTimeCost::joint_seconds(const Vec3& a, const Vec3& b) const { return joint_move_seconds(kin_.inverse(a), kin_.inverse(b), jv_, ja_); }
+double PenUpTimeCost::joint_seconds(const Vec3& a, const Vec3& b) const {
+  return joint_move_seconds(kin_.inverse(a), kin_.inverse(b), jv_, ja_);
+}
 
 std::optional<JointAngles> PenUpTimeCost::raised_pose(const Vec2& p) const {
   if (!joints_) return std::nullopt;
@@ -95,18 +100,24 @@ PenUpTimeCost::EndPose PenUpTimeCost::end_pose(const Vec2& p) const {
   // The pen's rise takes the longer of the Cartesian move and the slowest joint's, from the pose on
   // the paper to the raised one.
   e.vertical_s = 0.5 * lift_drop_s_;
-  if (joints_) e.vertical_s = std::max(e.vertical_s, joint_move_seconds(kin_.inverse(cell_.paper_to_robot(p)), e.raised, jv_, ja_));
+  if (joints_)
+    e.vertical_s =
+        std::max(e.vertical_s, joint_move_seconds(kin_.inverse(cell_.paper_to_robot(p)), e.raised, jv_, ja_));
   return e;
 }
 
-double PenUpTimeCost::transit_between(const Vec2& a, const std::optional<JointAngles>& qa, const Vec2& b, const std::optional<JointAngles>& qb) const {
+double PenUpTimeCost::transit_between(const Vec2& a, const std::optional<JointAngles>& qa, const Vec2& b,
+                                      const std::optional<JointAngles>& qb) const {
   const double cart = cartesian_s((a - b).norm());
   return joints_ ? std::max(cart, joint_move_seconds(qa, qb, jv_, ja_)) : cart;
 }
 
-double PenUpTimeCost::transit_seconds(const Vec2& a, const Vec2& b) const { return transit_between(a, raised_pose(a), b, raised_pose(b)); }
+double PenUpTimeCost::transit_seconds(const Vec2& a, const Vec2& b) const {
+  return transit_between(a, raised_pose(a), b, raised_pose(b));
+}
 
-PenUpMoveTiming PenUpTimeCost::timing_from_poses(const Vec2& a, const EndPose& pa, const Vec2& b, const EndPose& pb) const {
+PenUpMoveTiming PenUpTimeCost::timing_from_poses(const Vec2& a, const EndPose& pa, const Vec2& b,
+                                                 const EndPose& pb) const {
   PenUpMoveTiming m;
   m.lift_s = pa.vertical_s;
   m.drop_s = pb.vertical_s;
@@ -119,7 +130,9 @@ PenUpMoveTiming PenUpTimeCost::timing_from_poses(const Vec2& a, const EndPose& p
   return m;
 }
 
-PenUpMoveTiming PenUpTimeCost::move_timing(const Vec2& a, const Vec2& b) const { return timing_from_poses(a, end_pose(a), b, end_pose(b)); }
+PenUpMoveTiming PenUpTimeCost::move_timing(const Vec2& a, const Vec2& b) const {
+  return timing_from_poses(a, end_pose(a), b, end_pose(b));
+}
 
 double PenUpTimeCost::between(const Vec2& a, const EndPose& pa, const Vec2& b, const EndPose& pb) const {
   return overlap_ ? timing_from_poses(a, pa, b, pb).total_s : combine(transit_between(a, pa.raised, b, pb.raised));

@@ -69,12 +69,15 @@ class PenUpTimeCost final : public MoveCost {
   PenUpMoveTiming move_timing(const Vec2& a, const Vec2& b) const;
   // Rest-to-rest time of the joint that moves most between two robot-frame points (0 if unreachable).
   double joint_seconds(const Vec3& a, const Vec3& b) const;
-  double combine(double transit) const { return overlap_ ? std::max(lift_drop_s_, 2 * clear_s_ + transit) : lift_drop_s_ + transit; }
+  double combine(double transit) const {
+    return overlap_ ? std::max(lift_drop_s_, 2 * clear_s_ + transit) : lift_drop_s_ + transit;
+  }
 
  private:
   double cartesian_s(double d) const;
   std::optional<JointAngles> raised_pose(const Vec2& p) const;  // empty without joint limits, or out of reach
-  double transit_between(const Vec2& a, const std::optional<JointAngles>& qa, const Vec2& b, const std::optional<JointAngles>& qb) const;
+  double transit_between(const Vec2& a, const std::optional<JointAngles>& qa, const Vec2& b,
+                         const std::optional<JointAngles>& qb) const;
   PenUpMoveTiming timing_from_poses(const Vec2& a, const EndPose& pa, const Vec2& b, const EndPose& pb) const;
   double v_, acc_, jv_, ja_, lift_drop_s_, clear_s_;
   bool joints_, overlap_;

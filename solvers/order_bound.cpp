@@ -24,9 +24,9 @@ using Clock = std::chrono::steady_clock;
 // The pen's entries and exits as nodes: an open stroke gives two (its ends, joined by the stroke,
 // which every tour draws), a closed stroke one (entered and left at the same vertex, any of them).
 struct EndNode {
-  std::size_t stroke = 0;               // index into the stroke list the bound was given
-  bool forced = false;                  // an open stroke's end: one of its two tour edges is the stroke
-  std::vector<Vec2> candidates;         // open: the end; closed: every vertex
+  std::size_t stroke = 0;        // index into the stroke list the bound was given
+  bool forced = false;           // an open stroke's end: one of its two tour edges is the stroke
+  std::vector<Vec2> candidates;  // open: the end; closed: every vertex
 };
 
 // Exact cost between two nodes: the cheapest pair of their candidates, visited by distance and cut off
@@ -36,7 +36,8 @@ double node_cost(const EndNode& x, const EndNode& y, const MoveCost& cost) {
   std::vector<std::pair<double, std::pair<std::size_t, std::size_t>>> pairs;
   pairs.reserve(x.candidates.size() * y.candidates.size());
   for (std::size_t i = 0; i < x.candidates.size(); ++i)
-    for (std::size_t j = 0; j < y.candidates.size(); ++j) pairs.push_back({(x.candidates[i] - y.candidates[j]).norm(), {i, j}});
+    for (std::size_t j = 0; j < y.candidates.size(); ++j)
+      pairs.push_back({(x.candidates[i] - y.candidates[j]).norm(), {i, j}});
   std::sort(pairs.begin(), pairs.end());
   double best = std::numeric_limits<double>::infinity();
   for (const auto& [d, ij] : pairs) {
@@ -65,7 +66,8 @@ Disc disc_of(const EndNode& x) {
 // of it from their discs (enough for the distance-only weights, which it keeps valid, and for
 // choosing each node's nearest).
 double closest(const EndNode& x, const Disc& dx, const EndNode& y, const Disc& dy) {
-  if (x.candidates.size() * y.candidates.size() > 64) return std::max(0.0, (dx.centre - dy.centre).norm() - dx.radius - dy.radius);
+  if (x.candidates.size() * y.candidates.size() > 64)
+    return std::max(0.0, (dx.centre - dy.centre).norm() - dx.radius - dy.radius);
   double d = std::numeric_limits<double>::infinity();
   for (const Vec2& p : x.candidates)
     for (const Vec2& q : y.candidates) d = std::min(d, (p - q).norm());
@@ -78,8 +80,8 @@ double closest(const EndNode& x, const Disc& dx, const EndNode& y, const Disc& d
 // and node penalties π (subgradient ascent towards every end having one pen-up link, closed strokes
 // two) tighten it. Weights are the move cost itself between each node and its exact_neighbours
 // nearest, and the distance-only bound beyond.
-OrderBound held_karp_ends(const std::vector<Stroke>& strokes, const std::vector<std::size_t>& ids, const Vec2& home, const MoveCost& cost_in,
-                          const BoundOptions& o) {
+OrderBound held_karp_ends(const std::vector<Stroke>& strokes, const std::vector<std::size_t>& ids, const Vec2& home,
+                          const MoveCost& cost_in, const BoundOptions& o) {
   std::vector<EndNode> nodes;
   std::vector<std::array<int, 2>> of_stroke;  // node indices per stroke (second −1 for closed)
   std::vector<Vec2> all_points;
@@ -106,7 +108,8 @@ OrderBound held_karp_ends(const std::vector<Stroke>& strokes, const std::vector<
   std::vector<Disc> discs;
   for (const EndNode& x : nodes) discs.push_back(disc_of(x));
   for (std::size_t x = 0; x < m; ++x)
-    for (std::size_t y = x + 1; y < m; ++y) dist[x * m + y] = dist[y * m + x] = float(closest(nodes[x], discs[x], nodes[y], discs[y]) * (1.0 - 1e-6));
+    for (std::size_t y = x + 1; y < m; ++y)
+      dist[x * m + y] = dist[y * m + x] = float(closest(nodes[x], discs[x], nodes[y], discs[y]) * (1.0 - 1e-6));
   std::vector<char> exact(m * m, 0);
   const std::size_t k_near = std::min<std::size_t>(m - 1, m <= o.exact_all_up_to ? m - 1 : o.exact_neighbours);
   std::vector<std::size_t> order(m);
@@ -126,7 +129,8 @@ OrderBound held_karp_ends(const std::vector<Stroke>& strokes, const std::vector<
       if (nodes[x].stroke == nodes[y].stroke) continue;
       // The cost itself where it is cheap to find (large loops on both sides: their distance-only bound).
       const bool cheap = nodes[x].candidates.size() * nodes[y].candidates.size() <= 4096;
-      const double c = exact[x * m + y] && cheap ? node_cost(nodes[x], nodes[y], cost) : cost.lower_bound(dist[x * m + y]);
+      const double c =
+          exact[x * m + y] && cheap ? node_cost(nodes[x], nodes[y], cost) : cost.lower_bound(dist[x * m + y]);
       // float rounding must not lift the bound: shave a relative epsilon off every weight.
       w[x * m + y] = w[y * m + x] = std::nextafter(float(c) * (1.0f - 1e-6f), 0.0f);
     }
@@ -158,10 +162,16 @@ OrderBound held_karp_ends(const std::vector<Stroke>& strokes, const std::vector<
       std::size_t u = 0;
       double b = std::numeric_limits<double>::infinity();
       for (std::size_t v = 0; v < n; ++v)
-        if (!in[v] && key[v] < b) { b = key[v]; u = v; }
+        if (!in[v] && key[v] < b) {
+          b = key[v];
+          u = v;
+        }
       in[u] = 1;
       value += b;
-      if (link[u][0] >= 0) { ++degree[std::size_t(link[u][0])]; ++degree[std::size_t(link[u][1])]; }
+      if (link[u][0] >= 0) {
+        ++degree[std::size_t(link[u][0])];
+        ++degree[std::size_t(link[u][1])];
+      }
       for (int xi : of_stroke[u]) {
         if (xi < 0) continue;
         const std::size_t x = std::size_t(xi);
@@ -171,7 +181,10 @@ OrderBound held_karp_ends(const std::vector<Stroke>& strokes, const std::vector<
           for (int yi : of_stroke[v]) {
             if (yi < 0) continue;
             const double c = row[yi] + pi[x] + pi[std::size_t(yi)];
-            if (c < key[v]) { key[v] = c; link[v] = {xi, yi}; }
+            if (c < key[v]) {
+              key[v] = c;
+              link[v] = {xi, yi};
+            }
           }
         }
       }
@@ -181,8 +194,15 @@ OrderBound held_karp_ends(const std::vector<Stroke>& strokes, const std::vector<
     double c1 = std::numeric_limits<double>::infinity(), c2 = c1;
     for (std::size_t x = 0; x < m; ++x) {
       const double c = home_w[x] + pi[x];
-      if (c < c1) { c2 = c1; h2 = h1; c1 = c; h1 = x; }
-      else if (c < c2) { c2 = c; h2 = x; }
+      if (c < c1) {
+        c2 = c1;
+        h2 = h1;
+        c1 = c;
+        h1 = x;
+      } else if (c < c2) {
+        c2 = c;
+        h2 = x;
+      }
     }
     value += c1 + c2;
     ++degree[h1];
@@ -194,8 +214,13 @@ OrderBound held_karp_ends(const std::vector<Stroke>& strokes, const std::vector<
     }
     value -= 2.0 * pi_sum;
     best.iterations = it + 1;
-    if (value > best.value + 1e-12) { best.value = value; since_better = 0; }
-    else if (++since_better >= 10) { lambda /= 2; since_better = 0; }
+    if (value > best.value + 1e-12) {
+      best.value = value;
+      since_better = 0;
+    } else if (++since_better >= 10) {
+      lambda /= 2;
+      since_better = 0;
+    }
     double norm = 0;
     for (std::size_t x = 0; x < m; ++x) {
       const int g = degree[x] + (nodes[x].forced ? 1 : 0) - 2;
@@ -209,8 +234,8 @@ OrderBound held_karp_ends(const std::vector<Stroke>& strokes, const std::vector<
   return best;
 }
 
-OrderBound delaunay_one_tree(const std::vector<Stroke>& strokes, const std::vector<std::size_t>& ids, const std::vector<double>& home_w,
-                             const MoveCost& cost) {
+OrderBound delaunay_one_tree(const std::vector<Stroke>& strokes, const std::vector<std::size_t>& ids,
+                             const std::vector<double>& home_w, const MoveCost& cost) {
   using K = CGAL::Exact_predicates_inexact_constructions_kernel;
   using Vb = CGAL::Triangulation_vertex_base_with_info_2<int, K>;
   using Tds = CGAL::Triangulation_data_structure_2<Vb>;
@@ -232,17 +257,23 @@ OrderBound delaunay_one_tree(const std::vector<Stroke>& strokes, const std::vect
       pts.emplace_back(K::Point_2(s.points.back().x(), s.points.back().y()), int(k));
     }
   }
-  using SortTraits = CGAL::Spatial_sort_traits_adapter_2<K, CGAL::First_of_pair_property_map<std::pair<K::Point_2, int>>>;
+  using SortTraits =
+      CGAL::Spatial_sort_traits_adapter_2<K, CGAL::First_of_pair_property_map<std::pair<K::Point_2, int>>>;
   CGAL::spatial_sort(pts.begin(), pts.end(), SortTraits());
   DT dt;
   DT::Vertex_handle hint;
-  struct Edge { double w; std::size_t a, b; };
+  struct Edge {
+    double w;
+    std::size_t a, b;
+  };
   std::vector<Edge> edges;
   for (const auto& [p, k] : pts) {
     const std::size_t before = dt.number_of_vertices();
     DT::Vertex_handle v = dt.insert(p, hint == DT::Vertex_handle() ? DT::Face_handle() : hint->face());
-    if (dt.number_of_vertices() == before) edges.push_back({0.0, std::size_t(v->info()), std::size_t(k)});  // coincident ends
-    else v->info() = k;
+    if (dt.number_of_vertices() == before)
+      edges.push_back({0.0, std::size_t(v->info()), std::size_t(k)});  // coincident ends
+    else
+      v->info() = k;
     hint = v;
   }
   for (auto e = dt.finite_edges_begin(); e != dt.finite_edges_end(); ++e) {
@@ -266,7 +297,8 @@ OrderBound delaunay_one_tree(const std::vector<Stroke>& strokes, const std::vect
 
 }  // namespace
 
-OrderBound order_lower_bound(const std::vector<Stroke>& strokes, const Vec2& home, const MoveCost& cost, const BoundOptions& options) {
+OrderBound order_lower_bound(const std::vector<Stroke>& strokes, const Vec2& home, const MoveCost& cost,
+                             const BoundOptions& options) {
   std::vector<std::size_t> ids;
   std::size_t ends = 0;
   for (std::size_t i = 0; i < strokes.size(); ++i) {
@@ -279,15 +311,20 @@ OrderBound order_lower_bound(const std::vector<Stroke>& strokes, const Vec2& hom
   for (std::size_t k : ids) {
     const Stroke& s = strokes[k];
     double d = std::numeric_limits<double>::infinity();
-    if (s.closed) for (const Vec2& p : s.points) d = std::min(d, (p - home).norm());
-    else d = std::min((s.points.front() - home).norm(), (s.points.back() - home).norm());
+    if (s.closed)
+      for (const Vec2& p : s.points) d = std::min(d, (p - home).norm());
+    else
+      d = std::min((s.points.front() - home).norm(), (s.points.back() - home).norm());
     home_w.push_back(cost.lower_bound(d));
   }
   if (ids.size() == 1) {  // exact: out to the stroke and back, at its best end or start vertex
     const Stroke& s = strokes[ids[0]];
     double c = std::numeric_limits<double>::infinity();
-    if (s.closed) for (const Vec2& p : s.points) c = std::min(c, cost(home, p) + cost(p, home));
-    else c = std::min(cost(home, s.points.front()) + cost(s.points.back(), home), cost(home, s.points.back()) + cost(s.points.front(), home));
+    if (s.closed)
+      for (const Vec2& p : s.points) c = std::min(c, cost(home, p) + cost(p, home));
+    else
+      c = std::min(cost(home, s.points.front()) + cost(s.points.back(), home),
+                   cost(home, s.points.back()) + cost(s.points.front(), home));
     return {c * (1.0 - 1e-9), "exact", 0};
   }
   const OrderBound plain = delaunay_one_tree(strokes, ids, home_w, cost);

@@ -20,9 +20,9 @@
 namespace aisketch {
 
 struct BoundOptions {
-  std::size_t dense_limit = 2000;       // ends (open strokes count two, closed one)
-  std::size_t exact_all_up_to = 800;    // ends: the move cost between every pair
-  std::size_t exact_neighbours = 16;    // beyond: the move cost to each end's nearest, the bound further
+  std::size_t dense_limit = 2000;     // ends (open strokes count two, closed one)
+  std::size_t exact_all_up_to = 800;  // ends: the move cost between every pair
+  std::size_t exact_neighbours = 16;  // beyond: the move cost to each end's nearest, the bound further
   double time_limit_ms = 200.0;
   int max_iterations = 300;
   double upper_bound = -1.0;  // a known tour cost steers the subgradient step; < 0 if unknown
@@ -34,6 +34,7 @@ struct OrderBound {
   int iterations = 0;
 };
 
-OrderBound order_lower_bound(const std::vector<Stroke>& strokes, const Vec2& home, const MoveCost& cost, const BoundOptions& options = {});
+OrderBound order_lower_bound(const std::vector<Stroke>& strokes, const Vec2& home, const MoveCost& cost,
+                             const BoundOptions& options = {});
 
 }  // namespace aisketch

@@ -25,7 +25,7 @@ class PointIndex {
 
  private:
   struct Node {
-    int begin = 0, end = 0;   // range in order_
+    int begin = 0, end = 0;  // range in order_
     int left = -1, right = -1;
     int axis = 0;
     double split = 0.0;
@@ -33,8 +33,8 @@ class PointIndex {
   };
   int build(int begin, int end, int depth);
   std::vector<Vec2> pts_;
-  std::vector<int> order_;      // point indices, leaves hold contiguous ranges
-  std::vector<int> leaf_of_;    // leaf node of each point
+  std::vector<int> order_;    // point indices, leaves hold contiguous ranges
+  std::vector<int> leaf_of_;  // leaf node of each point
   std::vector<int> parent_;
   std::vector<Node> nodes_;
   std::vector<uint8_t> alive_;

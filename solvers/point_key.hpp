@@ -22,7 +22,9 @@ inline PointKey point_key(const Vec2& p) {
 }
 
 struct PointKeyHash {
-  std::size_t operator()(const PointKey& k) const { return std::size_t(k.first * 0x9E3779B97F4A7C15ull ^ (k.second + 0x7F4A7C159E3779B9ull + (k.first << 6))); }
+  std::size_t operator()(const PointKey& k) const {
+    return std::size_t(k.first * 0x9E3779B97F4A7C15ull ^ (k.second + 0x7F4A7C159E3779B9ull + (k.first << 6)));
+  }
 };
 
 }  // namespace aisketch

@@ -21,15 +21,19 @@ const std::vector<std::string>& order_mode_names() {
   return names;
 }
 
-OrderMode parse_order_mode(const std::string& name) { return parse_named<OrderMode>(name, order_mode_names(), "order"); }
+OrderMode parse_order_mode(const std::string& name) {
+  return parse_named<OrderMode>(name, order_mode_names(), "order");
+}
 
 std::string to_string(OrderMode mode) { return order_mode_names().at(std::size_t(mode)); }
 
 void validate_strokes(const std::vector<Stroke>& strokes, const std::optional<std::pair<Vec2, Vec2>>& bounds) {
   for (std::size_t i = 0; i < strokes.size(); ++i)
     for (const Vec2& p : strokes[i].points) {
-      if (!std::isfinite(p.x()) || !std::isfinite(p.y())) throw std::invalid_argument("stroke " + std::to_string(i) + " has a coordinate that is not finite");
-      if (bounds && (p.x() < bounds->first.x() || p.y() < bounds->first.y() || p.x() > bounds->second.x() || p.y() > bounds->second.y())) {
+      if (!std::isfinite(p.x()) || !std::isfinite(p.y()))
+        throw std::invalid_argument("stroke " + std::to_string(i) + " has a coordinate that is not finite");
+      if (bounds && (p.x() < bounds->first.x() || p.y() < bounds->first.y() || p.x() > bounds->second.x() ||
+                     p.y() > bounds->second.y())) {
         std::ostringstream os;
         os << "stroke " << i << " leaves the paper at (" << p.x() << ", " << p.y() << ")";
         throw std::invalid_argument(os.str());
@@ -56,19 +60,23 @@ std::vector<Vec2> move_ends(const std::vector<Stroke>& strokes, const Vec2& home
 
 }  // namespace
 
-Plan order_strokes(std::vector<Stroke> strokes, const Vec2& home, const MoveCost& given_cost, const OrderOptions& o, OrderStats* stats) {
+Plan order_strokes(std::vector<Stroke> strokes, const Vec2& home, const MoveCost& given_cost, const OrderOptions& o,
+                   OrderStats* stats) {
   validate_strokes(strokes);
   const auto t0 = std::chrono::steady_clock::now();
   Plan plan;
   plan.home_mm = home;
   plan.strokes = std::move(strokes);
-  const std::unique_ptr<MoveCost> fast_cost = o.mode == OrderMode::Time ? given_cost.prepared(move_ends(plan.strokes, home)) : nullptr;
+  const std::unique_ptr<MoveCost> fast_cost =
+      o.mode == OrderMode::Time ? given_cost.prepared(move_ends(plan.strokes, home)) : nullptr;
   const MoveCost& cost = fast_cost ? *fast_cost : given_cost;
   std::vector<PlanStep> steps, empty;
   std::size_t drawable = 0;
   for (std::size_t i = 0; i < plan.strokes.size(); ++i) {
-    if (plan.strokes[i].points.empty()) empty.push_back({i, false, 0});
-    else ++drawable;
+    if (plan.strokes[i].points.empty())
+      empty.push_back({i, false, 0});
+    else
+      ++drawable;
   }
   OrderStats s;
   s.mode = to_string(o.mode);
@@ -99,7 +107,9 @@ Plan order_strokes(std::vector<Stroke> strokes, const Vec2& home, const MoveCost
       Tour tour(plan.strokes, home, greedy_steps(plan.strokes, home));
       LocalSearchOptions ls;
       // The budget covers the whole call: construction is never cut short, the search gets the rest.
-      ls.time_limit_ms = std::max(0.0, o.time_limit_ms - std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+      ls.time_limit_ms =
+          std::max(0.0, o.time_limit_ms -
+                            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
       ls.max_kicks = o.max_kicks;
       ls.stall_kicks_per_stroke = o.stall_kicks_per_stroke;
       if (o.progress) {

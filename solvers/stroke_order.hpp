@@ -28,14 +28,15 @@ const std::vector<std::string>& order_mode_names();
 
 struct OrderOptions {
   OrderMode mode = OrderMode::Time;
-  double time_limit_ms = 200.0;   // anytime budget of the whole call; the greedy construction always completes
-  long max_kicks = -1;            // fix the kick count for runs that must repeat exactly
-  double stall_kicks_per_stroke = kStallKicksPerStroke;  // stop after this many kicks per stroke without a gain; 0: never
+  double time_limit_ms = 200.0;  // anytime budget of the whole call; the greedy construction always completes
+  long max_kicks = -1;           // fix the kick count for runs that must repeat exactly
+  double stall_kicks_per_stroke =
+      kStallKicksPerStroke;  // stop after this many kicks per stroke without a gain; 0: never
   uint32_t seed = 1;
   bool compute_bound = true;
   double bound_time_ms = 100.0;
-  std::size_t exact_up_to = 10;   // Time mode solves instances this small exactly
-  StageProgress progress;         // Time mode: milliseconds of the budget spent; may throw to stop
+  std::size_t exact_up_to = 10;  // Time mode solves instances this small exactly
+  StageProgress progress;        // Time mode: milliseconds of the budget spent; may throw to stop
 };
 
 struct OrderStats {
@@ -44,18 +45,19 @@ struct OrderStats {
   double pen_up_distance = 0.0;  // from home, between strokes, back home (input units)
   double pen_up_cost = 0.0;      // the same under the move cost (seconds for PenUpTimeCost)
   double runtime_ms = 0.0;
-  double bound = 0.0;            // lower bound of pen_up_cost over all orders
+  double bound = 0.0;  // lower bound of pen_up_cost over all orders
   std::string bound_method;
-  double gap_percent = 0.0;      // (pen_up_cost − bound) / bound
+  double gap_percent = 0.0;  // (pen_up_cost − bound) / bound
   bool exact = false;
   long kicks = 0;
   long last_improving_kick = 0;  // 1-based; 0: no kick improved the tour
   bool hit_time_limit = false;
-  bool stalled = false;          // the search stopped on its own, no kick having improved the tour for a while
+  bool stalled = false;  // the search stopped on its own, no kick having improved the tour for a while
 };
 
 // Rejects NaN or infinite coordinates, and points outside [lo, hi] when given, naming the stroke.
-void validate_strokes(const std::vector<Stroke>& strokes, const std::optional<std::pair<Vec2, Vec2>>& bounds = std::nullopt);
+void validate_strokes(const std::vector<Stroke>& strokes,
+                      const std::optional<std::pair<Vec2, Vec2>>& bounds = std::nullopt);
 
 // Orders strokes from and back to home. `cost` is what Time mode minimizes and what every mode is
 // measured by. Empty strokes are kept at the end.

@@ -13,6 +13,8 @@ const std::vector<std::string>& timing_mode_names() {
 
 std::string to_string(TimingMode mode) { return timing_mode_names().at(std::size_t(mode)); }
 
-TimingMode parse_timing_mode(const std::string& name) { return parse_named<TimingMode>(name, timing_mode_names(), "timing"); }
+TimingMode parse_timing_mode(const std::string& name) {
+  return parse_named<TimingMode>(name, timing_mode_names(), "timing");
+}
 
 }  // namespace aisketch

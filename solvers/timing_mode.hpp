@@ -12,6 +12,6 @@ inline constexpr TimingMode kDefaultTiming = TimingMode::Optimal;
 
 TimingMode parse_timing_mode(const std::string& name);  // throws std::invalid_argument naming the modes
 std::string to_string(TimingMode mode);
-const std::vector<std::string>& timing_mode_names();     // in enum order
+const std::vector<std::string>& timing_mode_names();  // in enum order
 
 }  // namespace aisketch

@@ -40,11 +40,15 @@ double Tour::total_distance() const {
 
 void check_permutation(const std::vector<PlanStep>& steps, const std::vector<Stroke>& strokes) {
   std::vector<char> seen(strokes.size(), 0);
-  if (steps.size() != strokes.size()) throw std::logic_error("order has " + std::to_string(steps.size()) + " steps for " + std::to_string(strokes.size()) + " strokes");
+  if (steps.size() != strokes.size())
+    throw std::logic_error("order has " + std::to_string(steps.size()) + " steps for " +
+                           std::to_string(strokes.size()) + " strokes");
   for (const PlanStep& s : steps) {
-    if (s.stroke >= strokes.size() || seen[s.stroke]) throw std::logic_error("order repeats or misses stroke " + std::to_string(s.stroke));
+    if (s.stroke >= strokes.size() || seen[s.stroke])
+      throw std::logic_error("order repeats or misses stroke " + std::to_string(s.stroke));
     seen[s.stroke] = 1;
-    if (s.start_vertex >= std::max<std::size_t>(1, strokes[s.stroke].points.size())) throw std::logic_error("bad start vertex");
+    if (s.start_vertex >= std::max<std::size_t>(1, strokes[s.stroke].points.size()))
+      throw std::logic_error("bad start vertex");
   }
 }
 

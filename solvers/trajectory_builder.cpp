@@ -9,7 +9,8 @@
 
 namespace aisketch {
 
-TrajectoryBuilder::TrajectoryBuilder(const RobotProfile& p, double period) : profile_(p), period_(period), kin_(p), cell_(p), move_cost_(p) {}
+TrajectoryBuilder::TrajectoryBuilder(const RobotProfile& p, double period)
+    : profile_(p), period_(period), kin_(p), cell_(p), move_cost_(p) {}
 
 void TrajectoryBuilder::start(const Vec3& at) {
   TrajectorySample s;
@@ -50,8 +51,10 @@ void TrajectoryBuilder::line_to(const Vec3& target, double max_speed, MotionPhas
   traj_.samples.insert(traj_.samples.end(), seg.begin(), seg.end());
 }
 
-double TrajectoryBuilder::joint_limit_ratio(const TrajectorySample& before, const std::vector<TrajectorySample>& seg, double margin) const {
-  const double vmax = margin * profile_.motion.joint_speed_deg_s.value, amax = margin * profile_.motion.joint_accel_deg_s2.value;
+double TrajectoryBuilder::joint_limit_ratio(const TrajectorySample& before, const std::vector<TrajectorySample>& seg,
+                                            double margin) const {
+  const double vmax = margin * profile_.motion.joint_speed_deg_s.value,
+               amax = margin * profile_.motion.joint_accel_deg_s2.value;
   std::optional<JointAngles> prev = kin_.inverse(before.tool_mm);
   if (!prev) return 0.0;
   double prev_t = before.t, ratio = 0.0;
@@ -64,9 +67,11 @@ double TrajectoryBuilder::joint_limit_ratio(const TrajectorySample& before, cons
     if (!q) return 0.0;
     const double t = tail ? prev_t + std::max(prev_dt, 1e-3) : seg[i].t;
     const double dt = t - prev_t;
-    const Eigen::Vector3d w = Eigen::Vector3d(q->base - prev->base, q->lower - prev->lower, q->upper - prev->upper) / dt;
+    const Eigen::Vector3d w =
+        Eigen::Vector3d(q->base - prev->base, q->lower - prev->lower, q->upper - prev->upper) / dt;
     ratio = std::max(ratio, w.cwiseAbs().maxCoeff() / vmax);
-    if (i > 0 || before.t > 0) ratio = std::max(ratio, std::sqrt((w - prev_w).cwiseAbs().maxCoeff() / (0.5 * (dt + (i ? prev_dt : dt))) / amax));
+    if (i > 0 || before.t > 0)
+      ratio = std::max(ratio, std::sqrt((w - prev_w).cwiseAbs().maxCoeff() / (0.5 * (dt + (i ? prev_dt : dt))) / amax));
     prev_w = w;
     prev_dt = dt;
     prev = q;
@@ -99,14 +104,17 @@ void TrajectoryBuilder::pen_up_move(const Vec3& to) {
     for (double edge : {x0, x0 + t_xy})
       if (edge > 1e-12 && edge < T - 1e-12) taus.push_back(edge);
     std::sort(taus.begin(), taus.end());
-    taus.erase(std::unique(taus.begin(), taus.end(), [](double p, double q) { return std::abs(p - q) < 1e-12; }), taus.end());
+    taus.erase(std::unique(taus.begin(), taus.end(), [](double p, double q) { return std::abs(p - q) < 1e-12; }),
+               taus.end());
     std::vector<TrajectorySample> seg;
     for (std::size_t k = 0; k < taus.size(); ++k) {
       const double tau = taus[k];
       const bool end = k + 1 == taus.size();
       double z = lift_mm;
-      if (tau < t_lift) z = z_up.position(tau * t_z / t_lift);
-      else if (tau > T - t_drop) z = lift_mm - z_up.position((tau - (T - t_drop)) * t_z / t_drop);
+      if (tau < t_lift)
+        z = z_up.position(tau * t_z / t_lift);
+      else if (tau > T - t_drop)
+        z = lift_mm - z_up.position((tau - (T - t_drop)) * t_z / t_drop);
       const double tx = std::clamp(tau - x0, 0.0, t_xy);
       const double frac = d > 0 ? xy.position(tx * xy.duration() / t_xy) / d : 1.0;
       TrajectorySample s;
@@ -146,8 +154,8 @@ void TrajectoryBuilder::routed_move(const std::vector<Vec3>& via, const Vec3& to
   line_to(to, v, MotionPhase::Drop);
 }
 
-void TrajectoryBuilder::timed_path(const std::vector<Vec3>& points, const std::vector<double>& times, const std::vector<char>& knots,
-                                   MotionPhase phase) {
+void TrajectoryBuilder::timed_path(const std::vector<Vec3>& points, const std::vector<double>& times,
+                                   const std::vector<char>& knots, MotionPhase phase) {
   const double t0 = traj_.samples.back().t;
   for (std::size_t i = 1; i < points.size(); ++i) {
     TrajectorySample s;

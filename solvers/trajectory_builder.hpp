@@ -20,7 +20,8 @@ class TrajectoryBuilder {
   void line_to(const Vec3& target, double max_speed, MotionPhase phase);
   // Points with their times from the current end of the trajectory (times[0] = 0 at points[0],
   // which must be where the trajectory is); knots become waypoints.
-  void timed_path(const std::vector<Vec3>& points, const std::vector<double>& times, const std::vector<char>& knots, MotionPhase phase);
+  void timed_path(const std::vector<Vec3>& points, const std::vector<double>& times, const std::vector<char>& knots,
+                  MotionPhase phase);
   // A pen-up move between two pen-down points at paper height z_paper: the pen rises to the full lift
   // and comes back down while the sideways move runs once it is pen.clearance_mm up (PenUpTimeCost's
   // overlapped move), slowed down uniformly where that would exceed a joint's speed or acceleration.
@@ -35,7 +36,8 @@ class TrajectoryBuilder {
  private:
   // Largest (joint speed / cap)² and joint acceleration / cap over a candidate segment.
   // `margin` < 1 keeps below the caps where segments join at rest and the estimate is approximate.
-  double joint_limit_ratio(const TrajectorySample& before, const std::vector<TrajectorySample>& segment, double margin = 1.0) const;
+  double joint_limit_ratio(const TrajectorySample& before, const std::vector<TrajectorySample>& segment,
+                           double margin = 1.0) const;
   const RobotProfile& profile_;
   double period_;
   UarmKinematics kin_;

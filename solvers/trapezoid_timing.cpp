@@ -22,8 +22,10 @@ Trajectory time_plan_trapezoidal(const Plan& plan, const RobotProfile& profile, 
     for (std::size_t i = 1; i < pts.size(); ++i) b.line_to(cell.paper_to_robot(pts[i]), v_draw, MotionPhase::Draw);
     b.line_to(cell.paper_to_robot(pts.back(), profile.pen_lift_mm), v_travel, MotionPhase::Lift);
   }
-  if (plan.moves.size() > plan.steps.size() && !plan.moves[plan.steps.size()].via.empty()) b.routed_move(plan.moves[plan.steps.size()].via, cell.home(), false);
-  else b.line_to(cell.home(), v_travel, MotionPhase::Travel);
+  if (plan.moves.size() > plan.steps.size() && !plan.moves[plan.steps.size()].via.empty())
+    b.routed_move(plan.moves[plan.steps.size()].via, cell.home(), false);
+  else
+    b.line_to(cell.home(), v_travel, MotionPhase::Travel);
   return b.take();
 }
 

@@ -12,6 +12,7 @@ struct TrapezoidTimingOptions {
   double sample_period_s = 0.02;  // samples inside each segment; segment ends are always sampled
 };
 
-Trajectory time_plan_trapezoidal(const Plan& plan, const RobotProfile& profile, const TrapezoidTimingOptions& options = {});
+Trajectory time_plan_trapezoidal(const Plan& plan, const RobotProfile& profile,
+                                 const TrapezoidTimingOptions& options = {});
 
 }  // namespace aisketch

@@ -66,7 +66,9 @@ TEST_P(ArmMotionOnPaper, EndsWithTheArmReachesEveryTargetAndDrawsOnThePaper) {
     EXPECT_NEAR(S.back().t, m.estimate.total_s, 1e-9) << "the motion ends when the arm ends, trial " << trial;
     for (std::size_t i = 1; i < S.size(); ++i) {
       ASSERT_GE(S[i].t, S[i - 1].t) << trial;
-      ASSERT_LE(S[i].t - S[i - 1].t, 0.02 + 1e-9 + (S[i].waypoint || S[i].joints_deg == S[i - 1].joints_deg ? 1e9 : 0.0)) << "one sample a period while moving";
+      ASSERT_LE(S[i].t - S[i - 1].t,
+                0.02 + 1e-9 + (S[i].waypoint || S[i].joints_deg == S[i - 1].joints_deg ? 1e9 : 0.0))
+          << "one sample a period while moving";
     }
     // Each line's end is where its G-code line sends the tool, to within whole steps.
     std::vector<Vec3> targets;

@@ -45,7 +45,9 @@ TEST_F(CalibrateCommand, FitsTheTiltedPaperDrawsTheCardAndWritesAProfileThatDraw
   const std::string out = (dir / "my_arm.json").string();
   const std::string hand = hand_at({{275, 65}, {275, -65}, {145, 65}});
   // Enter at each of the three spots, then row 4 of the card.
-  const auto r = run_aisketch_with_input({"calibrate", "--port", "emulator", "--emulator-speed", "100", "--emulator-hand", hand, "-o", out, "--json"}, "\n\n\n4\n");
+  const auto r = run_aisketch_with_input(
+      {"calibrate", "--port", "emulator", "--emulator-speed", "100", "--emulator-hand", hand, "-o", out, "--json"},
+      "\n\n\n4\n");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const json summary = json::parse(r.out);
   const RobotProfile p = load_robot_profile(out);
@@ -62,12 +64,14 @@ TEST_F(CalibrateCommand, FitsTheTiltedPaperDrawsTheCardAndWritesAProfileThatDraw
   for (const json& row : rows) EXPECT_LE(row["g0_accel"].get<double>(), FirmwareSettings::kDocumentedMaxG0Accel);
   ASSERT_TRUE(p.firmware_settings.board_g0_accel);
   EXPECT_DOUBLE_EQ(*p.firmware_settings.board_g0_accel, p.firmware_settings.g0_accel.value);
-  EXPECT_DOUBLE_EQ(summary["emulator"]["g0_accel"].get<double>(), p.firmware_settings.g0_accel.value) << "the board holds what the profile says";
+  EXPECT_DOUBLE_EQ(summary["emulator"]["g0_accel"].get<double>(), p.firmware_settings.g0_accel.value)
+      << "the board holds what the profile says";
   EXPECT_LE(summary["emulator"]["setting_saves"].get<int>(), 6) << "one per card row at most, and the final one";
   EXPECT_NE(p.name.find("calibrated"), std::string::npos);
 
   // A drawing planned with the profile follows the plane, and saves nothing on the board.
-  const auto plan = run_aisketch({"plan", testing::data_dir() + "/fixtures/demo_portrait.png", "-o", (dir / "plan").string(), "--robot", out, "-q"});
+  const auto plan = run_aisketch({"plan", testing::data_dir() + "/fixtures/demo_portrait.png", "-o",
+                                  (dir / "plan").string(), "--robot", out, "-q"});
   ASSERT_EQ(plan.exit_code, 0) << plan.err;
   const std::string gcode = testing::slurp(dir / "plan" / "drawing.gcode");
   EXPECT_EQ(gcode.find("M204"), std::string::npos);
@@ -81,7 +85,8 @@ TEST_F(CalibrateCommand, FitsTheTiltedPaperDrawsTheCardAndWritesAProfileThatDraw
     }
   }
   EXPECT_GT(on_paper, 100);
-  const auto sent = run_aisketch({"send", (dir / "plan" / "drawing.gcode").string(), "--port", "emulator", "--emulator-speed", "200", "--robot", out, "--json", "-q"});
+  const auto sent = run_aisketch({"send", (dir / "plan" / "drawing.gcode").string(), "--port", "emulator",
+                                  "--emulator-speed", "200", "--robot", out, "--json", "-q"});
   ASSERT_EQ(sent.exit_code, 0) << sent.err;
   const json s = json::parse(sent.out);
   EXPECT_EQ(s["emulator"]["setting_saves"], 0);
@@ -90,7 +95,8 @@ TEST_F(CalibrateCommand, FitsTheTiltedPaperDrawsTheCardAndWritesAProfileThatDraw
 
 TEST_F(CalibrateCommand, RefusesToWriteOverAShippedProfile) {
   const std::string shipped = testing::data_dir() + "/robots/my_arm.json";
-  const auto r = run_aisketch_with_input({"calibrate", "--port", "emulator", "--emulator-speed", "100", "-o", shipped, "--skip-card"}, "\n\n\n");
+  const auto r = run_aisketch_with_input(
+      {"calibrate", "--port", "emulator", "--emulator-speed", "100", "-o", shipped, "--skip-card"}, "\n\n\n");
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_NE(r.err.find("shipped profiles"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(shipped));
@@ -98,9 +104,10 @@ TEST_F(CalibrateCommand, RefusesToWriteOverAShippedProfile) {
 
 TEST_F(CalibrateCommand, SpotsOnOneLineOrNoAnswersLeaveNoProfile) {
   const std::string out = (dir / "my_arm.json").string();
-  const auto line = run_aisketch_with_input({"calibrate", "--port", "emulator", "--emulator-speed", "100", "--emulator-hand", hand_at({{150, -60}, {210, 0}, {270, 60}}), "-o", out,
-                                             "--skip-card"},
-                                            "\n\n\n");
+  const auto line =
+      run_aisketch_with_input({"calibrate", "--port", "emulator", "--emulator-speed", "100", "--emulator-hand",
+                               hand_at({{150, -60}, {210, 0}, {270, 60}}), "-o", out, "--skip-card"},
+                              "\n\n\n");
   EXPECT_EQ(line.exit_code, 2) << line.err;
   EXPECT_NE(line.err.find("one line"), std::string::npos) << line.err;
   const auto silent = run_aisketch({"calibrate", "--port", "emulator", "--emulator-speed", "100", "-o", out});

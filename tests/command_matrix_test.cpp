@@ -25,7 +25,8 @@ TEST(CommandMatrix, EveryCommandRefusesMissingGarbledAndMisflaggedInputWithCode2
   fs::create_directories(dir);
   const std::string missing_img = (dir / "missing.jpg").string(), missing_svg = (dir / "missing.svg").string();
   const std::string text = "this is a text file, not what its name says\n";
-  for (const char* name : {"garbage.jpg", "garbage.png", "garbage.svg", "garbage.json", "garbage.gcode"}) std::ofstream(dir / name) << text;
+  for (const char* name : {"garbage.jpg", "garbage.png", "garbage.svg", "garbage.json", "garbage.gcode"})
+    std::ofstream(dir / name) << text;
   const std::string out = (dir / "out").string();
   auto g = [&](const std::string& name) { return (dir / name).string(); };
   const std::vector<BadRun> runs = {
@@ -39,7 +40,8 @@ TEST(CommandMatrix, EveryCommandRefusesMissingGarbledAndMisflaggedInputWithCode2
       {{"strokes", missing_img, "-o", out}, "cannot read"},
       {{"strokes", g("garbage.png"), "-o", out}, "not a PNG, JPEG"},
       {{"strokes", g("garbage.svg"), "-o", out}, "strokes reads raster sketches"},
-      {{"serve", "--robot", "emulator", "--terminal", "/dev/ttyACM9", "--port", "0", "--db", g("jobs.db")}, "old spelling of --terminal"},
+      {{"serve", "--robot", "emulator", "--terminal", "/dev/ttyACM9", "--port", "0", "--db", g("jobs.db")},
+       "old spelling of --terminal"},
       {{"order", missing_svg, "-o", g("o.svg")}, "cannot read"},
       {{"order", g("garbage.svg"), "-o", g("o.svg")}, "not well-formed XML"},
       {{"bench", g("no-such-corpus"), "-o", out}, "neither a file nor a folder"},
@@ -65,7 +67,8 @@ TEST(CommandMatrix, EveryCommandRefusesMissingGarbledAndMisflaggedInputWithCode2
       EXPECT_NE(r.err.find(run.says), std::string::npos) << what << ": " << r.err;
     }
   }
-  for (const char* command : {"draw", "sketch", "plan", "strokes", "order", "bench", "tradeoff", "batch", "send", "serve", "terminal", "train", "calibrate"}) {
+  for (const char* command : {"draw", "sketch", "plan", "strokes", "order", "bench", "tradeoff", "batch", "send",
+                              "serve", "terminal", "train", "calibrate"}) {
     const auto r = run_aisketch({command, "--no-such-flag"});
     EXPECT_EQ(r.exit_code, 2) << command << " with an unknown flag: " << r.err;
   }

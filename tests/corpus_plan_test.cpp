@@ -37,7 +37,8 @@ TEST(CorpusPlan, EveryAiSketcherSketchPlansWithinLimitsAndReproducesTheInk) {
     // Every stroke's centre line lies on ink (drawn one pixel wide, within 1 px of it), and the pen,
     // drawing at its width, passes within 1 px of every pixel of the sketch's skeleton: every line is
     // drawn, in place. (How much of the ink the pen covers is the stroke benchmark's F-score.)
-    const SketchRaster r = fit_to_paper(ink_mask(read_gray_image(options.input), 0.5), cell.paper_width_mm(), cell.paper_height_mm());
+    const SketchRaster r =
+        fit_to_paper(ink_mask(read_gray_image(options.input), 0.5), cell.paper_width_mm(), cell.paper_height_mm());
     const RenderFrame frame{r.ink.size(), 1.0 / r.mm_per_px, r.origin_mm};
     const cv::Mat drawn = render_ink(o.plan.strokes, frame, 0.5 * r.mm_per_px);
     const cv::Mat inked = render_ink(o.plan.strokes, frame, options.profile.pen_width_mm);
@@ -55,7 +56,8 @@ TEST(CorpusPlan, EveryAiSketcherSketchPlansWithinLimitsAndReproducesTheInk) {
   }
   EXPECT_GT(worst_precision, 0.97);
   EXPECT_GT(worst_recall, 0.97) << worst_recall_at;
-  std::cout << "worst centre-line precision " << worst_precision << ", worst recall " << worst_recall << " (" << worst_recall_at << ") over " << sketches.size() << " sketches\n";
+  std::cout << "worst centre-line precision " << worst_precision << ", worst recall " << worst_recall << " ("
+            << worst_recall_at << ") over " << sketches.size() << " sketches\n";
 }
 
 TEST(CorpusPlan, CommandWritesAllFiveOutputsForAnAiSketcherSketch) {
@@ -65,7 +67,8 @@ TEST(CorpusPlan, CommandWritesAllFiveOutputsForAnAiSketcherSketch) {
   const auto out = testing::temp_dir("corpus");
   const auto r = testing::run_aisketch({"plan", sketches.front().string(), "-o", out.string(), "--quiet"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  for (const std::string f : {"plan.svg", "drawing.gcode", "trajectory.json", "preview.png", "report.json"}) EXPECT_TRUE(fs::exists(out / f)) << f;
+  for (const std::string f : {"plan.svg", "drawing.gcode", "trajectory.json", "preview.png", "report.json"})
+    EXPECT_TRUE(fs::exists(out / f)) << f;
   fs::remove_all(out);
 }
 

@@ -32,7 +32,8 @@ TEST_F(DrawCommand, SketchWritesTheAlignedPhotoMasksAndOneSketchPerAlternative) 
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto report = nlohmann::json::parse(r.out);
   EXPECT_EQ(report["path"], "face");
-  for (const std::string name : {"aligned.png", "parsing.png", "sparsity_mask.png", "sketch_1.png", "sketch_2.png", "sketch_3.png", "sketch.json"}) {
+  for (const std::string name : {"aligned.png", "parsing.png", "sparsity_mask.png", "sketch_1.png", "sketch_2.png",
+                                 "sketch_3.png", "sketch.json"}) {
     EXPECT_TRUE(fs::exists(out / name)) << name;
   }
   const cv::Mat aligned = cv::imread((out / "aligned.png").string());
@@ -51,7 +52,8 @@ TEST_F(DrawCommand, SketchWritesTheAlignedPhotoMasksAndOneSketchPerAlternative) 
 TEST_F(DrawCommand, TheTrainedNetworkIsTheDefaultWhenItsEncoderIsFound) {
   AISKETCH_REQUIRE_SHARED(shared);
   const fs::path out = dir / "adain";
-  const auto r = run_aisketch({"sketch", demo_face(), "-o", out.string(), "--json", "-q"}, {"AISKETCH_SHARED=" + shared});
+  const auto r =
+      run_aisketch({"sketch", demo_face(), "-o", out.string(), "--json", "-q"}, {"AISKETCH_SHARED=" + shared});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto report = nlohmann::json::parse(r.out);
   EXPECT_EQ(report["synthesizer"], "adain");
@@ -60,12 +62,14 @@ TEST_F(DrawCommand, TheTrainedNetworkIsTheDefaultWhenItsEncoderIsFound) {
   EXPECT_EQ(report["candidates"][0]["style"], "paper-1");
   // Any sketch image as the style, and the hair from another.
   const std::string style = testing::data_dir() + "/fixtures/demo_portrait.png";
-  const auto styled = run_aisketch({"sketch", demo_face(), "-o", (dir / "styled").string(), "--style", style, "--hair-style", style, "--json", "-q"},
-                                   {"AISKETCH_SHARED=" + shared});
+  const auto styled = run_aisketch(
+      {"sketch", demo_face(), "-o", (dir / "styled").string(), "--style", style, "--hair-style", style, "--json", "-q"},
+      {"AISKETCH_SHARED=" + shared});
   ASSERT_EQ(styled.exit_code, 0) << styled.err;
   EXPECT_EQ(nlohmann::json::parse(styled.out)["candidates"][0]["style"], "demo_portrait");
-  const auto blank_style = run_aisketch({"sketch", demo_face(), "-o", (dir / "blank").string(), "--style", (dir / "none.png").string(), "-q"},
-                                        {"AISKETCH_SHARED=" + shared});
+  const auto blank_style = run_aisketch(
+      {"sketch", demo_face(), "-o", (dir / "blank").string(), "--style", (dir / "none.png").string(), "-q"},
+      {"AISKETCH_SHARED=" + shared});
   EXPECT_EQ(blank_style.exit_code, 2) << blank_style.err;
   EXPECT_FALSE(fs::exists(dir / "blank"));
 }
@@ -85,7 +89,8 @@ fs::path data_copy(const fs::path& dir, const std::function<void(const fs::path&
 }
 
 TEST_F(DrawCommand, WithoutSharedTheNetworkDrawsFromTheCommittedEncoder) {
-  const std::vector<std::string> no_shared = {"AISKETCH_SHARED=" + (dir / "no-shared").string(), "HOME=" + dir.string(), "AISKETCH_ENCODER="};
+  const std::vector<std::string> no_shared = {"AISKETCH_SHARED=" + (dir / "no-shared").string(), "HOME=" + dir.string(),
+                                              "AISKETCH_ENCODER="};
   const fs::path out = dir / "draw";
   const auto r = run_aisketch({"draw", demo_face(), "-o", out.string(), "--json", "-q"}, no_shared);
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -96,13 +101,16 @@ TEST_F(DrawCommand, WithoutSharedTheNetworkDrawsFromTheCommittedEncoder) {
 TEST_F(DrawCommand, ADamagedEncoderIsRefusedByItsChecksum) {
   const fs::path data = data_copy(dir, [](const fs::path& models) {
     fs::create_directories(models / "cd-vgg19-16x");
-    fs::copy_file(fs::path(testing::data_dir()) / "models/cd-vgg19-16x/encoder4_distilled.safetensors", models / "cd-vgg19-16x/encoder4_distilled.safetensors");
-    std::fstream f(models / "cd-vgg19-16x/encoder4_distilled.safetensors", std::ios::in | std::ios::out | std::ios::binary);
+    fs::copy_file(fs::path(testing::data_dir()) / "models/cd-vgg19-16x/encoder4_distilled.safetensors",
+                  models / "cd-vgg19-16x/encoder4_distilled.safetensors");
+    std::fstream f(models / "cd-vgg19-16x/encoder4_distilled.safetensors",
+                   std::ios::in | std::ios::out | std::ios::binary);
     f.seekp(5000);
     f.put('\x55');
   });
   const auto r = run_aisketch({"sketch", demo_face(), "-o", (dir / "damaged").string(), "-q"},
-                              {"AISKETCH_DATA=" + data.string(), "AISKETCH_SHARED=" + (dir / "no-shared").string(), "HOME=" + dir.string(), "AISKETCH_ENCODER="});
+                              {"AISKETCH_DATA=" + data.string(), "AISKETCH_SHARED=" + (dir / "no-shared").string(),
+                               "HOME=" + dir.string(), "AISKETCH_ENCODER="});
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_NE(r.err.find("SHA-256"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir / "damaged"));
@@ -110,21 +118,26 @@ TEST_F(DrawCommand, ADamagedEncoderIsRefusedByItsChecksum) {
 
 TEST_F(DrawCommand, WithoutTheEncoderTheClassicalSynthesizerTakesOverWithOneWarning) {
   const fs::path data = data_copy(dir, [](const fs::path&) {});
-  const std::vector<std::string> no_encoder = {"AISKETCH_DATA=" + data.string(), "AISKETCH_SHARED=" + (dir / "no-shared").string(), "HOME=" + dir.string(),
-                                               "AISKETCH_ENCODER="};
-  const auto r = run_aisketch({"sketch", demo_face(), "-o", (dir / "fallback").string(), "--alternatives", "2", "--json", "-q"}, no_encoder);
+  const std::vector<std::string> no_encoder = {"AISKETCH_DATA=" + data.string(),
+                                               "AISKETCH_SHARED=" + (dir / "no-shared").string(),
+                                               "HOME=" + dir.string(), "AISKETCH_ENCODER="};
+  const auto r = run_aisketch(
+      {"sketch", demo_face(), "-o", (dir / "fallback").string(), "--alternatives", "2", "--json", "-q"}, no_encoder);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(nlohmann::json::parse(r.out)["synthesizer"], "xdog");
   const auto first = r.err.find("warning:");
   ASSERT_NE(first, std::string::npos) << r.err;
   EXPECT_EQ(r.err.find("warning:", first + 1), std::string::npos) << "warned more than once: " << r.err;
   EXPECT_NE(r.err.find("cd-vgg19-16x"), std::string::npos);
-  const auto forced = run_aisketch({"sketch", demo_face(), "-o", (dir / "forced").string(), "--synth", "adain", "-q"}, no_encoder);
+  const auto forced =
+      run_aisketch({"sketch", demo_face(), "-o", (dir / "forced").string(), "--synth", "adain", "-q"}, no_encoder);
   EXPECT_EQ(forced.exit_code, 2);
   EXPECT_NE(forced.err.find("encoder"), std::string::npos) << forced.err;
-  const auto bad = run_aisketch({"sketch", demo_face(), "-o", (dir / "bad").string(), "--synth", "neural", "-q"}, no_encoder);
+  const auto bad =
+      run_aisketch({"sketch", demo_face(), "-o", (dir / "bad").string(), "--synth", "neural", "-q"}, no_encoder);
   EXPECT_EQ(bad.exit_code, 2);
-  const auto missing_model = run_aisketch({"sketch", demo_face(), "-o", (dir / "m").string(), "--model", (dir / "absent.safetensors").string(), "-q"});
+  const auto missing_model = run_aisketch(
+      {"sketch", demo_face(), "-o", (dir / "m").string(), "--model", (dir / "absent.safetensors").string(), "-q"});
   EXPECT_EQ(missing_model.exit_code, 2);
   EXPECT_NE(missing_model.err.find("absent.safetensors"), std::string::npos) << missing_model.err;
 }
@@ -133,11 +146,13 @@ TEST_F(DrawCommand, WithoutTheEncoderTheClassicalSynthesizerTakesOverWithOneWarn
 // the message says which file it looked for.
 TEST_F(DrawCommand, WithoutTheNetworksModuleTheMessageNamesIt) {
   const std::string absent = (dir / "libaisketch_torch.so").string();
-  const auto r = run_aisketch({"sketch", demo_face(), "-o", (dir / "s").string(), "--synth", "adain", "-q"}, {"AISKETCH_TORCH_MODULE=" + absent});
+  const auto r = run_aisketch({"sketch", demo_face(), "-o", (dir / "s").string(), "--synth", "adain", "-q"},
+                              {"AISKETCH_TORCH_MODULE=" + absent});
   EXPECT_EQ(r.exit_code, 1) << r.err;
   EXPECT_NE(r.err.find(absent), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir / "s" / "sketch_1.png"));
-  const auto xdog = run_aisketch({"sketch", demo_face(), "-o", (dir / "x").string(), "--synth", "xdog", "-q"}, {"AISKETCH_TORCH_MODULE=" + absent});
+  const auto xdog = run_aisketch({"sketch", demo_face(), "-o", (dir / "x").string(), "--synth", "xdog", "-q"},
+                                 {"AISKETCH_TORCH_MODULE=" + absent});
   EXPECT_EQ(xdog.exit_code, 0) << "the classical synthesizer needs no module: " << xdog.err;
 }
 
@@ -149,7 +164,8 @@ TEST_F(DrawCommand, DrawGoesFromPhotoToCheckedGcode) {
   EXPECT_EQ(report["vision"]["path"], "face");
   EXPECT_GT(report["strokes"].get<int>(), 3);
   EXPECT_GT(report["time_s"]["planned"].get<double>(), 1.0);
-  EXPECT_EQ(report["cleanup"]["steps"], "all") << "a parsed portrait gets every clean-up step, its features drawn as traced";
+  EXPECT_EQ(report["cleanup"]["steps"], "all")
+      << "a parsed portrait gets every clean-up step, its features drawn as traced";
   for (const auto& name : report["outputs"]) EXPECT_TRUE(fs::exists(out / name.get<std::string>())) << name;
   EXPECT_NE(testing::slurp(out / "drawing.gcode").find("G1"), std::string::npos);
 }
@@ -158,12 +174,14 @@ TEST_F(DrawCommand, DrawGoesFromPhotoToCheckedGcode) {
 // that dlib also takes for a face of the same size, and overview.png shows photo, sketch and drawing.
 TEST_F(DrawCommand, TheDemoPhotoIsDrawnFromTheSittersFaceWithAnOverview) {
   const fs::path out = dir / "astronaut";
-  const auto r = run_aisketch({"draw", testing::data_dir() + "/fixtures/astronaut.jpg", "-o", out.string(), "--json", "-q"});
+  const auto r =
+      run_aisketch({"draw", testing::data_dir() + "/fixtures/astronaut.jpg", "-o", out.string(), "--json", "-q"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto report = nlohmann::json::parse(r.out);
   ASSERT_TRUE(report["vision"].contains("face"));
   const auto box = report["vision"]["face"]["box"];
-  const double cx = box[0].get<double>() + box[2].get<double>() / 2, cy = box[1].get<double>() + box[3].get<double>() / 2;
+  const double cx = box[0].get<double>() + box[2].get<double>() / 2,
+               cy = box[1].get<double>() + box[3].get<double>() / 2;
   EXPECT_NEAR(cx, 224, 30) << box;  // her face, measured by hand on the 512 x 512 photo
   EXPECT_NEAR(cy, 125, 30) << box;
   const cv::Mat overview = cv::imread((out / "overview.png").string());
@@ -184,7 +202,8 @@ TEST_F(DrawCommand, ATimeBudgetKeepsTheFacialFeaturesAndRefusesWhatTheyCannotFit
   EXPECT_GT(b["shortest_s"].get<double>(), 0.0) << b;
   // Under what the facial features alone take: refused with that time, nothing written.
   const double shortest = b["shortest_s"].get<double>();
-  const auto refused = run_aisketch({"draw", photo, "-o", (dir / "under").string(), "--time-budget", std::to_string(shortest / 2), "-q"});
+  const auto refused = run_aisketch(
+      {"draw", photo, "-o", (dir / "under").string(), "--time-budget", std::to_string(shortest / 2), "-q"});
   EXPECT_EQ(refused.exit_code, 3) << refused.err;
   EXPECT_NE(refused.err.find("the facial features alone take"), std::string::npos) << refused.err;
   EXPECT_FALSE(fs::exists(dir / "under" / "drawing.gcode"));
@@ -202,8 +221,11 @@ TEST_F(DrawCommand, APictureWithoutAFaceTakesTheUniversalPath) {
 
 TEST_F(DrawCommand, SendStreamsTheDrawingToTheEmulator) {
   const fs::path out = dir / "send";
-  ASSERT_EQ(run_aisketch({"plan", testing::data_dir() + "/fixtures/demo_portrait.png", "-o", out.string(), "-q"}).exit_code, 0);
-  const auto r = run_aisketch({"send", (out / "drawing.gcode").string(), "--port", "emulator", "--emulator-speed", "200", "--json", "-q"});
+  ASSERT_EQ(
+      run_aisketch({"plan", testing::data_dir() + "/fixtures/demo_portrait.png", "-o", out.string(), "-q"}).exit_code,
+      0);
+  const auto r = run_aisketch(
+      {"send", (out / "drawing.gcode").string(), "--port", "emulator", "--emulator-speed", "200", "--json", "-q"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_TRUE(j["completed"].get<bool>());

@@ -96,8 +96,11 @@ TEST(FaceAlignment, AWarpedPhotoPutsThePupilsOnTheTargets) {
   cv::warpAffine(face.photo, tilted, rot, face.photo.size(), cv::INTER_LINEAR, cv::BORDER_REPLICATE);
   const cv::Matx23d r(rot);
   FaceLandmarks lm;
-  auto map = [&](cv::Point2d p) { return cv::Point2d(r(0, 0) * p.x + r(0, 1) * p.y + r(0, 2), r(1, 0) * p.x + r(1, 1) * p.y + r(1, 2)); };
-  for (int i = 0; i < 6; ++i) lm.points[std::size_t(36 + i)] = map(face.first_eye), lm.points[std::size_t(42 + i)] = map(face.second_eye);
+  auto map = [&](cv::Point2d p) {
+    return cv::Point2d(r(0, 0) * p.x + r(0, 1) * p.y + r(0, 2), r(1, 0) * p.x + r(1, 1) * p.y + r(1, 2));
+  };
+  for (int i = 0; i < 6; ++i)
+    lm.points[std::size_t(36 + i)] = map(face.first_eye), lm.points[std::size_t(42 + i)] = map(face.second_eye);
   const AlignedFace a = align_face(tilted, lm);
   EXPECT_EQ(a.image.size(), cv::Size(512, 680));  // the source is 4:5, so the 3:4 crop
   for (const cv::Point2d target : {AlignmentSpec{}.first_eye, AlignmentSpec{}.second_eye}) {
@@ -116,7 +119,8 @@ TEST(FaceAlignment, AWarpedPhotoPutsThePupilsOnTheTargets) {
 TEST(FaceAlignment, TheCropBeyondThePhotoIsMarkedAndBlurred) {
   const auto face = testing::synthetic_face(1.0);
   FaceLandmarks lm;
-  for (int i = 0; i < 6; ++i) lm.points[std::size_t(36 + i)] = face.first_eye, lm.points[std::size_t(42 + i)] = face.second_eye;
+  for (int i = 0; i < 6; ++i)
+    lm.points[std::size_t(36 + i)] = face.first_eye, lm.points[std::size_t(42 + i)] = face.second_eye;
   const AlignedFace whole = align_face(face.photo, lm);
   const int margin = int(std::min(face.first_eye.x, face.photo.cols - face.second_eye.x) * 0.6);
   const cv::Rect keep(margin, 0, face.photo.cols - 2 * margin, face.photo.rows);
@@ -127,7 +131,8 @@ TEST(FaceAlignment, TheCropBeyondThePhotoIsMarkedAndBlurred) {
   for (auto& p : shifted.points) p.x -= margin;
   const AlignedFace a = align_face(narrow, shifted);
   ASSERT_FALSE(a.outside.empty());
-  EXPECT_GT(cv::countNonZero(a.outside), whole.outside.empty() ? 0 : cv::countNonZero(whole.outside) + 1000) << "the narrow photo leaves more beyond it";
+  EXPECT_GT(cv::countNonZero(a.outside), whole.outside.empty() ? 0 : cv::countNonZero(whole.outside) + 1000)
+      << "the narrow photo leaves more beyond it";
   ASSERT_EQ(a.outside.size(), a.image.size());
   const cv::Matx23d& t = a.transform;
   const double det = t(0, 0) * t(1, 1) - t(0, 1) * t(1, 0);
@@ -204,7 +209,8 @@ TEST_F(ParsedFace, EveryPartHasItsCelebAMaskClass) {
 
 TEST_F(ParsedFace, BackgroundRemovalMatchesTheTrueSilhouette) {
   cv::Mat truth;
-  cv::warpAffine(face_->person, truth, cv::Mat(aligned_->transform), aligned_->image.size(), cv::INTER_NEAREST, cv::BORDER_REPLICATE);
+  cv::warpAffine(face_->person, truth, cv::Mat(aligned_->transform), aligned_->image.size(), cv::INTER_NEAREST,
+                 cv::BORDER_REPLICATE);
   const cv::Mat person = *classes_ != kBackground;
   EXPECT_GT(iou(person, truth), 0.93);
   const cv::Mat white = remove_background(aligned_->image, *classes_);
@@ -270,7 +276,8 @@ TEST_F(ParsedFace, TheSamePhotoAlwaysGivesTheSameParsingAndSketch) {
   const cv::Mat again = parser.parse(aligned_->image, aligned_->landmarks);
   EXPECT_EQ(cv::countNonZero(again != *classes_), 0);
   const PortraitPipeline pipeline({}, std::make_unique<XdogSynthesizer>());
-  const cv::Mat first = pipeline.run(face_->photo).candidates[0].sketch, second = pipeline.run(face_->photo).candidates[0].sketch;
+  const cv::Mat first = pipeline.run(face_->photo).candidates[0].sketch,
+                second = pipeline.run(face_->photo).candidates[0].sketch;
   EXPECT_EQ(cv::countNonZero(first != second), 0);
 }
 
@@ -286,7 +293,14 @@ TEST_F(ParsedFace, StyleFusionTakesTheHairOfTheChosenStyle) {
   // Outside the hair the first candidate is unchanged; inside it equals the second style.
   EXPECT_EQ(cv::countNonZero((a.candidates[0].sketch != b.candidates[0].sketch) & ~hair), 0);
   EXPECT_EQ(cv::countNonZero((b.candidates[0].sketch != a.candidates[1].sketch) & hair), 0);
-  EXPECT_THROW(PortraitPipeline([] { PortraitOptions o; o.hair_style = 9; return o; }(), std::make_unique<XdogSynthesizer>()), InputError);
+  EXPECT_THROW(PortraitPipeline(
+                   [] {
+                     PortraitOptions o;
+                     o.hair_style = 9;
+                     return o;
+                   }(),
+                   std::make_unique<XdogSynthesizer>()),
+               InputError);
 }
 
 TEST(XdogSynthesizer, DrawsEdgesAsContinuousLinesAndLeavesFlatAreasBlank) {

@@ -94,7 +94,8 @@ TEST_F(EmulatorTest, MotionsAreAnsweredOnlyOnceTheArmIsIdle) {
   while (order.size() < 3 && Clock::now() - t0 < std::chrono::seconds(20)) {
     const auto line = port.read_line(0.05);
     std::smatch m;
-    if (line && std::regex_match(*line, m, re)) order.emplace_back(std::stoi(m[1]), std::chrono::duration<double>(Clock::now() - t0).count());
+    if (line && std::regex_match(*line, m, re))
+      order.emplace_back(std::stoi(m[1]), std::chrono::duration<double>(Clock::now() - t0).count());
   }
   ASSERT_EQ(order.size(), 3u);
   EXPECT_EQ(order[0].first, 3) << "P2220 first";
@@ -123,8 +124,10 @@ TEST_F(EmulatorTest, TheQueueHoldsTwentyLinesAndAnswersE23Beyond) {
   ASSERT_EQ(r.size(), std::size_t(id - 1)) << "every line that reached the board is answered";
   int busy = 0, ok = 0;
   for (const auto& [k, code] : r) {
-    if (code == "E23") ++busy;
-    else if (code == "ok") ++ok;
+    if (code == "E23")
+      ++busy;
+    else if (code == "ok")
+      ++ok;
   }
   EXPECT_GT(busy, 0);
   EXPECT_GE(ok, 20);

@@ -61,7 +61,8 @@ class FirmwarePenUpCostTest : public ::testing::Test {
 
 TEST_F(FirmwarePenUpCostTest, IsWhatTheFirmwareTakesForTheWrittenMove) {
   std::mt19937 rng(18);
-  std::uniform_real_distribution<double> u(10, cell.paper_width_mm() - 10), v(10, cell.paper_height_mm() - 10), hop(-8, 8);
+  std::uniform_real_distribution<double> u(10, cell.paper_width_mm() - 10), v(10, cell.paper_height_mm() - 10),
+      hop(-8, 8);
   for (int i = 0; i < 60; ++i) {
     const Vec2 a(u(rng), v(rng));
     const Vec2 b = i % 2 ? Vec2(u(rng), v(rng)) : Vec2(a + Vec2(hop(rng), hop(rng)));
@@ -72,7 +73,8 @@ TEST_F(FirmwarePenUpCostTest, IsWhatTheFirmwareTakesForTheWrittenMove) {
       // The stroke's last line runs into the lift, and the drop into the next line, at some speed the
       // cost (which starts and ends at rest) leaves out: about 0.045 s over at the documented A5 (0.02 s
       // at the firmware's default A10), the same for every move, so no order gains by it.
-      EXPECT_NEAR(c, fw + 0.045, 0.015 + 0.05 * fw) << i << ": hop of " << d << " mm from " << a.transpose() << " to " << b.transpose();
+      EXPECT_NEAR(c, fw + 0.045, 0.015 + 0.05 * fw)
+          << i << ": hop of " << d << " mm from " << a.transpose() << " to " << b.transpose();
     } else {
       // Longer hops that bow too much for a G0 cross as a slower G1, which the cost leaves out.
       EXPECT_GT(c, 0.75 * fw) << i << ": hop of " << d << " mm";
@@ -124,7 +126,8 @@ namespace {
 // itself) never exceeds the exact optimum on small random drawings, and sits close under it.
 TEST_F(FirmwarePenUpCostTest, TheOrderBoundNeverExceedsTheExactOptimumAndIsClose) {
   std::mt19937 rng(41);
-  std::uniform_real_distribution<double> u(5, cell.paper_width_mm() - 5), v(5, cell.paper_height_mm() - 5), step(-12, 12);
+  std::uniform_real_distribution<double> u(5, cell.paper_width_mm() - 5), v(5, cell.paper_height_mm() - 5),
+      step(-12, 12);
   const Vec2 home = cell.home_on_paper();
   double share = 0;
   const int trials = 40;
@@ -135,7 +138,9 @@ TEST_F(FirmwarePenUpCostTest, TheOrderBoundNeverExceedsTheExactOptimumAndIsClose
       Vec2 p(u(rng), v(rng));
       for (int i = 0, n = 2 + int(rng() % 4); i < n; ++i) {
         s.points.push_back(p);
-        p = (p + Vec2(step(rng), step(rng))).cwiseMax(Vec2(1, 1)).cwiseMin(Vec2(cell.paper_width_mm() - 1, cell.paper_height_mm() - 1));
+        p = (p + Vec2(step(rng), step(rng)))
+                .cwiseMax(Vec2(1, 1))
+                .cwiseMin(Vec2(cell.paper_width_mm() - 1, cell.paper_height_mm() - 1));
       }
     }
     const ExactOrder best = exact_order(strokes, home, cost);

@@ -37,7 +37,8 @@ int replay(const std::string& name, Harness harness) {
       const std::string bytes = testing::slurp(e.path());
       const auto t0 = std::chrono::steady_clock::now();
       EXPECT_EQ(harness(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size()), 0) << e.path();
-      EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 10.0) << e.path() << " took too long";
+      EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 10.0)
+          << e.path() << " took too long";
       ++ran;
     }
   }

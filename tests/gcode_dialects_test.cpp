@@ -45,8 +45,9 @@ struct WalkShape {
 };
 
 std::vector<Stroke> random_walks(std::mt19937& rng, const Workcell& cell, const WalkShape& w) {
-  std::uniform_real_distribution<double> u(w.margin_mm, cell.paper_width_mm() - w.margin_mm), v(w.margin_mm, cell.paper_height_mm() - w.margin_mm),
-      step(w.step_min_mm, w.step_max_mm), turn(-w.max_turn_rad, w.max_turn_rad);
+  std::uniform_real_distribution<double> u(w.margin_mm, cell.paper_width_mm() - w.margin_mm),
+      v(w.margin_mm, cell.paper_height_mm() - w.margin_mm), step(w.step_min_mm, w.step_max_mm),
+      turn(-w.max_turn_rad, w.max_turn_rad);
   std::vector<Stroke> strokes(std::size_t(w.strokes));
   for (Stroke& st : strokes) {
     Vec2 p(u(rng), v(rng));
@@ -213,7 +214,8 @@ TEST(Gcode, FirmwareFourSetsPenModeAndOnlyCommandsFirmware410Accepts) {
     }
     EXPECT_EQ(m204, g0 > 0 ? 1 : 0) << "seed " << seed;
     const FirmwareEstimate est = estimate_firmware_time(gcode, profile);
-    EXPECT_TRUE(est.errors.empty()) << est.errors.front().code << " on line " << est.errors.front().line_no << ": " << est.errors.front().why;
+    EXPECT_TRUE(est.errors.empty()) << est.errors.front().code << " on line " << est.errors.front().line_no << ": "
+                                    << est.errors.front().why;
     EXPECT_EQ(est.long_lines, 0);
   }
 }
@@ -241,7 +243,8 @@ std::vector<Vec3> joint_line(const UarmKinematics& arm, const Vec3& a, const Vec
   if (!qa || !qb) return path;
   for (int k = 0; k <= 400; ++k) {
     const double s = k / 400.0;
-    path.push_back(arm.forward({qa->base + s * (qb->base - qa->base), qa->lower + s * (qb->lower - qa->lower), qa->upper + s * (qb->upper - qa->upper)}));
+    path.push_back(arm.forward({qa->base + s * (qb->base - qa->base), qa->lower + s * (qb->lower - qa->lower),
+                                qa->upper + s * (qb->upper - qa->upper)}));
   }
   return path;
 }
@@ -281,7 +284,8 @@ TEST(Gcode, FirmwareFourRapidsStayClearOfThePaperAlongTheirJointPath) {
         for (std::size_t k = 0; k < path.size(); ++k) {
           const Vec3& p = path[k];
           const double t = std::clamp((p - at).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
-          ASSERT_LE((p - (at + t * ab)).norm(), share_path_tolerance(kDefaultPathToleranceMm).bow_mm + 1e-4) << "line " << c.line_no << " at point " << k;
+          ASSERT_LE((p - (at + t * ab)).norm(), share_path_tolerance(kDefaultPathToleranceMm).bow_mm + 1e-4)
+              << "line " << c.line_no << " at point " << k;
         }
         at = to;
         continue;
@@ -296,7 +300,8 @@ TEST(Gcode, FirmwareFourRapidsStayClearOfThePaperAlongTheirJointPath) {
           const Vec3& p = path[k];
           ASSERT_GE(p.z(), paper - 0.02) << "line " << c.line_no << " at point " << k;
           if (p.z() < clear - 0.02) {
-            const double off = std::min(std::hypot(p.x() - at.x(), p.y() - at.y()), std::hypot(p.x() - to.x(), p.y() - to.y()));
+            const double off =
+                std::min(std::hypot(p.x() - at.x(), p.y() - at.y()), std::hypot(p.x() - to.x(), p.y() - to.y()));
             ASSERT_LE(off, 0.1) << "sideways below clearance, line " << c.line_no << " at point " << k;
           }
         }
@@ -369,7 +374,8 @@ TEST(Gcode, FirmwareFourDrawnPathStaysWithinThePathToleranceOfTheStrokes) {
         for (const Vec2& q : r) {
           double best = 1e300;
           for (const Vec2& d : drawn) best = std::min(best, (d - q).norm());
-          ASSERT_LE(best, tolerance + 0.02) << "a stroke vertex left undrawn; tolerance " << tolerance << " seed " << seed;
+          ASSERT_LE(best, tolerance + 0.02)
+              << "a stroke vertex left undrawn; tolerance " << tolerance << " seed " << seed;
         }
       }
     }
@@ -405,8 +411,8 @@ TEST(FirmwareEstimator, OneRapidBlockMatchesTheHandComputedTrapezoid) {
       const double L = d.norm();
       const double v = f / 60.0, a = 10.0 / (d.cwiseAbs().maxCoeff() / L);
       const double expected = L >= v * v / a ? L / v + v / a : 2.0 * std::sqrt(L / a);
-      const std::string gcode = "#1 G0 X" + std::to_string(target.x()) + " Y" + std::to_string(target.y()) + " Z" + std::to_string(target.z()) +
-                                " F" + std::to_string(f) + "\n";
+      const std::string gcode = "#1 G0 X" + std::to_string(target.x()) + " Y" + std::to_string(target.y()) + " Z" +
+                                std::to_string(target.z()) + " F" + std::to_string(f) + "\n";
       const FirmwareEstimate est = estimate_firmware_time(gcode, profile);
       EXPECT_EQ(est.blocks, 1);
       EXPECT_NEAR(est.total_s, expected, 1e-9) << f << " " << target.transpose();
@@ -426,13 +432,16 @@ TEST(FirmwareEstimator, ALineIsSplitIntoPiecesAndNeverBeatsTheRestToRestBound) {
   const FirmwareEstimate two = estimate_firmware_time("#1 G1 X200 Y30 Z60 F10\n#2 G1 X200 Y0 Z60 F10\n", profile);
   EXPECT_EQ(two.line_s.size(), 2u);
   EXPECT_GT(two.total_s, 2 * slow.total_s * 0.95);
-  EXPECT_THROW(estimate_firmware_time("#1 G1 X200 Y0 Z60 F10\n", load_robot_profile(testing::data_dir() + "/robots/uarm_swift_pro_v3.json")), std::invalid_argument);
+  EXPECT_THROW(estimate_firmware_time("#1 G1 X200 Y0 Z60 F10\n",
+                                      load_robot_profile(testing::data_dir() + "/robots/uarm_swift_pro_v3.json")),
+               std::invalid_argument);
 }
 
 TEST(FirmwareEstimator, RefusedLinesAreNamedWithTheBoardsReply) {
   const RobotProfile profile = load_robot_profile(testing::default_profile());
   const FirmwareEstimate est = estimate_firmware_time(
-      "#1 M2400 S3\n#2 M204 P800 R800 T800\n#3 G1 X900 Y0 Z0 F10\n#4 G1 X200 Y10 Z60 F50\n#5 M204 A20\n#6 Q7\n", profile);
+      "#1 M2400 S3\n#2 M204 P800 R800 T800\n#3 G1 X900 Y0 Z0 F10\n#4 G1 X200 Y10 Z60 F50\n#5 M204 A20\n#6 Q7\n",
+      profile);
   ASSERT_EQ(est.errors.size(), 3u);
   EXPECT_EQ(est.errors[0].line_no, 2);
   EXPECT_EQ(est.errors[0].code, "E21");
@@ -446,7 +455,8 @@ TEST(FirmwareEstimator, RefusedLinesAreNamedWithTheBoardsReply) {
 TEST(FirmwareEstimator, CommandNumbersBeyondAnyCodeAreRefusedNotOverflowed) {
   // Found by fuzzing: "M2e10" overflowed the int the code was read into (undefined behaviour).
   const RobotProfile profile = load_robot_profile(testing::default_profile());
-  const FirmwareEstimate est = estimate_firmware_time("#1 M20422000000\n#2 G99999999 X1\n#3 G1 X200 Y10 Z60 F50\n", profile);
+  const FirmwareEstimate est =
+      estimate_firmware_time("#1 M20422000000\n#2 G99999999 X1\n#3 G1 X200 Y10 Z60 F50\n", profile);
   ASSERT_EQ(est.errors.size(), 2u);
   EXPECT_EQ(est.errors[0].code, "E20");
   EXPECT_EQ(est.errors[1].code, "E20");
@@ -457,7 +467,12 @@ TEST(FirmwareEstimator, ShortLinesAreSlowerThanOneLongLineOverTheSamePath) {
   // 17 blocks of look-ahead: a straight 100 mm line cut into 1 mm G1 lines runs far slower than one G1.
   const RobotProfile profile = load_robot_profile(testing::default_profile());
   std::string many = "#1 G1 X150 Y-50 Z0 F100\n", one = many + "#2 G1 X250 Y-50 Z0 F100\n";
-  for (int i = 1; i <= 100; ++i) many.append("#").append(std::to_string(i + 1)).append(" G1 X").append(std::to_string(150 + i)).append(" Y-50 Z0 F100\n");
+  for (int i = 1; i <= 100; ++i)
+    many.append("#")
+        .append(std::to_string(i + 1))
+        .append(" G1 X")
+        .append(std::to_string(150 + i))
+        .append(" Y-50 Z0 F100\n");
   const FirmwareEstimate a = estimate_firmware_time(many, profile), b = estimate_firmware_time(one, profile);
   EXPECT_GT(a.total_s, 1.5 * b.total_s);
 }

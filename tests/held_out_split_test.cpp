@@ -23,7 +23,9 @@ TEST(HeldOutSplit, TheCommittedSplitIsAQuarterOfEachFolder) {
   std::map<std::string, int> per_folder;
   for (const char* folder : {"with_preprocessing", "without_preprocessing", "three_styles"})
     for (int i = 1; i <= 40; ++i)
-      for (const char* letter : {"a", "d", "n", "t"}) per_folder[folder] += split.held_out(kCorpus / folder / std::string(letter).append(std::to_string(i)).append(".jpg"));
+      for (const char* letter : {"a", "d", "n", "t"})
+        per_folder[folder] +=
+            split.held_out(kCorpus / folder / std::string(letter).append(std::to_string(i)).append(".jpg"));
   EXPECT_EQ(per_folder["with_preprocessing"], 10);
   EXPECT_EQ(per_folder["without_preprocessing"], 10);
   EXPECT_EQ(per_folder["three_styles"], 4);
@@ -40,7 +42,8 @@ TEST(HeldOutSplit, TheValidationSplitAddsAFifthOfThePairsToTheQuarter) {
     for (int i = 1; i <= 40; ++i)
       for (const char* letter : {"a", "d", "n", "t"}) {
         const fs::path photo = kCorpus / folder / std::string(letter).append(std::to_string(i)).append(".jpg");
-        if (quarter.held_out(photo)) EXPECT_TRUE(validation.held_out(photo)) << photo;
+        if (quarter.held_out(photo))
+          EXPECT_TRUE(validation.held_out(photo)) << photo;
         else if (validation.held_out(photo)) {
           ++extra;
           EXPECT_NE(std::string(folder), "three_styles") << photo;  // only photos with the paper's _final sketch
@@ -54,7 +57,8 @@ TEST(HeldOutSplit, TheValidationSplitAddsAFifthOfThePairsToTheQuarter) {
 TEST(HeldOutSplit, APhotoAndItsSketchesShareOneKey) {
   const HeldOutSplit split = HeldOutSplit::load(testing::data_dir() + "/splits/aisketcher.json");
   for (const char* f : {"a4.jpg", "a4_final.jpg"}) EXPECT_TRUE(split.held_out(kCorpus / "with_preprocessing" / f)) << f;
-  for (const char* f : {"t4.jpg", "t4_1.jpg", "t4_2.jpg", "t4_3.jpg"}) EXPECT_TRUE(split.held_out(kCorpus / "three_styles" / f)) << f;
+  for (const char* f : {"t4.jpg", "t4_1.jpg", "t4_2.jpg", "t4_3.jpg"})
+    EXPECT_TRUE(split.held_out(kCorpus / "three_styles" / f)) << f;
   // Same names in another folder are other photos; other corpora are never held out.
   EXPECT_FALSE(split.held_out(kCorpus / "with_preprocessing" / "d4.jpg"));
   EXPECT_FALSE(split.held_out(kCorpus / "with_preprocessing" / "a40.jpg"));
@@ -69,7 +73,8 @@ TEST(HeldOutSplit, TrainingKeepsExactlyTheOthersInOrder) {
   std::vector<fs::path> files;
   for (int i = 1; i <= 40; ++i) {
     files.push_back(kCorpus / "without_preprocessing" / std::string("d").append(std::to_string(i)).append(".jpg"));
-    files.push_back(kCorpus / "without_preprocessing" / std::string("d").append(std::to_string(i)).append("_final.jpg"));
+    files.push_back(kCorpus / "without_preprocessing" /
+                    std::string("d").append(std::to_string(i)).append("_final.jpg"));
   }
   files.push_back("shared/corpus/cufs/AR/photos/d4.jpg");
   const std::vector<fs::path> kept = split.training(files);

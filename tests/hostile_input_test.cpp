@@ -44,7 +44,8 @@ class HostileInput : public ::testing::Test {
 };
 
 std::string svg(const std::string& body) {
-  return "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"200mm\" height=\"200mm\" viewBox=\"0 0 2000 2000\">" + body + "</svg>";
+  return "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"200mm\" height=\"200mm\" viewBox=\"0 0 2000 2000\">" +
+         body + "</svg>";
 }
 
 // One path of `n` tiny random cubic segments, about 16 bytes each.

@@ -31,7 +31,8 @@ bool same_pixels(const cv::Mat& a, const cv::Mat& b) {
 }
 
 cv::Mat random_image(std::mt19937& rng, int depth, int channels) {
-  cv::Mat m(std::uniform_int_distribution<int>(1, 70)(rng), std::uniform_int_distribution<int>(1, 70)(rng), CV_MAKETYPE(depth, channels));
+  cv::Mat m(std::uniform_int_distribution<int>(1, 70)(rng), std::uniform_int_distribution<int>(1, 70)(rng),
+            CV_MAKETYPE(depth, channels));
   cv::randu(m, 0, depth == CV_16U ? 65536 : 256);
   return m;
 }
@@ -61,10 +62,13 @@ std::string write_raw_png(RawPng& r) {
     return {};
   }
   png_set_write_fn(png, &out, append, no_flush);
-  png_set_IHDR(png, info, png_uint_32(r.width), png_uint_32(r.height), r.bit_depth, r.color_type, r.interlaced ? PNG_INTERLACE_ADAM7 : PNG_INTERLACE_NONE,
-               PNG_COMPRESSION_TYPE_BASE, PNG_FILTER_TYPE_BASE);
+  png_set_IHDR(png, info, png_uint_32(r.width), png_uint_32(r.height), r.bit_depth, r.color_type,
+               r.interlaced ? PNG_INTERLACE_ADAM7 : PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_BASE,
+               PNG_FILTER_TYPE_BASE);
   if (!r.palette.empty()) png_set_PLTE(png, info, r.palette.data(), int(r.palette.size()));
-  if (r.trns) png_set_tRNS(png, info, r.trns_alpha.empty() ? nullptr : r.trns_alpha.data(), int(r.trns_alpha.size()), &r.trns_colour);
+  if (r.trns)
+    png_set_tRNS(png, info, r.trns_alpha.empty() ? nullptr : r.trns_alpha.data(), int(r.trns_alpha.size()),
+                 &r.trns_colour);
   png_write_info(png, info);
   std::vector<png_bytep> rows;
   for (auto& row : r.rows) rows.push_back(row.data());
@@ -95,7 +99,8 @@ std::string random_raw_png(std::mt19937& rng, int color_type, int bit_depth, boo
   }
   if (trns && color_type != PNG_COLOR_TYPE_PALETTE) {
     r.trns_colour.gray = png_uint_16(rng() & unsigned(max_value));
-    r.trns_colour.red = png_uint_16(rng() & unsigned(max_value)), r.trns_colour.green = png_uint_16(rng() & unsigned(max_value)),
+    r.trns_colour.red = png_uint_16(rng() & unsigned(max_value)),
+    r.trns_colour.green = png_uint_16(rng() & unsigned(max_value)),
     r.trns_colour.blue = png_uint_16(rng() & unsigned(max_value));
   }
   const int value_limit = color_type == PNG_COLOR_TYPE_PALETTE ? int(r.palette.size()) - 1 : max_value;
@@ -133,8 +138,9 @@ TEST(PngCodec, EveryColourTypeAndDepthDecodesAsOpenCvDoes) {
             const std::string png = random_raw_png(rng, type, depth, trns, interlaced);
             const cv::Mat ours = decode_png(png), theirs = opencv_decode(png);
             ASSERT_FALSE(theirs.empty());
-            EXPECT_TRUE(same_pixels(ours, theirs)) << "colour type " << type << ", " << depth << " bit, tRNS " << trns << ", interlaced " << interlaced
-                                                   << ": ours " << ours.size() << " type " << ours.type() << ", OpenCV's type " << theirs.type();
+            EXPECT_TRUE(same_pixels(ours, theirs))
+                << "colour type " << type << ", " << depth << " bit, tRNS " << trns << ", interlaced " << interlaced
+                << ": ours " << ours.size() << " type " << ours.type() << ", OpenCV's type " << theirs.type();
             ++checked;
           }
       }
@@ -189,7 +195,8 @@ TEST(JpegCodec, GrayAndColourJpegsDecodeAsOpenCvDoes) {
     ASSERT_TRUE(cv::imencode(".jpg", img, buf, params));
     const std::string jpeg = bytes_of(buf);
     bool other = true;
-    EXPECT_TRUE(same_pixels(decode_jpeg(jpeg, &other), opencv_decode(jpeg))) << "trial " << trial << " quality " << quality;
+    EXPECT_TRUE(same_pixels(decode_jpeg(jpeg, &other), opencv_decode(jpeg)))
+        << "trial " << trial << " quality " << quality;
     EXPECT_FALSE(other);
   }
 }

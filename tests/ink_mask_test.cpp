@@ -17,7 +17,8 @@ TEST(InkMask, InkIsWhatIsDarkerThanTheThreshold) {
   for (const double t : {0.0, 0.25, 0.5, 0.75, 1.0}) {
     const cv::Mat ink = ink_mask(gray, t);
     ASSERT_EQ(ink.type(), CV_8UC1);
-    for (int v = 0; v < 256; ++v) EXPECT_EQ(ink.at<uchar>(0, v), v < t * 255.0 ? 255 : 0) << "gray " << v << " threshold " << t;
+    for (int v = 0; v < 256; ++v)
+      EXPECT_EQ(ink.at<uchar>(0, v), v < t * 255.0 ? 255 : 0) << "gray " << v << " threshold " << t;
   }
   // The paper's 0.5: 127 is ink, 128 is paper; a float picture in 0…255 the same.
   cv::Mat f;
@@ -62,10 +63,12 @@ TEST(InkMask, SpecksUnderTheAreaGoAndEverythingElseStays) {
 TEST(InkMask, RandomMasksKeepExactlyTheComponentsAtLeastTheArea) {
   std::mt19937 rng(17);
   for (int trial = 0; trial < 60; ++trial) {
-    cv::Mat ink = cv::Mat::zeros(std::uniform_int_distribution<int>(1, 80)(rng), std::uniform_int_distribution<int>(1, 80)(rng), CV_8UC1);
+    cv::Mat ink = cv::Mat::zeros(std::uniform_int_distribution<int>(1, 80)(rng),
+                                 std::uniform_int_distribution<int>(1, 80)(rng), CV_8UC1);
     const int blobs = std::uniform_int_distribution<int>(0, 40)(rng);
     for (int b = 0; b < blobs; ++b) {
-      const cv::Point c(std::uniform_int_distribution<int>(0, ink.cols - 1)(rng), std::uniform_int_distribution<int>(0, ink.rows - 1)(rng));
+      const cv::Point c(std::uniform_int_distribution<int>(0, ink.cols - 1)(rng),
+                        std::uniform_int_distribution<int>(0, ink.rows - 1)(rng));
       cv::circle(ink, c, std::uniform_int_distribution<int>(0, 5)(rng), 255, cv::FILLED);
     }
     const int min_area = std::uniform_int_distribution<int>(0, 60)(rng);
@@ -90,7 +93,8 @@ TEST(InkMask, RandomMasksKeepExactlyTheComponentsAtLeastTheArea) {
 TEST(InkMask, BinaryPictureIsTheMaskAsAPicture) {
   std::mt19937 rng(29);
   for (int trial = 0; trial < 40; ++trial) {
-    cv::Mat gray(std::uniform_int_distribution<int>(1, 40)(rng), std::uniform_int_distribution<int>(1, 40)(rng), CV_8UC1);
+    cv::Mat gray(std::uniform_int_distribution<int>(1, 40)(rng), std::uniform_int_distribution<int>(1, 40)(rng),
+                 CV_8UC1);
     cv::randu(gray, 0, 256);
     const double t = std::uniform_real_distribution<double>(0.0, 1.0)(rng);
     const cv::Mat picture = binary_picture(gray, t), mask = ink_mask(gray, t);

@@ -14,8 +14,12 @@ namespace aisketch {
 namespace {
 
 cv::Mat random_mask(std::mt19937& rng) {
-  cv::Mat m = cv::Mat::zeros(std::uniform_int_distribution<int>(1, 90)(rng), std::uniform_int_distribution<int>(1, 90)(rng), CV_8UC1);
-  auto pt = [&] { return cv::Point(std::uniform_int_distribution<int>(-5, m.cols + 5)(rng), std::uniform_int_distribution<int>(-5, m.rows + 5)(rng)); };
+  cv::Mat m = cv::Mat::zeros(std::uniform_int_distribution<int>(1, 90)(rng),
+                             std::uniform_int_distribution<int>(1, 90)(rng), CV_8UC1);
+  auto pt = [&] {
+    return cv::Point(std::uniform_int_distribution<int>(-5, m.cols + 5)(rng),
+                     std::uniform_int_distribution<int>(-5, m.rows + 5)(rng));
+  };
   const int kind = std::uniform_int_distribution<int>(0, 3)(rng);
   for (int k = std::uniform_int_distribution<int>(0, 12)(rng); k > 0; --k) {
     if (kind == 0 || kind == 3) cv::line(m, pt(), pt(), 255, std::uniform_int_distribution<int>(1, 9)(rng));
@@ -44,7 +48,8 @@ TEST(InkThinning, MatchesOpenCvsGuoHallOnRandomMasks) {
 TEST(InkThinning, GrayInputIsInkFromOneHundredTwentyEightUpAsInOpenCv) {
   std::mt19937 rng(22);
   for (int trial = 0; trial < 50; ++trial) {
-    cv::Mat gray(std::uniform_int_distribution<int>(3, 40)(rng), std::uniform_int_distribution<int>(3, 40)(rng), CV_8UC1);
+    cv::Mat gray(std::uniform_int_distribution<int>(3, 40)(rng), std::uniform_int_distribution<int>(3, 40)(rng),
+                 CV_8UC1);
     cv::randu(gray, 0, 256);
     cv::GaussianBlur(gray, gray, {5, 5}, 2);
     cv::Mat theirs;

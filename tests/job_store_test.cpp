@@ -24,7 +24,8 @@ class JobStoreTest : public ::testing::Test {
   void TearDown() override { fs::remove_all(dir); }
 
   static std::vector<Candidate> two_candidates() {
-    return {{1, "fine", 30.5, 12, 200, "PNG1", "PRE1", "#1 G0 X200 Y0 Z60\n"}, {2, "bold", 41.0, 20, 300, "PNG2", "PRE2", "#1 G0 X210 Y0 Z60\n"}};
+    return {{1, "fine", 30.5, 12, 200, "PNG1", "PRE1", "#1 G0 X200 Y0 Z60\n"},
+            {2, "bold", 41.0, 20, 300, "PNG2", "PRE2", "#1 G0 X210 Y0 Z60\n"}};
   }
   std::string ready_job(JobStore& s, int choice = 0) {
     const std::string id = s.create_job("photo bytes", "arm");
@@ -158,12 +159,15 @@ TEST_F(JobStoreTest, EachJobKeepsItsDrawingTimeChoiceAndAnOlderDatabaseGainsIt) 
   sqlite3* raw = nullptr;
   ASSERT_EQ(sqlite3_open(old_db.c_str(), &raw), SQLITE_OK);
   const char* old_schema =
-      "CREATE TABLE jobs(id TEXT PRIMARY KEY, seq INTEGER NOT NULL, created REAL NOT NULL, updated REAL NOT NULL, state TEXT NOT NULL, "
-      "profile TEXT NOT NULL, photo BLOB NOT NULL, error TEXT NOT NULL DEFAULT '', universal INTEGER NOT NULL DEFAULT 0, "
+      "CREATE TABLE jobs(id TEXT PRIMARY KEY, seq INTEGER NOT NULL, created REAL NOT NULL, updated REAL NOT NULL, "
+      "state TEXT NOT NULL, "
+      "profile TEXT NOT NULL, photo BLOB NOT NULL, error TEXT NOT NULL DEFAULT '', universal INTEGER NOT NULL DEFAULT "
+      "0, "
       "choice INTEGER NOT NULL DEFAULT 0, queued_seq INTEGER NOT NULL DEFAULT 0, terminal TEXT NOT NULL DEFAULT '', "
       "lines_done INTEGER NOT NULL DEFAULT 0, lines_total INTEGER NOT NULL DEFAULT 0, eta_s REAL NOT NULL DEFAULT 0, "
       "cancel_requested INTEGER NOT NULL DEFAULT 0);"
-      "INSERT INTO jobs(id, seq, created, updated, state, profile, photo) VALUES('0123456789abcdef0123456789abcdef', 1, 0, 0, 'synthesizing', 'arm', 'p');";
+      "INSERT INTO jobs(id, seq, created, updated, state, profile, photo) VALUES('0123456789abcdef0123456789abcdef', "
+      "1, 0, 0, 'synthesizing', 'arm', 'p');";
   ASSERT_EQ(sqlite3_exec(raw, old_schema, nullptr, nullptr, nullptr), SQLITE_OK);
   sqlite3_close(raw);
   JobStore s(old_db);
@@ -205,7 +209,7 @@ TEST_F(JobStoreTest, OldPhotosAndEndedJobsSketchesLeaveTheDatabaseFile) {
   const std::string marker = "PHOTO-" + std::string(200, 'q') + "-SECRET";
   const std::string ended = s.create_job(marker, "arm");
   s.set_candidates(ended, two_candidates(), false);
-  const std::string waiting = ready_job(s);           // ready, not ended: its sketches stay
+  const std::string waiting = ready_job(s);                  // ready, not ended: its sketches stay
   const std::string making = s.create_job("making", "arm");  // still synthesizing: its photo stays
   s.cancel(ended);
   EXPECT_NE(database_bytes(db).find(marker), std::string::npos) << "the photo is stored before the sweep";

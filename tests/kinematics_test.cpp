@@ -19,7 +19,8 @@ class KinematicsTest : public ::testing::Test {
 
   JointAngles random_valid_joints(std::mt19937& rng) {
     const JointLimits& l = profile.limits;
-    std::uniform_real_distribution<double> base(l.base[0], l.base[1]), a(l.lower_arm[0], l.lower_arm[1]), b(l.upper_arm[0], l.upper_arm[1]);
+    std::uniform_real_distribution<double> base(l.base[0], l.base[1]), a(l.lower_arm[0], l.lower_arm[1]),
+        b(l.upper_arm[0], l.upper_arm[1]);
     while (true) {
       JointAngles q{base(rng), a(rng), b(rng)};
       if (kin.check(q) == LimitViolation::None) return q;
@@ -108,7 +109,9 @@ TEST_F(KinematicsTest, EveryLimitIsAcceptedAtItsEdgeAndRejectedJustBeyond) {
       JointAngles q = mid;
       double& v = which == 0 ? q.base : which == 1 ? q.lower : q.upper;
       const auto& range = which == 0 ? l.base : which == 1 ? l.lower_arm : l.upper_arm;
-      const LimitViolation expect = which == 0 ? LimitViolation::Base : which == 1 ? LimitViolation::LowerArm : LimitViolation::UpperArm;
+      const LimitViolation expect = which == 0   ? LimitViolation::Base
+                                    : which == 1 ? LimitViolation::LowerArm
+                                                 : LimitViolation::UpperArm;
       // Keep the elbow angle legal while pushing one joint to its edge.
       if (which == 1) q.upper = side == 0 ? 60.0 : 10.0;
       if (which == 2) q.lower = side == 0 ? 60.0 : 20.0;

@@ -9,8 +9,9 @@
 
 int main(int argc, char** argv) {
   const std::string dir = argc > 1 ? argv[1] : "data/fixtures";
-  for (const auto& [name, image] : {std::pair<std::string, cv::Mat>{"demo_portrait.png", aisketch::testing::synthetic_portrait()},
-                                    std::pair<std::string, cv::Mat>{"demo_face.jpg", aisketch::testing::synthetic_face().photo}}) {
+  for (const auto& [name, image] :
+       {std::pair<std::string, cv::Mat>{"demo_portrait.png", aisketch::testing::synthetic_portrait()},
+        std::pair<std::string, cv::Mat>{"demo_face.jpg", aisketch::testing::synthetic_face().photo}}) {
     const std::string path = dir + "/" + name;
     if (!cv::imwrite(path, image)) {
       std::cerr << "error: cannot write " << path << "\n";

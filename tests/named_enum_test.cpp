@@ -15,7 +15,8 @@ enum class Colour { Red, Green, Blue };
 const std::vector<std::string> kColours = {"red", "green", "blue"};
 
 TEST(NamedEnum, EveryNameParsesToItsValue) {
-  for (std::size_t i = 0; i < kColours.size(); ++i) EXPECT_EQ(parse_named<Colour>(kColours[i], kColours, "colour"), Colour(i));
+  for (std::size_t i = 0; i < kColours.size(); ++i)
+    EXPECT_EQ(parse_named<Colour>(kColours[i], kColours, "colour"), Colour(i));
 }
 
 TEST(NamedEnum, ChoicesAreQuotedAndJoined) {
@@ -41,7 +42,8 @@ TEST(NamedEnum, RandomStringsParseOnlyWhenTheyAreANameAndTheMessageQuotesThem) {
   const std::string alphabet = "redgrnbluRE '";
   for (int trial = 0; trial < 2000; ++trial) {
     std::string s;
-    for (int k = std::uniform_int_distribution<int>(0, 6)(rng); k > 0; --k) s += alphabet[std::size_t(rng() % alphabet.size())];
+    for (int k = std::uniform_int_distribution<int>(0, 6)(rng); k > 0; --k)
+      s += alphabet[std::size_t(rng() % alphabet.size())];
     const bool is_name = std::find(kColours.begin(), kColours.end(), s) != kColours.end();
     try {
       const Colour c = parse_named<Colour>(s, kColours, "colour");

@@ -67,13 +67,16 @@ class OptimalTiming : public ::testing::Test {
     const double v_joint = profile.motion.joint_speed_deg_s.value, a_joint = profile.motion.joint_accel_deg_s2.value;
     const auto& S = traj.samples;
     for (std::size_t i = 2; i < S.size(); ++i) {
-      if (S[i].phase != MotionPhase::Draw || S[i - 1].phase != MotionPhase::Draw || S[i - 2].phase != MotionPhase::Draw) continue;
+      if (S[i].phase != MotionPhase::Draw || S[i - 1].phase != MotionPhase::Draw || S[i - 2].phase != MotionPhase::Draw)
+        continue;
       const double h1 = S[i - 1].t - S[i - 2].t, h2 = S[i].t - S[i - 1].t;
       ASSERT_GT(h1, 0) << what;
       ASSERT_GT(h2, 0) << what;
-      EXPECT_LE((S[i].tool_mm - S[i - 1].tool_mm).norm() / h2, profile.motion.draw_speed_mm_s.value * 1.01) << what << " sample " << i;
+      EXPECT_LE((S[i].tool_mm - S[i - 1].tool_mm).norm() / h2, profile.motion.draw_speed_mm_s.value * 1.01)
+          << what << " sample " << i;
       for (int j = 0; j < 3; ++j) {
-        const double w1 = (S[i - 1].joints_deg[j] - S[i - 2].joints_deg[j]) / h1, w2 = (S[i].joints_deg[j] - S[i - 1].joints_deg[j]) / h2;
+        const double w1 = (S[i - 1].joints_deg[j] - S[i - 2].joints_deg[j]) / h1,
+                     w2 = (S[i].joints_deg[j] - S[i - 1].joints_deg[j]) / h2;
         EXPECT_LE(std::abs(w2), v_joint) << what << " sample " << i << " joint " << j;
         ASSERT_LE(std::abs(w2 - w1) / (0.5 * (h1 + h2)), a_joint) << what << " sample " << i << " joint " << j;
       }
@@ -103,7 +106,9 @@ TEST_F(OptimalTiming, BlendedCornersStayWithinTheirDeviation) {
       }
     }
     for (std::size_t i = 1; i < chords.size(); ++i)
-      for (int k = 1; k < 20; ++k) EXPECT_LE(distance_to_polyline(chords[i - 1] + (chords[i] - chords[i - 1]) * (k / 20.0), line), dev + 1e-9) << trial;
+      for (int k = 1; k < 20; ++k)
+        EXPECT_LE(distance_to_polyline(chords[i - 1] + (chords[i] - chords[i - 1]) * (k / 20.0), line), dev + 1e-9)
+            << trial;
     for (const Vec2& corner : line) {
       EXPECT_LE(distance_to_polyline(corner, path.p), dev + 1e-9) << "a corner cut too far, trial " << trial;
       EXPECT_LE(distance_to_polyline(corner, chords), dev + 1e-9) << "a chord cuts a corner too far, trial " << trial;
@@ -211,7 +216,10 @@ TEST_F(OptimalTiming, PenUpMovesTakeTheOrderingsMoveTimeAndStayClear) {
     std::size_t end0 = 0, start1 = 0;
     for (std::size_t i = 1; i < S.size(); ++i) {
       if (S[i - 1].phase == MotionPhase::Draw && S[i].phase != MotionPhase::Draw && end0 == 0) end0 = i - 1;
-      if (end0 && i > end0 + 1 && S[i].pen_down && !S[i - 1].pen_down) { start1 = i; break; }
+      if (end0 && i > end0 + 1 && S[i].pen_down && !S[i - 1].pen_down) {
+        start1 = i;
+        break;
+      }
     }
     ASSERT_GT(start1, end0);
     const Vec2 a = cell.robot_to_paper(S[end0].tool_mm), b = cell.robot_to_paper(S[start1].tool_mm);
@@ -223,14 +231,17 @@ TEST_F(OptimalTiming, PenUpMovesTakeTheOrderingsMoveTimeAndStayClear) {
     for (std::size_t i = end0 + 2; i <= start1; ++i) {
       const double h1 = S[i - 1].t - S[i - 2].t, h2 = S[i].t - S[i - 1].t;
       for (int j = 0; j < 3; ++j) {
-        const double w1 = (S[i - 1].joints_deg[j] - S[i - 2].joints_deg[j]) / h1, w2 = (S[i].joints_deg[j] - S[i - 1].joints_deg[j]) / h2;
+        const double w1 = (S[i - 1].joints_deg[j] - S[i - 2].joints_deg[j]) / h1,
+                     w2 = (S[i].joints_deg[j] - S[i - 1].joints_deg[j]) / h2;
         EXPECT_LE(std::abs(w2 - w1) / (0.5 * (h1 + h2)), profile.motion.joint_accel_deg_s2.value * (1 + 1e-9));
       }
     }
     for (std::size_t i = end0 + 1; i < start1; ++i) {
-      const bool moved_sideways = (cell.robot_to_paper(S[i].tool_mm) - a).norm() > 1e-9 && (cell.robot_to_paper(S[i].tool_mm) - b).norm() > 1e-9;
+      const bool moved_sideways = (cell.robot_to_paper(S[i].tool_mm) - a).norm() > 1e-9 &&
+                                  (cell.robot_to_paper(S[i].tool_mm) - b).norm() > 1e-9;
       if (moved_sideways) {
-        EXPECT_GE(S[i].tool_mm.z(), profile.paper.z_mm + profile.pen_clearance_mm - 1e-9) << "trial " << trial << " sample " << i;
+        EXPECT_GE(S[i].tool_mm.z(), profile.paper.z_mm + profile.pen_clearance_mm - 1e-9)
+            << "trial " << trial << " sample " << i;
       }
       EXPECT_FALSE(S[i].pen_down);
     }

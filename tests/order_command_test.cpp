@@ -20,9 +20,10 @@ std::string random_svg(uint32_t seed, int n) {
   std::uniform_real_distribution<double> u(0, 300);
   std::string body;
   for (int i = 0; i < n; ++i)
-    body += "<path d=\"M " + std::to_string(u(rng)) + " " + std::to_string(u(rng)) + " L " + std::to_string(u(rng)) + " " +
-            std::to_string(u(rng)) + "\"/>\n";
-  return "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"4in\" height=\"3in\" viewBox=\"0 0 300 225\">\n" + body + "</svg>\n";
+    body += "<path d=\"M " + std::to_string(u(rng)) + " " + std::to_string(u(rng)) + " L " + std::to_string(u(rng)) +
+            " " + std::to_string(u(rng)) + "\"/>\n";
+  return "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"4in\" height=\"3in\" viewBox=\"0 0 300 225\">\n" + body +
+         "</svg>\n";
 }
 
 class OrderCommand : public ::testing::Test {
@@ -38,7 +39,8 @@ class OrderCommand : public ::testing::Test {
 TEST_F(OrderCommand, ReordersKeepingUnitsAndPaths) {
   const std::string in = write("in.svg", random_svg(3, 150));
   const std::string out = (dir / "out.svg").string();
-  const auto base = testing::run_aisketch({"order", in, "-o", (dir / "file.svg").string(), "--order", "file", "--json", "-q"});
+  const auto base =
+      testing::run_aisketch({"order", in, "-o", (dir / "file.svg").string(), "--order", "file", "--json", "-q"});
   const auto r = testing::run_aisketch({"order", in, "-o", out, "--json", "-q"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out), jb = nlohmann::json::parse(base.out);
@@ -56,12 +58,14 @@ TEST_F(OrderCommand, ReordersKeepingUnitsAndPaths) {
 }
 
 TEST_F(OrderCommand, BadInputIsRefused) {
-  auto r = testing::run_aisketch({"order", write("nan.svg", "<svg xmlns=\"http://www.w3.org/2000/svg\"><path d=\"M 1 1 L nan 2\"/></svg>"), "-o",
-                                  (dir / "o.svg").string(), "-q"});
+  auto r = testing::run_aisketch(
+      {"order", write("nan.svg", "<svg xmlns=\"http://www.w3.org/2000/svg\"><path d=\"M 1 1 L nan 2\"/></svg>"), "-o",
+       (dir / "o.svg").string(), "-q"});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("not finite"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir / "o.svg"));
-  r = testing::run_aisketch({"order", write("ok.svg", random_svg(1, 3)), "-o", (dir / "o.svg").string(), "--order", "fastest", "-q"});
+  r = testing::run_aisketch(
+      {"order", write("ok.svg", random_svg(1, 3)), "-o", (dir / "o.svg").string(), "--order", "fastest", "-q"});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("--order must be 'file'"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("not 'fastest'"), std::string::npos) << r.err;

@@ -61,10 +61,12 @@ TEST(PenCatalog, MalformedCatalogsNameTheBadField) {
   };
   EXPECT_NE(with(R"({"pens": []})").find("pens: must be a non-empty array"), std::string::npos);
   EXPECT_NE(with(R"({"about": "no pens"})").find("pens: missing"), std::string::npos);
-  EXPECT_NE(with(R"({"pens": [{"name": "a", "width_mm": 1}, {"name": "b", "width_mm": 9}]})").find("pens[1].width_mm"), std::string::npos);
+  EXPECT_NE(with(R"({"pens": [{"name": "a", "width_mm": 1}, {"name": "b", "width_mm": 9}]})").find("pens[1].width_mm"),
+            std::string::npos);
   EXPECT_NE(with(R"({"pens": [{"width_mm": 1}]})").find("pens[0].name"), std::string::npos);
   EXPECT_NE(with(R"({"pens": [{"name": "Big Pen", "width_mm": 1}]})").find("pens[0].name"), std::string::npos);
-  EXPECT_NE(with(R"({"pens": [{"name": "a", "width_mm": 1}, {"name": "a", "width_mm": 2}]})").find("named twice"), std::string::npos);
+  EXPECT_NE(with(R"({"pens": [{"name": "a", "width_mm": 1}, {"name": "a", "width_mm": 2}]})").find("named twice"),
+            std::string::npos);
   EXPECT_NE(with("{ not json").find(path), std::string::npos);
   EXPECT_THROW(load_pen_catalog(path), ConfigError);
   // Every failure names the file.

@@ -16,7 +16,9 @@ class PenUpHeights : public testing::DefaultArm {
  protected:
   // A stroke ending at a, a hop at heights h1 (over a) and h2 (over b), and a stroke starting at b.
   std::vector<FirmwareMove> hop(const Vec2& a, const Vec2& b, double h1, double h2) const {
-    auto at = [&](const Vec2& p, double z) { return Vec3(std::round(p.x() * 100) / 100, std::round(p.y() * 100) / 100, std::round(z * 100) / 100); };
+    auto at = [&](const Vec2& p, double z) {
+      return Vec3(std::round(p.x() * 100) / 100, std::round(p.y() * 100) / 100, std::round(z * 100) / 100);
+    };
     return {{at(a - Vec2(3, 0), paper), true, 10, false},
             {at(a, paper), true, 10, false},
             {at(a, paper + h1), false, 100, false},
@@ -65,7 +67,8 @@ TEST_F(PenUpHeights, AHopThatBowsAtClearanceGoesAsHighAsItsG0Needs) {
 }
 
 TEST_F(PenUpHeights, AHopThatBowsTooMuchForAnyG0CrossesAtClearance) {
-  const Vec2 a(profile.paper.x_mm[0] + 10, profile.paper.y_mm[0] + 10), b(profile.paper.x_mm[1] - 10, profile.paper.y_mm[1] - 10);
+  const Vec2 a(profile.paper.x_mm[0] + 10, profile.paper.y_mm[0] + 10),
+      b(profile.paper.x_mm[1] - 10, profile.paper.y_mm[1] - 10);
   ASSERT_FALSE(rapid_is_safe(arm, profile, Vec3(a.x(), a.y(), clear + 4), Vec3(b.x(), b.y(), clear + 4)));
   std::vector<FirmwareMove> m = hop(a, b, 20, 20);
   EXPECT_EQ(place_pen_up_hops(m, arm, profile), 1);
@@ -110,8 +113,8 @@ TEST_F(PenUpHeights, ObstaclesAndOtherShapesAreLeftAlone) {
 // no higher than the highest height tried, and safe as a G0 unless it sits at clearance.
 TEST_F(PenUpHeights, RandomHopsCrossAtTheLowestSafeHeight) {
   std::mt19937 rng(19);
-  std::uniform_real_distribution<double> x(profile.paper.x_mm[0] + 5, profile.paper.x_mm[1] - 5), y(profile.paper.y_mm[0] + 5, profile.paper.y_mm[1] - 5),
-      h(1.0, 8.0), u(0, 1);
+  std::uniform_real_distribution<double> x(profile.paper.x_mm[0] + 5, profile.paper.x_mm[1] - 5),
+      y(profile.paper.y_mm[0] + 5, profile.paper.y_mm[1] - 5), h(1.0, 8.0), u(0, 1);
   const double highest = clear + kPenUpHeightSteps[std::size(kPenUpHeightSteps) - 1];
   int at_clearance = 0, higher = 0;
   for (int i = 0; i < 300; ++i) {

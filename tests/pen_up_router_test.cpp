@@ -32,8 +32,8 @@ Plan two_strokes(const RobotProfile& p) {
   Plan plan;
   plan.home_mm = Workcell(p).home_on_paper();
   plan.strokes.resize(2);
-  plan.strokes[0].points = {{5, 40}, {5, 35}};   // below the clamp
-  plan.strokes[1].points = {{40, 5}, {45, 5}};   // right of it: the straight move between them crosses it
+  plan.strokes[0].points = {{5, 40}, {5, 35}};  // below the clamp
+  plan.strokes[1].points = {{40, 5}, {45, 5}};  // right of it: the straight move between them crosses it
   plan.steps = {{0, false, 0}, {1, false, 0}};
   connect_pen_up_moves(plan);
   return plan;

@@ -42,7 +42,8 @@ std::string cmyk_jpeg(const cv::Mat& bgr) {
     for (int x = 0; x < bgr.cols; ++x) {
       const double r = px[x][2] / 255.0, g = px[x][1] / 255.0, b = px[x][0] / 255.0;
       const double k = 1 - std::max({r, g, b});
-      const double cc = k < 1 ? (1 - r - k) / (1 - k) : 0, m = k < 1 ? (1 - g - k) / (1 - k) : 0, y = k < 1 ? (1 - b - k) / (1 - k) : 0;
+      const double cc = k < 1 ? (1 - r - k) / (1 - k) : 0, m = k < 1 ? (1 - g - k) / (1 - k) : 0,
+                   y = k < 1 ? (1 - b - k) / (1 - k) : 0;
       // Adobe CMYK JPEGs store inverted values.
       row[std::size_t(4 * x)] = uchar(255 - std::lround(cc * 255));
       row[std::size_t(4 * x + 1)] = uchar(255 - std::lround(m * 255));
@@ -62,7 +63,7 @@ std::string cmyk_jpeg(const cv::Mat& bgr) {
 // Inserts an EXIF APP1 segment holding only an orientation tag right after the JPEG's SOI marker.
 std::string with_exif_orientation(const std::string& jpeg, int orientation) {
   std::string tiff = std::string("MM\0*", 4) + std::string("\0\0\0\x08", 4);  // big-endian, IFD at 8
-  tiff += std::string("\0\x01", 2);                                             // one entry
+  tiff += std::string("\0\x01", 2);                                           // one entry
   tiff += std::string("\x01\x12\0\x03\0\0\0\x01", 8) + char(0) + char(orientation) + std::string("\0\0", 2);
   tiff += std::string("\0\0\0\0", 4);  // no next IFD
   const std::string payload = std::string("Exif\0\0", 6) + tiff;
@@ -139,7 +140,8 @@ TEST_F(PhotoInput, ExifOrientationIsHonoured) {
   EXPECT_GT(up.at<cv::Vec3b>(10, 30)[2], 180);  // red now top-right
   EXPECT_LT(up.at<cv::Vec3b>(10, 5)[2], 215);
   for (int o = 1; o <= 8; ++o) {
-    const cv::Mat m = read_photo(write(std::string("o").append(std::to_string(o)).append(".jpg"), with_exif_orientation(jpeg, o)));
+    const cv::Mat m =
+        read_photo(write(std::string("o").append(std::to_string(o)).append(".jpg"), with_exif_orientation(jpeg, o)));
     EXPECT_EQ(m.size(), o >= 5 ? cv::Size(40, 80) : cv::Size(80, 40)) << o;
     EXPECT_EQ(m.size(), apply_exif_orientation(marked(80, 40), o).size()) << o;
   }
@@ -147,11 +149,16 @@ TEST_F(PhotoInput, ExifOrientationIsHonoured) {
 
 TEST_F(PhotoInput, BadPicturesAreRefusedWithAReason) {
   const std::string jpg = encode(marked(64, 64), ".jpg");
-  EXPECT_NE(error_of(write("one.png", encode(cv::Mat(1, 1, CV_8UC3, cv::Scalar(1, 2, 3)), ".png"))).find("at least 16 px"), std::string::npos);
-  EXPECT_NE(error_of(write("strip.png", encode(cv::Mat(200, 30000, CV_8UC3, cv::Scalar(50, 60, 70)), ".png"))).find("aspect ratio"), std::string::npos);
+  EXPECT_NE(
+      error_of(write("one.png", encode(cv::Mat(1, 1, CV_8UC3, cv::Scalar(1, 2, 3)), ".png"))).find("at least 16 px"),
+      std::string::npos);
+  EXPECT_NE(error_of(write("strip.png", encode(cv::Mat(200, 30000, CV_8UC3, cv::Scalar(50, 60, 70)), ".png")))
+                .find("aspect ratio"),
+            std::string::npos);
   EXPECT_NE(error_of(write("anim.gif", animated_gif())).find("GIF"), std::string::npos);
   EXPECT_NE(error_of(write("cut.jpg", jpg.substr(0, jpg.size() / 2))).find("truncated"), std::string::npos);
-  EXPECT_NE(error_of(write("text.jpg", "this is a text file, not a photo\n")).find("not a PNG, JPEG"), std::string::npos);
+  EXPECT_NE(error_of(write("text.jpg", "this is a text file, not a photo\n")).find("not a PNG, JPEG"),
+            std::string::npos);
   EXPECT_NE(error_of(write("empty.jpg", "")).find("empty"), std::string::npos);
   EXPECT_NE(error_of((dir / "missing.jpg").string()).find("cannot read"), std::string::npos);
   // Found by fuzzing: a BMP width of INT32_MIN, whose magnitude overflowed an int.

@@ -39,16 +39,19 @@ TEST(PhotoPadding, FramesOfRandomWidthsAreFoundAndFilled) {
     const cv::Mat mask = photo_padding(photo);
     const int frame = size.area() - (size.width - l - r) * (size.height - t - b);
     EXPECT_GE(cv::countNonZero(mask), frame) << trial;
-    EXPECT_LE(cv::countNonZero(mask), frame + 2 * 2 * (size.width + size.height) + 16) << trial << ": only a 2 px ring beyond the frame";
+    EXPECT_LE(cv::countNonZero(mask), frame + 2 * 2 * (size.width + size.height) + 16)
+        << trial << ": only a 2 px ring beyond the frame";
     int filled = 0;
     const cv::Mat out = fill_photo_padding(photo, {}, &filled);
     EXPECT_EQ(filled, cv::countNonZero(mask));
     cv::Mat flat;
-    cv::inRange(out, white ? cv::Scalar::all(231) : cv::Scalar::all(0), white ? cv::Scalar::all(255) : cv::Scalar::all(24), flat);
+    cv::inRange(out, white ? cv::Scalar::all(231) : cv::Scalar::all(0),
+                white ? cv::Scalar::all(255) : cv::Scalar::all(24), flat);
     EXPECT_EQ(cv::countNonZero(flat), 0) << trial << ": no padding colour is left";
     // Content pixels are untouched.
     for (int y = t + 2; y < size.height - b - 2; y += 7)
-      for (int x = l + 2; x < size.width - r - 2; x += 7) EXPECT_EQ(out.at<cv::Vec3b>(y, x), photo.at<cv::Vec3b>(y, x)) << trial;
+      for (int x = l + 2; x < size.width - r - 2; x += 7)
+        EXPECT_EQ(out.at<cv::Vec3b>(y, x), photo.at<cv::Vec3b>(y, x)) << trial;
   }
 }
 
@@ -76,7 +79,8 @@ TEST(PhotoPadding, BackdropsAroundAPersonAndPlainPhotosAreNotPadding) {
     EXPECT_EQ(cv::countNonZero(photo_padding(photo)), 0) << trial;
     EXPECT_EQ(cv::countNonZero(photo_padding(content(photo.size(), rng))), 0) << trial;
     // A small figure low in the picture: most rows are backdrop from edge to edge.
-    cv::Mat small(520, 400, CV_8UC3, white ? cv::Scalar::all(252) : cv::Scalar::all(3)), m2 = cv::Mat::zeros(small.size(), CV_8UC1);
+    cv::Mat small(520, 400, CV_8UC3, white ? cv::Scalar::all(252) : cv::Scalar::all(3)),
+        m2 = cv::Mat::zeros(small.size(), CV_8UC1);
     cv::ellipse(m2, {200, 470}, {60, 50}, 0, 0, 360, 255, cv::FILLED);
     cv::ellipse(m2, {200, 540}, {120, 60}, 0, 0, 360, 255, cv::FILLED);
     content(small.size(), rng).copyTo(small, m2);

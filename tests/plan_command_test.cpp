@@ -65,7 +65,8 @@ TEST_F(PlanCommand, WritesAgreeingOutputsWhoseTrajectoryIsTheArmsMotion) {
   const fs::path out = dir / "out";
   const auto r = run_aisketch({"plan", sketch, "-o", out.string()});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_EQ(files_in(out), (std::vector<std::string>{"drawing.gcode", "plan.svg", "planned_trajectory.json", "preview.png", "report.json", "trajectory.json"}));
+  EXPECT_EQ(files_in(out), (std::vector<std::string>{"drawing.gcode", "plan.svg", "planned_trajectory.json",
+                                                     "preview.png", "report.json", "trajectory.json"}));
   const auto report = nlohmann::json::parse(testing::slurp(out / "report.json"));
   const auto traj = nlohmann::json::parse(testing::slurp(out / "trajectory.json"));
   const auto planned = nlohmann::json::parse(testing::slurp(out / "planned_trajectory.json"));
@@ -75,7 +76,9 @@ TEST_F(PlanCommand, WritesAgreeingOutputsWhoseTrajectoryIsTheArmsMotion) {
   const auto& t = report["time_s"];
   EXPECT_EQ(t["on_arm_clock"], "firmware");
   EXPECT_EQ(report["trajectory_clock"], "firmware");
-  EXPECT_NEAR(t["planned"].get<double>(), t["planned_drawing"].get<double>() + t["planned_travel"].get<double>() + t["planned_lifts"].get<double>(), 1e-6);
+  EXPECT_NEAR(t["planned"].get<double>(),
+              t["planned_drawing"].get<double>() + t["planned_travel"].get<double>() + t["planned_lifts"].get<double>(),
+              1e-6);
   // trajectory.json is the arm's motion and ends when the arm ends; the planner's own trajectory is
   // planned_trajectory.json, and its time is time_s.planned.
   EXPECT_NEAR(traj["samples"].back()[0].get<double>(), t["on_arm"].get<double>(), 0.01 * t["on_arm"].get<double>());
@@ -96,7 +99,8 @@ TEST_F(PlanCommand, WritesAgreeingOutputsWhoseTrajectoryIsTheArmsMotion) {
   const auto& lb = report["firmware_estimate"]["lower_bound"];
   EXPECT_NEAR(lb["pen_down_s"].get<double>() + lb["pen_up_s"].get<double>(), floor, 1e-9);
   EXPECT_NEAR(lb["ratio"].get<double>(), on_arm / floor, 1e-9);
-  for (const std::string stage : {"read", "extract", "order", "time", "check", "write"}) EXPECT_TRUE(report["runtime_ms"].contains(stage)) << stage;
+  for (const std::string stage : {"read", "extract", "order", "time", "check", "write"})
+    EXPECT_TRUE(report["runtime_ms"].contains(stage)) << stage;
   // plan.svg: one path per stroke; the preview is a real image of the paper.
   const std::string svg = testing::slurp(out / "plan.svg");
   std::size_t paths = 0;
@@ -129,7 +133,8 @@ TEST_F(PlanCommand, TrajectoryDetailBoundsTheTrajectoryFile) {
   for (const auto& row : some["samples"]) all_waypoints = all_waypoints && row[9].get<int>() == 1;
   EXPECT_TRUE(all_waypoints);
   EXPECT_NEAR(some["duration_s"].get<double>(), report["time_s"]["on_arm"].get<double>(), 1e-3);
-  EXPECT_NEAR(some["samples"].back()[0].get<double>(), report["time_s"]["on_arm"].get<double>(), 1e-3) << "the last point is the end";
+  EXPECT_NEAR(some["samples"].back()[0].get<double>(), report["time_s"]["on_arm"].get<double>(), 1e-3)
+      << "the last point is the end";
   EXPECT_TRUE(fs::exists(sparse / "drawing.gcode"));
 
   const auto none = run_aisketch({"plan", sketch, "-o", full.string(), "--trajectory", "none", "--json", "-q"});
@@ -152,7 +157,8 @@ TEST_F(PlanCommand, ATimeBudgetDropsTheLeastImportantStrokesUntilTheDrawingFits)
   const double arm_s = f["time_s"]["on_arm"].get<double>();
   for (const double share : {2.0, 0.6, 0.3}) {
     const double budget = share * arm_s;
-    const auto r = run_aisketch({"plan", sketch, "-o", (dir / "budget").string(), "--time-budget", std::to_string(budget), "--json", "-q"});
+    const auto r = run_aisketch(
+        {"plan", sketch, "-o", (dir / "budget").string(), "--time-budget", std::to_string(budget), "--json", "-q"});
     ASSERT_EQ(r.exit_code, 0) << share << ": " << r.err;
     const auto j = nlohmann::json::parse(r.out);
     const auto& b = j["time_budget"];
@@ -161,8 +167,10 @@ TEST_F(PlanCommand, ATimeBudgetDropsTheLeastImportantStrokesUntilTheDrawingFits)
     EXPECT_NEAR(b["on_arm_s"].get<double>(), j["time_s"]["on_arm"].get<double>(), 1e-6)
         << "the budget holds for the time on the arm the report gives";
     EXPECT_EQ(b["strokes_kept"].get<int>(), j["strokes"].get<int>());
-    if (share >= 1) EXPECT_EQ(b["strokes_dropped"].get<int>(), 0) << b;
-    else EXPECT_GT(b["strokes_dropped"].get<int>(), 0) << b;
+    if (share >= 1)
+      EXPECT_EQ(b["strokes_dropped"].get<int>(), 0) << b;
+    else
+      EXPECT_GT(b["strokes_dropped"].get<int>(), 0) << b;
     EXPECT_EQ(b["essential"].get<int>(), 0) << "a plain sketch has no facial features";
   }
   // A budget that leaves nothing to draw is refused (limits: exit 3) and names what the best stroke takes.
@@ -178,7 +186,8 @@ TEST_F(PlanCommand, ATimeBudgetDropsTheLeastImportantStrokesUntilTheDrawingFits)
 // "[k/N] stage" lines on stderr: numbered 1, 2, ... and ending at N, with and without a time budget.
 TEST_F(PlanCommand, StagesAreCountedToTheirTotal) {
   const std::string sketch = write_image("portrait.png", testing::synthetic_portrait());
-  for (const std::vector<std::string>& extra : {std::vector<std::string>{}, std::vector<std::string>{"--time-budget", "600"}}) {
+  for (const std::vector<std::string>& extra :
+       {std::vector<std::string>{}, std::vector<std::string>{"--time-budget", "600"}}) {
     std::vector<std::string> args = {"plan", sketch, "-o", (dir / "staged").string()};
     args.insert(args.end(), extra.begin(), extra.end());
     const auto r = run_aisketch(args);
@@ -199,8 +208,10 @@ TEST_F(PlanCommand, StagesAreCountedToTheirTotal) {
 
 TEST_F(PlanCommand, PenWidthOverridesTheProfilesPen) {
   const std::string sketch = write_image("portrait.png", testing::synthetic_portrait());
-  const auto standard = run_aisketch({"plan", sketch, "-o", (dir / "std").string(), "--json", "-q", "--trajectory", "none"});
-  const auto fine = run_aisketch({"plan", sketch, "-o", (dir / "fine").string(), "--json", "-q", "--trajectory", "none", "--pen-width", "0.5"});
+  const auto standard =
+      run_aisketch({"plan", sketch, "-o", (dir / "std").string(), "--json", "-q", "--trajectory", "none"});
+  const auto fine = run_aisketch(
+      {"plan", sketch, "-o", (dir / "fine").string(), "--json", "-q", "--trajectory", "none", "--pen-width", "0.5"});
   ASSERT_EQ(standard.exit_code, 0) << standard.err;
   ASSERT_EQ(fine.exit_code, 0) << fine.err;
   const auto a = nlohmann::json::parse(standard.out), b = nlohmann::json::parse(fine.out);
@@ -218,8 +229,10 @@ TEST_F(PlanCommand, PenWidthOverridesTheProfilesPen) {
 // pens at once are refused with exit code 2 and one line naming the flag.
 TEST_F(PlanCommand, NamedPensPlanAtTheirWidth) {
   const std::string sketch = write_image("portrait.png", testing::synthetic_portrait());
-  const auto named = run_aisketch({"plan", sketch, "-o", (dir / "brush").string(), "--json", "-q", "--trajectory", "none", "--pen", "brush"});
-  const auto width = run_aisketch({"plan", sketch, "-o", (dir / "two").string(), "--json", "-q", "--trajectory", "none", "--pen-width", "2"});
+  const auto named = run_aisketch(
+      {"plan", sketch, "-o", (dir / "brush").string(), "--json", "-q", "--trajectory", "none", "--pen", "brush"});
+  const auto width = run_aisketch(
+      {"plan", sketch, "-o", (dir / "two").string(), "--json", "-q", "--trajectory", "none", "--pen-width", "2"});
   ASSERT_EQ(named.exit_code, 0) << named.err;
   ASSERT_EQ(width.exit_code, 0) << width.err;
   const auto a = nlohmann::json::parse(named.out), b = nlohmann::json::parse(width.out);
@@ -229,7 +242,8 @@ TEST_F(PlanCommand, NamedPensPlanAtTheirWidth) {
   const auto unknown = run_aisketch({"plan", sketch, "-o", (dir / "bad").string(), "-q", "--pen", "crayon"});
   EXPECT_EQ(unknown.exit_code, 2) << unknown.err;
   EXPECT_NE(unknown.err.find("--pen: unknown pen 'crayon'"), std::string::npos) << unknown.err;
-  const auto both = run_aisketch({"plan", sketch, "-o", (dir / "bad").string(), "-q", "--pen", "brush", "--pen-width", "1"});
+  const auto both =
+      run_aisketch({"plan", sketch, "-o", (dir / "bad").string(), "-q", "--pen", "brush", "--pen-width", "1"});
   EXPECT_EQ(both.exit_code, 2) << both.err;
   EXPECT_NE(both.err.find("two pens"), std::string::npos) << both.err;
   EXPECT_FALSE(fs::exists(dir / "bad" / "drawing.gcode"));
@@ -244,7 +258,8 @@ TEST_F(PlanCommand, CleanupMergesDoubledLinesAndBridgesBrokenOnesAndSaysSo) {
   cv::line(sketch, {202, 251}, {340, 251}, 0, 2);
   const std::string path = write_image("doubled.png", sketch);
   auto plan = [&](const std::string& mode) {
-    const auto r = run_aisketch({"plan", path, "-o", (dir / mode).string(), "--json", "-q", "--trajectory", "none", "--cleanup", mode});
+    const auto r = run_aisketch(
+        {"plan", path, "-o", (dir / mode).string(), "--json", "-q", "--trajectory", "none", "--cleanup", mode});
     EXPECT_EQ(r.exit_code, 0) << r.err;
     return nlohmann::json::parse(r.out);
   };
@@ -268,7 +283,9 @@ TEST_F(PlanCommand, CleanupMergesDoubledLinesAndBridgesBrokenOnesAndSaysSo) {
   EXPECT_EQ(automatic["strokes"], 3);
   const auto r = run_aisketch({"plan", path, "-o", (dir / "bad").string(), "-q", "--cleanup", "tidy"});
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("--cleanup must be 'none', 'merge', 'bridge', 'fit', 'bridge+fit', 'all' or 'auto', not 'tidy'"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--cleanup must be 'none', 'merge', 'bridge', 'fit', 'bridge+fit', 'all' or 'auto', not 'tidy'"),
+            std::string::npos)
+      << r.err;
 }
 
 TEST_F(PlanCommand, JsonFlagPrintsTheReport) {
@@ -300,9 +317,12 @@ TEST_F(PlanCommand, BadInputsAreRefusedAndNothingIsWritten) {
   expect_refused(write("notes.png", "just some text\n"), "not a PNG");
   expect_refused(write_image("huge.png", cv::Mat(7500, 7000, CV_8UC1, cv::Scalar(255))), "megapixels");
   expect_refused(write_image("black.png", cv::Mat(100, 100, CV_8UC1, cv::Scalar(0))), "all ink");
-  expect_refused(write("nan.svg", "<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 10 10\"><path d=\"M 0 0 L nan 3\"/></svg>"),
-                 "not finite");
-  expect_refused(write("huge.svg", "<svg xmlns=\"http://www.w3.org/2000/svg\"><path d=\"M 0 0 L 1e12 3\"/></svg>"), "beyond");
+  expect_refused(
+      write("nan.svg",
+            "<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 10 10\"><path d=\"M 0 0 L nan 3\"/></svg>"),
+      "not finite");
+  expect_refused(write("huge.svg", "<svg xmlns=\"http://www.w3.org/2000/svg\"><path d=\"M 0 0 L 1e12 3\"/></svg>"),
+                 "beyond");
   expect_refused(write("broken.svg", "<svg><path d=\"M 0 0\""), "XML");
   expect_refused(write("html.svg", "<html></html>"), "<svg>");
 }
@@ -356,17 +376,22 @@ std::vector<std::vector<Vec2>> canonical(std::vector<Stroke> strokes) {
   for (auto& s : strokes) {
     auto p = s.points;
     if (s.closed) {
-      auto it = std::min_element(p.begin(), p.end(), [](const Vec2& a, const Vec2& b) { return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()); });
+      auto it = std::min_element(p.begin(), p.end(), [](const Vec2& a, const Vec2& b) {
+        return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
+      });
       std::rotate(p.begin(), it, p.end());
-      if (p.size() > 2 && (p[1].x() > p.back().x() || (p[1].x() == p.back().x() && p[1].y() > p.back().y()))) std::reverse(p.begin() + 1, p.end());
-    } else if (p.size() > 1 && (p.back().x() < p.front().x() || (p.back().x() == p.front().x() && p.back().y() < p.front().y()))) {
+      if (p.size() > 2 && (p[1].x() > p.back().x() || (p[1].x() == p.back().x() && p[1].y() > p.back().y())))
+        std::reverse(p.begin() + 1, p.end());
+    } else if (p.size() > 1 &&
+               (p.back().x() < p.front().x() || (p.back().x() == p.front().x() && p.back().y() < p.front().y()))) {
       std::reverse(p.begin(), p.end());
     }
     out.push_back(p);
   }
   std::sort(out.begin(), out.end(), [](const auto& a, const auto& b) {
-    return std::lexicographical_compare(a.begin(), a.end(), b.begin(), b.end(),
-                                        [](const Vec2& x, const Vec2& y) { return x.x() < y.x() || (x.x() == y.x() && x.y() < y.y()); });
+    return std::lexicographical_compare(a.begin(), a.end(), b.begin(), b.end(), [](const Vec2& x, const Vec2& y) {
+      return x.x() < y.x() || (x.x() == y.x() && x.y() < y.y());
+    });
   });
   return out;
 }
@@ -434,8 +459,10 @@ TEST(StrokesCommand, WritesStrokesAndAFidelityOverlay) {
   // The paper extractor draws one stroke per branch of the thinned graph, so never fewer strokes
   // than the trail cover of the same graph (both as extracted: the clean-up's bridges join either's
   // pieces); the default also fills the thick ink they both miss.
-  const auto paper = testing::run_aisketch({"strokes", sketch, "-o", (dir / "paper").string(), "--json", "--extractor", "paper", "--brush", "0.6", "--cleanup", "none"});
-  const auto thinning = testing::run_aisketch({"strokes", sketch, "-o", (dir / "thinning").string(), "--json", "--extractor", "thinning", "--brush", "0.6", "--cleanup", "none"});
+  const auto paper = testing::run_aisketch({"strokes", sketch, "-o", (dir / "paper").string(), "--json", "--extractor",
+                                            "paper", "--brush", "0.6", "--cleanup", "none"});
+  const auto thinning = testing::run_aisketch({"strokes", sketch, "-o", (dir / "thinning").string(), "--json",
+                                               "--extractor", "thinning", "--brush", "0.6", "--cleanup", "none"});
   ASSERT_EQ(paper.exit_code, 0) << paper.err;
   ASSERT_EQ(thinning.exit_code, 0) << thinning.err;
   const auto p = nlohmann::json::parse(paper.out), t = nlohmann::json::parse(thinning.out);

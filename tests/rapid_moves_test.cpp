@@ -24,7 +24,8 @@ Walk walk(const UarmKinematics& arm, const RobotProfile& profile, const Vec3& a,
     const Vec3 p = *rapid_point(arm, a, b, k / 2000.0);
     w.lowest = std::min(w.lowest, p.z());
     if (p.z() < clear - kRapidPaperTolMm) {
-      w.sideways_low = std::max(w.sideways_low, std::min(std::hypot(p.x() - a.x(), p.y() - a.y()), std::hypot(p.x() - b.x(), p.y() - b.y())));
+      w.sideways_low = std::max(
+          w.sideways_low, std::min(std::hypot(p.x() - a.x(), p.y() - a.y()), std::hypot(p.x() - b.x(), p.y() - b.y())));
     }
   }
   return w;
@@ -32,7 +33,8 @@ Walk walk(const UarmKinematics& arm, const RobotProfile& profile, const Vec3& a,
 
 class RapidMoves : public testing::DefaultArm {
  protected:
-  Vec3 centre{(profile.paper.x_mm[0] + profile.paper.x_mm[1]) / 2, (profile.paper.y_mm[0] + profile.paper.y_mm[1]) / 2, profile.paper.z_mm};
+  Vec3 centre{(profile.paper.x_mm[0] + profile.paper.x_mm[1]) / 2, (profile.paper.y_mm[0] + profile.paper.y_mm[1]) / 2,
+              profile.paper.z_mm};
 };
 
 TEST_F(RapidMoves, TheEndsOfTheJointLineAreTheMovesEnds) {
@@ -50,7 +52,8 @@ TEST_F(RapidMoves, LiftsAndDropsAreSafe) {
 
 TEST_F(RapidMoves, ALongHopAtClearanceHeightBowsBelowItAndIsRefused) {
   // Across the paper at exactly clearance height: the joints' line bows off the straight one.
-  const Vec3 a(profile.paper.x_mm[0] + 10, profile.paper.y_mm[0] + 10, clear), b(profile.paper.x_mm[1] - 10, profile.paper.y_mm[1] - 10, clear);
+  const Vec3 a(profile.paper.x_mm[0] + 10, profile.paper.y_mm[0] + 10, clear),
+      b(profile.paper.x_mm[1] - 10, profile.paper.y_mm[1] - 10, clear);
   const Walk w = walk(arm, profile, a, b);
   ASSERT_LT(w.lowest, clear - 0.1) << "this hop bows downwards";
   EXPECT_FALSE(rapid_is_safe(arm, profile, a, b));
@@ -75,7 +78,8 @@ TEST_F(RapidMoves, ObstaclesOrUnreachableEndsMeanAG1) {
 // than the sampling can hide is refused.
 TEST_F(RapidMoves, RandomMovesAgreeWithADenseWalk) {
   std::mt19937 rng(18);
-  std::uniform_real_distribution<double> x(profile.paper.x_mm[0], profile.paper.x_mm[1]), y(profile.paper.y_mm[0], profile.paper.y_mm[1]), h(0.0, 6.0);
+  std::uniform_real_distribution<double> x(profile.paper.x_mm[0], profile.paper.x_mm[1]),
+      y(profile.paper.y_mm[0], profile.paper.y_mm[1]), h(0.0, 6.0);
   int safe = 0, refused = 0;
   for (int i = 0; i < 600; ++i) {
     Vec3 a(x(rng), y(rng), paper), b(x(rng), y(rng), paper);

@@ -49,7 +49,8 @@ TEST_F(RasterInput, GrayRgbAlphaAndSixteenBitAllReadAsGray) {
   cv::cvtColor(gray, rgba, cv::COLOR_GRAY2BGRA);
   rgba.at<cv::Vec4b>(0, 0) = cv::Vec4b(0, 0, 0, 0);  // transparent black is blank paper
   gray.convertTo(deep, CV_16U, 257.0);
-  for (const auto& [name, img] : std::vector<std::pair<std::string, cv::Mat>>{{"g.png", gray}, {"c.png", rgb}, {"a.png", rgba}, {"d.png", deep}}) {
+  for (const auto& [name, img] : std::vector<std::pair<std::string, cv::Mat>>{
+           {"g.png", gray}, {"c.png", rgb}, {"a.png", rgba}, {"d.png", deep}}) {
     const cv::Mat out = read_gray_image(write(name, encode(img, ".png")));
     ASSERT_EQ(out.type(), CV_8UC1) << name;
     EXPECT_EQ(out.at<uchar>(0, 0), 255) << name;

@@ -20,8 +20,9 @@ TEST(RequestBodies, TheTimeBudgetFieldIsFullDetailOrSecondsInTheDocumentedRange)
   EXPECT_EQ(time_budget_from_field("60.5"), 60.5);
   EXPECT_EQ(time_budget_from_field("5"), kMinTimeBudgetS);
   EXPECT_EQ(time_budget_from_field("3600"), kMaxTimeBudgetS);
-  for (const std::string& bad : std::vector<std::string>{"", "Full", "abc", "4.9", "-5", "3600.1", "1e9", "nan", "inf", "-inf", "45s", " 45", "45 ", "0x2d",
-                                "99999999999999999", std::string("45\0", 3)}) {
+  for (const std::string& bad :
+       std::vector<std::string>{"", "Full", "abc", "4.9", "-5", "3600.1", "1e9", "nan", "inf", "-inf", "45s", " 45",
+                                "45 ", "0x2d", "99999999999999999", std::string("45\0", 3)}) {
     try {
       (void)time_budget_from_field(bad);
       ADD_FAILURE() << "'" << bad << "' was accepted";
@@ -34,7 +35,8 @@ TEST(RequestBodies, TheTimeBudgetFieldIsFullDetailOrSecondsInTheDocumentedRange)
   const std::string alphabet = "0123456789.-+eEx full";
   for (int trial = 0; trial < 5000; ++trial) {
     std::string text;
-    for (int k = std::uniform_int_distribution<int>(0, 8)(rng); k > 0; --k) text += alphabet[std::uniform_int_distribution<std::size_t>(0, alphabet.size() - 1)(rng)];
+    for (int k = std::uniform_int_distribution<int>(0, 8)(rng); k > 0; --k)
+      text += alphabet[std::uniform_int_distribution<std::size_t>(0, alphabet.size() - 1)(rng)];
     try {
       const double b = time_budget_from_field(text);
       EXPECT_TRUE(b == 0 || (b >= kMinTimeBudgetS && b <= kMaxTimeBudgetS)) << "'" << text << "' gave " << b;

@@ -41,7 +41,8 @@ TEST_P(RobotModels, LoadsAndForwardOfInverseIsIdentity) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Profiles, RobotModels, ::testing::Values("uarm_swift_pro_v4", "uarm_swift_pro_v3", "uarm_metal"));
+INSTANTIATE_TEST_SUITE_P(Profiles, RobotModels,
+                         ::testing::Values("uarm_swift_pro_v4", "uarm_swift_pro_v3", "uarm_metal"));
 
 TEST(RobotModels, EachModelHasItsOwnConstants) {
   const RobotProfile v3 = load_robot_profile(profile_path("uarm_swift_pro_v3"));
@@ -79,10 +80,15 @@ TEST(RobotModels, BadWorkcellsAreNamed) {
   side["paper"]["y_mm"] = {-80.0, 330.0};
   EXPECT_NE(workcell_error(side).find("paper corner"), std::string::npos) << workcell_error(side);
   nlohmann::json pot = base;
-  pot["obstacles"] = {{{"name", "ink pot"}, {"shape", "cylinder"}, {"centre_mm", {200.0, 0.0}}, {"radius_mm", 20.0}, {"z_mm", {0.0, 40.0}}}};
+  pot["obstacles"] = {{{"name", "ink pot"},
+                       {"shape", "cylinder"},
+                       {"centre_mm", {200.0, 0.0}},
+                       {"radius_mm", 20.0},
+                       {"z_mm", {0.0, 40.0}}}};
   EXPECT_NE(workcell_error(pot).find("obstacle 'ink pot' covers the paper"), std::string::npos) << workcell_error(pot);
   nlohmann::json clamp = base;
-  clamp["obstacles"] = {{{"name", "clamp"}, {"shape", "box"}, {"min_mm", {270.0, 60.0, 0.0}}, {"max_mm", {300.0, 90.0, 10.0}}}};
+  clamp["obstacles"] = {
+      {{"name", "clamp"}, {"shape", "box"}, {"min_mm", {270.0, 60.0, 0.0}}, {"max_mm", {300.0, 90.0, 10.0}}}};
   EXPECT_EQ(workcell_error(clamp), "") << "a clamp at the paper's corner is allowed";
   nlohmann::json beside = pot;
   beside["obstacles"][0]["centre_mm"] = {200.0, 120.0};

@@ -48,7 +48,8 @@ TEST(RobotProfile, FirmwareSettingsPastTheDocumentedRangeNeedACalibration) {
     EXPECT_NE(err.find("documented"), std::string::npos) << err;
     j["firmware_settings"][key]["source"] = "calibration";
     EXPECT_EQ(error_of(j), "") << key;
-    EXPECT_DOUBLE_EQ(robot_profile_from_json(j).firmware_settings.g0_accel.value, std::string(key) == "g0_accel" ? 6.0 : 5.0);
+    EXPECT_DOUBLE_EQ(robot_profile_from_json(j).firmware_settings.g0_accel.value,
+                     std::string(key) == "g0_accel" ? 6.0 : 5.0);
   }
   nlohmann::json j = default_json();
   j["firmware_settings"]["g0_accel"]["source"] = "a forum post";
@@ -93,7 +94,11 @@ TEST(RobotProfile, EveryMissingLeafIsNamed) {
 }
 
 TEST(RobotProfile, WrongTypesAndRangesAreNamed) {
-  struct Case { std::string pointer; nlohmann::json value; std::string field; };
+  struct Case {
+    std::string pointer;
+    nlohmann::json value;
+    std::string field;
+  };
   const std::vector<Case> cases = {
       {"/geometry/lower_arm_mm", "long", "geometry.lower_arm_mm"},
       {"/geometry/upper_arm_mm", -5.0, "geometry.upper_arm_mm"},

@@ -60,9 +60,9 @@ TEST(Safetensors, CorruptFilesAreErrors) {
     return nlohmann::json{{"t", {{"dtype", dtype}, {"shape", shape}, {"data_offsets", offsets}}}};
   };
   EXPECT_THROW(parse_safetensors("abc"), std::runtime_error);
-  EXPECT_THROW(parse_safetensors(make_file(header({0, 20}), data)), std::runtime_error);     // past the end
-  EXPECT_THROW(parse_safetensors(make_file(header({0, 12}), data)), std::runtime_error);     // size mismatch
-  EXPECT_THROW(parse_safetensors(make_file(header({8, 4}), data)), std::runtime_error);      // reversed
+  EXPECT_THROW(parse_safetensors(make_file(header({0, 20}), data)), std::runtime_error);  // past the end
+  EXPECT_THROW(parse_safetensors(make_file(header({0, 12}), data)), std::runtime_error);  // size mismatch
+  EXPECT_THROW(parse_safetensors(make_file(header({8, 4}), data)), std::runtime_error);   // reversed
   EXPECT_THROW(parse_safetensors(make_file(header({0, 16}, "I64"), data)), std::runtime_error);
   EXPECT_THROW(parse_safetensors(make_file(header({0, 16}, "F32", {-4}), data)), std::runtime_error);
   std::string bad = make_file(header({0, 16}), data);

@@ -47,7 +47,8 @@ TEST_F(SendCommand, EveryKindOfBadFileHasItsExitCodeAndOneLine) {
       {"long.gcode", "#1 G1 X200.000000000 Y0.0000000000 Z60.0000000000 F50.0000000000\n", 2, "command slot"},
       {"reach.gcode", "#1 " + reachable + "#2 G1 X450 Y0 Z0 F50\n", 3, "E22"},
       // Long moves at a tiny F: the firmware model would cut each into a million pieces.
-      {"crawl.gcode", "#1 " + reachable + "#2 G1 X250 Y50 Z60 F0.001\n#3 G1 X200 Y0 Z60\n#4 G1 X250 Y50 Z60\n", 3, "planner pieces"},
+      {"crawl.gcode", "#1 " + reachable + "#2 G1 X250 Y50 Z60 F0.001\n#3 G1 X200 Y0 Z60\n#4 G1 X250 Y50 Z60\n", 3,
+       "planner pieces"},
   };
   for (const auto& [name, text, code, reason] : cases) {
     const std::string file = name == "missing" ? (dir / "nothing-here.gcode").string() : write(name, text);
@@ -63,7 +64,8 @@ TEST_F(SendCommand, EveryKindOfBadFileHasItsExitCodeAndOneLine) {
 TEST_F(SendCommand, RepeatedBackwardAndMissingLineNumbersStreamExactly) {
   // Two drawings joined by hand: both start at #1; a line with no number; one going backwards.
   const std::string first = "#1 G0 X200 Y0 Z60 F3000\n#2 G1 X200 Y10 Z60 F50\n#3 G1 X210 Y10 Z60 F50\n";
-  const std::string second = "#1 G1 X200 Y0 Z60 F50\nG1 X205 Y5 Z60 F50\n#7 G1 X200 Y0 Z60 F50\n#4 G1 X201 Y0 Z60 F50\n";
+  const std::string second =
+      "#1 G1 X200 Y0 Z60 F50\nG1 X205 Y5 Z60 F50\n#7 G1 X200 Y0 Z60 F50\n#4 G1 X201 Y0 Z60 F50\n";
   const auto r = send(write("joined.gcode", first + second));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);

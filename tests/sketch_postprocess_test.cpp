@@ -13,7 +13,8 @@ FaceLandmarks open_eyes() {
   FaceLandmarks lm;
   for (int first : {36, 42}) {
     const double cx = first == 36 ? 100 : 200, cy = 100;
-    const std::array<cv::Point2d, 6> eye = {cv::Point2d(cx - 20, cy), {cx - 8, cy - 8}, {cx + 8, cy - 8}, {cx + 20, cy}, {cx + 8, cy + 8}, {cx - 8, cy + 8}};
+    const std::array<cv::Point2d, 6> eye = {cv::Point2d(cx - 20, cy), {cx - 8, cy - 8}, {cx + 8, cy - 8}, {cx + 20, cy},
+                                            {cx + 8, cy + 8},         {cx - 8, cy + 8}};
     for (int k = 0; k < 6; ++k) lm.points[std::size_t(first + k)] = eye[std::size_t(k)];
   }
   return lm;
@@ -42,7 +43,7 @@ TEST(SketchPostprocess, FilledEyesAreRedrawnAsLidsAndAPupil) {
   const FaceLandmarks lm = open_eyes();
   cv::Mat sketch(200, 300, CV_8UC1, cv::Scalar(255));
   cv::ellipse(sketch, {100, 100}, {22, 10}, 0, 0, 360, cv::Scalar(0), -1);  // first eye: a blob
-  cv::ellipse(sketch, {200, 100}, {20, 8}, 0, 0, 360, cv::Scalar(0), 2);     // second eye: an outline
+  cv::ellipse(sketch, {200, 100}, {20, 8}, 0, 0, 360, cv::Scalar(0), 2);    // second eye: an outline
   const cv::Mat before = sketch.clone();
   EXPECT_EQ(open_filled_eyes(sketch, lm), 1);
   EXPECT_EQ(sketch.at<uchar>(100, 100), 0) << "pupil";
@@ -50,7 +51,8 @@ TEST(SketchPostprocess, FilledEyesAreRedrawnAsLidsAndAPupil) {
   EXPECT_EQ(sketch.at<uchar>(100, 86), 255) << "white between pupil and the eye's corner";
   cv::Mat first = sketch(cv::Rect(70, 80, 60, 40)) < 128, first_before = before(cv::Rect(70, 80, 60, 40)) < 128;
   EXPECT_LT(cv::countNonZero(first), cv::countNonZero(first_before));
-  EXPECT_EQ(cv::norm(sketch(cv::Rect(170, 80, 60, 40)), before(cv::Rect(170, 80, 60, 40)), cv::NORM_L1), 0.0) << "the outlined eye is untouched";
+  EXPECT_EQ(cv::norm(sketch(cv::Rect(170, 80, 60, 40)), before(cv::Rect(170, 80, 60, 40)), cv::NORM_L1), 0.0)
+      << "the outlined eye is untouched";
   EXPECT_EQ(open_filled_eyes(sketch, lm), 0) << "idempotent";
 
   FaceLandmarks closed = lm;
@@ -75,7 +77,8 @@ TEST(SketchPostprocess, InkBesideThePersonIsDroppedAndInkOnThemKept) {
     int beside = 0;
     for (int k = 0; k < 12; ++k) {
       cv::Mat one(classes.size(), CV_8UC1, cv::Scalar(255));
-      const cv::Point a(rng.uniform(0, 240), rng.uniform(0, 300)), b = a + cv::Point(rng.uniform(-30, 30), rng.uniform(-30, 30));
+      const cv::Point a(rng.uniform(0, 240), rng.uniform(0, 300)),
+          b = a + cv::Point(rng.uniform(-30, 30), rng.uniform(-30, 30));
       cv::line(one, a, b, cv::Scalar(0), 2);
       // Keep the strokes apart, so each is one component.
       cv::Mat grown_ink, existing = sketch < 128;
@@ -89,7 +92,8 @@ TEST(SketchPostprocess, InkBesideThePersonIsDroppedAndInkOnThemKept) {
     expected = sketch.clone();
     expected.setTo(255, beside_ink);
     EXPECT_EQ(drop_background_ink(sketch, classes), beside) << trial;
-    EXPECT_EQ(cv::norm(sketch, expected, cv::NORM_L1), 0.0) << trial << ": exactly the strokes wholly beside the person went";
+    EXPECT_EQ(cv::norm(sketch, expected, cv::NORM_L1), 0.0)
+        << trial << ": exactly the strokes wholly beside the person went";
   }
   cv::Mat empty_classes, sketch(10, 10, CV_8UC1, cv::Scalar(0));
   EXPECT_EQ(drop_background_ink(sketch, empty_classes), 0) << "no parsing: nothing is known to be beside the person";
@@ -110,24 +114,30 @@ TEST(SketchPostprocess, ShortDashesOfARegionsTextureAreDroppedAndLongStrokesKept
     for (int k = 0; k < 15; ++k) {
       cv::Mat one(region.size(), CV_8UC1, cv::Scalar(255));
       const int reach = k % 2 ? limit : 70;  // half of them about as short as the limit
-      const cv::Point a(rng.uniform(5, 235), rng.uniform(5, 295)), b = a + cv::Point(rng.uniform(-reach, reach), rng.uniform(-reach, reach));
+      const cv::Point a(rng.uniform(5, 235), rng.uniform(5, 295)),
+          b = a + cv::Point(rng.uniform(-reach, reach), rng.uniform(-reach, reach));
       cv::line(one, a, b, cv::Scalar(0), 3);
       cv::Mat grown_ink, existing = sketch < 128;
       cv::dilate(one < 128, grown_ink, cv::Mat(), {-1, -1}, 2);
       if (cv::countNonZero(grown_ink & existing) > 0) continue;  // each stroke its own component
       const cv::Rect box = cv::boundingRect(one < 128);
       const int total = cv::countNonZero(one < 128), inside = cv::countNonZero((one < 128) & region);
-      if (std::abs(inside - 0.5 * total) < 0.1 * total || std::abs(std::max(box.width, box.height) - limit) < 2) continue;  // borderline
+      if (std::abs(inside - 0.5 * total) < 0.1 * total || std::abs(std::max(box.width, box.height) - limit) < 2)
+        continue;  // borderline
       sketch.setTo(0, one < 128);
       const bool dash = std::max(box.width, box.height) <= limit && inside > 0.5 * total;
-      if (dash) ++dashes, dash_ink.setTo(255, one < 128);
-      else if (std::max(box.width, box.height) <= limit) ++kept_short;
-      else ++kept_long;
+      if (dash)
+        ++dashes, dash_ink.setTo(255, one < 128);
+      else if (std::max(box.width, box.height) <= limit)
+        ++kept_short;
+      else
+        ++kept_long;
     }
     expected = sketch.clone();
     expected.setTo(255, dash_ink);
     EXPECT_EQ(drop_texture_dashes(sketch, region, limit), dashes) << trial;
-    EXPECT_EQ(cv::norm(sketch, expected, cv::NORM_L1), 0.0) << trial << ": exactly the short strokes in the region went";
+    EXPECT_EQ(cv::norm(sketch, expected, cv::NORM_L1), 0.0)
+        << trial << ": exactly the short strokes in the region went";
     dropped_total += dashes;
   }
   EXPECT_GT(dropped_total, 30);

@@ -45,7 +45,8 @@ struct TerminalRun {
   std::function<void(const TerminalEvent&)> extra;
 
   TerminalRun(const std::string& server, double speed, int max_jobs, const std::string& name = "arm-1",
-              std::function<void(const TerminalEvent&)> on_event = {}) : extra(std::move(on_event)) {
+              std::function<void(const TerminalEvent&)> on_event = {})
+      : extra(std::move(on_event)) {
     TerminalOptions o;
     o.server = server;
     o.name = name;
@@ -96,7 +97,8 @@ TEST_F(Station, AnUploadGetsCandidatesWithDrawingTimesImagesAndGcode) {
     EXPECT_TRUE(is_png(sketch->body));
     EXPECT_TRUE(is_png(preview->body));
     EXPECT_EQ(sketch->get_header_value("Content-Type"), "image/png");
-    EXPECT_EQ(GcodeProgram::parse(gcode->body, load_robot_profile(testing::default_profile())).lines.size(), c["lines"].get<std::size_t>());
+    EXPECT_EQ(GcodeProgram::parse(gcode->body, load_robot_profile(testing::default_profile())).lines.size(),
+              c["lines"].get<std::size_t>());
   }
   EXPECT_EQ(styles.size(), 2u) << "one style per candidate";
   EXPECT_EQ(client().Get(("/api/jobs/" + id + "/candidates/3/sketch.png").c_str())->status, 404);
@@ -134,8 +136,9 @@ TEST_F(Station, EachUploadCarriesItsOwnDrawingTimeChoice) {
   EXPECT_EQ(health["time_budget_s"], 0.0) << "full detail unless serve --time-budget says otherwise";
   EXPECT_EQ(health["time_budget_choices"], json::array({45.0, 60.0, 90.0}));
   auto upload_with = [&](const std::string& budget) {
-    return client().Post("/api/jobs", httplib::MultipartFormDataItems{{"photo", testing::demo_face_bytes(), "me.jpg", "image/jpeg"},
-                                                                     {"time_budget", budget, "", ""}});
+    return client().Post("/api/jobs",
+                         httplib::MultipartFormDataItems{{"photo", testing::demo_face_bytes(), "me.jpg", "image/jpeg"},
+                                                         {"time_budget", budget, "", ""}});
   };
   const auto short_one = upload_with("20");
   ASSERT_TRUE(short_one);
@@ -185,7 +188,8 @@ TEST_F(Station, BadRequestsAreRefusedWithAStatusAndAMessage) {
   expect_error(post("/api/jobs/" + waiting + "/draw"), 409, "not ready");
 
   const std::string id = ready_job();
-  expect_error(client().Post(("/api/jobs/" + id + "/choice").c_str(), "{not json", "application/json"), 400, "candidate");
+  expect_error(client().Post(("/api/jobs/" + id + "/choice").c_str(), "{not json", "application/json"), 400,
+               "candidate");
   expect_error(post("/api/jobs/" + id + "/choice", {{"candidate", 9}}), 400, "does not exist");
   expect_error(post("/api/jobs/" + id + "/draw"), 409, "choose");
   ASSERT_EQ(post("/api/jobs/" + id + "/choice", {{"candidate", 2}})->status, 200);
@@ -199,21 +203,32 @@ TEST_F(Station, BadRequestsAreRefusedWithAStatusAndAMessage) {
   const auto reg = terminal_post("/api/terminals/arm-1");
   ASSERT_EQ(reg->status, 200);
   EXPECT_EQ(body(reg)["robot"], "uArm Swift Pro (firmware 4.x)");
-  expect_error(client().Post("/api/terminals/arm 1/next", {{"Authorization", "Bearer " + testing::kTerminalToken}}, "", "application/json"), 404, "no such");
+  expect_error(client().Post("/api/terminals/arm 1/next", {{"Authorization", "Bearer " + testing::kTerminalToken}}, "",
+                             "application/json"),
+               404, "no such");
   const auto next = terminal_post("/api/terminals/arm-1/next");
   ASSERT_EQ(next->status, 200);
   EXPECT_EQ(body(next)["job"], id);
   EXPECT_EQ(terminal_post("/api/terminals/arm-2/next")->status, 204) << "nothing else to draw";
-  expect_error(terminal_post("/api/terminals/arm-2/progress", {{"job", id}, {"lines_done", 1}, {"lines_total", 10}}), 409, "arm-1");
+  expect_error(terminal_post("/api/terminals/arm-2/progress", {{"job", id}, {"lines_done", 1}, {"lines_total", 10}}),
+               409, "arm-1");
   expect_error(terminal_post("/api/terminals/arm-1/progress", {{"lines_done", 1}}), 400, "job");
-  expect_error(terminal_post("/api/terminals/arm-1/progress", {{"job", id}, {"lines_done", 11}, {"lines_total", 10}}), 400, "lines_done");
-  expect_error(terminal_post("/api/terminals/arm-1/progress", {{"job", id}, {"lines_done", 1}, {"lines_total", 10}, {"status", "exploded"}}), 400, "status");
+  expect_error(terminal_post("/api/terminals/arm-1/progress", {{"job", id}, {"lines_done", 11}, {"lines_total", 10}}),
+               400, "lines_done");
+  expect_error(terminal_post("/api/terminals/arm-1/progress",
+                             {{"job", id}, {"lines_done", 1}, {"lines_total", 10}, {"status", "exploded"}}),
+               400, "status");
 
   const auto cancelled = post("/api/jobs/" + id + "/cancel");
   ASSERT_EQ(cancelled->status, 200);
   EXPECT_EQ(body(cancelled)["cancel_requested"], true);
-  EXPECT_EQ(body(terminal_post("/api/terminals/arm-1/progress", {{"job", id}, {"lines_done", 2}, {"lines_total", 10}}))["cancel"], true);
-  ASSERT_EQ(terminal_post("/api/terminals/arm-1/progress", {{"job", id}, {"lines_done", 2}, {"lines_total", 10}, {"status", "cancelled"}})->status, 200);
+  EXPECT_EQ(body(terminal_post("/api/terminals/arm-1/progress",
+                               {{"job", id}, {"lines_done", 2}, {"lines_total", 10}}))["cancel"],
+            true);
+  ASSERT_EQ(terminal_post("/api/terminals/arm-1/progress",
+                          {{"job", id}, {"lines_done", 2}, {"lines_total", 10}, {"status", "cancelled"}})
+                ->status,
+            200);
   expect_error(post("/api/jobs/" + id + "/cancel"), 409, "already cancelled");
 
   // The client's file name is never used as a path: only the database is written.
@@ -273,7 +288,8 @@ TEST_F(Station, JobsAreDrawnInTheOrderDrawWasPressedAndACancelStopsTheArm) {
   EXPECT_EQ(job(a)["queue_position"], 2);
   std::atomic<bool> cancel_sent{false};
   TerminalRun t(url(), 20.0, 2, "arm-1", [&](const TerminalEvent& e) {
-    if (e.job == b && e.what == "progress" && e.progress.lines_done > e.progress.lines_total / 4 && !cancel_sent.exchange(true)) {
+    if (e.job == b && e.what == "progress" && e.progress.lines_done > e.progress.lines_total / 4 &&
+        !cancel_sent.exchange(true)) {
       std::thread([this, b] { post("/api/jobs/" + b + "/cancel"); }).detach();
     }
   });
@@ -282,7 +298,8 @@ TEST_F(Station, JobsAreDrawnInTheOrderDrawWasPressedAndACancelStopsTheArm) {
   const json jb = job(b), ja = job(a);
   EXPECT_EQ(jb["state"], "cancelled");
   EXPECT_LT(jb["progress"]["lines_done"].get<int>(), jb["progress"]["lines_total"].get<int>());
-  EXPECT_EQ(ja["state"], "done") << ja.dump() << " lost " << t.terminal->emulator()->stats().bytes_lost << " busy " << t.terminal->emulator()->stats().busy_replies;
+  EXPECT_EQ(ja["state"], "done") << ja.dump() << " lost " << t.terminal->emulator()->stats().bytes_lost << " busy "
+                                 << t.terminal->emulator()->stats().busy_replies;
   const RobotProfile profile = load_robot_profile(testing::default_profile());
   EXPECT_LT((t.terminal->emulator()->position() - profile.home_mm).norm(), 0.01) << "the arm ends at home";
 }
@@ -305,7 +322,8 @@ TEST_F(Station, AServerRestartLosesNothingAndTheDrawingGoesOn) {
   start_server(at_port);
   t.join();
   const json j = job(id);
-  EXPECT_EQ(j["state"], "done") << j.dump() << " lost " << t.terminal->emulator()->stats().bytes_lost << " busy " << t.terminal->emulator()->stats().busy_replies;
+  EXPECT_EQ(j["state"], "done") << j.dump() << " lost " << t.terminal->emulator()->stats().bytes_lost << " busy "
+                                << t.terminal->emulator()->stats().busy_replies;
   EXPECT_EQ(j["choice"], 1);
   EXPECT_EQ(j["candidates"].size(), 2u);
   const auto waiting = server->store().jobs_in_state(JobState::Synthesizing);
@@ -345,9 +363,11 @@ TEST_F(Station, ATerminalThatDropsOffMidJobResumesItWithNothingDrawnTwiceOrSkipp
   std::vector<testing::Segment> extra, missing;
   std::set_difference(drawn.begin(), drawn.end(), planned.begin(), planned.end(), std::back_inserter(extra));
   std::set_difference(planned.begin(), planned.end(), drawn.begin(), drawn.end(), std::back_inserter(missing));
-  EXPECT_TRUE(extra.empty() && missing.empty()) << extra.size() << " segments drawn twice or not planned, " << missing.size() << " planned and not drawn, of "
-                                                << planned.size() << " (first run " << testing::pen_down(testing::executed_moves(*first->terminal->emulator()), profile.paper.z_mm).size()
-                                                << ", second " << after.size() << ")";
+  EXPECT_TRUE(extra.empty() && missing.empty())
+      << extra.size() << " segments drawn twice or not planned, " << missing.size() << " planned and not drawn, of "
+      << planned.size() << " (first run "
+      << testing::pen_down(testing::executed_moves(*first->terminal->emulator()), profile.paper.z_mm).size()
+      << ", second " << after.size() << ")";
 }
 
 TEST_F(Station, ATerminalRefusesABadNameAMissingArmAndAnotherRobot) {
@@ -417,18 +437,21 @@ TEST_F(Station, EveryTerminalEndpointRefusesAMissingOrWrongToken) {
   start_server();
   const std::string id = ready_job(1);
   ASSERT_EQ(post("/api/jobs/" + id + "/draw")->status, 202);
-  const std::vector<std::string> paths = {"/api/terminals/arm-1", "/api/terminals/arm-1/next", "/api/terminals/arm-1/progress"};
+  const std::vector<std::string> paths = {"/api/terminals/arm-1", "/api/terminals/arm-1/next",
+                                          "/api/terminals/arm-1/progress"};
   for (const std::string& path : paths) {
     const auto none = client().Post(path.c_str(), "{}", "application/json");
     ASSERT_TRUE(none);
     EXPECT_EQ(none->status, 401) << path;
     EXPECT_NE(none->body.find("terminal token"), std::string::npos) << none->body;
-    for (const std::string& wrong : {std::string("wrong"), testing::kTerminalToken + "x", testing::kTerminalToken.substr(1), std::string()}) {
+    for (const std::string& wrong :
+         {std::string("wrong"), testing::kTerminalToken + "x", testing::kTerminalToken.substr(1), std::string()}) {
       const auto r = terminal_post(path, {{"job", id}, {"lines_done", 0}, {"lines_total", 1}}, wrong);
       ASSERT_TRUE(r);
       EXPECT_EQ(r->status, 401) << path << " with '" << wrong << "'";
     }
-    const auto basic = client().Post(path.c_str(), {{"Authorization", "Basic " + testing::kTerminalToken}}, "{}", "application/json");
+    const auto basic =
+        client().Post(path.c_str(), {{"Authorization", "Basic " + testing::kTerminalToken}}, "{}", "application/json");
     EXPECT_EQ(basic->status, 401) << path;
   }
   EXPECT_EQ(server->store().job(id).state, JobState::Queued) << "no refused request took the job";
@@ -451,10 +474,12 @@ TEST_F(Station, ATerminalWithAWrongOrMissingTokenStopsWithExitCode2) {
     EXPECT_NE(std::string(e.what()).find("token"), std::string::npos) << e.what();
   }
   std::ofstream(dir / "wrong.token") << "not-the-station-token-at-all\n";
-  const auto bad = testing::run_aisketch({"terminal", "--server", url(), "--token-file", (dir / "wrong.token").string(), "--jobs", "1", "-q"});
+  const auto bad = testing::run_aisketch(
+      {"terminal", "--server", url(), "--token-file", (dir / "wrong.token").string(), "--jobs", "1", "-q"});
   EXPECT_EQ(bad.exit_code, 2) << bad.err;
   EXPECT_NE(bad.err.find("refused this terminal's token"), std::string::npos) << bad.err;
-  const auto missing = testing::run_aisketch({"terminal", "--server", url(), "--token-file", (dir / "absent.token").string(), "--jobs", "1", "-q"});
+  const auto missing = testing::run_aisketch(
+      {"terminal", "--server", url(), "--token-file", (dir / "absent.token").string(), "--jobs", "1", "-q"});
   EXPECT_EQ(missing.exit_code, 2) << missing.err;
   EXPECT_NE(missing.err.find("cannot read the terminal token file"), std::string::npos) << missing.err;
 }
@@ -463,7 +488,8 @@ TEST_F(Station, AStationWithoutATokenAdmitsNoTerminal) {
   configure = [](StationOptions& o) { o.terminal_token.clear(); };
   start_server();
   EXPECT_EQ(terminal_post("/api/terminals/arm-1", json::object(), "")->status, 401);
-  EXPECT_EQ(client().Post("/api/terminals/arm-1", {{"Authorization", "Bearer "}}, "{}", "application/json")->status, 401);
+  EXPECT_EQ(client().Post("/api/terminals/arm-1", {{"Authorization", "Bearer "}}, "{}", "application/json")->status,
+            401);
 }
 
 TEST_F(Station, TheSecretsComeFromTheOsGeneratorAndCompareInConstantTime) {
@@ -484,7 +510,8 @@ TEST_F(Station, TheSecretsComeFromTheOsGeneratorAndCompareInConstantTime) {
   const std::string token = read_or_create_token(file);
   EXPECT_EQ(token.size(), 64u);
   EXPECT_EQ(read_or_create_token(file), token) << "an existing token is kept";
-  EXPECT_EQ(std::filesystem::status(file).permissions() & std::filesystem::perms::all, std::filesystem::perms::owner_read | std::filesystem::perms::owner_write);
+  EXPECT_EQ(std::filesystem::status(file).permissions() & std::filesystem::perms::all,
+            std::filesystem::perms::owner_read | std::filesystem::perms::owner_write);
   std::ofstream(dir / "short") << "abc\n";
   EXPECT_THROW(read_token((dir / "short").string()), InputError);
   EXPECT_THROW(read_token((dir / "absent").string()), InputError);

@@ -95,20 +95,23 @@ struct ChildProcess {
 
 TEST(StationProcesses, ServerAndRobotTerminalAsTwoProcessesDrawAJob) {
   const testing::ScratchDir dir("station-two");  // before the server: removed after it stops
-  ChildProcess server({"serve", "--port", "0", "--json", "-q", "--db", (dir / "jobs.db").string(), "--candidates", "1", "--workers", "1"});
+  ChildProcess server({"serve", "--port", "0", "--json", "-q", "--db", (dir / "jobs.db").string(), "--candidates", "1",
+                       "--workers", "1"});
   ASSERT_GT(server.port, 0) << "the server did not print its port";
   const std::string url = "http://127.0.0.1:" + std::to_string(server.port);
-  ChildProcess terminal({"terminal", "--server", url, "--token-file", (dir / "jobs.db.terminal-token").string(), "--port", "emulator", "--emulator-speed", "50",
-                         "--jobs", "1", "--poll", "0.1", "-q"},
+  ChildProcess terminal({"terminal", "--server", url, "--token-file", (dir / "jobs.db.terminal-token").string(),
+                         "--port", "emulator", "--emulator-speed", "50", "--jobs", "1", "--poll", "0.1", "-q"},
                         false);
 
   httplib::Client c("127.0.0.1", server.port);
   c.set_read_timeout(60, 0);
-  const auto r = c.Post("/api/jobs", httplib::MultipartFormDataItems{{"photo", testing::demo_face_bytes(), "me.jpg", "image/jpeg"}});
+  const auto r = c.Post("/api/jobs",
+                        httplib::MultipartFormDataItems{{"photo", testing::demo_face_bytes(), "me.jpg", "image/jpeg"}});
   ASSERT_TRUE(r && r->status == 201);
   const std::string id = json::parse(r->body)["id"];
   auto state = [&] { return json::parse(c.Get(("/api/jobs/" + id).c_str())->body); };
-  for (int i = 0; i < 600 && state()["state"] == "synthesizing"; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  for (int i = 0; i < 600 && state()["state"] == "synthesizing"; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
   ASSERT_EQ(state()["state"], "ready");
   ASSERT_EQ(c.Post(("/api/jobs/" + id + "/choice").c_str(), R"({"candidate": 1})", "application/json")->status, 200);
   ASSERT_EQ(c.Post(("/api/jobs/" + id + "/draw").c_str(), "", "application/json")->status, 202);
@@ -122,24 +125,28 @@ TEST(StationProcesses, ServerAndRobotTerminalAsTwoProcessesDrawAJob) {
 
 TEST(StationProcesses, AKilledTerminalResumesFromItsOwnRecordOfTheArm) {
   const testing::ScratchDir dir("station-kill");  // before the server: removed after it stops
-  ChildProcess server({"serve", "--port", "0", "--json", "-q", "--db", (dir / "jobs.db").string(), "--candidates", "1", "--workers", "1"});
+  ChildProcess server({"serve", "--port", "0", "--json", "-q", "--db", (dir / "jobs.db").string(), "--candidates", "1",
+                       "--workers", "1"});
   ASSERT_GT(server.port, 0);
   const std::string url = "http://127.0.0.1:" + std::to_string(server.port), state = (dir / "arm.json").string();
   const std::string token = (dir / "jobs.db.terminal-token").string();
   httplib::Client c("127.0.0.1", server.port);
   c.set_read_timeout(60, 0);
-  const auto r = c.Post("/api/jobs", httplib::MultipartFormDataItems{{"photo", testing::demo_face_bytes(), "me.jpg", "image/jpeg"}});
+  const auto r = c.Post("/api/jobs",
+                        httplib::MultipartFormDataItems{{"photo", testing::demo_face_bytes(), "me.jpg", "image/jpeg"}});
   ASSERT_TRUE(r && r->status == 201);
   const std::string id = json::parse(r->body)["id"];
   auto job = [&] { return json::parse(c.Get(("/api/jobs/" + id).c_str())->body); };
-  for (int i = 0; i < 600 && job()["state"] == "synthesizing"; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  for (int i = 0; i < 600 && job()["state"] == "synthesizing"; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
   ASSERT_EQ(c.Post(("/api/jobs/" + id + "/choice").c_str(), R"({"candidate": 1})", "application/json")->status, 200);
   ASSERT_EQ(c.Post(("/api/jobs/" + id + "/draw").c_str(), "", "application/json")->status, 202);
   {
-    ChildProcess first({"terminal", "--server", url, "--token-file", token, "--port", "emulator", "--emulator-speed", "8", "--name", "arm-9", "--state", state,
-                        "--poll", "0.1", "-q"},
+    ChildProcess first({"terminal", "--server", url, "--token-file", token, "--port", "emulator", "--emulator-speed",
+                        "8", "--name", "arm-9", "--state", state, "--poll", "0.1", "-q"},
                        false);
-    for (int i = 0; i < 600 && job()["progress"]["percent"].get<double>() < 25; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    for (int i = 0; i < 600 && job()["progress"]["percent"].get<double>() < 25; ++i)
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
     ::kill(first.pid, SIGKILL);  // no last word to the server
     first.wait();
   }
@@ -152,7 +159,8 @@ TEST(StationProcesses, AKilledTerminalResumesFromItsOwnRecordOfTheArm) {
   EXPECT_GE(acknowledged, reported) << "the arm is at least as far as the server was told";
   EXPECT_EQ(job()["state"], "drawing");
 
-  const auto second = testing::run_aisketch({"terminal", "--server", url, "--token-file", token, "--port", "emulator", "--emulator-speed", "50", "--name", "arm-9", "--state", state, "--jobs",
+  const auto second = testing::run_aisketch({"terminal", "--server", url, "--token-file", token, "--port", "emulator",
+                                             "--emulator-speed", "50", "--name", "arm-9", "--state", state, "--jobs",
                                              "1", "--poll", "0.1", "--json", "-q"});
   ASSERT_EQ(second.exit_code, 0) << second.err;
   bool resumed = false;
@@ -176,7 +184,8 @@ TEST(StationProcesses, AKilledTerminalResumesFromItsOwnRecordOfTheArm) {
 // for SYN retransmissions, and under load some were dropped.
 TEST(StationProcesses, ConnectionsArrivingWhileTheStationIsBusyAreQueuedAndServed) {
   const testing::ScratchDir dir("station-backlog");  // before the server: removed after it stops
-  ChildProcess server({"serve", "--port", "0", "--json", "-q", "--db", (dir / "jobs.db").string(), "--candidates", "1", "--workers", "1"});
+  ChildProcess server({"serve", "--port", "0", "--json", "-q", "--db", (dir / "jobs.db").string(), "--candidates", "1",
+                       "--workers", "1"});
   ASSERT_GT(server.port, 0) << "the server did not print its port";
   ASSERT_EQ(::kill(server.pid, SIGSTOP), 0);
   const int n = 40;
@@ -222,8 +231,8 @@ TEST(StationProcesses, ConnectionsArrivingWhileTheStationIsBusyAreQueuedAndServe
 TEST(StationProcesses, TwentyClientsUploadingAtOnceAllGetTheirCandidatesInBoundedMemory) {
   const testing::ScratchDir dir("station-load");  // before the server: removed after it stops
   // Twenty uploads at once from one address: within this test's own upload and rate limits.
-  ChildProcess server({"serve", "--port", "0", "--json", "-q", "--db", (dir / "jobs.db").string(), "--candidates", "2", "--workers", "2", "--uploads", "20",
-                       "--jobs-per-minute", "100", "--request-timeout", "60"});
+  ChildProcess server({"serve", "--port", "0", "--json", "-q", "--db", (dir / "jobs.db").string(), "--candidates", "2",
+                       "--workers", "2", "--uploads", "20", "--jobs-per-minute", "100", "--request-timeout", "60"});
   ASSERT_GT(server.port, 0) << "the server did not print its port";
   const int clients = 20;
   // Each client sends its own photo: the project's face at a different size.
@@ -249,9 +258,11 @@ TEST(StationProcesses, TwentyClientsUploadingAtOnceAllGetTheirCandidatesInBounde
       go.fetch_add(1);
       while (go.load() < clients) std::this_thread::yield();  // all at once
       // Each upload is sent once and must be answered: a dropped connection is a failure.
-      auto r = c.Post("/api/jobs", httplib::MultipartFormDataItems{{"photo", photos[std::size_t(i)], "p.jpg", "image/jpeg"}});
+      auto r = c.Post("/api/jobs",
+                      httplib::MultipartFormDataItems{{"photo", photos[std::size_t(i)], "p.jpg", "image/jpeg"}});
       if (!r || r->status != 201) {
-        errors[std::size_t(i)] = r ? r->body : std::string("no reply to the upload: ").append(httplib::to_string(r.error()));
+        errors[std::size_t(i)] =
+            r ? r->body : std::string("no reply to the upload: ").append(httplib::to_string(r.error()));
         return;
       }
       const std::string id = json::parse(r->body)["id"];
@@ -290,7 +301,10 @@ TEST(StationProcesses, TwentyClientsUploadingAtOnceAllGetTheirCandidatesInBounde
   httplib::Client c("127.0.0.1", server.port);
   for (int i = clients - 1; i >= 0; --i) {
     if (ids[std::size_t(i)].empty()) continue;
-    ASSERT_EQ(c.Post(("/api/jobs/" + ids[std::size_t(i)] + "/choice").c_str(), R"({"candidate": 1})", "application/json")->status, 200);
+    ASSERT_EQ(
+        c.Post(("/api/jobs/" + ids[std::size_t(i)] + "/choice").c_str(), R"({"candidate": 1})", "application/json")
+            ->status,
+        200);
     ASSERT_EQ(c.Post(("/api/jobs/" + ids[std::size_t(i)] + "/draw").c_str(), "", "application/json")->status, 202);
   }
   for (int i = 0; i < clients; ++i) {

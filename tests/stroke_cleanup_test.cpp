@@ -58,18 +58,21 @@ double distance_to(const Vec2& p, const std::vector<Stroke>& strokes) {
 
 bool kept_as_it_was(const Stroke& s, const std::vector<Stroke>& out) {
   return std::find_if(out.begin(), out.end(), [&](const Stroke& x) {
-           return x.kind == s.kind && x.closed == s.closed && x.points.size() == s.points.size() && std::equal(x.points.begin(), x.points.end(), s.points.begin());
+           return x.kind == s.kind && x.closed == s.closed && x.points.size() == s.points.size() &&
+                  std::equal(x.points.begin(), x.points.end(), s.points.begin());
          }) != out.end();
 }
 
 TEST(GapBridging, ALineBrokenInTwoIsDrawnInOneGo) {
-  std::vector<Stroke> s = {straight({10, 10}, {30, 10}), straight({61, 10}, {32, 10})};  // the second one drawn backwards
+  std::vector<Stroke> s = {straight({10, 10}, {30, 10}),
+                           straight({61, 10}, {32, 10})};  // the second one drawn backwards
   const GapBridgeStats st = bridge_gaps(s, kPen, {});
   ASSERT_EQ(st.bridges, 1);
   EXPECT_NEAR(st.bridged_mm, 2.0, 1e-9);
   ASSERT_EQ(s.size(), 1u);
   EXPECT_NEAR(s[0].length(), 20 + 2 + 29, 1e-9);
-  for (std::size_t i = 1; i < s[0].points.size(); ++i) EXPECT_GT(s[0].points[i].x(), s[0].points[i - 1].x());  // monotone: no back and forth
+  for (std::size_t i = 1; i < s[0].points.size(); ++i)
+    EXPECT_GT(s[0].points[i].x(), s[0].points[i - 1].x());  // monotone: no back and forth
 }
 
 TEST(GapBridging, OnlyEndsThatContinueEachOtherAreBridgedUnlessThePenCoversTheGap) {
@@ -154,10 +157,12 @@ TEST(GapBridging, RandomStrokeSetsKeepEveryPointAndAddOnlyShortBridges) {
             std::vector<Vec2> p = in[i].points;
             if (reversed) std::reverse(p.begin(), p.end());
             if (at + p.size() > o.points.size()) continue;
-            if (!std::equal(p.begin(), p.end(), o.points.begin() + long(at), [](const Vec2& a, const Vec2& b) { return (a - b).norm() < 1e-9; }))
+            if (!std::equal(p.begin(), p.end(), o.points.begin() + long(at),
+                            [](const Vec2& a, const Vec2& b) { return (a - b).norm() < 1e-9; }))
               continue;
             if (at > 0) {
-              EXPECT_LE((o.points[at] - o.points[at - 1]).norm(), GapBridgeOptions{}.max_gap_brushes * kPen + 1e-9) << trial;
+              EXPECT_LE((o.points[at] - o.points[at - 1]).norm(), GapBridgeOptions{}.max_gap_brushes * kPen + 1e-9)
+                  << trial;
             }
             found[i] = 1;
             at += p.size();
@@ -168,7 +173,8 @@ TEST(GapBridging, RandomStrokeSetsKeepEveryPointAndAddOnlyShortBridges) {
         ASSERT_TRUE(matched) << "trial " << trial << ": an output point belongs to no input stroke";
       }
     }
-    for (std::size_t i = 0; i < in.size(); ++i) EXPECT_TRUE(found[i]) << "trial " << trial << ": stroke " << i << " lost";
+    for (std::size_t i = 0; i < in.size(); ++i)
+      EXPECT_TRUE(found[i]) << "trial " << trial << ": stroke " << i << " lost";
     for (const Stroke& s : in)
       if (s.kind == StrokeKind::Fill || s.closed) {
         EXPECT_TRUE(kept_as_it_was(s, out)) << trial;
@@ -208,8 +214,8 @@ TEST(DoubleLineMerge, ADashBesideItsLineGoesAndTheLineBendsOnlyThere) {
 }
 
 TEST(DoubleLineMerge, StrokesToKeepAreNeitherCutNorMoved) {
-  const std::vector<Stroke> lips = {straight({10, 10}, {40, 10}, 6), straight({10.5, 11.5}, {39, 11.5}, 6), straight({10, 30}, {40, 30}, 6),
-                                    straight({10.5, 31.5}, {39, 31.5}, 6)};
+  const std::vector<Stroke> lips = {straight({10, 10}, {40, 10}, 6), straight({10.5, 11.5}, {39, 11.5}, 6),
+                                    straight({10, 30}, {40, 30}, 6), straight({10.5, 31.5}, {39, 31.5}, 6)};
   std::vector<Stroke> s = lips;
   const DoubleLineStats st = merge_double_lines(s, kPen, {}, {1, 1, 0, 0});
   EXPECT_EQ(st.merges, 1);  // only the second pair
@@ -289,11 +295,15 @@ TEST(DoubleLineMerge, RandomStrokeSetsStayWithinReachBothWays) {
     for (const Stroke& s : in)
       for (const Vec2& p : s.points) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
     for (const Stroke& s : out)
-      for (const Vec2& p : s.points) ASSERT_TRUE((p.array() >= lo.array()).all() && (p.array() <= hi.array()).all()) << trial << ": " << p.transpose();
+      for (const Vec2& p : s.points)
+        ASSERT_TRUE((p.array() >= lo.array()).all() && (p.array() <= hi.array()).all())
+            << trial << ": " << p.transpose();
     for (const Stroke& s : out)
-      for (const PolylineSample& q : resample_polyline(s.points, s.closed, 0.5)) ASSERT_LE(distance_to(q.p, in), 0.5 * reach + 0.1) << trial;
+      for (const PolylineSample& q : resample_polyline(s.points, s.closed, 0.5))
+        ASSERT_LE(distance_to(q.p, in), 0.5 * reach + 0.1) << trial;
     for (const Stroke& s : in)
-      for (const PolylineSample& q : resample_polyline(s.points, s.closed, 0.5)) ASSERT_LE(distance_to(q.p, out), reach + o.min_piece_mm + 0.1) << trial;
+      for (const PolylineSample& q : resample_polyline(s.points, s.closed, 0.5))
+        ASSERT_LE(distance_to(q.p, out), reach + o.min_piece_mm + 0.1) << trial;
     for (const Stroke& s : in)
       if (s.kind == StrokeKind::Fill) {
         EXPECT_TRUE(kept_as_it_was(s, out)) << trial;
@@ -303,10 +313,12 @@ TEST(DoubleLineMerge, RandomStrokeSetsStayWithinReachBothWays) {
 
 TEST(StrokeCleanup, FittingDrawsACurveWithFewerVerticesWithinTheTolerance) {
   Stroke arc;
-  for (int k = 0; k <= 200; ++k) arc.points.emplace_back(50 + 20 * std::cos(k * M_PI / 200), 50 + 20 * std::sin(k * M_PI / 200));
+  for (int k = 0; k <= 200; ++k)
+    arc.points.emplace_back(50 + 20 * std::cos(k * M_PI / 200), 50 + 20 * std::sin(k * M_PI / 200));
   Stroke loop;
   loop.closed = true;
-  for (int k = 0; k < 100; ++k) loop.points.emplace_back(100 + 5 * std::cos(k * 2 * M_PI / 100), 50 + 5 * std::sin(k * 2 * M_PI / 100));
+  for (int k = 0; k < 100; ++k)
+    loop.points.emplace_back(100 + 5 * std::cos(k * 2 * M_PI / 100), 50 + 5 * std::sin(k * 2 * M_PI / 100));
   Stroke dot = line({{10, 10}, {10.05, 10}});
   std::vector<Stroke> s = {arc, loop, dot};
   StrokeCleanupOptions o;
@@ -334,7 +346,8 @@ TEST(StrokeCleanup, FittingDrawsACurveWithFewerVerticesWithinTheTolerance) {
 // features are known it never applies. Either way the fit stays within the tolerance.
 TEST(StrokeCleanup, AChordLimitKeepsMoreVerticesOnAPlainSketchsTightCurve) {
   Stroke eye;  // half an eye's outline, radius 3 mm
-  for (int k = 0; k <= 60; ++k) eye.points.emplace_back(50 + 3 * std::cos(k * M_PI / 60), 50 + 3 * std::sin(k * M_PI / 60));
+  for (int k = 0; k <= 60; ++k)
+    eye.points.emplace_back(50 + 3 * std::cos(k * M_PI / 60), 50 + 3 * std::sin(k * M_PI / 60));
   StrokeCleanupOptions o;
   o.mode = CleanupMode::Fit;
   EXPECT_EQ(o.fit_chord_ratio, 0.0) << "off by default";
@@ -376,7 +389,8 @@ TEST(StrokeCleanup, RandomStrokesFitWithinTheToleranceAndKeepTheirEnds) {
         EXPECT_EQ(out[i].points.front(), in[i].points.front()) << trial;
         EXPECT_EQ(out[i].points.back(), in[i].points.back()) << trial;
       }
-      for (const Vec2& p : in[i].points) ASSERT_LE(distance_to(p, out[i]), o.fit_tolerance_brushes * kPen + 1e-3) << trial;
+      for (const Vec2& p : in[i].points)
+        ASSERT_LE(distance_to(p, out[i]), o.fit_tolerance_brushes * kPen + 1e-3) << trial;
     }
   }
 }
@@ -385,7 +399,8 @@ TEST(StrokeCleanup, ModesParseByNameAndEachRunsOnlyItsSteps) {
   for (const std::string& name : cleanup_mode_names()) EXPECT_EQ(to_string(parse_cleanup_mode(name)), name);
   EXPECT_THROW(parse_cleanup_mode("merge+bridge"), std::invalid_argument);
   EXPECT_EQ(to_string(kDefaultCleanup), "auto");
-  const std::vector<Stroke> doubled_and_broken = {straight({10, 10}, {40, 10}, 6), straight({10.5, 11.5}, {39, 11.5}, 6), straight({41.5, 10}, {60, 10})};
+  const std::vector<Stroke> doubled_and_broken = {
+      straight({10, 10}, {40, 10}, 6), straight({10.5, 11.5}, {39, 11.5}, 6), straight({41.5, 10}, {60, 10})};
   auto run = [&](CleanupMode m) {
     std::vector<Stroke> s = doubled_and_broken;
     StrokeCleanupOptions o;

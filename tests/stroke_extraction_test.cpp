@@ -50,16 +50,17 @@ void expect_valid(const std::vector<Stroke>& strokes, const SketchRaster& r, con
     ASSERT_FALSE(s.points.empty()) << what;
     for (const Vec2& p : s.points) {
       ASSERT_TRUE(std::isfinite(p.x()) && std::isfinite(p.y())) << what;
-      EXPECT_TRUE(p.x() >= -0.1 && p.y() >= -0.1 && p.x() <= w + 0.1 && p.y() <= h + 0.1) << what << ": " << p.transpose();
+      EXPECT_TRUE(p.x() >= -0.1 && p.y() >= -0.1 && p.x() <= w + 0.1 && p.y() <= h + 0.1)
+          << what << ": " << p.transpose();
     }
   }
 }
 
 TEST(InkSplit, DiscsAreMarksLinesAndThickBarsStayLinesAndNothingIsLost) {
   cv::Mat ink = blank(400, 300);
-  cv::circle(ink, {80, 80}, 30, 255, cv::FILLED);                 // a black mark
-  cv::line(ink, {150, 20}, {380, 40}, 255, 4);                    // a line thinner than the pen
-  cv::line(ink, {150, 200}, {390, 210}, 255, 34);                 // a thick but long bar
+  cv::circle(ink, {80, 80}, 30, 255, cv::FILLED);  // a black mark
+  cv::line(ink, {150, 20}, {380, 40}, 255, 4);     // a line thinner than the pen
+  cv::line(ink, {150, 200}, {390, 210}, 255, 34);  // a thick but long bar
   const InkSplit s = split_ink(ink, 12.0);
   EXPECT_EQ(s.mark_count, 1);
   EXPECT_EQ(s.marks.at<uchar>(80, 80), 255);
@@ -86,7 +87,8 @@ TEST(MarkFill, ADiscIsCoveredByOneFillPathThatStaysInside) {
     EXPECT_GT(covered(ink, grown), 0.99) << "radius " << radius;
     cv::Mat outside_tolerance;
     cv::dilate(ink, outside_tolerance, cv::getStructuringElement(cv::MORPH_ELLIPSE, {5, 5}));
-    EXPECT_EQ(cv::countNonZero(drawn & ~outside_tolerance), 0) << "radius " << radius << ": no ink beyond 2 px of the mark";
+    EXPECT_EQ(cv::countNonZero(drawn & ~outside_tolerance), 0)
+        << "radius " << radius << ": no ink beyond 2 px of the mark";
   }
 }
 
@@ -215,7 +217,8 @@ TEST_P(MedialAxisSources, FreeEndsFollowTaperingTipsToAPenRadiusShortOfTheirEnd)
       if (d < nearest) nearest = d, end_px = end / 0.1;
     }
     EXPECT_LT(nearest, 2.0 + 1.5) << "bent " << bent << ": an end within a pen radius (and a step) of the hair's end";
-    EXPECT_NE(ink.at<uchar>(int(end_px.y()), int(end_px.x())), 0) << "bent " << bent << ": the end is on the ink, not past it";
+    EXPECT_NE(ink.at<uchar>(int(end_px.y()), int(end_px.x())), 0)
+        << "bent " << bent << ": the end is on the ink, not past it";
   }
 }
 
@@ -259,11 +262,22 @@ TEST(StrokeExtractor, BadSketchesGiveValidResultsForEveryExtractor) {
         const std::string label = what + " / " + method + " / speckle " + std::to_string(speckle);
         expect_valid(strokes, raster(ink), label);
         EXPECT_LT(s, 30.0) << label;
-        if (what == "empty") { EXPECT_TRUE(strokes.empty()) << label; }
-        if (what == "10000 specks") { EXPECT_EQ(stats.specks_removed, speckle > 1 ? 10000 : 0) << label; }
-        if (what == "10000 specks" && speckle > 1) { EXPECT_TRUE(strokes.empty()) << label; }
-        if (what != "empty" && !(what == "10000 specks" && speckle > 1)) { EXPECT_FALSE(strokes.empty()) << label; }
-        if ((method == "fills" || method == "medial" || method == "skeleton") && (what == "all ink" || what == "pin-holes")) { EXPECT_GT(stats.fill_strokes, 0) << label; }
+        if (what == "empty") {
+          EXPECT_TRUE(strokes.empty()) << label;
+        }
+        if (what == "10000 specks") {
+          EXPECT_EQ(stats.specks_removed, speckle > 1 ? 10000 : 0) << label;
+        }
+        if (what == "10000 specks" && speckle > 1) {
+          EXPECT_TRUE(strokes.empty()) << label;
+        }
+        if (what != "empty" && !(what == "10000 specks" && speckle > 1)) {
+          EXPECT_FALSE(strokes.empty()) << label;
+        }
+        if ((method == "fills" || method == "medial" || method == "skeleton") &&
+            (what == "all ink" || what == "pin-holes")) {
+          EXPECT_GT(stats.fill_strokes, 0) << label;
+        }
       }
     }
   }
@@ -274,8 +288,12 @@ TEST(StrokeExtractor, TheCentreLineExtractorsReportTheirComponentsAndStopWhenTol
   for (const ExtractorMethod method : {ExtractorMethod::Medial, ExtractorMethod::Skeleton}) {
     cv::Mat ink = blank(400, 300);
     for (int i = 0; i < 25; ++i) {
-      const cv::Point a(std::uniform_int_distribution<int>(10, 390)(rng), std::uniform_int_distribution<int>(10, 290)(rng));
-      cv::line(ink, a, a + cv::Point(std::uniform_int_distribution<int>(-40, 40)(rng), std::uniform_int_distribution<int>(-40, 40)(rng)), 255, 3);
+      const cv::Point a(std::uniform_int_distribution<int>(10, 390)(rng),
+                        std::uniform_int_distribution<int>(10, 290)(rng));
+      cv::line(ink, a,
+               a + cv::Point(std::uniform_int_distribution<int>(-40, 40)(rng),
+                             std::uniform_int_distribution<int>(-40, 40)(rng)),
+               255, 3);
     }
     cv::Mat labels;
     const std::size_t components = std::size_t(cv::connectedComponents(ink, labels, 8)) - 1;
@@ -336,7 +354,8 @@ TEST(StrokeExtractor, RandomDrawingsStayOnTheInkAndMeetTheirFloor) {
       // Below the centre lines' floor only by the lifts that joins and line-into-fill runs saved.
       const std::size_t saved = std::size_t(stats.joins.joins + stats.lines_into_fills);
       EXPECT_GE(strokes.size() + saved, stats.trail_floor) << "seed " << seed << " " << method;
-      EXPECT_LE(double(strokes.size() + std::size_t(stats.joins.joins)), 1.05 * double(stats.trail_floor) + 1) << "seed " << seed << " " << method;
+      EXPECT_LE(double(strokes.size() + std::size_t(stats.joins.joins)), 1.05 * double(stats.trail_floor) + 1)
+          << "seed " << seed << " " << method;
       EXPECT_GT(measure_fidelity(r, strokes, line_mm).recall, 0.9) << "seed " << seed << " " << method;
     }
   }

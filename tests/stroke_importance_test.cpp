@@ -21,8 +21,8 @@ TEST(StrokeImportance, TheRankUnderMostOfAStrokeDecidesAndFeaturesAreEssential) 
   frame.mm_per_px = 1.0;
   cv::Mat ranks(100, 100, CV_8UC1, cv::Scalar(uint8_t(StrokeRank::Texture)));
   ranks(cv::Rect(0, 40, 100, 20)).setTo(uint8_t(StrokeRank::Feature));
-  const std::vector<Stroke> strokes = {segment({10, 50}, {90, 50}), segment({10, 10}, {90, 10}), segment({50, 5}, {50, 45}),
-                                       segment({200, 200}, {210, 200})};
+  const std::vector<Stroke> strokes = {segment({10, 50}, {90, 50}), segment({10, 10}, {90, 10}),
+                                       segment({50, 5}, {50, 45}), segment({200, 200}, {210, 200})};
   const auto imp = stroke_importance(strokes, frame, ranks);
   EXPECT_EQ(imp[0].rank, StrokeRank::Feature);
   EXPECT_TRUE(imp[0].essential);
@@ -39,7 +39,8 @@ TEST(StrokeImportance, ScoresGrowWithLengthAndRankAndFallAwayFromTheCentre) {
   std::uniform_real_distribution<double> u(0, 100);
   for (int trial = 0; trial < 200; ++trial) {
     std::vector<Stroke> strokes;
-    for (int k = std::uniform_int_distribution<int>(2, 30)(rng); k > 0; --k) strokes.push_back(segment({u(rng), u(rng)}, {u(rng), u(rng)}));
+    for (int k = std::uniform_int_distribution<int>(2, 30)(rng); k > 0; --k)
+      strokes.push_back(segment({u(rng), u(rng)}, {u(rng), u(rng)}));
     const auto imp = stroke_importance(strokes);
     for (std::size_t i = 0; i < strokes.size(); ++i) {
       EXPECT_GE(imp[i].score, 0.5 * strokes[i].length() - 1e-9) << "centrality is at least 1/2";
@@ -55,7 +56,8 @@ TEST(StrokeImportance, ScoresGrowWithLengthAndRankAndFallAwayFromTheCentre) {
     }
   }
   // A stroke at the centre against the same stroke at the edge.
-  const std::vector<Stroke> pair = {segment({49, 50}, {51, 50}), segment({0, 50}, {2, 50}), segment({98, 50}, {100, 50})};
+  const std::vector<Stroke> pair = {segment({49, 50}, {51, 50}), segment({0, 50}, {2, 50}),
+                                    segment({98, 50}, {100, 50})};
   const auto imp = stroke_importance(pair);
   EXPECT_GT(imp[0].score, imp[1].score);
   // Higher ranks score more at the same length and place.

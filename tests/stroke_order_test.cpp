@@ -266,12 +266,12 @@ TEST_F(StrokeOrder, DegenerateInputsGiveValidOrdersAndNaNIsNamed) {
     Stroke one;
     one.points = {{5, 5}, {6, 6}};
     EXPECT_EQ(order_strokes({one}, home, time_cost, o).steps.size(), 1u);
-    std::vector<Stroke> same(30, one);                 // duplicates
+    std::vector<Stroke> same(30, one);  // duplicates
     Stroke dot;
-    dot.points = {{3, 3}, {3, 3}};                     // zero length
+    dot.points = {{3, 3}, {3, 3}};  // zero length
     same.push_back(dot);
-    same.push_back(Stroke{});                          // no points at all
-    std::vector<Stroke> at_one_point(25, dot);         // all strokes at one point
+    same.push_back(Stroke{});                   // no points at all
+    std::vector<Stroke> at_one_point(25, dot);  // all strokes at one point
     for (const auto& set : {same, at_one_point}) {
       const Plan p = order_strokes(set, home, time_cost, o);
       check_permutation(p.steps, p.strokes);
@@ -389,7 +389,8 @@ TEST(PointIndex, NearestAndKNearestMatchBruteForceWithRemovals) {
     std::sort(brute.begin(), brute.end());
     const auto knn = index.k_nearest(q, 5);
     ASSERT_EQ(knn.size(), std::min<std::size_t>(5, brute.size()));
-    for (std::size_t k = 0; k < knn.size(); ++k) EXPECT_DOUBLE_EQ((pts[std::size_t(knn[k])] - q).squaredNorm(), brute[k].first);
+    for (std::size_t k = 0; k < knn.size(); ++k)
+      EXPECT_DOUBLE_EQ((pts[std::size_t(knn[k])] - q).squaredNorm(), brute[k].first);
     const int gone = brute[std::size_t(round) % brute.size()].second;
     index.remove(gone);
     alive[std::size_t(gone)] = false;

@@ -16,8 +16,10 @@ namespace aisketch {
 namespace {
 
 std::string svg(const std::string& body) {
-  return "<?xml version=\"1.0\"?>\n<!-- <g><g> in a comment --><svg xmlns=\"http://www.w3.org/2000/svg\" width=\"100mm\" height=\"100mm\" "
-         "viewBox=\"0 0 100 100\">" + body + "</svg>";
+  return "<?xml version=\"1.0\"?>\n<!-- <g><g> in a comment --><svg xmlns=\"http://www.w3.org/2000/svg\" "
+         "width=\"100mm\" height=\"100mm\" "
+         "viewBox=\"0 0 100 100\">" +
+         body + "</svg>";
 }
 
 std::string nested(int depth) {
@@ -47,7 +49,11 @@ int random_tree(std::mt19937& rng, int depth, int max_depth, std::string& out, s
     switch (kind(rng)) {
       case 0: out += "<!-- </g> <g> -->"; break;
       case 1: out += "<![CDATA[ <g> ]]>"; break;
-      case 2: out += "<path d=\"M0 0 L1 1\" data-x=\"a > b /> c\"/>"; ++elements; deepest = std::max(deepest, depth + 1); break;
+      case 2:
+        out += "<path d=\"M0 0 L1 1\" data-x=\"a > b /> c\"/>";
+        ++elements;
+        deepest = std::max(deepest, depth + 1);
+        break;
       default: {
         out += "<g class='x>y'>";
         ++elements;
@@ -109,7 +115,8 @@ TEST(SvgLimits, ElementsPathCommandsAndPointsHaveLimits) {
   // Each half circle flattens into about 60 points: refused while flattening, not after.
   std::string arcs = "M10 50";
   for (int i = 0; i < 20; ++i) arcs += " A40 40 0 0 1 90 50 A40 40 0 0 1 10 50";
-  EXPECT_NE(limit_error_of(svg("<path d=\"" + arcs + "\"/>"), small).find("points after flattening"), std::string::npos);
+  EXPECT_NE(limit_error_of(svg("<path d=\"" + arcs + "\"/>"), small).find("points after flattening"),
+            std::string::npos);
   std::string circles;
   for (int i = 0; i < 10; ++i) circles += "<circle cx=\"50\" cy=\"50\" r=\"40\"/>";  // about 120 points each
   EXPECT_NE(limit_error_of(svg(circles), small).find("points"), std::string::npos);

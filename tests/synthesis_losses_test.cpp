@@ -88,16 +88,21 @@ TEST(Losses, PairedLossForgivesSmallShiftsAndCountsStrayAndMissedInk) {
   const PairedCase c = PairedCase::line(n, 8, tol);
   const double artist = n + kPairedInkFloor * n * n;  // the artist's ink in pixels, + the floor
   EXPECT_NEAR(paired_loss(output_with_ink(n, {8}), c.target, c.far, tol).item<double>(), 0.0, 1e-12);
-  EXPECT_NEAR(paired_loss(output_with_ink(n, {9}), c.target, c.far, tol).item<double>(), 0.0, 1e-12) << "1 px off is on the line";
-  EXPECT_NEAR(paired_loss(output_with_ink(n, {10}), c.target, c.far, tol).item<double>(), (n / 3.0) / artist, 1e-12) << "2 px off: a third of far";
-  EXPECT_NEAR(paired_loss(output_with_ink(n, {}), c.target, c.far, tol).item<double>(), n / artist, 1e-12) << "nothing drawn: all missed";
+  EXPECT_NEAR(paired_loss(output_with_ink(n, {9}), c.target, c.far, tol).item<double>(), 0.0, 1e-12)
+      << "1 px off is on the line";
+  EXPECT_NEAR(paired_loss(output_with_ink(n, {10}), c.target, c.far, tol).item<double>(), (n / 3.0) / artist, 1e-12)
+      << "2 px off: a third of far";
+  EXPECT_NEAR(paired_loss(output_with_ink(n, {}), c.target, c.far, tol).item<double>(), n / artist, 1e-12)
+      << "nothing drawn: all missed";
   // A line further away than the tolerance misses the artist's and strays fully.
   EXPECT_NEAR(paired_loss(output_with_ink(n, {14}), c.target, c.far, tol).item<double>(), 2 * n / artist, 1e-12);
   EXPECT_THROW(paired_loss(output_with_ink(n, {}), c.target, c.far.slice(2, 0, 4), tol), std::invalid_argument);
   // The missed weight scales the missed share only: stray ink costs the same, missed lines more.
   EXPECT_NEAR(paired_loss(output_with_ink(n, {}), c.target, c.far, tol, 2.5).item<double>(), 2.5 * n / artist, 1e-12);
-  EXPECT_NEAR(paired_loss(output_with_ink(n, {8, 14}), c.target, c.far, tol, 2.5).item<double>(), n / artist, 1e-12) << "stray only";
-  EXPECT_NEAR(paired_loss(output_with_ink(n, {14}), c.target, c.far, tol, 0.0).item<double>(), n / artist, 1e-12) << "missed ignored";
+  EXPECT_NEAR(paired_loss(output_with_ink(n, {8, 14}), c.target, c.far, tol, 2.5).item<double>(), n / artist, 1e-12)
+      << "stray only";
+  EXPECT_NEAR(paired_loss(output_with_ink(n, {14}), c.target, c.far, tol, 0.0).item<double>(), n / artist, 1e-12)
+      << "missed ignored";
   EXPECT_THROW(paired_loss(output_with_ink(n, {}), c.target, c.far, tol, -1.0), std::invalid_argument);
 }
 
@@ -117,7 +122,8 @@ TEST(Losses, PairedLossRisesWithStrayInkOnRandomSketches) {
     EXPECT_NEAR(paired_loss(torch::ones({2, 3, n, n}, torch::kFloat64), target, far, tol).item<double>(),
                 (ink / (ink + kPairedInkFloor * n * n)).mean().item<double>(), 1e-12);
     // Stray ink on blank paper is bounded by the floor: a black crop costs at most 1 / floor.
-    EXPECT_LE(paired_loss(torch::zeros({2, 3, n, n}, torch::kFloat64), torch::zeros({2, 1, n, n}, torch::kFloat64), torch::ones({2, 1, n, n}, torch::kFloat64), tol)
+    EXPECT_LE(paired_loss(torch::zeros({2, 3, n, n}, torch::kFloat64), torch::zeros({2, 1, n, n}, torch::kFloat64),
+                          torch::ones({2, 1, n, n}, torch::kFloat64), tol)
                   .item<double>(),
               1.0 / kPairedInkFloor + 1e-9);
     EXPECT_NEAR(paired_loss((1.0 - target).expand({2, 3, n, n}), target, far, tol).item<double>(), 0.0, 1e-12) << seed;
@@ -143,9 +149,11 @@ void expect_gradient_matches(const std::function<torch::Tensor(const torch::Tens
 TEST(Losses, GradientsMatchFiniteDifferences) {
   const torch::Tensor target = rnd({2, 3, 4, 4}, 7);
   expect_gradient_matches([&](const torch::Tensor& x) { return content_loss(x, target); }, rnd({2, 3, 4, 4}, 8));
-  expect_gradient_matches([&](const torch::Tensor& x) { return self_consistency_loss(x, target); }, rnd({2, 3, 4, 4}, 9));
+  expect_gradient_matches([&](const torch::Tensor& x) { return self_consistency_loss(x, target); },
+                          rnd({2, 3, 4, 4}, 9));
   const torch::Tensor mask = torch::rand({2, 1, 4, 4}, torch::kFloat64);
-  expect_gradient_matches([&](const torch::Tensor& x) { return sparsity_loss(x, mask); }, rnd({2, 3, 4, 4}, 10, 0.3, 0.5));
+  expect_gradient_matches([&](const torch::Tensor& x) { return sparsity_loss(x, mask); },
+                          rnd({2, 3, 4, 4}, 10, 0.3, 0.5));
   Features style;
   for (int k = 0; k < 4; ++k) style[std::size_t(k)] = rnd({2, 3, 5, 5}, 20 + k, 2.0);
   expect_gradient_matches(
@@ -157,7 +165,8 @@ TEST(Losses, GradientsMatchFiniteDifferences) {
   const torch::Tensor target_ink = (torch::rand({2, 1, 4, 4}, torch::kFloat64) < 0.3).to(torch::kFloat64);
   const torch::Tensor far = torch::rand({2, 1, 4, 4}, torch::kFloat64) * (1.0 - target_ink);
   // Tolerance 0 keeps the maximum pooling out: its subgradient is not a derivative at ties.
-  expect_gradient_matches([&](const torch::Tensor& x) { return paired_loss(x, target_ink, far, 0); }, rnd({2, 3, 4, 4}, 14, 0.2, 0.5));
+  expect_gradient_matches([&](const torch::Tensor& x) { return paired_loss(x, target_ink, far, 0); },
+                          rnd({2, 3, 4, 4}, 14, 0.2, 0.5));
   // AdaIN itself, through the content features.
   const Moments s = channel_moments(rnd({1, 3, 4, 4}, 12, 2.0, 1.0));
   expect_gradient_matches([&](const torch::Tensor& x) { return adain(x, s).pow(3).mean(); }, rnd({1, 3, 4, 4}, 13));

@@ -34,7 +34,8 @@ cv::Mat drawn_sketch(int size, int seed) {
   cv::Mat s(size, size, CV_8UC1, cv::Scalar(255));
   cv::RNG rng{uint64_t(seed)};
   for (int i = 0; i < 12; ++i)
-    cv::line(s, {rng.uniform(0, size), rng.uniform(0, size)}, {rng.uniform(0, size), rng.uniform(0, size)}, cv::Scalar(0), rng.uniform(1, 4));
+    cv::line(s, {rng.uniform(0, size), rng.uniform(0, size)}, {rng.uniform(0, size), rng.uniform(0, size)},
+             cv::Scalar(0), rng.uniform(1, 4));
   cv::circle(s, {size / 2, size / 2}, size / 5, cv::Scalar(0), 2);
   return s;
 }
@@ -85,7 +86,8 @@ class SynthesisTraining : public ::testing::Test {
     s.output_dir = *dir_ / run;
     s.cache_dir = *dir_ / "cache";
     s.crop = 64, s.batch = 2, s.steps = steps, s.learning_rate = 1e-3, s.threads = 1;
-    s.log_every = 5, s.checkpoint_every = 5, s.validation_every = 10, s.validation_fraction = 0.3, s.validation_photos = 1;
+    s.log_every = 5, s.checkpoint_every = 5, s.validation_every = 10, s.validation_fraction = 0.3,
+    s.validation_photos = 1;
     return s;
   }
 
@@ -107,7 +109,8 @@ TEST_F(SynthesisTraining, AFewStepsLowerTheLossAndWriteEveryArtefact) {
   ASSERT_EQ(total.size(), 8u);
   EXPECT_LT(total.back(), 0.7 * total.front());
   EXPECT_EQ(column(s.output_dir / "loss.csv", "val_total").size(), 4u);
-  for (const char* f : {"model.safetensors", "loss.png", "loss.svg", "loss.gp", "validation.jpg", "validation/step_000040.jpg", "checkpoint/adam.pt"})
+  for (const char* f : {"model.safetensors", "loss.png", "loss.svg", "loss.gp", "validation.jpg",
+                        "validation/step_000040.jpg", "checkpoint/adam.pt"})
     EXPECT_TRUE(fs::exists(s.output_dir / f)) << f;
   EXPECT_FALSE(fs::exists(s.output_dir / "exports"));  // kept only when asked
 
@@ -125,10 +128,13 @@ TEST_F(SynthesisTraining, AFewStepsLowerTheLossAndWriteEveryArtefact) {
   // The scale changes what the network sees, never the size that comes back; out of range is refused.
   for (const double k : {0.5, 1.0, 2.0, 3.0}) {
     so.scale = k;
-    EXPECT_EQ(AdainSynthesizer::load(so)->synthesize(cv::Mat(37, 53, CV_8UC3, cv::Scalar(90, 120, 200)), 0).size(), cv::Size(53, 37)) << k;
+    EXPECT_EQ(AdainSynthesizer::load(so)->synthesize(cv::Mat(37, 53, CV_8UC3, cv::Scalar(90, 120, 200)), 0).size(),
+              cv::Size(53, 37))
+        << k;
   }
   so.scale = 1.0;
-  EXPECT_GT(cv::norm(AdainSynthesizer::load(so)->synthesize(testing::synthetic_face(0.2).photo, 0), out, cv::NORM_L1), 0.0);
+  EXPECT_GT(cv::norm(AdainSynthesizer::load(so)->synthesize(testing::synthetic_face(0.2).photo, 0), out, cv::NORM_L1),
+            0.0);
   for (const double k : {0.0, -1.0, 10.0, std::nan("")}) {
     so.scale = k;
     EXPECT_THROW(AdainSynthesizer::load(so), InputError) << k;
@@ -146,7 +152,8 @@ TEST_F(SynthesisTraining, KeptExportsAreTheModelFileOfEachLateCheckpoint) {
   std::vector<std::string> kept;
   for (const auto& e : fs::directory_iterator(s.output_dir / "exports")) kept.push_back(e.path().filename().string());
   std::sort(kept.begin(), kept.end());
-  EXPECT_EQ(kept, (std::vector<std::string>{"step-000010.safetensors", "step-000015.safetensors", "step-000020.safetensors"}));
+  EXPECT_EQ(kept, (std::vector<std::string>{"step-000010.safetensors", "step-000015.safetensors",
+                                            "step-000020.safetensors"}));
   const auto bytes = [](const fs::path& p) {
     std::ifstream in(p, std::ios::binary);
     return std::string(std::istreambuf_iterator<char>(in), {});
@@ -182,7 +189,8 @@ TEST(AlignSketch, ASketchFramedAsThePhotoLandsWhereTheAlignmentPutsThePhoto) {
   for (int trial = 0; trial < 20; ++trial) {
     const cv::Size photo(rng.uniform(200, 400), rng.uniform(200, 400)), aligned(160, 200);
     const double k = rng.uniform(0.3, 0.7), a = rng.uniform(-0.3, 0.3);
-    const cv::Matx23d to_aligned(k * std::cos(a), -k * std::sin(a), rng.uniform(0.0, 40.0), k * std::sin(a), k * std::cos(a), rng.uniform(0.0, 40.0));
+    const cv::Matx23d to_aligned(k * std::cos(a), -k * std::sin(a), rng.uniform(0.0, 40.0), k * std::sin(a),
+                                 k * std::cos(a), rng.uniform(0.0, 40.0));
     const cv::Point2d dot(rng.uniform(0.3, 0.7) * photo.width, rng.uniform(0.3, 0.7) * photo.height);
     // The artist drew at twice the photo's size: a dot of radius 12 there, 6 on the photo.
     cv::Mat sketch(photo.height * 2, photo.width * 2, CV_8UC1, cv::Scalar(255));
@@ -253,7 +261,8 @@ TEST_F(SynthesisTraining, BadWeightsAndStylesAreRefusedByName) {
   so.encoder_path = encoder_;
   // Styles: blank, tiny and missing are refused; a huge one is scaled down and works.
   const auto synth = AdainSynthesizer::load(so);
-  const std::string blank = (*dir_ / "blank.png").string(), tiny = (*dir_ / "tiny.png").string(), huge = (*dir_ / "huge.png").string();
+  const std::string blank = (*dir_ / "blank.png").string(), tiny = (*dir_ / "tiny.png").string(),
+                    huge = (*dir_ / "huge.png").string();
   cv::imwrite(blank, cv::Mat(200, 200, CV_8UC1, cv::Scalar(255)));
   cv::imwrite(tiny, drawn_sketch(12, 1));
   cv::imwrite(huge, drawn_sketch(4000, 2));
@@ -268,14 +277,16 @@ TEST_F(SynthesisTraining, EyebrowNetworkLearnsTheBrowPatches) {
   const XdogSynthesizer xdog;
   for (int i = 0; i < 6; ++i) {
     const cv::Mat photo = testing::synthetic_face(0.6, uint32_t(30 + i)).photo;
-    const fs::path p = *dir_ / "brows" / "photos" / (std::to_string(i) + ".png"), k = *dir_ / "brows" / "sketches" / (std::to_string(i) + ".png");
+    const fs::path p = *dir_ / "brows" / "photos" / (std::to_string(i) + ".png"),
+                   k = *dir_ / "brows" / "sketches" / (std::to_string(i) + ".png");
     fs::create_directories(p.parent_path()), fs::create_directories(k.parent_path());
     cv::imwrite(p.string(), photo);
     cv::imwrite(k.string(), xdog.synthesize(photo, 0));
     s.pairs.emplace_back(p, k);
   }
   s.output_dir = *dir_ / "brow-run";
-  s.batch = 4, s.steps = 40, s.base_channels = 8, s.threads = 1, s.log_every = 5, s.checkpoint_every = 20, s.validation_every = 20, s.holdout = 0.34;
+  s.batch = 4, s.steps = 40, s.base_channels = 8, s.threads = 1, s.log_every = 5, s.checkpoint_every = 20,
+  s.validation_every = 20, s.holdout = 0.34;
   const BrowTrainingOutcome o = train_brows(s);
   EXPECT_TRUE(o.finished);
   EXPECT_EQ(o.train_patches + o.held_out_patches, 12);

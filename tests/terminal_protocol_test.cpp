@@ -71,10 +71,14 @@ TEST(TerminalProtocol, MalformedBodiesAreRefusedNamingTheField) {
   for (const char* key : {"job", "profile", "gcode"}) {
     json missing = good;
     missing.erase(key);
-    EXPECT_NE(refusal([&] { assignment_from_json(missing); }).find(std::string("'") + key + "' is missing"), std::string::npos) << key;
+    EXPECT_NE(refusal([&] { assignment_from_json(missing); }).find(std::string("'") + key + "' is missing"),
+              std::string::npos)
+        << key;
     json wrong = good;
     wrong[key] = 7;
-    EXPECT_NE(refusal([&] { assignment_from_json(wrong); }).find(std::string("'") + key + "' must be"), std::string::npos) << key;
+    EXPECT_NE(refusal([&] { assignment_from_json(wrong); }).find(std::string("'") + key + "' must be"),
+              std::string::npos)
+        << key;
   }
   json negative = good;
   negative["from_line"] = -1;
@@ -85,12 +89,15 @@ TEST(TerminalProtocol, MalformedBodiesAreRefusedNamingTheField) {
   EXPECT_EQ(assignment_from_json(defaults).from_line, 0);
   EXPECT_FALSE(assignment_from_json(defaults).resumed);
 
-  const json report = {{"job", "a1"}, {"lines_done", 5}, {"lines_total", 10}, {"eta_s", 1.5}, {"status", "drawing"}, {"error", ""}};
+  const json report = {{"job", "a1"},  {"lines_done", 5},     {"lines_total", 10},
+                       {"eta_s", 1.5}, {"status", "drawing"}, {"error", ""}};
   EXPECT_NO_THROW(progress_from_json(report));
   for (const char* status : {"ready", "queued", "synthesizing", "finished", ""}) {
     json r = report;
     r["status"] = status;
-    EXPECT_NE(refusal([&] { progress_from_json(r); }).find("'status' must be drawing, done, failed or cancelled"), std::string::npos) << status;
+    EXPECT_NE(refusal([&] { progress_from_json(r); }).find("'status' must be drawing, done, failed or cancelled"),
+              std::string::npos)
+        << status;
   }
   json over = report;
   over["lines_done"] = 11;

@@ -38,7 +38,8 @@ TEST(ThinningTracer, PlusSignIsTwoStraightTrailsOrFourPaperBranches) {
   ASSERT_EQ(strokes.size(), 4u);
   for (const auto& s : strokes) {
     EXPECT_FALSE(s.closed);
-    const bool touches_centre = (s.points.front() - Vec2(50.5, 50.5)).norm() < 3 || (s.points.back() - Vec2(50.5, 50.5)).norm() < 3;
+    const bool touches_centre =
+        (s.points.front() - Vec2(50.5, 50.5)).norm() < 3 || (s.points.back() - Vec2(50.5, 50.5)).norm() < 3;
     EXPECT_TRUE(touches_centre);
     EXPECT_GT(s.length(), 30);
   }

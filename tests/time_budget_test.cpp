@@ -75,9 +75,11 @@ TEST(TimeBudget, RandomInstancesKeepTheEssentialAndTheBestAndFit) {
       const bool essentials_over = !essential.empty() && shortest > budget;
       std::vector<int> by_score(std::size_t(n), 0);
       std::iota(by_score.begin(), by_score.end(), 0);
-      std::stable_sort(by_score.begin(), by_score.end(), [&](int a, int b) { return imp[std::size_t(a)].score > imp[std::size_t(b)].score; });
+      std::stable_sort(by_score.begin(), by_score.end(),
+                       [&](int a, int b) { return imp[std::size_t(a)].score > imp[std::size_t(b)].score; });
       bool top_over = essential.empty() && n > 0;
-      for (int k = 0; k < std::min(n, kMaxOversizedStrokes); ++k) top_over = top_over && additive_time({strokes[std::size_t(by_score[std::size_t(k)])]}) > budget;
+      for (int k = 0; k < std::min(n, kMaxOversizedStrokes); ++k)
+        top_over = top_over && additive_time({strokes[std::size_t(by_score[std::size_t(k)])]}) > budget;
       EXPECT_TRUE(essentials_over || top_over) << "trial " << trial << ": " << e.what();
       EXPECT_NE(std::string(e.what()).find("time budget"), std::string::npos);
       continue;
@@ -108,11 +110,13 @@ TEST(TimeBudget, RandomInstancesKeepTheEssentialAndTheBestAndFit) {
         rest.push_back(i);
       }
     }
-    std::stable_sort(rest.begin(), rest.end(), [&](int a, int b) { return imp[std::size_t(a)].score > imp[std::size_t(b)].score; });
+    std::stable_sort(rest.begin(), rest.end(),
+                     [&](int a, int b) { return imp[std::size_t(a)].score > imp[std::size_t(b)].score; });
     ASSERT_LE(r.strokes_oversized, std::min(int(rest.size()), kMaxOversizedStrokes));
     for (int k = 0; k < r.strokes_oversized; ++k) {
       EXPECT_FALSE(is_kept[std::size_t(rest[std::size_t(k)])]) << "trial " << trial;
-      EXPECT_TRUE(oversized(rest[std::size_t(k)])) << "trial " << trial << ": stroke " << rest[std::size_t(k)] << " passed over but it fits";
+      EXPECT_TRUE(oversized(rest[std::size_t(k)]))
+          << "trial " << trial << ": stroke " << rest[std::size_t(k)] << " passed over but it fits";
     }
     bool dropping = false;
     for (std::size_t k = std::size_t(r.strokes_oversized); k < rest.size(); ++k) {
@@ -160,7 +164,8 @@ TEST(TimeBudget, AStrokeTooLongForTheWholeBudgetDoesNotBlockTheRest) {
   std::vector<StrokeImportance> imp(4);
   imp[0].score = 100, imp[1].score = 3, imp[2].score = 2, imp[3].score = 1;
   TimeBudgetReport r;
-  const std::vector<Stroke> kept = fit_time_budget(strokes, imp, 10.0, additive_probe(strokes), &r);  // 5.5 + 4.5 s fit, not 3.5 more
+  const std::vector<Stroke> kept =
+      fit_time_budget(strokes, imp, 10.0, additive_probe(strokes), &r);  // 5.5 + 4.5 s fit, not 3.5 more
   ASSERT_EQ(kept.size(), 2u);
   EXPECT_EQ(kept[0].points[0].y(), 1);
   EXPECT_EQ(kept[1].points[0].y(), 2);
@@ -171,7 +176,9 @@ TEST(TimeBudget, AStrokeTooLongForTheWholeBudgetDoesNotBlockTheRest) {
     fit_time_budget(strokes, imp, 3.0, additive_probe(strokes), &r);
     FAIL() << "a budget no stroke fits was accepted";
   } catch (const LimitError& e) {
-    EXPECT_NE(std::string(e.what()).find("leaves nothing to draw: the most important stroke alone takes 200.5 s"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("leaves nothing to draw: the most important stroke alone takes 200.5 s"),
+              std::string::npos)
+        << e.what();
     EXPECT_NE(std::string(e.what()).find("as do the 3 next"), std::string::npos) << e.what();
   }
 }
@@ -235,7 +242,8 @@ TEST(TimeBudget, StrokeDrawSecondsSplitTheDrawingAndAddUpToWholePlans) {
     ASSERT_TRUE(additive.valid());
     std::vector<std::size_t> all(strokes.size());
     std::iota(all.begin(), all.end(), std::size_t(0));
-    EXPECT_NEAR(additive.seconds(all, whole_stats.pen_up_cost), t.duration(), 1e-6) << "the whole plan, by construction";
+    EXPECT_NEAR(additive.seconds(all, whole_stats.pen_up_cost), t.duration(), 1e-6)
+        << "the whole plan, by construction";
     const std::vector<double> draw_s = stroke_draw_seconds(whole, t);
     ASSERT_EQ(draw_s.size(), strokes.size()) << "trial " << trial;
     double sum = 0;
@@ -255,7 +263,8 @@ TEST(TimeBudget, StrokeDrawSecondsSplitTheDrawingAndAddUpToWholePlans) {
     const Plan part = order_strokes(subset, cell.home_on_paper(), cost, greedy, &stats);
     const double estimate = additive.seconds(which, stats.pen_up_cost);
     const double real = time_plan_optimal(part, profile).duration();
-    EXPECT_NEAR(estimate, real, 0.05 * real + 0.1) << "trial " << trial << ": " << which.size() << " of " << strokes.size() << " strokes";
+    EXPECT_NEAR(estimate, real, 0.05 * real + 0.1)
+        << "trial " << trial << ": " << which.size() << " of " << strokes.size() << " strokes";
   }
   // Dots (one point, or a point repeated) draw nothing: they take no drawing time, the others theirs.
   std::vector<Stroke> with_dots = random_paper_strokes(rng, 5);

@@ -13,7 +13,8 @@ namespace {
 
 // Each edge a → b gets a unique midpoint so the test can see which edges a trail drew.
 void add_edge(StrokeGraph& g, int a, int b, int id) {
-  const Vec2 mid = 0.5 * (g.nodes[std::size_t(a)] + g.nodes[std::size_t(b)]) + Vec2(1e-3 * (id + 1), 2e-3 * (id + 1) + (a == b ? 3.0 : 0.0));
+  const Vec2 mid = 0.5 * (g.nodes[std::size_t(a)] + g.nodes[std::size_t(b)]) +
+                   Vec2(1e-3 * (id + 1), 2e-3 * (id + 1) + (a == b ? 3.0 : 0.0));
   g.edges.push_back({a, b, {g.nodes[std::size_t(a)], mid, g.nodes[std::size_t(b)]}});
 }
 
@@ -27,11 +28,17 @@ std::size_t floor_by_hand(const StrokeGraph& g) {
     for (const auto& e : g.edges) {
       const int low = std::min(label[std::size_t(e.a)], label[std::size_t(e.b)]);
       for (const int v : {e.a, e.b})
-        if (label[std::size_t(v)] != low) { label[std::size_t(v)] = low; changed = true; }
+        if (label[std::size_t(v)] != low) {
+          label[std::size_t(v)] = low;
+          changed = true;
+        }
     }
   }
   std::vector<int> degree(g.nodes.size(), 0);
-  for (const auto& e : g.edges) { ++degree[std::size_t(e.a)]; ++degree[std::size_t(e.b)]; }
+  for (const auto& e : g.edges) {
+    ++degree[std::size_t(e.a)];
+    ++degree[std::size_t(e.b)];
+  }
   std::map<int, int> odd;  // component label → odd-degree nodes; only components with edges
   for (const auto& e : g.edges) odd[label[std::size_t(e.a)]] += 0;
   for (std::size_t v = 0; v < g.nodes.size(); ++v)
@@ -48,7 +55,8 @@ void expect_cover(const StrokeGraph& g, std::size_t expected_floor) {
   std::map<std::pair<double, double>, int> seen;
   for (const auto& t : trails)
     for (const auto& p : t.points) ++seen[{p.x(), p.y()}];
-  for (const auto& e : g.edges) EXPECT_EQ((seen[{e.points[1].x(), e.points[1].y()}]), 1) << "edge " << e.a << "-" << e.b;
+  for (const auto& e : g.edges)
+    EXPECT_EQ((seen[{e.points[1].x(), e.points[1].y()}]), 1) << "edge " << e.a << "-" << e.b;
   // Consecutive points of a trail are always joined by a real edge (no hidden jumps).
   for (const auto& t : trails) {
     for (std::size_t i = 1; i < t.points.size(); ++i) EXPECT_LT((t.points[i] - t.points[i - 1]).norm(), 100.0);

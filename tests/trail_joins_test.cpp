@@ -27,7 +27,9 @@ int node(StrokeGraph& g, const SketchRaster& r, double x, double y) {
   return int(g.nodes.size()) - 1;
 }
 
-void edge(StrokeGraph& g, int a, int b) { g.edges.push_back({a, b, {g.nodes[std::size_t(a)], g.nodes[std::size_t(b)]}}); }
+void edge(StrokeGraph& g, int a, int b) {
+  g.edges.push_back({a, b, {g.nodes[std::size_t(a)], g.nodes[std::size_t(b)]}});
+}
 
 void ink_line(SketchRaster& r, cv::Point a, cv::Point b, int thickness = 3) { cv::line(r.ink, a, b, 255, thickness); }
 
@@ -35,7 +37,8 @@ TEST(TrailJoins, ARowOfDashesOnOneInkLineBecomesOneTrail) {
   SketchRaster r = blank(220, 100);
   ink_line(r, {10, 50}, {210, 50});
   StrokeGraph g;
-  for (int k = 0; k < 5; ++k) edge(g, node(g, r, 10.5 + 40 * k, 50.5), node(g, r, 46.5 + 40 * k, 50.5));  // gaps of 4 px
+  for (int k = 0; k < 5; ++k)
+    edge(g, node(g, r, 10.5 + 40 * k, 50.5), node(g, r, 46.5 + 40 * k, 50.5));  // gaps of 4 px
   ASSERT_EQ(trail_floor(g), 5u);
   const TrailJoinStats st = join_odd_nodes(g, r, {8.0, 0.0});
   EXPECT_EQ(st.joins, 4);
@@ -111,9 +114,11 @@ RandomCase random_case(std::mt19937& rng, int bars) {
   RandomCase c{blank(120, 120), {}};
   std::uniform_real_distribution<double> u(5, 115);
   for (int k = 0; k < bars; ++k) {
-    const int a = (k > 0 && rng() % 3 == 0) ? int(rng() % c.graph.nodes.size()) : node(c.graph, c.sketch, u(rng), u(rng));
+    const int a =
+        (k > 0 && rng() % 3 == 0) ? int(rng() % c.graph.nodes.size()) : node(c.graph, c.sketch, u(rng), u(rng));
     const Vec2 pa = c.sketch.mm_to_px(c.graph.nodes[std::size_t(a)]);
-    const int b = node(c.graph, c.sketch, std::clamp(pa.x() + u(rng) / 4 - 15, 1.0, 119.0), std::clamp(pa.y() + u(rng) / 4 - 15, 1.0, 119.0));
+    const int b = node(c.graph, c.sketch, std::clamp(pa.x() + u(rng) / 4 - 15, 1.0, 119.0),
+                       std::clamp(pa.y() + u(rng) / 4 - 15, 1.0, 119.0));
     edge(c.graph, a, b);
     const Vec2 pb = c.sketch.mm_to_px(c.graph.nodes[std::size_t(b)]);
     ink_line(c.sketch, cv::Point(int(pa.x()), int(pa.y())), cv::Point(int(pb.x()), int(pb.y())), 1 + int(rng() % 4));
@@ -137,7 +142,8 @@ TEST(TrailJoins, RandomGraphsKeepEveryEdgeAndSaveOneLiftPerJoin) {
     const TrailJoinStats st = join_odd_nodes(c.graph, c.sketch, o);
     const std::string label = "trial " + std::to_string(trial);
     ASSERT_EQ(c.graph.edges.size(), before.edges.size() + std::size_t(st.joins)) << label;
-    for (std::size_t e = 0; e < before.edges.size(); ++e) EXPECT_EQ(c.graph.edges[e].points, before.edges[e].points) << label;
+    for (std::size_t e = 0; e < before.edges.size(); ++e)
+      EXPECT_EQ(c.graph.edges[e].points, before.edges[e].points) << label;
     std::vector<int> joined(before.nodes.size(), 0);
     double length = 0;
     for (std::size_t e = before.edges.size(); e < c.graph.edges.size(); ++e) {
@@ -158,7 +164,8 @@ TEST(TrailJoins, RandomGraphsKeepEveryEdgeAndSaveOneLiftPerJoin) {
       }
     }
     EXPECT_NEAR(length, st.joined_mm, 1e-9) << label;
-    EXPECT_EQ(trail_floor(c.graph) + std::size_t(st.joins), trail_floor(before)) << label << ": every join saves a lift";
+    EXPECT_EQ(trail_floor(c.graph) + std::size_t(st.joins), trail_floor(before))
+        << label << ": every join saves a lift";
     EXPECT_EQ(cover_with_trails(c.graph).size(), trail_floor(c.graph)) << label;
   }
 }
@@ -196,7 +203,8 @@ TEST(TrailJoins, SmallRandomGraphsAlmostAlwaysReachTheBestFloorAnyMatchingCan) {
     for (std::size_t a = 0; a < c.graph.nodes.size(); ++a)
       for (std::size_t b = a + 1; b < c.graph.nodes.size(); ++b) {
         const double d = (c.graph.nodes[a] - c.graph.nodes[b]).norm();
-        if (deg[a] % 2 && deg[b] % 2 && d > 1e-9 && d <= reach * c.sketch.mm_per_px) allowed.emplace_back(int(a), int(b));
+        if (deg[a] % 2 && deg[b] % 2 && d > 1e-9 && d <= reach * c.sketch.mm_per_px)
+          allowed.emplace_back(int(a), int(b));
       }
     if (allowed.size() > 14) continue;
     const std::size_t best = best_floor(c.graph, allowed);

@@ -16,12 +16,9 @@ using testing::run_aisketch;
 TEST(TrainCommand, BadConfigurationsNameTheField) {
   const testing::ScratchDir dir("train-config");
   const std::vector<std::pair<std::string, std::string>> cases = {
-      {R"({"model": "gan"})", "model"},
-      {R"({"model": "eyebrow", "pairs": ["no/such/folder"]})", "pairs[0]"},
-      {R"({"model": "eyebrow"})", "pairs"},
-      {R"({"model": "adain", "encoder": "no/such.safetensors"})", "encoder"},
-      {R"([1, 2])", "JSON object"},
-      {R"({"model": )", "train.json"}};
+      {R"({"model": "gan"})", "model"},     {R"({"model": "eyebrow", "pairs": ["no/such/folder"]})", "pairs[0]"},
+      {R"({"model": "eyebrow"})", "pairs"}, {R"({"model": "adain", "encoder": "no/such.safetensors"})", "encoder"},
+      {R"([1, 2])", "JSON object"},         {R"({"model": )", "train.json"}};
   for (const auto& [json, named] : cases) {
     const std::string path = dir.write("train.json", json);
     const auto r = run_aisketch({"train", "--config", path, "--shared", dir.path().string()});
@@ -59,7 +56,8 @@ TEST(TrainCommand, TheHeldOutQuarterIsInNoTrainingList) {
   AISKETCH_REQUIRE_SHARED(shared);
   const std::string root = std::string(AISKETCH_TEST_SOURCE_DIR) + "/data/train/";
   const HeldOutSplit split = HeldOutSplit::load(std::string(AISKETCH_TEST_SOURCE_DIR) + "/data/splits/aisketcher.json");
-  for (const char* name : {"global.json", "paired.json", "paired_30.json", "paired_scratch.json", "ablations/base.json", "ablations/compositional.json"}) {
+  for (const char* name : {"global.json", "paired.json", "paired_30.json", "paired_scratch.json", "ablations/base.json",
+                           "ablations/compositional.json"}) {
     const AdainTrainingSettings s = load_train_config(root + name, shared).adain;
     std::size_t aisketcher_photos = 0;
     for (const auto& p : s.content_photos) {
@@ -88,10 +86,12 @@ TEST(TrainCommand, TheHeldOutQuarterIsInNoTrainingList) {
   EXPECT_TRUE(fs::is_regular_file(stronger.init_decoder)) << stronger.init_decoder;
   // The validation decoder's run trains on the pairs outside the validation split only, and keeps
   // its late exports for averaging.
-  const HeldOutSplit validation = HeldOutSplit::load(std::string(AISKETCH_TEST_SOURCE_DIR) + "/data/splits/aisketcher_validation.json");
+  const HeldOutSplit validation =
+      HeldOutSplit::load(std::string(AISKETCH_TEST_SOURCE_DIR) + "/data/splits/aisketcher_validation.json");
   const AdainTrainingSettings tuned = load_train_config(root + "validation_paired_30.json", shared).adain;
   EXPECT_EQ(tuned.paired.size(), paired.paired.size() - 20u);
-  for (const auto& [photo, sketch] : tuned.paired) EXPECT_FALSE(validation.held_out(photo) || validation.held_out(sketch)) << photo;
+  for (const auto& [photo, sketch] : tuned.paired)
+    EXPECT_FALSE(validation.held_out(photo) || validation.held_out(sketch)) << photo;
   for (const auto& p : tuned.content_photos) EXPECT_FALSE(validation.held_out(p)) << p;
   EXPECT_EQ(tuned.weights.paired, stronger.weights.paired);
   EXPECT_GT(tuned.keep_exports_from, 0);

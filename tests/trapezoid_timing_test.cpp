@@ -70,7 +70,8 @@ TEST_F(TrapezoidTiming, TrajectoryVisitsEveryVertexAndTimesAddUp) {
       const auto& b = traj.samples[i];
       ASSERT_GT(b.t, a.t);
       const double v = (b.tool_mm - a.tool_mm).norm() / (b.t - a.t);
-      const double cap = b.phase == MotionPhase::Draw ? profile.motion.draw_speed_mm_s.value : profile.motion.travel_speed_mm_s.value;
+      const double cap =
+          b.phase == MotionPhase::Draw ? profile.motion.draw_speed_mm_s.value : profile.motion.travel_speed_mm_s.value;
       EXPECT_LE(v, cap * (1 + 1e-9));
       if (b.pen_down) {
         EXPECT_NEAR(b.tool_mm.z(), profile.paper.z_mm, 1e-12);
@@ -82,11 +83,14 @@ TEST_F(TrapezoidTiming, TrajectoryVisitsEveryVertexAndTimesAddUp) {
     for (const auto& step : plan.steps) {
       for (const Vec2& p : plan.drawn_points(step)) {
         const Vec3 target = cell.paper_to_robot(p);
-        while (cursor < traj.samples.size() && !(traj.samples[cursor].waypoint && (traj.samples[cursor].tool_mm - target).norm() < 1e-9)) ++cursor;
+        while (cursor < traj.samples.size() &&
+               !(traj.samples[cursor].waypoint && (traj.samples[cursor].tool_mm - target).norm() < 1e-9))
+          ++cursor;
         ASSERT_LT(cursor, traj.samples.size());
       }
     }
-    for (std::size_t i = 1; i < traj.samples.size(); ++i) lifts += traj.samples[i - 1].pen_down && !traj.samples[i].pen_down;
+    for (std::size_t i = 1; i < traj.samples.size(); ++i)
+      lifts += traj.samples[i - 1].pen_down && !traj.samples[i].pen_down;
     EXPECT_EQ(lifts, int(plan.steps.size()));
   }
 }

@@ -127,7 +127,8 @@ TEST_F(DriverTest, PowerLossAndUnreachableTargetsStopNamingTheLine) {
   EXPECT_NE(r.error.find("E24"), std::string::npos) << r.error;
 
   FirmwareEmulator emu2(profile, fast());
-  const GcodeProgram far = GcodeProgram::parse("#1 G1 X200 Y0 Z60 F50\n#2 G1 X450 Y0 Z0 F50\n#3 G1 X200 Y0 Z60 F50\n", profile);
+  const GcodeProgram far =
+      GcodeProgram::parse("#1 G1 X200 Y0 Z60 F50\n#2 G1 X450 Y0 Z0 F50\n#3 G1 X200 Y0 Z60 F50\n", profile);
   UarmDriver d2(emu2.device(), profile, paced());
   d2.wait_ready();
   const StreamResult r2 = d2.stream(far, 0, false);
@@ -150,8 +151,10 @@ TEST_F(DriverTest, AfterADisconnectTheDrawingResumesWithNothingTwiceOrSkipped) {
   ASSERT_TRUE(r.disconnected) << r.error;
   ASSERT_GT(r.next_line, 0u);
   // Predicted from the model: no answers come while the arm moves. The resume checks it against P2220.
-  const auto stopped = std::size_t(std::find(program.ids.begin(), program.ids.end(), o.faults.disconnect_after) - program.ids.begin());
-  EXPECT_LE(std::labs(long(r.next_line) - long(stopped + 1)), 8L) << "predicted " << r.next_line << ", stopped after " << stopped;
+  const auto stopped =
+      std::size_t(std::find(program.ids.begin(), program.ids.end(), o.faults.disconnect_after) - program.ids.begin());
+  EXPECT_LE(std::labs(long(r.next_line) - long(stopped + 1)), 8L)
+      << "predicted " << r.next_line << ", stopped after " << stopped;
   const std::string device = emu.reconnect();
   UarmDriver again(device, profile, paced());
   again.wait_ready();
@@ -160,7 +163,9 @@ TEST_F(DriverTest, AfterADisconnectTheDrawingResumesWithNothingTwiceOrSkipped) {
   EXPECT_EQ(executed(emu, profile), planned(program, profile));
   // The resume's own moves never touch the paper except where the drawing stopped.
   std::size_t pen_down_moves = 0;
-  for (const auto& m : emu.executed()) pen_down_moves += std::abs(m.from.z() - profile.paper.z_mm) < 1e-3 && std::abs(m.to.z() - profile.paper.z_mm) < 1e-3;
+  for (const auto& m : emu.executed())
+    pen_down_moves +=
+        std::abs(m.from.z() - profile.paper.z_mm) < 1e-3 && std::abs(m.to.z() - profile.paper.z_mm) < 1e-3;
   std::size_t planned_down = planned(program, profile).size();
   EXPECT_EQ(pen_down_moves, planned_down) << "no pen-down segment is drawn twice";
 }
@@ -187,7 +192,8 @@ TEST(Driver, AMissingPortIsNamed) {
     UarmDriver d("/dev/aisketch-no-such-port", load_robot_profile(testing::default_profile()));
     FAIL();
   } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("cannot open serial port '/dev/aisketch-no-such-port'"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("cannot open serial port '/dev/aisketch-no-such-port'"), std::string::npos)
+        << e.what();
   }
 }
 

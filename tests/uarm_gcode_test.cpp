@@ -52,7 +52,8 @@ TEST(UarmGcode, WaypointsBecomeShortNumberedLines) {
       EXPECT_EQ(line, "#1 M2400 S3");
     }
   }
-  const auto waypoints = std::count_if(traj.samples.begin(), traj.samples.end(), [](const auto& s) { return s.waypoint; });
+  const auto waypoints =
+      std::count_if(traj.samples.begin(), traj.samples.end(), [](const auto& s) { return s.waypoint; });
   EXPECT_LE(moves, waypoints) << "straight runs merged, never split";
   EXPECT_GE(moves, 6) << "the corners of the strokes and the pen changes stay";
 }

@@ -15,7 +15,8 @@ namespace aisketch {
 class BrowSketcher {
  public:
   virtual ~BrowSketcher() = default;
-  virtual std::array<std::optional<LocalSketch>, 2> sketch_brows(const cv::Mat& aligned_bgr, const FaceLandmarks& aligned_landmarks) const = 0;
+  virtual std::array<std::optional<LocalSketch>, 2> sketch_brows(const cv::Mat& aligned_bgr,
+                                                                 const FaceLandmarks& aligned_landmarks) const = 0;
 };
 
 }  // namespace aisketch

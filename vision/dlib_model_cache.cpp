@@ -87,7 +87,9 @@ struct Reader {
   }
 };
 
-std::string dlib_tag() { return "dlib" + std::to_string(DLIB_MAJOR_VERSION) + "." + std::to_string(DLIB_MINOR_VERSION); }
+std::string dlib_tag() {
+  return "dlib" + std::to_string(DLIB_MAJOR_VERSION) + "." + std::to_string(DLIB_MINOR_VERSION);
+}
 
 // Writes through a uniquely named temporary and a rename, so a reader never sees half a file and two
 // processes filling the cache at once do no harm.
@@ -146,7 +148,9 @@ bool read_raw_shape_predictor(const std::string& file, dlib::shape_predictor& sp
   const int fd = ::open(file.c_str(), O_RDONLY | O_CLOEXEC);
   if (fd < 0) return false;
   struct stat st {};
-  void* map = ::fstat(fd, &st) == 0 && st.st_size > 0 ? ::mmap(nullptr, std::size_t(st.st_size), PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd, 0) : MAP_FAILED;
+  void* map = ::fstat(fd, &st) == 0 && st.st_size > 0
+                  ? ::mmap(nullptr, std::size_t(st.st_size), PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd, 0)
+                  : MAP_FAILED;
   ::close(fd);
   if (map == MAP_FAILED) return false;
   struct Unmap {
@@ -198,7 +202,8 @@ bool read_raw_shape_predictor(const std::string& file, dlib::shape_predictor& sp
 }
 
 dlib::frontal_face_detector load_face_detector(const std::string& cache_dir) {
-  const fs::path file = cache_dir.empty() ? fs::path() : fs::path(cache_dir) / ("frontal_face_detector-" + dlib_tag() + ".dat");
+  const fs::path file =
+      cache_dir.empty() ? fs::path() : fs::path(cache_dir) / ("frontal_face_detector-" + dlib_tag() + ".dat");
   if (!file.empty()) {
     std::ifstream in(file, std::ios::binary);
     if (in) {

@@ -24,7 +24,8 @@ cv::Matx23d eye_similarity(cv::Point2d first, cv::Point2d second, cv::Point2d fi
 AlignedFace align_face(const cv::Mat& bgr, const FaceLandmarks& landmarks, const AlignmentSpec& spec) {
   AlignedFace out;
   const cv::Size size = aligned_size(bgr.size(), spec);
-  out.transform = eye_similarity(locate_pupil(bgr, landmarks, 36), locate_pupil(bgr, landmarks, 42), spec.first_eye, spec.second_eye);
+  out.transform = eye_similarity(locate_pupil(bgr, landmarks, 36), locate_pupil(bgr, landmarks, 42), spec.first_eye,
+                                 spec.second_eye);
   const double scale = std::hypot(out.transform(0, 0), out.transform(1, 0));
 
   // Large reductions go through an area-averaged copy first so the crop does not alias.
@@ -41,7 +42,8 @@ AlignedFace align_face(const cv::Mat& bgr, const FaceLandmarks& landmarks, const
   }
   cv::warpAffine(source, out.image, cv::Mat(m), size, cv::INTER_LINEAR, cv::BORDER_REPLICATE);
   cv::Mat inside;
-  cv::warpAffine(cv::Mat(source.size(), CV_8UC1, cv::Scalar(255)), inside, cv::Mat(m), size, cv::INTER_LINEAR, cv::BORDER_CONSTANT, cv::Scalar(0));
+  cv::warpAffine(cv::Mat(source.size(), CV_8UC1, cv::Scalar(255)), inside, cv::Mat(m), size, cv::INTER_LINEAR,
+                 cv::BORDER_CONSTANT, cv::Scalar(0));
   const cv::Mat outside = inside < 128;
   if (cv::countNonZero(outside) > 0) {
     out.outside = outside;

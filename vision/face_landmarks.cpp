@@ -35,7 +35,8 @@ FaceLandmarks FaceLandmarks::transformed(const cv::Matx23d& m) const {
   FaceLandmarks out;
   for (std::size_t i = 0; i < points.size(); ++i) out.points[i] = apply(m, points[i]);
   const cv::Point2d a = apply(m, box.tl()), b = apply(m, box.br());
-  out.box = cv::Rect2d(cv::Point2d(std::min(a.x, b.x), std::min(a.y, b.y)), cv::Point2d(std::max(a.x, b.x), std::max(a.y, b.y)));
+  out.box = cv::Rect2d(cv::Point2d(std::min(a.x, b.x), std::min(a.y, b.y)),
+                       cv::Point2d(std::max(a.x, b.x), std::max(a.y, b.y)));
   return out;
 }
 
@@ -50,11 +51,16 @@ FaceLandmarker::FaceLandmarker(FaceDetectorOptions options) : impl_(std::make_un
   impl_->options = options;
   const std::string path = options.shape_predictor_path;
   if (!std::filesystem::is_regular_file(path)) {
-    throw InputError("the 68-landmark model '" + path + "' is missing (Debian package libdlib-data, or set --landmarks-model)");
+    throw InputError("the 68-landmark model '" + path +
+                     "' is missing (Debian package libdlib-data, or set --landmarks-model)");
   }
   const std::string cache = options.model_cache_dir;
-  impl_->predictor = std::async(std::launch::async, [path, cache] { return std::make_shared<dlib::shape_predictor>(load_shape_predictor(path, cache)); }).share();
-  impl_->detector = std::async(std::launch::async, [cache] { return std::make_shared<dlib::frontal_face_detector>(load_face_detector(cache)); }).share();
+  impl_->predictor = std::async(std::launch::async, [path, cache] {
+                       return std::make_shared<dlib::shape_predictor>(load_shape_predictor(path, cache));
+                     }).share();
+  impl_->detector = std::async(std::launch::async, [cache] {
+                      return std::make_shared<dlib::frontal_face_detector>(load_face_detector(cache));
+                    }).share();
 }
 
 FaceLandmarker::FaceLandmarker(FaceLandmarker&&) noexcept = default;
@@ -68,17 +74,23 @@ FaceLandmarker::~FaceLandmarker() {
 std::optional<FaceLandmarks> FaceLandmarker::detect(const cv::Mat& image) const {
   if (image.empty()) return std::nullopt;
   cv::Mat gray;
-  if (image.channels() == 3) cv::cvtColor(image, gray, cv::COLOR_BGR2GRAY);
-  else gray = image;
+  if (image.channels() == 3)
+    cv::cvtColor(image, gray, cv::COLOR_BGR2GRAY);
+  else
+    gray = image;
 
   // The HOG window is 80 px: shrink large photos for speed, enlarge small ones so 64 px faces are found.
   const int side = std::max(gray.cols, gray.rows);
   double scale = 1.0;
-  if (side > impl_->options.detect_max_side) scale = double(impl_->options.detect_max_side) / side;
-  else if (side < impl_->options.detect_max_side / 2) scale = std::min(2.0, double(impl_->options.detect_max_side) / side);
+  if (side > impl_->options.detect_max_side)
+    scale = double(impl_->options.detect_max_side) / side;
+  else if (side < impl_->options.detect_max_side / 2)
+    scale = std::min(2.0, double(impl_->options.detect_max_side) / side);
   cv::Mat small;
-  if (scale != 1.0) cv::resize(gray, small, {}, scale, scale, scale < 1.0 ? cv::INTER_AREA : cv::INTER_LINEAR);
-  else small = gray;
+  if (scale != 1.0)
+    cv::resize(gray, small, {}, scale, scale, scale < 1.0 ? cv::INTER_AREA : cv::INTER_LINEAR);
+  else
+    small = gray;
   small = small.isContinuous() ? small : small.clone();
 
   std::vector<dlib::rect_detection> faces;
@@ -99,7 +111,8 @@ std::optional<FaceLandmarks> FaceLandmarker::detect(const cv::Mat& image) const 
   if (!best || double(best->width()) / scale < impl_->options.min_face_px) return std::nullopt;
 
   auto unscale = [scale](long v) { return long(std::lround(double(v) / scale)); };
-  const dlib::rectangle box(unscale(best->left()), unscale(best->top()), unscale(best->right()), unscale(best->bottom()));
+  const dlib::rectangle box(unscale(best->left()), unscale(best->top()), unscale(best->right()),
+                            unscale(best->bottom()));
   cv::Mat full = gray.isContinuous() ? gray : gray.clone();
   const auto predictor = impl_->predictor.get();
   const dlib::full_object_detection shape = (*predictor)(dlib::cv_image<unsigned char>(full), box);
@@ -117,13 +130,16 @@ cv::Point2d locate_pupil(const cv::Mat& image, const FaceLandmarks& lm, int firs
   const auto& p = lm.points;
   const cv::Point2d centre = mean_of(p, first, first + 5);
   std::vector<cv::Point> poly;
-  for (int k = 0; k < 6; ++k) poly.emplace_back(int(std::lround(p[std::size_t(first + k)].x)), int(std::lround(p[std::size_t(first + k)].y)));
+  for (int k = 0; k < 6; ++k)
+    poly.emplace_back(int(std::lround(p[std::size_t(first + k)].x)), int(std::lround(p[std::size_t(first + k)].y)));
   const double width = cv::norm(p[std::size_t(first + 3)] - p[std::size_t(first)]);
   const cv::Rect box = cv::boundingRect(poly) & cv::Rect(0, 0, image.cols, image.rows);
   if (width < 6 || box.width < 4 || box.height < 2) return centre;
   cv::Mat gray;
-  if (image.channels() == 3) cv::cvtColor(image(box), gray, cv::COLOR_BGR2GRAY);
-  else gray = image(box).clone();
+  if (image.channels() == 3)
+    cv::cvtColor(image(box), gray, cv::COLOR_BGR2GRAY);
+  else
+    gray = image(box).clone();
   cv::GaussianBlur(gray, gray, {0, 0}, std::max(0.8, width / 30.0));
   cv::Mat mask = cv::Mat::zeros(box.size(), CV_8UC1);
   for (auto& q : poly) q -= box.tl();

@@ -24,8 +24,8 @@ struct FaceLandmarks {
 
 struct FaceDetectorOptions {
   std::string shape_predictor_path = "/usr/share/dlib/shape_predictor_68_face_landmarks.dat";
-  int min_face_px = 64;     // smaller faces count as no face (the universal path)
-  int detect_max_side = 800;  // the detector runs on a copy at most this large
+  int min_face_px = 64;         // smaller faces count as no face (the universal path)
+  int detect_max_side = 800;    // the detector runs on a copy at most this large
   std::string model_cache_dir;  // where the fast-loading copies of dlib's models go (dlib_model_cache.hpp); empty: none
 };
 

@@ -39,9 +39,11 @@ Poly brow_polygon(const FaceLandmarks& lm, int first, double ed) {
 Poly nose_polygon(const FaceLandmarks& lm, double ed) {
   const auto& p = lm.points;
   const double w = 0.07 * ed;
-  return {pt(p[27] + cv::Point2d(-w, 0)), pt(p[27] + cv::Point2d(w, 0)), pt(p[30] + cv::Point2d(1.4 * w, 0)),
-          pt(p[35] + cv::Point2d(0.6 * w, -0.3 * w)), pt(p[34] + cv::Point2d(0, 0.3 * w)), pt(p[33] + cv::Point2d(0, 0.4 * w)),
-          pt(p[32] + cv::Point2d(0, 0.3 * w)), pt(p[31] + cv::Point2d(-0.6 * w, -0.3 * w)), pt(p[30] + cv::Point2d(-1.4 * w, 0))};
+  return {pt(p[27] + cv::Point2d(-w, 0)),      pt(p[27] + cv::Point2d(w, 0)),
+          pt(p[30] + cv::Point2d(1.4 * w, 0)), pt(p[35] + cv::Point2d(0.6 * w, -0.3 * w)),
+          pt(p[34] + cv::Point2d(0, 0.3 * w)), pt(p[33] + cv::Point2d(0, 0.4 * w)),
+          pt(p[32] + cv::Point2d(0, 0.3 * w)), pt(p[31] + cv::Point2d(-0.6 * w, -0.3 * w)),
+          pt(p[30] + cv::Point2d(-1.4 * w, 0))};
 }
 
 // Lab colour model; lightness is down-weighted so shading on one surface stays one class.
@@ -70,7 +72,8 @@ struct ColourModel {
       cv::Matx33d cov = cv::Matx33d::zeros();
       for (const auto& v : px) {
         const cv::Vec3d d = v - mu;
-        cov += cv::Matx33d(d[0] * d[0], d[0] * d[1], d[0] * d[2], d[1] * d[0], d[1] * d[1], d[1] * d[2], d[2] * d[0], d[2] * d[1], d[2] * d[2]);
+        cov += cv::Matx33d(d[0] * d[0], d[0] * d[1], d[0] * d[2], d[1] * d[0], d[1] * d[1], d[1] * d[2], d[2] * d[0],
+                           d[2] * d[1], d[2] * d[2]);
       }
       cov *= 1.0 / double(px.size());
       for (int k = 0; k < 3; ++k) cov(k, k) += 4.0;  // JPEG noise floor
@@ -144,11 +147,13 @@ cv::Mat LandmarkParser::person_mask(const cv::Mat& img, const FaceLandmarks& lm)
 
   cv::Mat mask(small.size(), CV_8UC1, cv::Scalar(cv::GC_PR_BGD));
   // Head and hair may reach well beyond the face; shoulders widen below the chin to the bottom edge.
-  cv::ellipse(mask, pt({cx, (p[19].y + chin.y) / 2 - 0.35 * ed}), cv::Size(int(1.6 * half_jaw), int(1.25 * (chin.y - p[19].y) + 0.3 * ed)), 0, 0, 360,
+  cv::ellipse(mask, pt({cx, (p[19].y + chin.y) / 2 - 0.35 * ed}),
+              cv::Size(int(1.6 * half_jaw), int(1.25 * (chin.y - p[19].y) + 0.3 * ed)), 0, 0, 360,
               cv::Scalar(cv::GC_PR_FGD), -1);
   const double neck_top = chin.y - 0.2 * ed;
-  fill(mask, {pt({cx - 0.75 * half_jaw, neck_top}), pt({cx + 0.75 * half_jaw, neck_top}), pt({cx + 2.6 * half_jaw, double(mask.rows)}),
-              pt({cx - 2.6 * half_jaw, double(mask.rows)})},
+  fill(mask,
+       {pt({cx - 0.75 * half_jaw, neck_top}), pt({cx + 0.75 * half_jaw, neck_top}),
+        pt({cx + 2.6 * half_jaw, double(mask.rows)}), pt({cx - 2.6 * half_jaw, double(mask.rows)})},
        cv::GC_PR_FGD);
   // Certain background: the top strip and the upper side strips (never the bottom, where clothes touch the frame).
   const int b = std::max(2, int(0.03 * small.cols));
@@ -161,9 +166,13 @@ cv::Mat LandmarkParser::person_mask(const cv::Mat& img, const FaceLandmarks& lm)
   // Certain foreground: the inner face and a neck core.
   cv::Mat face_mask = cv::Mat::zeros(small.size(), CV_8UC1);
   fill(face_mask, face, 255);
-  cv::erode(face_mask, face_mask, cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(std::max(3, int(0.15 * ed)) | 1, std::max(3, int(0.15 * ed)) | 1)));
+  cv::erode(face_mask, face_mask,
+            cv::getStructuringElement(cv::MORPH_ELLIPSE,
+                                      cv::Size(std::max(3, int(0.15 * ed)) | 1, std::max(3, int(0.15 * ed)) | 1)));
   mask.setTo(cv::GC_FGD, face_mask);
-  const cv::Rect neck_core = cv::Rect(pt({cx - 0.3 * half_jaw, chin.y}), pt({cx + 0.3 * half_jaw, chin.y + 0.35 * ed})) & cv::Rect(0, 0, mask.cols, mask.rows);
+  const cv::Rect neck_core =
+      cv::Rect(pt({cx - 0.3 * half_jaw, chin.y}), pt({cx + 0.3 * half_jaw, chin.y + 0.35 * ed})) &
+      cv::Rect(0, 0, mask.cols, mask.rows);
   if (neck_core.area() > 0) mask(neck_core).setTo(cv::GC_FGD);
 
   cv::Mat bgd, fgd;
@@ -196,8 +205,9 @@ cv::Mat LandmarkParser::parse(const cv::Mat& img, const FaceLandmarks& lm) const
   cv::Mat face = cv::Mat::zeros(img.size(), CV_8UC1);
   fill(face, face_outline(lm, options_.forehead_ratio), 255);
   cv::Mat features = cv::Mat::zeros(img.size(), CV_8UC1);  // parts that are not plain skin
-  for (const Poly& part : {brow_polygon(lm, 17, ed), brow_polygon(lm, 22, ed), polygon(lm, {36, 37, 38, 39, 40, 41}), polygon(lm, {42, 43, 44, 45, 46, 47}),
-                           nose_polygon(lm, ed), polygon(lm, {48, 49, 50, 51, 52, 53, 54, 55, 56, 57, 58, 59})}) {
+  for (const Poly& part : {brow_polygon(lm, 17, ed), brow_polygon(lm, 22, ed), polygon(lm, {36, 37, 38, 39, 40, 41}),
+                           polygon(lm, {42, 43, 44, 45, 46, 47}), nose_polygon(lm, ed),
+                           polygon(lm, {48, 49, 50, 51, 52, 53, 54, 55, 56, 57, 58, 59})}) {
     fill(features, part, 255);
   }
   cv::dilate(features, features, cv::getStructuringElement(cv::MORPH_ELLIPSE, {7, 7}));
@@ -214,13 +224,15 @@ cv::Mat LandmarkParser::parse(const cv::Mat& img, const FaceLandmarks& lm) const
   cv::Mat outer = cv::Mat::zeros(img.size(), CV_8UC1);
   fill(outer, outline, 255);
   cv::Mat grown;
-  cv::dilate(outer, grown, cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(int(0.4 * ed) | 1, int(0.4 * ed) | 1)));
+  cv::dilate(outer, grown,
+             cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(int(0.4 * ed) | 1, int(0.4 * ed) | 1)));
   cv::Mat hair_band = grown & ~outer & person;
   hair_band.rowRange(std::clamp(int(eye_y), 0, img.rows), img.rows).setTo(0);
   cv::Mat not_skin = cv::Mat::zeros(img.size(), CV_8UC1);
   if (skin.valid()) {
     for (int y = 0; y < img.rows; ++y) {
-      for (int x = 0; x < img.cols; ++x) not_skin.at<uchar>(y, x) = skin.distance(lab.at<cv::Vec3b>(y, x)) > options_.skin_distance ? 255 : 0;
+      for (int x = 0; x < img.cols; ++x)
+        not_skin.at<uchar>(y, x) = skin.distance(lab.at<cv::Vec3b>(y, x)) > options_.skin_distance ? 255 : 0;
     }
   }
   const ColourModel hair = ColourModel::fit(lab, hair_band & not_skin);
@@ -240,14 +252,20 @@ cv::Mat LandmarkParser::parse(const cv::Mat& img, const FaceLandmarks& lm) const
         c = (skin_like || y > p[19].y) ? kSkin : kHair;  // bangs over the forehead are hair
       } else if (y < chin.y) {
         const bool ear_height = y > p[17].y && y < p[3].y;
-        if (skin_like && ear_height) c = x < cx ? kFirstEar : kSecondEar;
-        else if (skin_like) c = kSkin;
-        else c = kHair;
+        if (skin_like && ear_height)
+          c = x < cx ? kFirstEar : kSecondEar;
+        else if (skin_like)
+          c = kSkin;
+        else
+          c = kHair;
       } else {
         // Below the chin the nearest colour model decides; a shaded neck is still nearer skin than cloth.
-        const double ds = skin.valid() ? skin.distance(v) : 1e9, dh = hair.valid() ? hair.distance(v) : 1e9, dc = cloth.valid() ? cloth.distance(v) : 5e8;
-        if (skin_like || (ds < dh && ds < dc && ds < 2.0 * options_.skin_distance)) c = kNeck;
-        else c = dh < dc ? kHair : kCloth;
+        const double ds = skin.valid() ? skin.distance(v) : 1e9, dh = hair.valid() ? hair.distance(v) : 1e9,
+                     dc = cloth.valid() ? cloth.distance(v) : 5e8;
+        if (skin_like || (ds < dh && ds < dc && ds < 2.0 * options_.skin_distance))
+          c = kNeck;
+        else
+          c = dh < dc ? kHair : kCloth;
       }
       classes.at<uchar>(y, x) = c;
     }

@@ -7,7 +7,7 @@
 namespace aisketch {
 
 struct LandmarkParserOptions {
-  int grabcut_width = 160;       // GrabCut runs on a copy this wide
+  int grabcut_width = 160;  // GrabCut runs on a copy this wide
   int grabcut_iterations = 3;
   double forehead_ratio = 0.55;  // forehead height above the brows, as a share of brows-to-chin
   double skin_distance = 3.0;    // Mahalanobis distance (Lab, lightness down-weighted) still counted as skin

@@ -11,7 +11,8 @@ namespace aisketch {
 namespace {
 
 // The dark side of the band along the brow's landmarks, or an empty Mat when the band holds no brow.
-cv::Mat brow_mask(const cv::Mat& gray, const cv::Mat& band, const std::vector<cv::Point>& line, const PhotoBrowOptions& o) {
+cv::Mat brow_mask(const cv::Mat& gray, const cv::Mat& band, const std::vector<cv::Point>& line,
+                  const PhotoBrowOptions& o) {
   std::vector<uchar> values;
   for (int y = 0; y < band.rows; ++y) {
     const uchar* b = band.ptr<uchar>(y);
@@ -69,12 +70,15 @@ cv::Mat brow_mask(const cv::Mat& gray, const cv::Mat& band, const std::vector<cv
 
 }  // namespace
 
-std::array<std::optional<LocalSketch>, 2> photo_brows(const cv::Mat& aligned_bgr, const cv::Mat& classes, const FaceLandmarks& lm, const PhotoBrowOptions& options) {
+std::array<std::optional<LocalSketch>, 2> photo_brows(const cv::Mat& aligned_bgr, const cv::Mat& classes,
+                                                      const FaceLandmarks& lm, const PhotoBrowOptions& options) {
   std::array<std::optional<LocalSketch>, 2> brows;
   if (aligned_bgr.empty() || classes.size() != aligned_bgr.size()) return brows;
   cv::Mat gray;
-  if (aligned_bgr.channels() == 3) cv::cvtColor(aligned_bgr, gray, cv::COLOR_BGR2GRAY);
-  else gray = aligned_bgr;
+  if (aligned_bgr.channels() == 3)
+    cv::cvtColor(aligned_bgr, gray, cv::COLOR_BGR2GRAY);
+  else
+    gray = aligned_bgr;
   const std::array<int, 2> cls = {kFirstBrow, kSecondBrow}, first_point = {17, 22};
   for (std::size_t i = 0; i < 2; ++i) {
     const cv::Mat band = class_mask(classes, {cls[i]});

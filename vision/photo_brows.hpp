@@ -27,7 +27,8 @@ struct PhotoBrowOptions {
 
 // One filled sketch (0 ink, 255 paper) per brow (first, second) where one is found: its box is the
 // brow band's bounding box.
-std::array<std::optional<LocalSketch>, 2> photo_brows(const cv::Mat& aligned_bgr, const cv::Mat& classes, const FaceLandmarks& aligned_landmarks,
+std::array<std::optional<LocalSketch>, 2> photo_brows(const cv::Mat& aligned_bgr, const cv::Mat& classes,
+                                                      const FaceLandmarks& aligned_landmarks,
                                                       const PhotoBrowOptions& options = {});
 
 }  // namespace aisketch

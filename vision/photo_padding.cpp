@@ -31,8 +31,9 @@ Line robust_line(const std::vector<double>& r, int first = 0) {
     const double det = n * sii - si * si;
     l.b = std::abs(det) > 1e-9 ? (n * sir - si * sr) / det : 0.0;
     l.a = n > 0 ? (sr - l.b * si) / n : 0.0;
-    std::sort(keep.begin(), keep.end(),
-              [&](int x, int y) { return std::abs(r[std::size_t(x)] - l.at(first + x)) < std::abs(r[std::size_t(y)] - l.at(first + y)); });
+    std::sort(keep.begin(), keep.end(), [&](int x, int y) {
+      return std::abs(r[std::size_t(x)] - l.at(first + x)) < std::abs(r[std::size_t(y)] - l.at(first + y));
+    });
     keep.resize(std::max<std::size_t>(2, keep.size() * 4 / 5));
   }
   return l;
@@ -87,19 +88,24 @@ cv::Mat left_side_padding(const cv::Mat& flat, const PaddingOptions& o) {
     const int to = std::min(flat.cols, int(std::lround(at)) + o.edge_ring_px);
     out.row(y).colRange(0, to).setTo(255);
   }
-  if (cv::countNonZero(out) > o.max_side_share * double(out.total())) out.setTo(0);  // a backdrop above a small figure, not a frame
+  if (cv::countNonZero(out) > o.max_side_share * double(out.total()))
+    out.setTo(0);  // a backdrop above a small figure, not a frame
   return out;
 }
 
 cv::Mat padding_of(const cv::Mat& flat, const PaddingOptions& o) {
   cv::Mat all = cv::Mat::zeros(flat.size(), CV_8UC1);
   // Left, bottom, right, top: turned so the side is on the left, scanned, turned back.
-  const int turns[4][2] = {{-1, -1}, {cv::ROTATE_90_CLOCKWISE, cv::ROTATE_90_COUNTERCLOCKWISE}, {cv::ROTATE_180, cv::ROTATE_180},
+  const int turns[4][2] = {{-1, -1},
+                           {cv::ROTATE_90_CLOCKWISE, cv::ROTATE_90_COUNTERCLOCKWISE},
+                           {cv::ROTATE_180, cv::ROTATE_180},
                            {cv::ROTATE_90_COUNTERCLOCKWISE, cv::ROTATE_90_CLOCKWISE}};
   for (const auto& t : turns) {
     cv::Mat turned, side;
-    if (t[0] >= 0) cv::rotate(flat, turned, t[0]);
-    else turned = flat;
+    if (t[0] >= 0)
+      cv::rotate(flat, turned, t[0]);
+    else
+      turned = flat;
     side = left_side_padding(turned, o);
     if (t[1] >= 0) cv::rotate(side, side, t[1]);
     all |= side;

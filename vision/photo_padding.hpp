@@ -13,13 +13,13 @@
 namespace aisketch {
 
 struct PaddingOptions {
-  int flat_tolerance = 24;    // padding pixels are within this of pure black (or pure white) in every channel
-  double min_fit_share = 0.6; // of a side's scan lines whose run lies within fit_residual_px of the fitted line
+  int flat_tolerance = 24;     // padding pixels are within this of pure black (or pure white) in every channel
+  double min_fit_share = 0.6;  // of a side's scan lines whose run lies within fit_residual_px of the fitted line
   double fit_residual_px = 2.0;
-  int edge_ring_px = 2;       // JPEG-blurred pixels beyond the fitted edge that go with the padding
-  double min_share = 0.003;   // of the picture, for padding to count
+  int edge_ring_px = 2;          // JPEG-blurred pixels beyond the fitted edge that go with the padding
+  double min_share = 0.003;      // of the picture, for padding to count
   double max_side_share = 0.25;  // of the picture, at most, on one side: more is a backdrop
-  double fill_blur_px = 12;   // Gaussian σ over the filled padding
+  double fill_blur_px = 12;      // Gaussian σ over the filled padding
 };
 
 // CV_8UC1, 255 on padding; all zero when the photo has none.

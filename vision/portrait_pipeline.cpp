@@ -43,8 +43,8 @@ cv::Mat check_photo(cv::Mat photo, const std::string& path, const PhotoLimits& l
   if (double(hi) / lo > limits.max_aspect) {
     std::ostringstream os;
     os.precision(3);
-    os << "'" << path << "': the picture is " << photo.cols << "x" << photo.rows << " px, an aspect ratio of " << double(hi) / lo
-       << ":1; portraits up to " << limits.max_aspect << ":1 are accepted";
+    os << "'" << path << "': the picture is " << photo.cols << "x" << photo.rows << " px, an aspect ratio of "
+       << double(hi) / lo << ":1; portraits up to " << limits.max_aspect << ":1 are accepted";
     throw InputError(os.str());
   }
   return photo;
@@ -60,8 +60,12 @@ cv::Mat decode_photo(const std::string& bytes, const std::string& name, const Ph
   return check_photo(decode_image_bytes(bytes, name, {limits.max_megapixels, true}), name, limits);
 }
 
-PortraitPipeline::PortraitPipeline(PortraitOptions options, std::unique_ptr<SketchSynthesizer> synthesizer, std::unique_ptr<FaceParser> parser)
-    : options_(std::move(options)), landmarker_(options_.detector), synthesizer_(std::move(synthesizer)), parser_(std::move(parser)) {
+PortraitPipeline::PortraitPipeline(PortraitOptions options, std::unique_ptr<SketchSynthesizer> synthesizer,
+                                   std::unique_ptr<FaceParser> parser)
+    : options_(std::move(options)),
+      landmarker_(options_.detector),
+      synthesizer_(std::move(synthesizer)),
+      parser_(std::move(parser)) {
   if (!synthesizer_) throw std::invalid_argument("PortraitPipeline needs a synthesizer");
   if (!parser_) parser_ = std::make_unique<LandmarkParser>(options_.parser);
   if (options_.alternatives < 1) throw InputError("--alternatives must be at least 1");
@@ -85,7 +89,9 @@ const std::vector<std::string>& brow_source_names() {
   return names;
 }
 
-BrowSource parse_brow_source(const std::string& name) { return parse_named<BrowSource, InputError>(name, brow_source_names(), "--brows-from"); }
+BrowSource parse_brow_source(const std::string& name) {
+  return parse_named<BrowSource, InputError>(name, brow_source_names(), "--brows-from");
+}
 
 std::string to_string(BrowSource source) { return brow_source_names()[std::size_t(source)]; }
 
@@ -114,8 +120,9 @@ PortraitResult PortraitPipeline::preprocess(const cv::Mat& original) const {
     r.classes = parser_->parse(r.aligned, *r.aligned_landmarks);
     r.timings.parse_ms = clock.lap();
     r.background_clutter = background_clutter(r.aligned, r.classes);
-    r.background_removed = options_.background == BackgroundMode::remove ||
-                           (options_.background == BackgroundMode::automatic && r.background_clutter > options_.clutter_limit);
+    r.background_removed =
+        options_.background == BackgroundMode::remove ||
+        (options_.background == BackgroundMode::automatic && r.background_clutter > options_.clutter_limit);
     r.portrait = r.background_removed ? remove_background(r.aligned, r.classes) : r.aligned;
     r.sparsity = sparsity_mask(r.classes, options_.sparsity);
     r.timings.masks_ms = clock.lap();
@@ -126,15 +133,20 @@ PortraitResult PortraitPipeline::preprocess(const cv::Mat& original) const {
 PortraitResult PortraitPipeline::synthesize(PortraitResult r) const {
   Stopwatch clock;
   std::vector<cv::Mat> raw;
-  for (int i = 0; i < options_.alternatives; ++i) raw.push_back(synthesizer_->synthesize(r.portrait, i % synthesizer_->style_count()));
+  for (int i = 0; i < options_.alternatives; ++i)
+    raw.push_back(synthesizer_->synthesize(r.portrait, i % synthesizer_->style_count()));
   cv::Mat hair;
   if (options_.hair_style > 0 && !r.universal) {
     const int style = (options_.hair_style - 1) % synthesizer_->style_count();
-    hair = binary_picture(style < options_.alternatives ? raw[std::size_t(style)] : synthesizer_->synthesize(r.portrait, style), options_.threshold);
+    hair = binary_picture(
+        style < options_.alternatives ? raw[std::size_t(style)] : synthesizer_->synthesize(r.portrait, style),
+        options_.threshold);
   }
   std::array<std::optional<LocalSketch>, 2> brows;
-  if (!r.universal && options_.brows == BrowSource::network && brows_) brows = brows_->sketch_brows(r.aligned, *r.aligned_landmarks);
-  if (!r.universal && options_.brows == BrowSource::photo) brows = photo_brows(r.aligned, r.classes, *r.aligned_landmarks);
+  if (!r.universal && options_.brows == BrowSource::network && brows_)
+    brows = brows_->sketch_brows(r.aligned, *r.aligned_landmarks);
+  if (!r.universal && options_.brows == BrowSource::photo)
+    brows = photo_brows(r.aligned, r.classes, *r.aligned_landmarks);
   r.timings.synthesis_ms = clock.lap();
   for (int i = 0; i < options_.alternatives; ++i) {
     PortraitCandidate c;
@@ -148,7 +160,8 @@ PortraitResult PortraitPipeline::synthesize(PortraitResult r) const {
       if (!hair.empty()) c.sketch = fuse_hair_style(c.sketch, hair, r.classes);
       if (options_.drop_background_ink) c.background_strokes_dropped = drop_background_ink(c.sketch, r.classes);
       if (options_.texture_dash_px > 0) {
-        c.texture_dashes_dropped = drop_texture_dashes(c.sketch, class_mask(r.classes, {kHair, kCloth}), options_.texture_dash_px);
+        c.texture_dashes_dropped =
+            drop_texture_dashes(c.sketch, class_mask(r.classes, {kHair, kCloth}), options_.texture_dash_px);
       }
       if (options_.drop_outside_ink) c.outside_ink_dropped_px = drop_ink_outside_photo(c.sketch, r.outside_photo);
       if (options_.open_filled_eyes) c.eyes_opened = open_filled_eyes(c.sketch, *r.aligned_landmarks);

@@ -53,20 +53,20 @@ struct PortraitOptions {
   AlignmentSpec alignment;
   LandmarkParserOptions parser;
   SparsityMaskOptions sparsity;
-  int alternatives = 1;        // candidate sketches, one per style in turn
+  int alternatives = 1;  // candidate sketches, one per style in turn
   // Binarization of the synthesized sketch: ink where gray < threshold. 0.6 (was 0.5) keeps the
   // decoder's fainter lines; tuned on the validation split (docs/benchmarks.md).
   double threshold = 0.6;
-  int min_speck_px = 40;       // ink components smaller than this are dropped after binarization
+  int min_speck_px = 40;  // ink components smaller than this are dropped after binarization
   BrowSource brows = kDefaultBrowSource;
   bool renew_eyeballs = true;
-  bool open_filled_eyes = true;  // an eye synthesis filled with ink is redrawn as lids and a pupil
+  bool open_filled_eyes = true;     // an eye synthesis filled with ink is redrawn as lids and a pupil
   bool drop_background_ink = true;  // ink beside the person, not on them (a kept backdrop's edges), is dropped
   // Dashes of hair and clothes texture no longer than this (aligned-face pixels, about 7 mm drawn)
   // are dropped (sketch_postprocess.hpp); 0 keeps them. Tuned on the tuning photos (docs/benchmarks.md).
   int texture_dash_px = 30;
   bool drop_outside_ink = true;  // ink where the aligned crop lies beyond the photo is dropped
-  bool fill_padding = true;    // fill flat padding at the photo's edge (photo_padding.hpp) before detection
+  bool fill_padding = true;      // fill flat padding at the photo's edge (photo_padding.hpp) before detection
   BackgroundMode background = BackgroundMode::automatic;
   double clutter_limit = 0.1;  // automatic removes a background with more Canny edges per pixel than this
   int hair_style = 0;          // style fusion: when > 0, every candidate's hair comes from this style (1-based)
@@ -77,7 +77,7 @@ struct PortraitCandidate {
   std::string style;
   cv::Mat sketch;  // CV_8UC1, 0 ink, 255 paper
   int eyeballs_renewed = 0;
-  int eyes_opened = 0;  // filled eyes redrawn as lids and a pupil
+  int eyes_opened = 0;                 // filled eyes redrawn as lids and a pupil
   int background_strokes_dropped = 0;  // ink components beside the person
   int texture_dashes_dropped = 0;      // short dashes in the hair and clothes
   int outside_ink_dropped_px = 0;      // ink where the crop lies beyond the photo
@@ -94,22 +94,23 @@ struct PortraitResult {
   bool universal = false;                  // no usable face
   std::optional<FaceLandmarks> landmarks;  // in the source photo
   std::optional<FaceLandmarks> aligned_landmarks;
-  cv::Mat aligned;                         // the photo synthesis saw before background removal
-  cv::Mat outside_photo;                   // 255 where `aligned` lies beyond the photo (face_alignment.hpp); empty when nowhere
-  cv::Matx23d to_aligned;                  // source photo pixel → aligned pixel
-  cv::Mat classes;                         // FaceClass per aligned pixel (empty on the universal path)
-  cv::Mat sparsity;                        // M′ (empty on the universal path)
-  cv::Mat portrait;                        // what synthesis sees: aligned, with the background white if removed
+  cv::Mat aligned;         // the photo synthesis saw before background removal
+  cv::Mat outside_photo;   // 255 where `aligned` lies beyond the photo (face_alignment.hpp); empty when nowhere
+  cv::Matx23d to_aligned;  // source photo pixel → aligned pixel
+  cv::Mat classes;         // FaceClass per aligned pixel (empty on the universal path)
+  cv::Mat sparsity;        // M′ (empty on the universal path)
+  cv::Mat portrait;        // what synthesis sees: aligned, with the background white if removed
   bool background_removed = false;
-  int padding_filled_px = 0;               // flat padding at the photo's edge, filled before anything else (photo_padding.hpp)
-  double background_clutter = 0;           // see background_clutter(); 0 on the universal path
+  int padding_filled_px = 0;      // flat padding at the photo's edge, filled before anything else (photo_padding.hpp)
+  double background_clutter = 0;  // see background_clutter(); 0 on the universal path
   std::vector<PortraitCandidate> candidates;
   PortraitTimings timings;
 };
 
 class PortraitPipeline {
  public:
-  PortraitPipeline(PortraitOptions options, std::unique_ptr<SketchSynthesizer> synthesizer, std::unique_ptr<FaceParser> parser = nullptr);
+  PortraitPipeline(PortraitOptions options, std::unique_ptr<SketchSynthesizer> synthesizer,
+                   std::unique_ptr<FaceParser> parser = nullptr);
   PortraitResult run(const cv::Mat& photo_bgr) const;
   // The two halves of run: detection, alignment, parsing and masks; then synthesis and post-processing.
   PortraitResult preprocess(const cv::Mat& photo_bgr) const;

@@ -15,11 +15,15 @@ float half_to_float(uint16_t h) {
   const uint32_t sign = uint32_t(h & 0x8000) << 16, exp = (h >> 10) & 0x1F, mant = h & 0x3FF;
   uint32_t bits;
   if (exp == 0) {
-    if (mant == 0) bits = sign;
+    if (mant == 0)
+      bits = sign;
     else {  // subnormal: renormalize
       int e = -1;
       uint32_t m = mant;
-      do { m <<= 1; ++e; } while (!(m & 0x400));
+      do {
+        m <<= 1;
+        ++e;
+      } while (!(m & 0x400));
       bits = sign | uint32_t(127 - 15 - e) << 23 | (m & 0x3FF) << 13;
     }
   } else if (exp == 31) {
@@ -46,7 +50,8 @@ SafetensorsFile parse_checked(const std::string& bytes) {
   if (bytes.size() < 8) throw std::runtime_error("too short for a safetensors header");
   uint64_t n = 0;
   for (int i = 7; i >= 0; --i) n = (n << 8) | uint8_t(bytes[std::size_t(i)]);
-  if (n > bytes.size() - 8 || n > (100u << 20)) throw std::runtime_error("header length " + std::to_string(n) + " exceeds the file");
+  if (n > bytes.size() - 8 || n > (100u << 20))
+    throw std::runtime_error("header length " + std::to_string(n) + " exceeds the file");
   nlohmann::json header;
   try {
     header = nlohmann::json::parse(bytes.substr(8, n));
@@ -68,7 +73,8 @@ SafetensorsFile parse_checked(const std::string& bytes) {
     TensorData t;
     uint64_t count = 1;
     for (const auto& d : info["shape"]) {
-      if (!d.is_number_integer() || d.get<int64_t>() < 0) throw std::runtime_error("tensor '" + name + "' has a bad shape");
+      if (!d.is_number_integer() || d.get<int64_t>() < 0)
+        throw std::runtime_error("tensor '" + name + "' has a bad shape");
       t.shape.push_back(d.get<int64_t>());
       count *= uint64_t(t.shape.back());
       if (count > data_size) throw std::runtime_error("tensor '" + name + "' is larger than the file");
@@ -88,7 +94,8 @@ SafetensorsFile parse_checked(const std::string& bytes) {
       } else {
         uint16_t h;
         std::memcpy(&h, p + 2 * i, 2);
-        if (dtype == "F16") t.values[i] = half_to_float(h);
+        if (dtype == "F16")
+          t.values[i] = half_to_float(h);
         else {
           const uint32_t bits = uint32_t(h) << 16;
           std::memcpy(&t.values[i], &bits, 4);

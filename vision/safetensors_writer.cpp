@@ -8,11 +8,13 @@
 
 namespace aisketch {
 
-std::string serialize_safetensors(const std::map<std::string, TensorData>& tensors, const std::map<std::string, std::string>& metadata) {
+std::string serialize_safetensors(const std::map<std::string, TensorData>& tensors,
+                                  const std::map<std::string, std::string>& metadata) {
   nlohmann::json header = nlohmann::json::object();
   std::size_t offset = 0;
   for (const auto& [name, t] : tensors) {
-    if (std::size_t(t.numel()) != t.values.size()) throw std::invalid_argument("tensor '" + name + "': shape and values disagree");
+    if (std::size_t(t.numel()) != t.values.size())
+      throw std::invalid_argument("tensor '" + name + "': shape and values disagree");
     header[name] = {{"dtype", "F32"}, {"shape", t.shape}, {"data_offsets", {offset, offset + 4 * t.values.size()}}};
     offset += 4 * t.values.size();
   }

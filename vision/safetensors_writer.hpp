@@ -9,7 +9,8 @@
 
 namespace aisketch {
 
-std::string serialize_safetensors(const std::map<std::string, TensorData>& tensors, const std::map<std::string, std::string>& metadata = {});
+std::string serialize_safetensors(const std::map<std::string, TensorData>& tensors,
+                                  const std::map<std::string, std::string>& metadata = {});
 // Written to PATH.tmp first and renamed, so an interrupted save never leaves a truncated file.
 void write_safetensors(const std::string& path, const std::map<std::string, TensorData>& tensors,
                        const std::map<std::string, std::string>& metadata = {});

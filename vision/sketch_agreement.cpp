@@ -24,7 +24,8 @@ cv::Mat thin(const cv::Mat& ink) { return thin_ink(ink); }
 
 }  // namespace
 
-void centre_line_f(const cv::Mat& ours, const cv::Mat& reference, double tol, double* f, double* precision, double* recall) {
+void centre_line_f(const cv::Mat& ours, const cv::Mat& reference, double tol, double* f, double* precision,
+                   double* recall) {
   const double n_ours = cv::countNonZero(ours), n_ref = cv::countNonZero(reference);
   auto near = [&](const cv::Mat& lines, const cv::Mat& target) {
     cv::Mat dist;
@@ -35,7 +36,8 @@ void centre_line_f(const cv::Mat& ours, const cv::Mat& reference, double tol, do
   *precision = p, *recall = r, *f = p + r > 0 ? 2 * p * r / (p + r) : 0;
 }
 
-SketchAgreement compare_sketches(const cv::Mat& ours, const cv::Mat& reference, const std::vector<cv::Matx23d>& guesses, double tol) {
+SketchAgreement compare_sketches(const cv::Mat& ours, const cv::Mat& reference, const std::vector<cv::Matx23d>& guesses,
+                                 double tol) {
   CV_Assert(ours.type() == CV_8UC1 && reference.type() == CV_8UC1 && !guesses.empty());
   const cv::Mat ours_ink = ink_of(ours), ref_ink = ink_of(reference);
   const cv::Mat template_img = blurred(ref_ink), input_img = blurred(ours_ink);
@@ -47,14 +49,16 @@ SketchAgreement compare_sketches(const cv::Mat& ours, const cv::Mat& reference, 
     cv::Mat warp = (cv::Mat_<float>(2, 3) << inv(0, 0), inv(0, 1), inv(0, 2), inv(1, 0), inv(1, 1), inv(1, 2));
     double rho = -1;
     try {
-      rho = cv::findTransformECC(template_img, input_img, warp, cv::MOTION_AFFINE, {cv::TermCriteria::COUNT + cv::TermCriteria::EPS, 80, 1e-5},
-                                 cv::noArray(), 5);
+      rho = cv::findTransformECC(template_img, input_img, warp, cv::MOTION_AFFINE,
+                                 {cv::TermCriteria::COUNT + cv::TermCriteria::EPS, 80, 1e-5}, cv::noArray(), 5);
     } catch (const cv::Exception&) {
-      warp = (cv::Mat_<float>(2, 3) << inv(0, 0), inv(0, 1), inv(0, 2), inv(1, 0), inv(1, 1), inv(1, 2));  // keep the guess
+      warp = (cv::Mat_<float>(2, 3) << inv(0, 0), inv(0, 1), inv(0, 2), inv(1, 0), inv(1, 1),
+              inv(1, 2));  // keep the guess
     }
     if (rho > best.correlation || best.correlation == -2) {
       best.correlation = rho;
-      cv::Matx33d w(warp.at<float>(0, 0), warp.at<float>(0, 1), warp.at<float>(0, 2), warp.at<float>(1, 0), warp.at<float>(1, 1), warp.at<float>(1, 2), 0, 0, 1);
+      cv::Matx33d w(warp.at<float>(0, 0), warp.at<float>(0, 1), warp.at<float>(0, 2), warp.at<float>(1, 0),
+                    warp.at<float>(1, 1), warp.at<float>(1, 2), 0, 0, 1);
       const cv::Matx33d fwd = w.inv();
       best.ours_to_reference = cv::Matx23d(fwd(0, 0), fwd(0, 1), fwd(0, 2), fwd(1, 0), fwd(1, 1), fwd(1, 2));
     }

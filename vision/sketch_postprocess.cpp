@@ -11,7 +11,8 @@
 
 namespace aisketch {
 
-cv::Mat replace_brows(const cv::Mat& sketch, const cv::Mat& classes, const std::array<std::optional<LocalSketch>, 2>& brows) {
+cv::Mat replace_brows(const cv::Mat& sketch, const cv::Mat& classes,
+                      const std::array<std::optional<LocalSketch>, 2>& brows) {
   cv::Mat out = sketch.clone();
   const std::array<int, 2> cls = {kFirstBrow, kSecondBrow};
   for (std::size_t i = 0; i < 2; ++i) {
@@ -34,7 +35,9 @@ int open_filled_eyes(cv::Mat& sketch, const FaceLandmarks& lm, double fill_limit
   const cv::Rect frame(0, 0, sketch.cols, sketch.rows);
   for (int first : {36, 42}) {
     std::vector<cv::Point> eye;
-    for (int k = 0; k < 6; ++k) eye.emplace_back(int(std::lround(lm.points[std::size_t(first + k)].x)), int(std::lround(lm.points[std::size_t(first + k)].y)));
+    for (int k = 0; k < 6; ++k)
+      eye.emplace_back(int(std::lround(lm.points[std::size_t(first + k)].x)),
+                       int(std::lround(lm.points[std::size_t(first + k)].y)));
     const double width = cv::norm(eye[3] - eye[0]);
     const double opening = 0.5 * (cv::norm(eye[1] - eye[5]) + cv::norm(eye[2] - eye[4]));
     if (width < 6 || opening < 0.18 * width) continue;  // too small to redraw, or closed
@@ -52,7 +55,8 @@ int open_filled_eyes(cv::Mat& sketch, const FaceLandmarks& lm, double fill_limit
     const std::vector<cv::Point> upper = {eye[0], eye[1], eye[2], eye[3]}, lower = {eye[3], eye[4], eye[5], eye[0]};
     cv::polylines(sketch, std::vector<std::vector<cv::Point>>{upper, lower}, false, cv::Scalar(0), thick, cv::LINE_8);
     const cv::Point2d c = first == 36 ? lm.first_eye() : lm.second_eye();
-    cv::circle(sketch, {int(std::lround(c.x)), int(std::lround(c.y))}, std::max(2, int(std::lround(0.35 * opening))), cv::Scalar(0), -1, cv::LINE_8);
+    cv::circle(sketch, {int(std::lround(c.x)), int(std::lround(c.y))}, std::max(2, int(std::lround(0.35 * opening))),
+               cv::Scalar(0), -1, cv::LINE_8);
     ++redrawn;
   }
   return redrawn;
@@ -64,11 +68,13 @@ int renew_eyeballs(cv::Mat& sketch, const FaceLandmarks& lm) {
     const auto& p = lm.points;
     const cv::Point2d c = first == 36 ? lm.first_eye() : lm.second_eye();
     const double width = cv::norm(p[std::size_t(first + 3)] - p[std::size_t(first)]);
-    const double opening = 0.5 * (cv::norm(p[std::size_t(first + 1)] - p[std::size_t(first + 5)]) + cv::norm(p[std::size_t(first + 2)] - p[std::size_t(first + 4)]));
+    const double opening = 0.5 * (cv::norm(p[std::size_t(first + 1)] - p[std::size_t(first + 5)]) +
+                                  cv::norm(p[std::size_t(first + 2)] - p[std::size_t(first + 4)]));
     if (width <= 0 || opening < 0.18 * width) continue;  // a closed eye gets no pupil
     const int r = std::max(2, int(std::lround(0.3 * opening)));
     const cv::Point centre(int(std::lround(c.x)), int(std::lround(c.y)));
-    const cv::Rect box = cv::Rect(centre.x - r, centre.y - r, 2 * r + 1, 2 * r + 1) & cv::Rect(0, 0, sketch.cols, sketch.rows);
+    const cv::Rect box =
+        cv::Rect(centre.x - r, centre.y - r, 2 * r + 1, 2 * r + 1) & cv::Rect(0, 0, sketch.cols, sketch.rows);
     if (box.area() == 0) continue;
     cv::Mat disk = cv::Mat::zeros(box.size(), CV_8UC1);
     cv::circle(disk, centre - box.tl(), r, cv::Scalar(255), -1);
@@ -83,7 +89,8 @@ int renew_eyeballs(cv::Mat& sketch, const FaceLandmarks& lm) {
 cv::Mat grown_person_mask(const cv::Mat& classes, cv::Size size, int grow_px) {
   cv::Mat person = classes != kBackground;
   if (person.size() != size) cv::resize(person, person, size, 0, 0, cv::INTER_NEAREST);
-  if (grow_px > 0) cv::dilate(person, person, cv::getStructuringElement(cv::MORPH_ELLIPSE, {2 * grow_px + 1, 2 * grow_px + 1}));
+  if (grow_px > 0)
+    cv::dilate(person, person, cv::getStructuringElement(cv::MORPH_ELLIPSE, {2 * grow_px + 1, 2 * grow_px + 1}));
   return person;
 }
 
@@ -121,7 +128,8 @@ int drop_background_ink(cv::Mat& sketch, const cv::Mat& classes, int grow_px, do
   const int n = cv::connectedComponentsWithStats(sketch < 128, labels, stats, centroids, 8, CV_32S);
   const std::vector<int> outside = labelled_pixels_in(labels, n, person == 0);
   std::vector<uchar> drop(std::size_t(n), 0);
-  for (int k = 1; k < n; ++k) drop[std::size_t(k)] = outside[std::size_t(k)] > outside_share * stats.at<int>(k, cv::CC_STAT_AREA);
+  for (int k = 1; k < n; ++k)
+    drop[std::size_t(k)] = outside[std::size_t(k)] > outside_share * stats.at<int>(k, cv::CC_STAT_AREA);
   return clear_components(sketch, labels, drop);
 }
 
@@ -134,7 +142,8 @@ int drop_texture_dashes(cv::Mat& sketch, const cv::Mat& region, int max_extent_p
   const std::vector<int> inside = labelled_pixels_in(labels, n, in);
   std::vector<uchar> drop(std::size_t(n), 0);
   for (int k = 1; k < n; ++k) {
-    const bool short_dash = std::max(stats.at<int>(k, cv::CC_STAT_WIDTH), stats.at<int>(k, cv::CC_STAT_HEIGHT)) <= max_extent_px;
+    const bool short_dash =
+        std::max(stats.at<int>(k, cv::CC_STAT_WIDTH), stats.at<int>(k, cv::CC_STAT_HEIGHT)) <= max_extent_px;
     drop[std::size_t(k)] = short_dash && inside[std::size_t(k)] > inside_share * stats.at<int>(k, cv::CC_STAT_AREA);
   }
   return clear_components(sketch, labels, drop);

@@ -20,7 +20,8 @@ struct LocalSketch {
 
 // Replaces the brow regions (classes first/second brow, slightly grown) of the global sketch with the
 // local brow sketches, thinned first unless `filled`. Brows without a local sketch are kept as they are.
-cv::Mat replace_brows(const cv::Mat& sketch, const cv::Mat& classes, const std::array<std::optional<LocalSketch>, 2>& brows);
+cv::Mat replace_brows(const cv::Mat& sketch, const cv::Mat& classes,
+                      const std::array<std::optional<LocalSketch>, 2>& brows);
 
 // An open eye that synthesis filled with ink (more than fill_limit of the eye's polygon, landmarks
 // 36–41 and 42–47) is redrawn as the paper draws eyes: its ink is cleared, the upper and lower lids

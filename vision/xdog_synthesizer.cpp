@@ -37,8 +37,10 @@ void gradient_flow(const cv::Mat& gray, double sigma, cv::Mat& gx_out, cv::Mat& 
       const float E = e.at<float>(y, x), F = f.at<float>(y, x), G = g.at<float>(y, x);
       const float l1 = 0.5f * (E + G + std::sqrt((E - G) * (E - G) + 4 * F * F));
       float vx = F, vy = l1 - E;
-      if (std::abs(E - G) < 1e-12f && std::abs(F) < 1e-12f) vx = 1, vy = 0;
-      else if (vx * vx + vy * vy < 1e-20f) vx = l1 - G, vy = F;
+      if (std::abs(E - G) < 1e-12f && std::abs(F) < 1e-12f)
+        vx = 1, vy = 0;
+      else if (vx * vx + vy * vy < 1e-20f)
+        vx = l1 - G, vy = F;
       const float n = std::sqrt(vx * vx + vy * vy);
       gx_out.at<float>(y, x) = n > 0 ? vx / n : 1.0f;
       gy_out.at<float>(y, x) = n > 0 ? vy / n : 0.0f;
@@ -69,12 +71,16 @@ std::string XdogSynthesizer::style_name(int style) const {
 cv::Mat XdogSynthesizer::synthesize(const cv::Mat& bgr, int style) const {
   const XdogStyle& s = styles_.at(std::size_t(style));
   cv::Mat gray8, gray;
-  if (bgr.channels() == 3) cv::cvtColor(bgr, gray8, cv::COLOR_BGR2GRAY);
-  else gray8 = bgr;
+  if (bgr.channels() == 3)
+    cv::cvtColor(bgr, gray8, cv::COLOR_BGR2GRAY);
+  else
+    gray8 = bgr;
   // Local contrast first, so faint features (a lip line, a nose wing) respond like strong ones.
   cv::Mat equalized;
-  if (s.clahe_clip > 0) cv::createCLAHE(s.clahe_clip, cv::Size(8, 8))->apply(gray8, equalized);
-  else equalized = gray8;
+  if (s.clahe_clip > 0)
+    cv::createCLAHE(s.clahe_clip, cv::Size(8, 8))->apply(gray8, equalized);
+  else
+    equalized = gray8;
   equalized.convertTo(gray, CV_32F, 1.0 / 255.0);
   // Scales are given for a 512 px wide portrait.
   const double unit = std::max(0.25, gray.cols / 512.0);

@@ -10,16 +10,16 @@ namespace aisketch {
 
 struct XdogStyle {
   std::string name;
-  double sigma_c = 1.0;      // line scale (px at 512 px width)
-  double k = 1.6;            // surround / centre scale ratio
-  double tau = 0.99;         // surround weight
-  double sigma_m = 3.0;      // smoothing along the edge flow (px)
-  double tensor_sigma = 3.0; // smoothing of the structure tensor that gives the flow
-  double threshold = 0.02;   // edge response (of a 0…1 image) above which a pixel is ink
-  double phi = 60.0;         // steepness of the soft threshold
-  double dark_fill = 0.0;    // luminance below which dark areas are filled (0: none)
-  int min_area_px = 12;      // specks below this are dropped
-  double clahe_clip = 2.0;   // local contrast equalization before the DoG (0: off)
+  double sigma_c = 1.0;       // line scale (px at 512 px width)
+  double k = 1.6;             // surround / centre scale ratio
+  double tau = 0.99;          // surround weight
+  double sigma_m = 3.0;       // smoothing along the edge flow (px)
+  double tensor_sigma = 3.0;  // smoothing of the structure tensor that gives the flow
+  double threshold = 0.02;    // edge response (of a 0…1 image) above which a pixel is ink
+  double phi = 60.0;          // steepness of the soft threshold
+  double dark_fill = 0.0;     // luminance below which dark areas are filled (0: none)
+  int min_area_px = 12;       // specks below this are dropped
+  double clahe_clip = 2.0;    // local contrast equalization before the DoG (0: off)
 };
 
 class XdogSynthesizer : public SketchSynthesizer {

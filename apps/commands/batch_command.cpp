@@ -62,7 +62,8 @@ nlohmann::json batch_row(const InputFile& in, InputKind kind, const PlanFlags& f
   out.commit();
   row.update(summary_of(files.report));
   row["ok"] = files.within_limits;
-  if (!files.within_limits) row["error"] = "outside the robot's limits or failing the safety check: no G-code written (see report.json)";
+  if (!files.within_limits)
+    row["error"] = "outside the robot's limits or failing the safety check: no G-code written (see report.json)";
   return row;
 }
 
@@ -78,7 +79,9 @@ int run_batch(const BatchArgs& a, const MpiWorld& world) {
   const fs::path index = fs::path(a.outdir) / "batch.jsonl";
   std::vector<Job> jobs;
   for (const InputFile& in : inputs) {
-    jobs.push_back({in.id, [in, kind, flags, out = fs::path(a.outdir)] { return batch_row(in, kind, flags, out); }, {{"input", in.id}}});
+    jobs.push_back({in.id,
+                    [in, kind, flags, out = fs::path(a.outdir)] { return batch_row(in, kind, flags, out); },
+                    {{"input", in.id}}});
   }
 
   std::vector<nlohmann::json> rows;
@@ -115,12 +118,19 @@ int run_batch(const BatchArgs& a, const MpiWorld& world) {
   int failed = 0, skipped = 0;
   for (const auto& r : rows) failed += !r.value("ok", false), skipped += r.value("skipped", false);
   if (a.json) {
-    std::cout << nlohmann::json{{"inputs", rows.size()}, {"failed", failed}, {"skipped", skipped}, {"ranks", world.size}, {"index", index.string()}}.dump(2) << std::endl;
+    std::cout << nlohmann::json{{"inputs", rows.size()},
+                                {"failed", failed},
+                                {"skipped", skipped},
+                                {"ranks", world.size},
+                                {"index", index.string()}}
+                     .dump(2)
+              << std::endl;
   } else {
-    std::cout << rows.size() << " inputs: " << rows.size() - std::size_t(failed) << " planned (" << skipped << " already done), " << failed << " failed; index in "
-              << index.string() << std::endl;
+    std::cout << rows.size() << " inputs: " << rows.size() - std::size_t(failed) << " planned (" << skipped
+              << " already done), " << failed << " failed; index in " << index.string() << std::endl;
     for (const auto& r : rows) {
-      if (!r.value("ok", false)) std::cerr << "failed: " << r.value("input", r.value("key", "")) << ": " << r.value("error", "") << "\n";
+      if (!r.value("ok", false))
+        std::cerr << "failed: " << r.value("input", r.value("key", "")) << ": " << r.value("error", "") << "\n";
     }
   }
   return exit_code::ok;
@@ -130,13 +140,16 @@ int run_batch(const BatchArgs& a, const MpiWorld& world) {
 
 void add_batch_command(CLI::App& app, int* exit_code, const MpiWorld* world) {
   auto a = std::make_shared<BatchArgs>();
-  CLI::App* cmd = app.add_subcommand("batch", "Plan every input of folders into OUTDIR/<input>/, resumable, in parallel (-j) or under mpirun");
+  CLI::App* cmd = app.add_subcommand(
+      "batch", "Plan every input of folders into OUTDIR/<input>/, resumable, in parallel (-j) or under mpirun");
   cmd->add_option("INPUTS", a->inputs, "Folders (searched recursively) or files")->required();
   cmd->add_option("-o,--output", a->outdir, "Output folder; inputs already done there are skipped")->required();
   cmd->add_option("--from", a->from, "photo, sketch or svg")->capture_default_str();
   cmd->add_option("--pattern", a->pattern, "Only file names matching this regular expression");
   cmd->add_option("--set", a->settings, "key=value planner setting (repeatable)");
-  cmd->add_option("-j,--jobs", a->jobs, "Worker processes (ignored under mpirun: one per rank)")->check(CLI::Range(1, 64))->capture_default_str();
+  cmd->add_option("-j,--jobs", a->jobs, "Worker processes (ignored under mpirun: one per rank)")
+      ->check(CLI::Range(1, 64))
+      ->capture_default_str();
   add_plan_flags(cmd, a->plan);
   cmd->add_flag("--json", a->json, "Print a JSON summary");
   cmd->add_flag("-q,--quiet", a->quiet, "No progress on stderr");

@@ -34,7 +34,8 @@ int run_bench(const BenchArgs& a) {
   for (const auto& v : variants) labels.push_back(v.label);
   for (const Variant& v : variants) plan_options_from(v.flags, "");  // a bad setting fails once, before any work
   const std::string baseline = a.baseline.empty() ? labels.front() : a.baseline;
-  if (std::find(labels.begin(), labels.end(), baseline) == labels.end()) throw InputError("--baseline '" + baseline + "' is not one of --variants");
+  if (std::find(labels.begin(), labels.end(), baseline) == labels.end())
+    throw InputError("--baseline '" + baseline + "' is not one of --variants");
   std::error_code ec;
   fs::create_directories(a.outdir, ec);
   if (ec || !fs::is_directory(a.outdir)) throw InputError("cannot create the output folder '" + a.outdir + "'");
@@ -42,7 +43,9 @@ int run_bench(const BenchArgs& a) {
   std::vector<Job> jobs;
   for (const InputFile& in : inputs) {
     for (const Variant& v : variants) {
-      jobs.push_back({in.id + " | " + v.label, [in, kind, v] { return plan_row(in, kind, v); }, {{"input", in.id}, {"variant", v.label}}});
+      jobs.push_back({in.id + " | " + v.label,
+                      [in, kind, v] { return plan_row(in, kind, v); },
+                      {{"input", in.id}, {"variant", v.label}}});
     }
   }
   RunnerOptions ro;
@@ -59,14 +62,21 @@ int run_bench(const BenchArgs& a) {
   int failed = 0;
   for (const auto& r : rows) failed += !r.value("ok", false);
   if (a.json) {
-    nlohmann::json j = {{"inputs", inputs.size()}, {"variants", labels}, {"rows", rows.size()}, {"failed", failed}, {"baseline", baseline}};
+    nlohmann::json j = {{"inputs", inputs.size()},
+                        {"variants", labels},
+                        {"rows", rows.size()},
+                        {"failed", failed},
+                        {"baseline", baseline}};
     for (const auto& l : labels) {
       const RatioStats r = per_input_ratio(rows, l, baseline);
       j["ratio_vs_baseline"][l] = {{"median", r.median}, {"p10", r.p10}, {"p90", r.p90}, {"inputs", r.inputs}};
     }
     std::cout << j.dump(2) << std::endl;
   } else {
-    std::cout << md << "\nresults in " << a.outdir << "/ (results.csv, results.jsonl, summary.md; boxplot_total, breakdown, runtime_scaling as .png, .svg, their .csv data and .gp script)" << std::endl;
+    std::cout << md << "\nresults in " << a.outdir
+              << "/ (results.csv, results.jsonl, summary.md; boxplot_total, breakdown, runtime_scaling as .png, .svg, "
+                 "their .csv data and .gp script)"
+              << std::endl;
   }
   return exit_code::ok;
 }
@@ -75,11 +85,13 @@ int run_bench(const BenchArgs& a) {
 
 void add_bench_command(CLI::App& app, int* exit_code) {
   auto a = std::make_shared<BenchArgs>();
-  CLI::App* cmd = app.add_subcommand("bench", "Benchmark planner variants over folders of inputs (results.csv/jsonl, summary.md, plots)");
+  CLI::App* cmd = app.add_subcommand(
+      "bench", "Benchmark planner variants over folders of inputs (results.csv/jsonl, summary.md, plots)");
   cmd->add_option("CORPUS", a->inputs, "Folders (searched recursively) or files")->required();
   cmd->add_option("-o,--output", a->outdir, "Output folder; an earlier run there is resumed")->required();
   cmd->add_option("--from", a->from, "Stage to start from: photo, sketch or svg")->capture_default_str();
-  cmd->add_option("--variants", a->variants, "Comma-separated: naive, greedy, ours, or label=base:key=value:…")->capture_default_str();
+  cmd->add_option("--variants", a->variants, "Comma-separated: naive, greedy, ours, or label=base:key=value:…")
+      ->capture_default_str();
   cmd->add_option("--set", a->settings, "key=value for every variant (repeatable; see README)");
   cmd->add_option("--baseline", a->baseline, "Variant the ratios are computed against (default: the first)");
   cmd->add_option("--pattern", a->pattern, "Only file names matching this regular expression");

@@ -52,7 +52,8 @@ std::vector<Vec3> parse_points(const std::string& text) {
     std::stringstream one(item);
     double v[3];
     char c1 = 0, c2 = 0;
-    if (!(one >> v[0] >> c1 >> v[1] >> c2 >> v[2]) || c1 != ',' || c2 != ',') throw InputError("--emulator-hand: '" + item + "' is not x,y,z");
+    if (!(one >> v[0] >> c1 >> v[1] >> c2 >> v[2]) || c1 != ',' || c2 != ',')
+      throw InputError("--emulator-hand: '" + item + "' is not x,y,z");
     pts.emplace_back(v[0], v[1], v[2]);
   }
   return pts;
@@ -62,11 +63,16 @@ std::vector<Vec3> parse_points(const std::string& text) {
 std::string ask(const std::string& prompt, const CalibrateArgs& a) {
   if (!a.quiet) std::cerr << prompt << std::flush;
   std::string line;
-  if (!std::getline(std::cin, line)) throw InputError("calibration cancelled: no answer on standard input to \"" + prompt.substr(0, prompt.find('\n')) + "\"");
+  if (!std::getline(std::cin, line))
+    throw InputError("calibration cancelled: no answer on standard input to \"" + prompt.substr(0, prompt.find('\n')) +
+                     "\"");
   return line;
 }
 
-std::string where(const Vec3& p) { return "x " + compact_number(p.x(), 1) + ", y " + compact_number(p.y(), 1) + ", z " + compact_number(p.z(), 1) + " mm"; }
+std::string where(const Vec3& p) {
+  return "x " + compact_number(p.x(), 1) + ", y " + compact_number(p.y(), 1) + ", z " + compact_number(p.z(), 1) +
+         " mm";
+}
 
 // The motors released, the user puts the pen on each spot; the encoders say where it is.
 PaperPlaneFit measure_plane(UarmDriver& arm, const RobotProfile& profile, const CalibrateArgs& a, json& record) {
@@ -75,8 +81,8 @@ PaperPlaneFit measure_plane(UarmDriver& arm, const RobotProfile& profile, const 
   arm.command("M2019");
   std::vector<Vec3> touched;
   for (std::size_t k = 0; k < spots.size(); ++k) {
-    ask("  " + std::to_string(k + 1) + "/" + std::to_string(spots.size()) + ": guide the pen tip onto the paper near " + where(spots[k]) +
-            ", let it rest there, then press Enter ",
+    ask("  " + std::to_string(k + 1) + "/" + std::to_string(spots.size()) + ": guide the pen tip onto the paper near " +
+            where(spots[k]) + ", let it rest there, then press Enter ",
         a);
     touched.push_back(arm.position());
     if (!a.quiet) std::cerr << "     read " << where(touched.back()) << "\n";
@@ -91,13 +97,18 @@ PaperPlaneFit measure_plane(UarmDriver& arm, const RobotProfile& profile, const 
   }
   json pts = json::array();
   for (const Vec3& p : touched) pts.push_back({p.x(), p.y(), p.z()});
-  record["plane"] = {{"touched_mm", pts}, {"z_mm", fit.z_mm}, {"slope_x", fit.slope_x}, {"slope_y", fit.slope_y},
-                     {"max_residual_mm", fit.max_residual_mm}, {"tilt_deg", fit.tilt_deg}};
+  record["plane"] = {{"touched_mm", pts},
+                     {"z_mm", fit.z_mm},
+                     {"slope_x", fit.slope_x},
+                     {"slope_y", fit.slope_y},
+                     {"max_residual_mm", fit.max_residual_mm},
+                     {"tilt_deg", fit.tilt_deg}};
   // Off the paper before anything moves sideways, then home, where every drawing's timeline starts
   // (the driver paces its lines by it).
   const Vec3 up = touched.back() + Vec3(0, 0, profile.pen_lift_mm + 5.0);
   auto g1 = [](const Vec3& p, int f) {
-    return "G1 X" + compact_number(p.x(), 2) + " Y" + compact_number(p.y(), 2) + " Z" + compact_number(p.z(), 2) + " F" + std::to_string(f);
+    return "G1 X" + compact_number(p.x(), 2) + " Y" + compact_number(p.y(), 2) + " Z" + compact_number(p.z(), 2) +
+           " F" + std::to_string(f);
   };
   arm.command(g1(up, 20));
   arm.command(g1(Vec3(profile.home_mm.x(), profile.home_mm.y(), std::max(up.z(), profile.home_mm.z())), 50));
@@ -108,7 +119,9 @@ PaperPlaneFit measure_plane(UarmDriver& arm, const RobotProfile& profile, const 
 int run_calibrate(const CalibrateArgs& a) {
   const std::string base_path = resolve_robot_profile(a.robot);
   const RobotProfile base = load_robot_profile(base_path);
-  if (base.gcode.dialect != GcodeDialect::UarmSwiftPro4) throw InputError("calibrate drives firmware 4.x arms; the profile's dialect is " + gcode_dialect_name(base.gcode.dialect));
+  if (base.gcode.dialect != GcodeDialect::UarmSwiftPro4)
+    throw InputError("calibrate drives firmware 4.x arms; the profile's dialect is " +
+                     gcode_dialect_name(base.gcode.dialect));
   const std::string out = a.out.empty() ? default_user_profile_path() : a.out;
   check_user_profile_path(out);  // before the arm moves
   json profile_json = read_json_file(base_path);
@@ -139,8 +152,9 @@ int run_calibrate(const CalibrateArgs& a) {
     const PaperPlaneFit fit = measure_plane(*arm, base, a, record);
     const double clearance = fit.max_residual_mm + a.margin_mm;
     if (clearance > base.pen_lift_mm / 2) {
-      throw InputError("paper plane: the touched spots lie up to " + compact_number(fit.max_residual_mm, 2) +
-                       " mm off one plane; flatten the paper (or raise pen.lift_mm in the profile), then calibrate again");
+      throw InputError(
+          "paper plane: the touched spots lie up to " + compact_number(fit.max_residual_mm, 2) +
+          " mm off one plane; flatten the paper (or raise pen.lift_mm in the profile), then calibrate again");
     }
     profile_json["paper"]["z_mm"] = fit.z_mm;
     profile_json["paper"]["slope_x"] = fit.slope_x;
@@ -149,9 +163,9 @@ int run_calibrate(const CalibrateArgs& a) {
     profile.paper.z_mm = fit.z_mm, profile.paper.slope_x = fit.slope_x, profile.paper.slope_y = fit.slope_y;
     profile.pen_clearance_mm = clearance;
     if (!a.quiet) {
-      std::cerr << "  plane: z " << compact_number(fit.z_mm, 2) << " mm at the paper's centre, tilted " << compact_number(fit.tilt_deg, 2)
-                << " degrees; residual " << compact_number(fit.max_residual_mm, 2) << " mm, so the pen crosses " << compact_number(clearance, 2)
-                << " mm above the paper\n";
+      std::cerr << "  plane: z " << compact_number(fit.z_mm, 2) << " mm at the paper's centre, tilted "
+                << compact_number(fit.tilt_deg, 2) << " degrees; residual " << compact_number(fit.max_residual_mm, 2)
+                << " mm, so the pen crosses " << compact_number(clearance, 2) << " mm above the paper\n";
     }
   }
 
@@ -169,7 +183,8 @@ int run_calibrate(const CalibrateArgs& a) {
     if (!a.quiet) {
       std::cerr << "Test card: " << rows.size() << " rows, from the paper's far edge:\n";
       for (std::size_t k = 0; k < rows.size(); ++k)
-        std::cerr << "  row " << k + 1 << ": " << compact_number(rows[k].draw_speed_mm_s, 0) << " mm/s, G0 acceleration A" << compact_number(rows[k].g0_accel, 1) << "\n";
+        std::cerr << "  row " << k + 1 << ": " << compact_number(rows[k].draw_speed_mm_s, 0)
+                  << " mm/s, G0 acceleration A" << compact_number(rows[k].g0_accel, 1) << "\n";
     }
     RobotProfile card_profile = profile;
     card_profile.firmware_settings.board_g0_accel = board;
@@ -178,31 +193,39 @@ int run_calibrate(const CalibrateArgs& a) {
     if (!r.completed) throw InputError("test card: the drawing stopped: " + r.error);
     board = board_after_card;
     json rows_json = json::array();
-    for (const TestCardRow& row : rows) rows_json.push_back({{"draw_speed_mm_s", row.draw_speed_mm_s}, {"g0_accel", row.g0_accel}});
+    for (const TestCardRow& row : rows)
+      rows_json.push_back({{"draw_speed_mm_s", row.draw_speed_mm_s}, {"g0_accel", row.g0_accel}});
     record["card"] = {{"rows", rows_json}};
     if (r.end_offset_mm) record["card"]["end_offset_mm"] = *r.end_offset_mm;
     if (r.lost_steps() && !a.quiet)
-      std::cerr << "  the arm ended " << compact_number(*r.end_offset_mm, 1) << " mm off target: it lost steps on the card; pick a slower row\n";
+      std::cerr << "  the arm ended " << compact_number(*r.end_offset_mm, 1)
+                << " mm off target: it lost steps on the card; pick a slower row\n";
     int row = a.row;
     while (row < 0) {
-      const std::string answer = ask("Which is the fastest row whose lines are straight and whose circles close cleanly? [1-" + std::to_string(rows.size()) +
-                                         ", 0 if none] ",
-                                     a);
+      const std::string answer =
+          ask("Which is the fastest row whose lines are straight and whose circles close cleanly? [1-" +
+                  std::to_string(rows.size()) + ", 0 if none] ",
+              a);
       try {
         const int n = std::stoi(answer);
         if (n >= 0 && n <= int(rows.size())) row = n;
       } catch (const std::exception&) {
       }
     }
-    if (row > int(rows.size())) throw InputError("--row " + std::to_string(row) + ": the card has " + std::to_string(rows.size()) + " rows");
+    if (row > int(rows.size()))
+      throw InputError("--row " + std::to_string(row) + ": the card has " + std::to_string(rows.size()) + " rows");
     record["card"]["picked"] = row;
     if (row > 0) {
       picked = rows[std::size_t(row - 1)];
-      const std::string ref = "aisketch calibrate test card row " + std::to_string(row) + " of " + std::to_string(rows.size()) + ", " + today();
-      profile_json["motion"]["draw_speed_mm_s"] = {{"value", picked->draw_speed_mm_s}, {"source", "calibration: " + ref}};
-      profile_json["firmware_settings"]["g0_accel"] = {{"value", picked->g0_accel}, {"source", "calibration"}, {"reference", ref}};
+      const std::string ref = "aisketch calibrate test card row " + std::to_string(row) + " of " +
+                              std::to_string(rows.size()) + ", " + today();
+      profile_json["motion"]["draw_speed_mm_s"] = {{"value", picked->draw_speed_mm_s},
+                                                   {"source", "calibration: " + ref}};
+      profile_json["firmware_settings"]["g0_accel"] = {
+          {"value", picked->g0_accel}, {"source", "calibration"}, {"reference", ref}};
     } else if (!a.quiet) {
-      std::cerr << "  no row was clean: the profile keeps its speed and acceleration; check the pen holder and the paper, then calibrate again\n";
+      std::cerr << "  no row was clean: the profile keeps its speed and acceleration; check the pen holder and the "
+                   "paper, then calibrate again\n";
     }
   }
   // The one setting save: the board holds the profile's G0 acceleration from now on.
@@ -214,16 +237,21 @@ int run_calibrate(const CalibrateArgs& a) {
   write_user_profile(profile_json, out);
   const RobotProfile written = load_robot_profile(out);
 
-  json summary = {{"profile", out},
-                  {"paper", {{"z_mm", written.paper.z_mm}, {"slope_x", written.paper.slope_x}, {"slope_y", written.paper.slope_y}}},
-                  {"pen_clearance_mm", written.pen_clearance_mm},
-                  {"draw_speed_mm_s", written.motion.draw_speed_mm_s.value},
-                  {"g0_accel", written.firmware_settings.g0_accel.value},
-                  {"board_g0_accel", g0},
-                  {"calibration", record}};
-  if (emulator) summary["emulator"] = {{"setting_saves", emulator->stats().setting_saves}, {"g0_accel", emulator->stats().g0_accel}};
-  if (a.json) std::cout << summary.dump(2) << std::endl;
-  else std::cout << "profile written: " << out << "\n  use it with --robot " << out << std::endl;
+  json summary = {
+      {"profile", out},
+      {"paper", {{"z_mm", written.paper.z_mm}, {"slope_x", written.paper.slope_x}, {"slope_y", written.paper.slope_y}}},
+      {"pen_clearance_mm", written.pen_clearance_mm},
+      {"draw_speed_mm_s", written.motion.draw_speed_mm_s.value},
+      {"g0_accel", written.firmware_settings.g0_accel.value},
+      {"board_g0_accel", g0},
+      {"calibration", record}};
+  if (emulator)
+    summary["emulator"] = {{"setting_saves", emulator->stats().setting_saves},
+                           {"g0_accel", emulator->stats().g0_accel}};
+  if (a.json)
+    std::cout << summary.dump(2) << std::endl;
+  else
+    std::cout << "profile written: " << out << "\n  use it with --robot " << out << std::endl;
   return exit_code::ok;
 }
 
@@ -231,19 +259,29 @@ int run_calibrate(const CalibrateArgs& a) {
 
 void add_calibrate_command(CLI::App& app, int* exit_code) {
   auto a = std::make_shared<CalibrateArgs>();
-  CLI::App* cmd = app.add_subcommand("calibrate", "Measure your arm, pen and paper (paper plane, test card) and write your own robot profile");
+  CLI::App* cmd = app.add_subcommand(
+      "calibrate", "Measure your arm, pen and paper (paper plane, test card) and write your own robot profile");
   cmd->add_option("--port", a->port, "Serial device (/dev/ttyACM0) or 'emulator'")->capture_default_str();
   cmd->add_option("--robot", a->robot, "The profile to start from")->capture_default_str();
-  cmd->add_option("-o,--out", a->out, "Where to write your profile (default: ~/.config/aisketch/robots/my_arm.json); never a shipped one");
-  cmd->add_option("--points", a->points, "Spots touched on the paper for its plane")->check(CLI::Range(3, 4))->capture_default_str();
-  cmd->add_option("--margin", a->margin_mm, "Pen-up clearance above the plane's residual (mm)")->check(CLI::Range(0.2, 5.0))->capture_default_str();
+  cmd->add_option("-o,--out", a->out,
+                  "Where to write your profile (default: ~/.config/aisketch/robots/my_arm.json); never a shipped one");
+  cmd->add_option("--points", a->points, "Spots touched on the paper for its plane")
+      ->check(CLI::Range(3, 4))
+      ->capture_default_str();
+  cmd->add_option("--margin", a->margin_mm, "Pen-up clearance above the plane's residual (mm)")
+      ->check(CLI::Range(0.2, 5.0))
+      ->capture_default_str();
   cmd->add_option("--rows", a->rows, "Rows of the test card")->check(CLI::Range(2, 8))->capture_default_str();
-  cmd->add_option("--row", a->row, "The fastest clean row (1-based; 0: none), instead of being asked")->check(CLI::Range(0, 8));
+  cmd->add_option("--row", a->row, "The fastest clean row (1-based; 0: none), instead of being asked")
+      ->check(CLI::Range(0, 8));
   cmd->add_flag("--skip-plane", a->skip_plane, "Keep the profile's paper plane");
   cmd->add_flag("--skip-card", a->skip_card, "Do not draw the test card (keep the profile's speed and acceleration)");
-  cmd->add_option("--emulator-speed", a->emulator_speed, "With --port emulator: run this many times faster than the arm")
-      ->check(CLI::Range(0.1, 10000.0))->capture_default_str();
-  cmd->add_option("--emulator-hand", a->emulator_hand, "With --port emulator: where the simulated hand puts the pen, 'x,y,z;x,y,z;…' (mm)");
+  cmd->add_option("--emulator-speed", a->emulator_speed,
+                  "With --port emulator: run this many times faster than the arm")
+      ->check(CLI::Range(0.1, 10000.0))
+      ->capture_default_str();
+  cmd->add_option("--emulator-hand", a->emulator_hand,
+                  "With --port emulator: where the simulated hand puts the pen, 'x,y,z;x,y,z;…' (mm)");
   cmd->add_flag("--json", a->json, "Print a JSON summary");
   cmd->add_flag("-q,--quiet", a->quiet, "No prompts or progress on stderr (answers still come from stdin)");
   cmd->callback([a, exit_code] { *exit_code = run_guarded([&] { return run_calibrate(*a); }); });

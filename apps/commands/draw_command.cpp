@@ -35,7 +35,8 @@ int run_draw(const DrawArgs& a) {
   install_interrupt_handlers();
   const auto t0 = std::chrono::steady_clock::now();
   if (a.pick > a.portrait.alternatives) {
-    throw InputError("--pick " + std::to_string(a.pick) + " is beyond --alternatives " + std::to_string(a.portrait.alternatives));
+    throw InputError("--pick " + std::to_string(a.pick) + " is beyond --alternatives " +
+                     std::to_string(a.portrait.alternatives));
   }
   PlanOptions options = plan_options_from(a.plan, a.input);
   // Models, sketch, the plan of the sketch's raster, the write.
@@ -53,7 +54,8 @@ int run_draw(const DrawArgs& a) {
   // The portrait's PNGs are encoded on the other core while the plan is made.
   auto encoded = std::async(std::launch::async, [&r] { return portrait_files(r); });
 
-  PlanOutcome o = run_plan_pipeline(options, [&](const std::string& name) { stages.begin(name); }, stages.within());
+  PlanOutcome o = run_plan_pipeline(
+      options, [&](const std::string& name) { stages.begin(name); }, stages.within());
   for (const auto& w : o.warnings) std::cerr << "warning: " << w << std::endl;
   stages.begin("write");
   nlohmann::json vision = portrait_report(a.input, *pipeline, r);
@@ -65,17 +67,22 @@ int run_draw(const DrawArgs& a) {
     v.push_back("overview.png");
     return v;
   }();
-  const PlanFiles files = write_plan_outputs(out, options, o, a.plan.preview_px_per_mm, {{"vision", vision}, {"outputs", all_names}, {"draw_runtime_ms", total_ms}});
-  out.write("overview.png", png_bytes(overview_figure({{r.aligned, r.universal ? "photo" : "photo, aligned"},
-                                                       {options.raster, "sketch (" + pipeline->synthesizer().name() + ")"},
-                                                       {files.preview, arm_time_caption(files.report)}})));
+  const PlanFiles files =
+      write_plan_outputs(out, options, o, a.plan.preview_px_per_mm,
+                         {{"vision", vision}, {"outputs", all_names}, {"draw_runtime_ms", total_ms}});
+  out.write("overview.png",
+            png_bytes(overview_figure({{r.aligned, r.universal ? "photo" : "photo, aligned"},
+                                       {options.raster, "sketch (" + pipeline->synthesizer().name() + ")"},
+                                       {files.preview, arm_time_caption(files.report)}})));
   out.commit();
 
   if (a.json) std::cout << files.report.dump(2) << std::endl;
   if (const int code = report_plan_limits(o); code != exit_code::ok) return code;
   if (!a.json) {
-    std::cout << (r.universal ? "no face found: universal path; " : "face aligned; ") << plan_summary_line(files.report) << "\n"
-              << "results in " << out.dir().string() << "/ (drawing.gcode, preview.png, report.json, sketch_" << a.pick << ".png, ...)\n"
+    std::cout << (r.universal ? "no face found: universal path; " : "face aligned; ") << plan_summary_line(files.report)
+              << "\n"
+              << "results in " << out.dir().string() << "/ (drawing.gcode, preview.png, report.json, sketch_" << a.pick
+              << ".png, ...)\n"
               << "overview: " << (out.dir() / "overview.png").string() << std::endl;
   }
   return exit_code::ok;
@@ -85,11 +92,16 @@ int run_draw(const DrawArgs& a) {
 
 void add_draw_command(CLI::App& app, int* exit_code) {
   auto args = std::make_shared<DrawArgs>();
-  CLI::App* cmd = app.add_subcommand("draw", "Photo to drawing in one go: sketch, plan, time-optimal trajectory and G-code");
+  CLI::App* cmd =
+      app.add_subcommand("draw", "Photo to drawing in one go: sketch, plan, time-optimal trajectory and G-code");
   cmd->add_option("PHOTO", args->input, "Photo (PNG/JPEG/BMP/TIFF/WebP)")->required();
   cmd->add_option("-o,--output", args->outdir, "Output folder (created if needed)")->required();
-  cmd->add_option("--alternatives", args->portrait.alternatives, "Candidate sketches to synthesize")->check(CLI::Range(1, 12))->capture_default_str();
-  cmd->add_option("--pick", args->pick, "Which candidate to draw (1-based)")->check(CLI::Range(1, 12))->capture_default_str();
+  cmd->add_option("--alternatives", args->portrait.alternatives, "Candidate sketches to synthesize")
+      ->check(CLI::Range(1, 12))
+      ->capture_default_str();
+  cmd->add_option("--pick", args->pick, "Which candidate to draw (1-based)")
+      ->check(CLI::Range(1, 12))
+      ->capture_default_str();
   add_portrait_flags(cmd, args->portrait);
   add_plan_flags(cmd, args->plan);
   cmd->add_flag("--json", args->json, "Print report.json to stdout");

@@ -53,7 +53,8 @@ int run_order(const OrderArgs& a) {
   const DistanceCost distance;
   const ScaledCost time_units(time_mm, doc.mm_per_user_unit);
   const MoveCost& cost = a.objective == "time" ? static_cast<const MoveCost&>(time_units) : distance;
-  if (!a.quiet) std::cerr << "ordering " << doc.strokes.size() << " paths (" << a.order << ", " << a.objective << ")" << std::endl;
+  if (!a.quiet)
+    std::cerr << "ordering " << doc.strokes.size() << " paths (" << a.order << ", " << a.objective << ")" << std::endl;
   OrderStats stats;
   Plan plan;
   try {
@@ -65,7 +66,8 @@ int run_order(const OrderArgs& a) {
   const std::filesystem::path out_path(a.output);
   OutputDir out(out_path.has_parent_path() ? out_path.parent_path() : std::filesystem::path("."));
   const double width = a.stroke_width > 0 ? a.stroke_width : 0.3 / doc.mm_per_user_unit;
-  out.write(out_path.filename().string(), plan_to_svg_document(plan, doc.width_attr, doc.height_attr, doc.viewbox_attr, width));
+  out.write(out_path.filename().string(),
+            plan_to_svg_document(plan, doc.width_attr, doc.height_attr, doc.viewbox_attr, width));
   out.commit();
 
   nlohmann::json report = {
@@ -90,11 +92,13 @@ int run_order(const OrderArgs& a) {
       {"stalled", stats.stalled},
       {"runtime_ms", stats.runtime_ms},
   };
-  if (a.json) std::cout << report.dump(2) << std::endl;
+  if (a.json)
+    std::cout << report.dump(2) << std::endl;
   else
-    std::cout << "ordered " << stats.strokes << " paths: pen-up " << report["pen_up_distance_between_paths"].get<double>()
-              << " between paths, cost " << stats.pen_up_cost << " " << report["pen_up_cost_unit"].get<std::string>() << " (bound "
-              << stats.bound << ", gap " << stats.gap_percent << "%) in " << stats.runtime_ms << " ms -> " << a.output << std::endl;
+    std::cout << "ordered " << stats.strokes << " paths: pen-up "
+              << report["pen_up_distance_between_paths"].get<double>() << " between paths, cost " << stats.pen_up_cost
+              << " " << report["pen_up_cost_unit"].get<std::string>() << " (bound " << stats.bound << ", gap "
+              << stats.gap_percent << "%) in " << stats.runtime_ms << " ms -> " << a.output << std::endl;
   return exit_code::ok;
 }
 
@@ -106,15 +110,22 @@ void add_order_command(CLI::App& app, int* exit_code) {
   cmd->add_option("IN", args->input, "SVG of paths")->required();
   cmd->add_option("-o,--output", args->output, "Output SVG")->required();
   cmd->add_option("--order", args->order, "file, greedy, greedy-distance+2opt or time")->capture_default_str();
-  cmd->add_option("--objective", args->objective, "What 'time' mode minimizes: time or distance")->capture_default_str();
-  cmd->add_option("--order-time-ms", args->time_ms, "Time budget of the search")->check(CLI::Range(0.0, 600000.0))->capture_default_str();
-  cmd->add_option("--order-stall", args->stall, "Stop after this many kicks per path without a gain (0: run to the budget)")
+  cmd->add_option("--objective", args->objective, "What 'time' mode minimizes: time or distance")
+      ->capture_default_str();
+  cmd->add_option("--order-time-ms", args->time_ms, "Time budget of the search")
+      ->check(CLI::Range(0.0, 600000.0))
+      ->capture_default_str();
+  cmd->add_option("--order-stall", args->stall,
+                  "Stop after this many kicks per path without a gain (0: run to the budget)")
       ->check(CLI::Range(0.0, 1e6))
       ->capture_default_str();
   cmd->add_option("--seed", args->seed, "Seed of the search")->capture_default_str();
-  cmd->add_option("--home", args->home, "Start and end point X Y in the document's user units")->expected(2)->capture_default_str();
+  cmd->add_option("--home", args->home, "Start and end point X Y in the document's user units")
+      ->expected(2)
+      ->capture_default_str();
   cmd->add_option("--robot", args->robot, "Robot profile whose pen-up caps define time")->capture_default_str();
-  cmd->add_option("--stroke-width", args->stroke_width, "Stroke width of the written paths in user units (default 0.3 mm)");
+  cmd->add_option("--stroke-width", args->stroke_width,
+                  "Stroke width of the written paths in user units (default 0.3 mm)");
   cmd->add_flag("--json", args->json, "Print the figures as JSON");
   cmd->add_flag("-q,--quiet", args->quiet, "No progress on stderr");
   cmd->callback([args, exit_code] { *exit_code = run_guarded([&] { return run_order(*args); }); });

@@ -27,7 +27,8 @@ int run_plan(const PlanArgs& a) {
   StageProgressPrinter stages(plan_stage_count(input_format(options), options) + 1, a.quiet);  // and the write
   OutputDir out(a.outdir);  // fail on an unwritable folder before the work
 
-  PlanOutcome o = run_plan_pipeline(options, [&](const std::string& name) { stages.begin(name); }, stages.within());
+  PlanOutcome o = run_plan_pipeline(
+      options, [&](const std::string& name) { stages.begin(name); }, stages.within());
   for (const auto& w : o.warnings) std::cerr << "warning: " << w << std::endl;
 
   stages.begin("write");
@@ -38,7 +39,8 @@ int run_plan(const PlanArgs& a) {
   if (const int code = report_plan_limits(o); code != exit_code::ok) return code;
   if (!a.json) {
     std::cout << plan_summary_line(files.report) << "\n"
-              << "results in " << out.dir().string() << "/ (plan.svg, drawing.gcode, trajectory.json, preview.png, report.json)" << std::endl;
+              << "results in " << out.dir().string()
+              << "/ (plan.svg, drawing.gcode, trajectory.json, preview.png, report.json)" << std::endl;
   }
   return exit_code::ok;
 }

@@ -46,13 +46,17 @@ GcodeProgram read_checked_program(const std::string& file, const RobotProfile& p
   const std::string text = ss.str();
   if (text.find('\0') != std::string::npos) throw InputError("'" + file + "' is not a text file (it holds NUL bytes)");
   const auto lines = std::size_t(std::count(text.begin(), text.end(), '\n'));
-  if (lines > kInputLimits.max_gcode_lines) throw LimitError("'" + file + "': " + limit_exceeded("lines", lines, kInputLimits.max_gcode_lines).what());
+  if (lines > kInputLimits.max_gcode_lines)
+    throw LimitError("'" + file + "': " + limit_exceeded("lines", lines, kInputLimits.max_gcode_lines).what());
   GcodeProgram program;
   try {
     // Before the firmware model runs: it takes about a microsecond per piece, three times over.
     const std::size_t pieces = count_firmware_pieces(text, profile.home_mm);
     if (pieces > kInputLimits.max_firmware_pieces)
-      throw LimitError("'" + file + "': " + limit_exceeded("planner pieces the firmware would cut the moves into", pieces, kInputLimits.max_firmware_pieces).what());
+      throw LimitError("'" + file + "': " +
+                       limit_exceeded("planner pieces the firmware would cut the moves into", pieces,
+                                      kInputLimits.max_firmware_pieces)
+                           .what());
     program = GcodeProgram::parse(text, profile);
   } catch (const std::invalid_argument& e) {
     throw InputError("'" + file + "': " + e.what());
@@ -68,7 +72,9 @@ GcodeProgram read_checked_program(const std::string& file, const RobotProfile& p
 
 int run_send(const SendArgs& a) {
   const RobotProfile profile = load_robot_profile(resolve_robot_profile(a.robot));
-  if (profile.gcode.dialect != GcodeDialect::UarmSwiftPro4) throw InputError("send streams firmware 4.x G-code; the profile's dialect is " + gcode_dialect_name(profile.gcode.dialect));
+  if (profile.gcode.dialect != GcodeDialect::UarmSwiftPro4)
+    throw InputError("send streams firmware 4.x G-code; the profile's dialect is " +
+                     gcode_dialect_name(profile.gcode.dialect));
   const GcodeProgram program = read_checked_program(a.file, profile);
 
   std::unique_ptr<FirmwareEmulator> emulator;
@@ -94,8 +100,8 @@ int run_send(const SendArgs& a) {
     if (percent == shown) return;
     shown = percent;
     const int width = 30, filled = int(width * double(p.lines_done) / double(std::max<std::size_t>(1, p.lines_total)));
-    std::cerr << "\r[" << std::string(std::size_t(filled), '#') << std::string(std::size_t(width - filled), '.') << "] " << p.lines_done << "/" << p.lines_total
-              << " lines, about " << int(p.eta_s) << " s left   " << std::flush;
+    std::cerr << "\r[" << std::string(std::size_t(filled), '#') << std::string(std::size_t(width - filled), '.') << "] "
+              << p.lines_done << "/" << p.lines_total << " lines, about " << int(p.eta_s) << " s left   " << std::flush;
   };
   StreamResult r;
   std::size_t from = 0;
@@ -117,8 +123,13 @@ int run_send(const SendArgs& a) {
   }
   g_control = nullptr;
   if (!a.quiet) std::cerr << "\n";
-  nlohmann::json report = {{"file", a.file},          {"port", a.port},       {"completed", r.completed}, {"aborted", r.aborted},
-                           {"lines", program.lines.size()}, {"next_line", r.next_line}, {"error", r.error},
+  nlohmann::json report = {{"file", a.file},
+                           {"port", a.port},
+                           {"completed", r.completed},
+                           {"aborted", r.aborted},
+                           {"lines", program.lines.size()},
+                           {"next_line", r.next_line},
+                           {"error", r.error},
                            {"predicted_s", program.done_s.empty() ? 0.0 : program.done_s.back()}};
   if (r.end_offset_mm) {
     report["end_offset_mm"] = *r.end_offset_mm;
@@ -126,7 +137,8 @@ int run_send(const SendArgs& a) {
   }
   if (r.lost_steps() && !a.quiet) {
     std::cerr << "warning: the arm's encoders put it " << compact_number(*r.end_offset_mm, 1)
-              << " mm from where the drawing ended: it lost steps (the board does not notice). Lower the accelerations (aisketch calibrate), "
+              << " mm from where the drawing ended: it lost steps (the board does not notice). Lower the accelerations "
+                 "(aisketch calibrate), "
                  "then power the arm off and on, or send M17, before the next drawing\n";
   }
   if (emulator) {
@@ -148,7 +160,8 @@ int run_send(const SendArgs& a) {
     return exit_code::ok;
   }
   if (r.aborted) {
-    std::cerr << "aborted at line " << r.next_line << " of " << program.lines.size() << "; pen lifted and arm at home" << std::endl;
+    std::cerr << "aborted at line " << r.next_line << " of " << program.lines.size() << "; pen lifted and arm at home"
+              << std::endl;
     return exit_code::interrupted;
   }
   std::cerr << "error: " << r.error << " (resume from line index " << r.next_line << ")" << std::endl;
@@ -165,11 +178,21 @@ void add_send_command(CLI::App& app, int* exit_code) {
   cmd->add_option("FILE", a->file, "G-code written by plan or draw")->required();
   cmd->add_option("--port", a->port, "Serial device (/dev/ttyACM0) or 'emulator'")->capture_default_str();
   cmd->add_option("--robot", a->robot, "Robot profile")->capture_default_str();
-  cmd->add_option("--window", a->window, "Lines sent ahead of the arm at most (the firmware queues 20; the 128-byte receive buffer usually binds first)")->check(CLI::Range(1, 19))->capture_default_str();
-  cmd->add_option("--timeout", a->timeout_s, "Seconds of silence past the drawing's predicted end before giving up")->check(CLI::Range(1.0, 600.0))->capture_default_str();
-  cmd->add_option("--reconnects", a->reconnects, "Times a lost connection is retried")->check(CLI::Range(0, 100))->capture_default_str();
-  cmd->add_option("--emulator-speed", a->emulator_speed, "With --port emulator: run this many times faster than the arm")
-      ->check(CLI::Range(0.1, 10000.0))->capture_default_str();
+  cmd->add_option("--window", a->window,
+                  "Lines sent ahead of the arm at most (the firmware queues 20; the 128-byte receive buffer usually "
+                  "binds first)")
+      ->check(CLI::Range(1, 19))
+      ->capture_default_str();
+  cmd->add_option("--timeout", a->timeout_s, "Seconds of silence past the drawing's predicted end before giving up")
+      ->check(CLI::Range(1.0, 600.0))
+      ->capture_default_str();
+  cmd->add_option("--reconnects", a->reconnects, "Times a lost connection is retried")
+      ->check(CLI::Range(0, 100))
+      ->capture_default_str();
+  cmd->add_option("--emulator-speed", a->emulator_speed,
+                  "With --port emulator: run this many times faster than the arm")
+      ->check(CLI::Range(0.1, 10000.0))
+      ->capture_default_str();
   cmd->add_flag("--json", a->json, "Print a JSON summary");
   cmd->add_flag("-q,--quiet", a->quiet, "No progress bar");
   cmd->callback([a, exit_code] { *exit_code = run_guarded([&] { return run_send(*a); }); });

@@ -40,8 +40,9 @@ int run_sketch(const SketchArgs& a) {
   if (a.json) {
     std::cout << report.dump(2) << std::endl;
   } else {
-    std::cout << (r.universal ? "no face found: universal path (picture synthesized as it is)" : "face found and aligned") << "; "
-              << r.candidates.size() << " candidate sketch(es) -> " << out.dir().string() << "/" << std::endl;
+    std::cout << (r.universal ? "no face found: universal path (picture synthesized as it is)"
+                              : "face found and aligned")
+              << "; " << r.candidates.size() << " candidate sketch(es) -> " << out.dir().string() << "/" << std::endl;
   }
   return exit_code::ok;
 }
@@ -50,10 +51,13 @@ int run_sketch(const SketchArgs& a) {
 
 void add_sketch_command(CLI::App& app, int* exit_code) {
   auto args = std::make_shared<SketchArgs>();
-  CLI::App* cmd = app.add_subcommand("sketch", "Turn a photo into candidate line sketches (with the aligned photo, parsing and M' masks)");
+  CLI::App* cmd = app.add_subcommand(
+      "sketch", "Turn a photo into candidate line sketches (with the aligned photo, parsing and M' masks)");
   cmd->add_option("PHOTO", args->input, "Photo (PNG/JPEG/BMP/TIFF/WebP)")->required();
   cmd->add_option("-o,--output", args->outdir, "Output folder (created if needed)")->required();
-  cmd->add_option("--alternatives", args->portrait.alternatives, "Number of candidate sketches (styles in turn)")->check(CLI::Range(1, 12))->capture_default_str();
+  cmd->add_option("--alternatives", args->portrait.alternatives, "Number of candidate sketches (styles in turn)")
+      ->check(CLI::Range(1, 12))
+      ->capture_default_str();
   add_portrait_flags(cmd, args->portrait);
   cmd->add_flag("--json", args->json, "Print sketch.json to stdout");
   cmd->add_flag("-q,--quiet", args->quiet, "No progress on stderr");

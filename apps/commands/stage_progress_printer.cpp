@@ -60,8 +60,8 @@ void StageProgressPrinter::tick() {
     char line[200];
     if (total > 0 && done > 0) {
       const double share = double(done) / double(total);
-      std::snprintf(line, sizeof line, "      %s %zu/%zu (%.0f%%), about %.0f s left", name_.c_str(), done, total, 100.0 * share,
-                    seconds * (1.0 - share) / share);
+      std::snprintf(line, sizeof line, "      %s %zu/%zu (%.0f%%), about %.0f s left", name_.c_str(), done, total,
+                    100.0 * share, seconds * (1.0 - share) / share);
     } else {
       std::snprintf(line, sizeof line, "      %s: %.0f s so far", name_.c_str(), seconds);
     }

@@ -27,9 +27,11 @@ namespace aisketch {
 namespace {
 
 struct StrokesArgs {
-  std::string input, outdir, robot = kDefaultRobot, extractor = to_string(kDefaultExtractor), cleanup = to_string(kDefaultCleanup);
+  std::string input, outdir, robot = kDefaultRobot, extractor = to_string(kDefaultExtractor),
+                             cleanup = to_string(kDefaultCleanup);
   double threshold = PlanOptions{}.threshold, brush_mm = -1, detail_mm = -1;
-  double join_reach_brushes = StrokeExtractorOptions{}.join_reach_brushes, join_off_ink_px = StrokeExtractorOptions{}.join_off_ink_px;
+  double join_reach_brushes = StrokeExtractorOptions{}.join_reach_brushes,
+         join_off_ink_px = StrokeExtractorOptions{}.join_off_ink_px;
   int speckle_px = StrokeExtractorOptions{}.speckle_px;
   bool json = false;
 };
@@ -40,7 +42,9 @@ int run_strokes(const StrokesArgs& a) {
   plan.profile = load_robot_profile(resolve_robot_profile(a.robot));
   plan.extraction.method = parse_extractor_flag(a.extractor);
   plan.cleanup.mode = parse_cleanup_flag(a.cleanup);
-  if (looks_like_svg(a.input)) throw InputError("'" + a.input + "': strokes reads raster sketches; an SVG's paths are its strokes (plan or order it)");
+  if (looks_like_svg(a.input))
+    throw InputError("'" + a.input +
+                     "': strokes reads raster sketches; an SVG's paths are its strokes (plan or order it)");
   OutputDir out(a.outdir);
   const Workcell cell(plan.profile);
   // The brush is the pen: the extraction and the fidelity render both use it, as `plan` does.
@@ -72,29 +76,36 @@ int run_strokes(const StrokesArgs& a) {
     list.push_back({{"closed", s.closed}, {"kind", s.kind == StrokeKind::Fill ? "fill" : "line"}, {"points_mm", pts}});
     length += s.length();
   }
-  const nlohmann::json report = {{"input", a.input},
-                                 {"extractor", a.extractor},
-                                 {"short_strokes_dropped", extracted.short_strokes_dropped},
-                                 {"strokes", strokes.size()},
-                                 {"line_strokes", stats.line_strokes},
-                                 {"fill_strokes", stats.fill_strokes},
-                                 {"marks", stats.marks.marks},
-                                 {"specks_removed", stats.specks_removed},
-                                 {"trail_floor", stats.trail_floor},
-                                 {"joins", {{"added", stats.joins.joins}, {"candidates", stats.joins.candidates}, {"length_mm", stats.joins.joined_mm}}},
-                                 {"cleanup", cleanup_report(plan.cleanup.mode, extracted.cleanup)},
-                                 {"pen_down_mm", length},
-                                 {"brush_mm", brush},
-                                 {"fidelity", {{"recall", f.recall}, {"precision", f.precision}, {"f_score", f.f_score}, {"tolerance_px", 1}}},
-                                 {"extraction_ms", ms},
-                                 {"warnings", extracted.warnings}};
-  out.write("strokes.json", nlohmann::json{{"format", "aisketch-strokes"}, {"version", 1}, {"report", report}, {"strokes", list}}.dump() + "\n");
+  const nlohmann::json report = {
+      {"input", a.input},
+      {"extractor", a.extractor},
+      {"short_strokes_dropped", extracted.short_strokes_dropped},
+      {"strokes", strokes.size()},
+      {"line_strokes", stats.line_strokes},
+      {"fill_strokes", stats.fill_strokes},
+      {"marks", stats.marks.marks},
+      {"specks_removed", stats.specks_removed},
+      {"trail_floor", stats.trail_floor},
+      {"joins",
+       {{"added", stats.joins.joins}, {"candidates", stats.joins.candidates}, {"length_mm", stats.joins.joined_mm}}},
+      {"cleanup", cleanup_report(plan.cleanup.mode, extracted.cleanup)},
+      {"pen_down_mm", length},
+      {"brush_mm", brush},
+      {"fidelity", {{"recall", f.recall}, {"precision", f.precision}, {"f_score", f.f_score}, {"tolerance_px", 1}}},
+      {"extraction_ms", ms},
+      {"warnings", extracted.warnings}};
+  out.write(
+      "strokes.json",
+      nlohmann::json{{"format", "aisketch-strokes"}, {"version", 1}, {"report", report}, {"strokes", list}}.dump() +
+          "\n");
   out.write("overlay.png", encode_png(f.overlay));
   out.commit();
-  if (a.json) std::cout << report.dump(2) << std::endl;
+  if (a.json)
+    std::cout << report.dump(2) << std::endl;
   else
-    std::cout << strokes.size() << " strokes, " << length << " mm pen-down; fidelity F " << f.f_score << " (recall " << f.recall << ", precision "
-              << f.precision << ") -> " << a.outdir << "/ (strokes.svg, strokes.json, overlay.png)" << std::endl;
+    std::cout << strokes.size() << " strokes, " << length << " mm pen-down; fidelity F " << f.f_score << " (recall "
+              << f.recall << ", precision " << f.precision << ") -> " << a.outdir
+              << "/ (strokes.svg, strokes.json, overlay.png)" << std::endl;
   return exit_code::ok;
 }
 
@@ -107,13 +118,22 @@ void add_strokes_command(CLI::App& app, int* exit_code) {
   cmd->add_option("-o,--output", args->outdir, "Output folder")->required();
   cmd->add_option("--extractor", args->extractor, kExtractorHelp)->capture_default_str();
   cmd->add_option("--cleanup", args->cleanup, kCleanupHelp)->capture_default_str();
-  cmd->add_option("--threshold", args->threshold, "Ink where gray < threshold")->check(CLI::Range(0.0, 1.0))->capture_default_str();
-  cmd->add_option("--brush", args->brush_mm, "Brush width in mm for the fidelity render (default: the profile's pen width)");
+  cmd->add_option("--threshold", args->threshold, "Ink where gray < threshold")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
+  cmd->add_option("--brush", args->brush_mm,
+                  "Brush width in mm for the fidelity render (default: the profile's pen width)");
   cmd->add_option("--robot", args->robot, "Robot profile (paper size, pen width)")->capture_default_str();
   cmd->add_option("--detail", args->detail_mm, "Simplification tolerance in paper mm (default: 0.5 sketch px)");
-  cmd->add_option("--join-reach", args->join_reach_brushes, kJoinReachHelp)->check(CLI::Range(0.0, 20.0))->capture_default_str();
-  cmd->add_option("--join-off-ink", args->join_off_ink_px, kJoinOffInkHelp)->check(CLI::Range(0.0, 100.0))->capture_default_str();
-  cmd->add_option("--speckle", args->speckle_px, "Ink components below this many pixels are dropped")->check(CLI::Range(0, 1000000))->capture_default_str();
+  cmd->add_option("--join-reach", args->join_reach_brushes, kJoinReachHelp)
+      ->check(CLI::Range(0.0, 20.0))
+      ->capture_default_str();
+  cmd->add_option("--join-off-ink", args->join_off_ink_px, kJoinOffInkHelp)
+      ->check(CLI::Range(0.0, 100.0))
+      ->capture_default_str();
+  cmd->add_option("--speckle", args->speckle_px, "Ink components below this many pixels are dropped")
+      ->check(CLI::Range(0, 1000000))
+      ->capture_default_str();
   cmd->add_flag("--json", args->json, "Print the report as JSON");
   cmd->callback([args, exit_code] { *exit_code = run_guarded([&] { return run_strokes(*args); }); });
 }

@@ -18,7 +18,9 @@ std::vector<fs::path> files_with_suffix(const fs::path& dir, const std::string& 
   if (fs::is_directory(dir))
     for (const auto& e : fs::directory_iterator(dir)) {
       const std::string n = e.path().filename().string();
-      if (e.is_regular_file() && n.size() >= suffix.size() && n.compare(n.size() - suffix.size(), suffix.size(), suffix) == 0) out.push_back(e.path());
+      if (e.is_regular_file() && n.size() >= suffix.size() &&
+          n.compare(n.size() - suffix.size(), suffix.size(), suffix) == 0)
+        out.push_back(e.path());
     }
   std::sort(out.begin(), out.end());
   return out;
@@ -26,11 +28,18 @@ std::vector<fs::path> files_with_suffix(const fs::path& dir, const std::string& 
 
 fs::path shared_file(const JsonFields& j, const std::string& key, const fs::path& shared) {
   const fs::path p = shared / j.text(key);
-  if (!fs::exists(p)) j.fail(key, std::string("'").append(p.string()).append("' does not exist (is the shared folder at '").append(shared.string()).append("'?)"));
+  if (!fs::exists(p))
+    j.fail(key, std::string("'")
+                    .append(p.string())
+                    .append("' does not exist (is the shared folder at '")
+                    .append(shared.string())
+                    .append("'?)"));
   return p;
 }
 
-int integer(const JsonFields& j, const std::string& key, int fallback, int min, int max) { return int(j.number_or(key, fallback, min, max)); }
+int integer(const JsonFields& j, const std::string& key, int fallback, int min, int max) {
+  return int(j.number_or(key, fallback, min, max));
+}
 
 // The schedule fields both trainers have, with the settings' own values as the defaults.
 template <class Settings>
@@ -46,7 +55,8 @@ void read_schedule(const JsonFields& j, Settings& s) {
 
 std::vector<fs::path> content_photos(const nlohmann::json& root, const std::string& key, const fs::path& shared) {
   const JsonFields j(root, "");
-  if (!root.contains(key) || !root[key].is_array() || root[key].empty()) j.fail(key, "must be a non-empty list of corpus names");
+  if (!root.contains(key) || !root[key].is_array() || root[key].empty())
+    j.fail(key, "must be a non-empty list of corpus names");
   std::vector<fs::path> out;
   for (std::size_t i = 0; i < root[key].size(); ++i) {
     const auto& v = root[key][i];
@@ -54,7 +64,9 @@ std::vector<fs::path> content_photos(const nlohmann::json& root, const std::stri
     if (name != "aisketcher" && name != "apdrawing" && name != "cufs")
       j.fail(key + "[" + std::to_string(i) + "]", "must be 'aisketcher', 'apdrawing' or 'cufs'");
     const auto photos = corpus_photos(shared.string(), name);
-    if (photos.empty()) j.fail(key + "[" + std::to_string(i) + "]", "corpus '" + name + "' has no photos under '" + shared.string() + "'");
+    if (photos.empty())
+      j.fail(key + "[" + std::to_string(i) + "]",
+             "corpus '" + name + "' has no photos under '" + shared.string() + "'");
     out.insert(out.end(), photos.begin(), photos.end());
   }
   return out;
@@ -73,9 +85,12 @@ std::vector<std::pair<fs::path, fs::path>> aisketcher_pairs(const fs::path& shar
 void read_paired(const JsonFields& j, const fs::path& shared, AdainTrainingSettings& s) {
   if (!j.has("paired")) return;
   const JsonFields p = j.object("paired");
-  if (p.text_or("corpus", "aisketcher") != "aisketcher") p.fail("corpus", "must be 'aisketcher' (the paper's photos with their sketches)");
+  if (p.text_or("corpus", "aisketcher") != "aisketcher")
+    p.fail("corpus", "must be 'aisketcher' (the paper's photos with their sketches)");
   s.paired = aisketcher_pairs(shared);
-  if (s.paired.empty()) p.fail("corpus", std::string("no AiSketcher photo with a _final sketch under '").append(shared.string()).append("'"));
+  if (s.paired.empty())
+    p.fail("corpus",
+           std::string("no AiSketcher photo with a _final sketch under '").append(shared.string()).append("'"));
   s.weights.paired = p.number_or("weight", 10, 0, 1e6);
   s.paired_share = p.number_or("share", s.paired_share, 0, 1);
   s.paired_tolerance_px = int(p.number_or("tolerance_px", s.paired_tolerance_px, 0, 32));
@@ -85,8 +100,10 @@ void read_paired(const JsonFields& j, const fs::path& shared, AdainTrainingSetti
 // Every held-out photo and sketch leaves every list (data/splits/aisketcher.json unless
 // "held_out_split" names another file under the data folder).
 void drop_held_out(const JsonFields& j, AdainTrainingSettings& s) {
-  const fs::path split_path = j.has("held_out_split") ? fs::path(data_dir()) / j.text("held_out_split") : default_held_out_split_path();
-  if (!fs::exists(split_path)) j.fail("held_out_split", std::string("'").append(split_path.string()).append("' does not exist"));
+  const fs::path split_path =
+      j.has("held_out_split") ? fs::path(data_dir()) / j.text("held_out_split") : default_held_out_split_path();
+  if (!fs::exists(split_path))
+    j.fail("held_out_split", std::string("'").append(split_path.string()).append("' does not exist"));
   const HeldOutSplit split = HeldOutSplit::load(split_path);
   s.content_photos = split.training(s.content_photos);
   s.style_sketches = split.training(s.style_sketches);
@@ -113,7 +130,8 @@ void read_adain(const nlohmann::json& root, const fs::path& shared, AdainTrainin
     if (!files.is_array()) styles.fail("files", "must be a list of paths under the shared folder");
     for (std::size_t i = 0; i < files.size(); ++i) {
       const fs::path p = shared / (files[i].is_string() ? files[i].get<std::string>() : "");
-      if (!files[i].is_string() || !fs::is_regular_file(p)) styles.fail("files[" + std::to_string(i) + "]", "'" + p.string() + "' is not a file");
+      if (!files[i].is_string() || !fs::is_regular_file(p))
+        styles.fail("files[" + std::to_string(i) + "]", "'" + p.string() + "' is not a file");
       s.style_sketches.push_back(p);
     }
   }
@@ -122,14 +140,19 @@ void read_adain(const nlohmann::json& root, const fs::path& shared, AdainTrainin
   for (std::size_t i = 0; i < root["export_styles"].size(); ++i) {
     const JsonFields e(root["export_styles"][i], "export_styles[" + std::to_string(i) + "]");
     NamedStyle ns{e.text("name"), files_with_suffix(shared / e.text("dir"), e.text("suffix"))};
-    if (ns.sketches.empty()) e.fail("suffix", "no file in '" + (shared / e.text("dir")).string() + "' ends with '" + e.text("suffix") + "'");
+    if (ns.sketches.empty())
+      e.fail("suffix", "no file in '" + (shared / e.text("dir")).string() + "' ends with '" + e.text("suffix") + "'");
     s.export_styles.push_back(ns);
   }
   const std::string sparsity = j.text_or("sparsity", "compositional");
-  if (sparsity == "none") s.sparsity = SparsityKind::none;
-  else if (sparsity == "global") s.sparsity = SparsityKind::global;
-  else if (sparsity == "compositional") s.sparsity = SparsityKind::compositional;
-  else j.fail("sparsity", "must be 'none', 'global' or 'compositional'");
+  if (sparsity == "none")
+    s.sparsity = SparsityKind::none;
+  else if (sparsity == "global")
+    s.sparsity = SparsityKind::global;
+  else if (sparsity == "compositional")
+    s.sparsity = SparsityKind::compositional;
+  else
+    j.fail("sparsity", "must be 'none', 'global' or 'compositional'");
   if (root.contains("loss_weights")) {
     const JsonFields w = j.object("loss_weights");
     s.weights.content = w.number_or("content", 1, 0, 1e6);
@@ -140,7 +163,8 @@ void read_adain(const nlohmann::json& root, const fs::path& shared, AdainTrainin
   read_paired(j, shared, s);
   if (j.has("init_decoder")) {
     s.init_decoder = fs::path(data_dir()) / j.text("init_decoder");
-    if (!fs::is_regular_file(s.init_decoder)) j.fail("init_decoder", std::string("'").append(s.init_decoder.string()).append("' is not a file"));
+    if (!fs::is_regular_file(s.init_decoder))
+      j.fail("init_decoder", std::string("'").append(s.init_decoder.string()).append("' is not a file"));
   }
   s.scale = j.number_or("scale", s.scale, 0.25, 4);
   drop_held_out(j, s);
@@ -155,7 +179,8 @@ void read_adain(const nlohmann::json& root, const fs::path& shared, AdainTrainin
 
 void read_brow_config(const nlohmann::json& root, const fs::path& shared, BrowTrainingSettings& s) {
   const JsonFields j(root, "");
-  if (!root.contains("pairs") || !root["pairs"].is_array() || root["pairs"].empty()) j.fail("pairs", "must list folders holding photos/ and sketches/");
+  if (!root.contains("pairs") || !root["pairs"].is_array() || root["pairs"].empty())
+    j.fail("pairs", "must list folders holding photos/ and sketches/");
   for (std::size_t i = 0; i < root["pairs"].size(); ++i) {
     const std::string key = "pairs[" + std::to_string(i) + "]";
     const auto& v = root["pairs"][i];

@@ -17,20 +17,22 @@ struct RatioStats {
 };
 
 // time(variant) / time(baseline) per input, over the inputs both planned; `metric` is a row field.
-RatioStats per_input_ratio(const std::vector<nlohmann::json>& rows, const std::string& variant, const std::string& baseline,
-                           const std::string& metric = "time_s/on_arm");
+RatioStats per_input_ratio(const std::vector<nlohmann::json>& rows, const std::string& variant,
+                           const std::string& baseline, const std::string& metric = "time_s/on_arm");
 
 double quantile(std::vector<double> values, double q);
 
 // "host, N cores, YYYY-MM-DD" for result files.
 std::string machine_line();
 
-std::string summary_markdown(const std::vector<nlohmann::json>& rows, const std::vector<std::string>& variants, const std::string& baseline);
+std::string summary_markdown(const std::vector<nlohmann::json>& rows, const std::vector<std::string>& variants,
+                             const std::string& baseline);
 
 // Every field of every row as a column (the union, sorted), one row per line.
 std::string rows_to_csv(const std::vector<nlohmann::json>& rows);
 
 // Writes boxplot_total, breakdown and runtime_scaling as .png and .svg into dir.
-void write_bench_plots(const std::filesystem::path& dir, const std::vector<nlohmann::json>& rows, const std::vector<std::string>& variants);
+void write_bench_plots(const std::filesystem::path& dir, const std::vector<nlohmann::json>& rows,
+                       const std::vector<std::string>& variants);
 
 }  // namespace aisketch

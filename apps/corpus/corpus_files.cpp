@@ -12,7 +12,8 @@ std::vector<std::filesystem::path> aisketcher_sketches(const std::string& shared
     if (!fs::exists(dir)) continue;
     for (const auto& e : fs::directory_iterator(dir)) {
       const std::string name = e.path().filename().string();
-      const bool sketch = name.find("_final") != std::string::npos || (sub == "three_styles" && name.find('_') != std::string::npos);
+      const bool sketch =
+          name.find("_final") != std::string::npos || (sub == "three_styles" && name.find('_') != std::string::npos);
       if (sketch) out.push_back(e.path());
     }
   }
@@ -24,9 +25,13 @@ std::vector<std::filesystem::path> corpus_photos(const std::string& shared_dir, 
   namespace fs = std::filesystem;
   std::vector<fs::path> dirs;
   const fs::path root = fs::path(shared_dir) / "corpus";
-  if (corpus == "aisketcher") dirs = {root / "aisketcher/with_preprocessing", root / "aisketcher/without_preprocessing", root / "aisketcher/three_styles"};
-  else if (corpus == "apdrawing") dirs = {root / "apdrawing_test/photos"};
-  else if (corpus == "cufs") dirs = {root / "cufs/AR/photos", root / "cufs/CUHK_student_train/photos", root / "cufs/CUHK_student_test/photos"};
+  if (corpus == "aisketcher")
+    dirs = {root / "aisketcher/with_preprocessing", root / "aisketcher/without_preprocessing",
+            root / "aisketcher/three_styles"};
+  else if (corpus == "apdrawing")
+    dirs = {root / "apdrawing_test/photos"};
+  else if (corpus == "cufs")
+    dirs = {root / "cufs/AR/photos", root / "cufs/CUHK_student_train/photos", root / "cufs/CUHK_student_test/photos"};
   std::vector<fs::path> out;
   for (const fs::path& dir : dirs) {
     if (!fs::exists(dir)) continue;

@@ -16,7 +16,9 @@ const std::vector<std::string>& input_kind_names() {
   return names;
 }
 
-InputKind parse_input_kind(const std::string& from) { return parse_named<InputKind, InputError>(from, input_kind_names(), "--from"); }
+InputKind parse_input_kind(const std::string& from) {
+  return parse_named<InputKind, InputError>(from, input_kind_names(), "--from");
+}
 
 namespace {
 
@@ -24,12 +26,14 @@ bool matches_kind(const fs::path& p, InputKind kind) {
   std::string ext = p.extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), ::tolower);
   if (kind == InputKind::Svg) return ext == ".svg";
-  return ext == ".png" || ext == ".jpg" || ext == ".jpeg" || ext == ".bmp" || ext == ".tif" || ext == ".tiff" || ext == ".webp";
+  return ext == ".png" || ext == ".jpg" || ext == ".jpeg" || ext == ".bmp" || ext == ".tif" || ext == ".tiff" ||
+         ext == ".webp";
 }
 
 }  // namespace
 
-std::vector<InputFile> collect_inputs(const std::vector<std::string>& paths, InputKind kind, const std::string& pattern) {
+std::vector<InputFile> collect_inputs(const std::vector<std::string>& paths, InputKind kind,
+                                      const std::string& pattern) {
   std::regex re;
   try {
     re = std::regex(pattern.empty() ? ".*" : pattern);
@@ -54,8 +58,8 @@ std::vector<InputFile> collect_inputs(const std::vector<std::string>& paths, Inp
     if (!fs::is_directory(root, ec)) throw InputError("'" + arg + "' is neither a file nor a folder");
     std::vector<InputFile> found;
     const std::string base = fs::weakly_canonical(root).filename().string();
-    for (auto it = fs::recursive_directory_iterator(root, fs::directory_options::skip_permission_denied, ec); it != fs::recursive_directory_iterator();
-         it.increment(ec)) {
+    for (auto it = fs::recursive_directory_iterator(root, fs::directory_options::skip_permission_denied, ec);
+         it != fs::recursive_directory_iterator(); it.increment(ec)) {
       if (ec) break;
       const fs::path p = it->path();
       const std::string name = p.filename().string();
@@ -66,7 +70,9 @@ std::vector<InputFile> collect_inputs(const std::vector<std::string>& paths, Inp
       if (!it->is_regular_file() || !matches_kind(p, kind) || !std::regex_search(name, re)) continue;
       found.push_back({base + "/" + fs::relative(p, root).generic_string(), p});
     }
-    if (found.empty()) throw InputError("'" + arg + "' holds no " + std::string(kind == InputKind::Svg ? "SVG" : "image") + " inputs" + (pattern.empty() ? "" : " matching '" + pattern + "'"));
+    if (found.empty())
+      throw InputError("'" + arg + "' holds no " + std::string(kind == InputKind::Svg ? "SVG" : "image") + " inputs" +
+                       (pattern.empty() ? "" : " matching '" + pattern + "'"));
     std::sort(found.begin(), found.end(), [](const InputFile& a, const InputFile& b) { return a.id < b.id; });
     for (const auto& f : found) add(f.id, f.path);
   }

@@ -13,7 +13,9 @@ namespace {
 
 constexpr const char* kFolders[] = {"with_preprocessing", "without_preprocessing", "three_styles"};
 
-bool known_folder(const std::string& f) { return std::find(std::begin(kFolders), std::end(kFolders), f) != std::end(kFolders); }
+bool known_folder(const std::string& f) {
+  return std::find(std::begin(kFolders), std::end(kFolders), f) != std::end(kFolders);
+}
 
 // a4_final → a4, t11_2 → t11
 std::string photo_stem(const std::string& stem) {
@@ -46,7 +48,9 @@ HeldOutSplit HeldOutSplit::load(const fs::path& path) {
       const std::string field = "held_out[" + std::to_string(i) + "]";
       if (slash == std::string::npos || !known_folder(key.substr(0, slash)) || slash + 1 >= key.size() ||
           key.find_first_of("/_.", slash + 1) != std::string::npos)
-        j.fail(field, "must be \"with_preprocessing/NAME\", \"without_preprocessing/NAME\" or \"three_styles/NAME\" with a bare photo name");
+        j.fail(field,
+               "must be \"with_preprocessing/NAME\", \"without_preprocessing/NAME\" or \"three_styles/NAME\" with a "
+               "bare photo name");
       if (!s.keys_.insert(key).second) j.fail(field, std::string("'").append(key).append("' is listed twice"));
     }
   } catch (const ConfigError& e) {

@@ -86,7 +86,9 @@ std::vector<nlohmann::json> run_jobs(const std::vector<Job>& jobs, const RunnerO
     if (!done.count(j.key)) pending.push_back(&j);
   }
   const int workers = std::max(1, std::min<int>(o.workers, int(pending.size())));
-  if (!o.quiet && jobs.size() != pending.size()) std::cerr << "[" << o.label << "] resuming: " << jobs.size() - pending.size() << " of " << jobs.size() << " already done\n";
+  if (!o.quiet && jobs.size() != pending.size())
+    std::cerr << "[" << o.label << "] resuming: " << jobs.size() - pending.size() << " of " << jobs.size()
+              << " already done\n";
   // Start from a clean set of part files: their rows are in `done` now.
   write_rows(o.results, [&] {
     std::vector<nlohmann::json> rows;
@@ -120,8 +122,11 @@ std::vector<nlohmann::json> run_jobs(const std::vector<Job>& jobs, const RunnerO
       if (pid <= 0) continue;
       int status = 0;
       if (waitpid(pid, &status, WNOHANG) == pid) {
-        if (WIFSIGNALED(status)) std::cerr << "[" << o.label << "] a worker was killed by signal " << WTERMSIG(status) << "; its remaining jobs are not done\n";
-        else if (WEXITSTATUS(status) != 0) std::cerr << "[" << o.label << "] a worker exited with status " << WEXITSTATUS(status) << "\n";
+        if (WIFSIGNALED(status))
+          std::cerr << "[" << o.label << "] a worker was killed by signal " << WTERMSIG(status)
+                    << "; its remaining jobs are not done\n";
+        else if (WEXITSTATUS(status) != 0)
+          std::cerr << "[" << o.label << "] a worker exited with status " << WEXITSTATUS(status) << "\n";
         pid = 0;
         --alive;
       }
@@ -131,8 +136,10 @@ std::vector<nlohmann::json> run_jobs(const std::vector<Job>& jobs, const RunnerO
     if (!o.quiet && finished != last_shown) {
       const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       const double eta = finished > 0 ? s / double(finished) * double(pending.size() - finished) : 0.0;
-      std::cerr << "[" << o.label << "] " << finished << "/" << pending.size() << " (" << (100 * finished / std::max<std::size_t>(1, pending.size()))
-                << "%), " << int(s) << " s" << (finished > 0 && finished < pending.size() ? ", ETA " + std::to_string(int(eta)) + " s" : "") << "\n";
+      std::cerr << "[" << o.label << "] " << finished << "/" << pending.size() << " ("
+                << (100 * finished / std::max<std::size_t>(1, pending.size())) << "%), " << int(s) << " s"
+                << (finished > 0 && finished < pending.size() ? ", ETA " + std::to_string(int(eta)) + " s" : "")
+                << "\n";
       last_shown = finished;
     }
     if (alive > 0) std::this_thread::sleep_for(std::chrono::milliseconds(200));

@@ -13,8 +13,8 @@
 namespace aisketch {
 
 struct Job {
-  std::string key;                          // unique; the row's "key"
-  std::function<nlohmann::json()> run;      // a row; what it throws becomes {"ok": false, "error": …}
+  std::string key;                                   // unique; the row's "key"
+  std::function<nlohmann::json()> run;               // a row; what it throws becomes {"ok": false, "error": …}
   nlohmann::json fields = nlohmann::json::object();  // set on the row either way (input, variant, …)
 };
 

@@ -32,7 +32,8 @@ std::vector<std::string> mpi_gather(const MpiWorld& w, const std::string& mine) 
   MPI_Gatherv(mine.data(), n, MPI_CHAR, all.data(), sizes.data(), offsets.data(), MPI_CHAR, 0, MPI_COMM_WORLD);
   std::vector<std::string> out;
   if (w.rank == 0) {
-    for (int r = 0; r < w.size; ++r) out.push_back(all.substr(std::size_t(offsets[std::size_t(r)]), std::size_t(sizes[std::size_t(r)])));
+    for (int r = 0; r < w.size; ++r)
+      out.push_back(all.substr(std::size_t(offsets[std::size_t(r)]), std::size_t(sizes[std::size_t(r)])));
   }
   return out;
 }

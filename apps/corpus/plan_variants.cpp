@@ -33,14 +33,19 @@ std::vector<Variant> parse_variants(const std::string& spec, const std::vector<s
       v.flags.order = to_string(order);
       v.flags.timing = to_string(timing);
     };
-    if (base == "naive") set(ExtractorMethod::Paper, OrderMode::Paper, TimingMode::Trapezoid, CleanupMode::None);
-    else if (base == "greedy") set(ExtractorMethod::Paper, OrderMode::Greedy, TimingMode::Trapezoid, CleanupMode::None);
-    else if (base == "ours") set(kDefaultExtractor, OrderMode::Time, kDefaultTiming, kDefaultCleanup);
-    else throw InputError("--variants: unknown variant '" + base + "' in '" + token + "' (naive, greedy, ours)");
+    if (base == "naive")
+      set(ExtractorMethod::Paper, OrderMode::Paper, TimingMode::Trapezoid, CleanupMode::None);
+    else if (base == "greedy")
+      set(ExtractorMethod::Paper, OrderMode::Greedy, TimingMode::Trapezoid, CleanupMode::None);
+    else if (base == "ours")
+      set(kDefaultExtractor, OrderMode::Time, kDefaultTiming, kDefaultCleanup);
+    else
+      throw InputError("--variants: unknown variant '" + base + "' in '" + token + "' (naive, greedy, ours)");
     for (const auto& kv : common) apply_setting(v.flags, kv);
     for (std::string kv; std::getline(parts, kv, ':');) apply_setting(v.flags, kv);
     for (const auto& other : out) {
-      if (other.label == v.label) throw InputError("--variants: '" + v.label + "' appears twice; give one a label (label=base:key=value)");
+      if (other.label == v.label)
+        throw InputError("--variants: '" + v.label + "' appears twice; give one a label (label=base:key=value)");
     }
     out.push_back(std::move(v));
   }
@@ -56,7 +61,9 @@ nlohmann::json plan_row(const InputFile& input, InputKind kind, const Variant& v
   if (kind == InputKind::Photo) {
     const PortraitResult r = default_portrait_pipeline().run(read_photo(input.path.string()));
     options.raster = r.candidates.front().sketch;
-    vision = {{"path", r.universal ? "universal" : "face"}, {"preprocess_ms", r.timings.preprocess_ms()}, {"synthesis_ms", r.timings.synthesis_ms}};
+    vision = {{"path", r.universal ? "universal" : "face"},
+              {"preprocess_ms", r.timings.preprocess_ms()},
+              {"synthesis_ms", r.timings.synthesis_ms}};
   }
   PlanOutcome o = run_plan_pipeline(options);
   nlohmann::json report = make_plan_report(options, o);
@@ -76,7 +83,8 @@ nlohmann::json plan_row(const InputFile& input, InputKind kind, const Variant& v
     report["runtime_ms"]["total"] = report["runtime_ms"]["total"].get<double>() + write_ms;
   }
   if (!vision.is_null()) report["vision"] = vision;
-  nlohmann::json row = {{"input", input.id}, {"variant", variant.label}, {"ok", o.limit_issues.empty() && o.safety.ok()}};
+  nlohmann::json row = {
+      {"input", input.id}, {"variant", variant.label}, {"ok", o.limit_issues.empty() && o.safety.ok()}};
   const nlohmann::json flat = report.flatten();
   for (const auto& [k, v] : flat.items()) row[k.substr(1)] = v;  // "/time_s/on_arm" → "time_s/on_arm"
   row["wall_ms"] = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();

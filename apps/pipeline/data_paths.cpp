@@ -39,7 +39,8 @@ std::string shared_dir() {
 }
 
 std::string cache_dir() {
-  if (const char* env = std::getenv("AISKETCH_CACHE"); env && *env) return std::string(env) == "off" ? std::string() : env;
+  if (const char* env = std::getenv("AISKETCH_CACHE"); env && *env)
+    return std::string(env) == "off" ? std::string() : env;
   if (const char* xdg = std::getenv("XDG_CACHE_HOME"); xdg && *xdg) return (fs::path(xdg) / "aisketch").string();
   if (const char* home = std::getenv("HOME"); home && *home) return (fs::path(home) / ".cache" / "aisketch").string();
   return {};

@@ -15,7 +15,9 @@ std::string web_dir();
 // The station's job database by default (DATA/station/jobs.db), and the terminal token file `serve`
 // keeps beside a database (DB.terminal-token).
 std::string default_station_db();
-std::string terminal_token_file_for(const std::string& db);  // the station's page: AISKETCH_WEB, else the installed share/aisketch/web, else the source tree's web/
+std::string terminal_token_file_for(
+    const std::string&
+        db);  // the station's page: AISKETCH_WEB, else the installed share/aisketch/web, else the source tree's web/
 // The read-only corpora and pretrained weights: AISKETCH_SHARED, else the shared/ folder beside the checkout.
 std::string shared_dir();
 // Per-user cache of derived files (the fast-loading face models): AISKETCH_CACHE, else

@@ -39,7 +39,8 @@ class DeferredBrowSketcher : public BrowSketcher {
   explicit DeferredBrowSketcher(std::function<std::unique_ptr<BrowSketcher>()> load);
   ~DeferredBrowSketcher() override;
   void start() const;
-  std::array<std::optional<LocalSketch>, 2> sketch_brows(const cv::Mat& aligned_bgr, const FaceLandmarks& aligned_landmarks) const override;
+  std::array<std::optional<LocalSketch>, 2> sketch_brows(const cv::Mat& aligned_bgr,
+                                                         const FaceLandmarks& aligned_landmarks) const override;
 
  private:
   std::function<std::unique_ptr<BrowSketcher>()> load_;

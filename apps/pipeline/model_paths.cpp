@@ -57,23 +57,28 @@ std::string file_sha256(const std::string& path) {
   return hex;
 }
 
-SynthesisWeights find_synthesis_weights(const std::string& encoder, const std::string& model, const std::string& brows) {
+SynthesisWeights find_synthesis_weights(const std::string& encoder, const std::string& model,
+                                        const std::string& brows) {
   SynthesisWeights w;
   const char* env = std::getenv("AISKETCH_ENCODER");
   const char* home = std::getenv("HOME");
   w.encoder = explicit_or(encoder, "--encoder",
-                          {env ? env : "", data_dir() + "/models/" + kEncoderFile, home ? std::string(home) + "/.cache/aisketch/models/" + kEncoderFile : "",
+                          {env ? env : "", data_dir() + "/models/" + kEncoderFile,
+                           home ? std::string(home) + "/.cache/aisketch/models/" + kEncoderFile : "",
                            shared_dir() + "/models/" + kEncoderFile});
   if (encoder.empty() && !w.encoder.empty() && fs::path(w.encoder).filename() == fs::path(kEncoderFile).filename()) {
     // Checked on load: a damaged or different file under the encoder's name is refused, never half-used.
     const std::string got = file_sha256(w.encoder);
     if (got != kEncoderSha256)
-      throw InputError("the AdaIN encoder '" + w.encoder + "' has SHA-256 " + got + ", not the expected " + kEncoderSha256 + " (data/models/README.md)");
+      throw InputError("the AdaIN encoder '" + w.encoder + "' has SHA-256 " + got + ", not the expected " +
+                       kEncoderSha256 + " (data/models/README.md)");
   }
   w.model = explicit_or(model, "--model", {data_dir() + "/models/adain_sketch.safetensors"});
   w.brows = explicit_or(brows, "--brows", {data_dir() + "/models/eyebrow_pix2pix.safetensors"});
-  if (w.encoder.empty()) w.missing = "the AdaIN encoder (" + std::string(kEncoderFile) + ") was not found";
-  else if (w.model.empty()) w.missing = "the AdaIN decoder " + data_dir() + "/models/adain_sketch.safetensors was not found";
+  if (w.encoder.empty())
+    w.missing = "the AdaIN encoder (" + std::string(kEncoderFile) + ") was not found";
+  else if (w.model.empty())
+    w.missing = "the AdaIN decoder " + data_dir() + "/models/adain_sketch.safetensors was not found";
   return w;
 }
 

@@ -16,7 +16,8 @@ struct SynthesisWeights {
 // ~/.cache/aisketch/models/cd-vgg19-16x/, then the shared folder's models/cd-vgg19-16x/ for the encoder,
 // and data/models/ for the rest. An encoder found by name on those paths must have the committed
 // file's SHA-256 (InputError otherwise).
-SynthesisWeights find_synthesis_weights(const std::string& encoder = {}, const std::string& model = {}, const std::string& brows = {});
+SynthesisWeights find_synthesis_weights(const std::string& encoder = {}, const std::string& model = {},
+                                        const std::string& brows = {});
 
 // Lower-case hex SHA-256 of a file's bytes.
 std::string file_sha256(const std::string& path);

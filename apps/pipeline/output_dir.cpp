@@ -12,9 +12,11 @@ namespace fs = std::filesystem;
 
 OutputDir::OutputDir(fs::path dir) : dir_(std::move(dir)) {
   std::error_code ec;
-  if (fs::exists(dir_, ec) && !fs::is_directory(dir_, ec)) throw InputError("output '" + dir_.string() + "' exists and is not a folder");
+  if (fs::exists(dir_, ec) && !fs::is_directory(dir_, ec))
+    throw InputError("output '" + dir_.string() + "' exists and is not a folder");
   fs::create_directories(dir_, ec);
-  if (ec || !fs::is_directory(dir_)) throw InputError("cannot create output folder '" + dir_.string() + "': " + ec.message());
+  if (ec || !fs::is_directory(dir_))
+    throw InputError("cannot create output folder '" + dir_.string() + "': " + ec.message());
   if (::access(dir_.c_str(), W_OK) != 0) throw InputError("output folder '" + dir_.string() + "' is not writable");
 }
 

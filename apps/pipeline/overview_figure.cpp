@@ -9,14 +9,17 @@ namespace aisketch {
 
 namespace {
 
-constexpr int kGap = 12;       // px between panels and around the figure
-constexpr int kCaption = 44;   // px of caption strip under each panel
+constexpr int kGap = 12;      // px between panels and around the figure
+constexpr int kCaption = 44;  // px of caption strip under each panel
 
 cv::Mat as_bgr(const cv::Mat& img) {
   cv::Mat out;
-  if (img.channels() == 1) cv::cvtColor(img, out, cv::COLOR_GRAY2BGR);
-  else if (img.channels() == 4) cv::cvtColor(img, out, cv::COLOR_BGRA2BGR);
-  else out = img;
+  if (img.channels() == 1)
+    cv::cvtColor(img, out, cv::COLOR_GRAY2BGR);
+  else if (img.channels() == 4)
+    cv::cvtColor(img, out, cv::COLOR_BGRA2BGR);
+  else
+    out = img;
   if (out.depth() != CV_8U) out.convertTo(out, CV_8U);
   return out;
 }
@@ -31,7 +34,8 @@ cv::Mat overview_figure(const std::vector<OverviewPanel>& panels, int panel_heig
     if (p.image.empty()) continue;
     cv::Mat s;
     const double k = double(panel_height) / p.image.rows;
-    cv::resize(as_bgr(p.image), s, {std::max(1, int(std::lround(p.image.cols * k))), panel_height}, 0, 0, k < 1 ? cv::INTER_AREA : cv::INTER_LINEAR);
+    cv::resize(as_bgr(p.image), s, {std::max(1, int(std::lround(p.image.cols * k))), panel_height}, 0, 0,
+               k < 1 ? cv::INTER_AREA : cv::INTER_LINEAR);
     width += s.cols + kGap;
     scaled.push_back(s);
     captions.push_back(p.caption);
@@ -49,7 +53,8 @@ cv::Mat overview_figure(const std::vector<OverviewPanel>& panels, int panel_heig
       font -= 0.05;
       size = cv::getTextSize(captions[i], cv::FONT_HERSHEY_SIMPLEX, font, 1, &baseline);
     }
-    const cv::Point at(x + std::max(0, (scaled[i].cols - size.width) / 2), kGap + panel_height + (kCaption + size.height) / 2);
+    const cv::Point at(x + std::max(0, (scaled[i].cols - size.width) / 2),
+                       kGap + panel_height + (kCaption + size.height) / 2);
     cv::putText(fig, captions[i], at, cv::FONT_HERSHEY_SIMPLEX, font, cv::Scalar(40, 40, 40), 1, cv::LINE_AA);
     x += scaled[i].cols + kGap;
   }
@@ -59,8 +64,10 @@ cv::Mat overview_figure(const std::vector<OverviewPanel>& panels, int panel_heig
 std::string arm_time_caption(const nlohmann::json& report) {
   char buf[96];
   const auto& t = report.at("time_s");
-  if (t.value("on_arm_clock", "") == "firmware") std::snprintf(buf, sizeof buf, "drawing: %.1f s on the arm (firmware 4.10)", t.at("on_arm").get<double>());
-  else std::snprintf(buf, sizeof buf, "drawing: %.1f s planned", t.at("planned").get<double>());
+  if (t.value("on_arm_clock", "") == "firmware")
+    std::snprintf(buf, sizeof buf, "drawing: %.1f s on the arm (firmware 4.10)", t.at("on_arm").get<double>());
+  else
+    std::snprintf(buf, sizeof buf, "drawing: %.1f s planned", t.at("planned").get<double>());
   return buf;
 }
 

@@ -13,7 +13,9 @@ std::string pen_catalog_path() { return data_dir() + "/pens.json"; }
 
 std::vector<NamedPen> load_pen_catalog(const std::string& path) {
   const nlohmann::json j = read_json_file(path);
-  const auto fail = [&](const std::string& field, const std::string& why) -> void { throw ConfigError(path + ": " + field + ": " + why); };
+  const auto fail = [&](const std::string& field, const std::string& why) -> void {
+    throw ConfigError(path + ": " + field + ": " + why);
+  };
   if (!j.is_object() || !j.contains("pens")) fail("pens", "missing (an array of {name, width_mm, description})");
   const nlohmann::json& list = j.at("pens");
   if (!list.is_array() || list.empty()) fail("pens", "must be a non-empty array");

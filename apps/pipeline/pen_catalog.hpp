@@ -8,8 +8,8 @@
 namespace aisketch {
 
 struct NamedPen {
-  std::string name;         // lower-case letters, digits and '-'
-  double width_mm = 0.0;    // 0.2–5, as --pen-width
+  std::string name;       // lower-case letters, digits and '-'
+  double width_mm = 0.0;  // 0.2–5, as --pen-width
   std::string description;
 };
 

@@ -16,31 +16,38 @@
 namespace aisketch {
 
 // The --extractor help of every command that extracts strokes.
-inline constexpr const char* kJoinReachHelp = "medial and skeleton: odd trail ends this close, in pen widths, are joined pen-down along the ink to save a lift (0: never)";
-inline constexpr const char* kJoinOffInkHelp = "medial and skeleton: how much of such a join may run off the ink, in sketch pixels (0: none)";
+inline constexpr const char* kJoinReachHelp =
+    "medial and skeleton: odd trail ends this close, in pen widths, are joined pen-down along the ink to save a lift "
+    "(0: never)";
+inline constexpr const char* kJoinOffInkHelp =
+    "medial and skeleton: how much of such a join may run off the ink, in sketch pixels (0: none)";
 
 inline constexpr const char* kCleanupHelp =
-    "Raster sketches: all (merge doubled lines into their centre line, bridge broken lines, then fit each stroke with fewer vertices), "
+    "Raster sketches: all (merge doubled lines into their centre line, bridge broken lines, then fit each stroke with "
+    "fewer vertices), "
     "merge, bridge, fit or none (the strokes as extracted)";
 
 // An unknown --cleanup as an InputError that names the flag and the modes.
 CleanupMode parse_cleanup_flag(const std::string& mode);
 
 inline constexpr const char* kExtractorHelp =
-    "medial (CGAL segment-Voronoi centre lines as the fewest trails with pen-down joins, black marks filled), skeleton (the same from "
-    "CGAL's straight skeleton), fills (thinned centre lines, tips pulled in, marks filled), thinning (thinned centre lines, no fills) "
+    "medial (CGAL segment-Voronoi centre lines as the fewest trails with pen-down joins, black marks filled), skeleton "
+    "(the same from "
+    "CGAL's straight skeleton), fills (thinned centre lines, tips pulled in, marks filled), thinning (thinned centre "
+    "lines, no fills) "
     "or paper (one stroke per thinned branch)";
 
 struct PlanFlags {
   std::string robot = kDefaultRobot;
   double threshold = 0.5, sample_period_s = 0.02, preview_px_per_mm = 5.0, simplify_px = 0.5;
-  std::string order = to_string(OrderOptions{}.mode), timing = to_string(kDefaultTiming), extractor = to_string(kDefaultExtractor);
+  std::string order = to_string(OrderOptions{}.mode), timing = to_string(kDefaultTiming),
+              extractor = to_string(kDefaultExtractor);
   double corner_deviation_mm = kDefaultPathToleranceMm;
   double order_time_ms = OrderOptions{}.time_limit_ms;
   double order_stall_kicks = OrderOptions{}.stall_kicks_per_stroke;
   uint32_t seed = 1;
   long max_kicks = -1;
-  double detail_mm = -1.0;      // simplification tolerance in paper mm (overrides simplify_px when ≥ 0)
+  double detail_mm = -1.0;  // simplification tolerance in paper mm (overrides simplify_px when ≥ 0)
   double min_stroke_mm = 0.0;
   double time_budget_s = 0.0;  // > 0: drop the least important strokes until the drawing fits
   double pen_width_mm = 0.0;   // > 0: the pen's width instead of the profile's (pen.width_mm)
@@ -48,7 +55,8 @@ struct PlanFlags {
   int speckle_px = StrokeExtractorOptions{}.speckle_px;
   double join_reach_brushes = StrokeExtractorOptions{}.join_reach_brushes;
   double join_off_ink_px = StrokeExtractorOptions{}.join_off_ink_px;
-  double outline_smooth_px = MedialAxisOptions{}.outline_smooth_px;  // medial, skeleton: Gaussian along the ink's outline, sketch px
+  double outline_smooth_px =
+      MedialAxisOptions{}.outline_smooth_px;  // medial, skeleton: Gaussian along the ink's outline, sketch px
   std::string cleanup = to_string(kDefaultCleanup);
   double bridge_gap_brushes = GapBridgeOptions{}.max_gap_brushes;
   double bridge_turn_deg = GapBridgeOptions{}.max_turn_deg;

@@ -25,19 +25,23 @@ namespace aisketch {
 
 std::string png_bytes(const cv::Mat& img) { return encode_png(img); }
 
-nlohmann::json firmware_estimate_report(const std::string& gcode, const Trajectory& trajectory, const RobotProfile& profile, const Plan* plan,
-                                        Trajectory* arm_motion, double period_s) {
-  if (profile.gcode.dialect != GcodeDialect::UarmSwiftPro4) return {{"modelled", false}, {"why", "the firmware model covers uarm_swift_pro_4 only"}};
+nlohmann::json firmware_estimate_report(const std::string& gcode, const Trajectory& trajectory,
+                                        const RobotProfile& profile, const Plan* plan, Trajectory* arm_motion,
+                                        double period_s) {
+  if (profile.gcode.dialect != GcodeDialect::UarmSwiftPro4)
+    return {{"modelled", false}, {"why", "the firmware model covers uarm_swift_pro_4 only"}};
   FirmwareModel board;
   board.cpu = FirmwareCpu::avr();
   board.record_blocks = arm_motion != nullptr;
-  auto ideal_run = std::async(std::launch::async, [&] { return estimate_firmware_time(gcode, profile, FirmwareModel{}); });
+  auto ideal_run =
+      std::async(std::launch::async, [&] { return estimate_firmware_time(gcode, profile, FirmwareModel{}); });
   const FirmwareEstimate est = estimate_firmware_time(gcode, profile, board);
   if (arm_motion) *arm_motion = sample_arm_motion(est, profile, board, period_s);
   std::optional<FirmwareTimeBound> bound;
   const auto bound_t0 = std::chrono::steady_clock::now();
   if (plan) bound = firmware_time_bound(*plan, gcode, profile);
-  const double bound_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - bound_t0).count();
+  const double bound_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - bound_t0).count();
   const FirmwareEstimate ideal = ideal_run.get();
   // The k-th motion line is the k-th waypoint: compare the time the plan gives each with the board's.
   std::vector<double> planned;
@@ -52,8 +56,10 @@ nlohmann::json firmware_estimate_report(const std::string& gcode, const Trajecto
     double planned, estimated;
   };
   std::vector<Diff> diffs;
-  for (std::size_t k = 0; k < est.line_s.size() && k < planned.size(); ++k) diffs.push_back({est.line_no[k], planned[k], est.line_s[k]});
-  std::sort(diffs.begin(), diffs.end(), [](const Diff& a, const Diff& b) { return a.estimated - a.planned > b.estimated - b.planned; });
+  for (std::size_t k = 0; k < est.line_s.size() && k < planned.size(); ++k)
+    diffs.push_back({est.line_no[k], planned[k], est.line_s[k]});
+  std::sort(diffs.begin(), diffs.end(),
+            [](const Diff& a, const Diff& b) { return a.estimated - a.planned > b.estimated - b.planned; });
   nlohmann::json worst = nlohmann::json::array();
   for (std::size_t k = 0; k < diffs.size() && k < 5; ++k) {
     worst.push_back({{"line", diffs[k].line}, {"planned_s", diffs[k].planned}, {"estimated_s", diffs[k].estimated}});
@@ -71,26 +77,28 @@ nlohmann::json firmware_estimate_report(const std::string& gcode, const Trajecto
              {"runtime_ms", bound_ms}};
   }
   nlohmann::json report = {{"modelled", true},
-          {"model", "firmware 4.10 (Grbl 0.9j): 18-slot look-ahead, G1 in max(10, length*30/F) whole-step joint blocks, per-G1 acceleration, "
-                    "junction deviation 0.01, ATmega2560 CPU 3.07 ms/line + 4.69 ms/piece"},
-          {"planned_s", total},
-          {"firmware_s", est.total_s},
-          {"ideal_cpu_s", ideal.total_s},
-          {"pen_down_s", est.pen_down_s},
-          {"idle_s", est.idle_s},
-          {"ratio", total > 0 ? est.total_s / total : 0.0},
-          {"blocks", est.blocks},
-          {"lines", est.moves},
-          {"errors", errors},
-          {"largest_excess_lines", worst},
-          {"board_wear",
-           {{"setting_saves", est.board_wear.setting_saves},
-            {"eeprom_byte_writes", est.board_wear.eeprom_byte_writes},
-            {"saves_after_first_move", est.board_wear.saves_after_first_move},
-            {"m204_count", est.board_wear.m204_count},
-            {"m204_outside_documented", est.board_wear.m204_outside_documented},
-            {"g0_accel", profile.firmware_settings.g0_accel.value},
-            {"g0_accel_source", limit_source_name(profile.firmware_settings.g0_accel.source)}}}};
+                           {"model",
+                            "firmware 4.10 (Grbl 0.9j): 18-slot look-ahead, G1 in max(10, length*30/F) whole-step "
+                            "joint blocks, per-G1 acceleration, "
+                            "junction deviation 0.01, ATmega2560 CPU 3.07 ms/line + 4.69 ms/piece"},
+                           {"planned_s", total},
+                           {"firmware_s", est.total_s},
+                           {"ideal_cpu_s", ideal.total_s},
+                           {"pen_down_s", est.pen_down_s},
+                           {"idle_s", est.idle_s},
+                           {"ratio", total > 0 ? est.total_s / total : 0.0},
+                           {"blocks", est.blocks},
+                           {"lines", est.moves},
+                           {"errors", errors},
+                           {"largest_excess_lines", worst},
+                           {"board_wear",
+                            {{"setting_saves", est.board_wear.setting_saves},
+                             {"eeprom_byte_writes", est.board_wear.eeprom_byte_writes},
+                             {"saves_after_first_move", est.board_wear.saves_after_first_move},
+                             {"m204_count", est.board_wear.m204_count},
+                             {"m204_outside_documented", est.board_wear.m204_outside_documented},
+                             {"g0_accel", profile.firmware_settings.g0_accel.value},
+                             {"g0_accel_source", limit_source_name(profile.firmware_settings.g0_accel.source)}}}};
   if (!lower.is_null()) report["lower_bound"] = lower;
   return report;
 }
@@ -102,7 +110,8 @@ void set_time_on_arm(nlohmann::json& report, const nlohmann::json& firmware) {
   if (firmware.contains("lower_bound")) report["time_s"]["on_arm_lower_bound"] = firmware["lower_bound"]["total_s"];
 }
 
-PlanFiles write_plan_outputs(OutputDir& out, const PlanOptions& options, PlanOutcome& o, double preview_px_per_mm, const nlohmann::json& extra) {
+PlanFiles write_plan_outputs(OutputDir& out, const PlanOptions& options, PlanOutcome& o, double preview_px_per_mm,
+                             const nlohmann::json& extra) {
   const auto t0 = std::chrono::steady_clock::now();
   const Workcell cell(options.profile);
   const double W = cell.paper_width_mm(), H = cell.paper_height_mm();
@@ -119,8 +128,10 @@ PlanFiles write_plan_outputs(OutputDir& out, const PlanOptions& options, PlanOut
   if (files.within_limits) {
     written = std::async(std::launch::async, [&] {
       Written w{o.gcode.empty() ? trajectory_to_gcode(o.trajectory, options.profile) : o.gcode, {}};
-      w.firmware = firmware_estimate_report(w.gcode, o.trajectory, options.profile, &o.plan, &w.arm, options.sample_period_s);
-      if (!w.arm.samples.empty()) w.arm_safety = check_trajectory_safety(w.arm, options.profile, arm_motion_safety_options());
+      w.firmware =
+          firmware_estimate_report(w.gcode, o.trajectory, options.profile, &o.plan, &w.arm, options.sample_period_s);
+      if (!w.arm.samples.empty())
+        w.arm_safety = check_trajectory_safety(w.arm, options.profile, arm_motion_safety_options());
       return w;
     });
   }
@@ -152,9 +163,15 @@ PlanFiles write_plan_outputs(OutputDir& out, const PlanOptions& options, PlanOut
       out.discard("trajectory.json");
       out.discard("planned_trajectory.json");
     } else {
-      out.write_with("trajectory.json", [&](std::ostream& os) { write_trajectory_json(os, arm ? w.arm : o.trajectory, options.profile.name, options.trajectory); });
-      if (arm) out.write_with("planned_trajectory.json", [&](std::ostream& os) { write_trajectory_json(os, o.trajectory, options.profile.name, options.trajectory); });
-      else out.discard("planned_trajectory.json");
+      out.write_with("trajectory.json", [&](std::ostream& os) {
+        write_trajectory_json(os, arm ? w.arm : o.trajectory, options.profile.name, options.trajectory);
+      });
+      if (arm)
+        out.write_with("planned_trajectory.json", [&](std::ostream& os) {
+          write_trajectory_json(os, o.trajectory, options.profile.name, options.trajectory);
+        });
+      else
+        out.discard("planned_trajectory.json");
     }
     out.write("drawing.gcode", w.gcode);
     firmware = std::move(w.firmware);
@@ -163,17 +180,20 @@ PlanFiles write_plan_outputs(OutputDir& out, const PlanOptions& options, PlanOut
     out.discard("trajectory.json");
     out.discard("planned_trajectory.json");
   }
-  o.runtime_ms.emplace_back("write", std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+  o.runtime_ms.emplace_back("write",
+                            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
   files.report = make_plan_report(options, o);
   if (!firmware.is_null()) {
     files.report["firmware_estimate"] = firmware;
     set_time_on_arm(files.report, firmware);
   }
-  nlohmann::json outputs = files.within_limits ? nlohmann::json{"plan.svg", "drawing.gcode", "preview.png", "report.json"}
-                                               : nlohmann::json{"plan.svg", "preview.png", "report.json"};
+  nlohmann::json outputs = files.within_limits
+                               ? nlohmann::json{"plan.svg", "drawing.gcode", "preview.png", "report.json"}
+                               : nlohmann::json{"plan.svg", "preview.png", "report.json"};
   if (files.within_limits && options.trajectory != TrajectoryDetail::none) {
     outputs.push_back("trajectory.json");
-    if (arm_safety && options.profile.gcode.dialect == GcodeDialect::UarmSwiftPro4) outputs.push_back("planned_trajectory.json");
+    if (arm_safety && options.profile.gcode.dialect == GcodeDialect::UarmSwiftPro4)
+      outputs.push_back("planned_trajectory.json");
   }
   files.report["trajectory_clock"] = arm_safety ? "firmware" : "planned";
   if (arm_safety) files.report["safety"]["arm_motion"] = safety_report_json(*arm_safety);
@@ -193,14 +213,14 @@ PlanFiles write_plan_outputs(OutputDir& out, const PlanOptions& options, PlanOut
 int report_plan_limits(const PlanOutcome& o) {
   if (o.limit_issues.empty() && o.safety.ok()) return exit_code::ok;
   if (o.limit_issues.empty()) {
-    std::cerr << "error: the trajectory fails the safety check at " << o.safety.violations << " points (first: " << o.safety.first.front().describe()
-              << "); no G-code written" << std::endl;
+    std::cerr << "error: the trajectory fails the safety check at " << o.safety.violations
+              << " points (first: " << o.safety.first.front().describe() << "); no G-code written" << std::endl;
     return exit_code::outside_limits;
   }
   const LimitIssue& f = o.limit_issues.front();
-  std::cerr << "error: the plan leaves the robot's limits at " << o.limit_issues.size() << " samples (first at t=" << f.t << " s, tool ("
-            << f.tool_mm.x() << ", " << f.tool_mm.y() << ", " << f.tool_mm.z() << ") mm: " << to_string(f.violation) << "); no G-code written"
-            << std::endl;
+  std::cerr << "error: the plan leaves the robot's limits at " << o.limit_issues.size()
+            << " samples (first at t=" << f.t << " s, tool (" << f.tool_mm.x() << ", " << f.tool_mm.y() << ", "
+            << f.tool_mm.z() << ") mm: " << to_string(f.violation) << "); no G-code written" << std::endl;
   return exit_code::outside_limits;
 }
 
@@ -208,15 +228,18 @@ std::string plan_summary_line(const nlohmann::json& report) {
   const auto& t = report["time_s"];
   std::ostringstream os;
   os << "planned " << report["strokes"] << " strokes, ";
-  if (t.value("on_arm_clock", "") == "firmware") os << t["on_arm"].get<double>() << " s on the arm (firmware 4.10 model); planned ";
-  else os << "no firmware model for this profile: planned ";
+  if (t.value("on_arm_clock", "") == "firmware")
+    os << t["on_arm"].get<double>() << " s on the arm (firmware 4.10 model); planned ";
+  else
+    os << "no firmware model for this profile: planned ";
   os << t["planned"].get<double>() << " s (drawing " << t["planned_drawing"].get<double>() << " s, travel "
      << t["planned_travel"].get<double>() << " s, lifts " << t["planned_lifts"].get<double>() << " s)";
   if (report.contains("time_budget")) {
     const auto& b = report["time_budget"];
     os << "; time budget " << b["budget_s"].get<double>() << " s: " << b["strokes_dropped"] << " of "
-       << b["strokes_kept"].get<int>() + b["strokes_dropped"].get<int>() << " strokes dropped (" << std::lround(b["length_dropped_mm"].get<double>())
-       << " mm), the full drawing would take " << b["full_s"].get<double>() << " s";
+       << b["strokes_kept"].get<int>() + b["strokes_dropped"].get<int>() << " strokes dropped ("
+       << std::lround(b["length_dropped_mm"].get<double>()) << " mm), the full drawing would take "
+       << b["full_s"].get<double>() << " s";
   }
   return os.str();
 }

@@ -31,7 +31,8 @@ PlanFiles write_plan_outputs(OutputDir& out, const PlanOptions& options, PlanOut
 // (robot/firmware/firmware_time_bound.hpp), its parts and the estimate's ratio to it.
 // arm_motion, when given and the profile has a firmware model: the arm's motion sampled from the same
 // run (robot/firmware/arm_motion.hpp) every period_s seconds.
-nlohmann::json firmware_estimate_report(const std::string& gcode, const Trajectory& trajectory, const RobotProfile& profile, const Plan* plan = nullptr,
+nlohmann::json firmware_estimate_report(const std::string& gcode, const Trajectory& trajectory,
+                                        const RobotProfile& profile, const Plan* plan = nullptr,
                                         Trajectory* arm_motion = nullptr, double period_s = 0.02);
 
 // report.json's time_s.on_arm (on_arm_clock "firmware") and time_s.on_arm_lower_bound from a firmware_estimate_report.

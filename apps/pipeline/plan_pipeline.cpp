@@ -45,7 +45,8 @@ class StageClock {
 
 // The plan's trajectory under the timing mode asked for; optimal timing that fails falls back to
 // trapezoidal timing with a warning.
-Trajectory time_plan(const Plan& plan, const PlanOptions& options, const StageProgress& within, std::vector<std::string>* warnings) {
+Trajectory time_plan(const Plan& plan, const PlanOptions& options, const StageProgress& within,
+                     std::vector<std::string>* warnings) {
   auto trapezoid = [&] {
     Trajectory t = time_plan_trapezoidal(plan, options.profile, TrapezoidTimingOptions{options.sample_period_s});
     t.path_tolerance_mm = options.corner_deviation_mm;  // no corner is blended; the writer may take its share
@@ -59,7 +60,8 @@ Trajectory time_plan(const Plan& plan, const PlanOptions& options, const StagePr
   try {
     return time_plan_optimal(plan, options.profile, t);
   } catch (const std::invalid_argument& e) {
-    if (warnings) warnings->push_back(std::string("optimal timing failed (") + e.what() + "); trapezoidal timing used instead");
+    if (warnings)
+      warnings->push_back(std::string("optimal timing failed (") + e.what() + "); trapezoidal timing used instead");
     return trapezoid();  // the check names the point
   }
 }
@@ -79,8 +81,9 @@ double seconds_on_arm(const Trajectory& t, const RobotProfile& profile) {
 // drawing's ratio is about 1): so the fit is made twice, the second time with the probes scaled by the
 // arm's time over the probe's on the first fit's strokes, those strokes planned as the final plan
 // will be (its order mode and `final_cost`, which may be the firmware's own).
-std::vector<Stroke> strokes_within_budget(const std::vector<Stroke>& strokes, const std::optional<SketchRaster>& frame, const PlanOptions& options,
-                                          const OrderOptions& order, const MoveCost& cost, const MoveCost& final_cost, Vec2 home, double budget_s,
+std::vector<Stroke> strokes_within_budget(const std::vector<Stroke>& strokes, const std::optional<SketchRaster>& frame,
+                                          const PlanOptions& options, const OrderOptions& order, const MoveCost& cost,
+                                          const MoveCost& final_cost, Vec2 home, double budget_s,
                                           TimeBudgetReport* report) {
   OrderOptions fast = order;
   if (fast.mode != OrderMode::File && fast.mode != OrderMode::Paper) fast.mode = OrderMode::Greedy;
@@ -116,7 +119,9 @@ std::vector<Stroke> strokes_within_budget(const std::vector<Stroke>& strokes, co
   };
   const std::vector<StrokeImportance> importance = stroke_importance(strokes, frame, options.stroke_ranks);
   const auto fit = [&](double to_arm, TimeBudgetReport* r) {
-    return fit_time_budget(strokes, importance, budget_s, [&](const std::vector<std::size_t>& which) { return plan_seconds(which) * to_arm; }, r);
+    return fit_time_budget(
+        strokes, importance, budget_s,
+        [&](const std::vector<std::size_t>& which) { return plan_seconds(which) * to_arm; }, r);
   };
   TimeBudgetReport first;
   std::vector<Stroke> kept = fit(1.0, &first);
@@ -124,7 +129,8 @@ std::vector<Stroke> strokes_within_budget(const std::vector<Stroke>& strokes, co
   final_order.compute_bound = false;
   final_order.progress = {};
   const Planned probe = plan_of(kept, final_cost, final_order, nullptr);
-  const double to_arm = first.fitted_s > 0 ? seconds_on_arm(probe.trajectory, options.profile) / first.fitted_s : 1.0;  // the arm over the probe
+  const double to_arm = first.fitted_s > 0 ? seconds_on_arm(probe.trajectory, options.profile) / first.fitted_s
+                                           : 1.0;  // the arm over the probe
   if (std::abs(to_arm - 1.0) <= 1e-3) {
     if (report) *report = first;
     return kept;
@@ -160,7 +166,8 @@ static void check_stroke_limits(const std::vector<Stroke>& strokes, const InputL
   if (points > limits.max_points) throw limit_exceeded("stroke points", points, limits.max_points);
 }
 
-SketchStrokes extract_sketch_strokes(const PlanOptions& options, const ProgressFn& progress, const StageProgress& within) {
+SketchStrokes extract_sketch_strokes(const PlanOptions& options, const ProgressFn& progress,
+                                     const StageProgress& within) {
   SketchStrokes out;
   StageClock clock(out.runtime_ms, progress);
   const Workcell cell(options.profile);
@@ -173,17 +180,22 @@ SketchStrokes extract_sketch_strokes(const PlanOptions& options, const ProgressF
   } else {
     out.format = SketchFormat::Raster;
     out.on_paper = clock.run("read", [&] {
-      const cv::Mat gray = options.raster.empty() ? read_gray_image(options.input, {options.max_megapixels, options.threshold}) : options.raster;
+      const cv::Mat gray = options.raster.empty()
+                               ? read_gray_image(options.input, {options.max_megapixels, options.threshold})
+                               : options.raster;
       return fit_to_paper(ink_mask(gray, options.threshold), W, H);
     });
     const SketchRaster& sketch = out.on_paper;
     const int ink = cv::countNonZero(sketch.ink);
     out.sketch = {sketch.ink.cols, sketch.ink.rows, sketch.mm_per_px, double(ink) / double(sketch.ink.total())};
     if (out.sketch.ink_fraction >= 0.995)
-      throw InputError("'" + options.input + "': the sketch is all ink (black everywhere at threshold " + std::to_string(options.threshold) +
-                       "); is it inverted?");
-    if (ink == 0) out.warnings.push_back("the sketch has no ink at threshold " + std::to_string(options.threshold) + "; the plan is empty");
-    else if (out.sketch.ink_fraction > 0.5) out.warnings.push_back("more than half of the sketch is ink; is it inverted?");
+      throw InputError("'" + options.input + "': the sketch is all ink (black everywhere at threshold " +
+                       std::to_string(options.threshold) + "); is it inverted?");
+    if (ink == 0)
+      out.warnings.push_back("the sketch has no ink at threshold " + std::to_string(options.threshold) +
+                             "; the plan is empty");
+    else if (out.sketch.ink_fraction > 0.5)
+      out.warnings.push_back("more than half of the sketch is ink; is it inverted?");
     StrokeExtractorOptions extraction = options.extraction;
     extraction.brush_mm = options.profile.pen_width_mm;
     if (options.simplify_mm >= 0) extraction.tracer.simplify_px = options.simplify_mm / sketch.mm_per_px;
@@ -207,7 +219,8 @@ SketchStrokes extract_sketch_strokes(const PlanOptions& options, const ProgressF
   return out;
 }
 
-PlanOutcome order_and_time_strokes(SketchStrokes extracted, const PlanOptions& options, const ProgressFn& progress, const StageProgress& within) {
+PlanOutcome order_and_time_strokes(SketchStrokes extracted, const PlanOptions& options, const ProgressFn& progress,
+                                   const StageProgress& within) {
   PlanOutcome out;
   out.format = extracted.format;
   out.sketch = extracted.sketch;
@@ -241,7 +254,8 @@ PlanOutcome order_and_time_strokes(SketchStrokes extracted, const PlanOptions& o
   if (FirmwarePenUpCost::applies_to(options.profile)) board_cost.emplace(options.profile);
   const MoveCost& order_cost = board_cost ? static_cast<const MoveCost&>(*board_cost) : cost;
   const auto plan_strokes = [&](std::vector<Stroke> s) {
-    out.plan = clock.run("order", [&] { return order_strokes(std::move(s), cell.home_on_paper(), order_cost, order, &out.order); });
+    out.plan = clock.run(
+        "order", [&] { return order_strokes(std::move(s), cell.home_on_paper(), order_cost, order, &out.order); });
     out.routing = clock.run("route", [&] { return route_pen_up_moves(out.plan, options.profile); });
     out.trajectory = clock.run("time", [&] { return time_plan(out.plan, options, within, &out.warnings); });
   };
@@ -257,7 +271,10 @@ PlanOutcome order_and_time_strokes(SketchStrokes extracted, const PlanOptions& o
       TimeBudgetReport report;
       std::vector<Stroke> kept;
       try {
-        kept = clock.run("budget", [&] { return strokes_within_budget(all, frame, options, order, cost, order_cost, cell.home_on_paper(), aim_s, &report); });
+        kept = clock.run("budget", [&] {
+          return strokes_within_budget(all, frame, options, order, cost, order_cost, cell.home_on_paper(), aim_s,
+                                       &report);
+        });
       } catch (const LimitError&) {
         if (attempt == 0) throw;
         break;  // aiming lower left too little: the last plan stands, over the budget (warned below)
@@ -284,8 +301,8 @@ PlanOutcome order_and_time_strokes(SketchStrokes extracted, const PlanOptions& o
       if (out.budget->f_full < 0) out.budget->f_full = out.fidelity->f_score;  // nothing was dropped
     }
     if (out.budget->on_arm_s > options.time_budget_s) {
-      out.warnings.push_back("the drawing takes " + std::to_string(out.budget->on_arm_s) + " s on the arm, over the time budget of " +
-                             std::to_string(options.time_budget_s) + " s");
+      out.warnings.push_back("the drawing takes " + std::to_string(out.budget->on_arm_s) +
+                             " s on the arm, over the time budget of " + std::to_string(options.time_budget_s) + " s");
     }
   }
   out.limit_issues = clock.run("check", [&] {

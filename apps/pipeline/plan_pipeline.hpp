@@ -32,14 +32,15 @@
 namespace aisketch {
 
 struct PlanOptions {
-  std::string input;   // a path, or only a name for reports when `raster` is given
-  cv::Mat raster;      // a gray raster sketch already in memory (from `draw`); read from `input` when empty
+  std::string input;  // a path, or only a name for reports when `raster` is given
+  cv::Mat raster;     // a gray raster sketch already in memory (from `draw`); read from `input` when empty
   RobotProfile profile;
   double threshold = 0.5;  // ink where gray < threshold (the paper binarizes at 0.5)
   double max_megapixels = kInputLimits.max_megapixels;
   // Raster sketches only. Its brush_mm is replaced by the profile's pen width.
   StrokeExtractorOptions extraction;
-  double simplify_mm = -1.0;   // when ≥ 0, the simplification tolerance in paper mm (overrides extraction.tracer.simplify_px)
+  double simplify_mm =
+      -1.0;  // when ≥ 0, the simplification tolerance in paper mm (overrides extraction.tracer.simplify_px)
   double min_stroke_mm = 0.0;  // strokes shorter than this are dropped
   // Raster sketches only: double-line merging and gap bridging after extraction (planning/stroke_cleanup.hpp).
   StrokeCleanupOptions cleanup;
@@ -71,30 +72,31 @@ using StageTimes = std::vector<std::pair<std::string, double>>;  // ms per stage
 // The first half's result.
 struct SketchStrokes {
   SketchFormat format = SketchFormat::Raster;
-  SketchInfo sketch;          // raster inputs only
-  SketchRaster on_paper;      // raster inputs: the binarized sketch on the paper, before specks were dropped
+  SketchInfo sketch;      // raster inputs only
+  SketchRaster on_paper;  // raster inputs: the binarized sketch on the paper, before specks were dropped
   std::vector<Stroke> strokes;
   ExtractionStats extraction;
   StrokeCleanupStats cleanup;
   int short_strokes_dropped = 0;
   std::optional<Fidelity> fidelity;  // of the strokes against `on_paper` (when asked; no overlay)
   std::vector<std::string> warnings;
-  StageTimes runtime_ms;      // "read", "extract"
+  StageTimes runtime_ms;  // "read", "extract"
 };
 
 struct PlanOutcome {
   SketchFormat format = SketchFormat::Raster;
-  SketchInfo sketch;       // raster inputs only
+  SketchInfo sketch;  // raster inputs only
   Plan plan;
   Trajectory trajectory;
   OrderStats order;
   RouterStats routing;
   int short_strokes_dropped = 0;
-  ExtractionStats extraction;        // its specks_removed counts the one speck filter
+  ExtractionStats extraction;  // its specks_removed counts the one speck filter
   StrokeCleanupStats cleanup;
-  std::optional<Fidelity> fidelity;  // of the extracted strokes against the sketch (raster inputs, when asked)
+  std::optional<Fidelity> fidelity;        // of the extracted strokes against the sketch (raster inputs, when asked)
   std::optional<TimeBudgetReport> budget;  // when a time budget was asked for
-  std::string gcode;  // the G-code of `trajectory` where a stage already wrote it (the budget's check on the arm); else empty
+  std::string
+      gcode;  // the G-code of `trajectory` where a stage already wrote it (the budget's check on the arm); else empty
   std::vector<LimitIssue> limit_issues;
   SafetyReport safety;
   std::vector<std::string> warnings;
@@ -102,7 +104,8 @@ struct PlanOutcome {
 };
 
 // Throws InputError for unusable input and LimitError for input past core/input_limits.hpp.
-SketchStrokes extract_sketch_strokes(const PlanOptions& options, const ProgressFn& progress = {}, const StageProgress& within = {});
+SketchStrokes extract_sketch_strokes(const PlanOptions& options, const ProgressFn& progress = {},
+                                     const StageProgress& within = {});
 
 // The robot's limit violations are reported in the outcome, not thrown. `within` hears the counts
 // inside the long stages (and may throw Interrupted).
@@ -118,7 +121,8 @@ SketchFormat input_format(const PlanOptions& options);
 int plan_stage_count(SketchFormat format, const PlanOptions& options);
 
 // Both halves. `progress` hears each stage's name as it starts.
-PlanOutcome run_plan_pipeline(const PlanOptions& options, const ProgressFn& progress = {}, const StageProgress& within = {});
+PlanOutcome run_plan_pipeline(const PlanOptions& options, const ProgressFn& progress = {},
+                              const StageProgress& within = {});
 
 bool looks_like_svg(const std::string& path);
 

@@ -44,7 +44,9 @@ nlohmann::json make_plan_report(const PlanOptions& options, const PlanOutcome& o
   json limits = {{"ok", o.limit_issues.empty()}, {"violations", o.limit_issues.size()}};
   if (!o.limit_issues.empty()) {
     const LimitIssue& f = o.limit_issues.front();
-    limits["first"] = {{"t_s", f.t}, {"tool_mm", {f.tool_mm.x(), f.tool_mm.y(), f.tool_mm.z()}}, {"violation", to_string(f.violation)}};
+    limits["first"] = {{"t_s", f.t},
+                       {"tool_mm", {f.tool_mm.x(), f.tool_mm.y(), f.tool_mm.z()}},
+                       {"violation", to_string(f.violation)}};
   }
   const json safety = safety_report_json(o.safety);
   json report = {
@@ -53,20 +55,23 @@ nlohmann::json make_plan_report(const PlanOptions& options, const PlanOutcome& o
       {"robot", options.profile.name},
       {"pen_width_mm", options.profile.pen_width_mm},
       {"extractor", extractor_description(options.extraction.method)},
-      {"order", {{"mode", o.order.mode},
-                 {"cost", FirmwarePenUpCost::applies_to(options.profile) ? "firmware 4.10 time of the written pen-up moves" : "planned pen-up move time"},
-                 {"pen_up_time_s", o.order.pen_up_cost},
-                 {"pen_up_distance_mm", o.order.pen_up_distance},
-                 {"lower_bound_s", o.order.bound},
-                 {"bound_method", o.order.bound_method},
-                 {"gap_percent", o.order.gap_percent},
-                 {"exact", o.order.exact},
-                 {"kicks", o.order.kicks},
-                 {"last_improving_kick", o.order.last_improving_kick},
-                 {"hit_time_limit", o.order.hit_time_limit},
-                 {"stalled", o.order.stalled},
-                 {"runtime_ms", o.order.runtime_ms}}},
-      {"filters", {{"specks_removed", o.extraction.specks_removed}, {"short_strokes_dropped", o.short_strokes_dropped}}},
+      {"order",
+       {{"mode", o.order.mode},
+        {"cost", FirmwarePenUpCost::applies_to(options.profile) ? "firmware 4.10 time of the written pen-up moves"
+                                                                : "planned pen-up move time"},
+        {"pen_up_time_s", o.order.pen_up_cost},
+        {"pen_up_distance_mm", o.order.pen_up_distance},
+        {"lower_bound_s", o.order.bound},
+        {"bound_method", o.order.bound_method},
+        {"gap_percent", o.order.gap_percent},
+        {"exact", o.order.exact},
+        {"kicks", o.order.kicks},
+        {"last_improving_kick", o.order.last_improving_kick},
+        {"hit_time_limit", o.order.hit_time_limit},
+        {"stalled", o.order.stalled},
+        {"runtime_ms", o.order.runtime_ms}}},
+      {"filters",
+       {{"specks_removed", o.extraction.specks_removed}, {"short_strokes_dropped", o.short_strokes_dropped}}},
       {"cleanup", cleanup_report(options.cleanup.mode, o.cleanup)},
       {"extraction",
        {{"line_strokes", o.extraction.line_strokes},
@@ -76,8 +81,13 @@ nlohmann::json make_plan_report(const PlanOptions& options, const PlanOutcome& o
         {"fill_raster_fallbacks", o.extraction.marks.raster_fallbacks},
         {"joins", o.extraction.joins.joins},
         {"joins_mm", o.extraction.joins.joined_mm}}},
-      {"pen_up_routing", {{"obstacles", options.profile.obstacles.size()}, {"moves_checked", o.routing.checked}, {"moves_rerouted", o.routing.blocked}, {"runtime_ms", o.routing.planning_ms}}},
-      {"timing", options.timing == TimingMode::Optimal ? "topp-ra with blended corners (pen down), trapezoid (pen up)" : "trapezoid per segment"},
+      {"pen_up_routing",
+       {{"obstacles", options.profile.obstacles.size()},
+        {"moves_checked", o.routing.checked},
+        {"moves_rerouted", o.routing.blocked},
+        {"runtime_ms", o.routing.planning_ms}}},
+      {"timing", options.timing == TimingMode::Optimal ? "topp-ra with blended corners (pen down), trapezoid (pen up)"
+                                                       : "trapezoid per segment"},
       {"strokes", o.plan.steps.size()},
       {"pen_lifts", lifts},
       {"pen_down_mm", down_mm},
@@ -98,16 +108,32 @@ nlohmann::json make_plan_report(const PlanOptions& options, const PlanOutcome& o
       {"warnings", o.warnings},
   };
   if (o.format == SketchFormat::Raster)
-    report["sketch"] = {{"width_px", o.sketch.width_px}, {"height_px", o.sketch.height_px}, {"mm_per_px", o.sketch.mm_per_px},
+    report["sketch"] = {{"width_px", o.sketch.width_px},
+                        {"height_px", o.sketch.height_px},
+                        {"mm_per_px", o.sketch.mm_per_px},
                         {"ink_fraction", o.sketch.ink_fraction}};
   if (o.budget) {
     const TimeBudgetReport& b = *o.budget;
-    report["time_budget"] = {{"budget_s", b.budget_s},       {"planned_s", b.planned_s}, {"on_arm_s", b.on_arm_s},         {"full_s", b.full_s}, {"fitted_s", b.fitted_s},
-                             {"shortest_s", b.shortest_s},   {"strokes_kept", b.strokes_kept},   {"strokes_dropped", b.strokes_dropped}, {"strokes_oversized", b.strokes_oversized},
-                             {"essential", b.essential},     {"length_kept_mm", b.length_kept_mm}, {"length_dropped_mm", b.length_dropped_mm},
-                             {"probes", b.probes}, {"f_full", b.f_full}, {"f_kept", b.f_kept},           {"met", b.on_arm_s <= b.budget_s}};
+    report["time_budget"] = {{"budget_s", b.budget_s},
+                             {"planned_s", b.planned_s},
+                             {"on_arm_s", b.on_arm_s},
+                             {"full_s", b.full_s},
+                             {"fitted_s", b.fitted_s},
+                             {"shortest_s", b.shortest_s},
+                             {"strokes_kept", b.strokes_kept},
+                             {"strokes_dropped", b.strokes_dropped},
+                             {"strokes_oversized", b.strokes_oversized},
+                             {"essential", b.essential},
+                             {"length_kept_mm", b.length_kept_mm},
+                             {"length_dropped_mm", b.length_dropped_mm},
+                             {"probes", b.probes},
+                             {"f_full", b.f_full},
+                             {"f_kept", b.f_kept},
+                             {"met", b.on_arm_s <= b.budget_s}};
   }
-  if (o.fidelity) report["fidelity"] = {{"recall", o.fidelity->recall}, {"precision", o.fidelity->precision}, {"f_score", o.fidelity->f_score}};
+  if (o.fidelity)
+    report["fidelity"] = {
+        {"recall", o.fidelity->recall}, {"precision", o.fidelity->precision}, {"f_score", o.fidelity->f_score}};
   return report;
 }
 

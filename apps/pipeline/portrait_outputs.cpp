@@ -11,27 +11,43 @@
 namespace aisketch {
 
 void add_portrait_flags(CLI::App* cmd, PortraitFlags& f) {
-  cmd->add_option("--synth", f.synth, "Sketch synthesizer: adain (the trained network), xdog (classical flow-guided DoG) or auto (adain when its weights are found)")->capture_default_str();
-  cmd->add_option("--style", f.styles, "Sketch image(s) whose style the adain synthesizer copies (default: the model's three styles)");
-  cmd->add_option("--hair-style", f.hair_style, "Style fusion: every candidate's hair from this style (a sketch image, or a style number, 1-based)");
-  cmd->add_option("--encoder", f.encoder, "VGG encoder weights for adain (default: $AISKETCH_ENCODER, ~/.cache/aisketch/models, ../shared/models)");
+  cmd->add_option("--synth", f.synth,
+                  "Sketch synthesizer: adain (the trained network), xdog (classical flow-guided DoG) or auto (adain "
+                  "when its weights are found)")
+      ->capture_default_str();
+  cmd->add_option("--style", f.styles,
+                  "Sketch image(s) whose style the adain synthesizer copies (default: the model's three styles)");
+  cmd->add_option("--hair-style", f.hair_style,
+                  "Style fusion: every candidate's hair from this style (a sketch image, or a style number, 1-based)");
+  cmd->add_option(
+      "--encoder", f.encoder,
+      "VGG encoder weights for adain (default: $AISKETCH_ENCODER, ~/.cache/aisketch/models, ../shared/models)");
   cmd->add_option("--model", f.model, "AdaIN decoder weights (default: data/models/adain_sketch.safetensors)");
-  cmd->add_option("--brows", f.brows, "Local eyebrow network weights (default: data/models/eyebrow_pix2pix.safetensors)");
-  cmd->add_option("--brows-from", f.brows_from,
-                  "photo (filled shapes from the photo's dark brow hair, as the paper draws brows), network (the local eyebrow network's, thinned to lines) or global (as the synthesizer drew them); a brow not found stays global")
+  cmd->add_option("--brows", f.brows,
+                  "Local eyebrow network weights (default: data/models/eyebrow_pix2pix.safetensors)");
+  cmd->add_option(
+         "--brows-from", f.brows_from,
+         "photo (filled shapes from the photo's dark brow hair, as the paper draws brows), network (the local eyebrow "
+         "network's, thinned to lines) or global (as the synthesizer drew them); a brow not found stays global")
       ->check(CLI::IsMember(brow_source_names()))
       ->capture_default_str();
   cmd->add_flag("!--no-local-brows", f.local_brows, "The same as --brows-from global");
-  cmd->add_option("--landmarks-model", f.landmarks_model, "dlib 68-landmark model (libdlib-data)")->capture_default_str();
-  cmd->add_option("--background", f.background,
-                  "Around the person: keep (as photographed), remove (white), or auto (remove only a cluttered background)")
+  cmd->add_option("--landmarks-model", f.landmarks_model, "dlib 68-landmark model (libdlib-data)")
       ->capture_default_str();
-  cmd->add_option("--synth-scale", f.synth_scale, "adain: enlarge the photo by this for synthesis (finer lines; time grows with its square)")
+  cmd->add_option(
+         "--background", f.background,
+         "Around the person: keep (as photographed), remove (white), or auto (remove only a cluttered background)")
+      ->capture_default_str();
+  cmd->add_option("--synth-scale", f.synth_scale,
+                  "adain: enlarge the photo by this for synthesis (finer lines; time grows with its square)")
       ->check(CLI::Range(0.25, 4.0))
       ->capture_default_str();
-  cmd->add_option("--sketch-threshold", f.sketch_threshold, "Binarization of the synthesized sketch (0..1)")->check(CLI::Range(0.0, 1.0))->capture_default_str();
+  cmd->add_option("--sketch-threshold", f.sketch_threshold, "Binarization of the synthesized sketch (0..1)")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
   cmd->add_option("--texture-dashes", f.texture_dash_px,
-                  "Drop the dashes of hair and clothes texture up to this long, in aligned-face pixels (30: about 7 mm drawn; 0: keep them)")
+                  "Drop the dashes of hair and clothes texture up to this long, in aligned-face pixels (30: about 7 mm "
+                  "drawn; 0: keep them)")
       ->check(CLI::Range(0, 1000))
       ->capture_default_str();
 }
@@ -50,7 +66,8 @@ const SynthesisPlugin& networks() {
 // w: the weights found (empty for --synth xdog, which looks for none). The network loads in the
 // background unless a style file is given: those are read now, so that a bad one is refused before
 // anything else runs, and the hair style's index is known.
-std::unique_ptr<SketchSynthesizer> make_synthesizer(const PortraitFlags& f, const SynthesisWeights& w, int* hair_index) {
+std::unique_ptr<SketchSynthesizer> make_synthesizer(const PortraitFlags& f, const SynthesisWeights& w,
+                                                    int* hair_index) {
   const bool hair_file = !f.hair_style.empty() && !is_number(f.hair_style);
   if (f.synth != "xdog") {
     if (w.adain_ready()) {
@@ -58,14 +75,17 @@ std::unique_ptr<SketchSynthesizer> make_synthesizer(const PortraitFlags& f, cons
       o.encoder_path = w.encoder, o.model_path = w.model, o.style_images = f.styles, o.scale = f.synth_scale;
       if (!f.styles.empty() || hair_file) {
         int added = -1;
-        std::unique_ptr<SketchSynthesizer> s = networks().load_adain(o, hair_file ? f.hair_style : std::string(), &added);
+        std::unique_ptr<SketchSynthesizer> s =
+            networks().load_adain(o, hair_file ? f.hair_style : std::string(), &added);
         if (hair_file) *hair_index = added + 1;
         return s;
       }
       return std::make_unique<DeferredSynthesizer>("adain", [o] { return networks().load_adain(o, {}, nullptr); });
     }
     if (f.synth == "adain") throw InputError("--synth adain: " + w.missing);
-    warn_once("warning: " + w.missing + "; using the classical xdog synthesizer (the encoder belongs in data/models/cd-vgg19-16x/, see data/models/README.md)");
+    warn_once("warning: " + w.missing +
+              "; using the classical xdog synthesizer (the encoder belongs in data/models/cd-vgg19-16x/, see "
+              "data/models/README.md)");
   }
   if (!f.styles.empty() || hair_file) throw InputError("--style and --hair-style FILE need the adain synthesizer");
   return std::make_unique<XdogSynthesizer>();
@@ -82,8 +102,10 @@ std::unique_ptr<PortraitPipeline> make_portrait_pipeline(const PortraitFlags& f)
   options.texture_dash_px = f.texture_dash_px;
   options.background = parse_background_mode(f.background);
   options.brows = f.local_brows ? parse_brow_source(f.brows_from) : BrowSource::global;
-  if (f.synth != "auto" && f.synth != "adain" && f.synth != "xdog") throw InputError("--synth must be 'auto', 'adain' or 'xdog', not '" + f.synth + "'");
-  const SynthesisWeights w = f.synth == "xdog" ? SynthesisWeights{} : find_synthesis_weights(f.encoder, f.model, f.brows);
+  if (f.synth != "auto" && f.synth != "adain" && f.synth != "xdog")
+    throw InputError("--synth must be 'auto', 'adain' or 'xdog', not '" + f.synth + "'");
+  const SynthesisWeights w =
+      f.synth == "xdog" ? SynthesisWeights{} : find_synthesis_weights(f.encoder, f.model, f.brows);
   int hair = is_number(f.hair_style) ? std::stoi(f.hair_style.substr(0, 6)) : 0;
   std::unique_ptr<SketchSynthesizer> synth = make_synthesizer(f, w, &hair);
   options.hair_style = hair;
@@ -114,11 +136,13 @@ std::vector<std::pair<std::string, std::string>> portrait_files(const PortraitRe
     put("sparsity_mask.png", r.sparsity);
     put("portrait.png", r.portrait);
   }
-  for (std::size_t i = 0; i < r.candidates.size(); ++i) put("sketch_" + std::to_string(i + 1) + ".png", r.candidates[i].sketch);
+  for (std::size_t i = 0; i < r.candidates.size(); ++i)
+    put("sketch_" + std::to_string(i + 1) + ".png", r.candidates[i].sketch);
   return files;
 }
 
-std::vector<std::string> write_portrait_files(OutputDir& out, const std::vector<std::pair<std::string, std::string>>& files) {
+std::vector<std::string> write_portrait_files(OutputDir& out,
+                                              const std::vector<std::pair<std::string, std::string>>& files) {
   std::vector<std::string> names;
   for (const auto& [name, bytes] : files) {
     out.write(name, bytes);
@@ -127,14 +151,25 @@ std::vector<std::string> write_portrait_files(OutputDir& out, const std::vector<
   return names;
 }
 
-std::vector<std::string> write_portrait_files(OutputDir& out, const PortraitResult& r) { return write_portrait_files(out, portrait_files(r)); }
+std::vector<std::string> write_portrait_files(OutputDir& out, const PortraitResult& r) {
+  return write_portrait_files(out, portrait_files(r));
+}
 
 nlohmann::json portrait_report(const std::string& photo, const PortraitPipeline& pipeline, const PortraitResult& r) {
   nlohmann::json candidates = nlohmann::json::array();
   for (std::size_t i = 0; i < r.candidates.size(); ++i) {
     const auto& c = r.candidates[i];
     const double ink = 1.0 - double(cv::countNonZero(c.sketch)) / double(c.sketch.total());
-    candidates.push_back({{"file", "sketch_" + std::to_string(i + 1) + ".png"}, {"style", c.style}, {"ink_fraction", ink}, {"eyeballs_renewed", c.eyeballs_renewed}, {"eyes_opened", c.eyes_opened}, {"background_strokes_dropped", c.background_strokes_dropped}, {"texture_dashes_dropped", c.texture_dashes_dropped}, {"outside_photo_ink_dropped_px", c.outside_ink_dropped_px}, {"specks_removed", c.specks_removed}, {"brows_replaced", c.brows_replaced}});
+    candidates.push_back({{"file", "sketch_" + std::to_string(i + 1) + ".png"},
+                          {"style", c.style},
+                          {"ink_fraction", ink},
+                          {"eyeballs_renewed", c.eyeballs_renewed},
+                          {"eyes_opened", c.eyes_opened},
+                          {"background_strokes_dropped", c.background_strokes_dropped},
+                          {"texture_dashes_dropped", c.texture_dashes_dropped},
+                          {"outside_photo_ink_dropped_px", c.outside_ink_dropped_px},
+                          {"specks_removed", c.specks_removed},
+                          {"brows_replaced", c.brows_replaced}});
   }
   nlohmann::json j = {{"photo", photo},
                       {"synthesizer", pipeline.synthesizer().name()},

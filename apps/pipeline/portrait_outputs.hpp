@@ -21,8 +21,8 @@ struct PortraitFlags {
   std::string landmarks_model = FaceDetectorOptions{}.shape_predictor_path;
   double sketch_threshold = PortraitOptions{}.threshold;
   int texture_dash_px = PortraitOptions{}.texture_dash_px;  // 0 keeps the dashes of hair and clothes texture
-  std::string background = "auto";                      // keep, remove, or auto (remove only a cluttered one)
-  double synth_scale = AdainSynthesizerOptions{}.scale;  // adain: the photo enlarged by this for synthesis
+  std::string background = "auto";                          // keep, remove, or auto (remove only a cluttered one)
+  double synth_scale = AdainSynthesizerOptions{}.scale;     // adain: the photo enlarged by this for synthesis
   std::string hair_style;             // a style number (1-based) or a sketch image; empty: no style fusion
   std::vector<std::string> styles;    // sketch images to use as the styles (adain)
   std::string encoder, model, brows;  // weights; empty: the defaults (see model_paths.hpp)
@@ -39,7 +39,9 @@ const PortraitPipeline& default_portrait_pipeline();
 std::vector<std::string> write_portrait_files(OutputDir& out, const PortraitResult& result);
 // The same in two steps: the files encoded (name, PNG bytes; any thread), then staged in `out`.
 std::vector<std::pair<std::string, std::string>> portrait_files(const PortraitResult& result);
-std::vector<std::string> write_portrait_files(OutputDir& out, const std::vector<std::pair<std::string, std::string>>& files);
-nlohmann::json portrait_report(const std::string& photo, const PortraitPipeline& pipeline, const PortraitResult& result);
+std::vector<std::string> write_portrait_files(OutputDir& out,
+                                              const std::vector<std::pair<std::string, std::string>>& files);
+nlohmann::json portrait_report(const std::string& photo, const PortraitPipeline& pipeline,
+                               const PortraitResult& result);
 
 }  // namespace aisketch

@@ -34,11 +34,14 @@ uint8_t rank_of(int face_class) {
   }
 }
 
-cv::Mat disc(int radius_px) { return cv::getStructuringElement(cv::MORPH_ELLIPSE, {2 * radius_px + 1, 2 * radius_px + 1}); }
+cv::Mat disc(int radius_px) {
+  return cv::getStructuringElement(cv::MORPH_ELLIPSE, {2 * radius_px + 1, 2 * radius_px + 1});
+}
 
 }  // namespace
 
-cv::Mat stroke_ranks_from_parsing(const cv::Mat& classes, cv::Size sketch_size, int outline_band_px, int feature_band_px) {
+cv::Mat stroke_ranks_from_parsing(const cv::Mat& classes, cv::Size sketch_size, int outline_band_px,
+                                  int feature_band_px) {
   if (classes.empty()) return {};
   CV_Assert(classes.type() == CV_8UC1);
   cv::Mat c = classes;

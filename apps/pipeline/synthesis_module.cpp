@@ -53,8 +53,8 @@ Loaded load() {
     const auto entry = reinterpret_cast<Entry>(::dlsym(handle, kSynthesisPluginEntry));
     const SynthesisPlugin* plugin = entry ? entry() : nullptr;
     if (!plugin || plugin->abi != kSynthesisPluginAbi) {
-      r.why = "the synthesis module " + p.string() + " is from another build (no " + kSynthesisPluginEntry + " of ABI " +
-              std::to_string(kSynthesisPluginAbi) + ")";
+      r.why = "the synthesis module " + p.string() + " is from another build (no " + kSynthesisPluginEntry +
+              " of ABI " + std::to_string(kSynthesisPluginAbi) + ")";
       return r;
     }
     r.plugin = plugin;

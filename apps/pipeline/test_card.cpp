@@ -16,7 +16,8 @@ Stroke circle(const Vec2& centre, double radius_mm) {
   Stroke s;
   s.closed = true;
   const int n = std::max(24, int(std::ceil(2 * M_PI * radius_mm / 1.0)));
-  for (int k = 0; k < n; ++k) s.points.emplace_back(centre + radius_mm * Vec2(std::cos(2 * M_PI * k / n), std::sin(2 * M_PI * k / n)));
+  for (int k = 0; k < n; ++k)
+    s.points.emplace_back(centre + radius_mm * Vec2(std::cos(2 * M_PI * k / n), std::sin(2 * M_PI * k / n)));
   return s;
 }
 
@@ -58,7 +59,8 @@ RobotProfile test_card_row_profile(const RobotProfile& profile, const TestCardRo
 }
 
 std::string test_card_gcode(const RobotProfile& profile, const std::vector<TestCardRow>& rows, double* board_after) {
-  if (profile.gcode.dialect != GcodeDialect::UarmSwiftPro4) throw std::invalid_argument("the test card is drawn by firmware 4.x arms only");
+  if (profile.gcode.dialect != GcodeDialect::UarmSwiftPro4)
+    throw std::invalid_argument("the test card is drawn by firmware 4.x arms only");
   std::string gcode;
   double board = profile.firmware_settings.board_g0_accel_or_fresh();
   for (std::size_t k = 0; k < rows.size(); ++k) {
@@ -69,9 +71,10 @@ std::string test_card_gcode(const RobotProfile& profile, const std::vector<TestC
     s.format = SketchFormat::Svg;
     s.strokes = test_card_row_strokes(profile, int(k), int(rows.size()));
     const PlanOutcome plan = order_and_time_strokes(std::move(s), o);
-    if (!plan.limit_issues.empty()) throw std::invalid_argument("test card row " + std::to_string(k + 1) + " leaves the arm's limits");
-    gcode += "; test card row " + std::to_string(k + 1) + ": " + std::to_string(int(rows[k].draw_speed_mm_s)) + " mm/s, A" +
-             std::to_string(rows[k].g0_accel).substr(0, 3) + "\n";
+    if (!plan.limit_issues.empty())
+      throw std::invalid_argument("test card row " + std::to_string(k + 1) + " leaves the arm's limits");
+    gcode += "; test card row " + std::to_string(k + 1) + ": " + std::to_string(int(rows[k].draw_speed_mm_s)) +
+             " mm/s, A" + std::to_string(rows[k].g0_accel).substr(0, 3) + "\n";
     const std::string row_gcode = trajectory_to_gcode(plan.trajectory, o.profile);
     if (row_gcode.find("M204 A") != std::string::npos) board = rows[k].g0_accel;  // the row saved its acceleration
     gcode += row_gcode;

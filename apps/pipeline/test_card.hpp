@@ -31,6 +31,7 @@ RobotProfile test_card_row_profile(const RobotProfile& profile, const TestCardRo
 // The whole card as one firmware 4.x G-code file, planned row by row by the plan pipeline.
 // Throws std::invalid_argument for profiles other than firmware 4.x.
 // board_after, when given, receives the G0 acceleration the board holds once the card has run.
-std::string test_card_gcode(const RobotProfile& profile, const std::vector<TestCardRow>& rows, double* board_after = nullptr);
+std::string test_card_gcode(const RobotProfile& profile, const std::vector<TestCardRow>& rows,
+                            double* board_after = nullptr);
 
 }  // namespace aisketch

@@ -66,8 +66,8 @@ AdditiveTime additive_time_of(const Plan& plan, const Trajectory& trajectory, do
   return a;
 }
 
-std::vector<Stroke> fit_time_budget(const std::vector<Stroke>& strokes, const std::vector<StrokeImportance>& importance, double budget_s,
-                                    const PlanTimeFn& probe, TimeBudgetReport* report) {
+std::vector<Stroke> fit_time_budget(const std::vector<Stroke>& strokes, const std::vector<StrokeImportance>& importance,
+                                    double budget_s, const PlanTimeFn& probe, TimeBudgetReport* report) {
   if (importance.size() != strokes.size()) throw std::invalid_argument("fit_time_budget: one importance per stroke");
   if (!(budget_s > 0)) throw std::invalid_argument("fit_time_budget: the budget must be positive");
   TimeBudgetReport r;
@@ -75,7 +75,8 @@ std::vector<Stroke> fit_time_budget(const std::vector<Stroke>& strokes, const st
   std::vector<std::size_t> essential, others;
   for (std::size_t i = 0; i < strokes.size(); ++i) (importance[i].essential ? essential : others).push_back(i);
   // Most important first; ties keep the original order, so the result is deterministic.
-  std::stable_sort(others.begin(), others.end(), [&](std::size_t a, std::size_t b) { return importance[a].score > importance[b].score; });
+  std::stable_sort(others.begin(), others.end(),
+                   [&](std::size_t a, std::size_t b) { return importance[a].score > importance[b].score; });
   r.essential = int(essential.size());
   auto kept_with = [&](std::size_t k) {
     std::vector<std::size_t> which = essential;
@@ -95,8 +96,9 @@ std::vector<Stroke> fit_time_budget(const std::vector<Stroke>& strokes, const st
   if (r.full_s > budget_s) {
     r.shortest_s = essential.empty() ? 0.0 : time_with(0);
     if (r.shortest_s > budget_s) {
-      throw LimitError("a time budget of " + seconds(budget_s) + " cannot be met: the facial features alone take " + seconds(r.shortest_s) +
-                       " on the arm (the shortest possible drawing; the full drawing takes " + seconds(r.full_s) + ")");
+      throw LimitError("a time budget of " + seconds(budget_s) + " cannot be met: the facial features alone take " +
+                       seconds(r.shortest_s) + " on the arm (the shortest possible drawing; the full drawing takes " +
+                       seconds(r.full_s) + ")");
     }
     // The largest k with time_with(k) ≤ budget: lo always fits, hi never does. When not even the most
     // important remaining stroke fits beside the essential ones (a fill that alone takes longer than
@@ -109,8 +111,10 @@ std::vector<Stroke> fit_time_budget(const std::vector<Stroke>& strokes, const st
       while (hi - lo > 1) {
         const std::size_t mid = lo + (hi - lo) / 2;
         const double t = time_with(mid);
-        if (t <= budget_s) lo = mid, r.fitted_s = t;
-        else hi = mid;
+        if (t <= budget_s)
+          lo = mid, r.fitted_s = t;
+        else
+          hi = mid;
       }
       best = lo;
       if (best > 0 || others.empty() || r.strokes_oversized >= kMaxOversizedStrokes) break;
@@ -126,9 +130,11 @@ std::vector<Stroke> fit_time_budget(const std::vector<Stroke>& strokes, const st
       }
     }
     if (best == 0 && essential.empty()) {
-      throw LimitError("a time budget of " + seconds(budget_s) + " leaves nothing to draw: the most important stroke alone takes " +
-                       seconds(first_alone_s) + " on the arm" +
-                       (r.strokes_oversized > 1 ? ", as do the " + std::to_string(r.strokes_oversized - 1) + " next" : std::string()) +
+      throw LimitError("a time budget of " + seconds(budget_s) +
+                       " leaves nothing to draw: the most important stroke alone takes " + seconds(first_alone_s) +
+                       " on the arm" +
+                       (r.strokes_oversized > 1 ? ", as do the " + std::to_string(r.strokes_oversized - 1) + " next"
+                                                : std::string()) +
                        " (the full drawing takes " + seconds(r.full_s) + ")");
     }
   } else {
@@ -137,7 +143,8 @@ std::vector<Stroke> fit_time_budget(const std::vector<Stroke>& strokes, const st
   const std::vector<std::size_t> kept = kept_with(best);
   std::vector<bool> is_kept(strokes.size(), false);
   for (const std::size_t i : kept) is_kept[i] = true;
-  for (std::size_t i = 0; i < strokes.size(); ++i) (is_kept[i] ? r.length_kept_mm : r.length_dropped_mm) += strokes[i].length();
+  for (std::size_t i = 0; i < strokes.size(); ++i)
+    (is_kept[i] ? r.length_kept_mm : r.length_dropped_mm) += strokes[i].length();
   r.strokes_kept = int(kept.size());
   r.strokes_dropped = int(strokes.size() - kept.size());
   if (report) *report = r;

@@ -43,8 +43,8 @@ std::vector<double> stroke_draw_seconds(const Plan& plan, const Trajectory& traj
 // from the home height, and moves end on the sample grid): measured on the whole plan as
 // (duration − drawing − cost) / moves.
 struct AdditiveTime {
-  std::vector<double> draw_s;   // per stroke (stroke_draw_seconds)
-  double per_move_s = 0.0;      // timed beyond the cost, per pen-up move
+  std::vector<double> draw_s;  // per stroke (stroke_draw_seconds)
+  double per_move_s = 0.0;     // timed beyond the cost, per pen-up move
   bool valid() const { return !draw_s.empty(); }
   // `pen_up_cost`: of the kept strokes' order, home to home, over kept.size() + 1 moves.
   double seconds(const std::vector<std::size_t>& kept, double pen_up_cost) const;
@@ -60,7 +60,7 @@ constexpr int kMaxOversizedStrokes = 16;
 // others as fit, passing over a most important stroke that cannot fit beside the essential ones at
 // all (kMaxOversizedStrokes at most). Throws LimitError naming the shortest possible time when the
 // essential strokes alone take longer than the budget, or when it leaves no stroke at all.
-std::vector<Stroke> fit_time_budget(const std::vector<Stroke>& strokes, const std::vector<StrokeImportance>& importance, double budget_s,
-                                    const PlanTimeFn& probe, TimeBudgetReport* report);
+std::vector<Stroke> fit_time_budget(const std::vector<Stroke>& strokes, const std::vector<StrokeImportance>& importance,
+                                    double budget_s, const PlanTimeFn& probe, TimeBudgetReport* report);
 
 }  // namespace aisketch

@@ -16,8 +16,10 @@ namespace aisketch {
 namespace fs = std::filesystem;
 
 std::string default_user_profile_path() {
-  if (const char* xdg = std::getenv("XDG_CONFIG_HOME"); xdg && *xdg) return (fs::path(xdg) / "aisketch" / "robots" / "my_arm.json").string();
-  if (const char* home = std::getenv("HOME"); home && *home) return (fs::path(home) / ".config" / "aisketch" / "robots" / "my_arm.json").string();
+  if (const char* xdg = std::getenv("XDG_CONFIG_HOME"); xdg && *xdg)
+    return (fs::path(xdg) / "aisketch" / "robots" / "my_arm.json").string();
+  if (const char* home = std::getenv("HOME"); home && *home)
+    return (fs::path(home) / ".config" / "aisketch" / "robots" / "my_arm.json").string();
   return {};
 }
 
@@ -32,7 +34,8 @@ bool is_shipped_profile_path(const std::string& path) {
 void check_user_profile_path(const std::string& path) {
   if (path.empty()) throw InputError("no path for the user's profile: give -o, or set HOME or XDG_CONFIG_HOME");
   if (is_shipped_profile_path(path)) {
-    throw InputError("'" + path + "' is where the shipped profiles live; calibrate writes the user's own profile elsewhere (-o)");
+    throw InputError("'" + path +
+                     "' is where the shipped profiles live; calibrate writes the user's own profile elsewhere (-o)");
   }
 }
 

@@ -15,7 +15,8 @@
 
 namespace aisketch {
 
-CandidateMaker::CandidateMaker(const CandidateSettings& settings) : settings_(settings), portraits_(std::make_unique<PortraitQueue>(settings.portrait)) {}
+CandidateMaker::CandidateMaker(const CandidateSettings& settings)
+    : settings_(settings), portraits_(std::make_unique<PortraitQueue>(settings.portrait)) {}
 
 CandidateMaker::~CandidateMaker() = default;
 
@@ -30,7 +31,8 @@ MadeCandidates CandidateMaker::make(const std::string& photo_bytes, double time_
   for (std::size_t i = 0; i < portrait.candidates.size(); ++i) {
     PlanOptions options = plan_options_from(plan, "candidate " + std::to_string(i + 1));
     options.raster = portrait.candidates[i].sketch;
-    options.stroke_ranks = stroke_ranks_from_parsing(portrait.classes, options.raster.size());  // what a time budget keeps
+    options.stroke_ranks =
+        stroke_ranks_from_parsing(portrait.classes, options.raster.size());  // what a time budget keeps
     PlanOutcome o;
     try {
       o = run_plan_pipeline(options);
@@ -51,11 +53,12 @@ MadeCandidates CandidateMaker::make(const std::string& photo_bytes, double time_
     c.style = portrait.candidates[i].style;
     c.strokes = int(o.plan.steps.size());
     c.gcode = o.gcode.empty() ? trajectory_to_gcode(o.trajectory, options.profile) : o.gcode;
-    c.seconds = seconds_on_board(c.gcode, options.profile).value_or(o.trajectory.duration());  // what the arm takes, not the plan
+    c.seconds = seconds_on_board(c.gcode, options.profile)
+                    .value_or(o.trajectory.duration());  // what the arm takes, not the plan
     c.lines = int(std::count(c.gcode.begin(), c.gcode.end(), '#'));
     c.sketch_png = png_bytes(portrait.candidates[i].sketch);
-    c.preview_png = png_bytes(render_plan_preview(o.plan, cell.paper_width_mm(), cell.paper_height_mm(), options.profile.pen_width_mm,
-                                                  settings_.preview_px_per_mm));
+    c.preview_png = png_bytes(render_plan_preview(o.plan, cell.paper_width_mm(), cell.paper_height_mm(),
+                                                  options.profile.pen_width_mm, settings_.preview_px_per_mm));
     made.candidates.push_back(std::move(c));
   }
   if (made.candidates.empty()) throw InputError("no portrait of this photo can be drawn: " + last_refusal);

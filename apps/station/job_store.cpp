@@ -17,7 +17,8 @@ double now_s() { return std::chrono::duration<double>(std::chrono::system_clock:
 class Statement {
  public:
   Statement(sqlite3* db, const char* sql) : db_(db) {
-    if (sqlite3_prepare_v2(db, sql, -1, &st_, nullptr) != SQLITE_OK) throw std::runtime_error(std::string("job store: ") + sqlite3_errmsg(db));
+    if (sqlite3_prepare_v2(db, sql, -1, &st_, nullptr) != SQLITE_OK)
+      throw std::runtime_error(std::string("job store: ") + sqlite3_errmsg(db));
   }
   ~Statement() { sqlite3_finalize(st_); }
   Statement(const Statement&) = delete;
@@ -107,7 +108,8 @@ JobStore::JobStore(const std::string& path) {
     std::error_code ec;
     std::filesystem::create_directories(p.parent_path(), ec);
   }
-  if (sqlite3_open_v2(path.c_str(), &db_, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE | SQLITE_OPEN_FULLMUTEX, nullptr) != SQLITE_OK) {
+  if (sqlite3_open_v2(path.c_str(), &db_, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE | SQLITE_OPEN_FULLMUTEX,
+                      nullptr) != SQLITE_OK) {
     const std::string msg = db_ ? sqlite3_errmsg(db_) : "out of memory";
     sqlite3_close(db_);
     throw std::runtime_error("cannot open the job database '" + path + "': " + msg);
@@ -145,8 +147,16 @@ std::string JobStore::create_job(const std::string& photo_bytes, const std::stri
   std::lock_guard lock(mutex_);
   const std::string id = random_id();
   const double t = now_s();
-  Statement s(db_, "INSERT INTO jobs(id, seq, created, updated, state, profile, photo, time_budget_s) VALUES(?, ?, ?, ?, ?, ?, ?, ?)");
-  s.bind(1, id).bind(2, next_seq(db_)).bind(3, t).bind(4, t).bind(5, to_string(JobState::Synthesizing)).bind(6, profile).bind_blob(7, photo_bytes);
+  Statement s(db_,
+              "INSERT INTO jobs(id, seq, created, updated, state, profile, photo, time_budget_s) VALUES(?, ?, ?, ?, ?, "
+              "?, ?, ?)");
+  s.bind(1, id)
+      .bind(2, next_seq(db_))
+      .bind(3, t)
+      .bind(4, t)
+      .bind(5, to_string(JobState::Synthesizing))
+      .bind(6, profile)
+      .bind_blob(7, photo_bytes);
   s.bind(8, time_budget_s < 0 ? -1.0 : time_budget_s).step();
   changed();
   return id;
@@ -155,7 +165,8 @@ std::string JobStore::create_job(const std::string& photo_bytes, const std::stri
 JobRecord JobStore::job(const std::string& id) const {
   std::lock_guard lock(mutex_);
   Statement s(db_,
-              "SELECT id, state, error, terminal, profile, created, updated, choice, universal, cancel_requested, lines_done, lines_total, eta_s, "
+              "SELECT id, state, error, terminal, profile, created, updated, choice, universal, cancel_requested, "
+              "lines_done, lines_total, eta_s, "
               "queued_seq, time_budget_s FROM jobs WHERE id = ?");
   s.bind(1, id);
   if (!s.step()) throw JobNotFound("no job '" + id + "'");
@@ -181,7 +192,8 @@ JobRecord JobStore::job(const std::string& id) const {
   }
   Statement c(db_, "SELECT idx, style, seconds, strokes, lines FROM candidates WHERE job = ? ORDER BY idx");
   c.bind(1, id);
-  while (c.step()) r.candidates.push_back({int(c.integer(0)), c.text(1), c.real(2), int(c.integer(3)), int(c.integer(4)), {}, {}, {}});
+  while (c.step())
+    r.candidates.push_back({int(c.integer(0)), c.text(1), c.real(2), int(c.integer(3)), int(c.integer(4)), {}, {}, {}});
   return r;
 }
 
@@ -223,10 +235,16 @@ void JobStore::set_candidates(const std::string& id, const std::vector<Candidate
     d.bind(1, id).step();
     for (const Candidate& c : candidates) {
       Statement s(db_, "INSERT INTO candidates VALUES(?, ?, ?, ?, ?, ?, ?, ?, ?)");
-      s.bind(1, id).bind(2, int64_t(c.index)).bind(3, c.style).bind(4, c.seconds).bind(5, int64_t(c.strokes)).bind(6, int64_t(c.lines));
+      s.bind(1, id)
+          .bind(2, int64_t(c.index))
+          .bind(3, c.style)
+          .bind(4, c.seconds)
+          .bind(5, int64_t(c.strokes))
+          .bind(6, int64_t(c.lines));
       s.bind_blob(7, c.sketch_png).bind_blob(8, c.preview_png).bind(9, c.gcode).step();
     }
-    Statement u(db_, "UPDATE jobs SET state = 'ready', universal = ?, updated = ? WHERE id = ? AND state = 'synthesizing'");
+    Statement u(db_,
+                "UPDATE jobs SET state = 'ready', universal = ?, updated = ? WHERE id = ? AND state = 'synthesizing'");
     u.bind(1, int64_t(universal)).bind(2, now_s()).bind(3, id).step();
     exec(db_, "COMMIT");
   } catch (...) {
@@ -239,11 +257,13 @@ void JobStore::set_candidates(const std::string& id, const std::vector<Candidate
 std::size_t JobStore::forget_old_photos(double older_than_s) {
   std::lock_guard lock(mutex_);
   const double cut = now_s() - older_than_s;
-  Statement photos(db_, "UPDATE jobs SET photo = x'' WHERE created < ? AND length(photo) > 0 AND state != 'synthesizing'");
+  Statement photos(db_,
+                   "UPDATE jobs SET photo = x'' WHERE created < ? AND length(photo) > 0 AND state != 'synthesizing'");
   photos.bind(1, cut).step();
   const auto forgotten = std::size_t(sqlite3_changes(db_));
   Statement sketches(db_,
-                     "UPDATE candidates SET sketch_png = x'', preview_png = x'' WHERE length(sketch_png) + length(preview_png) > 0 AND job IN "
+                     "UPDATE candidates SET sketch_png = x'', preview_png = x'' WHERE length(sketch_png) + "
+                     "length(preview_png) > 0 AND job IN "
                      "(SELECT id FROM jobs WHERE created < ? AND state IN ('done', 'failed', 'cancelled'))");
   sketches.bind(1, cut).step();
   const auto pictures = std::size_t(sqlite3_changes(db_));
@@ -277,7 +297,8 @@ JobState state_of(sqlite3* db, const std::string& id) {
 void JobStore::choose(const std::string& id, int index) {
   std::lock_guard lock(mutex_);
   const JobState state = state_of(db_, id);
-  if (state != JobState::Ready) throw JobConflict("job is " + to_string(state) + "; a portrait can be chosen only while the job is ready");
+  if (state != JobState::Ready)
+    throw JobConflict("job is " + to_string(state) + "; a portrait can be chosen only while the job is ready");
   Statement c(db_, "SELECT COUNT(*) FROM candidates WHERE job = ? AND idx = ?");
   c.bind(1, id).bind(2, int64_t(index)).step();
   if (c.integer(0) == 0) throw std::invalid_argument("candidate " + std::to_string(index) + " does not exist");
@@ -290,7 +311,9 @@ void JobStore::request_draw(const std::string& id) {
   std::lock_guard lock(mutex_);
   const JobState state = state_of(db_, id);
   if (state != JobState::Ready) {
-    throw JobConflict(state == JobState::Synthesizing ? "the candidates are not ready yet" : "job is already " + to_string(state) + "; it cannot be started again");
+    throw JobConflict(state == JobState::Synthesizing
+                          ? "the candidates are not ready yet"
+                          : "job is already " + to_string(state) + "; it cannot be started again");
   }
   Statement c(db_, "SELECT choice FROM jobs WHERE id = ?");
   c.bind(1, id).step();
@@ -331,7 +354,9 @@ std::optional<Assignment> JobStore::take_next(const std::string& terminal) {
   std::lock_guard lock(mutex_);
   // A job this terminal was drawing when it dropped off: resume it, or settle a cancel asked meanwhile.
   {
-    Statement own(db_, "SELECT id, cancel_requested FROM jobs WHERE state = 'drawing' AND terminal = ? ORDER BY queued_seq LIMIT 1");
+    Statement own(
+        db_,
+        "SELECT id, cancel_requested FROM jobs WHERE state = 'drawing' AND terminal = ? ORDER BY queued_seq LIMIT 1");
     own.bind(1, terminal);
     if (own.step()) {
       const std::string id = own.text(0);
@@ -340,14 +365,17 @@ std::optional<Assignment> JobStore::take_next(const std::string& terminal) {
         s.bind(1, now_s()).bind(2, id).step();
         changed();
       } else {
-        Statement g(db_, "SELECT j.profile, c.gcode, j.lines_done FROM jobs j JOIN candidates c ON c.job = j.id AND c.idx = j.choice WHERE j.id = ?");
+        Statement g(db_,
+                    "SELECT j.profile, c.gcode, j.lines_done FROM jobs j JOIN candidates c ON c.job = j.id AND c.idx = "
+                    "j.choice WHERE j.id = ?");
         g.bind(1, id).step();
         return Assignment{id, g.text(0), g.text(1), g.integer(2), true};
       }
     }
   }
-  Statement q(db_, "SELECT j.id, j.profile, c.gcode FROM jobs j JOIN candidates c ON c.job = j.id AND c.idx = j.choice "
-                   "WHERE j.state = 'queued' ORDER BY j.queued_seq LIMIT 1");
+  Statement q(db_,
+              "SELECT j.id, j.profile, c.gcode FROM jobs j JOIN candidates c ON c.job = j.id AND c.idx = j.choice "
+              "WHERE j.state = 'queued' ORDER BY j.queued_seq LIMIT 1");
   if (!q.step()) return std::nullopt;
   Assignment a{q.text(0), q.text(1), q.text(2), 0, false};
   Statement s(db_, "UPDATE jobs SET state = 'drawing', terminal = ?, lines_done = 0, updated = ? WHERE id = ?");
@@ -362,12 +390,23 @@ bool JobStore::report(const std::string& terminal, const std::string& id, const 
   j.bind(1, id);
   if (!j.step()) throw JobNotFound("no job '" + id + "'");
   if (parse_job_state(j.text(0)) != JobState::Drawing) return true;  // cancelled or finished meanwhile: stop
-  if (j.text(1) != terminal) throw JobConflict("job '" + id + "' is drawn by terminal '" + j.text(1) + "', not '" + terminal + "'");
+  if (j.text(1) != terminal)
+    throw JobConflict("job '" + id + "' is drawn by terminal '" + j.text(1) + "', not '" + terminal + "'");
   const bool cancel = j.integer(2) != 0;
-  if (p.status != JobState::Drawing && !is_final(p.status)) throw std::invalid_argument("status must be drawing, done, failed or cancelled");
+  if (p.status != JobState::Drawing && !is_final(p.status))
+    throw std::invalid_argument("status must be drawing, done, failed or cancelled");
   const int64_t done_lines = std::max(j.integer(3), p.lines_done);  // acknowledged lines never go back
-  Statement s(db_, "UPDATE jobs SET state = ?, lines_done = ?, lines_total = ?, eta_s = ?, error = ?, updated = ? WHERE id = ?");
-  s.bind(1, to_string(p.status)).bind(2, done_lines).bind(3, p.lines_total).bind(4, p.eta_s).bind(5, p.error).bind(6, now_s()).bind(7, id).step();
+  Statement s(
+      db_,
+      "UPDATE jobs SET state = ?, lines_done = ?, lines_total = ?, eta_s = ?, error = ?, updated = ? WHERE id = ?");
+  s.bind(1, to_string(p.status))
+      .bind(2, done_lines)
+      .bind(3, p.lines_total)
+      .bind(4, p.eta_s)
+      .bind(5, p.error)
+      .bind(6, now_s())
+      .bind(7, id)
+      .step();
   changed();
   return cancel;
 }

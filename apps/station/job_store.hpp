@@ -27,7 +27,6 @@ class JobNotFound : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-
 struct Candidate {
   int index = 0;  // 1-based
   std::string style;
@@ -45,7 +44,7 @@ struct JobRecord {
   bool universal = false, cancel_requested = false;
   int64_t lines_done = 0, lines_total = 0;
   double eta_s = 0;
-  int queue_position = 0;  // 1 = next to be drawn; 0 when not queued
+  int queue_position = 0;     // 1 = next to be drawn; 0 when not queued
   double time_budget_s = -1;  // the user's choice in seconds on the arm; 0: full detail; -1: the station's
   std::vector<Candidate> candidates;
 };

@@ -29,8 +29,8 @@ int choice_from_body(const std::string& body, const std::string& form_value) {
 double time_budget_from_field(const std::string& text) {
   const auto refuse = [&] {
     std::ostringstream m;
-    m << "time_budget must be 'full', 0 (full detail) or seconds on the arm from " << kMinTimeBudgetS << " to " << kMaxTimeBudgetS << ", not '"
-      << text.substr(0, 20) << "'";
+    m << "time_budget must be 'full', 0 (full detail) or seconds on the arm from " << kMinTimeBudgetS << " to "
+      << kMaxTimeBudgetS << ", not '" << text.substr(0, 20) << "'";
     return std::invalid_argument(m.str());
   };
   if (text == "full") return 0.0;

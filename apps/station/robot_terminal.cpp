@@ -20,8 +20,10 @@
 namespace aisketch {
 
 void validate_terminal_options(const TerminalOptions& o) {
-  if (!std::regex_match(o.name, std::regex("[A-Za-z0-9_.-]{1,64}"))) throw InputError("--name must be 1-64 letters, digits, '.', '_' or '-', not '" + o.name + "'");
-  if (!std::regex_match(o.server, std::regex("https?://[^/\\s]+/?"))) throw InputError("--server must look like http://HOST:PORT, not '" + o.server + "'");
+  if (!std::regex_match(o.name, std::regex("[A-Za-z0-9_.-]{1,64}")))
+    throw InputError("--name must be 1-64 letters, digits, '.', '_' or '-', not '" + o.name + "'");
+  if (!std::regex_match(o.server, std::regex("https?://[^/\\s]+/?")))
+    throw InputError("--server must look like http://HOST:PORT, not '" + o.server + "'");
   if (o.port.empty()) throw InputError("--port must name a serial device or 'emulator'");
 }
 
@@ -35,8 +37,13 @@ struct RobotTerminal::Impl {
   httplib::Client client;
 
   Impl(TerminalOptions options, std::function<void(const TerminalEvent&)> cb)
-      : o(std::move(options)), on_event(std::move(cb)), profile(load_robot_profile(resolve_robot_profile(o.profile))), client(o.server) {
-    if (profile.gcode.dialect != GcodeDialect::UarmSwiftPro4) throw InputError("the terminal streams firmware 4.x G-code; profile '" + o.profile + "' uses " + gcode_dialect_name(profile.gcode.dialect));
+      : o(std::move(options)),
+        on_event(std::move(cb)),
+        profile(load_robot_profile(resolve_robot_profile(o.profile))),
+        client(o.server) {
+    if (profile.gcode.dialect != GcodeDialect::UarmSwiftPro4)
+      throw InputError("the terminal streams firmware 4.x G-code; profile '" + o.profile + "' uses " +
+                       gcode_dialect_name(profile.gcode.dialect));
     client.set_connection_timeout(3, 0);
     client.set_bearer_token_auth(o.token.c_str());
     client.set_read_timeout(10, 0);
@@ -51,7 +58,8 @@ struct RobotTerminal::Impl {
     }
   }
 
-  void emit(const std::string& job, const std::string& what, const StreamProgress& p = {}, const std::string& message = {}) {
+  void emit(const std::string& job, const std::string& what, const StreamProgress& p = {},
+            const std::string& message = {}) {
     if (on_event) on_event({job, what, p, message});
   }
 
@@ -104,7 +112,8 @@ struct RobotTerminal::Impl {
     return j.value("next_line", std::size_t(0));
   }
 
-  nlohmann::json progress_body(const std::string& job, const StreamProgress& p, JobState status, const std::string& error = {}) {
+  nlohmann::json progress_body(const std::string& job, const StreamProgress& p, JobState status,
+                               const std::string& error = {}) {
     return to_json(ProgressMessage{job, {int64_t(p.lines_done), int64_t(p.lines_total), p.eta_s, status, error}});
   }
 
@@ -114,7 +123,8 @@ struct RobotTerminal::Impl {
     for (int attempt = 0;; ++attempt) {
       const auto [code, body] = post(base() + "/progress", progress_body(job, p, status, error));
       if (code != 0 && code < 500) return true;  // accepted, or refused for good (job cancelled meanwhile)
-      if (attempt == 0) emit(job, "server", p, "server unreachable; will report '" + to_string(status) + "' when it is back");
+      if (attempt == 0)
+        emit(job, "server", p, "server unreachable; will report '" + to_string(status) + "' when it is back");
       if (!nap(1.0, stop)) return false;
     }
   }
@@ -126,7 +136,8 @@ struct RobotTerminal::Impl {
     GcodeProgram program;
     try {
       if (a.profile != profile.name) {
-        throw std::invalid_argument("the job was planned for robot '" + a.profile + "' but this terminal drives '" + profile.name + "'");
+        throw std::invalid_argument("the job was planned for robot '" + a.profile + "' but this terminal drives '" +
+                                    profile.name + "'");
       }
       program = GcodeProgram::parse(a.gcode, profile);
       if (program.lines.empty()) throw std::invalid_argument("the job's G-code has no commands");
@@ -186,7 +197,8 @@ struct RobotTerminal::Impl {
       driver.reset();
       from = std::max(from, r.next_line);
       lift = true;
-      emit(job, "paused", last, "arm link lost (" + r.error + "); reconnecting to resume at line " + std::to_string(from));
+      emit(job, "paused", last,
+           "arm link lost (" + r.error + "); reconnecting to resume at line " + std::to_string(from));
       if (!emulator) std::this_thread::sleep_for(std::chrono::seconds(2));
     }
     if (r.disconnected) driver.reset();
@@ -210,7 +222,8 @@ struct RobotTerminal::Impl {
     if (r.lost_steps())
       emit(job, "lost-steps", last,
            "the arm's encoders put it " + std::to_string(int(std::lround(*r.end_offset_mm))) +
-               " mm from where the drawing ended: it lost steps; lower the speed and acceleration (aisketch calibrate) and power the arm off and on");
+               " mm from where the drawing ended: it lost steps; lower the speed and acceleration (aisketch calibrate) "
+               "and power the arm off and on");
     emit(job, to_string(status), last, error);
     report_final(job, last, status, error, stop);
     return true;
@@ -230,13 +243,18 @@ struct RobotTerminal::Impl {
       const auto [code, body] = post(base(), {{"profile", profile.name}});
       if (code == 200 && body.is_object()) {
         if (body.value("robot", "") != profile.name) {
-          throw InputError("the server plans for '" + body.value("robot", "") + "' but this terminal drives '" + profile.name + "' (--profile)");
+          throw InputError("the server plans for '" + body.value("robot", "") + "' but this terminal drives '" +
+                           profile.name + "' (--profile)");
         }
         emit("", "server", {}, "registered with " + o.server);
         return true;
       }
-      if (code == 401) throw InputError("the server at " + o.server + " refused this terminal's token (pass the station's token file with --token-file)");
-      if (code != 0) throw InputError("the server at " + o.server + " refused to register this terminal: HTTP " + std::to_string(code));
+      if (code == 401)
+        throw InputError("the server at " + o.server +
+                         " refused this terminal's token (pass the station's token file with --token-file)");
+      if (code != 0)
+        throw InputError("the server at " + o.server + " refused to register this terminal: HTTP " +
+                         std::to_string(code));
       if (!told) emit("", "server", {}, "cannot reach " + o.server + "; retrying");
       told = true;
       nap(o.poll_s, stop);
@@ -265,7 +283,10 @@ struct RobotTerminal::Impl {
         continue;
       }
       if (code == 0 && !server_down) emit("", "server", {}, "cannot reach " + o.server + "; retrying");
-      if (code != 0 && code != 204 && !server_down) emit("", "server", {}, "the server refused: HTTP " + std::to_string(code) + " " + (body.is_object() ? body.value("error", "") : ""));
+      if (code != 0 && code != 204 && !server_down)
+        emit("", "server", {},
+             "the server refused: HTTP " + std::to_string(code) + " " +
+                 (body.is_object() ? body.value("error", "") : ""));
       server_down = code != 204;
       nap(o.poll_s, stop);
     }

@@ -17,15 +17,15 @@ namespace aisketch {
 
 struct TerminalOptions {
   std::string server = "http://127.0.0.1:8080";
-  std::string name = "arm-1";      // the identity a returning terminal is known by
-  std::string port = "emulator";   // serial device, or "emulator"
+  std::string name = "arm-1";     // the identity a returning terminal is known by
+  std::string port = "emulator";  // serial device, or "emulator"
   std::string profile = kDefaultRobot;
-  std::string token;               // the station's terminal token, sent as "Authorization: Bearer …"
-  double emulator_speed = 1.0;     // with the emulator: run this many times faster than the arm
+  std::string token;            // the station's terminal token, sent as "Authorization: Bearer …"
+  double emulator_speed = 1.0;  // with the emulator: run this many times faster than the arm
   double poll_s = 1.0;
   double report_period_s = 0.25;
-  int reconnects = 3;              // per job, after the arm's link drops
-  int max_jobs = -1;               // stop after this many jobs (-1: run until stopped)
+  int reconnects = 3;  // per job, after the arm's link drops
+  int max_jobs = -1;   // stop after this many jobs (-1: run until stopped)
   // Where the terminal keeps its job's last acknowledged line (rewritten at every acknowledgement), so
   // that after a crash it resumes exactly where the arm stopped, not where it last told the server.
   std::string state_file;

@@ -60,7 +60,8 @@ std::string read_token(const std::string& path) {
   const auto last = token.find_last_not_of(" \t\r");
   token = first == std::string::npos ? "" : token.substr(first, last - first + 1);
   if (token.size() < kMinTokenChars)
-    throw InputError("the terminal token in '" + path + "' is shorter than " + std::to_string(kMinTokenChars) + " characters");
+    throw InputError("the terminal token in '" + path + "' is shorter than " + std::to_string(kMinTokenChars) +
+                     " characters");
   return token;
 }
 

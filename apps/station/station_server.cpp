@@ -41,7 +41,9 @@ void send_json(httplib::Response& res, int status, const json& body) {
   res.set_content(body.dump(), "application/json");
 }
 
-void send_error(httplib::Response& res, int status, const std::string& message) { send_json(res, status, {{"error", message}}); }
+void send_error(httplib::Response& res, int status, const std::string& message) {
+  send_json(res, status, {{"error", message}});
+}
 
 std::string read_text(const std::filesystem::path& p) {
   std::ifstream in(p, std::ios::binary);
@@ -59,9 +61,10 @@ int candidate_from(const httplib::Request& req) {
 // The page's security headers: scripts and styles only from the station itself (the page has no
 // inline script), no framing, no sniffing of content types, no referrer to other sites.
 void set_security_headers(httplib::Response& res) {
-  res.set_header("Content-Security-Policy",
-                 "default-src 'none'; script-src 'self'; style-src 'self'; img-src 'self' blob: data:; connect-src 'self'; "
-                 "base-uri 'none'; form-action 'self'; frame-ancestors 'none'");
+  res.set_header(
+      "Content-Security-Policy",
+      "default-src 'none'; script-src 'self'; style-src 'self'; img-src 'self' blob: data:; connect-src 'self'; "
+      "base-uri 'none'; form-action 'self'; frame-ancestors 'none'");
   res.set_header("X-Content-Type-Options", "nosniff");
   res.set_header("X-Frame-Options", "DENY");
   res.set_header("Referrer-Policy", "no-referrer");
@@ -148,11 +151,15 @@ struct StationServer::Impl {
   UploadSlots uploads;
   std::mutex sweep_mutex;
   std::condition_variable sweep_cv;
-  std::thread sweeper;  // photo retention
+  std::thread sweeper;                         // photo retention
   socket_t listening_socket = INVALID_SOCKET;  // the last socket httplib made to bind: the one it listens on
 
   explicit Impl(StationOptions options)
-      : o(std::move(options)), lock(o.db), store(o.db), job_rate(o.max_jobs_per_minute), uploads(o.max_concurrent_uploads) {
+      : o(std::move(options)),
+        lock(o.db),
+        store(o.db),
+        job_rate(o.max_jobs_per_minute),
+        uploads(o.max_concurrent_uploads) {
     if (!(o.keep_photos_h > 0)) throw InputError("--keep-photos must be a positive number of hours");
     robot_name = plan_options_from(o.candidates.plan, "station").profile.name;
     const std::filesystem::path web(o.web_dir);
@@ -201,24 +208,35 @@ struct StationServer::Impl {
     json candidates = json::array();
     for (const Candidate& c : r.candidates) {
       const std::string base = "/api/jobs/" + r.id + "/candidates/" + std::to_string(c.index);
-      candidates.push_back({{"index", c.index}, {"style", c.style}, {"seconds", c.seconds}, {"strokes", c.strokes}, {"lines", c.lines},
-                            {"sketch", base + "/sketch.png"}, {"preview", base + "/preview.png"}, {"gcode", base + "/drawing.gcode"}});
+      candidates.push_back({{"index", c.index},
+                            {"style", c.style},
+                            {"seconds", c.seconds},
+                            {"strokes", c.strokes},
+                            {"lines", c.lines},
+                            {"sketch", base + "/sketch.png"},
+                            {"preview", base + "/preview.png"},
+                            {"gcode", base + "/drawing.gcode"}});
     }
-    const double percent = r.state == JobState::Done ? 100.0 : r.lines_total > 0 ? 100.0 * double(r.lines_done) / double(r.lines_total) : 0.0;
-    json j = {{"id", r.id},
-              {"state", to_string(r.state)},
-              {"created", r.created},
-              {"updated", r.updated},
-              {"error", r.error},
-              {"path", r.universal ? "universal" : "face"},
-              {"robot", r.profile},
-              {"choice", r.choice},
-              {"cancel_requested", r.cancel_requested},
-              {"queue_position", r.queue_position},
-              {"progress", {{"lines_done", r.lines_done}, {"lines_total", r.lines_total}, {"percent", percent}, {"eta_s", r.eta_s}}},
-              {"time_budget_s", r.time_budget_s < 0 ? o.candidates.plan.time_budget_s : r.time_budget_s},
-              {"candidates", candidates}};
-    if (!r.terminal.empty()) j["terminal"] = {{"name", r.terminal}, {"online", store.terminal_online(r.terminal, o.terminal_timeout_s)}};
+    const double percent = r.state == JobState::Done ? 100.0
+                           : r.lines_total > 0       ? 100.0 * double(r.lines_done) / double(r.lines_total)
+                                                     : 0.0;
+    json j = {
+        {"id", r.id},
+        {"state", to_string(r.state)},
+        {"created", r.created},
+        {"updated", r.updated},
+        {"error", r.error},
+        {"path", r.universal ? "universal" : "face"},
+        {"robot", r.profile},
+        {"choice", r.choice},
+        {"cancel_requested", r.cancel_requested},
+        {"queue_position", r.queue_position},
+        {"progress",
+         {{"lines_done", r.lines_done}, {"lines_total", r.lines_total}, {"percent", percent}, {"eta_s", r.eta_s}}},
+        {"time_budget_s", r.time_budget_s < 0 ? o.candidates.plan.time_budget_s : r.time_budget_s},
+        {"candidates", candidates}};
+    if (!r.terminal.empty())
+      j["terminal"] = {{"name", r.terminal}, {"online", store.terminal_online(r.terminal, o.terminal_timeout_s)}};
     return j;
   }
 
@@ -241,18 +259,23 @@ struct StationServer::Impl {
   void create_job(const httplib::Request& req, httplib::Response& res) {
     if (!uploads.try_take()) {
       res.set_header("Retry-After", "5");
-      return send_error(res, 429, "the station is checking " + std::to_string(o.max_concurrent_uploads) + " photos already; try again in a few seconds");
+      return send_error(res, 429,
+                        "the station is checking " + std::to_string(o.max_concurrent_uploads) +
+                            " photos already; try again in a few seconds");
     }
     struct Slot {
       UploadSlots& s;
       ~Slot() { s.give_back(); }
     } slot{uploads};
-    if (!req.is_multipart_form_data() || !req.has_file("photo")) return send_error(res, 400, "upload the photo as multipart/form-data field 'photo'");
+    if (!req.is_multipart_form_data() || !req.has_file("photo"))
+      return send_error(res, 400, "upload the photo as multipart/form-data field 'photo'");
     const std::string& bytes = req.get_file_value("photo").content;  // the client's file name is not used
-    if (bytes.size() > o.max_upload_bytes) return send_error(res, 413, "the photo is over " + std::to_string(o.max_upload_bytes >> 20) + " MB");
+    if (bytes.size() > o.max_upload_bytes)
+      return send_error(res, 413, "the photo is over " + std::to_string(o.max_upload_bytes >> 20) + " MB");
     if (bytes.empty()) return send_error(res, 400, "the photo is empty");
     // The user's drawing time (a refusal is std::invalid_argument: 400); without one, the station's.
-    const double time_budget_s = req.has_file("time_budget") ? time_budget_from_field(req.get_file_value("time_budget").content) : -1.0;
+    const double time_budget_s =
+        req.has_file("time_budget") ? time_budget_from_field(req.get_file_value("time_budget").content) : -1.0;
     try {
       sniff_image_header(bytes);
     } catch (const InputError& e) {
@@ -335,20 +358,27 @@ struct StationServer::Impl {
       }
       if (req.method == "POST" && req.path == "/api/jobs" && !job_rate.admit(req.remote_addr)) {
         res.set_header("Retry-After", "60");
-        send_error(res, 429, "more than " + std::to_string(o.max_jobs_per_minute) + " photos a minute from this address; wait a minute");
+        send_error(
+            res, 429,
+            "more than " + std::to_string(o.max_jobs_per_minute) + " photos a minute from this address; wait a minute");
         return httplib::Server::HandlerResponse::Handled;
       }
       return httplib::Server::HandlerResponse::Unhandled;
     });
     http.set_payload_max_length(o.max_upload_bytes + (1u << 20));
-    http.set_error_handler(httplib::Server::HandlerWithResponse([this](const httplib::Request&, httplib::Response& res) {
-      if (!res.body.empty()) return httplib::Server::HandlerResponse::Unhandled;
-      if (res.status == 413) send_error(res, 413, "the upload is over " + std::to_string(o.max_upload_bytes >> 20) + " MB");
-      else if (res.status == 404) send_error(res, 404, "no such page or API endpoint");
-      else if (res.status == 400) send_error(res, 400, "malformed request (a POST needs a body, or Content-Length: 0)");
-      else send_error(res, res.status, "request refused (HTTP " + std::to_string(res.status) + ")");
-      return httplib::Server::HandlerResponse::Handled;
-    }));
+    http.set_error_handler(
+        httplib::Server::HandlerWithResponse([this](const httplib::Request&, httplib::Response& res) {
+          if (!res.body.empty()) return httplib::Server::HandlerResponse::Unhandled;
+          if (res.status == 413)
+            send_error(res, 413, "the upload is over " + std::to_string(o.max_upload_bytes >> 20) + " MB");
+          else if (res.status == 404)
+            send_error(res, 404, "no such page or API endpoint");
+          else if (res.status == 400)
+            send_error(res, 400, "malformed request (a POST needs a body, or Content-Length: 0)");
+          else
+            send_error(res, res.status, "request refused (HTTP " + std::to_string(res.status) + ")");
+          return httplib::Server::HandlerResponse::Handled;
+        }));
     http.set_exception_handler([](const httplib::Request&, httplib::Response& res, std::exception_ptr ep) {
       std::string what = "internal error";
       try {
@@ -360,80 +390,109 @@ struct StationServer::Impl {
       send_error(res, 500, what);
     });
 
-    http.Get("/", [this](const httplib::Request&, httplib::Response& res) { res.set_content(index_html, "text/html; charset=utf-8"); });
-    http.Get("/app.js", [this](const httplib::Request&, httplib::Response& res) { res.set_content(app_js, "text/javascript; charset=utf-8"); });
-    http.Get("/style.css", [this](const httplib::Request&, httplib::Response& res) { res.set_content(style_css, "text/css; charset=utf-8"); });
+    http.Get("/", [this](const httplib::Request&, httplib::Response& res) {
+      res.set_content(index_html, "text/html; charset=utf-8");
+    });
+    http.Get("/app.js", [this](const httplib::Request&, httplib::Response& res) {
+      res.set_content(app_js, "text/javascript; charset=utf-8");
+    });
+    http.Get("/style.css", [this](const httplib::Request&, httplib::Response& res) {
+      res.set_content(style_css, "text/css; charset=utf-8");
+    });
     http.Get("/api/health", [this](const httplib::Request&, httplib::Response& res) {
-      send_json(res, 200, {{"ok", true}, {"robot", robot_name}, {"queued", store.jobs_in_state(JobState::Queued).size()}, {"keep_photos_h", o.keep_photos_h},
-                          {"time_budget_s", o.candidates.plan.time_budget_s}, {"time_budget_choices", o.time_budget_choices}});
+      send_json(res, 200,
+                {{"ok", true},
+                 {"robot", robot_name},
+                 {"queued", store.jobs_in_state(JobState::Queued).size()},
+                 {"keep_photos_h", o.keep_photos_h},
+                 {"time_budget_s", o.candidates.plan.time_budget_s},
+                 {"time_budget_choices", o.time_budget_choices}});
     });
 
-    http.Post("/api/jobs", [this](const httplib::Request& req, httplib::Response& res) { guarded(res, [&] { create_job(req, res); }); });
+    http.Post("/api/jobs", [this](const httplib::Request& req, httplib::Response& res) {
+      guarded(res, [&] { create_job(req, res); });
+    });
     http.Get(std::string("/api/jobs/") + kJobId, [this](const httplib::Request& req, httplib::Response& res) {
       guarded(res, [&] { send_json(res, 200, job_json(store.job(req.matches[1]))); });
     });
-    http.Get(std::string("/api/jobs/") + kJobId + "/candidates/([0-9]{1,3})/(sketch|preview)\\.png", [this](const httplib::Request& req, httplib::Response& res) {
-      guarded(res, [&] {
-        const std::string png = store.candidate_file(req.matches[1], std::stoi(req.matches[2]), req.matches[3]);
-        if (png.empty()) return send_error(res, 410, "deleted: the station keeps photos and sketches for " + std::to_string(o.keep_photos_h) + " h");
-        res.set_content(png, "image/png");
-        res.set_header("Cache-Control", "private, max-age=3600");
-      });
-    });
-    http.Get(std::string("/api/jobs/") + kJobId + "/candidates/([0-9]{1,3})/drawing\\.gcode", [this](const httplib::Request& req, httplib::Response& res) {
-      guarded(res, [&] {
-        res.set_content(store.candidate_file(req.matches[1], std::stoi(req.matches[2]), "gcode"), "text/plain; charset=utf-8");
-        res.set_header("Content-Disposition", "attachment; filename=drawing.gcode");
-      });
-    });
-    http.Post(std::string("/api/jobs/") + kJobId + "/choice", [this](const httplib::Request& req, httplib::Response& res) {
-      guarded(res, [&] {
-        const std::string id = req.matches[1];
-        store.job(id);
-        store.choose(id, candidate_from(req));
-        send_json(res, 200, job_json(store.job(id)));
-      });
-    });
-    http.Post(std::string("/api/jobs/") + kJobId + "/draw", [this](const httplib::Request& req, httplib::Response& res) {
-      guarded(res, [&] {
-        store.request_draw(req.matches[1]);
-        send_json(res, 202, job_json(store.job(req.matches[1])));
-      });
-    });
-    http.Post(std::string("/api/jobs/") + kJobId + "/cancel", [this](const httplib::Request& req, httplib::Response& res) {
-      guarded(res, [&] {
-        store.cancel(req.matches[1]);
-        send_json(res, 200, job_json(store.job(req.matches[1])));
-      });
-    });
-    http.Get(std::string("/api/jobs/") + kJobId + "/events", [this](const httplib::Request& req, httplib::Response& res) { guarded(res, [&] { events(req, res); }); });
+    http.Get(std::string("/api/jobs/") + kJobId + "/candidates/([0-9]{1,3})/(sketch|preview)\\.png",
+             [this](const httplib::Request& req, httplib::Response& res) {
+               guarded(res, [&] {
+                 const std::string png =
+                     store.candidate_file(req.matches[1], std::stoi(req.matches[2]), req.matches[3]);
+                 if (png.empty())
+                   return send_error(
+                       res, 410,
+                       "deleted: the station keeps photos and sketches for " + std::to_string(o.keep_photos_h) + " h");
+                 res.set_content(png, "image/png");
+                 res.set_header("Cache-Control", "private, max-age=3600");
+               });
+             });
+    http.Get(std::string("/api/jobs/") + kJobId + "/candidates/([0-9]{1,3})/drawing\\.gcode",
+             [this](const httplib::Request& req, httplib::Response& res) {
+               guarded(res, [&] {
+                 res.set_content(store.candidate_file(req.matches[1], std::stoi(req.matches[2]), "gcode"),
+                                 "text/plain; charset=utf-8");
+                 res.set_header("Content-Disposition", "attachment; filename=drawing.gcode");
+               });
+             });
+    http.Post(std::string("/api/jobs/") + kJobId + "/choice",
+              [this](const httplib::Request& req, httplib::Response& res) {
+                guarded(res, [&] {
+                  const std::string id = req.matches[1];
+                  store.job(id);
+                  store.choose(id, candidate_from(req));
+                  send_json(res, 200, job_json(store.job(id)));
+                });
+              });
+    http.Post(std::string("/api/jobs/") + kJobId + "/draw",
+              [this](const httplib::Request& req, httplib::Response& res) {
+                guarded(res, [&] {
+                  store.request_draw(req.matches[1]);
+                  send_json(res, 202, job_json(store.job(req.matches[1])));
+                });
+              });
+    http.Post(std::string("/api/jobs/") + kJobId + "/cancel",
+              [this](const httplib::Request& req, httplib::Response& res) {
+                guarded(res, [&] {
+                  store.cancel(req.matches[1]);
+                  send_json(res, 200, job_json(store.job(req.matches[1])));
+                });
+              });
+    http.Get(std::string("/api/jobs/") + kJobId + "/events",
+             [this](const httplib::Request& req, httplib::Response& res) { guarded(res, [&] { events(req, res); }); });
 
     http.Post(std::string("/api/terminals/") + kTerminal, [this](const httplib::Request& req, httplib::Response& res) {
       guarded(res, [&] {
         store.touch_terminal(req.matches[1]);
-        send_json(res, 200, {{"name", req.matches[1]}, {"robot", robot_name}, {"queued", store.jobs_in_state(JobState::Queued).size()}});
+        send_json(res, 200,
+                  {{"name", req.matches[1]},
+                   {"robot", robot_name},
+                   {"queued", store.jobs_in_state(JobState::Queued).size()}});
       });
     });
-    http.Post(std::string("/api/terminals/") + kTerminal + "/next", [this](const httplib::Request& req, httplib::Response& res) {
-      guarded(res, [&] {
-        const std::string name = req.matches[1];
-        store.touch_terminal(name);
-        const auto a = store.take_next(name);
-        if (!a) {
-          res.status = 204;
-          return;
-        }
-        send_json(res, 200, to_json(*a));
-      });
-    });
-    http.Post(std::string("/api/terminals/") + kTerminal + "/progress", [this](const httplib::Request& req, httplib::Response& res) {
-      guarded(res, [&] {
-        const std::string name = req.matches[1];
-        store.touch_terminal(name);
-        const auto [job, p] = progress_from_body(req.body);
-        send_json(res, 200, {{"cancel", store.report(name, job, p)}});
-      });
-    });
+    http.Post(std::string("/api/terminals/") + kTerminal + "/next",
+              [this](const httplib::Request& req, httplib::Response& res) {
+                guarded(res, [&] {
+                  const std::string name = req.matches[1];
+                  store.touch_terminal(name);
+                  const auto a = store.take_next(name);
+                  if (!a) {
+                    res.status = 204;
+                    return;
+                  }
+                  send_json(res, 200, to_json(*a));
+                });
+              });
+    http.Post(std::string("/api/terminals/") + kTerminal + "/progress",
+              [this](const httplib::Request& req, httplib::Response& res) {
+                guarded(res, [&] {
+                  const std::string name = req.matches[1];
+                  store.touch_terminal(name);
+                  const auto [job, p] = progress_from_body(req.body);
+                  send_json(res, 200, {{"cancel", store.report(name, job, p)}});
+                });
+              });
   }
 };
 
@@ -448,12 +507,14 @@ int StationServer::bind() {
     if (port <= 0) throw InputError("cannot listen on " + o.host);
     o.port = port;
   } else if (!impl_->http.bind_to_port(o.host, o.port)) {
-    throw InputError("cannot listen on " + o.host + ":" + std::to_string(o.port) + " (in use, or not an address of this machine)");
+    throw InputError("cannot listen on " + o.host + ":" + std::to_string(o.port) +
+                     " (in use, or not an address of this machine)");
   }
   // cpp-httplib 0.11 listens with a backlog of 5: twenty phones uploading at once overflow it while
   // the accepting thread waits for a core, and the kernel drops their connections. Listening again
   // on the bound socket sets the kernel's full backlog.
-  if (::listen(impl_->listening_socket, kListenBacklog) != 0) throw InputError("cannot listen on " + o.host + ":" + std::to_string(o.port));
+  if (::listen(impl_->listening_socket, kListenBacklog) != 0)
+    throw InputError("cannot listen on " + o.host + ":" + std::to_string(o.port));
   return o.port;
 }
 

@@ -29,10 +29,10 @@ struct StationOptions {
   // "Authorization: Bearer TOKEN" (401 otherwise); an empty token refuses every terminal.
   std::string terminal_token;
   std::vector<double> time_budget_choices = {45, 60, 90};  // the page's drawing-time choices (s), besides full detail
-  double keep_photos_h = 24.0;       // photos, and ended jobs' sketches, are deleted after this
-  int max_concurrent_uploads = 4;    // photos being checked at once; more get 429
-  int max_jobs_per_minute = 10;      // new jobs per client address per minute; more get 429
-  int request_timeout_s = 10;        // socket read and write timeouts: a slow client cannot hold a thread
+  double keep_photos_h = 24.0;                             // photos, and ended jobs' sketches, are deleted after this
+  int max_concurrent_uploads = 4;                          // photos being checked at once; more get 429
+  int max_jobs_per_minute = 10;                            // new jobs per client address per minute; more get 429
+  int request_timeout_s = 10;  // socket read and write timeouts: a slow client cannot hold a thread
 };
 
 class StationServer {

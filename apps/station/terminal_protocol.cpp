@@ -11,7 +11,8 @@ namespace {
 // The field `key` of an object body, of the JSON type `check` accepts; `fallback` when absent (null:
 // required).
 template <class T, class Check>
-T field(const nlohmann::json& body, const char* key, Check check, const char* type, const nlohmann::json& fallback = nullptr) {
+T field(const nlohmann::json& body, const char* key, Check check, const char* type,
+        const nlohmann::json& fallback = nullptr) {
   if (!body.contains(key)) {
     if (fallback.is_null()) throw std::invalid_argument(std::string("the field '") + key + "' is missing");
     return fallback.get<T>();
@@ -29,7 +30,8 @@ const auto is_bool = [](const nlohmann::json& v) { return v.is_boolean(); };
 }  // namespace
 
 nlohmann::json to_json(const Assignment& a) {
-  return {{"job", a.job}, {"profile", a.profile}, {"gcode", a.gcode}, {"from_line", a.from_line}, {"resumed", a.resumed}};
+  return {
+      {"job", a.job}, {"profile", a.profile}, {"gcode", a.gcode}, {"from_line", a.from_line}, {"resumed", a.resumed}};
 }
 
 Assignment assignment_from_json(const nlohmann::json& body) {
@@ -46,11 +48,13 @@ Assignment assignment_from_json(const nlohmann::json& body) {
 
 nlohmann::json to_json(const ProgressMessage& m) {
   const ProgressReport& p = m.report;
-  return {{"job", m.job}, {"lines_done", p.lines_done}, {"lines_total", p.lines_total}, {"eta_s", p.eta_s}, {"status", to_string(p.status)}, {"error", p.error}};
+  return {{"job", m.job},     {"lines_done", p.lines_done},    {"lines_total", p.lines_total},
+          {"eta_s", p.eta_s}, {"status", to_string(p.status)}, {"error", p.error}};
 }
 
 ProgressMessage progress_from_json(const nlohmann::json& body) {
-  if (!body.is_object() || !body.contains("job") || !body["job"].is_string()) throw std::invalid_argument("send {\"job\": ID, \"lines_done\": N, ...}");
+  if (!body.is_object() || !body.contains("job") || !body["job"].is_string())
+    throw std::invalid_argument("send {\"job\": ID, \"lines_done\": N, ...}");
   ProgressMessage m;
   m.job = body["job"].get<std::string>();
   ProgressReport& p = m.report;

@@ -29,7 +29,8 @@ std::string DriverLink::command(const std::string& body, double timeout_s) {
     if (line && line->rfind(tag, 0) == 0) {
       const std::string rest = line->substr(tag.size());
       if (rest.rfind(firmware::kOk, 0) != 0)
-        throw std::runtime_error("the arm refused '" + body + "': " + rest + " (" + firmware::meaning(rest.substr(0, 3)) + ")");
+        throw std::runtime_error("the arm refused '" + body + "': " + rest + " (" +
+                                 firmware::meaning(rest.substr(0, 3)) + ")");
       return rest;
     }
   }

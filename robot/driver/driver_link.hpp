@@ -14,7 +14,8 @@
 namespace aisketch {
 
 struct DriverLink {
-  DriverLink(const std::string& device, const RobotProfile& p, DriverOptions o) : port(device), profile(p), options(std::move(o)) {}
+  DriverLink(const std::string& device, const RobotProfile& p, DriverOptions o)
+      : port(device), profile(p), options(std::move(o)) {}
 
   SerialPort port;
   RobotProfile profile;

@@ -77,8 +77,10 @@ std::optional<std::string> SerialPort::read_line(double timeout_s) {
     }
     char chunk[512];
     const ssize_t n = ::read(fd_, chunk, sizeof(chunk));
-    if (n > 0) buffer_.append(chunk, std::size_t(n));
-    else if (n == 0 || (errno != EAGAIN && errno != EINTR)) throw PortClosed("the serial port '" + device_ + "' was disconnected");
+    if (n > 0)
+      buffer_.append(chunk, std::size_t(n));
+    else if (n == 0 || (errno != EAGAIN && errno != EINTR))
+      throw PortClosed("the serial port '" + device_ + "' was disconnected");
   }
 }
 

@@ -37,7 +37,9 @@ StreamSession::StreamSession(DriverLink& link, const GcodeProgram& program, std:
   for (std::size_t i = 0; i < n_; ++i) index_of_[program.ids[i]] = i;
 }
 
-double StreamSession::board_time() const { return std::chrono::duration<double>(Clock::now() - t0_).count() / opt_.time_scale; }
+double StreamSession::board_time() const {
+  return std::chrono::duration<double>(Clock::now() - t0_).count() / opt_.time_scale;
+}
 
 void StreamSession::predict(std::size_t k, double now_s) {
   const bool first = k == chain_base_;
@@ -56,15 +58,19 @@ std::size_t StreamSession::first_unacked() const {
   return i;
 }
 
-bool StreamSession::in_flight() const { return std::any_of(sent_.begin(), sent_.end(), [](bool b) { return b; }); }
+bool StreamSession::in_flight() const {
+  return std::any_of(sent_.begin(), sent_.end(), [](bool b) { return b; });
+}
 
 void StreamSession::report(bool force) {
   if (!progress_) return;
   StreamProgress p;
   p.lines_total = n_;
   for (std::size_t i = 0; i < n_; ++i) {
-    if (i < from_ || acked_[i] || (sent_[i] && ran(i))) ++p.lines_done;
-    else p.eta_s += program_.seconds[i];
+    if (i < from_ || acked_[i] || (sent_[i] && ran(i)))
+      ++p.lines_done;
+    else
+      p.eta_s += program_.seconds[i];
   }
   if (!force && p.lines_done == last_done_reported_) return;
   last_done_reported_ = p.lines_done;
@@ -160,8 +166,9 @@ bool StreamSession::resend_from_refused_line() {
   // The arm is idle and every answer is in: resend from the refused line, unless a later one ran.
   for (std::size_t j = rewind_ + 1; j < n_; ++j) {
     if (acked_[j]) {
-      result_.error = "line " + std::to_string(program_.ids[rewind_]) + " was refused and line " + std::to_string(program_.ids[j]) +
-                      " after it had already run; the drawing has a gap at line " + std::to_string(program_.ids[rewind_]);
+      result_.error = "line " + std::to_string(program_.ids[rewind_]) + " was refused and line " +
+                      std::to_string(program_.ids[j]) + " after it had already run; the drawing has a gap at line " +
+                      std::to_string(program_.ids[rewind_]);
       result_.next_line = rewind_;
       return false;
     }
@@ -192,10 +199,12 @@ bool StreamSession::silent_too_long() {
   const double due = (done_at_[std::min(last_sent, n_ - 1)] + margin_s_) * opt_.time_scale;
   const double quiet = std::chrono::duration<double>(Clock::now() - last_heard_).count();
   const double since_start = std::chrono::duration<double>(Clock::now() - t0_).count();
-  if (!(in_flight() && !paused_ && quiet > opt_.reply_timeout_s && since_start > due + opt_.reply_timeout_s)) return false;
+  if (!(in_flight() && !paused_ && quiet > opt_.reply_timeout_s && since_start > due + opt_.reply_timeout_s))
+    return false;
   std::size_t waiting_for = 0;
   while (waiting_for < n_ && !sent_[waiting_for]) ++waiting_for;
-  result_.error = "no reply from the arm for " + std::to_string(int(opt_.reply_timeout_s)) + " s past the drawing's predicted end (waiting for line " +
+  result_.error = "no reply from the arm for " + std::to_string(int(opt_.reply_timeout_s)) +
+                  " s past the drawing's predicted end (waiting for line " +
                   std::to_string(program_.ids[std::min(waiting_for, n_ - 1)]) + ")";
   result_.next_line = first_unacked();
   return true;
@@ -218,8 +227,8 @@ bool StreamSession::take_reply(const std::string& text) {
   if (firmware::worth_resending(code)) {
     if (++resends_[i] > opt_.max_resends) {
       result_.refusal = code;
-      result_.error = "line " + std::to_string(program_.ids[i]) + " ('" + program_.lines[i] + "'): " + code + " " + firmware::meaning(code) + ", " +
-                      std::to_string(resends_[i]) + " times";
+      result_.error = "line " + std::to_string(program_.ids[i]) + " ('" + program_.lines[i] + "'): " + code + " " +
+                      firmware::meaning(code) + ", " + std::to_string(resends_[i]) + " times";
       result_.next_line = first_unacked();
       return false;
     }
@@ -227,7 +236,8 @@ bool StreamSession::take_reply(const std::string& text) {
     return true;
   }
   result_.refusal = code;
-  result_.error = "line " + std::to_string(program_.ids[i]) + " ('" + program_.lines[i] + "'): " + code + " " + firmware::meaning(code) + "; stopped";
+  result_.error = "line " + std::to_string(program_.ids[i]) + " ('" + program_.lines[i] + "'): " + code + " " +
+                  firmware::meaning(code) + "; stopped";
   result_.next_line = std::min(first_unacked(), i);
   return false;
 }
@@ -255,7 +265,8 @@ StreamResult StreamSession::run(bool lift_first) {
       double wait_s = 0.01;
       std::size_t oldest = next_;
       for (std::size_t k = next_; k-- > from_ && sent_[k] && !taken(k);) oldest = k;
-      if (oldest < next_) wait_s = std::clamp((taken_at_[oldest] + margin_s_ - board_time()) * opt_.time_scale, 0.001, 0.01);
+      if (oldest < next_)
+        wait_s = std::clamp((taken_at_[oldest] + margin_s_ - board_time()) * opt_.time_scale, 0.001, 0.01);
       const auto line = link_.read_line(wait_s);
       if (!line) {
         if (silent_too_long()) return result_;
@@ -274,7 +285,8 @@ StreamResult StreamSession::run(bool lift_first) {
     std::size_t k = first_unacked();
     while (k < next_ && k < n_ && sent_[k] && ran(k)) ++k;
     result_.next_line = k;
-    result_.error = std::string(e.what()) + " after line " + (k > 0 ? std::to_string(program_.ids[k - 1]) : std::string("(none)")) + " (predicted)";
+    result_.error = std::string(e.what()) + " after line " +
+                    (k > 0 ? std::to_string(program_.ids[k - 1]) : std::string("(none)")) + " (predicted)";
   }
   return result_;
 }

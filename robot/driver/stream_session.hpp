@@ -34,16 +34,16 @@ class StreamSession {
   bool taken(std::size_t i) const;  // the board has it out of its buffer (acknowledged, or by the model)
   bool ran(std::size_t i) const;    // its motion has run (acknowledged, or by the model)
   std::size_t first_unacked() const;
-  bool in_flight() const;           // a line sent whose reply has not come
+  bool in_flight() const;  // a line sent whose reply has not come
   void report(bool force);
 
   void drain_stale_replies();
-  void check_where_the_arm_stands(); // P2220 (the encoders) against the last target: result_.end_offset_mm
-  void resume_over_last_line();     // lift where the arm stands, move over the last line run and down
+  void check_where_the_arm_stands();  // P2220 (the encoders) against the last target: result_.end_offset_mm
+  void resume_over_last_line();       // lift where the arm stands, move over the last line run and down
   StreamResult abort_and_home();
   bool resend_from_refused_line();  // false (and result_ filled) when a later line already ran
   void send_what_fits();
-  bool silent_too_long();           // true (and result_ filled) past the predicted end plus the timeout
+  bool silent_too_long();                    // true (and result_ filled) past the predicted end plus the timeout
   bool take_reply(const std::string& line);  // false when the reply stops the stream (result_ filled)
   std::string xyz(const Vec3& p) const;
 
@@ -59,7 +59,7 @@ class StreamSession {
   std::map<int, std::size_t> index_of_;
   std::vector<double> taken_at_, done_at_;
   Clock::time_point t0_, last_heard_;
-  std::size_t chain_base_;               // the first line of the current chain
+  std::size_t chain_base_;  // the first line of the current chain
   const double margin_s_, stretch_;
   bool paused_ = false;
   std::size_t last_done_reported_;

@@ -41,8 +41,9 @@ void UarmDriver::wait_ready() {
       }
     }
   }
-  throw std::runtime_error("no ready line ('" + impl_->options.ready_prefix + "') from the arm on " + impl_->port.device() + " within " +
-                           std::to_string(int(impl_->options.ready_timeout_s)) + " s");
+  throw std::runtime_error("no ready line ('" + impl_->options.ready_prefix + "') from the arm on " +
+                           impl_->port.device() + " within " + std::to_string(int(impl_->options.ready_timeout_s)) +
+                           " s");
 }
 
 StreamResult UarmDriver::stream(const GcodeProgram& program, std::size_t from, bool lift_first, StreamControl* control,

@@ -24,21 +24,21 @@
 namespace aisketch {
 
 struct DriverOptions {
-  int window = 16;                // lines sent and not yet taken by the board, at most (its queue holds 20)
-  int rx_bytes = 112;             // bytes sent and not yet taken by the board, at most (its buffer holds 128)
-  double pace_slack = 0.01;       // the board is assumed this much slower than the model (relative)
+  int window = 16;           // lines sent and not yet taken by the board, at most (its queue holds 20)
+  int rx_bytes = 112;        // bytes sent and not yet taken by the board, at most (its buffer holds 128)
+  double pace_slack = 0.01;  // the board is assumed this much slower than the model (relative)
   // and this much later (seconds), so the prediction errs on the safe side. Small, since it holds back
   // the next line: 50 ms starved the look-ahead of drawings of one-block G0 lines (8 % slower on the
   // emulator, against 1.5 % at 20 ms), with no byte lost at either.
   double pace_margin_s = 0.02;
-  double time_scale = 1.0;        // the arm's time per model second (0.01 for an emulator at 100×)
+  double time_scale = 1.0;  // the arm's time per model second (0.01 for an emulator at 100×)
   double ready_timeout_s = 10.0;
   // With no ready line by then, a position query (P2220) is tried each second: a board this open did
   // not reset (DTR stayed up since the last close) prints none. After the boot's beep (about 1 s).
   double ready_probe_after_s = 4.0;
   double reply_timeout_s = 30.0;  // silence with lines in flight longer than this stops the stream
   double busy_backoff_s = 0.05;
-  int max_resends = 3;            // per line, after E20/E21 (garbled on the wire) or E23
+  int max_resends = 3;  // per line, after E20/E21 (garbled on the wire) or E23
   std::string ready_prefix = firmware::kStartupEvent;
 };
 

@@ -28,9 +28,12 @@ class Sampler {
     if (!out_.samples.empty()) {
       const TrajectorySample& a = out_.samples.back();
       const double dz = cell_.height_above_paper(s.tool_mm) - cell_.height_above_paper(a.tool_mm);
-      if (a.pen_down && s.pen_down) s.phase = MotionPhase::Draw;
-      else if ((s.tool_mm.head<2>() - a.tool_mm.head<2>()).norm() < std::abs(dz)) s.phase = dz > 0 ? MotionPhase::Lift : MotionPhase::Drop;
-      else s.phase = MotionPhase::Travel;
+      if (a.pen_down && s.pen_down)
+        s.phase = MotionPhase::Draw;
+      else if ((s.tool_mm.head<2>() - a.tool_mm.head<2>()).norm() < std::abs(dz))
+        s.phase = dz > 0 ? MotionPhase::Lift : MotionPhase::Drop;
+      else
+        s.phase = MotionPhase::Travel;
     }
     out_.samples.push_back(s);
   }
@@ -50,7 +53,8 @@ std::array<double, 3> steps_between(const RunBlock& b, double f) {
 
 }  // namespace
 
-Trajectory sample_arm_motion(const FirmwareEstimate& est, const RobotProfile& profile, const FirmwareModel& model, double period_s) {
+Trajectory sample_arm_motion(const FirmwareEstimate& est, const RobotProfile& profile, const FirmwareModel& model,
+                             double period_s) {
   if (!(period_s > 0)) throw std::invalid_argument("arm motion: the sample period must be positive");
   Sampler sampler(profile, model);
   const auto& blocks = est.blocks_run;

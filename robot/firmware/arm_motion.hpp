@@ -28,6 +28,7 @@ constexpr double kArmPenDownMm = 0.1;
 ArmMotion arm_motion(const std::string& gcode, const RobotProfile& profile, double period_s = 0.02);
 
 // The sampling alone, for an estimate run with record_blocks (model: the one it ran with).
-Trajectory sample_arm_motion(const FirmwareEstimate& estimate, const RobotProfile& profile, const FirmwareModel& model, double period_s = 0.02);
+Trajectory sample_arm_motion(const FirmwareEstimate& estimate, const RobotProfile& profile, const FirmwareModel& model,
+                             double period_s = 0.02);
 
 }  // namespace aisketch

@@ -6,12 +6,12 @@
 
 namespace aisketch::firmware {
 
-constexpr double kStepsPerDeg = 80.0;           // steps of each joint's motor per degree
-constexpr double kDegPerUnit = 80.0;            // one Grbl unit of a joint axis
+constexpr double kStepsPerDeg = 80.0;                         // steps of each joint's motor per degree
+constexpr double kDegPerUnit = 80.0;                          // one Grbl unit of a joint axis
 constexpr double kStepsPerUnit = kStepsPerDeg * kDegPerUnit;  // $100–$102
-constexpr double kMaxFeed = 100.0;              // units/min: F is capped here (G0 and G1)
-constexpr double kJunctionDeviation = 0.01;     // units, $11 on a fresh board
-constexpr double kG1BaseAccelCap = 1.3;         // units/s²: a G1's base joint accelerates at most this
+constexpr double kMaxFeed = 100.0;                            // units/min: F is capped here (G0 and G1)
+constexpr double kJunctionDeviation = 0.01;                   // units, $11 on a fresh board
+constexpr double kG1BaseAccelCap = 1.3;                       // units/s²: a G1's base joint accelerates at most this
 
 // A G1's acceleration at feed F (units/min, already capped at kMaxFeed): every joint's, in units/s²,
 // the base's at most kG1BaseAccelCap.

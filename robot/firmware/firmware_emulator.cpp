@@ -27,7 +27,9 @@ using Clock = std::chrono::steady_clock;
 
 namespace {
 
-Clock::duration seconds(double s) { return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s)); }
+Clock::duration seconds(double s) {
+  return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s));
+}
 
 // "#12 G1 X…" → 12; -1 without a number.
 int line_id(const std::string& line) {
@@ -53,15 +55,15 @@ struct FirmwareEmulator::Impl {
   // The board.
   std::optional<FirmwareInterpreter> interpreter;
   std::optional<GrblPlanner> planner;
-  std::string rx;          // the serial receive buffer
-  std::string line_buffer; // protocol.c's line being read
+  std::string rx;                 // the serial receive buffer
+  std::string line_buffer;        // protocol.c's line being read
   std::deque<std::string> queue;  // commands waiting for the main loop
-  struct Record {           // a command the main loop took, in order, until its motion has run
+  struct Record {                 // a command the main loop took, in order, until its motion has run
     int id = -1;
     bool motion = false;
     Vec3 from{0, 0, 0}, to{0, 0, 0};
-    int outstanding = 0;    // its blocks not yet run
-    bool planned = false;   // every piece handed to the planner
+    int outstanding = 0;   // its blocks not yet run
+    bool planned = false;  // every piece handed to the planner
   };
   std::deque<Record> records;
   long next_record = 0, first_record = 0;
@@ -128,7 +130,9 @@ struct FirmwareEmulator::Impl {
   }
 
   int occupied() const { return planner->count() + (stepper_busy ? 1 : 0); }
-  bool has_complete_line() const { return line_buffer.find('\n') != std::string::npos || rx.find('\n') != std::string::npos; }
+  bool has_complete_line() const {
+    return line_buffer.find('\n') != std::string::npos || rx.find('\n') != std::string::npos;
+  }
 
   // A line read from the receive buffer: answered now (P/S, refusals) or queued for the main loop.
   void ingest(std::string line) {
@@ -250,7 +254,8 @@ struct FirmwareEmulator::Impl {
     const Clock::time_point start = continuing ? *last_block_end : t;
     {
       std::lock_guard<std::mutex> lock(mutex);
-      if (last_block_end && !continuing) stats.starved_s += std::chrono::duration<double>(start - *last_block_end).count() / options.time_scale;
+      if (last_block_end && !continuing)
+        stats.starved_s += std::chrono::duration<double>(start - *last_block_end).count() / options.time_scale;
       stats.moving_s += last_started.seconds;
       ++stats.blocks;
     }
@@ -322,7 +327,6 @@ struct FirmwareEmulator::Impl {
     master = -1;
   }
 
-
   void flush_oks_when_idle() {
     if (stepper_busy || !planner->empty() || in_line) {
       return;
@@ -385,7 +389,8 @@ struct FirmwareEmulator::Impl {
   }
 };
 
-FirmwareEmulator::FirmwareEmulator(const RobotProfile& profile, EmulatorOptions options) : impl_(std::make_unique<Impl>(profile, options)) {
+FirmwareEmulator::FirmwareEmulator(const RobotProfile& profile, EmulatorOptions options)
+    : impl_(std::make_unique<Impl>(profile, options)) {
   reconnect();
 }
 
@@ -402,7 +407,8 @@ const std::string& FirmwareEmulator::reconnect() {
   impl_->outbox.clear();
   impl_->wire.clear();
   impl_->master = posix_openpt(O_RDWR | O_NOCTTY);
-  if (impl_->master < 0 || grantpt(impl_->master) != 0 || unlockpt(impl_->master) != 0) throw std::runtime_error("cannot create a pseudo-terminal for the emulator");
+  if (impl_->master < 0 || grantpt(impl_->master) != 0 || unlockpt(impl_->master) != 0)
+    throw std::runtime_error("cannot create a pseudo-terminal for the emulator");
   impl_->device = ptsname(impl_->master);
   // Keep the slave open (raw) so the master never sees a hang-up between driver connections.
   impl_->slave = ::open(impl_->device.c_str(), O_RDWR | O_NOCTTY);

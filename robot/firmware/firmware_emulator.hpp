@@ -28,12 +28,12 @@
 namespace aisketch {
 
 struct EmulatorFaults {
-  int corrupt_line = -1;         // the first time this id arrives, one byte of it is dropped
-  double reply_delay_s = 0.0;    // every reply waits this long
-  int disconnect_after = -1;     // close the port once the motion of this id has run
-  int power_loss_at = -1;        // answer E24 to this id and stop
-  int busy_at = -1;              // answer E23 to this id (and to what follows for 50 ms), once
-  bool garbage_at_start = false; // noise before the ready line
+  int corrupt_line = -1;          // the first time this id arrives, one byte of it is dropped
+  double reply_delay_s = 0.0;     // every reply waits this long
+  int disconnect_after = -1;      // close the port once the motion of this id has run
+  int power_loss_at = -1;         // answer E24 to this id and stop
+  int busy_at = -1;               // answer E23 to this id (and to what follows for 50 ms), once
+  bool garbage_at_start = false;  // noise before the ready line
 };
 
 struct EmulatorOptions {
@@ -56,14 +56,14 @@ struct ExecutedMove {
 
 // What the emulated board saw, in unscaled seconds.
 struct EmulatorStats {
-  double moving_s = 0;    // the stepper running
-  double starved_s = 0;   // the stepper standing still between the first and the last block while a
-                          // motion line was still to come (the host or the board's CPU too slow)
-  long bytes_lost = 0;    // dropped by a full receive buffer
-  int busy_replies = 0;   // E23 answers
+  double moving_s = 0;   // the stepper running
+  double starved_s = 0;  // the stepper standing still between the first and the last block while a
+                         // motion line was still to come (the host or the board's CPU too slow)
+  long bytes_lost = 0;   // dropped by a full receive buffer
+  int busy_replies = 0;  // E23 answers
   int blocks = 0;
-  int setting_saves = 0;      // M204 A and $N= lines run: each rewrote the settings block in EEPROM
-  double g0_accel = 0;        // what the EEPROM holds now
+  int setting_saves = 0;  // M204 A and $N= lines run: each rewrote the settings block in EEPROM
+  double g0_accel = 0;    // what the EEPROM holds now
 };
 
 class FirmwareEmulator {

@@ -24,7 +24,9 @@ std::vector<FirmwareMove> firmware_moves(const Trajectory& trajectory, double to
     if (i < pts.size() && (i == 1 || draw[i] == draw[i - 1])) continue;
     keep[start] = true;
     keep[i - 1] = true;
-    if (i - 1 > start) mark_douglas_peucker(pts, start, i - 1, [&](std::size_t, std::size_t) { return tolerance_mm; }, keep);
+    if (i - 1 > start)
+      mark_douglas_peucker(
+          pts, start, i - 1, [&](std::size_t, std::size_t) { return tolerance_mm; }, keep);
     start = i - 1;
   }
   std::vector<FirmwareMove> out;
@@ -52,7 +54,9 @@ FeedTuning tune_feeds(std::vector<FirmwareMove>& moves, const RobotProfile& prof
     const double d = (m.to - from).norm();
     m.feed = max_f;
     if (d > 1e-6 && arm.solve(from, a) == LimitViolation::None && arm.solve(m.to, b) == LimitViolation::None) {
-      const double joint_units = std::sqrt(std::pow(b.base - a.base, 2) + std::pow(b.lower - a.lower, 2) + std::pow(b.upper - a.upper, 2)) / unit;
+      const double joint_units =
+          std::sqrt(std::pow(b.base - a.base, 2) + std::pow(b.lower - a.lower, 2) + std::pow(b.upper - a.upper, 2)) /
+          unit;
       m.feed = std::clamp(cap_of(m) * joint_units / d * 60.0, 1.0, max_f);
     }
     floor_f[i] = 0.5 * m.feed;
@@ -65,10 +69,12 @@ FeedTuning tune_feeds(std::vector<FirmwareMove>& moves, const RobotProfile& prof
   // Rounds that raise F under the caps and lower it over them, then rounds that only lower it where a
   // line is over its cap (a lower F is never faster anywhere), until the file is within every cap.
   constexpr int kRaiseRounds = 8, kRepairRounds = 12;
-  constexpr double kAim = 0.995;  // aim just under each cap: neighbours' changes move a line's top speed too, and the repair rounds catch those
+  constexpr double kAim =
+      0.995;  // aim just under each cap: neighbours' changes move a line's top speed too, and the repair rounds catch those
   for (int round = 0; round < kRaiseRounds + kRepairRounds; ++round) {
     const FirmwareEstimate est = estimate_firmware_time(render(moves), profile, board);
-    if (est.line_peak_mm_s.size() != moves.size() || !est.errors.empty()) break;  // the model cannot run it as written: keep what we had
+    if (est.line_peak_mm_s.size() != moves.size() || !est.errors.empty())
+      break;  // the model cannot run it as written: keep what we had
     double worst = 0;
     for (std::size_t i = 0; i < moves.size(); ++i) worst = std::max(worst, est.line_peak_mm_s[i] / cap_of(moves[i]));
     ++best.rounds;
@@ -87,9 +93,12 @@ FeedTuning tune_feeds(std::vector<FirmwareMove>& moves, const RobotProfile& prof
       // Repairing, as low as it takes, and below the top speed the joints reached (a line that never
       // reaches its F, short or still accelerating, does not slow for a lower F above that speed): a
       // lower F is never faster anywhere, so the repair converges.
-      if (peak > cap && raising) moves[i].feed = std::max(floor_f[i], moves[i].feed * std::max(0.3, ratio));
-      else if (peak > cap) moves[i].feed = std::max(0.01, std::min(moves[i].feed, est.line_peak_feed[i]) * std::max(0.3, ratio));
-      else if (raising) moves[i].feed = std::min(max_f, moves[i].feed * std::min(1.6, ratio));
+      if (peak > cap && raising)
+        moves[i].feed = std::max(floor_f[i], moves[i].feed * std::max(0.3, ratio));
+      else if (peak > cap)
+        moves[i].feed = std::max(0.01, std::min(moves[i].feed, est.line_peak_feed[i]) * std::max(0.3, ratio));
+      else if (raising)
+        moves[i].feed = std::min(max_f, moves[i].feed * std::min(1.6, ratio));
     }
   }
   if (!best_moves.empty()) moves = best_moves;

@@ -28,8 +28,8 @@ std::vector<FirmwareMove> firmware_moves(const Trajectory& trajectory, double to
 
 struct FeedTuning {
   int rounds = 0;
-  double firmware_s = 0;     // by the firmware model with the board's CPU
-  double worst_ratio = 0;    // the highest top tool speed over its cap, over all moves (≤ 1)
+  double firmware_s = 0;   // by the firmware model with the board's CPU
+  double worst_ratio = 0;  // the highest top tool speed over its cap, over all moves (≤ 1)
 };
 
 // Sets every move's F. render(moves) must write them as G-code, one G1 line per move in order.

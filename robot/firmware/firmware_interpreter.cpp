@@ -37,8 +37,10 @@ bool read_number(const std::string& s, std::size_t& i, double& value) {
   if (i < s.size() && (s[i] == '-' || s[i] == '+')) ++i;
   bool digits = false, point = false;
   while (i < s.size() && (std::isdigit(static_cast<unsigned char>(s[i])) || (s[i] == '.' && !point))) {
-    if (s[i] == '.') point = true;
-    else digits = true;
+    if (s[i] == '.')
+      point = true;
+    else
+      digits = true;
     ++i;
   }
   if (!digits) return false;
@@ -148,8 +150,10 @@ void FirmwareInterpreter::setting(const std::string& body, FirmwareLine& out) {
   if (eq == std::string::npos) return;  // "$$", "$#", …: reports, no motion
   const long n = std::strtol(body.c_str() + 1, nullptr, 10);
   const double v = std::strtod(body.c_str() + eq + 1, nullptr);
-  if (n == 11) junction_deviation_ = v;
-  else if (n >= 120 && n <= 122) g0_accel_ = v;
+  if (n == 11)
+    junction_deviation_ = v;
+  else if (n >= 120 && n <= 122)
+    g0_accel_ = v;
   out.saves_settings = true;
   out.eeprom_bytes = store_setting(n, v);
 }
@@ -164,8 +168,10 @@ int FirmwareInterpreter::store_setting(long n, double v) {
   const float now = float(v) * scale;
   auto it = std::find_if(stored_.begin(), stored_.end(), [n](const auto& e) { return e.first == n; });
   std::optional<float> before;
-  if (it != stored_.end()) before = it->second;
-  else if (n >= 120 && n <= 122) before = float(initial_g0_accel_) * scale;
+  if (it != stored_.end())
+    before = it->second;
+  else if (n >= 120 && n <= 122)
+    before = float(initial_g0_accel_) * scale;
   int bytes = 4;
   if (before) {
     unsigned char a[4], b[4];
@@ -174,15 +180,20 @@ int FirmwareInterpreter::store_setting(long n, double v) {
     bytes = 0;
     for (int k = 0; k < 4; ++k) bytes += a[k] != b[k];
   }
-  if (it != stored_.end()) it->second = now;
-  else stored_.emplace_back(n, now);
+  if (it != stored_.end())
+    it->second = now;
+  else
+    stored_.emplace_back(n, now);
   return bytes;
 }
 
 void FirmwareInterpreter::execute(FirmwareLine& out, int line_no) {
-  auto fail = [&](const std::string& code, std::string why) { out.error = FirmwareError{line_no, code, std::move(why)}; };
+  auto fail = [&](const std::string& code, std::string why) {
+    out.error = FirmwareError{line_no, code, std::move(why)};
+  };
   std::vector<Word> words;
-  if (!split_words(out.body, words) || words.empty()) return fail(firmware::code(firmware::Error::NotRecognized), "not a command the firmware parses");
+  if (!split_words(out.body, words) || words.empty())
+    return fail(firmware::code(firmware::Error::NotRecognized), "not a command the firmware parses");
   const Word& first = words.front();
   const int code = command_code(first.value);
   if (first.letter == 'M') return m_command(code, out, line_no);
@@ -194,12 +205,18 @@ void FirmwareInterpreter::execute(FirmwareLine& out, int line_no) {
     switch (w.letter) {
       case 'G': {
         const int g = command_code(w.value);
-        if (g == 0 || g == 1) motion = g;
-        else if (g == 20) inches_ = true;
-        else if (g == 21) inches_ = false;
-        else if (g == 90) relative_ = false;
-        else if (g == 91) relative_ = true;
-        else if (g != 4 && g != 94 && g != 17 && g != 54) return fail(firmware::code(firmware::Error::NotRecognized), code_name('G', g) + " is not supported");
+        if (g == 0 || g == 1)
+          motion = g;
+        else if (g == 20)
+          inches_ = true;
+        else if (g == 21)
+          inches_ = false;
+        else if (g == 90)
+          relative_ = false;
+        else if (g == 91)
+          relative_ = true;
+        else if (g != 4 && g != 94 && g != 17 && g != 54)
+          return fail(firmware::code(firmware::Error::NotRecognized), code_name('G', g) + " is not supported");
         break;
       }
       case 'X': x = w.value; break;
@@ -207,7 +224,9 @@ void FirmwareInterpreter::execute(FirmwareLine& out, int line_no) {
       case 'Z': z = w.value; break;
       case 'F': f = w.value; break;
       case 'P': p = w.value; break;
-      default: return fail(firmware::code(firmware::Error::NotRecognized), std::string("word ") + w.letter + " is not supported");
+      default:
+        return fail(firmware::code(firmware::Error::NotRecognized),
+                    std::string("word ") + w.letter + " is not supported");
     }
   }
   const double scale = inches_ ? 25.4 : 1.0;
@@ -234,7 +253,8 @@ void FirmwareInterpreter::m_command(int code, FirmwareLine& out, int line_no) {
     case 204: {  // uarm_cmd_m204 reads only "A<accel>"
       std::size_t i = 1;
       double a = 0;
-      if (rest.size() < 2 || rest[0] != 'A' || !read_number(rest, i, a)) return fail(firmware::code(firmware::Error::BadParameters), "M204 takes only A<acceleration> on firmware 4.10");
+      if (rest.size() < 2 || rest[0] != 'A' || !read_number(rest, i, a))
+        return fail(firmware::code(firmware::Error::BadParameters), "M204 takes only A<acceleration> on firmware 4.10");
       g0_accel_ = a;
       // settings_store_global_setting(120 … 122, A): three saves of the settings block.
       out.saves_settings = true;
@@ -243,11 +263,14 @@ void FirmwareInterpreter::m_command(int code, FirmwareLine& out, int line_no) {
       return;
     }
     case 2400:
-      if (rest.size() < 2 || rest[0] != 'S' || rest[1] < '0') fail(firmware::code(firmware::Error::BadParameters), "M2400 takes S<mode>");
+      if (rest.size() < 2 || rest[0] != 'S' || rest[1] < '0')
+        fail(firmware::code(firmware::Error::BadParameters), "M2400 takes S<mode>");
       return;
     case 17: motors_on_ = true; return;
-    case 18: case 2019: motors_on_ = false; return;
-    case 2: case 30: out.sync = true; return;
+    case 18:
+    case 2019: motors_on_ = false; return;
+    case 2:
+    case 30: out.sync = true; return;
     default:
       if (code >= 2000 || code == 3 || code == 5) return;  // uArm and end-effector codes: no motion
       fail(firmware::code(firmware::Error::NotRecognized), code_name('M', code) + " is not a firmware 4.10 command");
@@ -261,7 +284,8 @@ void FirmwareInterpreter::move(int mode, const Vec3& target, FirmwareLine& out, 
   }
   JointAngles q;
   if (arm_.solve(target, q) != LimitViolation::None) {
-    out.error = FirmwareError{line_no, firmware::code(firmware::Error::OutOfReach), "target out of the arm's reach or joint limits"};
+    out.error = FirmwareError{line_no, firmware::code(firmware::Error::OutOfReach),
+                              "target out of the arm's reach or joint limits"};
     return;
   }
   out.mode = mode;

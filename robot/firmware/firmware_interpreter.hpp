@@ -39,20 +39,20 @@ struct FirmwarePiece {
 
 struct FirmwareLine {
   enum class Kind { Ignored, Setting, Command, Async };
-  Kind kind = Kind::Ignored;    // Ignored: empty, comment or not a G/M/P/S line (no reply)
-  std::string body;             // after preprocessing and without "#n"
-  std::optional<int> id;        // the "#n" number
-  int mode = -1;                // motion mode used: 0 G0, 1 G1, -1 none
+  Kind kind = Kind::Ignored;  // Ignored: empty, comment or not a G/M/P/S line (no reply)
+  std::string body;           // after preprocessing and without "#n"
+  std::optional<int> id;      // the "#n" number
+  int mode = -1;              // motion mode used: 0 G0, 1 G1, -1 none
   std::vector<FirmwarePiece> pieces;
   std::optional<FirmwareError> error;
-  bool sync = false;            // waits until every queued block has run (G4, M2, M30)
-  double dwell_s = 0;           // G4 P
-  Vec3 target{0, 0, 0};         // commanded tool position after the line (mm)
+  bool sync = false;     // waits until every queued block has run (G4, M2, M30)
+  double dwell_s = 0;    // G4 P
+  Vec3 target{0, 0, 0};  // commanded tool position after the line (mm)
   // A setting save (`M204 A`, `$N=V`): settings_store_global_setting rewrites the settings block in
   // the board's EEPROM, each byte whose value changes one erase/write cycle (eeprom_put_char skips the
   // others) of about 3.4 ms with interrupts off.
   bool saves_settings = false;
-  int eeprom_bytes = 0;          // bytes of the setting's float it changes (stored ×3600 for 120–122)
+  int eeprom_bytes = 0;              // bytes of the setting's float it changes (stored ×3600 for 120–122)
   std::optional<double> m204_accel;  // the A of an accepted M204
 };
 

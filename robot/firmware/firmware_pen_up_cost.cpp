@@ -23,7 +23,8 @@ using firmware::kStepsPerUnit;
 // Steps from the zero angles, rounded. Only differences of them are used, so the power-up pose the
 // board counts from (FirmwareInterpreter) drops out, up to a step.
 std::array<std::int32_t, 3> steps_of(const JointAngles& q) {
-  return {std::int32_t(std::lround(q.lower * kStepsPerDeg)), std::int32_t(std::lround(q.upper * kStepsPerDeg)), std::int32_t(std::lround(q.base * kStepsPerDeg))};
+  return {std::int32_t(std::lround(q.lower * kStepsPerDeg)), std::int32_t(std::lround(q.upper * kStepsPerDeg)),
+          std::int32_t(std::lround(q.base * kStepsPerDeg))};
 }
 
 Vec3 units_of(const std::array<std::int32_t, 3>& s) { return Vec3(s[0], s[1], s[2]) / kStepsPerUnit; }
@@ -33,7 +34,9 @@ Vec3 units_of(const std::array<std::int32_t, 3>& s) { return Vec3(s[0], s[1], s[
 double block_accel(const Vec3& u, double g0_accel) { return g0_accel * 3600.0 / u.cwiseAbs().maxCoeff(); }
 
 // Grbl's junction speed² limit between blocks with unit directions `in` and `out`, at acceleration a.
-double junction_sqr(const Vec3& in, const Vec3& out, double a) { return grbl_junction_sqr(-in.dot(out), a, kJunctionDeviation); }
+double junction_sqr(const Vec3& in, const Vec3& out, double a) {
+  return grbl_junction_sqr(-in.dot(out), a, kJunctionDeviation);
+}
 
 // The G0 F of a hop of tool_mm over the given joint units: the ceiling, unless a triangle profile at
 // that F would carry the tool faster than the travel speed on average over the hop.
@@ -50,8 +53,9 @@ double hop_feed(double units, double tool_mm, double travel_mm_s, double g0_acce
 // Grbl takes a junction's acceleration from the block after it, which makes a move and its reverse
 // differ by a little; the smaller of the two blocks' is taken here, so the cost is symmetric as the
 // ordering needs.
-double lift_hop_drop_seconds(const FirmwarePenUpCost::End& a, const FirmwarePenUpCost::End& b, double tool_mm, double travel_mm_s, double g0_accel,
-                             double clearance_mm, const FirmwarePenUpCost::Boundary& edge = {}) {
+double lift_hop_drop_seconds(const FirmwarePenUpCost::End& a, const FirmwarePenUpCost::End& b, double tool_mm,
+                             double travel_mm_s, double g0_accel, double clearance_mm,
+                             const FirmwarePenUpCost::Boundary& edge = {}) {
   struct Block {
     double length, accel, nominal_sqr, entry_sqr, tool_mm;
   };
@@ -66,12 +70,15 @@ double lift_hop_drop_seconds(const FirmwarePenUpCost::End& a, const FirmwarePenU
   const double hop_length = hop ? d.norm() : 0.0;
   if (hop) {
     const Vec3 u = d / hop_length;
-    const double f = edge.ceiling_feed ? kMaxFeed : hop_feed(hop_length, tool_mm, travel_mm_s, g0_accel), accel = block_accel(u, g0_accel);
+    const double f = edge.ceiling_feed ? kMaxFeed : hop_feed(hop_length, tool_mm, travel_mm_s, g0_accel),
+                 accel = block_accel(u, g0_accel);
     double entry = a.length > 0 ? 0.0 : f * f;  // without a lift the hop meets whatever came before
     if (a.length > 0) entry = std::min({junction_sqr(a.up, u, pick(accel, a.accel)), f * f, lift_nominal_sqr});
     blocks[std::size_t(n++)] = {hop_length, accel, f * f, entry, tool_mm};
     if (b.length > 0)
-      blocks[std::size_t(n++)] = {b.length, b.accel, lift_nominal_sqr, std::min({junction_sqr(u, -b.up, pick(accel, b.accel)), f * f, lift_nominal_sqr}), clearance_mm};
+      blocks[std::size_t(n++)] = {b.length, b.accel, lift_nominal_sqr,
+                                  std::min({junction_sqr(u, -b.up, pick(accel, b.accel)), f * f, lift_nominal_sqr}),
+                                  clearance_mm};
   } else if (b.length > 0) {
     // Up and straight back down: a reversal, which Grbl takes from a stop.
     blocks[std::size_t(n++)] = {b.length, b.accel, lift_nominal_sqr, 0.0, clearance_mm};
@@ -141,7 +148,8 @@ class PreparedFirmwarePenUpCost final : public MoveCost {
 
 }  // namespace
 
-FirmwarePenUpCost::FirmwarePenUpCost(const RobotProfile& profile) : FirmwarePenUpCost(profile, profile.firmware_settings.g0_accel.value) {}
+FirmwarePenUpCost::FirmwarePenUpCost(const RobotProfile& profile)
+    : FirmwarePenUpCost(profile, profile.firmware_settings.g0_accel.value) {}
 
 FirmwarePenUpCost::FirmwarePenUpCost(const RobotProfile& profile, double g0_accel)
     : cell_(profile),
@@ -163,7 +171,9 @@ FirmwarePenUpCost::FirmwarePenUpCost(const RobotProfile& profile, double g0_acce
         const Vec2 step = 2.0 * Vec2(std::cos(k * M_PI / 4), std::sin(k * M_PI / 4));
         const auto q1 = kin_.inverse(cell_.paper_to_robot(p + step, clearance_mm_));
         if (!q1) continue;
-        const double units = std::sqrt(std::pow(q1->base - q0->base, 2) + std::pow(q1->lower - q0->lower, 2) + std::pow(q1->upper - q0->upper, 2)) / firmware::kDegPerUnit;
+        const double units = std::sqrt(std::pow(q1->base - q0->base, 2) + std::pow(q1->lower - q0->lower, 2) +
+                                       std::pow(q1->upper - q0->upper, 2)) /
+                             firmware::kDegPerUnit;
         if (units > 0) most = std::max(most, step.norm() / units);
       }
     }
@@ -201,12 +211,14 @@ double FirmwarePenUpCost::between(const Vec2& a, const End& ea, const Vec2& b, c
   if (!ea.reachable || !eb.reachable) return 0.0;
   // One direction for both, so that rounding cannot tell a move from its reverse.
   const bool swap = std::tie(eb.raised_steps, eb.length) < std::tie(ea.raised_steps, ea.length);
-  return swap ? lift_hop_drop_seconds(eb, ea, (b - a).norm(), travel_mm_s_, g0_accel_, clearance_mm_) : lift_hop_drop_seconds(ea, eb, (a - b).norm(), travel_mm_s_, g0_accel_, clearance_mm_);
+  return swap ? lift_hop_drop_seconds(eb, ea, (b - a).norm(), travel_mm_s_, g0_accel_, clearance_mm_)
+              : lift_hop_drop_seconds(ea, eb, (a - b).norm(), travel_mm_s_, g0_accel_, clearance_mm_);
 }
 
 double FirmwarePenUpCost::operator()(const Vec2& a, const Vec2& b) const { return between(a, end(a), b, end(b)); }
 
-double FirmwarePenUpCost::between(const Vec2& a, const End& ea, const Vec2& b, const End& eb, const Boundary& edge) const {
+double FirmwarePenUpCost::between(const Vec2& a, const End& ea, const Vec2& b, const End& eb,
+                                  const Boundary& edge) const {
   if (!ea.reachable || !eb.reachable) return 0.0;
   return lift_hop_drop_seconds(ea, eb, (a - b).norm(), travel_mm_s_, g0_accel_, clearance_mm_, edge);
 }

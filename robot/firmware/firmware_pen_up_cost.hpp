@@ -33,15 +33,17 @@ class FirmwarePenUpCost final : public MoveCost {
   struct End {
     bool reachable = false;
     std::array<std::int32_t, 3> raised_steps{0, 0, 0};
-    Vec3 raised{0, 0, 0};       // units
-    Vec3 up{0, 0, 0};           // unit vector of the lift in joint space
-    double length = 0;          // units; 0 where the lift has no whole step
-    double accel = 0;           // units/min²
+    Vec3 raised{0, 0, 0};  // units
+    Vec3 up{0, 0, 0};      // unit vector of the lift in joint space
+    double length = 0;     // units; 0 where the lift has no whole step
+    double accel = 0;      // units/min²
   };
 
   // Whether the cost describes the profile's pen-up moves: firmware 4.x G-code, and no obstacles
   // (those moves are routed around them, and written as planned).
-  static bool applies_to(const RobotProfile& profile) { return profile.gcode.dialect == GcodeDialect::UarmSwiftPro4 && profile.obstacles.empty(); }
+  static bool applies_to(const RobotProfile& profile) {
+    return profile.gcode.dialect == GcodeDialect::UarmSwiftPro4 && profile.obstacles.empty();
+  }
 
   // How a move meets what comes before and after it, for the time bound (robot/firmware/firmware_time_bound.hpp);
   // the ordering leaves it. entry_sqr, exit_sqr: the highest speed² (units/min)² the board can carry

@@ -38,7 +38,9 @@ struct DrawBlock {
 };
 
 // Grbl's junction speed² limit between blocks of unit directions `in` then `out` at acceleration a.
-double junction_sqr(const Vec3& in, const Vec3& out, double a, double deviation) { return grbl_junction_sqr(-in.dot(out), a, deviation); }
+double junction_sqr(const Vec3& in, const Vec3& out, double a, double deviation) {
+  return grbl_junction_sqr(-in.dot(out), a, deviation);
+}
 
 // Each block's least time within a stroke of blocks entered and left at no more than the given speeds²
 // ((units/min)², the junction limits with the drop before and the lift after): the reverse and the
@@ -53,12 +55,14 @@ double stroke_seconds(const std::vector<DrawBlock>& b, double deviation, double 
   entry[0] = std::min(b.front().nominal_sqr, entry_sqr);
   entry[n] = std::min(b.back().nominal_sqr, exit_sqr);
   for (std::size_t k = 1; k < n; ++k)
-    entry[k] = std::min({b[k - 1].nominal_sqr, b[k].nominal_sqr, junction_sqr(b[k - 1].unit, b[k].unit, std::max(b[k - 1].accel, b[k].accel), deviation)});
+    entry[k] = std::min({b[k - 1].nominal_sqr, b[k].nominal_sqr,
+                         junction_sqr(b[k - 1].unit, b[k].unit, std::max(b[k - 1].accel, b[k].accel), deviation)});
   for (std::size_t k = n; k-- > 0;) entry[k] = std::min(entry[k], entry[k + 1] + 2 * b[k].accel * b[k].length);
   for (std::size_t k = 0; k < n; ++k) entry[k + 1] = std::min(entry[k + 1], entry[k] + 2 * b[k].accel * b[k].length);
   double s = 0, top = 0;
   for (std::size_t k = 0; k < n; ++k) {
-    const double ramp = 60.0 * grbl_block_minutes(b[k].length, entry[k], std::sqrt(entry[k + 1]), b[k].nominal_sqr, b[k].accel, top);
+    const double ramp =
+        60.0 * grbl_block_minutes(b[k].length, entry[k], std::sqrt(entry[k + 1]), b[k].nominal_sqr, b[k].accel, top);
     s += ramp;
   }
   return s;
@@ -111,7 +115,8 @@ FileDrawing read_drawing(const std::string& gcode, const RobotProfile& profile) 
     if (fl.pieces.empty()) continue;
     moved = true;
     out.deviation = interp.junction_deviation();
-    const bool drawing = std::abs(cell.height_above_paper(from)) <= kPenDownToleranceMm && std::abs(cell.height_above_paper(fl.target)) <= kPenDownToleranceMm;
+    const bool drawing = std::abs(cell.height_above_paper(from)) <= kPenDownToleranceMm &&
+                         std::abs(cell.height_above_paper(fl.target)) <= kPenDownToleranceMm;
     if (!drawing) close_run(last_paper);
     // The line's joint travel per tool millimetre over all its blocks (one block's is noisy: its steps
     // are truncated), as the estimator reads the tool's speed from the joints'.
@@ -126,8 +131,10 @@ FileDrawing read_drawing(const std::string& gcode, const RobotProfile& profile) 
       const Vec3 u = d / length;
       // The block's acceleration at the best its line's kind allows: the axis moving most sets it.
       std::array<double, 3> cap{};
-      if (fl.mode == 0) cap = piece.accel;
-      else cap = {kG1ArmAccelAtCeiling * 3600.0, kG1ArmAccelAtCeiling * 3600.0, kG1BaseAccelCap * 3600.0};
+      if (fl.mode == 0)
+        cap = piece.accel;
+      else
+        cap = {kG1ArmAccelAtCeiling * 3600.0, kG1ArmAccelAtCeiling * 3600.0, kG1BaseAccelCap * 3600.0};
       double a = std::numeric_limits<double>::infinity();
       for (int i = 0; i < 3; ++i)
         if (u[i] != 0) a = std::min(a, cap[std::size_t(i)] / std::abs(u[i]));
@@ -151,15 +158,21 @@ FileDrawing read_drawing(const std::string& gcode, const RobotProfile& profile) 
 // over the distance; home moves start and end at rest. The smaller of the two directions.
 class MoveBoundCost final : public MoveCost {
  public:
-  MoveBoundCost(const RobotProfile& profile, double g0_accel, double deviation, const Vec2& home, const std::vector<RunEnd>& ends)
-      : deviation_(deviation), pen_(profile, g0_accel), home_(home), home_end_(pen_.resting_at(profile.home_mm)), ends_(ends),
+  MoveBoundCost(const RobotProfile& profile, double g0_accel, double deviation, const Vec2& home,
+                const std::vector<RunEnd>& ends)
+      : deviation_(deviation),
+        pen_(profile, g0_accel),
+        home_(home),
+        home_end_(pen_.resting_at(profile.home_mm)),
+        ends_(ends),
         travel_mm_s_(profile.motion.travel_speed_mm_s.value) {}
 
   double operator()(const Vec2& a, const Vec2& b) const override {
     const Info& ia = info(a);
     const Info& ib = info(b);
     // The hop travels at least the two points' distance on the paper (from home: across it).
-    FirmwarePenUpCost::Boundary forward{ia.speed_sqr, ib.speed_sqr, true, travel_mm_s_}, backward{ib.speed_sqr, ia.speed_sqr, true, travel_mm_s_};
+    FirmwarePenUpCost::Boundary forward{ia.speed_sqr, ib.speed_sqr, true, travel_mm_s_},
+        backward{ib.speed_sqr, ia.speed_sqr, true, travel_mm_s_};
     return std::min(pen_.between(a, ia.end, b, ib.end, forward), pen_.between(b, ib.end, a, ia.end, backward));
   }
   double lower_bound(double d) const override { return d / travel_mm_s_; }
@@ -167,7 +180,8 @@ class MoveBoundCost final : public MoveCost {
   // there and the block reversed, the same angle): Grbl's junction limit at the larger acceleration of
   // the two, and no faster than the block's own top speed.
   double speed_sqr(const RunEnd& e, const FirmwarePenUpCost::End& lift) const {
-    const double j = lift.length > 0 ? junction_sqr(e.outward, lift.up, std::max(e.accel, lift.accel), deviation_) : kMaxFeed * kMaxFeed;
+    const double j = lift.length > 0 ? junction_sqr(e.outward, lift.up, std::max(e.accel, lift.accel), deviation_)
+                                     : kMaxFeed * kMaxFeed;
     return std::min(e.nominal_sqr, j);
   }
   double speed_sqr(const RunEnd& e) const { return speed_sqr(e, pen_.end(e.paper)); }
@@ -219,16 +233,21 @@ class MoveBoundCost final : public MoveCost {
 
 }  // namespace
 
-FirmwareTimeBound firmware_time_bound(const Plan& plan, const std::string& gcode, const RobotProfile& profile, const TimeBoundOptions& options) {
-  if (profile.gcode.dialect != GcodeDialect::UarmSwiftPro4) throw std::invalid_argument("the firmware time bound covers uarm_swift_pro_4 only, not " + gcode_dialect_name(profile.gcode.dialect));
+FirmwareTimeBound firmware_time_bound(const Plan& plan, const std::string& gcode, const RobotProfile& profile,
+                                      const TimeBoundOptions& options) {
+  if (profile.gcode.dialect != GcodeDialect::UarmSwiftPro4)
+    throw std::invalid_argument("the firmware time bound covers uarm_swift_pro_4 only, not " +
+                                gcode_dialect_name(profile.gcode.dialect));
   const FileDrawing drawing = read_drawing(gcode, profile);
   FirmwareTimeBound b;
   b.pen_down_mm = drawing.pen_down_mm;
   b.drawn_runs = int(drawing.runs_blocks.size());
   // A pen-up G1 hop runs at up to the G1's acceleration at the ceiling: the pen-up blocks get the larger.
-  const MoveBoundCost cost(profile, std::max(drawing.g0_accel, kG1ArmAccelAtCeiling), drawing.deviation, plan.home_mm, drawing.ends);
+  const MoveBoundCost cost(profile, std::max(drawing.g0_accel, kG1ArmAccelAtCeiling), drawing.deviation, plan.home_mm,
+                           drawing.ends);
   for (std::size_t k = 0; k < drawing.runs_blocks.size(); ++k) {
-    b.pen_down_s += stroke_seconds(drawing.runs_blocks[k], drawing.deviation, cost.speed_sqr(drawing.ends[2 * k]), cost.speed_sqr(drawing.ends[2 * k + 1]));
+    b.pen_down_s += stroke_seconds(drawing.runs_blocks[k], drawing.deviation, cost.speed_sqr(drawing.ends[2 * k]),
+                                   cost.speed_sqr(drawing.ends[2 * k + 1]));
   }
   BoundOptions bo;
   bo.time_limit_ms = options.time_limit_ms;

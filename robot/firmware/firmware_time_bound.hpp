@@ -30,22 +30,23 @@
 namespace aisketch {
 
 struct FirmwareTimeBound {
-  double pen_down_mm = 0;           // the drawing blocks' chords
+  double pen_down_mm = 0;  // the drawing blocks' chords
   double pen_down_s = 0, pen_up_s = 0;
-  std::string pen_up_method;        // which ordering bound gave pen_up_s
+  std::string pen_up_method;  // which ordering bound gave pen_up_s
   // The plan's own order under the pen-up part's move cost: pen_up_s ≤ this, and the gap between them
   // is what any other order could win at most by the bound's reckoning.
   double pen_up_order_s = 0;
-  int drawn_runs = 0;               // pen-down runs in the file
-  int ends_matched = 0;             // stroke ends of the plan found among the file's run ends
+  int drawn_runs = 0;    // pen-down runs in the file
+  int ends_matched = 0;  // stroke ends of the plan found among the file's run ends
   double total_s() const { return pen_down_s + pen_up_s; }
 };
 
 struct TimeBoundOptions {
-  double time_limit_ms = 200.0;     // for the subgradient ascent of the pen-up part
+  double time_limit_ms = 200.0;  // for the subgradient ascent of the pen-up part
 };
 
 // gcode: the 4.x file written for the plan. Throws std::invalid_argument for another dialect.
-FirmwareTimeBound firmware_time_bound(const Plan& plan, const std::string& gcode, const RobotProfile& profile, const TimeBoundOptions& options = {});
+FirmwareTimeBound firmware_time_bound(const Plan& plan, const std::string& gcode, const RobotProfile& profile,
+                                      const TimeBoundOptions& options = {});
 
 }  // namespace aisketch

@@ -20,8 +20,12 @@ namespace {
 class FirmwareRun {
  public:
   FirmwareRun(const RobotProfile& profile, const FirmwareModel& model)
-      : model_(model), cell_(profile), interpreter_(profile, model.start_mm.value_or(profile.home_mm), model.g0_accel.value_or(profile.firmware_settings.board_g0_accel_or_fresh())),
-        planner_(GrblPlanner::Settings{model.junction_deviation, {1e5, 1e5, 1e5}, firmware::kStepsPerUnit}, [this](const ExecutedBlock& b) { on_executed(b); }) {}
+      : model_(model),
+        cell_(profile),
+        interpreter_(profile, model.start_mm.value_or(profile.home_mm),
+                     model.g0_accel.value_or(profile.firmware_settings.board_g0_accel_or_fresh())),
+        planner_(GrblPlanner::Settings{model.junction_deviation, {1e5, 1e5, 1e5}, firmware::kStepsPerUnit},
+                 [this](const ExecutedBlock& b) { on_executed(b); }) {}
 
   void run(const std::string& text) {
     std::istringstream in(text);
@@ -46,7 +50,8 @@ class FirmwareRun {
   void one_line(const std::string& raw, int line_no) {
     const double z_from = cell_.height_above_paper(interpreter_.tool_mm());
     const FirmwareLine line = interpreter_.interpret(raw, line_no);
-    if (line.kind == FirmwareLine::Kind::Setting && line.body.rfind("$11=", 0) == 0) planner_.set_junction_deviation(interpreter_.junction_deviation());
+    if (line.kind == FirmwareLine::Kind::Setting && line.body.rfind("$11=", 0) == 0)
+      planner_.set_junction_deviation(interpreter_.junction_deviation());
     if (line.saves_settings && !line.error) count_save(line);
     if (line.kind != FirmwareLine::Kind::Command && line.kind != FirmwareLine::Kind::Async) return;
     if (int(line.body.size()) >= FirmwareLimits::kCommandSlot) ++est_.long_lines;
@@ -65,7 +70,8 @@ class FirmwareRun {
       piece();
       planner_.add(p.steps, p.feed, p.accel, line_no, p.tool_mm);
     }
-    if (line.mode >= 0 && !line.error) motion_lines_.push_back({line_no, z_from, cell_.height_above_paper(interpreter_.tool_mm())});
+    if (line.mode >= 0 && !line.error)
+      motion_lines_.push_back({line_no, z_from, cell_.height_above_paper(interpreter_.tool_mm())});
     if (model_.window > 0 && line.kind == FirmwareLine::Kind::Command && ++in_window_ == model_.window) {
       // The "ok"s come only once the arm is idle: the host's next batch waits for the arm to stop.
       sync();
@@ -112,8 +118,8 @@ class FirmwareRun {
     if (reason_ == Reason::Full && start > main_clock_) main_clock_ = start;  // the main loop waited for this slot
     if (reason_ == Reason::Due) ++est_.blocks_on_short_lookahead;
     if (model_.record_blocks)
-      est_.blocks_run.push_back({b.block.tag, start, b.seconds, b.block.length, b.block.entry_sqr, b.exit_speed, b.block.nominal_sqr,
-                                 b.block.accel, b.block.from_steps, b.block.to_steps});
+      est_.blocks_run.push_back({b.block.tag, start, b.seconds, b.block.length, b.block.entry_sqr, b.exit_speed,
+                                 b.block.nominal_sqr, b.block.accel, b.block.from_steps, b.block.to_steps});
     if (b.block.tag >= 1 && std::size_t(b.block.tag) <= line_time_.size()) {
       const std::size_t k = std::size_t(b.block.tag - 1);
       line_time_[k] += b.seconds;
@@ -194,8 +200,11 @@ std::optional<double> seconds_on_board(const std::string& gcode, const RobotProf
   return estimate_firmware_time(gcode, profile, board).total_s;
 }
 
-FirmwareEstimate estimate_firmware_time(const std::string& gcode, const RobotProfile& profile, const FirmwareModel& model) {
-  if (profile.gcode.dialect != GcodeDialect::UarmSwiftPro4) throw std::invalid_argument("the firmware time model covers uarm_swift_pro_4 only, not " + gcode_dialect_name(profile.gcode.dialect));
+FirmwareEstimate estimate_firmware_time(const std::string& gcode, const RobotProfile& profile,
+                                        const FirmwareModel& model) {
+  if (profile.gcode.dialect != GcodeDialect::UarmSwiftPro4)
+    throw std::invalid_argument("the firmware time model covers uarm_swift_pro_4 only, not " +
+                                gcode_dialect_name(profile.gcode.dialect));
   FirmwareRun run(profile, model);
   run.run(gcode);
   return run.result();

@@ -32,11 +32,11 @@ struct FirmwareModel {
   // units/s², what $120–$122 hold before the file (M204 A changes it); empty: what the profile
   // records of the board (firmware_settings.board_g0_accel), else a fresh board's 10.
   std::optional<double> g0_accel;
-  FirmwareCpu cpu;                   // zero: the board plans infinitely fast
-  int window = 0;                    // 0: the host streams ahead and the ring stays full
-  std::optional<Vec3> start_mm;      // tool position at power-up (the step origin); empty: profile.home_mm
-  double pen_tolerance_mm = 0.5;     // a line is pen-down when it stays within this of the lowest height above the paper
-  bool record_blocks = false;        // keep every executed block (FirmwareEstimate::blocks_run), for the arm's motion
+  FirmwareCpu cpu;                // zero: the board plans infinitely fast
+  int window = 0;                 // 0: the host streams ahead and the ring stays full
+  std::optional<Vec3> start_mm;   // tool position at power-up (the step origin); empty: profile.home_mm
+  double pen_tolerance_mm = 0.5;  // a line is pen-down when it stays within this of the lowest height above the paper
+  bool record_blocks = false;     // keep every executed block (FirmwareEstimate::blocks_run), for the arm's motion
 };
 
 // One block as the stepper ran it: joint-linear from from_steps to to_steps (absolute steps from the
@@ -67,20 +67,21 @@ struct FirmwareEstimate {
   double pen_down_s = 0.0;  // motion lines at the drawing height (above the paper's plane, tilted or not)
   double cpu_busy_s = 0.0;
   int blocks = 0, moves = 0;
-  int blocks_on_short_lookahead = 0;  // CPU model: blocks the stepper reached before the next piece
-  std::vector<int> line_no;   // one entry per motion line that moved, in file order
-  std::vector<double> line_s; // its time
+  int blocks_on_short_lookahead = 0;   // CPU model: blocks the stepper reached before the next piece
+  std::vector<int> line_no;            // one entry per motion line that moved, in file order
+  std::vector<double> line_s;          // its time
   std::vector<double> line_peak_mm_s;  // the tool's top speed on it (mm/s, from the blocks' top speeds)
   std::vector<double> line_peak_feed;  // the joints' top speed on it (units/min, what F caps)
   std::vector<double> ready_s;  // per file line: when the board has planned it and takes the next one from its buffer
   std::vector<FirmwareError> errors;
   std::vector<RunBlock> blocks_run;  // with FirmwareModel::record_blocks, in the order they ran
-  int long_lines = 0;         // lines of 50 or more characters after the "#n" (they overrun the board's slot)
+  int long_lines = 0;                // lines of 50 or more characters after the "#n" (they overrun the board's slot)
   BoardWear board_wear;
 };
 
 // Throws std::invalid_argument for a profile whose dialect is not uarm_swift_pro_4.
-FirmwareEstimate estimate_firmware_time(const std::string& gcode, const RobotProfile& profile, const FirmwareModel& model = {});
+FirmwareEstimate estimate_firmware_time(const std::string& gcode, const RobotProfile& profile,
+                                        const FirmwareModel& model = {});
 
 // What the arm takes for this G-code: the firmware 4.10 model's total with the board's CPU
 // (FirmwareCpu::avr), for uarm_swift_pro_4 profiles; nullopt for dialects the model does not cover.

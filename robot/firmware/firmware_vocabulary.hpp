@@ -7,13 +7,21 @@
 
 namespace aisketch::firmware {
 
-inline constexpr const char* kStartupEvent = "@1";     // the board's first line after reset
+inline constexpr const char* kStartupEvent = "@1";  // the board's first line after reset
 inline constexpr const char* kOk = "ok";
 inline constexpr const char* kQueryPosition = "P2220";  // replied "$n ok X… Y… Z…" (mm)
 inline constexpr const char* kPauseQueue = "S1000 V0";  // the queue stops taking commands
 inline constexpr const char* kResumeQueue = "S1000 V1";
 
-enum class Error { NotRecognized = 20, BadParameters = 21, OutOfReach = 22, BufferFull = 23, PowerLost = 24, OperationFailed = 25, MotorsOff = 27 };
+enum class Error {
+  NotRecognized = 20,
+  BadParameters = 21,
+  OutOfReach = 22,
+  BufferFull = 23,
+  PowerLost = 24,
+  OperationFailed = 25,
+  MotorsOff = 27
+};
 
 inline std::string code(Error e) { return std::string("E").append(std::to_string(int(e))); }
 
@@ -32,7 +40,8 @@ inline std::string meaning(const std::string& reply_code) {
 // Refusals the driver answers by resending once the arm is idle: the queue was full, or the line
 // arrived garbled.
 inline bool worth_resending(const std::string& reply_code) {
-  return reply_code == code(Error::BufferFull) || reply_code == code(Error::NotRecognized) || reply_code == code(Error::BadParameters);
+  return reply_code == code(Error::BufferFull) || reply_code == code(Error::NotRecognized) ||
+         reply_code == code(Error::BadParameters);
 }
 
 }  // namespace aisketch::firmware

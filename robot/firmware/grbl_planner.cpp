@@ -76,7 +76,8 @@ double grbl_junction_sqr(double cos_theta, double accel, double deviation) {
 GrblPlanner::GrblPlanner(Settings settings, std::function<void(const ExecutedBlock&)> on_executed)
     : settings_(settings), on_executed_(std::move(on_executed)) {}
 
-bool GrblPlanner::add(const std::array<std::int32_t, 3>& target_steps, double feed, const std::array<double, 3>& axis_accel, int tag, double tool_mm) {
+bool GrblPlanner::add(const std::array<std::int32_t, 3>& target_steps, double feed,
+                      const std::array<double, 3>& axis_accel, int tag, double tool_mm) {
   GrblBlock b;
   b.tag = tag;
   b.tool_mm = tool_mm;
@@ -134,7 +135,8 @@ void GrblPlanner::recalculate() {
     current = &ring_[std::size_t(i)];
     i = prev(i);
     if (current->entry_sqr != current->max_entry_sqr) {
-      current->entry_sqr = std::min(current->max_entry_sqr, following->entry_sqr + 2 * current->accel * current->length);
+      current->entry_sqr =
+          std::min(current->max_entry_sqr, following->entry_sqr + 2 * current->accel * current->length);
     }
   }
   GrblBlock* following = &ring_[std::size_t(planned_)];
@@ -158,7 +160,8 @@ bool GrblPlanner::execute_oldest() {
   e.block = ring_[std::size_t(tail_)];
   const int after = next(tail_);
   e.exit_speed = after == head_ ? 0.0 : std::sqrt(ring_[std::size_t(after)].entry_sqr);
-  e.seconds = 60.0 * grbl_block_minutes(e.block.length, e.block.entry_sqr, e.exit_speed, e.block.nominal_sqr, e.block.accel, e.top_speed);
+  e.seconds = 60.0 * grbl_block_minutes(e.block.length, e.block.entry_sqr, e.exit_speed, e.block.nominal_sqr,
+                                        e.block.accel, e.top_speed);
   if (tail_ == planned_) planned_ = after;
   tail_ = after;
   if (on_executed_) on_executed_(e);

@@ -17,15 +17,15 @@
 namespace aisketch {
 
 struct GrblBlock {
-  double length = 0;            // units (Euclidean over the three joints)
-  double entry_sqr = 0;         // (units/min)²
+  double length = 0;     // units (Euclidean over the three joints)
+  double entry_sqr = 0;  // (units/min)²
   double max_entry_sqr = 0;
   double max_junction_sqr = 0;
   double nominal_sqr = 0;
-  double accel = 0;             // units/min²
+  double accel = 0;  // units/min²
   std::uint32_t step_events = 0;
-  int tag = 0;                  // caller's tag (the file line)
-  double tool_mm = 0;           // caller's: the tool's Cartesian travel over the block
+  int tag = 0;         // caller's tag (the file line)
+  double tool_mm = 0;  // caller's: the tool's Cartesian travel over the block
   std::array<std::int32_t, 3> from_steps{0, 0, 0}, to_steps{0, 0, 0};  // where the axes stand before and after
 };
 
@@ -63,8 +63,8 @@ class GrblPlanner {
 
   struct Settings {
     double junction_deviation = firmware::kJunctionDeviation;  // units ($11)
-    std::array<double, 3> max_rate{1e5, 1e5, 1e5};    // units/min per axis ($110–$112)
-    double steps_per_unit = firmware::kStepsPerUnit;  // $100–$102
+    std::array<double, 3> max_rate{1e5, 1e5, 1e5};             // units/min per axis ($110–$112)
+    double steps_per_unit = firmware::kStepsPerUnit;           // $100–$102
   };
 
   explicit GrblPlanner(Settings settings, std::function<void(const ExecutedBlock&)> on_executed);
@@ -72,7 +72,8 @@ class GrblPlanner {
   // Adds the move to the absolute step target at feed (units/min; negative: the axes' max rate) with
   // the given per-axis accelerations (units/min²). Returns false when the move has no steps (dropped).
   // The caller makes room first with execute_oldest() when full().
-  bool add(const std::array<std::int32_t, 3>& target_steps, double feed, const std::array<double, 3>& axis_accel, int tag, double tool_mm = 0);
+  bool add(const std::array<std::int32_t, 3>& target_steps, double feed, const std::array<double, 3>& axis_accel,
+           int tag, double tool_mm = 0);
 
   // Where the axes stand (absolute steps); only while no block is queued.
   void set_position(const std::array<std::int32_t, 3>& steps) { position_ = steps; }

@@ -66,7 +66,8 @@ bool rapid_draws_straight(const UarmKinematics& arm, const Vec3& a, const Vec3& 
   return true;
 }
 
-std::optional<std::array<double, 3>> rapid_joint_accels(const UarmKinematics& arm, const Vec3& a, const Vec3& b, double g0_accel) {
+std::optional<std::array<double, 3>> rapid_joint_accels(const UarmKinematics& arm, const Vec3& a, const Vec3& b,
+                                                        double g0_accel) {
   JointAngles qa, qb;
   if (arm.solve(a, qa) != LimitViolation::None || arm.solve(b, qb) != LimitViolation::None) return std::nullopt;
   const Vec3 d(std::abs(qb.lower - qa.lower), std::abs(qb.upper - qa.upper), std::abs(qb.base - qa.base));
@@ -75,11 +76,13 @@ std::optional<std::array<double, 3>> rapid_joint_accels(const UarmKinematics& ar
   return std::array<double, 3>{g0_accel * d[0] / most, g0_accel * d[1] / most, g0_accel * d[2] / most};
 }
 
-bool rapid_draw_within_accel(const UarmKinematics& arm, const FirmwareSettings& settings, const Vec3& a, const Vec3& b) {
+bool rapid_draw_within_accel(const UarmKinematics& arm, const FirmwareSettings& settings, const Vec3& a,
+                             const Vec3& b) {
   const auto acc = rapid_joint_accels(arm, a, b, settings.g0_accel.value);
   if (!acc) return false;
   constexpr double kSlack = 1e-9;
-  return (*acc)[0] <= settings.pen_down_arm_accel.value + kSlack && (*acc)[1] <= settings.pen_down_arm_accel.value + kSlack &&
+  return (*acc)[0] <= settings.pen_down_arm_accel.value + kSlack &&
+         (*acc)[1] <= settings.pen_down_arm_accel.value + kSlack &&
          (*acc)[2] <= settings.pen_down_base_accel.value + kSlack;
 }
 

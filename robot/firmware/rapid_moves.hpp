@@ -24,7 +24,7 @@
 
 namespace aisketch {
 
-constexpr double kRapidSmearMm = 0.05;   // sideways drift allowed below clearance height
+constexpr double kRapidSmearMm = 0.05;     // sideways drift allowed below clearance height
 constexpr double kRapidPaperTolMm = 0.01;  // how far below the paper the bent path may reach
 
 // The tool position at fraction s (0..1) along the joints' straight line from a to b, as a G0 moves;
@@ -42,7 +42,8 @@ bool rapid_draws_straight(const UarmKinematics& arm, const Vec3& a, const Vec3& 
 
 // The acceleration (units/s²) each joint (lower arm, upper arm, base) gets from a G0 from a to b at
 // G0 acceleration g0_accel; nullopt where an end is out of reach.
-std::optional<std::array<double, 3>> rapid_joint_accels(const UarmKinematics& arm, const Vec3& a, const Vec3& b, double g0_accel);
+std::optional<std::array<double, 3>> rapid_joint_accels(const UarmKinematics& arm, const Vec3& a, const Vec3& b,
+                                                        double g0_accel);
 
 // Whether a pen-down G0 from a to b keeps every joint within the profile's pen-down caps at its
 // G0 acceleration (firmware_settings).

@@ -27,7 +27,8 @@ SegmentPeaks segment_peaks(const Trajectory& trajectory) {
   for (std::size_t i = 1; i < s.size(); ++i) {
     const double dt = s[i].t - s[i - 1].t;
     if (dt > 0) {
-      for (int j = 0; j < 3; ++j) joint = std::max(joint, std::abs(s[i].joints_deg[std::size_t(j)] - s[i - 1].joints_deg[std::size_t(j)]) / dt);
+      for (int j = 0; j < 3; ++j)
+        joint = std::max(joint, std::abs(s[i].joints_deg[std::size_t(j)] - s[i - 1].joints_deg[std::size_t(j)]) / dt);
       tool = std::max(tool, (s[i].tool_mm - s[i - 1].tool_mm).norm() / dt);
     }
     if (s[i].waypoint) {
@@ -45,7 +46,8 @@ void GcodeLineWriter::command(const std::string& body) {
   const std::string line = numbered_ ? std::string("#").append(std::to_string(id_++)).append(" ").append(body) : body;
   const auto chars = std::count_if(line.begin(), line.end(), [](char c) { return c != ' '; });
   if (max_chars_ > 0 && chars > max_chars_) {
-    throw std::runtime_error("G-code line '" + line + "' is longer than the firmware's " + std::to_string(max_chars_) + " characters");
+    throw std::runtime_error("G-code line '" + line + "' is longer than the firmware's " + std::to_string(max_chars_) +
+                             " characters");
   }
   out_ << line << '\n';
 }

@@ -14,9 +14,12 @@ std::string strip_gcode_comments(const std::string& raw) {
   int paren = 0;
   for (char c : raw) {
     if (c == ';') break;
-    if (c == '(') ++paren;
-    else if (c == ')') paren = std::max(0, paren - 1);
-    else if (!paren) line += c;
+    if (c == '(')
+      ++paren;
+    else if (c == ')')
+      paren = std::max(0, paren - 1);
+    else if (!paren)
+      line += c;
   }
   return line;
 }
@@ -52,9 +55,12 @@ std::vector<GcodeCommand> parse_gcode(const std::string& text) {
         throw std::invalid_argument("G-code line " + std::to_string(line_no) + ": malformed word '" + w + "'");
       }
       if (!std::isfinite(value) || std::abs(value) > 1e9)
-        throw std::invalid_argument("G-code line " + std::to_string(line_no) + ": word '" + w + "' is not a finite number");
-      if (cmd.code.empty() && (letter == 'G' || letter == 'M')) cmd.code = std::string(1, letter).append(w, 1);
-      else cmd.words[letter] = value;
+        throw std::invalid_argument("G-code line " + std::to_string(line_no) + ": word '" + w +
+                                    "' is not a finite number");
+      if (cmd.code.empty() && (letter == 'G' || letter == 'M'))
+        cmd.code = std::string(1, letter).append(w, 1);
+      else
+        cmd.words[letter] = value;
     }
     if (!cmd.code.empty()) out.push_back(std::move(cmd));
   }
@@ -71,8 +77,10 @@ std::vector<ToolpathPoint> gcode_toolpath(const std::string& text, const RobotPr
     const bool servo = profile.gcode.pen_command == "m3m5";
     for (const GcodeCommand& c : cmds) {
       const bool move = c.code == "G0" || c.code == "G1";
-      if (c.code == "M3") servo_down = true;
-      else if (c.code == "M5") servo_down = false;
+      if (c.code == "M3")
+        servo_down = true;
+      else if (c.code == "M5")
+        servo_down = false;
       if (!move && c.code != "M3" && c.code != "M5") continue;
       if (c.has('X')) x = c.words.at('X');
       if (c.has('Y')) y = c.words.at('Y');
@@ -80,7 +88,8 @@ std::vector<ToolpathPoint> gcode_toolpath(const std::string& text, const RobotPr
       if (c.has('F')) feed = c.words.at('F');
       const bool down = servo ? servo_down : z <= 1e-6;
       const Vec2 uv(x, cell.paper_height_mm() - y);
-      path.push_back({cell.paper_to_robot(uv, down ? 0.0 : profile.pen_lift_mm), down, c.code == "G0", feed, c.line_no});
+      path.push_back(
+          {cell.paper_to_robot(uv, down ? 0.0 : profile.pen_lift_mm), down, c.code == "G0", feed, c.line_no});
     }
     return path;
   }

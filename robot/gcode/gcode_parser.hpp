@@ -12,9 +12,9 @@
 namespace aisketch {
 
 struct GcodeCommand {
-  int line_no = 0;  // 1-based line of the file
-  int id = -1;      // the "#n" number of uArm lines, -1 when absent
-  std::string code; // "G0", "G1", "M2400", "M204", "M3", "M5", "G21", "G90", …
+  int line_no = 0;   // 1-based line of the file
+  int id = -1;       // the "#n" number of uArm lines, -1 when absent
+  std::string code;  // "G0", "G1", "M2400", "M204", "M3", "M5", "G21", "G90", …
   std::map<char, double> words;
   bool has(char w) const { return words.count(w) != 0; }
 };
@@ -27,7 +27,7 @@ std::string strip_gcode_comments(const std::string& line);
 std::vector<GcodeCommand> parse_gcode(const std::string& text);
 
 struct ToolpathPoint {
-  Vec3 tool_mm;        // robot frame
+  Vec3 tool_mm;  // robot frame
   bool pen_down = false;
   bool rapid = false;  // G0 (for uarm_swift_pro_3, whose every move is G0, false)
   double feed = 0.0;   // F in the dialect's unit

@@ -18,10 +18,14 @@ std::optional<GcodeRefusal> precheck_program(const GcodeProgram& program, const 
     const std::string& line = program.lines[i];
     const std::size_t chars = std::size_t(std::count_if(line.begin(), line.end(), [](char c) { return c != ' '; }));
     if (line.size() + 1 > std::size_t(FirmwareLimits::kLineBuffer))
-      return GcodeRefusal{i, "length", "longer than the firmware's " + std::to_string(FirmwareLimits::kLineBuffer) + "-byte line buffer"};
+      return GcodeRefusal{
+          i, "length",
+          "longer than the firmware's " + std::to_string(FirmwareLimits::kLineBuffer) + "-byte line buffer"};
     // As the emulator counts it (robot/firmware/firmware_emulator.hpp): without spaces, "#n" included.
     if (chars > std::size_t(FirmwareLimits::kCommandSlot))
-      return GcodeRefusal{i, "length", "longer than the firmware's " + std::to_string(FirmwareLimits::kCommandSlot) + "-character command slot"};
+      return GcodeRefusal{
+          i, "length",
+          "longer than the firmware's " + std::to_string(FirmwareLimits::kCommandSlot) + "-character command slot"};
     const FirmwareLine fl = board.interpret(line, int(i + 1));
     if (fl.error) return GcodeRefusal{i, fl.error->code, fl.error->why};
   }
@@ -34,10 +38,14 @@ std::size_t count_firmware_pieces(const std::string& text, const Vec3& start_mm)
   double feed = 0.0;
   bool relative = false, inches = false;
   for (const GcodeCommand& c : parse_gcode(text)) {
-    if (c.code == "G90") relative = false;
-    else if (c.code == "G91") relative = true;
-    else if (c.code == "G20") inches = true;
-    else if (c.code == "G21") inches = false;
+    if (c.code == "G90")
+      relative = false;
+    else if (c.code == "G91")
+      relative = true;
+    else if (c.code == "G20")
+      inches = true;
+    else if (c.code == "G21")
+      inches = false;
     if (c.code != "G0" && c.code != "G1") continue;
     const double unit = inches ? 25.4 : 1.0;
     if (c.has('F')) feed = c.words.at('F') * unit;

@@ -15,8 +15,8 @@
 namespace aisketch {
 
 struct GcodeRefusal {
-  std::size_t index = 0;      // into program.lines
-  std::string code;           // "E20", "E21", "E22", "E27", or "length" for a line too long
+  std::size_t index = 0;  // into program.lines
+  std::string code;       // "E20", "E21", "E22", "E27", or "length" for a line too long
   std::string why;
   bool out_of_reach() const { return code == "E22"; }
   std::string describe(const GcodeProgram& program) const;

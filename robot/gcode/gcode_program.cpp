@@ -61,7 +61,8 @@ GcodeProgram GcodeProgram::parse(const std::string& text, const RobotProfile& pr
     p.seconds.push_back(line_seconds.count(c.line_no) ? line_seconds[c.line_no] : 0.0);
     done += p.seconds.back();
     p.done_s.push_back(done);
-    p.ready_s.push_back(std::size_t(c.line_no) <= ready.size() ? ready[std::size_t(c.line_no - 1)] : (p.ready_s.empty() ? 0.0 : p.ready_s.back()));
+    p.ready_s.push_back(std::size_t(c.line_no) <= ready.size() ? ready[std::size_t(c.line_no - 1)]
+                                                               : (p.ready_s.empty() ? 0.0 : p.ready_s.back()));
   }
   return p;
 }

@@ -14,13 +14,13 @@ namespace aisketch {
 
 // One G-code file as the driver streams it: its numbered command lines in order.
 struct GcodeProgram {
-  std::vector<std::string> lines;   // "#n …", numbered 1, 2, … by the stream whatever the file's "#n"
+  std::vector<std::string> lines;  // "#n …", numbered 1, 2, … by the stream whatever the file's "#n"
   std::vector<int> ids;
-  std::vector<bool> motion;         // G0/G1
-  std::vector<Vec3> target;         // tool position after each line
-  std::vector<double> seconds;      // firmware-model time of each line
-  std::vector<double> ready_s;      // model time (from the file's start) when the board has taken it
-  std::vector<double> done_s;       // model time when its motion has run
+  std::vector<bool> motion;     // G0/G1
+  std::vector<Vec3> target;     // tool position after each line
+  std::vector<double> seconds;  // firmware-model time of each line
+  std::vector<double> ready_s;  // model time (from the file's start) when the board has taken it
+  std::vector<double> done_s;   // model time when its motion has run
   // Throws std::invalid_argument naming a malformed line.
   static GcodeProgram parse(const std::string& text, const RobotProfile& profile);
 };

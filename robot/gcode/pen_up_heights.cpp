@@ -26,8 +26,11 @@ int place_pen_up_hops(std::vector<FirmwareMove>& moves, const UarmKinematics& ar
     if (up.draw || across.draw || down.draw || !on_paper(start) || !on_paper(down.to)) continue;
     if (horizontal(up.to, start) > 1e-9 || horizontal(across.to, down.to) > 1e-9) continue;
     // Clearance over the higher of the two spots (a level paper: the same height).
-    const double clear = std::max(profile.paper.z_at(start.x(), start.y()), profile.paper.z_at(down.to.x(), down.to.y())) + profile.pen_clearance_mm;
-    if (std::min(up.to.z(), across.to.z()) < clear - (profile.paper.tilted() ? 0.02 : 1e-9)) continue;  // not a hop over clearance
+    const double clear =
+        std::max(profile.paper.z_at(start.x(), start.y()), profile.paper.z_at(down.to.x(), down.to.y())) +
+        profile.pen_clearance_mm;
+    if (std::min(up.to.z(), across.to.z()) < clear - (profile.paper.tilted() ? 0.02 : 1e-9))
+      continue;  // not a hop over clearance
     double height = clear;
     for (double step : kPenUpHeightSteps) {
       const double h = std::round((clear + step) * 100.0) / 100.0;

@@ -14,7 +14,12 @@ namespace aisketch {
 namespace {
 
 std::string xyz(const Vec3& p) {
-  return std::string("X").append(compact_number(p.x(), 2)).append(" Y").append(compact_number(p.y(), 2)).append(" Z").append(compact_number(p.z(), 2));
+  return std::string("X")
+      .append(compact_number(p.x(), 2))
+      .append(" Y")
+      .append(compact_number(p.y(), 2))
+      .append(" Z")
+      .append(compact_number(p.z(), 2));
 }
 
 }  // namespace
@@ -35,7 +40,8 @@ std::string trajectory_to_uarm_gcode(const Trajectory& trajectory, const RobotPr
   const FirmwareSettings& fw = profile.firmware_settings;
   for (std::size_t i = 1; i < moves.size(); ++i) {
     const Vec3& from = moves[i - 1].to;
-    moves[i].rapid = moves[i].draw ? rapid_draws_straight(arm, from, moves[i].to, share.bow_mm) && rapid_draw_within_accel(arm, fw, from, moves[i].to)
+    moves[i].rapid = moves[i].draw ? rapid_draws_straight(arm, from, moves[i].to, share.bow_mm) &&
+                                         rapid_draw_within_accel(arm, fw, from, moves[i].to)
                                    : rapid_is_safe(arm, profile, from, moves[i].to);
   }
   // The one setting a drawing saves, before its first move, and only where the board does not hold it
@@ -43,13 +49,15 @@ std::string trajectory_to_uarm_gcode(const Trajectory& trajectory, const RobotPr
   const bool any_rapid = std::any_of(moves.begin(), moves.end(), [](const FirmwareMove& m) { return m.rapid; });
   auto render = [&](const std::vector<FirmwareMove>& ms) {
     GcodeLineWriter w(true, g.max_line_chars);
-    w.comment("AiSketch drawing for " + profile.name + "; " + std::to_string(ms.size()) + " moves, " + compact_number(trajectory.duration(), 2) +
-              " s planned");
-    w.comment("F is firmware 4.x joint speed: units of " + compact_number(g.joint_unit_deg, 2) + " deg per minute, at most " + compact_number(g.max_feedrate, 0));
+    w.comment("AiSketch drawing for " + profile.name + "; " + std::to_string(ms.size()) + " moves, " +
+              compact_number(trajectory.duration(), 2) + " s planned");
+    w.comment("F is firmware 4.x joint speed: units of " + compact_number(g.joint_unit_deg, 2) +
+              " deg per minute, at most " + compact_number(g.max_feedrate, 0));
     w.command("M2400 S" + std::to_string(g.work_mode));
     if (any_rapid && fw.needs_save()) w.command("M204 A" + compact_number(fw.g0_accel.value, 2));
     for (const FirmwareMove& m : ms) {
-      w.command(std::string(m.rapid ? "G0 " : "G1 ") + xyz(m.to) + " F" + compact_number(std::clamp(m.feed, 0.01, g.max_feedrate), 2));
+      w.command(std::string(m.rapid ? "G0 " : "G1 ") + xyz(m.to) + " F" +
+                compact_number(std::clamp(m.feed, 0.01, g.max_feedrate), 2));
     }
     return w.str();
   };
@@ -60,7 +68,8 @@ std::string trajectory_to_uarm_gcode(const Trajectory& trajectory, const RobotPr
 std::string trajectory_to_uarm3_gcode(const Trajectory& trajectory, const RobotProfile& profile) {
   const GcodeSettings& g = profile.gcode;
   GcodeLineWriter w(true, g.max_line_chars);
-  w.comment("AiSketch drawing for " + profile.name + " (firmware 3.x protocol); " + compact_number(trajectory.duration(), 2) + " s planned");
+  w.comment("AiSketch drawing for " + profile.name + " (firmware 3.x protocol); " +
+            compact_number(trajectory.duration(), 2) + " s planned");
   w.comment("F is the tool speed in mm/min, at most " + compact_number(g.max_feedrate, 0));
   const SegmentPeaks peaks = segment_peaks(trajectory);
   for (std::size_t i = 0; i < trajectory.samples.size(); ++i) {

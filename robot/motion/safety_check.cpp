@@ -32,7 +32,8 @@ SafetyReport check_trajectory_safety(const Trajectory& traj, const RobotProfile&
   auto joints_at = [&](const Vec3& x, double t) {
     JointAngles q;
     const LimitViolation v = kin.solve(x, q);
-    if (v != LimitViolation::None) flag(t, "joint limit", -1, 0, 0);
+    if (v != LimitViolation::None)
+      flag(t, "joint limit", -1, 0, 0);
     else if (obstacles) {
       if (const auto hit = collision.check(q)) flag(t, "collision: " + hit->describe(), -1, 0, 0);
     }
@@ -58,8 +59,9 @@ SafetyReport check_trajectory_safety(const Trajectory& traj, const RobotProfile&
       joints_at(x, t);
       ++r.points_checked;
       if (down) {
-        const bool inside = x.x() >= p.paper.x_mm[0] - tol && x.x() <= p.paper.x_mm[1] + tol && x.y() >= p.paper.y_mm[0] - tol &&
-                            x.y() <= p.paper.y_mm[1] + tol && std::abs(above_paper(x)) <= o.position_tolerance_mm;
+        const bool inside = x.x() >= p.paper.x_mm[0] - tol && x.x() <= p.paper.x_mm[1] + tol &&
+                            x.y() >= p.paper.y_mm[0] - tol && x.y() <= p.paper.y_mm[1] + tol &&
+                            std::abs(above_paper(x)) <= o.position_tolerance_mm;
         if (!inside) flag(t, "off paper", -1, x.z(), p.paper.z_at(x.x(), x.y()));
       } else if (sideways && above_paper(x) < p.pen_clearance_mm - o.position_tolerance_mm) {
         flag(t, "pen-up clearance", -1, above_paper(x), p.pen_clearance_mm);
@@ -102,7 +104,8 @@ nlohmann::json safety_report_json(const SafetyReport& r) {
   nlohmann::json j = {{"ok", r.ok()}, {"points_checked", r.points_checked}, {"violations", r.violations}};
   if (!r.first.empty()) {
     const SafetyViolation& v = r.first.front();
-    j["first"] = {{"t_s", v.t}, {"what", v.what}, {"joint", v.joint}, {"value", v.value}, {"limit", v.limit}, {"text", v.describe()}};
+    j["first"] = {{"t_s", v.t},       {"what", v.what},   {"joint", v.joint},
+                  {"value", v.value}, {"limit", v.limit}, {"text", v.describe()}};
   }
   return j;
 }

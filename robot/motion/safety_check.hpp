@@ -17,8 +17,9 @@ namespace aisketch {
 
 struct SafetyViolation {
   double t = 0;
-  std::string what;   // "joint limit", "joint speed", "joint acceleration", "off paper", "pen-up clearance", "collision: …"
-  int joint = -1;     // 0 base, 1 lower arm, 2 upper arm; −1 when not a joint
+  std::string
+      what;  // "joint limit", "joint speed", "joint acceleration", "off paper", "pen-up clearance", "collision: …"
+  int joint = -1;  // 0 base, 1 lower arm, 2 upper arm; −1 when not a joint
   double value = 0, limit = 0;
   std::string describe() const;
 };
@@ -40,7 +41,8 @@ struct SafetyOptions {
   bool joint_rates = true;  // joint speed and acceleration from the samples themselves
 };
 
-SafetyReport check_trajectory_safety(const Trajectory& trajectory, const RobotProfile& profile, const SafetyOptions& options = {});
+SafetyReport check_trajectory_safety(const Trajectory& trajectory, const RobotProfile& profile,
+                                     const SafetyOptions& options = {});
 
 // For the arm's motion (robot/firmware/arm_motion.hpp): positions only (the firmware keeps its own
 // per-joint rates, and its blocks meet at corners a sampled derivative cannot resolve), within a

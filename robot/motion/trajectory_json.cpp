@@ -32,23 +32,27 @@ TrajectoryDetail parse_trajectory_detail(const std::string& name) {
 
 const char* to_string(TrajectoryDetail detail) { return trajectory_detail_names().at(std::size_t(detail)).c_str(); }
 
-void write_trajectory_json(std::ostream& os, const Trajectory& trajectory, const std::string& robot_name, TrajectoryDetail detail) {
+void write_trajectory_json(std::ostream& os, const Trajectory& trajectory, const std::string& robot_name,
+                           TrajectoryDetail detail) {
   const PhaseTimes times = trajectory.phase_times();
   os << "{\n  \"format\": \"aisketch-trajectory\",\n  \"version\": 1,\n";
   os << "  \"robot\": " << nlohmann::json(robot_name).dump() << ",\n";
   os << "  \"duration_s\": " << trajectory.duration() << ",\n";
-  os << "  \"phase_seconds\": {\"draw\": " << times.draw << ", \"travel\": " << times.travel << ", \"lift\": " << times.lift << "},\n";
+  os << "  \"phase_seconds\": {\"draw\": " << times.draw << ", \"travel\": " << times.travel
+     << ", \"lift\": " << times.lift << "},\n";
   os << "  \"samples_kept\": \"" << to_string(detail) << "\",\n";
-  os << "  \"columns\": [\"t_s\", \"base_deg\", \"lower_deg\", \"upper_deg\", \"x_mm\", \"y_mm\", \"z_mm\", \"pen_down\", \"phase\", \"waypoint\"],\n";
+  os << "  \"columns\": [\"t_s\", \"base_deg\", \"lower_deg\", \"upper_deg\", \"x_mm\", \"y_mm\", \"z_mm\", "
+        "\"pen_down\", \"phase\", \"waypoint\"],\n";
   os << "  \"samples\": [";
   char buf[256];
   auto num = [](double v) { return std::isfinite(v) ? v : 0.0; };
   bool first = true;
   for (const TrajectorySample& s : trajectory.samples) {
     if (detail == TrajectoryDetail::waypoints && !s.waypoint) continue;
-    std::snprintf(buf, sizeof buf, "%s\n    [%.4f, %.4f, %.4f, %.4f, %.3f, %.3f, %.3f, %d, \"%s\", %d]", first ? "" : ",", s.t, num(s.joints_deg[0]),
-                  num(s.joints_deg[1]), num(s.joints_deg[2]), s.tool_mm.x(), s.tool_mm.y(), s.tool_mm.z(), s.pen_down ? 1 : 0,
-                  to_string(s.phase), s.waypoint ? 1 : 0);
+    std::snprintf(buf, sizeof buf, "%s\n    [%.4f, %.4f, %.4f, %.4f, %.3f, %.3f, %.3f, %d, \"%s\", %d]",
+                  first ? "" : ",", s.t, num(s.joints_deg[0]), num(s.joints_deg[1]), num(s.joints_deg[2]),
+                  s.tool_mm.x(), s.tool_mm.y(), s.tool_mm.z(), s.pen_down ? 1 : 0, to_string(s.phase),
+                  s.waypoint ? 1 : 0);
     os << buf;
     first = false;
   }

@@ -19,7 +19,8 @@ const std::vector<std::string>& trajectory_detail_names();  // in enum order
 
 void write_trajectory_json(std::ostream& out, const Trajectory& trajectory, const std::string& robot_name,
                            TrajectoryDetail detail = TrajectoryDetail::full);
-std::string trajectory_to_json(const Trajectory& trajectory, const std::string& robot_name, TrajectoryDetail detail = TrajectoryDetail::full);
+std::string trajectory_to_json(const Trajectory& trajectory, const std::string& robot_name,
+                               TrajectoryDetail detail = TrajectoryDetail::full);
 
 const char* to_string(MotionPhase phase);
 

@@ -80,20 +80,26 @@ class ToppNlp : public Ipopt::TNLP {
     std::size_t k = 0, g = 0;
     for (std::size_t i = 0; i + 1 < n_; ++i, ++g) {
       if (v) {
-        v[k] = 1.0; v[k + 1] = -1.0; v[k + 2] = -2 * ds(i);
+        v[k] = 1.0;
+        v[k + 1] = -1.0;
+        v[k + 2] = -2 * ds(i);
       } else {
         row[k] = row[k + 1] = row[k + 2] = Index(g);
-        col[k] = Index(i + 1); col[k + 1] = Index(i); col[k + 2] = Index(n_ + i);
+        col[k] = Index(i + 1);
+        col[k + 1] = Index(i);
+        col[k + 2] = Index(n_ + i);
       }
       k += 3;
     }
     for (std::size_t i = 0; i + 1 < n_; ++i)
       for (const PhaseRow& r : c_.rows[i]) {
         if (v) {
-          v[k] = r.a; v[k + 1] = r.b;
+          v[k] = r.a;
+          v[k + 1] = r.b;
         } else {
           row[k] = row[k + 1] = Index(g);
-          col[k] = Index(n_ + i); col[k + 1] = Index(i);
+          col[k] = Index(n_ + i);
+          col[k + 1] = Index(i);
         }
         k += 2;
         ++g;
@@ -101,10 +107,16 @@ class ToppNlp : public Ipopt::TNLP {
     return true;
   }
   // The objective's Hessian (constraints are linear): lower triangle over the b variables.
-  bool eval_h(Index, const Number* x, bool, Number obj_factor, Index, const Number*, bool, Index, Index* row, Index* col, Number* v) override {
+  bool eval_h(Index, const Number* x, bool, Number obj_factor, Index, const Number*, bool, Index, Index* row,
+              Index* col, Number* v) override {
     if (!v) {
-      for (std::size_t i = 0; i < n_; ++i) { row[i] = col[i] = Index(i); }
-      for (std::size_t i = 0; i + 1 < n_; ++i) { row[n_ + i] = Index(i + 1); col[n_ + i] = Index(i); }
+      for (std::size_t i = 0; i < n_; ++i) {
+        row[i] = col[i] = Index(i);
+      }
+      for (std::size_t i = 0; i + 1 < n_; ++i) {
+        row[n_ + i] = Index(i + 1);
+        col[n_ + i] = Index(i);
+      }
       return true;
     }
     for (std::size_t i = 0; i < 2 * n_ - 1; ++i) v[i] = 0;
@@ -116,8 +128,9 @@ class ToppNlp : public Ipopt::TNLP {
     }
     return true;
   }
-  void finalize_solution(Ipopt::SolverReturn, Index, const Number* x, const Number*, const Number*, Index, const Number*, const Number*, Number,
-                         const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
+  void finalize_solution(Ipopt::SolverReturn, Index, const Number* x, const Number*, const Number*, Index,
+                         const Number*, const Number*, Number, const Ipopt::IpoptData*,
+                         Ipopt::IpoptCalculatedQuantities*) override {
     b.assign(x, x + n_);
     a.assign(x + n_, x + 2 * n_ - 1);
   }

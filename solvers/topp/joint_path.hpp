@@ -18,6 +18,7 @@ struct JointPath {
 };
 
 // Throws std::invalid_argument naming the sample when a point is out of reach.
-JointPath joint_path(const SampledPath& path, const Workcell& cell, const UarmKinematics& kin, double height_above_paper_mm = 0.0);
+JointPath joint_path(const SampledPath& path, const Workcell& cell, const UarmKinematics& kin,
+                     double height_above_paper_mm = 0.0);
 
 }  // namespace aisketch

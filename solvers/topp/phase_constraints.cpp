@@ -22,7 +22,8 @@ PhaseConstraints joint_phase_constraints(const JointPath& path, const JointMotio
     for (std::size_t i = 0; i + 1 < n; ++i) {
       const double ds = c.s[i + 1] - c.s[i];
       for (int j = 0; j < 3; ++j)
-        c.rows[i].push_back({path.dq[i + 1][j] + 2 * ds * path.ddq[i + 1][j], path.ddq[i + 1][j], -lim.accel_deg_s2, lim.accel_deg_s2});
+        c.rows[i].push_back(
+            {path.dq[i + 1][j] + 2 * ds * path.ddq[i + 1][j], path.ddq[i + 1][j], -lim.accel_deg_s2, lim.accel_deg_s2});
     }
   return c;
 }

@@ -13,19 +13,20 @@ struct PhaseRow {
 };
 
 struct PhaseConstraints {
-  std::vector<double> s;                   // grid
-  std::vector<double> x_max;               // ṡ² caps (speed cap, joint speeds)
-  std::vector<std::vector<PhaseRow>> rows; // per grid point
+  std::vector<double> s;                    // grid
+  std::vector<double> x_max;                // ṡ² caps (speed cap, joint speeds)
+  std::vector<std::vector<PhaseRow>> rows;  // per grid point
 };
 
 struct JointMotionLimits {
   double speed_deg_s = 133.0, accel_deg_s2 = 400.0;  // every joint alike, as the firmware drives them
-  double path_speed_mm_s = 50.0;                      // the drawing-speed cap
+  double path_speed_mm_s = 50.0;                     // the drawing-speed cap
 };
 
 // |q'ⱼ|·ṡ ≤ speed, |q'ⱼ·s̈ + q''ⱼ·ṡ²| ≤ accel, ṡ ≤ path speed. With `interpolate` (TOPP-RA's
 // first-order interpolation scheme) the acceleration rows of grid point i+1 are also imposed on
 // interval i through x_{i+1} = x_i + 2Δs·u_i, which keeps the limits between grid points as well.
-PhaseConstraints joint_phase_constraints(const JointPath& path, const JointMotionLimits& limits, bool interpolate = true);
+PhaseConstraints joint_phase_constraints(const JointPath& path, const JointMotionLimits& limits,
+                                         bool interpolate = true);
 
 }  // namespace aisketch

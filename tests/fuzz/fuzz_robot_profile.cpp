@@ -17,7 +17,8 @@
 #endif
 
 extern "C" int AISKETCH_FUZZ_ENTRY(const uint8_t* data, std::size_t size) {
-  const nlohmann::json j = nlohmann::json::parse(std::string(reinterpret_cast<const char*>(data), size), nullptr, false);
+  const nlohmann::json j =
+      nlohmann::json::parse(std::string(reinterpret_cast<const char*>(data), size), nullptr, false);
   if (j.is_discarded()) return 0;
   try {
     (void)aisketch::robot_profile_from_json(j);

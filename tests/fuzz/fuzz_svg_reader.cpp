@@ -17,7 +17,8 @@ extern "C" int AISKETCH_FUZZ_ENTRY(const uint8_t* data, std::size_t size) {
   aisketch::SvgReadOptions options;
   options.limits.max_points = 200'000;  // keeps each run short; the limit logic is the same
   try {
-    const aisketch::SvgDocument doc = aisketch::parse_svg(std::string(reinterpret_cast<const char*>(data), size), options);
+    const aisketch::SvgDocument doc =
+        aisketch::parse_svg(std::string(reinterpret_cast<const char*>(data), size), options);
     (void)aisketch::fit_svg_to_paper(doc, 200.0, 150.0);
   } catch (const aisketch::InputError&) {
   } catch (const aisketch::LimitError&) {

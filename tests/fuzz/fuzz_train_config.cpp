@@ -22,7 +22,8 @@
 extern "C" int AISKETCH_FUZZ_ENTRY(const uint8_t* data, std::size_t size) {
   // One scratch folder per process, removed when it exits.
   static const struct Scratch {
-    std::filesystem::path path = std::filesystem::temp_directory_path() / ("aisketch-fuzz-train-" + std::to_string(::getpid()));
+    std::filesystem::path path =
+        std::filesystem::temp_directory_path() / ("aisketch-fuzz-train-" + std::to_string(::getpid()));
     Scratch() { std::filesystem::create_directories(path / "shared"); }
     ~Scratch() {
       std::error_code ec;
@@ -31,7 +32,8 @@ extern "C" int AISKETCH_FUZZ_ENTRY(const uint8_t* data, std::size_t size) {
   } scratch;
   const std::filesystem::path& dir = scratch.path;
   const std::string path = (dir / "config.json").string();
-  std::ofstream(path, std::ios::binary | std::ios::trunc).write(reinterpret_cast<const char*>(data), std::streamsize(size));
+  std::ofstream(path, std::ios::binary | std::ios::trunc)
+      .write(reinterpret_cast<const char*>(data), std::streamsize(size));
   try {
     (void)aisketch::load_train_config(path, (dir / "shared").string());
   } catch (const aisketch::ConfigError&) {

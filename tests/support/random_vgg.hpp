@@ -15,10 +15,16 @@
 namespace aisketch::testing {
 
 // Writes a safetensors file with VGG layer names and the given widths, random weights.
-inline std::string write_random_vgg(const std::filesystem::path& path, const std::array<int, 4>& w, bool break_chain = false) {
-  struct Layer { std::string name; int in, out, k; };
-  std::vector<Layer> layers = {{"conv0", 3, 3, 1},        {"conv11", 3, w[0], 3},    {"conv12", w[0], w[0], 3}, {"conv21", w[0], w[1], 3},
-                               {"conv22", w[1], w[1], 3}, {"conv31", w[1], w[2], 3}, {"conv32", w[2], w[2], 3}, {"conv33", w[2], w[2], 3},
+inline std::string write_random_vgg(const std::filesystem::path& path, const std::array<int, 4>& w,
+                                    bool break_chain = false) {
+  struct Layer {
+    std::string name;
+    int in, out, k;
+  };
+  std::vector<Layer> layers = {{"conv0", 3, 3, 1},        {"conv11", 3, w[0], 3},
+                               {"conv12", w[0], w[0], 3}, {"conv21", w[0], w[1], 3},
+                               {"conv22", w[1], w[1], 3}, {"conv31", w[1], w[2], 3},
+                               {"conv32", w[2], w[2], 3}, {"conv33", w[2], w[2], 3},
                                {"conv34", w[2], w[2], 3}, {"conv41", break_chain ? w[2] + 1 : w[2], w[3], 3}};
   nlohmann::json header;
   std::string data;
@@ -43,6 +49,5 @@ inline std::string write_random_vgg(const std::filesystem::path& path, const std
   out << h << data;
   return path.string();
 }
-
 
 }  // namespace aisketch::testing

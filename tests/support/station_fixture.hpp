@@ -73,7 +73,8 @@ class StationFixture : public ::testing::Test {
     return nlohmann::json::parse(r->body, nullptr, false);
   }
 
-  httplib::Result upload(const std::string& bytes, const std::string& field = "photo", const std::string& filename = "me.jpg") {
+  httplib::Result upload(const std::string& bytes, const std::string& field = "photo",
+                         const std::string& filename = "me.jpg") {
     httplib::MultipartFormDataItems items = {{field, bytes, filename, "image/jpeg"}};
     return client().Post("/api/jobs", items);
   }
@@ -83,14 +84,16 @@ class StationFixture : public ::testing::Test {
   }
 
   // A robot terminal's request, with the station's token.
-  httplib::Result terminal_post(const std::string& path, const nlohmann::json& j = nlohmann::json::object(), const std::string& token = kTerminalToken) {
+  httplib::Result terminal_post(const std::string& path, const nlohmann::json& j = nlohmann::json::object(),
+                                const std::string& token = kTerminalToken) {
     return client().Post(path.c_str(), {{"Authorization", "Bearer " + token}}, j.dump(), "application/json");
   }
 
   nlohmann::json job(const std::string& id) { return body(client().Get(("/api/jobs/" + id).c_str())); }
 
   // Polls the job until pred holds (returns the job) or the timeout fails the test.
-  nlohmann::json wait_for(const std::string& id, const std::function<bool(const nlohmann::json&)>& pred, double timeout_s = 120) {
+  nlohmann::json wait_for(const std::string& id, const std::function<bool(const nlohmann::json&)>& pred,
+                          double timeout_s = 120) {
     const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
     nlohmann::json j;
     while (std::chrono::steady_clock::now() < until) {
@@ -102,7 +105,8 @@ class StationFixture : public ::testing::Test {
     return j;
   }
   nlohmann::json wait_state(const std::string& id, const std::string& state, double timeout_s = 120) {
-    return wait_for(id, [&](const nlohmann::json& j) { return j["state"] == state; }, timeout_s);
+    return wait_for(
+        id, [&](const nlohmann::json& j) { return j["state"] == state; }, timeout_s);
   }
 
   // Uploads the face photo and waits for its candidates; returns the job id.

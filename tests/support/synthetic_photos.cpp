@@ -20,17 +20,33 @@ SyntheticFace synthetic_face(double scale, uint32_t seed) {
     draw(person);
   };
   // Shoulders, neck, hair behind the head, the face, ears, fringe: each also paints the silhouette.
-  both([&](cv::Mat& m) { cv::ellipse(m, {int(cx), H + 40}, {230, 170}, 0, 180, 360, m.type() == CV_8UC1 ? cv::Scalar(255) : shirt, -1, cv::LINE_AA); });
-  both([&](cv::Mat& m) { cv::rectangle(m, cv::Rect(int(cx - 52), int(ey + 150), 104, 150), m.type() == CV_8UC1 ? cv::Scalar(255) : skin_dark, -1); });
-  both([&](cv::Mat& m) { cv::ellipse(m, {int(cx), int(ey - 10)}, {165, 200}, 0, 0, 360, m.type() == CV_8UC1 ? cv::Scalar(255) : hair, -1, cv::LINE_AA); });
+  both([&](cv::Mat& m) {
+    cv::ellipse(m, {int(cx), H + 40}, {230, 170}, 0, 180, 360, m.type() == CV_8UC1 ? cv::Scalar(255) : shirt, -1,
+                cv::LINE_AA);
+  });
+  both([&](cv::Mat& m) {
+    cv::rectangle(m, cv::Rect(int(cx - 52), int(ey + 150), 104, 150), m.type() == CV_8UC1 ? cv::Scalar(255) : skin_dark,
+                  -1);
+  });
+  both([&](cv::Mat& m) {
+    cv::ellipse(m, {int(cx), int(ey - 10)}, {165, 200}, 0, 0, 360, m.type() == CV_8UC1 ? cv::Scalar(255) : hair, -1,
+                cv::LINE_AA);
+  });
   std::vector<cv::Point> face;
   for (int a = 0; a <= 360; a += 3) {
     const double t = a * CV_PI / 180, st = std::sin(t);
     const double ry = st > 0 ? 185 : 170, narrow = st > 0 ? 1 - 0.25 * st * st : 1;
     face.push_back({int(cx + 128 * std::cos(t) * narrow), int(ey + 15 + ry * st)});
   }
-  both([&](cv::Mat& m) { cv::fillPoly(m, std::vector<std::vector<cv::Point>>{face}, m.type() == CV_8UC1 ? cv::Scalar(255) : skin, cv::LINE_AA); });
-  for (int s : {-1, 1}) both([&](cv::Mat& m) { cv::ellipse(m, {int(cx + s * 128), int(ey + 25)}, {16, 34}, 0, 0, 360, m.type() == CV_8UC1 ? cv::Scalar(255) : skin_dark, -1, cv::LINE_AA); });
+  both([&](cv::Mat& m) {
+    cv::fillPoly(m, std::vector<std::vector<cv::Point>>{face}, m.type() == CV_8UC1 ? cv::Scalar(255) : skin,
+                 cv::LINE_AA);
+  });
+  for (int s : {-1, 1})
+    both([&](cv::Mat& m) {
+      cv::ellipse(m, {int(cx + s * 128), int(ey + 25)}, {16, 34}, 0, 0, 360,
+                  m.type() == CV_8UC1 ? cv::Scalar(255) : skin_dark, -1, cv::LINE_AA);
+    });
   cv::ellipse(img, {int(cx), int(ey - 95)}, {135, 70}, 0, 180, 360, hair, -1, cv::LINE_AA);
   cv::ellipse(img, {int(cx - 60), int(ey - 110)}, {90, 45}, 15, 0, 360, hair, -1, cv::LINE_AA);
   cv::ellipse(person, {int(cx - 60), int(ey - 110)}, {90, 45}, 15, 0, 360, cv::Scalar(255), -1, cv::LINE_AA);
@@ -45,10 +61,12 @@ SyntheticFace synthetic_face(double scale, uint32_t seed) {
   }
   cv::line(img, {int(cx - 8), int(ey + 10)}, {int(cx - 12), int(ey + 62)}, skin_dark, 5, cv::LINE_AA);
   cv::ellipse(img, {int(cx), int(ey + 72)}, {22, 10}, 0, 0, 180, skin_dark, 6, cv::LINE_AA);
-  for (int s : {-1, 1}) cv::circle(img, {int(cx + s * 12), int(ey + 72)}, 4, cv::Scalar(0.2, 0.25, 0.35), -1, cv::LINE_AA);
+  for (int s : {-1, 1})
+    cv::circle(img, {int(cx + s * 12), int(ey + 72)}, 4, cv::Scalar(0.2, 0.25, 0.35), -1, cv::LINE_AA);
   cv::ellipse(img, {int(cx), int(ey + 117)}, {40, 9}, 0, 180, 360, cv::Scalar(0.30, 0.30, 0.70), -1, cv::LINE_AA);
   cv::ellipse(img, {int(cx), int(ey + 117)}, {38, 13}, 0, 0, 180, cv::Scalar(0.35, 0.35, 0.75), -1, cv::LINE_AA);
-  cv::line(img, {int(cx - 40), int(ey + 117)}, {int(cx + 40), int(ey + 117)}, cv::Scalar(0.15, 0.15, 0.35), 3, cv::LINE_AA);
+  cv::line(img, {int(cx - 40), int(ey + 117)}, {int(cx + 40), int(ey + 117)}, cv::Scalar(0.15, 0.15, 0.35), 3,
+           cv::LINE_AA);
   // Light from the left, a soft lens and sensor noise.
   cv::Mat shade(H, W, CV_32F);
   for (int y = 0; y < H; ++y) {

@@ -9,10 +9,10 @@
 namespace aisketch::testing {
 
 struct SyntheticFace {
-  cv::Mat photo;           // BGR 8-bit
-  cv::Point2d first_eye;   // pupil centre on the image's left
+  cv::Mat photo;          // BGR 8-bit
+  cv::Point2d first_eye;  // pupil centre on the image's left
   cv::Point2d second_eye;
-  cv::Mat person;          // 255 on the person (hair, face, neck, shirt), 0 on the backdrop
+  cv::Mat person;  // 255 on the person (hair, face, neck, shirt), 0 on the backdrop
 };
 
 // 512 × 640 at scale 1; `scale` resizes the whole picture, `seed` varies the sensor noise.

@@ -21,7 +21,8 @@ std::vector<cv::Point> bezier(cv::Point2d a, cv::Point2d b, cv::Point2d c, cv::P
 }
 
 void curve(cv::Mat& img, cv::Point2d a, cv::Point2d b, cv::Point2d c, cv::Point2d d, int thickness) {
-  cv::polylines(img, std::vector<std::vector<cv::Point>>{bezier(a, b, c, d)}, false, cv::Scalar(0), thickness, cv::LINE_AA);
+  cv::polylines(img, std::vector<std::vector<cv::Point>>{bezier(a, b, c, d)}, false, cv::Scalar(0), thickness,
+                cv::LINE_AA);
 }
 
 }  // namespace
@@ -32,7 +33,8 @@ cv::Mat synthetic_portrait(int width, int height) {
   auto P = [&](double x, double y) { return cv::Point2d(x * sx, y * sy); };
   const int t = std::max(2, int(std::lround(3 * sx)));
   auto ellipse_arc = [&](double cx, double cy, double ax, double ay, double a0, double a1, int th) {
-    cv::ellipse(img, cv::Point(int(cx * sx), int(cy * sy)), cv::Size(int(ax * sx), int(ay * sy)), 0, a0, a1, cv::Scalar(0), th, cv::LINE_AA);
+    cv::ellipse(img, cv::Point(int(cx * sx), int(cy * sy)), cv::Size(int(ax * sx), int(ay * sy)), 0, a0, a1,
+                cv::Scalar(0), th, cv::LINE_AA);
   };
   // Face outline: jaw from ear to ear.
   ellipse_arc(256, 300, 130, 170, 0, 180, t);
@@ -49,8 +51,10 @@ cv::Mat synthetic_portrait(int width, int height) {
   for (int side : {-1, 1}) {
     const double cx = 256 + side * 62;
     std::vector<cv::Point> brow;
-    for (const auto& p : bezier(P(cx - 38, 232), P(cx - 15, 214), P(cx + 15, 214), P(cx + 38, 228), 20)) brow.push_back(p);
-    for (const auto& p : bezier(P(cx + 38, 236), P(cx + 15, 224), P(cx - 15, 224), P(cx - 38, 242), 20)) brow.push_back(p);
+    for (const auto& p : bezier(P(cx - 38, 232), P(cx - 15, 214), P(cx + 15, 214), P(cx + 38, 228), 20))
+      brow.push_back(p);
+    for (const auto& p : bezier(P(cx + 38, 236), P(cx + 15, 224), P(cx - 15, 224), P(cx - 38, 242), 20))
+      brow.push_back(p);
     cv::fillPoly(img, std::vector<std::vector<cv::Point>>{brow}, cv::Scalar(0), cv::LINE_AA);
     // Eyes: lids and a dark pupil.
     curve(img, P(cx - 32, 268), P(cx - 12, 252), P(cx + 12, 252), P(cx + 32, 268), t);
@@ -72,7 +76,8 @@ cv::Mat synthetic_portrait(int width, int height) {
 
 RandomDrawing random_line_drawing(uint32_t seed, cv::Size size, int strokes, int thickness) {
   std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> ux(0.1 * size.width, 0.9 * size.width), uy(0.1 * size.height, 0.9 * size.height);
+  std::uniform_real_distribution<double> ux(0.1 * size.width, 0.9 * size.width),
+      uy(0.1 * size.height, 0.9 * size.height);
   std::uniform_real_distribution<double> angle(0, 2 * std::numbers::pi), step(8.0, 30.0);
   std::uniform_int_distribution<int> vertices(2, 6);
   RandomDrawing d;

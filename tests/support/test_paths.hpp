@@ -47,6 +47,6 @@ class ScratchDir {
 
 }  // namespace aisketch::testing
 
-#define AISKETCH_REQUIRE_SHARED(dir)                                                              \
-  const std::string dir = ::aisketch::testing::shared_dir();                                      \
+#define AISKETCH_REQUIRE_SHARED(dir)                         \
+  const std::string dir = ::aisketch::testing::shared_dir(); \
   if (dir.empty()) GTEST_SKIP() << "../shared (or $AISKETCH_SHARED) is absent: skipping corpus test"

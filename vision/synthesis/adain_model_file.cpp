@@ -8,12 +8,14 @@
 
 namespace aisketch {
 
-void save_adain_model(const std::string& path, SketchDecoder& decoder, const std::vector<std::pair<std::string, Moments>>& styles,
+void save_adain_model(const std::string& path, SketchDecoder& decoder,
+                      const std::vector<std::pair<std::string, Moments>>& styles,
                       std::map<std::string, std::string> metadata) {
   std::map<std::string, TensorData> tensors = torch_io::module_tensors(*decoder);
   std::string names;
   for (const auto& [name, m] : styles) {
-    if (name.empty() || name.find(',') != std::string::npos) throw std::invalid_argument("style names must be non-empty and without commas");
+    if (name.empty() || name.find(',') != std::string::npos)
+      throw std::invalid_argument("style names must be non-empty and without commas");
     tensors["style." + name + ".mean"] = torch_io::to_data(m.mean.flatten());
     tensors["style." + name + ".std"] = torch_io::to_data(m.stddev.flatten());
     names += (names.empty() ? "" : ",") + name;
@@ -28,7 +30,8 @@ AdainModelFile load_adain_model(const std::string& path) {
   const std::string what = "'" + path + "'";
   auto fmt = f.metadata.find("format");
   if (fmt == f.metadata.end() || fmt->second != kAdainModelFormat)
-    throw std::runtime_error(what + " is not an AiSketch AdaIN model (metadata 'format' is not " + kAdainModelFormat + ")");
+    throw std::runtime_error(what + " is not an AiSketch AdaIN model (metadata 'format' is not " + kAdainModelFormat +
+                             ")");
   AdainModelFile m;
   m.metadata = f.metadata;
   m.decoder = SketchDecoder(decoder_widths(f, what));
@@ -42,7 +45,9 @@ AdainModelFile load_adain_model(const std::string& path) {
       const std::string key = "style." + name + "." + part;
       if (!f.tensors.count(key)) throw std::runtime_error(what + ": tensor '" + key + "' is missing");
       const TensorData& t = f.at(key);
-      if (t.numel() != channels) throw std::runtime_error(what + ": tensor '" + key + "' has " + std::to_string(t.numel()) + " values, the decoder needs " + std::to_string(channels));
+      if (t.numel() != channels)
+        throw std::runtime_error(what + ": tensor '" + key + "' has " + std::to_string(t.numel()) +
+                                 " values, the decoder needs " + std::to_string(channels));
       (std::string(part) == "mean" ? s.mean : s.stddev) = torch_io::to_tensor(t).view({1, channels, 1, 1});
     }
     m.styles.emplace_back(name, s);

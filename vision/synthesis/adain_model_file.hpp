@@ -19,7 +19,8 @@ struct AdainModelFile {
 
 inline constexpr const char* kAdainModelFormat = "aisketch-adain-sketch-1";
 
-void save_adain_model(const std::string& path, SketchDecoder& decoder, const std::vector<std::pair<std::string, Moments>>& styles,
+void save_adain_model(const std::string& path, SketchDecoder& decoder,
+                      const std::vector<std::pair<std::string, Moments>>& styles,
                       std::map<std::string, std::string> metadata);
 // Throws std::runtime_error naming the file and the missing or misshapen tensor.
 AdainModelFile load_adain_model(const std::string& path);

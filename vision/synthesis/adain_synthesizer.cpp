@@ -28,18 +28,23 @@ AdainSynthesizer::AdainSynthesizer(std::unique_ptr<Impl> impl) : impl_(std::move
 AdainSynthesizer::~AdainSynthesizer() = default;
 
 std::unique_ptr<AdainSynthesizer> AdainSynthesizer::load(const AdainSynthesizerOptions& o) {
-  if (!(o.scale >= 0.25 && o.scale <= 4.0)) throw InputError("the synthesis scale must be 0.25…4, not " + std::to_string(o.scale));
+  if (!(o.scale >= 0.25 && o.scale <= 4.0))
+    throw InputError("the synthesis scale must be 0.25…4, not " + std::to_string(o.scale));
   if (o.threads > 0) torch::set_num_threads(o.threads);
   auto impl = std::make_unique<Impl>(VggNetwork::load(o.encoder_path), load_adain_model(o.model_path), o.scale);
-  if (impl->encoder.widths()[3] != impl->model.decoder->widths()[3] || impl->encoder.widths()[0] != impl->model.decoder->widths()[0])
-    throw std::runtime_error("'" + o.model_path + "' was trained for an encoder of another width than '" + o.encoder_path + "'");
+  if (impl->encoder.widths()[3] != impl->model.decoder->widths()[3] ||
+      impl->encoder.widths()[0] != impl->model.decoder->widths()[0])
+    throw std::runtime_error("'" + o.model_path + "' was trained for an encoder of another width than '" +
+                             o.encoder_path + "'");
   std::unique_ptr<AdainSynthesizer> s(new AdainSynthesizer(std::move(impl)));
   if (o.style_images.empty() && o.model_styles) s->impl_->styles = s->impl_->model.styles;
   for (const std::string& p : o.style_images) s->add_style(p);
   return s;
 }
 
-int AdainSynthesizer::add_style(const std::string& path) { return add_style(std::filesystem::path(path).stem().string(), {path}); }
+int AdainSynthesizer::add_style(const std::string& path) {
+  return add_style(std::filesystem::path(path).stem().string(), {path});
+}
 
 int AdainSynthesizer::add_style(const std::string& name, const std::vector<std::string>& sketches) {
   const Moments m = style_moments(impl_->encoder, {sketches.begin(), sketches.end()}, name);
@@ -56,7 +61,8 @@ std::string AdainSynthesizer::style_name(int style) const {
 }
 
 cv::Mat AdainSynthesizer::synthesize(const cv::Mat& bgr, int style) const {
-  if (bgr.empty() || bgr.type() != CV_8UC3) throw std::invalid_argument("AdainSynthesizer expects a non-empty 8-bit BGR image");
+  if (bgr.empty() || bgr.type() != CV_8UC3)
+    throw std::invalid_argument("AdainSynthesizer expects a non-empty 8-bit BGR image");
   if (style < 0 || style >= style_count()) throw std::out_of_range("no such style");
   const double k = impl_->scale;
   cv::Mat input = bgr;
@@ -67,8 +73,10 @@ cv::Mat AdainSynthesizer::synthesize(const cv::Mat& bgr, int style) const {
   cv::copyMakeBorder(input, padded, 0, h - input.rows, 0, w - input.cols, cv::BORDER_REPLICATE);
   torch::NoGradGuard no_grad;
   std::lock_guard lock(impl_->mutex);
-  const torch::Tensor t = adain(impl_->encoder.relu4_1(torch_io::image_tensor(padded)), impl_->styles[std::size_t(style)].second);
-  const cv::Mat sketch = torch_io::to_gray_image(impl_->model.decoder->forward(t))(cv::Rect(0, 0, input.cols, input.rows));
+  const torch::Tensor t =
+      adain(impl_->encoder.relu4_1(torch_io::image_tensor(padded)), impl_->styles[std::size_t(style)].second);
+  const cv::Mat sketch =
+      torch_io::to_gray_image(impl_->model.decoder->forward(t))(cv::Rect(0, 0, input.cols, input.rows));
   if (k == 1.0) return sketch.clone();
   cv::Mat out;
   cv::resize(sketch, out, bgr.size(), 0, 0, cv::INTER_LINEAR);

@@ -31,7 +31,7 @@ namespace {
 
 struct Batch {
   torch::Tensor content, mask, style;
-  int paired = 0;  // the first `paired` crops have a target
+  int paired = 0;                 // the first `paired` crops have a target
   torch::Tensor target_ink, far;  // paired×1×H×W
 };
 
@@ -59,8 +59,13 @@ cv::Mat far_from_lines(const cv::Mat& target, int tolerance_px) {
 
 class Sampler {
  public:
-  Sampler(std::vector<ContentSample> content, std::vector<ContentSample> pairs, std::vector<cv::Mat> styles, const AdainTrainingSettings& st)
-      : content_(std::move(content)), pairs_(std::move(pairs)), styles_(std::move(styles)), crop_(st.crop), share_(st.paired_share) {
+  Sampler(std::vector<ContentSample> content, std::vector<ContentSample> pairs, std::vector<cv::Mat> styles,
+          const AdainTrainingSettings& st)
+      : content_(std::move(content)),
+        pairs_(std::move(pairs)),
+        styles_(std::move(styles)),
+        crop_(st.crop),
+        share_(st.paired_share) {
     for (auto* set : {&content_, &pairs_})
       for (auto& c : *set) {
         c.portrait = scaled_to_train(c.portrait, st.scale, crop_, cv::INTER_LINEAR);
@@ -104,7 +109,8 @@ class Sampler {
 
  private:
   cv::Rect random_rect(cv::Size size, std::mt19937& rng) const {
-    return {int(rng() % unsigned(size.width - crop_ + 1)), int(rng() % unsigned(size.height - crop_ + 1)), crop_, crop_};
+    return {int(rng() % unsigned(size.width - crop_ + 1)), int(rng() % unsigned(size.height - crop_ + 1)), crop_,
+            crop_};
   }
   // A crop with some ink in it: blank paper says nothing about a style.
   cv::Mat style_crop(const cv::Mat& sketch, std::mt19937& rng) const {
@@ -162,13 +168,15 @@ LossParts compute_losses(const VggNetwork& f, SketchDecoder& g, const Batch& b, 
   LossParts p;
   p.content = content_loss(out_feats[3], t);
   p.style = style_loss(out_feats, style_feats);
-  p.consistency = st.weights.consistency > 0 ? self_consistency_loss(g->forward(style_feats[3]), b.style) : torch::zeros({});
-  p.sparsity = st.sparsity != SparsityKind::none && st.weights.sparsity > 0 ? sparsity_loss(out, b.mask) : torch::zeros({});
-  p.paired = b.paired > 0 && st.weights.paired > 0
-                 ? paired_loss(out.slice(0, 0, b.paired), b.target_ink, b.far, st.paired_tolerance_px, st.paired_missed_weight)
-                 : torch::zeros({});
-  p.total = st.weights.content * p.content + st.weights.style * p.style + st.weights.consistency * p.consistency + st.weights.sparsity * p.sparsity +
-            st.weights.paired * p.paired;
+  p.consistency =
+      st.weights.consistency > 0 ? self_consistency_loss(g->forward(style_feats[3]), b.style) : torch::zeros({});
+  p.sparsity =
+      st.sparsity != SparsityKind::none && st.weights.sparsity > 0 ? sparsity_loss(out, b.mask) : torch::zeros({});
+  p.paired = b.paired > 0 && st.weights.paired > 0 ? paired_loss(out.slice(0, 0, b.paired), b.target_ink, b.far,
+                                                                 st.paired_tolerance_px, st.paired_missed_weight)
+                                                   : torch::zeros({});
+  p.total = st.weights.content * p.content + st.weights.style * p.style + st.weights.consistency * p.consistency +
+            st.weights.sparsity * p.sparsity + st.weights.paired * p.paired;
   return p;
 }
 
@@ -188,7 +196,8 @@ void check(const AdainTrainingSettings& s) {
 
 }  // namespace
 
-TrainingOutcome train_adain(const AdainTrainingSettings& st, const std::function<void(const TrainingProgress&)>& progress,
+TrainingOutcome train_adain(const AdainTrainingSettings& st,
+                            const std::function<void(const TrainingProgress&)>& progress,
                             const std::function<bool()>& stop_requested) {
   check(st);
   reuse_freed_memory();
@@ -205,10 +214,14 @@ TrainingOutcome train_adain(const AdainTrainingSettings& st, const std::function
   const fs::path cache = st.cache_dir.empty() ? st.output_dir / "cache" : st.cache_dir;
   std::vector<ContentSample> all = prepare_content(
       st.content_photos, cache,
-      [&](std::size_t done, std::size_t total) { report({int(done), int(total), 0, 0, 0, "data"}); }, &outcome.skipped_photos);
+      [&](std::size_t done, std::size_t total) {
+        report({int(done), int(total), 0, 0, 0, "data"});
+      },
+      &outcome.skipped_photos);
   if (all.size() < 2) throw InputError("fewer than two content photos have a usable face");
   // Every k-th photo is held out for validation.
-  const std::size_t every = std::max<std::size_t>(2, std::size_t(std::lround(1.0 / std::max(1e-3, st.validation_fraction))));
+  const std::size_t every =
+      std::max<std::size_t>(2, std::size_t(std::lround(1.0 / std::max(1e-3, st.validation_fraction))));
   std::vector<ContentSample> train, val;
   for (std::size_t i = 0; i < all.size(); ++i) (i % every == every / 2 ? val : train).push_back(std::move(all[i]));
   if (val.empty()) val.push_back(train.back());
@@ -216,7 +229,10 @@ TrainingOutcome train_adain(const AdainTrainingSettings& st, const std::function
   if (!st.paired.empty() && st.weights.paired > 0) {
     pairs = prepare_pairs(
         st.paired, cache,
-        [&](std::size_t done, std::size_t total) { report({int(done), int(total), 0, 0, 0, "pairs"}); }, &outcome.skipped_photos);
+        [&](std::size_t done, std::size_t total) {
+          report({int(done), int(total), 0, 0, 0, "pairs"});
+        },
+        &outcome.skipped_photos);
     if (pairs.empty()) throw InputError("none of the paired photos has a usable face");
     write_pair_overlays(pairs, st.output_dir / "pairs.jpg");
   }
@@ -229,15 +245,18 @@ TrainingOutcome train_adain(const AdainTrainingSettings& st, const std::function
   SketchDecoder g(f.widths());
   torch::optim::Adam adam(g->parameters(), torch::optim::AdamOptions(st.learning_rate));
   int step = 0;
-  const fs::path state_path = ckpt / "state.json", weights_path = ckpt / "decoder.safetensors", adam_path = ckpt / "adam.pt";
+  const fs::path state_path = ckpt / "state.json", weights_path = ckpt / "decoder.safetensors",
+                 adam_path = ckpt / "adam.pt";
   if (fs::exists(state_path) && fs::exists(weights_path) && fs::exists(adam_path)) {
     std::ifstream in(state_path);
     const nlohmann::json state = nlohmann::json::parse(in);
     step = state.at("step").get<int>();
-    torch_io::load_module_tensors(*g, read_safetensors(weights_path.string()), "checkpoint '" + weights_path.string() + "'");
+    torch_io::load_module_tensors(*g, read_safetensors(weights_path.string()),
+                                  "checkpoint '" + weights_path.string() + "'");
     torch::load(adam, adam_path.string());
   } else if (!st.init_decoder.empty()) {
-    torch_io::load_module_tensors(*g, read_safetensors(st.init_decoder.string()), "initial decoder '" + st.init_decoder.string() + "'");
+    torch_io::load_module_tensors(*g, read_safetensors(st.init_decoder.string()),
+                                  "initial decoder '" + st.init_decoder.string() + "'");
   }
   outcome.first_step = step;
 
@@ -256,17 +275,27 @@ TrainingOutcome train_adain(const AdainTrainingSettings& st, const std::function
     const Sampler val_sampler(val, {}, {val_style}, st);
     val_batch = val_sampler.batch(std::min<int>(4, int(val.size()) * 2), vr, st.sparsity);
   }
-  TrainingLog log(st.output_dir / "loss.csv", {"total", "content", "style", "consistency", "sparsity", "paired", "val_total"}, step);
-  const std::map<std::string, std::string> meta = {
-      {"encoder", st.encoder.filename().string()},      {"sparsity", sparsity_name(st.sparsity)},
-      {"weights", nlohmann::json{{"content", st.weights.content}, {"style", st.weights.style}, {"consistency", st.weights.consistency}, {"sparsity", st.weights.sparsity}, {"paired", st.weights.paired}}.dump()},
-      {"crop", std::to_string(st.crop)},                {"batch", std::to_string(st.batch)},
-      {"learning_rate", std::to_string(st.learning_rate)}, {"seed", std::to_string(st.seed)},
-      {"content_photos", std::to_string(all.size())},    {"paired_photos", std::to_string(paired_count)},
-      {"scale", std::to_string(st.scale)},              {"paired_tolerance_px", std::to_string(st.paired_tolerance_px)},
-      {"paired_missed_weight", std::to_string(st.paired_missed_weight)},
-      {"held_out_split", st.held_out_split.filename().string()},
-      {"init_decoder", st.init_decoder.filename().string()}};
+  TrainingLog log(st.output_dir / "loss.csv",
+                  {"total", "content", "style", "consistency", "sparsity", "paired", "val_total"}, step);
+  const std::map<std::string, std::string> meta = {{"encoder", st.encoder.filename().string()},
+                                                   {"sparsity", sparsity_name(st.sparsity)},
+                                                   {"weights", nlohmann::json{{"content", st.weights.content},
+                                                                              {"style", st.weights.style},
+                                                                              {"consistency", st.weights.consistency},
+                                                                              {"sparsity", st.weights.sparsity},
+                                                                              {"paired", st.weights.paired}}
+                                                                   .dump()},
+                                                   {"crop", std::to_string(st.crop)},
+                                                   {"batch", std::to_string(st.batch)},
+                                                   {"learning_rate", std::to_string(st.learning_rate)},
+                                                   {"seed", std::to_string(st.seed)},
+                                                   {"content_photos", std::to_string(all.size())},
+                                                   {"paired_photos", std::to_string(paired_count)},
+                                                   {"scale", std::to_string(st.scale)},
+                                                   {"paired_tolerance_px", std::to_string(st.paired_tolerance_px)},
+                                                   {"paired_missed_weight", std::to_string(st.paired_missed_weight)},
+                                                   {"held_out_split", st.held_out_split.filename().string()},
+                                                   {"init_decoder", st.init_decoder.filename().string()}};
 
   auto save = [&](double last_loss) {
     report({step, st.steps, last_loss, 0, 0, "checkpoint"});
@@ -332,8 +361,10 @@ TrainingOutcome train_adain(const AdainTrainingSettings& st, const std::function
     adam.step();
     ++step;
     last_loss = p.total.item<double>();
-    if (!std::isfinite(last_loss)) throw std::runtime_error("training diverged at step " + std::to_string(step) + " (loss is not finite)");
-    window.add({last_loss, p.content.item<double>(), p.style.item<double>(), p.consistency.item<double>(), p.sparsity.item<double>(), p.paired.item<double>()});
+    if (!std::isfinite(last_loss))
+      throw std::runtime_error("training diverged at step " + std::to_string(step) + " (loss is not finite)");
+    window.add({last_loss, p.content.item<double>(), p.style.item<double>(), p.consistency.item<double>(),
+                p.sparsity.item<double>(), p.paired.item<double>()});
     pace.end_step();
     const bool validation_due = st.validation_every > 0 && step % st.validation_every == 0;
     if (step % st.log_every == 0 || validation_due || step == st.steps) {

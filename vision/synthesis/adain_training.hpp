@@ -31,8 +31,8 @@ struct AdainTrainingSettings {
   std::vector<std::filesystem::path> content_photos, style_sketches;
   // (photo, the artist's sketch of it framed as the photo) for the paired term.
   std::vector<std::pair<std::filesystem::path, std::filesystem::path>> paired;
-  double paired_share = 0.5;  // of each batch's crops, on average, drawn from the pairs
-  int paired_tolerance_px = 3;  // at the training scale
+  double paired_share = 0.5;          // of each batch's crops, on average, drawn from the pairs
+  int paired_tolerance_px = 3;        // at the training scale
   double paired_missed_weight = 1.0;  // the paired term's missed-line share against its stray-ink share
   std::vector<NamedStyle> export_styles;
   std::filesystem::path output_dir, cache_dir;
@@ -41,7 +41,8 @@ struct AdainTrainingSettings {
   SynthesisLossWeights weights;
   SparsityKind sparsity = SparsityKind::compositional;
   int crop = 256, batch = 4, steps = 20000;
-  double scale = 1.0;  // photos (and targets) enlarged by this before cropping: the pipeline synthesizes at --synth-scale
+  double scale =
+      1.0;  // photos (and targets) enlarged by this before cropping: the pipeline synthesizes at --synth-scale
   double learning_rate = 1e-4;
   unsigned seed = 1;
   int threads = 2;
@@ -67,7 +68,8 @@ struct TrainingOutcome {
   std::vector<std::string> skipped_photos;
 };
 
-TrainingOutcome train_adain(const AdainTrainingSettings& settings, const std::function<void(const TrainingProgress&)>& progress = {},
+TrainingOutcome train_adain(const AdainTrainingSettings& settings,
+                            const std::function<void(const TrainingProgress&)>& progress = {},
                             const std::function<bool()>& stop_requested = {});
 
 }  // namespace aisketch

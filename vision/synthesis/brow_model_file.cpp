@@ -7,7 +7,8 @@
 
 namespace aisketch {
 
-void save_brow_model(const std::string& path, BrowGenerator& g, int patch, std::map<std::string, std::string> metadata) {
+void save_brow_model(const std::string& path, BrowGenerator& g, int patch,
+                     std::map<std::string, std::string> metadata) {
   metadata["format"] = kBrowModelFormat;
   metadata["patch"] = std::to_string(patch);
   metadata["base_channels"] = std::to_string(g->base_channels());
@@ -19,7 +20,8 @@ BrowModelFile load_brow_model(const std::string& path) {
   const std::string what = "'" + path + "'";
   auto get = [&](const std::string& key) {
     auto it = f.metadata.find(key);
-    if (it == f.metadata.end()) throw std::runtime_error(what + " is not an AiSketch eyebrow model (metadata '" + key + "' is missing)");
+    if (it == f.metadata.end())
+      throw std::runtime_error(what + " is not an AiSketch eyebrow model (metadata '" + key + "' is missing)");
     return it->second;
   };
   if (get("format") != kBrowModelFormat) throw std::runtime_error(what + " is not an AiSketch eyebrow model");

@@ -9,10 +9,13 @@ namespace F = torch::nn::functional;
 torch::nn::Conv2d conv(int in, int out, int k, int stride, int pad) {
   return torch::nn::Conv2d(torch::nn::Conv2dOptions(in, out, k).stride(stride).padding(pad));
 }
-torch::nn::InstanceNorm2d norm(int c) { return torch::nn::InstanceNorm2d(torch::nn::InstanceNorm2dOptions(c).affine(true)); }
+torch::nn::InstanceNorm2d norm(int c) {
+  return torch::nn::InstanceNorm2d(torch::nn::InstanceNorm2dOptions(c).affine(true));
+}
 torch::Tensor lrelu(const torch::Tensor& x) { return F::leaky_relu(x, F::LeakyReLUFuncOptions().negative_slope(0.2)); }
 torch::Tensor up_to(const torch::Tensor& x, const torch::Tensor& like) {
-  return F::interpolate(x, F::InterpolateFuncOptions().size(std::vector<int64_t>{like.size(2), like.size(3)}).mode(torch::kNearest));
+  return F::interpolate(
+      x, F::InterpolateFuncOptions().size(std::vector<int64_t>{like.size(2), like.size(3)}).mode(torch::kNearest));
 }
 
 }  // namespace
@@ -34,9 +37,9 @@ BrowGeneratorImpl::BrowGeneratorImpl(int c) : c_(c) {
 }
 
 torch::Tensor BrowGeneratorImpl::forward(const torch::Tensor& x) {
-  const torch::Tensor a = lrelu(e1(x));         // H/2
-  const torch::Tensor b = lrelu(n2(e2(a)));     // H/4
-  const torch::Tensor c = lrelu(n3(e3(b)));     // H/8
+  const torch::Tensor a = lrelu(e1(x));      // H/2
+  const torch::Tensor b = lrelu(n2(e2(a)));  // H/4
+  const torch::Tensor c = lrelu(n3(e3(b)));  // H/8
   const torch::Tensor d = torch::relu(n4(e4(c)));
   torch::Tensor y = torch::relu(m3(d3(up_to(torch::cat({d, c}, 1), b))));
   y = torch::relu(m2(d2(up_to(torch::cat({y, b}, 1), a))));

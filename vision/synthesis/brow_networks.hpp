@@ -14,7 +14,8 @@ class BrowGeneratorImpl : public torch::nn::Module {
 
  private:
   int c_;
-  torch::nn::Conv2d e1{nullptr}, e2{nullptr}, e3{nullptr}, e4{nullptr}, d3{nullptr}, d2{nullptr}, d1{nullptr}, out{nullptr};
+  torch::nn::Conv2d e1{nullptr}, e2{nullptr}, e3{nullptr}, e4{nullptr}, d3{nullptr}, d2{nullptr}, d1{nullptr},
+      out{nullptr};
   torch::nn::InstanceNorm2d n2{nullptr}, n3{nullptr}, n4{nullptr}, m3{nullptr}, m2{nullptr};
 };
 TORCH_MODULE(BrowGenerator);

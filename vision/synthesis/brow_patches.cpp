@@ -22,8 +22,10 @@ cv::Rect brow_box(const FaceLandmarks& lm, int brow) {
 
 cv::Mat cut_patch(const cv::Mat& image, const cv::Rect& box, int side) {
   cv::Mat gray;
-  if (image.channels() == 3) cv::cvtColor(image, gray, cv::COLOR_BGR2GRAY);
-  else gray = image;
+  if (image.channels() == 3)
+    cv::cvtColor(image, gray, cv::COLOR_BGR2GRAY);
+  else
+    gray = image;
   cv::Mat patch(box.size(), CV_8UC1, cv::Scalar(255));
   const cv::Rect inside = box & cv::Rect(0, 0, gray.cols, gray.rows);
   if (inside.area() > 0) gray(inside).copyTo(patch(inside - box.tl()));

@@ -13,7 +13,8 @@ class BrowSynthesizer : public BrowSketcher {
  public:
   static std::unique_ptr<BrowSynthesizer> load(const std::string& model_path);  // throws naming the file and tensor
   ~BrowSynthesizer() override;
-  std::array<std::optional<LocalSketch>, 2> sketch_brows(const cv::Mat& aligned_bgr, const FaceLandmarks& aligned_landmarks) const override;
+  std::array<std::optional<LocalSketch>, 2> sketch_brows(const cv::Mat& aligned_bgr,
+                                                         const FaceLandmarks& aligned_landmarks) const override;
 
  private:
   struct Impl;

@@ -34,7 +34,8 @@ struct PatchPair {
 
 torch::Tensor stack(const std::vector<cv::Mat>& mats) {
   std::vector<torch::Tensor> t;
-  for (const cv::Mat& m : mats) t.push_back(torch::from_blob(const_cast<float*>(m.ptr<float>()), {1, 1, m.rows, m.cols}, torch::kFloat32).clone());
+  for (const cv::Mat& m : mats)
+    t.push_back(torch::from_blob(const_cast<float*>(m.ptr<float>()), {1, 1, m.rows, m.cols}, torch::kFloat32).clone());
   return torch::cat(t);
 }
 
@@ -74,7 +75,8 @@ double ink_f(const cv::Mat& a, const cv::Mat& b) {
   cv::dilate(ia, da, k), cv::dilate(ib, db, k);
   const double na = cv::countNonZero(ia), nb = cv::countNonZero(ib);
   if (na == 0 && nb == 0) return 1.0;
-  const double precision = na > 0 ? cv::countNonZero(ia & db) / na : 0, recall = nb > 0 ? cv::countNonZero(ib & da) / nb : 0;
+  const double precision = na > 0 ? cv::countNonZero(ia & db) / na : 0,
+               recall = nb > 0 ? cv::countNonZero(ib & da) / nb : 0;
   return precision + recall > 0 ? 2 * precision * recall / (precision + recall) : 0;
 }
 
@@ -86,7 +88,8 @@ cv::Mat to_u8(const cv::Mat& f) {
 
 }  // namespace
 
-BrowTrainingOutcome train_brows(const BrowTrainingSettings& st, const std::function<void(const TrainingProgress&)>& progress,
+BrowTrainingOutcome train_brows(const BrowTrainingSettings& st,
+                                const std::function<void(const TrainingProgress&)>& progress,
                                 const std::function<bool()>& stop_requested) {
   if (st.pairs.empty()) throw InputError("eyebrow training needs photo/sketch pairs; none were found");
   reuse_freed_memory();
@@ -113,8 +116,10 @@ BrowTrainingOutcome train_brows(const BrowTrainingSettings& st, const std::funct
   if (fs::exists(state_path)) {
     std::ifstream in(state_path);
     step = nlohmann::json::parse(in).at("step").get<int>();
-    torch_io::load_module_tensors(*g, read_safetensors((ckpt / "generator.safetensors").string()), "eyebrow checkpoint");
-    torch_io::load_module_tensors(*d, read_safetensors((ckpt / "discriminator.safetensors").string()), "eyebrow checkpoint");
+    torch_io::load_module_tensors(*g, read_safetensors((ckpt / "generator.safetensors").string()),
+                                  "eyebrow checkpoint");
+    torch_io::load_module_tensors(*d, read_safetensors((ckpt / "discriminator.safetensors").string()),
+                                  "eyebrow checkpoint");
     torch::load(g_opt, (ckpt / "g_adam.pt").string());
     torch::load(d_opt, (ckpt / "d_adam.pt").string());
   }
@@ -158,9 +163,14 @@ BrowTrainingOutcome train_brows(const BrowTrainingSettings& st, const std::funct
     fs::rename(state_path.string() + ".tmp", state_path);
     outcome.weights = st.output_dir / "brows.safetensors";
     save_brow_model(outcome.weights.string(), g, st.patch,
-                    {{"step", std::to_string(step)}, {"train_patches", std::to_string(train.size())}, {"held_out_patches", std::to_string(val.size())},
-                     {"held_out_l1", std::to_string(outcome.held_out_l1)}, {"held_out_f", std::to_string(outcome.held_out_f)},
-                     {"l1_weight", std::to_string(st.l1_weight)}, {"learning_rate", std::to_string(st.learning_rate)}, {"seed", std::to_string(st.seed)}});
+                    {{"step", std::to_string(step)},
+                     {"train_patches", std::to_string(train.size())},
+                     {"held_out_patches", std::to_string(val.size())},
+                     {"held_out_l1", std::to_string(outcome.held_out_l1)},
+                     {"held_out_f", std::to_string(outcome.held_out_f)},
+                     {"l1_weight", std::to_string(st.l1_weight)},
+                     {"learning_rate", std::to_string(st.learning_rate)},
+                     {"seed", std::to_string(st.seed)}});
     log.plot(st.output_dir / "loss.png", "eyebrow pix2pix, step " + std::to_string(step));
   };
 
@@ -181,8 +191,9 @@ BrowTrainingOutcome train_brows(const BrowTrainingSettings& st, const std::funct
     const torch::Tensor fake = g->forward(photo);
     // Discriminator: real pairs → 1, generated → 0.
     const torch::Tensor real_logits = d->forward(photo, sketch), fake_logits = d->forward(photo, fake.detach());
-    const torch::Tensor d_loss = 0.5 * (torch::binary_cross_entropy_with_logits(real_logits, torch::ones_like(real_logits)) +
-                                        torch::binary_cross_entropy_with_logits(fake_logits, torch::zeros_like(fake_logits)));
+    const torch::Tensor d_loss =
+        0.5 * (torch::binary_cross_entropy_with_logits(real_logits, torch::ones_like(real_logits)) +
+               torch::binary_cross_entropy_with_logits(fake_logits, torch::zeros_like(fake_logits)));
     d_opt.zero_grad();
     d_loss.backward();
     d_opt.step();
@@ -204,7 +215,8 @@ BrowTrainingOutcome train_brows(const BrowTrainingSettings& st, const std::funct
       row.push_back(val_due ? outcome.held_out_f : std::nan(""));
       log.add(step, row);
     }
-    if (progress) progress({step, st.steps, g_l1.item<double>(), pace.seconds_per_step(), pace.eta_s(st.steps - step), "train"});
+    if (progress)
+      progress({step, st.steps, g_l1.item<double>(), pace.seconds_per_step(), pace.eta_s(st.steps - step), "train"});
     const bool stopped = pace.should_stop();
     if (step % st.checkpoint_every == 0 || step == st.steps || stopped) {
       if (!val_due) validate();

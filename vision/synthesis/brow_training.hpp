@@ -32,7 +32,8 @@ struct BrowTrainingOutcome {
   std::vector<std::string> skipped;
 };
 
-BrowTrainingOutcome train_brows(const BrowTrainingSettings& settings, const std::function<void(const TrainingProgress&)>& progress = {},
+BrowTrainingOutcome train_brows(const BrowTrainingSettings& settings,
+                                const std::function<void(const TrainingProgress&)>& progress = {},
                                 const std::function<bool()>& stop_requested = {});
 
 }  // namespace aisketch

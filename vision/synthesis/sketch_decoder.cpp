@@ -15,7 +15,8 @@ torch::Tensor pad(const torch::Tensor& x) {
 
 torch::Tensor up(const torch::Tensor& x) {
   namespace F = torch::nn::functional;
-  return F::interpolate(x, F::InterpolateFuncOptions().scale_factor(std::vector<double>{2.0, 2.0}).mode(torch::kNearest));
+  return F::interpolate(x,
+                        F::InterpolateFuncOptions().scale_factor(std::vector<double>{2.0, 2.0}).mode(torch::kNearest));
 }
 
 }  // namespace
@@ -51,7 +52,8 @@ std::array<int, 4> decoder_widths(const SafetensorsFile& f, const std::string& w
     const std::string name = layer + ".weight";
     if (!f.tensors.count(name)) throw std::runtime_error(what + ": decoder tensor '" + name + "' is missing");
     const TensorData& t = f.at(name);
-    if (t.shape.size() != 4) throw std::runtime_error(what + ": decoder tensor '" + name + "' is not a convolution kernel");
+    if (t.shape.size() != 4)
+      throw std::runtime_error(what + ": decoder tensor '" + name + "' is not a convolution kernel");
     return int(t.shape[1]);
   };
   return {in_channels("conv12"), in_channels("conv22"), in_channels("conv32"), in_channels("conv41")};

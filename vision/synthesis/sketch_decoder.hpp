@@ -21,8 +21,8 @@ class SketchDecoderImpl : public torch::nn::Module {
 
  private:
   std::array<int, 4> widths_;
-  torch::nn::Conv2d conv41{nullptr}, conv34{nullptr}, conv33{nullptr}, conv32{nullptr}, conv31{nullptr}, conv22{nullptr}, conv21{nullptr},
-      conv12{nullptr}, conv11{nullptr};
+  torch::nn::Conv2d conv41{nullptr}, conv34{nullptr}, conv33{nullptr}, conv32{nullptr}, conv31{nullptr},
+      conv22{nullptr}, conv21{nullptr}, conv12{nullptr}, conv11{nullptr};
 };
 TORCH_MODULE(SketchDecoder);
 

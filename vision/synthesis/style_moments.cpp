@@ -6,7 +6,8 @@
 
 namespace aisketch {
 
-Moments style_moments(const VggNetwork& f, const std::vector<std::filesystem::path>& sketches, const std::string& style_name) {
+Moments style_moments(const VggNetwork& f, const std::vector<std::filesystem::path>& sketches,
+                      const std::string& style_name) {
   if (sketches.empty()) throw InputError("style '" + style_name + "' has no sketches");
   torch::NoGradGuard no_grad;
   torch::Tensor mean, sd;

@@ -12,6 +12,7 @@
 namespace aisketch {
 
 // Throws InputError naming a sketch that is unreadable, tiny or blank.
-Moments style_moments(const VggNetwork& encoder, const std::vector<std::filesystem::path>& sketches, const std::string& style_name);
+Moments style_moments(const VggNetwork& encoder, const std::vector<std::filesystem::path>& sketches,
+                      const std::string& style_name);
 
 }  // namespace aisketch

@@ -24,15 +24,17 @@ torch::Tensor self_consistency_loss(const torch::Tensor& reconstruction, const t
 }
 
 torch::Tensor sparsity_loss(const torch::Tensor& output, const torch::Tensor& mask) {
-  if (output.dim() != 4 || mask.dim() != 4 || mask.size(1) != 1 || mask.size(0) != output.size(0) || mask.size(2) != output.size(2) ||
-      mask.size(3) != output.size(3))
+  if (output.dim() != 4 || mask.dim() != 4 || mask.size(1) != 1 || mask.size(0) != output.size(0) ||
+      mask.size(2) != output.size(2) || mask.size(3) != output.size(3))
     throw std::invalid_argument("sparsity_loss: the mask must be N×1×H×W of the output's size");
   return (mask * (1.0 - output.mean(1, true)).abs()).mean();
 }
 
-torch::Tensor paired_loss(const torch::Tensor& output, const torch::Tensor& target_ink, const torch::Tensor& far, int tolerance_px, double missed_weight) {
+torch::Tensor paired_loss(const torch::Tensor& output, const torch::Tensor& target_ink, const torch::Tensor& far,
+                          int tolerance_px, double missed_weight) {
   const auto same = [&](const torch::Tensor& t) {
-    return t.dim() == 4 && t.size(1) == 1 && t.size(0) == output.size(0) && t.size(2) == output.size(2) && t.size(3) == output.size(3);
+    return t.dim() == 4 && t.size(1) == 1 && t.size(0) == output.size(0) && t.size(2) == output.size(2) &&
+           t.size(3) == output.size(3);
   };
   if (output.dim() != 4 || !same(target_ink) || !same(far) || tolerance_px < 0)
     throw std::invalid_argument("paired_loss: the target ink and far maps must be N×1×H×W of the output's size");
@@ -40,7 +42,9 @@ torch::Tensor paired_loss(const torch::Tensor& output, const torch::Tensor& targ
   namespace F = torch::nn::functional;
   const torch::Tensor ink = (1.0 - output.mean(1, true)).clamp(0.0, 1.0);
   const torch::Tensor covered =
-      tolerance_px == 0 ? ink : F::max_pool2d(ink, F::MaxPool2dFuncOptions(2 * tolerance_px + 1).stride(1).padding(tolerance_px));
+      tolerance_px == 0
+          ? ink
+          : F::max_pool2d(ink, F::MaxPool2dFuncOptions(2 * tolerance_px + 1).stride(1).padding(tolerance_px));
   const std::vector<int64_t> per_image = {1, 2, 3};
   // A crop with little of the artist's ink must not turn a few stray pixels into a huge loss: the
   // share is of at least kPairedInkFloor of the crop.

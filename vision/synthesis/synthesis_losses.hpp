@@ -29,7 +29,7 @@ torch::Tensor sparsity_loss(const torch::Tensor& output, const torch::Tensor& ma
 // (times `missed_weight`, the weight of the missed term against the stray one: above 1 leans the
 // decoder toward recall).
 inline constexpr double kPairedInkFloor = 0.02;
-torch::Tensor paired_loss(const torch::Tensor& output, const torch::Tensor& target_ink, const torch::Tensor& far, int tolerance_px,
-                          double missed_weight = 1.0);
+torch::Tensor paired_loss(const torch::Tensor& output, const torch::Tensor& target_ink, const torch::Tensor& far,
+                          int tolerance_px, double missed_weight = 1.0);
 
 }  // namespace aisketch

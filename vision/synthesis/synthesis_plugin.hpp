@@ -26,7 +26,8 @@ using StopFn = std::function<bool()>;
 struct SynthesisPlugin {
   int abi = kSynthesisPluginAbi;
   // AdainSynthesizer::load, then add_style(extra_style) when it is not empty, its index in *extra_index.
-  std::unique_ptr<SketchSynthesizer> (*load_adain)(const AdainSynthesizerOptions& options, const std::string& extra_style, int* extra_index) = nullptr;
+  std::unique_ptr<SketchSynthesizer> (*load_adain)(const AdainSynthesizerOptions& options,
+                                                   const std::string& extra_style, int* extra_index) = nullptr;
   std::unique_ptr<BrowSketcher> (*load_brows)(const std::string& model_path) = nullptr;
   TrainingOutcome (*train_adain)(const AdainTrainingSettings&, const TrainingProgressFn&, const StopFn&) = nullptr;
   BrowTrainingOutcome (*train_brows)(const BrowTrainingSettings&, const TrainingProgressFn&, const StopFn&) = nullptr;

@@ -22,8 +22,10 @@ torch::Tensor image_tensor(const cv::Mat& image) {
   if (image.empty() || image.depth() != CV_8U || (image.channels() != 1 && image.channels() != 3))
     throw std::invalid_argument("expected a non-empty 8-bit gray or BGR image");
   cv::Mat rgb;
-  if (image.channels() == 1) cv::cvtColor(image, rgb, cv::COLOR_GRAY2RGB);
-  else cv::cvtColor(image, rgb, cv::COLOR_BGR2RGB);
+  if (image.channels() == 1)
+    cv::cvtColor(image, rgb, cv::COLOR_GRAY2RGB);
+  else
+    cv::cvtColor(image, rgb, cv::COLOR_BGR2RGB);
   cv::Mat f;
   rgb.convertTo(f, CV_32FC3, 1.0 / 255.0);
   return torch::from_blob(f.data, {1, f.rows, f.cols, 3}, torch::kFloat32).permute({0, 3, 1, 2}).contiguous();
@@ -56,8 +58,8 @@ void load_module_tensors(torch::nn::Module& m, const SafetensorsFile& f, const s
     if (!f.tensors.count(name)) throw std::runtime_error(what + ": tensor '" + name + "' is missing");
     const TensorData& src = f.at(name);
     if (std::vector<int64_t>(dst.sizes().begin(), dst.sizes().end()) != src.shape)
-      throw std::runtime_error(what + ": tensor '" + name + "' has shape " + c10::str(c10::IntArrayRef(src.shape)) + ", the network needs " +
-                               c10::str(dst.sizes()));
+      throw std::runtime_error(what + ": tensor '" + name + "' has shape " + c10::str(c10::IntArrayRef(src.shape)) +
+                               ", the network needs " + c10::str(dst.sizes()));
     dst.copy_(to_tensor(src));
   };
   for (auto& p : m.named_parameters()) assign(p.key(), p.value());

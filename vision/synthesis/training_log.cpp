@@ -66,7 +66,8 @@ void TrainingLog::plot(const std::filesystem::path& png, const std::string& titl
   body << "set title '" << gp_title << "' noenhanced\n"
        << "set xlabel 'training step'\nset ylabel 'loss (log scale)'\n"
        << "set logscale y\nset format y '10^{%L}'\nset grid\nset key outside right top noenhanced\n"
-       << "plot for [c=2:" << columns_.size() + 1 << "] '" << csv_.filename().string() << "' using 1:(column(c) > 0 ? column(c) : NaN) "
+       << "plot for [c=2:" << columns_.size() + 1 << "] '" << csv_.filename().string()
+       << "' using 1:(column(c) > 0 ? column(c) : NaN) "
        << "with lines lw 1.5 title columnhead(c)\n";
   if (csv_.parent_path() != base.parent_path()) throw std::invalid_argument("the loss plot goes beside its CSV");
   render_gnuplot(base, body.str(), {900, 520});

@@ -89,7 +89,9 @@ class FrontEndCache {
     e = {true, r.portrait, r.sparsity, picture.size(), r.to_aligned};
     write_image_file(portrait_png.string(), e.portrait);
     write_image_file(mask_png.string(), e.mask);
-    manifest_[key] = {{"file", stem}, {"photo_size", {picture.cols, picture.rows}}, {"to_aligned", std::vector<double>(e.to_aligned.val, e.to_aligned.val + 6)}};
+    manifest_[key] = {{"file", stem},
+                      {"photo_size", {picture.cols, picture.rows}},
+                      {"to_aligned", std::vector<double>(e.to_aligned.val, e.to_aligned.val + 6)}};
     save();
     return e;
   }
@@ -110,28 +112,35 @@ class FrontEndCache {
 
 }  // namespace
 
-std::vector<ContentSample> prepare_content(const std::vector<fs::path>& photos, const fs::path& cache_dir, const ProgressFn& progress,
-                                           std::vector<std::string>* skipped, BackgroundMode background) {
+std::vector<ContentSample> prepare_content(const std::vector<fs::path>& photos, const fs::path& cache_dir,
+                                           const ProgressFn& progress, std::vector<std::string>* skipped,
+                                           BackgroundMode background) {
   FrontEndCache cache(cache_dir, background);
   std::vector<ContentSample> out;
   for (std::size_t i = 0; i < photos.size(); ++i) {
     const FrontEndCache::Entry e = cache.get(photos[i]);
-    if (e.face) out.push_back({photos[i].string(), e.portrait, e.mask, {}});
-    else if (skipped) skipped->push_back(photos[i].string());
+    if (e.face)
+      out.push_back({photos[i].string(), e.portrait, e.mask, {}});
+    else if (skipped)
+      skipped->push_back(photos[i].string());
     if (progress) progress(i + 1, photos.size());
   }
   return out;
 }
 
-cv::Mat align_sketch(const cv::Mat& gray_sketch, cv::Size photo_size, const cv::Matx23d& to_aligned, cv::Size aligned_size) {
+cv::Mat align_sketch(const cv::Mat& gray_sketch, cv::Size photo_size, const cv::Matx23d& to_aligned,
+                     cv::Size aligned_size) {
   cv::Mat framed, aligned;
-  cv::resize(gray_sketch, framed, photo_size, 0, 0, photo_size.area() < gray_sketch.size().area() ? cv::INTER_AREA : cv::INTER_LINEAR);
-  cv::warpAffine(framed, aligned, cv::Mat(to_aligned), aligned_size, cv::INTER_LINEAR, cv::BORDER_CONSTANT, cv::Scalar(255));
+  cv::resize(gray_sketch, framed, photo_size, 0, 0,
+             photo_size.area() < gray_sketch.size().area() ? cv::INTER_AREA : cv::INTER_LINEAR);
+  cv::warpAffine(framed, aligned, cv::Mat(to_aligned), aligned_size, cv::INTER_LINEAR, cv::BORDER_CONSTANT,
+                 cv::Scalar(255));
   return binary_picture(aligned, 0.5);
 }
 
-std::vector<ContentSample> prepare_pairs(const std::vector<std::pair<fs::path, fs::path>>& pairs, const fs::path& cache_dir,
-                                         const ProgressFn& progress, std::vector<std::string>* skipped) {
+std::vector<ContentSample> prepare_pairs(const std::vector<std::pair<fs::path, fs::path>>& pairs,
+                                         const fs::path& cache_dir, const ProgressFn& progress,
+                                         std::vector<std::string>* skipped) {
   FrontEndCache cache(cache_dir, BackgroundMode::automatic);
   std::vector<ContentSample> out;
   for (std::size_t i = 0; i < pairs.size(); ++i) {
@@ -139,7 +148,8 @@ std::vector<ContentSample> prepare_pairs(const std::vector<std::pair<fs::path, f
     const FrontEndCache::Entry e = cache.get(photo);
     if (e.face) {
       const cv::Mat gray = read_image_file(sketch.string(), {kInputLimits.max_megapixels, false});
-      out.push_back({photo.string(), e.portrait, e.mask, align_sketch(gray, e.photo_size, e.to_aligned, e.portrait.size())});
+      out.push_back(
+          {photo.string(), e.portrait, e.mask, align_sketch(gray, e.photo_size, e.to_aligned, e.portrait.size())});
     } else if (skipped) {
       skipped->push_back(photo.string());
     }
@@ -151,14 +161,15 @@ std::vector<ContentSample> prepare_pairs(const std::vector<std::pair<fs::path, f
 cv::Mat load_style_sketch(const fs::path& path, int max_side) {
   cv::Mat gray = read_image_file(path.string(), {kInputLimits.max_megapixels, false});
   if (gray.cols < 32 || gray.rows < 32)
-    throw InputError("style sketch '" + path.string() + "' is " + std::to_string(gray.cols) + "x" + std::to_string(gray.rows) +
-                     " px; at least 32x32 is needed");
+    throw InputError("style sketch '" + path.string() + "' is " + std::to_string(gray.cols) + "x" +
+                     std::to_string(gray.rows) + " px; at least 32x32 is needed");
   const double s = double(max_side) / std::max(gray.cols, gray.rows);
   if (s < 1) cv::resize(gray, gray, {}, s, s, cv::INTER_AREA);
   cv::Mat bin = binary_picture(gray, 0.5);
   const double ink = 1.0 - cv::countNonZero(bin) / double(bin.total());
   if (ink < 0.002) throw InputError("style sketch '" + path.string() + "' is blank: it has no dark lines");
-  if (ink > 0.9) throw InputError("style sketch '" + path.string() + "' is almost all ink; a style needs lines on paper");
+  if (ink > 0.9)
+    throw InputError("style sketch '" + path.string() + "' is almost all ink; a style needs lines on paper");
   return bin;
 }
 

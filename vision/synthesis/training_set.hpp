@@ -27,20 +27,23 @@ using ProgressFn = std::function<void(std::size_t done, std::size_t total)>;
 
 // Photos without a usable face are left out (reported through `skipped`). Cached under cache_dir.
 // `background` is the front-end's background mode (the unpaired content learns on white).
-std::vector<ContentSample> prepare_content(const std::vector<std::filesystem::path>& photos, const std::filesystem::path& cache_dir,
-                                           const ProgressFn& progress = {}, std::vector<std::string>* skipped = nullptr,
+std::vector<ContentSample> prepare_content(const std::vector<std::filesystem::path>& photos,
+                                           const std::filesystem::path& cache_dir, const ProgressFn& progress = {},
+                                           std::vector<std::string>* skipped = nullptr,
                                            BackgroundMode background = BackgroundMode::remove);
 
 // (photo, artist's sketch of that photo) pairs, the sketch framed as the photo (any size of the
 // same aspect): the photo through the front-end as `draw` runs it (background automatic), the
 // sketch resized onto the photo and warped by the same alignment, binarized at 0.5.
-std::vector<ContentSample> prepare_pairs(const std::vector<std::pair<std::filesystem::path, std::filesystem::path>>& pairs,
-                                         const std::filesystem::path& cache_dir, const ProgressFn& progress = {},
-                                         std::vector<std::string>* skipped = nullptr);
+std::vector<ContentSample> prepare_pairs(
+    const std::vector<std::pair<std::filesystem::path, std::filesystem::path>>& pairs,
+    const std::filesystem::path& cache_dir, const ProgressFn& progress = {},
+    std::vector<std::string>* skipped = nullptr);
 
 // The sketch (framed as the photo) carried into the aligned frame: resized to photo_size, warped
 // by to_aligned onto aligned_size with paper around it, binarized at 0.5.
-cv::Mat align_sketch(const cv::Mat& gray_sketch, cv::Size photo_size, const cv::Matx23d& to_aligned, cv::Size aligned_size);
+cv::Mat align_sketch(const cv::Mat& gray_sketch, cv::Size photo_size, const cv::Matx23d& to_aligned,
+                     cv::Size aligned_size);
 
 // Gray sketch binarized at 0.5 (the paper's threshold), scaled down so its longer side is at most
 // max_side. Throws InputError for unreadable, tiny or blank images (naming the file).

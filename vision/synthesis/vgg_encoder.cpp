@@ -13,8 +13,10 @@ struct VggEncoder::Impl {
   VggNetwork net;
 
   std::array<torch::Tensor, 4> forward(const cv::Mat& bgr) const {
-    if (bgr.empty() || bgr.type() != CV_8UC3) throw std::invalid_argument("VggEncoder expects a non-empty 8-bit BGR image");
-    if (bgr.cols < 16 || bgr.rows < 16) throw std::invalid_argument("VggEncoder needs an image of at least 16 x 16 pixels");
+    if (bgr.empty() || bgr.type() != CV_8UC3)
+      throw std::invalid_argument("VggEncoder expects a non-empty 8-bit BGR image");
+    if (bgr.cols < 16 || bgr.rows < 16)
+      throw std::invalid_argument("VggEncoder needs an image of at least 16 x 16 pixels");
     torch::NoGradGuard no_grad;
     return net.features(torch_io::image_tensor(bgr));
   }
@@ -25,7 +27,9 @@ VggEncoder::VggEncoder(VggEncoder&&) noexcept = default;
 VggEncoder& VggEncoder::operator=(VggEncoder&&) noexcept = default;
 VggEncoder::~VggEncoder() = default;
 
-VggEncoder VggEncoder::load(const std::string& path) { return VggEncoder(std::make_unique<Impl>(Impl{VggNetwork::load(path)})); }
+VggEncoder VggEncoder::load(const std::string& path) {
+  return VggEncoder(std::make_unique<Impl>(Impl{VggNetwork::load(path)}));
+}
 
 std::array<int, 4> VggEncoder::widths() const { return impl_->net.widths(); }
 

@@ -19,7 +19,8 @@ VggNetwork VggNetwork::from(const SafetensorsFile& f, const std::string& what) {
     if (!f.tensors.count(name + ".weight") || !f.tensors.count(name + ".bias"))
       throw std::runtime_error(what + ": encoder layer '" + name + "' is missing");
     Conv c{torch_io::to_tensor(f.at(name + ".weight")), torch_io::to_tensor(f.at(name + ".bias"))};
-    if (c.weight.dim() != 4 || c.weight.size(2) != kernel || c.weight.size(3) != kernel || c.bias.dim() != 1 || c.bias.size(0) != c.weight.size(0))
+    if (c.weight.dim() != 4 || c.weight.size(2) != kernel || c.weight.size(3) != kernel || c.bias.dim() != 1 ||
+        c.bias.size(0) != c.weight.size(0))
       throw std::runtime_error(what + ": encoder layer '" + name + "' has an unexpected shape");
     return c;
   };
@@ -34,7 +35,8 @@ VggNetwork VggNetwork::from(const SafetensorsFile& f, const std::string& what) {
   n.conv33 = conv("conv33", 3);
   n.conv34 = conv("conv34", 3);
   n.conv41 = conv("conv41", 3);
-  const Conv* chain[] = {&n.conv0, &n.conv11, &n.conv12, &n.conv21, &n.conv22, &n.conv31, &n.conv32, &n.conv33, &n.conv34, &n.conv41};
+  const Conv* chain[] = {&n.conv0,  &n.conv11, &n.conv12, &n.conv21, &n.conv22,
+                         &n.conv31, &n.conv32, &n.conv33, &n.conv34, &n.conv41};
   if (n.conv0.weight.size(1) != 3) throw std::runtime_error(what + ": conv0 must take 3 input channels");
   for (std::size_t i = 1; i < std::size(chain); ++i)
     if (chain[i]->weight.size(1) != chain[i - 1]->weight.size(0))
@@ -58,7 +60,8 @@ std::array<torch::Tensor, 4> VggNetwork::features(const torch::Tensor& rgb) cons
 }
 
 std::array<int, 4> VggNetwork::widths() const {
-  return {int(conv11.weight.size(0)), int(conv21.weight.size(0)), int(conv31.weight.size(0)), int(conv41.weight.size(0))};
+  return {int(conv11.weight.size(0)), int(conv21.weight.size(0)), int(conv31.weight.size(0)),
+          int(conv41.weight.size(0))};
 }
 
 }  // namespace aisketch
