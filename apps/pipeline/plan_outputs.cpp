@@ -127,7 +127,8 @@ PlanFiles write_plan_outputs(OutputDir& out, const PlanOptions& options, PlanOut
   std::future<Written> written;
   if (files.within_limits) {
     written = std::async(std::launch::async, [&] {
-      Written w{o.gcode.empty() ? trajectory_to_gcode(o.trajectory, options.profile) : o.gcode, {}};
+      Written w;
+      w.gcode = o.gcode.empty() ? trajectory_to_gcode(o.trajectory, options.profile) : o.gcode;
       w.firmware =
           firmware_estimate_report(w.gcode, o.trajectory, options.profile, &o.plan, &w.arm, options.sample_period_s);
       if (!w.arm.samples.empty())
