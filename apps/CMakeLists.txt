@@ -12,6 +12,7 @@ add_library(aisketch_pipeline STATIC
   pipeline/overview_figure.cpp
   pipeline/pen_catalog.cpp
   pipeline/plan_flags.cpp
+  pipeline/plan_settings.cpp
   pipeline/plan_outputs.cpp
   pipeline/plan_pipeline.cpp
   pipeline/plan_report.cpp

@@ -22,6 +22,7 @@
 #include <nlohmann/json.hpp>
 
 #include "benchmarks/report_format.hpp"
+#include "core/shell_quote.hpp"
 
 namespace fs = std::filesystem;
 using namespace aisketch;
@@ -30,16 +31,10 @@ namespace {
 
 constexpr double kTargetS = 2.0, kTightTargetS = 0.8;
 
-std::string quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
 // Wall seconds of one `draw`, or a negative number when it failed.
 double timed_draw(const std::string& bin, const fs::path& photo, const fs::path& out, const std::string& env) {
-  const std::string cmd =
-      env + " " + quote(bin) + " draw " + quote(photo.string()) + " -o " + quote(out.string()) + " -q >/dev/null 2>&1";
+  const std::string cmd = env + " " + shell_quote(bin) + " draw " + shell_quote(photo.string()) + " -o " +
+                          shell_quote(out.string()) + " -q >/dev/null 2>&1";
   const auto t0 = std::chrono::steady_clock::now();
   const int rc = std::system(cmd.c_str());
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -82,7 +77,7 @@ int main(int argc, char** argv) {
   const fs::path work = fs::temp_directory_path() / ("aisketch-bench-cold-" + std::to_string(::getpid()));
   fs::create_directories(work);
   if (cache.empty()) cache = (work / "cache").string();
-  const std::string env = "AISKETCH_CACHE=" + quote(cache);
+  const std::string env = "AISKETCH_CACHE=" + shell_quote(cache);
   const std::vector<fs::path> list = photos(shared, AISKETCH_BENCH_DATA_DIR, count);
 
   double load_before[3] = {0, 0, 0}, load_after[3] = {0, 0, 0};

@@ -20,17 +20,12 @@
 #include "planning/fidelity.hpp"
 #include "planning/raster_input.hpp"
 #include "planning/stroke_extractor.hpp"
+#include "core/stats.hpp"
 
 namespace fs = std::filesystem;
 using namespace aisketch;
 
 namespace {
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
-}
 
 struct Row {
   std::vector<double> f, recall, precision, ms, length;
@@ -86,7 +81,7 @@ int main(int argc, char** argv) {
     for (const std::string& m : methods) {
       StrokeExtractorOptions o;
       o.method = parse_extractor_method(m);
-      o.brush_mm = profile.pen_width_mm;
+      o.pen_width_mm = profile.pen_width_mm;
       o.speckle_px = 3;
       o.medial.outline_simplify_px = outline_px;
       o.medial.outline_smooth_px = smooth_px;

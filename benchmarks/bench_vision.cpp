@@ -15,6 +15,7 @@
 #include "apps/pipeline/plan_pipeline.hpp"
 #include "apps/pipeline/portrait_outputs.hpp"
 #include "benchmarks/report_format.hpp"
+#include "core/stats.hpp"
 
 namespace fs = std::filesystem;
 using namespace aisketch;
@@ -23,12 +24,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 double ms_since(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
-
-double quantile(std::vector<double> v, double q) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  return v[std::min(v.size() - 1, std::size_t(q * double(v.size() - 1) + 0.5))];
-}
 
 std::vector<cv::Point2d> read_landmarks5(const fs::path& path) {
   std::ifstream in(path);

@@ -10,13 +10,9 @@
 #include <string>
 #include <vector>
 
-namespace aisketch {
+#include "core/stats.hpp"
 
-inline double median(std::vector<double> v) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
-}
+namespace aisketch {
 
 inline std::string fmt(double v, int digits = 1) {
   std::ostringstream os;

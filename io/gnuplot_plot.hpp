@@ -12,6 +12,8 @@
 #include <sstream>
 #include <string>
 
+#include "core/shell_quote.hpp"
+
 namespace aisketch {
 
 struct PlotSize {
@@ -24,12 +26,6 @@ struct PlotResult {
 };
 
 namespace gnuplot_detail {
-
-inline std::string quoted(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
 
 // The gnuplot to run, or "" when there is none.
 inline std::string program() {
@@ -76,8 +72,8 @@ inline PlotResult render_gnuplot(const std::filesystem::path& base, const std::s
     return r;
   }
   const std::filesystem::path dir = base.parent_path().empty() ? std::filesystem::path(".") : base.parent_path();
-  const std::string cmd = "cd " + gnuplot_detail::quoted(dir.string()) + " && " + gnuplot_detail::quoted(gnuplot) +
-                          " " + gnuplot_detail::quoted(name + ".gp") + " 2>&1";
+  const std::string cmd =
+      "cd " + shell_quote(dir.string()) + " && " + shell_quote(gnuplot) + " " + shell_quote(name + ".gp") + " 2>&1";
   std::string out;
   if (FILE* p = popen(cmd.c_str(), "r")) {
     char buf[512];

@@ -51,6 +51,40 @@ FirmwareSettings read_firmware_settings(const JsonFields& root) {
   return s;
 }
 
+// The gcode section; a firmware 4.x profile may not contradict firmware 4.10's own numbers.
+GcodeSettings read_gcode_settings(const JsonFields& gc) {
+  GcodeSettings g;
+  const std::string dialect = gc.text("dialect");
+  try {
+    g.dialect = parse_gcode_dialect(dialect);
+  } catch (const std::invalid_argument&) {
+    gc.fail("dialect", "is '" + dialect + "', expected " + quoted_choices(gcode_dialect_names()));
+  }
+  g.pen_command = gc.text_or("pen_command", "z");
+  if (g.pen_command != "z" && g.pen_command != "m3m5")
+    gc.fail("pen_command", "is '" + g.pen_command + "', expected 'z' or 'm3m5'");
+  g.servo_down = static_cast<int>(gc.number_or("servo_down", 30, 0, 10000));
+  g.work_mode = static_cast<int>(gc.number("work_mode", 0, 9));
+  g.max_feedrate = gc.number("max_feedrate", 1.0, 100000.0);
+  g.joint_unit_deg = gc.number("joint_unit_deg", 1e-3, 3600.0);
+  g.max_line_chars = static_cast<int>(gc.number("max_line_chars", 20, 1000));
+  if (g.dialect == GcodeDialect::UarmSwiftPro4) {
+    // Firmware 4.10's own numbers: a profile cannot move them, only contradict them.
+    auto text = [](double v) {
+      std::ostringstream os;
+      os << v;
+      return os.str();
+    };
+    if (g.max_feedrate != firmware::kMaxFeed)
+      gc.fail("max_feedrate", "is " + text(g.max_feedrate) + ", but firmware 4.10 caps F at " +
+                                  text(firmware::kMaxFeed) + " units/min");
+    if (g.joint_unit_deg != firmware::kDegPerUnit)
+      gc.fail("joint_unit_deg", "is " + text(g.joint_unit_deg) + ", but firmware 4.10's joint unit is " +
+                                    text(firmware::kDegPerUnit) + " degrees");
+  }
+  return g;
+}
+
 }  // namespace
 
 const std::vector<std::string>& limit_source_names() {
@@ -122,21 +156,7 @@ RobotProfile robot_profile_from_json(const nlohmann::json& j) {
   p.motion.joint_speed_deg_s = read_cap(m, "joint_speed_deg_s", 0.1, 10000.0);
   p.motion.joint_accel_deg_s2 = read_cap(m, "joint_accel_deg_s2", 1.0, 100000.0);
 
-  JsonFields gc = root.object("gcode");
-  const std::string dialect = gc.text("dialect");
-  try {
-    p.gcode.dialect = parse_gcode_dialect(dialect);
-  } catch (const std::invalid_argument&) {
-    gc.fail("dialect", "is '" + dialect + "', expected " + quoted_choices(gcode_dialect_names()));
-  }
-  p.gcode.pen_command = gc.text_or("pen_command", "z");
-  if (p.gcode.pen_command != "z" && p.gcode.pen_command != "m3m5")
-    gc.fail("pen_command", "is '" + p.gcode.pen_command + "', expected 'z' or 'm3m5'");
-  p.gcode.servo_down = static_cast<int>(gc.number_or("servo_down", 30, 0, 10000));
-  p.gcode.work_mode = static_cast<int>(gc.number("work_mode", 0, 9));
-  p.gcode.max_feedrate = gc.number("max_feedrate", 1.0, 100000.0);
-  p.gcode.joint_unit_deg = gc.number("joint_unit_deg", 1e-3, 3600.0);
-  p.gcode.max_line_chars = static_cast<int>(gc.number("max_line_chars", 20, 1000));
+  p.gcode = read_gcode_settings(root.object("gcode"));
   p.firmware_settings = read_firmware_settings(root);
   if (root.has("firmware_settings") && p.gcode.dialect != GcodeDialect::UarmSwiftPro4)
     root.fail("firmware_settings", "applies to firmware 4.x profiles only");

@@ -10,6 +10,7 @@
 #include <nlohmann/json_fwd.hpp>
 
 #include "core/geometry.hpp"
+#include "kinematics/firmware_constants.hpp"
 
 namespace aisketch {
 
@@ -83,7 +84,7 @@ struct SourcedLimit {
 // 3.4 ms with interrupts off), so a drawing sends at most one, at its start, and none when the board
 // is known to hold the value already.
 struct FirmwareSettings {
-  static constexpr double kDocumentedMaxG0Accel = 5.0;  // protocol V4.2.0, M204: "A=0~5"
+  static constexpr double kDocumentedMaxG0Accel = firmware::kDocumentedMaxG0Accel;
   SourcedLimit g0_accel{kDocumentedMaxG0Accel, LimitSource::Document,
                         "uArm Swift Pro Protocol V4.2.0 (SwiftProForArduino doc/), M204: A=0~5"};
   // A pen-down G0 runs only where no joint then accelerates harder than these (a user's calibration may
@@ -97,7 +98,7 @@ struct FirmwareSettings {
   // The G0 acceleration the board's EEPROM holds, when known (calibrate records the one it saved);
   // a fresh board holds 10 (defaults_generic.h).
   std::optional<double> board_g0_accel;
-  static constexpr double kFreshBoardG0Accel = 10.0;
+  static constexpr double kFreshBoardG0Accel = firmware::kFreshBoardG0Accel;
   double board_g0_accel_or_fresh() const { return board_g0_accel.value_or(kFreshBoardG0Accel); }
   // Whether a drawing must save g0_accel first.
   bool needs_save() const { return !board_g0_accel || *board_g0_accel != g0_accel.value; }

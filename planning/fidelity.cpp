@@ -6,10 +6,11 @@
 
 namespace aisketch {
 
-Fidelity measure_fidelity(const SketchRaster& sketch, const std::vector<Stroke>& strokes, double brush_mm, int tol) {
+Fidelity measure_fidelity(const SketchRaster& sketch, const std::vector<Stroke>& strokes, double pen_width_mm,
+                          int tol) {
   Fidelity f;
   const cv::Mat drawn =
-      render_ink(strokes, RenderFrame{sketch.ink.size(), 1.0 / sketch.mm_per_px, sketch.origin_mm}, brush_mm);
+      render_ink(strokes, RenderFrame{sketch.ink.size(), 1.0 / sketch.mm_per_px, sketch.origin_mm}, pen_width_mm);
   const cv::Mat k = cv::getStructuringElement(cv::MORPH_RECT, {2 * tol + 1, 2 * tol + 1});
   cv::Mat grown_drawn, grown_ink;
   cv::dilate(drawn, grown_drawn, k);

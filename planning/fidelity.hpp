@@ -17,7 +17,7 @@ struct Fidelity {
   cv::Mat overlay;  // CV_8UC3 at the sketch's size
 };
 
-Fidelity measure_fidelity(const SketchRaster& sketch, const std::vector<Stroke>& strokes, double brush_mm,
+Fidelity measure_fidelity(const SketchRaster& sketch, const std::vector<Stroke>& strokes, double pen_width_mm,
                           int tolerance_px = 1);
 
 }  // namespace aisketch

@@ -24,22 +24,10 @@ struct Bridge {
 
 double angle_deg(const Vec2& u, const Vec2& v) { return std::acos(std::clamp(u.dot(v), -1.0, 1.0)) * 180.0 / M_PI; }
 
-}  // namespace
-
-GapBridgeStats bridge_gaps(std::vector<Stroke>& strokes, double pen_mm, const GapBridgeOptions& o) {
-  GapBridgeStats st;
-  const double max_gap = o.max_gap_brushes * pen_mm, snap = o.snap_brushes * pen_mm;
-  if (max_gap <= 0 || strokes.size() < 2) return st;
-
-  std::vector<End> ends;
-  for (std::size_t i = 0; i < strokes.size(); ++i) {
-    const Stroke& s = strokes[i];
-    if (s.kind != StrokeKind::Line || s.closed || s.points.empty()) continue;
-    ends.push_back({i, false, s.points.front(), end_direction(s.points, false, o.tangent_mm)});
-    ends.push_back({i, true, s.points.back(), end_direction(s.points, true, o.tangent_mm)});
-  }
-
-  // Candidate pairs from a grid of gap-sized cells.
+// Every pair of ends of different strokes within max_gap whose bridge turns each line by at most
+// max_turn_deg (any turn within snap), from a grid of gap-sized cells.
+std::vector<Bridge> candidate_bridges(const std::vector<End>& ends, double max_gap, double snap,
+                                      const GapBridgeOptions& o) {
   std::map<std::pair<long, long>, std::vector<std::size_t>> cells;
   auto cell_of = [&](const Vec2& p) {
     return std::pair<long, long>(long(std::floor(p.x() / max_gap)), long(std::floor(p.y() / max_gap)));
@@ -70,6 +58,25 @@ GapBridgeStats bridge_gaps(std::vector<Stroke>& strokes, double pen_mm, const Ga
         }
       }
   }
+  return bridges;
+}
+
+}  // namespace
+
+GapBridgeStats bridge_gaps(std::vector<Stroke>& strokes, double pen_mm, const GapBridgeOptions& o) {
+  GapBridgeStats st;
+  const double max_gap = o.max_gap_brushes * pen_mm, snap = o.snap_brushes * pen_mm;
+  if (max_gap <= 0 || strokes.size() < 2) return st;
+
+  std::vector<End> ends;
+  for (std::size_t i = 0; i < strokes.size(); ++i) {
+    const Stroke& s = strokes[i];
+    if (s.kind != StrokeKind::Line || s.closed || s.points.empty()) continue;
+    ends.push_back({i, false, s.points.front(), end_direction(s.points, false, o.tangent_mm)});
+    ends.push_back({i, true, s.points.back(), end_direction(s.points, true, o.tangent_mm)});
+  }
+
+  std::vector<Bridge> bridges = candidate_bridges(ends, max_gap, snap, o);
   st.candidates = int(bridges.size());
   if (bridges.empty()) return st;
   std::sort(bridges.begin(), bridges.end(), [](const Bridge& x, const Bridge& y) { return x.cost < y.cost; });

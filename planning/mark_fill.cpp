@@ -187,7 +187,7 @@ std::vector<Stroke> fill_marks(const cv::Mat& marks, const SketchRaster& frame, 
   CV_Assert(marks.type() == CV_8UC1);
   MarkFillStats st;
   std::vector<Stroke> out;
-  const double brush_px = o.brush_mm / frame.mm_per_px, radius = 0.5 * brush_px,
+  const double brush_px = o.pen_width_mm / frame.mm_per_px, radius = 0.5 * brush_px,
                pitch = std::max(0.5, o.pitch_brushes * brush_px);
   cv::Mat labels, cc_stats, centroids;
   const int n = cv::connectedComponentsWithStats(marks, labels, cc_stats, centroids, 8, CV_32S);

@@ -11,7 +11,7 @@
 namespace aisketch {
 
 struct MarkFillOptions {
-  double brush_mm = 1.2;
+  double pen_width_mm = 1.2;
   double pitch_brushes = 0.8;  // loop spacing in brush widths (< 1 leaves no paper between loops)
   double simplify_px = 0.5;    // outline simplification before offsetting
   int entry_reach_px = 3;      // an entry this close to a mark belongs to it

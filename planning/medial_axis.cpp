@@ -112,6 +112,44 @@ int extend_tips(AxisGraph& g, const cv::Mat& ink, double pen_radius, double reac
   return extended;
 }
 
+// Junctions closer than their half-widths merged into one node (a T or an X drawn with a thick brush
+// splits into two or more skeleton nodes); the graph of what is left, with merged positions.
+AxisGraph merge_close_junctions(AxisGraph& g, int* junctions_merged) {
+  DisjointSets merged(g.pos.size());
+  auto find = [&](int x) { return int(merged.find(std::size_t(x))); };
+  {
+    const auto adj = g.adjacency();
+    for (std::size_t e = 0; e < g.edges.size(); ++e) {
+      auto& edge = g.edges[e];
+      if (!edge.alive || adj[std::size_t(edge.a)].size() < 3 || adj[std::size_t(edge.b)].size() < 3) continue;
+      if (g.length(int(e)) > 0.5 * (g.time[std::size_t(edge.a)] + g.time[std::size_t(edge.b)])) continue;
+      edge.alive = false;
+      merged.join(std::size_t(edge.a), std::size_t(edge.b));
+      ++*junctions_merged;
+    }
+  }
+  // Merged positions; then chains through degree-2 nodes become the graph's edges.
+  std::vector<cv::Point2d> sum(g.pos.size(), {0, 0});
+  std::vector<int> count(g.pos.size(), 0);
+  for (std::size_t v = 0; v < g.pos.size(); ++v)
+    sum[std::size_t(find(int(v)))] += g.pos[v], ++count[std::size_t(find(int(v)))];
+  AxisGraph m;
+  std::vector<int> id(g.pos.size(), -1);
+  for (auto& e : g.edges) {
+    if (!e.alive) continue;
+    for (int* end : {&e.a, &e.b}) {
+      const int r = find(*end);
+      if (id[std::size_t(r)] < 0) {
+        id[std::size_t(r)] = int(m.pos.size());
+        m.pos.push_back(sum[std::size_t(r)] / count[std::size_t(r)]);
+        m.time.push_back(g.time[std::size_t(r)]);
+      }
+    }
+    if (find(e.a) != find(e.b)) m.edges.push_back({id[std::size_t(find(e.a))], id[std::size_t(find(e.b))]});
+  }
+  return m;
+}
+
 }  // namespace
 
 MedialAxis medial_axis(const SketchRaster& lines, const MedialAxisOptions& o) {
@@ -145,40 +183,7 @@ MedialAxis medial_axis(const SketchRaster& lines, const MedialAxisOptions& o) {
     }
     out.spurs_pruned += prune_spurs(g, o.spur_factor);
 
-    // Junctions closer than their half-widths are one node (a T or an X drawn with a thick brush
-    // splits into two or more skeleton nodes).
-    DisjointSets merged(g.pos.size());
-    auto find = [&](int x) { return int(merged.find(std::size_t(x))); };
-    {
-      const auto adj = g.adjacency();
-      for (std::size_t e = 0; e < g.edges.size(); ++e) {
-        auto& edge = g.edges[e];
-        if (!edge.alive || adj[std::size_t(edge.a)].size() < 3 || adj[std::size_t(edge.b)].size() < 3) continue;
-        if (g.length(int(e)) > 0.5 * (g.time[std::size_t(edge.a)] + g.time[std::size_t(edge.b)])) continue;
-        edge.alive = false;
-        merged.join(std::size_t(edge.a), std::size_t(edge.b));
-        ++out.junctions_merged;
-      }
-    }
-    // Merged positions; then chains through degree-2 nodes become the graph's edges.
-    std::vector<cv::Point2d> sum(g.pos.size(), {0, 0});
-    std::vector<int> count(g.pos.size(), 0);
-    for (std::size_t v = 0; v < g.pos.size(); ++v)
-      sum[std::size_t(find(int(v)))] += g.pos[v], ++count[std::size_t(find(int(v)))];
-    AxisGraph m;
-    std::vector<int> id(g.pos.size(), -1);
-    for (auto& e : g.edges) {
-      if (!e.alive) continue;
-      for (int* end : {&e.a, &e.b}) {
-        const int r = find(*end);
-        if (id[std::size_t(r)] < 0) {
-          id[std::size_t(r)] = int(m.pos.size());
-          m.pos.push_back(sum[std::size_t(r)] / count[std::size_t(r)]);
-          m.time.push_back(g.time[std::size_t(r)]);
-        }
-      }
-      if (find(e.a) != find(e.b)) m.edges.push_back({id[std::size_t(find(e.a))], id[std::size_t(find(e.b))]});
-    }
+    AxisGraph m = merge_close_junctions(g, &out.junctions_merged);
     if (o.pen_radius_px > 0) out.tips_extended += extend_tips(m, comp, o.pen_radius_px, o.tip_reach_px);
     const auto adj = m.adjacency();
     std::vector<bool> used(m.edges.size(), false);

@@ -114,8 +114,8 @@ std::vector<Stroke> extract_strokes(const SketchRaster& input, const StrokeExtra
     const bool centre_lines = o.method == ExtractorMethod::Medial || o.method == ExtractorMethod::Skeleton;
     const bool fills = o.method == ExtractorMethod::Fills || centre_lines;
     tracer.cover_trails = true;
-    tracer.tip_retract_mm = fills ? o.tip_retract_brushes * o.brush_mm : 0.0;
-    const double brush_px = o.brush_mm / sketch.mm_per_px;
+    tracer.tip_retract_mm = fills ? o.tip_retract_brushes * o.pen_width_mm : 0.0;
+    const double brush_px = o.pen_width_mm / sketch.mm_per_px;
     InkSplit split;
     if (fills)
       split = split_ink(sketch.ink, brush_px, o.mark_width_brushes, o.mark_max_elongation);
@@ -158,7 +158,7 @@ std::vector<Stroke> extract_strokes(const SketchRaster& input, const StrokeExtra
     st.trail_floor += std::size_t(split.mark_count);
     if (split.mark_count > 0) {
       MarkFillOptions fill = o.fill;
-      fill.brush_mm = o.brush_mm;
+      fill.pen_width_mm = o.pen_width_mm;
       strokes = fill_marks_from_lines(std::move(strokes), split.marks, sketch, tracer.keep_tips, fill, brush_px, st);
     }
     st.fill_strokes = int(strokes.size()) - st.line_strokes;

@@ -32,13 +32,13 @@ const char* extractor_description(ExtractorMethod method);
 
 struct StrokeExtractorOptions {
   ExtractorMethod method = kDefaultExtractor;
-  double brush_mm = 1.2;             // the pen's width on the paper
+  double pen_width_mm = 1.2;         // the pen's width on the paper
   ThinningTracerOptions tracer;      // smoothing and simplification (cover_trails follows the method)
   int speckle_px = 0;                // ink components below this area are dropped (and counted)
   double mark_width_brushes = 2.5;   // narrower ink is a line
   double mark_max_elongation = 8.0;  // longer ink is a thick line: splitting it would cost lifts
   double tip_retract_brushes = 0.4;  // fills: free tips pulled in by this many brush widths
-  MarkFillOptions fill;              // brush_mm is taken from above
+  MarkFillOptions fill;              // pen_width_mm is taken from above
   MedialAxisOptions medial;          // medial, skeleton: the CGAL centre lines (source set by the method)
   double join_reach_brushes =
       4.0;  // medial, skeleton: odd nodes this close (brush widths) may be joined pen-down to save a lift (0: never)

@@ -175,6 +175,58 @@ std::vector<Vec2> chain_to_mm(const std::vector<cv::Point>& pixels, bool closed,
   return out;
 }
 
+// Without trail covering: one stroke per traced branch, as the paper's tracer draws them.
+std::vector<Stroke> one_stroke_per_chain(const std::vector<std::vector<cv::Point>>& chains,
+                                         const std::vector<bool>& closed, const SketchRaster& sketch,
+                                         const ThinningTracerOptions& options) {
+  std::vector<Stroke> strokes;
+  strokes.reserve(chains.size());
+  for (std::size_t i = 0; i < chains.size(); ++i) {
+    Stroke s;
+    s.points = chain_to_mm(chains[i], closed[i], sketch, options, &s.closed);
+    strokes.push_back(std::move(s));
+  }
+  return strokes;
+}
+
+// A traced branch between two graph nodes (indices), by its chain of pixels.
+struct Branch {
+  int a, b;
+  std::size_t chain;
+};
+
+// The branches as the graph's edges, ends on their nodes exactly; a tiny self-loop is a knot inside a
+// junction cluster (drawn by the branches around it) or, alone at its node, a speck: one dot stroke.
+void add_branches(const std::vector<Branch>& branches, const std::vector<std::vector<cv::Point>>& chains,
+                  const SketchRaster& sketch, const ThinningTracerOptions& options, StrokeGraph& graph,
+                  std::vector<Stroke>& strokes) {
+  std::vector<int> other_edges(graph.nodes.size(), 0);  // edges at a node that are not tiny self-loops
+  for (const Branch& e : branches)
+    if (e.a != e.b || chains[e.chain].size() > 3) {
+      ++other_edges[std::size_t(e.a)];
+      ++other_edges[std::size_t(e.b)];
+    }
+  for (const Branch& e : branches) {
+    StrokeGraph::Edge edge;
+    edge.a = e.a;
+    edge.b = e.b;
+    bool unused;
+    edge.points = chain_to_mm(chains[e.chain], false, sketch, options, &unused);
+    if (edge.points.size() == 1) edge.points.push_back(edge.points.front());
+    edge.points.front() = graph.nodes[std::size_t(edge.a)];  // junctions exact: every branch meets at its node
+    edge.points.back() = graph.nodes[std::size_t(edge.b)];
+    if (edge.a == edge.b && edge.points.size() < 3) {
+      if (other_edges[std::size_t(edge.a)] == 0) {  // a speck on its own: one dot
+        Stroke dot;
+        dot.points = {graph.nodes[std::size_t(edge.a)]};
+        strokes.push_back(std::move(dot));
+      }
+      continue;
+    }
+    graph.edges.push_back(std::move(edge));
+  }
+}
+
 }  // namespace
 
 std::vector<Stroke> extract_strokes_by_thinning(const SketchRaster& sketch, const ThinningTracerOptions& options,
@@ -187,15 +239,7 @@ std::vector<Stroke> extract_strokes_by_thinning(const SketchRaster& sketch, cons
 
   std::vector<bool> closed;
   const auto chains = trace_skeleton(skeleton, &closed);
-  if (!options.cover_trails) {
-    strokes.reserve(chains.size());
-    for (std::size_t i = 0; i < chains.size(); ++i) {
-      Stroke s;
-      s.points = chain_to_mm(chains[i], closed[i], sketch, options, &s.closed);
-      strokes.push_back(std::move(s));
-    }
-    return strokes;
-  }
+  if (!options.cover_trails) return one_stroke_per_chain(chains, closed, sketch, options);
 
   // Branches between junction or end pixels become graph edges; adjacent end pixels are one node.
   const int cols = skeleton.cols;
@@ -261,31 +305,9 @@ std::vector<Stroke> extract_strokes_by_thinning(const SketchRaster& sketch, cons
   }
   StrokeGraph graph;
   for (std::size_t k = 0; k < sum.size(); ++k) graph.nodes.push_back(sum[k] / double(count[k]));
-  std::vector<int> other_edges(sum.size(), 0);  // edges at a node that are not tiny self-loops
-  for (const RawEdge& e : raw)
-    if (node_key(e.a) != node_key(e.b) || chains[e.chain].size() > 3) {
-      ++other_edges[std::size_t(compact.at(node_key(e.a)))];
-      ++other_edges[std::size_t(compact.at(node_key(e.b)))];
-    }
-  for (const RawEdge& e : raw) {
-    StrokeGraph::Edge edge;
-    edge.a = compact.at(node_key(e.a));
-    edge.b = compact.at(node_key(e.b));
-    bool unused;
-    edge.points = chain_to_mm(chains[e.chain], false, sketch, options, &unused);
-    if (edge.points.size() == 1) edge.points.push_back(edge.points.front());
-    edge.points.front() = graph.nodes[std::size_t(edge.a)];  // junctions exact: every branch meets at its node
-    edge.points.back() = graph.nodes[std::size_t(edge.b)];
-    if (edge.a == edge.b && edge.points.size() < 3) {
-      if (other_edges[std::size_t(edge.a)] == 0) {  // a speck on its own: one dot
-        Stroke dot;
-        dot.points = {graph.nodes[std::size_t(edge.a)]};
-        strokes.push_back(std::move(dot));
-      }
-      continue;  // otherwise a knot inside a junction cluster, drawn by the branches around it
-    }
-    graph.edges.push_back(std::move(edge));
-  }
+  std::vector<Branch> branches;
+  for (const RawEdge& e : raw) branches.push_back({compact.at(node_key(e.a)), compact.at(node_key(e.b)), e.chain});
+  add_branches(branches, chains, sketch, options, graph, strokes);
   if (floor) *floor = strokes.size() + trail_floor(graph);  // dots and junction-free loops, then the graph
   if (options.tip_retract_mm > 0) retract_tips(graph, sketch, options.tip_retract_mm, options.keep_tips);
   for (Stroke& s : cover_with_trails(graph)) strokes.push_back(std::move(s));

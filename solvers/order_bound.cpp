@@ -74,35 +74,16 @@ double closest(const EndNode& x, const Disc& dx, const EndNode& y, const Disc& d
   return d;
 }
 
-// Held–Karp 1-tree bound over the end nodes, with the strokes as forced edges: a tour minus home is a
-// spanning tree of the ends that holds every stroke, so the minimum such tree (a spanning tree of the
-// strokes, each link at the cheapest pair of their ends) plus home's two cheapest links bounds it,
-// and node penalties π (subgradient ascent towards every end having one pen-up link, closed strokes
-// two) tighten it. Weights are the move cost itself between each node and its exact_neighbours
-// nearest, and the distance-only bound beyond.
-OrderBound held_karp_ends(const std::vector<Stroke>& strokes, const std::vector<std::size_t>& ids, const Vec2& home,
-                          const MoveCost& cost_in, const BoundOptions& o) {
-  std::vector<EndNode> nodes;
-  std::vector<std::array<int, 2>> of_stroke;  // node indices per stroke (second −1 for closed)
-  std::vector<Vec2> all_points;
-  for (std::size_t k = 0; k < ids.size(); ++k) {
-    const Stroke& s = strokes[ids[k]];
-    if (s.closed) {
-      of_stroke.push_back({int(nodes.size()), -1});
-      nodes.push_back({k, false, s.points});
-    } else {
-      of_stroke.push_back({int(nodes.size()), int(nodes.size()) + 1});
-      nodes.push_back({k, true, {s.points.front()}});
-      nodes.push_back({k, true, {s.points.back()}});
-    }
-  }
-  for (const EndNode& x : nodes) all_points.insert(all_points.end(), x.candidates.begin(), x.candidates.end());
-  all_points.push_back(home);
-  const std::unique_ptr<MoveCost> fast = cost_in.prepared(all_points);
-  const MoveCost& cost = fast ? *fast : cost_in;
-  const std::size_t m = nodes.size(), n = ids.size();
+// The 1-tree's weights between end nodes (m × m, float) and from home: the distance-only bound
+// everywhere, the exact cost to each node's nearest (all pairs up to exact_all_up_to nodes).
+struct EndWeights {
+  std::vector<float> w;
+  std::vector<double> home_w;
+};
 
-  // Weights: distance-only bound everywhere, the exact cost to each node's nearest.
+EndWeights end_weights(const std::vector<EndNode>& nodes, const Vec2& home, const MoveCost& cost,
+                       const BoundOptions& o) {
+  const std::size_t m = nodes.size();
   std::vector<float> w(m * m, 0.0f);
   std::vector<float> dist(m * m, 0.0f);
   std::vector<Disc> discs;
@@ -142,53 +123,103 @@ OrderBound held_karp_ends(const std::vector<Stroke>& strokes, const std::vector<
     home_w[x] = c * (1.0 - 1e-9);
   }
 
+  return {std::move(w), std::move(home_w)};
+}
+
+// Work space of stroke_tree, for n strokes.
+struct TreeScratch {
+  explicit TreeScratch(std::size_t n) : key(n), link(n), in(n) {}
+  std::vector<double> key;
+  std::vector<std::array<int, 2>> link;  // the tree link's (in-tree node, this stroke's node)
+  std::vector<char> in;
+};
+
+// Prim's minimum spanning tree of the strokes, each link at the cheapest pair of their end nodes under
+// the penalized weights w(x, y) + π(x) + π(y); its weight, with each node's tree degree in degree.
+double stroke_tree(const std::vector<float>& w, std::size_t m, const std::vector<std::array<int, 2>>& of_stroke,
+                   const std::vector<double>& pi, TreeScratch& t, std::vector<int>& degree) {
+  const std::size_t n = of_stroke.size();
+  std::fill(t.key.begin(), t.key.end(), std::numeric_limits<double>::infinity());
+  std::fill(t.in.begin(), t.in.end(), 0);
+  std::fill(degree.begin(), degree.end(), 0);
+  double value = 0;
+  t.key[0] = 0;
+  t.link[0] = {-1, -1};
+  for (std::size_t step = 0; step < n; ++step) {
+    std::size_t u = 0;
+    double b = std::numeric_limits<double>::infinity();
+    for (std::size_t v = 0; v < n; ++v)
+      if (!t.in[v] && t.key[v] < b) {
+        b = t.key[v];
+        u = v;
+      }
+    t.in[u] = 1;
+    value += b;
+    if (t.link[u][0] >= 0) {
+      ++degree[std::size_t(t.link[u][0])];
+      ++degree[std::size_t(t.link[u][1])];
+    }
+    for (int xi : of_stroke[u]) {
+      if (xi < 0) continue;
+      const std::size_t x = std::size_t(xi);
+      const float* row = &w[x * m];
+      for (std::size_t v = 0; v < n; ++v) {
+        if (t.in[v]) continue;
+        for (int yi : of_stroke[v]) {
+          if (yi < 0) continue;
+          const double c = row[yi] + pi[x] + pi[std::size_t(yi)];
+          if (c < t.key[v]) {
+            t.key[v] = c;
+            t.link[v] = {xi, yi};
+          }
+        }
+      }
+    }
+  }
+  return value;
+}
+
+// Held–Karp 1-tree bound over the end nodes, with the strokes as forced edges: a tour minus home is a
+// spanning tree of the ends that holds every stroke, so the minimum such tree (a spanning tree of the
+// strokes, each link at the cheapest pair of their ends) plus home's two cheapest links bounds it,
+// and node penalties π (subgradient ascent towards every end having one pen-up link, closed strokes
+// two) tighten it. Weights are the move cost itself between each node and its exact_neighbours
+// nearest, and the distance-only bound beyond.
+OrderBound held_karp_ends(const std::vector<Stroke>& strokes, const std::vector<std::size_t>& ids, const Vec2& home,
+                          const MoveCost& cost_in, const BoundOptions& o) {
+  std::vector<EndNode> nodes;
+  std::vector<std::array<int, 2>> of_stroke;  // node indices per stroke (second −1 for closed)
+  std::vector<Vec2> all_points;
+  for (std::size_t k = 0; k < ids.size(); ++k) {
+    const Stroke& s = strokes[ids[k]];
+    if (s.closed) {
+      of_stroke.push_back({int(nodes.size()), -1});
+      nodes.push_back({k, false, s.points});
+    } else {
+      of_stroke.push_back({int(nodes.size()), int(nodes.size()) + 1});
+      nodes.push_back({k, true, {s.points.front()}});
+      nodes.push_back({k, true, {s.points.back()}});
+    }
+  }
+  for (const EndNode& x : nodes) all_points.insert(all_points.end(), x.candidates.begin(), x.candidates.end());
+  all_points.push_back(home);
+  const std::unique_ptr<MoveCost> fast = cost_in.prepared(all_points);
+  const MoveCost& cost = fast ? *fast : cost_in;
+  const std::size_t m = nodes.size(), n = ids.size();
+
+  const EndWeights weights = end_weights(nodes, home, cost, o);
+  const std::vector<float>& w = weights.w;
+  const std::vector<double>& home_w = weights.home_w;
+
   std::vector<double> pi(m, 0.0);
   OrderBound best{0.0, "held-karp-ends", 0};
   const auto deadline = Clock::now() + std::chrono::microseconds(long(o.time_limit_ms * 1000));
   double lambda = 2.0;
   int since_better = 0;
-  std::vector<double> key(n);
-  std::vector<std::array<int, 2>> link(n);  // the tree link's (in-tree node, this stroke's node)
-  std::vector<char> in(n);
+  TreeScratch scratch(n);
   std::vector<int> degree(m);
   for (int it = 0; it < o.max_iterations; ++it) {
-    std::fill(key.begin(), key.end(), std::numeric_limits<double>::infinity());
-    std::fill(in.begin(), in.end(), 0);
-    std::fill(degree.begin(), degree.end(), 0);
-    double value = 0;
-    key[0] = 0;
-    link[0] = {-1, -1};
-    for (std::size_t step = 0; step < n; ++step) {
-      std::size_t u = 0;
-      double b = std::numeric_limits<double>::infinity();
-      for (std::size_t v = 0; v < n; ++v)
-        if (!in[v] && key[v] < b) {
-          b = key[v];
-          u = v;
-        }
-      in[u] = 1;
-      value += b;
-      if (link[u][0] >= 0) {
-        ++degree[std::size_t(link[u][0])];
-        ++degree[std::size_t(link[u][1])];
-      }
-      for (int xi : of_stroke[u]) {
-        if (xi < 0) continue;
-        const std::size_t x = std::size_t(xi);
-        const float* row = &w[x * m];
-        for (std::size_t v = 0; v < n; ++v) {
-          if (in[v]) continue;
-          for (int yi : of_stroke[v]) {
-            if (yi < 0) continue;
-            const double c = row[yi] + pi[x] + pi[std::size_t(yi)];
-            if (c < key[v]) {
-              key[v] = c;
-              link[v] = {xi, yi};
-            }
-          }
-        }
-      }
-    }
+    double value = stroke_tree(w, m, of_stroke, pi, scratch, degree);
     // Home's two cheapest links, to two different nodes.
     std::size_t h1 = 0, h2 = 0;
     double c1 = std::numeric_limits<double>::infinity(), c2 = c1;

@@ -56,7 +56,7 @@ foreach(h IN LISTS AISKETCH_FUZZ_HARNESSES)
 endforeach()
 aisketch_test(fuzz_replay_tests LABEL unit SOURCES ${AISKETCH_FUZZ_REPLAY_SOURCES} LIBS aisketch_app)
 aisketch_test(station_protocol_tests LABEL unit SOURCES terminal_protocol_test.cpp request_bodies_test.cpp LIBS aisketch_app)
-aisketch_test(pipeline_tests LABEL unit SOURCES time_budget_test.cpp pen_catalog_test.cpp held_out_split_test.cpp LIBS aisketch_app)
+aisketch_test(pipeline_tests LABEL unit SOURCES time_budget_test.cpp pen_catalog_test.cpp held_out_split_test.cpp plan_settings_test.cpp LIBS aisketch_app)
 aisketch_test(station_tests LABEL process SERIAL SOURCES job_store_test.cpp station_api_test.cpp station_process_test.cpp LIBS aisketch_app opencv_imgcodecs)
 add_dependencies(station_tests aisketch)
 

@@ -206,6 +206,21 @@ TEST_F(PlanCommand, StagesAreCountedToTheirTotal) {
   }
 }
 
+// The pipeline records every mode it ran otherwise than asked: a raster has no file order.
+TEST_F(PlanCommand, EveryModeRewriteIsRecorded) {
+  const std::string sketch = write_image("portrait.png", testing::synthetic_portrait());
+  const auto asked = run_aisketch(
+      {"plan", sketch, "-o", (dir / "file").string(), "--order", "file", "--json", "-q", "--trajectory", "none"});
+  ASSERT_EQ(asked.exit_code, 0) << asked.err;
+  const auto rewrites = nlohmann::json::parse(asked.out)["mode_rewrites"];
+  ASSERT_EQ(rewrites.size(), 1u) << rewrites;
+  EXPECT_NE(rewrites[0].get<std::string>().find("order: file -> paper"), std::string::npos) << rewrites;
+  const auto plain =
+      run_aisketch({"plan", sketch, "-o", (dir / "time").string(), "--json", "-q", "--trajectory", "none"});
+  ASSERT_EQ(plain.exit_code, 0) << plain.err;
+  EXPECT_TRUE(nlohmann::json::parse(plain.out)["mode_rewrites"].empty());
+}
+
 TEST_F(PlanCommand, PenWidthOverridesTheProfilesPen) {
   const std::string sketch = write_image("portrait.png", testing::synthetic_portrait());
   const auto standard =

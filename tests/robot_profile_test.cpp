@@ -110,6 +110,9 @@ TEST(RobotProfile, WrongTypesAndRangesAreNamed) {
       {"/motion/draw_speed_mm_s/value", 0.0, "motion.draw_speed_mm_s.value"},
       {"/motion/joint_accel_deg_s2", 400.0, "motion.joint_accel_deg_s2"},
       {"/gcode/dialect", "marlin", "gcode.dialect"},
+      // Firmware 4.10's own numbers: a 4.x profile may not contradict them.
+      {"/gcode/max_feedrate", 120.0, "gcode.max_feedrate"},
+      {"/gcode/joint_unit_deg", 60.0, "gcode.joint_unit_deg"},
       {"/name", 7, "name"},
   };
   for (const auto& c : cases) {

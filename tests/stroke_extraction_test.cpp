@@ -22,6 +22,7 @@
 #include "planning/stroke_extractor.hpp"
 #include "planning/stroke_renderer.hpp"
 #include "tests/support/synthetic_sketches.hpp"
+#include "tests/support/test_paths.hpp"
 
 namespace aisketch {
 namespace {
@@ -40,8 +41,8 @@ double covered(const cv::Mat& region, const cv::Mat& drawn) {
   return double(cv::countNonZero(region & drawn)) / std::max(1, cv::countNonZero(region));
 }
 
-cv::Mat render(const std::vector<Stroke>& strokes, const SketchRaster& r, double brush_mm) {
-  return render_ink(strokes, RenderFrame{r.ink.size(), 1.0 / r.mm_per_px, r.origin_mm}, brush_mm);
+cv::Mat render(const std::vector<Stroke>& strokes, const SketchRaster& r, double pen_width_mm) {
+  return render_ink(strokes, RenderFrame{r.ink.size(), 1.0 / r.mm_per_px, r.origin_mm}, pen_width_mm);
 }
 
 void expect_valid(const std::vector<Stroke>& strokes, const SketchRaster& r, const std::string& what) {
@@ -205,7 +206,7 @@ TEST_P(MedialAxisSources, FreeEndsFollowTaperingTipsToAPenRadiusShortOfTheirEnd)
     const cv::Point tip = tail.back();
     StrokeExtractorOptions o;
     o.method = parse_extractor_method(GetParam());
-    o.brush_mm = 0.4;  // 4 px: radius 2
+    o.pen_width_mm = 0.4;  // 4 px: radius 2
     ExtractionStats stats;
     const auto strokes = extract_strokes(raster(ink), o, &stats);
     EXPECT_EQ(stats.medial_fallbacks, 0) << "bent " << bent;
@@ -328,15 +329,14 @@ TEST(StrokeExtractor, AHugeSketchIsRefusedFromItsHeaderBeforeDecoding) {
     for (int shift = 24; shift >= 0; shift -= 8) png += char((v >> shift) & 0xff);
   png += std::string("\x08\0\0\0\0\0\0\0\0", 9);
   png += std::string("\0\0\0\0IEND\xae\x42\x60\x82", 12);
-  const auto path = std::filesystem::temp_directory_path() / ("aisketch-huge-" + std::to_string(::getpid()) + ".png");
-  std::ofstream(path, std::ios::binary) << png;
+  const testing::ScratchDir dir("huge-sketch");
+  const std::string path = dir.write("huge.png", png);
   try {
-    read_gray_image(path.string());
+    read_gray_image(path);
     FAIL() << "a 400-megapixel sketch was accepted";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("megapixels"), std::string::npos) << e.what();
   }
-  std::filesystem::remove(path);
 }
 
 TEST(StrokeExtractor, RandomDrawingsStayOnTheInkAndMeetTheirFloor) {
@@ -347,7 +347,7 @@ TEST(StrokeExtractor, RandomDrawingsStayOnTheInkAndMeetTheirFloor) {
       const double line_mm = (2 + int(seed % 4) * 3) * r.mm_per_px;
       StrokeExtractorOptions o;
       o.method = parse_extractor_method(method);
-      o.brush_mm = line_mm;  // a pen as wide as the lines
+      o.pen_width_mm = line_mm;  // a pen as wide as the lines
       ExtractionStats stats;
       const auto strokes = extract_strokes(r, o, &stats);
       expect_valid(strokes, r, method);

@@ -116,6 +116,68 @@ PaperPlaneFit measure_plane(UarmDriver& arm, const RobotProfile& profile, const 
   return fit;
 }
 
+// The test card: drawn once, the user names the fastest clean row; its speed and acceleration go into
+// the user's profile (source calibration). board: what the board's EEPROM holds, after the card.
+std::optional<TestCardRow> draw_test_card(UarmDriver& arm, const RobotProfile& profile, const CalibrateArgs& a,
+                                          double& board, json& record, json& profile_json) {
+  std::optional<TestCardRow> picked;
+  const std::vector<TestCardRow> rows = test_card_rows(a.rows);
+  std::string gcode;
+  double board_after_card = board;
+  try {
+    gcode = test_card_gcode(profile, rows, &board_after_card);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(std::string("test card: ") + e.what());
+  }
+  if (!a.quiet) {
+    std::cerr << "Test card: " << rows.size() << " rows, from the paper's far edge:\n";
+    for (std::size_t k = 0; k < rows.size(); ++k)
+      std::cerr << "  row " << k + 1 << ": " << compact_number(rows[k].draw_speed_mm_s, 0) << " mm/s, G0 acceleration A"
+                << compact_number(rows[k].g0_accel, 1) << "\n";
+  }
+  RobotProfile card_profile = profile;
+  card_profile.firmware_settings.board_g0_accel = board;
+  const GcodeProgram program = GcodeProgram::parse(gcode, card_profile);
+  const StreamResult r = arm.stream(program, 0, false);
+  if (!r.completed) throw InputError("test card: the drawing stopped: " + r.error);
+  board = board_after_card;
+  json rows_json = json::array();
+  for (const TestCardRow& row : rows)
+    rows_json.push_back({{"draw_speed_mm_s", row.draw_speed_mm_s}, {"g0_accel", row.g0_accel}});
+  record["card"] = {{"rows", rows_json}};
+  if (r.end_offset_mm) record["card"]["end_offset_mm"] = *r.end_offset_mm;
+  if (r.lost_steps() && !a.quiet)
+    std::cerr << "  the arm ended " << compact_number(*r.end_offset_mm, 1)
+              << " mm off target: it lost steps on the card; pick a slower row\n";
+  int row = a.row;
+  while (row < 0) {
+    const std::string answer =
+        ask("Which is the fastest row whose lines are straight and whose circles close cleanly? [1-" +
+                std::to_string(rows.size()) + ", 0 if none] ",
+            a);
+    try {
+      const int n = std::stoi(answer);
+      if (n >= 0 && n <= int(rows.size())) row = n;
+    } catch (const std::exception&) {
+    }
+  }
+  if (row > int(rows.size()))
+    throw InputError("--row " + std::to_string(row) + ": the card has " + std::to_string(rows.size()) + " rows");
+  record["card"]["picked"] = row;
+  if (row > 0) {
+    picked = rows[std::size_t(row - 1)];
+    const std::string ref = "aisketch calibrate test card row " + std::to_string(row) + " of " +
+                            std::to_string(rows.size()) + ", " + today();
+    profile_json["motion"]["draw_speed_mm_s"] = {{"value", picked->draw_speed_mm_s}, {"source", "calibration: " + ref}};
+    profile_json["firmware_settings"]["g0_accel"] = {
+        {"value", picked->g0_accel}, {"source", "calibration"}, {"reference", ref}};
+  } else if (!a.quiet) {
+    std::cerr << "  no row was clean: the profile keeps its speed and acceleration; check the pen holder and the "
+                 "paper, then calibrate again\n";
+  }
+  return picked;
+}
+
 int run_calibrate(const CalibrateArgs& a) {
   const std::string base_path = resolve_robot_profile(a.robot);
   const RobotProfile base = load_robot_profile(base_path);
@@ -170,64 +232,8 @@ int run_calibrate(const CalibrateArgs& a) {
   }
 
   double board = base.firmware_settings.board_g0_accel_or_fresh();
-  std::optional<TestCardRow> picked;
-  if (!a.skip_card) {
-    const std::vector<TestCardRow> rows = test_card_rows(a.rows);
-    std::string gcode;
-    double board_after_card = board;
-    try {
-      gcode = test_card_gcode(profile, rows, &board_after_card);
-    } catch (const std::invalid_argument& e) {
-      throw InputError(std::string("test card: ") + e.what());
-    }
-    if (!a.quiet) {
-      std::cerr << "Test card: " << rows.size() << " rows, from the paper's far edge:\n";
-      for (std::size_t k = 0; k < rows.size(); ++k)
-        std::cerr << "  row " << k + 1 << ": " << compact_number(rows[k].draw_speed_mm_s, 0)
-                  << " mm/s, G0 acceleration A" << compact_number(rows[k].g0_accel, 1) << "\n";
-    }
-    RobotProfile card_profile = profile;
-    card_profile.firmware_settings.board_g0_accel = board;
-    const GcodeProgram program = GcodeProgram::parse(gcode, card_profile);
-    const StreamResult r = arm->stream(program, 0, false);
-    if (!r.completed) throw InputError("test card: the drawing stopped: " + r.error);
-    board = board_after_card;
-    json rows_json = json::array();
-    for (const TestCardRow& row : rows)
-      rows_json.push_back({{"draw_speed_mm_s", row.draw_speed_mm_s}, {"g0_accel", row.g0_accel}});
-    record["card"] = {{"rows", rows_json}};
-    if (r.end_offset_mm) record["card"]["end_offset_mm"] = *r.end_offset_mm;
-    if (r.lost_steps() && !a.quiet)
-      std::cerr << "  the arm ended " << compact_number(*r.end_offset_mm, 1)
-                << " mm off target: it lost steps on the card; pick a slower row\n";
-    int row = a.row;
-    while (row < 0) {
-      const std::string answer =
-          ask("Which is the fastest row whose lines are straight and whose circles close cleanly? [1-" +
-                  std::to_string(rows.size()) + ", 0 if none] ",
-              a);
-      try {
-        const int n = std::stoi(answer);
-        if (n >= 0 && n <= int(rows.size())) row = n;
-      } catch (const std::exception&) {
-      }
-    }
-    if (row > int(rows.size()))
-      throw InputError("--row " + std::to_string(row) + ": the card has " + std::to_string(rows.size()) + " rows");
-    record["card"]["picked"] = row;
-    if (row > 0) {
-      picked = rows[std::size_t(row - 1)];
-      const std::string ref = "aisketch calibrate test card row " + std::to_string(row) + " of " +
-                              std::to_string(rows.size()) + ", " + today();
-      profile_json["motion"]["draw_speed_mm_s"] = {{"value", picked->draw_speed_mm_s},
-                                                   {"source", "calibration: " + ref}};
-      profile_json["firmware_settings"]["g0_accel"] = {
-          {"value", picked->g0_accel}, {"source", "calibration"}, {"reference", ref}};
-    } else if (!a.quiet) {
-      std::cerr << "  no row was clean: the profile keeps its speed and acceleration; check the pen holder and the "
-                   "paper, then calibrate again\n";
-    }
-  }
+  const std::optional<TestCardRow> picked =
+      a.skip_card ? std::nullopt : draw_test_card(*arm, profile, a, board, record, profile_json);
   // The one setting save: the board holds the profile's G0 acceleration from now on.
   const double g0 = picked ? picked->g0_accel : base.firmware_settings.g0_accel.value;
   if (board != g0) arm->command("M204 A" + compact_number(g0, 2));

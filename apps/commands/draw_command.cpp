@@ -40,7 +40,10 @@ int run_draw(const DrawArgs& a) {
   }
   PlanOptions options = plan_options_from(a.plan, a.input);
   // Models, sketch, the plan of the sketch's raster, the write.
-  StageProgressPrinter stages(2 + plan_stage_count(SketchFormat::Raster, options) + 1, a.quiet);
+  std::vector<std::string> declared{"load models and photo", "sketch (detect, align, parse, synthesize)"};
+  for (std::string& s : plan_stages(SketchFormat::Raster, options)) declared.push_back(std::move(s));
+  declared.emplace_back("write");
+  StageProgressPrinter stages(declared, a.quiet);
   stages.begin("load models and photo");
   const cv::Mat photo = read_photo(a.input);  // a bad photo is refused before the models load
   // Never destroyed: the process ends right after this command, and tearing the models down took

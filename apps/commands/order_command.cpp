@@ -10,6 +10,7 @@
 #include "apps/pipeline/data_paths.hpp"
 #include "apps/pipeline/exit_codes.hpp"
 #include "apps/pipeline/output_dir.hpp"
+#include "core/named_enum.hpp"
 #include "io/json_fields.hpp"
 #include "core/input_error.hpp"
 #include "io/svg_reader.hpp"
@@ -19,6 +20,13 @@
 namespace aisketch {
 
 namespace {
+
+// --objective: what the 'time' mode minimizes.
+enum class OrderObjective { Time, Distance };
+const std::vector<std::string>& order_objective_names() {
+  static const std::vector<std::string> names{"time", "distance"};
+  return names;
+}
 
 struct OrderArgs {
   std::string input, output, order = "time", objective = "time", robot = kDefaultRobot;
@@ -38,7 +46,8 @@ double between_paths_distance(const Plan& plan) {
 int run_order(const OrderArgs& a) {
   const SvgDocument doc = read_svg(a.input);
   const RobotProfile profile = load_robot_profile(resolve_robot_profile(a.robot));
-  if (a.objective != "time" && a.objective != "distance") throw InputError("--objective must be 'time' or 'distance'");
+  const OrderObjective objective =
+      parse_named<OrderObjective, InputError>(a.objective, order_objective_names(), "--objective");
   OrderOptions options;
   try {
     options.mode = parse_order_mode(a.order);
@@ -52,7 +61,8 @@ int run_order(const OrderArgs& a) {
   const PenUpTimeCost time_mm(profile, false);
   const DistanceCost distance;
   const ScaledCost time_units(time_mm, doc.mm_per_user_unit);
-  const MoveCost& cost = a.objective == "time" ? static_cast<const MoveCost&>(time_units) : distance;
+  const bool by_time = objective == OrderObjective::Time;
+  const MoveCost& cost = by_time ? static_cast<const MoveCost&>(time_units) : distance;
   if (!a.quiet)
     std::cerr << "ordering " << doc.strokes.size() << " paths (" << a.order << ", " << a.objective << ")" << std::endl;
   OrderStats stats;
@@ -78,11 +88,15 @@ int run_order(const OrderArgs& a) {
       {"mm_per_unit", doc.mm_per_user_unit},
       {"order", stats.mode},
       {"objective", a.objective},
+      // The cost the order was searched under, named: the document is not placed on an arm, so not the
+      // firmware's time that `plan` and `draw` order by.
+      {"cost", by_time ? "planned pen-up move time under the profile's Cartesian caps (lift, transit, drop)"
+                       : "pen-up distance"},
       {"pen_lifts", stats.strokes},
       {"pen_up_distance", stats.pen_up_distance},
       {"pen_up_distance_between_paths", between_paths_distance(plan)},
       {"pen_up_cost", stats.pen_up_cost},
-      {"pen_up_cost_unit", a.objective == "time" ? "s" : "user units"},
+      {"pen_up_cost_unit", by_time ? "s" : "user units"},
       {"lower_bound", stats.bound},
       {"bound_method", stats.bound_method},
       {"gap_percent", stats.gap_percent},

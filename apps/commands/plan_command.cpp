@@ -24,7 +24,9 @@ struct PlanArgs {
 int run_plan(const PlanArgs& a) {
   install_interrupt_handlers();
   const PlanOptions options = plan_options_from(a.flags, a.input);
-  StageProgressPrinter stages(plan_stage_count(input_format(options), options) + 1, a.quiet);  // and the write
+  std::vector<std::string> declared = plan_stages(input_format(options), options);
+  declared.emplace_back("write");
+  StageProgressPrinter stages(declared, a.quiet);
   OutputDir out(a.outdir);  // fail on an unwritable folder before the work
 
   PlanOutcome o = run_plan_pipeline(

@@ -16,7 +16,8 @@ constexpr auto kPrintEvery = std::chrono::seconds(1);
 
 }  // namespace
 
-StageProgressPrinter::StageProgressPrinter(int stage_count, bool quiet) : stage_count_(stage_count), quiet_(quiet) {
+StageProgressPrinter::StageProgressPrinter(std::vector<std::string> stages, bool quiet)
+    : stages_(std::move(stages)), quiet_(quiet) {
   if (!quiet_) ticker_ = std::thread([this] { tick(); });
 }
 
@@ -36,8 +37,13 @@ void StageProgressPrinter::begin(const std::string& stage) {
   started_ = std::chrono::steady_clock::now();
   done_ = 0;
   total_ = 0;
-  stage_count_ = std::max(stage_count_, ++stage_);  // a retried stage (the time budget's) runs past the count
-  if (!quiet_) std::cerr << "[" << stage_ << "/" << stage_count_ << "] " << stage << std::endl;
+  const auto at = std::find(stages_.begin(), stages_.end(), stage);
+  const int index = at == stages_.end() ? std::max(stage_ + 1, int(stages_.size()) + 1) : int(at - stages_.begin()) + 1;
+  const bool again = index <= stage_;
+  stage_ = std::max(stage_, index);
+  if (!quiet_)
+    std::cerr << "[" << index << "/" << std::max(int(stages_.size()), index) << "] " << stage
+              << (again ? " (again)" : "") << std::endl;
 }
 
 StageProgress StageProgressPrinter::within() {

@@ -10,6 +10,7 @@
 #include <mutex>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "core/progress.hpp"
 
@@ -17,7 +18,9 @@ namespace aisketch {
 
 class StageProgressPrinter {
  public:
-  StageProgressPrinter(int stage_count, bool quiet);
+  // stages: every stage the command declares, in order. A stage run again (the time budget's
+  // retries) shows its own number again, "(again)"; one not declared is announced past the count.
+  StageProgressPrinter(std::vector<std::string> stages, bool quiet);
   ~StageProgressPrinter();
   StageProgressPrinter(const StageProgressPrinter&) = delete;
   StageProgressPrinter& operator=(const StageProgressPrinter&) = delete;
@@ -30,7 +33,8 @@ class StageProgressPrinter {
 
  private:
   void tick();  // the printing thread: one line a second while a stage runs long
-  int stage_count_, stage_ = 0;
+  std::vector<std::string> stages_;
+  int stage_ = 0;
   bool quiet_;
   std::mutex mutex_;
   std::condition_variable wake_;

@@ -29,7 +29,7 @@ namespace {
 struct StrokesArgs {
   std::string input, outdir, robot = kDefaultRobot, extractor = to_string(kDefaultExtractor),
                              cleanup = to_string(kDefaultCleanup);
-  double threshold = PlanOptions{}.threshold, brush_mm = -1, detail_mm = -1;
+  double threshold = PlanOptions{}.threshold, pen_width_mm = -1, detail_mm = -1;
   double join_reach_brushes = StrokeExtractorOptions{}.join_reach_brushes,
          join_off_ink_px = StrokeExtractorOptions{}.join_off_ink_px;
   int speckle_px = StrokeExtractorOptions{}.speckle_px;
@@ -48,7 +48,7 @@ int run_strokes(const StrokesArgs& a) {
   OutputDir out(a.outdir);
   const Workcell cell(plan.profile);
   // The brush is the pen: the extraction and the fidelity render both use it, as `plan` does.
-  if (a.brush_mm > 0) plan.profile.pen_width_mm = a.brush_mm;
+  if (a.pen_width_mm > 0) plan.profile.pen_width_mm = a.pen_width_mm;
   const double brush = plan.profile.pen_width_mm;
   plan.threshold = a.threshold;
   plan.simplify_mm = a.detail_mm;
@@ -90,7 +90,7 @@ int run_strokes(const StrokesArgs& a) {
        {{"added", stats.joins.joins}, {"candidates", stats.joins.candidates}, {"length_mm", stats.joins.joined_mm}}},
       {"cleanup", cleanup_report(plan.cleanup.mode, extracted.cleanup)},
       {"pen_down_mm", length},
-      {"brush_mm", brush},
+      {"pen_width_mm", brush},
       {"fidelity", {{"recall", f.recall}, {"precision", f.precision}, {"f_score", f.f_score}, {"tolerance_px", 1}}},
       {"extraction_ms", ms},
       {"warnings", extracted.warnings}};
@@ -121,8 +121,9 @@ void add_strokes_command(CLI::App& app, int* exit_code) {
   cmd->add_option("--threshold", args->threshold, "Ink where gray < threshold")
       ->check(CLI::Range(0.0, 1.0))
       ->capture_default_str();
-  cmd->add_option("--brush", args->brush_mm,
-                  "Brush width in mm for the fidelity render (default: the profile's pen width)");
+  cmd->add_option(
+      "--pen-width,--brush", args->pen_width_mm,
+      "Pen width in mm for the fidelity render (default: the profile's pen width; --brush is its older name)");
   cmd->add_option("--robot", args->robot, "Robot profile (paper size, pen width)")->capture_default_str();
   cmd->add_option("--detail", args->detail_mm, "Simplification tolerance in paper mm (default: 0.5 sketch px)");
   cmd->add_option("--join-reach", args->join_reach_brushes, kJoinReachHelp)

@@ -108,7 +108,7 @@ void plot_pareto(const fs::path& base, const std::vector<std::pair<double, doubl
   write("pareto_front.csv", on_front.str());
   std::ostringstream gp;
   gp << "set title 'Fidelity against drawing time'\n"
-     << "set xlabel 'planned drawing time (s)'\nset ylabel 'fidelity F (strokes against sketch, 1 px)'\n"
+     << "set xlabel 'drawing time on the arm (s)'\nset ylabel 'fidelity F (strokes against sketch, 1 px)'\n"
      << "set grid\nset key bottom right\n"
      << "set xrange [" << tmin << ":" << tmax << "]\nset yrange [" << fmin << ":" << fmax << "]\n"
      << "plot 'pareto_portraits.csv' using 1:2 with points pt 7 ps 0.3 lc rgb '#c8c8c8' title 'one input at one "
@@ -121,14 +121,11 @@ void plot_pareto(const fs::path& base, const std::vector<std::pair<double, doubl
   render_gnuplot(base, gp.str(), {800, 540});
 }
 
-int run_tradeoff(const TradeoffArgs& a) {
-  if (a.sweeps.empty()) throw InputError("give at least one --sweep key=lo:hi:n");
-  const InputKind kind = parse_input_kind(a.from);
-  const std::vector<InputFile> inputs = collect_inputs(a.inputs, kind, a.pattern);
-  std::vector<std::pair<std::string, std::vector<double>>> sweeps;
-  for (const auto& s : a.sweeps) sweeps.push_back(parse_sweep(s));
-  // The grid: every combination of the sweeps' values.
-  std::vector<std::vector<std::pair<std::string, double>>> points{{}};
+using SweepPoint = std::vector<std::pair<std::string, double>>;
+
+// The grid: every combination of the sweeps' values.
+std::vector<SweepPoint> sweep_grid(const std::vector<std::pair<std::string, std::vector<double>>>& sweeps) {
+  std::vector<SweepPoint> points{{}};
   for (const auto& [key, values] : sweeps) {
     std::vector<std::vector<std::pair<std::string, double>>> next;
     for (const auto& p : points)
@@ -139,8 +136,13 @@ int run_tradeoff(const TradeoffArgs& a) {
       }
     points.swap(next);
   }
+  return points;
+}
+
+// One variant a grid point: the base variant with the point's settings, its label "key=value …".
+std::vector<Variant> sweep_variants(const TradeoffArgs& a, const std::vector<SweepPoint>& points,
+                                    std::vector<std::string>& labels) {
   std::vector<Variant> variants;
-  std::vector<std::string> labels;
   for (const auto& p : points) {
     std::ostringstream label;
     std::vector<std::string> settings = a.settings;
@@ -157,6 +159,18 @@ int run_tradeoff(const TradeoffArgs& a) {
     labels.push_back(v.label);
     variants.push_back(std::move(v));
   }
+  return variants;
+}
+
+int run_tradeoff(const TradeoffArgs& a) {
+  if (a.sweeps.empty()) throw InputError("give at least one --sweep key=lo:hi:n");
+  const InputKind kind = parse_input_kind(a.from);
+  const std::vector<InputFile> inputs = collect_inputs(a.inputs, kind, a.pattern);
+  std::vector<std::pair<std::string, std::vector<double>>> sweeps;
+  for (const auto& s : a.sweeps) sweeps.push_back(parse_sweep(s));
+  const std::vector<SweepPoint> points = sweep_grid(sweeps);
+  std::vector<std::string> labels;
+  const std::vector<Variant> variants = sweep_variants(a, points, labels);
   std::error_code ec;
   fs::create_directories(a.outdir, ec);
   if (ec || !fs::is_directory(a.outdir)) throw InputError("cannot create the output folder '" + a.outdir + "'");
@@ -209,7 +223,7 @@ int run_tradeoff(const TradeoffArgs& a) {
   md << "# Drawing time against fidelity\n\nMeasured on " << machine_line() << ".\n\n"
      << inputs.size() << " inputs, " << labels.size() << " settings of `" << a.variant
      << "`; medians over the inputs; F is the F-score (1 px) of the strokes at brush width against the sketch.\n\n"
-     << "| # | setting | time s (median) | F (median) | on the corpus front | on portraits' own fronts "
+     << "| # | setting | time on the arm s (median) | F (median) | on the corpus front | on portraits' own fronts "
         "|\n|---|---|---|---|---|---|\n";
   for (std::size_t i = 0; i < labels.size(); ++i) {
     md << "| " << i + 1 << " | " << labels[i] << " | " << cv::format("%.1f", corpus[i].first) << " | "

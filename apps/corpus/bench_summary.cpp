@@ -45,14 +45,6 @@ std::string machine_line() {
   return std::string(host) + ", " + std::to_string(std::thread::hardware_concurrency()) + " cores, " + date;
 }
 
-double quantile(std::vector<double> v, double q) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const double pos = q * double(v.size() - 1);
-  const std::size_t lo = std::size_t(std::floor(pos)), hi = std::min(v.size() - 1, lo + 1);
-  return v[lo] + (v[hi] - v[lo]) * (pos - double(lo));
-}
-
 RatioStats per_input_ratio(const std::vector<nlohmann::json>& rows, const std::string& variant,
                            const std::string& baseline, const std::string& metric) {
   std::map<std::string, double> base;

@@ -9,6 +9,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/stats.hpp"
+
 namespace aisketch {
 
 struct RatioStats {
@@ -19,8 +21,6 @@ struct RatioStats {
 // time(variant) / time(baseline) per input, over the inputs both planned; `metric` is a row field.
 RatioStats per_input_ratio(const std::vector<nlohmann::json>& rows, const std::string& variant,
                            const std::string& baseline, const std::string& metric = "time_s/on_arm");
-
-double quantile(std::vector<double> values, double q);
 
 // "host, N cores, YYYY-MM-DD" for result files.
 std::string machine_line();

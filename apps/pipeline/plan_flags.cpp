@@ -2,78 +2,34 @@
 
 #include "apps/pipeline/data_paths.hpp"
 #include "apps/pipeline/pen_catalog.hpp"
+#include "apps/pipeline/plan_settings.hpp"
 #include "core/input_error.hpp"
 #include "core/number_text.hpp"
 #include "io/json_fields.hpp"
 #include "kinematics/workcell_check.hpp"
 
+#include <optional>
 #include <regex>
+#include <type_traits>
+#include <variant>
 
 namespace aisketch {
 
 void add_plan_flags(CLI::App* cmd, PlanFlags& f) {
-  cmd->add_option("--robot", f.robot, "Robot profile: a name under data/robots/ or a JSON path")->capture_default_str();
-  cmd->add_option("--threshold", f.threshold, "Ink where gray < threshold (0..1)")
-      ->check(CLI::Range(0.0, 1.0))
-      ->capture_default_str();
-  cmd->add_option("--sample-period", f.sample_period_s, "Trajectory sample period in seconds")
-      ->check(CLI::Range(0.001, 1.0))
-      ->capture_default_str();
-  cmd->add_option("--simplify-px", f.simplify_px, "Polyline simplification tolerance in sketch pixels")
-      ->check(CLI::Range(0.0, 10.0))
-      ->capture_default_str();
-  cmd->add_option("--preview-px-per-mm", f.preview_px_per_mm, "Resolution of preview.png")
-      ->check(CLI::Range(1.0, 40.0))
-      ->capture_default_str();
-  cmd->add_option("--order", f.order, "Stroke order: file, paper, greedy, greedy-distance+2opt, time")
-      ->capture_default_str();
-  cmd->add_option("--order-time-ms", f.order_time_ms, "Time budget of the order search")
-      ->check(CLI::Range(0.0, 600000.0))
-      ->capture_default_str();
-  cmd->add_option(
-         "--order-stall", f.order_stall_kicks,
-         "The order search stops after this many kicks per stroke without a gain (0: it runs to --order-time-ms)")
-      ->check(CLI::Range(0.0, 1e6))
-      ->capture_default_str();
-  cmd->add_option("--seed", f.seed, "Seed of the order search")->capture_default_str();
-  cmd->add_option("--extractor", f.extractor, kExtractorHelp)->capture_default_str();
-  cmd->add_option("--join-reach", f.join_reach_brushes, kJoinReachHelp)
-      ->check(CLI::Range(0.0, 20.0))
-      ->capture_default_str();
-  cmd->add_option("--join-off-ink", f.join_off_ink_px, kJoinOffInkHelp)
-      ->check(CLI::Range(0.0, 100.0))
-      ->capture_default_str();
-  cmd->add_option("--cleanup", f.cleanup, kCleanupHelp)->capture_default_str();
-  cmd->add_option("--fit-tolerance", f.fit_tolerance_brushes,
-                  "Clean-up's fit: how far, in pen widths, a stroke redrawn with fewer vertices may stray from the "
-                  "traced one (facial features "
-                  "are drawn as traced; 0: no fit)")
-      ->check(CLI::Range(0.0, 2.0))
-      ->capture_default_str();
-  cmd->add_option("--timing", f.timing, "optimal (blended corners, TOPP-RA) or trapezoid (stop at every vertex)")
-      ->capture_default_str();
-  cmd->add_option(
-         "--trajectory", f.trajectory,
-         "trajectory.json: full (every sample), waypoints (the G-code's points only; for huge drawings) or none")
-      ->capture_default_str();
-  cmd->add_option("--time-budget", f.time_budget_s,
-                  "Seconds the drawing may take on the arm: the least important strokes are dropped until it fits "
-                  "(facial features never; "
-                  "0: no budget)")
-      ->check(CLI::Range(0.0, 86400.0))
-      ->capture_default_str();
-  cmd->add_option("--pen-width", f.pen_width_mm,
-                  "Pen width in mm instead of the profile's (1.2 mm marker; 0.8 mm, or 0.5 mm fineliner: finer eyes, "
-                  "longer drawings; see docs/data.md)")
-      ->check(CLI::Range(0.2, 5.0));
-  cmd->add_option("--pen", f.pen,
-                  "A named pen instead of the profile's: fineliner (0.5 mm), pen (0.8), marker (1.2, the default) or "
-                  "brush (2); data/pens.json");
-  cmd->add_option("--corner-deviation", f.corner_deviation_mm,
-                  "How far, in mm, the path the arm is sent along may stray from the strokes: corner blending, the "
-                  "G-code's merged lines and its drawing G0s share it (0: sharp corners)")
-      ->check(CLI::Range(0.0, 2.0))
-      ->capture_default_str();
+  for (const PlanSetting& s : plan_settings()) {
+    if (s.flag.empty()) continue;
+    CLI::Option* o = std::visit(
+        [&](auto member) -> CLI::Option* {
+          using T = std::remove_reference_t<decltype(f.*member)>;
+          CLI::Option* opt = cmd->add_option(s.flag, f.*member, s.help);
+          if constexpr (!std::is_same_v<T, std::string>) {
+            if (s.lo < s.hi) opt->check(CLI::Range(T(s.lo), T(s.hi)));
+          }
+          return opt;
+        },
+        s.field);
+    if (s.show_default) o->capture_default_str();
+  }
 }
 
 CleanupMode parse_cleanup_flag(const std::string& mode) {
@@ -171,80 +127,29 @@ void apply_setting(PlanFlags& f, const std::string& kv) {
   const auto eq = kv.find('=');
   if (eq == std::string::npos || eq == 0) throw InputError("--set '" + kv + "': expected key=value");
   const std::string key = kv.substr(0, eq), value = kv.substr(eq + 1);
-  auto number = [&](double lo, double hi) {
-    const std::optional<double> parsed = parse_number(value);
-    if (!parsed) throw InputError("--set " + key + "=" + value + ": not a number");
-    const double v = *parsed;
-    if (!(v >= lo && v <= hi))
-      throw InputError("--set " + key + "=" + value + ": outside " + std::to_string(lo) + "…" + std::to_string(hi));
-    return v;
-  };
-  if (key.rfind("profile.", 0) == 0)
+  if (key.rfind("profile.", 0) == 0) {
     f.profile_overrides.emplace_back(key.substr(8), value);
-  else if (key == "threshold")
-    f.threshold = number(0, 1);
-  else if (key == "simplify_px")
-    f.simplify_px = number(0, 10);
-  else if (key == "sample_period_s")
-    f.sample_period_s = number(0.001, 1);
-  else if (key == "order_time_ms")
-    f.order_time_ms = number(0, 600000);
-  else if (key == "corner_deviation_mm")
-    f.corner_deviation_mm = number(0, 2);
-  else if (key == "seed")
-    f.seed = uint32_t(number(0, 4294967295.0));
-  else if (key == "max_kicks")
-    f.max_kicks = long(number(-1, 1e9));
-  else if (key == "order_stall")
-    f.order_stall_kicks = number(0, 1e6);
-  else if (key == "pen_width")
-    f.pen_width_mm = number(0.2, 5.0);
-  else if (key == "pen")
-    f.pen = value;
-  else if (key == "detail")
-    f.detail_mm = number(0, 10);
-  else if (key == "min_stroke_mm")
-    f.min_stroke_mm = number(0, 1000);
-  else if (key == "time_budget")
-    f.time_budget_s = number(0, 86400);
-  else if (key == "speckle_px")
-    f.speckle_px = int(number(0, 1e7));
-  else if (key == "join_reach")
-    f.join_reach_brushes = number(0, 20);
-  else if (key == "join_off_ink_px")
-    f.join_off_ink_px = number(0, 100);
-  else if (key == "outline_smooth")
-    f.outline_smooth_px = number(0, 20);
-  else if (key == "order")
-    f.order = value;
-  else if (key == "timing")
-    f.timing = value;
-  else if (key == "extractor")
-    f.extractor = value;
-  else if (key == "cleanup")
-    f.cleanup = value;
-  else if (key == "bridge_gap")
-    f.bridge_gap_brushes = number(0, 10);
-  else if (key == "bridge_turn")
-    f.bridge_turn_deg = number(0, 90);
-  else if (key == "merge_apart")
-    f.merge_apart_brushes = number(0, 5);
-  else if (key == "merge_inner_run")
-    f.merge_inner_run_mm = number(0, 1000);
-  else if (key == "fit_tolerance")
-    f.fit_tolerance_brushes = number(0, 2);
-  else if (key == "fit_chord_ratio")
-    f.fit_chord_ratio = number(0, 1);
-  else if (key == "robot")
-    f.robot = value;
-  else if (key == "trajectory")
-    f.trajectory = value;
-  else
-    throw InputError("--set: unknown key '" + key +
-                     "' (threshold, simplify_px, sample_period_s, order, order_time_ms, order_stall, seed, max_kicks, "
-                     "timing, extractor, corner_deviation_mm, robot, trajectory, time_budget, pen_width, pen, detail, "
-                     "min_stroke_mm, speckle_px, join_reach, join_off_ink_px, outline_smooth, cleanup, bridge_gap, "
-                     "bridge_turn, merge_apart, merge_inner_run, fit_tolerance, fit_chord_ratio, profile.<field>)");
+    return;
+  }
+  const PlanSetting* s = find_plan_setting(key);
+  if (!s) throw InputError("--set: unknown key '" + key + "' (" + plan_setting_keys() + ")");
+  std::visit(
+      [&](auto member) {
+        using T = std::remove_reference_t<decltype(f.*member)>;
+        if constexpr (std::is_same_v<T, std::string>) {
+          if (s->check_text) s->check_text(value);
+          f.*member = value;
+        } else {
+          const std::optional<double> parsed = parse_number(value);
+          if (!parsed) throw InputError("--set " + key + "=" + value + ": not a number");
+          const double v = *parsed;
+          if (!(v >= s->lo && v <= s->hi))
+            throw InputError("--set " + key + "=" + value + ": outside " + std::to_string(s->lo) + "…" +
+                             std::to_string(s->hi));
+          f.*member = T(v);
+        }
+      },
+      s->field);
 }
 
 }  // namespace aisketch

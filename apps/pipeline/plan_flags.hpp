@@ -1,4 +1,5 @@
-// The planner's command-line flags, shared by `plan` and `draw`, and their translation to PlanOptions.
+// The planner's command-line flags, shared by `plan`, `draw` and `batch`, and their translation to
+// PlanOptions. The flags and `--set` keys come from one table (apps/pipeline/plan_settings.hpp).
 #pragma once
 
 #include <cstdint>
@@ -69,12 +70,9 @@ struct PlanFlags {
   std::vector<std::pair<std::string, std::string>> profile_overrides;  // dotted profile field → value
 };
 
-// `--set key=value` for benches and studies: any flag above by its field name (threshold, simplify_px,
-// sample_period_s, order, order_time_ms, order_stall (kicks per stroke), seed, max_kicks, timing, extractor, corner_deviation_mm,
-// robot, time_budget (s), pen_width (mm), pen (a name from data/pens.json), and the detail knobs detail (mm), min_stroke_mm, speckle_px, join_reach, join_off_ink_px, outline_smooth (px), cleanup, and the clean-up's reaches bridge_gap (pen
-// widths), bridge_turn (degrees), merge_apart (pen widths), merge_inner_run (mm), fit_tolerance (pen widths), fit_chord_ratio) or any profile field as
-// profile.<dotted.path>. Throws InputError naming an unknown key or a
-// bad value.
+// `--set key=value` for benches and studies: any setting of apps/pipeline/plan_settings.hpp by its key
+// (the flag's name without dashes, '-' as '_'; older names as aliases), or any profile field as
+// profile.<dotted.path>. Throws InputError naming an unknown key or a bad value.
 void apply_setting(PlanFlags& flags, const std::string& key_value);
 
 void add_plan_flags(CLI::App* cmd, PlanFlags& flags);

@@ -26,11 +26,15 @@ namespace aisketch {
 
 namespace {
 
+// Runs and times the declared stages (plan_stages); a stage not declared is a bug.
 class StageClock {
  public:
-  StageClock(StageTimes& out, const ProgressFn& progress) : out_(out), progress_(progress) {}
+  StageClock(StageTimes& out, const ProgressFn& progress, std::vector<std::string> declared)
+      : out_(out), progress_(progress), declared_(std::move(declared)) {}
   template <class F>
   auto run(const std::string& name, F&& f) {
+    if (std::find(declared_.begin(), declared_.end(), name) == declared_.end())
+      throw std::logic_error("the plan pipeline ran the undeclared stage '" + name + "'");
     if (progress_) progress_(name);
     const auto t0 = std::chrono::steady_clock::now();
     auto result = f();
@@ -41,6 +45,7 @@ class StageClock {
  private:
   StageTimes& out_;
   const ProgressFn& progress_;
+  std::vector<std::string> declared_;
 };
 
 // The plan's trajectory under the timing mode asked for; optimal timing that fails falls back to
@@ -142,6 +147,36 @@ std::vector<Stroke> strokes_within_budget(const std::vector<Stroke>& strokes, co
   return kept;
 }
 
+// The order options the plan runs: the asked mode, where the input has it (a raster has no file
+// order, an SVG no paper order: each rewrite recorded).
+OrderOptions order_options_for(const PlanOptions& options, SketchFormat format, const StageProgress& within,
+                               std::vector<std::string>& rewrites) {
+  OrderOptions order = options.order;
+  order.progress = within;
+  if (order.mode == OrderMode::File && format == SketchFormat::Raster) {
+    order.mode = OrderMode::Paper;
+    rewrites.push_back("order: file -> paper (a raster sketch has no file order: strokes as traced)");
+  }
+  if (order.mode == OrderMode::Paper && format == SketchFormat::Svg) {
+    order.mode = OrderMode::File;
+    rewrites.push_back("order: paper -> file (an SVG's paths are ordered as the file has them)");
+  }
+  return order;
+}
+
+// The rewrites the solvers made on their own: Time solved exactly when small, optimal timing fallen
+// back to trapezoids.
+void record_mode_rewrites(const PlanOptions& options, const OrderOptions& order, PlanOutcome& out) {
+  if (order.mode == OrderMode::Time && out.order.exact)
+    out.mode_rewrites.push_back("order: time -> exact (" + std::to_string(out.order.strokes) + " strokes, at most " +
+                                std::to_string(order.exact_up_to) + ": solved exactly)");
+  if (options.timing == TimingMode::Optimal) {
+    for (const std::string& w : out.warnings)
+      if (w.find("trapezoid") != std::string::npos)
+        out.mode_rewrites.push_back("timing: optimal -> trapezoid (" + w + ")");
+  }
+}
+
 }  // namespace
 
 std::string to_string(SketchFormat format) { return format == SketchFormat::Svg ? "svg" : "raster"; }
@@ -169,13 +204,12 @@ static void check_stroke_limits(const std::vector<Stroke>& strokes, const InputL
 SketchStrokes extract_sketch_strokes(const PlanOptions& options, const ProgressFn& progress,
                                      const StageProgress& within) {
   SketchStrokes out;
-  StageClock clock(out.runtime_ms, progress);
+  StageClock clock(out.runtime_ms, progress, plan_stages(input_format(options), options));
   const Workcell cell(options.profile);
   const double W = cell.paper_width_mm(), H = cell.paper_height_mm();
   if (input_format(options) == SketchFormat::Svg) {
     out.format = SketchFormat::Svg;
     out.strokes = clock.run("read", [&] { return fit_svg_to_paper(read_svg(options.input), W, H); });
-    clock.run("extract", [&] { return 0; });
     if (out.strokes.empty()) out.warnings.push_back("the SVG has no drawable paths; the plan is empty");
   } else {
     out.format = SketchFormat::Raster;
@@ -197,7 +231,7 @@ SketchStrokes extract_sketch_strokes(const PlanOptions& options, const ProgressF
     else if (out.sketch.ink_fraction > 0.5)
       out.warnings.push_back("more than half of the sketch is ink; is it inverted?");
     StrokeExtractorOptions extraction = options.extraction;
-    extraction.brush_mm = options.profile.pen_width_mm;
+    extraction.pen_width_mm = options.profile.pen_width_mm;
     if (options.simplify_mm >= 0) extraction.tracer.simplify_px = options.simplify_mm / sketch.mm_per_px;
     extraction.progress = within;
     out.strokes = clock.run("extract", [&] { return extract_strokes(sketch, extraction, &out.extraction); });
@@ -230,7 +264,7 @@ PlanOutcome order_and_time_strokes(SketchStrokes extracted, const PlanOptions& o
   out.fidelity = std::move(extracted.fidelity);
   out.warnings = std::move(extracted.warnings);
   out.runtime_ms = std::move(extracted.runtime_ms);
-  StageClock clock(out.runtime_ms, progress);
+  StageClock clock(out.runtime_ms, progress, plan_stages(out.format, options));
   const Workcell cell(options.profile);
   std::vector<Stroke> strokes = std::move(extracted.strokes);
   std::optional<SketchRaster> frame;
@@ -241,10 +275,7 @@ PlanOutcome order_and_time_strokes(SketchStrokes extracted, const PlanOptions& o
   } catch (const std::invalid_argument& e) {
     throw InputError("'" + options.input + "': " + e.what());
   }
-  OrderOptions order = options.order;
-  order.progress = within;
-  if (order.mode == OrderMode::File && out.format == SketchFormat::Raster) order.mode = OrderMode::Paper;
-  if (order.mode == OrderMode::Paper && out.format == SketchFormat::Svg) order.mode = OrderMode::File;
+  const OrderOptions order = order_options_for(options, out.format, within, out.mode_rewrites);
   const bool optimal = options.timing == TimingMode::Optimal;
   const PenUpTimeCost cost(options.profile, true, optimal);  // the move time the timing stage will spend
   // The order minimizes what the arm spends between strokes: firmware 4.x's own time for the pen-up
@@ -305,6 +336,7 @@ PlanOutcome order_and_time_strokes(SketchStrokes extracted, const PlanOptions& o
                              " s on the arm, over the time budget of " + std::to_string(options.time_budget_s) + " s");
     }
   }
+  record_mode_rewrites(options, order, out);
   out.limit_issues = clock.run("check", [&] {
     auto issues = solve_joint_angles(out.trajectory, UarmKinematics(options.profile));
     SafetyOptions safety;
@@ -319,8 +351,15 @@ SketchFormat input_format(const PlanOptions& options) {
   return options.raster.empty() && looks_like_svg(options.input) ? SketchFormat::Svg : SketchFormat::Raster;
 }
 
-int plan_stage_count(SketchFormat format, const PlanOptions& options) {
-  return 6 + (format == SketchFormat::Svg ? 0 : 1) + (options.time_budget_s > 0 ? 2 : 0);
+std::vector<std::string> plan_stages(SketchFormat format, const PlanOptions& options) {
+  std::vector<std::string> stages{"read"};
+  if (format == SketchFormat::Raster) stages.insert(stages.end(), {"extract", "cleanup"});
+  const bool budget = options.time_budget_s > 0;
+  if (budget) stages.emplace_back("budget");
+  stages.insert(stages.end(), {"order", "route", "time"});
+  if (budget) stages.emplace_back("budget check");
+  stages.emplace_back("check");
+  return stages;
 }
 
 PlanOutcome run_plan_pipeline(const PlanOptions& options, const ProgressFn& progress, const StageProgress& within) {

@@ -37,7 +37,7 @@ struct PlanOptions {
   RobotProfile profile;
   double threshold = 0.5;  // ink where gray < threshold (the paper binarizes at 0.5)
   double max_megapixels = kInputLimits.max_megapixels;
-  // Raster sketches only. Its brush_mm is replaced by the profile's pen width.
+  // Raster sketches only. Its pen_width_mm is replaced by the profile's pen width.
   StrokeExtractorOptions extraction;
   double simplify_mm =
       -1.0;  // when ≥ 0, the simplification tolerance in paper mm (overrides extraction.tracer.simplify_px)
@@ -100,6 +100,9 @@ struct PlanOutcome {
   std::vector<LimitIssue> limit_issues;
   SafetyReport safety;
   std::vector<std::string> warnings;
+  // Every mode the pipeline ran otherwise than asked, and why ("order: file -> paper: …"); report.json's
+  // mode_rewrites.
+  std::vector<std::string> mode_rewrites;
   StageTimes runtime_ms;
 };
 
@@ -116,9 +119,11 @@ PlanOutcome order_and_time_strokes(SketchStrokes extracted, const PlanOptions& o
 // by its name or its first bytes, else an image).
 SketchFormat input_format(const PlanOptions& options);
 
-// How many stages run_plan_pipeline announces for such input: read, extract, cleanup (rasters only),
-// the time budget's fit and check (with a budget, again on each retry), order, route, time, check.
-int plan_stage_count(SketchFormat format, const PlanOptions& options);
+// The stages run_plan_pipeline runs for such input, declared in their order: read, extract and cleanup
+// (rasters only), budget (with a time budget), order, route, time, budget check (with a budget), check.
+// The time budget's retries run budget … budget check again; the pipeline announces no stage it has
+// not declared (std::logic_error: a bug), so progress is counted from this list.
+std::vector<std::string> plan_stages(SketchFormat format, const PlanOptions& options);
 
 // Both halves. `progress` hears each stage's name as it starts.
 PlanOutcome run_plan_pipeline(const PlanOptions& options, const ProgressFn& progress = {},

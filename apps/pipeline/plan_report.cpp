@@ -22,6 +22,40 @@ nlohmann::json cleanup_report(CleanupMode asked, const StrokeCleanupStats& c) {
           {"vertices_after", c.vertices_after}};
 }
 
+namespace {
+
+// report.json's "order": the mode run, the cost it minimized (named), its figures and its bound.
+nlohmann::json order_report(const PlanOptions& options, const OrderStats& order) {
+  return {{"mode", order.mode},
+          {"cost", FirmwarePenUpCost::applies_to(options.profile) ? "firmware 4.10 time of the written pen-up moves"
+                                                                  : "planned pen-up move time"},
+          {"pen_up_time_s", order.pen_up_cost},
+          {"pen_up_distance_mm", order.pen_up_distance},
+          {"lower_bound_s", order.bound},
+          {"bound_method", order.bound_method},
+          {"gap_percent", order.gap_percent},
+          {"exact", order.exact},
+          {"kicks", order.kicks},
+          {"last_improving_kick", order.last_improving_kick},
+          {"hit_time_limit", order.hit_time_limit},
+          {"stalled", order.stalled},
+          {"runtime_ms", order.runtime_ms}};
+}
+
+// Milliseconds per stage (a stage run more than once, a time budget's retries, sums) and in all.
+nlohmann::json runtime_report(const StageTimes& stages) {
+  nlohmann::json runtime = nlohmann::json::object();
+  double total_ms = 0;
+  for (const auto& [stage, ms] : stages) {
+    runtime[stage] = runtime.value(stage, 0.0) + ms;
+    total_ms += ms;
+  }
+  runtime["total"] = total_ms;
+  return runtime;
+}
+
+}  // namespace
+
 nlohmann::json make_plan_report(const PlanOptions& options, const PlanOutcome& o) {
   using nlohmann::json;
   const auto& samples = o.trajectory.samples;
@@ -34,13 +68,7 @@ nlohmann::json make_plan_report(const PlanOptions& options, const PlanOutcome& o
     if (samples[i - 1].pen_down && !samples[i].pen_down) ++lifts;
   }
   const PhaseTimes t = o.trajectory.phase_times();
-  json runtime = json::object();
-  double total_ms = 0;
-  for (const auto& [stage, ms] : o.runtime_ms) {  // a stage run more than once (a time budget's retries) sums
-    runtime[stage] = runtime.value(stage, 0.0) + ms;
-    total_ms += ms;
-  }
-  runtime["total"] = total_ms;
+  const json runtime = runtime_report(o.runtime_ms);
   json limits = {{"ok", o.limit_issues.empty()}, {"violations", o.limit_issues.size()}};
   if (!o.limit_issues.empty()) {
     const LimitIssue& f = o.limit_issues.front();
@@ -55,21 +83,7 @@ nlohmann::json make_plan_report(const PlanOptions& options, const PlanOutcome& o
       {"robot", options.profile.name},
       {"pen_width_mm", options.profile.pen_width_mm},
       {"extractor", extractor_description(options.extraction.method)},
-      {"order",
-       {{"mode", o.order.mode},
-        {"cost", FirmwarePenUpCost::applies_to(options.profile) ? "firmware 4.10 time of the written pen-up moves"
-                                                                : "planned pen-up move time"},
-        {"pen_up_time_s", o.order.pen_up_cost},
-        {"pen_up_distance_mm", o.order.pen_up_distance},
-        {"lower_bound_s", o.order.bound},
-        {"bound_method", o.order.bound_method},
-        {"gap_percent", o.order.gap_percent},
-        {"exact", o.order.exact},
-        {"kicks", o.order.kicks},
-        {"last_improving_kick", o.order.last_improving_kick},
-        {"hit_time_limit", o.order.hit_time_limit},
-        {"stalled", o.order.stalled},
-        {"runtime_ms", o.order.runtime_ms}}},
+      {"order", order_report(options, o.order)},
       {"filters",
        {{"specks_removed", o.extraction.specks_removed}, {"short_strokes_dropped", o.short_strokes_dropped}}},
       {"cleanup", cleanup_report(options.cleanup.mode, o.cleanup)},
@@ -106,6 +120,7 @@ nlohmann::json make_plan_report(const PlanOptions& options, const PlanOutcome& o
       {"safety", safety},
       {"runtime_ms", runtime},
       {"warnings", o.warnings},
+      {"mode_rewrites", o.mode_rewrites},
   };
   if (o.format == SketchFormat::Raster)
     report["sketch"] = {{"width_px", o.sketch.width_px},

@@ -1,5 +1,7 @@
 #include "apps/pipeline/portrait_outputs.hpp"
 
+#include "core/named_enum.hpp"
+
 #include "apps/pipeline/data_paths.hpp"
 #include "apps/pipeline/plan_outputs.hpp"
 #include "core/input_error.hpp"
@@ -9,6 +11,14 @@
 #include "vision/xdog_synthesizer.hpp"
 
 namespace aisketch {
+
+const std::vector<std::string>& synth_choice_names() {
+  static const std::vector<std::string> names{"auto", "adain", "xdog"};
+  return names;
+}
+SynthChoice parse_synth_flag(const std::string& name) {
+  return parse_named<SynthChoice, InputError>(name, synth_choice_names(), "--synth");
+}
 
 void add_portrait_flags(CLI::App* cmd, PortraitFlags& f) {
   cmd->add_option("--synth", f.synth,
@@ -69,7 +79,8 @@ const SynthesisPlugin& networks() {
 std::unique_ptr<SketchSynthesizer> make_synthesizer(const PortraitFlags& f, const SynthesisWeights& w,
                                                     int* hair_index) {
   const bool hair_file = !f.hair_style.empty() && !is_number(f.hair_style);
-  if (f.synth != "xdog") {
+  const SynthChoice choice = parse_synth_flag(f.synth);
+  if (choice != SynthChoice::Xdog) {
     if (w.adain_ready()) {
       AdainSynthesizerOptions o;
       o.encoder_path = w.encoder, o.model_path = w.model, o.style_images = f.styles, o.scale = f.synth_scale;
@@ -82,7 +93,7 @@ std::unique_ptr<SketchSynthesizer> make_synthesizer(const PortraitFlags& f, cons
       }
       return std::make_unique<DeferredSynthesizer>("adain", [o] { return networks().load_adain(o, {}, nullptr); });
     }
-    if (f.synth == "adain") throw InputError("--synth adain: " + w.missing);
+    if (choice == SynthChoice::Adain) throw InputError("--synth adain: " + w.missing);
     warn_once("warning: " + w.missing +
               "; using the classical xdog synthesizer (the encoder belongs in data/models/cd-vgg19-16x/, see "
               "data/models/README.md)");
@@ -102,10 +113,9 @@ std::unique_ptr<PortraitPipeline> make_portrait_pipeline(const PortraitFlags& f)
   options.texture_dash_px = f.texture_dash_px;
   options.background = parse_background_mode(f.background);
   options.brows = f.local_brows ? parse_brow_source(f.brows_from) : BrowSource::global;
-  if (f.synth != "auto" && f.synth != "adain" && f.synth != "xdog")
-    throw InputError("--synth must be 'auto', 'adain' or 'xdog', not '" + f.synth + "'");
-  const SynthesisWeights w =
-      f.synth == "xdog" ? SynthesisWeights{} : find_synthesis_weights(f.encoder, f.model, f.brows);
+  const SynthesisWeights w = parse_synth_flag(f.synth) == SynthChoice::Xdog
+                                 ? SynthesisWeights{}
+                                 : find_synthesis_weights(f.encoder, f.model, f.brows);
   int hair = is_number(f.hair_style) ? std::stoi(f.hair_style.substr(0, 6)) : 0;
   std::unique_ptr<SketchSynthesizer> synth = make_synthesizer(f, w, &hair);
   options.hair_style = hair;

@@ -15,6 +15,11 @@
 
 namespace aisketch {
 
+// --synth: which synthesizer draws the sketch.
+enum class SynthChoice { Auto, Adain, Xdog };
+const std::vector<std::string>& synth_choice_names();   // in enum order: auto, adain, xdog
+SynthChoice parse_synth_flag(const std::string& name);  // InputError naming the choices
+
 struct PortraitFlags {
   int alternatives = 1;
   std::string synth = "auto";  // adain when its weights and encoder are found, else xdog (with one warning)

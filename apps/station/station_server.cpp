@@ -334,6 +334,13 @@ struct StationServer::Impl {
   }
 
   void routes() {
+    configure_server();
+    page_and_job_routes();
+    terminal_routes();
+  }
+
+  // Sockets, timeouts, the checks before a body is read, and the error and exception replies.
+  void configure_server() {
     // SO_REUSEADDR only: httplib's default SO_REUSEPORT would let a second server share the port.
     http.set_socket_options([this](socket_t sock) {
       int yes = 1;
@@ -389,7 +396,10 @@ struct StationServer::Impl {
       }
       send_error(res, 500, what);
     });
+  }
 
+  // The page, its health, and a phone's jobs: upload, candidates, choice, draw, cancel, events.
+  void page_and_job_routes() {
     http.Get("/", [this](const httplib::Request&, httplib::Response& res) {
       res.set_content(index_html, "text/html; charset=utf-8");
     });
@@ -461,7 +471,10 @@ struct StationServer::Impl {
               });
     http.Get(std::string("/api/jobs/") + kJobId + "/events",
              [this](const httplib::Request& req, httplib::Response& res) { guarded(res, [&] { events(req, res); }); });
+  }
 
+  // The robot terminals: hello, the next job, progress (and the answer whether to cancel).
+  void terminal_routes() {
     http.Post(std::string("/api/terminals/") + kTerminal, [this](const httplib::Request& req, httplib::Response& res) {
       guarded(res, [&] {
         store.touch_terminal(req.matches[1]);

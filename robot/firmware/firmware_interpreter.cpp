@@ -7,7 +7,7 @@
 #include <cstring>
 #include <stdexcept>
 
-#include "robot/firmware/firmware_constants.hpp"
+#include "kinematics/firmware_constants.hpp"
 #include "robot/firmware/firmware_vocabulary.hpp"
 
 namespace aisketch {

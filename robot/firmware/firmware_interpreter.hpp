@@ -19,7 +19,7 @@
 #include "core/geometry.hpp"
 #include "kinematics/robot_profile.hpp"
 #include "kinematics/uarm_kinematics.hpp"
-#include "robot/firmware/firmware_constants.hpp"
+#include "kinematics/firmware_constants.hpp"
 
 namespace aisketch {
 

@@ -6,7 +6,7 @@
 #include <unordered_map>
 #include <utility>
 
-#include "robot/firmware/firmware_constants.hpp"
+#include "kinematics/firmware_constants.hpp"
 #include "robot/firmware/grbl_planner.hpp"
 #include "robot/firmware/rapid_moves.hpp"
 #include "solvers/point_key.hpp"

@@ -8,7 +8,7 @@
 #include <unordered_map>
 
 #include "kinematics/workcell.hpp"
-#include "robot/firmware/firmware_constants.hpp"
+#include "kinematics/firmware_constants.hpp"
 #include "robot/firmware/firmware_interpreter.hpp"
 #include "robot/firmware/firmware_pen_up_cost.hpp"
 #include "robot/firmware/grbl_planner.hpp"

@@ -12,7 +12,7 @@
 #include <cstdint>
 #include <functional>
 
-#include "robot/firmware/firmware_constants.hpp"
+#include "kinematics/firmware_constants.hpp"
 
 namespace aisketch {
 

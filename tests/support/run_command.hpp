@@ -10,19 +10,16 @@
 #include <vector>
 
 #include "tests/support/test_paths.hpp"
+#include "core/shell_quote.hpp"
 
 namespace aisketch::testing {
+
+using aisketch::shell_quote;
 
 struct CommandResult {
   int exit_code = -1;
   std::string out, err;
 };
-
-inline std::string shell_quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
 
 inline std::string slurp(const std::filesystem::path& p) {
   std::ifstream in(p, std::ios::binary);

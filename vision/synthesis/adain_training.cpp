@@ -194,6 +194,162 @@ void check(const AdainTrainingSettings& s) {
   if (s.paired_share < 0 || s.paired_share > 1) throw InputError("paired share must be within [0, 1]");
 }
 
+// The exported model's metadata: the settings it was trained with and how much data it saw.
+std::map<std::string, std::string> training_meta(const AdainTrainingSettings& st, std::size_t content_count,
+                                                 std::size_t paired_count) {
+  return {{"encoder", st.encoder.filename().string()},
+          {"sparsity", sparsity_name(st.sparsity)},
+          {"weights", nlohmann::json{{"content", st.weights.content},
+                                     {"style", st.weights.style},
+                                     {"consistency", st.weights.consistency},
+                                     {"sparsity", st.weights.sparsity},
+                                     {"paired", st.weights.paired}}
+                          .dump()},
+          {"crop", std::to_string(st.crop)},
+          {"batch", std::to_string(st.batch)},
+          {"learning_rate", std::to_string(st.learning_rate)},
+          {"seed", std::to_string(st.seed)},
+          {"content_photos", std::to_string(content_count)},
+          {"paired_photos", std::to_string(paired_count)},
+          {"scale", std::to_string(st.scale)},
+          {"paired_tolerance_px", std::to_string(st.paired_tolerance_px)},
+          {"paired_missed_weight", std::to_string(st.paired_missed_weight)},
+          {"held_out_split", st.held_out_split.filename().string()},
+          {"init_decoder", st.init_decoder.filename().string()}};
+}
+
+// The step training goes on from: a complete checkpoint's (decoder and Adam restored), else 0 from the
+// initial decoder when one is given, else from scratch.
+int resume_or_init(SketchDecoder& g, torch::optim::Adam& adam, const AdainTrainingSettings& st,
+                   const fs::path& state_path, const fs::path& weights_path, const fs::path& adam_path) {
+  if (fs::exists(state_path) && fs::exists(weights_path) && fs::exists(adam_path)) {
+    std::ifstream in(state_path);
+    const nlohmann::json state = nlohmann::json::parse(in);
+    torch_io::load_module_tensors(*g, read_safetensors(weights_path.string()),
+                                  "checkpoint '" + weights_path.string() + "'");
+    torch::load(adam, adam_path.string());
+    return state.at("step").get<int>();
+  }
+  if (!st.init_decoder.empty())
+    torch_io::load_module_tensors(*g, read_safetensors(st.init_decoder.string()),
+                                  "initial decoder '" + st.init_decoder.string() + "'");
+  return 0;
+}
+
+// The validation picture: each held-out photo beside the decoder's sketch of it, one row each.
+cv::Mat validation_grid(const VggNetwork& f, SketchDecoder& g, const std::vector<ContentSample>& val, const Moments& sm,
+                        int photos) {
+  std::vector<cv::Mat> rows;
+  const int h = 256;
+  for (int i = 0; i < std::min<int>(photos, int(val.size())); ++i) {
+    const cv::Mat& photo = val[std::size_t(i)].portrait;
+    const cv::Mat out = torch_io::to_gray_image(g->forward(adain(f.relu4_1(torch_io::image_tensor(photo)), sm)));
+    cv::Mat bgr, row;
+    cv::cvtColor(out, bgr, cv::COLOR_GRAY2BGR);
+    cv::hconcat(letterbox(photo, h), letterbox(bgr, h), row);
+    rows.push_back(row);
+  }
+  cv::Mat grid;
+  cv::vconcat(rows, grid);
+  return grid;
+}
+
+// The training data: the content photos (every k-th held out for validation), the paired photos
+// with the paper's sketches (when their loss weighs), and the style sketches.
+struct TrainingData {
+  std::vector<ContentSample> train, val, pairs;
+  std::vector<cv::Mat> styles;
+  std::size_t content_count = 0, paired_count = 0;
+};
+
+TrainingData prepare_training_data(const AdainTrainingSettings& st,
+                                   const std::function<void(const TrainingProgress&)>& progress,
+                                   decltype(TrainingOutcome::skipped_photos)* skipped) {
+  auto report = [&](TrainingProgress p) {
+    if (progress) progress(p);
+  };
+  const fs::path cache = st.cache_dir.empty() ? st.output_dir / "cache" : st.cache_dir;
+  std::vector<ContentSample> all = prepare_content(
+      st.content_photos, cache,
+      [&](std::size_t done, std::size_t total) {
+        report({int(done), int(total), 0, 0, 0, "data"});
+      },
+      skipped);
+  if (all.size() < 2) throw InputError("fewer than two content photos have a usable face");
+  // Every k-th photo is held out for validation.
+  const std::size_t every =
+      std::max<std::size_t>(2, std::size_t(std::lround(1.0 / std::max(1e-3, st.validation_fraction))));
+  std::vector<ContentSample> train, val;
+  for (std::size_t i = 0; i < all.size(); ++i) (i % every == every / 2 ? val : train).push_back(std::move(all[i]));
+  if (val.empty()) val.push_back(train.back());
+  std::vector<ContentSample> pairs;
+  if (!st.paired.empty() && st.weights.paired > 0) {
+    pairs = prepare_pairs(
+        st.paired, cache,
+        [&](std::size_t done, std::size_t total) {
+          report({int(done), int(total), 0, 0, 0, "pairs"});
+        },
+        skipped);
+    if (pairs.empty()) throw InputError("none of the paired photos has a usable face");
+    write_pair_overlays(pairs, st.output_dir / "pairs.jpg");
+  }
+  const std::size_t paired_count = pairs.size();
+  std::vector<cv::Mat> styles;
+  for (const auto& p : st.style_sketches) styles.push_back(load_style_sketch(p));
+  TrainingData d;
+  d.content_count = all.size();
+  d.paired_count = paired_count;
+  d.train = std::move(train), d.val = std::move(val), d.pairs = std::move(pairs), d.styles = std::move(styles);
+  return d;
+}
+
+struct CheckpointPaths {
+  fs::path state, weights, adam;
+};
+
+// The checkpoint (decoder, Adam, step and loss; each file replaced whole) and the exported model
+// (model.safetensors with the export styles and meta, kept per step from keep_exports_from);
+// returns the model's path.
+fs::path save_checkpoint(SketchDecoder& g, torch::optim::Adam& adam, const AdainTrainingSettings& st,
+                         const CheckpointPaths& paths, int step, double last_loss, std::map<std::string, std::string> m,
+                         const std::vector<std::pair<std::string, Moments>>& export_styles) {
+  m["step"] = std::to_string(step);
+  write_safetensors(paths.weights.string(), torch_io::module_tensors(*g));
+  torch::save(adam, (paths.adam.string() + ".tmp"));
+  fs::rename(paths.adam.string() + ".tmp", paths.adam);
+  {
+    std::ofstream out(paths.state.string() + ".tmp");
+    out << nlohmann::json{{"step", step}, {"loss", last_loss}}.dump();
+  }
+  fs::rename(paths.state.string() + ".tmp", paths.state);
+  m["train_loss"] = std::to_string(last_loss);
+  const fs::path weights = st.output_dir / "model.safetensors";
+  save_adain_model(weights.string(), g, export_styles, m);
+  if (st.keep_exports_from > 0 && step >= st.keep_exports_from) {
+    char name[32];
+    std::snprintf(name, sizeof name, "step-%06d.safetensors", step);
+    fs::create_directories(st.output_dir / "exports");
+    fs::copy_file(weights, st.output_dir / "exports" / name, fs::copy_options::overwrite_existing);
+  }
+  return weights;
+}
+
+// The loss's fixed validation batch: centre crops of the held-out photos (at most 4), same seed always.
+Batch validation_batch(const std::vector<ContentSample>& val, const cv::Mat& style, const AdainTrainingSettings& st) {
+  std::mt19937 vr(st.seed + 977);
+  const Sampler val_sampler(val, {}, {style}, st);
+  return val_sampler.batch(std::min<int>(4, int(val.size()) * 2), vr, st.sparsity);
+}
+
+// validation/step_NNNNNN.jpg for the record, validation.jpg as the latest.
+void write_validation_grid(const fs::path& dir, int step, const cv::Mat& grid) {
+  fs::create_directories(dir / "validation");
+  char name[64];
+  std::snprintf(name, sizeof name, "step_%06d.jpg", step);
+  write_image_file((dir / "validation" / name).string(), grid);
+  write_image_file((dir / "validation.jpg").string(), grid);
+}
+
 }  // namespace
 
 TrainingOutcome train_adain(const AdainTrainingSettings& st,
@@ -211,53 +367,17 @@ TrainingOutcome train_adain(const AdainTrainingSettings& st,
   fs::create_directories(ckpt);
 
   const VggNetwork f = VggNetwork::load(st.encoder.string());
-  const fs::path cache = st.cache_dir.empty() ? st.output_dir / "cache" : st.cache_dir;
-  std::vector<ContentSample> all = prepare_content(
-      st.content_photos, cache,
-      [&](std::size_t done, std::size_t total) {
-        report({int(done), int(total), 0, 0, 0, "data"});
-      },
-      &outcome.skipped_photos);
-  if (all.size() < 2) throw InputError("fewer than two content photos have a usable face");
-  // Every k-th photo is held out for validation.
-  const std::size_t every =
-      std::max<std::size_t>(2, std::size_t(std::lround(1.0 / std::max(1e-3, st.validation_fraction))));
-  std::vector<ContentSample> train, val;
-  for (std::size_t i = 0; i < all.size(); ++i) (i % every == every / 2 ? val : train).push_back(std::move(all[i]));
-  if (val.empty()) val.push_back(train.back());
-  std::vector<ContentSample> pairs;
-  if (!st.paired.empty() && st.weights.paired > 0) {
-    pairs = prepare_pairs(
-        st.paired, cache,
-        [&](std::size_t done, std::size_t total) {
-          report({int(done), int(total), 0, 0, 0, "pairs"});
-        },
-        &outcome.skipped_photos);
-    if (pairs.empty()) throw InputError("none of the paired photos has a usable face");
-    write_pair_overlays(pairs, st.output_dir / "pairs.jpg");
-  }
-  const std::size_t paired_count = pairs.size();
-  std::vector<cv::Mat> styles;
-  for (const auto& p : st.style_sketches) styles.push_back(load_style_sketch(p));
-  const Sampler sampler(std::move(train), std::move(pairs), styles, st);
+  TrainingData data = prepare_training_data(st, progress, &outcome.skipped_photos);
+  const std::vector<ContentSample>& val = data.val;
+  const std::vector<cv::Mat>& styles = data.styles;
+  const Sampler sampler(std::move(data.train), std::move(data.pairs), styles, st);
 
   torch::manual_seed(st.seed);
   SketchDecoder g(f.widths());
   torch::optim::Adam adam(g->parameters(), torch::optim::AdamOptions(st.learning_rate));
-  int step = 0;
   const fs::path state_path = ckpt / "state.json", weights_path = ckpt / "decoder.safetensors",
                  adam_path = ckpt / "adam.pt";
-  if (fs::exists(state_path) && fs::exists(weights_path) && fs::exists(adam_path)) {
-    std::ifstream in(state_path);
-    const nlohmann::json state = nlohmann::json::parse(in);
-    step = state.at("step").get<int>();
-    torch_io::load_module_tensors(*g, read_safetensors(weights_path.string()),
-                                  "checkpoint '" + weights_path.string() + "'");
-    torch::load(adam, adam_path.string());
-  } else if (!st.init_decoder.empty()) {
-    torch_io::load_module_tensors(*g, read_safetensors(st.init_decoder.string()),
-                                  "initial decoder '" + st.init_decoder.string() + "'");
-  }
+  int step = resume_or_init(g, adam, st, state_path, weights_path, adam_path);
   outcome.first_step = step;
 
   std::vector<std::pair<std::string, Moments>> export_styles;
@@ -269,55 +389,15 @@ TrainingOutcome train_adain(const AdainTrainingSettings& st,
     torch::NoGradGuard no_grad;
     return channel_moments(f.relu4_1(torch_io::image_tensor(val_style)));
   }();
-  Batch val_batch;
-  {
-    std::mt19937 vr(st.seed + 977);
-    const Sampler val_sampler(val, {}, {val_style}, st);
-    val_batch = val_sampler.batch(std::min<int>(4, int(val.size()) * 2), vr, st.sparsity);
-  }
+  const Batch val_batch = validation_batch(val, val_style, st);
   TrainingLog log(st.output_dir / "loss.csv",
                   {"total", "content", "style", "consistency", "sparsity", "paired", "val_total"}, step);
-  const std::map<std::string, std::string> meta = {{"encoder", st.encoder.filename().string()},
-                                                   {"sparsity", sparsity_name(st.sparsity)},
-                                                   {"weights", nlohmann::json{{"content", st.weights.content},
-                                                                              {"style", st.weights.style},
-                                                                              {"consistency", st.weights.consistency},
-                                                                              {"sparsity", st.weights.sparsity},
-                                                                              {"paired", st.weights.paired}}
-                                                                   .dump()},
-                                                   {"crop", std::to_string(st.crop)},
-                                                   {"batch", std::to_string(st.batch)},
-                                                   {"learning_rate", std::to_string(st.learning_rate)},
-                                                   {"seed", std::to_string(st.seed)},
-                                                   {"content_photos", std::to_string(all.size())},
-                                                   {"paired_photos", std::to_string(paired_count)},
-                                                   {"scale", std::to_string(st.scale)},
-                                                   {"paired_tolerance_px", std::to_string(st.paired_tolerance_px)},
-                                                   {"paired_missed_weight", std::to_string(st.paired_missed_weight)},
-                                                   {"held_out_split", st.held_out_split.filename().string()},
-                                                   {"init_decoder", st.init_decoder.filename().string()}};
+  const std::map<std::string, std::string> meta = training_meta(st, data.content_count, data.paired_count);
 
   auto save = [&](double last_loss) {
     report({step, st.steps, last_loss, 0, 0, "checkpoint"});
-    auto m = meta;
-    m["step"] = std::to_string(step);
-    write_safetensors(weights_path.string(), torch_io::module_tensors(*g));
-    torch::save(adam, (adam_path.string() + ".tmp"));
-    fs::rename(adam_path.string() + ".tmp", adam_path);
-    {
-      std::ofstream out(state_path.string() + ".tmp");
-      out << nlohmann::json{{"step", step}, {"loss", last_loss}}.dump();
-    }
-    fs::rename(state_path.string() + ".tmp", state_path);
-    m["train_loss"] = std::to_string(last_loss);
-    outcome.weights = st.output_dir / "model.safetensors";
-    save_adain_model(outcome.weights.string(), g, export_styles, m);
-    if (st.keep_exports_from > 0 && step >= st.keep_exports_from) {
-      char name[32];
-      std::snprintf(name, sizeof name, "step-%06d.safetensors", step);
-      fs::create_directories(st.output_dir / "exports");
-      fs::copy_file(outcome.weights, st.output_dir / "exports" / name, fs::copy_options::overwrite_existing);
-    }
+    outcome.weights =
+        save_checkpoint(g, adam, st, {state_path, weights_path, adam_path}, step, last_loss, meta, export_styles);
     log.plot(st.output_dir / "loss.png", "AdaIN sketch decoder, step " + std::to_string(step));
   };
 
@@ -326,23 +406,8 @@ TrainingOutcome train_adain(const AdainTrainingSettings& st,
     torch::NoGradGuard no_grad;
     g->eval();
     const double val_loss = compute_losses(f, g, val_batch, st).total.item<double>();
-    std::vector<cv::Mat> rows;
-    const int h = 256;
-    for (int i = 0; i < std::min<int>(st.validation_photos, int(val.size())); ++i) {
-      const cv::Mat& photo = val[std::size_t(i)].portrait;
-      const cv::Mat out = torch_io::to_gray_image(g->forward(adain(f.relu4_1(torch_io::image_tensor(photo)), sm)));
-      cv::Mat bgr, row;
-      cv::cvtColor(out, bgr, cv::COLOR_GRAY2BGR);
-      cv::hconcat(letterbox(photo, h), letterbox(bgr, h), row);
-      rows.push_back(row);
-    }
-    cv::Mat grid;
-    cv::vconcat(rows, grid);
-    fs::create_directories(st.output_dir / "validation");
-    char name[64];
-    std::snprintf(name, sizeof name, "step_%06d.jpg", step);
-    write_image_file((st.output_dir / "validation" / name).string(), grid);
-    write_image_file((st.output_dir / "validation.jpg").string(), grid);
+    const cv::Mat grid = validation_grid(f, g, val, sm, st.validation_photos);
+    write_validation_grid(st.output_dir, step, grid);
     g->train();
     return val_loss;
   };

@@ -86,6 +86,80 @@ cv::Mat to_u8(const cv::Mat& f) {
   return u;
 }
 
+// The step training goes on from: a checkpoint's (both networks and both optimizers restored), else 0.
+int resume_brows(BrowGenerator& g, PatchDiscriminator& d, torch::optim::Adam& g_opt, torch::optim::Adam& d_opt,
+                 const fs::path& ckpt) {
+  const fs::path state_path = ckpt / "state.json";
+  if (!fs::exists(state_path)) return 0;
+  std::ifstream in(state_path);
+  const int step = nlohmann::json::parse(in).at("step").get<int>();
+  torch_io::load_module_tensors(*g, read_safetensors((ckpt / "generator.safetensors").string()), "eyebrow checkpoint");
+  torch_io::load_module_tensors(*d, read_safetensors((ckpt / "discriminator.safetensors").string()),
+                                "eyebrow checkpoint");
+  torch::load(g_opt, (ckpt / "g_adam.pt").string());
+  torch::load(d_opt, (ckpt / "d_adam.pt").string());
+  return step;
+}
+
+// The held-out patches' mean ink F of the generator's output out against the artist's brows, with the
+// first 8 as photo | ours | theirs rows, twice the size, in png.
+double held_out_f(const torch::Tensor& out, const std::vector<cv::Mat>& vp, const std::vector<cv::Mat>& vs,
+                  const fs::path& png) {
+  double f = 0;
+  std::vector<cv::Mat> rows;
+  for (int64_t i = 0; i < out.size(0); ++i) {
+    const torch::Tensor o = out[i][0].contiguous();
+    const cv::Mat om(int(o.size(0)), int(o.size(1)), CV_32F, o.data_ptr<float>());
+    f += ink_f(om, vs[std::size_t(i)]);
+    if (rows.size() < 8) {
+      cv::Mat row;
+      cv::hconcat(std::vector<cv::Mat>{to_u8(vp[std::size_t(i)]), to_u8(om.clone()), to_u8(vs[std::size_t(i)])}, row);
+      rows.push_back(row);
+    }
+  }
+  cv::Mat grid;
+  cv::vconcat(rows, grid);
+  cv::resize(grid, grid, {}, 2, 2, cv::INTER_NEAREST);
+  write_image_file(png.string(), grid);
+  return f / double(out.size(0));
+}
+
+// A training batch: random pairs, each mirrored at random, as photo and sketch tensors.
+std::pair<torch::Tensor, torch::Tensor> random_batch(const std::vector<PatchPair>& train, int batch,
+                                                     std::mt19937& rng) {
+  std::vector<cv::Mat> bp, bs;
+  for (int i = 0; i < batch; ++i) {
+    const PatchPair& p = train[rng() % train.size()];
+    cv::Mat a = p.photo, b = p.sketch;
+    if (rng() & 1) cv::flip(a, a, 1), cv::flip(b, b, 1);
+    bp.push_back(a), bs.push_back(b);
+  }
+  return {stack(bp), stack(bs)};
+}
+
+// The held-out faces: a shuffled share (holdout, at least one), every patch of a face on one side.
+void split_faces(std::vector<std::vector<PatchPair>>& faces, const BrowTrainingSettings& st,
+                 std::vector<PatchPair>& train, std::vector<PatchPair>& val) {
+  std::mt19937 split_rng(st.seed);
+  std::shuffle(faces.begin(), faces.end(), split_rng);
+  const std::size_t held = std::max<std::size_t>(1, std::size_t(std::lround(st.holdout * double(faces.size()))));
+  for (std::size_t i = 0; i < faces.size(); ++i)
+    for (auto& p : faces[i]) (i < held ? val : train).push_back(std::move(p));
+}
+
+// The exported model's metadata: step, data and held-out scores, and the settings.
+std::map<std::string, std::string> brow_meta(const BrowTrainingSettings& st, int step, std::size_t train_patches,
+                                             std::size_t held_out_patches, const BrowTrainingOutcome& outcome) {
+  return {{"step", std::to_string(step)},
+          {"train_patches", std::to_string(train_patches)},
+          {"held_out_patches", std::to_string(held_out_patches)},
+          {"held_out_l1", std::to_string(outcome.held_out_l1)},
+          {"held_out_f", std::to_string(outcome.held_out_f)},
+          {"l1_weight", std::to_string(st.l1_weight)},
+          {"learning_rate", std::to_string(st.learning_rate)},
+          {"seed", std::to_string(st.seed)}};
+}
+
 }  // namespace
 
 BrowTrainingOutcome train_brows(const BrowTrainingSettings& st,
@@ -98,12 +172,8 @@ BrowTrainingOutcome train_brows(const BrowTrainingSettings& st,
   fs::create_directories(st.output_dir / "checkpoint");
   auto faces = cut_pairs(st, outcome.skipped, progress);
   if (faces.size() < 4) throw InputError("fewer than four pairs have a detectable face");
-  std::mt19937 split_rng(st.seed);
-  std::shuffle(faces.begin(), faces.end(), split_rng);
-  const std::size_t held = std::max<std::size_t>(1, std::size_t(std::lround(st.holdout * double(faces.size()))));
   std::vector<PatchPair> train, val;
-  for (std::size_t i = 0; i < faces.size(); ++i)
-    for (auto& p : faces[i]) (i < held ? val : train).push_back(std::move(p));
+  split_faces(faces, st, train, val);
   outcome.train_patches = int(train.size()), outcome.held_out_patches = int(val.size());
 
   torch::manual_seed(st.seed);
@@ -112,17 +182,7 @@ BrowTrainingOutcome train_brows(const BrowTrainingSettings& st,
   const auto adam_options = torch::optim::AdamOptions(st.learning_rate).betas({0.5, 0.999});
   torch::optim::Adam g_opt(g->parameters(), adam_options), d_opt(d->parameters(), adam_options);
   const fs::path ckpt = st.output_dir / "checkpoint", state_path = ckpt / "state.json";
-  int step = 0;
-  if (fs::exists(state_path)) {
-    std::ifstream in(state_path);
-    step = nlohmann::json::parse(in).at("step").get<int>();
-    torch_io::load_module_tensors(*g, read_safetensors((ckpt / "generator.safetensors").string()),
-                                  "eyebrow checkpoint");
-    torch_io::load_module_tensors(*d, read_safetensors((ckpt / "discriminator.safetensors").string()),
-                                  "eyebrow checkpoint");
-    torch::load(g_opt, (ckpt / "g_adam.pt").string());
-    torch::load(d_opt, (ckpt / "d_adam.pt").string());
-  }
+  int step = resume_brows(g, d, g_opt, d_opt, ckpt);
   outcome.first_step = step;
 
   std::vector<cv::Mat> vp, vs;
@@ -136,23 +196,7 @@ BrowTrainingOutcome train_brows(const BrowTrainingSettings& st,
     const torch::Tensor out = g->forward(val_photo);
     g->train();
     outcome.held_out_l1 = torch::l1_loss(out, val_sketch).item<double>();
-    double f = 0;
-    std::vector<cv::Mat> rows;
-    for (int64_t i = 0; i < out.size(0); ++i) {
-      const torch::Tensor o = out[i][0].contiguous();
-      const cv::Mat om(int(o.size(0)), int(o.size(1)), CV_32F, o.data_ptr<float>());
-      f += ink_f(om, vs[std::size_t(i)]);
-      if (rows.size() < 8) {
-        cv::Mat row;
-        cv::hconcat(std::vector<cv::Mat>{to_u8(vp[std::size_t(i)]), to_u8(om.clone()), to_u8(vs[std::size_t(i)])}, row);
-        rows.push_back(row);
-      }
-    }
-    outcome.held_out_f = f / double(out.size(0));
-    cv::Mat grid;
-    cv::vconcat(rows, grid);
-    cv::resize(grid, grid, {}, 2, 2, cv::INTER_NEAREST);
-    write_image_file((st.output_dir / "validation.png").string(), grid);
+    outcome.held_out_f = held_out_f(out, vp, vs, st.output_dir / "validation.png");
   };
   auto save = [&]() {
     write_safetensors((ckpt / "generator.safetensors").string(), torch_io::module_tensors(*g));
@@ -162,15 +206,7 @@ BrowTrainingOutcome train_brows(const BrowTrainingSettings& st,
     std::ofstream((state_path.string() + ".tmp")) << nlohmann::json{{"step", step}}.dump();
     fs::rename(state_path.string() + ".tmp", state_path);
     outcome.weights = st.output_dir / "brows.safetensors";
-    save_brow_model(outcome.weights.string(), g, st.patch,
-                    {{"step", std::to_string(step)},
-                     {"train_patches", std::to_string(train.size())},
-                     {"held_out_patches", std::to_string(val.size())},
-                     {"held_out_l1", std::to_string(outcome.held_out_l1)},
-                     {"held_out_f", std::to_string(outcome.held_out_f)},
-                     {"l1_weight", std::to_string(st.l1_weight)},
-                     {"learning_rate", std::to_string(st.learning_rate)},
-                     {"seed", std::to_string(st.seed)}});
+    save_brow_model(outcome.weights.string(), g, st.patch, brow_meta(st, step, train.size(), val.size(), outcome));
     log.plot(st.output_dir / "loss.png", "eyebrow pix2pix, step " + std::to_string(step));
   };
 
@@ -180,14 +216,7 @@ BrowTrainingOutcome train_brows(const BrowTrainingSettings& st,
   while (step < st.steps) {
     pace.start_step();
     std::mt19937 rng(st.seed * 7919u + unsigned(step));
-    std::vector<cv::Mat> bp, bs;
-    for (int i = 0; i < st.batch; ++i) {
-      const PatchPair& p = train[rng() % train.size()];
-      cv::Mat a = p.photo, b = p.sketch;
-      if (rng() & 1) cv::flip(a, a, 1), cv::flip(b, b, 1);
-      bp.push_back(a), bs.push_back(b);
-    }
-    const torch::Tensor photo = stack(bp), sketch = stack(bs);
+    const auto [photo, sketch] = random_batch(train, st.batch, rng);
     const torch::Tensor fake = g->forward(photo);
     // Discriminator: real pairs → 1, generated → 0.
     const torch::Tensor real_logits = d->forward(photo, sketch), fake_logits = d->forward(photo, fake.detach());
