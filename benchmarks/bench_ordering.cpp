@@ -9,6 +9,7 @@
 #include <iomanip>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <random>
 #include <sstream>
 
@@ -22,6 +23,7 @@
 #include "planning/raster_input.hpp"
 #include "io/svg_reader.hpp"
 #include "planning/thinning_tracer.hpp"
+#include "robot/firmware/firmware_pen_up_cost.hpp"
 #include "solvers/exact_order.hpp"
 #include "solvers/greedy_order.hpp"
 #include "solvers/stroke_order.hpp"
@@ -31,6 +33,9 @@ namespace fs = std::filesystem;
 using namespace aisketch;
 
 namespace {
+
+// The order plan and draw run for a firmware 4.x profile, under its own cost.
+constexpr const char* kFirmwareRow = "time (firmware 4.10 cost, as plan orders)";
 
 double ms_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
@@ -132,21 +137,28 @@ void aisketcher_section(const Bench& b, std::ostringstream& md) {
         "overlapped "
         "(the default timing); `sequential` repeats `time` under the lift + transit + drop model; `no stall stop` runs "
         "`time` to "
-        "its whole budget instead of stopping once its kicks stall.\n\n"
+        "its whole budget instead of stopping once its kicks stall. The cost is the planner's pen-up move model "
+        "(`PenUpTimeCost`, what `aisketch order` minimizes); `plan` and `draw` order a firmware 4.x drawing by the "
+        "firmware's own time for the written lift, hop and drop (`FirmwarePenUpCost`): the last row, its time under "
+        "that cost (no ratio: another clock).\n\n"
         "| mode | pen-up time s | ratio | pen-up distance mm | gap to bound % | runtime ms "
         "|\n|---|---|---|---|---|---|\n";
   std::map<std::string, std::vector<double>> time_s, dist, gap, rt, ratio;
   std::vector<double> stall_over_whole;  // the stall stop's pen-up time over the whole budget's, per sketch
   const PenUpTimeCost sequential(b.profile, true, false);
+  std::optional<FirmwarePenUpCost> board;
+  if (FirmwarePenUpCost::applies_to(b.profile)) board.emplace(b.profile);
   for (const auto& path : sketches) {
     const SketchRaster r =
         fit_to_paper(ink_mask(read_gray_image(path.string()), 0.5), b.cell.paper_width_mm(), b.cell.paper_height_mm());
     const auto strokes = extract_strokes_by_thinning(r);
     double greedy_time = 0;
     std::map<std::string, double> seq;
-    for (std::size_t vi = 0; vi < 6; ++vi) {
+    for (std::size_t vi = 0; vi < (board ? 7u : 6u); ++vi) {
       const Variant& v = vi < 4 ? b.variants[vi] : b.variants[3];
-      const MoveCost& cost = vi != 4 ? static_cast<const MoveCost&>(b.time_cost) : sequential;
+      const MoveCost& cost = vi == 4   ? static_cast<const MoveCost&>(sequential)
+                             : vi == 6 ? static_cast<const MoveCost&>(*board)
+                                       : static_cast<const MoveCost&>(b.time_cost);
       OrderOptions o;
       o.mode = v.mode == OrderMode::File ? OrderMode::Paper : v.mode;
       o.time_limit_ms = v.time_ms;
@@ -157,6 +169,7 @@ void aisketcher_section(const Bench& b, std::ostringstream& md) {
       const std::string key = vi == 0   ? "paper"
                               : vi == 4 ? "time (sequential lifts)"
                               : vi == 5 ? "time (no stall stop)"
+                              : vi == 6 ? kFirmwareRow
                                         : v.name;
       time_s[key].push_back(s.pen_up_cost);
       dist[key].push_back(s.pen_up_distance);
@@ -164,11 +177,11 @@ void aisketcher_section(const Bench& b, std::ostringstream& md) {
       rt[key].push_back(s.runtime_ms);
     }
     for (auto& [k, v] : time_s)
-      if (k != "time (sequential lifts)") ratio[k].push_back(v.back() / greedy_time);
+      if (k != "time (sequential lifts)" && k != kFirmwareRow) ratio[k].push_back(v.back() / greedy_time);
     stall_over_whole.push_back(time_s["time"].back() / time_s["time (no stall stop)"].back());
   }
-  for (const std::string k :
-       {"paper", "greedy", "greedy-distance+2opt", "time", "time (no stall stop)", "time (sequential lifts)"}) {
+  for (const std::string k : {"paper", "greedy", "greedy-distance+2opt", "time", "time (no stall stop)",
+                              "time (sequential lifts)", kFirmwareRow}) {
     if (time_s[k].empty()) continue;
     md << "| " << k << " | " << fmt(median(time_s[k])) << " | " << (ratio[k].empty() ? "" : fmt(median(ratio[k]), 3))
        << " | " << fmt(median(dist[k]), 0) << " | " << fmt(median(gap[k]), 2) << " | " << fmt(median(rt[k]), 1)

@@ -140,6 +140,13 @@ TEST_F(DrawCommand, WithoutTheEncoderTheClassicalSynthesizerTakesOverWithOneWarn
       {"sketch", demo_face(), "-o", (dir / "m").string(), "--model", (dir / "absent.safetensors").string(), "-q"});
   EXPECT_EQ(missing_model.exit_code, 2);
   EXPECT_NE(missing_model.err.find("absent.safetensors"), std::string::npos) << missing_model.err;
+  // A corrupt model file is the user's file: exit 2, naming it.
+  const fs::path corrupt = dir / "corrupt.safetensors";
+  std::ofstream(corrupt) << "not a model at all, just text that is long enough";
+  const auto bad_model =
+      run_aisketch({"sketch", demo_face(), "-o", (dir / "c").string(), "--model", corrupt.string(), "-q"});
+  EXPECT_EQ(bad_model.exit_code, 2) << bad_model.err;
+  EXPECT_NE(bad_model.err.find("corrupt.safetensors"), std::string::npos) << bad_model.err;
 }
 
 // The binary loads libtorch only through its module: without the module the network cannot run, and

@@ -7,6 +7,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/input_error.hpp"
+
 namespace aisketch {
 
 namespace {
@@ -40,25 +42,25 @@ float half_to_float(uint16_t h) {
 
 const TensorData& SafetensorsFile::at(const std::string& name) const {
   auto it = tensors.find(name);
-  if (it == tensors.end()) throw std::runtime_error("tensor '" + name + "' is missing from the weights");
+  if (it == tensors.end()) throw InputError("tensor '" + name + "' is missing from the weights");
   return it->second;
 }
 
 namespace {
 
 SafetensorsFile parse_checked(const std::string& bytes) {
-  if (bytes.size() < 8) throw std::runtime_error("too short for a safetensors header");
+  if (bytes.size() < 8) throw InputError("too short for a safetensors header");
   uint64_t n = 0;
   for (int i = 7; i >= 0; --i) n = (n << 8) | uint8_t(bytes[std::size_t(i)]);
   if (n > bytes.size() - 8 || n > (100u << 20))
-    throw std::runtime_error("header length " + std::to_string(n) + " exceeds the file");
+    throw InputError("header length " + std::to_string(n) + " exceeds the file");
   nlohmann::json header;
   try {
     header = nlohmann::json::parse(bytes.substr(8, n));
   } catch (const nlohmann::json::parse_error& e) {
-    throw std::runtime_error(std::string("header is not JSON: ") + e.what());
+    throw InputError(std::string("header is not JSON: ") + e.what());
   }
-  if (!header.is_object()) throw std::runtime_error("header is not a JSON object");
+  if (!header.is_object()) throw InputError("header is not a JSON object");
   const std::size_t base = 8 + std::size_t(n), data_size = bytes.size() - base;
   SafetensorsFile out;
   for (const auto& [name, info] : header.items()) {
@@ -68,24 +70,23 @@ SafetensorsFile parse_checked(const std::string& bytes) {
       continue;
     }
     if (!info.is_object() || !info.contains("dtype") || !info.contains("shape") || !info.contains("data_offsets"))
-      throw std::runtime_error("tensor '" + name + "' lacks dtype, shape or data_offsets");
+      throw InputError("tensor '" + name + "' lacks dtype, shape or data_offsets");
     const std::string dtype = info["dtype"].get<std::string>();
     TensorData t;
     uint64_t count = 1;
     for (const auto& d : info["shape"]) {
-      if (!d.is_number_integer() || d.get<int64_t>() < 0)
-        throw std::runtime_error("tensor '" + name + "' has a bad shape");
+      if (!d.is_number_integer() || d.get<int64_t>() < 0) throw InputError("tensor '" + name + "' has a bad shape");
       t.shape.push_back(d.get<int64_t>());
       count *= uint64_t(t.shape.back());
-      if (count > data_size) throw std::runtime_error("tensor '" + name + "' is larger than the file");
+      if (count > data_size) throw InputError("tensor '" + name + "' is larger than the file");
     }
     const auto& off = info["data_offsets"];
-    if (!off.is_array() || off.size() != 2) throw std::runtime_error("tensor '" + name + "' has bad data_offsets");
+    if (!off.is_array() || off.size() != 2) throw InputError("tensor '" + name + "' has bad data_offsets");
     const uint64_t begin = off[0].get<uint64_t>(), end = off[1].get<uint64_t>();
     const std::size_t elem = dtype == "F32" ? 4 : (dtype == "F16" || dtype == "BF16") ? 2 : 0;
-    if (elem == 0) throw std::runtime_error("tensor '" + name + "' has unsupported dtype " + dtype);
+    if (elem == 0) throw InputError("tensor '" + name + "' has unsupported dtype " + dtype);
     if (begin > end || end > data_size || (end - begin) != count * elem)
-      throw std::runtime_error("tensor '" + name + "' data does not match its shape or lies outside the file");
+      throw InputError("tensor '" + name + "' data does not match its shape or lies outside the file");
     t.values.resize(std::size_t(t.numel()));
     const char* p = bytes.data() + base + begin;
     for (std::size_t i = 0; i < t.values.size(); ++i) {
@@ -113,19 +114,19 @@ SafetensorsFile parse_safetensors(const std::string& bytes) {
   try {
     return parse_checked(bytes);
   } catch (const nlohmann::json::exception& e) {
-    throw std::runtime_error(std::string("malformed header: ") + e.what());
+    throw InputError(std::string("malformed header: ") + e.what());
   }
 }
 
 SafetensorsFile read_safetensors(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error("cannot read weights '" + path + "'");
+  if (!in) throw InputError("cannot read weights '" + path + "'");
   std::ostringstream ss;
   ss << in.rdbuf();
   try {
     return parse_safetensors(ss.str());
   } catch (const std::runtime_error& e) {
-    throw std::runtime_error("'" + path + "': " + e.what());
+    throw InputError("'" + path + "': " + e.what());
   }
 }
 

@@ -3,6 +3,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/input_error.hpp"
 #include "vision/safetensors_writer.hpp"
 #include "vision/synthesis/torch_tensors.hpp"
 
@@ -30,8 +31,7 @@ AdainModelFile load_adain_model(const std::string& path) {
   const std::string what = "'" + path + "'";
   auto fmt = f.metadata.find("format");
   if (fmt == f.metadata.end() || fmt->second != kAdainModelFormat)
-    throw std::runtime_error(what + " is not an AiSketch AdaIN model (metadata 'format' is not " + kAdainModelFormat +
-                             ")");
+    throw InputError(what + " is not an AiSketch AdaIN model (metadata 'format' is not " + kAdainModelFormat + ")");
   AdainModelFile m;
   m.metadata = f.metadata;
   m.decoder = SketchDecoder(decoder_widths(f, what));
@@ -43,16 +43,16 @@ AdainModelFile load_adain_model(const std::string& path) {
     Moments s;
     for (const char* part : {"mean", "std"}) {
       const std::string key = "style." + name + "." + part;
-      if (!f.tensors.count(key)) throw std::runtime_error(what + ": tensor '" + key + "' is missing");
+      if (!f.tensors.count(key)) throw InputError(what + ": tensor '" + key + "' is missing");
       const TensorData& t = f.at(key);
       if (t.numel() != channels)
-        throw std::runtime_error(what + ": tensor '" + key + "' has " + std::to_string(t.numel()) +
-                                 " values, the decoder needs " + std::to_string(channels));
+        throw InputError(what + ": tensor '" + key + "' has " + std::to_string(t.numel()) +
+                         " values, the decoder needs " + std::to_string(channels));
       (std::string(part) == "mean" ? s.mean : s.stddev) = torch_io::to_tensor(t).view({1, channels, 1, 1});
     }
     m.styles.emplace_back(name, s);
   }
-  if (m.styles.empty()) throw std::runtime_error(what + " carries no styles");
+  if (m.styles.empty()) throw InputError(what + " carries no styles");
   return m;
 }
 

@@ -34,8 +34,8 @@ std::unique_ptr<AdainSynthesizer> AdainSynthesizer::load(const AdainSynthesizerO
   auto impl = std::make_unique<Impl>(VggNetwork::load(o.encoder_path), load_adain_model(o.model_path), o.scale);
   if (impl->encoder.widths()[3] != impl->model.decoder->widths()[3] ||
       impl->encoder.widths()[0] != impl->model.decoder->widths()[0])
-    throw std::runtime_error("'" + o.model_path + "' was trained for an encoder of another width than '" +
-                             o.encoder_path + "'");
+    throw InputError("'" + o.model_path + "' was trained for an encoder of another width than '" + o.encoder_path +
+                     "'");
   std::unique_ptr<AdainSynthesizer> s(new AdainSynthesizer(std::move(impl)));
   if (o.style_images.empty() && o.model_styles) s->impl_->styles = s->impl_->model.styles;
   for (const std::string& p : o.style_images) s->add_style(p);

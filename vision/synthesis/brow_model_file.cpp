@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "core/input_error.hpp"
 #include "vision/safetensors_writer.hpp"
 #include "vision/synthesis/torch_tensors.hpp"
 
@@ -21,10 +22,10 @@ BrowModelFile load_brow_model(const std::string& path) {
   auto get = [&](const std::string& key) {
     auto it = f.metadata.find(key);
     if (it == f.metadata.end())
-      throw std::runtime_error(what + " is not an AiSketch eyebrow model (metadata '" + key + "' is missing)");
+      throw InputError(what + " is not an AiSketch eyebrow model (metadata '" + key + "' is missing)");
     return it->second;
   };
-  if (get("format") != kBrowModelFormat) throw std::runtime_error(what + " is not an AiSketch eyebrow model");
+  if (get("format") != kBrowModelFormat) throw InputError(what + " is not an AiSketch eyebrow model");
   BrowModelFile m;
   try {
     m.patch = std::stoi(get("patch"));
@@ -32,7 +33,7 @@ BrowModelFile load_brow_model(const std::string& path) {
     if (c < 1 || c > 1024 || m.patch < 16 || m.patch > 512) throw std::invalid_argument("range");
     m.generator = BrowGenerator(c);
   } catch (const std::logic_error&) {
-    throw std::runtime_error(what + ": metadata 'patch' or 'base_channels' is not a sensible number");
+    throw InputError(what + ": metadata 'patch' or 'base_channels' is not a sensible number");
   }
   torch_io::load_module_tensors(*m.generator, f, what);
   m.generator->eval();

@@ -4,6 +4,8 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "core/input_error.hpp"
+
 namespace aisketch::torch_io {
 
 torch::Tensor to_tensor(const TensorData& t) {
@@ -55,11 +57,11 @@ std::map<std::string, TensorData> module_tensors(const torch::nn::Module& m) {
 void load_module_tensors(torch::nn::Module& m, const SafetensorsFile& f, const std::string& what) {
   torch::NoGradGuard no_grad;
   auto assign = [&](const std::string& name, torch::Tensor& dst) {
-    if (!f.tensors.count(name)) throw std::runtime_error(what + ": tensor '" + name + "' is missing");
+    if (!f.tensors.count(name)) throw InputError(what + ": tensor '" + name + "' is missing");
     const TensorData& src = f.at(name);
     if (std::vector<int64_t>(dst.sizes().begin(), dst.sizes().end()) != src.shape)
-      throw std::runtime_error(what + ": tensor '" + name + "' has shape " + c10::str(c10::IntArrayRef(src.shape)) +
-                               ", the network needs " + c10::str(dst.sizes()));
+      throw InputError(what + ": tensor '" + name + "' has shape " + c10::str(c10::IntArrayRef(src.shape)) +
+                       ", the network needs " + c10::str(dst.sizes()));
     dst.copy_(to_tensor(src));
   };
   for (auto& p : m.named_parameters()) assign(p.key(), p.value());

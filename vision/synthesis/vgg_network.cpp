@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "core/input_error.hpp"
 #include "vision/synthesis/torch_tensors.hpp"
 
 namespace aisketch {
@@ -17,11 +18,11 @@ VggNetwork VggNetwork::load(const std::string& path) { return from(read_safetens
 VggNetwork VggNetwork::from(const SafetensorsFile& f, const std::string& what) {
   auto conv = [&](const std::string& name, int64_t kernel) {
     if (!f.tensors.count(name + ".weight") || !f.tensors.count(name + ".bias"))
-      throw std::runtime_error(what + ": encoder layer '" + name + "' is missing");
+      throw InputError(what + ": encoder layer '" + name + "' is missing");
     Conv c{torch_io::to_tensor(f.at(name + ".weight")), torch_io::to_tensor(f.at(name + ".bias"))};
     if (c.weight.dim() != 4 || c.weight.size(2) != kernel || c.weight.size(3) != kernel || c.bias.dim() != 1 ||
         c.bias.size(0) != c.weight.size(0))
-      throw std::runtime_error(what + ": encoder layer '" + name + "' has an unexpected shape");
+      throw InputError(what + ": encoder layer '" + name + "' has an unexpected shape");
     return c;
   };
   VggNetwork n;
@@ -37,10 +38,10 @@ VggNetwork VggNetwork::from(const SafetensorsFile& f, const std::string& what) {
   n.conv41 = conv("conv41", 3);
   const Conv* chain[] = {&n.conv0,  &n.conv11, &n.conv12, &n.conv21, &n.conv22,
                          &n.conv31, &n.conv32, &n.conv33, &n.conv34, &n.conv41};
-  if (n.conv0.weight.size(1) != 3) throw std::runtime_error(what + ": conv0 must take 3 input channels");
+  if (n.conv0.weight.size(1) != 3) throw InputError(what + ": conv0 must take 3 input channels");
   for (std::size_t i = 1; i < std::size(chain); ++i)
     if (chain[i]->weight.size(1) != chain[i - 1]->weight.size(0))
-      throw std::runtime_error(what + ": encoder layer widths do not chain at layer " + std::to_string(i));
+      throw InputError(what + ": encoder layer widths do not chain at layer " + std::to_string(i));
   return n;
 }
 
