@@ -51,7 +51,7 @@ int main(int argc, char** argv) {
   }
   aisketch::mpi_finish(world);
   // Every command has written, committed and closed its files by now. What is left is tearing down
-  // libtorch's and dlib's models and thread pools, about 0.1 s that the OS does better.
+  // libtorch's and dlib's models and thread pools, which the OS does faster.
   std::fflush(nullptr);
   std::_Exit(exit_code);
 }

@@ -1,7 +1,7 @@
 // Guo–Hall thinning of an ink mask to one-pixel centre lines: the same result as
 // cv::ximgproc::thinning(mask, out, THINNING_GUOHALL), which the planner's thinning extractor and
 // the sketch post-processing used, without loading opencv_ximgproc (it pulls in imgcodecs and with
-// it GDAL: about 0.15 s of every cold start).
+// it GDAL: a noticeable share of every cold start).
 #pragma once
 
 #include <opencv2/core.hpp>

@@ -1,6 +1,6 @@
 // The decoder of last resort: OpenCV's imgcodecs, loaded with dlopen on first use, for what
-// io/png_codec and io/jpeg_codec do not read (BMP, TIFF, WebP, CMYK JPEG). Loading it costs about
-// 0.15 s (it pulls in GDAL, GDCM and a hundred more libraries), which only those inputs pay.
+// io/png_codec and io/jpeg_codec do not read (BMP, TIFF, WebP, CMYK JPEG). Loading it is slow (it
+// pulls in GDAL, GDCM and a hundred more libraries), which only those inputs pay.
 #pragma once
 
 #include <string>

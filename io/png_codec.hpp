@@ -1,6 +1,6 @@
 // PNG decoding and encoding with libpng directly, so the aisketch binary does not load OpenCV's
-// imgcodecs (which pulls in GDAL, GDCM and about a hundred more libraries: some 0.15 s of every cold
-// start on 2 cores). Pixels match cv::imdecode(IMREAD_UNCHANGED) and cv::imencode(".png") exactly.
+// imgcodecs (which pulls in GDAL, GDCM and about a hundred more libraries, a noticeable share of
+// every cold start). Pixels match cv::imdecode(IMREAD_UNCHANGED) and cv::imencode(".png") exactly.
 #pragma once
 
 #include <string>

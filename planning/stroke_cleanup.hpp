@@ -32,10 +32,10 @@ struct StrokeCleanupOptions {
   CleanupMode mode = kDefaultCleanup;
   double fit_tolerance_brushes = 0.25;  // fit: the most a fitted stroke may stray from the traced one, pen widths
   // fit, where no `keep` test knows the features: a chord may also stray by at most this share of its
-  // own length (0: no such limit), keeping more vertices on tight curves. Off by default: at 0.04, on
-  // the paper's sketches, it kept F the same (0.971 held out) and made the drawings 7% slower on the
-  // arm (55.5 against 51.5 s), each vertex being a G1 line the board's CPU is slow to plan; the pen,
-  // four times wider than the 0.25-pen tolerance, hides the corners. With a `keep` test the features
+  // own length (0: no such limit), keeping more vertices on tight curves. Off by default: measured on
+  // the paper's sketches it kept F the same and made the drawings slower on the arm, each vertex being
+  // a G1 line the board's CPU is slow to plan; the pen, four times wider than the fit's tolerance,
+  // hides the corners. With a `keep` test the features
   // are drawn as traced and it never applies.
   double fit_chord_ratio = 0.0;
   DoubleLineOptions merge;

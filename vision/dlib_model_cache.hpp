@@ -1,7 +1,7 @@
 // dlib's face models, loaded fast from a per-user cache. dlib builds its frontal face detector by
-// entropy-decoding a compressed string (about 0.35 s on the 2-core VM) and reads the 68-landmark
-// model's 16 M floats one compact integer at a time (about 0.7 s): together about half of a cold
-// `draw` before anything else could run. The first load writes both in a raw form (the detector in
+// entropy-decoding a compressed string and reads the 68-landmark model's 16 M floats one compact
+// integer at a time: together, when this came in, about half of a cold `draw` before anything else
+// could run (bench_cold_draw). The first load writes both in a raw form (the detector in
 // dlib's own uncompressed serialization, 155 kB; the shape predictor's floats as bytes, about 65 MB)
 // under the cache folder, keyed by dlib's version and the model file's size and modification time;
 // later processes read them back in a few tens of milliseconds, bit for bit the same models.

@@ -20,7 +20,7 @@ void reuse_freed_memory() {
     mallopt(M_ARENA_MAX, 1);  // threads too (the face models' loaders) allocate from that one heap
     // Reserve the heap's first kHeapReserveBytes (address space only, nothing is touched) and ask
     // for transparent huge pages there: the first synthesis then faults its activations in 2 MB at a
-    // time instead of 4 kB, which was about 0.5 s of a cold draw.
+    // time instead of 4 kB (bench_cold_draw measures what a cold draw spends).
     if (void* p = std::malloc(kHeapReserveBytes)) {
       constexpr std::uintptr_t kPage = 2u << 20;
       const std::uintptr_t begin = (reinterpret_cast<std::uintptr_t>(p) + kPage - 1) & ~(kPage - 1);

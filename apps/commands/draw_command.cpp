@@ -46,8 +46,8 @@ int run_draw(const DrawArgs& a) {
   StageProgressPrinter stages(declared, a.quiet);
   stages.begin("load models and photo");
   const cv::Mat photo = read_photo(a.input);  // a bad photo is refused before the models load
-  // Never destroyed: the process ends right after this command, and tearing the models down took
-  // about 0.1 s of every cold draw.
+  // Never destroyed: the process ends right after this command, and tearing the models down was a
+  // measurable part of every cold draw.
   const PortraitPipeline* pipeline = make_portrait_pipeline(a.portrait).release();
   OutputDir out(a.outdir);
   stages.begin("sketch (detect, align, parse, synthesize)");

@@ -2,7 +2,7 @@
 // (the synthesis module, then the weights) while the pipeline detects, aligns and parses the face: the
 // first call that needs pixels from them waits for the load, and rethrows its error if it failed.
 // The load starts with start() (or that first call): start it after the face models' loader threads
-// exist, since dlopen holds the loader's lock that a new thread may need (about 0.2 s of waiting).
+// exist, since dlopen holds the loader's lock that a new thread may need (a measurable wait).
 #pragma once
 
 #include <functional>

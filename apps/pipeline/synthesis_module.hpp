@@ -10,7 +10,7 @@
 
 namespace aisketch {
 
-// Starts loading it on a background thread and returns at once, so that libtorch's start (about 0.7 s)
+// Starts loading it on a background thread and returns at once, so that libtorch's slow start
 // overlaps the face detection and parsing that do not need it. Idempotent.
 void preload_synthesis_module();
 

@@ -1,6 +1,6 @@
 // One portrait pipeline (detection, parsing, synthesis at the command line's scale) on a thread of its
 // own, shared by every candidate worker. The workers' planning runs in parallel; portraits are made
-// one at a time, about 0.4 s each. One pipeline means the networks and their activations are held
+// one at a time. One pipeline means the networks and their activations are held
 // once, in one thread's heap, however many workers the station has: that is what lets the station
 // synthesize at the same scale as `draw` within its memory bound.
 #pragma once

@@ -28,8 +28,8 @@ struct DriverOptions {
   int rx_bytes = 112;        // bytes sent and not yet taken by the board, at most (its buffer holds 128)
   double pace_slack = 0.01;  // the board is assumed this much slower than the model (relative)
   // and this much later (seconds), so the prediction errs on the safe side. Small, since it holds back
-  // the next line: 50 ms starved the look-ahead of drawings of one-block G0 lines (8 % slower on the
-  // emulator, against 1.5 % at 20 ms), with no byte lost at either.
+  // the next line: a margin of 50 ms starved the look-ahead of drawings of one-block G0 lines on the
+  // emulator (several times the slowdown of 20 ms), with no byte lost at either.
   double pace_margin_s = 0.02;
   double time_scale = 1.0;  // the arm's time per model second (0.01 for an emulator at 100×)
   double ready_timeout_s = 10.0;

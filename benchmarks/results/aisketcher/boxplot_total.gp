@@ -2,7 +2,7 @@
 set datafile separator ','
 set terminal pngcairo size 720,480 enhanced font 'Liberation Sans,11'
 set output 'boxplot_total.png'
-set title 'Planned drawing time per input'
+set title 'Drawing time on the arm per input'
 set xlabel 'planner variant'
 set ylabel 'drawing time (s)'
 set grid ytics

@@ -3,7 +3,7 @@ set datafile separator ','
 set terminal pngcairo size 800,540 enhanced font 'Liberation Sans,11'
 set output 'pareto.png'
 set title 'Fidelity against drawing time'
-set xlabel 'planned drawing time (s)'
+set xlabel 'drawing time on the arm (s)'
 set ylabel 'fidelity F (strokes against sketch, 1 px)'
 set grid
 set key bottom right
