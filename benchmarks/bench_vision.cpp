@@ -16,6 +16,8 @@
 #include "apps/pipeline/portrait_outputs.hpp"
 #include "benchmarks/report_format.hpp"
 #include "core/stats.hpp"
+#include "robot/firmware/firmware_time_estimator.hpp"
+#include "robot/gcode/gcode_writer.hpp"
 
 namespace fs = std::filesystem;
 using namespace aisketch;
@@ -55,7 +57,7 @@ int main(int argc, char** argv) {
 
   std::ostringstream md;
   md << "| corpus | photos | face found | preprocess ms (median) | synthesis ms (median) | draw ms (median, p90) | "
-        "drawing time s (median) |\n"
+        "drawing time on the arm s (median) |\n"
         "|---|---|---|---|---|---|---|\n";
   std::vector<double> eye_err, pupil_err, iou;
   for (const std::string corpus : {"aisketcher", "apdrawing", "cufs"}) {
@@ -79,7 +81,14 @@ int main(int argc, char** argv) {
         plan_options.raster = r.candidates[0].sketch;
         const PlanOutcome o = run_plan_pipeline(plan_options);
         draw.push_back(ms_since(t0));
-        drawing_s.push_back(o.trajectory.samples.empty() ? 0.0 : o.trajectory.samples.back().t);
+        // The arm's time (the firmware 4.10 model with the board's CPU), as every bench table reports it;
+        // the planned time for a profile without a firmware model.
+        const double planned = o.trajectory.samples.empty() ? 0.0 : o.trajectory.samples.back().t;
+        drawing_s.push_back(
+            o.trajectory.samples.empty()
+                ? 0.0
+                : seconds_on_board(trajectory_to_gcode(o.trajectory, plan_options.profile), plan_options.profile)
+                      .value_or(planned));
       }
       if (corpus == "apdrawing" && !r.universal) {
         const fs::path stem = photo_path.stem();
