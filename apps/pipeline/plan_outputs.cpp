@@ -193,8 +193,7 @@ PlanFiles write_plan_outputs(OutputDir& out, const PlanOptions& options, PlanOut
                                : nlohmann::json{"plan.svg", "preview.png", "report.json"};
   if (files.within_limits && options.trajectory != TrajectoryDetail::none) {
     outputs.push_back("trajectory.json");
-    if (arm_safety && options.profile.gcode.dialect == GcodeDialect::UarmSwiftPro4)
-      outputs.push_back("planned_trajectory.json");
+    if (arm_safety) outputs.push_back("planned_trajectory.json");  // the arm's motion is trajectory.json
   }
   files.report["trajectory_clock"] = arm_safety ? "firmware" : "planned";
   if (arm_safety) files.report["safety"]["arm_motion"] = safety_report_json(*arm_safety);

@@ -49,9 +49,9 @@ class StageClock {
 };
 
 // The plan's trajectory under the timing mode asked for; optimal timing that fails falls back to
-// trapezoidal timing with a warning.
+// trapezoidal timing with a warning, and the rewrite recorded in rewrites.
 Trajectory time_plan(const Plan& plan, const PlanOptions& options, const StageProgress& within,
-                     std::vector<std::string>* warnings) {
+                     std::vector<std::string>* warnings, std::vector<std::string>* rewrites = nullptr) {
   auto trapezoid = [&] {
     Trajectory t = time_plan_trapezoidal(plan, options.profile, TrapezoidTimingOptions{options.sample_period_s});
     t.path_tolerance_mm = options.corner_deviation_mm;  // no corner is blended; the writer may take its share
@@ -65,8 +65,9 @@ Trajectory time_plan(const Plan& plan, const PlanOptions& options, const StagePr
   try {
     return time_plan_optimal(plan, options.profile, t);
   } catch (const std::invalid_argument& e) {
-    if (warnings)
-      warnings->push_back(std::string("optimal timing failed (") + e.what() + "); trapezoidal timing used instead");
+    const std::string why = std::string("optimal timing failed (") + e.what() + "); trapezoidal timing used instead";
+    if (warnings) warnings->push_back(why);
+    if (rewrites) rewrites->push_back("timing: optimal -> trapezoid (" + why + ")");
     return trapezoid();  // the check names the point
   }
 }
@@ -164,17 +165,12 @@ OrderOptions order_options_for(const PlanOptions& options, SketchFormat format, 
   return order;
 }
 
-// The rewrites the solvers made on their own: Time solved exactly when small, optimal timing fallen
-// back to trapezoids.
-void record_mode_rewrites(const PlanOptions& options, const OrderOptions& order, PlanOutcome& out) {
+// The rewrite the order search made on its own: Time solved exactly when small. (The timing's
+// fallback to trapezoids is recorded where it happens, in time_plan.)
+void record_mode_rewrites(const OrderOptions& order, PlanOutcome& out) {
   if (order.mode == OrderMode::Time && out.order.exact)
     out.mode_rewrites.push_back("order: time -> exact (" + std::to_string(out.order.strokes) + " strokes, at most " +
                                 std::to_string(order.exact_up_to) + ": solved exactly)");
-  if (options.timing == TimingMode::Optimal) {
-    for (const std::string& w : out.warnings)
-      if (w.find("trapezoid") != std::string::npos)
-        out.mode_rewrites.push_back("timing: optimal -> trapezoid (" + w + ")");
-  }
 }
 
 }  // namespace
@@ -288,7 +284,8 @@ PlanOutcome order_and_time_strokes(SketchStrokes extracted, const PlanOptions& o
     out.plan = clock.run(
         "order", [&] { return order_strokes(std::move(s), cell.home_on_paper(), order_cost, order, &out.order); });
     out.routing = clock.run("route", [&] { return route_pen_up_moves(out.plan, options.profile); });
-    out.trajectory = clock.run("time", [&] { return time_plan(out.plan, options, within, &out.warnings); });
+    out.trajectory =
+        clock.run("time", [&] { return time_plan(out.plan, options, within, &out.warnings, &out.mode_rewrites); });
   };
   if (options.time_budget_s <= 0) {
     plan_strokes(std::move(strokes));
@@ -336,7 +333,7 @@ PlanOutcome order_and_time_strokes(SketchStrokes extracted, const PlanOptions& o
                              " s on the arm, over the time budget of " + std::to_string(options.time_budget_s) + " s");
     }
   }
-  record_mode_rewrites(options, order, out);
+  record_mode_rewrites(order, out);
   out.limit_issues = clock.run("check", [&] {
     auto issues = solve_joint_angles(out.trajectory, UarmKinematics(options.profile));
     SafetyOptions safety;
