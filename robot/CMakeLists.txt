@@ -10,6 +10,7 @@ add_library(aisketch_robot STATIC
   firmware/firmware_feeds.cpp
   firmware/firmware_interpreter.cpp
   firmware/firmware_pen_up_cost.cpp
+  firmware/firmware_setup.cpp
   firmware/firmware_time_bound.cpp
   firmware/firmware_time_estimator.cpp
   firmware/grbl_planner.cpp

@@ -12,6 +12,7 @@
 #include "apps/pipeline/plan_flags.hpp"
 #include "apps/pipeline/plan_settings.hpp"
 #include "core/input_error.hpp"
+#include "planning/stroke_cleanup.hpp"
 
 namespace aisketch {
 namespace {
@@ -27,15 +28,34 @@ double number_of(const PlanFlags& f, const PlanSetting::Field& field) {
   return std::visit(
       [&](auto member) -> double {
         using T = std::decay_t<decltype(f.*member)>;
-        if constexpr (std::is_same_v<T, std::string>)
-          return NAN;
-        else
+        if constexpr (std::is_arithmetic_v<T>)
           return double(f.*member);
+        else
+          return NAN;
       },
       field);
 }
 
-bool is_text(const PlanSetting& s) { return std::holds_alternative<std::string PlanFlags::*>(s.field); }
+// A mode or a text: no range.
+bool is_text(const PlanSetting& s) {
+  return std::visit([](auto member) { return !std::is_arithmetic_v<std::decay_t<decltype(PlanFlags{}.*member)>>; },
+                    s.field);
+}
+
+// The field's value as a name: the mode's or the text itself.
+std::string name_of(const PlanFlags& f, const PlanSetting::Field& field) {
+  return std::visit(
+      [&](auto member) -> std::string {
+        using T = std::decay_t<decltype(f.*member)>;
+        if constexpr (std::is_enum_v<T>)
+          return to_string(f.*member);
+        else if constexpr (std::is_same_v<T, std::string>)
+          return f.*member;
+        else
+          return "";
+      },
+      field);
+}
 
 TEST(PlanSettings, EveryKeyIsItsFlagsNameAndUniqueAndItsDefaultIsInRange) {
   std::set<std::string> keys;
@@ -88,7 +108,7 @@ TEST(PlanSettings, ModesAreCheckedWhenSetAndTheFlagsAgreeWithSet) {
   EXPECT_THROW(apply_setting(f, "extractor=magic"), InputError);
   EXPECT_THROW(apply_setting(f, "trajectory=some"), InputError);
   apply_setting(f, "order=greedy");
-  EXPECT_EQ(f.order, "greedy");
+  EXPECT_EQ(f.order, OrderMode::Greedy);
   // The flag and the key set the same field to the same value.
   CLI::App app;
   PlanFlags by_flag;
@@ -106,6 +126,41 @@ TEST(PlanSettings, ModesAreCheckedWhenSetAndTheFlagsAgreeWithSet) {
   PlanFlags g;
   add_plan_flags(&strict, g);
   EXPECT_THROW(strict.parse("--threshold 1.5", false), CLI::ValidationError);
+}
+
+// Every mode row takes each of its enum's names, by --set and by its flag alike, and holds it as that
+// enum (its name read back is the one given); anything else is refused naming the flag.
+TEST(PlanSettings, EveryModeTakesEachOfItsNamesByFlagAndBySet) {
+  const std::vector<std::pair<std::string, std::vector<std::string>>> modes = {
+      {"order", {"file", "paper", "greedy", "greedy-distance+2opt", "time"}},
+      {"timing", {"optimal", "trapezoid"}},
+      {"extractor", {"medial", "skeleton", "fills", "thinning", "paper"}},
+      {"cleanup", cleanup_mode_names()},
+      {"trajectory", {"full", "waypoints", "none"}}};
+  for (const auto& [key, names] : modes) {
+    const PlanSetting* s = find_plan_setting(key);
+    ASSERT_NE(s, nullptr) << key;
+    EXPECT_TRUE(is_text(*s)) << key;
+    for (const std::string& name : names) {
+      PlanFlags by_set, by_flag;
+      apply_setting(by_set, key + "=" + name);
+      EXPECT_EQ(name_of(by_set, s->field), name) << key;
+      CLI::App app;
+      add_plan_flags(&app, by_flag);
+      app.parse(s->flag + " " + name, false);
+      EXPECT_EQ(name_of(by_flag, s->field), name) << key;
+    }
+    PlanFlags f;
+    try {
+      apply_setting(f, key + "=nonsense");
+      FAIL() << key;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("--" + key), std::string::npos) << e.what();
+    }
+    CLI::App app;
+    add_plan_flags(&app, f);
+    EXPECT_THROW(app.parse(s->flag + " nonsense", false), CLI::ValidationError) << key;
+  }
 }
 
 TEST(PlanSettings, AnUnknownKeyNamesTheKnownOnes) {

@@ -18,6 +18,7 @@
 #include "planning/raster_input.hpp"
 #include "io/svg_writer.hpp"
 #include "apps/pipeline/plan_flags.hpp"
+#include "apps/pipeline/plan_settings.hpp"
 #include "apps/pipeline/plan_pipeline.hpp"
 #include "apps/pipeline/plan_report.hpp"
 #include "planning/stroke_extractor.hpp"
@@ -40,8 +41,8 @@ int run_strokes(const StrokesArgs& a) {
   PlanOptions plan;
   plan.input = a.input;
   plan.profile = load_robot_profile(resolve_robot_profile(a.robot));
-  plan.extraction.method = parse_extractor_flag(a.extractor);
-  plan.cleanup.mode = parse_cleanup_flag(a.cleanup);
+  plan.extraction.method = parse_plan_mode<ExtractorMethod>(a.extractor);
+  plan.cleanup.mode = parse_plan_mode<CleanupMode>(a.cleanup);
   if (looks_like_svg(a.input))
     throw InputError("'" + a.input +
                      "': strokes reads raster sketches; an SVG's paths are its strokes (plan or order it)");

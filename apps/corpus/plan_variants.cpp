@@ -28,10 +28,10 @@ std::vector<Variant> parse_variants(const std::string& spec, const std::vector<s
     Variant v;
     v.label = label.empty() ? rest : label;
     const auto set = [&](ExtractorMethod extractor, OrderMode order, TimingMode timing, CleanupMode cleanup) {
-      v.flags.extractor = to_string(extractor);
-      v.flags.cleanup = to_string(cleanup);
-      v.flags.order = to_string(order);
-      v.flags.timing = to_string(timing);
+      v.flags.extractor = extractor;
+      v.flags.cleanup = cleanup;
+      v.flags.order = order;
+      v.flags.timing = timing;
     };
     if (base == "naive")
       set(ExtractorMethod::Paper, OrderMode::Paper, TimingMode::Trapezoid, CleanupMode::None);

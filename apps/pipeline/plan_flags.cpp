@@ -18,33 +18,32 @@ namespace aisketch {
 void add_plan_flags(CLI::App* cmd, PlanFlags& f) {
   for (const PlanSetting& s : plan_settings()) {
     if (s.flag.empty()) continue;
-    CLI::Option* o = std::visit(
-        [&](auto member) -> CLI::Option* {
+    std::visit(
+        [&](auto member) {
           using T = std::remove_reference_t<decltype(f.*member)>;
-          CLI::Option* opt = cmd->add_option(s.flag, f.*member, s.help);
-          if constexpr (!std::is_same_v<T, std::string>) {
-            if (s.lo < s.hi) opt->check(CLI::Range(T(s.lo), T(s.hi)));
+          if constexpr (std::is_enum_v<T>) {
+            // A mode: parsed as the flag is read, its name's error as CLI11's (exit 2).
+            const std::string flag = s.flag;
+            CLI::Option* opt = cmd->add_option_function<std::string>(
+                s.flag,
+                [&f, member](const std::string& name) {
+                  try {
+                    f.*member = parse_plan_mode<T>(name);
+                  } catch (const InputError& e) {
+                    throw CLI::ValidationError(e.what());
+                  }
+                },
+                s.help);
+            if (s.show_default) opt->default_str(to_string(f.*member));
+          } else {
+            CLI::Option* opt = cmd->add_option(s.flag, f.*member, s.help);
+            if constexpr (!std::is_same_v<T, std::string>) {
+              if (s.lo < s.hi) opt->check(CLI::Range(T(s.lo), T(s.hi)));
+            }
+            if (s.show_default) opt->capture_default_str();
           }
-          return opt;
         },
         s.field);
-    if (s.show_default) o->capture_default_str();
-  }
-}
-
-CleanupMode parse_cleanup_flag(const std::string& mode) {
-  try {
-    return parse_cleanup_mode(mode);
-  } catch (const std::invalid_argument& e) {
-    throw InputError(std::string("--") + e.what());
-  }
-}
-
-ExtractorMethod parse_extractor_flag(const std::string& method) {
-  try {
-    return parse_extractor_method(method);
-  } catch (const std::invalid_argument& e) {
-    throw InputError(std::string("--") + e.what());
   }
 }
 
@@ -54,19 +53,11 @@ PlanOptions plan_options_from(const PlanFlags& f, const std::string& input) {
   options.threshold = f.threshold;
   options.sample_period_s = f.sample_period_s;
   options.extraction.tracer.simplify_px = f.simplify_px;
-  options.extraction.method = parse_extractor_flag(f.extractor);
-  try {
-    options.order.mode = parse_order_mode(f.order);
-  } catch (const std::invalid_argument& e) {
-    throw InputError(std::string("--") + e.what());
-  }
+  options.extraction.method = f.extractor;
+  options.order.mode = f.order;
   options.order.time_limit_ms = f.order_time_ms;
   options.order.seed = f.seed;
-  try {
-    options.timing = parse_timing_mode(f.timing);
-  } catch (const std::invalid_argument& e) {
-    throw InputError(std::string("--") + e.what());
-  }
+  options.timing = f.timing;
   options.corner_deviation_mm = f.corner_deviation_mm;
   options.order.max_kicks = f.max_kicks;
   options.order.stall_kicks_per_stroke = f.order_stall_kicks;
@@ -77,7 +68,7 @@ PlanOptions plan_options_from(const PlanFlags& f, const std::string& input) {
   options.extraction.join_reach_brushes = f.join_reach_brushes;
   options.extraction.join_off_ink_px = f.join_off_ink_px;
   options.extraction.medial.outline_smooth_px = f.outline_smooth_px;
-  options.cleanup.mode = parse_cleanup_flag(f.cleanup);
+  options.cleanup.mode = f.cleanup;
   options.cleanup.bridge.max_gap_brushes = f.bridge_gap_brushes;
   options.cleanup.bridge.max_turn_deg = f.bridge_turn_deg;
   options.cleanup.merge.max_apart_brushes = f.merge_apart_brushes;
@@ -85,11 +76,7 @@ PlanOptions plan_options_from(const PlanFlags& f, const std::string& input) {
   options.cleanup.fit_tolerance_brushes = f.fit_tolerance_brushes;
   options.cleanup.fit_chord_ratio = f.fit_chord_ratio;
   options.measure_fidelity = f.measure_fidelity;
-  try {
-    options.trajectory = parse_trajectory_detail(f.trajectory);
-  } catch (const std::invalid_argument& e) {
-    throw InputError(std::string("--") + e.what());
-  }
+  options.trajectory = f.trajectory;
   const std::string path = resolve_robot_profile(f.robot);
   std::vector<std::pair<std::string, std::string>> overrides = f.profile_overrides;
   if (!f.pen.empty() && f.pen_width_mm > 0)
@@ -136,7 +123,9 @@ void apply_setting(PlanFlags& f, const std::string& kv) {
   std::visit(
       [&](auto member) {
         using T = std::remove_reference_t<decltype(f.*member)>;
-        if constexpr (std::is_same_v<T, std::string>) {
+        if constexpr (std::is_enum_v<T>) {
+          f.*member = parse_plan_mode<T>(value);
+        } else if constexpr (std::is_same_v<T, std::string>) {
           if (s->check_text) s->check_text(value);
           f.*member = value;
         } else {

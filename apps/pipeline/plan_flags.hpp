@@ -24,12 +24,9 @@ inline constexpr const char* kJoinOffInkHelp =
     "medial and skeleton: how much of such a join may run off the ink, in sketch pixels (0: none)";
 
 inline constexpr const char* kCleanupHelp =
-    "Raster sketches: all (merge doubled lines into their centre line, bridge broken lines, then fit each stroke with "
-    "fewer vertices), "
-    "merge, bridge, fit or none (the strokes as extracted)";
-
-// An unknown --cleanup as an InputError that names the flag and the modes.
-CleanupMode parse_cleanup_flag(const std::string& mode);
+    "Raster sketches: auto (all for our portraits, whose face parts are known; bridge+fit for a plain sketch, whose "
+    "close parallel lines are meant), all (merge doubled lines into their centre line, bridge broken lines, then fit "
+    "each stroke with fewer vertices), merge, bridge, fit, bridge+fit or none (the strokes as extracted)";
 
 inline constexpr const char* kExtractorHelp =
     "medial (CGAL segment-Voronoi centre lines as the fewest trails with pen-down joins, black marks filled), skeleton "
@@ -41,8 +38,9 @@ inline constexpr const char* kExtractorHelp =
 struct PlanFlags {
   std::string robot = kDefaultRobot;
   double threshold = 0.5, sample_period_s = 0.02, preview_px_per_mm = 5.0, simplify_px = 0.5;
-  std::string order = to_string(OrderOptions{}.mode), timing = to_string(kDefaultTiming),
-              extractor = to_string(kDefaultExtractor);
+  OrderMode order = OrderOptions{}.mode;
+  TimingMode timing = kDefaultTiming;
+  ExtractorMethod extractor = kDefaultExtractor;
   double corner_deviation_mm = kDefaultPathToleranceMm;
   double order_time_ms = OrderOptions{}.time_limit_ms;
   double order_stall_kicks = OrderOptions{}.stall_kicks_per_stroke;
@@ -58,14 +56,14 @@ struct PlanFlags {
   double join_off_ink_px = StrokeExtractorOptions{}.join_off_ink_px;
   double outline_smooth_px =
       MedialAxisOptions{}.outline_smooth_px;  // medial, skeleton: Gaussian along the ink's outline, sketch px
-  std::string cleanup = to_string(kDefaultCleanup);
+  CleanupMode cleanup = kDefaultCleanup;
   double bridge_gap_brushes = GapBridgeOptions{}.max_gap_brushes;
   double bridge_turn_deg = GapBridgeOptions{}.max_turn_deg;
   double merge_apart_brushes = DoubleLineOptions{}.max_apart_brushes;
   double merge_inner_run_mm = DoubleLineOptions{}.min_inner_run_mm;
   double fit_tolerance_brushes = StrokeCleanupOptions{}.fit_tolerance_brushes;
   double fit_chord_ratio = StrokeCleanupOptions{}.fit_chord_ratio;
-  std::string trajectory = to_string(kDefaultTrajectoryDetail);  // trajectory.json: full, waypoints or none
+  TrajectoryDetail trajectory = kDefaultTrajectoryDetail;  // trajectory.json: full, waypoints or none
   bool measure_fidelity = false;  // fix the order search's kick count for runs that must repeat exactly
   std::vector<std::pair<std::string, std::string>> profile_overrides;  // dotted profile field → value
 };
@@ -76,9 +74,6 @@ struct PlanFlags {
 void apply_setting(PlanFlags& flags, const std::string& key_value);
 
 void add_plan_flags(CLI::App* cmd, PlanFlags& flags);
-
-// An unknown --extractor as an InputError that names the flag and the known methods.
-ExtractorMethod parse_extractor_flag(const std::string& method);
 
 // Loads the robot profile too; throws InputError / ConfigError naming the bad flag or field.
 PlanOptions plan_options_from(const PlanFlags& flags, const std::string& input);

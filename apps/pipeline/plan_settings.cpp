@@ -7,19 +7,13 @@ namespace aisketch {
 namespace {
 
 template <class Parse>
-void check_mode(const std::string& value, Parse parse) {
+auto parse_as_input(const std::string& value, Parse parse) {
   try {
-    parse(value);
+    return parse(value);
   } catch (const std::invalid_argument& e) {
     throw InputError(std::string("--") + e.what());
   }
 }
-
-void check_order(const std::string& v) { check_mode(v, parse_order_mode); }
-void check_timing(const std::string& v) { check_mode(v, parse_timing_mode); }
-void check_extractor(const std::string& v) { check_mode(v, parse_extractor_method); }
-void check_cleanup(const std::string& v) { check_mode(v, parse_cleanup_mode); }
-void check_trajectory(const std::string& v) { check_mode(v, parse_trajectory_detail); }
 
 // The study knobs: --set only (bench, batch, tradeoff, serve), no flag.
 void add_study_knobs(std::vector<PlanSetting>& s) {
@@ -56,14 +50,7 @@ std::vector<PlanSetting> make_settings() {
                "Polyline simplification tolerance in sketch pixels"});
   s.push_back(
       {"preview_px_per_mm", "--preview-px-per-mm", &F::preview_px_per_mm, 1.0, 40.0, "Resolution of preview.png"});
-  s.push_back({"order",
-               "--order",
-               &F::order,
-               0,
-               0,
-               "Stroke order: file, paper, greedy, greedy-distance+2opt, time",
-               {},
-               check_order});
+  s.push_back({"order", "--order", &F::order, 0, 0, "Stroke order: file, paper, greedy, greedy-distance+2opt, time"});
   s.push_back(
       {"order_time_ms", "--order-time-ms", &F::order_time_ms, 0.0, 600000.0, "Time budget of the order search"});
   s.push_back({"order_stall", "--order-stall", &F::order_stall_kicks, 0.0, 1e6,
@@ -72,30 +59,18 @@ std::vector<PlanSetting> make_settings() {
   s.push_back({"seed", "--seed", &F::seed, 0.0, 4294967295.0, "Seed of the order search"});
   s.push_back({"max_kicks", "", &F::max_kicks, -1.0, 1e9,
                "The order search's kicks, fixed (-1: by its time and stall stop), for runs that must repeat exactly"});
-  s.push_back({"extractor", "--extractor", &F::extractor, 0, 0, kExtractorHelp, {}, check_extractor});
+  s.push_back({"extractor", "--extractor", &F::extractor, 0, 0, kExtractorHelp});
   s.push_back({"join_reach", "--join-reach", &F::join_reach_brushes, 0.0, 20.0, kJoinReachHelp});
   s.push_back(
       {"join_off_ink", "--join-off-ink", &F::join_off_ink_px, 0.0, 100.0, kJoinOffInkHelp, {"join_off_ink_px"}});
-  s.push_back({"cleanup", "--cleanup", &F::cleanup, 0, 0, kCleanupHelp, {}, check_cleanup});
+  s.push_back({"cleanup", "--cleanup", &F::cleanup, 0, 0, kCleanupHelp});
   s.push_back({"fit_tolerance", "--fit-tolerance", &F::fit_tolerance_brushes, 0.0, 2.0,
                "Clean-up's fit: how far, in pen widths, a stroke redrawn with fewer vertices may stray from the "
                "traced one (facial features are drawn as traced; 0: no fit)"});
-  s.push_back({"timing",
-               "--timing",
-               &F::timing,
-               0,
-               0,
-               "optimal (blended corners, TOPP-RA) or trapezoid (stop at every vertex)",
-               {},
-               check_timing});
-  s.push_back({"trajectory",
-               "--trajectory",
-               &F::trajectory,
-               0,
-               0,
-               "trajectory.json: full (every sample), waypoints (the line ends only; for huge drawings) or none",
-               {},
-               check_trajectory});
+  s.push_back({"timing", "--timing", &F::timing, 0, 0,
+               "optimal (blended corners, TOPP-RA) or trapezoid (stop at every vertex)"});
+  s.push_back({"trajectory", "--trajectory", &F::trajectory, 0, 0,
+               "trajectory.json: full (every sample), waypoints (the line ends only; for huge drawings) or none"});
   s.push_back({"time_budget", "--time-budget", &F::time_budget_s, 0.0, 86400.0,
                "Seconds the drawing may take on the arm: the least important strokes are dropped until it fits "
                "(facial features never; 0: no budget)"});
@@ -132,6 +107,27 @@ std::vector<PlanSetting> make_settings() {
 }
 
 }  // namespace
+
+template <>
+OrderMode parse_plan_mode<OrderMode>(const std::string& name) {
+  return parse_as_input(name, parse_order_mode);
+}
+template <>
+TimingMode parse_plan_mode<TimingMode>(const std::string& name) {
+  return parse_as_input(name, parse_timing_mode);
+}
+template <>
+ExtractorMethod parse_plan_mode<ExtractorMethod>(const std::string& name) {
+  return parse_as_input(name, parse_extractor_method);
+}
+template <>
+CleanupMode parse_plan_mode<CleanupMode>(const std::string& name) {
+  return parse_as_input(name, parse_cleanup_mode);
+}
+template <>
+TrajectoryDetail parse_plan_mode<TrajectoryDetail>(const std::string& name) {
+  return parse_as_input(name, parse_trajectory_detail);
+}
 
 const std::vector<PlanSetting>& plan_settings() {
   static const std::vector<PlanSetting> settings = make_settings();

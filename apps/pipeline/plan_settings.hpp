@@ -18,10 +18,11 @@
 namespace aisketch {
 
 struct PlanSetting {
-  // The field, by type: a number (double, int, long, uint32_t) within [lo, hi], or text (a mode name
-  // or a path), which `parse` checks when given.
+  // The field, by type: a number (double, int, long, uint32_t) within [lo, hi], a mode (parsed from its
+  // name by parse_plan_mode), or text (a name or a path), which check_text checks when given.
   using Field = std::variant<double PlanFlags::*, int PlanFlags::*, long PlanFlags::*, uint32_t PlanFlags::*,
-                             std::string PlanFlags::*>;
+                             std::string PlanFlags::*, OrderMode PlanFlags::*, TimingMode PlanFlags::*,
+                             ExtractorMethod PlanFlags::*, CleanupMode PlanFlags::*, TrajectoryDetail PlanFlags::*>;
   std::string key;   // --set key
   std::string flag;  // "--order-stall"; empty: --set only (a study knob)
   Field field;
@@ -31,6 +32,21 @@ struct PlanSetting {
   void (*check_text)(const std::string&) = nullptr;  // text fields: throws InputError on a bad value
   bool show_default = true;                          // the flag's help shows the field's default
 };
+
+// A mode of the planner by its name (the enum's own parser); an InputError that names the flag and
+// the choices otherwise ("--order must be 'file', … not 'fastest'").
+template <class Mode>
+Mode parse_plan_mode(const std::string& name);
+template <>
+OrderMode parse_plan_mode<OrderMode>(const std::string& name);
+template <>
+TimingMode parse_plan_mode<TimingMode>(const std::string& name);
+template <>
+ExtractorMethod parse_plan_mode<ExtractorMethod>(const std::string& name);
+template <>
+CleanupMode parse_plan_mode<CleanupMode>(const std::string& name);
+template <>
+TrajectoryDetail parse_plan_mode<TrajectoryDetail>(const std::string& name);
 
 // Every setting, in the order `--help` lists the flags.
 const std::vector<PlanSetting>& plan_settings();

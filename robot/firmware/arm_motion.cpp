@@ -6,6 +6,7 @@
 
 #include "kinematics/workcell.hpp"
 #include "robot/firmware/firmware_interpreter.hpp"
+#include "robot/firmware/firmware_setup.hpp"
 #include "robot/firmware/grbl_planner.hpp"
 
 namespace aisketch {
@@ -23,7 +24,7 @@ class Sampler {
     const JointAngles q = interpreter_.joints_at(steps);
     s.joints_deg = {q.base, q.lower, q.upper};
     s.tool_mm = interpreter_.tool_at(steps);
-    s.pen_down = std::abs(cell_.height_above_paper(s.tool_mm)) <= kArmPenDownMm;
+    s.pen_down = std::abs(cell_.height_above_paper(s.tool_mm)) <= FirmwareSetup::kOnPaperMm;
     s.waypoint = waypoint;
     if (!out_.samples.empty()) {
       const TrajectorySample& a = out_.samples.back();

@@ -20,9 +20,8 @@ struct ArmMotion {
   FirmwareEstimate estimate;  // the run it was sampled from (blocks_run kept)
 };
 
-// Pen down where the tool is within this of the paper's plane: whole steps put the tip up to a few
-// hundredths of a millimetre off the commanded height.
-constexpr double kArmPenDownMm = 0.1;
+// A sample is pen down where the tool is within FirmwareSetup::kOnPaperMm of the paper's plane (whole
+// steps put the tip up to a few hundredths of a millimetre off the commanded height).
 
 // Throws std::invalid_argument for a profile without a firmware model (not uarm_swift_pro_4).
 ArmMotion arm_motion(const std::string& gcode, const RobotProfile& profile, double period_s = 0.02);

@@ -17,6 +17,7 @@
 #include <thread>
 
 #include "robot/firmware/firmware_interpreter.hpp"
+#include "robot/firmware/firmware_setup.hpp"
 #include "robot/firmware/firmware_time_estimator.hpp"
 #include "robot/firmware/firmware_vocabulary.hpp"
 #include "robot/firmware/grbl_planner.hpp"
@@ -85,7 +86,7 @@ struct FirmwareEmulator::Impl {
   std::size_t next_hand = 0;  // the next of options.hand
 
   Impl(const RobotProfile& p, EmulatorOptions o)
-      : profile(p), options(o), position(p.home_mm), eeprom_g0_accel(p.firmware_settings.board_g0_accel_or_fresh()) {
+      : profile(p), options(o), position(p.home_mm), eeprom_g0_accel(firmware_setup(p).board_g0_accel) {
     if (options.cpu) cpu = FirmwareCpu::avr();
     stats.g0_accel = eeprom_g0_accel;
     power_up(position);

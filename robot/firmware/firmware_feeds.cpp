@@ -5,6 +5,7 @@
 
 #include "core/segment_douglas_peucker.hpp"
 #include "kinematics/uarm_kinematics.hpp"
+#include "robot/firmware/firmware_setup.hpp"
 #include "robot/firmware/firmware_time_estimator.hpp"
 
 namespace aisketch {
@@ -41,8 +42,9 @@ std::vector<FirmwareMove> firmware_moves(const Trajectory& trajectory, double to
 FeedTuning tune_feeds(std::vector<FirmwareMove>& moves, const RobotProfile& profile,
                       const std::function<std::string(const std::vector<FirmwareMove>&)>& render) {
   const UarmKinematics arm(profile);
-  const double max_f = profile.gcode.max_feedrate, unit = profile.gcode.joint_unit_deg;
-  const double draw_cap = profile.motion.draw_speed_mm_s.value, travel_cap = profile.motion.travel_speed_mm_s.value;
+  const FirmwareSetup fw = firmware_setup(profile);
+  const double max_f = fw.max_feed, unit = fw.joint_unit_deg;
+  const double draw_cap = fw.draw_speed_mm_s, travel_cap = fw.travel_speed_mm_s;
   auto cap_of = [&](const FirmwareMove& m) { return m.draw ? draw_cap : travel_cap; };
   // Start from the F whose joint speed gives the cap along the whole move's joint path; never go below
   // half of it (the model's top speeds are not exact to the step, and a lower F is only slower).

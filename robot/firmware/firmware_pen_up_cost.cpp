@@ -15,8 +15,6 @@ namespace aisketch {
 
 namespace {
 
-using firmware::kJunctionDeviation;
-using firmware::kMaxFeed;
 using firmware::kStepsPerDeg;
 using firmware::kStepsPerUnit;
 
@@ -34,18 +32,18 @@ Vec3 units_of(const std::array<std::int32_t, 3>& s) { return Vec3(s[0], s[1], s[
 double block_accel(const Vec3& u, double g0_accel) { return g0_accel * 3600.0 / u.cwiseAbs().maxCoeff(); }
 
 // Grbl's junction speed² limit between blocks with unit directions `in` and `out`, at acceleration a.
-double junction_sqr(const Vec3& in, const Vec3& out, double a) {
-  return grbl_junction_sqr(-in.dot(out), a, kJunctionDeviation);
+double junction_sqr(const Vec3& in, const Vec3& out, double a, const FirmwareSetup& fw) {
+  return grbl_junction_sqr(-in.dot(out), a, fw.junction_deviation);
 }
 
 // The G0 F of a hop of tool_mm over the given joint units: the ceiling, unless a triangle profile at
 // that F would carry the tool faster than the travel speed on average over the hop.
-double hop_feed(double units, double tool_mm, double travel_mm_s, double g0_accel) {
-  if (units <= 0 || tool_mm <= 0) return kMaxFeed;
-  const double peak_units_s = std::min(kMaxFeed / 60.0, std::sqrt(g0_accel * units));
+double hop_feed(double units, double tool_mm, const FirmwareSetup& fw) {
+  if (units <= 0 || tool_mm <= 0) return fw.max_feed;
+  const double peak_units_s = std::min(fw.max_feed / 60.0, std::sqrt(fw.g0_accel * units));
   const double tool_per_unit = tool_mm / units;
-  if (peak_units_s * tool_per_unit <= travel_mm_s) return kMaxFeed;
-  return std::clamp(travel_mm_s / tool_per_unit * 60.0, 1.0, kMaxFeed);
+  if (peak_units_s * tool_per_unit <= fw.travel_speed_mm_s) return fw.max_feed;
+  return std::clamp(fw.travel_speed_mm_s / tool_per_unit * 60.0, 1.0, fw.max_feed);
 }
 
 // Seconds of the lift at a, the hop and the drop at b, from rest to rest, as Grbl plans three blocks
@@ -54,12 +52,11 @@ double hop_feed(double units, double tool_mm, double travel_mm_s, double g0_acce
 // differ by a little; the smaller of the two blocks' is taken here, so the cost is symmetric as the
 // ordering needs.
 double lift_hop_drop_seconds(const FirmwarePenUpCost::End& a, const FirmwarePenUpCost::End& b, double tool_mm,
-                             double travel_mm_s, double g0_accel, double clearance_mm,
-                             const FirmwarePenUpCost::Boundary& edge = {}) {
+                             const FirmwareSetup& fw, const FirmwarePenUpCost::Boundary& edge = {}) {
   struct Block {
     double length, accel, nominal_sqr, entry_sqr, tool_mm;
   };
-  const double lift_nominal_sqr = kMaxFeed * kMaxFeed;
+  const double lift_nominal_sqr = fw.max_feed * fw.max_feed, clearance_mm = fw.clearance_mm;
   // A junction's acceleration: the smaller block's for the ordering (symmetric), the larger for a bound.
   auto pick = [&edge](double x, double y) { return edge.ceiling_feed ? std::max(x, y) : std::min(x, y); };
   std::array<Block, 3> blocks{};
@@ -70,14 +67,14 @@ double lift_hop_drop_seconds(const FirmwarePenUpCost::End& a, const FirmwarePenU
   const double hop_length = hop ? d.norm() : 0.0;
   if (hop) {
     const Vec3 u = d / hop_length;
-    const double f = edge.ceiling_feed ? kMaxFeed : hop_feed(hop_length, tool_mm, travel_mm_s, g0_accel),
-                 accel = block_accel(u, g0_accel);
+    const double f = edge.ceiling_feed ? fw.max_feed : hop_feed(hop_length, tool_mm, fw),
+                 accel = block_accel(u, fw.g0_accel);
     double entry = a.length > 0 ? 0.0 : f * f;  // without a lift the hop meets whatever came before
-    if (a.length > 0) entry = std::min({junction_sqr(a.up, u, pick(accel, a.accel)), f * f, lift_nominal_sqr});
+    if (a.length > 0) entry = std::min({junction_sqr(a.up, u, pick(accel, a.accel), fw), f * f, lift_nominal_sqr});
     blocks[std::size_t(n++)] = {hop_length, accel, f * f, entry, tool_mm};
     if (b.length > 0)
       blocks[std::size_t(n++)] = {b.length, b.accel, lift_nominal_sqr,
-                                  std::min({junction_sqr(u, -b.up, pick(accel, b.accel)), f * f, lift_nominal_sqr}),
+                                  std::min({junction_sqr(u, -b.up, pick(accel, b.accel), fw), f * f, lift_nominal_sqr}),
                                   clearance_mm};
   } else if (b.length > 0) {
     // Up and straight back down: a reversal, which Grbl takes from a stop.
@@ -149,14 +146,11 @@ class PreparedFirmwarePenUpCost final : public MoveCost {
 }  // namespace
 
 FirmwarePenUpCost::FirmwarePenUpCost(const RobotProfile& profile)
-    : FirmwarePenUpCost(profile, profile.firmware_settings.g0_accel.value) {}
+    : FirmwarePenUpCost(profile, firmware_setup(profile).g0_accel) {}
 
 FirmwarePenUpCost::FirmwarePenUpCost(const RobotProfile& profile, double g0_accel)
-    : cell_(profile),
-      kin_(profile),
-      travel_mm_s_(profile.motion.travel_speed_mm_s.value),
-      clearance_mm_(profile.pen_clearance_mm),
-      g0_accel_(g0_accel) {
+    : cell_(profile), kin_(profile), fw_(firmware_setup(profile)) {
+  fw_.g0_accel = g0_accel;
   // Over a 9 × 9 grid of the paper: the shortest lift, and the most tool travel per joint unit
   // (short steps in eight directions at clearance height).
   double shortest = 1e9, most = 0;
@@ -165,11 +159,11 @@ FirmwarePenUpCost::FirmwarePenUpCost(const RobotProfile& profile, double g0_acce
       const Vec2 p(cell_.paper_width_mm() * i / 8.0, cell_.paper_height_mm() * j / 8.0);
       const End e = end(p);
       if (e.reachable) shortest = std::min(shortest, e.length);
-      const auto q0 = kin_.inverse(cell_.paper_to_robot(p, clearance_mm_));
+      const auto q0 = kin_.inverse(cell_.paper_to_robot(p, fw_.clearance_mm));
       if (!q0) continue;
       for (int k = 0; k < 8; ++k) {
         const Vec2 step = 2.0 * Vec2(std::cos(k * M_PI / 4), std::sin(k * M_PI / 4));
-        const auto q1 = kin_.inverse(cell_.paper_to_robot(p + step, clearance_mm_));
+        const auto q1 = kin_.inverse(cell_.paper_to_robot(p + step, fw_.clearance_mm));
         if (!q1) continue;
         const double units = std::sqrt(std::pow(q1->base - q0->base, 2) + std::pow(q1->lower - q0->lower, 2) +
                                        std::pow(q1->upper - q0->upper, 2)) /
@@ -187,13 +181,13 @@ FirmwarePenUpCost::FirmwarePenUpCost(const RobotProfile& profile, double g0_acce
 // most sets a block's) and the G0's top speed; a tenth off for the grid the extremes come from.
 double FirmwarePenUpCost::lower_bound(double d) const {
   const double units = 2.0 * min_lift_units_ + d / mm_per_unit_;
-  const double a = std::sqrt(3.0) * g0_accel_, v = kMaxFeed / 60.0;  // units/s², units/s
+  const double a = std::sqrt(3.0) * fw_.g0_accel, v = fw_.max_feed / 60.0;  // units/s², units/s
   return 0.9 * (units <= v * v / a ? 2.0 * std::sqrt(units / a) : units / v + v / a);
 }
 
 FirmwarePenUpCost::End FirmwarePenUpCost::end(const Vec2& p) const {
   End e;
-  const auto q0 = kin_.inverse(cell_.paper_to_robot(p)), q1 = kin_.inverse(cell_.paper_to_robot(p, clearance_mm_));
+  const auto q0 = kin_.inverse(cell_.paper_to_robot(p)), q1 = kin_.inverse(cell_.paper_to_robot(p, fw_.clearance_mm));
   if (!q0 || !q1) return e;
   e.reachable = true;
   e.raised_steps = steps_of(*q1);
@@ -202,7 +196,7 @@ FirmwarePenUpCost::End FirmwarePenUpCost::end(const Vec2& p) const {
   e.length = lift.norm();
   if (e.length > 0) {
     e.up = lift / e.length;
-    e.accel = block_accel(e.up, g0_accel_);
+    e.accel = block_accel(e.up, fw_.g0_accel);
   }
   return e;
 }
@@ -211,8 +205,7 @@ double FirmwarePenUpCost::between(const Vec2& a, const End& ea, const Vec2& b, c
   if (!ea.reachable || !eb.reachable) return 0.0;
   // One direction for both, so that rounding cannot tell a move from its reverse.
   const bool swap = std::tie(eb.raised_steps, eb.length) < std::tie(ea.raised_steps, ea.length);
-  return swap ? lift_hop_drop_seconds(eb, ea, (b - a).norm(), travel_mm_s_, g0_accel_, clearance_mm_)
-              : lift_hop_drop_seconds(ea, eb, (a - b).norm(), travel_mm_s_, g0_accel_, clearance_mm_);
+  return swap ? lift_hop_drop_seconds(eb, ea, (b - a).norm(), fw_) : lift_hop_drop_seconds(ea, eb, (a - b).norm(), fw_);
 }
 
 double FirmwarePenUpCost::operator()(const Vec2& a, const Vec2& b) const { return between(a, end(a), b, end(b)); }
@@ -220,7 +213,7 @@ double FirmwarePenUpCost::operator()(const Vec2& a, const Vec2& b) const { retur
 double FirmwarePenUpCost::between(const Vec2& a, const End& ea, const Vec2& b, const End& eb,
                                   const Boundary& edge) const {
   if (!ea.reachable || !eb.reachable) return 0.0;
-  return lift_hop_drop_seconds(ea, eb, (a - b).norm(), travel_mm_s_, g0_accel_, clearance_mm_, edge);
+  return lift_hop_drop_seconds(ea, eb, (a - b).norm(), fw_, edge);
 }
 
 FirmwarePenUpCost::End FirmwarePenUpCost::resting_at(const Vec3& robot_mm) const {

@@ -1,6 +1,6 @@
 // What a pen-up move between two drawn points costs on firmware 4.10, as the 4.x writer writes it
 // (robot/gcode/uarm_gcode.hpp with robot/gcode/pen_up_heights.hpp): a G0 up to the clearance height, a G0 across
-// and a G0 down, each one joint-space block at the profile's G0 acceleration (firmware_settings), timed by
+// and a G0 down, each one joint-space block at the drawing's G0 acceleration (robot/firmware/firmware_setup.hpp), timed by
 // the firmware's own planner (robot/firmware/grbl_planner.hpp: junction speeds between the three, at rest
 // before and after). The hop's F is 100, the firmware's ceiling, unless the tool would then pass the
 // profile's travel speed on average, as robot/firmware/firmware_feeds.hpp tunes it. This is the ordering's cost
@@ -22,6 +22,7 @@
 #include "kinematics/robot_profile.hpp"
 #include "kinematics/uarm_kinematics.hpp"
 #include "kinematics/workcell.hpp"
+#include "robot/firmware/firmware_setup.hpp"
 #include "solvers/move_cost.hpp"
 
 namespace aisketch {
@@ -74,8 +75,7 @@ class FirmwarePenUpCost final : public MoveCost {
  private:
   Workcell cell_;
   UarmKinematics kin_;
-  double travel_mm_s_, clearance_mm_;
-  double g0_accel_;            // units/s², every axis's cap for a G0
+  FirmwareSetup fw_;           // the drawing's, g0_accel as asked (units/s², every axis's cap for a G0)
   double min_lift_units_ = 0;  // the shortest lift to clearance anywhere on the paper (joint units)
   double mm_per_unit_ = 1e9;   // the most the tool moves per joint unit anywhere on the paper
 };

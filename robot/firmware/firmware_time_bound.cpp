@@ -11,6 +11,7 @@
 #include "kinematics/firmware_constants.hpp"
 #include "robot/firmware/firmware_interpreter.hpp"
 #include "robot/firmware/firmware_pen_up_cost.hpp"
+#include "robot/firmware/firmware_setup.hpp"
 #include "robot/firmware/grbl_planner.hpp"
 #include "solvers/order_bound.hpp"
 #include "solvers/point_key.hpp"
@@ -20,13 +21,10 @@ namespace aisketch {
 
 namespace {
 
-using firmware::kMaxFeed;
+using firmware::kG1BaseAccelCap;
 using firmware::kStepsPerUnit;
 
-constexpr double kG1ArmAccelAtCeiling = firmware::g1_accel(kMaxFeed);  // units/s²
-using firmware::kG1BaseAccelCap;
-constexpr double kPenDownToleranceMm = 0.25;  // a line is drawing when both its ends lie this close to the paper
-constexpr double kEndMatchMm = 0.02;          // a plan's stroke end is a file run's end this close (written at 0.01 mm)
+constexpr double kEndMatchMm = 0.02;  // a plan's stroke end is a file run's end this close (written at 0.01 mm)
 
 // One planner block of a drawing line, relaxed to what its kind allows at best.
 struct DrawBlock {
@@ -81,15 +79,17 @@ struct RunEnd {
 struct FileDrawing {
   double pen_down_mm = 0;
   std::vector<std::vector<DrawBlock>> runs_blocks;  // run k ends at ends[2k] (its start) and ends[2k + 1]
-  double deviation = firmware::kJunctionDeviation;
+  double deviation = 0;                             // units, the file's $11 (the board's before any)
   double g0_accel = 0;  // units/s², the last M204 A before the first move (the pen-up moves run at it)
   std::vector<RunEnd> ends;
 };
 
-FileDrawing read_drawing(const std::string& gcode, const RobotProfile& profile) {
+FileDrawing read_drawing(const std::string& gcode, const RobotProfile& profile, const FirmwareSetup& fw) {
   FileDrawing out;
+  out.deviation = fw.junction_deviation;
   const Workcell cell(profile);
-  FirmwareInterpreter interp(profile, profile.home_mm, profile.firmware_settings.board_g0_accel_or_fresh());
+  const double max_sqr = fw.max_feed * fw.max_feed, g1_arm_accel = firmware::g1_accel(fw.max_feed);
+  FirmwareInterpreter interp(profile, profile.home_mm, fw.board_g0_accel);
   std::array<std::int32_t, 3> pos{0, 0, 0};
   std::vector<DrawBlock> run;
   Vec2 run_start{0, 0};
@@ -115,8 +115,8 @@ FileDrawing read_drawing(const std::string& gcode, const RobotProfile& profile) 
     if (fl.pieces.empty()) continue;
     moved = true;
     out.deviation = interp.junction_deviation();
-    const bool drawing = std::abs(cell.height_above_paper(from)) <= kPenDownToleranceMm &&
-                         std::abs(cell.height_above_paper(fl.target)) <= kPenDownToleranceMm;
+    const bool drawing = std::abs(cell.height_above_paper(from)) <= FirmwareSetup::kOnPaperMm &&
+                         std::abs(cell.height_above_paper(fl.target)) <= FirmwareSetup::kOnPaperMm;
     if (!drawing) close_run(last_paper);
     // The line's joint travel per tool millimetre over all its blocks (one block's is noisy: its steps
     // are truncated), as the estimator reads the tool's speed from the joints'.
@@ -134,17 +134,17 @@ FileDrawing read_drawing(const std::string& gcode, const RobotProfile& profile) 
       if (fl.mode == 0)
         cap = piece.accel;
       else
-        cap = {kG1ArmAccelAtCeiling * 3600.0, kG1ArmAccelAtCeiling * 3600.0, kG1BaseAccelCap * 3600.0};
+        cap = {g1_arm_accel * 3600.0, g1_arm_accel * 3600.0, kG1BaseAccelCap * 3600.0};
       double a = std::numeric_limits<double>::infinity();
       for (int i = 0; i < 3; ++i)
         if (u[i] != 0) a = std::min(a, cap[std::size_t(i)] / std::abs(u[i]));
       if (run.empty()) run_start = cell.robot_to_paper(from);
-      run.push_back({u, length, a, kMaxFeed * kMaxFeed, piece.tool_mm});
+      run.push_back({u, length, a, max_sqr, piece.tool_mm});
       line_units += length;
       line_tool += piece.tool_mm;
     }
     if (line_tool > 0) {
-      const double v = std::min(kMaxFeed, 60.0 * profile.motion.draw_speed_mm_s.value * line_units / line_tool);
+      const double v = std::min(fw.max_feed, 60.0 * fw.draw_speed_mm_s * line_units / line_tool);
       for (std::size_t k = first; k < run.size(); ++k) run[k].nominal_sqr = v * v;
     }
     last_paper = cell.robot_to_paper(fl.target);
@@ -158,14 +158,15 @@ FileDrawing read_drawing(const std::string& gcode, const RobotProfile& profile) 
 // over the distance; home moves start and end at rest. The smaller of the two directions.
 class MoveBoundCost final : public MoveCost {
  public:
-  MoveBoundCost(const RobotProfile& profile, double g0_accel, double deviation, const Vec2& home,
-                const std::vector<RunEnd>& ends)
+  MoveBoundCost(const RobotProfile& profile, const FirmwareSetup& fw, double g0_accel, double deviation,
+                const Vec2& home, const std::vector<RunEnd>& ends)
       : deviation_(deviation),
+        max_sqr_(fw.max_feed * fw.max_feed),
         pen_(profile, g0_accel),
         home_(home),
         home_end_(pen_.resting_at(profile.home_mm)),
         ends_(ends),
-        travel_mm_s_(profile.motion.travel_speed_mm_s.value) {}
+        travel_mm_s_(fw.travel_speed_mm_s) {}
 
   double operator()(const Vec2& a, const Vec2& b) const override {
     const Info& ia = info(a);
@@ -180,8 +181,8 @@ class MoveBoundCost final : public MoveCost {
   // there and the block reversed, the same angle): Grbl's junction limit at the larger acceleration of
   // the two, and no faster than the block's own top speed.
   double speed_sqr(const RunEnd& e, const FirmwarePenUpCost::End& lift) const {
-    const double j = lift.length > 0 ? junction_sqr(e.outward, lift.up, std::max(e.accel, lift.accel), deviation_)
-                                     : kMaxFeed * kMaxFeed;
+    const double j =
+        lift.length > 0 ? junction_sqr(e.outward, lift.up, std::max(e.accel, lift.accel), deviation_) : max_sqr_;
     return std::min(e.nominal_sqr, j);
   }
   double speed_sqr(const RunEnd& e) const { return speed_sqr(e, pen_.end(e.paper)); }
@@ -207,7 +208,7 @@ class MoveBoundCost final : public MoveCost {
       i.end = home_end_;
     } else {
       i.end = pen_.end(p);
-      i.speed_sqr = kMaxFeed * kMaxFeed;  // a point the file does not draw from or to: anything
+      i.speed_sqr = max_sqr_;  // a point the file does not draw from or to: anything
       // Every run of the file that ends here (coincident ends of two runs: the faster).
       double best = -1;
       for (const RunEnd& e : ends_) {
@@ -222,7 +223,7 @@ class MoveBoundCost final : public MoveCost {
     return cache_.emplace(key, i).first->second;
   }
 
-  double deviation_;
+  double deviation_, max_sqr_;
   FirmwarePenUpCost pen_;
   Vec2 home_;
   FirmwarePenUpCost::End home_end_;
@@ -238,13 +239,14 @@ FirmwareTimeBound firmware_time_bound(const Plan& plan, const std::string& gcode
   if (profile.gcode.dialect != GcodeDialect::UarmSwiftPro4)
     throw std::invalid_argument("the firmware time bound covers uarm_swift_pro_4 only, not " +
                                 gcode_dialect_name(profile.gcode.dialect));
-  const FileDrawing drawing = read_drawing(gcode, profile);
+  const FirmwareSetup fw = firmware_setup(profile);
+  const FileDrawing drawing = read_drawing(gcode, profile, fw);
   FirmwareTimeBound b;
   b.pen_down_mm = drawing.pen_down_mm;
   b.drawn_runs = int(drawing.runs_blocks.size());
   // A pen-up G1 hop runs at up to the G1's acceleration at the ceiling: the pen-up blocks get the larger.
-  const MoveBoundCost cost(profile, std::max(drawing.g0_accel, kG1ArmAccelAtCeiling), drawing.deviation, plan.home_mm,
-                           drawing.ends);
+  const MoveBoundCost cost(profile, fw, std::max(drawing.g0_accel, firmware::g1_accel(fw.max_feed)), drawing.deviation,
+                           plan.home_mm, drawing.ends);
   for (std::size_t k = 0; k < drawing.runs_blocks.size(); ++k) {
     b.pen_down_s += stroke_seconds(drawing.runs_blocks[k], drawing.deviation, cost.speed_sqr(drawing.ends[2 * k]),
                                    cost.speed_sqr(drawing.ends[2 * k + 1]));

@@ -8,6 +8,7 @@
 
 #include "kinematics/workcell.hpp"
 #include "robot/firmware/firmware_interpreter.hpp"
+#include "robot/firmware/firmware_setup.hpp"
 #include "robot/firmware/grbl_planner.hpp"
 
 namespace aisketch {
@@ -21,10 +22,10 @@ class FirmwareRun {
  public:
   FirmwareRun(const RobotProfile& profile, const FirmwareModel& model)
       : model_(model),
+        setup_(firmware_setup(profile)),
         cell_(profile),
-        interpreter_(profile, model.start_mm.value_or(profile.home_mm),
-                     model.g0_accel.value_or(profile.firmware_settings.board_g0_accel_or_fresh())),
-        planner_(GrblPlanner::Settings{model.junction_deviation, {1e5, 1e5, 1e5}, firmware::kStepsPerUnit},
+        interpreter_(profile, model.start_mm.value_or(profile.home_mm), model.g0_accel.value_or(setup_.board_g0_accel)),
+        planner_(GrblPlanner::Settings{setup_.junction_deviation, {1e5, 1e5, 1e5}, firmware::kStepsPerUnit},
                  [this](const ExecutedBlock& b) { on_executed(b); }) {}
 
   void run(const std::string& text) {
@@ -174,11 +175,12 @@ class FirmwareRun {
       est_.line_peak_mm_s.push_back(line_joint_[k] > 0 ? line_peak_[k] * line_tool_[k] / line_joint_[k] : 0.0);
       est_.line_peak_feed.push_back(60.0 * line_peak_[k]);
       ++est_.moves;
-      if (t > 0 && std::max(m.z_from, m.z_to) <= pen_z + model_.pen_tolerance_mm) est_.pen_down_s += t;
+      if (t > 0 && std::max(m.z_from, m.z_to) <= pen_z + FirmwareSetup::kOnPaperMm) est_.pen_down_s += t;
     }
   }
 
   FirmwareModel model_;
+  FirmwareSetup setup_;
   Workcell cell_;
   FirmwareInterpreter interpreter_;
   GrblPlanner planner_;

@@ -28,15 +28,13 @@ struct FirmwareCpu {
 };
 
 struct FirmwareModel {
-  double junction_deviation = firmware::kJunctionDeviation;  // units, $11
-  // units/s², what $120–$122 hold before the file (M204 A changes it); empty: what the profile
-  // records of the board (firmware_settings.board_g0_accel), else a fresh board's 10.
+  // units/s², what $120–$122 hold before the file (M204 A changes it); empty: the drawing's
+  // FirmwareSetup::board_g0_accel (what the profile records of the board, else a fresh board's 10).
   std::optional<double> g0_accel;
-  FirmwareCpu cpu;                // zero: the board plans infinitely fast
-  int window = 0;                 // 0: the host streams ahead and the ring stays full
-  std::optional<Vec3> start_mm;   // tool position at power-up (the step origin); empty: profile.home_mm
-  double pen_tolerance_mm = 0.5;  // a line is pen-down when it stays within this of the lowest height above the paper
-  bool record_blocks = false;     // keep every executed block (FirmwareEstimate::blocks_run), for the arm's motion
+  FirmwareCpu cpu;               // zero: the board plans infinitely fast
+  int window = 0;                // 0: the host streams ahead and the ring stays full
+  std::optional<Vec3> start_mm;  // tool position at power-up (the step origin); empty: profile.home_mm
+  bool record_blocks = false;    // keep every executed block (FirmwareEstimate::blocks_run), for the arm's motion
 };
 
 // One block as the stepper ran it: joint-linear from from_steps to to_steps (absolute steps from the
@@ -62,9 +60,11 @@ struct BoardWear {
 
 struct FirmwareEstimate {
   double total_s = 0.0;
-  double motion_s = 0.0;    // stepper busy
-  double idle_s = 0.0;      // the arm standing still waiting for the board or the host
-  double pen_down_s = 0.0;  // motion lines at the drawing height (above the paper's plane, tilted or not)
+  double motion_s = 0.0;  // stepper busy
+  double idle_s = 0.0;    // the arm standing still waiting for the board or the host
+  // Motion lines at the drawing height: within FirmwareSetup::kOnPaperMm of the lowest height the file
+  // reaches above the paper's plane (tilted or not; a user's file may press the pen below the plane).
+  double pen_down_s = 0.0;
   double cpu_busy_s = 0.0;
   int blocks = 0, moves = 0;
   int blocks_on_short_lookahead = 0;   // CPU model: blocks the stepper reached before the next piece

@@ -76,14 +76,12 @@ std::optional<std::array<double, 3>> rapid_joint_accels(const UarmKinematics& ar
   return std::array<double, 3>{g0_accel * d[0] / most, g0_accel * d[1] / most, g0_accel * d[2] / most};
 }
 
-bool rapid_draw_within_accel(const UarmKinematics& arm, const FirmwareSettings& settings, const Vec3& a,
-                             const Vec3& b) {
-  const auto acc = rapid_joint_accels(arm, a, b, settings.g0_accel.value);
+bool rapid_draw_within_accel(const UarmKinematics& arm, const FirmwareSetup& setup, const Vec3& a, const Vec3& b) {
+  const auto acc = rapid_joint_accels(arm, a, b, setup.g0_accel);
   if (!acc) return false;
   constexpr double kSlack = 1e-9;
-  return (*acc)[0] <= settings.pen_down_arm_accel.value + kSlack &&
-         (*acc)[1] <= settings.pen_down_arm_accel.value + kSlack &&
-         (*acc)[2] <= settings.pen_down_base_accel.value + kSlack;
+  return (*acc)[0] <= setup.pen_down_arm_accel + kSlack && (*acc)[1] <= setup.pen_down_arm_accel + kSlack &&
+         (*acc)[2] <= setup.pen_down_base_accel + kSlack;
 }
 
 }  // namespace aisketch

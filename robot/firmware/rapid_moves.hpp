@@ -21,6 +21,7 @@
 #include "core/geometry.hpp"
 #include "kinematics/robot_profile.hpp"
 #include "kinematics/uarm_kinematics.hpp"
+#include "robot/firmware/firmware_setup.hpp"
 
 namespace aisketch {
 
@@ -45,8 +46,8 @@ bool rapid_draws_straight(const UarmKinematics& arm, const Vec3& a, const Vec3& 
 std::optional<std::array<double, 3>> rapid_joint_accels(const UarmKinematics& arm, const Vec3& a, const Vec3& b,
                                                         double g0_accel);
 
-// Whether a pen-down G0 from a to b keeps every joint within the profile's pen-down caps at its
-// G0 acceleration (firmware_settings).
-bool rapid_draw_within_accel(const UarmKinematics& arm, const FirmwareSettings& settings, const Vec3& a, const Vec3& b);
+// Whether a pen-down G0 from a to b keeps every joint within the drawing's pen-down caps at its
+// G0 acceleration (FirmwareSetup's pen_down_*_accel and g0_accel).
+bool rapid_draw_within_accel(const UarmKinematics& arm, const FirmwareSetup& setup, const Vec3& a, const Vec3& b);
 
 }  // namespace aisketch

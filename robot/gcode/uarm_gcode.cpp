@@ -5,6 +5,7 @@
 
 #include "robot/gcode/feedrate.hpp"
 #include "robot/firmware/firmware_feeds.hpp"
+#include "robot/firmware/firmware_setup.hpp"
 #include "robot/gcode/gcode_lines.hpp"
 #include "robot/gcode/pen_up_heights.hpp"
 #include "robot/firmware/rapid_moves.hpp"
@@ -37,7 +38,7 @@ std::string trajectory_to_uarm_gcode(const Trajectory& trajectory, const RobotPr
   place_pen_up_hops(moves, arm, profile);
   // Moves go as G0 where their bent path is safe (pen up) or straight enough (pen down); the first move
   // stays a G1, since it starts from wherever the arm is.
-  const FirmwareSettings& fw = profile.firmware_settings;
+  const FirmwareSetup fw = firmware_setup(profile);
   for (std::size_t i = 1; i < moves.size(); ++i) {
     const Vec3& from = moves[i - 1].to;
     moves[i].rapid = moves[i].draw ? rapid_draws_straight(arm, from, moves[i].to, share.bow_mm) &&
@@ -51,13 +52,13 @@ std::string trajectory_to_uarm_gcode(const Trajectory& trajectory, const RobotPr
     GcodeLineWriter w(true, g.max_line_chars);
     w.comment("AiSketch drawing for " + profile.name + "; " + std::to_string(ms.size()) + " moves, " +
               compact_number(trajectory.duration(), 2) + " s planned");
-    w.comment("F is firmware 4.x joint speed: units of " + compact_number(g.joint_unit_deg, 2) +
-              " deg per minute, at most " + compact_number(g.max_feedrate, 0));
-    w.command("M2400 S" + std::to_string(g.work_mode));
-    if (any_rapid && fw.needs_save()) w.command("M204 A" + compact_number(fw.g0_accel.value, 2));
+    w.comment("F is firmware 4.x joint speed: units of " + compact_number(fw.joint_unit_deg, 2) +
+              " deg per minute, at most " + compact_number(fw.max_feed, 0));
+    w.command("M2400 S" + std::to_string(fw.work_mode));
+    if (any_rapid && fw.saves_g0_accel) w.command("M204 A" + compact_number(fw.g0_accel, 2));
     for (const FirmwareMove& m : ms) {
       w.command(std::string(m.rapid ? "G0 " : "G1 ") + xyz(m.to) + " F" +
-                compact_number(std::clamp(m.feed, 0.01, g.max_feedrate), 2));
+                compact_number(std::clamp(m.feed, 0.01, fw.max_feed), 2));
     }
     return w.str();
   };

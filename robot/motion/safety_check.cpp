@@ -5,6 +5,7 @@
 
 #include "kinematics/arm_collision.hpp"
 #include "kinematics/uarm_kinematics.hpp"
+#include "robot/firmware/firmware_setup.hpp"
 
 namespace aisketch {
 
@@ -96,7 +97,7 @@ SafetyReport check_trajectory_safety(const Trajectory& traj, const RobotProfile&
 SafetyOptions arm_motion_safety_options() {
   SafetyOptions o;
   o.joint_rates = false;
-  o.position_tolerance_mm = 0.1;
+  o.position_tolerance_mm = FirmwareSetup::kOnPaperMm;
   return o;
 }
 
