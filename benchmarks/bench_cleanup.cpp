@@ -5,8 +5,10 @@
 // Each input is planned once per clean-up mode (none, merge, bridge, all) with the same order search
 // (a fixed kick count, so the runs repeat exactly); per input, the time on the arm (firmware 4.10 with
 // the board's CPU, robot/seconds_on_board) over the uncleaned plan's, and F of the drawn strokes
-// against the sketch (`strokes`' fidelity). Every fourth input in corpus order (index % 4 == 3) is
-// held out: the clean-up's reaches were tuned on the others. Medians. With --cache DIR the portraits'
+// against the sketch (`strokes`' fidelity). Held out: the committed split's inputs
+// (data/splits/aisketcher.json, --split), as everywhere; the clean-up's reaches were tuned when every
+// fourth input in corpus order was held out, and the report says how many of the split's held-out
+// inputs that tuning saw. Medians. With --cache DIR the portraits'
 // sketches are kept there (PNG) and read back by later runs, so tuning runs skip the synthesis.
 #include <chrono>
 #include <cstdlib>
@@ -149,10 +151,19 @@ int main(int argc, char** argv) {
       ->delimiter(',')
       ->capture_default_str();
   app.add_option("--out", out, "Write cleanup.md and cleanup.json into this folder");
+  std::string split_path = std::string(AISKETCH_BENCH_DATA_DIR) + "/splits/aisketcher.json";
+  app.add_option("--split", split_path, "The held-out split")->capture_default_str();
   app.add_flag("--json", json_out, "Print the JSON instead of the Markdown");
   CLI11_PARSE(app, argc, argv);
   reuse_freed_memory();
 
+  HeldOutSplit split;
+  try {
+    split = HeldOutSplit::load(split_path);
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << std::endl;
+    return 2;
+  }
   PlanFlags flags;
   flags.max_kicks = kicks;
   flags.order_time_ms = 600000;
@@ -176,9 +187,16 @@ int main(int argc, char** argv) {
     return in;
   };
 
+  std::vector<std::string> tuning_notes;
+  json earlier = json::object();
   // Our portraits of the paper's photos.
   std::vector<fs::path> photos = corpus_photos(shared, "aisketcher");
   if (limit > 0 && int(photos.size()) > limit) photos.resize(std::size_t(limit));
+  if (!photos.empty()) {
+    const EarlierTuning t = earlier_tuning(photos, split);
+    earlier["portraits"] = {{"held_out", t.held_out}, {"seen_before", t.seen_before}};
+    tuning_notes.push_back("Our portraits: " + earlier_tuning_note(t, "the reaches"));
+  }
   std::vector<Input> ours;
   if (!photos.empty()) {
     std::unique_ptr<PortraitPipeline> pipeline;
@@ -205,7 +223,7 @@ int main(int argc, char** argv) {
       PlanOptions options = plan_options_from(flags, photos[i].string());
       options.raster = sketch;
       options.stroke_ranks = ranks;  // as `draw` gives them: the facial features' lines are not merged
-      ours.push_back(plan_all(options, stem, held_out(i)));
+      ours.push_back(plan_all(options, stem, split.held_out(photos[i])));
     }
     std::cerr << "\n";
   }
@@ -214,10 +232,13 @@ int main(int argc, char** argv) {
   if (!skip_paper) {
     std::vector<fs::path> sketches = aisketcher_sketches(shared);
     if (limit > 0 && int(sketches.size()) > limit) sketches.resize(std::size_t(limit));
+    const EarlierTuning t = earlier_tuning(sketches, split);
+    earlier["paper"] = {{"held_out", t.held_out}, {"seen_before", t.seen_before}};
+    tuning_notes.push_back("The paper's sketches: " + earlier_tuning_note(t, "the reaches"));
     for (std::size_t i = 0; i < sketches.size(); ++i) {
       std::cerr << "\rpaper sketches " << i + 1 << "/" << sketches.size() << std::flush;
-      paper.push_back(
-          plan_all(plan_options_from(flags, sketches[i].string()), sketches[i].filename().string(), held_out(i)));
+      paper.push_back(plan_all(plan_options_from(flags, sketches[i].string()), sketches[i].filename().string(),
+                               split.held_out(sketches[i])));
     }
     std::cerr << "\n";
   }
@@ -229,9 +250,8 @@ int main(int argc, char** argv) {
      << " kicks). On the arm: firmware 4.10 with the "
         "board's CPU (the time the report gives). × none: per input, over the same input planned without clean-up; "
         "medians. F: the drawn "
-        "strokes against the sketch (`strokes`' fidelity). Every fourth input in corpus order is held out (index % 4 "
-        "== 3); the reaches were "
-        "tuned on the others.\n\n";
+        "strokes against the sketch (`strokes`' fidelity). Held out: the inputs of the committed split "
+        "(data/splits/aisketcher.json), which training drops too.\n\n";
   if (!ours.empty()) {
     md << "## Our portraits of the paper's photos\n\n";
     table(md, ours, modes);
@@ -239,6 +259,11 @@ int main(int argc, char** argv) {
   if (!paper.empty()) {
     md << "## The paper's sketches\n\n";
     table(md, paper, modes);
+  }
+  if (!tuning_notes.empty()) {
+    md << "## How unseen the held-out inputs are\n\n";
+    for (const std::string& n : tuning_notes) md << "- " << n << ".\n";
+    md << "\n";
   }
   if (!ours.empty() && ours.front().runs.count(kDefaultCleanup)) {
     const double f_none = median(values(ours, true, CleanupMode::None, &Run::f, false));
@@ -257,7 +282,11 @@ int main(int argc, char** argv) {
                          : "")
        << "\n";
   }
-  json result = {{"kicks", kicks}, {"portraits", inputs_json(ours)}, {"paper", inputs_json(paper)}};
+  json result = {{"kicks", kicks},
+                 {"split", split_path},
+                 {"earlier_tuning", earlier},
+                 {"portraits", inputs_json(ours)},
+                 {"paper", inputs_json(paper)}};
   if (json_out)
     std::cout << result.dump(2) << std::endl;
   else

@@ -6,8 +6,9 @@
 //    --budgets: how many fit or are refused with their shortest time, F of the kept strokes against the
 //    full sketch, recall of the facial features' sketch pixels by the kept strokes (relative to the full
 //    drawing's), planning time with the budget.
-// Photos are split in a fixed way: every fourth in corpus order (index % 4 == 3) is held out; the rank
-// weights and feature band were tuned on the others, and the held-out rows are the figures to quote.
+// Held out: the committed split's inputs (data/splits/aisketcher.json, --split), as everywhere. The rank
+// weights and feature band were tuned when every fourth input in corpus order was held out; the report
+// says how many of the split's held-out inputs that tuning saw (benchmarks/report_format.hpp).
 // Times are seconds on the arm as the budget holds them (robot/seconds_on_board: firmware 4.10 with the
 // board's CPU); medians.
 #include <chrono>
@@ -159,19 +160,28 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--limit", limit, "At most this many inputs of each corpus (0: all)")->capture_default_str();
   app.add_option("--out", out, "Write time_budget.md and time_budget.json into this folder");
+  std::string split_path = std::string(AISKETCH_BENCH_DATA_DIR) + "/splits/aisketcher.json";
+  app.add_option("--split", split_path, "The held-out split")->capture_default_str();
   app.add_flag("--json", json_out, "Print the JSON instead of the Markdown");
   CLI11_PARSE(app, argc, argv);
   reuse_freed_memory();
 
+  HeldOutSplit split;
+  try {
+    split = HeldOutSplit::load(split_path);
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << std::endl;
+    return 2;
+  }
   const PlanFlags flags;
-  json result = {{"budgets", budgets}, {"paper_budget", paper_budget}};
+  json result = {{"budgets", budgets}, {"paper_budget", paper_budget}, {"split", split_path}};
+  std::vector<std::string> tuning_notes;
   std::ostringstream md;
   md << "# Time-budget benchmark\n\n"
         "`--time-budget S` keeps the most important strokes that fit S seconds on the arm (firmware 4.10 with the "
         "board's CPU). "
-        "Every fourth input in corpus order is held out (index % 4 == 3): the rank weights and the feature band were "
-        "tuned on "
-        "the others. Medians; F of the kept strokes against the sketch they came from (`strokes`' fidelity).\n\n";
+        "Held out: the inputs of the committed split (data/splits/aisketcher.json), which training drops too. "
+        "Medians; F of the kept strokes against the sketch they came from (`strokes`' fidelity).\n\n";
 
   // The paper's sketches.
   std::vector<Row> paper;
@@ -182,11 +192,14 @@ int main(int argc, char** argv) {
       std::cerr << "\rpaper sketches " << i + 1 << "/" << sketches.size() << std::flush;
       const PlanOptions options = plan_options_from(flags, sketches[i].string());
       const SketchRaster on_paper = extract_sketch_strokes(options).on_paper;
-      paper.push_back(
-          plan_row(options, paper_budget, sketches[i].filename().string(), held_out(i), on_paper, SketchRaster{}, -1));
+      paper.push_back(plan_row(options, paper_budget, sketches[i].filename().string(), split.held_out(sketches[i]),
+                               on_paper, SketchRaster{}, -1));
     }
     std::cerr << "\n";
     result["paper"] = rows_json(paper);
+    const EarlierTuning t = earlier_tuning(sketches, split);
+    result["paper_earlier_tuning"] = {{"held_out", t.held_out}, {"seen_before", t.seen_before}};
+    tuning_notes.push_back("The paper's sketches: " + earlier_tuning_note(t, "the rank weights"));
     md << "## The paper's sketches at " << fmt(paper_budget, 0) << " s (no parsing: length and position decide)\n\n"
        << "| split | fit | refused | full s | on the arm s | F kept | plan ms |\n|---|---|---|---|---|---|---|\n";
     for (const bool held : {false, true}) {
@@ -234,7 +247,8 @@ int main(int argc, char** argv) {
       double full_length = 0;
       for (const Stroke& s : full.plan.strokes) full_length += s.length();
       for (const double b : budgets) {
-        Row row = plan_row(options, b, photos[i].filename().string(), held_out(i), on_paper, features, full_recall);
+        Row row = plan_row(options, b, photos[i].filename().string(), split.held_out(photos[i]), on_paper, features,
+                           full_recall);
         row.f_full = full_fidelity.f_score;
         row.f_ceiling = speed_ceiling(full_fidelity, full_length, b, options.profile.motion.draw_speed_mm_s.value);
         ours[b].push_back(row);
@@ -245,6 +259,9 @@ int main(int argc, char** argv) {
     for (const auto& [b, rows] : ours) o[fmt(b, 0)] = rows_json(rows);
     result["portraits"] = o;
     result["full_plan_ms"] = full_plan_ms;
+    const EarlierTuning t = earlier_tuning(photos, split);
+    result["portraits_earlier_tuning"] = {{"held_out", t.held_out}, {"seen_before", t.seen_before}};
+    tuning_notes.push_back("Our portraits: " + earlier_tuning_note(t, "the rank weights and the feature band"));
     md << "## Our portraits of the paper's photos (ranks from the face parsing)\n\n"
        << "| budget s | split | fit | refused | full s | on the arm s | length kept | F kept | F full | F ceiling | "
           "feature recall | plan ms |\n"
@@ -275,6 +292,11 @@ int main(int argc, char** argv) {
           "precision.\n\n";
   }
 
+  if (!tuning_notes.empty()) {
+    md << "## How unseen the held-out inputs are\n\n";
+    for (const std::string& n : tuning_notes) md << "- " << n << ".\n";
+    md << "\n";
+  }
   // The targets, on the held-out inputs.
   md << "## Targets (held-out inputs)\n\n";
   auto every_fits_or_refused = [](const std::vector<Row>& rows) {
