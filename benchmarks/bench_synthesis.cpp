@@ -7,10 +7,16 @@
 // planner, the share of pen-down length in strokes under 3 mm, and the ink outside the person's
 // silhouette grown by 10 px (and the part of it the paper does not draw). Medians on the held-out
 // quarter (data/splits/aisketcher.json: no training saw those photos or sketches) and on all photos,
-// or on the validation photos of --validation-split alone (for tuning). Renders a picture grid of
-// held-out photos (photo | paper | ours | our planned drawing).
+// or on the validation photos of --validation-split alone (for tuning). For the last variant, also
+// part by part (vision/sketch_parts.hpp: hair, face outline, brows, eyes, nose, mouth, ears, neck and
+// clothes by our parsing, and fixed bands of the frame), the paper's lines on our background, and the
+// hair's fragmentation, against issue 38's targets. Renders a picture grid of held-out photos (photo |
+// paper | ours | our planned drawing) and a per-part grid; with --looks, keeps count of how often the
+// held-out quarter has been measured.
 #include <array>
 #include <cstdlib>
+#include <ctime>
+#include <optional>
 #include <fstream>
 #include <iostream>
 #include <map>
@@ -36,6 +42,7 @@
 #include "vision/memory_reuse.hpp"
 #include "vision/portrait_pipeline.hpp"
 #include "vision/sketch_agreement.hpp"
+#include "vision/sketch_parts.hpp"
 #include "vision/sketch_postprocess.hpp"
 #include "vision/synthesis/adain_synthesizer.hpp"
 #include "vision/synthesis/brow_synthesizer.hpp"
@@ -59,6 +66,11 @@ struct PhotoRow {
   bool held_out = false, plain_background = false;
   SketchMeasure paper;
   double paper_outside_share = 0;  // the paper's sketch, registered into our frame, against our silhouette
+  // The last variant (the full model) against the paper's sketch, part by part (vision/sketch_parts.hpp);
+  // the overlay and each part's box in it kept for held-out photos (the per-part grid).
+  std::optional<SketchPartsAgreement> parts;
+  std::array<cv::Rect, kSketchPartCount> part_boxes{};
+  cv::Mat photo_cell;
 };
 
 // Per variant, one entry per photo (in photo order).
@@ -388,6 +400,35 @@ std::vector<cv::Matx23d> registration_guesses(const PortraitResult& pre, const c
                                                                via_photo(1, 0), via_photo(1, 1), via_photo(1, 2))};
 }
 
+// Millimetres on the paper per sketch pixel: the planner places the sketch at the largest uniform
+// scale that fits the paper (planning/raster_input.hpp).
+double mm_per_sketch_px(const RobotProfile& profile, cv::Size sketch) {
+  const Workcell wc(profile);
+  return std::min(wc.paper_width_mm() / sketch.width, wc.paper_height_mm() / sketch.height);
+}
+
+nlohmann::json counts_json(const LineCounts& c) {
+  return {{"f", c.f()},
+          {"recall", c.recall()},
+          {"precision", c.precision()},
+          {"paper_px", c.reference_px},
+          {"ours_px", c.ours_px}};
+}
+
+nlohmann::json parts_json(const SketchPartsAgreement& a) {
+  nlohmann::json parts = nlohmann::json::object(), bands = nlohmann::json::object();
+  for (int k = 0; k < kSketchPartCount; ++k)
+    parts[sketch_part_name(SketchPart(k))] = counts_json(a.parts[std::size_t(k)]);
+  for (int k = 0; k < kFrameBandCount; ++k) bands[frame_band_name(FrameBand(k))] = counts_json(a.bands[std::size_t(k)]);
+  return {{"parts", parts},
+          {"bands", bands},
+          {"whole_in_our_frame", counts_json(a.whole)},
+          {"paper_ink_on_our_background", a.reference_on_background_share},
+          {"hair_short_piece_share", {{"ours", a.ours_hair_short_share}, {"paper", a.reference_hair_short_share}}},
+          {"hair_half_length_piece_mm",
+           {{"ours", a.ours_hair_half_length_mm}, {"paper", a.reference_hair_half_length_mm}}}};
+}
+
 nlohmann::json measure_json(const SketchMeasure& m) {
   return {
       {"strokes", m.strokes}, {"pen_down_mm", m.pen_down_mm}, {"short_share", m.short_share}, {"on_arm_s", m.on_arm_s}};
@@ -397,7 +438,7 @@ nlohmann::json measure_json(const SketchMeasure& m) {
 // its grid cells (photo | paper | the grid variant's sketch | its planned drawing).
 nlohmann::json measure_photo(const Photo& ph, bool held_out, std::vector<Variant>& variants,
                              const std::string& grid_variant, const PlanOptions& plan_options, PhotoRow& prow,
-                             std::vector<cv::Mat>& cells) {
+                             std::vector<cv::Mat>& cells, bool part_picture) {
   const cv::Mat photo = read_photo(ph.photo.string());
   const cv::Mat paper = binary_picture(read_image_file(ph.paper.string(), {kInputLimits.max_megapixels, false}), 0.5);
   // The front-end most variants share (the first's when every variant has its own, as a --full-option
@@ -458,6 +499,19 @@ nlohmann::json measure_photo(const Photo& ph, bool held_out, std::vector<Variant
       prow.paper_outside_share = ink_outside_silhouette(in_ours, pre.classes);
       row["paper"]["ink_outside_silhouette"] = prow.paper_outside_share;
       row[v.name]["missed_by_region"] = missed_by_region(sketch, in_ours, pre.classes);
+      const cv::Mat& classes = r.classes.empty() ? pre.classes : r.classes;
+      prow.parts = compare_by_part(sketch, in_ours, classes, mm_per_sketch_px(plan_options.profile, sketch.size()), 3.0,
+                                   part_picture);
+      row[v.name]["by_part"] = parts_json(*prow.parts);
+      if (part_picture) {
+        const cv::Mat regions = part_regions(classes, sketch.size());
+        for (int k = 0; k < kSketchPartCount; ++k) {
+          cv::Mat pts;
+          cv::findNonZero(regions == k, pts);
+          if (!pts.empty()) prow.part_boxes[std::size_t(k)] = cv::boundingRect(pts);
+        }
+        prow.photo_cell = cells.front();
+      }
     }
     v.rows.push_back(std::move(vr));
   }
@@ -549,6 +603,106 @@ std::string table(const std::vector<Variant>& variants, const std::vector<PhotoR
   return md.str();
 }
 
+// The per-photo values of one part (or band, or the whole) over the photos `take` accepts: F where
+// either sketch draws there, recall where the paper does, precision where we do, and the part's share
+// of each side's line pixels.
+struct PartColumn {
+  std::vector<double> f, recall, precision, paper_share, ours_share;
+};
+
+PartColumn part_column(const std::vector<PhotoRow>& prows, const std::function<bool(const PhotoRow&)>& take,
+                       const std::function<const LineCounts&(const SketchPartsAgreement&)>& pick) {
+  PartColumn c;
+  for (const PhotoRow& p : prows) {
+    if (!take(p) || !p.parts) continue;
+    const LineCounts& k = pick(*p.parts);
+    const LineCounts& whole = p.parts->whole;
+    if (!k.empty()) c.f.push_back(k.f());
+    if (k.reference_px > 0) c.recall.push_back(k.recall());
+    if (k.ours_px > 0) c.precision.push_back(k.precision());
+    c.paper_share.push_back(whole.reference_px > 0 ? double(k.reference_px) / whole.reference_px : 0.0);
+    c.ours_share.push_back(whole.ours_px > 0 ? double(k.ours_px) / whole.ours_px : 0.0);
+  }
+  return c;
+}
+
+struct PartsSummary {
+  double hair_f = 0, paper_on_background = 0, ours_hair_short = 0, paper_hair_short = 0, hair_short_ratio = 0;
+  int fragmentation_photos = 0;
+};
+
+// The part-by-part table (issue 38) of the last variant, with the backdrop and fragmentation lines.
+std::string parts_table(const std::vector<PhotoRow>& prows, const std::function<bool(const PhotoRow&)>& take,
+                        const std::string& variant, nlohmann::json& out, PartsSummary& summary) {
+  std::ostringstream md;
+  md << "Part by part, " << variant
+     << " against the paper's sketch (both as centre lines in our frame, the paper's registered into it; parts from "
+        "our face parsing, vision/sketch_parts.hpp; medians of per-photo values; F over the photos where either "
+        "sketch draws the part):\n\n"
+     << "| part | photos | F | recall | precision | share of the paper's lines | share of ours |\n"
+     << "|---|---|---|---|---|---|---|\n";
+  out = nlohmann::json::object();
+  auto row = [&](const std::string& name, const PartColumn& c) {
+    md << "| " << name << " | " << c.f.size() << " | " << fmt(median(c.f), 3) << " | " << fmt(median(c.recall), 3)
+       << " | " << fmt(median(c.precision), 3) << " | " << fmt(100 * median(c.paper_share), 1) << " % | "
+       << fmt(100 * median(c.ours_share), 1) << " % |\n";
+    out[name] = {{"photos", c.f.size()},
+                 {"median_f", median(c.f)},
+                 {"median_recall", median(c.recall)},
+                 {"median_precision", median(c.precision)},
+                 {"median_paper_share", median(c.paper_share)},
+                 {"median_ours_share", median(c.ours_share)}};
+  };
+  for (int k = 0; k < kSketchPartCount; ++k) {
+    const PartColumn c = part_column(
+        prows, take, [k](const SketchPartsAgreement& a) -> const LineCounts& { return a.parts[std::size_t(k)]; });
+    row(sketch_part_name(SketchPart(k)), c);
+    if (SketchPart(k) == SketchPart::Hair) summary.hair_f = median(c.f);
+  }
+  for (int k = 0; k < kFrameBandCount; ++k)
+    row(std::string("band: ") + frame_band_name(FrameBand(k)) +
+            (k == 0   ? " 30 %"
+             : k == 1 ? " 30–70 %"
+                      : " 70–100 %"),
+        part_column(prows, take,
+                    [k](const SketchPartsAgreement& a) -> const LineCounts& { return a.bands[std::size_t(k)]; }));
+  row("whole (our frame)",
+      part_column(prows, take, [](const SketchPartsAgreement& a) -> const LineCounts& { return a.whole; }));
+  std::vector<double> on_bg, ours_short, paper_short, short_ratio, ours_half, paper_half;
+  for (const PhotoRow& p : prows) {
+    if (!take(p) || !p.parts) continue;
+    on_bg.push_back(p.parts->reference_on_background_share);
+    if (p.parts->ours_hair_short_share >= 0) ours_short.push_back(p.parts->ours_hair_short_share);
+    if (p.parts->reference_hair_short_share >= 0) paper_short.push_back(p.parts->reference_hair_short_share);
+    if (p.parts->ours_hair_half_length_mm >= 0) ours_half.push_back(p.parts->ours_hair_half_length_mm);
+    if (p.parts->reference_hair_half_length_mm >= 0) paper_half.push_back(p.parts->reference_hair_half_length_mm);
+    if (p.parts->ours_hair_short_share >= 0 && p.parts->reference_hair_short_share > 0)
+      short_ratio.push_back(p.parts->ours_hair_short_share / p.parts->reference_hair_short_share);
+  }
+  summary.paper_on_background = median(on_bg);
+  summary.ours_hair_short = median(ours_short), summary.paper_hair_short = median(paper_short);
+  summary.hair_short_ratio = median(short_ratio);
+  summary.fragmentation_photos = int(short_ratio.size());
+  md << "\nThe paper's lines where our parsing says background (farther than 3 px from the person): "
+     << fmt(100 * summary.paper_on_background, 2)
+     << " % (median). In the hair, the share of the centre-line length in "
+        "pieces under "
+     << fmt(kShortPieceMm, 0) << " mm: ours " << fmt(100 * summary.ours_hair_short, 1) << " %, the paper's "
+     << fmt(100 * summary.paper_hair_short, 1)
+     << " % (medians); ours over the paper's, per photo: " << fmt(summary.hair_short_ratio, 2) << " × (median of "
+     << summary.fragmentation_photos
+     << " photos whose paper sketch has short hair pieces). Half the hair's line length lies in pieces of at least "
+     << fmt(median(ours_half), 1) << " mm in ours, " << fmt(median(paper_half), 1)
+     << " mm in the paper's (medians: the longer, the less fragmented).\n\n";
+  out["paper_ink_on_our_background"] = summary.paper_on_background;
+  out["hair_half_length_piece_mm"] = {{"ours", median(ours_half)}, {"paper", median(paper_half)}};
+  out["hair_short_piece_share"] = {{"ours", summary.ours_hair_short},
+                                   {"paper", summary.paper_hair_short},
+                                   {"median_ratio", summary.hair_short_ratio},
+                                   {"photos", summary.fragmentation_photos}};
+  return md.str();
+}
+
 // Both tables (held-out quarter first), the targets of issue 19 for the last variant, and the notes.
 std::string report(const std::vector<Variant>& variants, const std::vector<PhotoRow>& prows,
                    const std::vector<Photo>& photos, bool validation, nlohmann::json& summary) {
@@ -572,13 +726,28 @@ std::string report(const std::vector<Variant>& variants, const std::vector<Photo
        << "- of it, farther than 3 px from the paper's own lines (what the paper does not draw), %: "
        << fmt(100 * m.stray_outside_plain, 2) << " (the paper's sketches have "
        << fmt(100 * median_paper_outside(prows, held), 2) << " % of their ink outside the same silhouette)\n\n";
+    PartsSummary ps;
+    md << parts_table(prows, held, variants.back().name, summary["held_out_parts"], ps);
+    md << "Targets (issue 38), " << variants.back().name << " on the held-out quarter:\n\n"
+       << target_line("line F against the paper's sketch", m.f, 0.72, true, 3) << "\n"
+       << target_line("hair part F", ps.hair_f, 0.60, true, 3) << "\n"
+       << target_line("the paper's lines on our background, %", 100 * ps.paper_on_background, 2.0, false, 2) << "\n"
+       << target_line("hair pieces under 5 mm, × the paper's share", ps.hair_short_ratio, 1.2, false, 2) << "\n"
+       << target_line("strokes × the paper's", m.strokes, 1.25, false, 2) << "\n"
+       << target_line("drawing time on the arm × the paper's sketch", m.time, 1.05, false, 2) << "\n"
+       << "- synthesis ≤ 1 s in a cold `draw`, segmentation included: measured by bench_cold_draw "
+          "(benchmarks/results/cold_draw.md, its sketch stages); here the synthesis alone takes "
+       << fmt(m.synth_ms, 0) << " ms (median, warm)\n\n";
   }
+  PartsSummary unused;
   if (n_held == 0 && validation)
     md << "## Validation photos (" << prows.size() << " tuning photos the validation split keeps from training)\n\n"
-       << table(variants, prows, every, summary["validation"]) << "\n";
+       << table(variants, prows, every, summary["validation"]) << "\n"
+       << parts_table(prows, every, variants.back().name, summary["validation_parts"], unused);
   else if (n_held == 0)
     md << "## Tuning split (" << prows.size() << " photos, none held out)\n\n"
-       << table(variants, prows, every, summary["tuning"]) << "\n";
+       << table(variants, prows, every, summary["tuning"]) << "\n"
+       << parts_table(prows, every, variants.back().name, summary["tuning_parts"], unused);
   else if (int(prows.size()) > n_held)
     md << "## All " << prows.size() << " photos\n\n" << table(variants, prows, every, summary["all"]) << "\n";
   const auto in_set = [&](bool aligned) {
@@ -605,6 +774,58 @@ std::string report(const std::vector<Variant>& variants, const std::vector<Photo
   return md.str();
 }
 
+// One row of the per-part grid: photo | where each line went (black: both draw it; red: the paper's,
+// missed; blue: ours, stray) | the hair, face outline, eyes and mouth cropped from it, each with its F.
+cv::Mat part_grid_row(const PhotoRow& p) {
+  std::vector<cv::Mat> cells = {p.photo_cell.clone(),
+                                labelled(cell(p.parts->overlay, 240), "whole F " + fmt(p.parts->whole.f(), 2))};
+  for (SketchPart part : {SketchPart::Hair, SketchPart::FaceOutline, SketchPart::Eyes, SketchPart::Mouth}) {
+    const cv::Rect box = p.part_boxes[std::size_t(part)];
+    const LineCounts& c = p.parts->parts[std::size_t(part)];
+    if (box.area() == 0) {
+      cells.push_back(labelled(cell(cv::Mat(8, 6, CV_8UC3, cv::Scalar::all(255)), 240),
+                               std::string("no ") + sketch_part_name(part)));
+      continue;
+    }
+    const cv::Rect padded = cv::Rect(box.x - 8, box.y - 8, box.width + 16, box.height + 16) &
+                            cv::Rect(0, 0, p.parts->overlay.cols, p.parts->overlay.rows);
+    cells.push_back(labelled(cell(p.parts->overlay(padded), 240),
+                             std::string(sketch_part_name(part)) + (c.empty() ? " -" : " F " + fmt(c.f(), 2))));
+  }
+  cv::Mat r;
+  cv::hconcat(cells, r);
+  return r;
+}
+
+// The held-out quarter's record of looks (--looks FILE): every run that measured it, appended, after
+// how many committed runs there were before the record was kept (its "before_record", written by hand
+// from the history when the record began). Returns the line the report ends with.
+std::string record_look(const std::string& path, int held_photos, int variants) {
+  nlohmann::json j;
+  if (fs::exists(path)) {
+    try {
+      std::ifstream in(path);
+      j = nlohmann::json::parse(in);
+    } catch (const std::exception& e) {
+      throw std::runtime_error("--looks '" + path + "': " + e.what());
+    }
+  } else {
+    j = {{"before_record", {{"committed_runs", 0}}}, {"looks", nlohmann::json::array()}};
+  }
+  const std::time_t now = std::time(nullptr);
+  char date[32];
+  std::strftime(date, sizeof date, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
+  j["looks"].push_back({{"date", date}, {"held_out_photos", held_photos}, {"variants", variants}});
+  if (fs::path(path).has_parent_path()) fs::create_directories(fs::path(path).parent_path());
+  std::ofstream f(path);
+  f << j.dump(1) << "\n";
+  if (!f) throw std::runtime_error("--looks '" + path + "': cannot be written");
+  const int before = j["before_record"].value("committed_runs", 0), since = int(j["looks"].size());
+  return "The held-out quarter has been looked at " + std::to_string(before + since) +
+         " times: " + std::to_string(before) + " committed runs before the record was kept (" + path + "), and " +
+         std::to_string(since) + " measured since, this one included.\n";
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -613,7 +834,7 @@ int main(int argc, char** argv) {
               grid;
   std::string split_path = std::string(AISKETCH_BENCH_DATA_DIR) + "/splits/aisketcher.json", validation_path;
   std::vector<std::string> models, full_settings;
-  std::string grid_variant = "full", full_decoder;
+  std::string grid_variant = "full", full_decoder, part_grid, looks;
   int limit = 0, threads = 2, grid_photos = 12;
   bool held_out_only = false, tuning_only = false, xdog = true, json_out = false, post_ablation = false;
   app.add_option("--shared", shared)->capture_default_str();
@@ -622,6 +843,12 @@ int main(int argc, char** argv) {
                  "Write the picture grid of held-out photos here: photo | paper | ours (the --grid-variant) | our "
                  "planned drawing");
   app.add_option("--grid-variant", grid_variant, "Whose sketches the grid shows (default: the full model)");
+  app.add_option("--part-grid", part_grid,
+                 "Write the per-part grid of held-out photos here: photo | where the full model's lines agree with "
+                 "the paper's | its hair, face outline, eyes and mouth");
+  app.add_option("--looks", looks,
+                 "The held-out quarter's record of looks (JSON): a run that measures held-out photos appends to it "
+                 "and the report says how often the quarter has been looked at");
   app.add_option("--grid-photos", grid_photos)->capture_default_str();
   app.add_option("--ablations", ablations,
                  "Folder with the ablation decoders: base, consistency, global, compositional (.safetensors, or "
@@ -698,13 +925,18 @@ int main(int argc, char** argv) {
   std::vector<PhotoRow> prows;
   std::vector<cv::Mat> grid_rows;
   nlohmann::json per_photo = nlohmann::json::array();
+  const bool any_held =
+      std::any_of(photos.begin(), photos.end(), [&](const Photo& p) { return split.held_out(p.photo); });
   for (std::size_t i = 0; i < photos.size(); ++i) {
     const bool held = split.held_out(photos[i].photo);
     std::cerr << "[" << i + 1 << "/" << photos.size() << "] " << photos[i].photo.filename().string()
               << (held ? " (held out)" : "") << std::endl;
     std::vector<cv::Mat> cells;
     PhotoRow prow;
-    per_photo.push_back(measure_photo(photos[i], held, variants, grid_variant, plan_options, prow, cells));
+    // The per-part grid shows held-out photos, or those measured when none is (validation, tuning).
+    const bool part_picture = held || !any_held;
+    per_photo.push_back(
+        measure_photo(photos[i], held, variants, grid_variant, plan_options, prow, cells, part_picture));
     prows.push_back(prow);
     if (held && cells.size() == 4 && int(grid_rows.size()) < grid_photos) {
       cv::Mat r;
@@ -714,7 +946,16 @@ int main(int argc, char** argv) {
   }
 
   nlohmann::json summary;
-  const std::string md = report(variants, prows, photos, !validation_path.empty(), summary);
+  std::string md = report(variants, prows, photos, !validation_path.empty(), summary);
+  const int n_held = int(std::count_if(prows.begin(), prows.end(), [](const PhotoRow& p) { return p.held_out; }));
+  if (!looks.empty() && n_held > 0) {
+    try {
+      md += "\n" + record_look(looks, n_held, int(variants.size()));
+    } catch (const std::exception& e) {
+      std::cerr << "error: " << e.what() << std::endl;
+      return 2;
+    }
+  }
   if (json_out)
     std::cout << summary.dump(1) << "\n";
   else
@@ -724,6 +965,17 @@ int main(int argc, char** argv) {
     std::ofstream(out) << md;
     std::ofstream(fs::path(out).replace_extension(".json"))
         << nlohmann::json{{"summary", summary}, {"photos", per_photo}}.dump(1) << "\n";
+  }
+  if (!part_grid.empty()) {
+    std::vector<cv::Mat> rows;
+    for (const PhotoRow& p : prows)
+      if (p.parts && !p.parts->overlay.empty() && int(rows.size()) < grid_photos) rows.push_back(part_grid_row(p));
+    if (!rows.empty()) {
+      cv::Mat g;
+      cv::vconcat(rows, g);
+      if (fs::path(part_grid).has_parent_path()) fs::create_directories(fs::path(part_grid).parent_path());
+      cv::imwrite(part_grid, g, {cv::IMWRITE_JPEG_QUALITY, 80});
+    }
   }
   if (!grid.empty() && !grid_rows.empty()) {
     cv::Mat g;

@@ -23,6 +23,6 @@ set_target_properties(aisketch_vision PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # Agreement of a sketch with a reference (ECC registration, centre-line F): the benchmarks' and tests'
 # measure, kept out of the binary so it does not load opencv_video and the libraries behind it.
-add_library(aisketch_vision_eval STATIC sketch_agreement.cpp)
+add_library(aisketch_vision_eval STATIC sketch_agreement.cpp sketch_parts.cpp)
 target_link_libraries(aisketch_vision_eval PUBLIC aisketch_core opencv_core PRIVATE opencv_imgproc opencv_video)
 aisketch_warnings(aisketch_vision_eval)
