@@ -1,4 +1,5 @@
-# Photo → sketch: face landmarks, alignment, parsing masks and the classical synthesizer.
+# Photo → sketch: face landmarks, alignment, parsing masks and the classical synthesizer; in
+# segmentation/, a learned person segmentation run by a small TFLite interpreter of our own.
 # The networks (libtorch) are the separate library in synthesis/.
 add_library(aisketch_vision STATIC
   dlib_model_cache.cpp
@@ -14,6 +15,10 @@ add_library(aisketch_vision STATIC
   safetensors_writer.cpp
   photo_brows.cpp
   sketch_postprocess.cpp
+  segmentation/selfie_segmenter.cpp
+  segmentation/tflite_interpreter.cpp
+  segmentation/tflite_kernels.cpp
+  segmentation/tflite_model.cpp
   xdog_synthesizer.cpp)
 target_link_libraries(aisketch_vision
   PUBLIC aisketch_io opencv_core opencv_imgproc
