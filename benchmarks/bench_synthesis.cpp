@@ -263,9 +263,18 @@ std::vector<Photo> take_photos(const std::vector<Photo>& all, int limit, const H
 // tuning or validation photos; throws, naming the key or value, on anything else.
 PortraitOptions full_options(const std::vector<std::string>& settings) {
   PortraitOptions po;
+  // As `draw` runs: the silhouette from the learned segmentation (segmentation=grabcut for the old one).
+  const std::string segmentation_model =
+      std::string(AISKETCH_BENCH_DATA_DIR) + "/models/mediapipe-selfie-segmentation/selfie_segmentation.tflite";
+  po.person_segmentation_model = segmentation_model;
   for (const std::string& kv : settings) {
     const auto eq = kv.find('=');
     const std::string key = kv.substr(0, eq), value = eq == std::string::npos ? "" : kv.substr(eq + 1);
+    if (key == "segmentation") {
+      po.person_segmentation_model =
+          parse_person_segmentation(value) == PersonSegmentation::Learned ? segmentation_model : std::string();
+      continue;
+    }
     if (key == "brows") {
       const auto& names = brow_source_names();
       const auto it = std::find(names.begin(), names.end(), value);
@@ -294,7 +303,7 @@ PortraitOptions full_options(const std::vector<std::string>& settings) {
       throw std::invalid_argument(
           "--full-option '" + kv +
           "': the key must be threshold (0..1), min-speck or texture-dashes (px, >= 0), padding-fill, eye-redraw or "
-          "drop-background-ink (0 or 1), or brows (photo, global or network)");
+          "drop-background-ink (0 or 1), brows (photo, global or network) or segmentation (learned or grabcut)");
   }
   return po;
 }
@@ -315,6 +324,7 @@ std::vector<Variant> load_variants(const std::string& ablations, const std::vect
     auto s = AdainSynthesizer::load(o);
     s->add_style("paper",
                  style_sketches);  // the paper's default style: the moments of its own (training-split) sketches
+    po.person_segmentation_model = full_post.person_segmentation_model;  // every variant's front-end, as draw's
     po.renew_eyeballs = po.renew_eyeballs && full;
     po.open_filled_eyes = po.open_filled_eyes && full;
     po.drop_background_ink = po.drop_background_ink && full;
@@ -325,10 +335,12 @@ std::vector<Variant> load_variants(const std::string& ablations, const std::vect
     if (full && !w.brows.empty()) v.pipeline->set_brow_sketcher(BrowSynthesizer::load(w.brows));
     variants.push_back(std::move(v));
   };
+  PortraitOptions xdog_options;
+  xdog_options.person_segmentation_model = full_post.person_segmentation_model;
   if (xdog || !w.adain_ready())
     variants.push_back({"xdog",
                         "classical flow-guided DoG, post-processed",
-                        std::make_unique<PortraitPipeline>(PortraitOptions{}, std::make_unique<XdogSynthesizer>()),
+                        std::make_unique<PortraitPipeline>(xdog_options, std::make_unique<XdogSynthesizer>()),
                         {}});
   if (!w.adain_ready()) {
     std::cerr << "warning: " << w.missing << "; only xdog is measured" << std::endl;
@@ -872,7 +884,8 @@ int main(int argc, char** argv) {
                "ink beside the person or texture dashes, and with the other brows");
   app.add_option("--full-option", full_settings,
                  "Run the full model with this post-processing setting, KEY=VALUE: threshold, min-speck, "
-                 "texture-dashes, padding-fill, eye-redraw, drop-background-ink, brows (repeatable; for sweeps on "
+                 "texture-dashes, padding-fill, eye-redraw, drop-background-ink, brows, segmentation (every variant's "
+                 "front-end; repeatable; for sweeps on "
                  "--tuning-only or --validation-split)");
   app.add_option("--limit", limit, "Use at most this many photos of each set (0: all)");
   app.add_option("--threads", threads)->capture_default_str();

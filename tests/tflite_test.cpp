@@ -12,7 +12,10 @@
 #include <opencv2/imgproc.hpp>
 
 #include "core/input_error.hpp"
+#include "vision/face_parsing.hpp"
+#include "vision/portrait_pipeline.hpp"
 #include "vision/segmentation/selfie_segmenter.hpp"
+#include "vision/xdog_synthesizer.hpp"
 #include "vision/segmentation/tflite_interpreter.hpp"
 #include "vision/segmentation/tflite_kernels.hpp"
 #include "vision/segmentation/tflite_model.hpp"
@@ -191,6 +194,33 @@ TEST(SelfieSegmentation, AFaceOnADarkALightOrABusyBackdropIsStillFoundAndTheBack
     EXPECT_GT(cv::mean(p(kFace))[0], 0.9) << backdrop << ": the face";
     for (const cv::Rect& r : kBackdrop) EXPECT_LT(cv::mean(p(r))[0], 0.15) << backdrop << ": the backdrop at " << r;
   }
+}
+
+TEST(SelfieSegmentation, ThePortraitsParsingTakesItsSilhouetteFromTheNetworkWhenGivenOne) {
+  const cv::Mat photo = cv::imread(testing::data_dir() + "/fixtures/astronaut.jpg");
+  PortraitOptions learned;
+  learned.person_segmentation_model = model_path();
+  PortraitPipeline with_net(learned, std::make_unique<XdogSynthesizer>()),
+      with_grabcut(PortraitOptions{}, std::make_unique<XdogSynthesizer>());
+  ASSERT_TRUE(with_net.options().parser.segmenter);
+  EXPECT_FALSE(with_grabcut.options().parser.segmenter);
+  const PortraitResult a = with_net.preprocess(photo), b = with_grabcut.preprocess(photo);
+  ASSERT_FALSE(a.universal);
+  ASSERT_EQ(a.classes.size(), a.aligned.size());
+  // The silhouette is the network's (with the inner face forced in): where the two disagree, the
+  // network's mask of the aligned photo decides.
+  const cv::Mat net = with_net.options().parser.segmenter->person_mask(a.aligned), person = a.classes != kBackground;
+  const double agree = double(cv::countNonZero(net == person)) / double(net.total());
+  EXPECT_GT(agree, 0.97);
+  EXPECT_GT(cv::countNonZero(person != (b.classes != kBackground)), 0) << "GrabCut's silhouette differs somewhere";
+  EXPECT_EQ(a.classes.at<uint8_t>(5, 5), kBackground);
+  EXPECT_THROW(parse_person_segmentation("magic"), InputError);
+  EXPECT_EQ(parse_person_segmentation("grabcut"), PersonSegmentation::GrabCut);
+  EXPECT_EQ(person_segmentation_name(PersonSegmentation::Learned), "learned");
+  // A broken model file is the user's error, named, before anything runs.
+  PortraitOptions broken;
+  broken.person_segmentation_model = testing::data_dir() + "/robots/uarm_swift_pro_v4.json";
+  EXPECT_THROW(PortraitPipeline(broken, std::make_unique<XdogSynthesizer>()), InputError);
 }
 
 }  // namespace

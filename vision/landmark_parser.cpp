@@ -135,6 +135,15 @@ std::vector<cv::Point> face_outline(const FaceLandmarks& lm, double forehead_rat
 }
 
 cv::Mat LandmarkParser::person_mask(const cv::Mat& img, const FaceLandmarks& lm) const {
+  if (options_.segmenter) {
+    cv::Mat fg = options_.segmenter->person_mask(img);
+    cv::Mat face_core = cv::Mat::zeros(img.size(), CV_8UC1);
+    fill(face_core, face_outline(lm, options_.forehead_ratio), 255);
+    const int k = std::max(3, int(0.15 * eye_distance(lm))) | 1;
+    cv::erode(face_core, face_core, cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(k, k)));
+    fg |= face_core;
+    return fill_holes(component_at(fg, pt(lm.points[30])));
+  }
   const double s = std::min(1.0, double(options_.grabcut_width) / img.cols);
   cv::Mat small;
   cv::resize(img, small, {}, s, s, cv::INTER_AREA);

@@ -1,8 +1,12 @@
-// A face parser without learned weights: facial parts from the 68 landmarks, the person from GrabCut
-// seeded by a head-and-shoulders prior, and hair, neck and clothes from colour models.
+// A face parser: facial parts from the 68 landmarks; the person from a learned segmentation when one
+// is given (vision/segmentation/selfie_segmenter.hpp: hair against a dark backdrop included), else
+// from GrabCut seeded by a head-and-shoulders prior; hair, neck and clothes from colour models.
 #pragma once
 
+#include <memory>
+
 #include "vision/face_parsing.hpp"
+#include "vision/segmentation/selfie_segmenter.hpp"
 
 namespace aisketch {
 
@@ -11,6 +15,9 @@ struct LandmarkParserOptions {
   int grabcut_iterations = 3;
   double forehead_ratio = 0.55;  // forehead height above the brows, as a share of brows-to-chin
   double skin_distance = 3.0;    // Mahalanobis distance (Lab, lightness down-weighted) still counted as skin
+  // The person's silhouette from this network instead of GrabCut (the inner face is the person
+  // whatever it says); null: GrabCut.
+  std::shared_ptr<const SelfieSegmenter> segmenter;
 };
 
 class LandmarkParser : public FaceParser {

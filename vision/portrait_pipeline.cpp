@@ -67,6 +67,8 @@ PortraitPipeline::PortraitPipeline(PortraitOptions options, std::unique_ptr<Sket
       synthesizer_(std::move(synthesizer)),
       parser_(std::move(parser)) {
   if (!synthesizer_) throw std::invalid_argument("PortraitPipeline needs a synthesizer");
+  if (!parser_ && !options_.person_segmentation_model.empty() && !options_.parser.segmenter)
+    options_.parser.segmenter = SelfieSegmenter::load(options_.person_segmentation_model);
   if (!parser_) parser_ = std::make_unique<LandmarkParser>(options_.parser);
   if (options_.alternatives < 1) throw InputError("--alternatives must be at least 1");
   if (!(options_.clutter_limit >= 0)) throw InputError("the background clutter limit must be 0 or more");

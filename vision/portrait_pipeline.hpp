@@ -71,6 +71,9 @@ struct PortraitOptions {
   double clutter_limit = 0.1;  // automatic removes a background with more Canny edges per pixel than this
   int hair_style = 0;          // style fusion: when > 0, every candidate's hair comes from this style (1-based)
   int universal_width = 512;   // the universal path scales the picture to this width
+  // The person segmentation network (vision/segmentation/selfie_segmenter.hpp) the parser's silhouette
+  // comes from; empty: GrabCut (parser.segmenter, when set, is used as it is).
+  std::string person_segmentation_model;
 };
 
 struct PortraitCandidate {

@@ -40,6 +40,10 @@ std::string explicit_or(const std::string& given, const std::string& flag, const
 
 }  // namespace
 
+std::string person_segmentation_model_path() {
+  return data_dir() + "/models/mediapipe-selfie-segmentation/selfie_segmentation.tflite";
+}
+
 std::string file_sha256(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError("cannot read '" + path + "'");

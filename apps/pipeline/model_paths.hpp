@@ -19,6 +19,10 @@ struct SynthesisWeights {
 SynthesisWeights find_synthesis_weights(const std::string& encoder = {}, const std::string& model = {},
                                         const std::string& brows = {});
 
+// The person segmentation network, data/models/mediapipe-selfie-segmentation/selfie_segmentation.tflite
+// under data_dir() (Apache-2.0, committed with its licence).
+std::string person_segmentation_model_path();
+
 // Lower-case hex SHA-256 of a file's bytes.
 std::string file_sha256(const std::string& path);
 

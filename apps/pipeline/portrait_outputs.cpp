@@ -48,6 +48,10 @@ void add_portrait_flags(CLI::App* cmd, PortraitFlags& f) {
          "--background", f.background,
          "Around the person: keep (as photographed), remove (white), or auto (remove only a cluttered background)")
       ->capture_default_str();
+  cmd->add_option("--segmentation", f.segmentation,
+                  "The person's silhouette (the backdrop's edge, hair against it): learned (MediaPipe's selfie "
+                  "segmentation, data/models/mediapipe-selfie-segmentation) or grabcut (seeded by the face landmarks)")
+      ->capture_default_str();
   cmd->add_option("--synth-scale", f.synth_scale,
                   "adain: enlarge the photo by this for synthesis (finer lines; time grows with its square)")
       ->check(CLI::Range(0.25, 4.0))
@@ -112,6 +116,8 @@ std::unique_ptr<PortraitPipeline> make_portrait_pipeline(const PortraitFlags& f)
   options.threshold = f.sketch_threshold;
   options.texture_dash_px = f.texture_dash_px;
   options.background = parse_background_mode(f.background);
+  if (parse_person_segmentation(f.segmentation) == PersonSegmentation::Learned)
+    options.person_segmentation_model = person_segmentation_model_path();
   options.brows = f.local_brows ? parse_brow_source(f.brows_from) : BrowSource::global;
   const SynthesisWeights w = parse_synth_flag(f.synth) == SynthChoice::Xdog
                                  ? SynthesisWeights{}
@@ -181,22 +187,25 @@ nlohmann::json portrait_report(const std::string& photo, const PortraitPipeline&
                           {"specks_removed", c.specks_removed},
                           {"brows_replaced", c.brows_replaced}});
   }
-  nlohmann::json j = {{"photo", photo},
-                      {"synthesizer", pipeline.synthesizer().name()},
-                      {"path", r.universal ? "universal" : "face"},
-                      {"aligned_size", {r.aligned.cols, r.aligned.rows}},
-                      {"background", {{"removed", r.background_removed}, {"clutter", r.background_clutter}}},
-                      {"padding_filled_px", r.padding_filled_px},
-                      {"beyond_photo_px", r.outside_photo.empty() ? 0 : cv::countNonZero(r.outside_photo)},
-                      {"brows_from", to_string(pipeline.options().brows)},
-                      {"candidates", candidates},
-                      {"runtime_ms",
-                       {{"detect", r.timings.detect_ms},
-                        {"align", r.timings.align_ms},
-                        {"parse", r.timings.parse_ms},
-                        {"masks", r.timings.masks_ms},
-                        {"synthesis", r.timings.synthesis_ms},
-                        {"post", r.timings.post_ms}}}};
+  nlohmann::json j = {
+      {"photo", photo},
+      {"synthesizer", pipeline.synthesizer().name()},
+      {"path", r.universal ? "universal" : "face"},
+      {"aligned_size", {r.aligned.cols, r.aligned.rows}},
+      {"background", {{"removed", r.background_removed}, {"clutter", r.background_clutter}}},
+      {"padding_filled_px", r.padding_filled_px},
+      {"beyond_photo_px", r.outside_photo.empty() ? 0 : cv::countNonZero(r.outside_photo)},
+      {"brows_from", to_string(pipeline.options().brows)},
+      {"segmentation", person_segmentation_name(pipeline.options().parser.segmenter ? PersonSegmentation::Learned
+                                                                                    : PersonSegmentation::GrabCut)},
+      {"candidates", candidates},
+      {"runtime_ms",
+       {{"detect", r.timings.detect_ms},
+        {"align", r.timings.align_ms},
+        {"parse", r.timings.parse_ms},
+        {"masks", r.timings.masks_ms},
+        {"synthesis", r.timings.synthesis_ms},
+        {"post", r.timings.post_ms}}}};
   if (r.landmarks) {
     const auto& b = r.landmarks->box;
     const cv::Point2d e1 = r.landmarks->first_eye(), e2 = r.landmarks->second_eye();

@@ -27,6 +27,7 @@ struct PortraitFlags {
   double sketch_threshold = PortraitOptions{}.threshold;
   int texture_dash_px = PortraitOptions{}.texture_dash_px;  // 0 keeps the dashes of hair and clothes texture
   std::string background = "auto";                          // keep, remove, or auto (remove only a cluttered one)
+  std::string segmentation = "learned";                     // the person's silhouette: learned or grabcut
   double synth_scale = AdainSynthesizerOptions{}.scale;     // adain: the photo enlarged by this for synthesis
   std::string hair_style;             // a style number (1-based) or a sketch image; empty: no style fusion
   std::vector<std::string> styles;    // sketch images to use as the styles (adain)

@@ -5,8 +5,22 @@
 #include <opencv2/imgproc.hpp>
 
 #include "core/input_error.hpp"
+#include "core/named_enum.hpp"
 
 namespace aisketch {
+
+const std::vector<std::string>& person_segmentation_names() {
+  static const std::vector<std::string> names = {"learned", "grabcut"};
+  return names;
+}
+
+PersonSegmentation parse_person_segmentation(const std::string& name) {
+  return parse_named<PersonSegmentation, InputError>(name, person_segmentation_names(), "--segmentation");
+}
+
+const std::string& person_segmentation_name(PersonSegmentation s) {
+  return person_segmentation_names()[std::size_t(s)];
+}
 
 std::unique_ptr<SelfieSegmenter> SelfieSegmenter::load(const std::string& path) {
   if (!std::filesystem::is_regular_file(path)) throw InputError("segmentation model '" + path + "' is not a file");

@@ -8,12 +8,20 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <opencv2/core.hpp>
 
 #include "vision/segmentation/tflite_interpreter.hpp"
 
 namespace aisketch {
+
+// Where the portrait's person silhouette comes from: this network, or GrabCut seeded by the
+// landmarks (vision/landmark_parser.hpp).
+enum class PersonSegmentation { Learned, GrabCut };
+const std::vector<std::string>& person_segmentation_names();            // "learned", "grabcut"
+PersonSegmentation parse_person_segmentation(const std::string& name);  // InputError naming --segmentation
+const std::string& person_segmentation_name(PersonSegmentation s);
 
 class SelfieSegmenter {
  public:
