@@ -36,6 +36,9 @@ namespace {
 
 // The order plan and draw run for a firmware 4.x profile, under its own cost.
 constexpr const char* kFirmwareRow = "time (firmware 4.10 cost, as plan orders)";
+// The same searches from a greedy-edge start with LK chains, as `--objective distance` orders.
+constexpr const char* kLkRow = "time (greedy-edge start, LK chains)";
+constexpr const char* kFirmwareLkRow = "time (firmware 4.10 cost, greedy-edge start, LK chains)";
 
 double ms_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
@@ -109,7 +112,7 @@ void plotter_section(const Bench& b, std::ostringstream& md) {
          << fmt(d / vpype.at(name).first, 3) << " × greedy | | | | " << fmt(ms) << " |\n";
     }
     for (const Variant& v : b.variants) {
-      OrderOptions o;
+      OrderOptions o = v.distance_objective ? distance_order_options() : OrderOptions{};
       o.mode = v.mode;
       o.time_limit_ms = v.time_ms;
       o.bound_time_ms = 200;
@@ -139,8 +142,9 @@ void aisketcher_section(const Bench& b, std::ostringstream& md) {
         "`time` to "
         "its whole budget instead of stopping once its kicks stall. The cost is the planner's pen-up move model "
         "(`PenUpTimeCost`, what `aisketch order` minimizes); `plan` and `draw` order a firmware 4.x drawing by the "
-        "firmware's own time for the written lift, hop and drop (`FirmwarePenUpCost`): the last row, its time under "
-        "that cost (no ratio: another clock).\n\n"
+        "firmware's own time for the written lift, hop and drop (`FirmwarePenUpCost`): the `firmware 4.10 cost` rows, "
+        "their time under that cost (no ratio: another clock). The `greedy-edge start, LK chains` rows search as "
+        "`--objective distance` does (not the time objective's default).\n\n"
         "| mode | pen-up time s | ratio | pen-up distance mm | gap to bound % | runtime ms "
         "|\n|---|---|---|---|---|---|\n";
   std::map<std::string, std::vector<double>> time_s, dist, gap, rt, ratio;
@@ -154,12 +158,14 @@ void aisketcher_section(const Bench& b, std::ostringstream& md) {
     const auto strokes = extract_strokes_by_thinning(r);
     double greedy_time = 0;
     std::map<std::string, double> seq;
-    for (std::size_t vi = 0; vi < (board ? 7u : 6u); ++vi) {
+    // Rows 7 and 8 search with the distance objective's start and LK chains (not the default).
+    for (std::size_t vi = 0; vi < 9; ++vi) {
+      if ((vi == 6 || vi == 8) && !board) continue;
       const Variant& v = vi < 4 ? b.variants[vi] : b.variants[3];
-      const MoveCost& cost = vi == 4   ? static_cast<const MoveCost&>(sequential)
-                             : vi == 6 ? static_cast<const MoveCost&>(*board)
-                                       : static_cast<const MoveCost&>(b.time_cost);
-      OrderOptions o;
+      const MoveCost& cost = vi == 4              ? static_cast<const MoveCost&>(sequential)
+                             : vi == 6 || vi == 8 ? static_cast<const MoveCost&>(*board)
+                                                  : static_cast<const MoveCost&>(b.time_cost);
+      OrderOptions o = vi >= 7 ? distance_order_options() : OrderOptions{};
       o.mode = v.mode == OrderMode::File ? OrderMode::Paper : v.mode;
       o.time_limit_ms = v.time_ms;
       if (vi == 5) o.stall_kicks_per_stroke = 0;
@@ -170,6 +176,8 @@ void aisketcher_section(const Bench& b, std::ostringstream& md) {
                               : vi == 4 ? "time (sequential lifts)"
                               : vi == 5 ? "time (no stall stop)"
                               : vi == 6 ? kFirmwareRow
+                              : vi == 7 ? kLkRow
+                              : vi == 8 ? kFirmwareLkRow
                                         : v.name;
       time_s[key].push_back(s.pen_up_cost);
       dist[key].push_back(s.pen_up_distance);
@@ -177,11 +185,12 @@ void aisketcher_section(const Bench& b, std::ostringstream& md) {
       rt[key].push_back(s.runtime_ms);
     }
     for (auto& [k, v] : time_s)
-      if (k != "time (sequential lifts)" && k != kFirmwareRow) ratio[k].push_back(v.back() / greedy_time);
+      if (k != "time (sequential lifts)" && k != kFirmwareRow && k != kFirmwareLkRow)
+        ratio[k].push_back(v.back() / greedy_time);
     stall_over_whole.push_back(time_s["time"].back() / time_s["time (no stall stop)"].back());
   }
   for (const std::string k : {"paper", "greedy", "greedy-distance+2opt", "time", "time (no stall stop)",
-                              "time (sequential lifts)", kFirmwareRow}) {
+                              "time (sequential lifts)", kLkRow, kFirmwareRow, kFirmwareLkRow}) {
     if (time_s[k].empty()) continue;
     md << "| " << k << " | " << fmt(median(time_s[k])) << " | " << (ratio[k].empty() ? "" : fmt(median(ratio[k]), 3))
        << " | " << fmt(median(dist[k]), 0) << " | " << fmt(median(gap[k]), 2) << " | " << fmt(median(rt[k]), 1)

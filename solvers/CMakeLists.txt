@@ -2,6 +2,7 @@ add_library(aisketch_solvers STATIC
   corner_blending.cpp
   exact_order.cpp
   greedy_order.cpp
+  greedy_edge_order.cpp
   local_search.cpp
   move_cost.cpp
   optimal_timing.cpp

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <deque>
+#include <limits>
 #include <random>
 
 #include "solvers/point_index.hpp"
@@ -42,9 +43,16 @@ class Improver {
       for (long i = 0; i < n_; ++i) push(i);
       descend();
     }
+    if (o_.lk_depth > 0) {
+      lk_ = true;
+      for (long i = 0; i < n_; ++i) push(i);
+      descend();
+    }
     double best = cost_;
     if (o_.kicks && n_ >= 8) {
-      std::vector<PlanStep> saved;
+      // The best tour so far; a kick that does not beat it is undone by copying back only the
+      // positions the kick and its descent touched.
+      best_steps_ = t_.steps();
       const long stall = o_.stall_kicks_per_stroke > 0
                              ? std::max(kMinStallKicks, long(std::ceil(o_.stall_kicks_per_stroke * double(n_))))
                              : -1;
@@ -53,17 +61,22 @@ class Improver {
           s.stalled = true;
           break;
         }
-        saved = t_.steps();
+        dirty_lo_ = n_;
+        dirty_hi_ = -1;
         kick();
         descend();
         ++s.kicks;
+        if (dirty_hi_ < dirty_lo_) continue;  // nothing moved
+        auto& st = t_.mutable_steps();
+        const auto lo = st.begin() + dirty_lo_, hi = st.begin() + dirty_hi_ + 1;
         if (cost_ < best - kEps) {
           best = cost_;
           ++s.kicks_accepted;
           s.last_improving_kick = s.kicks;
+          std::copy(lo, hi, best_steps_.begin() + dirty_lo_);
         } else {
-          t_.mutable_steps() = saved;
-          reindex(0, n_ - 1);
+          std::copy(best_steps_.begin() + dirty_lo_, best_steps_.begin() + dirty_hi_ + 1, lo);
+          reindex(dirty_lo_, dirty_hi_);
           cost_ = best;
         }
       }
@@ -88,7 +101,13 @@ class Improver {
     return timed_out_;
   }
   void reindex(long a, long b) {
+    touch(a, b);
     for (long k = std::max(0L, a); k <= std::min(b, n_ - 1); ++k) pos_[t_.steps()[std::size_t(k)].stroke] = k;
+  }
+  // Widens the range of positions changed since the last kick began.
+  void touch(long a, long b) {
+    dirty_lo_ = std::min(dirty_lo_, std::max(0L, a));
+    dirty_hi_ = std::max(dirty_hi_, std::min(b, n_ - 1));
   }
   void push(long k) {
     if (k < 0 || k >= n_) return;
@@ -204,10 +223,152 @@ class Improver {
     if (best_v == t_.steps()[std::size_t(k)].start_vertex) return false;
     cost_ += best - now;
     t_.mutable_steps()[std::size_t(k)].start_vertex = best_v;
+    touch(k, k);
     push(k - 1);
     push(k + 1);
     ++moves_;
     return true;
+  }
+
+  // ---- LK-style chain ----------------------------------------------------------------------------
+  // A chain of 2-opt moves that keeps one end t1 of a removed edge fixed (Lin–Kernighan with 2-opt
+  // sub-moves, as in Chained LK): remove t1–t2, add t2–t3 for a candidate t3 of t2 while the running
+  // gain stays positive, remove t3's tour edge t3–t4 so that t1–t4 closes the tour, and go on from t4.
+  // The chain stops at lk_depth steps; its best closed gain is taken, the steps after it dropped. A
+  // chain whose every prefix loses changes nothing, so the move never makes the tour worse.
+  //
+  // The chain runs on a virtual tour: its reversals are kept as a list of position ranges and only an
+  // improving prefix is applied to the array, so a chain costs O(depth²) per candidate, not O(n).
+  // The state is the edge index `e` holding t1–t2 and which side t1 is on: t1 = exit(e) ("t1 exits")
+  // or t1 = entry(e + 1).
+  struct Reversal {
+    long a, b;  // positions a..b reversed
+  };
+
+  // Where virtual position p lies in the array, and whether its stroke is drawn the other way round.
+  std::pair<long, bool> v_base(long p) const {
+    bool flipped = false;
+    for (auto r = vrev_.rbegin(); r != vrev_.rend(); ++r) {
+      if (p >= r->a && p <= r->b) {
+        p = r->a + r->b - p;
+        flipped = !flipped;
+      }
+    }
+    return {p, flipped};
+  }
+  long v_pos(std::size_t stroke) const {
+    long p = pos_[stroke];
+    for (const Reversal& r : vrev_)
+      if (p >= r.a && p <= r.b) p = r.a + r.b - p;
+    return p;
+  }
+  Vec2 v_entry(long p) const {
+    if (p < 0 || p >= n_) return t_.home();
+    const auto [q, flipped] = v_base(p);
+    return flipped ? t_.exit(q) : t_.entry(q);
+  }
+  Vec2 v_exit(long p) const {
+    if (p < 0 || p >= n_) return t_.home();
+    const auto [q, flipped] = v_base(p);
+    return flipped ? t_.entry(q) : t_.exit(q);
+  }
+  std::size_t v_stroke(long p) const { return t_.steps()[std::size_t(v_base(p).first)].stroke; }
+
+  // One step of a chain: the 2-opt on the chain's edge e and edge j, adding t2–t3 and removing t3–t4.
+  struct LkStep {
+    long j;
+    double added, removed;
+    Vec2 t4;
+  };
+
+  // The steps from state (e, t1_exits) whose running gain stays positive, best first by the classic
+  // LK rule (largest d(t3,t4) − d(t2,t3)), at most `keep` of them.
+  void lk_steps(long e, bool t1_exits, double g, std::size_t keep, std::vector<LkStep>& out) const {
+    out.clear();
+    const long t2_pos = t1_exits ? e + 1 : e;
+    if (t2_pos < 0 || t2_pos >= n_) return;  // t2 is home: it has no candidate list
+    const Vec2 t2 = t1_exits ? v_entry(e + 1) : v_exit(e);
+    for (std::size_t other : cand_[v_stroke(t2_pos)]) {
+      const long p = v_pos(other);
+      long j;
+      Vec2 t3, t4;
+      if (t1_exits) {  // t2 = entry(e+1) joins t3 = entry(p); edge p−1, t4 = exit(p−1) → t3, goes
+        j = p - 1;
+        if (j == e) continue;
+        t3 = v_entry(p);
+        t4 = v_exit(j);
+      } else {  // t2 = exit(e) joins t3 = exit(p); edge p, t3 → t4 = entry(p+1), goes
+        j = p;
+        if (j == e) continue;
+        t3 = v_exit(p);
+        t4 = v_entry(p + 1);
+      }
+      const double added = c_(t2, t3);
+      if (g - added <= kEps) continue;
+      out.push_back({j, added, c_(t3, t4), t4});
+    }
+    const auto better = [](const LkStep& x, const LkStep& y) { return x.removed - x.added > y.removed - y.added; };
+    if (out.size() > keep) {
+      std::partial_sort(out.begin(), out.begin() + long(keep), out.end(), better);
+      out.resize(keep);
+    } else {
+      std::sort(out.begin(), out.end(), better);
+    }
+  }
+
+  // Takes a step on the virtual tour: the 2-opt reverses the positions between edges e and j, after
+  // which t1–t4 is edge e or edge j, with t1 on one side or the other.
+  void lk_take(long& e, bool& t1_exits, long j) {
+    vrev_.push_back({std::min(e, j) + 1, std::max(e, j)});
+    if (t1_exits && j < e) {
+      e = j;  // edge j: exit(j) = t4 → entry(j+1) = t1
+      t1_exits = false;
+    } else if (!t1_exits && j > e) {
+      e = j;  // edge j: exit(j) = t1 → entry(j+1) = t4
+      t1_exits = true;
+    }  // otherwise edge e keeps t1 on its side, t4 on the other
+  }
+
+  // Tries the kLkBreadth best first steps from t1 = exit(e0) or entry(e0 + 1), each followed by the
+  // best step at every later level, and applies the first chain with a positive closed gain (cut at
+  // its best prefix).
+  bool try_lk(long e0, bool t1_exits0) {
+    constexpr std::size_t kLkBreadth = 3;
+    const Vec2 t1 = t1_exits0 ? t_.exit(e0) : t_.entry(e0 + 1);
+    // The open chain's gain, removed minus added, the closing edge not counted: at first the edge
+    // t1–t2 itself; later each step's closing edge t1–t4 is what the next step takes away again.
+    const double g0 = c_(t1, t1_exits0 ? t_.entry(e0 + 1) : t_.exit(e0));
+    vrev_.clear();
+    lk_steps(e0, t1_exits0, g0, kLkBreadth, lk_first_);
+    for (const LkStep& first : lk_first_) {
+      vrev_.clear();
+      long e = e0;
+      bool t1_exits = t1_exits0;
+      double g = g0, best_gain = kEps;
+      std::size_t best_len = 0;
+      LkStep step = first;
+      for (int depth = 0;; ++depth) {
+        g += step.removed - step.added;
+        const double closed_gain = g - c_(step.t4, t1);
+        lk_take(e, t1_exits, step.j);
+        if (closed_gain > best_gain) {
+          best_gain = closed_gain;
+          best_len = vrev_.size();
+        }
+        if (depth + 1 >= o_.lk_depth) break;
+        lk_steps(e, t1_exits, g, 1, lk_next_);
+        if (lk_next_.empty()) break;
+        step = lk_next_.front();
+      }
+      if (best_len == 0) continue;
+      const std::vector<Reversal> chain(vrev_.begin(), vrev_.begin() + long(best_len));
+      vrev_.clear();
+      for (const Reversal& r : chain) reverse_range(r.a, r.b);
+      cost_ -= best_gain;
+      return true;
+    }
+    vrev_.clear();
+    return false;
   }
 
   // Candidates are tried only where the new edge is cheaper than an edge it replaces (the usual
@@ -232,6 +393,10 @@ class Improver {
         if (try_or_opt(k, L, m) || try_or_opt(k, L, m - 1)) return true;
         if (try_or_opt(k - L + 1, L, m) || try_or_opt(k - L + 1, L, m - 1)) return true;
       }
+    }
+    if (lk_) {
+      // t1 at either end of either of the stroke's two edges.
+      if (try_lk(k, true) || try_lk(k, false) || try_lk(k - 1, true) || try_lk(k - 1, false)) return true;
     }
     return false;
   }
@@ -286,6 +451,11 @@ class Improver {
   long moves_ = 0, clock_checks_ = 0;
   double cost_ = 0;  // the tour's total, kept up to date by every move
   bool or_opt_ = false;
+  bool lk_ = false;
+  std::vector<PlanStep> best_steps_;   // the best tour met by the kicks
+  long dirty_lo_ = 0, dirty_hi_ = -1;  // positions changed since the current kick began
+  std::vector<Reversal> vrev_;         // the LK chain's pending reversals, in order
+  std::vector<LkStep> lk_first_, lk_next_;
   bool timed_out_ = false;
 };
 

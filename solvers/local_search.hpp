@@ -1,6 +1,7 @@
 // Improves a tour by local search on k-nearest-neighbour candidate lists: 2-opt with stroke
-// reversal, Or-opt (segments of 1–3 strokes, either way round, the "Or-3opt" move), and re-anchoring
-// of closed strokes; then, while time is left, iterated local search with local double-bridge kicks.
+// reversal, Or-opt (segments of 1–3 strokes, either way round, the "Or-3opt" move), re-anchoring of
+// closed strokes and, when asked, LK-style chains of 2-opt moves (Lin–Kernighan with 2-opt
+// sub-moves); then, while time is left, iterated local search with local double-bridge kicks.
 #pragma once
 
 #include <cstdint>
@@ -23,6 +24,7 @@ struct LocalSearchOptions {
   long max_kicks = -1;                                   // iterated-local-search kicks; −1 = until the time limit
   double stall_kicks_per_stroke = kStallKicksPerStroke;  // 0: no stall stop, run to the limits above
   bool or_opt = true;                                    // false: 2-opt and flips only (the vpype --two-opt baseline)
+  int lk_depth = 0;  // > 0: also LK-style chains of up to this many 2-opt steps (0: off)
   bool kicks = true;
   uint32_t seed = 1;
   StageProgress progress;  // milliseconds spent out of time_limit_ms, a few times a second; may throw to stop

@@ -9,6 +9,7 @@
 
 #include "core/named_enum.hpp"
 #include "solvers/exact_order.hpp"
+#include "solvers/greedy_edge_order.hpp"
 #include "solvers/greedy_order.hpp"
 #include "solvers/local_search.hpp"
 #include "solvers/order_bound.hpp"
@@ -26,6 +27,24 @@ OrderMode parse_order_mode(const std::string& name) {
 }
 
 std::string to_string(OrderMode mode) { return order_mode_names().at(std::size_t(mode)); }
+
+const std::vector<std::string>& order_start_names() {
+  static const std::vector<std::string> names = {"nearest", "greedy-edge"};
+  return names;
+}
+
+OrderStart parse_order_start(const std::string& name) {
+  return parse_named<OrderStart>(name, order_start_names(), "order start");
+}
+
+std::string to_string(OrderStart start) { return order_start_names().at(std::size_t(start)); }
+
+OrderOptions distance_order_options() {
+  OrderOptions o;
+  o.start = OrderStart::GreedyEdge;
+  o.lk_depth = kDistanceLkDepth;
+  return o;
+}
 
 void validate_strokes(const std::vector<Stroke>& strokes, const std::optional<std::pair<Vec2, Vec2>>& bounds) {
   for (std::size_t i = 0; i < strokes.size(); ++i)
@@ -104,7 +123,9 @@ Plan order_strokes(std::vector<Stroke> strokes, const Vec2& home, const MoveCost
         s.exact = true;
         break;
       }
-      Tour tour(plan.strokes, home, greedy_steps(plan.strokes, home));
+      Tour tour(
+          plan.strokes, home,
+          o.start == OrderStart::GreedyEdge ? greedy_edge_steps(plan.strokes, home) : greedy_steps(plan.strokes, home));
       LocalSearchOptions ls;
       // The budget covers the whole call: construction is never cut short, the search gets the rest.
       ls.time_limit_ms =
@@ -112,6 +133,7 @@ Plan order_strokes(std::vector<Stroke> strokes, const Vec2& home, const MoveCost
                             std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
       ls.max_kicks = o.max_kicks;
       ls.stall_kicks_per_stroke = o.stall_kicks_per_stroke;
+      ls.lk_depth = o.lk_depth;
       if (o.progress) {
         // The search's own budget is what construction left: report against the whole call's.
         const double before_ms = o.time_limit_ms - ls.time_limit_ms;

@@ -26,6 +26,20 @@ OrderMode parse_order_mode(const std::string& name);  // throws std::invalid_arg
 std::string to_string(OrderMode mode);
 const std::vector<std::string>& order_mode_names();
 
+// Where Time mode's local search starts from.
+enum class OrderStart {
+  Nearest,     // nearest end next (greedy_steps)
+  GreedyEdge,  // shortest links first, fragments chained (greedy_edge_steps)
+};
+
+OrderStart parse_order_start(const std::string& name);  // throws std::invalid_argument listing them
+std::string to_string(OrderStart start);
+const std::vector<std::string>& order_start_names();
+
+// The LK chain depth the distance objective searches with, chosen on the plotter files (7k_lines,
+// multi_skull) against depths 0, 2 and 5; benchmarks/results/ordering.md has its figures.
+inline constexpr int kDistanceLkDepth = 3;
+
 struct OrderOptions {
   OrderMode mode = OrderMode::Time;
   double time_limit_ms = 200.0;  // anytime budget of the whole call; the greedy construction always completes
@@ -33,6 +47,8 @@ struct OrderOptions {
   double stall_kicks_per_stroke =
       kStallKicksPerStroke;  // stop after this many kicks per stroke without a gain; 0: never
   uint32_t seed = 1;
+  OrderStart start = OrderStart::Nearest;  // Time mode: the tour the search starts from
+  int lk_depth = 0;  // Time mode: LK-style chains of up to this many 2-opt steps in the search (0: off)
   bool compute_bound = true;
   double bound_time_ms = 100.0;
   std::size_t exact_up_to = 10;  // Time mode solves instances this small exactly
@@ -58,6 +74,11 @@ struct OrderStats {
 // Rejects NaN or infinite coordinates, and points outside [lo, hi] when given, naming the stroke.
 void validate_strokes(const std::vector<Stroke>& strokes,
                       const std::optional<std::pair<Vec2, Vec2>>& bounds = std::nullopt);
+
+// The options `--objective distance` orders with (vpype-comparable pen-up distance): a greedy-edge
+// start and LK chains, on top of the defaults. The time objective keeps the defaults, which every
+// figure of plan and draw was measured with.
+OrderOptions distance_order_options();
 
 // Orders strokes from and back to home. `cost` is what Time mode minimizes and what every mode is
 // measured by. Empty strokes are kept at the end.

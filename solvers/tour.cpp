@@ -6,22 +6,14 @@
 namespace aisketch {
 
 Tour::Tour(const std::vector<Stroke>& strokes, Vec2 home, std::vector<PlanStep> steps)
-    : strokes_(&strokes), home_(std::move(home)), steps_(std::move(steps)) {}
-
-Vec2 Tour::entry(long k) const {
-  if (k < 0 || k >= long(steps_.size())) return home_;
-  const PlanStep& s = steps_[std::size_t(k)];
-  const Stroke& st = (*strokes_)[s.stroke];
-  if (st.closed) return st.points[s.start_vertex];
-  return s.reversed ? st.points.back() : st.points.front();
-}
-
-Vec2 Tour::exit(long k) const {
-  if (k < 0 || k >= long(steps_.size())) return home_;
-  const PlanStep& s = steps_[std::size_t(k)];
-  const Stroke& st = (*strokes_)[s.stroke];
-  if (st.closed) return st.points[s.start_vertex];
-  return s.reversed ? st.points.front() : st.points.back();
+    : strokes_(&strokes), home_(std::move(home)), steps_(std::move(steps)) {
+  ends_.reserve(strokes.size());
+  closed_.reserve(strokes.size());
+  for (const Stroke& s : strokes) {
+    closed_.push_back(s.closed ? 1 : 0);
+    ends_.push_back(s.points.empty() ? std::array<Vec2, 2>{home_, home_}
+                                     : std::array<Vec2, 2>{s.points.front(), s.points.back()});
+  }
 }
 
 double Tour::total(const MoveCost& c) const {

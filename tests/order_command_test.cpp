@@ -57,6 +57,26 @@ TEST_F(OrderCommand, ReordersKeepingUnitsAndPaths) {
   EXPECT_NEAR(la, lb, 1e-2);
 }
 
+// --objective distance searches from a greedy-edge start with LK chains, says so, and keeps every path.
+TEST_F(OrderCommand, DistanceObjectiveNamesItsSearchAndBeatsTheFileOrder) {
+  const std::string in = write("in.svg", random_svg(5, 400));
+  const auto base =
+      testing::run_aisketch({"order", in, "-o", (dir / "file.svg").string(), "--order", "file", "--json", "-q"});
+  const auto r =
+      testing::run_aisketch({"order", in, "-o", (dir / "d.svg").string(), "--objective", "distance", "--json", "-q"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out), jb = nlohmann::json::parse(base.out);
+  EXPECT_EQ(j["search"]["start"], "greedy-edge");
+  EXPECT_GT(j["search"]["lk_depth"].get<int>(), 0);
+  EXPECT_EQ(j["paths"], 400);
+  EXPECT_LT(j["pen_up_distance"].get<double>(), 0.3 * jb["pen_up_distance"].get<double>());
+  EXPECT_LE(j["lower_bound"].get<double>(), j["pen_up_cost"].get<double>() + 1e-9);
+  EXPECT_EQ(read_svg((dir / "d.svg").string()).strokes.size(), 400u);
+  const auto t = testing::run_aisketch({"order", in, "-o", (dir / "t.svg").string(), "--json", "-q"});
+  ASSERT_EQ(t.exit_code, 0) << t.err;
+  EXPECT_EQ(nlohmann::json::parse(t.out)["search"]["start"], "nearest");
+}
+
 TEST_F(OrderCommand, BadInputIsRefused) {
   auto r = testing::run_aisketch(
       {"order", write("nan.svg", "<svg xmlns=\"http://www.w3.org/2000/svg\"><path d=\"M 1 1 L nan 2\"/></svg>"), "-o",

@@ -8,6 +8,7 @@
 #include <random>
 
 #include "solvers/exact_order.hpp"
+#include "solvers/greedy_edge_order.hpp"
 #include "solvers/greedy_order.hpp"
 #include "solvers/local_search.hpp"
 #include "solvers/order_bound.hpp"
@@ -160,6 +161,103 @@ TEST_F(StrokeOrder, LocalSearchNeverMakesATourWorseAndBeatsGreedyOnDistance) {
     EXPECT_LT(tour.total(distance), before * 0.97);
     check_permutation(tour.steps(), strokes);
   }
+}
+
+// The LK phase runs after the 2-opt and Or-opt descents and only ever takes a chain with a positive
+// closed gain, so without kicks it ends at or below the Or-opt optimum of the same start, on every
+// instance; its running total must agree with the tour's recomputed one.
+TEST_F(StrokeOrder, LkChainsOnlyImproveOnTheOrOptOptimumAndKeepTheirBookkeeping) {
+  std::mt19937 rng(31);
+  double sum_or = 0, sum_lk = 0;
+  for (int trial = 0; trial < 30; ++trial) {
+    const auto strokes = random_strokes(rng, 60 + 20 * (trial % 10), 0.15);
+    for (const MoveCost* cost : {static_cast<const MoveCost*>(&distance), static_cast<const MoveCost*>(&time_cost)}) {
+      LocalSearchOptions ls;
+      ls.time_limit_ms = 1e9;
+      ls.kicks = false;
+      Tour plain(strokes, Vec2(0, 0), greedy_steps(strokes, Vec2(0, 0)));
+      const auto r_or = improve_tour(plain, *cost, ls);
+      ls.lk_depth = 1 + trial % 6;
+      Tour chained(strokes, Vec2(0, 0), greedy_steps(strokes, Vec2(0, 0)));
+      const auto r_lk = improve_tour(chained, *cost, ls);
+      check_permutation(chained.steps(), strokes);
+      EXPECT_LE(r_lk.end_cost, r_or.end_cost + 1e-9) << "trial " << trial;
+      EXPECT_NEAR(r_lk.end_cost, chained.total(*cost), 1e-6);
+      if (cost == &distance) {
+        sum_or += r_or.end_cost;
+        sum_lk += r_lk.end_cost;
+      }
+    }
+  }
+  EXPECT_LT(sum_lk, sum_or * 0.995) << "the chains find gains the Or-opt optimum leaves";
+}
+
+// With kicks, the search keeps the best tour it met: its reported cost is the tour's, and an LK run
+// with the same seed and kick count repeats exactly.
+TEST_F(StrokeOrder, LkSearchWithKicksIsConsistentAndRepeatable) {
+  std::mt19937 rng(32);
+  const auto strokes = random_strokes(rng, 250, 0.2);
+  OrderOptions o;
+  o.time_limit_ms = 1e9;
+  o.max_kicks = 200;
+  o.lk_depth = 5;
+  OrderStats sa, sb;
+  const Plan a = order_strokes(strokes, Vec2(0, 0), distance, o, &sa);
+  const Plan b = order_strokes(strokes, Vec2(0, 0), distance, o, &sb);
+  EXPECT_NEAR(sa.pen_up_cost, Tour(a.strokes, Vec2(0, 0), a.steps).total(distance), 1e-6);
+  ASSERT_EQ(a.steps.size(), b.steps.size());
+  for (std::size_t i = 0; i < a.steps.size(); ++i) {
+    EXPECT_EQ(a.steps[i].stroke, b.steps[i].stroke);
+    EXPECT_EQ(a.steps[i].reversed, b.steps[i].reversed);
+  }
+  EXPECT_LE(sa.bound, sa.pen_up_cost);
+}
+
+// The greedy-edge start names every non-empty stroke once (empty ones left out), in any mix of open,
+// closed and coincident strokes, and on uniform random strokes it starts shorter than nearest-end.
+TEST_F(StrokeOrder, GreedyEdgeStartVisitsEveryStrokeOnceAndStartsShorterThanNearestEnd) {
+  std::mt19937 rng(33);
+  double sum_ge = 0, sum_nn = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    auto strokes = random_strokes(rng, 1 + 25 * (trial % 12), 0.25);
+    if (trial % 5 == 1) strokes.push_back(Stroke{});                        // an empty stroke is not drawn
+    if (trial % 7 == 2 && !strokes.empty()) strokes.push_back(strokes[0]);  // a coincident copy
+    const Vec2 home(trial % 3 == 0 ? 0.0 : 80.0, 0.0);
+    const auto steps = greedy_edge_steps(strokes, home);
+    std::vector<char> seen(strokes.size(), 0);
+    std::size_t drawable = 0;
+    for (const Stroke& st : strokes) drawable += st.points.empty() ? 0 : 1;
+    ASSERT_EQ(steps.size(), drawable) << "trial " << trial;
+    for (const PlanStep& st : steps) {
+      ASSERT_LT(st.stroke, strokes.size());
+      EXPECT_FALSE(seen[st.stroke]) << "stroke " << st.stroke << " twice";
+      EXPECT_FALSE(strokes[st.stroke].points.empty());
+      seen[st.stroke] = 1;
+    }
+    sum_ge += Tour(strokes, home, steps).total(distance);
+    sum_nn += Tour(strokes, home, greedy_steps(strokes, home)).total(distance);
+  }
+  EXPECT_LT(sum_ge, sum_nn) << "greedy matching starts shorter than nearest-end on uniform strokes";
+  EXPECT_TRUE(greedy_edge_steps({}, Vec2(0, 0)).empty());
+  EXPECT_TRUE(greedy_edge_steps({Stroke{}, Stroke{}}, Vec2(0, 0)).empty());
+}
+
+// Segments laid end to end along a line, given shuffled and some reversed: the greedy-edge start links
+// every finish to the next start at zero distance, so the only pen-up travel is from home and back.
+TEST_F(StrokeOrder, GreedyEdgeStartChainsSegmentsLaidEndToEnd) {
+  std::mt19937 rng(34);
+  std::vector<Stroke> strokes;
+  for (int i = 0; i < 50; ++i) {
+    Stroke s;
+    s.points = {Vec2(10 + 2 * i, 40), Vec2(12 + 2 * i, 40)};
+    if (i % 3 == 0) std::reverse(s.points.begin(), s.points.end());
+    strokes.push_back(s);
+  }
+  std::shuffle(strokes.begin(), strokes.end(), rng);
+  const Vec2 home(0, 40);
+  const auto steps = greedy_edge_steps(strokes, home);
+  const double total = Tour(strokes, home, steps).total(distance);
+  EXPECT_NEAR(total, 10.0 + 110.0, 1e-9) << "home to x=10, the chain, x=110 back home";
 }
 
 TEST_F(StrokeOrder, SameSeedAndKickBudgetGiveTheSameOrder) {

@@ -48,7 +48,8 @@ int run_order(const OrderArgs& a) {
   const RobotProfile profile = load_robot_profile(resolve_robot_profile(a.robot));
   const OrderObjective objective =
       parse_named<OrderObjective, InputError>(a.objective, order_objective_names(), "--objective");
-  OrderOptions options;
+  // Pen-up distance, the vpype-comparable figure, gets a greedy-edge start and LK chains.
+  OrderOptions options = objective == OrderObjective::Distance ? distance_order_options() : OrderOptions{};
   try {
     options.mode = parse_order_mode(a.order);
   } catch (const std::invalid_argument& e) {
@@ -88,6 +89,7 @@ int run_order(const OrderArgs& a) {
       {"mm_per_unit", doc.mm_per_user_unit},
       {"order", stats.mode},
       {"objective", a.objective},
+      {"search", {{"start", to_string(options.start)}, {"lk_depth", options.lk_depth}}},
       // The cost the order was searched under, named: the document is not placed on an arm, so not the
       // firmware's time that `plan` and `draw` order by.
       {"cost", by_time ? "planned pen-up move time under the profile's Cartesian caps (lift, transit, drop)"
