@@ -15,6 +15,7 @@ add_library(aisketch_vision STATIC
   safetensors_writer.cpp
   photo_brows.cpp
   sketch_postprocess.cpp
+  face_outline.cpp
   segmentation/selfie_segmenter.cpp
   segmentation/tflite_interpreter.cpp
   segmentation/tflite_kernels.cpp

@@ -9,6 +9,7 @@
 #include "core/input_error.hpp"
 #include "core/named_enum.hpp"
 #include "io/image_file.hpp"
+#include "vision/face_outline.hpp"
 #include "vision/photo_brows.hpp"
 #include "vision/photo_padding.hpp"
 #include "vision/sketch_postprocess.hpp"
@@ -168,6 +169,8 @@ PortraitResult PortraitPipeline::synthesize(PortraitResult r) const {
       if (options_.drop_outside_ink) c.outside_ink_dropped_px = drop_ink_outside_photo(c.sketch, r.outside_photo);
       if (options_.open_filled_eyes) c.eyes_opened = open_filled_eyes(c.sketch, *r.aligned_landmarks);
       if (options_.renew_eyeballs) c.eyeballs_renewed = renew_eyeballs(c.sketch, *r.aligned_landmarks);
+      if (options_.close_face_outline)
+        c.outline_gaps_closed = close_face_outline(c.sketch, r.aligned, r.classes, *r.aligned_landmarks).gaps;
     }
     r.candidates.push_back(std::move(c));
   }

@@ -66,7 +66,10 @@ struct PortraitOptions {
   // are dropped (sketch_postprocess.hpp); 0 keeps them. Tuned on the tuning photos (docs/benchmarks.md).
   int texture_dash_px = 30;
   bool drop_outside_ink = true;  // ink where the aligned crop lies beyond the photo is dropped
-  bool fill_padding = true;      // fill flat padding at the photo's edge (photo_padding.hpp) before detection
+  // The jaw's outline drawn in where the sketch leaves it open, snapped to the photo's edges
+  // (face_outline.hpp). Off until it is chosen on the validation photos.
+  bool close_face_outline = false;
+  bool fill_padding = true;  // fill flat padding at the photo's edge (photo_padding.hpp) before detection
   BackgroundMode background = BackgroundMode::automatic;
   double clutter_limit = 0.1;  // automatic removes a background with more Canny edges per pixel than this
   int hair_style = 0;          // style fusion: when > 0, every candidate's hair comes from this style (1-based)
@@ -84,6 +87,7 @@ struct PortraitCandidate {
   int background_strokes_dropped = 0;  // ink components beside the person
   int texture_dashes_dropped = 0;      // short dashes in the hair and clothes
   int outside_ink_dropped_px = 0;      // ink where the crop lies beyond the photo
+  int outline_gaps_closed = 0;         // open runs of the jaw's outline drawn in
   int specks_removed = 0;
   int brows_replaced = 0;  // brows drawn by options.brows (not global): 0, 1 or 2
 };
