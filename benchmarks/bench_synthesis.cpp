@@ -299,12 +299,15 @@ PortraitOptions full_options(const std::vector<std::string>& settings) {
       po.open_filled_eyes = v == 1;
     else if (key == "drop-background-ink" && on_off)
       po.drop_background_ink = v == 1;
+    else if (key == "eye-fill-limit" && v >= 0 && v <= 1)
+      po.eye_fill_limit = v;
     else if (key == "close-outline" && on_off)
       po.close_face_outline = v == 1;
     else
       throw std::invalid_argument(
           "--full-option '" + kv +
-          "': the key must be threshold (0..1), min-speck or texture-dashes (px, >= 0), padding-fill, eye-redraw, "
+          "': the key must be threshold or eye-fill-limit (0..1), min-speck or texture-dashes (px, >= 0), "
+          "padding-fill, eye-redraw, "
           "drop-background-ink or close-outline (0 or 1), brows (photo, global or network) or segmentation (learned or "
           "grabcut)");
   }

@@ -167,7 +167,8 @@ PortraitResult PortraitPipeline::synthesize(PortraitResult r) const {
             drop_texture_dashes(c.sketch, class_mask(r.classes, {kHair, kCloth}), options_.texture_dash_px);
       }
       if (options_.drop_outside_ink) c.outside_ink_dropped_px = drop_ink_outside_photo(c.sketch, r.outside_photo);
-      if (options_.open_filled_eyes) c.eyes_opened = open_filled_eyes(c.sketch, *r.aligned_landmarks);
+      if (options_.open_filled_eyes)
+        c.eyes_opened = open_filled_eyes(c.sketch, *r.aligned_landmarks, options_.eye_fill_limit);
       if (options_.renew_eyeballs) c.eyeballs_renewed = renew_eyeballs(c.sketch, *r.aligned_landmarks);
       if (options_.close_face_outline)
         c.outline_gaps_closed = close_face_outline(c.sketch, r.aligned, r.classes, *r.aligned_landmarks).gaps;

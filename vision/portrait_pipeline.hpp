@@ -60,7 +60,9 @@ struct PortraitOptions {
   int min_speck_px = 40;  // ink components smaller than this are dropped after binarization
   BrowSource brows = kDefaultBrowSource;
   bool renew_eyeballs = true;
-  bool open_filled_eyes = true;     // an eye synthesis filled with ink is redrawn as lids and a pupil
+  bool open_filled_eyes = true;  // an eye synthesis filled with ink is redrawn as lids and a pupil
+  double eye_fill_limit =
+      0.7;  // the share of an eye's polygon in ink past which it counts as filled (0: every open eye)
   bool drop_background_ink = true;  // ink beside the person, not on them (a kept backdrop's edges), is dropped
   // Dashes of hair and clothes texture no longer than this (aligned-face pixels, about 7 mm drawn)
   // are dropped (sketch_postprocess.hpp); 0 keeps them. Tuned on the tuning photos (docs/benchmarks.md).
