@@ -109,12 +109,7 @@ std::vector<PlanStep> greedy_edge_steps(const std::vector<Stroke>& strokes, cons
   // Home's fragment: out through home's end 1 to its free end A first; the side beyond home's end 0,
   // entered at its free end B, last, back into home. Links never close a loop, so both exist.
   const int a = partner[1] < 0 ? 1 : walk(partner[1]);
-  int b = 0;
-  if (partner[0] >= 0) {
-    int p = partner[0];
-    while (partner[std::size_t(p ^ 1)] >= 0) p = partner[std::size_t(p ^ 1)];
-    b = p ^ 1;
-  }
+  const int b = far_end[std::size_t(a)];  // the fragment's other free end: 0 when home's end 0 is free
   open.remove(slot[std::size_t(a)]);
   open.remove(slot[std::size_t(b)]);
   int exit_end = a;
