@@ -25,7 +25,7 @@ macro(aisketch_find_pkgconfig prefix module debian_package)
   endif()
 endmacro()
 
-aisketch_find_package(OpenCV "libopencv-dev and libopencv-contrib-dev" 4 COMPONENTS core imgproc imgcodecs ximgproc)
+aisketch_find_package(OpenCV "libopencv-dev and libopencv-contrib-dev" 4 COMPONENTS core imgproc imgcodecs ximgproc dnn)
 # PNG and JPEG are read and written with libpng and libjpeg directly (io/png_codec, io/jpeg_codec), so
 # the aisketch binary never loads OpenCV's imgcodecs and the hundred libraries behind it.
 aisketch_find_package(PNG "libpng-dev")

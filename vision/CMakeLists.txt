@@ -1,8 +1,12 @@
 # Photo → sketch: face landmarks, alignment, parsing masks and the classical synthesizer; in
-# segmentation/, a learned person segmentation run by a small TFLite interpreter of our own.
-# The networks (libtorch) are the separate library in synthesis/.
+# segmentation/, a learned person segmentation run by a small TFLite interpreter of our own; in dnn/,
+# the AdaIN synthesis network run by OpenCV's dnn module for drawing. The networks' libtorch side
+# (training, the reference runtime, the eyebrow network) is the separate library in synthesis/.
 add_library(aisketch_vision STATIC
+  adain_model_data.cpp
   dlib_model_cache.cpp
+  dnn/conv_chain.cpp
+  dnn/dnn_adain_synthesizer.cpp
   face_alignment.cpp
   face_landmarks.cpp
   face_parsing.cpp
@@ -14,6 +18,7 @@ add_library(aisketch_vision STATIC
   safetensors_reader.cpp
   safetensors_writer.cpp
   photo_brows.cpp
+  style_sketch.cpp
   sketch_postprocess.cpp
   face_outline.cpp
   segmentation/selfie_segmenter.cpp
@@ -23,7 +28,7 @@ add_library(aisketch_vision STATIC
   xdog_synthesizer.cpp)
 target_link_libraries(aisketch_vision
   PUBLIC aisketch_io opencv_core opencv_imgproc
-  PRIVATE Threads::Threads nlohmann_json::nlohmann_json dlib::dlib)
+  PRIVATE Threads::Threads nlohmann_json::nlohmann_json dlib::dlib opencv_dnn)
 aisketch_warnings(aisketch_vision)
 set_target_properties(aisketch_vision PROPERTIES POSITION_INDEPENDENT_CODE ON)
 

@@ -12,6 +12,8 @@ class SketchSynthesizer {
  public:
   virtual ~SketchSynthesizer() = default;
   virtual std::string name() const = 0;
+  // What runs it: "opencv" (the classical synthesizer, and the network by OpenCV's dnn module) or "libtorch".
+  virtual std::string runtime() const { return "opencv"; }
   virtual int style_count() const = 0;
   virtual std::string style_name(int style) const = 0;
   // BGR 8-bit in; CV_8UC1 out, white paper and dark lines, the same size.

@@ -21,8 +21,9 @@ void settle(const std::shared_future<T>& f) {
 
 }  // namespace
 
-DeferredSynthesizer::DeferredSynthesizer(std::string name, std::function<std::unique_ptr<SketchSynthesizer>()> load)
-    : name_(std::move(name)), load_(std::move(load)) {}
+DeferredSynthesizer::DeferredSynthesizer(std::string name, std::string runtime,
+                                         std::function<std::unique_ptr<SketchSynthesizer>()> load)
+    : name_(std::move(name)), runtime_(std::move(runtime)), load_(std::move(load)) {}
 
 DeferredSynthesizer::~DeferredSynthesizer() { settle(loaded_); }
 

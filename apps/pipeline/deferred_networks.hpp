@@ -17,18 +17,19 @@ namespace aisketch {
 
 class DeferredSynthesizer : public SketchSynthesizer {
  public:
-  // `name` is known before the load (the pipeline reports it); `load` runs on its own thread.
-  DeferredSynthesizer(std::string name, std::function<std::unique_ptr<SketchSynthesizer>()> load);
+  // `name` and `runtime` are known before the load (the pipeline reports them); `load` runs on its own thread.
+  DeferredSynthesizer(std::string name, std::string runtime, std::function<std::unique_ptr<SketchSynthesizer>()> load);
   void start() const;
   ~DeferredSynthesizer() override;
   std::string name() const override { return name_; }
+  std::string runtime() const override { return runtime_; }
   int style_count() const override { return get().style_count(); }
   std::string style_name(int style) const override { return get().style_name(style); }
   cv::Mat synthesize(const cv::Mat& bgr, int style) const override { return get().synthesize(bgr, style); }
 
  private:
   const SketchSynthesizer& get() const;
-  std::string name_;
+  std::string name_, runtime_;
   std::function<std::unique_ptr<SketchSynthesizer>()> load_;
   mutable std::once_flag started_;
   mutable std::shared_future<std::shared_ptr<SketchSynthesizer>> loaded_;

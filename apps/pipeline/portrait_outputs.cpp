@@ -8,6 +8,7 @@
 #include "apps/pipeline/model_paths.hpp"
 #include "apps/pipeline/deferred_networks.hpp"
 #include "apps/pipeline/synthesis_module.hpp"
+#include "vision/dnn/dnn_adain_synthesizer.hpp"
 #include "vision/xdog_synthesizer.hpp"
 
 namespace aisketch {
@@ -20,10 +21,23 @@ SynthChoice parse_synth_flag(const std::string& name) {
   return parse_named<SynthChoice, InputError>(name, synth_choice_names(), "--synth");
 }
 
+const std::vector<std::string>& synthesis_runtime_names() {
+  static const std::vector<std::string> names{"opencv", "libtorch"};
+  return names;
+}
+SynthesisRuntime parse_synthesis_runtime(const std::string& name) {
+  return parse_named<SynthesisRuntime, InputError>(name, synthesis_runtime_names(), "--synthesis-runtime");
+}
+
 void add_portrait_flags(CLI::App* cmd, PortraitFlags& f) {
   cmd->add_option("--synth", f.synth,
                   "Sketch synthesizer: adain (the trained network), xdog (classical flow-guided DoG) or auto (adain "
                   "when its weights are found)")
+      ->capture_default_str();
+  cmd->add_option("--synthesis-runtime", f.synthesis_runtime,
+                  "What runs the adain network: opencv (OpenCV's dnn module; starts in milliseconds) or libtorch "
+                  "(the training runtime); the same weights and, within rounding, the same sketch")
+      ->check(CLI::IsMember(synthesis_runtime_names()))
       ->capture_default_str();
   cmd->add_option("--style", f.styles,
                   "Sketch image(s) whose style the adain synthesizer copies (default: the model's three styles)");
@@ -88,14 +102,24 @@ std::unique_ptr<SketchSynthesizer> make_synthesizer(const PortraitFlags& f, cons
     if (w.adain_ready()) {
       AdainSynthesizerOptions o;
       o.encoder_path = w.encoder, o.model_path = w.model, o.style_images = f.styles, o.scale = f.synth_scale;
+      const bool libtorch = parse_synthesis_runtime(f.synthesis_runtime) == SynthesisRuntime::Libtorch;
       if (!f.styles.empty() || hair_file) {
         int added = -1;
-        std::unique_ptr<SketchSynthesizer> s =
-            networks().load_adain(o, hair_file ? f.hair_style : std::string(), &added);
+        std::unique_ptr<SketchSynthesizer> s;
+        if (libtorch) {
+          s = networks().load_adain(o, hair_file ? f.hair_style : std::string(), &added);
+        } else {
+          auto d = DnnAdainSynthesizer::load(o);
+          if (hair_file) added = d->add_style(f.hair_style);
+          s = std::move(d);
+        }
         if (hair_file) *hair_index = added + 1;
         return s;
       }
-      return std::make_unique<DeferredSynthesizer>("adain", [o] { return networks().load_adain(o, {}, nullptr); });
+      if (libtorch)
+        return std::make_unique<DeferredSynthesizer>("adain", "libtorch",
+                                                     [o] { return networks().load_adain(o, {}, nullptr); });
+      return std::make_unique<DeferredSynthesizer>("adain", "opencv", [o] { return DnnAdainSynthesizer::load(o); });
     }
     if (choice == SynthChoice::Adain) throw InputError("--synth adain: " + w.missing);
     warn_once("warning: " + w.missing +
@@ -190,6 +214,7 @@ nlohmann::json portrait_report(const std::string& photo, const PortraitPipeline&
   nlohmann::json j = {
       {"photo", photo},
       {"synthesizer", pipeline.synthesizer().name()},
+      {"synthesis_runtime", pipeline.synthesizer().runtime()},
       {"path", r.universal ? "universal" : "face"},
       {"aligned_size", {r.aligned.cols, r.aligned.rows}},
       {"background", {{"removed", r.background_removed}, {"clutter", r.background_clutter}}},

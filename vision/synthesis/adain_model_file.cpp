@@ -1,6 +1,5 @@
 #include "vision/synthesis/adain_model_file.hpp"
 
-#include <sstream>
 #include <stdexcept>
 
 #include "core/input_error.hpp"
@@ -27,32 +26,18 @@ void save_adain_model(const std::string& path, SketchDecoder& decoder,
 }
 
 AdainModelFile load_adain_model(const std::string& path) {
-  const SafetensorsFile f = read_safetensors(path);
-  const std::string what = "'" + path + "'";
-  auto fmt = f.metadata.find("format");
-  if (fmt == f.metadata.end() || fmt->second != kAdainModelFormat)
-    throw InputError(what + " is not an AiSketch AdaIN model (metadata 'format' is not " + kAdainModelFormat + ")");
+  const AdainModelData data = read_adain_model(path);
   AdainModelFile m;
-  m.metadata = f.metadata;
-  m.decoder = SketchDecoder(decoder_widths(f, what));
-  torch_io::load_module_tensors(*m.decoder, f, what);
+  m.metadata = data.metadata;
+  m.decoder = SketchDecoder(data.widths);
+  torch_io::load_module_tensors(*m.decoder, data.file, "'" + path + "'");
   m.decoder->eval();
-  std::stringstream names(f.metadata.count("styles") ? f.metadata.at("styles") : "");
-  const int channels = m.decoder->widths()[3];
-  for (std::string name; std::getline(names, name, ',');) {
-    Moments s;
-    for (const char* part : {"mean", "std"}) {
-      const std::string key = "style." + name + "." + part;
-      if (!f.tensors.count(key)) throw InputError(what + ": tensor '" + key + "' is missing");
-      const TensorData& t = f.at(key);
-      if (t.numel() != channels)
-        throw InputError(what + ": tensor '" + key + "' has " + std::to_string(t.numel()) +
-                         " values, the decoder needs " + std::to_string(channels));
-      (std::string(part) == "mean" ? s.mean : s.stddev) = torch_io::to_tensor(t).view({1, channels, 1, 1});
-    }
-    m.styles.emplace_back(name, s);
+  const int64_t channels = data.widths[3];
+  for (const auto& [name, s] : data.styles) {
+    TensorData mean{{channels}, s.mean}, sd{{channels}, s.stddev};
+    m.styles.emplace_back(name, Moments{torch_io::to_tensor(mean).view({1, channels, 1, 1}),
+                                        torch_io::to_tensor(sd).view({1, channels, 1, 1})});
   }
-  if (m.styles.empty()) throw InputError(what + " carries no styles");
   return m;
 }
 

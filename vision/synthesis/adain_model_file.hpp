@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "vision/adain_model_data.hpp"
 #include "vision/synthesis/adain.hpp"
 #include "vision/synthesis/sketch_decoder.hpp"
 
@@ -16,8 +17,6 @@ struct AdainModelFile {
   std::vector<std::pair<std::string, Moments>> styles;  // 1×C×1×1 each
   std::map<std::string, std::string> metadata;
 };
-
-inline constexpr const char* kAdainModelFormat = "aisketch-adain-sketch-1";
 
 void save_adain_model(const std::string& path, SketchDecoder& decoder,
                       const std::vector<std::pair<std::string, Moments>>& styles,

@@ -6,21 +6,10 @@
 #include <string>
 #include <vector>
 
+#include "vision/adain_options.hpp"
 #include "vision/sketch_synthesizer.hpp"
 
 namespace aisketch {
-
-struct AdainSynthesizerOptions {
-  std::string encoder_path;               // the VGG weights (../shared/models/cd-vgg19-16x/…)
-  std::string model_path;                 // decoder + styles (data/models/adain_sketch.safetensors)
-  std::vector<std::string> style_images;  // when given, these are the styles instead of the model's
-  bool model_styles = true;               // start from the model's styles when no style_images are given
-  int threads = 0;                        // 0: libtorch's default
-  // The photo is enlarged by this before synthesis and the sketch brought back to the photo's size.
-  // The decoder draws lines of a width of its own in pixels; at 1.5× they are finer against the
-  // face's features and outlines no longer come out doubled (benchmarks/results/synthesis).
-  double scale = 1.5;
-};
 
 class AdainSynthesizer : public SketchSynthesizer {
  public:
@@ -29,6 +18,7 @@ class AdainSynthesizer : public SketchSynthesizer {
   ~AdainSynthesizer() override;
 
   std::string name() const override { return "adain"; }
+  std::string runtime() const override { return "libtorch"; }
   int style_count() const override;
   std::string style_name(int style) const override;
   cv::Mat synthesize(const cv::Mat& bgr, int style) const override;

@@ -49,15 +49,4 @@ torch::Tensor SketchDecoderImpl::forward(const torch::Tensor& t) {
   return conv11(pad(x));
 }
 
-std::array<int, 4> decoder_widths(const SafetensorsFile& f, const std::string& what) {
-  auto in_channels = [&](const std::string& layer) {
-    const std::string name = layer + ".weight";
-    if (!f.tensors.count(name)) throw InputError(what + ": decoder tensor '" + name + "' is missing");
-    const TensorData& t = f.at(name);
-    if (t.shape.size() != 4) throw InputError(what + ": decoder tensor '" + name + "' is not a convolution kernel");
-    return int(t.shape[1]);
-  };
-  return {in_channels("conv12"), in_channels("conv22"), in_channels("conv32"), in_channels("conv41")};
-}
-
 }  // namespace aisketch

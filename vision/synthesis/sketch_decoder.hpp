@@ -8,7 +8,7 @@
 
 #include <torch/torch.h>
 
-#include "vision/safetensors_reader.hpp"
+#include "vision/adain_model_data.hpp"
 
 namespace aisketch {
 
@@ -25,8 +25,5 @@ class SketchDecoderImpl : public torch::nn::Module {
       conv22{nullptr}, conv21{nullptr}, conv12{nullptr}, conv11{nullptr};
 };
 TORCH_MODULE(SketchDecoder);
-
-// Widths read back from a decoder's tensors (conv12 and the inputs of conv41, conv31, conv21).
-std::array<int, 4> decoder_widths(const SafetensorsFile& f, const std::string& what);
 
 }  // namespace aisketch

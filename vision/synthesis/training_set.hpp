@@ -13,6 +13,7 @@
 #include <opencv2/core.hpp>
 
 #include "vision/portrait_pipeline.hpp"
+#include "vision/style_sketch.hpp"
 
 namespace aisketch {
 
@@ -44,9 +45,5 @@ std::vector<ContentSample> prepare_pairs(
 // by to_aligned onto aligned_size with paper around it, binarized at 0.5.
 cv::Mat align_sketch(const cv::Mat& gray_sketch, cv::Size photo_size, const cv::Matx23d& to_aligned,
                      cv::Size aligned_size);
-
-// Gray sketch binarized at 0.5 (the paper's threshold), scaled down so its longer side is at most
-// max_side. Throws InputError for unreadable, tiny or blank images (naming the file).
-cv::Mat load_style_sketch(const std::filesystem::path& path, int max_side = 680);
 
 }  // namespace aisketch
