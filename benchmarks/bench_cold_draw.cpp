@@ -5,6 +5,8 @@
 // cache of dlib's models (vision/dlib_model_cache.hpp) and is reported apart. Targets: median ≤ 2.0 s
 // (issue 21) and ≤ 0.8 s (issue 41) on 10 photos, on a quiet machine: the report names the machine's
 // cores and its load average before and after the runs, and each stage's share of the median draw.
+// A baseline (--baseline-args, default the libtorch runtime of the network) is drawn beside each run,
+// in alternating order, so that the ratio of the two is measured under the same load.
 #include <sys/wait.h>
 
 #include <chrono>
@@ -32,9 +34,10 @@ namespace {
 constexpr double kTargetS = 2.0, kTightTargetS = 0.8;
 
 // Wall seconds of one `draw`, or a negative number when it failed.
-double timed_draw(const std::string& bin, const fs::path& photo, const fs::path& out, const std::string& env) {
+double timed_draw(const std::string& bin, const fs::path& photo, const fs::path& out, const std::string& env,
+                  const std::string& args = {}) {
   const std::string cmd = env + " " + shell_quote(bin) + " draw " + shell_quote(photo.string()) + " -o " +
-                          shell_quote(out.string()) + " -q >/dev/null 2>&1";
+                          shell_quote(out.string()) + " -q " + args + " >/dev/null 2>&1";
   const auto t0 = std::chrono::steady_clock::now();
   const int rc = std::system(cmd.c_str());
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -61,7 +64,7 @@ std::vector<fs::path> photos(const fs::path& shared, const std::string& data, st
 int main(int argc, char** argv) {
   CLI::App app{"Cold `aisketch draw` wall time, one new process per photo, against the 2.0 s target"};
   std::string shared = std::getenv("AISKETCH_SHARED") ? std::getenv("AISKETCH_SHARED") : "../shared";
-  std::string bin = AISKETCH_BENCH_BINARY, out, json_out, cache;
+  std::string bin = AISKETCH_BENCH_BINARY, out, json_out, cache, baseline_args = "--synthesis-runtime libtorch";
   std::size_t count = 10;
   int rounds = 1;
   app.add_option("--shared", shared, "The shared data folder (the photos)")->capture_default_str();
@@ -70,6 +73,9 @@ int main(int argc, char** argv) {
   app.add_option("--rounds", rounds, "Times each photo is drawn")->check(CLI::Range(1, 100))->capture_default_str();
   app.add_option("--cache", cache,
                  "The model cache folder to use (default: a fresh one under the system's temporary folder)");
+  app.add_option("--baseline-args", baseline_args,
+                 "draw's options for the baseline drawn beside every run (empty: no baseline)")
+      ->capture_default_str();
   app.add_option("--out", out, "Write the Markdown report here");
   app.add_option("--json", json_out, "Write every run as JSON here");
   CLI11_PARSE(app, argc, argv);
@@ -87,13 +93,28 @@ int main(int argc, char** argv) {
   std::cerr << "bench_cold_draw: first run (fills the model cache) " << fmt(first, 2) << " s" << std::endl;
 
   nlohmann::json rows = nlohmann::json::array();
-  std::vector<double> walls;
-  std::map<std::string, std::vector<double>> stages;
+  std::vector<double> walls, base_walls, ratios;
+  std::map<std::string, std::vector<double>> stages, base_stages;
   int failures = 0;
   for (int round = 0; round < rounds; ++round) {
     for (std::size_t i = 0; i < list.size(); ++i) {
-      const fs::path dir = work / ("run-" + std::to_string(i));
+      const fs::path dir = work / ("run-" + std::to_string(i)), base_dir = work / ("base-" + std::to_string(i));
+      double base = -1;
+      const bool base_first = !baseline_args.empty() && (round + int(i)) % 2 == 1;
+      if (base_first) base = timed_draw(bin, list[i], base_dir, env, baseline_args);
       const double wall = timed_draw(bin, list[i], dir, env);
+      if (!baseline_args.empty() && !base_first) base = timed_draw(bin, list[i], base_dir, env, baseline_args);
+      if (!baseline_args.empty()) {
+        std::ifstream in(base_dir / "report.json");
+        const nlohmann::json r = nlohmann::json::parse(in, nullptr, false);
+        if (base > 0 && r.is_object()) {
+          base_walls.push_back(base);
+          for (const char* k : {"detect", "synthesis"})
+            base_stages[std::string("sketch: ") + k].push_back(r["vision"]["runtime_ms"].value(k, 0.0) / 1000.0);
+          if (wall > 0) ratios.push_back(wall / base);
+        }
+        fs::remove_all(base_dir);
+      }
       std::cerr << "bench_cold_draw: [" << (round * list.size() + i + 1) << "/" << rounds * list.size() << "] "
                 << list[i].filename().string() << " " << (wall < 0 ? std::string("FAILED") : fmt(wall, 2) + " s")
                 << std::endl;
@@ -103,7 +124,7 @@ int main(int argc, char** argv) {
       }
       std::ifstream in(dir / "report.json");
       const nlohmann::json r = nlohmann::json::parse(in, nullptr, false);
-      nlohmann::json row = {{"photo", list[i].filename().string()}, {"wall_s", wall}};
+      nlohmann::json row = {{"photo", list[i].filename().string()}, {"wall_s", wall}, {"baseline_wall_s", base}};
       if (r.is_object()) {
         const double inside = r.value("draw_runtime_ms", 0.0) / 1000.0;
         stages["start + exit"].push_back(wall - inside);
@@ -144,6 +165,16 @@ int main(int argc, char** argv) {
        << fmt(*std::min_element(v.begin(), v.end()), 3) << " | " << fmt(*std::max_element(v.begin(), v.end()), 3)
        << " |\n";
   }
+  if (!base_walls.empty()) {
+    md << "\nBaseline drawn beside each run (`draw " << baseline_args << "`), in alternating order: median "
+       << fmt(median(base_walls), 2) << " s (min " << fmt(*std::min_element(base_walls.begin(), base_walls.end()), 2)
+       << ", max " << fmt(*std::max_element(base_walls.begin(), base_walls.end()), 2) << "); ours over it, run by run: "
+       << "median **" << fmt(median(ratios), 3) << "×** (min "
+       << fmt(*std::min_element(ratios.begin(), ratios.end()), 3) << ", max "
+       << fmt(*std::max_element(ratios.begin(), ratios.end()), 3) << "). Its stages:";
+    for (const auto& [name, v] : base_stages) md << " " << name << " " << fmt(median(v), 3) << " s;";
+    md << "\n";
+  }
   auto verdict = [&](double target) { return std::string(med <= target && failures == 0 ? "met" : "missed"); };
   md << "\nTargets: median ≤ " << fmt(kTargetS, 1) << " s (issue 21): **" << verdict(kTargetS) << "**; median ≤ "
      << fmt(kTightTargetS, 1) << " s (issue 41): **" << verdict(kTightTargetS) << "** (" << fmt(med, 2) << " s";
@@ -152,12 +183,20 @@ int main(int argc, char** argv) {
   std::cout << md.str();
   if (!out.empty()) std::ofstream(out) << md.str();
   if (!json_out.empty()) {
-    std::ofstream(json_out)
-        << nlohmann::json{{"median_s", med},      {"target_s", kTargetS},          {"tight_target_s", kTightTargetS},
-                          {"cores", cores},       {"load_before", load_before[0]}, {"load_after", load_after[0]},
-                          {"first_run_s", first}, {"failures", failures},          {"runs", rows}}
-               .dump(2)
-        << "\n";
+    std::ofstream(json_out) << nlohmann::json{{"median_s", med},
+                                              {"target_s", kTargetS},
+                                              {"tight_target_s", kTightTargetS},
+                                              {"cores", cores},
+                                              {"load_before", load_before[0]},
+                                              {"load_after", load_after[0]},
+                                              {"first_run_s", first},
+                                              {"failures", failures},
+                                              {"runs", rows},
+                                              {"baseline_args", baseline_args},
+                                              {"baseline_median_s", base_walls.empty() ? 0.0 : median(base_walls)},
+                                              {"median_ratio_to_baseline", ratios.empty() ? 0.0 : median(ratios)}}
+                                   .dump(2)
+                            << "\n";
   }
   return failures ? 1 : 0;
 }
