@@ -1,6 +1,7 @@
 #include "vision/landmark_parser.hpp"
 
 #include <cmath>
+#include <future>
 
 #include <opencv2/imgproc.hpp>
 
@@ -201,6 +202,24 @@ cv::Mat LandmarkParser::person_mask(const cv::Mat& img, const FaceLandmarks& lm)
   return out;
 }
 
+namespace {
+
+// OpenCV builds its 8-bit BGR→Lab look-up tables in software floating point on the first conversion
+// (bit-exact across machines; about 0.15 s), unguarded against a second thread doing the same: one
+// conversion of one pixel on a thread started once fills them, and every conversion here waits for it.
+const std::shared_future<void>& lab_tables() {
+  static const std::shared_future<void> filled = std::async(std::launch::async, [] {
+                                                   const cv::Mat one(1, 1, CV_8UC3, cv::Scalar(0, 0, 0));
+                                                   cv::Mat lab;
+                                                   cv::cvtColor(one, lab, cv::COLOR_BGR2Lab);
+                                                 }).share();
+  return filled;
+}
+
+}  // namespace
+
+LandmarkParser::LandmarkParser(LandmarkParserOptions options) : options_(std::move(options)) { lab_tables(); }
+
 cv::Mat LandmarkParser::parse(const cv::Mat& img, const FaceLandmarks& lm) const {
   const cv::Mat person = person_mask(img, lm);
   const auto& p = lm.points;
@@ -209,6 +228,7 @@ cv::Mat LandmarkParser::parse(const cv::Mat& img, const FaceLandmarks& lm) const
   const double cx = (p[0].x + p[16].x) / 2;
   const double eye_y = (lm.first_eye().y + lm.second_eye().y) / 2;
   cv::Mat lab;
+  lab_tables().wait();
   cv::cvtColor(img, lab, cv::COLOR_BGR2Lab);
 
   cv::Mat face = cv::Mat::zeros(img.size(), CV_8UC1);

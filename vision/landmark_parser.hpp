@@ -22,7 +22,9 @@ struct LandmarkParserOptions {
 
 class LandmarkParser : public FaceParser {
  public:
-  explicit LandmarkParser(LandmarkParserOptions options = {}) : options_(options) {}
+  // Starts filling OpenCV's 8-bit Lab tables on a thread of their own (once a process): the first
+  // BGR→Lab conversion builds them, about 0.15 s on one core, which parse() would otherwise pay.
+  explicit LandmarkParser(LandmarkParserOptions options = {});
   cv::Mat parse(const cv::Mat& aligned_bgr, const FaceLandmarks& landmarks) const override;
 
   // 255 on the person (face, hair, neck, clothes), 0 on the background.
