@@ -57,6 +57,7 @@ TEST_F(DrawCommand, TheTrainedNetworkIsTheDefaultWhenItsEncoderIsFound) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto report = nlohmann::json::parse(r.out);
   EXPECT_EQ(report["synthesizer"], "adain");
+  EXPECT_EQ(report["synthesis_runtime"], "opencv");
   EXPECT_EQ(report["brows_from"], "photo");
   EXPECT_GE(report["candidates"][0]["brows_replaced"].get<int>(), 1);
   EXPECT_EQ(report["candidates"][0]["style"], "paper-1");
@@ -151,13 +152,23 @@ TEST_F(DrawCommand, WithoutTheEncoderTheClassicalSynthesizerTakesOverWithOneWarn
 
 // The binary loads libtorch only through its module: without the module the network cannot run, and
 // the message says which file it looked for.
+// The network runs on OpenCV's dnn module by default: no libtorch module is needed to draw with it.
+// Asked to run on libtorch without the module, the message names the module's path.
 TEST_F(DrawCommand, WithoutTheNetworksModuleTheMessageNamesIt) {
   const std::string absent = (dir / "libaisketch_torch.so").string();
-  const auto r = run_aisketch({"sketch", demo_face(), "-o", (dir / "s").string(), "--synth", "adain", "-q"},
-                              {"AISKETCH_TORCH_MODULE=" + absent});
+  const auto r = run_aisketch(
+      {"sketch", demo_face(), "-o", (dir / "s").string(), "--synth", "adain", "--synthesis-runtime", "libtorch", "-q"},
+      {"AISKETCH_TORCH_MODULE=" + absent});
   EXPECT_EQ(r.exit_code, 1) << r.err;
   EXPECT_NE(r.err.find(absent), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir / "s" / "sketch_1.png"));
+  const auto dnn = run_aisketch({"sketch", demo_face(), "-o", (dir / "d").string(), "--synth", "adain", "-q"},
+                                {"AISKETCH_TORCH_MODULE=" + absent});
+  EXPECT_EQ(dnn.exit_code, 0) << "the network on OpenCV's dnn module needs no libtorch: " << dnn.err;
+  EXPECT_TRUE(fs::exists(dir / "d" / "sketch_1.png"));
+  const auto bad = run_aisketch({"sketch", demo_face(), "-o", (dir / "b").string(), "--synthesis-runtime", "onnx"});
+  EXPECT_EQ(bad.exit_code, 2) << bad.err;
+  EXPECT_NE(bad.err.find("--synthesis-runtime"), std::string::npos) << bad.err;
   const auto xdog = run_aisketch({"sketch", demo_face(), "-o", (dir / "x").string(), "--synth", "xdog", "-q"},
                                  {"AISKETCH_TORCH_MODULE=" + absent});
   EXPECT_EQ(xdog.exit_code, 0) << "the classical synthesizer needs no module: " << xdog.err;
