@@ -1,6 +1,7 @@
 // A cold `aisketch draw`: one new process per photo, as a user runs it, timed from exec to exit, with
-// where the time went (report.json's stages; "start + exit" is what the process spends outside
-// run_draw: loading its libraries, and ending). Photos: the first --count of the APDrawing test photos
+// where the time went (report.json's stages; "start, files, exit" is what the process spends outside
+// the report's clock: loading its libraries, writing the plan's files — the "plan: write" row — and the
+// overview, and ending). Photos: the first --count of the APDrawing test photos
 // under ../shared (never trained on), else the project's demo photos. The first run fills the per-user
 // cache of dlib's models (vision/dlib_model_cache.hpp) and is reported apart. Targets: median ≤ 2.0 s
 // (issue 21) and ≤ 0.8 s (issue 41) on 10 photos, on a quiet machine: the report names the machine's
@@ -127,7 +128,7 @@ int main(int argc, char** argv) {
       nlohmann::json row = {{"photo", list[i].filename().string()}, {"wall_s", wall}, {"baseline_wall_s", base}};
       if (r.is_object()) {
         const double inside = r.value("draw_runtime_ms", 0.0) / 1000.0;
-        stages["start + exit"].push_back(wall - inside);
+        stages["start, files, exit"].push_back(wall - inside);
         for (const auto& [k, v] : r["vision"]["runtime_ms"].items())
           stages["sketch: " + k].push_back(v.get<double>() / 1000.0);
         for (const auto& [k, v] : r["runtime_ms"].items()) {
@@ -155,7 +156,8 @@ int main(int argc, char** argv) {
      << " after (1 minute); the model cache filled by one earlier run (" << fmt(first, 2) << " s). "
      << "A stage's share is its median over the median draw; the sketch's and the plan's stages overlap where they run "
         "on two threads, "
-     << "so the shares need not add up to 1.\n\n"
+     << "so the shares need not add up to 1. \"start, files, exit\" is the time outside the report's clock: the "
+        "process's start, the plan's files (the \"plan: write\" row), the overview and the exit.\n\n"
      << "| | median s | share | min s | max s |\n|---|---:|---:|---:|---:|\n"
      << "| **whole draw** | **" << fmt(med, 2) << "** | 1 | "
      << fmt(walls.empty() ? 0 : *std::min_element(walls.begin(), walls.end()), 2) << " | "

@@ -139,6 +139,14 @@ PlanFiles write_plan_outputs(OutputDir& out, const PlanOptions& options, PlanOut
   out.write("plan.svg", plan_to_svg(o.plan, W, H, options.profile.pen_width_mm));
   files.preview = render_plan_preview(o.plan, W, H, options.profile.pen_width_mm, preview_px_per_mm);
   out.write("preview.png", png_bytes(files.preview));
+  // The planner's own trajectory, serialized while the G-code's thread still runs: it is
+  // planned_trajectory.json beside the arm's motion, or trajectory.json where there is none.
+  std::string planned_json;
+  if (files.within_limits && options.trajectory != TrajectoryDetail::none) {
+    std::ostringstream os;
+    write_trajectory_json(os, o.trajectory, options.profile.name, options.trajectory);
+    planned_json = std::move(os).str();
+  }
   nlohmann::json firmware;
   std::optional<SafetyReport> arm_safety;
   Written w;
@@ -164,15 +172,15 @@ PlanFiles write_plan_outputs(OutputDir& out, const PlanOptions& options, PlanOut
       out.discard("trajectory.json");
       out.discard("planned_trajectory.json");
     } else {
-      out.write_with("trajectory.json", [&](std::ostream& os) {
-        write_trajectory_json(os, arm ? w.arm : o.trajectory, options.profile.name, options.trajectory);
-      });
-      if (arm)
-        out.write_with("planned_trajectory.json", [&](std::ostream& os) {
-          write_trajectory_json(os, o.trajectory, options.profile.name, options.trajectory);
+      if (arm) {
+        out.write_with("trajectory.json", [&](std::ostream& os) {
+          write_trajectory_json(os, w.arm, options.profile.name, options.trajectory);
         });
-      else
+        out.write("planned_trajectory.json", planned_json);
+      } else {
+        out.write("trajectory.json", planned_json);
         out.discard("planned_trajectory.json");
+      }
     }
     out.write("drawing.gcode", w.gcode);
     firmware = std::move(w.firmware);
