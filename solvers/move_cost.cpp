@@ -3,10 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <unordered_map>
 #include <utility>
 
-#include "solvers/point_key.hpp"
+#include "solvers/point_table.hpp"
 
 namespace aisketch {
 
@@ -46,19 +45,21 @@ double joint_move_seconds(const std::optional<JointAngles>& qa, const std::optio
 class PreparedPenUpTimeCost final : public MoveCost {
  public:
   PreparedPenUpTimeCost(const PenUpTimeCost& cost, const std::vector<Vec2>& points) : cost_(cost) {
-    poses_.reserve(points.size());
-    for (const Vec2& p : points) poses_.try_emplace(point_key(p), cost.end_pose(p));
+    index_.reserve(points.size());
+    for (const Vec2& p : points)
+      if (index_.insert(p).second) poses_.push_back(cost.end_pose(p));
   }
   double operator()(const Vec2& a, const Vec2& b) const override {
-    const auto ia = poses_.find(point_key(a)), ib = poses_.find(point_key(b));
-    if (ia == poses_.end() || ib == poses_.end()) return cost_(a, b);
-    return cost_.between(a, ia->second, b, ib->second);
+    const std::size_t ia = index_.find(a), ib = index_.find(b);
+    if (ia == PointTable::npos || ib == PointTable::npos) return cost_(a, b);
+    return cost_.between(a, poses_[ia], b, poses_[ib]);
   }
   double lower_bound(double d) const override { return cost_.lower_bound(d); }
 
  private:
   const PenUpTimeCost& cost_;
-  std::unordered_map<PointKey, PenUpTimeCost::EndPose, PointKeyHash> poses_;
+  PointTable index_;
+  std::vector<PenUpTimeCost::EndPose> poses_;  // by index_'s numbering
 };
 
 }  // namespace

@@ -2,12 +2,16 @@
 // feedrates in the firmware's joint units and never above its ceiling.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdio>
+#include <random>
 #include <regex>
 #include <sstream>
 
 #include "kinematics/trajectory_limits.hpp"
 #include "kinematics/workcell.hpp"
 #include "robot/gcode/feedrate.hpp"
+#include "robot/gcode/gcode_lines.hpp"
 #include "robot/gcode/uarm_gcode.hpp"
 #include "solvers/greedy_order.hpp"
 #include "solvers/trapezoid_timing.hpp"
@@ -56,6 +60,33 @@ TEST(UarmGcode, WaypointsBecomeShortNumberedLines) {
       std::count_if(traj.samples.begin(), traj.samples.end(), [](const auto& s) { return s.waypoint; });
   EXPECT_LE(moves, waypoints) << "straight runs merged, never split";
   EXPECT_GE(moves, 6) << "the corners of the strokes and the pen changes stay";
+}
+
+// compact_number writes what printf's %.*f writes, trailing zeros (and a bare point) dropped and
+// "-0" written "0": on many random values, halves and ties at every precision the writers use.
+TEST(CompactNumber, IsPrintfsFixedNotationTrimmed) {
+  auto printf_way = [](double v, int digits) {
+    char buf[512];
+    std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+    std::string s = buf;
+    if (s.find('.') != std::string::npos) {
+      while (s.back() == '0') s.pop_back();
+      if (s.back() == '.') s.pop_back();
+    }
+    return s == "-0" ? std::string("0") : s;
+  };
+  std::mt19937 rng(31);
+  std::uniform_real_distribution<double> u(-400.0, 400.0);
+  for (int i = 0; i < 20000; ++i) {
+    const int digits = int(rng() % 5);
+    const double v = i % 3 == 0 ? std::round(u(rng) * 1000.0) / 1000.0 + 0.0005 : u(rng);
+    ASSERT_EQ(compact_number(v, digits), printf_way(v, digits)) << v << " " << digits;
+  }
+  for (const double v : {0.0, -0.0, -0.004, 0.125, 0.375, 2.5, -2.5, 1e-12, 123456789.125, 1e80, -1e80})
+    for (int digits = 0; digits <= 4; ++digits) EXPECT_EQ(compact_number(v, digits), printf_way(v, digits)) << v;
+  EXPECT_EQ(compact_number(-0.001, 2), "0");
+  EXPECT_EQ(compact_number(12.50, 2), "12.5");
+  EXPECT_EQ(compact_number(3.0, 2), "3");
 }
 
 }  // namespace

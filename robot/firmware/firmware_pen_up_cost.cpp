@@ -3,13 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <tuple>
-#include <unordered_map>
 #include <utility>
 
 #include "kinematics/firmware_constants.hpp"
 #include "robot/firmware/grbl_planner.hpp"
 #include "robot/firmware/rapid_moves.hpp"
-#include "solvers/point_key.hpp"
+#include "solvers/point_table.hpp"
 
 namespace aisketch {
 
@@ -117,7 +116,7 @@ class PreparedFirmwarePenUpCost final : public MoveCost {
   PreparedFirmwarePenUpCost(const FirmwarePenUpCost& cost, const std::vector<Vec2>& points) : cost_(cost) {
     index_.reserve(points.size());
     for (const Vec2& p : points) {
-      if (index_.try_emplace(point_key(p), ends_.size()).second) {
+      if (index_.insert(p).second) {
         ends_.push_back(cost.end(p));
         points_.push_back(p);
       }
@@ -125,9 +124,9 @@ class PreparedFirmwarePenUpCost final : public MoveCost {
     if (ends_.size() <= kCachedEnds) pairs_.assign(ends_.size() * ends_.size(), -1.0);
   }
   double operator()(const Vec2& a, const Vec2& b) const override {
-    const auto ia = index_.find(point_key(a)), ib = index_.find(point_key(b));
-    if (ia == index_.end() || ib == index_.end()) return cost_(a, b);
-    const std::size_t i = std::min(ia->second, ib->second), j = std::max(ia->second, ib->second);
+    const std::size_t ia = index_.find(a), ib = index_.find(b);
+    if (ia == PointTable::npos || ib == PointTable::npos) return cost_(a, b);
+    const std::size_t i = std::min(ia, ib), j = std::max(ia, ib);
     if (pairs_.empty()) return cost_.between(points_[i], ends_[i], points_[j], ends_[j]);
     double& c = pairs_[i * ends_.size() + j];
     if (c < 0) c = cost_.between(points_[i], ends_[i], points_[j], ends_[j]);
@@ -137,7 +136,7 @@ class PreparedFirmwarePenUpCost final : public MoveCost {
 
  private:
   const FirmwarePenUpCost& cost_;
-  std::unordered_map<PointKey, std::size_t, PointKeyHash> index_;
+  PointTable index_;
   std::vector<FirmwarePenUpCost::End> ends_;
   std::vector<Vec2> points_;
   mutable std::vector<double> pairs_;  // −1: not yet asked for

@@ -2,10 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <deque>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
-#include <unordered_map>
 
 #include "kinematics/workcell.hpp"
 #include "kinematics/firmware_constants.hpp"
@@ -14,7 +14,7 @@
 #include "robot/firmware/firmware_setup.hpp"
 #include "robot/firmware/grbl_planner.hpp"
 #include "solvers/order_bound.hpp"
-#include "solvers/point_key.hpp"
+#include "solvers/point_table.hpp"
 #include "solvers/tour.hpp"
 
 namespace aisketch {
@@ -188,7 +188,7 @@ class MoveBoundCost final : public MoveCost {
   double speed_sqr(const RunEnd& e) const { return speed_sqr(e, pen_.end(e.paper)); }
   int matched() const {
     int k = 0;
-    for (const auto& [key, i] : cache_) k += i.matched ? 1 : 0;
+    for (const Info& i : cache_) k += i.matched ? 1 : 0;
     return k;
   }
 
@@ -200,9 +200,8 @@ class MoveBoundCost final : public MoveCost {
   };
 
   const Info& info(const Vec2& p) const {
-    const PointKey key = point_key(p);
-    auto it = cache_.find(key);
-    if (it != cache_.end()) return it->second;
+    const auto [index, added] = index_.insert(p);
+    if (!added) return cache_[index];
     Info i;
     if (p == home_) {
       i.end = home_end_;
@@ -220,7 +219,8 @@ class MoveBoundCost final : public MoveCost {
         i.speed_sqr = best;
       }
     }
-    return cache_.emplace(key, i).first->second;
+    cache_.push_back(i);  // a deque: references given out stay valid
+    return cache_.back();
   }
 
   double deviation_, max_sqr_;
@@ -229,7 +229,8 @@ class MoveBoundCost final : public MoveCost {
   FirmwarePenUpCost::End home_end_;
   const std::vector<RunEnd>& ends_;
   double travel_mm_s_;
-  mutable std::unordered_map<PointKey, Info, PointKeyHash> cache_;
+  mutable PointTable index_;
+  mutable std::deque<Info> cache_;  // by index_'s numbering
 };
 
 }  // namespace
