@@ -1,5 +1,6 @@
 #include "robot/motion/trajectory_json.hpp"
 
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -44,16 +45,26 @@ void write_trajectory_json(std::ostream& os, const Trajectory& trajectory, const
   os << "  \"columns\": [\"t_s\", \"base_deg\", \"lower_deg\", \"upper_deg\", \"x_mm\", \"y_mm\", \"z_mm\", "
         "\"pen_down\", \"phase\", \"waypoint\"],\n";
   os << "  \"samples\": [";
-  char buf[256];
   auto num = [](double v) { return std::isfinite(v) ? v : 0.0; };
+  // Each number as printf's %.Nf writes it, by std::to_chars (a stream or printf per number was most
+  // of the file's time: two files of some thousand samples each per draw).
+  std::string line;
+  auto fixed = [&line](double v, int digits) {
+    char buf[512];
+    const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed, digits);
+    line.append(buf, r.ec == std::errc() ? r.ptr : buf);
+  };
   bool first = true;
   for (const TrajectorySample& s : trajectory.samples) {
     if (detail == TrajectoryDetail::waypoints && !s.waypoint) continue;
-    std::snprintf(buf, sizeof buf, "%s\n    [%.4f, %.4f, %.4f, %.4f, %.3f, %.3f, %.3f, %d, \"%s\", %d]",
-                  first ? "" : ",", s.t, num(s.joints_deg[0]), num(s.joints_deg[1]), num(s.joints_deg[2]),
-                  s.tool_mm.x(), s.tool_mm.y(), s.tool_mm.z(), s.pen_down ? 1 : 0, to_string(s.phase),
-                  s.waypoint ? 1 : 0);
-    os << buf;
+    line.assign(first ? "\n    [" : ",\n    [");
+    fixed(s.t, 4);
+    for (int j = 0; j < 3; ++j) line += ", ", fixed(num(s.joints_deg[std::size_t(j)]), 4);
+    for (int j = 0; j < 3; ++j) line += ", ", fixed(s.tool_mm[j], 3);
+    line += s.pen_down ? ", 1, \"" : ", 0, \"";
+    line += to_string(s.phase);
+    line += s.waypoint ? "\", 1]" : "\", 0]";
+    os << line;
     first = false;
   }
   os << "\n  ]\n}\n";
