@@ -174,7 +174,13 @@ std::vector<std::pair<std::string, std::string>> portrait_files(const PortraitRe
     put("parsing.png", colorize_parsing(r.classes));
     put("parsing_classes.png", r.classes);
     put("sparsity_mask.png", r.sparsity);
-    put("portrait.png", r.portrait);
+    // What synthesis saw is the aligned crop itself where the background was kept: its bytes again.
+    const bool same = r.portrait.data == r.aligned.data && r.portrait.size() == r.aligned.size() &&
+                      r.portrait.type() == r.aligned.type() && r.portrait.step == r.aligned.step;
+    if (same)
+      files.emplace_back("portrait.png", files.front().second);
+    else
+      put("portrait.png", r.portrait);
   }
   for (std::size_t i = 0; i < r.candidates.size(); ++i)
     put("sketch_" + std::to_string(i + 1) + ".png", r.candidates[i].sketch);
