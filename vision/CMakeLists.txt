@@ -19,6 +19,7 @@ add_library(aisketch_vision STATIC
   safetensors_writer.cpp
   photo_brows.cpp
   style_sketch.cpp
+  synthesis_frame.cpp
   sketch_postprocess.cpp
   face_outline.cpp
   segmentation/selfie_segmenter.cpp

@@ -7,6 +7,9 @@
 
 namespace aisketch {
 
+// AdaIN's σ: the root of the biased variance plus this, per sample and channel, in both runtimes.
+inline constexpr double kMomentEps = 1e-5;
+
 struct AdainSynthesizerOptions {
   std::string encoder_path;               // the VGG weights (../shared/models/cd-vgg19-16x/…)
   std::string model_path;                 // decoder + styles (data/models/adain_sketch.safetensors)

@@ -1,26 +1,16 @@
 #include "robot/gcode/gcode_lines.hpp"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
-#include <iomanip>
-#include <sstream>
 #include <stdexcept>
+
+#include "core/number_text.hpp"
 
 namespace aisketch {
 
 std::string compact_number(double v, int digits) {
-  // std::to_chars writes what printf's %.*f does in the "C" locale (correctly rounded), without a
-  // stream: the G-code is written once per feed-tuning round, a number at a time.
-  char buf[512];  // the longest finite double in fixed notation is 309 digits before the point
   std::string s;
-  if (const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed, digits); r.ec == std::errc()) {
-    s.assign(buf, r.ptr);
-  } else {
-    std::ostringstream os;  // more digits than fit: the stream's way
-    os << std::fixed << std::setprecision(digits) << v;
-    s = os.str();
-  }
+  append_fixed(s, v, digits);
   if (s.find('.') != std::string::npos) {
     while (s.back() == '0') s.pop_back();
     if (s.back() == '.') s.pop_back();

@@ -1,14 +1,13 @@
 #include "robot/motion/trajectory_json.hpp"
 
-#include <charconv>
 #include <cmath>
-#include <cstdio>
 #include <sstream>
 #include <stdexcept>
 
 #include <nlohmann/json.hpp>
 
 #include "core/named_enum.hpp"
+#include "core/number_text.hpp"
 
 namespace aisketch {
 
@@ -46,14 +45,10 @@ void write_trajectory_json(std::ostream& os, const Trajectory& trajectory, const
         "\"pen_down\", \"phase\", \"waypoint\"],\n";
   os << "  \"samples\": [";
   auto num = [](double v) { return std::isfinite(v) ? v : 0.0; };
-  // Each number as printf's %.Nf writes it, by std::to_chars (a stream or printf per number was most
-  // of the file's time: two files of some thousand samples each per draw).
+  // Each number as printf's %.Nf writes it (a stream or printf per number was most of the file's
+  // time: two files of some thousand samples each per draw).
   std::string line;
-  auto fixed = [&line](double v, int digits) {
-    char buf[512];
-    const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed, digits);
-    line.append(buf, r.ec == std::errc() ? r.ptr : buf);
-  };
+  auto fixed = [&line](double v, int digits) { append_fixed(line, v, digits); };
   bool first = true;
   for (const TrajectorySample& s : trajectory.samples) {
     if (detail == TrajectoryDetail::waypoints && !s.waypoint) continue;

@@ -12,12 +12,11 @@
 #include "vision/adain_model_data.hpp"
 #include "vision/dnn/conv_chain.hpp"
 #include "vision/style_sketch.hpp"
+#include "vision/synthesis_frame.hpp"
 
 namespace aisketch {
 
 namespace {
-
-constexpr double kMomentEps = 1e-5;  // vision/synthesis/adain.hpp's
 
 struct LayerMoments {
   std::vector<double> mean, stddev;
@@ -62,44 +61,48 @@ cv::Mat gray_image(const cv::Mat& blob) {
   return out;
 }
 
+// Adds safetensors layer `name` (its .weight and .bias) of the `part` network to the chain.
+void add_layer(ConvChain& c, const SafetensorsFile& f, const std::string& what, const char* part,
+               const std::string& name, ChainPad pad, bool relu) {
+  const std::string layer = what + ": " + part + " layer '" + name + "'";
+  if (!f.tensors.count(name + ".weight") || !f.tensors.count(name + ".bias"))
+    throw InputError(layer + " is missing (" + name + ".weight and " + name + ".bias)");
+  c.conv(f.at(name + ".weight"), f.at(name + ".bias"), pad, relu, layer);
+}
+
 ConvChain encoder_chain(const SafetensorsFile& f, const std::string& what) {
   ConvChain c;
-  auto conv = [&](const char* name, ChainPad pad) {
-    const std::string n = name;
-    if (!f.tensors.count(n + ".weight") || !f.tensors.count(n + ".bias"))
-      throw InputError(what + ": encoder layer '" + n + "' is missing");
-    c.conv(f.at(n + ".weight"), f.at(n + ".bias"), pad, n != "conv0", what + ": encoder layer '" + n + "'");
+  auto conv = [&](const char* name) {
+    const bool colour = std::string(name) == "conv0";  // the 1×1 colour transform: no padding, no ReLU
+    add_layer(c, f, what, "encoder", name, colour ? ChainPad::none : ChainPad::reflect, !colour);
   };
-  conv("conv0", ChainPad::none);
+  conv("conv0");
   if (c.in_channels() != 3) throw InputError(what + ": conv0 must take 3 input channels");
-  conv("conv11", ChainPad::reflect);
-  conv("conv12", ChainPad::reflect);
+  conv("conv11");
+  conv("conv12");
   c.max_pool2();
-  conv("conv21", ChainPad::reflect);
-  conv("conv22", ChainPad::reflect);
+  conv("conv21");
+  conv("conv22");
   c.max_pool2();
-  for (const char* n : {"conv31", "conv32", "conv33", "conv34"}) conv(n, ChainPad::reflect);
+  for (const char* n : {"conv31", "conv32", "conv33", "conv34"}) conv(n);
   c.max_pool2();
-  conv("conv41", ChainPad::reflect);
+  conv("conv41");
   return c;
 }
 
 ConvChain decoder_chain(const SafetensorsFile& f, const std::string& what) {
   ConvChain c;
-  auto conv = [&](const char* name, bool relu) {
-    const std::string n = name;
-    if (!f.tensors.count(n + ".weight") || !f.tensors.count(n + ".bias"))
-      throw InputError(what + ": decoder tensor '" + n + ".weight' or '" + n + ".bias' is missing");
-    c.conv(f.at(n + ".weight"), f.at(n + ".bias"), ChainPad::reflect, relu, what + ": decoder layer '" + n + "'");
+  auto conv = [&](const char* name, bool relu = true) {
+    add_layer(c, f, what, "decoder", name, ChainPad::reflect, relu);
   };
-  conv("conv41", true);
+  conv("conv41");
   c.upsample2();
-  for (const char* n : {"conv34", "conv33", "conv32", "conv31"}) conv(n, true);
+  for (const char* n : {"conv34", "conv33", "conv32", "conv31"}) conv(n);
   c.upsample2();
-  conv("conv22", true);
-  conv("conv21", true);
+  conv("conv22");
+  conv("conv21");
   c.upsample2();
-  conv("conv12", true);
+  conv("conv12");
   conv("conv11", false);
   if (c.out_channels() != 3) throw InputError(what + ": the decoder's conv11 must give 3 channels");
   return c;
@@ -134,8 +137,7 @@ DnnAdainSynthesizer::DnnAdainSynthesizer(std::unique_ptr<Impl> impl) : impl_(std
 DnnAdainSynthesizer::~DnnAdainSynthesizer() = default;
 
 std::unique_ptr<DnnAdainSynthesizer> DnnAdainSynthesizer::load(const AdainSynthesizerOptions& o) {
-  if (!(o.scale >= 0.25 && o.scale <= 4.0))
-    throw InputError("the synthesis scale must be 0.25…4, not " + std::to_string(o.scale));
+  check_synthesis_scale(o.scale);
   auto impl = std::make_unique<Impl>();
   impl->scale = o.scale;
   const SafetensorsFile encoder = read_safetensors(o.encoder_path);
@@ -198,19 +200,9 @@ cv::Mat DnnAdainSynthesizer::synthesize(const cv::Mat& bgr, int style) const {
     if (style < 0 || style >= int(impl_->styles.size())) throw std::out_of_range("no such style");
     moments = impl_->styles[std::size_t(style)].second;
   }
-  const double k = impl_->scale;
-  cv::Mat input = bgr;
-  if (k != 1.0) cv::resize(bgr, input, {}, k, k, k > 1 ? cv::INTER_CUBIC : cv::INTER_AREA);
-  // The network halves the size three times: pad to a multiple of 8 by repeating the edge, crop back after.
-  const int w = (input.cols + 7) / 8 * 8, h = (input.rows + 7) / 8 * 8;
-  cv::Mat padded;
-  cv::copyMakeBorder(input, padded, 0, h - input.rows, 0, w - input.cols, cv::BORDER_REPLICATE);
-  const cv::Mat t = adain_blob(relu4_1(padded), moments.mean, moments.stddev);
-  const cv::Mat sketch = gray_image(decode(t))(cv::Rect(0, 0, input.cols, input.rows));
-  if (k == 1.0) return sketch.clone();
-  cv::Mat out;
-  cv::resize(sketch, out, bgr.size(), 0, 0, cv::INTER_LINEAR);
-  return out;
+  return synthesize_in_frame(bgr, impl_->scale, [&](const cv::Mat& padded) {
+    return gray_image(decode(adain_blob(relu4_1(padded), moments.mean, moments.stddev)));
+  });
 }
 
 }  // namespace aisketch

@@ -3,13 +3,13 @@
 
 #include <torch/torch.h>
 
+#include "vision/adain_options.hpp"
+
 namespace aisketch {
 
 struct Moments {
   torch::Tensor mean, stddev;  // N×C×1×1
 };
-
-constexpr double kMomentEps = 1e-5;
 
 // Per-sample, per-channel mean and standard deviation (biased variance + eps, under the root) of N×C×H×W.
 Moments channel_moments(const torch::Tensor& x);

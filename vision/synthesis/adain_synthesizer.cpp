@@ -12,6 +12,7 @@
 #include "vision/synthesis/torch_tensors.hpp"
 #include "vision/synthesis/style_moments.hpp"
 #include "vision/synthesis/vgg_network.hpp"
+#include "vision/synthesis_frame.hpp"
 
 namespace aisketch {
 
@@ -28,8 +29,7 @@ AdainSynthesizer::AdainSynthesizer(std::unique_ptr<Impl> impl) : impl_(std::move
 AdainSynthesizer::~AdainSynthesizer() = default;
 
 std::unique_ptr<AdainSynthesizer> AdainSynthesizer::load(const AdainSynthesizerOptions& o) {
-  if (!(o.scale >= 0.25 && o.scale <= 4.0))
-    throw InputError("the synthesis scale must be 0.25…4, not " + std::to_string(o.scale));
+  check_synthesis_scale(o.scale);
   if (o.threads > 0) torch::set_num_threads(o.threads);
   auto impl = std::make_unique<Impl>(VggNetwork::load(o.encoder_path), load_adain_model(o.model_path), o.scale);
   if (impl->encoder.widths()[3] != impl->model.decoder->widths()[3] ||
@@ -64,23 +64,13 @@ cv::Mat AdainSynthesizer::synthesize(const cv::Mat& bgr, int style) const {
   if (bgr.empty() || bgr.type() != CV_8UC3)
     throw std::invalid_argument("AdainSynthesizer expects a non-empty 8-bit BGR image");
   if (style < 0 || style >= style_count()) throw std::out_of_range("no such style");
-  const double k = impl_->scale;
-  cv::Mat input = bgr;
-  if (k != 1.0) cv::resize(bgr, input, {}, k, k, k > 1 ? cv::INTER_CUBIC : cv::INTER_AREA);
-  // The network halves the size three times: pad to a multiple of 8 by repeating the edge, crop back after.
-  const int w = (input.cols + 7) / 8 * 8, h = (input.rows + 7) / 8 * 8;
-  cv::Mat padded;
-  cv::copyMakeBorder(input, padded, 0, h - input.rows, 0, w - input.cols, cv::BORDER_REPLICATE);
-  torch::NoGradGuard no_grad;
-  std::lock_guard lock(impl_->mutex);
-  const torch::Tensor t =
-      adain(impl_->encoder.relu4_1(torch_io::image_tensor(padded)), impl_->styles[std::size_t(style)].second);
-  const cv::Mat sketch =
-      torch_io::to_gray_image(impl_->model.decoder->forward(t))(cv::Rect(0, 0, input.cols, input.rows));
-  if (k == 1.0) return sketch.clone();
-  cv::Mat out;
-  cv::resize(sketch, out, bgr.size(), 0, 0, cv::INTER_LINEAR);
-  return out;
+  return synthesize_in_frame(bgr, impl_->scale, [&](const cv::Mat& padded) {
+    torch::NoGradGuard no_grad;
+    std::lock_guard lock(impl_->mutex);
+    const torch::Tensor t =
+        adain(impl_->encoder.relu4_1(torch_io::image_tensor(padded)), impl_->styles[std::size_t(style)].second);
+    return torch_io::to_gray_image(impl_->model.decoder->forward(t));
+  });
 }
 
 }  // namespace aisketch
