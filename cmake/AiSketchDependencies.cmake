@@ -25,9 +25,19 @@ macro(aisketch_find_pkgconfig prefix module debian_package)
   endif()
 endmacro()
 
-aisketch_find_package(OpenCV "libopencv-dev and libopencv-contrib-dev" 4 COMPONENTS core imgproc imgcodecs ximgproc dnn)
+aisketch_find_package(OpenCV "libopencv-dev and libopencv-contrib-dev" 4 COMPONENTS core imgproc imgcodecs ximgproc)
 # PNG and JPEG are read and written with libpng and libjpeg directly (io/png_codec, io/jpeg_codec), so
 # the aisketch binary never loads OpenCV's imgcodecs and the hundred libraries behind it.
+# oneDNN runs the AdaIN network's convolutions (vision/dnn/conv_chain). Found by its header and library:
+# its CMake package also asks for OpenCL's development files, which the CPU side does not use.
+find_path(DNNL_INCLUDE_DIR dnnl.hpp)
+find_library(DNNL_LIBRARY NAMES dnnl)
+if(NOT DNNL_INCLUDE_DIR OR NOT DNNL_LIBRARY)
+  aisketch_missing("oneDNN" "libdnnl-dev")
+endif()
+add_library(aisketch_dnnl INTERFACE)
+target_include_directories(aisketch_dnnl SYSTEM INTERFACE "${DNNL_INCLUDE_DIR}")
+target_link_libraries(aisketch_dnnl INTERFACE "${DNNL_LIBRARY}")
 aisketch_find_package(PNG "libpng-dev")
 aisketch_find_package(JPEG "libjpeg-dev")
 aisketch_find_package(Eigen3 "libeigen3-dev" 3.4 NO_MODULE)

@@ -137,6 +137,58 @@ TEST(ConvChain, PoolingAndUpSamplingMatchTheReferenceInAChain) {
   }
 }
 
+// Wide layers run in the blocked layout (channels in blocks of 16, the last block part-filled for 20 or
+// 24): random chains of up to five layers with pooling, single and double up-sampling, a pooled or
+// up-sampled output and 1×1 layers that read a tensor as it is, against the reference.
+TEST(ConvChain, RandomWideChainsMatchTheReference) {
+  std::mt19937 rng(23);
+  const int widths[] = {3, 8, 16, 20, 32};
+  for (int trial = 0; trial < 30; ++trial) {
+    int c = widths[rng() % 5];
+    const int h = 4 + int(rng() % 10), w = 4 + int(rng() % 10);
+    Blob want = random_blob(rng, c, h, w);
+    const cv::Mat input = to_mat(want);
+    ConvChain chain;
+    std::string what;
+    int pooled = 0;
+    for (int layer = 0; layer < 5; ++layer) {
+      const int pick = layer == 0 ? 0 : int(rng() % 4);
+      if (pick == 1 && pooled < 1 && want.h >= 4 && want.w >= 4) {
+        chain.max_pool2();
+        want = reference_pool(want);
+        ++pooled, what += " pool";
+      } else if (pick == 2) {
+        chain.upsample2();
+        want = reference_up(want);
+        what += " up";
+      } else {
+        const int o = widths[rng() % 5], k = rng() % 3 == 0 ? 1 : 3;
+        const bool pad = k == 3 || rng() % 2 == 0, relu = rng() % 2 == 0;
+        const TensorData wt = random_tensor(rng, {o, c, k, k}), b = random_tensor(rng, {o});
+        chain.conv(wt, b, pad ? ChainPad::reflect : ChainPad::none, relu, "layer");
+        want = reference_conv(want, wt, b, pad && k > 1, relu);
+        c = o;
+        what.append(" ").append(std::to_string(o)).append("k").append(std::to_string(k)).append(pad ? "r" : "");
+      }
+    }
+    EXPECT_LT(max_difference(from_mat(chain.forward(input)), want), 2e-4)
+        << "trial " << trial << ": " << input.size[1] << " " << h << "×" << w << what;
+    // A second pass (the plan and buffers reused) gives the same numbers.
+    EXPECT_LT(max_difference(from_mat(chain.forward(input)), want), 2e-4) << "trial " << trial << " again";
+  }
+}
+
+TEST(ConvChain, InputsTooSmallForALayerAreRefused) {
+  std::mt19937 rng(5);
+  ConvChain chain;
+  chain.conv(random_tensor(rng, {4, 3, 3, 3}), random_tensor(rng, {4}), ChainPad::reflect, true, "a");
+  chain.max_pool2();
+  chain.conv(random_tensor(rng, {4, 4, 3, 3}), random_tensor(rng, {4}), ChainPad::reflect, true, "b");
+  EXPECT_THROW(chain.forward(to_mat(random_blob(rng, 3, 1, 8))), std::invalid_argument);  // reflection of 1 row
+  EXPECT_THROW(chain.forward(to_mat(random_blob(rng, 3, 3, 8))), std::invalid_argument);  // 1 row after pooling
+  EXPECT_NO_THROW(chain.forward(to_mat(random_blob(rng, 3, 4, 8))));
+}
+
 TEST(ConvChain, ShapesThatDoNotChainAreRefusedNamingTheLayer) {
   std::mt19937 rng(3);
   ConvChain chain;

@@ -1,4 +1,4 @@
-// The two runtimes of the AdaIN network hold each other to the same sketch: OpenCV's dnn module
+// The two runtimes of the AdaIN network hold each other to the same sketch: oneDNN
 // (vision/dnn, what `draw` uses) against libtorch (vision/synthesis, the trainer and reference), with the
 // committed encoder and decoder, on the demo portrait and on random photos; the encoder's features agree
 // to float rounding. Bad files get the same refusals from the dnn side.

@@ -57,7 +57,7 @@ TEST_F(DrawCommand, TheTrainedNetworkIsTheDefaultWhenItsEncoderIsFound) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto report = nlohmann::json::parse(r.out);
   EXPECT_EQ(report["synthesizer"], "adain");
-  EXPECT_EQ(report["synthesis_runtime"], "opencv");
+  EXPECT_EQ(report["synthesis_runtime"], "onednn");
   EXPECT_EQ(report["brows_from"], "photo");
   EXPECT_GE(report["candidates"][0]["brows_replaced"].get<int>(), 1);
   EXPECT_EQ(report["candidates"][0]["style"], "paper-1");

@@ -291,8 +291,10 @@ TEST_F(StrokeOrder, TimeLimitIsHonoured) {
   OrderStats s;
   order_strokes(strokes, Vec2(0, 0), time_cost, o, &s);
   EXPECT_TRUE(s.hit_time_limit) << "3000 strokes cannot reach the kick limit in 100 ms";
-  // The budget covers the whole call: the search gets what construction left of it.
-  EXPECT_LT(s.runtime_ms, std::max(o.time_limit_ms, 1.5 * construction.runtime_ms) + 60)
+  // The budget covers the whole call: the search gets what construction left of it. The margin is wide
+  // (ctest runs two suites at once on two cores, and the search checks its clock between moves): the
+  // test is that the search stops at its budget, where reaching the kick limit takes seconds.
+  EXPECT_LT(s.runtime_ms, std::max(o.time_limit_ms, 1.5 * construction.runtime_ms) + 250)
       << "construction alone took " << construction.runtime_ms << " ms";
 }
 

@@ -1,6 +1,6 @@
 # Photo → sketch: face landmarks, alignment, parsing masks and the classical synthesizer; in
 # segmentation/, a learned person segmentation run by a small TFLite interpreter of our own; in dnn/,
-# the AdaIN synthesis network run by OpenCV's dnn module for drawing. The networks' libtorch side
+# the AdaIN synthesis network run on oneDNN for drawing. The networks' libtorch side
 # (training, the reference runtime, the eyebrow network) is the separate library in synthesis/.
 add_library(aisketch_vision STATIC
   adain_model_data.cpp
@@ -29,7 +29,7 @@ add_library(aisketch_vision STATIC
   xdog_synthesizer.cpp)
 target_link_libraries(aisketch_vision
   PUBLIC aisketch_io opencv_core opencv_imgproc
-  PRIVATE Threads::Threads nlohmann_json::nlohmann_json dlib::dlib opencv_dnn)
+  PRIVATE Threads::Threads nlohmann_json::nlohmann_json dlib::dlib aisketch_dnnl)
 aisketch_warnings(aisketch_vision)
 set_target_properties(aisketch_vision PROPERTIES POSITION_INDEPENDENT_CODE ON)
 

@@ -12,7 +12,7 @@ class SketchSynthesizer {
  public:
   virtual ~SketchSynthesizer() = default;
   virtual std::string name() const = 0;
-  // What runs it: "opencv" (the classical synthesizer, and the network by OpenCV's dnn module) or "libtorch".
+  // What runs it: "opencv" (the classical synthesizer), "onednn" (the network, vision/dnn) or "libtorch".
   virtual std::string runtime() const { return "opencv"; }
   virtual int style_count() const = 0;
   virtual std::string style_name(int style) const = 0;

@@ -22,7 +22,7 @@ SynthChoice parse_synth_flag(const std::string& name) {
 }
 
 const std::vector<std::string>& synthesis_runtime_names() {
-  static const std::vector<std::string> names{"opencv", "libtorch"};
+  static const std::vector<std::string> names{"onednn", "libtorch"};
   return names;
 }
 SynthesisRuntime parse_synthesis_runtime(const std::string& name) {
@@ -35,7 +35,7 @@ void add_portrait_flags(CLI::App* cmd, PortraitFlags& f) {
                   "when its weights are found)")
       ->capture_default_str();
   cmd->add_option("--synthesis-runtime", f.synthesis_runtime,
-                  "What runs the adain network: opencv (OpenCV's dnn module; starts in milliseconds) or libtorch "
+                  "What runs the adain network: onednn (oneDNN's CPU kernels; starts in milliseconds) or libtorch "
                   "(the training runtime); the same weights and, within rounding, the same sketch")
       ->check(CLI::IsMember(synthesis_runtime_names()))
       ->capture_default_str();
@@ -119,7 +119,7 @@ std::unique_ptr<SketchSynthesizer> make_synthesizer(const PortraitFlags& f, cons
       if (libtorch)
         return std::make_unique<DeferredSynthesizer>("adain", "libtorch",
                                                      [o] { return networks().load_adain(o, {}, nullptr); });
-      return std::make_unique<DeferredSynthesizer>("adain", "opencv", [o] { return DnnAdainSynthesizer::load(o); });
+      return std::make_unique<DeferredSynthesizer>("adain", "onednn", [o] { return DnnAdainSynthesizer::load(o); });
     }
     if (choice == SynthChoice::Adain) throw InputError("--synth adain: " + w.missing);
     warn_once("warning: " + w.missing +

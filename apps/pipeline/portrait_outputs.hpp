@@ -20,17 +20,17 @@ enum class SynthChoice { Auto, Adain, Xdog };
 const std::vector<std::string>& synth_choice_names();   // in enum order: auto, adain, xdog
 SynthChoice parse_synth_flag(const std::string& name);  // InputError naming the choices
 
-// --synthesis-runtime: what runs the adain network. opencv (OpenCV's dnn module, no libtorch: the fast
+// --synthesis-runtime: what runs the adain network. onednn (vision/dnn on oneDNN, no libtorch: the fast
 // cold start) or libtorch (the training runtime, the reference). Same weights, the same sketch within
 // rounding (tests/dnn_synthesis_test.cpp). The eyebrow network (--brows-from network) needs libtorch.
-enum class SynthesisRuntime { Opencv, Libtorch };
-const std::vector<std::string>& synthesis_runtime_names();          // in enum order: opencv, libtorch
+enum class SynthesisRuntime { Onednn, Libtorch };
+const std::vector<std::string>& synthesis_runtime_names();          // in enum order: onednn, libtorch
 SynthesisRuntime parse_synthesis_runtime(const std::string& name);  // InputError naming the choices
 
 struct PortraitFlags {
   int alternatives = 1;
   std::string synth = "auto";  // adain when its weights and encoder are found, else xdog (with one warning)
-  std::string synthesis_runtime = "opencv";  // what runs adain: opencv or libtorch
+  std::string synthesis_runtime = "onednn";  // what runs adain: onednn or libtorch
   std::string landmarks_model = FaceDetectorOptions{}.shape_predictor_path;
   double sketch_threshold = PortraitOptions{}.threshold;
   int texture_dash_px = PortraitOptions{}.texture_dash_px;  // 0 keeps the dashes of hair and clothes texture

@@ -1,11 +1,11 @@
-// A chain of convolution layers run by OpenCV's dnn module, without libtorch: 1×1 and K×K convolutions
-// (stride 1) with reflection or no padding, ReLU, 2×2 max pooling and nearest ×2 up-sampling — every
-// layer the AdaIN encoder and decoder use, in the order they are added. Weights come from safetensors
-// (PyTorch's O×I×K×K layout); blobs are 1×C×H×W float, as cv::dnn::blobFromImage makes them.
+// A chain of convolution layers run on oneDNN (Intel's deep-learning primitives, a Debian package),
+// without libtorch: 1×1 and K×K convolutions (stride 1) with reflection or no padding, ReLU, 2×2 max
+// pooling and nearest ×2 up-sampling — every layer the AdaIN encoder and decoder use, in the order they
+// are added. Weights come from safetensors (PyTorch's O×I×K×K layout); blobs are 1×C×H×W float (NCHW).
 //
 // Why: libtorch's start alone costs a cold `draw` about 0.4 s of CPU, more than the network's forward
-// pass; OpenCV's dnn module is already on the machine, starts in milliseconds and dispatches its
-// convolutions to the CPU's vector units at run time.
+// pass; oneDNN starts in milliseconds and its JIT kernels for the CPU found at run time (AVX2, AVX-512)
+// ran the portrait network's convolutions 2–4× faster than OpenCV 4.6's dnn module.
 #pragma once
 
 #include <memory>

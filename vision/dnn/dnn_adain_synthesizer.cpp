@@ -5,7 +5,6 @@
 #include <mutex>
 #include <stdexcept>
 
-#include <opencv2/dnn.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "core/input_error.hpp"
@@ -43,10 +42,16 @@ LayerMoments blob_moments(const cv::Mat& x) {
 cv::Mat image_blob(const cv::Mat& image) {
   if (image.empty() || image.depth() != CV_8U || (image.channels() != 1 && image.channels() != 3))
     throw std::invalid_argument("expected a non-empty 8-bit gray or BGR image");
-  cv::Mat rgb, f;
+  cv::Mat rgb;
   cv::cvtColor(image, rgb, image.channels() == 1 ? cv::COLOR_GRAY2RGB : cv::COLOR_BGR2RGB);
+  const int sizes[4] = {1, 3, image.rows, image.cols};
+  cv::Mat blob(4, sizes, CV_32F);
+  std::vector<cv::Mat> planes;
+  for (int k = 0; k < 3; ++k) planes.emplace_back(image.rows, image.cols, CV_32F, blob.ptr<float>(0, k));
+  cv::Mat f;
   rgb.convertTo(f, CV_32FC3, 1.0 / 255.0);
-  return cv::dnn::blobFromImage(f, 1.0, {}, {}, false, false, CV_32F);
+  cv::split(f, planes);  // writes into the blob's three planes
+  return blob;
 }
 
 // 1×3×H×W → CV_8UC1: the channels' mean, clamped to [0, 1], × 255, rounded (torch_io::to_gray_image).

@@ -1,4 +1,4 @@
-// The paper's AdaIN synthesizer run by OpenCV's dnn module: the same encoder, AdaIN and decoder, read
+// The paper's AdaIN synthesizer run on oneDNN (vision/dnn/conv_chain): the same encoder, AdaIN and decoder, read
 // from the same files, as vision/synthesis/adain_synthesizer (libtorch), which stays the reference and
 // the trainer. Drawing uses this one: it needs no libtorch, so a cold `draw` does not pay libtorch's
 // start (tests/dnn_synthesis_test.cpp holds the two runtimes to the same sketch).
@@ -23,6 +23,7 @@ class DnnAdainSynthesizer : public SketchSynthesizer {
   ~DnnAdainSynthesizer() override;
 
   std::string name() const override { return "adain"; }
+  std::string runtime() const override { return "onednn"; }
   int style_count() const override;
   std::string style_name(int style) const override;
   cv::Mat synthesize(const cv::Mat& bgr, int style) const override;
