@@ -7,8 +7,11 @@
 // (issue 21) and ≤ 0.8 s (issue 41) on 10 photos, on a quiet machine: the report names the machine's
 // cores and its load average before and after the runs, and each stage's share of the median draw.
 // A baseline (--baseline-args, default the libtorch runtime of the network) is drawn beside each run,
-// in alternating order, so that the ratio of the two is measured under the same load.
+// in alternating order, so that the ratio of the two is measured under the same load. Each run's peak
+// resident memory (MB) and system CPU time (s: mostly the kernel's page faults) come from wait4.
+#include <sys/resource.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <cstdlib>
@@ -34,15 +37,32 @@ namespace {
 
 constexpr double kTargetS = 2.0, kTightTargetS = 0.8;
 
-// Wall seconds of one `draw`, or a negative number when it failed.
+struct RunUsage {
+  double peak_mb = 0, system_s = 0;
+};
+
+// Wall seconds of one `draw`, or a negative number when it failed; its peak memory and system time.
 double timed_draw(const std::string& bin, const fs::path& photo, const fs::path& out, const std::string& env,
-                  const std::string& args = {}) {
-  const std::string cmd = env + " " + shell_quote(bin) + " draw " + shell_quote(photo.string()) + " -o " +
-                          shell_quote(out.string()) + " -q " + args + " >/dev/null 2>&1";
+                  const std::string& args = {}, RunUsage* usage = nullptr) {
+  // `exec` makes the shell become aisketch, so wait4's resource usage is the draw's own.
+  const std::string cmd = "exec env " + env + " " + shell_quote(bin) + " draw " + shell_quote(photo.string()) +
+                          " -o " + shell_quote(out.string()) + " -q " + args + " >/dev/null 2>&1";
   const auto t0 = std::chrono::steady_clock::now();
-  const int rc = std::system(cmd.c_str());
+  const pid_t pid = fork();
+  if (pid < 0) return -1.0;
+  if (pid == 0) {
+    execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  int status = 0;
+  struct rusage ru {};
+  if (wait4(pid, &status, 0, &ru) != pid) return -1.0;
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  return rc == 0 ? s : -1.0;
+  if (usage) {
+    usage->peak_mb = double(ru.ru_maxrss) / 1024.0;  // kB on Linux
+    usage->system_s = double(ru.ru_stime.tv_sec) + double(ru.ru_stime.tv_usec) * 1e-6;
+  }
+  return WIFEXITED(status) && WEXITSTATUS(status) == 0 ? s : -1.0;
 }
 
 std::vector<fs::path> photos(const fs::path& shared, const std::string& data, std::size_t count) {
@@ -94,7 +114,7 @@ int main(int argc, char** argv) {
   std::cerr << "bench_cold_draw: first run (fills the model cache) " << fmt(first, 2) << " s" << std::endl;
 
   nlohmann::json rows = nlohmann::json::array();
-  std::vector<double> walls, base_walls, ratios;
+  std::vector<double> walls, base_walls, ratios, peaks, system_times;
   std::map<std::string, std::vector<double>> stages, base_stages;
   int failures = 0;
   for (int round = 0; round < rounds; ++round) {
@@ -103,7 +123,8 @@ int main(int argc, char** argv) {
       double base = -1;
       const bool base_first = !baseline_args.empty() && (round + int(i)) % 2 == 1;
       if (base_first) base = timed_draw(bin, list[i], base_dir, env, baseline_args);
-      const double wall = timed_draw(bin, list[i], dir, env);
+      RunUsage usage;
+      const double wall = timed_draw(bin, list[i], dir, env, {}, &usage);
       if (!baseline_args.empty() && !base_first) base = timed_draw(bin, list[i], base_dir, env, baseline_args);
       if (!baseline_args.empty()) {
         std::ifstream in(base_dir / "report.json");
@@ -125,7 +146,13 @@ int main(int argc, char** argv) {
       }
       std::ifstream in(dir / "report.json");
       const nlohmann::json r = nlohmann::json::parse(in, nullptr, false);
-      nlohmann::json row = {{"photo", list[i].filename().string()}, {"wall_s", wall}, {"baseline_wall_s", base}};
+      nlohmann::json row = {{"photo", list[i].filename().string()},
+                            {"wall_s", wall},
+                            {"baseline_wall_s", base},
+                            {"peak_mb", usage.peak_mb},
+                            {"system_s", usage.system_s}};
+      peaks.push_back(usage.peak_mb);
+      system_times.push_back(usage.system_s);
       if (r.is_object()) {
         const double inside = r.value("draw_runtime_ms", 0.0) / 1000.0;
         stages["start, files, exit"].push_back(wall - inside);
@@ -167,6 +194,12 @@ int main(int argc, char** argv) {
        << fmt(*std::min_element(v.begin(), v.end()), 3) << " | " << fmt(*std::max_element(v.begin(), v.end()), 3)
        << " |\n";
   }
+  if (!walls.empty()) {
+    md << "\nPeak resident memory of a draw: median " << fmt(median(peaks), 0) << " MB (max "
+       << fmt(*std::max_element(peaks.begin(), peaks.end()), 0) << "); system CPU time (mostly the kernel's page "
+       << "faults): median " << fmt(median(system_times), 3) << " s (max "
+       << fmt(*std::max_element(system_times.begin(), system_times.end()), 3) << ").\n";
+  }
   if (!base_walls.empty()) {
     md << "\nBaseline drawn beside each run (`draw " << baseline_args << "`), in alternating order: median "
        << fmt(median(base_walls), 2) << " s (min " << fmt(*std::min_element(base_walls.begin(), base_walls.end()), 2)
@@ -193,6 +226,8 @@ int main(int argc, char** argv) {
                                               {"load_after", load_after[0]},
                                               {"first_run_s", first},
                                               {"failures", failures},
+                                              {"median_peak_mb", peaks.empty() ? 0.0 : median(peaks)},
+                                              {"median_system_s", system_times.empty() ? 0.0 : median(system_times)},
                                               {"runs", rows},
                                               {"baseline_args", baseline_args},
                                               {"baseline_median_s", base_walls.empty() ? 0.0 : median(base_walls)},
