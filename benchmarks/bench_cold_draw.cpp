@@ -45,8 +45,8 @@ struct RunUsage {
 double timed_draw(const std::string& bin, const fs::path& photo, const fs::path& out, const std::string& env,
                   const std::string& args = {}, RunUsage* usage = nullptr) {
   // `exec` makes the shell become aisketch, so wait4's resource usage is the draw's own.
-  const std::string cmd = "exec env " + env + " " + shell_quote(bin) + " draw " + shell_quote(photo.string()) +
-                          " -o " + shell_quote(out.string()) + " -q " + args + " >/dev/null 2>&1";
+  const std::string cmd = "exec env " + env + " " + shell_quote(bin) + " draw " + shell_quote(photo.string()) + " -o " +
+                          shell_quote(out.string()) + " -q " + args + " >/dev/null 2>&1";
   const auto t0 = std::chrono::steady_clock::now();
   const pid_t pid = fork();
   if (pid < 0) return -1.0;

@@ -275,6 +275,14 @@ PortraitOptions full_options(const std::vector<std::string>& settings) {
           parse_person_segmentation(value) == PersonSegmentation::Learned ? segmentation_model : std::string();
       continue;
     }
+    if (key == "eyes") {
+      po.eyes = parse_eye_source(value);
+      continue;
+    }
+    if (key == "mouth") {
+      po.mouth = parse_mouth_source(value);
+      continue;
+    }
     if (key == "brows") {
       const auto& names = brow_source_names();
       const auto it = std::find(names.begin(), names.end(), value);
@@ -301,6 +309,12 @@ PortraitOptions full_options(const std::vector<std::string>& settings) {
       po.drop_background_ink = v == 1;
     else if (key == "eye-fill-limit" && v >= 0 && v <= 1)
       po.eye_fill_limit = v;
+    else if (key == "eye-grow-width" && v >= 0.5 && v <= 2)
+      po.photo_eyes.grow_width = v;
+    else if (key == "eye-grow-height" && v >= 0.5 && v <= 2)
+      po.photo_eyes.grow_height = v;
+    else if (key == "iris-radius" && v > 0 && v < 0.5)
+      po.photo_eyes.iris_radius = v;
     else if (key == "close-outline" && on_off)
       po.close_face_outline = v == 1;
     else
@@ -308,8 +322,9 @@ PortraitOptions full_options(const std::vector<std::string>& settings) {
           "--full-option '" + kv +
           "': the key must be threshold or eye-fill-limit (0..1), min-speck or texture-dashes (px, >= 0), "
           "padding-fill, eye-redraw, "
-          "drop-background-ink or close-outline (0 or 1), brows (photo, global or network) or segmentation (learned or "
-          "grabcut)");
+          "drop-background-ink or close-outline (0 or 1), brows (photo, global or network), eyes (network or photo), "
+          "mouth (network "
+          "or line) or segmentation (learned or grabcut)");
   }
   return po;
 }

@@ -12,12 +12,14 @@ add_library(aisketch_vision STATIC
   face_parsing.cpp
   landmark_parser.cpp
   memory_reuse.cpp
+  mouth_line.cpp
   portrait_masks.cpp
   photo_padding.cpp
   portrait_pipeline.cpp
   safetensors_reader.cpp
   safetensors_writer.cpp
   photo_brows.cpp
+  photo_eyes.cpp
   style_sketch.cpp
   synthesis_frame.cpp
   sketch_postprocess.cpp

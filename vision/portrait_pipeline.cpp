@@ -11,6 +11,8 @@
 #include "io/image_file.hpp"
 #include "vision/face_outline.hpp"
 #include "vision/photo_brows.hpp"
+#include "vision/mouth_line.hpp"
+#include "vision/photo_eyes.hpp"
 #include "vision/photo_padding.hpp"
 #include "vision/sketch_postprocess.hpp"
 
@@ -98,6 +100,28 @@ BrowSource parse_brow_source(const std::string& name) {
 
 std::string to_string(BrowSource source) { return brow_source_names()[std::size_t(source)]; }
 
+const std::vector<std::string>& eye_source_names() {
+  static const std::vector<std::string> names = {"network", "photo"};
+  return names;
+}
+
+EyeSource parse_eye_source(const std::string& name) {
+  return parse_named<EyeSource, InputError>(name, eye_source_names(), "--eyes-from");
+}
+
+std::string to_string(EyeSource source) { return eye_source_names()[std::size_t(source)]; }
+
+const std::vector<std::string>& mouth_source_names() {
+  static const std::vector<std::string> names = {"network", "line"};
+  return names;
+}
+
+MouthSource parse_mouth_source(const std::string& name) {
+  return parse_named<MouthSource, InputError>(name, mouth_source_names(), "--mouth-from");
+}
+
+std::string to_string(MouthSource source) { return mouth_source_names()[std::size_t(source)]; }
+
 PortraitResult PortraitPipeline::run(const cv::Mat& photo) const { return synthesize(preprocess(photo)); }
 
 PortraitResult PortraitPipeline::preprocess(const cv::Mat& original) const {
@@ -170,6 +194,11 @@ PortraitResult PortraitPipeline::synthesize(PortraitResult r) const {
       if (options_.open_filled_eyes)
         c.eyes_opened = open_filled_eyes(c.sketch, *r.aligned_landmarks, options_.eye_fill_limit);
       if (options_.renew_eyeballs) c.eyeballs_renewed = renew_eyeballs(c.sketch, *r.aligned_landmarks);
+      if (options_.eyes == EyeSource::photo) {
+        for (const PhotoEye& e : draw_photo_eyes(c.sketch, r.aligned, *r.aligned_landmarks, options_.photo_eyes))
+          c.eyes_from_photo += e.drawn ? 1 : 0;
+      }
+      if (options_.mouth == MouthSource::line) c.mouth_line = draw_mouth_line(c.sketch, *r.aligned_landmarks);
       if (options_.close_face_outline)
         c.outline_gaps_closed = close_face_outline(c.sketch, r.aligned, r.classes, *r.aligned_landmarks).gaps;
     }

@@ -15,6 +15,7 @@
 #include "vision/face_alignment.hpp"
 #include "vision/face_landmarks.hpp"
 #include "vision/face_parsing.hpp"
+#include "vision/photo_eyes.hpp"
 #include "vision/landmark_parser.hpp"
 #include "vision/portrait_masks.hpp"
 #include "vision/sketch_synthesizer.hpp"
@@ -48,6 +49,24 @@ BrowSource parse_brow_source(const std::string& name);  // "global", "network" o
 const std::vector<std::string>& brow_source_names();    // in enum order
 std::string to_string(BrowSource source);
 
+// Where the eyes come from. network: as synthesis drew them (an eye it filled with ink redrawn as
+// lids and a pupil, a blank one given a pupil); photo: an almond with the iris filled in, found in the
+// photo, as the paper's sketches draw eyes (photo_eyes.hpp). A closed or tiny eye stays as drawn.
+enum class EyeSource { network, photo };
+inline constexpr EyeSource kDefaultEyeSource = EyeSource::network;
+EyeSource parse_eye_source(const std::string& name);  // "network" or "photo"; InputError otherwise
+const std::vector<std::string>& eye_source_names();   // in enum order
+std::string to_string(EyeSource source);
+
+// The line where closed lips meet. network: as synthesis drew it (often a band's outline, two thin
+// lines); line: one bold line along the lips' landmarks, as the paper draws it (mouth_line.hpp). An open
+// mouth stays as drawn.
+enum class MouthSource { network, line };
+inline constexpr MouthSource kDefaultMouthSource = MouthSource::network;
+MouthSource parse_mouth_source(const std::string& name);  // "network" or "line"; InputError otherwise
+const std::vector<std::string>& mouth_source_names();     // in enum order
+std::string to_string(MouthSource source);
+
 struct PortraitOptions {
   FaceDetectorOptions detector;
   AlignmentSpec alignment;
@@ -59,6 +78,9 @@ struct PortraitOptions {
   double threshold = 0.6;
   int min_speck_px = 40;  // ink components smaller than this are dropped after binarization
   BrowSource brows = kDefaultBrowSource;
+  EyeSource eyes = kDefaultEyeSource;
+  PhotoEyeOptions photo_eyes;  // with eyes photo
+  MouthSource mouth = kDefaultMouthSource;
   bool renew_eyeballs = true;
   bool open_filled_eyes = true;  // an eye synthesis filled with ink is redrawn as lids and a pupil
   double eye_fill_limit =
@@ -86,6 +108,8 @@ struct PortraitCandidate {
   cv::Mat sketch;  // CV_8UC1, 0 ink, 255 paper
   int eyeballs_renewed = 0;
   int eyes_opened = 0;                 // filled eyes redrawn as lids and a pupil
+  int eyes_from_photo = 0;             // eyes drawn as an almond and a filled iris (options.eyes photo)
+  bool mouth_line = false;             // the lips' meeting line redrawn as one line (options.mouth line)
   int background_strokes_dropped = 0;  // ink components beside the person
   int texture_dashes_dropped = 0;      // short dashes in the hair and clothes
   int outside_ink_dropped_px = 0;      // ink where the crop lies beyond the photo

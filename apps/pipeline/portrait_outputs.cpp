@@ -56,6 +56,16 @@ void add_portrait_flags(CLI::App* cmd, PortraitFlags& f) {
       ->check(CLI::IsMember(brow_source_names()))
       ->capture_default_str();
   cmd->add_flag("!--no-local-brows", f.local_brows, "The same as --brows-from global");
+  cmd->add_option("--eyes-from", f.eyes_from,
+                  "photo (an almond outline with the iris filled in, found in the photo, as the paper draws eyes) or "
+                  "network (as the synthesizer drew them); a closed eye stays as drawn")
+      ->check(CLI::IsMember(eye_source_names()))
+      ->capture_default_str();
+  cmd->add_option("--mouth-from", f.mouth_from,
+                  "line (one bold line where closed lips meet, along the landmarks, as the paper draws it) or network "
+                  "(as the synthesizer drew it); an open mouth stays as drawn")
+      ->check(CLI::IsMember(mouth_source_names()))
+      ->capture_default_str();
   cmd->add_option("--landmarks-model", f.landmarks_model, "dlib 68-landmark model (libdlib-data)")
       ->capture_default_str();
   cmd->add_option(
@@ -143,6 +153,8 @@ std::unique_ptr<PortraitPipeline> make_portrait_pipeline(const PortraitFlags& f)
   if (parse_person_segmentation(f.segmentation) == PersonSegmentation::Learned)
     options.person_segmentation_model = person_segmentation_model_path();
   options.brows = f.local_brows ? parse_brow_source(f.brows_from) : BrowSource::global;
+  options.eyes = parse_eye_source(f.eyes_from);
+  options.mouth = parse_mouth_source(f.mouth_from);
   const SynthesisWeights w = parse_synth_flag(f.synth) == SynthChoice::Xdog
                                  ? SynthesisWeights{}
                                  : find_synthesis_weights(f.encoder, f.model, f.brows);
@@ -211,6 +223,8 @@ nlohmann::json portrait_report(const std::string& photo, const PortraitPipeline&
                           {"ink_fraction", ink},
                           {"eyeballs_renewed", c.eyeballs_renewed},
                           {"eyes_opened", c.eyes_opened},
+                          {"eyes_from_photo", c.eyes_from_photo},
+                          {"mouth_line", c.mouth_line},
                           {"background_strokes_dropped", c.background_strokes_dropped},
                           {"texture_dashes_dropped", c.texture_dashes_dropped},
                           {"outside_photo_ink_dropped_px", c.outside_ink_dropped_px},
@@ -227,6 +241,8 @@ nlohmann::json portrait_report(const std::string& photo, const PortraitPipeline&
       {"padding_filled_px", r.padding_filled_px},
       {"beyond_photo_px", r.outside_photo.empty() ? 0 : cv::countNonZero(r.outside_photo)},
       {"brows_from", to_string(pipeline.options().brows)},
+      {"eyes_from", to_string(pipeline.options().eyes)},
+      {"mouth_from", to_string(pipeline.options().mouth)},
       {"segmentation", person_segmentation_name(pipeline.options().parser.segmenter ? PersonSegmentation::Learned
                                                                                     : PersonSegmentation::GrabCut)},
       {"candidates", candidates},

@@ -40,8 +40,10 @@ struct PortraitFlags {
   std::string hair_style;             // a style number (1-based) or a sketch image; empty: no style fusion
   std::vector<std::string> styles;    // sketch images to use as the styles (adain)
   std::string encoder, model, brows;  // weights; empty: the defaults (see model_paths.hpp)
-  std::string brows_from = to_string(kDefaultBrowSource);  // photo, network or global
-  bool local_brows = true;                                 // false: global brows whatever brows_from says
+  std::string brows_from = to_string(kDefaultBrowSource);   // photo, network or global
+  bool local_brows = true;                                  // false: global brows whatever brows_from says
+  std::string eyes_from = to_string(kDefaultEyeSource);     // network or photo
+  std::string mouth_from = to_string(kDefaultMouthSource);  // network or line
 };
 
 void add_portrait_flags(CLI::App* cmd, PortraitFlags& flags);
