@@ -315,12 +315,15 @@ PortraitOptions full_options(const std::vector<std::string>& settings) {
       po.photo_eyes.grow_height = v;
     else if (key == "iris-radius" && v > 0 && v < 0.5)
       po.photo_eyes.iris_radius = v;
+    else if (key == "eye-clear-rim" && v >= 0 && v < 0.5)
+      po.photo_eyes.clear_rim = v;
     else if (key == "close-outline" && on_off)
       po.close_face_outline = v == 1;
     else
       throw std::invalid_argument(
           "--full-option '" + kv +
-          "': the key must be threshold or eye-fill-limit (0..1), min-speck or texture-dashes (px, >= 0), "
+          "': the key must be threshold or eye-fill-limit (0..1), eye-grow-width or eye-grow-height (0.5..2), "
+          "iris-radius or eye-clear-rim (eye widths, under 0.5), min-speck or texture-dashes (px, >= 0), "
           "padding-fill, eye-redraw, "
           "drop-background-ink or close-outline (0 or 1), brows (photo, global or network), eyes (network or photo), "
           "mouth (network "
