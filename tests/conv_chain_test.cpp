@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <random>
+#include <thread>
 
 #include "core/input_error.hpp"
 #include "vision/dnn/conv_chain.hpp"
@@ -176,6 +177,31 @@ TEST(ConvChain, RandomWideChainsMatchTheReference) {
     // A second pass (the plan and buffers reused) gives the same numbers.
     EXPECT_LT(max_difference(from_mat(chain.forward(input)), want), 2e-4) << "trial " << trial << " again";
   }
+}
+
+// Several threads, each with its own input size (more sizes than the chain keeps plans for), give
+// what one thread alone gives: a plan in use survives another size evicting it.
+TEST(ConvChain, ThreadsWithManySizesAgreeWithOneThread) {
+  std::mt19937 rng(31);
+  ConvChain chain;
+  chain.conv(random_tensor(rng, {16, 3, 3, 3}), random_tensor(rng, {16}), ChainPad::reflect, true, "a");
+  chain.max_pool2();
+  chain.conv(random_tensor(rng, {3, 16, 3, 3}), random_tensor(rng, {3}), ChainPad::reflect, false, "b");
+  chain.upsample2();
+  std::vector<cv::Mat> inputs, alone;
+  for (int k = 0; k < 8; ++k) {
+    inputs.push_back(to_mat(random_blob(rng, 3, 6 + 2 * k, 8 + k)));
+    alone.push_back(chain.forward(inputs.back()));
+  }
+  std::vector<std::thread> threads;
+  std::vector<double> worst(inputs.size(), 0.0);
+  for (std::size_t k = 0; k < inputs.size(); ++k)
+    threads.emplace_back([&, k] {
+      for (int round = 0; round < 20; ++round)
+        worst[k] = std::max(worst[k], max_difference(from_mat(chain.forward(inputs[k])), from_mat(alone[k])));
+    });
+  for (std::thread& t : threads) t.join();
+  for (std::size_t k = 0; k < inputs.size(); ++k) EXPECT_EQ(worst[k], 0.0) << "size " << k;
 }
 
 TEST(ConvChain, InputsTooSmallForALayerAreRefused) {

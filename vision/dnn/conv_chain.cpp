@@ -164,17 +164,19 @@ struct Plan {
 
 struct ConvChain::Impl {
   std::vector<Op> ops;
-  std::mutex mutex;                           // the plans
-  std::map<std::pair<int, int>, Plan> plans;  // by input H, W; a few sizes (a portrait, style sketches)
+  std::mutex mutex;  // the plans
+  // By input H, W; a few sizes (a portrait, style sketches). Shared: a pass keeps its plan alive while
+  // another thread's new size evicts it from the map.
+  std::map<std::pair<int, int>, std::shared_ptr<const Plan>> plans;
 
   void add(Op op) {
     ops.push_back(std::move(op));
     plans.clear();
   }
-  const Plan& plan(int in_c, int h, int w);
+  std::shared_ptr<const Plan> plan(int in_c, int h, int w);
 };
 
-const Plan& ConvChain::Impl::plan(int in_c, int h, int w) {
+std::shared_ptr<const Plan> ConvChain::Impl::plan(int in_c, int h, int w) {
   std::lock_guard lock(mutex);
   if (auto it = plans.find({h, w}); it != plans.end()) return it->second;
   if (plans.size() >= 4) plans.erase(plans.begin());
@@ -264,7 +266,9 @@ const Plan& ConvChain::Impl::plan(int in_c, int h, int w) {
     p.steps.push_back(std::move(s));
   }
   p.output = cur, p.output_up = up;
-  return plans.emplace(std::make_pair(h, w), std::move(p)).first->second;
+  auto shared = std::make_shared<const Plan>(std::move(p));
+  plans.emplace(std::make_pair(h, w), shared);
+  return shared;
 }
 
 ConvChain::ConvChain() : impl_(std::make_unique<Impl>()) {}
@@ -314,7 +318,8 @@ cv::Mat ConvChain::forward(const cv::Mat& blob) const {
   if (blob.dims != 4 || blob.size[0] != 1 || blob.size[1] != in_channels_ || blob.type() != CV_32F)
     throw std::invalid_argument("ConvChain: expected a 1×" + std::to_string(in_channels_) + "×H×W float blob");
   const cv::Mat input = blob.isContinuous() ? blob : blob.clone();
-  const Plan& plan = impl_->plan(in_channels_, input.size[2], input.size[3]);
+  const std::shared_ptr<const Plan> kept = impl_->plan(in_channels_, input.size[2], input.size[3]);
+  const Plan& plan = *kept;
   Arena& a = arena();
   std::lock_guard lock(a.mutex);
   float* prepared = a.prepared.get(plan.prepared_floats);
