@@ -94,7 +94,17 @@ struct Photo {
   bool aligned_set;
 };
 
-// Every NAME.jpg beside a NAME_final.jpg in the two folders, in natural order.
+// The share of a picture's pixels in mid-tones (gray 60–225): a photo has many, a line drawing almost
+// none (the paper's sketches: under 1 %).
+double mid_tone_share(const fs::path& file) {
+  const cv::Mat g = cv::imread(file.string(), cv::IMREAD_GRAYSCALE);
+  if (g.empty()) return 0;
+  return double(cv::countNonZero((g >= 60) & (g <= 225))) / double(g.total());
+}
+
+// Every NAME.jpg beside a NAME_final.jpg in the two folders, in natural order. A pair whose files are
+// the wrong way round (the corpus ships with_preprocessing/d30.jpg as the sketch and d30_final.jpg as
+// the photo) is taken the right way round, with a note on stderr.
 std::vector<Photo> corpus(const fs::path& shared) {
   std::vector<Photo> out;
   for (const auto& [dir, aligned] :
@@ -105,11 +115,23 @@ std::vector<Photo> corpus(const fs::path& shared) {
     for (const auto& e : fs::directory_iterator(base)) {
       const std::string stem = e.path().stem().string();
       const fs::path sketch = base / (stem + "_final.jpg");
-      if (e.path().extension() == ".jpg" && stem.find("_final") == std::string::npos && fs::exists(sketch))
-        set.push_back({e.path(), sketch, aligned});
+      if (e.path().extension() == ".jpg" && stem.find("_final") == std::string::npos && fs::exists(sketch)) {
+        if (mid_tone_share(e.path()) < 0.05 && mid_tone_share(sketch) > 0.2) {
+          std::cerr << "note: " << dir << "/" << stem << ": " << sketch.filename().string() << " is the photo and "
+                    << e.path().filename().string() << " the sketch; taken that way round\n";
+          set.push_back({sketch, e.path(), aligned});
+        } else {
+          set.push_back({e.path(), sketch, aligned});
+        }
+      }
     }
     std::sort(set.begin(), set.end(), [](const Photo& x, const Photo& y) {
-      const std::string a = x.photo.stem().string(), b = y.photo.stem().string();
+      // By the pair's name (a swapped pair's photo is NAME_final).
+      const auto name = [](const Photo& p) {
+        const std::string stem = p.photo.stem().string();
+        return stem.substr(0, stem.find("_final"));
+      };
+      const std::string a = name(x), b = name(y);
       return a.size() != b.size() ? a.size() < b.size() : a < b;
     });
     out.insert(out.end(), set.begin(), set.end());
@@ -279,6 +301,10 @@ PortraitOptions full_options(const std::vector<std::string>& settings) {
       po.eyes = parse_eye_source(value);
       continue;
     }
+    if (key == "hair") {
+      po.hair = parse_hair_source(value);
+      continue;
+    }
     if (key == "mouth") {
       po.mouth = parse_mouth_source(value);
       continue;
@@ -317,6 +343,18 @@ PortraitOptions full_options(const std::vector<std::string>& settings) {
       po.photo_eyes.iris_radius = v;
     else if (key == "eye-clear-rim" && v >= 0 && v < 0.5)
       po.photo_eyes.clear_rim = v;
+    else if (key == "strand-min-sep" && v >= 1 && v <= 100)
+      po.hair_strands.min_separation_px = v;
+    else if (key == "strand-max-sep" && v >= 1 && v <= 200)
+      po.hair_strands.max_separation_px = v;
+    else if (key == "strand-min-length" && v >= 1 && v <= 600)
+      po.hair_strands.min_length_px = v;
+    else if (key == "strand-coherence" && v >= 0 && v < 1)
+      po.hair_strands.min_coherence = v;
+    else if (key == "strand-sigma" && v > 0 && v <= 20)
+      po.hair_strands.tensor_sigma_px = v;
+    else if (key == "strand-turn" && v > 0 && v <= 90)
+      po.hair_strands.max_turn_deg = v;
     else if (key == "close-outline" && on_off)
       po.close_face_outline = v == 1;
     else
@@ -324,6 +362,8 @@ PortraitOptions full_options(const std::vector<std::string>& settings) {
           "--full-option '" + kv +
           "': the key must be threshold or eye-fill-limit (0..1), eye-grow-width or eye-grow-height (0.5..2), "
           "iris-radius or eye-clear-rim (eye widths, under 0.5), min-speck or texture-dashes (px, >= 0), "
+          "strand-min-sep (1..100 px), strand-max-sep (1..200 px), strand-min-length (1..600 px), strand-coherence "
+          "(0..1), strand-sigma (px, up to 20), strand-turn (degrees, up to 90), hair (network, strands or traced), "
           "padding-fill, eye-redraw, "
           "drop-background-ink or close-outline (0 or 1), brows (photo, global or network), eyes (network or photo), "
           "mouth (network "

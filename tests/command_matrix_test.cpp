@@ -37,6 +37,8 @@ TEST(CommandMatrix, EveryCommandRefusesMissingGarbledAndMisflaggedInputWithCode2
       {{"plan", missing_img, "-o", out}, "cannot read"},
       {{"plan", g("garbage.png"), "-o", out}, "not a PNG, JPEG"},
       {{"plan", g("garbage.svg"), "-o", out}, "not well-formed XML"},
+      {{"sketch", missing_img, "-o", out, "--hair-from", "curly"}, ""},
+      {{"draw", missing_img, "-o", out, "--eyes-from", "glass"}, ""},
       {{"strokes", missing_img, "-o", out}, "cannot read"},
       {{"strokes", g("garbage.png"), "-o", out}, "not a PNG, JPEG"},
       {{"strokes", g("garbage.svg"), "-o", out}, "strokes reads raster sketches"},

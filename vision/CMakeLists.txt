@@ -13,6 +13,7 @@ add_library(aisketch_vision STATIC
   landmark_parser.cpp
   memory_reuse.cpp
   mouth_line.cpp
+  hair_strands.cpp
   portrait_masks.cpp
   photo_padding.cpp
   portrait_pipeline.cpp

@@ -191,6 +191,12 @@ PortraitResult PortraitPipeline::synthesize(PortraitResult r) const {
             drop_texture_dashes(c.sketch, class_mask(r.classes, {kHair, kCloth}), options_.texture_dash_px);
       }
       if (options_.drop_outside_ink) c.outside_ink_dropped_px = drop_ink_outside_photo(c.sketch, r.outside_photo);
+      if (options_.hair != HairSource::network) {
+        // Not where the crop lies beyond the photo: its repeated border streaks read as strands.
+        cv::Mat hair_mask = class_mask(r.classes, {kHair});
+        if (!r.outside_photo.empty()) hair_mask.setTo(0, r.outside_photo);
+        c.hair_strands = draw_hair_strands(c.sketch, r.aligned, hair_mask, options_.hair, options_.hair_strands);
+      }
       if (options_.open_filled_eyes)
         c.eyes_opened = open_filled_eyes(c.sketch, *r.aligned_landmarks, options_.eye_fill_limit);
       if (options_.renew_eyeballs) c.eyeballs_renewed = renew_eyeballs(c.sketch, *r.aligned_landmarks);

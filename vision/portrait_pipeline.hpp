@@ -15,6 +15,7 @@
 #include "vision/face_alignment.hpp"
 #include "vision/face_landmarks.hpp"
 #include "vision/face_parsing.hpp"
+#include "vision/hair_strands.hpp"
 #include "vision/photo_eyes.hpp"
 #include "vision/landmark_parser.hpp"
 #include "vision/portrait_masks.hpp"
@@ -81,6 +82,8 @@ struct PortraitOptions {
   EyeSource eyes = kDefaultEyeSource;
   PhotoEyeOptions photo_eyes;  // with eyes photo
   MouthSource mouth = kDefaultMouthSource;
+  HairSource hair = kDefaultHairSource;  // the hair's inner lines (hair_strands.hpp)
+  HairStrandOptions hair_strands;        // with hair strands or traced
   bool renew_eyeballs = true;
   bool open_filled_eyes = true;  // an eye synthesis filled with ink is redrawn as lids and a pupil
   double eye_fill_limit =
@@ -110,6 +113,7 @@ struct PortraitCandidate {
   int eyes_opened = 0;                 // filled eyes redrawn as lids and a pupil
   int eyes_from_photo = 0;             // eyes drawn as an almond and a filled iris (options.eyes photo)
   bool mouth_line = false;             // the lips' meeting line redrawn as one line (options.mouth line)
+  HairStrandStats hair_strands;        // strands traced along the photo's hair (options.hair)
   int background_strokes_dropped = 0;  // ink components beside the person
   int texture_dashes_dropped = 0;      // short dashes in the hair and clothes
   int outside_ink_dropped_px = 0;      // ink where the crop lies beyond the photo

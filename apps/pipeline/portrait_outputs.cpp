@@ -66,6 +66,11 @@ void add_portrait_flags(CLI::App* cmd, PortraitFlags& f) {
                   "(as the synthesizer drew it); an open mouth stays as drawn")
       ->check(CLI::IsMember(mouth_source_names()))
       ->capture_default_str();
+  cmd->add_option("--hair-from", f.hair_from,
+                  "The hair's inner lines: strands (long strands traced along the photo's hair between the network's "
+                  "lines), traced (the network's inner hair lines replaced by strands; its outline kept) or network")
+      ->check(CLI::IsMember(hair_source_names()))
+      ->capture_default_str();
   cmd->add_option("--landmarks-model", f.landmarks_model, "dlib 68-landmark model (libdlib-data)")
       ->capture_default_str();
   cmd->add_option(
@@ -155,6 +160,7 @@ std::unique_ptr<PortraitPipeline> make_portrait_pipeline(const PortraitFlags& f)
   options.brows = f.local_brows ? parse_brow_source(f.brows_from) : BrowSource::global;
   options.eyes = parse_eye_source(f.eyes_from);
   options.mouth = parse_mouth_source(f.mouth_from);
+  options.hair = parse_hair_source(f.hair_from);
   const SynthesisWeights w = parse_synth_flag(f.synth) == SynthChoice::Xdog
                                  ? SynthesisWeights{}
                                  : find_synthesis_weights(f.encoder, f.model, f.brows);
@@ -225,6 +231,7 @@ nlohmann::json portrait_report(const std::string& photo, const PortraitPipeline&
                           {"eyes_opened", c.eyes_opened},
                           {"eyes_from_photo", c.eyes_from_photo},
                           {"mouth_line", c.mouth_line},
+                          {"hair_strands", c.hair_strands.strands},
                           {"background_strokes_dropped", c.background_strokes_dropped},
                           {"texture_dashes_dropped", c.texture_dashes_dropped},
                           {"outside_photo_ink_dropped_px", c.outside_ink_dropped_px},
@@ -243,6 +250,7 @@ nlohmann::json portrait_report(const std::string& photo, const PortraitPipeline&
       {"brows_from", to_string(pipeline.options().brows)},
       {"eyes_from", to_string(pipeline.options().eyes)},
       {"mouth_from", to_string(pipeline.options().mouth)},
+      {"hair_from", to_string(pipeline.options().hair)},
       {"segmentation", person_segmentation_name(pipeline.options().parser.segmenter ? PersonSegmentation::Learned
                                                                                     : PersonSegmentation::GrabCut)},
       {"candidates", candidates},

@@ -44,6 +44,7 @@ struct PortraitFlags {
   bool local_brows = true;                                  // false: global brows whatever brows_from says
   std::string eyes_from = to_string(kDefaultEyeSource);     // network or photo
   std::string mouth_from = to_string(kDefaultMouthSource);  // network or line
+  std::string hair_from = to_string(kDefaultHairSource);    // network, strands or traced
 };
 
 void add_portrait_flags(CLI::App* cmd, PortraitFlags& flags);
