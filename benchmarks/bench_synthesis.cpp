@@ -327,6 +327,8 @@ PortraitOptions full_options(const std::vector<std::string>& settings) {
       po.min_speck_px = int(v);
     else if (key == "texture-dashes" && v >= 0)
       po.texture_dash_px = int(v);
+    else if (key == "skin-dashes" && v >= 0)
+      po.skin_dash_px = int(v);
     else if (key == "padding-fill" && on_off)
       po.fill_padding = v == 1;
     else if (key == "eye-redraw" && on_off)
@@ -361,7 +363,7 @@ PortraitOptions full_options(const std::vector<std::string>& settings) {
       throw std::invalid_argument(
           "--full-option '" + kv +
           "': the key must be threshold or eye-fill-limit (0..1), eye-grow-width or eye-grow-height (0.5..2), "
-          "iris-radius or eye-clear-rim (eye widths, under 0.5), min-speck or texture-dashes (px, >= 0), "
+          "iris-radius or eye-clear-rim (eye widths, under 0.5), min-speck, texture-dashes or skin-dashes (px, >= 0), "
           "strand-min-sep (1..100 px), strand-max-sep (1..200 px), strand-min-length (1..600 px), strand-coherence "
           "(0..1), strand-sigma (px, up to 20), strand-turn (degrees, up to 90), hair (network, strands or traced), "
           "padding-fill, eye-redraw, "

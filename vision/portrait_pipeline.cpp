@@ -190,6 +190,10 @@ PortraitResult PortraitPipeline::synthesize(PortraitResult r) const {
         c.texture_dashes_dropped =
             drop_texture_dashes(c.sketch, class_mask(r.classes, {kHair, kCloth}), options_.texture_dash_px);
       }
+      if (options_.skin_dash_px > 0) {
+        c.skin_dashes_dropped =
+            drop_texture_dashes(c.sketch, class_mask(r.classes, {kSkin, kNeck}), options_.skin_dash_px);
+      }
       if (options_.drop_outside_ink) c.outside_ink_dropped_px = drop_ink_outside_photo(c.sketch, r.outside_photo);
       if (options_.hair != HairSource::network) {
         // Not where the crop lies beyond the photo: its repeated border streaks read as strands.

@@ -92,6 +92,9 @@ struct PortraitOptions {
   // Dashes of hair and clothes texture no longer than this (aligned-face pixels, about 7 mm drawn)
   // are dropped (sketch_postprocess.hpp); 0 keeps them. Tuned on the tuning photos (docs/benchmarks.md).
   int texture_dash_px = 30;
+  // Dots and dashes in the skin and neck (stubble, pores, a shadow's speckle) no longer than this
+  // (aligned-face pixels) are dropped the same way; 0 keeps them. Off until chosen on the validation photos.
+  int skin_dash_px = 0;
   bool drop_outside_ink = true;  // ink where the aligned crop lies beyond the photo is dropped
   // The jaw's outline drawn in where the sketch leaves it open, snapped to the photo's edges
   // (face_outline.hpp). Off until it is chosen on the validation photos.
@@ -116,6 +119,7 @@ struct PortraitCandidate {
   HairStrandStats hair_strands;        // strands traced along the photo's hair (options.hair)
   int background_strokes_dropped = 0;  // ink components beside the person
   int texture_dashes_dropped = 0;      // short dashes in the hair and clothes
+  int skin_dashes_dropped = 0;         // short dashes and dots in the skin and neck (options.skin_dash_px)
   int outside_ink_dropped_px = 0;      // ink where the crop lies beyond the photo
   int outline_gaps_closed = 0;         // open runs of the jaw's outline drawn in
   int specks_removed = 0;

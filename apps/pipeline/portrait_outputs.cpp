@@ -93,6 +93,11 @@ void add_portrait_flags(CLI::App* cmd, PortraitFlags& f) {
                   "drawn; 0: keep them)")
       ->check(CLI::Range(0, 1000))
       ->capture_default_str();
+  cmd->add_option("--skin-dashes", f.skin_dash_px,
+                  "Drop the dots and dashes on the skin and neck (stubble, pores) up to this long, in aligned-face "
+                  "pixels (0: keep them)")
+      ->check(CLI::Range(0, 1000))
+      ->capture_default_str();
 }
 
 namespace {
@@ -154,6 +159,7 @@ std::unique_ptr<PortraitPipeline> make_portrait_pipeline(const PortraitFlags& f)
   options.alternatives = f.alternatives;
   options.threshold = f.sketch_threshold;
   options.texture_dash_px = f.texture_dash_px;
+  options.skin_dash_px = f.skin_dash_px;
   options.background = parse_background_mode(f.background);
   if (parse_person_segmentation(f.segmentation) == PersonSegmentation::Learned)
     options.person_segmentation_model = person_segmentation_model_path();
@@ -234,6 +240,7 @@ nlohmann::json portrait_report(const std::string& photo, const PortraitPipeline&
                           {"hair_strands", c.hair_strands.strands},
                           {"background_strokes_dropped", c.background_strokes_dropped},
                           {"texture_dashes_dropped", c.texture_dashes_dropped},
+                          {"skin_dashes_dropped", c.skin_dashes_dropped},
                           {"outside_photo_ink_dropped_px", c.outside_ink_dropped_px},
                           {"specks_removed", c.specks_removed},
                           {"brows_replaced", c.brows_replaced}});

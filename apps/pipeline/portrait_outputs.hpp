@@ -34,6 +34,7 @@ struct PortraitFlags {
   std::string landmarks_model = FaceDetectorOptions{}.shape_predictor_path;
   double sketch_threshold = PortraitOptions{}.threshold;
   int texture_dash_px = PortraitOptions{}.texture_dash_px;  // 0 keeps the dashes of hair and clothes texture
+  int skin_dash_px = PortraitOptions{}.skin_dash_px;        // 0 keeps the dots and dashes on the skin
   std::string background = "auto";                          // keep, remove, or auto (remove only a cluttered one)
   std::string segmentation = "learned";                     // the person's silhouette: learned or grabcut
   double synth_scale = AdainSynthesizerOptions{}.scale;     // adain: the photo enlarged by this for synthesis
