@@ -303,6 +303,56 @@ TEST_F(ParsedFace, StyleFusionTakesTheHairOfTheChosenStyle) {
                InputError);
 }
 
+// The hair's strands only add ink, and only on the hair; the skin's dashes only take ink away, and
+// only from components lying on the skin or neck; the defaults do neither.
+TEST_F(ParsedFace, HairStrandsAndSkinDashesChangeOnlyTheirRegions) {
+  PortraitOptions plain, strands, skin;
+  strands.hair = HairSource::strands;
+  skin.skin_dash_px = 40;
+  // Stubble: short dark dashes on the chin, between the lower lip and the chin's landmark, about 20
+  // aligned px long (the photo's scale from the alignment's similarity).
+  cv::Mat stubbly = face_->photo.clone();
+  {
+    const auto lm = landmarker().detect(face_->photo);
+    ASSERT_TRUE(lm.has_value());
+    const cv::Matx23d t = align_face(face_->photo, *lm).transform;
+    const double scale = std::sqrt(std::abs(t(0, 0) * t(1, 1) - t(0, 1) * t(1, 0)));  // aligned px per photo px
+    const double dash = 20 / scale;
+    const cv::Point2d lip = lm->points[57], chin = lm->points[8];
+    for (double f : {0.35, 0.65})
+      for (double dx : {-1.5, 0.0, 1.5}) {
+        const cv::Point2d q = lip + f * (chin - lip) + cv::Point2d(dx * dash, 0);
+        cv::line(stubbly, cv::Point(q), cv::Point(q + cv::Point2d(dash * 0.8, dash * 0.2)), cv::Scalar(30, 30, 30),
+                 std::max(2, int(dash / 6)));
+      }
+  }
+  const auto run_on = [&](const PortraitOptions& o) {
+    return PortraitPipeline(o, std::make_unique<XdogSynthesizer>()).run(stubbly);
+  };
+  const PortraitResult a = run_on(plain), b = run_on(strands), c = run_on(skin);
+  ASSERT_FALSE(a.universal);
+  EXPECT_EQ(a.candidates[0].hair_strands.strands, 0);
+  EXPECT_EQ(a.candidates[0].skin_dashes_dropped, 0);
+  const cv::Mat& base = a.candidates[0].sketch;
+
+  cv::Mat hair = class_mask(a.classes, {kHair});
+  const int w = 2 * strands.hair_strands.line_px + 1;
+  cv::dilate(hair, hair, cv::getStructuringElement(cv::MORPH_RECT, {w, w}));
+  const cv::Mat added = b.candidates[0].sketch != base;
+  EXPECT_EQ(cv::countNonZero(added & ~hair), 0) << "strands stay on the hair";
+  EXPECT_EQ(cv::countNonZero(added & (base == 0)), 0) << "strands only add ink";
+  EXPECT_GT(b.candidates[0].hair_strands.strands, 0) << "the face's hair has a direction to trace";
+  EXPECT_GT(cv::countNonZero(added), 0);
+
+  cv::Mat skin_region = class_mask(a.classes, {kSkin, kNeck});
+  cv::dilate(skin_region, skin_region, cv::getStructuringElement(cv::MORPH_RECT, {81, 81}));
+  const cv::Mat removed = c.candidates[0].sketch != base;
+  EXPECT_EQ(cv::countNonZero(removed & ~skin_region), 0) << "only dashes on the skin go";
+  EXPECT_EQ(cv::countNonZero(removed & (base != 0)), 0) << "the skin's dashes only take ink away";
+  EXPECT_GT(c.candidates[0].skin_dashes_dropped, 0);
+  EXPECT_GT(cv::countNonZero(removed), 0);
+}
+
 TEST(XdogSynthesizer, DrawsEdgesAsContinuousLinesAndLeavesFlatAreasBlank) {
   cv::Mat photo(300, 300, CV_8UC3, cv::Scalar(230, 230, 230));
   cv::circle(photo, {150, 150}, 80, cv::Scalar(60, 60, 60), -1, cv::LINE_AA);
