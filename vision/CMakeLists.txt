@@ -4,6 +4,7 @@
 # (training, the reference runtime, the eyebrow network) is the separate library in synthesis/.
 add_library(aisketch_vision STATIC
   adain_model_data.cpp
+  catmull_rom.cpp
   dlib_model_cache.cpp
   dnn/conv_chain.cpp
   dnn/dnn_adain_synthesizer.cpp

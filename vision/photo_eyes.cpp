@@ -7,29 +7,9 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "vision/catmull_rom.hpp"
+
 namespace aisketch {
-
-namespace {
-
-// Catmull–Rom curve through `p` (its ends repeated), `steps` samples per span.
-std::vector<cv::Point> smooth_through(const std::vector<cv::Point2d>& p, int steps) {
-  std::vector<cv::Point> out;
-  const int n = int(p.size());
-  for (int i = 0; i + 1 < n; ++i) {
-    const cv::Point2d p0 = p[std::size_t(std::max(0, i - 1))], p1 = p[std::size_t(i)], p2 = p[std::size_t(i + 1)],
-                      p3 = p[std::size_t(std::min(n - 1, i + 2))];
-    for (int s = 0; s < steps; ++s) {
-      const double t = double(s) / steps, t2 = t * t, t3 = t2 * t;
-      const cv::Point2d q = 0.5 * ((2.0 * p1) + (p2 - p0) * t + (2.0 * p0 - 5.0 * p1 + 4.0 * p2 - p3) * t2 +
-                                   (3.0 * p1 - p0 - 3.0 * p2 + p3) * t3);
-      out.emplace_back(int(std::lround(q.x)), int(std::lround(q.y)));
-    }
-  }
-  out.emplace_back(int(std::lround(p.back().x)), int(std::lround(p.back().y)));
-  return out;
-}
-
-}  // namespace
 
 std::array<PhotoEye, 2> draw_photo_eyes(cv::Mat& sketch, const cv::Mat& aligned_bgr, const FaceLandmarks& lm,
                                         const PhotoEyeOptions& o) {
@@ -52,8 +32,8 @@ std::array<PhotoEye, 2> draw_photo_eyes(cv::Mat& sketch, const cv::Mat& aligned_
       const cv::Point2d d = q - mid;
       q = mid + axis * (d.dot(axis) * o.grow_width) + across * (d.dot(across) * o.grow_height);
     }
-    const std::vector<cv::Point> upper = smooth_through({p[0], p[1], p[2], p[3]}, 8);
-    const std::vector<cv::Point> lower = smooth_through({p[3], p[4], p[5], p[0]}, 8);
+    const std::vector<cv::Point> upper = catmull_rom_through({p[0], p[1], p[2], p[3]}, 8);
+    const std::vector<cv::Point> lower = catmull_rom_through({p[3], p[4], p[5], p[0]}, 8);
     std::vector<cv::Point> almond(upper);
     almond.insert(almond.end(), lower.begin() + 1, lower.end() - 1);
     const int r = std::max(2, int(std::lround(o.iris_radius * width)));
