@@ -22,6 +22,7 @@ add_library(aisketch_vision STATIC
   safetensors_writer.cpp
   photo_brows.cpp
   photo_eyes.cpp
+  structure_tensor.cpp
   style_sketch.cpp
   synthesis_frame.cpp
   sketch_postprocess.cpp

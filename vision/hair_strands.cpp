@@ -7,6 +7,7 @@
 
 #include "core/input_error.hpp"
 #include "core/named_enum.hpp"
+#include "vision/structure_tensor.hpp"
 
 namespace aisketch {
 
@@ -31,13 +32,8 @@ struct Field {
 };
 
 Field orientation_field(const cv::Mat& gray, double sigma) {
-  cv::Mat gx, gy;
-  cv::Sobel(gray, gx, CV_32F, 1, 0, 3);
-  cv::Sobel(gray, gy, CV_32F, 0, 1, 3);
-  cv::Mat jxx = gx.mul(gx), jxy = gx.mul(gy), jyy = gy.mul(gy);
-  cv::GaussianBlur(jxx, jxx, {0, 0}, sigma);
-  cv::GaussianBlur(jxy, jxy, {0, 0}, sigma);
-  cv::GaussianBlur(jyy, jyy, {0, 0}, sigma);
+  const StructureTensor t = structure_tensor(gray, sigma);
+  const cv::Mat &jxx = t.xx, &jxy = t.xy, &jyy = t.yy;
   Field f{cv::Mat(gray.size(), CV_32F), cv::Mat(gray.size(), CV_32F), cv::Mat(gray.size(), CV_32F)};
   // Gray is 0..1, so a flat patch's tensor is near 0; the floor keeps its coherence near 0 too.
   constexpr float kFloor = 1e-3f;

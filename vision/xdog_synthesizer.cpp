@@ -6,6 +6,8 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "vision/structure_tensor.hpp"
+
 namespace aisketch {
 
 namespace {
@@ -23,13 +25,8 @@ float bilinear(const cv::Mat& img, float x, float y) {
 
 // Unit gradient direction per pixel from the smoothed structure tensor (the edge tangent is its normal).
 void gradient_flow(const cv::Mat& gray, double sigma, cv::Mat& gx_out, cv::Mat& gy_out) {
-  cv::Mat gx, gy;
-  cv::Sobel(gray, gx, CV_32F, 1, 0, 3);
-  cv::Sobel(gray, gy, CV_32F, 0, 1, 3);
-  cv::Mat e = gx.mul(gx), f = gx.mul(gy), g = gy.mul(gy);
-  cv::GaussianBlur(e, e, {0, 0}, sigma);
-  cv::GaussianBlur(f, f, {0, 0}, sigma);
-  cv::GaussianBlur(g, g, {0, 0}, sigma);
+  const StructureTensor t = structure_tensor(gray, sigma);
+  const cv::Mat &e = t.xx, &f = t.xy, &g = t.yy;
   gx_out.create(gray.size(), CV_32F);
   gy_out.create(gray.size(), CV_32F);
   for (int y = 0; y < gray.rows; ++y) {
