@@ -61,23 +61,16 @@ class PointGrid {
     cells_.resize(std::size_t(cols_) * std::size_t(rows_));
   }
 
-  struct Entry {
-    cv::Point2f p;
-    int strand, index;
-  };
+  void add(const cv::Point2f& p) { cells_[cell_of(p)].push_back(p); }
 
-  void add(const cv::Point2f& p, int strand, int index) { cells_[cell_of(p)].push_back({p, strand, index}); }
-
-  // Whether a point lies within r of p, not counting the strand `self`'s own points within `skip` of
-  // index `at` (the stretch just traced).
-  bool near(const cv::Point2f& p, double r, int self = -1, int at = 0, int skip = 0) const {
+  // Whether a point lies within r of p.
+  bool near(const cv::Point2f& p, double r) const {
     const int cx = int(p.x / cell_), cy = int(p.y / cell_), reach = int(std::ceil(r / cell_));
     const float r2 = float(r * r);
     for (int y = std::max(0, cy - reach); y <= std::min(rows_ - 1, cy + reach); ++y)
       for (int x = std::max(0, cx - reach); x <= std::min(cols_ - 1, cx + reach); ++x)
-        for (const Entry& e : cells_[std::size_t(y) * std::size_t(cols_) + std::size_t(x)]) {
-          if (e.strand == self && std::abs(e.index - at) <= skip) continue;
-          const cv::Point2f d = e.p - p;
+        for (const cv::Point2f& e : cells_[std::size_t(y) * std::size_t(cols_) + std::size_t(x)]) {
+          const cv::Point2f d = e - p;
           if (d.dot(d) < r2) return true;
         }
     return false;
@@ -91,7 +84,7 @@ class PointGrid {
 
   double cell_;
   int cols_ = 0, rows_ = 0;
-  std::vector<std::vector<Entry>> cells_;
+  std::vector<std::vector<cv::Point2f>> cells_;
 };
 
 class Tracer {
@@ -115,7 +108,6 @@ class Tracer {
 
   // Both ways from the seed; kept (and added to the grid) when long enough.
   bool trace(const cv::Point& seed, Strand& out) {
-    const int id = next_id_;
     const cv::Point2f start(float(seed.x), float(seed.y));
     const cv::Point2f d0(f_.dx.at<float>(seed), f_.dy.at<float>(seed));
     Strand forward = half(start, d0), backward = half(start, -d0);
@@ -123,8 +115,7 @@ class Tracer {
     out.push_back(start);
     out.insert(out.end(), forward.begin(), forward.end());
     if (double(out.size() - 1) < o_.min_length_px) return false;
-    for (std::size_t i = 0; i < out.size(); ++i) grid_.add(out[i], id, int(i));
-    ++next_id_;
+    for (const cv::Point2f& p : out) grid_.add(p);
     return true;
   }
 
@@ -176,7 +167,6 @@ class Tracer {
   const HairStrandOptions& o_;
   PointGrid grid_;
   float cos_turn_;
-  int next_id_ = 0;
 };
 
 bool valid_options(const HairStrandOptions& o) {
